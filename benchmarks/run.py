@@ -1,0 +1,69 @@
+"""`make bench`: run the benchmark scripts and assemble BENCHMARKS.md.
+
+Each `benchmarks/bench_<name>.py` defines `main() -> str`, returning a Markdown section (numbers it
+measured in this run, medians and side-by-side ratios). Its section is saved to
+`benchmarks/results/<name>.md`; BENCHMARKS.md is rebuilt from all saved sections, so running one
+benchmark (`make bench ONLY=frbcs`) keeps the others' last figures.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import platform
+import sys
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+RESULTS = HERE / "results"
+OUTPUT = HERE.parent / "BENCHMARKS.md"
+
+
+def machine_line() -> str:
+    import os
+
+    return f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, {platform.system()}"
+
+
+def run_one(path: Path) -> str:
+    spec = importlib.util.spec_from_file_location(path.stem, path)
+    module = importlib.util.module_from_spec(spec)
+    assert spec.loader is not None
+    spec.loader.exec_module(module)
+    started = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
+    body = module.main().rstrip()
+    name = path.stem.removeprefix("bench_")
+    return (f"<!-- section {name} -->\n{body}\n\n_Measured {started} on {machine_line()}; "
+            f"command: `make bench ONLY={name}`._\n")
+
+
+def assemble() -> None:
+    sections = [p.read_text() for p in sorted(RESULTS.glob("*.md"))]
+    header = ("# Benchmarks\n\nProduced by `make bench` (all) or `make bench ONLY=<name>` (one section); "
+              "each section says when and on what it was measured. Timings are medians of repeated runs "
+              "on a shared, noisy 2-core machine; compare ratios measured side by side in one run.\n\n")
+    OUTPUT.write_text(header + "\n".join(sections))
+
+
+def main(argv: list[str]) -> int:
+    RESULTS.mkdir(exist_ok=True)
+    only = set(argv)
+    scripts = sorted(HERE.glob("bench_*.py"))
+    if only:
+        scripts = [s for s in scripts if s.stem.removeprefix("bench_") in only]
+        if not scripts:
+            print(f"no benchmark named {', '.join(sorted(only))}", file=sys.stderr)
+            return 2
+    for script in scripts:
+        name = script.stem.removeprefix("bench_")
+        print(f"== benchmark {name}", flush=True)
+        section = run_one(script)
+        (RESULTS / f"{name}.md").write_text(section)
+        print(section)
+    assemble()
+    print(f"wrote {OUTPUT}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,126 @@
+"""Versioned JSON model files shared by every learner and read by the decision engine.
+
+One envelope for all model kinds, so the engine can check a file before trusting it:
+
+    {"format": "soccerdecide-model", "format_version": 1,
+     "kind": "frbcs" | "c45" | "mlp", "kind_version": N,
+     "written_by": "soccerdecide 0.1.0",
+     "feature_names": [...], "label_names": [...], "domain": "humanoid" | "soccer2d" | null,
+     "model": {...kind-specific payload...}}
+
+The output is deterministic (no timestamps, fixed key order, repr-exact floats), so the same model
+gives the same bytes. Reading validates the envelope and fails with one line naming the file.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+from soccerdecide import __version__
+from soccerdecide.atomicio import atomic_write
+from soccerdecide.errors import ModelFileError
+
+FORMAT_NAME = "soccerdecide-model"
+FORMAT_VERSION = 1
+
+
+def _check_finite(obj: Any, where: str = "model") -> None:
+    if isinstance(obj, float) and not math.isfinite(obj):
+        raise ModelFileError(f"cannot save a non-finite number at {where}")
+    if isinstance(obj, dict):
+        for k, v in obj.items():
+            _check_finite(v, f"{where}.{k}")
+    elif isinstance(obj, (list, tuple)):
+        for i, v in enumerate(obj):
+            _check_finite(v, f"{where}[{i}]")
+
+
+def model_document(
+    kind: str,
+    model: dict[str, Any],
+    *,
+    kind_version: int,
+    feature_names: list[str],
+    label_names: list[str],
+    domain: str | None = None,
+) -> dict[str, Any]:
+    """Build the envelope dictionary (what `write_model_file` writes)."""
+    doc = {
+        "format": FORMAT_NAME,
+        "format_version": FORMAT_VERSION,
+        "kind": kind,
+        "kind_version": int(kind_version),
+        "written_by": f"soccerdecide {__version__}",
+        "feature_names": [str(n) for n in feature_names],
+        "label_names": [str(n) for n in label_names],
+        "domain": domain,
+        "model": model,
+    }
+    _check_finite(doc)
+    return doc
+
+
+def dumps_model(doc: dict[str, Any]) -> str:
+    """Serialise deterministically (same document, same bytes)."""
+    return json.dumps(doc, indent=1, allow_nan=False) + "\n"
+
+
+def write_model_file(path: str | Path, kind: str, model: dict[str, Any], **envelope: Any) -> Path:
+    """Write a model file atomically; `envelope` takes the keyword arguments of `model_document`."""
+    doc = model_document(kind, model, **envelope)
+    text = dumps_model(doc)
+    with atomic_write(path) as fh:
+        fh.write(text)
+    return Path(path)
+
+
+def parse_model_document(
+    text: str, source: str, *, expected_kind: str | None = None, supported_kind_version: int | None = None
+) -> dict[str, Any]:
+    """Validate an envelope given as text; `source` names the file in error messages."""
+    try:
+        doc = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise ModelFileError(
+            f"{source}: not a valid model file (JSON error at line {exc.lineno}, column {exc.colno}: {exc.msg})"
+        ) from None
+    if not isinstance(doc, dict) or doc.get("format") != FORMAT_NAME:
+        raise ModelFileError(f"{source}: not a soccerdecide model file (no \"format\": \"{FORMAT_NAME}\")")
+    fv = doc.get("format_version")
+    if not isinstance(fv, int):
+        raise ModelFileError(f"{source}: field 'format_version' is missing or not an integer")
+    if fv > FORMAT_VERSION:
+        raise ModelFileError(
+            f"{source}: written by a newer soccerdecide (format_version {fv} > {FORMAT_VERSION}); upgrade to read it"
+        )
+    for field, typ in (("kind", str), ("kind_version", int), ("feature_names", list),
+                       ("label_names", list), ("model", dict)):
+        if not isinstance(doc.get(field), typ):
+            raise ModelFileError(f"{source}: field '{field}' is missing or not a {typ.__name__}")
+    if expected_kind is not None and doc["kind"] != expected_kind:
+        raise ModelFileError(f"{source}: holds a '{doc['kind']}' model, expected '{expected_kind}'")
+    if supported_kind_version is not None and doc["kind_version"] > supported_kind_version:
+        raise ModelFileError(
+            f"{source}: '{doc['kind']}' model version {doc['kind_version']} is newer than this soccerdecide "
+            f"supports ({supported_kind_version}); upgrade to read it"
+        )
+    return doc
+
+
+def read_model_file(
+    path: str | Path, *, expected_kind: str | None = None, supported_kind_version: int | None = None
+) -> dict[str, Any]:
+    """Read and validate a model file; errors are one `ModelFileError` line naming the file."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ModelFileError(f"{p}: no such model file") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ModelFileError(f"{p}: cannot read model file ({exc})") from None
+    return parse_model_document(
+        text, str(p), expected_kind=expected_kind, supported_kind_version=supported_kind_version
+    )
