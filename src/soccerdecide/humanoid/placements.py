@@ -36,7 +36,10 @@ class Placement:
     robot: tuple[float, float, float]
 
 
-def draw_placement(seed: int, field: Field, rules: PlacementRules = PlacementRules()) -> Placement:
+DEFAULT_RULES = PlacementRules()
+
+
+def draw_placement(seed: int, field: Field, rules: PlacementRules = DEFAULT_RULES) -> Placement:
     """A random placement from `seed`: ball inside the margin, robot at a bounded distance, any heading."""
     rng = random.Random(f"placement:{int(seed)}")
     hx, hy = field.half_length - rules.margin, field.half_width - rules.margin

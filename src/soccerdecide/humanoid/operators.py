@@ -1,0 +1,232 @@
+"""Who chooses the skill: scripted operators (simulated humans) and the naive baseline controller.
+
+A controller has `name`, `label`, `reset(seed, field)` and `act(state) -> Skill` (called once per
+20 ms cycle). Scripted operators stand in for the people who drove the robot in seed A's Trainer; like
+them they watch the scene (ground truth), not the robot's world model, while the dataset records the
+robot's world model. They are labelled "(simulated)" everywhere.
+
+`plan_skill` is the planner: go to the point behind the ball (on the line from the opponent goal
+centre through the ball, `behind_distance` beyond it), detouring around the ball when it lies in the
+way; turn when the waypoint is off the heading, walk forward when roughly facing it; near the target
+use side and back steps for the final alignment, then turn to face the goal with the ball in front.
+
+Human-likeness (`OperatorProfile`): a decision only every reaction interval (drawn uniformly from
+`reaction_s`), hysteresis on the heading thresholds (keep walking until the error exceeds
+`walk_cone_deg + hysteresis_deg`, keep turning until it falls below `walk_cone_deg - hysteresis_deg`),
+and occasional wrong choices (probability `mistake_prob` per decision: a random other skill).
+"""
+
+from __future__ import annotations
+
+import math
+import random
+from dataclasses import dataclass
+from typing import Protocol
+
+from soccerdecide.errors import SoccerdecideError
+from soccerdecide.humanoid.field import Field
+from soccerdecide.humanoid.referee import BehindBallGoal
+from soccerdecide.humanoid.skills import SKILLS, Skill
+from soccerdecide.humanoid.world import CYCLE_S, State
+
+_DEG = 180.0 / math.pi
+
+
+class Controller(Protocol):
+    """Chooses one skill per cycle."""
+
+    name: str
+    label: str
+
+    def reset(self, seed: int, field: Field) -> None: ...
+
+    def act(self, state: State) -> Skill: ...
+
+
+@dataclass(frozen=True)
+class OperatorProfile:
+    """How a simulated person drives the robot. Angles in deg, times in s, distances in m."""
+
+    name: str
+    label: str
+    reaction_s: tuple[float, float]
+    hysteresis_deg: float
+    mistake_prob: float
+    walk_cone_deg: float
+    align_radius: float = 0.6
+    position_tolerance: float = 0.08
+    facing_tolerance_deg: float = 8.0
+
+
+OPERATOR_PROFILES: dict[str, OperatorProfile] = {
+    "expert": OperatorProfile("expert", "expert (simulated)", (0.15, 0.30), 8.0, 0.01, 14.0),
+    "footballer": OperatorProfile("footballer", "footballer (simulated)", (0.20, 0.40), 6.0, 0.03, 20.0,
+                                  align_radius=0.7, position_tolerance=0.1, facing_tolerance_deg=10.0),
+    "regular": OperatorProfile("regular", "regular person (simulated)", (0.30, 0.60), 4.0, 0.06, 28.0,
+                               align_radius=0.8, position_tolerance=0.12, facing_tolerance_deg=12.0),
+}
+OPERATOR_NAMES: tuple[str, ...] = (*OPERATOR_PROFILES, "naive")
+
+
+def _wrap_deg(a: float) -> float:
+    return 180.0 - ((180.0 - a) % 360.0)
+
+
+def _waypoint(x: float, y: float, ball: tuple[float, float], target: tuple[float, float],
+              clearance: float) -> tuple[float, float]:
+    """The target, or a detour point beside the ball when the straight path passes too close to it."""
+    bx, by = ball
+    tx, ty = target
+    sx, sy = tx - x, ty - y
+    seg2 = sx * sx + sy * sy
+    if seg2 < 1e-12:
+        return target
+    u = ((bx - x) * sx + (by - y) * sy) / seg2
+    if u <= 0.0 or u >= 1.0:
+        return target
+    cx, cy = x + u * sx, y + u * sy
+    if math.hypot(bx - cx, by - cy) >= clearance:
+        return target
+    # Go round on the robot's side of the line through ball and target.
+    nx, ny = -(ty - by), tx - bx
+    norm = math.hypot(nx, ny) or 1.0
+    nx, ny = nx / norm, ny / norm
+    if (x - bx) * nx + (y - by) * ny < 0.0:
+        nx, ny = -nx, -ny
+    return (bx + nx * clearance * 1.5, by + ny * clearance * 1.5)
+
+
+def plan_skill(state: State, field: Field, goal: BehindBallGoal, prof: OperatorProfile,
+               current: Skill | None, clearance: float = 0.6) -> Skill:
+    """The planner's skill for this state (ground truth), with hysteresis around `current`."""
+    x, y, th = state.robot
+    target = goal.target(state.ball, field)
+    dist = math.hypot(target[0] - x, target[1] - y)
+    hyst = prof.hysteresis_deg
+    if dist > prof.align_radius:
+        wx, wy = _waypoint(x, y, state.ball, target, clearance)
+        err = _wrap_deg(math.atan2(wy - y, wx - x) * _DEG - th * _DEG)
+        if current is Skill.FORWARD_WALK:
+            walk = abs(err) <= prof.walk_cone_deg + hyst
+        elif current in (Skill.TURN_LEFT, Skill.TURN_RIGHT):
+            walk = abs(err) <= max(1.0, prof.walk_cone_deg - hyst)
+        else:
+            walk = abs(err) <= prof.walk_cone_deg
+        if walk:
+            return Skill.FORWARD_WALK
+        return Skill.TURN_LEFT if err > 0.0 else Skill.TURN_RIGHT
+    # Final alignment: face the goal roughly, step sideways/back to the target, fine-turn.
+    gx, gy = field.opp_goal
+    gerr = _wrap_deg(math.atan2(gy - y, gx - x) * _DEG - th * _DEG)
+    tol = prof.facing_tolerance_deg
+    if abs(gerr) > 4.0 * tol:
+        return Skill.TURN_LEFT if gerr > 0.0 else Skill.TURN_RIGHT
+    c, s = math.cos(th), math.sin(th)
+    dx, dy = target[0] - x, target[1] - y
+    fwd, left = c * dx + s * dy, -s * dx + c * dy
+    ptol = prof.position_tolerance
+    keep = 0.5 * ptol  # hysteresis: keep stepping until well inside the tolerance
+    if current is Skill.BACKWARD_WALK and fwd < -keep or fwd < -ptol:
+        return Skill.BACKWARD_WALK
+    if current is Skill.LEFT_WALK and left > keep or left > ptol:
+        return Skill.LEFT_WALK
+    if current is Skill.RIGHT_WALK and left < -keep or left < -ptol:
+        return Skill.RIGHT_WALK
+    if fwd > ptol and (current is not Skill.FORWARD_WALK or fwd > keep):
+        return Skill.FORWARD_WALK
+    if current in (Skill.TURN_LEFT, Skill.TURN_RIGHT):
+        if abs(gerr) > 0.4 * tol:
+            return Skill.TURN_LEFT if gerr > 0.0 else Skill.TURN_RIGHT
+    elif abs(gerr) > tol:
+        return Skill.TURN_LEFT if gerr > 0.0 else Skill.TURN_RIGHT
+    return current if current is not None else Skill.FORWARD_WALK
+
+
+class ScriptedOperator:
+    """A simulated person driving the planner with reaction intervals, hysteresis and mistakes."""
+
+    def __init__(self, profile: OperatorProfile | str = "expert", goal: BehindBallGoal | None = None) -> None:
+        if isinstance(profile, str):
+            profile = get_operator_profile(profile)
+        self.profile = profile
+        self.name = profile.name
+        self.label = profile.label
+        self.goal = goal or BehindBallGoal()
+        self._rng = random.Random(0)
+        self._field: Field | None = None
+        self._current: Skill | None = None
+        self._next_decision = 0
+
+    def reset(self, seed: int, field: Field) -> None:
+        self._rng = random.Random(f"operator:{self.name}:{int(seed)}")
+        self._field = field
+        self._current = None
+        self._next_decision = 0
+
+    def act(self, state: State) -> Skill:
+        if self._field is None:
+            raise RuntimeError("reset() the operator before act()")
+        if state.cycle >= self._next_decision or self._current is None:
+            rng = self._rng
+            lo, hi = self.profile.reaction_s
+            self._next_decision = state.cycle + max(1, round(rng.uniform(lo, hi) / CYCLE_S))
+            choice = plan_skill(state, self._field, self.goal, self.profile, self._current)
+            if rng.random() < self.profile.mistake_prob:
+                choice = rng.choice([s for s in SKILLS if s is not choice])
+            self._current = choice
+        return self._current
+
+
+class NaiveController:
+    """The naive baseline: turn until facing the ball, walk to it, then turn to face the goal.
+
+    Stands in for the earlier hand-written controller of seed A's Delta3D 2011 row. Decides every cycle.
+    """
+
+    name = "naive"
+    label = "naive turn-then-walk"
+
+    def __init__(self, reach_radius: float = 0.45, cone_deg: float = 10.0, facing_tolerance_deg: float = 8.0) -> None:
+        self.reach_radius = reach_radius
+        self.cone_deg = cone_deg
+        self.facing_tolerance_deg = facing_tolerance_deg
+        self._field: Field | None = None
+        self._current: Skill = Skill.FORWARD_WALK
+
+    def reset(self, seed: int, field: Field) -> None:
+        self._field = field
+        self._current = Skill.FORWARD_WALK
+
+    def act(self, state: State) -> Skill:
+        if self._field is None:
+            raise RuntimeError("reset() the controller before act()")
+        x, y, th = state.robot
+        bx, by = state.ball
+        if math.hypot(bx - x, by - y) > self.reach_radius:
+            err = _wrap_deg(math.atan2(by - y, bx - x) * _DEG - th * _DEG)
+            cone = self.cone_deg * (2.0 if self._current is Skill.FORWARD_WALK else 1.0)
+            if abs(err) <= cone:
+                self._current = Skill.FORWARD_WALK
+            else:
+                self._current = Skill.TURN_LEFT if err > 0.0 else Skill.TURN_RIGHT
+            return self._current
+        gx, gy = self._field.opp_goal
+        gerr = _wrap_deg(math.atan2(gy - y, gx - x) * _DEG - th * _DEG)
+        self._current = Skill.TURN_LEFT if gerr > 0.0 else Skill.TURN_RIGHT
+        if abs(gerr) <= self.facing_tolerance_deg:
+            self._current = Skill.TURN_LEFT if gerr > 0.0 else Skill.TURN_RIGHT
+        return self._current
+
+
+def get_operator_profile(name: str) -> OperatorProfile:
+    try:
+        return OPERATOR_PROFILES[name]
+    except KeyError:
+        raise SoccerdecideError(f"unknown operator '{name}' (expected one of: {', '.join(OPERATOR_NAMES)})") from None
+
+
+def make_controller(name: str, goal: BehindBallGoal | None = None) -> Controller:
+    """A controller by name: expert, footballer, regular (simulated operators) or naive."""
+    if name == "naive":
+        return NaiveController()
+    return ScriptedOperator(get_operator_profile(name), goal)
