@@ -17,6 +17,7 @@ from soccerdecide.errors import SoccerdecideError
 
 # Order = order in `soccerdecide --help`.
 COMMAND_MODULES: list[str] = [
+    "soccerdecide.cli.data_cmd",
     "soccerdecide.cli.demo_cmd",
 ]
 
