@@ -53,17 +53,20 @@ class OperatorProfile:
     hysteresis_deg: float
     mistake_prob: float
     walk_cone_deg: float
-    align_radius: float = 0.6
+    align_radius: float = 0.4
     position_tolerance: float = 0.08
     facing_tolerance_deg: float = 8.0
+    clearance: float = 0.6
 
 
 OPERATOR_PROFILES: dict[str, OperatorProfile] = {
     "expert": OperatorProfile("expert", "expert (simulated)", (0.15, 0.30), 8.0, 0.01, 14.0),
-    "footballer": OperatorProfile("footballer", "footballer (simulated)", (0.20, 0.40), 6.0, 0.03, 20.0,
-                                  align_radius=0.7, position_tolerance=0.1, facing_tolerance_deg=10.0),
-    "regular": OperatorProfile("regular", "regular person (simulated)", (0.30, 0.60), 4.0, 0.06, 28.0,
-                               align_radius=0.8, position_tolerance=0.12, facing_tolerance_deg=12.0),
+    "footballer": OperatorProfile("footballer", "footballer (simulated)", (0.25, 0.50), 6.0, 0.04, 22.0,
+                                  align_radius=0.45, position_tolerance=0.1, facing_tolerance_deg=10.0,
+                                  clearance=0.8),
+    "regular": OperatorProfile("regular", "regular person (simulated)", (0.40, 0.80), 4.0, 0.08, 32.0,
+                               align_radius=0.5, position_tolerance=0.12, facing_tolerance_deg=12.0,
+                               clearance=1.0),
 }
 OPERATOR_NAMES: tuple[str, ...] = (*OPERATOR_PROFILES, "naive")
 
@@ -73,38 +76,33 @@ def _wrap_deg(a: float) -> float:
 
 
 def _waypoint(x: float, y: float, ball: tuple[float, float], target: tuple[float, float],
-              clearance: float) -> tuple[float, float]:
-    """The target, or a detour point beside the ball when the straight path passes too close to it."""
+              clearance: float, direct_deg: float = 45.0, step_deg: float = 60.0) -> tuple[float, float]:
+    """Where to walk now: the target when approaching from behind the ball, else round the ball.
+
+    Seen from the ball, if the robot's direction and the target's direction differ by more than
+    `direct_deg`, the waypoint is on the circle of radius `clearance` round the ball, `step_deg`
+    further round towards the target (the shorter way): the robot circles the ball without touching it.
+    """
     bx, by = ball
-    tx, ty = target
-    sx, sy = tx - x, ty - y
-    seg2 = sx * sx + sy * sy
-    if seg2 < 1e-12:
+    phi_r = math.atan2(y - by, x - bx)
+    phi_t = math.atan2(target[1] - by, target[0] - bx)
+    delta = math.pi - ((math.pi - (phi_t - phi_r)) % (2.0 * math.pi))
+    if abs(delta) * _DEG <= direct_deg:
         return target
-    u = ((bx - x) * sx + (by - y) * sy) / seg2
-    if u <= 0.0 or u >= 1.0:
-        return target
-    cx, cy = x + u * sx, y + u * sy
-    if math.hypot(bx - cx, by - cy) >= clearance:
-        return target
-    # Go round on the robot's side of the line through ball and target.
-    nx, ny = -(ty - by), tx - bx
-    norm = math.hypot(nx, ny) or 1.0
-    nx, ny = nx / norm, ny / norm
-    if (x - bx) * nx + (y - by) * ny < 0.0:
-        nx, ny = -nx, -ny
-    return (bx + nx * clearance * 1.5, by + ny * clearance * 1.5)
+    step = min(abs(delta), step_deg / _DEG)
+    a = phi_r + (step if delta > 0.0 else -step)
+    return (bx + clearance * math.cos(a), by + clearance * math.sin(a))
 
 
 def plan_skill(state: State, field: Field, goal: BehindBallGoal, prof: OperatorProfile,
-               current: Skill | None, clearance: float = 0.6) -> Skill:
+               current: Skill | None) -> Skill:
     """The planner's skill for this state (ground truth), with hysteresis around `current`."""
     x, y, th = state.robot
     target = goal.target(state.ball, field)
     dist = math.hypot(target[0] - x, target[1] - y)
     hyst = prof.hysteresis_deg
     if dist > prof.align_radius:
-        wx, wy = _waypoint(x, y, state.ball, target, clearance)
+        wx, wy = _waypoint(x, y, state.ball, target, prof.clearance)
         err = _wrap_deg(math.atan2(wy - y, wx - x) * _DEG - th * _DEG)
         if current is Skill.FORWARD_WALK:
             walk = abs(err) <= prof.walk_cone_deg + hyst

@@ -1,0 +1,200 @@
+"""Data collection at seed A's scale: a scripted operator drives the robot through seeded episodes.
+
+One row per cycle while a skill is executed (not while the robot lies or gets up): the 8 features of
+the world model, the skill as label, and the bookkeeping columns. Rows are appended and flushed one by
+one by `soccerdecide.data.recorder.RowRecorder`, so an interrupted run keeps what it logged.
+
+Episode `i` of a run with master seed `s` uses the seed `episode_seed(s, i)` for its placement, world
+and operator, and depends on nothing else: with `jobs > 1`, episodes are computed by worker processes
+in a window ahead of the writer and written in episode order, so the output is identical for any
+number of jobs.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import multiprocessing as mp
+import os
+import random
+import signal
+from collections import deque
+from collections.abc import Callable
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+from soccerdecide import __version__
+from soccerdecide.data.schema import Provenance
+from soccerdecide.errors import SoccerdecideError
+from soccerdecide.humanoid.episode import DEFAULT_GOAL, DEFAULT_TIMEOUT_S, run_episode
+from soccerdecide.humanoid.features import features_from_state, humanoid_schema
+from soccerdecide.humanoid.operators import make_controller
+from soccerdecide.humanoid.worlds import make_world
+
+Row = tuple[tuple[float, ...], int, int, float]  # features, label code, cycle, time_s
+
+
+@dataclass(frozen=True)
+class CollectConfig:
+    """What to collect. `profile` is a shipped profile name or a JSON path (kinematic world)."""
+
+    rows: int
+    operator: str = "expert"
+    seed: int = 0
+    world: str = "kinematic"
+    profile: str = "t1"
+    field: str = "simspark"
+    timeout_s: float = DEFAULT_TIMEOUT_S
+    jobs: int = 1
+
+    def check(self) -> None:
+        if self.rows < 1:
+            raise SoccerdecideError(f"--rows must be at least 1 (got {self.rows})")
+        if self.jobs < 1:
+            raise SoccerdecideError(f"--jobs must be at least 1 (got {self.jobs})")
+        if not self.timeout_s > 0:
+            raise SoccerdecideError(f"--timeout must be positive (got {self.timeout_s})")
+
+
+@dataclass
+class EpisodeRows:
+    index: int
+    success: bool
+    falls: int
+    rows: list[Row]
+
+
+@dataclass
+class CollectSummary:
+    rows: int
+    episodes: int
+    successes: int
+    falls: int
+    interrupted: bool
+    output: Path
+
+
+def episode_seed(master_seed: int, index: int) -> int:
+    """The seed of episode `index` of a run with `master_seed` (stable across Python versions)."""
+    return random.Random(f"episode:{int(master_seed)}:{int(index)}").getrandbits(62)
+
+
+class _Runner:
+    """World + operator for one process; produces the rows of one episode."""
+
+    def __init__(self, cfg: CollectConfig) -> None:
+        self.cfg = cfg
+        self.world = make_world(cfg.world, cfg.profile, cfg.field)
+        self.controller = make_controller(cfg.operator)
+
+    def episode(self, index: int) -> EpisodeRows:
+        rows: list[Row] = []
+        fld = self.world.field
+        append = rows.append
+
+        def record(state, skill) -> None:
+            if not state.fallen:
+                append((features_from_state(state, fld), int(skill), state.cycle, state.time_s))
+
+        res = run_episode(self.world, self.controller, episode_seed(self.cfg.seed, index),
+                          goal=DEFAULT_GOAL, timeout_s=self.cfg.timeout_s, on_cycle=record)
+        return EpisodeRows(index, res.success, res.falls, rows)
+
+
+_WORKER: _Runner | None = None
+
+
+def _init_worker(cfg: CollectConfig) -> None:
+    global _WORKER
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent handles Ctrl-C and stops the pool
+    _WORKER = _Runner(cfg)
+
+
+def _worker_episode(index: int) -> EpisodeRows:
+    assert _WORKER is not None
+    return _WORKER.episode(index)
+
+
+def created_at() -> str:
+    """Creation time for provenance; honours SOURCE_DATE_EPOCH for byte-reproducible files."""
+    epoch = os.environ.get("SOURCE_DATE_EPOCH")
+    when = (_dt.datetime.fromtimestamp(int(epoch), _dt.UTC) if epoch and epoch.isdigit()
+            else _dt.datetime.now(_dt.UTC))
+    return when.replace(microsecond=0).isoformat()
+
+
+def collection_provenance(cfg: CollectConfig, world_info: dict[str, Any], operator_label: str) -> Provenance:
+    extra = {
+        **world_info,
+        "operator": cfg.operator,
+        "operator_label": operator_label,
+        "simulated_operator": True,
+        "rows_requested": cfg.rows,
+        "timeout_s": cfg.timeout_s,
+        "goal": asdict(DEFAULT_GOAL),
+        "episode_seeds": "episode_seed(seed, i) = Random('episode:<seed>:<i>').getrandbits(62)",
+    }
+    return Provenance(source="soccerdecide humanoid collect", seed=cfg.seed,
+                      tool_version=f"soccerdecide {__version__}", created_at=created_at(), extra=extra)
+
+
+def collect(cfg: CollectConfig, output: str | Path,
+            progress: Callable[[int, int], None] | None = None) -> CollectSummary:
+    """Collect `cfg.rows` rows into `output`; `progress(rows, episodes)` after each episode.
+
+    Ctrl-C (KeyboardInterrupt) stops the run; the rows logged so far are written to `output` and the
+    summary says `interrupted=True`.
+    """
+    from soccerdecide.data.recorder import RowRecorder
+
+    cfg.check()
+    output = Path(output)
+    runner = _Runner(cfg)  # validates world, profile, field and operator before anything is written
+    world_name = runner.world.name
+    label = runner.controller.label
+    prov = collection_provenance(cfg, runner.world.info(), label)
+    recorder = RowRecorder(output, humanoid_schema(), prov)
+    written = episodes = successes = falls = 0
+    interrupted = False
+    pool = None
+    try:
+        if cfg.jobs > 1:
+            ctx = mp.get_context("fork") if "fork" in mp.get_all_start_methods() else mp.get_context()
+            pool = ctx.Pool(cfg.jobs, initializer=_init_worker, initargs=(cfg,))
+            window = 4 * cfg.jobs
+            pending: deque = deque(pool.apply_async(_worker_episode, (i,)) for i in range(window))
+            next_index = window
+
+            def next_episode() -> EpisodeRows:
+                nonlocal next_index
+                result = pending.popleft().get()
+                pending.append(pool.apply_async(_worker_episode, (next_index,)))
+                next_index += 1
+                return result
+        else:
+            counter = iter(range(1 << 62))
+
+            def next_episode() -> EpisodeRows:
+                return runner.episode(next(counter))
+
+        while written < cfg.rows:
+            ep = next_episode()
+            episodes += 1
+            successes += ep.success
+            falls += ep.falls
+            meta = {"episode": ep.index, "cycle": 0, "time_s": 0.0, "operator": label, "world": world_name}
+            for feats, code, cycle, time_s in ep.rows[: cfg.rows - written]:
+                meta["cycle"] = cycle
+                meta["time_s"] = time_s
+                recorder.append(feats, code, meta)
+                written += 1
+            if progress is not None:
+                progress(written, episodes)
+    except KeyboardInterrupt:
+        interrupted = True
+    finally:
+        if pool is not None:
+            pool.terminate()
+            pool.join()
+        recorder.close()
+    return CollectSummary(written, episodes, successes, falls, interrupted, output)
