@@ -59,7 +59,7 @@ def model_document(
         "domain": domain,
         "model": model,
     }
-    _check_finite(doc)
+    _check_finite(model)
     return doc
 
 

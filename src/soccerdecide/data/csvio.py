@@ -65,7 +65,7 @@ def read_sidecar(path: str | Path) -> tuple[Schema, Provenance] | None:
 
 def _read_frame(path: Path) -> pd.DataFrame:
     try:
-        return pd.read_csv(path, dtype=str, keep_default_na=False, skipinitialspace=True)
+        frame = pd.read_csv(path, dtype=str, keep_default_na=False)
     except FileNotFoundError:
         raise DataError("no such file", file=path) from None
     except pd.errors.EmptyDataError:
@@ -74,6 +74,8 @@ def _read_frame(path: Path) -> pd.DataFrame:
         raise DataError(f"malformed CSV ({str(exc).strip()})", file=path) from None
     except UnicodeDecodeError:
         raise DataError("not a text file (not UTF-8)", file=path) from None
+    frame.columns = [str(c).strip() for c in frame.columns]
+    return frame
 
 
 def infer_schema(frame: pd.DataFrame, file: str, label: str | None = None) -> Schema:
