@@ -1,0 +1,63 @@
+"""`soccerdecide trainer`: serve the Trainer (seed A's Toolkit Trainer) for the humanoid world."""
+
+from __future__ import annotations
+
+import argparse
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser(
+        "trainer", help="serve the Trainer web page: drive the humanoid by hand, log data, run trials",
+        description="Serve the Trainer: Connect, Drop Ball, drive the robot with six actions and STOP "
+        "(buttons or keyboard), log one row per cycle while an action is active, and run timed trials "
+        "on the automated trials' placement list. Open the printed address in a browser.")
+    p.add_argument("--world", default="kinematic", choices=("kinematic", "mujoco"),
+                   help="the humanoid world to drive (default: kinematic)")
+    p.add_argument("--profile", default="t1",
+                   help="kinematic world profile: a shipped name (t1, nao2012) or a JSON path (default: t1)")
+    p.add_argument("--field", default="simspark", choices=("simspark", "rcsssmj"),
+                   help="field geometry (default: simspark, 30 x 20 m)")
+    p.add_argument("--data-dir", default="trainer-data",
+                   help="folder for datasets and trial files; created if missing; nothing is written "
+                   "outside it (default: ./trainer-data)")
+    p.add_argument("--host", default="127.0.0.1",
+                   help="address to listen on (default: 127.0.0.1, this machine only)")
+    p.add_argument("--port", type=int, default=8000, help="port to listen on (default: 8000)")
+    p.add_argument("--seed", type=int, default=0,
+                   help="seed of the trial placement list and of random drops (default: 0)")
+    p.add_argument("--trials", type=int, default=100, help="length of the trial placement list (default: 100)")
+    p.add_argument("--trial-timeout", type=float, default=120.0,
+                   help="seconds of world time after which a trial ends (default: 120)")
+    p.set_defaults(func=run_trainer)
+
+
+def run_trainer(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    import uvicorn
+
+    from soccerdecide.errors import SoccerdecideError
+    from soccerdecide.humanoid.worlds import make_world
+    from soccerdecide.web.session import TrainerConfig, TrainerSession
+    from soccerdecide.web.trainer_app import create_app
+
+    if not 0 < args.port < 65536:
+        raise SoccerdecideError(f"--port must be 1-65535 (got {args.port})")
+    data_dir = Path(args.data_dir)
+    if data_dir.exists() and not data_dir.is_dir():
+        raise SoccerdecideError(f"--data-dir '{data_dir}' is a file, not a folder")
+    make_world(args.world, args.profile, args.field).close()  # a bad world/profile fails before serving
+    try:
+        data_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise SoccerdecideError(f"cannot create data folder '{data_dir}' ({exc.strerror})") from None
+    config = TrainerConfig(data_dir=data_dir, world=args.world, profile=args.profile, field=args.field,
+                           seed=args.seed, trials=args.trials, trial_timeout_s=args.trial_timeout)
+    session = TrainerSession(config)
+    app = create_app(session)
+    host = "[" + args.host + "]" if ":" in args.host else args.host
+    print(f"soccerdecide trainer: world {args.world}, data folder {data_dir.resolve()}", flush=True)
+    print(f"soccerdecide trainer: open http://{host}:{args.port}/ (Ctrl-C stops and writes the data file)",
+          flush=True)
+    uvicorn.run(app, host=args.host, port=args.port, log_level="warning", ws="websockets-sansio")
+    return 0

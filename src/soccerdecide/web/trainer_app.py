@@ -1,0 +1,187 @@
+"""The Trainer's web app: FastAPI around a `TrainerSession` (which does all the work).
+
+- `GET /` the page (static HTML/JS/CSS shipped in `web/static/`, no build step);
+- `WS /ws` the page's channel: the server sends `hello` once, then `state` every 20 ms cycle (50 Hz);
+  the page sends commands (`{"type": "action", "skill": "FORWARD_WALK"}`, ...) and gets `reply` or
+  `error` messages (echoing the command's `id` when it has one);
+- `GET /api/hello`, `GET /api/state`, `POST /api/command` the same, as plain JSON (scripts, tests).
+
+The clock is an asyncio task: one `session.tick()` per 20 ms of real time (it resynchronises instead
+of catching up in a burst after a stall), then the snapshot goes to every page. Each page has its own
+sender with a one-slot mailbox for states (a slow page skips states, never delays the world) and an
+unbounded queue for replies (never dropped). Everything runs on the event loop's thread, so the
+session needs no locks.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import json
+import logging
+from collections.abc import AsyncIterator
+from pathlib import Path
+from typing import Any
+
+from fastapi import FastAPI, Request, WebSocket, WebSocketDisconnect
+from fastapi.responses import FileResponse, JSONResponse
+from fastapi.staticfiles import StaticFiles
+
+from soccerdecide.errors import SoccerdecideError
+from soccerdecide.web.session import TrainerSession
+
+STATIC_DIR = Path(__file__).parent / "static"
+CYCLE_S = 0.02
+log = logging.getLogger("soccerdecide.trainer")
+
+
+class _Page:
+    """One connected page: replies in order, plus the latest state (older ones are skipped)."""
+
+    def __init__(self, ws: WebSocket) -> None:
+        self.ws = ws
+        self.replies: list[str] = []
+        self.state: str | None = None
+        self.wake = asyncio.Event()
+
+    def reply(self, text: str) -> None:
+        self.replies.append(text)
+        self.wake.set()
+
+    def offer_state(self, text: str) -> None:
+        self.state = text
+        self.wake.set()
+
+    async def pump(self) -> None:
+        while True:
+            await self.wake.wait()
+            self.wake.clear()
+            while self.replies:
+                await self.ws.send_text(self.replies.pop(0))
+            if self.state is not None:
+                text, self.state = self.state, None
+                await self.ws.send_text(text)
+
+
+def process(session: TrainerSession, text: str | bytes) -> tuple[bool, dict[str, Any]]:
+    """Parse one command and hand it to the session: (ok, reply or error message)."""
+    try:
+        message = json.loads(text)
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        detail = f"{exc.msg} at line {exc.lineno} column {exc.colno}" if isinstance(exc, json.JSONDecodeError) \
+            else "not UTF-8"
+        return False, {"type": "error", "message": f"malformed JSON: {detail}"}
+    ident = message.get("id") if isinstance(message, dict) else None
+    try:
+        reply = session.handle(message)
+    except SoccerdecideError as exc:
+        return False, {"type": "error", "message": str(exc), "id": ident}
+    except Exception as exc:  # keep the server up; the operator sees what happened
+        log.exception("command failed")
+        return False, {"type": "error", "message": f"internal error: {type(exc).__name__}: {exc}", "id": ident}
+    return True, {**reply, "type": "reply", "command": reply.get("type"), "id": ident}
+
+
+def create_app(session: TrainerSession, realtime: bool = True) -> FastAPI:
+    """The app serving `session`; with `realtime=False` no clock runs (tests tick by hand)."""
+    pages: set[_Page] = set()
+    seq = 0
+
+    def broadcast_state() -> None:
+        nonlocal seq
+        seq += 1
+        snap = session.snapshot()
+        snap["seq"] = seq
+        text = json.dumps(snap)
+        for page in pages:
+            page.offer_state(text)
+
+    def broadcast(message: dict[str, Any]) -> None:
+        text = json.dumps(message)
+        for page in pages:
+            page.reply(text)
+
+    async def clock() -> None:
+        loop = asyncio.get_running_loop()
+        next_t = loop.time()
+        while True:
+            try:
+                session.tick()
+            except Exception as exc:  # e.g. the disk is full: stop, say so, keep serving
+                log.exception("cycle failed")
+                with contextlib.suppress(Exception):
+                    session.handle({"type": "stop"})
+                broadcast({"type": "error", "message": f"cycle failed, stopped: {exc}"})
+            broadcast_state()
+            next_t += CYCLE_S
+            delay = next_t - loop.time()
+            if delay < -0.25:  # stalled (suspended laptop, debugger): resynchronise
+                next_t = loop.time()
+                delay = 0.0
+            await asyncio.sleep(max(0.0, delay))
+
+    @contextlib.asynccontextmanager
+    async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        task = asyncio.create_task(clock()) if realtime else None
+        try:
+            yield
+        finally:
+            if task is not None:
+                task.cancel()
+                with contextlib.suppress(asyncio.CancelledError):
+                    await task
+            session.close()
+
+    app = FastAPI(title="soccerdecide Trainer", lifespan=lifespan)
+    app.state.session = session
+    app.state.broadcast_state = broadcast_state
+    app.mount("/static", StaticFiles(directory=STATIC_DIR), name="static")
+
+    @app.get("/", include_in_schema=False)
+    async def index() -> FileResponse:
+        return FileResponse(STATIC_DIR / "index.html")
+
+    @app.get("/api/hello")
+    async def hello() -> dict[str, Any]:
+        return session.hello()
+
+    @app.get("/api/state")
+    async def state() -> dict[str, Any]:
+        return session.snapshot()
+
+    @app.post("/api/command")
+    async def command(request: Request) -> JSONResponse:
+        ok, reply = process(session, await request.body())
+        return JSONResponse(reply, status_code=200 if ok else 400)
+
+    @app.websocket("/ws")
+    async def websocket(ws: WebSocket) -> None:
+        await ws.accept()
+        page = _Page(ws)
+        pages.add(page)
+        session.viewer_joined()
+        page.reply(json.dumps(session.hello()))
+        page.offer_state(json.dumps(session.snapshot()))
+        sender = asyncio.create_task(page.pump())
+        try:
+            while True:
+                msg = await ws.receive()
+                if msg["type"] == "websocket.disconnect":
+                    break
+                data = msg.get("text")
+                if data is None:
+                    data = msg.get("bytes") or b""
+                ok, reply = process(session, data)
+                page.reply(json.dumps(reply))
+                if ok and reply.get("command") == "connect":
+                    page.reply(json.dumps(session.hello()))  # the world's camera and field
+        except WebSocketDisconnect:
+            pass
+        finally:
+            pages.discard(page)
+            sender.cancel()
+            with contextlib.suppress(asyncio.CancelledError, Exception):
+                await sender
+            session.viewer_left()
+
+    return app
