@@ -318,10 +318,10 @@ class TrainerSession:
                 "velocity": None if velocity is None else list(velocity)}
 
     def _on_action(self, msg: Mapping) -> dict[str, Any]:
-        self._require_world()
         if "skill" not in msg:
             raise TrainerError("action message has no 'skill'")
         skill = parse_skill(msg["skill"])
+        self._require_world()
         if self.trial is None and not self.dropped:
             raise TrainerError("no ball dropped yet: use Drop Ball first")
         self.action = skill

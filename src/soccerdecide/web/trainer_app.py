@@ -66,11 +66,11 @@ class _Page:
 def process(session: TrainerSession, text: str | bytes) -> tuple[bool, dict[str, Any]]:
     """Parse one command and hand it to the session: (ok, reply or error message)."""
     try:
-        message = json.loads(text)
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        detail = f"{exc.msg} at line {exc.lineno} column {exc.colno}" if isinstance(exc, json.JSONDecodeError) \
-            else "not UTF-8"
-        return False, {"type": "error", "message": f"malformed JSON: {detail}"}
+        message = json.loads(text.decode("utf-8") if isinstance(text, bytes) else text)
+    except UnicodeDecodeError:
+        return False, {"type": "error", "message": "malformed JSON: not UTF-8"}
+    except json.JSONDecodeError as exc:
+        return False, {"type": "error", "message": f"malformed JSON: {exc.msg} at line {exc.lineno} column {exc.colno}"}
     ident = message.get("id") if isinstance(message, dict) else None
     try:
         reply = session.handle(message)
