@@ -208,10 +208,16 @@ function draw(s) {
   const cam = trainer.hello.camera;
   const half = ((cam.fov_deg || 120) / 2) * (Math.PI / 180);
   const range = (cam.range_m || 8) * scale;
+  ctx.save();
+  ctx.beginPath();
+  ctx.rect(px(-f.length / 2 - f.border), py(f.width / 2 + f.border), (f.length + 2 * f.border) * scale,
+    (f.width + 2 * f.border) * scale);
+  ctx.clip();
   ctx.fillStyle = "rgba(255,255,160,.14)";
   ctx.beginPath(); ctx.moveTo(px(rx), py(ry));
   ctx.arc(px(rx), py(ry), range, -th - half, -th + half);
   ctx.closePath(); ctx.fill();
+  ctx.restore();
   // target behind the ball, on the line goal -> ball
   const [tx, ty] = s.target;
   ctx.setLineDash([6, 5]); ctx.strokeStyle = "rgba(224,64,251,.7)"; ctx.lineWidth = 1.5;
@@ -265,6 +271,11 @@ for (const b of document.querySelectorAll(".actions button")) {
 }
 $("stop").onclick = () => send({ type: "stop" });
 $("trial-start").onclick = () => send({ type: "trial_start", index: parseInt($("trial-index").value, 10) });
+
+// A clicked button gives the focus back, so that Space means STOP and never "press this button again".
+document.addEventListener("click", (ev) => {
+  if (ev.target && ev.target.tagName === "BUTTON") ev.target.blur();
+});
 
 document.addEventListener("keydown", (ev) => {
   const tag = (ev.target && ev.target.tagName) || "";
