@@ -19,6 +19,7 @@ from soccerdecide.errors import SoccerdecideError
 COMMAND_MODULES: list[str] = [
     "soccerdecide.cli.data_cmd",
     "soccerdecide.cli.demo_cmd",
+    "soccerdecide.cli.humanoid_cmd",
 ]
 
 

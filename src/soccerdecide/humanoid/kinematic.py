@@ -344,3 +344,21 @@ class KinematicWorld:
             ball_seen=seen,
             ball_seen_cycle=self._seen_cycle,
         )
+
+
+def expected_motion(profile: Profile, skill: Skill, seconds: float) -> tuple[float, float]:
+    """Distance (m) and turn (deg) a skill should achieve from a standstill in `seconds` (no noise).
+
+    Full speed is reached after `ramp_up_s` (linear ramp), so the ramp costs half of it.
+    """
+    speed = {
+        Skill.FORWARD_WALK: profile.forward_m_s, Skill.BACKWARD_WALK: profile.backward_m_s,
+        Skill.LEFT_WALK: profile.left_m_s, Skill.RIGHT_WALK: profile.right_m_s,
+        Skill.TURN_LEFT: profile.turn_left_rad_s, Skill.TURN_RIGHT: profile.turn_right_rad_s,
+    }[skill]
+    ramp = min(profile.ramp_up_s, seconds)
+    amount = speed * (seconds - ramp) + 0.5 * speed * ramp * (ramp / profile.ramp_up_s if profile.ramp_up_s else 1.0)
+    if skill in (Skill.TURN_LEFT, Skill.TURN_RIGHT):
+        sign = 1.0 if skill is Skill.TURN_LEFT else -1.0
+        return (0.0, sign * math.degrees(amount))
+    return (amount, 0.0)

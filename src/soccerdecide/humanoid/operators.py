@@ -176,7 +176,7 @@ class ScriptedOperator:
 
 
 class NaiveController:
-    """The naive baseline: turn until facing the ball, walk to it, then turn to face the goal.
+    """The naive baseline: turn until facing the ball, walk to it, then turn to face the goal and walk on.
 
     Stands in for the earlier hand-written controller of seed A's Delta3D 2011 row. Decides every cycle.
     """
@@ -190,17 +190,22 @@ class NaiveController:
         self.facing_tolerance_deg = facing_tolerance_deg
         self._field: Field | None = None
         self._current: Skill = Skill.FORWARD_WALK
+        self._at_ball = False
 
     def reset(self, seed: int, field: Field) -> None:
         self._field = field
         self._current = Skill.FORWARD_WALK
+        self._at_ball = False
 
     def act(self, state: State) -> Skill:
         if self._field is None:
             raise RuntimeError("reset() the controller before act()")
         x, y, th = state.robot
         bx, by = state.ball
-        if math.hypot(bx - x, by - y) > self.reach_radius:
+        at_ball = self._at_ball
+        reach = self.reach_radius * (1.6 if at_ball else 1.0)  # hysteresis between the two phases
+        if math.hypot(bx - x, by - y) > reach:
+            self._at_ball = False
             err = _wrap_deg(math.atan2(by - y, bx - x) * _DEG - th * _DEG)
             cone = self.cone_deg * (2.0 if self._current is Skill.FORWARD_WALK else 1.0)
             if abs(err) <= cone:
@@ -208,10 +213,13 @@ class NaiveController:
             else:
                 self._current = Skill.TURN_LEFT if err > 0.0 else Skill.TURN_RIGHT
             return self._current
+        self._at_ball = True
         gx, gy = self._field.opp_goal
         gerr = _wrap_deg(math.atan2(gy - y, gx - x) * _DEG - th * _DEG)
-        self._current = Skill.TURN_LEFT if gerr > 0.0 else Skill.TURN_RIGHT
-        if abs(gerr) <= self.facing_tolerance_deg:
+        tol = self.facing_tolerance_deg * (2.0 if self._current is Skill.FORWARD_WALK else 1.0)
+        if abs(gerr) <= tol:
+            self._current = Skill.FORWARD_WALK
+        else:
             self._current = Skill.TURN_LEFT if gerr > 0.0 else Skill.TURN_RIGHT
         return self._current
 
