@@ -74,11 +74,11 @@ def run_collect(args: argparse.Namespace) -> int:
         TimeRemainingColumn,
     )
 
-    from soccerdecide.humanoid.collect import CollectConfig, collect
+    from soccerdecide.humanoid.collect import CollectConfig, Collection
 
     cfg = CollectConfig(rows=args.rows, operator=args.operator, seed=args.seed, world=args.world,
                         profile=args.profile, field=args.field, timeout_s=args.timeout, jobs=args.jobs)
-    cfg.check()
+    run = Collection(cfg, args.output)  # bad input fails here, before the bar or any file
     con = _stderr_console()
     with Progress(TextColumn("collecting"), BarColumn(), MofNCompleteColumn(), TextColumn("rows"),
                   TextColumn("{task.fields[episodes]} episodes"), TimeElapsedColumn(), TimeRemainingColumn(),
@@ -88,7 +88,7 @@ def run_collect(args: argparse.Namespace) -> int:
         def progress(rows: int, episodes: int) -> None:
             bar.update(task, completed=rows, episodes=episodes)
 
-        summary = collect(cfg, args.output, progress)
+        summary = run.run(progress)
     rate = summary.successes / summary.episodes if summary.episodes else 0.0
     if summary.interrupted:
         print(f"interrupted: kept {summary.rows} rows of {summary.episodes} episodes in {summary.output}")

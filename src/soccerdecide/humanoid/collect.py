@@ -138,63 +138,77 @@ def collection_provenance(cfg: CollectConfig, world_info: dict[str, Any], operat
                       tool_version=f"soccerdecide {__version__}", created_at=created_at(), extra=extra)
 
 
+class Collection:
+    """A collection run: `Collection(cfg, output)` validates everything and opens the recorder (so bad
+    input fails before anything is shown or written); `run(progress)` logs the rows."""
+
+    def __init__(self, cfg: CollectConfig, output: str | Path) -> None:
+        from soccerdecide.data.recorder import RowRecorder
+
+        cfg.check()
+        self.cfg = cfg
+        self.output = Path(output)
+        self.runner = _Runner(cfg)  # validates world, profile, field and operator
+        self.label = self.runner.controller.label
+        self.provenance = collection_provenance(cfg, self.runner.world.info(), self.label)
+        self.recorder = RowRecorder(self.output, humanoid_schema(), self.provenance)
+
+    def run(self, progress: Callable[[int, int], None] | None = None) -> CollectSummary:
+        """Log `cfg.rows` rows; `progress(rows, episodes)` after each episode.
+
+        Ctrl-C (KeyboardInterrupt) stops the run; the rows logged so far are written to the output and
+        the summary says `interrupted=True`.
+        """
+        cfg, runner, recorder = self.cfg, self.runner, self.recorder
+        world_name = runner.world.name
+        label = self.label
+        written = episodes = successes = falls = 0
+        interrupted = False
+        pool = None
+        try:
+            if cfg.jobs > 1:
+                ctx = mp.get_context("fork") if "fork" in mp.get_all_start_methods() else mp.get_context()
+                pool = ctx.Pool(cfg.jobs, initializer=_init_worker, initargs=(cfg,))
+                window = 4 * cfg.jobs
+                pending: deque = deque(pool.apply_async(_worker_episode, (i,)) for i in range(window))
+                next_index = window
+
+                def next_episode() -> EpisodeRows:
+                    nonlocal next_index
+                    result = pending.popleft().get()
+                    pending.append(pool.apply_async(_worker_episode, (next_index,)))
+                    next_index += 1
+                    return result
+            else:
+                counter = iter(range(1 << 62))
+
+                def next_episode() -> EpisodeRows:
+                    return runner.episode(next(counter))
+
+            while written < cfg.rows:
+                ep = next_episode()
+                episodes += 1
+                successes += ep.success
+                falls += ep.falls
+                meta = {"episode": ep.index, "cycle": 0, "time_s": 0.0, "operator": label, "world": world_name}
+                for feats, code, cycle, time_s in ep.rows[: cfg.rows - written]:
+                    meta["cycle"] = cycle
+                    meta["time_s"] = time_s
+                    recorder.append(feats, code, meta)
+                    written += 1
+                if progress is not None:
+                    progress(written, episodes)
+        except KeyboardInterrupt:
+            interrupted = True
+        finally:
+            if pool is not None:
+                pool.terminate()
+                pool.join()
+            recorder.close()
+        return CollectSummary(written, episodes, successes, falls, interrupted, self.output)
+
+
 def collect(cfg: CollectConfig, output: str | Path,
             progress: Callable[[int, int], None] | None = None) -> CollectSummary:
-    """Collect `cfg.rows` rows into `output`; `progress(rows, episodes)` after each episode.
-
-    Ctrl-C (KeyboardInterrupt) stops the run; the rows logged so far are written to `output` and the
-    summary says `interrupted=True`.
-    """
-    from soccerdecide.data.recorder import RowRecorder
-
-    cfg.check()
-    output = Path(output)
-    runner = _Runner(cfg)  # validates world, profile, field and operator before anything is written
-    world_name = runner.world.name
-    label = runner.controller.label
-    prov = collection_provenance(cfg, runner.world.info(), label)
-    recorder = RowRecorder(output, humanoid_schema(), prov)
-    written = episodes = successes = falls = 0
-    interrupted = False
-    pool = None
-    try:
-        if cfg.jobs > 1:
-            ctx = mp.get_context("fork") if "fork" in mp.get_all_start_methods() else mp.get_context()
-            pool = ctx.Pool(cfg.jobs, initializer=_init_worker, initargs=(cfg,))
-            window = 4 * cfg.jobs
-            pending: deque = deque(pool.apply_async(_worker_episode, (i,)) for i in range(window))
-            next_index = window
-
-            def next_episode() -> EpisodeRows:
-                nonlocal next_index
-                result = pending.popleft().get()
-                pending.append(pool.apply_async(_worker_episode, (next_index,)))
-                next_index += 1
-                return result
-        else:
-            counter = iter(range(1 << 62))
-
-            def next_episode() -> EpisodeRows:
-                return runner.episode(next(counter))
-
-        while written < cfg.rows:
-            ep = next_episode()
-            episodes += 1
-            successes += ep.success
-            falls += ep.falls
-            meta = {"episode": ep.index, "cycle": 0, "time_s": 0.0, "operator": label, "world": world_name}
-            for feats, code, cycle, time_s in ep.rows[: cfg.rows - written]:
-                meta["cycle"] = cycle
-                meta["time_s"] = time_s
-                recorder.append(feats, code, meta)
-                written += 1
-            if progress is not None:
-                progress(written, episodes)
-    except KeyboardInterrupt:
-        interrupted = True
-    finally:
-        if pool is not None:
-            pool.terminate()
-            pool.join()
-        recorder.close()
-    return CollectSummary(written, episodes, successes, falls, interrupted, output)
+    """Collect `cfg.rows` rows into `output` (see `Collection.run`)."""
+    return Collection(cfg, output).run(progress)

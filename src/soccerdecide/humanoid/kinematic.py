@@ -139,7 +139,7 @@ class KinematicWorld:
         self._ex, self._ey, self._eth = self._x, self._y, self._th
         self._sbx, self._sby = self._bx, self._by
         self._seen_cycle = -1
-        seen = self._look()
+        seen = self._look(localise=False)  # the start pose is known exactly
         self._state = self._make_state(None, seen)
         return self._state
 
@@ -300,13 +300,13 @@ class KinematicWorld:
         bearing = _wrap(math.atan2(dy, dx) - self._th)
         return abs(bearing) <= self._half_fov
 
-    def _look(self) -> bool:
-        """A vision cycle: maybe see the ball; localise. Returns whether the ball was seen."""
+    def _look(self, localise: bool = True) -> bool:
+        """A vision cycle: localise; maybe see the ball. Returns whether the ball was seen."""
         p = self.profile
         rng = self._rng
         if self._fallen_left > 0:
             return False
-        if p.localisation_gain > 0.0:
+        if localise and p.localisation_gain > 0.0:
             gain = p.localisation_gain
             fx = self._x + (rng.gauss(0.0, p.localisation_noise_m) if p.localisation_noise_m > 0.0 else 0.0)
             fy = self._y + (rng.gauss(0.0, p.localisation_noise_m) if p.localisation_noise_m > 0.0 else 0.0)

@@ -50,8 +50,9 @@ def episode_path(ds: Dataset, episode: int | None, field: Field) -> EpisodePath:
     chosen = int(eps[0]) if episode is None else int(episode)
     mask = eps == chosen
     if not mask.any():
-        shown = ", ".join(str(e) for e in np.unique(eps)[:10])
-        raise SoccerdecideError(f"episode {chosen} is not in the file (episodes: {shown}...)")
+        present = np.unique(eps)
+        shown = ", ".join(str(e) for e in present[:10]) + (", ..." if len(present) > 10 else "")
+        raise SoccerdecideError(f"episode {chosen} is not in the file (episodes in it: {shown})")
     col = {name: ds.X[mask, ds.feature_names.index(name)] for name in FEATURE_NAMES}
     gx, gy = field.opp_goal
     mx, my = col["my_x"], col["my_y"]

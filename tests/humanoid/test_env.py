@@ -1,0 +1,71 @@
+"""The Gymnasium env soccerdecide/GoBehindBall-v0."""
+
+from __future__ import annotations
+
+import math
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import soccerdecide.humanoid  # noqa: F401  (registers the env)
+from soccerdecide.humanoid.env import ENV_ID, GoBehindBallEnv
+from soccerdecide.humanoid.field import SIMSPARK_2012
+from soccerdecide.humanoid.referee import BehindBallGoal
+
+
+def test_check_env_passes():
+    env = GoBehindBallEnv()
+    check_env(env, skip_render_check=True)
+    env.close()
+
+
+def test_registered_and_spaces():
+    env = gym.make(ENV_ID)
+    assert env.action_space == gym.spaces.Discrete(6)
+    assert env.observation_space.shape == (8,) and env.observation_space.dtype == np.float32
+    obs, info = env.reset(seed=4)
+    assert env.observation_space.contains(obs) and info["cycle"] == 0
+    env.close()
+    # The module:id form works without importing the package first.
+    gym.make(f"soccerdecide.humanoid:{ENV_ID}").close()
+
+
+def test_reset_is_deterministic_and_options_place_the_scene():
+    env = GoBehindBallEnv()
+    a, _ = env.reset(seed=9)
+    b, _ = env.reset(seed=9)
+    assert np.array_equal(a, b)
+    obs, _ = env.reset(seed=0, options={"ball": (5.0, 0.0), "robot": (0.0, 0.0, 0.0)})
+    assert obs[0] == pytest.approx(5.0) and obs[1] == pytest.approx(0.0)
+    assert obs[6] == pytest.approx(0.0) and obs[7] == pytest.approx(15.0)
+
+
+def test_success_terminates_with_bonus():
+    env = GoBehindBallEnv()
+    goal = BehindBallGoal()
+    tx, ty = goal.target((5.0, 2.0), SIMSPARK_2012)
+    heading = math.atan2(0.0 - ty, 15.0 - tx)
+    env.reset(seed=0, options={"ball": (5.0, 2.0), "robot": (tx, ty, heading)})
+    _, reward, terminated, truncated, info = env.step(1)
+    assert terminated and not truncated and info["success"] and reward > 9.0
+
+
+def test_timeout_truncates():
+    env = GoBehindBallEnv(timeout_s=0.1)
+    env.reset(seed=0, options={"ball": (5.0, 0.0), "robot": (0.0, 0.0, math.pi)})
+    results = [env.step(1) for _ in range(5)]
+    assert [r[3] for r in results] == [False] * 4 + [True]
+    assert not any(r[2] for r in results)
+
+
+def test_walking_to_the_target_is_rewarded():
+    env = GoBehindBallEnv()
+    env.reset(seed=0, options={"ball": (5.0, 0.0), "robot": (0.0, 0.0, 0.0)})
+    forward = sum(env.step(0)[1] for _ in range(100))
+    env.reset(seed=0, options={"ball": (5.0, 0.0), "robot": (0.0, 0.0, 0.0)})
+    backward = sum(env.step(5)[1] for _ in range(100))
+    assert forward > 0 > backward
+    with pytest.raises(ValueError):
+        env.step(6)
