@@ -186,13 +186,15 @@ def test_fall_and_get_up_timing():
     assert s.fallen and s.falls == 1 and s.skill is None
     pose = s.robot
     lying = [s]
-    while s.fallen:
+    while True:
         s = w.step(Skill.LEFT_WALK)  # ignored while lying / getting up
+        if not s.fallen:
+            break
         lying.append(s)
-    assert len(lying) - 1 == round(2.0 / w.dt)  # fallen for exactly get_up_s
-    assert all(x.robot == pose for x in lying)
-    s = w.step(Skill.LEFT_WALK)  # up again: the command is executed (from a standstill, no fall)
-    assert s.skill is Skill.LEFT_WALK and not s.fallen and s.falls == 1
+    assert len(lying) == round(2.0 / w.dt)  # fallen (commands ignored) for exactly get_up_s
+    assert all(x.robot == pose and x.skill is None for x in lying)
+    # Up again: this cycle's command is executed, from a standstill (no switch fall).
+    assert s.skill is Skill.LEFT_WALK and s.falls == 1 and s.cycle == lying[0].cycle + len(lying)
     assert s.robot != pose
 
 

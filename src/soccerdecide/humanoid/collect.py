@@ -204,7 +204,7 @@ class Collection:
             if pool is not None:
                 pool.terminate()
                 pool.join()
-            recorder.close()
+            written = recorder.close().n_rows  # what the file holds, even if Ctrl-C hit mid-row
         return CollectSummary(written, episodes, successes, falls, interrupted, self.output)
 
 

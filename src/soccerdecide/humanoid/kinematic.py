@@ -153,11 +153,11 @@ class KinematicWorld:
         p = self.profile
         self._cycle += 1
         executed: Skill | None = None
-        if self._fallen_left > 0:  # lying or getting up: the command is ignored
+        if self._fallen_left > 0:  # lying or getting up: the command is ignored until up again
             self._fallen_left -= 1
             if self._fallen_left == 0:
-                self._prev_skill = -1
-        else:
+                self._prev_skill = -1  # standing again, from a standstill: this cycle's command runs
+        if self._fallen_left == 0:
             vx, vy, w = self._vx, self._vy, self._w
             vmx, vmy, vmw = self._vmax
             speed = max(abs(vx) / vmx, abs(vy) / vmy, abs(w) / vmw)
