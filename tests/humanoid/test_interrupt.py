@@ -1,4 +1,4 @@
-"""Ctrl-C on a real `soccerdecide humanoid collect` process keeps the rows logged so far."""
+"""Ctrl-C (or kill) on a real `soccerdecide humanoid collect` process keeps the rows logged so far."""
 
 from __future__ import annotations
 
@@ -15,8 +15,8 @@ from soccerdecide.data.recorder import journal_path
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("jobs", [1, 2])
-def test_sigint_keeps_rows(tmp_path, jobs):
+@pytest.mark.parametrize("jobs,sig", [(1, signal.SIGINT), (2, signal.SIGINT), (1, signal.SIGTERM)])
+def test_stop_signal_keeps_rows(tmp_path, jobs, sig):
     out = tmp_path / "d.parquet"
     proc = subprocess.Popen(
         [sys.executable, "-m", "soccerdecide", "humanoid", "collect", "--rows", "50000000", "--jobs", str(jobs),
@@ -27,7 +27,7 @@ def test_sigint_keeps_rows(tmp_path, jobs):
         if journal.exists() and journal.stat().st_size > 200_000:
             break
         time.sleep(0.05)
-    proc.send_signal(signal.SIGINT)
+    proc.send_signal(sig)
     stdout, stderr = proc.communicate(timeout=60)
     assert proc.returncode == 130, stderr
     m = re.fullmatch(rf"interrupted: kept (\d+) rows of (\d+) episodes in {re.escape(str(out))}\n", stdout)

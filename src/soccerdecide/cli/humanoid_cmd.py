@@ -64,6 +64,16 @@ def _stderr_console():
     return Console(stderr=True, highlight=False)
 
 
+def _stop_on_sigterm() -> None:
+    """Make `kill PID` (SIGTERM) stop a collection like Ctrl-C: the rows logged so far are kept."""
+    import signal
+
+    def handler(signum, frame):  # noqa: ARG001
+        raise KeyboardInterrupt
+
+    signal.signal(signal.SIGTERM, handler)
+
+
 def run_collect(args: argparse.Namespace) -> int:
     from rich.progress import (
         BarColumn,
@@ -79,6 +89,7 @@ def run_collect(args: argparse.Namespace) -> int:
     cfg = CollectConfig(rows=args.rows, operator=args.operator, seed=args.seed, world=args.world,
                         profile=args.profile, field=args.field, timeout_s=args.timeout, jobs=args.jobs)
     run = Collection(cfg, args.output)  # bad input fails here, before the bar or any file
+    _stop_on_sigterm()
     con = _stderr_console()
     with Progress(TextColumn("collecting"), BarColumn(), MofNCompleteColumn(), TextColumn("rows"),
                   TextColumn("{task.fields[episodes]} episodes"), TimeElapsedColumn(), TimeRemainingColumn(),
@@ -141,8 +152,8 @@ def run_episodes(args: argparse.Namespace) -> int:
         return f"{statistics.fmean(values):.1f} ± {sd:.1f}"
 
     con = Console(highlight=False)
-    con.print(f"{ctrl.label}, {world.name} world, profile {world.info().get('profile', '-')}, "
-              f"field {world.field.name}, {args.episodes} episodes (seed {args.seed}, timeout {args.timeout:g} s)")
+    print(f"{ctrl.label}; {world.name} world, profile {world.info().get('profile', '-')}, field {world.field.name}; "
+          f"{args.episodes} episodes, seed {args.seed}, timeout {args.timeout:g} s")
     table = Table()
     for c in ("reached", "time (s), successful", "skill changes", "falls"):
         table.add_column(c, justify="right")

@@ -20,6 +20,7 @@ from soccerdecide.humanoid.field import Field
 from soccerdecide.humanoid.referee import BehindBallGoal
 from soccerdecide.humanoid.skills import SKILL_NAMES
 
+_LINE = "#8aa88a"
 SKILL_COLOURS = ("#1f77b4", "#2ca02c", "#d62728", "#9467bd", "#ff7f0e", "#8c564b")
 
 
@@ -90,20 +91,25 @@ def plot_episode(path: EpisodePath, field: Field, output: str | Path, title: str
     # Heading ticks (zoomed view) every `tick_every_s`.
     step = max(1, int(round(tick_every_s / 0.02)))
     idx = np.arange(0, len(path.x), step)
-    tick = 0.06 * half
+    tick = 0.1 * half
     ax.quiver(path.x[idx], path.y[idx], np.cos(path.heading[idx]) * tick, np.sin(path.heading[idx]) * tick,
-              angles="xy", scale_units="xy", scale=1, width=0.004, color="black", zorder=4)
+              angles="xy", scale_units="xy", scale=1, width=0.004, headwidth=3.5, color="#333333", alpha=0.8,
+              zorder=4)
+    # Where the skill changes: a dot in the new skill's colour (turns in place show up here).
+    change = np.flatnonzero(np.diff(path.skill)) + 1
+    ax.scatter(path.x[change], path.y[change], s=28, c=[SKILL_COLOURS[int(k)] for k in path.skill[change]],
+               edgecolors="black", linewidths=0.5, zorder=5)
     target = goal.target((float(path.ball_x[-1]), float(path.ball_y[-1])), field)
     for a in (ax_full, ax):
-        a.plot(path.ball_x[0], path.ball_y[0], "o", mfc="none", mec="white", ms=7, zorder=5)
         a.plot(path.ball_x[-1], path.ball_y[-1], "o", color="white", mec="black", ms=8, zorder=6)
-        a.plot(*target, "x", color="yellow", ms=10, mew=2.5, zorder=6)
+        a.plot(*target, "x", color="#e0218a", ms=10, mew=2.5, zorder=6)
         a.plot(path.x[0], path.y[0], "s", color="black", ms=6, zorder=6)
     handles = [Line2D([], [], color=c, lw=3, label=f"{i} {n}") for i, (n, c) in
                enumerate(zip(SKILL_NAMES, SKILL_COLOURS, strict=True))]
     handles += [Line2D([], [], marker="s", ls="", color="black", label="robot start"),
                 Line2D([], [], marker="o", ls="", color="white", mec="black", label="ball (last seen)"),
-                Line2D([], [], marker="x", ls="", color="yellow", mew=2.5, label="target behind ball")]
+                Line2D([], [], marker="x", ls="", color="#e0218a", mew=2.5, label="target behind ball"),
+                Line2D([], [], marker=r"$\rightarrow$", ls="", color="#333333", label="heading (every 2 s)")]
     ax.legend(handles=handles, loc="center left", bbox_to_anchor=(1.02, 0.5), fontsize=8)
     ax.set_title(f"episode {path.episode}: {path.time_s[-1] - path.time_s[0] + 0.02:.1f} s, "
                  f"{int(np.count_nonzero(np.diff(path.skill)))} skill changes", fontsize=10)
@@ -125,14 +131,14 @@ def plot_episode(path: EpisodePath, field: Field, output: str | Path, title: str
 def _draw_field(ax, field: Field, Rectangle) -> None:
     hl, hw = field.half_length, field.half_width
     b = field.border
-    ax.add_patch(Rectangle((-hl - b, -hw - b), field.length + 2 * b, field.width + 2 * b, color="#3a8d3a", zorder=0))
-    ax.add_patch(Rectangle((-hl, -hw), field.length, field.width, fill=False, ec="white", lw=1.5, zorder=1))
-    ax.plot([0, 0], [-hw, hw], color="white", lw=1, zorder=1)
+    ax.add_patch(Rectangle((-hl - b, -hw - b), field.length + 2 * b, field.width + 2 * b, color="#e3f1e3", zorder=0))
+    ax.add_patch(Rectangle((-hl, -hw), field.length, field.width, fill=False, ec=_LINE, lw=1.5, zorder=1))
+    ax.plot([0, 0], [-hw, hw], color=_LINE, lw=1, zorder=1)
     t = np.linspace(0, 2 * math.pi, 100)
     r = min(2.0, field.width / 10)
-    ax.plot(r * np.cos(t), r * np.sin(t), color="white", lw=1, zorder=1)
+    ax.plot(r * np.cos(t), r * np.sin(t), color=_LINE, lw=1, zorder=1)
     g = field.goal_width / 2
-    for sx, colour in ((hl, "gold"), (-hl, "lightblue")):
+    for sx, colour in ((hl, "#d4a000"), (-hl, "#5a8fd0")):
         ax.plot([sx, sx + math.copysign(0.6, sx)], [g, g], color=colour, lw=2, zorder=2)
         ax.plot([sx, sx + math.copysign(0.6, sx)], [-g, -g], color=colour, lw=2, zorder=2)
         ax.plot([sx + math.copysign(0.6, sx)] * 2, [-g, g], color=colour, lw=2, zorder=2)
