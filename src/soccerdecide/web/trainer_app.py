@@ -90,6 +90,8 @@ def create_app(session: TrainerSession, realtime: bool = True) -> FastAPI:
     def broadcast_state() -> None:
         nonlocal seq
         seq += 1
+        if not pages:
+            return
         snap = session.snapshot()
         snap["seq"] = seq
         text = json.dumps(snap)
