@@ -89,7 +89,7 @@ def server(tmp_path):
                 proc.kill()
                 pytest.fail(f"trainer server did not start:\n{log.read()}")
             time.sleep(0.1)
-    info = {"url": url, "data": data, "proc": proc}
+    info = {"url": url, "data": data, "proc": proc, "log": tmp_path / "server.log"}
     yield info
     if proc.poll() is None:
         proc.send_signal(signal.SIGINT)
@@ -220,3 +220,6 @@ def test_a_closed_tab_pauses_the_world_and_ctrl_c_keeps_the_rows(browser, server
     proc.send_signal(signal.SIGINT)  # Ctrl-C: the server writes the final file
     assert proc.wait(15) == 0
     assert read_dataset(server["data"] / file).n_rows == s2["logging"]["rows"]
+    last_line = server["log"].read_text().strip().splitlines()[-1]
+    assert last_line == (f"soccerdecide trainer: stopped; 1 data file(s) written ({file}), "
+                         f"0 trial(s) saved under {server['data'] / 'trials'}")

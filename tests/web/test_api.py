@@ -239,3 +239,23 @@ def test_cli_help_and_bad_options(tmp_path, capsys):
     assert main(["trainer", "--profile", "nope", "--data-dir", str(tmp_path / "d")]) == 2
     assert capsys.readouterr().err.startswith("soccerdecide: error: unknown profile 'nope'")
     assert not (tmp_path / "d").exists()
+
+
+def test_cli_refuses_a_busy_port_and_bad_trial_options(tmp_path, capsys):
+    import socket
+
+    from soccerdecide.cli import main
+
+    with socket.socket() as busy:
+        busy.bind(("127.0.0.1", 0))
+        busy.listen()
+        port = busy.getsockname()[1]
+        assert main(["trainer", "--port", str(port), "--data-dir", str(tmp_path / "d")]) == 2
+        err = capsys.readouterr().err
+        assert err == (f"soccerdecide: error: cannot listen on 127.0.0.1:{port} (Address already in use): "
+                       "choose another --port or stop the program using it\n")
+    assert main(["trainer", "--trials", "0", "--data-dir", str(tmp_path / "d")]) == 2
+    assert capsys.readouterr().err == "soccerdecide: error: --trials must be at least 1 (got 0)\n"
+    assert main(["trainer", "--trial-timeout", "-1", "--data-dir", str(tmp_path / "d")]) == 2
+    assert capsys.readouterr().err == "soccerdecide: error: --trial-timeout must be positive (got -1.0)\n"
+    assert not (tmp_path / "d").exists()  # nothing created for a run that never started

@@ -46,7 +46,12 @@ def run_trainer(args: argparse.Namespace) -> int:
     data_dir = Path(args.data_dir)
     if data_dir.exists() and not data_dir.is_dir():
         raise SoccerdecideError(f"--data-dir '{data_dir}' is a file, not a folder")
+    if args.trials < 1:
+        raise SoccerdecideError(f"--trials must be at least 1 (got {args.trials})")
+    if not args.trial_timeout > 0:
+        raise SoccerdecideError(f"--trial-timeout must be positive (got {args.trial_timeout})")
     make_world(args.world, args.profile, args.field).close()  # a bad world/profile fails before serving
+    _check_port_free(args.host, args.port)
     try:
         data_dir.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
@@ -60,4 +65,29 @@ def run_trainer(args: argparse.Namespace) -> int:
     print(f"soccerdecide trainer: open http://{host}:{args.port}/ (Ctrl-C stops and writes the data file)",
           flush=True)
     uvicorn.run(app, host=args.host, port=args.port, log_level="warning", ws="websockets-sansio")
+    written = session.finished_files
+    trials = session.trials_written
+    print(f"soccerdecide trainer: stopped; {len(written)} data file(s) written"
+          + (f" ({', '.join(written)})" if written else "")
+          + f", {trials} trial(s) saved under {data_dir / 'trials'}", flush=True)
     return 0
+
+
+def _check_port_free(host: str, port: int) -> None:
+    """One clear line instead of a server log when the address is taken or not ours."""
+    import socket
+
+    from soccerdecide.errors import SoccerdecideError
+
+    try:
+        infos = socket.getaddrinfo(host, port, type=socket.SOCK_STREAM)
+    except socket.gaierror as exc:
+        raise SoccerdecideError(f"--host '{host}' is not a usable address ({exc.strerror})") from None
+    family, _, _, _, addr = infos[0]
+    with socket.socket(family, socket.SOCK_STREAM) as s:
+        s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        try:
+            s.bind(addr)
+        except OSError as exc:
+            raise SoccerdecideError(f"cannot listen on {host}:{port} ({exc.strerror}): choose another --port "
+                                    "or stop the program using it") from None

@@ -180,6 +180,7 @@ class TrainerSession:
         self.trial: TrialRun | None = None
         self.last_trial: dict[str, Any] | None = None
         self.finished_files: list[str] = []
+        self.trials_written = 0
         self.next_trial = 0
         self.viewers = 0
         self.paused_reason: str | None = None
@@ -437,6 +438,7 @@ class TrainerSession:
             k += 1
             stem = f"{base}-{k}"
         csv_path, json_path = write_trial(folder, stem, meta, trial.trace, final)
+        self.trials_written += 1
         self.last_trial = {"index": trial.index, "outcome": outcome, "time_s": final.time_s,
                            "falls": final.falls, "action_changes": trial.changes,
                            "files": [self._rel(json_path), self._rel(csv_path)]}

@@ -172,12 +172,8 @@ function geometry() {
   return { f, scale, px: (x) => ox + x * scale, py: (y) => oy - y * scale };
 }
 
-function draw(s) {
-  if (!trainer.hello) return;
-  const { f, scale, px, py } = geometry();
-  ctx.clearRect(0, 0, canvas.width, canvas.height);
-  ctx.fillStyle = "#2f7d32";
-  ctx.fillRect(0, 0, canvas.width, canvas.height);
+function drawField(T) {
+  const { f, scale, px, py } = T;
   ctx.strokeStyle = "rgba(255,255,255,.9)";
   ctx.lineWidth = 2;
   ctx.strokeRect(px(-f.length / 2), py(f.width / 2), f.length * scale, f.width * scale);
@@ -189,22 +185,17 @@ function draw(s) {
   ctx.beginPath(); ctx.moveTo(px(f.length / 2), py(gw)); ctx.lineTo(px(f.length / 2), py(-gw)); ctx.stroke();
   ctx.strokeStyle = "#64b5f6"; // own goal
   ctx.beginPath(); ctx.moveTo(px(-f.length / 2), py(gw)); ctx.lineTo(px(-f.length / 2), py(-gw)); ctx.stroke();
-  ctx.fillStyle = "rgba(255,255,255,.8)";
-  ctx.font = "12px system-ui";
-  ctx.fillText("opponent goal →", px(f.length / 2) - 110, py(gw) - 8);
-  if (!s || !s.robot) {
-    ctx.fillStyle = "rgba(255,255,255,.85)";
-    ctx.font = "20px system-ui";
-    ctx.fillText("Connect, then Drop Ball", px(-4), py(0) - 20);
-    return;
-  }
+}
+
+function drawScene(s, T, zoomed) {
+  const { f, scale, px, py } = T;
   // trail
   ctx.strokeStyle = "rgba(187,222,251,.7)"; ctx.lineWidth = 1.5;
   ctx.beginPath();
   trail.forEach(([x, y], i) => (i ? ctx.lineTo(px(x), py(y)) : ctx.moveTo(px(x), py(y))));
   ctx.stroke();
   const [rx, ry, th] = s.robot;
-  // vision cone (true pose)
+  // vision cone (true pose), kept to the field and its border
   const cam = trainer.hello.camera;
   const half = ((cam.fov_deg || 120) / 2) * (Math.PI / 180);
   const range = (cam.range_m || 8) * scale;
@@ -218,33 +209,76 @@ function draw(s) {
   ctx.arc(px(rx), py(ry), range, -th - half, -th + half);
   ctx.closePath(); ctx.fill();
   ctx.restore();
-  // target behind the ball, on the line goal -> ball
-  const [tx, ty] = s.target;
-  ctx.setLineDash([6, 5]); ctx.strokeStyle = "rgba(224,64,251,.7)"; ctx.lineWidth = 1.5;
-  ctx.beginPath(); ctx.moveTo(px(f.length / 2), py(0)); ctx.lineTo(px(tx), py(ty)); ctx.stroke();
-  ctx.setLineDash([]);
-  ctx.strokeStyle = "#e040fb"; ctx.lineWidth = 3;
-  const m = 6;
-  ctx.beginPath(); ctx.moveTo(px(tx) - m, py(ty) - m); ctx.lineTo(px(tx) + m, py(ty) + m);
-  ctx.moveTo(px(tx) + m, py(ty) - m); ctx.lineTo(px(tx) - m, py(ty) + m); ctx.stroke();
   // believed pose
   const [bx, by, bth] = s.believed;
   ctx.setLineDash([4, 3]); ctx.strokeStyle = "#90caf9"; ctx.lineWidth = 2;
-  ctx.beginPath(); ctx.arc(px(bx), py(by), 0.25 * scale, 0, 2 * Math.PI); ctx.stroke();
+  ctx.beginPath(); ctx.arc(px(bx), py(by), Math.max(6, 0.2 * scale), 0, 2 * Math.PI); ctx.stroke();
   ctx.setLineDash([]);
   ctx.beginPath(); ctx.moveTo(px(bx), py(by));
   ctx.lineTo(px(bx + 0.5 * Math.cos(bth)), py(by + 0.5 * Math.sin(bth))); ctx.stroke();
   // seen ball and ball
   ctx.strokeStyle = "#ffcc80"; ctx.lineWidth = 2;
-  ctx.beginPath(); ctx.arc(px(s.seen_ball[0]), py(s.seen_ball[1]), Math.max(5, 0.15 * scale), 0, 2 * Math.PI); ctx.stroke();
+  ctx.beginPath(); ctx.arc(px(s.seen_ball[0]), py(s.seen_ball[1]), Math.max(5, 0.11 * scale), 0, 2 * Math.PI); ctx.stroke();
   ctx.fillStyle = "#ff8f00";
   ctx.beginPath(); ctx.arc(px(s.ball[0]), py(s.ball[1]), Math.max(4, 0.11 * scale), 0, 2 * Math.PI); ctx.fill();
   // robot
   ctx.fillStyle = s.fallen ? "#b71c1c" : "#1e88e5";
-  ctx.beginPath(); ctx.arc(px(rx), py(ry), Math.max(6, 0.25 * scale), 0, 2 * Math.PI); ctx.fill();
+  ctx.beginPath(); ctx.arc(px(rx), py(ry), Math.max(6, 0.2 * scale), 0, 2 * Math.PI); ctx.fill();
   ctx.strokeStyle = "#fff"; ctx.lineWidth = 3;
   ctx.beginPath(); ctx.moveTo(px(rx), py(ry));
-  ctx.lineTo(px(rx + 0.6 * Math.cos(th)), py(ry + 0.6 * Math.sin(th))); ctx.stroke();
+  ctx.lineTo(px(rx + Math.max(0.6, 24 / scale) * Math.cos(th)), py(ry + Math.max(0.6, 24 / scale) * Math.sin(th)));
+  ctx.stroke();
+  // (on top) target behind the ball, on the line goal -> ball, with the referee's tolerance circle
+  const [tx, ty] = s.target;
+  ctx.setLineDash([6, 5]); ctx.strokeStyle = "rgba(224,64,251,.7)"; ctx.lineWidth = 1.5;
+  ctx.beginPath(); ctx.moveTo(px(f.length / 2), py(0)); ctx.lineTo(px(tx), py(ty)); ctx.stroke();
+  ctx.setLineDash([]);
+  ctx.strokeStyle = "#e040fb"; ctx.lineWidth = zoomed ? 2 : 3;
+  const m = 6;
+  ctx.beginPath(); ctx.moveTo(px(tx) - m, py(ty) - m); ctx.lineTo(px(tx) + m, py(ty) + m);
+  ctx.moveTo(px(tx) + m, py(ty) - m); ctx.lineTo(px(tx) - m, py(ty) + m); ctx.stroke();
+  if (zoomed) {
+    ctx.lineWidth = 1;
+    ctx.beginPath(); ctx.arc(px(tx), py(ty), trainer.hello.goal.target_tolerance * scale, 0, 2 * Math.PI); ctx.stroke();
+  }
+}
+
+const ZOOM = { size: 230, metres: 4 }; // inset: a 4 m square round the target point
+
+function draw(s) {
+  if (!trainer.hello) return;
+  const T = geometry();
+  const { f, px, py } = T;
+  ctx.clearRect(0, 0, canvas.width, canvas.height);
+  ctx.fillStyle = "#2f7d32";
+  ctx.fillRect(0, 0, canvas.width, canvas.height);
+  drawField(T);
+  ctx.fillStyle = "rgba(255,255,255,.8)";
+  ctx.font = "12px system-ui";
+  ctx.fillText("opponent goal →", px(f.length / 2) - 110, py(f.goal_width / 2) - 8);
+  if (!s || !s.robot) {
+    ctx.fillStyle = "rgba(255,255,255,.85)";
+    ctx.font = "20px system-ui";
+    ctx.fillText("Connect, then Drop Ball", px(-4), py(0) - 20);
+    return;
+  }
+  drawScene(s, T, false);
+  // zoomed inset (bottom right) for the final alignment
+  const x0 = canvas.width - ZOOM.size - 8, y0 = canvas.height - ZOOM.size - 8;
+  const zs = ZOOM.size / ZOOM.metres;
+  const [cx, cy] = s.target;
+  const Z = { f, scale: zs, px: (x) => x0 + ZOOM.size / 2 + (x - cx) * zs, py: (y) => y0 + ZOOM.size / 2 - (y - cy) * zs };
+  ctx.save();
+  ctx.beginPath(); ctx.rect(x0, y0, ZOOM.size, ZOOM.size); ctx.clip();
+  ctx.fillStyle = "#276b2a";
+  ctx.fillRect(x0, y0, ZOOM.size, ZOOM.size);
+  drawField(Z);
+  drawScene(s, Z, true);
+  ctx.restore();
+  ctx.strokeStyle = "rgba(255,255,255,.9)"; ctx.lineWidth = 1;
+  ctx.strokeRect(x0 + 0.5, y0 + 0.5, ZOOM.size - 1, ZOOM.size - 1);
+  ctx.fillStyle = "rgba(255,255,255,.85)"; ctx.font = "11px system-ui";
+  ctx.fillText(`zoom: ${ZOOM.metres} m round the target`, x0 + 6, y0 + 14);
 }
 
 // ------------------------------------------------------------------ messages out
@@ -261,7 +295,14 @@ canvas.addEventListener("click", (ev) => {
   const r = canvas.getBoundingClientRect();
   const { scale } = geometry();
   const cx = ((ev.clientX - r.left) * canvas.width) / r.width, cy = ((ev.clientY - r.top) * canvas.height) / r.height;
-  const x = (cx - canvas.width / 2) / scale, y = (canvas.height / 2 - cy) / scale;
+  let x = (cx - canvas.width / 2) / scale, y = (canvas.height / 2 - cy) / scale;
+  const x0 = canvas.width - ZOOM.size - 8, y0 = canvas.height - ZOOM.size - 8;
+  const s = trainer.state;
+  if (s && s.target && cx >= x0 && cy >= y0 && cx <= x0 + ZOOM.size && cy <= y0 + ZOOM.size) {
+    const zs = ZOOM.size / ZOOM.metres; // a click in the zoomed inset means the point shown there
+    x = s.target[0] + (cx - x0 - ZOOM.size / 2) / zs;
+    y = s.target[1] - (cy - y0 - ZOOM.size / 2) / zs;
+  }
   const ball = [Math.round(x * 100) / 100, Math.round(y * 100) / 100];
   if ($("throw-click").checked) send({ type: "drop", mode: "throw", ball, velocity: velocity() });
   else send({ type: "drop", mode: "place", ball });
