@@ -5,6 +5,8 @@ from __future__ import annotations
 import json
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from soccerdecide.errors import DataError
 from soccerdecide.web.paths import PathError, resolve_in_folder, slug
@@ -88,3 +90,26 @@ def test_read_trial_good_file(tmp_path):
     p = _write(tmp_path, {**GOOD_META, "success": False}, [ROW.format(skill="0"), ROW.format(skill="")])
     rec = read_trial(p)
     assert rec.result.cycles == 0 and len(rec.result.trace) == 1 and rec.result.start.ball == (3.0, 4.0)
+
+_NAME_PARTS = st.sampled_from(["..", ".", "a", "b.csv", "out", "in", "", "C:", "~", "x y", "\\", "/"])
+
+
+@settings(max_examples=300, deadline=None)
+@given(parts=st.lists(_NAME_PARTS, min_size=1, max_size=6), sep=st.sampled_from(["/", "\\"]),
+       lead=st.sampled_from(["", "/", "\\", "C:\\", "\\\\"]))
+def test_every_accepted_name_lies_inside_the_folder(tmp_path_factory, parts, sep, lead):
+    base = tmp_path_factory.getbasetemp() / "prop"
+    root = base / "data"
+    if not root.exists():
+        (root / "in").mkdir(parents=True)
+        (base / "outside").mkdir()
+        (root / "out").symlink_to(base / "outside", target_is_directory=True)
+    name = lead + sep.join(parts)
+    try:
+        target = resolve_in_folder(root, name)
+    except PathError:
+        return
+    real = root.resolve()
+    assert real in target.parents
+    assert not target.is_dir()
+    assert ".." not in name.replace("\\", "/").split("/")
