@@ -253,3 +253,13 @@ def test_bad_inputs():
         w.step(7)
     with pytest.raises(SoccerdecideError, match=r"^ball \(20, 0\) is off the simspark field"):
         w.reset(0, ball=(20.0, 0.0))
+
+
+def test_rolling_ball_bounces_off_a_standing_robot(quiet_t1):
+    w = KinematicWorld(quiet_t1)
+    w.reset(0, ball=(2.0, 0.0), robot=(0.0, 0.0, 0.0))
+    w._bvx = -2.0  # test-only: the ball rolls towards the robot
+    contact = quiet_t1.robot_radius_m + quiet_t1.radius_m
+    xs = [w.step(Skill.TURN_LEFT).ball[0] for _ in range(150)]
+    assert min(xs) >= contact - 1e-9  # never inside the robot
+    assert xs[-1] > min(xs) + 0.01  # bounced back

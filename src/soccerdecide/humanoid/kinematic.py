@@ -13,7 +13,8 @@ Every number comes from a `Profile` (see `profile.py`). Per cycle:
 4. Pose integration; the robot is kept inside the field lines + border.
 5. Ball: walked into (robot and ball circles overlap), it is pushed out to contact and given
    `push_gain` times the robot's speed towards it (walking into the ball adds a fall hazard); it rolls
-   with constant deceleration and stops at the field lines (the normal velocity is removed).
+   with constant deceleration, bounces off the robot (restitution 0.3) and stops at the field lines
+   (the normal velocity is removed).
 6. World model: odometry integrates the executed motion with relative noise; every `period_cycles`
    cycle the camera (field of view `fov_deg`, range `max_distance_m`, optional noise) may see the ball,
    and localisation pulls the believed pose towards a noisy fix by `localisation_gain`.
@@ -280,7 +281,24 @@ class KinematicWorld:
         self._bvx, self._bvy = vx, vy
         self._bx += vx * self.dt
         self._by += vy * self.dt
+        self._bounce_off_robot()
         self._keep_ball_on_field()
+
+    def _bounce_off_robot(self) -> None:
+        """A rolling ball that runs into the robot stops at contact and bounces back (restitution 0.3)."""
+        dx, dy = self._bx - self._x, self._by - self._y
+        d2 = dx * dx + dy * dy
+        contact = self._contact
+        if d2 >= contact * contact or d2 < 1e-18:
+            return
+        d = math.sqrt(d2)
+        nx, ny = dx / d, dy / d
+        self._bx = self._x + nx * contact
+        self._by = self._y + ny * contact
+        along = self._bvx * nx + self._bvy * ny
+        if along < 0.0:
+            self._bvx -= 1.3 * along * nx
+            self._bvy -= 1.3 * along * ny
 
     def _keep_ball_on_field(self) -> None:
         if self._bx > self._bx_lim or self._bx < -self._bx_lim:
