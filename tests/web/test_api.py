@@ -259,3 +259,10 @@ def test_cli_refuses_a_busy_port_and_bad_trial_options(tmp_path, capsys):
     assert main(["trainer", "--trial-timeout", "-1", "--data-dir", str(tmp_path / "d")]) == 2
     assert capsys.readouterr().err == "soccerdecide: error: --trial-timeout must be positive (got -1.0)\n"
     assert not (tmp_path / "d").exists()  # nothing created for a run that never started
+
+
+def test_loopback_detection():
+    from soccerdecide.cli.trainer_cmd import _is_loopback
+
+    assert _is_loopback("127.0.0.1") and _is_loopback("::1") and _is_loopback("localhost")
+    assert not _is_loopback("0.0.0.0") and not _is_loopback("192.168.1.5") and not _is_loopback("example.org")

@@ -64,6 +64,9 @@ def run_trainer(args: argparse.Namespace) -> int:
     print(f"soccerdecide trainer: world {args.world}, data folder {data_dir.resolve()}", flush=True)
     print(f"soccerdecide trainer: open http://{host}:{args.port}/ (Ctrl-C stops and writes the data file)",
           flush=True)
+    if not _is_loopback(args.host):
+        print(f"soccerdecide trainer: warning: listening on {args.host}: anyone who can reach this machine "
+              "can drive the robot and write files into the data folder", flush=True)
     uvicorn.run(app, host=args.host, port=args.port, log_level="warning", ws="websockets-sansio")
     written = session.finished_files
     trials = session.trials_written
@@ -71,6 +74,17 @@ def run_trainer(args: argparse.Namespace) -> int:
           + (f" ({', '.join(written)})" if written else "")
           + f", {trials} trial(s) saved under {data_dir / 'trials'}", flush=True)
     return 0
+
+
+def _is_loopback(host: str) -> bool:
+    import ipaddress
+
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return False
 
 
 def _check_port_free(host: str, port: int) -> None:
