@@ -266,3 +266,28 @@ def test_loopback_detection():
 
     assert _is_loopback("127.0.0.1") and _is_loopback("::1") and _is_loopback("localhost")
     assert not _is_loopback("0.0.0.0") and not _is_loopback("192.168.1.5") and not _is_loopback("example.org")
+
+
+def test_a_failing_cycle_stops_the_robot_and_tells_the_page(tmp_path):
+    from soccerdecide.humanoid.kinematic import KinematicWorld
+
+    class BrokenWorld(KinematicWorld):
+        def step(self, skill):
+            if self.state.cycle >= 5:
+                raise OSError(28, "No space left on device")
+            return super().step(skill)
+
+    session = make_session(tmp_path / "data", world_factory=lambda w, p, f: BrokenWorld(profile=p, field=f))
+    with TestClient(create_app(session)) as client, client.websocket_connect("/ws") as ws:
+        ws.receive_json()
+        command(ws, {"type": "connect", "operator": "Ann"})
+        command(ws, {"type": "drop"})
+        command(ws, {"type": "action", "skill": 0})
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline:
+            msg = ws.receive_json()
+            if msg["type"] == "error":
+                break
+        assert msg == {"type": "error", "message": "cycle failed, stopped: [Errno 28] No space left on device"}
+        assert session.action is None and session.rows == 6
+        assert client.get("/api/state").json()["connected"]  # the server goes on
