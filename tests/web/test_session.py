@@ -15,7 +15,7 @@ from soccerdecide.humanoid.features import FEATURE_NAMES, features_from_state
 from soccerdecide.humanoid.placements import draw_placement
 from soccerdecide.humanoid.skills import SKILLS, Skill
 from soccerdecide.web.session import TrainerError, trial_placement
-from soccerdecide.web.trialfile import read_trial
+from soccerdecide.web.trialfile import read_trial, read_trials
 
 from .helpers import expert_choice, falling_world_factory, files_under, make_session, quick_trial_index
 
@@ -298,6 +298,9 @@ def test_trial_stop_timeout_abort_and_cancel(tmp_path):
                      "Ann-seed0-trial004-2.json", "Ann-seed0-trial004.csv", "Ann-seed0-trial004.json"]
     doc = json.loads((s.data_dir / "trials" / "Ann-seed0-trial004-2.json").read_text())
     assert doc["outcome"] == "aborted" and doc["format"] == "soccerdecide-trainer-trial"
+    recs = read_trials(s.data_dir / "trials")
+    assert [(r.meta["index"], r.meta["outcome"]) for r in recs] == [(3, "timeout"), (4, "stopped"), (4, "aborted")]
+    assert read_trials(s.data_dir / "trials", operator="Bob") == []
 
 
 def test_after_a_trial_data_collection_needs_a_new_drop(session):

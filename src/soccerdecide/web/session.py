@@ -437,6 +437,7 @@ class TrainerSession:
         while (folder / f"{stem}.json").exists() or (folder / f"{stem}.csv").exists():
             k += 1
             stem = f"{base}-{k}"
+        meta["attempt"] = k  # the k-th saved run of this trial by this operator
         csv_path, json_path = write_trial(folder, stem, meta, trial.trace, final)
         self.trials_written += 1
         self.last_trial = {"index": trial.index, "outcome": outcome, "time_s": final.time_s,

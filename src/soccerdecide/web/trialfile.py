@@ -147,3 +147,15 @@ def read_trial(json_path: str | Path) -> TrialRecord:
         start=start, final=final, trace=trace,
     )
     return TrialRecord(meta, result)
+
+
+def read_trials(folder: str | Path, operator: str | None = None) -> list[TrialRecord]:
+    """Every complete trial (`*.json`) in `folder`, optionally of one operator, by (operator, index, attempt)."""
+    records = []
+    for path in sorted(Path(folder).glob("*.json")):
+        rec = read_trial(path)
+        if operator is None or rec.meta.get("operator") == operator:
+            records.append(rec)
+    records.sort(key=lambda r: (str(r.meta.get("operator", "")), int(r.meta.get("index", 0)),
+                                int(r.meta.get("attempt", 1))))
+    return records
