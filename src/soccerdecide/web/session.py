@@ -45,6 +45,7 @@ from soccerdecide.errors import SoccerdecideError
 from soccerdecide.humanoid.collect import created_at, episode_seed
 from soccerdecide.humanoid.episode import DEFAULT_GOAL, DEFAULT_TIMEOUT_S
 from soccerdecide.humanoid.features import FEATURE_NAMES, LABEL, features_from_state, humanoid_schema
+from soccerdecide.humanoid.field import get_field
 from soccerdecide.humanoid.kinematic import KinematicWorld
 from soccerdecide.humanoid.placements import Placement, draw_placement
 from soccerdecide.humanoid.skills import SKILL_NAMES, Skill, parse_skill
@@ -481,17 +482,9 @@ class TrainerSession:
 
     def hello(self) -> dict[str, Any]:
         """Static facts for the page: field, skills, keys, world and trial list."""
-        fld = None
-        fov = view = None
-        if self.world is not None:
-            fld = self.world.field
-        else:
-            from soccerdecide.humanoid.field import get_field
-
-            fld = get_field(self.config.field)
-        profile = getattr(self.world, "profile", None)
-        if profile is not None:
-            fov, view = getattr(profile, "fov_deg", None), getattr(profile, "max_distance_m", None)
+        fld = self.world.field if self.world is not None else get_field(self.config.field)
+        profile = getattr(self.world, "profile", None)  # the camera, where the world says (kinematic)
+        fov, view = getattr(profile, "fov_deg", None), getattr(profile, "max_distance_m", None)
         return {
             "type": "hello",
             "world": self.config.world,
