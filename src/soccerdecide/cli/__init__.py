@@ -1,25 +1,38 @@
 """`soccerdecide` command line: one entry point, one sub-command module per job.
 
-Each module in `COMMAND_MODULES` exposes `register(subparsers)` which adds its sub-command(s) and
-sets `func` (a callable taking the parsed arguments and returning an exit code). Modules keep heavy
-imports inside their handlers so that `soccerdecide --help` stays fast.
+Every module `soccerdecide/cli/<name>_cmd.py` that defines `register(subparsers)` is a sub-command
+group: it adds its sub-command(s) and sets `func` (a callable taking the parsed arguments and returning
+an exit code). Modules are found by name, so adding a command touches no shared list; `COMMAND_ORDER`
+only orders `soccerdecide --help`. Modules keep heavy imports inside their handlers so that
+`soccerdecide --help` stays fast.
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import pkgutil
 import sys
 from collections.abc import Sequence
 
 from soccerdecide import __version__
 from soccerdecide.errors import SoccerdecideError
 
-# Order = order in `soccerdecide --help`.
-COMMAND_MODULES: list[str] = [
-    "soccerdecide.cli.data_cmd",
-    "soccerdecide.cli.demo_cmd",
-]
+# Order in `soccerdecide --help`; modules not named here follow alphabetically.
+COMMAND_ORDER = ["data", "train", "rules", "c45", "humanoid", "trainer", "soccer2d", "supervisor", "demo"]
+
+
+def _command_modules() -> list[str]:
+    names = [m.name for m in pkgutil.iter_modules(__path__) if m.name.endswith("_cmd")]
+
+    def key(name: str) -> tuple[int, str]:
+        short = name.removesuffix("_cmd")
+        return (COMMAND_ORDER.index(short) if short in COMMAND_ORDER else len(COMMAND_ORDER), short)
+
+    return [f"{__name__}.{n}" for n in sorted(names, key=key)]
+
+
+COMMAND_MODULES: list[str] = _command_modules()
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -31,7 +44,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"soccerdecide {__version__}")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for name in COMMAND_MODULES:
-        importlib.import_module(name).register(subparsers)
+        module = importlib.import_module(name)
+        if hasattr(module, "register"):  # helper modules (e.g. extra commands of a group) have none
+            module.register(subparsers)
     return parser
 
 
