@@ -13,7 +13,10 @@ def test_help_lists_every_subcommand(capsys):
     assert sub.choices, "no sub-commands registered"
     for name in sub.choices:
         assert name in text
-    assert len(sub.choices) >= len(COMMAND_MODULES)
+    import importlib
+
+    groups = [m for m in COMMAND_MODULES if hasattr(importlib.import_module(m), "register")]
+    assert len(sub.choices) == len(groups)
 
 
 def test_each_subcommand_has_help():
