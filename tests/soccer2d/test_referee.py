@@ -1,0 +1,122 @@
+"""Referee transitions on scripted situations (ball out on each line, goals, half time, full time)."""
+
+from __future__ import annotations
+
+import pytest
+
+from soccerdecide.soccer2d.match import Match
+from soccerdecide.soccer2d.params import ServerParams
+
+from .helpers import IdleTeam
+
+
+def playing(half_time_s: int = 300) -> Match:
+    m = Match(IdleTeam("L"), IdleTeam("R"), seed=1, noise=False, kick_off_wait=1,
+              server_params=ServerParams(half_time=half_time_s))
+    m.cycle()  # before_kick_off -> kick_off_l
+    assert m.playmode == "kick_off_l"
+    m.ref.change_play_mode("play_on")
+    return m
+
+
+def roll(m: Match, x: float, y: float, vx: float, vy: float, toucher: int | None) -> None:
+    m.phys.place_ball(x, y, vx, vy)
+    m.ref.last_touched = -1 if toucher is None else toucher
+    m.ref.prev_ball = (x, y)
+    m.cycle()
+
+
+@pytest.mark.parametrize(("x", "y", "vx", "vy", "toucher", "mode", "ball"), [
+    (10.0, -33.9, 0.0, -0.5, 3, "kick_in_r", (10.5 * 0 + 10.0, -34.0)),   # top touch line, left touched
+    (-20.0, 33.9, 0.0, 0.5, 14, "kick_in_l", (-20.0, 34.0)),            # bottom touch line, right touched
+    (-52.4, 20.0, -0.5, 0.0, 2, "corner_kick_r", (-51.5, 33.0)),        # own goal line by left: corner
+    (-52.4, -20.0, -0.5, 0.0, 13, "goal_kick_l", (-47.0, -9.16)),       # by right: goal kick
+    (52.4, 15.0, 0.5, 0.0, 12, "corner_kick_l", (51.5, 33.0)),
+    (52.4, -15.0, 0.5, 0.0, 4, "goal_kick_r", (47.0, -9.16)),
+])
+def test_ball_out_of_play(x, y, vx, vy, toucher, mode, ball) -> None:
+    m = playing()
+    roll(m, x, y, vx, vy, toucher)
+    assert m.playmode == mode
+    assert tuple(m.phys.ball_pos) == pytest.approx(ball)
+    assert tuple(m.phys.ball_vel) == (0.0, 0.0)
+
+
+def test_goal_then_kick_off_after_51_stopped_cycles() -> None:
+    m = playing()
+    roll(m, 52.4, 0.0, 0.6, 0.0, 9)
+    assert m.playmode == "goal_l" and m.score == (1, 0)
+    t = m.time
+    stopped = 0
+    while m.playmode == "goal_l":
+        m.cycle()
+        stopped += 1
+        assert m.time in (t, t + 1)
+    assert stopped == 51 and m.playmode == "kick_off_r" and m.time == t + 1
+    # everyone back in his own half, the left team outside the centre circle
+    assert (m.phys.pos[:11, 0] <= 0).all() and (m.phys.pos[11:, 0] >= 0).all()
+    d = (m.phys.pos[:11] ** 2).sum(axis=1) ** 0.5
+    assert (d >= 9.15).all()
+    assert ("goal_l_1" in [msg for _, _, msg in m.referee_log])
+
+
+def test_goal_for_right_team() -> None:
+    m = playing()
+    roll(m, -52.4, 3.0, -0.7, 0.1, 20)
+    assert m.playmode == "goal_r" and m.score == (0, 1)
+
+
+def test_shot_wide_of_post_is_no_goal() -> None:
+    m = playing()
+    roll(m, 52.4, 7.5, 0.6, 0.0, 9)
+    assert m.playmode == "goal_kick_r" and m.score == (0, 0)
+
+
+def test_set_play_first_kick_starts_play_on_and_opponents_cleared() -> None:
+    m = playing()
+    roll(m, 0.0, -33.9, 0.0, -0.5, 3)  # -> kick_in_r at (0, -34)
+    assert m.playmode == "kick_in_r"
+    m.phys.place_player(2, 1.0, -33.0)  # a left player too close to the ball
+    m.cycle()
+    d = ((m.phys.pos[2] - m.phys.ball_pos) ** 2).sum() ** 0.5
+    assert d >= 9.15
+    m.phys.place_player(14, 0.5, -34.0)
+    m.phys.kick(14, 50.0, 0.0)
+    assert m.playmode == "play_on"
+
+
+def test_drop_ball_when_nobody_takes_the_kick_in() -> None:
+    m = playing()
+    roll(m, 0.0, 33.9, 0.0, 0.5, 3)
+    assert m.playmode == "kick_in_r"
+    for _ in range(99):
+        m.cycle()
+    assert m.playmode == "kick_in_r"
+    m.cycle()
+    assert m.playmode == "play_on"
+    assert ("drop_ball" in [msg for _, _, msg in m.referee_log])
+
+
+def test_goalie_catch_inside_and_outside_penalty_area() -> None:
+    m = playing()
+    m.phys.place_player(0, -48.0, 0.0, body_deg=0.0)
+    m.phys.place_ball(-47.2, 0.0)
+    assert m.phys.catch(0, 0.0) == "caught"
+    assert m.playmode == "free_kick_l" and m.phys.ball_catcher == 0
+    m2 = playing()
+    m2.phys.place_player(0, -30.0, 0.0, body_deg=0.0)
+    m2.phys.place_ball(-29.2, 0.0)
+    m2.phys.catch(0, 0.0)
+    assert m2.playmode == "catch_fault_l"
+
+
+def test_half_time_and_full_time() -> None:
+    m = playing(half_time_s=5)  # 50 cycles per half
+    seen = []
+    while not m.over:
+        m.cycle()
+        seen.append((m.time, m.playmode))
+    assert (50, "kick_off_r") in seen
+    assert seen[-1] == (100, "time_over")
+    assert [e for e in m.referee_log if e[2] in ("half_time", "before_kick_off", "kick_off_r", "time_up")] == [
+        (50, 0, "half_time"), (50, 0, "before_kick_off"), (50, 0, "kick_off_r"), (100, 0, "time_up")]
