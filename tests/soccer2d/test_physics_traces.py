@@ -17,7 +17,7 @@ pytestmark = pytest.mark.skipif(not TRACES.is_dir(), reason="real-server traces 
 
 
 def g6(value: float) -> str:
-    return "%.6g" % value
+    return format(value, ".6g")
 
 
 def _setup(header: dict) -> Physics:

@@ -59,7 +59,7 @@ class CommandStats:
 
 
 def format_number(value: float) -> str:
-    return "%.6g" % value
+    return format(value, ".6g")
 
 
 def format_command(name: str, args: tuple) -> str:

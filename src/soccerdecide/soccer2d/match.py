@@ -96,7 +96,7 @@ class Match:
         self.rcg_path = Path(rcg) if rcg is not None else None
         self.rcl_path = Path(rcl) if rcl is not None else None
         if self.rcl is not None:
-            for s, name in enumerate(self.names):
+            for name in self.names:
                 for k in range(11):
                     goalie = " (goalie)" if k == 0 else ""
                     self.rcl.player(0, 0, name, k + 1, f"(init {name} (version 19){goalie})")

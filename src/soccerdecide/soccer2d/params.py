@@ -84,9 +84,8 @@ class _Params:
             value = _convert(name, value, default, file, row)
         elif isinstance(default, bool):
             value = bool(value)
-        elif isinstance(default, int | float) and not isinstance(default, bool):
-            if not isinstance(value, int | float) or isinstance(value, bool):
-                raise DataError(f"parameter {name}: expected a number, got {value!r}", file=file, row=row)
+        elif isinstance(default, int | float) and (not isinstance(value, int | float) or isinstance(value, bool)):
+            raise DataError(f"parameter {name}: expected a number, got {value!r}", file=file, row=row)
         self._values[name] = value
 
     def __getattr__(self, name: str) -> ParamValue:
@@ -131,7 +130,9 @@ class _Params:
                 raise DataError(f"{prefix}:: parameter in a {self.PREFIX} file", file=str(path), row=row)
             if name == "version":
                 continue
-            self.set(name, raw, file=str(path), row=row)
+            if name not in self._values:
+                raise DataError(f"unknown {self.PREFIX} parameter {name!r}", file=str(path), row=row)
+            self.set(name, _convert(name, raw, self.DEFAULTS[name], str(path), row), file=str(path), row=row)
 
     def apply_options(self, options: list[str]) -> None:
         """Apply command-line style options like `server::ball_rand=0` (other prefixes are ignored)."""

@@ -712,9 +712,7 @@ def _intersect(b: tuple[float, float], e: tuple[float, float],
         return None
     if not fb:
         inter, second = second, first
-    elif not sb:
-        inter = first
-    elif math.hypot(b0[0] - first[0], b0[1] - first[1]) < math.hypot(b0[0] - second[0], b0[1] - second[1]):
+    elif not sb or math.hypot(b0[0] - first[0], b0[1] - first[1]) < math.hypot(b0[0] - second[0], b0[1] - second[1]):
         inter = first
     else:
         inter, second = second, first

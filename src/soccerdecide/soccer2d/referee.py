@@ -312,14 +312,14 @@ class Referee:
         top, bottom = -PENALTY_AREA_WIDTH * 0.5, PENALTY_AREA_WIDTH * 0.5
         for i in np.flatnonzero(phys.enabled & (phys.side == opp)):
             s = phys.size[i]
-            l, r, t, b = left - s, right + s, top - s, bottom + s
+            lo_x, hi_x, lo_y, hi_y = left - s, right + s, top - s, bottom + s
             x, y = phys.pos[i]
-            if not (l <= x <= r and t <= y <= b):
+            if not (lo_x <= x <= hi_x and lo_y <= y <= hi_y):
                 continue
-            if min(abs(x - l), abs(x - r)) < min(abs(y - t), abs(y - b)):
-                nx, ny = (l if abs(x - l) < abs(x - r) else r), min(max(y, t), b)
+            if min(abs(x - lo_x), abs(x - hi_x)) < min(abs(y - lo_y), abs(y - hi_y)):
+                nx, ny = (lo_x if abs(x - lo_x) < abs(x - hi_x) else hi_x), min(max(y, lo_y), hi_y)
             else:
-                nx, ny = min(max(x, l), r), (t if abs(y - t) < abs(y - b) else b)
+                nx, ny = min(max(x, lo_x), hi_x), (lo_y if abs(y - lo_y) < abs(y - hi_y) else hi_y)
             if nx * opp >= PITCH_LENGTH / 2:
                 nx = (PITCH_LENGTH / 2 - PENALTY_AREA_LENGTH - s) * opp
             phys.pos[i] = (nx, ny)
@@ -407,9 +407,9 @@ class Referee:
                 if self.timer == 0:
                     self.award_drop_ball(bx, by)
             return
-        if pm not in (PLAY_ON, BEFORE_KICK_OFF, TIME_OVER) and pm not in STOPPED_CLOCK:
-            if phys.ball_vel[0] != 0.0 or phys.ball_vel[1] != 0.0:
-                self.change_play_mode(PLAY_ON)
+        moving = phys.ball_vel[0] != 0.0 or phys.ball_vel[1] != 0.0
+        if pm not in (PLAY_ON, BEFORE_KICK_OFF, TIME_OVER) and pm not in STOPPED_CLOCK and moving:
+            self.change_play_mode(PLAY_ON)
         self.place_players_in_field()
         no_clear = STOPPED_CLOCK - {"goal_l", "goal_r"} | {PLAY_ON, TIME_OVER} | GOAL_KICKS
         if pm not in no_clear:

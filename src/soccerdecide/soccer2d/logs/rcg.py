@@ -40,7 +40,7 @@ from soccerdecide.soccer2d.playmodes import BEFORE_KICK_OFF, TIME_OVER
 
 def g(value: float) -> str:
     """C++ `ostream << double` with the default precision (= printf %g)."""
-    return "%g" % value
+    return format(value, "g")
 
 
 def quantize(value: float, prec: float) -> float:
