@@ -151,7 +151,7 @@ def format_player(p: PlayerShow, version: int) -> str:
         parts.append(f" (s {g(p.stamina)} {g(p.effort)} {g(p.recovery)})")
     if p.focus is not None:
         parts.append(f" (f {p.focus[0]} {p.focus[1]})")
-    parts.append(" (c " + " ".join(str(c) for c in p.counts) + "))")
+    parts.append(" (c " + " ".join(map(str, p.counts)) + "))")
     return "".join(parts)
 
 

@@ -204,7 +204,7 @@ class SimpleAgent:
         ty = HOME[i, 1] * 0.8 + 0.25 * by
         tx = min(tx, 45.0) if i >= 5 else min(tx, 10.0)
         power = 60.0 if v.stamina[i] > 5000 else 30.0
-        self.go_to(w, c, float(np.clip(tx, -48.0, 48.0)), float(np.clip(ty, -32.0, 32.0)), power, tol=2.0)
+        self.go_to(w, c, min(max(float(tx), -48.0), 48.0), min(max(float(ty), -32.0), 32.0), power, tol=2.0)
 
     def _we_kick_off(self, w: WorldModel) -> bool:
         # first half: left kicks off; second half (time >= half time): right
@@ -240,7 +240,7 @@ class SimpleAgent:
             tx, ty = plan["intercept"][0]
             self.go_to(w, c, tx, ty, tol=0.5)
             return
-        ty = float(np.clip(by * 0.2, -5.0, 5.0))
+        ty = min(max(float(by) * 0.2, -5.0), 5.0)
         self.go_to(w, c, -50.5, ty, 100.0, tol=0.7)
 
 
