@@ -13,8 +13,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
     m = sub.add_parser("match", help="play a game between two teams and write its logs",
                        description="Play a game (6000 cycles unless --cycles) and print the final score.")
-    m.add_argument("--left", default="simple", help="left team (default: simple; known: see --help of teams)")
-    m.add_argument("--right", default="simple", help="right team (default: simple)")
+    m.add_argument("--left", default="simple", help="left team by name (default: simple; registered: simple)")
+    m.add_argument("--right", default="simple", help="right team by name (default: simple)")
     m.add_argument("--seed", type=int, default=0, help="random seed of the noise and the referee (default 0)")
     m.add_argument("--log", metavar="GAME.rcg", default=None,
                    help="write the game log here (.rcg, or .rcg.gz to compress); the command log goes "

@@ -97,8 +97,16 @@ def render_png(log: RcgLog | str | Path, cycle: int, out: str | Path, dpi: int =
     out = Path(out)
     with atomic_write_path(out) as tmp:
         fig.savefig(tmp, format="png", dpi=dpi)
+        _readable(tmp)
     plt.close(fig)
     return out
+
+
+def _readable(path: Path) -> None:
+    """Temporary files are created 0600; give the picture the usual umask permissions."""
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(path, 0o666 & ~umask)
 
 
 def render_gif(log: RcgLog | str | Path, start: int, frames: int, out: str | Path, fps: int = 10,
@@ -128,6 +136,7 @@ def render_gif(log: RcgLog | str | Path, start: int, frames: int, out: str | Pat
     tmp = out.with_name(f".tmp-{out.stem}-{os.getpid()}.gif")  # Pillow picks the format by suffix
     try:
         anim.save(str(tmp), writer=PillowWriter(fps=fps), dpi=dpi)
+        _readable(tmp)
         os.replace(tmp, out)
     finally:
         tmp.unlink(missing_ok=True)

@@ -231,7 +231,10 @@ class SimpleAgent:
         dist = math.hypot(bx - x, by - y)
         if pm == "play_on" and in_area and dist < 1.8:
             ang = norm_deg(math.degrees(math.atan2(by - y, bx - x)) - v.body[0])
-            c.catch(ang)
+            if abs(ang) <= 90.0:  # the catch direction is bounded to [-90, 90] around the body
+                c.catch(ang)
+            else:
+                c.turn(ang)
             return
         if plan["kickable_now"][0]:
             self.kick_to(w, c, 0.0, 30.0 if y < 0 else -30.0, 3.0)
