@@ -120,3 +120,13 @@ def test_half_time_and_full_time() -> None:
     assert seen[-1] == (100, "time_over")
     assert [e for e in m.referee_log if e[2] in ("half_time", "before_kick_off", "kick_off_r", "time_up")] == [
         (50, 0, "half_time"), (50, 0, "before_kick_off"), (50, 0, "kick_off_r"), (100, 0, "time_up")]
+
+
+def test_ball_stuck_is_dropped() -> None:
+    m = playing()
+    m.phys.place_ball(20.0, 10.0)
+    for _ in range(100):  # the first cycle notes the new ball position, then 100 cycles of no motion
+        m.cycle()
+        assert m.playmode == "play_on"
+    m.cycle()
+    assert [e for e in m.referee_log if e[2] == "drop_ball"] == [(m.time, 0, "drop_ball")]

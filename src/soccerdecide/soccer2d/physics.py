@@ -573,7 +573,7 @@ class Physics:
         bx, by = float(self.ball_pos[0]), float(self.ball_pos[1])
         for i in ball_hits:
             i = int(i)
-            self.state[i] |= BALL_COLLIDE
+            self.state[i] |= BALL_TO_PLAYER | BALL_COLLIDE
             if self.listener is not None:
                 self.listener.ball_touched(i)
             px, py = float(self.pos[i, 0]), float(self.pos[i, 1])

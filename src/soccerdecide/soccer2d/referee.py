@@ -20,9 +20,11 @@ the parts of `src/stadium.cpp` it drives (kick-off, half time, placing the ball 
 * half_time at `half_time` (3000 cycles): before_kick_off with the clock at 3000, players moved into
   their own half; time_over at 6000.
 
+* A ball that stays within `ball_stuck_area` (3 m) for `drop_ball_time` cycles of play_on is dropped.
+
 Not refereed (as allowed by the spec): offside (`use_offside` is written as 0 in our logs), fouls
-and cards (there is no foul tackle), the ball-stuck drop ball, extra time and penalty shoot-outs (a
-drawn game ends at full time, as with `nr_extra_halfs 0`, `penalty_shoot_outs 0`).
+and cards (there is no foul tackle), extra time and penalty shoot-outs (a drawn game ends at full
+time, as with `nr_extra_halfs 0`, `penalty_shoot_outs 0`).
 """
 
 from __future__ import annotations
@@ -122,6 +124,8 @@ class Referee:
         self.last_touched = -1
         self.after_goal_time = 0
         self.prev_ball = (0.0, 0.0)
+        self.stuck_pos = (0.0, 0.0)
+        self.stuck_count = 0
         self.indirect_mode = False
         self.last_indirect_kicker = -1
         # FreeKickRef
@@ -184,6 +188,7 @@ class Referee:
     def analyse(self) -> None:
         """All referees in the server's registration order."""
         self._time_ref()
+        self._ball_stuck_ref()
         self._free_kick_ref()
         self._touch_ref()
         self.prev_ball = (float(self.phys.ball_pos[0]), float(self.phys.ball_pos[1]))
@@ -212,6 +217,23 @@ class Referee:
             self.place_players_in_their_field()
             return True
         return False
+
+    def _ball_stuck_ref(self) -> None:
+        """`BallStuckRef`: a drop ball when the ball stays within `ball_stuck_area` for `drop_ball_time`."""
+        area, limit = float(self.sp.ball_stuck_area), int(self.sp.drop_ball_time)
+        if area <= 0.0 or limit <= 0:
+            return
+        bx, by = float(self.phys.ball_pos[0]), float(self.phys.ball_pos[1])
+        if self.playmode != PLAY_ON:
+            self.stuck_pos, self.stuck_count = (bx, by), 0
+            return
+        if (bx - self.stuck_pos[0]) ** 2 + (by - self.stuck_pos[1]) ** 2 <= area * area:
+            self.stuck_count += 1
+            if self.stuck_count >= limit:
+                self.stuck_pos, self.stuck_count = (bx, by), 0
+                self.award_drop_ball(bx, by)
+        else:
+            self.stuck_pos, self.stuck_count = (bx, by), 0
 
     # ------------------------------------------------------------------ player placement
 
