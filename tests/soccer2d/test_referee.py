@@ -130,3 +130,39 @@ def test_ball_stuck_is_dropped() -> None:
         assert m.playmode == "play_on"
     m.cycle()
     assert [e for e in m.referee_log if e[2] == "drop_ball"] == [(m.time, 0, "drop_ball")]
+
+
+def test_offside_then_free_kick_for_the_defenders() -> None:
+    m = playing()
+    phys = m.phys
+    for k in range(11, 22):
+        phys.place_player(k, -10.0 - k, 20.0)
+    phys.place_player(11, 50.0, 0.0)   # their goalie
+    phys.place_player(12, 30.0, 5.0)   # their last defender: the offside line is x = 30
+    phys.place_player(9, 40.0, -6.0)   # our attacker beyond it
+    phys.place_player(8, 35.0, 10.0)   # another attacker beyond it, who will not play the ball
+    phys.place_player(3, 0.0, 0.0, body_deg=0.0)
+    phys.place_ball(0.5, 0.0)
+    phys.kick(3, 100.0, 0.0)
+    assert [c[0] for c in m.ref.offside_candidates] == [8, 9]
+    m.cycle()
+    phys.place_ball(40.5, -6.0)
+    phys.kick(9, 50.0, 0.0)
+    assert m.playmode == "offside_l"
+    assert tuple(phys.ball_pos) == pytest.approx((30.0, -6.0))
+    for _ in range(31):
+        m.cycle()
+    assert m.playmode == "free_kick_r"
+    assert (phys.pos[:11, 0] <= 30.0 + 1e-9).all()  # the offside team put back behind the line
+
+
+def test_no_offside_in_own_half_or_behind_the_ball() -> None:
+    m = playing()
+    phys = m.phys
+    for k in range(11, 22):
+        phys.place_player(k, 40.0 + (k - 11) * 0.5, 30.0 - (k - 11) * 3)
+    phys.place_player(9, 20.0, 0.0)    # beyond the ball, but not beyond the second-last opponent
+    phys.place_player(3, 0.0, 0.0, body_deg=0.0)
+    phys.place_ball(0.5, 0.0)
+    phys.kick(3, 100.0, 0.0)
+    assert m.ref.offside_candidates == []

@@ -7,9 +7,10 @@ objects move but time does not; otherwise objects move and time advances; the re
 stamina is updated; the game log is written), then the automatic kick-off after `kick_off_wait`
 cycles of before_kick_off (server `auto_mode`).
 
-The match overrides three server parameters to the rules it referees, and writes them so into the
-log: `use_offside 0`, `nr_extra_halfs 0`, `penalty_shoot_outs 0` (a drawn game ends at 6000, like
-the real recorded HELIOS game). With `noise=False`, `ball_rand`, `player_rand` and `kick_rand` are 0.
+The match overrides two server parameters to the rules it referees, and writes them so into the
+log: `nr_extra_halfs 0`, `penalty_shoot_outs 0` (a drawn game ends at 6000, like the real recorded
+HELIOS game). Offside follows `use_offside` (on by default, as in the server). With `noise=False`,
+`ball_rand`, `player_rand` and `kick_rand` are 0.
 """
 
 from __future__ import annotations
@@ -65,7 +66,7 @@ class Match:
         if left.name == right.name:
             raise SoccerdecideError(f"both teams are named {left.name!r}; the server needs two names "
                                     "(use e.g. a different name for the right team)")
-        sp = (server_params or ServerParams()).copy(use_offside=False, nr_extra_halfs=0,
+        sp = (server_params or ServerParams()).copy(nr_extra_halfs=0,
                                                      penalty_shoot_outs=False, game_log_version=log_version,
                                                      synch_mode=True, auto_mode=True)
         if not noise:

@@ -139,6 +139,7 @@ class Physics:
         self.ball_accel = np.zeros(2)
         self.ball_collided = False
         self.ball_catcher = -1
+        self.last_kick_accel = 0.0
         self.ball_size = float(sp.ball_size)
         self.ball_decay = float(sp.ball_decay)
         self.ball_rand = float(sp.ball_rand) if noise else 0.0
@@ -288,6 +289,7 @@ class Physics:
         self.ball_catcher = -1
         self.ball_accel[0] += ax
         self.ball_accel[1] += ay
+        self.last_kick_accel = math.hypot(ax, ay)
         if self.listener is not None:
             self.listener.kick_taken(i)
         self.counts[i, C_KICK] += 1
@@ -429,6 +431,7 @@ class Physics:
             ay += r * math.sin(d)
         self.ball_catcher = -1
         self.ball_accel += (ax, ay)
+        self.last_kick_accel = math.hypot(ax, ay)
         if self.listener is not None:
             self.listener.kick_taken(i)
         return "tackle"

@@ -21,10 +21,15 @@ the parts of `src/stadium.cpp` it drives (kick-off, half time, placing the ball 
   their own half; time_over at 6000.
 
 * A ball that stays within `ball_stuck_area` (3 m) for `drop_ball_time` cycles of play_on is dropped.
+* Offside (`use_offside`, on by default): at each kick or touch the players of the kicker's team
+  beyond the second-last opponent, the ball and the half-way line are marked; a marked player who
+  then plays the ball (or tries to, within `offside_active_area_size`) is offside: offside_l/r for
+  30 stopped-clock cycles, then a free kick for the other team. Kick-offs are protected
+  (`forbid_kick_off_offside`: everyone into his own half before and during the kick-off).
 
-Not refereed (as allowed by the spec): offside (`use_offside` is written as 0 in our logs), fouls
-and cards (there is no foul tackle), extra time and penalty shoot-outs (a drawn game ends at full
-time, as with `nr_extra_halfs 0`, `penalty_shoot_outs 0`).
+Not refereed (as allowed by the spec): fouls and cards (there is no foul tackle), extra time and
+penalty shoot-outs (a drawn game ends at full time, as with `nr_extra_halfs 0`,
+`penalty_shoot_outs 0`).
 """
 
 from __future__ import annotations
@@ -126,6 +131,14 @@ class Referee:
         self.prev_ball = (0.0, 0.0)
         self.stuck_pos = (0.0, 0.0)
         self.stuck_count = 0
+        # OffsideRef
+        self.offside_candidates: list[tuple[int, float, float]] = []
+        self.last_kick_time = -1
+        self.last_kick_stoppage = -1
+        self.last_kick_accel_r = 0.0
+        self.last_kicker_side = NEUTRAL
+        self.offside_pos = (0.0, 0.0)
+        self.after_offside_time = 0
         self.indirect_mode = False
         self.last_indirect_kicker = -1
         # FreeKickRef
@@ -152,6 +165,7 @@ class Referee:
         """`Stadium::changePlayMode`: the referees' reactions, the kick-off side, the referee message."""
         self.playmode = pm
         self.phys.playmode = pm
+        self._offside_mode_change(pm)
         self._free_kick_mode_change(pm)
         self._touch_mode_change(pm)
         self._catch_mode_change(pm)
@@ -189,6 +203,7 @@ class Referee:
         """All referees in the server's registration order."""
         self._time_ref()
         self._ball_stuck_ref()
+        self._offside_ref()
         self._free_kick_ref()
         self._touch_ref()
         self.prev_ball = (float(self.phys.ball_pos[0]), float(self.phys.ball_pos[1]))
@@ -234,6 +249,114 @@ class Referee:
                 self.award_drop_ball(bx, by)
         else:
             self.stuck_pos, self.stuck_count = (bx, by), 0
+
+    # ------------------------------------------------------------------ OffsideRef
+
+    def _offside_ref(self) -> None:
+        if not self.sp.use_offside:
+            return
+        pm = self.playmode
+        if pm in (BEFORE_KICK_OFF, "kick_off_l", "kick_off_r"):
+            if self.sp.forbid_kick_off_offside:
+                self.place_players_in_their_field()
+            return
+        if pm in ("offside_l", "offside_r"):
+            side = LEFT if pm == "offside_l" else RIGHT
+            self.after_offside_time += 1
+            if self.after_offside_time > AFTER_FAULT_WAIT - CLEAR_PLAYER_TIME:
+                self.clear_players_from_ball(side)
+            self._check_players_after_offside(side)
+            if self.after_offside_time > AFTER_FAULT_WAIT:
+                self.change_play_mode("free_kick_r" if side == LEFT else "free_kick_l")
+            return
+        if pm != PLAY_ON:
+            self.offside_candidates.clear()
+
+    def _set_offside_mark(self, i: int, accel_r: float) -> None:
+        """`OffsideRef::setOffsideMark`: who is offside when this kick or touch happens."""
+        if not self.sp.use_offside:
+            return
+        if self.last_kick_time == self.time and self.last_kick_stoppage == self.stoppage:
+            self.last_kicker_side = NEUTRAL
+            self.offside_candidates.clear()
+            return
+        if self.last_kick_time != self.time:
+            self.last_kick_accel_r = 0.0
+        self.last_kick_time, self.last_kick_stoppage = self.time, self.stoppage
+        side = self._side(i)
+        if self.last_kick_accel_r < accel_r:
+            self.last_kicker_side = side
+            self.last_kick_accel_r = accel_r
+        for player, x, y in self.offside_candidates:
+            if player == i:
+                self.offside_pos = (x, y)
+                self._call_offside()
+                return
+        self.offside_candidates.clear()
+        if self.playmode in ("goal_kick_l", "goal_kick_r", "kick_in_l", "kick_in_r", "corner_kick_l",
+                             "corner_kick_r"):
+            return
+        phys = self.phys
+        defenders = phys.enabled & ((phys.side < 0) if side == LEFT else (phys.side > 0))
+        first = second = 0.0
+        for x in (phys.pos[defenders, 0] * side).tolist():  # mirrored for the right team
+            if x > second:
+                second = x
+                if second > first:
+                    first, second = second, first
+        line = max(second, float(phys.ball_pos[0]) * side)
+        attackers = phys.enabled & ((phys.side > 0) if side == LEFT else (phys.side < 0))
+        for k in np.flatnonzero(attackers):
+            if k != i and phys.pos[k, 0] * side > line:
+                self.offside_candidates.append((int(k), line * side, float(phys.pos[k, 1])))
+
+    def _call_offside(self) -> None:
+        if self.last_kicker_side == NEUTRAL:
+            return
+        m = float(self.sp.ckick_margin)
+        x, y = self.offside_pos
+        half_l, half_w = PITCH_LENGTH / 2.0, PITCH_WIDTH / 2.0
+        in_goal_area = abs(y) <= GOAL_AREA_WIDTH / 2.0 and abs(x) >= half_l - GOAL_AREA_LENGTH
+        if x > half_l or (in_goal_area and x > 0):
+            x, y = half_l - GOAL_AREA_LENGTH, (1 if y > 0 else -1) * GOAL_AREA_WIDTH / 2.0
+        elif x < -half_l or (in_goal_area and x < 0):
+            x, y = -half_l + GOAL_AREA_LENGTH, (1 if y > 0 else -1) * GOAL_AREA_WIDTH / 2.0
+        elif abs(x) > half_l - m or abs(y) > half_w - m:
+            lx, ly = half_l - m, half_w - m
+            if min(abs(x + lx), abs(x - lx)) < min(abs(y + ly), abs(y - ly)):
+                x, y = (-lx if abs(x + lx) < abs(x - lx) else lx), min(max(y, -ly), ly)
+            else:
+                x, y = min(max(x, -lx), lx), (-ly if abs(y + ly) < abs(y - ly) else ly)
+        if self.last_kicker_side == LEFT:
+            self.place_ball("offside_l", RIGHT, x, y)
+        else:
+            self.place_ball("offside_r", LEFT, x, y)
+        self.phys.ball_catcher = -1
+        self.offside_candidates.clear()
+        self.place_players_in_field()
+        self.after_offside_time = 0
+
+    def _check_players_after_offside(self, side: int) -> None:
+        """`OffsideRef::checkPlayerAfterOffside`: the offside team 2.5 m from the ball, behind the line."""
+        phys = self.phys
+        ox, oy = self.offside_pos
+        margin = float(self.sp.offside_kick_margin)
+        for k in np.flatnonzero(phys.enabled & ((phys.side > 0) if side == LEFT else (phys.side < 0))):
+            x, y = phys.pos[k]
+            d = math.hypot(x - ox, y - oy)
+            if d < 2.5:
+                if d == 0.0:
+                    x, y, d = ox + EPS, oy + EPS, math.hypot(EPS, EPS)
+                x, y = ox + (x - ox) / d * 2.5, oy + (y - oy) / d * 2.5
+                phys.place_player(k, x, y)
+            if side == LEFT:
+                lo, hi = -PITCH_LENGTH / 2.0, ox
+            else:
+                lo, hi = ox, PITCH_LENGTH / 2.0
+            if not (lo <= x <= hi and -PITCH_WIDTH / 2.0 <= y <= PITCH_WIDTH / 2.0):
+                ex = lo if abs(x - lo) < abs(x - hi) else hi
+                ey = min(max(y, -PITCH_WIDTH / 2.0), PITCH_WIDTH / 2.0)
+                phys.place_player(k, ex - margin if side == LEFT else ex + margin, ey)
 
     # ------------------------------------------------------------------ player placement
 
@@ -497,6 +620,10 @@ class Referee:
 
     # ------------------------------------------------------------------ TouchRef
 
+    def _offside_mode_change(self, pm: str) -> None:
+        if pm != PLAY_ON:
+            self.offside_candidates.clear()
+
     def _touch_mode_change(self, pm: str) -> None:
         if pm != PLAY_ON:
             self.last_touched = -1
@@ -653,14 +780,24 @@ class Referee:
     # ------------------------------------------------------------------ PhysicsListener
 
     def kick_taken(self, player: int) -> None:
+        self._set_offside_mark(player, self.phys.last_kick_accel)
         self._free_kick_kick_taken(player)
         self._touch(player)
         self._catch_kick_taken(player)
 
     def failed_kick(self, player: int) -> None:
-        return None
+        """`OffsideRef::checkIntentionalAction`: an offside player trying to play the ball."""
+        if not self.sp.use_offside:
+            return
+        for k, x, y in self.offside_candidates:
+            d = self.phys.pos[k] - self.phys.ball_pos
+            if k == player and float(d @ d) < float(self.sp.offside_active_area_size) ** 2:
+                self.offside_pos = (x, y)
+                self._call_offside()
+                return
 
     def ball_touched(self, player: int) -> None:
+        self._set_offside_mark(player, 0.0)
         self._free_kick_ball_touched(player)
         self._touch(player)
         self.team_touched[self._side(player)] = True
