@@ -118,3 +118,24 @@ def test_team_errors_are_one_line() -> None:
         Match(IdleTeam("X"), IdleTeam("X"))
     with pytest.raises(SoccerdecideError, match="not valid for the server"):
         Match(IdleTeam("bad name"), IdleTeam("Y"))
+
+
+class TypedTeam(IdleTeam):
+    def __init__(self, name: str, ids: list[int]) -> None:
+        super().__init__(name)
+        self.ids = ids
+
+    def choose_types(self, types) -> list[int]:
+        return self.ids
+
+
+def test_heterogeneous_types_are_applied_and_checked() -> None:
+    m = Match(TypedTeam("T", [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10]), IdleTeam("I"), seed=3)
+    assert list(m.phys.type_id[:11]) == list(range(11)) and not m.phys.type_id[11:].any()
+    t5 = m.player_types[5]
+    assert m.phys.kickable_area[5] == pytest.approx(t5.player_size + 0.085 + t5.kickable_margin)
+    assert m.phys.effort[5] == t5.effort_max
+    with pytest.raises(SoccerdecideError, match=r"uses player type 3 2 times; the server allows pt_max = 1"):
+        Match(TypedTeam("T", [0, 3, 3] + [0] * 8), IdleTeam("I"))
+    with pytest.raises(SoccerdecideError, match=r"need 11 ids in 0..17"):
+        Match(TypedTeam("T", [0] * 10), IdleTeam("I"))

@@ -1,7 +1,9 @@
 """The agent interface of the embedded simulator: what a player sees, and how it acts.
 
 A team is an object with a `name` and `create_agents(side) -> list[Agent]` (11 agents, index 0 is
-the goalie, unum = index + 1). Every cycle each agent's `act(world, commands)` is called once:
+the goalie, unum = index + 1), and optionally `choose_types(types) -> 11 type ids` to field
+heterogeneous player types (default: all type 0; a non-default type at most `pt_max` times).
+Every cycle each agent's `act(world, commands)` is called once:
 
 * `world` (`WorldModel`) is the full state, like the server's `fullstate` option, **in the team's own
   frame**: the team always attacks toward +x and defends the goal at x = -52.5, whichever side it

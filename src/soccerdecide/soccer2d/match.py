@@ -85,6 +85,7 @@ class Match:
         for side, agents in zip("lr", self.agents, strict=True):
             if len(agents) != 11:
                 raise SoccerdecideError(f"team {self.names[side == 'r']!r} made {len(agents)} agents, need 11")
+        self._choose_types(left, right)
         self.stats = CommandStats()
         self.executor = CommandExecutor(self.phys, self.stats)
         self.agent_errors = 0
@@ -103,6 +104,30 @@ class Match:
                     self.rcl.player(0, 0, name, k + 1, f"(init {name} (version 19){goalie})")
 
     # ------------------------------------------------------------------
+
+    def _choose_types(self, left: Team, right: Team) -> None:
+        """Heterogeneous types: a team may define `choose_types(types) -> 11 type ids` (default all 0).
+
+        As in the server, a non-default type may be used at most `pt_max` times per team.
+        """
+        ids = np.zeros(22, dtype=np.int64)
+        for s, team in enumerate((left, right)):
+            chooser = getattr(team, "choose_types", None)
+            if chooser is None:
+                continue
+            chosen = [int(t) for t in chooser(list(self.player_types))]
+            n_types = len(self.player_types)
+            if len(chosen) != 11 or not all(0 <= t < n_types for t in chosen):
+                raise SoccerdecideError(f"team {team.name!r} chose player types {chosen}; need 11 ids in "
+                                        f"0..{n_types - 1}")
+            for t in set(chosen) - {0}:
+                if chosen.count(t) > int(self.pp.pt_max):
+                    raise SoccerdecideError(f"team {team.name!r} uses player type {t} {chosen.count(t)} times; "
+                                            f"the server allows pt_max = {self.pp.pt_max}")
+            ids[11 * s:11 * s + 11] = chosen
+        if ids.any():
+            self.phys.set_types(ids)
+            self.phys.effort[:] = self.phys.effort_max
 
     def _referee_says(self, message: str) -> None:
         self.referee_log.append((self.ref.time, self.ref.stoppage, message))
