@@ -15,39 +15,41 @@ RUNS = 3
 TARGET_S = 44.0
 
 
-def one_game(seed: int, folder: Path | None) -> tuple[float, int, int, tuple[int, int]]:
+def one_game(seed: int, folder: Path | None) -> tuple[float, float, int, int, tuple[int, int]]:
     from soccerdecide.soccer2d.match import Match
     from soccerdecide.soccer2d.teams import make_teams
 
     left, right = make_teams("simple", "simple")
     rcg = folder / f"g{seed}.rcg" if folder else None
     rcl = folder / f"g{seed}.rcl" if folder else None
-    started = time.perf_counter()
+    started, cpu_started = time.perf_counter(), time.process_time()
     match = Match(left, right, seed=seed, rcg=rcg, rcl=rcl)
     result = match.run()
-    wall = time.perf_counter() - started
-    return wall, result.steps, result.time, result.score
+    wall, cpu = time.perf_counter() - started, time.process_time() - cpu_started
+    return wall, cpu, result.steps, result.time, result.score
 
 
 def main() -> str:
     rows = []
-    medians = {}
+    medians, cpu_medians = {}, {}
     with tempfile.TemporaryDirectory() as tmp:
         for label, folder in (("no logs", None), ("with .rcg + .rcl", Path(tmp))):
-            walls, steps, scores = [], [], []
+            walls, cpus, steps, scores = [], [], [], []
             for seed in range(RUNS):
-                wall, n_steps, t, score = one_game(seed, folder)
+                wall, cpu, n_steps, t, score = one_game(seed, folder)
                 assert t == 6000
                 walls.append(wall)
+                cpus.append(cpu)
                 steps.append(n_steps)
                 scores.append(f"{score[0]}-{score[1]}")
             med = statistics.median(walls)
             medians[label] = med
+            cpu_medians[label] = statistics.median(cpus)
             rate = statistics.median(s / w for s, w in zip(steps, walls, strict=True))
-            rows.append(f"| {label} | {med:.1f} | {min(walls):.1f} | {max(walls):.1f} | {rate:.0f} | "
-                        f"{', '.join(scores)} |")
+            rows.append(f"| {label} | {med:.1f} | {min(walls):.1f} | {max(walls):.1f} | "
+                        f"{cpu_medians[label]:.1f} | {rate:.0f} | {', '.join(scores)} |")
     worst = max(medians.values())
-    ratio = medians["with .rcg + .rcl"] / medians["no logs"]
+    ratio = cpu_medians["with .rcg + .rcl"] / cpu_medians["no logs"]
     return "\n".join([
         "## soccer2d: full game in the embedded simulator",
         "",
@@ -55,11 +57,13 @@ def main() -> str:
         "wall time includes the 22 agents' decisions. Measured while other engineers were using the "
         "machine (2 cores), so the times are noisy: medians.",
         "",
-        "| logging | median s / game | min s | max s | cycles/s (median) | scores |",
-        "|---|---:|---:|---:|---:|---|",
+        "| logging | median wall s / game | min s | max s | median CPU s | steps/s (median) | scores |",
+        "|---|---:|---:|---:|---:|---:|---|",
         *rows,
         "",
-        f"Logging costs x{ratio:.2f}. Target: <= {TARGET_S:.0f} s per game (the real rcssserver with two "
+        f"Writing the logs costs x{ratio:.2f} in CPU time (CPU time is less disturbed by the other "
+        "processes than wall time; a step is one server cycle, including the before-kick-off and "
+        f"stopped-clock cycles). Target: <= {TARGET_S:.0f} s per game (the real rcssserver with two "
         f"HELIOS-base teams, ~44 s here): **{'met' if worst <= TARGET_S else 'NOT met'}** "
         f"({worst:.1f} s, {TARGET_S / worst:.1f}x faster than the real server's game).",
     ])
