@@ -4,13 +4,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import pytest
-
 from soccerdecide.cli import main
 from soccerdecide.soccer2d.logs.rcg import read_rcg
 from soccerdecide.soccer2d.render import render_gif, render_png
 
-ULG6 = Path("/work/shared/rcss2d/helios_vs_helios_ulg6_first500.rcg.gz")
+from ..shared_paths import SHARED
+
+ULG6 = SHARED / "rcss2d" / "helios_vs_helios_ulg6_first500.rcg.gz"
 
 
 def test_match_command_writes_logs_and_prints_the_score(tmp_path: Path, capsys) -> None:
@@ -46,7 +46,6 @@ def test_render_png_and_gif(tmp_path: Path, capsys) -> None:
     assert "no show for cycle 999 in the log (cycles 1..30)" in capsys.readouterr().err
 
 
-@pytest.mark.skipif(not ULG6.exists(), reason="real log not available")
 def test_render_the_real_servers_log(tmp_path: Path) -> None:
     out = render_png(ULG6, 157, tmp_path / "real.png")
     assert out.stat().st_size > 10_000

@@ -15,11 +15,12 @@ from soccerdecide.soccer2d.match import Match
 from soccerdecide.soccer2d.params import ServerParams
 from soccerdecide.soccer2d.teams import make_teams
 
-REAL = Path("/work/shared/rcss2d")
+from ..shared_paths import SHARED
+
+REAL = SHARED / "rcss2d"
 ULG6 = REAL / "helios_vs_helios_ulg6_first500.rcg.gz"
 ULG5 = REAL / "helios_vs_helios_ulg5_first100.rcg.gz"
 RCL = REAL / "helios_vs_helios_ulg6_first500.rcl.gz"
-needs_real = pytest.mark.skipif(not ULG6.exists(), reason="real logs not available")
 
 
 def structure(line: str) -> str:
@@ -38,7 +39,6 @@ def short_game(tmp_path_factory) -> tuple[Path, Path]:
     return rcg, rcl
 
 
-@needs_real
 @pytest.mark.parametrize(("path", "version"), [(ULG6, 6), (ULG5, 5)])
 def test_real_show_lines_round_trip_byte_for_byte(path: Path, version: int) -> None:
     n = 0
@@ -50,7 +50,6 @@ def test_real_show_lines_round_trip_byte_for_byte(path: Path, version: int) -> N
     assert n >= 100
 
 
-@needs_real
 def test_real_log_read() -> None:
     log = read_rcg(ULG6)
     assert log.version == 6 and len(log.player_types) == 18
@@ -68,16 +67,15 @@ def test_our_log_has_the_real_layout(short_game) -> None:
     assert ours[1].startswith("(server_param ") and ours[2].startswith("(player_param ")
     assert all(x.startswith("(player_type (id ") for x in ours[3:21])
     assert re.fullmatch(r"\(playmode 1 \w+\)", ours[21]) and ours[22] == "(team 1 simple_A simple_B 0 0)"
-    if ULG6.exists():
-        with gzip.open(ULG6, "rt") as fh:
-            real = fh.read().splitlines()
-        key = re.compile(r"\((\w+) ")
-        for k in (1, 2, 3):
-            assert key.findall(ours[k]) == key.findall(real[k])  # same parameters, same order
-        real_show = structure(next(x for x in real if x.startswith("(show ")))
-        real_show = real_show.replace(" (f l N)", "").replace(" (f r N)", "")
-        our_show = structure(next(x for x in ours if x.startswith("(show ")))
-        assert our_show == real_show
+    with gzip.open(ULG6, "rt") as fh:
+        real = fh.read().splitlines()
+    key = re.compile(r"\((\w+) ")
+    for k in (1, 2, 3):
+        assert key.findall(ours[k]) == key.findall(real[k])  # same parameters, same order
+    real_show = structure(next(x for x in real if x.startswith("(show ")))
+    real_show = real_show.replace(" (f l N)", "").replace(" (f r N)", "")
+    our_show = structure(next(x for x in ours if x.startswith("(show ")))
+    assert our_show == real_show
 
 
 def test_our_log_reads_back(short_game) -> None:
@@ -107,7 +105,6 @@ def test_log_version_5(tmp_path: Path) -> None:
     assert p.focus_point is None and len(p.counts) == 11 and p.capacity is not None
 
 
-@needs_real
 def test_real_rcl_read() -> None:
     entries = read_rcl(RCL)
     kicks = [e for e in entries if e.kind == "player" and "(kick " in e.text]

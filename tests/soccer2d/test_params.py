@@ -14,7 +14,9 @@ from soccerdecide.soccer2d.params import (
     generate_player_types,
 )
 
-CONF = Path("/work/shared/rcss2d/server_default_conf")
+from ..shared_paths import SHARED
+
+CONF = SHARED / "rcss2d" / "server_default_conf"
 
 
 def test_defaults_are_version_19() -> None:
@@ -25,7 +27,6 @@ def test_defaults_are_version_19() -> None:
     assert t.kickable_area == pytest.approx(1.085) and t.player_speed_max == 1.05
 
 
-@pytest.mark.skipif(not CONF.exists(), reason="server conf not available")
 def test_real_conf_files_load_to_the_defaults() -> None:
     assert ServerParams.from_file(CONF / "server.conf").items() == ServerParams().items()
     assert PlayerParams.from_file(CONF / "player.conf").items() == PlayerParams().items()

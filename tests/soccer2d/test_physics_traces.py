@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import re
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,8 +11,9 @@ import pytest
 from soccerdecide.soccer2d.params import ServerParams, default_player_type
 from soccerdecide.soccer2d.physics import Physics
 
-TRACES = Path("/work/shared/rcss2d/physics")
-pytestmark = pytest.mark.skipif(not TRACES.is_dir(), reason="real-server traces not available")
+from ..shared_paths import SHARED
+
+TRACES = SHARED / "rcss2d" / "physics"
 
 
 def g6(value: float) -> str:
