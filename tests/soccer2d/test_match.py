@@ -92,14 +92,16 @@ def test_view_cone_hides_players_behind() -> None:
             seen["vis"] = world.visible
             seen["me"] = world.me
             seen["ball"] = world.ball
+            seen["hidden"] = [world.player(j) for j in range(22)]
 
     m = Match(ScriptTeam("EYE", look), IdleTeam("IDLE"), seed=1, view_cone=True, kick_off_wait=1)
     m.run(3)
     vis = seen["vis"]
     assert vis[0] and not vis.all()  # the goalie at -x looking +x does not see everyone
     hidden = int(next(k for k in range(22) if not vis[k]))
-    p = m.team_view("l").pos[hidden]
-    assert not math.isnan(p[0])
+    assert not math.isnan(m.team_view("l").pos[hidden, 0])  # it exists, the goalie just cannot see it
+    assert math.isnan(seen["hidden"][hidden].x) and math.isnan(seen["hidden"][hidden].body)
+    assert not math.isnan(seen["me"].x)
 
 
 def test_right_team_sees_a_mirrored_world() -> None:

@@ -23,7 +23,9 @@ server processes messages in arrival order); their effect is visible in the next
 
 With the optional view-cone filter (`Match(view_cone=True)`), players and the ball outside the
 agent's view cone (body + neck direction, view width) and beyond `visible_distance` are given as
-NaN positions in `world`, and `world.visible` marks which of the 22 players are seen.
+NaN in `world.player(k)` / `world.ball` / `teammates` / `opponents`, and `world.visible` marks
+which of the 22 players are seen. (`world.view` always holds the full state: a filtered agent should
+not read it.)
 """
 
 from __future__ import annotations
@@ -183,11 +185,14 @@ class WorldModel:
     def player(self, k: int) -> PlayerState:
         """Player k of 22 (0..10 ours, 11..21 theirs); NaN position when out of the view cone."""
         v = self.view
-        seen = self._visible is None or self._visible[k]
-        x, y = (float(v.pos[k, 0]), float(v.pos[k, 1])) if seen else (math.nan, math.nan)
-        vx, vy = (float(v.vel[k, 0]), float(v.vel[k, 1])) if seen else (math.nan, math.nan)
+        if self._visible is not None and not self._visible[k]:
+            nan = math.nan
+            return PlayerState(unum=k % 11 + 1, teammate=k < 11, goalie=bool(v.goalie[k]),
+                               type_id=int(v.type_id[k]), x=nan, y=nan, vx=nan, vy=nan, body=nan, neck=nan,
+                               stamina=nan, effort=nan, recovery=nan, capacity=nan)
         return PlayerState(unum=k % 11 + 1, teammate=k < 11, goalie=bool(v.goalie[k]), type_id=int(v.type_id[k]),
-                           x=x, y=y, vx=vx, vy=vy, body=float(v.body[k]), neck=float(v.neck[k]),
+                           x=float(v.pos[k, 0]), y=float(v.pos[k, 1]), vx=float(v.vel[k, 0]),
+                           vy=float(v.vel[k, 1]), body=float(v.body[k]), neck=float(v.neck[k]),
                            stamina=float(v.stamina[k]), effort=float(v.effort[k]),
                            recovery=float(v.recovery[k]), capacity=float(v.capacity[k]))
 
