@@ -122,3 +122,15 @@ def test_behind_point_and_straight():
     assert straight_deg((0.0, 0.0, 0.0), (1.0, 0.0), goal) == pytest.approx(0.0)
     assert straight_deg((0.0, 0.0, 0.0), (0.0, 1.0), goal) == pytest.approx(90.0)
     assert straight_deg((0.0, 0.0, 0.0), (-1.0, 0.0), goal) == pytest.approx(180.0)
+
+
+def test_features_use_the_world_model_not_ground_truth():
+    from soccerdecide.humanoid.features import features_from_state
+    from soccerdecide.humanoid.world import State
+
+    truth, belief = Pose(0.0, 0.0, 0.0), Pose(1.0, -1.0, math.pi / 2)
+    st = State(cycle=5, time_s=0.1, robot=truth, ball=(3.0, 0.0), fallen=False, falls=0, skill=None,
+               believed=belief, seen_ball=(1.0, 2.0), ball_seen=False, ball_seen_cycle=2)
+    f = features_from_state(st, SIMSPARK_2012)
+    assert f == features_from_pose(belief, (1.0, 2.0), SIMSPARK_2012.opp_goal)
+    assert f[0] == pytest.approx(3.0) and f[1] == pytest.approx(0.0) and f[4:6] == (1.0, -1.0)
