@@ -134,3 +134,11 @@ def test_features_use_the_world_model_not_ground_truth():
     f = features_from_state(st, SIMSPARK_2012)
     assert f == features_from_pose(belief, (1.0, 2.0), SIMSPARK_2012.opp_goal)
     assert f[0] == pytest.approx(3.0) and f[1] == pytest.approx(0.0) and f[4:6] == (1.0, -1.0)
+
+
+def test_wrap_at_the_rounding_edge():
+    from soccerdecide.humanoid.kinematic import _wrap
+
+    assert wrap_deg(180.0 + 2e-14) == 180.0
+    assert features_from_pose(Pose(1.0, 0.0, -3.7869622384042354e-16), (0.0, 0.0), (15.0, 0.0))[1] == 180.0
+    assert _wrap(math.pi + 1e-16) == math.pi and -math.pi < _wrap(-math.pi) <= math.pi

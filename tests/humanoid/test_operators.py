@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 
+import numpy as np
 import pytest
 
 from soccerdecide.errors import SoccerdecideError
@@ -132,3 +133,32 @@ def test_operator_is_deterministic():
     a = run_episode(world, make_controller("footballer"), 42, keep_trace=True)
     b = run_episode(world, make_controller("footballer"), 42, keep_trace=True)
     assert [s for _, s in a.trace] == [s for _, s in b.trace] and a.final == b.final
+
+
+def test_feature_controller_drives_from_the_world_model():
+    from soccerdecide.humanoid.operators import FeatureController
+
+    seen = []
+
+    def decide(x):
+        seen.append(x.copy())
+        # A two-rule "model": turn towards the ball when it is off the heading, else walk.
+        if abs(x[1]) > 15.0:
+            return 1 if x[1] > 0 else 2
+        return 0
+
+    world = KinematicWorld("t1")
+    ctrl = FeatureController(decide, name="rules", label="two rules")
+    res = run_episode(world, ctrl, 3, ball=(4.0, 2.0), robot=(0.0, 0.0, math.pi), timeout_s=30, keep_trace=True)
+    assert seen[0].shape == (8,) and seen[0].dtype == np.float64
+    start_d = math.dist(res.start.robot[:2], res.start.ball)
+    assert math.dist(res.final.robot[:2], res.final.ball) < start_d - 1.0  # it gets closer
+    assert {sk for _, sk in res.trace} == {Skill.FORWARD_WALK, Skill.TURN_RIGHT}  # ball starts on its right
+    # The controller only ever saw the world model: the first observation is the start's features.
+    from soccerdecide.humanoid.features import features_from_state
+
+    assert tuple(seen[0]) == features_from_state(res.start, world.field)
+    bad = FeatureController(lambda x: 9)
+    bad.reset(0, world.field)
+    with pytest.raises(SoccerdecideError, match="^unknown skill 9 "):
+        bad.act(res.start)

@@ -7,7 +7,8 @@ one by `soccerdecide.data.recorder.RowRecorder`, so an interrupted run keeps wha
 Episode `i` of a run with master seed `s` uses the seed `episode_seed(s, i)` for its placement, world
 and operator, and depends on nothing else: with `jobs > 1`, episodes are computed by worker processes
 in a window ahead of the writer and written in episode order, so the output is identical for any
-number of jobs.
+number of jobs. Workers are started by forkserver (or spawn): forking a parent that runs threads
+(a progress bar, pytest-xdist, pyarrow's pools) can deadlock or kill the children.
 """
 
 from __future__ import annotations
@@ -19,6 +20,8 @@ import random
 import signal
 from collections import deque
 from collections.abc import Callable
+from concurrent.futures import Future, ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -110,6 +113,15 @@ def _init_worker(cfg: CollectConfig) -> None:
     _WORKER = _Runner(cfg)
 
 
+def _worker_context() -> mp.context.BaseContext:
+    """Workers start from a clean process (forkserver, else spawn), never by forking a threaded parent."""
+    if "forkserver" in mp.get_all_start_methods():
+        ctx = mp.get_context("forkserver")
+        ctx.set_forkserver_preload(["soccerdecide.humanoid.collect"])  # workers start with it imported
+        return ctx
+    return mp.get_context("spawn")
+
+
 def _worker_episode(index: int) -> EpisodeRows:
     assert _WORKER is not None
     return _WORKER.episode(index)
@@ -164,19 +176,23 @@ class Collection:
         label = self.label
         written = episodes = successes = falls = 0
         interrupted = False
-        pool = None
+        pool: ProcessPoolExecutor | None = None
         try:
             if cfg.jobs > 1:
-                ctx = mp.get_context("fork") if "fork" in mp.get_all_start_methods() else mp.get_context()
-                pool = ctx.Pool(cfg.jobs, initializer=_init_worker, initargs=(cfg,))
+                pool = ProcessPoolExecutor(max_workers=cfg.jobs, mp_context=_worker_context(),
+                                           initializer=_init_worker, initargs=(cfg,))
                 window = 4 * cfg.jobs
-                pending: deque = deque(pool.apply_async(_worker_episode, (i,)) for i in range(window))
+                pending: deque[Future[EpisodeRows]] = deque(pool.submit(_worker_episode, i) for i in range(window))
                 next_index = window
 
                 def next_episode() -> EpisodeRows:
                     nonlocal next_index
-                    result = pending.popleft().get()
-                    pending.append(pool.apply_async(_worker_episode, (next_index,)))
+                    try:
+                        result = pending.popleft().result()
+                    except BrokenProcessPool:
+                        raise SoccerdecideError("a collection worker process died (out of memory or killed?); "
+                                                "the rows logged so far are kept") from None
+                    pending.append(pool.submit(_worker_episode, next_index))
                     next_index += 1
                     return result
             else:
@@ -202,13 +218,16 @@ class Collection:
             interrupted = True
         finally:
             if pool is not None:
-                pool.terminate()
-                pool.join()
+                pool.shutdown(wait=True, cancel_futures=True)  # running episodes finish, queued ones are dropped
             written = recorder.close().n_rows  # what the file holds, even if Ctrl-C hit mid-row
         return CollectSummary(written, episodes, successes, falls, interrupted, self.output)
 
 
 def collect(cfg: CollectConfig, output: str | Path,
             progress: Callable[[int, int], None] | None = None) -> CollectSummary:
-    """Collect `cfg.rows` rows into `output` (see `Collection.run`)."""
+    """Collect `cfg.rows` rows into `output` (see `Collection.run`).
+
+    With `jobs > 1` the workers re-import the main module: call this from a script only under
+    `if __name__ == "__main__":` (the usual multiprocessing rule; the CLI does).
+    """
     return Collection(cfg, output).run(progress)

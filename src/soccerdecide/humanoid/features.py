@@ -44,8 +44,9 @@ _DEG = 180.0 / math.pi
 
 
 def wrap_deg(angle: float) -> float:
-    """An angle in degrees mapped into (-180, 180]."""
-    return 180.0 - ((180.0 - angle) % 360.0)
+    """An angle in degrees mapped into (-180, 180] (also at the rounding edge just above 180)."""
+    w = 180.0 - ((180.0 - angle) % 360.0)
+    return 180.0 if w <= -180.0 else w
 
 
 def features_from_pose(pose: Pose, ball: tuple[float, float], goal: tuple[float, float]) -> tuple[float, ...]:

@@ -43,7 +43,8 @@ _DEG = math.pi / 180.0
 
 def _wrap(a: float) -> float:
     """Radians into (-pi, pi]."""
-    return math.pi - ((math.pi - a) % _TWO_PI)
+    w = math.pi - ((math.pi - a) % _TWO_PI)
+    return math.pi if w <= -math.pi else w
 
 
 def _ramp(v: float, target: float, up: float, down: float) -> float:

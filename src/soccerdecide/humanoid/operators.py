@@ -1,7 +1,8 @@
 """Who chooses the skill: scripted operators (simulated humans) and the naive baseline controller.
 
 A controller has `name`, `label`, `reset(seed, field)` and `act(state) -> Skill` (called once per
-20 ms cycle). Scripted operators stand in for the people who drove the robot in seed A's Trainer; like
+20 ms cycle). `FeatureController` turns any `decide(features) -> skill code` (e.g. a decision engine)
+into a controller that sees only the robot's world model. Scripted operators stand in for the people who drove the robot in seed A's Trainer; like
 them they watch the scene (ground truth), not the robot's world model, while the dataset records the
 robot's world model. They are labelled "(simulated)" everywhere.
 
@@ -20,13 +21,17 @@ from __future__ import annotations
 
 import math
 import random
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol
 
+import numpy as np
+
 from soccerdecide.errors import SoccerdecideError
+from soccerdecide.humanoid.features import N_FEATURES, features_from_state, wrap_deg
 from soccerdecide.humanoid.field import Field
 from soccerdecide.humanoid.referee import BehindBallGoal
-from soccerdecide.humanoid.skills import SKILLS, Skill
+from soccerdecide.humanoid.skills import SKILLS, Skill, parse_skill
 from soccerdecide.humanoid.world import CYCLE_S, State
 
 _DEG = 180.0 / math.pi
@@ -71,8 +76,7 @@ OPERATOR_PROFILES: dict[str, OperatorProfile] = {
 OPERATOR_NAMES: tuple[str, ...] = (*OPERATOR_PROFILES, "naive")
 
 
-def _wrap_deg(a: float) -> float:
-    return 180.0 - ((180.0 - a) % 360.0)
+_wrap_deg = wrap_deg
 
 
 def _waypoint(x: float, y: float, ball: tuple[float, float], target: tuple[float, float],
@@ -222,6 +226,30 @@ class NaiveController:
         else:
             self._current = Skill.TURN_LEFT if gerr > 0.0 else Skill.TURN_RIGHT
         return self._current
+
+
+class FeatureController:
+    """A decision engine as a controller: `decide(features) -> skill code` consulted every cycle.
+
+    `features` is a float64 array of the 8 features (seed A's Figure 3 order) from the robot's world
+    model, exactly what a collected dataset holds; `decide` may be a `DecisionEngine.decide` or any
+    callable (the humanoid package does not import the engine).
+    """
+
+    def __init__(self, decide: Callable[[np.ndarray], int], name: str = "engine", label: str = "decision engine") -> None:
+        self.decide = decide
+        self.name = name
+        self.label = label
+        self._field: Field | None = None
+
+    def reset(self, seed: int, field: Field) -> None:
+        self._field = field
+
+    def act(self, state: State) -> Skill:
+        if self._field is None:
+            raise RuntimeError("reset() the controller before act()")
+        x = np.fromiter(features_from_state(state, self._field), dtype=np.float64, count=N_FEATURES)
+        return parse_skill(self.decide(x))
 
 
 def get_operator_profile(name: str) -> OperatorProfile:

@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from soccerdecide.humanoid.features import wrap_deg
 from soccerdecide.humanoid.field import Field
 from soccerdecide.humanoid.world import Pose, State
 
@@ -36,7 +37,7 @@ def straight_deg(pose: Pose | tuple[float, float, float], ball: tuple[float, flo
 def heading_error_deg(pose: Pose | tuple[float, float, float], point: tuple[float, float]) -> float:
     """Signed angle (deg, (-180, 180]) from the heading to the direction of `point`."""
     a = math.atan2(point[1] - pose[1], point[0] - pose[0]) - pose[2]
-    return 180.0 - ((180.0 - a * _DEG) % 360.0)
+    return wrap_deg(a * _DEG)
 
 
 @dataclass(frozen=True)
