@@ -1,0 +1,258 @@
+"""`FuzzyRuleClassifier`: seed A's fuzzy rule-based classification system as a scikit-learn estimator.
+
+The steps, each in its own module (spec `frbcs.md`, seed A §II "Decision Model"):
+fuzzification (`partitions.py`) -> rule generation and prescreening (`rules.py`) -> rule-weight
+learning (`weights.py`) -> classification (`reasoning.py`); `export.py` prints, saves and plots.
+
+Rejected patterns (no rule fires, or two classes tie) are explicit: `predict_with_reject` returns
+-1 for them. `predict` replaces them by the fallback `reject_fallback` ("majority": the most
+frequent training class; or any training label), `predict_proba` gives them the class prior (or
+the fallback label's one-hot), and `score` is scikit-learn's accuracy of `predict`.
+`score_strict` counts rejected patterns as errors (the convention of Ishibuchi's papers).
+
+There is no `decision_function`: per-class values are available from `class_values`, but for
+rejected rows their argmax is not the fallback that `predict` returns, which would break
+scikit-learn's contract (argmax of decision_function == predict).
+"""
+
+from __future__ import annotations
+
+import time
+from numbers import Integral, Real
+
+import numpy as np
+from sklearn.base import BaseEstimator, ClassifierMixin
+from sklearn.utils._param_validation import Interval, StrOptions
+from sklearn.utils.multiclass import check_classification_targets
+from sklearn.utils.validation import check_is_fitted, validate_data
+
+from soccerdecide.errors import DataError
+from soccerdecide.learn.fuzzy.partitions import MinMaxScaling
+from soccerdecide.learn.fuzzy.reasoning import REASONING, REJECT, CompiledRules
+from soccerdecide.learn.fuzzy.rules import CRITERIA, RULE_WEIGHTS, RuleBase, generate_candidates, select_rules
+from soccerdecide.learn.fuzzy.weights import WeightLearner
+
+_ACT_CHUNK = 32768
+
+
+class FuzzyRuleClassifier(ClassifierMixin, BaseEstimator):
+    """Fuzzy rule-based classifier with the 14 triangular sets + don't care (Ishibuchi style).
+
+    Parameters
+    ----------
+    max_length : int, default 2
+        Longest antecedent (number of non-don't-care conditions), 1..3; seed A uses 1 and 2.
+    rules_per_class : int, default 100
+        Q, the number of candidate rules kept per class before weight learning.
+    criterion : {"e", "support", "confidence", "product"}, default "e"
+        Rule evaluation criterion for the selection; "e" is seed A's e(R) (Formula 5).
+    rule_weight : {"CF_II", "CF_I", "CF_III", "CF_IV", "none"}, default "CF_II"
+        Heuristic rule weight (certainty factor); the starting point of weight learning.
+    reasoning : {"single_winner", "weighted_vote"}, default "single_winner"
+        Fuzzy reasoning method (seed A uses single winner).
+    weight_passes : int, default 3
+        Passes of critical-pattern weight learning (0 keeps the heuristic weights); rules whose
+        learned weight is 0 are removed.
+    min_support, min_confidence : float, default 0.0
+        Optional thresholds a candidate rule must reach.
+    reject_fallback : "majority" or a training label, default "majority"
+        What `predict` answers for a rejected pattern.
+
+    Attributes
+    ----------
+    classes_ : (M,) labels; n_features_in_ : int; scaling_ : MinMaxScaling (training min/max);
+    rules_ : RuleBase (sorted by class); compiled_ : CompiledRules (the fast decision path);
+    n_candidates_ : int, candidates generated; n_selected_ : int, rules kept before learning;
+    class_counts_ : (M,) training patterns per class; weight_history_ : list of PassReport;
+    fit_times_ : dict of seconds per step.
+    """
+
+    _parameter_constraints: dict = {
+        "max_length": [Interval(Integral, 1, 3, closed="both")],
+        "rules_per_class": [Interval(Integral, 1, None, closed="left")],
+        "criterion": [StrOptions(set(CRITERIA))],
+        "rule_weight": [StrOptions(set(RULE_WEIGHTS))],
+        "reasoning": [StrOptions(set(REASONING))],
+        "weight_passes": [Interval(Integral, 0, None, closed="left")],
+        "min_support": [Interval(Real, 0, 1, closed="both")],
+        "min_confidence": [Interval(Real, 0, 1, closed="both")],
+        "reject_fallback": "no_validation",
+    }
+
+    def __init__(self, max_length: int = 2, rules_per_class: int = 100, criterion: str = "e",
+                 rule_weight: str = "CF_II", reasoning: str = "single_winner", weight_passes: int = 3,
+                 min_support: float = 0.0, min_confidence: float = 0.0, reject_fallback="majority"):
+        self.max_length = max_length
+        self.rules_per_class = rules_per_class
+        self.criterion = criterion
+        self.rule_weight = rule_weight
+        self.reasoning = reasoning
+        self.weight_passes = weight_passes
+        self.min_support = min_support
+        self.min_confidence = min_confidence
+        self.reject_fallback = reject_fallback
+
+    # ---- validation ------------------------------------------------------------------------------
+    def _validate_X(self, X, *, reset: bool, y=None):
+        try:
+            if y is None:
+                return validate_data(self, X, reset=reset, dtype=np.float64)
+            return validate_data(self, X, y, reset=reset, dtype=np.float64)
+        except ValueError as exc:
+            raise DataError(str(exc).strip().splitlines()[0]) from None
+
+    def fit(self, X, y) -> FuzzyRuleClassifier:
+        """Learn the rule base from X (m, n) and labels y (m,)."""
+        self._validate_params()
+        t0 = time.perf_counter()
+        X, y = self._validate_X(X, reset=True, y=y)
+        try:
+            check_classification_targets(y)
+        except ValueError as exc:
+            raise DataError(str(exc).strip().splitlines()[0]) from None
+        self.classes_, codes = np.unique(y, return_inverse=True)
+        codes = codes.astype(np.int64)
+        n_classes = len(self.classes_)
+        if n_classes < 2:
+            raise DataError(f"y holds one class only ({self.classes_[0]!r}); a classifier needs at least 2 classes")
+        self.class_counts_ = np.bincount(codes, minlength=n_classes)
+        self.fallback_code_ = self._fallback_code()
+        times: dict[str, float] = {"validate": time.perf_counter() - t0}
+
+        t = time.perf_counter()
+        self.scaling_ = MinMaxScaling.fit(X)
+        Z = self.scaling_.transform(X)
+        times["normalise"] = time.perf_counter() - t
+
+        t = time.perf_counter()
+        cand = generate_candidates(Z, codes, n_classes, self.max_length, usable=~self.scaling_.constant)
+        del Z
+        self.n_candidates_ = int(cand.antecedents.shape[0])
+        times["generate"] = time.perf_counter() - t
+
+        t = time.perf_counter()
+        base = select_rules(cand, rules_per_class=self.rules_per_class, rule_weight=self.rule_weight,
+                            criterion=self.criterion, min_support=self.min_support,
+                            min_confidence=self.min_confidence)
+        del cand
+        self.n_selected_ = len(base)
+        times["select"] = time.perf_counter() - t
+
+        self.weight_history_ = []
+        if self.weight_passes > 0 and len(base):
+            t = time.perf_counter()
+            compiled = CompiledRules.build(base, self.scaling_, n_classes, self.reasoning)
+            base = _reorder(base, compiled.order)
+            act = np.empty((len(base), X.shape[0]), dtype=np.float32)
+            for a in range(0, X.shape[0], _ACT_CHUNK):
+                b = min(X.shape[0], a + _ACT_CHUNK)
+                act[:, a:b] = compiled.activations(X[a:b]).T
+            times["activations"] = time.perf_counter() - t
+            t = time.perf_counter()
+            learner = WeightLearner(act, compiled.classes, codes, n_classes, base.weights, self.reasoning)
+            weights = learner.run(self.weight_passes)
+            del act
+            self.weight_history_ = learner.history
+            base.weights = weights
+            base = base.subset(weights > 0)
+            times["learn_weights"] = time.perf_counter() - t
+        t = time.perf_counter()
+        self._set_rules(base)
+        times["compile"] = time.perf_counter() - t
+        self.fit_times_ = times
+        return self
+
+    def _fallback_code(self) -> int:
+        if isinstance(self.reject_fallback, str) and self.reject_fallback == "majority":
+            return int(np.argmax(self.class_counts_))
+        hits = np.flatnonzero(self.classes_ == self.reject_fallback)
+        if hits.size == 0:
+            raise DataError(f"reject_fallback {self.reject_fallback!r} is neither 'majority' nor a training "
+                            f"label ({', '.join(map(str, self.classes_))})")
+        return int(hits[0])
+
+    def _set_rules(self, rules: RuleBase) -> None:
+        """Install a rule base (sorted by class) and build its fast decision path."""
+        compiled = CompiledRules.build(rules, self.scaling_, len(self.classes_), self.reasoning)
+        self.rules_ = _reorder(rules, compiled.order)
+        self.compiled_ = CompiledRules.build(self.rules_, self.scaling_, len(self.classes_), self.reasoning)
+        labels = list(self.classes_)
+        self._code_to_label = labels + [labels[self.fallback_code_]]  # index -1 = fallback
+
+    # ---- prediction -------------------------------------------------------------------------------
+    def predict_with_reject(self, X) -> np.ndarray:
+        """Class codes (indices into classes_) per row; -1 where the pattern is rejected."""
+        check_is_fitted(self)
+        X = self._validate_X(X, reset=False)
+        return self.compiled_.decide(X)
+
+    def predict(self, X) -> np.ndarray:
+        """Labels; rejected patterns get the `reject_fallback` label."""
+        codes = self.predict_with_reject(X)
+        codes[codes == REJECT] = self.fallback_code_
+        return self.classes_[codes]
+
+    def class_values(self, X) -> np.ndarray:
+        """Per-class values (m, M): best firing strength (single winner) or sum of strengths (vote)."""
+        check_is_fitted(self)
+        X = self._validate_X(X, reset=False)
+        return self.compiled_.decide_values(X)[1]
+
+    def predict_proba(self, X) -> np.ndarray:
+        """Single winner: one-hot of the winning rule's class; weighted vote: normalised class sums.
+
+        Rejected rows get the training class prior ("majority") or the fallback label's one-hot.
+        """
+        check_is_fitted(self)
+        X = self._validate_X(X, reset=False)
+        codes, values = self.compiled_.decide_values(X)
+        M = len(self.classes_)
+        proba = np.zeros((X.shape[0], M))
+        ok = codes != REJECT
+        if self.reasoning == "single_winner":
+            proba[np.flatnonzero(ok), codes[ok]] = 1.0
+        else:
+            proba[ok] = values[ok] / values[ok].sum(axis=1, keepdims=True)
+        if isinstance(self.reject_fallback, str) and self.reject_fallback == "majority":
+            proba[~ok] = self.class_counts_ / self.class_counts_.sum()
+        else:
+            proba[~ok] = 0.0
+            proba[~ok, self.fallback_code_] = 1.0
+        return proba
+
+    def score_strict(self, X, y) -> float:
+        """Accuracy that counts rejected patterns as errors (Ishibuchi's convention)."""
+        codes = self.predict_with_reject(X)
+        y = np.asarray(y)
+        ok = codes != REJECT
+        pred = np.empty(len(codes), dtype=object)
+        pred[ok] = self.classes_[codes[ok]]
+        return float(np.mean(ok & (pred == y)))
+
+    def decide_one(self, x: np.ndarray):
+        """Decision-engine fast path: the label for ONE already validated raw row.
+
+        `x` must be a float64 numpy array of shape (n_features_in_,) without NaN/inf; nothing is
+        checked (that is what makes it fast). Rejected patterns give the fallback label.
+        """
+        return self._code_to_label[self.compiled_.decide_one(x)]
+
+    # ---- readable output ---------------------------------------------------------------------
+    @property
+    def n_rules_(self) -> int:
+        return len(self.rules_)
+
+    def describe(self, feature_names=None, class_names=None) -> str:
+        """The rule base in words, one rule per line (see `export.describe_rules`)."""
+        from soccerdecide.learn.fuzzy.export import describe_rules
+
+        return describe_rules(self, feature_names=feature_names, class_names=class_names)
+
+    def __sklearn_tags__(self):
+        tags = super().__sklearn_tags__()
+        tags.input_tags.allow_nan = False
+        return tags
+
+
+def _reorder(rules: RuleBase, order: np.ndarray) -> RuleBase:
+    return rules.subset(order)

@@ -1,0 +1,195 @@
+"""Fuzzy reasoning: single winner and weighted vote, with explicit reject semantics.
+
+Spec `frbcs.md` §5. For a pattern x and rule q with weight w_q, the firing strength is
+w_q * mu_q(x) (product of the memberships of its conditions).
+
+* Single winner (seed A's choice): the class of the rule with the largest firing strength.
+* Weighted vote: the class with the largest sum of firing strengths of its rules.
+
+A pattern is REJECTED (code -1) when no rule fires (the largest value is 0) or when two classes
+share the largest value (a tie between rules of the same class is harmless). What a classifier
+does with a rejected pattern (its fallback) is decided by `FuzzyRuleClassifier`, not here.
+
+`CompiledRules` turns a rule base into flat arrays once, so that the batch path (`decide`) and the
+single-row fast path (`decide_one`) are a handful of numpy calls. Both paths and the weight
+learning (`weights.py`) compute memberships in float32 and firing strengths in float64 with the
+same operations in the same order, so a training decision made during learning is bit-for-bit
+the decision `predict` makes afterwards (ties and rejects included).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from soccerdecide.learn.fuzzy.partitions import SET_HALFWIDTH, SET_PEAK, MinMaxScaling
+from soccerdecide.learn.fuzzy.rules import RuleBase
+
+REJECT = -1
+REASONING = ("single_winner", "weighted_vote")
+_CHUNK = 32768
+
+
+@dataclass
+class CompiledRules:
+    """A rule base as flat arrays; rules sorted (stably) by consequent class."""
+
+    feat: np.ndarray  # (U,) attribute of each used (attribute, set) condition
+    lo: np.ndarray  # (U,) float64 training minimum of that attribute
+    inv_span: np.ndarray  # (U,) float64 1/(max-min) (0 for constant attributes)
+    peak: np.ndarray  # (U,) float32 peak of the set
+    slope: np.ndarray  # (U,) float32 1/halfwidth = K-1
+    cond: np.ndarray  # (R, L) indices into the used memberships; U means "don't care" (1.0)
+    weights: np.ndarray  # (R,) float64
+    classes: np.ndarray  # (R,) int64 consequent class codes
+    order: np.ndarray  # (R,) position of each compiled rule in the original rule base
+    starts: np.ndarray  # (P,) first rule of each class that has rules
+    present: np.ndarray  # (P,) those classes
+    n_classes: int
+    reasoning: str
+
+    @classmethod
+    def build(cls, rules: RuleBase, scaling: MinMaxScaling, n_classes: int, reasoning: str) -> CompiledRules:
+        if reasoning not in REASONING:
+            raise ValueError(f"unknown reasoning {reasoning!r}; choose one of {', '.join(REASONING)}")
+        order = np.argsort(rules.consequents, kind="stable")
+        ante = rules.antecedents[order]
+        rr, ff = np.nonzero(ante)
+        pairs = sorted({(int(f), int(ante[r, f])) for r, f in zip(rr, ff, strict=True)})
+        index = {p: k for k, p in enumerate(pairs)}
+        n_used = len(pairs)
+        max_len = max(1, int((ante > 0).sum(axis=1).max())) if len(ante) else 1
+        cond = np.full((len(ante), max_len), n_used, dtype=np.int64)
+        for r in range(len(ante)):
+            fs = np.flatnonzero(ante[r])
+            for k, f in enumerate(fs):
+                cond[r, k] = index[(int(f), int(ante[r, f]))]
+        feat = np.array([p[0] for p in pairs], dtype=np.int64)
+        sets = np.array([p[1] for p in pairs], dtype=np.int64)
+        classes = rules.consequents[order].astype(np.int64)
+        present, starts = np.unique(classes, return_index=True)
+        return cls(feat=feat, lo=scaling.data_min[feat].astype(np.float64),
+                   inv_span=scaling.inverse_span[feat].astype(np.float64),
+                   peak=SET_PEAK[sets].astype(np.float32), slope=(1.0 / SET_HALFWIDTH[sets]).astype(np.float32),
+                   cond=cond, weights=rules.weights[order].astype(np.float64), classes=classes, order=order,
+                   starts=starts.astype(np.int64), present=present.astype(np.int64), n_classes=int(n_classes),
+                   reasoning=reasoning)
+
+    @property
+    def n_rules(self) -> int:
+        return int(self.classes.shape[0])
+
+    # ---- memberships and activations (shared with weight learning) ---------------------------
+    def memberships(self, X: np.ndarray) -> np.ndarray:
+        """Memberships (m, U+1) float32 of raw rows in the used conditions; last column is 1."""
+        Z = (X[:, self.feat] - self.lo) * self.inv_span
+        np.clip(Z, 0.0, 1.0, out=Z)
+        Z32 = Z.astype(np.float32)
+        Z32 -= self.peak
+        np.abs(Z32, out=Z32)
+        Z32 *= self.slope
+        np.subtract(np.float32(1.0), Z32, out=Z32)
+        np.maximum(Z32, np.float32(0.0), out=Z32)
+        return np.concatenate([Z32, np.ones((Z32.shape[0], 1), np.float32)], axis=1)
+
+    def activations(self, X: np.ndarray) -> np.ndarray:
+        """Compatibility mu_q(x) (m, R) float32 of raw rows with every rule (weights not applied)."""
+        mu = self.memberships(X)
+        act = mu[:, self.cond[:, 0]]
+        for k in range(1, self.cond.shape[1]):
+            act *= mu[:, self.cond[:, k]]
+        return act
+
+    # ---- decisions ----------------------------------------------------------------------------
+    def class_values(self, strengths: np.ndarray) -> np.ndarray:
+        """Per-class value (m, M) from firing strengths (m, R): best rule (SW) or sum (WV)."""
+        out = np.zeros((strengths.shape[0], self.n_classes))
+        if self.n_rules == 0:
+            return out
+        if self.reasoning == "single_winner":
+            out[:, self.present] = np.maximum.reduceat(strengths, self.starts, axis=1)
+        else:
+            ends = list(self.starts[1:]) + [self.n_rules]
+            for c, a, b in zip(self.present, self.starts, ends, strict=True):
+                out[:, c] = sequential_sum(strengths[:, a:b].T)
+        return out
+
+    def decide_values(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Class codes (-1 = reject) and per-class values for validated raw rows (m, n)."""
+        m = X.shape[0]
+        codes = np.empty(m, dtype=np.int64)
+        values = np.empty((m, self.n_classes))
+        for a in range(0, m, _CHUNK):
+            b = min(m, a + _CHUNK)
+            strengths = self.activations(X[a:b]).astype(np.float64)
+            strengths *= self.weights
+            v = self.class_values(strengths)
+            codes[a:b] = decide_from_values(v)
+            values[a:b] = v
+        return codes, values
+
+    def decide(self, X: np.ndarray) -> np.ndarray:
+        """Class codes (-1 = reject) for validated raw rows (m, n) float64."""
+        return self.decide_values(X)[0]
+
+    def decide_one(self, x: np.ndarray) -> int:
+        """Fast path for one already validated raw row (n,) float64: class code or -1 (reject).
+
+        Same arithmetic as `decide`, without input checks or chunking (the decision engine's
+        per-cycle call).
+        """
+        if self.n_rules == 0:
+            return REJECT
+        z = (x[self.feat] - self.lo) * self.inv_span
+        np.clip(z, 0.0, 1.0, out=z)
+        z32 = z.astype(np.float32)
+        z32 -= self.peak
+        np.abs(z32, out=z32)
+        z32 *= self.slope
+        mu = np.empty(z32.shape[0] + 1, np.float32)
+        np.subtract(np.float32(1.0), z32, out=mu[:-1])
+        np.maximum(mu, np.float32(0.0), out=mu)
+        mu[-1] = 1.0
+        act = mu[self.cond[:, 0]]
+        for k in range(1, self.cond.shape[1]):
+            act *= mu[self.cond[:, k]]
+        strengths = act.astype(np.float64)
+        strengths *= self.weights
+        if self.reasoning == "single_winner":
+            vals = np.maximum.reduceat(strengths, self.starts)
+        else:
+            s = strengths.tolist()
+            ends = self.starts.tolist()[1:] + [self.n_rules]
+            vals = []
+            for a, b in zip(self.starts.tolist(), ends, strict=True):
+                acc = 0.0
+                for v in s[a:b]:
+                    acc += v
+                vals.append(acc)
+            vals = np.array(vals)
+        k = int(vals.argmax())
+        best = vals[k]
+        if best <= 0.0 or int((vals == best).sum()) > 1:
+            return REJECT
+        return int(self.present[k])
+
+
+def sequential_sum(rows: np.ndarray) -> np.ndarray:
+    """Sum of the rows of a (k, m) array added one after another (fixed order, so learning and
+    prediction get identical sums); zeros when k == 0."""
+    acc = np.zeros(rows.shape[1])
+    for r in rows:
+        acc += r
+    return acc
+
+
+def decide_from_values(values: np.ndarray) -> np.ndarray:
+    """Winner class per row of per-class values (m, M); -1 when the best is 0 or shared by classes."""
+    if values.shape[1] == 0:
+        return np.full(values.shape[0], REJECT, dtype=np.int64)
+    best = values.max(axis=1)
+    codes = values.argmax(axis=1).astype(np.int64)
+    tie = (values == best[:, None]).sum(axis=1) > 1
+    codes[(best <= 0.0) | tie] = REJECT
+    return codes

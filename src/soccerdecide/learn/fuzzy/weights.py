@@ -1,0 +1,232 @@
+"""Rule-weight learning with critical patterns (Zolghadri Jahromi & Taheri 2008; seed A "Rule Weighting").
+
+Spec `frbcs.md` §6.2. Fix every weight except w_i (rule i, class h). As w_i goes from 0 to infinity
+a training pattern can only switch once, between its decision at w_i = 0 and class h. Patterns whose
+correctness differs between the two ends are the rule's CRITICAL patterns; each has a SCORE, the
+weight at which it switches:
+
+* single winner: score = (best firing strength among the other rules) / mu_i(x)      (seed Formula 6-7)
+* weighted vote: score = (best other class sum - own class sum without rule i) / mu_i(x)   (Formula 8-10)
+
+The candidates are 0, the midpoints of consecutive sorted scores and max(score) + eps; the one
+that classifies the most critical patterns correctly wins (ties: the smallest, so deletion when
+it is no worse). A rule without critical patterns gets weight 0. Rules are visited in order
+(coordinate ascent, each visit sees the latest weights) for several passes (default 3, as seed A);
+a visit never lowers training accuracy.
+
+Efficiency (spec §6.2 notes): single winner keeps, per pattern and class, the best firing strength,
+its rule and the second best, so a visit costs O(|patterns the rule fires on| * M) instead of
+O(R * m); only patterns whose best or second best was the visited rule and went down are
+recomputed from the class's rules. Weighted vote keeps per-class sums, recomputed on the rule's
+patterns in a fixed order (so they equal the sums `predict` computes, bit for bit).
+Written by hand: no library implements this weight-learning method.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+#: Relative margin above the largest score for the "max + eps" candidate.
+EPS_REL = 1e-6
+
+
+def best_threshold(pos_scores: np.ndarray, neg_scores: np.ndarray, eps_rel: float = EPS_REL) -> tuple[float, int]:
+    """The weight that classifies the most critical patterns correctly, and that count.
+
+    pos_scores: scores of critical patterns of the rule's class (correct once w > score);
+    neg_scores: scores of critical patterns of other classes (correct while w < score).
+    Candidates: 0, midpoints of consecutive sorted scores, max + eps (eps relative to max, or 1
+    when every score is 0). Ties go to the smallest candidate.
+    """
+    pos = np.sort(np.asarray(pos_scores, dtype=np.float64))
+    neg = np.sort(np.asarray(neg_scores, dtype=np.float64))
+    all_s = np.sort(np.concatenate([pos, neg]))
+    if all_s.size == 0:
+        return 0.0, 0
+    s_max = float(all_s[-1])
+    top = s_max * (1.0 + eps_rel) if s_max > 0 else 1.0
+    cands = np.concatenate([[0.0], (all_s[:-1] + all_s[1:]) / 2.0, [top]])
+    gain = np.searchsorted(pos, cands, side="left") + (neg.size - np.searchsorted(neg, cands, side="right"))
+    j = int(np.argmax(gain))
+    return float(cands[j]), int(gain[j])
+
+
+@dataclass
+class PassReport:
+    """What one pass over the rules did."""
+
+    changed: int
+    removed: int  # rules whose weight is 0 after the pass
+    train_correct: int
+
+
+@dataclass
+class WeightLearner:
+    """Coordinate-ascent weight learning over a fixed rule base.
+
+    act: (R, m) float32 compatibilities of every rule with every training pattern;
+    classes: (R,) consequent codes, sorted ascending (rules of one class contiguous);
+    y: (m,) training class codes; weights: (R,) initial weights (copied).
+    """
+
+    act: np.ndarray
+    classes: np.ndarray
+    y: np.ndarray
+    n_classes: int
+    weights: np.ndarray
+    reasoning: str = "single_winner"
+    eps_rel: float = EPS_REL
+    history: list[PassReport] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        self.weights = np.array(self.weights, dtype=np.float64)
+        if np.any(np.diff(self.classes) < 0):
+            raise ValueError("rules must be sorted by class for weight learning")
+        if self.reasoning not in ("single_winner", "weighted_vote"):
+            raise ValueError(f"unknown reasoning {self.reasoning!r}")
+        self.m = int(self.y.shape[0])
+        self.span: dict[int, tuple[int, int]] = {}
+        for c in np.unique(self.classes):
+            idx = np.flatnonzero(self.classes == c)
+            self.span[int(c)] = (int(idx[0]), int(idx[-1]) + 1)
+        self._init_state()
+
+    # ---- state -------------------------------------------------------------------------------
+    def _strengths(self, a: int, b: int, cols: np.ndarray | slice) -> np.ndarray:
+        block = self.act[a:b][:, cols].astype(np.float64)
+        block *= self.weights[a:b, None]
+        return block
+
+    def _top2(self, c: int, cols: np.ndarray | slice) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        a, b = self.span[c]
+        S = self._strengths(a, b, cols)
+        am = S.argmax(axis=0)
+        ar = np.arange(S.shape[1])
+        a1 = S[am, ar]
+        if b - a > 1:
+            S[am, ar] = -1.0
+            a2 = np.maximum(S.max(axis=0), 0.0)
+        else:
+            a2 = np.zeros_like(a1)
+        return a1, a + am, a2
+
+    def _class_sum(self, c: int, cols: np.ndarray | slice, skip: int = -1) -> np.ndarray:
+        a, b = self.span[c]
+        block = self.act[a:b][:, cols]
+        acc = np.zeros(block.shape[1])
+        for k in range(b - a):
+            if a + k == skip:
+                continue
+            acc += block[k].astype(np.float64) * self.weights[a + k]
+        return acc
+
+    def _init_state(self) -> None:
+        m, M = self.m, self.n_classes
+        if self.reasoning == "single_winner":
+            self.a1 = np.zeros((m, M))
+            self.a2 = np.zeros((m, M))
+            self.r1 = np.full((m, M), -1, dtype=np.int64)
+            for c in self.span:
+                for lo in range(0, m, 65536):
+                    cols = slice(lo, min(m, lo + 65536))
+                    self.a1[cols, c], self.r1[cols, c], self.a2[cols, c] = self._top2(c, cols)
+        else:
+            self.S = np.zeros((m, M))
+            for c in self.span:
+                self.S[:, c] = self._class_sum(c, slice(None))
+
+    def values(self) -> np.ndarray:
+        """Current per-class values (m, M): best firing strength (SW) or class sum (WV)."""
+        return self.a1.copy() if self.reasoning == "single_winner" else self.S.copy()
+
+    def correct(self) -> np.ndarray:
+        """Which training patterns the current weights classify correctly (rejects are errors)."""
+        from soccerdecide.learn.fuzzy.reasoning import decide_from_values
+
+        return decide_from_values(self.values()) == self.y
+
+    # ---- one visit -----------------------------------------------------------------------------
+    def critical(self, i: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Critical patterns of rule i: (pattern indices, scores, is-own-class mask, mu_i there)."""
+        h = int(self.classes[i])
+        P = np.flatnonzero(self.act[i] > 0)
+        u = self.act[i, P].astype(np.float64)
+        yP = self.y[P]
+        if self.reasoning == "single_winner":
+            comp = self.a1[P]
+            mine = self.r1[P, h] == i
+            comp[mine, h] = self.a2[P[mine], h]
+            B = comp.max(axis=1)
+            c0 = comp.argmax(axis=1)
+            tie = (comp == B[:, None]).sum(axis=1) > 1
+            correct0 = (c0 == yP) & (B > 0) & ~tie
+            num = B
+        else:
+            comp = self.S[P]
+            if self.weights[i] != 0.0:
+                comp[:, h] = self._class_sum(h, P, skip=i)
+            best = comp.max(axis=1)
+            c0 = comp.argmax(axis=1)
+            tie = (comp == best[:, None]).sum(axis=1) > 1
+            correct0 = (c0 == yP) & (best > 0) & ~tie
+            others = comp.copy()
+            others[:, h] = -np.inf
+            num = np.maximum(others.max(axis=1), 0.0) - comp[:, h] if self.n_classes > 1 else -comp[:, h]
+        own = yP == h
+        crit = correct0 != own
+        scores = np.maximum(num[crit], 0.0) / u[crit]
+        return P[crit], scores, own[crit], u[crit]
+
+    def visit(self, i: int) -> bool:
+        """Learn the weight of rule i given all others; True when it changed."""
+        _, scores, own, _ = self.critical(i)
+        new, _ = best_threshold(scores[own], scores[~own], self.eps_rel) if scores.size else (0.0, 0)
+        old = float(self.weights[i])
+        if new == old:
+            return False
+        self._set_weight(i, old, new)
+        return True
+
+    def _set_weight(self, i: int, old: float, new: float) -> None:
+        h = int(self.classes[i])
+        P = np.flatnonzero(self.act[i] > 0)
+        self.weights[i] = new
+        if self.reasoning == "weighted_vote":
+            self.S[P, h] = self._class_sum(h, P)
+            return
+        u = self.act[i, P].astype(np.float64)
+        v, ov = new * u, old * u
+        a1, r1, a2 = self.a1[P, h], self.r1[P, h], self.a2[P, h]
+        top = r1 == i
+        hard = top & (v < a2)
+        keep_top = top & ~hard
+        a1[keep_top] = v[keep_top]
+        rest = ~top
+        promote = rest & (v > a1)
+        a2[promote] = a1[promote]
+        a1[promote] = v[promote]
+        r1[promote] = i
+        second = rest & ~promote & (v > a2)
+        a2[second] = v[second]
+        hard |= rest & ~promote & ~second & (ov == a2) & (v < ov)
+        self.a1[P, h], self.r1[P, h], self.a2[P, h] = a1, r1, a2
+        if hard.any():
+            Ph = P[hard]
+            self.a1[Ph, h], self.r1[Ph, h], self.a2[Ph, h] = self._top2(h, Ph)
+
+    # ---- passes -------------------------------------------------------------------------------
+    def run_pass(self) -> PassReport:
+        changed = sum(self.visit(i) for i in range(len(self.weights)))
+        report = PassReport(changed=int(changed), removed=int((self.weights == 0).sum()),
+                            train_correct=int(self.correct().sum()))
+        self.history.append(report)
+        return report
+
+    def run(self, passes: int) -> np.ndarray:
+        """Up to `passes` passes, stopping early when a pass changes no weight; returns the weights."""
+        for _ in range(passes):
+            if self.run_pass().changed == 0:
+                break
+        return self.weights.copy()
