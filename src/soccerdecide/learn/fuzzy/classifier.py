@@ -30,7 +30,7 @@ from soccerdecide.errors import DataError
 from soccerdecide.learn.fuzzy.partitions import MinMaxScaling
 from soccerdecide.learn.fuzzy.reasoning import REASONING, REJECT, CompiledRules
 from soccerdecide.learn.fuzzy.rules import CRITERIA, RULE_WEIGHTS, RuleBase, generate_candidates, select_rules
-from soccerdecide.learn.fuzzy.weights import WeightLearner
+from soccerdecide.learn.fuzzy.weights import WeightLearner, membership_block
 
 _ACT_CHUNK = 32768
 
@@ -93,13 +93,12 @@ class FuzzyRuleClassifier(ClassifierMixin, BaseEstimator):
         self.reject_fallback = reject_fallback
 
     # ---- validation ------------------------------------------------------------------------------
-    def _validate_X(self, X, *, reset: bool, y=None):
+    def _validate_X(self, X, *, reset: bool, y="no_validation"):
+        """scikit-learn's checks (shape, NaN/inf, n_features), re-raised as one-line `DataError`s."""
         try:
-            if y is None:
-                return validate_data(self, X, reset=reset, dtype=np.float64)
             return validate_data(self, X, y, reset=reset, dtype=np.float64)
         except ValueError as exc:
-            raise DataError(str(exc).strip().splitlines()[0]) from None
+            raise DataError(_one_line(exc)) from None
 
     def fit(self, X, y) -> FuzzyRuleClassifier:
         """Learn the rule base from X (m, n) and labels y (m,)."""
@@ -109,7 +108,7 @@ class FuzzyRuleClassifier(ClassifierMixin, BaseEstimator):
         try:
             check_classification_targets(y)
         except ValueError as exc:
-            raise DataError(str(exc).strip().splitlines()[0]) from None
+            raise DataError(_one_line(exc)) from None
         self.classes_, codes = np.unique(y, return_inverse=True)
         codes = codes.astype(np.int64)
         n_classes = len(self.classes_)
@@ -143,15 +142,26 @@ class FuzzyRuleClassifier(ClassifierMixin, BaseEstimator):
             t = time.perf_counter()
             compiled = CompiledRules.build(base, self.scaling_, n_classes, self.reasoning)
             base = _reorder(base, compiled.order)
-            act = np.empty((len(base), X.shape[0]), dtype=np.float32)
+            mu = np.empty((compiled.feat.shape[0] + 1, X.shape[0]), dtype=np.float32)
+            fire_idx: list[list[np.ndarray]] = [[] for _ in range(len(base))]
+            fire_mu: list[list[np.ndarray]] = [[] for _ in range(len(base))]
             for a in range(0, X.shape[0], _ACT_CHUNK):
                 b = min(X.shape[0], a + _ACT_CHUNK)
-                act[:, a:b] = compiled.activations(X[a:b]).T
+                mu[:, a:b] = compiled.memberships(X[a:b])
+                act = compiled.activations(X[a:b])
+                for r, row in enumerate(act):
+                    nz = np.flatnonzero(row)
+                    fire_idx[r].append(nz + a)
+                    fire_mu[r].append(row[nz].astype(np.float64))
+            del act
+            fire_idx = [np.concatenate(v) for v in fire_idx]
+            fire_mu = [np.concatenate(v) for v in fire_mu]
             times["activations"] = time.perf_counter() - t
             t = time.perf_counter()
-            learner = WeightLearner(act, compiled.classes, codes, n_classes, base.weights, self.reasoning)
+            learner = WeightLearner(fire_idx, fire_mu, membership_block(mu, compiled.cond), compiled.classes,
+                                    codes, n_classes, base.weights, self.reasoning)
             weights = learner.run(self.weight_passes)
-            del act
+            del mu, fire_idx, fire_mu, learner.fire_idx, learner.fire_mu
             self.weight_history_ = learner.history
             base.weights = weights
             base = base.subset(weights > 0)
@@ -252,6 +262,10 @@ class FuzzyRuleClassifier(ClassifierMixin, BaseEstimator):
         tags = super().__sklearn_tags__()
         tags.input_tags.allow_nan = False
         return tags
+
+
+def _one_line(exc: Exception) -> str:
+    return " ".join(line.strip() for line in str(exc).strip().splitlines() if line.strip())
 
 
 def _reorder(rules: RuleBase, order: np.ndarray) -> RuleBase:

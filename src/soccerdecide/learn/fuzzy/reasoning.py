@@ -28,7 +28,7 @@ from soccerdecide.learn.fuzzy.rules import RuleBase
 
 REJECT = -1
 REASONING = ("single_winner", "weighted_vote")
-_CHUNK = 32768
+_CHUNK = 4096
 
 
 @dataclass
@@ -48,6 +48,8 @@ class CompiledRules:
     present: np.ndarray  # (P,) those classes
     n_classes: int
     reasoning: str
+    scaling_min: np.ndarray  # (n,) float64 training minimum of every attribute
+    scaling_inv: np.ndarray  # (n,) float64 1/(max-min) of every attribute
 
     @classmethod
     def build(cls, rules: RuleBase, scaling: MinMaxScaling, n_classes: int, reasoning: str) -> CompiledRules:
@@ -74,7 +76,8 @@ class CompiledRules:
                    peak=SET_PEAK[sets].astype(np.float32), slope=(1.0 / SET_HALFWIDTH[sets]).astype(np.float32),
                    cond=cond, weights=rules.weights[order].astype(np.float64), classes=classes, order=order,
                    starts=starts.astype(np.int64), present=present.astype(np.int64), n_classes=int(n_classes),
-                   reasoning=reasoning)
+                   reasoning=reasoning, scaling_min=scaling.data_min.astype(np.float64),
+                   scaling_inv=scaling.inverse_span.astype(np.float64))
 
     @property
     def n_rules(self) -> int:
@@ -82,56 +85,65 @@ class CompiledRules:
 
     # ---- memberships and activations (shared with weight learning) ---------------------------
     def memberships(self, X: np.ndarray) -> np.ndarray:
-        """Memberships (m, U+1) float32 of raw rows in the used conditions; last column is 1."""
-        Z = (X[:, self.feat] - self.lo) * self.inv_span
+        """Memberships (U+1, m) float32 of raw rows in the used conditions; the last row is 1."""
+        attrs = np.unique(self.feat)
+        pos = np.searchsorted(attrs, self.feat)
+        lo = self.scaling_min[attrs]
+        inv = self.scaling_inv[attrs]
+        Z = np.ascontiguousarray(((X[:, attrs] - lo) * inv).T)  # (attributes used, m) float64
         np.clip(Z, 0.0, 1.0, out=Z)
         Z32 = Z.astype(np.float32)
-        Z32 -= self.peak
-        np.abs(Z32, out=Z32)
-        Z32 *= self.slope
-        np.subtract(np.float32(1.0), Z32, out=Z32)
-        np.maximum(Z32, np.float32(0.0), out=Z32)
-        return np.concatenate([Z32, np.ones((Z32.shape[0], 1), np.float32)], axis=1)
+        mu = np.empty((self.feat.shape[0] + 1, X.shape[0]), np.float32)
+        body = mu[:-1]
+        np.take(Z32, pos, axis=0, out=body)
+        body -= self.peak[:, None]
+        np.abs(body, out=body)
+        body *= self.slope[:, None]
+        np.subtract(np.float32(1.0), body, out=body)
+        np.maximum(body, np.float32(0.0), out=body)
+        mu[-1] = 1.0
+        return mu
 
     def activations(self, X: np.ndarray) -> np.ndarray:
-        """Compatibility mu_q(x) (m, R) float32 of raw rows with every rule (weights not applied)."""
+        """Compatibility mu_q(x) (R, m) float32 of raw rows with every rule (weights not applied)."""
         mu = self.memberships(X)
-        act = mu[:, self.cond[:, 0]]
+        act = mu[self.cond[:, 0]]
         for k in range(1, self.cond.shape[1]):
-            act *= mu[:, self.cond[:, k]]
+            act *= mu[self.cond[:, k]]
         return act
 
     # ---- decisions ----------------------------------------------------------------------------
     def class_values(self, strengths: np.ndarray) -> np.ndarray:
-        """Per-class value (m, M) from firing strengths (m, R): best rule (SW) or sum (WV)."""
-        out = np.zeros((strengths.shape[0], self.n_classes))
+        """Per-class value (M, m) from firing strengths (R, m): best rule (SW) or sum (WV)."""
+        out = np.zeros((self.n_classes, strengths.shape[1]))
         if self.n_rules == 0:
             return out
         if self.reasoning == "single_winner":
-            out[:, self.present] = np.maximum.reduceat(strengths, self.starts, axis=1)
+            out[self.present] = np.maximum.reduceat(strengths, self.starts, axis=0)
         else:
             ends = list(self.starts[1:]) + [self.n_rules]
             for c, a, b in zip(self.present, self.starts, ends, strict=True):
-                out[:, c] = sequential_sum(strengths[:, a:b].T)
+                out[c] = sequential_sum(strengths[a:b])
         return out
 
-    def decide_values(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Class codes (-1 = reject) and per-class values for validated raw rows (m, n)."""
+    def decide_values(self, X: np.ndarray, want_values: bool = True) -> tuple[np.ndarray, np.ndarray | None]:
+        """Class codes (-1 = reject) and per-class values (m, M) for validated raw rows (m, n)."""
         m = X.shape[0]
         codes = np.empty(m, dtype=np.int64)
-        values = np.empty((m, self.n_classes))
+        values = np.empty((m, self.n_classes)) if want_values else None
         for a in range(0, m, _CHUNK):
             b = min(m, a + _CHUNK)
             strengths = self.activations(X[a:b]).astype(np.float64)
-            strengths *= self.weights
+            strengths *= self.weights[:, None]
             v = self.class_values(strengths)
-            codes[a:b] = decide_from_values(v)
-            values[a:b] = v
+            codes[a:b] = decide_from_values(v, axis=0)
+            if values is not None:
+                values[a:b] = v.T
         return codes, values
 
     def decide(self, X: np.ndarray) -> np.ndarray:
         """Class codes (-1 = reject) for validated raw rows (m, n) float64."""
-        return self.decide_values(X)[0]
+        return self.decide_values(X, want_values=False)[0]
 
     def decide_one(self, x: np.ndarray) -> int:
         """Fast path for one already validated raw row (n,) float64: class code or -1 (reject).
@@ -184,12 +196,13 @@ def sequential_sum(rows: np.ndarray) -> np.ndarray:
     return acc
 
 
-def decide_from_values(values: np.ndarray) -> np.ndarray:
-    """Winner class per row of per-class values (m, M); -1 when the best is 0 or shared by classes."""
-    if values.shape[1] == 0:
-        return np.full(values.shape[0], REJECT, dtype=np.int64)
-    best = values.max(axis=1)
-    codes = values.argmax(axis=1).astype(np.int64)
-    tie = (values == best[:, None]).sum(axis=1) > 1
+def decide_from_values(values: np.ndarray, axis: int = 1) -> np.ndarray:
+    """Winner class per row of per-class values (m, M) (or (M, m) with axis=0); -1 when the best
+    value is 0 or shared by two classes."""
+    if values.shape[axis] == 0:
+        return np.full(values.shape[1 - axis], REJECT, dtype=np.int64)
+    best = values.max(axis=axis)
+    codes = values.argmax(axis=axis).astype(np.int64)
+    tie = (values == np.expand_dims(best, axis)).sum(axis=axis) > 1
     codes[(best <= 0.0) | tie] = REJECT
     return codes

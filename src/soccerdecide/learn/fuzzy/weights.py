@@ -24,6 +24,7 @@ Written by hand: no library implements this weight-learning method.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -62,16 +63,42 @@ class PassReport:
     train_correct: int
 
 
+def dense_block(act: np.ndarray) -> Callable[[int, int, np.ndarray], np.ndarray]:
+    """Block provider for a dense (R, m) compatibility matrix."""
+    return lambda a, b, cols: act[a:b][:, cols]
+
+
+def membership_block(mu: np.ndarray, cond: np.ndarray) -> Callable[[int, int, np.ndarray], np.ndarray]:
+    """Block provider computing compatibilities from memberships (U+1, m) and conditions (R, L),
+    with the same float32 products as `CompiledRules.activations` (so the values are identical)."""
+    def block(a: int, b: int, cols: np.ndarray) -> np.ndarray:
+        out = mu[cond[a:b, 0][:, None], cols[None, :]]
+        for k in range(1, cond.shape[1]):
+            out *= mu[cond[a:b, k][:, None], cols[None, :]]
+        return out
+    return block
+
+
+def sparse_rows(act: np.ndarray) -> tuple[list[np.ndarray], list[np.ndarray]]:
+    """Per rule: the patterns it fires on (int64) and its compatibility there (float64)."""
+    idx = [np.flatnonzero(row > 0) for row in act]
+    return idx, [act[r, i].astype(np.float64) for r, i in enumerate(idx)]
+
+
 @dataclass
 class WeightLearner:
     """Coordinate-ascent weight learning over a fixed rule base.
 
-    act: (R, m) float32 compatibilities of every rule with every training pattern;
+    fire_idx[i], fire_mu[i]: patterns where rule i fires (mu > 0) and mu_i there (float64);
+    block(a, b, cols): compatibilities (b-a, len(cols)) float32 of rules a..b-1 at patterns cols;
     classes: (R,) consequent codes, sorted ascending (rules of one class contiguous);
     y: (m,) training class codes; weights: (R,) initial weights (copied).
+    Build it from a dense (R, m) matrix with `WeightLearner.from_dense`.
     """
 
-    act: np.ndarray
+    fire_idx: list
+    fire_mu: list
+    block: Callable[[int, int, np.ndarray], np.ndarray]
     classes: np.ndarray
     y: np.ndarray
     n_classes: int
@@ -93,13 +120,19 @@ class WeightLearner:
             self.span[int(c)] = (int(idx[0]), int(idx[-1]) + 1)
         self._init_state()
 
+    @classmethod
+    def from_dense(cls, act: np.ndarray, classes: np.ndarray, y: np.ndarray, n_classes: int,
+                   weights: np.ndarray, reasoning: str = "single_winner", **kw) -> WeightLearner:
+        idx, mu = sparse_rows(act)
+        return cls(idx, mu, dense_block(act), classes, y, n_classes, weights, reasoning, **kw)
+
     # ---- state -------------------------------------------------------------------------------
-    def _strengths(self, a: int, b: int, cols: np.ndarray | slice) -> np.ndarray:
-        block = self.act[a:b][:, cols].astype(np.float64)
+    def _strengths(self, a: int, b: int, cols: np.ndarray) -> np.ndarray:
+        block = self.block(a, b, cols).astype(np.float64)
         block *= self.weights[a:b, None]
         return block
 
-    def _top2(self, c: int, cols: np.ndarray | slice) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _top2(self, c: int, cols: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         a, b = self.span[c]
         S = self._strengths(a, b, cols)
         am = S.argmax(axis=0)
@@ -112,9 +145,9 @@ class WeightLearner:
             a2 = np.zeros_like(a1)
         return a1, a + am, a2
 
-    def _class_sum(self, c: int, cols: np.ndarray | slice, skip: int = -1) -> np.ndarray:
+    def _class_sum(self, c: int, cols: np.ndarray, skip: int = -1) -> np.ndarray:
         a, b = self.span[c]
-        block = self.act[a:b][:, cols]
+        block = self.block(a, b, cols)
         acc = np.zeros(block.shape[1])
         for k in range(b - a):
             if a + k == skip:
@@ -130,12 +163,14 @@ class WeightLearner:
             self.r1 = np.full((m, M), -1, dtype=np.int64)
             for c in self.span:
                 for lo in range(0, m, 65536):
-                    cols = slice(lo, min(m, lo + 65536))
+                    cols = np.arange(lo, min(m, lo + 65536))
                     self.a1[cols, c], self.r1[cols, c], self.a2[cols, c] = self._top2(c, cols)
         else:
             self.S = np.zeros((m, M))
             for c in self.span:
-                self.S[:, c] = self._class_sum(c, slice(None))
+                for lo in range(0, m, 65536):
+                    cols = np.arange(lo, min(m, lo + 65536))
+                    self.S[cols, c] = self._class_sum(c, cols)
 
     def values(self) -> np.ndarray:
         """Current per-class values (m, M): best firing strength (SW) or class sum (WV)."""
@@ -151,8 +186,7 @@ class WeightLearner:
     def critical(self, i: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Critical patterns of rule i: (pattern indices, scores, is-own-class mask, mu_i there)."""
         h = int(self.classes[i])
-        P = np.flatnonzero(self.act[i] > 0)
-        u = self.act[i, P].astype(np.float64)
+        P, u = self.fire_idx[i], self.fire_mu[i]
         yP = self.y[P]
         if self.reasoning == "single_winner":
             comp = self.a1[P]
@@ -191,12 +225,11 @@ class WeightLearner:
 
     def _set_weight(self, i: int, old: float, new: float) -> None:
         h = int(self.classes[i])
-        P = np.flatnonzero(self.act[i] > 0)
+        P, u = self.fire_idx[i], self.fire_mu[i]
         self.weights[i] = new
         if self.reasoning == "weighted_vote":
             self.S[P, h] = self._class_sum(h, P)
             return
-        u = self.act[i, P].astype(np.float64)
         v, ov = new * u, old * u
         a1, r1, a2 = self.a1[P, h], self.r1[P, h], self.a2[P, h]
         top = r1 == i
