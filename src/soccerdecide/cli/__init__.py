@@ -19,6 +19,8 @@ from soccerdecide.errors import SoccerdecideError
 COMMAND_MODULES: list[str] = [
     "soccerdecide.cli.data_cmd",
     "soccerdecide.cli.demo_cmd",
+    "soccerdecide.cli.train_cmd",
+    "soccerdecide.cli.rules_cmd",
 ]
 
 

@@ -25,9 +25,10 @@ Loader = Callable[[dict[str, Any], str], tuple[Decider, np.ndarray]]
 # kind -> "module:function"
 LOADERS: dict[str, str] = {
     "mlp": "soccerdecide.engine.registry:load_mlp",
+    "frbcs": "soccerdecide.engine.registry:load_frbcs",
 }
 
-SUPPORTED_KIND_VERSIONS: dict[str, int] = {"mlp": 1}
+SUPPORTED_KIND_VERSIONS: dict[str, int] = {"mlp": 1, "frbcs": 1}
 
 
 def load_mlp(doc: dict[str, Any], source: str) -> tuple[Decider, np.ndarray]:
@@ -35,6 +36,13 @@ def load_mlp(doc: dict[str, Any], source: str) -> tuple[Decider, np.ndarray]:
 
     model = MLPBaseline.from_payload(doc["model"], source)
     return model, np.asarray(model.classes_)
+
+
+def load_frbcs(doc: dict[str, Any], source: str) -> tuple[Decider, np.ndarray]:
+    from soccerdecide.learn.fuzzy.export import from_document
+
+    clf = from_document(doc, source)
+    return clf.code_decider(), np.asarray(clf.classes_)
 
 
 def loader_for(kind: str, source: str) -> Loader:

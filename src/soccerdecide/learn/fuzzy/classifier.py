@@ -247,6 +247,12 @@ class FuzzyRuleClassifier(ClassifierMixin, BaseEstimator):
         """
         return self._code_to_label[self.compiled_.decide_one(x)]
 
+    def code_decider(self) -> CodeDecider:
+        """An object whose `decide_one(x)` returns the class index (fallback applied) for one
+        validated row: the interface of `soccerdecide.engine`'s deciders."""
+        check_is_fitted(self)
+        return CodeDecider(self.compiled_, self.fallback_code_)
+
     # ---- readable output ---------------------------------------------------------------------
     @property
     def n_rules_(self) -> int:
@@ -262,6 +268,20 @@ class FuzzyRuleClassifier(ClassifierMixin, BaseEstimator):
         tags = super().__sklearn_tags__()
         tags.input_tags.allow_nan = False
         return tags
+
+
+class CodeDecider:
+    """Decision-engine adapter: class index for one validated row, rejects mapped to the fallback."""
+
+    __slots__ = ("compiled", "fallback")
+
+    def __init__(self, compiled: CompiledRules, fallback: int) -> None:
+        self.compiled = compiled
+        self.fallback = fallback
+
+    def decide_one(self, x: np.ndarray) -> int:
+        code = self.compiled.decide_one(x)
+        return self.fallback if code < 0 else code
 
 
 def _one_line(exc: Exception) -> str:

@@ -26,7 +26,12 @@ _PARAMS = ("max_length", "rules_per_class", "criterion", "rule_weight", "reasoni
            "min_support", "min_confidence", "reject_fallback")
 
 
-def _names(clf, feature_names, class_names) -> tuple[list[str], list[str]]:
+def _names(clf, feature_names, class_names) -> tuple[list[str], list[str], list[str]]:
+    """(feature names, label names for the model file, display name of each of classes_).
+
+    `class_names` is either one name per entry of `classes_`, or (when the classes are integer
+    codes, as in a soccerdecide Dataset) the names of the whole label set, indexed by the codes.
+    """
     n = clf.n_features_in_
     if feature_names is None:
         feature_names = getattr(clf, "display_feature_names_", None)
@@ -34,16 +39,23 @@ def _names(clf, feature_names, class_names) -> tuple[list[str], list[str]]:
         feature_names = list(clf.feature_names_in_)
     if feature_names is None:
         feature_names = [f"x{i}" for i in range(n)]
-    if class_names is None:
-        class_names = getattr(clf, "display_class_names_", None)
-    if class_names is None:
-        class_names = [str(c) for c in clf.classes_]
-    feature_names, class_names = [str(f) for f in feature_names], [str(c) for c in class_names]
+    feature_names = [str(f) for f in feature_names]
     if len(feature_names) != n:
         raise ValueError(f"{len(feature_names)} feature names for {n} features")
-    if len(class_names) != len(clf.classes_):
-        raise ValueError(f"{len(class_names)} class names for {len(clf.classes_)} classes")
-    return feature_names, class_names
+    classes = clf.classes_
+    if class_names is None:
+        label_names = getattr(clf, "display_label_names_", None) or [str(c) for c in classes]
+    else:
+        label_names = [str(c) for c in class_names]
+    if classes.dtype.kind in "iu" and len(label_names) != len(classes):
+        if classes.min() < 0 or classes.max() >= len(label_names):
+            raise ValueError(f"class codes {list(classes)} do not index the {len(label_names)} label names")
+        display = [label_names[int(c)] for c in classes]
+    elif len(label_names) == len(classes):
+        display = label_names  # one name per class (for codes 0..M-1 both readings agree)
+    else:
+        raise ValueError(f"{len(label_names)} class names for {len(classes)} classes")
+    return feature_names, label_names, display
 
 
 def rule_text(antecedent: np.ndarray, consequent: int, feature_names: list[str], class_names: list[str]) -> str:
@@ -54,7 +66,7 @@ def rule_text(antecedent: np.ndarray, consequent: int, feature_names: list[str],
 
 def describe_rules(clf, feature_names=None, class_names=None) -> str:
     """The rule base in words, one rule per line, in the order of `clf.rules_` (by class, then rank)."""
-    fn, cn = _names(clf, feature_names, class_names)
+    fn, _, cn = _names(clf, feature_names, class_names)
     r = clf.rules_
     lines = [f"{len(r)} rules, {clf.reasoning.replace('_', ' ')} reasoning, "
              f"rejected patterns -> {cn[clf.fallback_code_]}"]
@@ -96,18 +108,18 @@ def save_model(clf, path: str | Path, *, feature_names=None, class_names=None, d
     """Write a fitted classifier as a versioned JSON model file (atomic, deterministic bytes)."""
     from soccerdecide.modelfile import write_model_file
 
-    fn, cn = _names(clf, feature_names, class_names)
+    fn, ln, _ = _names(clf, feature_names, class_names)
     return write_model_file(path, KIND, model_payload(clf), kind_version=KIND_VERSION,
-                            feature_names=fn, label_names=cn, domain=domain)
+                            feature_names=fn, label_names=ln, domain=domain)
 
 
 def dumps(clf, *, feature_names=None, class_names=None, domain: str | None = None) -> str:
     """The model file's text (what `save_model` writes)."""
     from soccerdecide.modelfile import dumps_model, model_document
 
-    fn, cn = _names(clf, feature_names, class_names)
+    fn, ln, _ = _names(clf, feature_names, class_names)
     return dumps_model(model_document(KIND, model_payload(clf), kind_version=KIND_VERSION,
-                                      feature_names=fn, label_names=cn, domain=domain))
+                                      feature_names=fn, label_names=ln, domain=domain))
 
 
 class _Check:
@@ -165,8 +177,10 @@ def from_document(doc: dict[str, Any], source: str):
         raise ck.fail("normalisation", "a max is below its min")
     if len(doc["feature_names"]) != n:
         raise ModelFileError(f"{source}: {len(doc['feature_names'])} feature_names for {n} features")
-    if len(doc["label_names"]) != len(classes):
-        raise ModelFileError(f"{source}: {len(doc['label_names'])} label_names for {len(classes)} classes")
+    labels = [str(v) for v in doc["label_names"]]
+    ints = all(isinstance(c, int) and not isinstance(c, bool) for c in classes)
+    if len(labels) != len(classes) and not (ints and all(0 <= c < len(labels) for c in classes)):
+        raise ModelFileError(f"{source}: classes {classes} do not match the {len(labels)} label_names")
     rules = ck.get(m, "rules", list, "")
     R = len(rules)
     ante = np.zeros((R, n), dtype=np.int8)
@@ -207,7 +221,8 @@ def from_document(doc: dict[str, Any], source: str):
     clf.fit_times_ = {}
     clf._set_rules(RuleBase(ante, cons, cols["weight"], cols["confidence"], cols["support"], cols["criterion"]))
     clf.display_feature_names_ = [str(s) for s in doc["feature_names"]]
-    clf.display_class_names_ = [str(s) for s in doc["label_names"]]
+    clf.display_label_names_ = labels
+    clf.display_class_names_ = _names(clf, None, labels)[2]
     return clf
 
 
@@ -242,7 +257,7 @@ def plot_partitions(clf, path: str | Path, feature_names=None, class_names=None,
 
     from soccerdecide.atomicio import atomic_write_path
 
-    fn, cn = _names(clf, feature_names, class_names)
+    fn, _, cn = _names(clf, feature_names, class_names)
     r = clf.rules_
     used = [f for f in range(clf.n_features_in_) if (r.antecedents[:, f] > 0).any()] or [0]
     used = used[:max_features]

@@ -1,0 +1,131 @@
+"""`soccerdecide train LEARNER DATA -o MODEL.json`: learn a model from a dataset file.
+
+One sub-command per learner. A learner is a `Learner` entry in `LEARNERS`: its name, a help line,
+a function adding its options and a function building the (unfitted) estimator from the parsed
+options plus the one that saves it. Adding `train c45` or `train mlp` is one more entry.
+"""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+
+@dataclass(frozen=True)
+class Learner:
+    name: str
+    help: str
+    add_options: Callable[[argparse.ArgumentParser], None]
+    run: Callable[[argparse.Namespace, Any], list[str]]  # (args, dataset) -> lines to print; writes args.output
+
+
+# ---- frbcs ---------------------------------------------------------------------------------------------
+def _frbcs_options(p: argparse.ArgumentParser) -> None:
+    from soccerdecide.learn.fuzzy.reasoning import REASONING
+    from soccerdecide.learn.fuzzy.rules import CRITERIA, RULE_WEIGHTS
+
+    p.add_argument("--max-length", type=int, default=2, choices=(1, 2, 3),
+                   help="longest rule, in conditions (default: 2, as seed A)")
+    p.add_argument("--rules-per-class", type=int, default=100, metavar="Q",
+                   help="candidate rules kept per class before weight learning (default: 100)")
+    p.add_argument("--criterion", default="e", choices=CRITERIA,
+                   help="rule evaluation criterion for the selection; e is seed A's e(R) (default: e)")
+    p.add_argument("--rule-weight", default="CF_II", choices=RULE_WEIGHTS,
+                   help="heuristic rule weight, the start of weight learning (default: CF_II)")
+    p.add_argument("--reasoning", default="single_winner", choices=REASONING,
+                   help="fuzzy reasoning method (default: single_winner, as seed A)")
+    p.add_argument("--passes", type=int, default=3,
+                   help="passes of critical-pattern weight learning, 0 = none (default: 3, as seed A)")
+    p.add_argument("--min-support", type=float, default=0.0, help="minimum support of a rule (default: 0)")
+    p.add_argument("--min-confidence", type=float, default=0.0, help="minimum confidence of a rule (default: 0)")
+    p.add_argument("--reject-fallback", default="majority", metavar="LABEL",
+                   help="answer when no rule fires or classes tie: 'majority' or a class name (default: majority)")
+    p.add_argument("--plot", metavar="PNG", help="also save a plot of the fuzzy partitions and the rules")
+
+
+def _frbcs_run(args: argparse.Namespace, ds) -> list[str]:
+    import numpy as np
+
+    from soccerdecide.errors import SoccerdecideError
+    from soccerdecide.learn.fuzzy import FuzzyRuleClassifier
+    from soccerdecide.learn.fuzzy.export import plot_partitions, save_model
+
+    fallback: Any = args.reject_fallback
+    if fallback != "majority":
+        names = list(ds.class_names)
+        values = list(ds.classes)
+        if fallback in names:
+            fallback = names.index(fallback)
+        elif fallback in values:
+            fallback = values.index(fallback)
+        else:
+            raise SoccerdecideError(f"--reject-fallback '{fallback}' is not 'majority' or one of the classes "
+                                    f"({', '.join(names)})")
+    if args.rules_per_class < 1:
+        raise SoccerdecideError("--rules-per-class must be at least 1")
+    if args.passes < 0:
+        raise SoccerdecideError("--passes must be 0 or more")
+    for opt in ("min_support", "min_confidence"):
+        if not 0.0 <= getattr(args, opt) <= 1.0:
+            raise SoccerdecideError(f"--{opt.replace('_', '-')} must be between 0 and 1")
+    clf = FuzzyRuleClassifier(max_length=args.max_length, rules_per_class=args.rules_per_class,
+                              criterion=args.criterion, rule_weight=args.rule_weight, reasoning=args.reasoning,
+                              weight_passes=args.passes, min_support=args.min_support,
+                              min_confidence=args.min_confidence, reject_fallback=fallback)
+    present = np.unique(ds.y)
+    clf.fit(ds.X, ds.y)
+    # classes_ are the codes present in the data; the model file names the whole label set
+    save_model(clf, args.output, feature_names=ds.feature_names, class_names=list(ds.class_names),
+               domain=args.domain)
+    codes = clf.predict_with_reject(ds.X)
+    acc = float(np.mean(clf.classes_[np.where(codes < 0, clf.fallback_code_, codes)] == ds.y))
+    strict = float(np.mean((codes >= 0) & (clf.classes_[np.maximum(codes, 0)] == ds.y)))
+    times = ", ".join(f"{k} {v:.2f} s" for k, v in clf.fit_times_.items())
+    lines = [
+        f"classes present: {len(present)} of {len(ds.classes)}",
+        f"candidates: {clf.n_candidates_}, selected: {clf.n_selected_} "
+        f"({clf.rules_per_class} per class), after weight learning: {clf.n_rules_} rules",
+        f"training accuracy: {acc:.4f} (rejected rows as errors: {strict:.4f}, "
+        f"rejected: {np.mean(codes < 0):.2%})",
+        f"steps: {times}",
+    ]
+    if args.plot:
+        plot_partitions(clf, args.plot)
+        lines.append(f"wrote {args.plot}")
+    return lines
+
+
+LEARNERS: list[Learner] = [
+    Learner("frbcs", "fuzzy rule-based classifier (seed A): rules of 1..L conditions on 14 fuzzy sets",
+            _frbcs_options, _frbcs_run),
+]
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser("train", help="learn a model (fuzzy rules, ...) from a dataset file",
+                              description="Learn a model from a dataset file and save it as a JSON model file.")
+    sub = p.add_subparsers(dest="learner", metavar="LEARNER", required=True)
+    for learner in LEARNERS:
+        lp = sub.add_parser(learner.name, help=learner.help, description=learner.help)
+        lp.add_argument("data", metavar="DATA", help="dataset file (.csv + .schema.json, .parquet, .arff, .names)")
+        lp.add_argument("-o", "--output", required=True, metavar="MODEL.json", help="model file to write")
+        lp.add_argument("--domain", choices=("humanoid", "soccer2d"), default=None,
+                        help="domain recorded in the model file (checked by the decision engine)")
+        learner.add_options(lp)
+        lp.set_defaults(func=_runner(learner))
+
+
+def _runner(learner: Learner) -> Callable[[argparse.Namespace], int]:
+    def run(args: argparse.Namespace) -> int:
+        from soccerdecide.data.io import read_dataset
+
+        ds = read_dataset(args.data)
+        print(f"{args.data}: {ds.n_rows} rows, {len(ds.feature_names)} features, {len(ds.classes)} classes")
+        for line in learner.run(args, ds):
+            print(line)
+        print(f"wrote {args.output}")
+        return 0
+
+    return run
