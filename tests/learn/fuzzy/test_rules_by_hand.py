@@ -129,4 +129,4 @@ def test_length_three_rules_by_hand():
     # "x1 low(2) AND x2 low(2) AND x3 high(2)": x3 = 1 - x1, so mu = (1-x1)^2 (1-x2)
     r = row(c, [1, 1, 2])
     mu = (1 - X[:, 0]) ** 2 * (1 - X[:, 1])
-    assert c.beta[r] == pytest.approx([mu[Y == h].sum() for h in range(3)])
+    assert c.beta[r] == pytest.approx([mu[np.equal(Y, h)].sum() for h in range(3)])

@@ -113,7 +113,7 @@ class FuzzyRuleClassifier(ClassifierMixin, BaseEstimator):
         codes = codes.astype(np.int64)
         n_classes = len(self.classes_)
         if n_classes < 2:
-            raise DataError(f"y holds one class only ({self.classes_[0]!r}); a classifier needs at least 2 classes")
+            raise DataError(f"y holds one class only ({self.classes_[0]}); a classifier needs at least 2 classes")
         self.class_counts_ = np.bincount(codes, minlength=n_classes)
         self.fallback_code_ = self._fallback_code()
         times: dict[str, float] = {"validate": time.perf_counter() - t0}

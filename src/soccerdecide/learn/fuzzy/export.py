@@ -17,7 +17,13 @@ from typing import Any
 import numpy as np
 
 from soccerdecide.errors import ModelFileError
-from soccerdecide.learn.fuzzy.partitions import N_SETS, PARTITION_SIZES, MinMaxScaling, set_label, set_triangle
+from soccerdecide.learn.fuzzy.partitions import (
+    N_SETS,
+    PARTITION_SIZES,
+    MinMaxScaling,
+    set_label,
+    set_triangle,
+)
 from soccerdecide.learn.fuzzy.rules import RuleBase
 
 KIND = "frbcs"
