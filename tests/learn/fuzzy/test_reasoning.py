@@ -76,15 +76,19 @@ def test_empty_rule_base_rejects_everything():
 @pytest.mark.parametrize("reasoning", BOTH)
 def test_batch_and_single_row_paths_agree_on_random_rules(reasoning):
     rng = np.random.default_rng(3)
-    n, R = 4, 40
+    n, R = 4, 12
     ante = np.zeros((R, n), dtype=np.int8)
     for r in range(R):
         for f in rng.choice(n, size=rng.integers(1, 3), replace=False):
-            ante[r, f] = rng.integers(1, 15)
+            ante[r, f] = rng.integers(6, 15)  # narrow sets (K = 4, 5): some rows fire no rule
     cons = np.sort(rng.integers(0, 3, R))
     rb = RuleBase(ante, cons, rng.uniform(0.1, 1, R), np.ones(R), np.ones(R), np.ones(R))
     sc = MinMaxScaling(np.full(n, -1.0), np.full(n, 2.0))
     comp = CompiledRules.build(rb, sc, 3, reasoning)
-    X = rng.uniform(-2, 3, size=(500, n))
+    X = rng.uniform(-2, 3, size=(20000, n))  # above the size where the parallel kernel is used
     batch = comp.decide(X)
-    assert batch.tolist() == [comp.decide_one(x.copy()) for x in X]
+    assert batch.tolist() == comp.decide_values(X)[0].tolist()  # compiled kernel == numpy reference
+    assert batch[:500].tolist() == [comp.decide_one(x.copy()) for x in X[:500]]
+    comp.use_numba = False
+    assert batch[:500].tolist() == [comp.decide_one(x.copy()) for x in X[:500]]
+    assert (batch == REJECT).sum() > 0 and len(set(batch.tolist())) == 4  # rejects and all 3 classes occur

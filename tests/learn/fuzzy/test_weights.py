@@ -124,11 +124,15 @@ def test_one_rule_update_never_lowers_training_accuracy(data, reasoning):
     X, y, M, comp, act, rb = _random_problem(data, reasoning)
     if len(rb) == 0:
         return
-    wl = WeightLearner.from_dense(act, comp.classes, y, M, rb.weights, reasoning)
+    wl = WeightLearner(comp.memberships(X), comp.cond, comp.classes, y, M, rb.weights, reasoning)
+    ref = WeightLearner.from_dense(act, comp.classes, y, M, rb.weights, reasoning, use_numba=False)
     before = int(wl.correct().sum())
     for _ in range(2):
         for i in range(len(rb)):
             wl.visit(i)
+            ref.visit(i)
+            # the numba kernels (single winner) and the numpy reference take identical steps
+            assert wl.weights.tolist() == ref.weights.tolist()
             now = int(wl.correct().sum())
             assert now >= before
             before = now

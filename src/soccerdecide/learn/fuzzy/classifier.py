@@ -30,7 +30,7 @@ from soccerdecide.errors import DataError
 from soccerdecide.learn.fuzzy.partitions import MinMaxScaling
 from soccerdecide.learn.fuzzy.reasoning import REASONING, REJECT, CompiledRules
 from soccerdecide.learn.fuzzy.rules import CRITERIA, RULE_WEIGHTS, RuleBase, generate_candidates, select_rules
-from soccerdecide.learn.fuzzy.weights import WeightLearner, membership_block
+from soccerdecide.learn.fuzzy.weights import WeightLearner
 
 _ACT_CHUNK = 32768
 
@@ -64,7 +64,7 @@ class FuzzyRuleClassifier(ClassifierMixin, BaseEstimator):
     rules_ : RuleBase (sorted by class); compiled_ : CompiledRules (the fast decision path);
     n_candidates_ : int, candidates generated; n_selected_ : int, rules kept before learning;
     class_counts_ : (M,) training patterns per class; weight_history_ : list of PassReport;
-    fit_times_ : dict of seconds per step.
+    fit_times_, fit_cpu_times_ : dicts of wall and CPU seconds per step.
     """
 
     _parameter_constraints: dict = {
@@ -103,7 +103,7 @@ class FuzzyRuleClassifier(ClassifierMixin, BaseEstimator):
     def fit(self, X, y) -> FuzzyRuleClassifier:
         """Learn the rule base from X (m, n) and labels y (m,)."""
         self._validate_params()
-        t0 = time.perf_counter()
+        clock = _Clock()
         X, y = self._validate_X(X, reset=True, y=y)
         try:
             check_classification_targets(y)
@@ -116,60 +116,42 @@ class FuzzyRuleClassifier(ClassifierMixin, BaseEstimator):
             raise DataError(f"y holds one class only ({self.classes_[0]}); a classifier needs at least 2 classes")
         self.class_counts_ = np.bincount(codes, minlength=n_classes)
         self.fallback_code_ = self._fallback_code()
-        times: dict[str, float] = {"validate": time.perf_counter() - t0}
-
-        t = time.perf_counter()
+        clock.lap("validate")
         self.scaling_ = MinMaxScaling.fit(X)
         Z = self.scaling_.transform(X)
-        times["normalise"] = time.perf_counter() - t
-
-        t = time.perf_counter()
+        clock.lap("normalise")
         cand = generate_candidates(Z, codes, n_classes, self.max_length, usable=~self.scaling_.constant)
         del Z
         self.n_candidates_ = int(cand.antecedents.shape[0])
-        times["generate"] = time.perf_counter() - t
-
-        t = time.perf_counter()
+        clock.lap("generate")
         base = select_rules(cand, rules_per_class=self.rules_per_class, rule_weight=self.rule_weight,
                             criterion=self.criterion, min_support=self.min_support,
                             min_confidence=self.min_confidence)
         del cand
         self.n_selected_ = len(base)
-        times["select"] = time.perf_counter() - t
+        clock.lap("select")
 
         self.weight_history_ = []
         if self.weight_passes > 0 and len(base):
-            t = time.perf_counter()
             compiled = CompiledRules.build(base, self.scaling_, n_classes, self.reasoning)
             base = _reorder(base, compiled.order)
             mu = np.empty((compiled.feat.shape[0] + 1, X.shape[0]), dtype=np.float32)
-            fire_idx: list[list[np.ndarray]] = [[] for _ in range(len(base))]
-            fire_mu: list[list[np.ndarray]] = [[] for _ in range(len(base))]
             for a in range(0, X.shape[0], _ACT_CHUNK):
                 b = min(X.shape[0], a + _ACT_CHUNK)
                 mu[:, a:b] = compiled.memberships(X[a:b])
-                act = compiled.activations(X[a:b])
-                for r, row in enumerate(act):
-                    nz = np.flatnonzero(row)
-                    fire_idx[r].append(nz + a)
-                    fire_mu[r].append(row[nz].astype(np.float64))
-            del act
-            fire_idx = [np.concatenate(v) for v in fire_idx]
-            fire_mu = [np.concatenate(v) for v in fire_mu]
-            times["activations"] = time.perf_counter() - t
-            t = time.perf_counter()
-            learner = WeightLearner(fire_idx, fire_mu, membership_block(mu, compiled.cond), compiled.classes,
-                                    codes, n_classes, base.weights, self.reasoning)
+            clock.lap("memberships")
+            learner = WeightLearner(mu, compiled.cond, compiled.classes, codes, n_classes, base.weights,
+                                    self.reasoning)
             weights = learner.run(self.weight_passes)
-            del mu, fire_idx, fire_mu, learner.fire_idx, learner.fire_mu
+            del mu, learner.mu
             self.weight_history_ = learner.history
             base.weights = weights
             base = base.subset(weights > 0)
-            times["learn_weights"] = time.perf_counter() - t
-        t = time.perf_counter()
+            clock.lap("learn_weights")
         self._set_rules(base)
-        times["compile"] = time.perf_counter() - t
-        self.fit_times_ = times
+        clock.lap("compile")
+        self.fit_times_ = clock.wall
+        self.fit_cpu_times_ = clock.cpu
         return self
 
     def _fallback_code(self) -> int:
@@ -268,6 +250,20 @@ class FuzzyRuleClassifier(ClassifierMixin, BaseEstimator):
         tags = super().__sklearn_tags__()
         tags.input_tags.allow_nan = False
         return tags
+
+
+class _Clock:
+    """Wall and CPU seconds per step (CPU time is the fairer figure on a shared machine)."""
+
+    def __init__(self) -> None:
+        self.wall: dict[str, float] = {}
+        self.cpu: dict[str, float] = {}
+        self._t, self._c = time.perf_counter(), time.process_time()
+
+    def lap(self, name: str) -> None:
+        t, c = time.perf_counter(), time.process_time()
+        self.wall[name], self.cpu[name] = t - self._t, c - self._c
+        self._t, self._c = t, c
 
 
 class CodeDecider:

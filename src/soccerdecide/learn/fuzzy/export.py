@@ -225,6 +225,7 @@ def from_document(doc: dict[str, Any], source: str):
     clf.weight_history_ = [PassReport(int(p["changed"]), int(p["removed"]), int(p["train_correct"]))
                            for p in training.get("passes", []) if isinstance(p, dict)]
     clf.fit_times_ = {}
+    clf.fit_cpu_times_ = {}
     clf._set_rules(RuleBase(ante, cons, cols["weight"], cols["confidence"], cols["support"], cols["criterion"]))
     clf.display_feature_names_ = [str(s) for s in doc["feature_names"]]
     clf.display_label_names_ = labels

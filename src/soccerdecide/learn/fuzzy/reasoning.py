@@ -79,6 +79,22 @@ class CompiledRules:
                    reasoning=reasoning, scaling_min=scaling.data_min.astype(np.float64),
                    scaling_inv=scaling.inverse_span.astype(np.float64))
 
+    def __post_init__(self) -> None:
+        from soccerdecide.learn.fuzzy import _kernels
+
+        self._attrs = np.unique(self.feat).astype(np.int64)
+        self._pos = np.searchsorted(self._attrs, self.feat).astype(np.int64)
+        self._lo = self.scaling_min[self._attrs].astype(np.float64)
+        self._inv = self.scaling_inv[self._attrs].astype(np.float64)
+        self._ends = np.append(self.starts[1:], self.n_rules).astype(np.int64)
+        self._weighted = self.reasoning == "weighted_vote"
+        self._out1 = np.empty(1, np.int64)
+        self.use_numba = _kernels.HAVE_NUMBA
+
+    def _kernel_args(self) -> tuple:
+        return (self._attrs, self._pos, self._lo, self._inv, self.peak, self.slope, self.cond, self.weights,
+                self.starts, self._ends, self.present, self.n_classes, self._weighted)
+
     @property
     def n_rules(self) -> int:
         return int(self.classes.shape[0])
@@ -142,7 +158,18 @@ class CompiledRules:
         return codes, values
 
     def decide(self, X: np.ndarray) -> np.ndarray:
-        """Class codes (-1 = reject) for validated raw rows (m, n) float64."""
+        """Class codes (-1 = reject) for validated raw rows (m, n) float64.
+
+        With numba installed this is one compiled loop over the rows (`_kernels.decide_rows`,
+        the same arithmetic); otherwise the numpy path of `decide_values`.
+        """
+        if self.use_numba and self.n_rules:
+            from soccerdecide.learn.fuzzy._kernels import decide_rows, decide_rows_parallel
+
+            out = np.empty(X.shape[0], np.int64)
+            kernel = decide_rows_parallel if X.shape[0] >= 16384 else decide_rows
+            kernel(np.ascontiguousarray(X, dtype=np.float64), *self._kernel_args(), out)
+            return out
         return self.decide_values(X, want_values=False)[0]
 
     def decide_one(self, x: np.ndarray) -> int:
@@ -153,6 +180,11 @@ class CompiledRules:
         """
         if self.n_rules == 0:
             return REJECT
+        if self.use_numba:
+            from soccerdecide.learn.fuzzy._kernels import decide_rows
+
+            decide_rows(x.reshape(1, -1), *self._kernel_args(), self._out1)
+            return int(self._out1[0])
         z = (x[self.feat] - self.lo) * self.inv_span
         np.clip(z, 0.0, 1.0, out=z)
         z32 = z.astype(np.float32)

@@ -63,57 +63,44 @@ class PassReport:
     train_correct: int
 
 
-def dense_block(act: np.ndarray) -> Callable[[int, int, np.ndarray], np.ndarray]:
-    """Block provider for a dense (R, m) compatibility matrix."""
-    return lambda a, b, cols: act[a:b][:, cols]
-
-
-def membership_block(mu: np.ndarray, cond: np.ndarray) -> Callable[[int, int, np.ndarray], np.ndarray]:
-    """Block provider computing compatibilities from memberships (U+1, m) and conditions (R, L),
-    with the same float32 products as `CompiledRules.activations` (so the values are identical)."""
-    def block(a: int, b: int, cols: np.ndarray) -> np.ndarray:
-        out = mu[cond[a:b, 0][:, None], cols[None, :]]
-        for k in range(1, cond.shape[1]):
-            out *= mu[cond[a:b, k][:, None], cols[None, :]]
-        return out
-    return block
-
-
-def sparse_rows(act: np.ndarray) -> tuple[list[np.ndarray], list[np.ndarray]]:
-    """Per rule: the patterns it fires on (int64) and its compatibility there (float64)."""
-    idx = [np.flatnonzero(row > 0) for row in act]
-    return idx, [act[r, i].astype(np.float64) for r, i in enumerate(idx)]
-
-
 @dataclass
 class WeightLearner:
     """Coordinate-ascent weight learning over a fixed rule base.
 
-    fire_idx[i], fire_mu[i]: patterns where rule i fires (mu > 0) and mu_i there (float64);
-    block(a, b, cols): compatibilities (b-a, len(cols)) float32 of rules a..b-1 at patterns cols;
-    classes: (R,) consequent codes, sorted ascending (rules of one class contiguous);
-    y: (m,) training class codes; weights: (R,) initial weights (copied).
-    Build it from a dense (R, m) matrix with `WeightLearner.from_dense`.
+    mu: (U+1, m) float32 memberships of the m training patterns in the U used conditions (the
+    last row is all ones, for "don't care"); cond: (R, L) rows of mu whose product is a rule's
+    compatibility (as `CompiledRules`); classes: (R,) consequent codes, sorted ascending (rules of
+    one class contiguous); y: (m,) training class codes; weights: (R,) initial weights (copied).
+    `WeightLearner.from_dense` takes a ready (R, m) compatibility matrix instead.
     """
 
-    fire_idx: list
-    fire_mu: list
-    block: Callable[[int, int, np.ndarray], np.ndarray]
+    mu: np.ndarray
+    cond: np.ndarray
     classes: np.ndarray
     y: np.ndarray
     n_classes: int
     weights: np.ndarray
     reasoning: str = "single_winner"
     eps_rel: float = EPS_REL
+    use_numba: bool | None = None  # None: use numba when it is installed (single winner only)
     history: list[PassReport] = field(default_factory=list)
 
     def __post_init__(self) -> None:
         self.weights = np.array(self.weights, dtype=np.float64)
+        self.mu = np.ascontiguousarray(self.mu, dtype=np.float32)
+        self.cond = np.ascontiguousarray(self.cond, dtype=np.int64)
+        self.y = np.ascontiguousarray(self.y, dtype=np.int64)
         if np.any(np.diff(self.classes) < 0):
             raise ValueError("rules must be sorted by class for weight learning")
         if self.reasoning not in ("single_winner", "weighted_vote"):
             raise ValueError(f"unknown reasoning {self.reasoning!r}")
         self.m = int(self.y.shape[0])
+        from soccerdecide.learn.fuzzy import _kernels
+
+        self._fast = self.reasoning == "single_winner" and (
+            _kernels.HAVE_NUMBA if self.use_numba is None else bool(self.use_numba))
+        if self._fast:
+            self._buf = _kernels.empty_buffers(self.m)
         self.span: dict[int, tuple[int, int]] = {}
         for c in np.unique(self.classes):
             idx = np.flatnonzero(self.classes == c)
@@ -123,8 +110,26 @@ class WeightLearner:
     @classmethod
     def from_dense(cls, act: np.ndarray, classes: np.ndarray, y: np.ndarray, n_classes: int,
                    weights: np.ndarray, reasoning: str = "single_winner", **kw) -> WeightLearner:
-        idx, mu = sparse_rows(act)
-        return cls(idx, mu, dense_block(act), classes, y, n_classes, weights, reasoning, **kw)
+        """From a (R, m) compatibility matrix: each rule is one "condition", its own row."""
+        R = act.shape[0]
+        mu = np.vstack([np.asarray(act, np.float32), np.ones((1, act.shape[1]), np.float32)])
+        return cls(mu, np.arange(R)[:, None], classes, y, n_classes, weights, reasoning, **kw)
+
+    # ---- compatibilities (same float32 products as CompiledRules.activations) -----------------
+    def block(self, a: int, b: int, cols: np.ndarray) -> np.ndarray:
+        """Compatibilities (b-a, len(cols)) float32 of rules a..b-1 at patterns cols."""
+        out = self.mu[self.cond[a:b, 0][:, None], cols[None, :]]
+        for k in range(1, self.cond.shape[1]):
+            out *= self.mu[self.cond[a:b, k][:, None], cols[None, :]]
+        return out
+
+    def fire(self, i: int) -> tuple[np.ndarray, np.ndarray]:
+        """Patterns where rule i fires (mu > 0) and its compatibility there (float64)."""
+        act = self.mu[self.cond[i, 0]].copy()
+        for k in range(1, self.cond.shape[1]):
+            act *= self.mu[self.cond[i, k]]
+        P = np.flatnonzero(act > 0)
+        return P, act[P].astype(np.float64)
 
     # ---- state -------------------------------------------------------------------------------
     def _strengths(self, a: int, b: int, cols: np.ndarray) -> np.ndarray:
@@ -145,6 +150,13 @@ class WeightLearner:
             a2 = np.zeros_like(a1)
         return a1, a + am, a2
 
+    def _top2_fast(self, c: int, cols: np.ndarray) -> None:
+        from soccerdecide.learn.fuzzy._kernels import sw_top2
+
+        a, b = self.span[c]
+        sw_top2(self.mu, self.cond, a, b, self.weights, cols, self.a1, self.r1, self.a2, self.g1, self.gc,
+                self.gtie, c)
+
     def _class_sum(self, c: int, cols: np.ndarray, skip: int = -1) -> np.ndarray:
         a, b = self.span[c]
         block = self.block(a, b, cols)
@@ -158,13 +170,21 @@ class WeightLearner:
     def _init_state(self) -> None:
         m, M = self.m, self.n_classes
         if self.reasoning == "single_winner":
-            self.a1 = np.zeros((m, M))
-            self.a2 = np.zeros((m, M))
-            self.r1 = np.full((m, M), -1, dtype=np.int64)
+            # per class (rows) and pattern (columns): best strength, its rule, second best;
+            # and per pattern the overall best class value, its class and whether classes tie
+            self.a1 = np.zeros((M, m))
+            self.a2 = np.zeros((M, m))
+            self.r1 = np.full((M, m), -1, dtype=np.int64)
+            self.g1 = np.zeros(m)
+            self.gc = np.zeros(m, dtype=np.int64)
+            self.gtie = np.ones(m, dtype=np.bool_)
             for c in self.span:
+                if self._fast:
+                    self._top2_fast(c, np.arange(m))
+                    continue
                 for lo in range(0, m, 65536):
                     cols = np.arange(lo, min(m, lo + 65536))
-                    self.a1[cols, c], self.r1[cols, c], self.a2[cols, c] = self._top2(c, cols)
+                    self.a1[c, cols], self.r1[c, cols], self.a2[c, cols] = self._top2(c, cols)
         else:
             self.S = np.zeros((m, M))
             for c in self.span:
@@ -174,7 +194,7 @@ class WeightLearner:
 
     def values(self) -> np.ndarray:
         """Current per-class values (m, M): best firing strength (SW) or class sum (WV)."""
-        return self.a1.copy() if self.reasoning == "single_winner" else self.S.copy()
+        return self.a1.T.copy() if self.reasoning == "single_winner" else self.S.copy()
 
     def correct(self) -> np.ndarray:
         """Which training patterns the current weights classify correctly (rejects are errors)."""
@@ -186,12 +206,19 @@ class WeightLearner:
     def critical(self, i: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Critical patterns of rule i: (pattern indices, scores, is-own-class mask, mu_i there)."""
         h = int(self.classes[i])
-        P, u = self.fire_idx[i], self.fire_mu[i]
+        if self._fast:
+            from soccerdecide.learn.fuzzy._kernels import sw_critical
+
+            idx, sc, own_b, uu = self._buf
+            k = sw_critical(self.mu, self.cond, i, self.y, self.a1, self.r1, self.a2, self.g1, self.gc,
+                            self.gtie, h, idx, sc, own_b, uu)
+            return idx[:k].copy(), sc[:k].copy(), own_b[:k].copy(), uu[:k].copy()
+        P, u = self.fire(i)
         yP = self.y[P]
         if self.reasoning == "single_winner":
-            comp = self.a1[P]
-            mine = self.r1[P, h] == i
-            comp[mine, h] = self.a2[P[mine], h]
+            comp = self.a1[:, P].T.copy()
+            mine = self.r1[h, P] == i
+            comp[mine, h] = self.a2[h, P[mine]]
             B = comp.max(axis=1)
             c0 = comp.argmax(axis=1)
             tie = (comp == B[:, None]).sum(axis=1) > 1
@@ -225,13 +252,22 @@ class WeightLearner:
 
     def _set_weight(self, i: int, old: float, new: float) -> None:
         h = int(self.classes[i])
-        P, u = self.fire_idx[i], self.fire_mu[i]
         self.weights[i] = new
+        if self._fast:
+            from soccerdecide.learn.fuzzy._kernels import sw_update
+
+            hard_buf = self._buf[0]
+            nh = sw_update(self.mu, self.cond, i, h, old, new, self.a1, self.r1, self.a2, self.g1, self.gc,
+                           self.gtie, hard_buf)
+            if nh:
+                self._top2_fast(h, hard_buf[:nh].copy())
+            return
+        P, u = self.fire(i)
         if self.reasoning == "weighted_vote":
             self.S[P, h] = self._class_sum(h, P)
             return
         v, ov = new * u, old * u
-        a1, r1, a2 = self.a1[P, h], self.r1[P, h], self.a2[P, h]
+        a1, r1, a2 = self.a1[h, P], self.r1[h, P], self.a2[h, P]
         top = r1 == i
         hard = top & (v < a2)
         keep_top = top & ~hard
@@ -244,10 +280,10 @@ class WeightLearner:
         second = rest & ~promote & (v > a2)
         a2[second] = v[second]
         hard |= rest & ~promote & ~second & (ov == a2) & (v < ov)
-        self.a1[P, h], self.r1[P, h], self.a2[P, h] = a1, r1, a2
+        self.a1[h, P], self.r1[h, P], self.a2[h, P] = a1, r1, a2
         if hard.any():
             Ph = P[hard]
-            self.a1[Ph, h], self.r1[Ph, h], self.a2[Ph, h] = self._top2(h, Ph)
+            self.a1[h, Ph], self.r1[h, Ph], self.a2[h, Ph] = self._top2(h, Ph)
 
     # ---- passes -------------------------------------------------------------------------------
     def run_pass(self) -> PassReport:

@@ -1,0 +1,227 @@
+"""numba kernels: single-winner weight learning and batch / single-row decisions.
+
+A profile of the 256,000-row benchmark showed the numpy version of one rule visit spending ~7 ms
+in a dozen whole-array passes (gathers of the per-class best values, max/argmax/tie counts,
+masked updates) over the patterns the rule fires on; three passes over 600 rules then cost about
+12 s, above the 10 s target for the whole fit. These kernels do the same work in one loop per
+visit. Batch prediction (numpy: ~0.9 M rows/s of CPU time with ~150 rules, below the 1 M
+target) and the single-row decision use one compiled loop as well. They are exact transcriptions of the numpy code in `weights.py` (which stays the
+reference, used when numba is missing or `use_numba=False`); tests check both give identical
+weights and decisions.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+try:  # pragma: no cover - exercised through WeightLearner
+    from numba import njit, prange
+
+    HAVE_NUMBA = True
+except ImportError:  # pragma: no cover
+    HAVE_NUMBA = False
+
+    def njit(*args, **kwargs):
+        def wrap(f):
+            return f
+        return wrap if not args or not callable(args[0]) else args[0]
+
+    prange = range
+
+
+@njit(cache=True, nogil=True)
+def _compat(mu, cond, j, p):  # pragma: no cover
+    """Compatibility of rule j with pattern p: float32 product of its conditions, left to right."""
+    u = mu[cond[j, 0], p]
+    for k in range(1, cond.shape[1]):
+        u = u * mu[cond[j, k], p]
+    return u
+
+
+@njit(cache=True, nogil=True)
+def _refresh(a1, p, g1, gc, gtie):  # pragma: no cover
+    """Overall best class value of pattern p, its class (first on ties) and whether classes tie."""
+    best = a1[0, p]
+    bc = 0
+    tie = False
+    for c in range(1, a1.shape[0]):
+        v = a1[c, p]
+        if v > best:
+            best = v
+            bc = c
+            tie = False
+        elif v == best:
+            tie = True
+    g1[p] = best
+    gc[p] = bc
+    gtie[p] = tie
+
+
+@njit(cache=True, nogil=True)
+def sw_critical(mu, cond, i, y, a1, r1, a2, g1, gc, gtie, h, out_idx, out_score, out_own, out_u):  # pragma: no cover
+    """Critical patterns of rule i (class h) under single winner; returns how many were written.
+
+    The competitor of pattern p is the best rule other than i: the overall best (g1, gc, gtie)
+    unless rule i is its class's best at p, then class h counts with its second best a2.
+    """
+    k = 0
+    M = a1.shape[0]
+    for p in range(mu.shape[1]):
+        u32 = _compat(mu, cond, i, p)
+        if not u32 > 0:
+            continue
+        if r1[h, p] == i:
+            best = -1.0
+            bc = -1
+            tie = False
+            for c in range(M):
+                v = a2[c, p] if c == h else a1[c, p]
+                if v > best:
+                    best = v
+                    bc = c
+                    tie = False
+                elif v == best:
+                    tie = True
+        else:
+            best = g1[p]
+            bc = gc[p]
+            tie = gtie[p]
+        correct0 = best > 0.0 and not tie and bc == y[p]
+        own = y[p] == h
+        if correct0 != own:
+            u = np.float64(u32)
+            out_idx[k] = p
+            out_score[k] = max(best, 0.0) / u
+            out_own[k] = own
+            out_u[k] = u
+            k += 1
+    return k
+
+
+@njit(cache=True, nogil=True)
+def sw_update(mu, cond, i, h, old, new, a1, r1, a2, g1, gc, gtie, hard_out):  # pragma: no cover
+    """Update the per-class best/second best of class h after w_i: old -> new; returns the number
+    of patterns written to hard_out (whose best or second best must be recomputed)."""
+    nh = 0
+    for p in range(mu.shape[1]):
+        u32 = _compat(mu, cond, i, p)
+        if not u32 > 0:
+            continue
+        u = np.float64(u32)
+        v = new * u
+        ov = old * u
+        if r1[h, p] == i:
+            if v >= a2[h, p]:
+                a1[h, p] = v
+                _refresh(a1, p, g1, gc, gtie)
+            else:
+                hard_out[nh] = p
+                nh += 1
+        elif v > a1[h, p]:
+            a2[h, p] = a1[h, p]
+            a1[h, p] = v
+            r1[h, p] = i
+            _refresh(a1, p, g1, gc, gtie)
+        elif v > a2[h, p]:
+            a2[h, p] = v
+        elif ov == a2[h, p] and v < ov:
+            hard_out[nh] = p
+            nh += 1
+    return nh
+
+
+@njit(cache=True, nogil=True)
+def sw_top2(mu, cond, a, b, w, cols, a1, r1, a2, g1, gc, gtie, h):  # pragma: no cover
+    """Best firing strength, its rule (first on ties) and second best among rules a..b-1 (class h)
+    at the patterns cols, written to a1/r1/a2[h] (as the numpy `_top2`); refreshes g1/gc/gtie."""
+    for t in range(cols.shape[0]):
+        p = cols[t]
+        best = -1.0
+        second = -1.0
+        r = a
+        for j in range(a, b):
+            s = np.float64(_compat(mu, cond, j, p)) * w[j]
+            if s > best:
+                second = best
+                best = s
+                r = j
+            elif s > second:
+                second = s
+        a1[h, p] = best
+        r1[h, p] = r
+        a2[h, p] = max(second, 0.0)
+        _refresh(a1, p, g1, gc, gtie)
+
+
+def empty_buffers(m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    return (np.empty(m, np.int64), np.empty(m, np.float64), np.empty(m, np.bool_), np.empty(m, np.float64))
+
+
+@njit(cache=True, nogil=True)
+def _decide_row(X, p, attrs, pos, lo, inv, peak, slope, cond, w, starts, ends, present, n_classes,
+                weighted, mu, vals):  # pragma: no cover
+    """Decision for row p of X, with the same arithmetic as `CompiledRules.decide` (numpy)."""
+    for k in range(pos.shape[0]):
+        a = pos[k]
+        z = (X[p, attrs[a]] - lo[a]) * inv[a]
+        if z < 0.0:
+            z = 0.0
+        elif z > 1.0:
+            z = 1.0
+        t = np.float32(z) - peak[k]
+        t = abs(t) * slope[k]
+        t = np.float32(1.0) - t
+        mu[k] = t if t > np.float32(0.0) else np.float32(0.0)
+    mu[pos.shape[0]] = np.float32(1.0)
+    for c in range(n_classes):
+        vals[c] = 0.0
+    for g in range(present.shape[0]):
+        acc = 0.0
+        for j in range(starts[g], ends[g]):
+            u = mu[cond[j, 0]]
+            for q in range(1, cond.shape[1]):
+                u = u * mu[cond[j, q]]
+            s = np.float64(u) * w[j]
+            if weighted:
+                acc += s
+            elif s > acc:
+                acc = s
+        vals[present[g]] = acc
+    best = vals[0]
+    bc = 0
+    tie = False
+    for c in range(1, n_classes):
+        v = vals[c]
+        if v > best:
+            best = v
+            bc = c
+            tie = False
+        elif v == best:
+            tie = True
+    if best <= 0.0 or tie:
+        return -1
+    return bc
+
+
+@njit(cache=True, nogil=True)
+def decide_rows(X, attrs, pos, lo, inv, peak, slope, cond, w, starts, ends, present, n_classes,
+                weighted, out):  # pragma: no cover
+    """Class code (-1 = reject) of every row of X (m, n) float64."""
+    mu = np.empty(pos.shape[0] + 1, np.float32)
+    vals = np.empty(n_classes, np.float64)
+    for p in range(X.shape[0]):
+        out[p] = _decide_row(X, p, attrs, pos, lo, inv, peak, slope, cond, w, starts, ends, present,
+                             n_classes, weighted, mu, vals)
+
+
+@njit(cache=True, nogil=True, parallel=True)
+def decide_rows_parallel(X, attrs, pos, lo, inv, peak, slope, cond, w, starts, ends, present, n_classes,
+                         weighted, out):  # pragma: no cover
+    """`decide_rows` over blocks of 2048 rows on all cores (rows are independent: same result)."""
+    n_blocks = (X.shape[0] + 2047) // 2048
+    for blk in prange(n_blocks):
+        mu = np.empty(pos.shape[0] + 1, np.float32)
+        vals = np.empty(n_classes, np.float64)
+        for p in range(blk * 2048, min(X.shape[0], (blk + 1) * 2048)):
+            out[p] = _decide_row(X, p, attrs, pos, lo, inv, peak, slope, cond, w, starts, ends, present,
+                                 n_classes, weighted, mu, vals)
