@@ -92,7 +92,7 @@ def _frbcs_run(args: argparse.Namespace, ds) -> list[str]:
         f"steps: {times}",
     ]
     if args.plot:
-        plot_partitions(clf, args.plot)
+        plot_partitions(clf, args.plot, feature_names=ds.feature_names, class_names=list(ds.class_names))
         lines.append(f"wrote {args.plot}")
     return lines
 

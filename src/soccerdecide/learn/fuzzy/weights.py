@@ -24,7 +24,6 @@ Written by hand: no library implements this weight-learning method.
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
