@@ -58,7 +58,20 @@ def _refresh(a1, p, g1, gc, gtie):  # pragma: no cover
 
 
 @njit(cache=True, nogil=True)
-def sw_critical(mu, cond, i, y, a1, r1, a2, g1, gc, gtie, h, out_idx, out_score, out_own, out_u):  # pragma: no cover
+def _rule_row(mu, cond, i, out):  # pragma: no cover
+    """Compatibilities of rule i with every pattern (float32, same product order as `_compat`)."""
+    c0 = cond[i, 0]
+    for p in range(mu.shape[1]):
+        out[p] = mu[c0, p]
+    for k in range(1, cond.shape[1]):
+        ck = cond[i, k]
+        for p in range(mu.shape[1]):
+            out[p] = out[p] * mu[ck, p]
+
+
+@njit(cache=True, nogil=True)
+def sw_critical(mu, cond, i, y, a1, r1, a2, g1, gc, gtie, h, out_idx, out_score, out_own, out_u,
+                urow):  # pragma: no cover
     """Critical patterns of rule i (class h) under single winner; returns how many were written.
 
     The competitor of pattern p is the best rule other than i: the overall best (g1, gc, gtie)
@@ -66,8 +79,9 @@ def sw_critical(mu, cond, i, y, a1, r1, a2, g1, gc, gtie, h, out_idx, out_score,
     """
     k = 0
     M = a1.shape[0]
+    _rule_row(mu, cond, i, urow)
     for p in range(mu.shape[1]):
-        u32 = _compat(mu, cond, i, p)
+        u32 = urow[p]
         if not u32 > 0:
             continue
         if r1[h, p] == i:
@@ -99,12 +113,13 @@ def sw_critical(mu, cond, i, y, a1, r1, a2, g1, gc, gtie, h, out_idx, out_score,
 
 
 @njit(cache=True, nogil=True)
-def sw_update(mu, cond, i, h, old, new, a1, r1, a2, g1, gc, gtie, hard_out):  # pragma: no cover
+def sw_update(mu, cond, i, h, old, new, a1, r1, a2, g1, gc, gtie, hard_out, urow):  # pragma: no cover
     """Update the per-class best/second best of class h after w_i: old -> new; returns the number
-    of patterns written to hard_out (whose best or second best must be recomputed)."""
+    of patterns written to hard_out (whose best or second best must be recomputed). `urow` holds
+    rule i's compatibilities from the `sw_critical` call of the same visit."""
     nh = 0
     for p in range(mu.shape[1]):
-        u32 = _compat(mu, cond, i, p)
+        u32 = urow[p]
         if not u32 > 0:
             continue
         u = np.float64(u32)
@@ -131,30 +146,38 @@ def sw_update(mu, cond, i, h, old, new, a1, r1, a2, g1, gc, gtie, hard_out):  # 
 
 
 @njit(cache=True, nogil=True)
-def sw_top2(mu, cond, a, b, w, cols, a1, r1, a2, g1, gc, gtie, h):  # pragma: no cover
-    """Best firing strength, its rule (first on ties) and second best among rules a..b-1 (class h)
-    at the patterns cols, written to a1/r1/a2[h] (as the numpy `_top2`); refreshes g1/gc/gtie."""
-    for t in range(cols.shape[0]):
+def sw_top2(mu, cond, active, w, cols, a1, r1, a2, g1, gc, gtie, h):  # pragma: no cover
+    """Best firing strength, its rule (first on ties) and second best among the rules `active`
+    (class h, weight > 0, ascending) at the patterns cols, written to a1/r1/a2[h]; refreshes
+    g1/gc/gtie. Rules at weight 0 only add strengths of 0, which change no value (all strengths
+    are >= 0), so skipping them gives the values of the numpy `_top2`. Rules are the outer loop so
+    that each rule's membership rows are read in order."""
+    nb = cols.shape[0]
+    best = np.full(nb, -1.0)
+    second = np.full(nb, -1.0)
+    r = np.full(nb, active[0] if active.shape[0] else -1, dtype=np.int64)
+    for q in range(active.shape[0]):
+        j = active[q]
+        wj = w[j]
+        for t in range(nb):
+            s = np.float64(_compat(mu, cond, j, cols[t])) * wj
+            if s > best[t]:
+                second[t] = best[t]
+                best[t] = s
+                r[t] = j
+            elif s > second[t]:
+                second[t] = s
+    for t in range(nb):
         p = cols[t]
-        best = -1.0
-        second = -1.0
-        r = a
-        for j in range(a, b):
-            s = np.float64(_compat(mu, cond, j, p)) * w[j]
-            if s > best:
-                second = best
-                best = s
-                r = j
-            elif s > second:
-                second = s
-        a1[h, p] = best
-        r1[h, p] = r
-        a2[h, p] = max(second, 0.0)
+        a1[h, p] = max(best[t], 0.0)
+        r1[h, p] = r[t]
+        a2[h, p] = max(second[t], 0.0)
         _refresh(a1, p, g1, gc, gtie)
 
 
-def empty_buffers(m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    return (np.empty(m, np.int64), np.empty(m, np.float64), np.empty(m, np.bool_), np.empty(m, np.float64))
+def empty_buffers(m: int) -> tuple[np.ndarray, ...]:
+    return (np.empty(m, np.int64), np.empty(m, np.float64), np.empty(m, np.bool_), np.empty(m, np.float64),
+            np.empty(m, np.float32))
 
 
 @njit(cache=True, nogil=True)

@@ -112,7 +112,8 @@ def membership_tensor(Z: np.ndarray, dtype: type = np.float64) -> np.ndarray:
     Z = np.asarray(Z, dtype=dtype)
     peaks = SET_PEAK[1:].astype(dtype)
     inv_w = (1.0 / SET_HALFWIDTH[1:]).astype(dtype)
-    U = np.subtract(Z[:, :, None], peaks)
+    U = np.empty((Z.shape[0], Z.shape[1], N_SETS), dtype=dtype)  # C order: reshaping to (m, n*14) is free
+    np.subtract(Z[:, :, None], peaks, out=U)
     np.abs(U, out=U)
     U *= inv_w
     np.subtract(dtype(1.0), U, out=U)

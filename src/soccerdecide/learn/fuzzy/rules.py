@@ -92,7 +92,6 @@ def generate_candidates(Z: np.ndarray, y: np.ndarray, n_classes: int, max_length
     feats = np.arange(n) if usable is None else np.flatnonzero(usable)
     nu = feats.size
     blocks: list[np.ndarray] = []
-    betas: list[np.ndarray] = []
     if nu == 0 or max_length < 1:
         return Candidates(np.zeros((0, n), np.int8), np.zeros((0, n_classes)), m)
 
@@ -102,8 +101,20 @@ def generate_candidates(Z: np.ndarray, y: np.ndarray, n_classes: int, max_length
     per_group = [np.zeros((N_SETS ** len(g), n_classes)) for g in groups]
     group_index = {g: i for i, g in enumerate(groups)}
 
+    # The Gram matrices are small (n*14 square); one BLAS thread avoids oversubscription, which on a
+    # busy 2-core machine made this step 5-10x slower. threadpoolctl comes with scikit-learn.
+    from threadpoolctl import threadpool_limits
+
+    with threadpool_limits(limits=1, user_api="blas"):
+        _accumulate(Z, y, n_classes, max_length, feats, per_group, group_index)
+    return Candidates(np.concatenate(blocks), np.concatenate(per_group), m)
+
+
+def _accumulate(Z, y, n_classes, max_length, feats, per_group, group_index) -> None:
+    """Fill beta (per_group) class by class from the Gram matrices of the class's memberships."""
+    nu = feats.size
     for h in range(n_classes):
-        rows = Z[y == h][:, feats]
+        rows = np.ascontiguousarray(Z[y == h][:, feats])
         if rows.shape[0] == 0:
             continue
         V = membership_tensor(rows).reshape(rows.shape[0], nu * N_SETS)
@@ -123,8 +134,6 @@ def generate_candidates(Z: np.ndarray, y: np.ndarray, n_classes: int, max_length
                 prod = W.reshape(rows.shape[0], N_SETS * N_SETS).T @ V[:, (j + 1) * N_SETS:]
                 for kk, k in enumerate(range(j + 1, nu)):
                     per_group[group_index[(i, j, k)]][:, h] = prod[:, kk * N_SETS:(kk + 1) * N_SETS].ravel()
-    betas = per_group
-    return Candidates(np.concatenate(blocks), np.concatenate(betas), m)
 
 
 def consequents_and_confidence(beta: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -153,7 +153,8 @@ class WeightLearner:
         from soccerdecide.learn.fuzzy._kernels import sw_top2
 
         a, b = self.span[c]
-        sw_top2(self.mu, self.cond, a, b, self.weights, cols, self.a1, self.r1, self.a2, self.g1, self.gc,
+        active = a + np.flatnonzero(self.weights[a:b] != 0.0)
+        sw_top2(self.mu, self.cond, active, self.weights, cols, self.a1, self.r1, self.a2, self.g1, self.gc,
                 self.gtie, c)
 
     def _class_sum(self, c: int, cols: np.ndarray, skip: int = -1) -> np.ndarray:
@@ -208,9 +209,10 @@ class WeightLearner:
         if self._fast:
             from soccerdecide.learn.fuzzy._kernels import sw_critical
 
-            idx, sc, own_b, uu = self._buf
+            idx, sc, own_b, uu, urow = self._buf
             k = sw_critical(self.mu, self.cond, i, self.y, self.a1, self.r1, self.a2, self.g1, self.gc,
-                            self.gtie, h, idx, sc, own_b, uu)
+                            self.gtie, h, idx, sc, own_b, uu, urow)
+            self._urow_of = i
             return idx[:k].copy(), sc[:k].copy(), own_b[:k].copy(), uu[:k].copy()
         P, u = self.fire(i)
         yP = self.y[P]
@@ -255,9 +257,14 @@ class WeightLearner:
         if self._fast:
             from soccerdecide.learn.fuzzy._kernels import sw_update
 
-            hard_buf = self._buf[0]
+            hard_buf, urow = self._buf[0], self._buf[4]
+            if getattr(self, "_urow_of", None) != i:
+                from soccerdecide.learn.fuzzy._kernels import _rule_row
+
+                _rule_row(self.mu, self.cond, i, urow)
+                self._urow_of = i
             nh = sw_update(self.mu, self.cond, i, h, old, new, self.a1, self.r1, self.a2, self.g1, self.gc,
-                           self.gtie, hard_buf)
+                           self.gtie, hard_buf, urow)
             if nh:
                 self._top2_fast(h, hard_buf[:nh].copy())
             return
