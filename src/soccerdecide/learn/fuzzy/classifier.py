@@ -134,7 +134,7 @@ class FuzzyRuleClassifier(ClassifierMixin, BaseEstimator):
         self.weight_history_ = []
         if self.weight_passes > 0 and len(base):
             compiled = CompiledRules.build(base, self.scaling_, n_classes, self.reasoning)
-            base = _reorder(base, compiled.order)
+            base = base.subset(compiled.order)  # compiled order: sorted by class, stable
             mu = np.empty((compiled.feat.shape[0] + 1, X.shape[0]), dtype=np.float32)
             for a in range(0, X.shape[0], _ACT_CHUNK):
                 b = min(X.shape[0], a + _ACT_CHUNK)
@@ -165,8 +165,7 @@ class FuzzyRuleClassifier(ClassifierMixin, BaseEstimator):
 
     def _set_rules(self, rules: RuleBase) -> None:
         """Install a rule base (sorted by class) and build its fast decision path."""
-        compiled = CompiledRules.build(rules, self.scaling_, len(self.classes_), self.reasoning)
-        self.rules_ = _reorder(rules, compiled.order)
+        self.rules_ = rules.subset(np.argsort(rules.consequents, kind="stable"))
         self.compiled_ = CompiledRules.build(self.rules_, self.scaling_, len(self.classes_), self.reasoning)
         labels = list(self.classes_)
         self._code_to_label = labels + [labels[self.fallback_code_]]  # index -1 = fallback
@@ -284,5 +283,3 @@ def _one_line(exc: Exception) -> str:
     return " ".join(line.strip() for line in str(exc).strip().splitlines() if line.strip())
 
 
-def _reorder(rules: RuleBase, order: np.ndarray) -> RuleBase:
-    return rules.subset(order)
