@@ -182,16 +182,17 @@ def empty_buffers(m: int) -> tuple[np.ndarray, ...]:
 
 @njit(cache=True, nogil=True)
 def _decide_row(X, p, attrs, pos, lo, inv, peak, slope, cond, w, starts, ends, present, n_classes,
-                weighted, mu, vals):  # pragma: no cover
+                weighted, mu, vals, zs):  # pragma: no cover
     """Decision for row p of X, with the same arithmetic as `CompiledRules.decide` (numpy)."""
-    for k in range(pos.shape[0]):
-        a = pos[k]
+    for a in range(attrs.shape[0]):
         z = (X[p, attrs[a]] - lo[a]) * inv[a]
         if z < 0.0:
             z = 0.0
         elif z > 1.0:
             z = 1.0
-        t = np.float32(z) - peak[k]
+        zs[a] = np.float32(z)
+    for k in range(pos.shape[0]):
+        t = zs[pos[k]] - peak[k]
         t = abs(t) * slope[k]
         t = np.float32(1.0) - t
         mu[k] = t if t > np.float32(0.0) else np.float32(0.0)
@@ -232,9 +233,10 @@ def decide_rows(X, attrs, pos, lo, inv, peak, slope, cond, w, starts, ends, pres
     """Class code (-1 = reject) of every row of X (m, n) float64."""
     mu = np.empty(pos.shape[0] + 1, np.float32)
     vals = np.empty(n_classes, np.float64)
+    zs = np.empty(attrs.shape[0], np.float32)
     for p in range(X.shape[0]):
         out[p] = _decide_row(X, p, attrs, pos, lo, inv, peak, slope, cond, w, starts, ends, present,
-                             n_classes, weighted, mu, vals)
+                             n_classes, weighted, mu, vals, zs)
 
 
 @njit(cache=True, nogil=True, parallel=True)
@@ -245,6 +247,7 @@ def decide_rows_parallel(X, attrs, pos, lo, inv, peak, slope, cond, w, starts, e
     for blk in prange(n_blocks):
         mu = np.empty(pos.shape[0] + 1, np.float32)
         vals = np.empty(n_classes, np.float64)
+        zs = np.empty(attrs.shape[0], np.float32)
         for p in range(blk * 2048, min(X.shape[0], (blk + 1) * 2048)):
             out[p] = _decide_row(X, p, attrs, pos, lo, inv, peak, slope, cond, w, starts, ends, present,
-                                 n_classes, weighted, mu, vals)
+                                 n_classes, weighted, mu, vals, zs)
