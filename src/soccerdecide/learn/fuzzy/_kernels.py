@@ -1,10 +1,11 @@
-"""numba kernels: single-winner weight learning and batch / single-row decisions.
+"""numba kernels: weight learning (single winner, weighted vote) and batch / single-row decisions.
 
 A profile of the 256,000-row benchmark showed the numpy version of one rule visit spending ~7 ms
 in a dozen whole-array passes (gathers of the per-class best values, max/argmax/tie counts,
 masked updates) over the patterns the rule fires on; three passes over 600 rules then cost about
 12 s, above the 10 s target for the whole fit. These kernels do the same work in one loop per
-visit. Batch prediction (numpy: ~0.9 M rows/s of CPU time with ~150 rules, below the 1 M
+visit; the weighted-vote visit (exact class sums, O(Q m)) went from 52 s to 17 s for the three
+passes. Batch prediction (numpy: ~0.9 M rows/s of CPU time with ~150 rules, below the 1 M
 target) and the single-row decision use one compiled loop as well. They are exact transcriptions of the numpy code in `weights.py` (which stays the
 reference, used when numba is missing or `use_numba=False`); tests check both give identical
 weights and decisions.
@@ -251,3 +252,81 @@ def decide_rows_parallel(X, attrs, pos, lo, inv, peak, slope, cond, w, starts, e
         for p in range(blk * 2048, min(X.shape[0], (blk + 1) * 2048)):
             out[p] = _decide_row(X, p, attrs, pos, lo, inv, peak, slope, cond, w, starts, ends, present,
                                  n_classes, weighted, mu, vals, zs)
+
+
+@njit(cache=True, nogil=True)
+def _firing(urow, P):  # pragma: no cover
+    """Indices of the patterns where urow > 0, written to P; returns how many."""
+    n = 0
+    for p in range(urow.shape[0]):
+        if urow[p] > 0:
+            P[n] = p
+            n += 1
+    return n
+
+
+@njit(cache=True, nogil=True)
+def _class_sum_at(mu, cond, active, skip, w, P, n, out):  # pragma: no cover
+    """Sum of w_j * mu_j over the rules `active` (ascending, weight != 0) except `skip`, added one
+    rule after another at the patterns P[:n] (rules with weight 0 would add exactly +0.0, so the
+    sums equal the numpy `_class_sum` over all of the class's rules)."""
+    for t in range(n):
+        out[t] = 0.0
+    for q in range(active.shape[0]):
+        j = active[q]
+        if j == skip:
+            continue
+        wj = w[j]
+        for t in range(n):
+            out[t] += np.float64(_compat(mu, cond, j, P[t])) * wj
+
+
+@njit(cache=True, nogil=True)
+def wv_critical(mu, cond, i, y, S, w, active, h, out_idx, out_score, out_own, out_u, urow, P, own):  # pragma: no cover
+    """Critical patterns of rule i (class h) under weighted vote (as the numpy code); returns the
+    count, and leaves rule i's firing patterns in P[:n] (n = return value of `_firing`)."""
+    _rule_row(mu, cond, i, urow)
+    n = _firing(urow, P)
+    if w[i] != 0.0:
+        _class_sum_at(mu, cond, active, i, w, P, n, own)
+    else:
+        for t in range(n):
+            own[t] = S[P[t], h]
+    M = S.shape[1]
+    k = 0
+    for t in range(n):
+        p = P[t]
+        best = -1.0
+        bc = -1
+        tie = False
+        other = -np.inf
+        for c in range(M):
+            v = own[t] if c == h else S[p, c]
+            if c != h and v > other:
+                other = v
+            if v > best:
+                best = v
+                bc = c
+                tie = False
+            elif v == best:
+                tie = True
+        correct0 = best > 0.0 and not tie and bc == y[p]
+        is_own = y[p] == h
+        if correct0 != is_own:
+            u = np.float64(urow[p])
+            num = max(other, 0.0) - own[t]
+            out_idx[k] = p
+            out_score[k] = max(num, 0.0) / u
+            out_own[k] = is_own
+            out_u[k] = u
+            k += 1
+    return k
+
+
+@njit(cache=True, nogil=True)
+def wv_update(mu, cond, i, h, S, w, active, urow, P, buf):  # pragma: no cover
+    """Recompute the class-h sums at rule i's firing patterns after its weight changed."""
+    n = _firing(urow, P)
+    _class_sum_at(mu, cond, active, -1, w, P, n, buf)
+    for t in range(n):
+        S[P[t], h] = buf[t]

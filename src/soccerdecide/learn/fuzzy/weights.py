@@ -18,7 +18,8 @@ Efficiency (spec §6.2 notes): single winner keeps, per pattern and class, the b
 its rule and the second best, so a visit costs O(|patterns the rule fires on| * M) instead of
 O(R * m); only patterns whose best or second best was the visited rule and went down are
 recomputed from the class's rules. Weighted vote keeps per-class sums, recomputed on the rule's
-patterns in a fixed order (so they equal the sums `predict` computes, bit for bit).
+patterns in a fixed order (so they equal the sums `predict` computes, bit for bit). The hot loops
+run as numba kernels (`_kernels.py`); the numpy code here is the reference (`use_numba=False`).
 Written by hand: no library implements this weight-learning method.
 """
 
@@ -81,7 +82,7 @@ class WeightLearner:
     weights: np.ndarray
     reasoning: str = "single_winner"
     eps_rel: float = EPS_REL
-    use_numba: bool | None = None  # None: use numba when it is installed (single winner only)
+    use_numba: bool | None = None  # None: use numba when it is installed
     history: list[PassReport] = field(default_factory=list)
 
     def __post_init__(self) -> None:
@@ -96,10 +97,13 @@ class WeightLearner:
         self.m = int(self.y.shape[0])
         from soccerdecide.learn.fuzzy import _kernels
 
-        self._fast = self.reasoning == "single_winner" and (
-            _kernels.HAVE_NUMBA if self.use_numba is None else bool(self.use_numba))
-        if self._fast:
+        numba_on = _kernels.HAVE_NUMBA if self.use_numba is None else bool(self.use_numba)
+        self._fast = self.reasoning == "single_winner" and numba_on
+        self._fast_wv = self.reasoning == "weighted_vote" and numba_on
+        if self._fast or self._fast_wv:
             self._buf = _kernels.empty_buffers(self.m)
+            self._P = np.empty(self.m, np.int64)
+            self._own = np.empty(self.m, np.float64)
         self.span: dict[int, tuple[int, int]] = {}
         for c in np.unique(self.classes):
             idx = np.flatnonzero(self.classes == c)
@@ -152,8 +156,7 @@ class WeightLearner:
     def _top2_fast(self, c: int, cols: np.ndarray) -> None:
         from soccerdecide.learn.fuzzy._kernels import sw_top2
 
-        a, b = self.span[c]
-        active = a + np.flatnonzero(self.weights[a:b] != 0.0)
+        active = self._active(c)
         sw_top2(self.mu, self.cond, active, self.weights, cols, self.a1, self.r1, self.a2, self.g1, self.gc,
                 self.gtie, c)
 
@@ -214,6 +217,14 @@ class WeightLearner:
                             self.gtie, h, idx, sc, own_b, uu, urow)
             self._urow_of = i
             return idx[:k].copy(), sc[:k].copy(), own_b[:k].copy(), uu[:k].copy()
+        if self._fast_wv:
+            from soccerdecide.learn.fuzzy._kernels import wv_critical
+
+            idx, sc, own_b, uu, urow = self._buf
+            k = wv_critical(self.mu, self.cond, i, self.y, self.S, self.weights, self._active(h), h, idx, sc,
+                            own_b, uu, urow, self._P, self._own)
+            self._urow_of = i
+            return idx[:k].copy(), sc[:k].copy(), own_b[:k].copy(), uu[:k].copy()
         P, u = self.fire(i)
         yP = self.y[P]
         if self.reasoning == "single_winner":
@@ -251,9 +262,22 @@ class WeightLearner:
         self._set_weight(i, old, new)
         return True
 
+    def _active(self, c: int) -> np.ndarray:
+        a, b = self.span[c]
+        return a + np.flatnonzero(self.weights[a:b] != 0.0)
+
     def _set_weight(self, i: int, old: float, new: float) -> None:
         h = int(self.classes[i])
         self.weights[i] = new
+        if self._fast_wv:
+            from soccerdecide.learn.fuzzy._kernels import _rule_row, wv_update
+
+            urow = self._buf[4]
+            if getattr(self, "_urow_of", None) != i:
+                _rule_row(self.mu, self.cond, i, urow)
+                self._urow_of = i
+            wv_update(self.mu, self.cond, i, h, self.S, self.weights, self._active(h), urow, self._P, self._own)
+            return
         if self._fast:
             from soccerdecide.learn.fuzzy._kernels import sw_update
 
