@@ -55,6 +55,9 @@ def _collect(jobs: int) -> tuple[float, int]:
 
 
 def main() -> str:
+    import os
+
+    load_before = os.getloadavg()[0]
     rows = []
     for label, fn in [
         ("kinematic world alone, t1 (skill changes every 0.8 s)", lambda: _world_only("t1")),
@@ -72,7 +75,8 @@ def main() -> str:
     lines = [
         "## Humanoid world (kinematic) and data collection",
         "",
-        f"One process, medians of {REPEATS} runs, measured while other engineers used the same 2 cores.",
+        f"One process, medians of {REPEATS} runs, measured while other engineers used the same 2 cores "
+        f"(1-minute load average {load_before:.1f} at the start, {os.getloadavg()[0]:.1f} at the end).",
         "",
         "| what | cycles/s (median) | vs target 2000 |",
         "|---|---:|---:|",
@@ -90,9 +94,9 @@ def main() -> str:
         "",
         f"Target >= 2000 cycles/s with the operator: **{'met' if op_rate >= 2000 else 'NOT met'}** "
         f"({op_rate:,.0f}). Collection: **{'met' if coll[1][0] <= 120 else 'NOT met'}** "
-        f"({coll[1][0]:.1f} s serial). The collection is bound by the row recorder (one flushed CSV "
-        "journal line per row, then the Parquet conversion), not by the world; `--jobs 2` moves the "
-        "episodes to workers but the single writer remains, so it gains little here.",
+        f"({coll[1][0]:.1f} s serial). `--jobs 2` took {coll[2][0] / coll[1][0]:.2f} x the serial time in "
+        "this run: the world is not what bounds a collection, the single writer is (one flushed CSV journal "
+        "line per row, then the Parquet conversion), so extra jobs pay off for slow worlds (MuJoCo) only.",
     ]
     return "\n".join(lines) + "\n"
 
