@@ -87,11 +87,11 @@ class MujocoWorld:
         server: str | None = None,
         field: Field = RCSSSMJ_7V7,
         settings: MujocoSettings = MujocoSettings(),
-        placement_rules: PlacementRules = PlacementRules(),
+        placement_rules: PlacementRules | None = None,
     ) -> None:
         self.field = field
         self.settings = settings
-        self.placement_rules = placement_rules
+        self.placement_rules = placement_rules if placement_rules is not None else PlacementRules()
         self.policy_path = resolve_policy_path(policy)
         self._controller = WalkingController(load_policy(self.policy_path))
         self.server = server
