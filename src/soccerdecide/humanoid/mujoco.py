@@ -280,6 +280,24 @@ class MujocoWorld:
             ball_seen_cycle=self._seen_cycle,
         )
 
+    def stand(self) -> State:
+        """One cycle with a zero velocity command (standing in place; calibration and tests only)."""
+        if self._state is None:
+            raise SoccerdecideError("stand() before reset(): call reset(seed) first")
+        if self._getup_left > 0:
+            return self.step(Skill.TURN_LEFT)  # ignored while getting up
+        self._heading_ref = None
+        self._skill = None
+        self._advance((0.0, 0.0, 0.0))
+        self._cycle += 1
+        seen = self._observe_ball()
+        self._state = self._make_state(ball_seen=seen)
+        return self._state
+
+    def place_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
+        """Trainer command: put the ball at (x, y) with velocity (vx, vy) m/s (acts after the next cycle)."""
+        self._link.place_ball(x, y, vx, vy)
+
     @property
     def perception(self) -> Perception:
         """The last raw perception (torso z, up-axis, joints), for calibration and tests."""

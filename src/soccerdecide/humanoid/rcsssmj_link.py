@@ -233,8 +233,8 @@ class InProcessLink:
         half = theta / 2.0
         self.sim.request_place_player(self.unum, self.team, (x, y, z), (math.cos(half), 0.0, 0.0, math.sin(half)))
 
-    def place_ball(self, x: float, y: float) -> None:
-        self.sim.request_place_ball((x, y, self._ball_radius))
+    def place_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
+        self.sim.request_place_ball((x, y, self._ball_radius), vel=(vx, vy, 0.0))
 
     def exchange(self, targets: np.ndarray | None) -> Perception:
         """Apply the previous reply, queue `targets` as this cycle's reply, step 20 ms, perceive."""
@@ -406,8 +406,8 @@ class TcpLink:
             f"(agent (unum {self.unum}) (team {self.team}) (move {x:.4f} {y:.4f} {z:.4f} {math.degrees(theta):.3f}))"
         )
 
-    def place_ball(self, x: float, y: float) -> None:
-        self._command(f"(ball (pos {x:.4f} {y:.4f} {BALL_RADIUS:.3f}) (vel 0 0 0))")
+    def place_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
+        self._command(f"(ball (pos {x:.4f} {y:.4f} {BALL_RADIUS:.3f}) (vel {vx:.4f} {vy:.4f} 0))")
 
     def close(self) -> None:
         self._closed = True
