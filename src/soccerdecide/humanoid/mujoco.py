@@ -22,8 +22,8 @@ Two modes: in-process (default, `InProcessLink`) or TCP to a running `rcssserver
 
 from __future__ import annotations
 
-import hashlib
 import math
+import os
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -201,6 +201,7 @@ class MujocoWorld:
             if is_fallen(self._p, self.settings):
                 # Counted now; the next `getup_s` of cycles re-place the robot and stand it up.
                 self._falls += 1
+                self._skill = None
                 self._getup_left = max(2, round(self.settings.getup_s / CYCLE_S))
                 self._replace_pending = True
         self._cycle += 1
@@ -304,5 +305,15 @@ class MujocoWorld:
         return self._p
 
 
-def policy_digest(path: str | Path) -> str:
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+#: Environment variable naming a running server (`host:agent_port[:monitor_port]`) for the TCP mode.
+SERVER_ENV = "SOCCERDECIDE_RCSSSMJ_SERVER"
+
+
+def make_mujoco_world(
+    field: Field | None = None, policy: str | Path | None = None, server: str | None = None
+) -> MujocoWorld:
+    """The factory `worlds.make_world("mujoco")` calls: policy from `policy` or `$SOCCERDECIDE_T1_POLICY`,
+    TCP when `server` (or `$SOCCERDECIDE_RCSSSMJ_SERVER`) names one, else in-process."""
+    if server is None:
+        server = os.environ.get(SERVER_ENV) or None
+    return MujocoWorld(policy, server=server, field=field if field is not None else RCSSSMJ_7V7)

@@ -39,7 +39,7 @@ import numpy as np
 
 from soccerdecide.errors import SoccerdecideError
 from soccerdecide.humanoid import sexpr
-from soccerdecide.humanoid.policy import JOINTS, KD, KP, MOTORS, N_JOINTS
+from soccerdecide.humanoid.policy import FLIP, JOINTS, KD, KP, MOTORS, N_JOINTS, NOMINAL
 
 #: Height (m) of the torso when the trainer drops a T1 (README: the policy recovers from 0.70 m).
 DROP_Z = 0.70
@@ -198,9 +198,9 @@ class InProcessLink:
             from rcsssmj.games.soccer.soccer_rules import SoccerRuleBooks, create_soccer_rule_book
             from rcsssmj.sim import perceptions as rp
             from rcsssmj.sim.actions import MotorAction
-        except ImportError as exc:
+        except ImportError:
             raise LinkError(
-                f"the mujoco world needs rcsssmj ({exc.name} not importable): pip install 'soccerdecide[mujoco]'"
+                "the mujoco world needs rcsssmj 0.2.1, which is not installed: pip install 'soccerdecide[mujoco]'"
             ) from None
         logging.getLogger("rcsssmj").setLevel(logging.WARNING)
         self._rp = rp
@@ -229,9 +229,18 @@ class InProcessLink:
         self._ball_radius = float(getattr(self.sim.ball, "_radius", BALL_RADIUS))
 
     def place_robot(self, x: float, y: float, theta: float, z: float = DROP_Z) -> None:
-        """Trainer move: torso at (x, y, z) with heading theta (rad), joints reset to 0."""
+        """Trainer move: torso at (x, y, z) with heading theta (rad), joints reset to 0.
+
+        In-process the drop is also made reproducible: the motors get the policy's nominal pose as
+        target (not whatever the last action was) and MuJoCo's solver warm start is cleared, so the
+        same placement and the same commands give the same trajectory whatever ran before.
+        """
         half = theta / 2.0
         self.sim.request_place_player(self.unum, self.team, (x, y, z), (math.cos(half), 0.0, 0.0, math.sin(half)))
+        self._pending = []
+        for m, v in zip(MOTORS, FLIP * NOMINAL, strict=True):
+            self.sim.ctrl_motor(self._prefix + m, float(v), 0.0, KP, KD, 0.0)
+        self.sim.mj_data.qacc_warmstart[:] = 0.0
 
     def place_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
         self.sim.request_place_ball((x, y, self._ball_radius), vel=(vx, vy, 0.0))
