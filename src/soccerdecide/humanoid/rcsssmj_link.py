@@ -218,9 +218,21 @@ class InProcessLink:
             team_name = team
             player_no = unum
 
-        agent = self.sim.add_players([_Params()])[0]
+        # rcsssmj 0.2.1 / MuJoCo 3.5 leave uninitialised values in `ctrl` when the recompilation that adds
+        # a player runs mj_forward: MuJoCo warns "Nan, Inf or huge value in CTRL" (and writes
+        # MUJOCO_LOG.TXT into the working directory). That one known warning is muted; ctrl is zeroed.
+        import mujoco
+
+        previous = mujoco.get_mju_user_warning()
+        muted: list[str] = []
+        mujoco.set_mju_user_warning(muted.append)
+        try:
+            agent = self.sim.add_players([_Params()])[0]
+        finally:
+            mujoco.set_mju_user_warning(previous)
         if agent is None:
             raise LinkError(f"rcsssmj refused player {team} #{unum}")
+        self.sim.mj_data.ctrl[:] = 0.0
         self.agent = agent
         self.team = team
         self.unum = unum
