@@ -57,6 +57,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     world_options(walk)
     walk.set_defaults(func=run_walk)
 
+    # The real (mujoco) world: `calibrate`, and --policy / --server on the sub-commands above.
+    from soccerdecide.cli import humanoid_mujoco_cmd
+
+    humanoid_mujoco_cmd.add_commands(sub)
+
 
 def _stderr_console():
     from rich.console import Console

@@ -1,16 +1,19 @@
-"""`soccerdecide humanoid calibrate` and `soccerdecide humanoid walk`: the real (mujoco) humanoid world.
+"""The real (mujoco) humanoid world on the command line: `soccerdecide humanoid calibrate`, and
+`--policy` / `--server` for every `humanoid` sub-command that takes `--world`.
 
-Registered into the `humanoid` command group by `cli/humanoid_cmd.py` through `add_commands`.
-Heavy imports (numpy policy, rcsssmj, MuJoCo) stay inside the handlers.
+`cli/humanoid_cmd.py` calls `add_commands(sub)` once its own sub-commands exist. For each of them with
+a `--world` option this module adds `--policy PATH` and `--server HOST:PORT`, makes `--field` default
+to the world's own field (rcsssmj's for `mujoco`, SimSpark's otherwise), and wraps the handler so
+that those settings reach `worlds.make_world("mujoco")`, in worker processes too. Heavy imports
+(numpy policy, rcsssmj, MuJoCo) stay inside the handlers.
 """
 
 from __future__ import annotations
 
 import argparse
-import math
 import os
-import sys
 import time
+from collections.abc import Callable
 
 POLICY_HELP = (
     "the T1 walking policy (locomotion_nn.pth from the RCSSServerMJ repository, example/nn_client/); "
@@ -39,8 +42,36 @@ def apply_world_options(args: argparse.Namespace) -> None:
         os.environ[SERVER_ENV] = str(args.server)
 
 
+def _with_world_options(func: Callable[[argparse.Namespace], int]) -> Callable[[argparse.Namespace], int]:
+    def handler(args: argparse.Namespace) -> int:
+        from soccerdecide.errors import SoccerdecideError
+
+        if getattr(args, "field", "") is None:
+            args.field = "rcsssmj" if args.world == "mujoco" else "simspark"
+        if args.world == "mujoco" and (args.server or os.environ.get("SOCCERDECIDE_RCSSSMJ_SERVER")) \
+                and getattr(args, "jobs", 1) > 1:
+            raise SoccerdecideError("--jobs must be 1 with --server (one robot per connection to the server)")
+        apply_world_options(args)
+        return func(args)
+
+    handler.__doc__ = func.__doc__
+    return handler
+
+
 def add_commands(humanoid_subparsers: argparse._SubParsersAction) -> None:
-    """Add `calibrate` and `walk` to the `humanoid` group."""
+    """Add `calibrate` to the `humanoid` group; give every sub-command with `--world` the mujoco options."""
+    for parser in list(humanoid_subparsers.choices.values()):
+        actions = {opt: a for a in parser._actions for opt in a.option_strings}
+        if "--world" not in actions or "--policy" in actions:
+            continue
+        add_world_options(parser)
+        if "--field" in actions:
+            actions["--field"].default = None
+            actions["--field"].help = ("field geometry: simspark (30 x 20 m) or rcsssmj (55 x 36 m); default: the "
+                                       "world's own (rcsssmj for --world mujoco, simspark otherwise)")
+        func = parser.get_default("func")
+        if func is not None:
+            parser.set_defaults(func=_with_world_options(func))
     cal = humanoid_subparsers.add_parser(
         "calibrate",
         help="measure the real world's skills and write the kinematic world's profile",
@@ -59,20 +90,6 @@ def add_commands(humanoid_subparsers: argparse._SubParsersAction) -> None:
     cal.add_argument("--repeats", type=int, metavar="N", help="headings per skill run (default 3; --quick 1)")
     add_world_options(cal)
     cal.set_defaults(func=run_calibrate)
-
-    walk = humanoid_subparsers.add_parser(
-        "walk",
-        help="run one skill for some seconds and print how far the robot went",
-        description="Place the robot at the origin facing +x, run one skill, print displacement (body frame "
-        "of the start), heading change, falls and the simulation speed.",
-    )
-    walk.add_argument("--world", choices=["kinematic", "mujoco"], default="mujoco", help="default: mujoco")
-    walk.add_argument("--skill", default="FORWARD_WALK", help="skill name or number 0-5 (default FORWARD_WALK)")
-    walk.add_argument("--seconds", type=float, default=10.0, help="how long (default 10)")
-    walk.add_argument("--profile", default="t1", help="profile of the kinematic world (default t1)")
-    add_world_options(walk)
-    walk.set_defaults(func=run_walk)
-
 
 def run_calibrate(args: argparse.Namespace) -> int:
     from dataclasses import replace
@@ -104,41 +121,4 @@ def run_calibrate(args: argparse.Namespace) -> int:
     wall = time.perf_counter() - t0
     print(f"wrote {out} and {report_path} ({cycles} cycles = {cycles * 0.02 / 60:.1f} simulated min "
           f"in {wall:.0f} s)")
-    return 0
-
-
-def run_walk(args: argparse.Namespace) -> int:
-    from soccerdecide.humanoid.skills import parse_skill
-
-    skill = parse_skill(args.skill)
-    if not args.seconds > 0:
-        from soccerdecide.errors import SoccerdecideError
-
-        raise SoccerdecideError(f"--seconds must be positive (got {args.seconds})")
-    if args.world == "mujoco":
-        from soccerdecide.humanoid.mujoco import make_mujoco_world
-
-        world = make_mujoco_world(policy=args.policy, server=args.server)
-    else:
-        from soccerdecide.humanoid.field import RCSSSMJ_7V7
-        from soccerdecide.humanoid.kinematic import KinematicWorld
-
-        world = KinematicWorld(profile=args.profile, field=RCSSSMJ_7V7)
-    try:
-        start = world.reset(0, ball=(20.0, 14.0), robot=(0.0, 0.0, 0.0))
-        n = round(args.seconds / world.dt)
-        yaw = 0.0
-        prev = start.robot.theta
-        t0 = time.perf_counter()
-        s = start
-        for _ in range(n):
-            s = world.step(skill)
-            yaw += (s.robot.theta - prev + math.pi) % (2 * math.pi) - math.pi
-            prev = s.robot.theta
-        wall = time.perf_counter() - t0
-        print(f"{world.name} {skill.name} for {args.seconds:g} s: forward {s.robot.x:+.2f} m, left "
-              f"{s.robot.y:+.2f} m, heading {math.degrees(yaw):+.1f} deg, falls {s.falls}, "
-              f"{n / wall:.0f} cycles/s", file=sys.stdout)
-    finally:
-        world.close()
     return 0
