@@ -40,7 +40,7 @@ def have_rcsssmj() -> None:
         _missing("rcsssmj is not installed (pip install -e '.[mujoco]')")
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def world(policy_path, have_rcsssmj):
     from soccerdecide.humanoid.mujoco import MujocoWorld
 

@@ -83,7 +83,8 @@ class CalibrationPlan:
 
     @classmethod
     def quick(cls, seed: int = 0) -> CalibrationPlan:
-        return cls(seed=seed, skill_s=10.0, repeats=1, switch_minutes=0.5, pushes=1)
+        return cls(seed=seed, skill_s=6.0, steady_from_s=2.5, repeats=1, rampdown_s=2.0, switch_minutes=0.5,
+                   pushes=1)
 
 
 @dataclass
