@@ -56,7 +56,7 @@ class MujocoSettings:
     """Tunables of the mujoco world (recorded in `info()` and in every dataset's provenance)."""
 
     heading_gain: float = 1.5  # yaw-rate command per rad of heading error (1/s)
-    heading_max: float = 0.25  # |yaw-rate correction| limit, rad/s
+    heading_max: float = 0.1  # |yaw-rate correction| limit, rad/s (0.25 fell ~3x as often in switching)
     settle_s: float = 1.0  # standing still after a placement, before cycle 0 (not counted)
     getup_s: float = 3.0  # time a fall costs: lying + re-place + standing up (commands ignored)
     fall_up_z: float = 0.5  # fallen if torso up-axis z is below this
@@ -179,21 +179,22 @@ class MujocoWorld:
         if self._state is None:
             raise SoccerdecideError("step() before reset(): call reset(seed) first")
         skill = parse_skill(skill)
-        if self._getup_left > 0:
+        if self._getup_left > 0:  # lying or getting up: the command is ignored until up again
             self._getup_left -= 1
+            if self._getup_left == 0 and is_fallen(self._p, self.settings):
+                # The stand-up failed: the same fall goes on (not counted again).
+                self._getup_left = max(2, round(self.settings.getup_s / CYCLE_S))
+                self._replace_pending = True
+        if self._getup_left > 0:
             if self._replace_pending:
                 self._replace_pending = False
                 p = self._p
                 self._place_robot(float(p.pos[0]), float(p.pos[1]), yaw_of(p.quat))
             else:
                 self._advance((0.0, 0.0, 0.0))
-            if self._getup_left == 0:
-                self._heading_ref = None
-                if is_fallen(self._p, self.settings):  # the stand-up failed: again, same fall
-                    self._getup_left = max(2, round(self.settings.getup_s / CYCLE_S))
-                    self._replace_pending = True
+            self._heading_ref = None
             self._skill = None
-        else:
+        else:  # standing: this cycle's command runs (also on the cycle the get-up ends)
             if skill != self._skill or self._heading_ref is None:
                 self._heading_ref = yaw_of(self._p.quat) if skill in STRAIGHT_SKILLS else None
             self._skill = skill
