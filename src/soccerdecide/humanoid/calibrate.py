@@ -4,9 +4,9 @@ Experiments, all through the `HumanoidWorld` interface (plus the trainer's ball 
 
 1. **Skill runs**: each skill from a standstill for `skill_s` seconds, `repeats` headings. Per run the
    body-frame displacement (forward, sideways) and the unwrapped yaw are integrated per cycle.
-   Steady speed = motion over the window after `steady_from_s`; ramp-up time from the distance lost
-   against an instant start (a linear ramp to v in T loses v T / 2), expressed like the kinematic
-   model (the ramp of the fastest skill on that axis); cross-talk (sideways per forward speed, yaw
+   Speed and ramp-up time: least-squares fit of the kinematic model (linear ramp to v in T, then v)
+   to the whole run, the ramp expressed like the kinematic model's (the time the fastest skill on
+   that axis needs); cross-talk over the window after `steady_from_s` (sideways per forward speed, yaw
    per sideways speed, forward per yaw rate, magnitudes), heading drift of the straight walks (rms,
    deg/s, with the world's heading hold on) and per-cycle speed noise (from the spread of 1 s means).
 2. **Ramp-down**: full speed in one skill, then a skill without that motion; the distance (or angle)
@@ -134,6 +134,25 @@ def _rate(values: np.ndarray, i0: int, i1: int) -> float:
     return float(np.polyfit(np.arange(len(seg)) * CYCLE_S, seg, 1)[0])
 
 
+def fit_ramp(main: np.ndarray, max_ramp_s: float = 5.0) -> tuple[float, float]:
+    """Least-squares fit of the kinematic model to a whole run from a standstill: (speed, ramp time).
+
+    The model covers d(t) = v t^2 / (2 T) during the ramp (t < T) and v (t - T / 2) after it. For each
+    T on a 20 ms grid the best v is linear least squares; the (v, T) with the smallest residual wins.
+    Fitting the whole run (not only the steady end) keeps the distance covered after N seconds right
+    even when a gait starts faster or slower than it goes on.
+    """
+    t = np.arange(len(main)) * CYCLE_S
+    best = (math.inf, 0.0, 0.0)
+    for ramp in np.arange(0.0, min(max_ramp_s, t[-1] / 2) + 1e-9, CYCLE_S):
+        basis = np.where(t < ramp, t * t / (2.0 * ramp) if ramp > 0 else t, t - ramp / 2.0)
+        v = float(basis @ main / (basis @ basis))
+        err = float(np.sum((main - v * basis) ** 2))
+        if err < best[0]:
+            best = (err, v, float(ramp))
+    return best[1], best[2]
+
+
 def _start_pose(r: int, repeats: int) -> tuple[float, float, float]:
     return (_ORIGIN[0], _ORIGIN[1], _wrap(0.4 + 2.0 * math.pi * r / max(1, repeats)))
 
@@ -150,15 +169,16 @@ def measure_skills(world: HumanoidWorld, plan: CalibrationPlan, log: Callable[[s
             start = world.reset(plan.seed + r, ball=_PARKED_BALL, robot=_start_pose(r, plan.repeats))
             tr = run_track(world, [sk] * n, start)
             main = _axis(tr, axis) * sign
-            v = _rate(main, i0, n)
+            v, ramp = fit_ramp(main)
             # 2 s mean speeds in the steady window -> the per-cycle iid noise that spreads them as much.
             w = round(2.0 / CYCLE_S)
             means = [_rate(main, a, a + w) for a in range(i0, n - w + 1, w)]
             runs.append(
                 {
                     "speed": v,
+                    "steady_slope": _rate(main, i0, n),
                     "covered": float(main[n]),
-                    "ramp_s": float(min(5.0, max(0.0, 2.0 * (plan.skill_s - main[n] / v)))) if v > 0 else 5.0,
+                    "ramp_s": ramp,
                     "fwd_rate": _rate(tr.fwd, i0, n),
                     "side_rate": _rate(tr.side, i0, n),
                     "yaw_rate": _rate(tr.yaw, i0, n),
