@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 
 import numpy as np
 import pytest
@@ -128,7 +129,7 @@ def test_cli_walk_and_episodes(capsys):
     assert main(["humanoid", "walk", "--skill", "TURN_RIGHT", "--seconds", "5"]) == 0
     out = capsys.readouterr().out.splitlines()
     assert out[0].startswith("TURN_RIGHT for 5 s (kinematic world, t1): moved ")
-    assert out[1].startswith("profile t1 predicts: 0.00 m, -96.9 deg")
+    assert re.match(r"profile t1 predicts: 0\.00 m, -\d+\.\d deg", out[1])
     assert main(["humanoid", "walk", "--skill", "9"]) == 2
     assert capsys.readouterr().err.startswith("soccerdecide: error: unknown skill '9' (expected 0-5 or one of")
     assert main(["humanoid", "episodes", "-n", "3", "--operator", "expert"]) == 0

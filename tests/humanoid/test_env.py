@@ -14,6 +14,8 @@ from soccerdecide.humanoid.env import ENV_ID, GoBehindBallEnv
 from soccerdecide.humanoid.field import SIMSPARK_2012
 from soccerdecide.humanoid.referee import BehindBallGoal
 
+from .conftest import T1_ESTIMATED
+
 
 def test_check_env_passes():
     env = GoBehindBallEnv()
@@ -33,7 +35,7 @@ def test_registered_and_spaces():
 
 
 def test_reset_is_deterministic_and_options_place_the_scene():
-    env = GoBehindBallEnv()
+    env = GoBehindBallEnv(profile=T1_ESTIMATED)  # noise-free sightings (the calibrated t1 has 0.16 %)
     a, _ = env.reset(seed=9)
     b, _ = env.reset(seed=9)
     assert np.array_equal(a, b)

@@ -13,7 +13,7 @@ from soccerdecide.humanoid.profile import load_profile
 from soccerdecide.humanoid.skills import Skill
 from soccerdecide.humanoid.world import HumanoidWorld
 
-from .conftest import quiet_profile
+from .conftest import T1_ESTIMATED, quiet_profile
 
 FAR_BALL = (14.0, 9.5)  # out of the way of a robot starting at the centre
 
@@ -199,7 +199,7 @@ def test_fall_and_get_up_timing():
 
 
 def _switch_falls(speed_s: float, first: Skill, second: Skill, n: int = 300) -> int:
-    prof = load_profile("t1").replace(switch_fall_prob=0.2, base_rate_per_min=0.0, ball_contact_fall_per_s=0.0)
+    prof = load_profile(T1_ESTIMATED).replace(switch_fall_prob=0.2, base_rate_per_min=0.0, ball_contact_fall_per_s=0.0)
     w = KinematicWorld(prof)
     falls = 0
     for seed in range(n):

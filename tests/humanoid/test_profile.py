@@ -13,9 +13,11 @@ from soccerdecide.humanoid.profile import PROFILE_FIELDS, ProfileError, load_pro
 def test_shipped_profiles_load():
     assert shipped_profiles() == ["nao2012", "t1"]
     t1 = load_profile("t1")
-    # The spec's measured values (rcsssmj, T1 on the example locomotion policy).
-    assert (t1.forward_m_s, t1.turn_left_rad_s, t1.turn_right_rad_s) == (0.36, 0.38, 0.36)
-    assert (t1.left_m_s, t1.right_m_s, t1.backward_m_s) == (0.13, 0.13, 0.20)
+    # Calibrated in the mujoco world (issue 6); within the README's measured ranges (+-10 %).
+    assert t1.source.startswith("calibrated: world mujoco")
+    assert 0.35 <= t1.forward_m_s <= 0.42 and 0.19 <= t1.backward_m_s <= 0.23
+    assert 0.11 <= t1.left_m_s <= 0.15 and 0.11 <= t1.right_m_s <= 0.15
+    assert 0.35 <= t1.turn_left_rad_s <= 0.42 and 0.33 <= t1.turn_right_rad_s <= 0.42
     assert (t1.fov_deg, t1.period_cycles) == (120.0, 2)
     nao = load_profile("nao2012")
     assert 0.5 <= nao.forward_m_s <= 0.7 and nao.fov_deg == 120.0

@@ -10,9 +10,11 @@ import pytest
 
 from soccerdecide.cli import main
 from soccerdecide.humanoid.calibrate import (
+    _PARKED_BALL,
     AXIS,
     SPEED_FIELD,
     CalibrationPlan,
+    _start_pose,
     measure_rampdown,
     measure_skills,
     run_track,
@@ -20,7 +22,7 @@ from soccerdecide.humanoid.calibrate import (
 from soccerdecide.humanoid.field import RCSSSMJ_7V7
 from soccerdecide.humanoid.kinematic import KinematicWorld
 from soccerdecide.humanoid.profile import load_profile
-from soccerdecide.humanoid.skills import SKILLS
+from soccerdecide.humanoid.skills import SKILLS, Skill
 
 
 def _quiet_profile():
@@ -47,22 +49,49 @@ def test_estimators_recover_a_known_kinematic_profile() -> None:
 
 
 def _main_axis_after(world, skill, seconds: float) -> float:
-    start = world.reset(0, ball=(20.0, 14.0), robot=(-6.0, 0.0, 0.4))
+    start = world.reset(0, ball=(20.0, 14.0), robot=(-6.0, 0.0, 1.2))
     tr = run_track(world, [skill] * round(seconds / world.dt), start)
     axis, sign = AXIS[skill]
     return sign * float((tr.fwd, tr.side, tr.yaw)[axis][-1])
 
 
+REPORT = Path(__file__).resolve().parents[2] / "docs" / "calibration" / "t1.report.json"
+
+
+def test_shipped_t1_reproduces_the_measured_real_speeds() -> None:
+    """The kinematic world on the shipped t1 covers, per skill, what the real T1 covered in calibration
+    (mean of the calibration's runs, same start poses and duration) within the profile's 10 %."""
+    report = json.loads(REPORT.read_text())
+    prof = load_profile("t1")
+    assert report["profile"] == prof.to_dict(), "the shipped t1 is the profile of this report"
+    plan = CalibrationPlan(**report["plan"])
+    kin = KinematicWorld(profile=prof, field=RCSSSMJ_7V7)
+    n = round(plan.skill_s / kin.dt)
+    for sk in SKILLS:
+        real = report["measured"]["skills"][sk.name]["covered"]
+        axis, sign = AXIS[sk]
+        model = []
+        for r in range(plan.repeats):
+            start = kin.reset(plan.seed + r, ball=_PARKED_BALL, robot=_start_pose(r, plan.repeats))
+            tr = run_track(kin, [sk] * n, start)
+            model.append(sign * (tr.fwd, tr.side, tr.yaw)[axis][-1])
+        assert sum(model) / len(model) == pytest.approx(real, rel=prof.speed_tolerance_rel), sk.name
+
+
+#: Side steps vary from run to run in the real world (one 10 s run differs from the calibration mean by
+#: up to ~15 %); the steady gaits stay within the profile's 10 %.
+FRESH_TOLERANCE = {Skill.LEFT_WALK: 0.2, Skill.RIGHT_WALK: 0.2}
+
+
 @pytest.mark.slow
-def test_shipped_t1_profile_reproduces_the_real_skill_speeds(world) -> None:
-    """10 s of each skill from a standstill: kinematic (shipped t1) within 10 % of the mujoco world."""
+def test_shipped_t1_predicts_a_fresh_real_run(world) -> None:
+    """10 s of each skill from a start pose the calibration never used: kinematic (t1) vs mujoco."""
     kin = KinematicWorld(profile="t1", field=RCSSSMJ_7V7)
-    prof = kin.profile
-    assert prof.source.startswith("calibrated: world mujoco")
     for sk in SKILLS:
         real = _main_axis_after(world, sk, 10.0)
         model = _main_axis_after(kin, sk, 10.0)
-        assert model == pytest.approx(real, rel=prof.speed_tolerance_rel), f"{sk.name}: {model:.3f} vs {real:.3f}"
+        tol = FRESH_TOLERANCE.get(sk, kin.profile.speed_tolerance_rel)
+        assert model == pytest.approx(real, rel=tol), f"{sk.name}: {model:.3f} vs {real:.3f}"
 
 
 @pytest.mark.slow
