@@ -10,7 +10,9 @@ effect at the end of the next simulation step.
 - `InProcessLink` builds rcsssmj's `SoccerSimulation` in this process (no sockets; needs the
   `mujoco` extra; ~4x faster). rcsssmj 0.2.1 needs one `sim.step([])` before the first player is
   added (an array-shape quirk of its audio engine).
-- `TcpLink` talks to a running server: agent port (`(init T1 team unum)`, then one reply per
+- `TcpLink` talks to a running server: it connects the monitor first and waits for its first scene
+  message (a player joining before the server's first step crashes rcsssmj 0.2.1), then the agent
+  port (`(init T1 team unum)`, then one reply per
   perception) and monitor port (scene messages every 2nd cycle, drained by a thread; commands
   `(ball (pos x y z))`, `(agent (unum N) (team T) (move x y z theta_deg))`). Frames are TCP messages
   prefixed by a 4-byte big-endian length.
@@ -376,11 +378,15 @@ class TcpLink:
         self._closed = False
         try:
             self._mon = socket.create_connection((host, monitor_port), timeout=timeout)
+            # rcsssmj 0.2.1 crashes its simulation thread when a player joins before the first step
+            # (the audio-engine quirk): a monitor scene message proves the world has stepped.
+            recv_message(self._mon)
             self._agent = socket.create_connection((host, agent_port), timeout=timeout)
-        except OSError as exc:
+        except (OSError, ConnectionError) as exc:
             self.close()
             raise LinkError(
-                f"cannot connect to rcssservermj at {host}:{agent_port} (monitor {monitor_port}): {exc.strerror or exc}"
+                f"cannot connect to rcssservermj at {host}:{agent_port} (monitor {monitor_port}): "
+                f"{getattr(exc, 'strerror', None) or exc}"
             ) from None
         for s in (self._mon, self._agent):
             s.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
