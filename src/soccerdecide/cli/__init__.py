@@ -18,6 +18,7 @@ from soccerdecide.errors import SoccerdecideError
 # Order = order in `soccerdecide --help`.
 COMMAND_MODULES: list[str] = [
     "soccerdecide.cli.demo_cmd",
+    "soccerdecide.cli.c45_cmd",
 ]
 
 

@@ -1,0 +1,375 @@
+"""`C45Classifier`: Quinlan's C4.5 Release 8 decision tree as a scikit-learn estimator.
+
+One fit grows the unpruned tree (`tree_unpruned_`) and prunes a copy (`tree_pruned_`), as the C
+program reports both; `tree_` is the one `predict` uses (the pruned tree unless `prune=False`).
+
+Inputs: numeric arrays, or pandas DataFrames. Discrete attributes are the columns named in
+`discrete_features` plus, for DataFrames, every categorical / string / object / bool column; their
+values become multiway branches (value order: `categories`, else the pandas categories, else sorted
+unique values). NaN (or None) is an unknown value, handled as C4.5 does (fractional cases).
+"""
+
+from __future__ import annotations
+
+import numbers
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from sklearn.base import BaseEstimator, ClassifierMixin
+from sklearn.utils.multiclass import check_classification_targets
+from sklearn.utils.validation import check_is_fitted, column_or_1d, validate_data
+
+from soccerdecide.errors import DataError
+from soccerdecide.learn.c45.classify import FlatTree, predict_proba
+from soccerdecide.learn.c45.export import c_g, plot_tree, print_tree, tree_text
+from soccerdecide.learn.c45.prune import prune_tree
+from soccerdecide.learn.c45.tree import Attribute, C45Tree, GrowOptions, grow_tree
+
+
+def _is_dataframe(X: Any) -> bool:
+    return hasattr(X, "columns") and hasattr(X, "dtypes") and hasattr(X, "iloc")
+
+
+def _display(value: Any) -> str:
+    if isinstance(value, (float, np.floating)):
+        return c_g(float(value))
+    if isinstance(value, (bool, np.bool_)):
+        return str(bool(value))
+    if isinstance(value, (numbers.Integral, np.integer)):
+        return str(int(value))
+    return str(value)
+
+
+def _is_missing(v: Any) -> bool:
+    if v is None:
+        return True
+    try:
+        return bool(v != v)
+    except Exception:  # noqa: BLE001 - objects without comparison are not missing
+        return False
+
+
+class C45Classifier(ClassifierMixin, BaseEstimator):
+    """C4.5 Release 8 decision tree.
+
+    Parameters
+    ----------
+    min_objs : int, default=2
+        MINOBJS (`-m`): a test needs two outcomes with at least this many (weighted) cases.
+    cf : float, default=0.25
+        Pruning confidence (`-c 25` is 0.25), in (0, 1].
+    subset : bool, default=False
+        Value-subset tests for discrete attributes with more than two values (`-s`).
+    gain_ratio : bool, default=True
+        Choose tests by gain ratio (False: plain gain, `-g`).
+    prune : bool, default=True
+        Predict with the pruned tree (False: the unpruned one). Both are always built.
+    discrete_features : None, list of column indices or names, or boolean mask
+        Columns to treat as discrete, in addition to a DataFrame's categorical/string/bool columns.
+    categories : None or dict {column index or name: list of values}
+        Declared values of discrete columns, in branch order (values absent from the training
+        data still get an empty `(0.0)` branch, as C4.5 does for declared values).
+    classes : None or list
+        All class labels in order (C4.5's names-file order; ties go to the earliest class).
+        Default: the sorted unique labels of `y`.
+    """
+
+    def __init__(self, min_objs: int = 2, cf: float = 0.25, subset: bool = False, gain_ratio: bool = True,
+                 prune: bool = True, discrete_features=None, categories=None, classes=None) -> None:
+        self.min_objs = min_objs
+        self.cf = cf
+        self.subset = subset
+        self.gain_ratio = gain_ratio
+        self.prune = prune
+        self.discrete_features = discrete_features
+        self.categories = categories
+        self.classes = classes
+
+    def __sklearn_tags__(self):
+        tags = super().__sklearn_tags__()
+        tags.input_tags.allow_nan = True
+        return tags
+
+    # -- input encoding --------------------------------------------------------------------------
+    def _declared_discrete(self, names: list[str], n_features: int) -> set[int]:
+        spec = self.discrete_features
+        if spec is None:
+            return set()
+        arr = np.asarray(spec)
+        if arr.dtype == bool:
+            if arr.shape != (n_features,):
+                raise ValueError(f"discrete_features mask has {arr.size} entries, X has {n_features} columns")
+            return set(np.flatnonzero(arr).tolist())
+        out = set()
+        for item in list(spec):
+            if isinstance(item, (numbers.Integral, np.integer)) and not isinstance(item, bool):
+                if not 0 <= int(item) < n_features:
+                    raise ValueError(f"discrete_features index {item} is out of range 0..{n_features - 1}")
+                out.add(int(item))
+            elif str(item) in names:
+                out.add(names.index(str(item)))
+            else:
+                raise ValueError(f"discrete_features names unknown column {item!r}")
+        return out
+
+    def _declared_categories(self, j: int, name: str):
+        cats = self.categories
+        if not cats:
+            return None
+        for key in (j, name):
+            if key in cats:
+                return list(cats[key])
+        return None
+
+    def _encode_fit(self, X) -> np.ndarray:
+        """Validate X at fit, decide the attributes, return the internal matrix."""
+        if _is_dataframe(X):
+            validate_data(self, X, skip_check_array=True, reset=True)
+            names = [str(c) for c in X.columns]
+            n, f = X.shape
+            if n == 0:
+                raise ValueError(f"Found array with 0 sample(s) (shape={X.shape}) while a minimum of 1 is required.")
+            declared = self._declared_discrete(names, f)
+            self.feature_is_discrete_ = np.zeros(f, dtype=bool)
+            self.category_values_ = [None] * f
+            for j, col in enumerate(X.columns):
+                dtype = X[col].dtype
+                is_cat = str(dtype) == "category"
+                textual = dtype == object or is_cat or str(dtype).startswith("string") or dtype == bool
+                if j in declared or textual:
+                    self.feature_is_discrete_[j] = True
+                    values = self._declared_categories(j, names[j])
+                    if values is None:
+                        if is_cat:
+                            values = list(X[col].cat.categories)
+                        else:
+                            present = [v for v in X[col].tolist() if not _is_missing(v)]
+                            values = sorted(set(present), key=lambda v: (str(type(v)), v) if isinstance(
+                                v, (numbers.Number, str)) else (str(type(v)), str(v)))
+                    self.category_values_[j] = values
+            self._set_attributes(names)
+            return self._encode_frame(X, strict=True)
+        X = validate_data(self, X, dtype=np.float64, ensure_all_finite="allow-nan", reset=True)
+        n, f = X.shape
+        names = [str(c) for c in getattr(self, "feature_names_in_", [f"x{j}" for j in range(f)])]
+        declared = self._declared_discrete(names, f)
+        self.feature_is_discrete_ = np.zeros(f, dtype=bool)
+        self.category_values_ = [None] * f
+        for j in sorted(declared):
+            self.feature_is_discrete_[j] = True
+            values = self._declared_categories(j, names[j])
+            if values is None:
+                col = X[:, j]
+                values = np.unique(col[~np.isnan(col)]).tolist()
+            self.category_values_[j] = [float(v) for v in values]
+        self._set_attributes(names)
+        return self._encode_array(X, strict=True)
+
+    def _set_attributes(self, names: list[str]) -> None:
+        attrs = []
+        self._code_maps = []
+        for j, name in enumerate(names):
+            if self.feature_is_discrete_[j]:
+                values = self.category_values_[j]
+                if len(values) == 0:
+                    values = self.category_values_[j] = []
+                attrs.append(Attribute(name, "discrete", tuple(_display(v) for v in values)))
+                self._code_maps.append({v: i + 1 for i, v in enumerate(values)})
+            else:
+                attrs.append(Attribute(name, "continuous"))
+                self._code_maps.append(None)
+        self.attributes_ = attrs
+
+    def _map_codes(self, values, j: int, strict: bool) -> np.ndarray:
+        cmap = self._code_maps[j]
+        out = np.zeros(len(values))
+        for i, v in enumerate(values):
+            if _is_missing(v):
+                continue
+            code = cmap.get(v)
+            if code is None and isinstance(v, (numbers.Number, np.number)) and not isinstance(v, bool):
+                code = cmap.get(float(v))
+            if code is None:
+                if strict:
+                    raise DataError(f"value {v!r} is not among the declared values "
+                                    f"{[str(c) for c in cmap]}", row=i, column=self.attributes_[j].name)
+                continue  # unseen value at predict time: C4.5 sends it down every branch
+            out[i] = code
+        return out
+
+    def _encode_frame(self, X, strict: bool) -> np.ndarray:
+        n = X.shape[0]
+        Z = np.empty((n, len(self.attributes_)))
+        for j, col in enumerate(X.columns):
+            if self.feature_is_discrete_[j]:
+                Z[:, j] = self._map_codes(X[col].tolist(), j, strict)
+            else:
+                try:
+                    vals = np.asarray(X[col].astype("float64"), dtype=np.float64)
+                except (TypeError, ValueError):
+                    raise DataError("column holds values that are not numbers; declare it in discrete_features "
+                                    "or give it a categorical dtype", column=str(col)) from None
+                if np.isinf(vals).any():
+                    raise DataError(f"infinite value at row {int(np.flatnonzero(np.isinf(vals))[0])}",
+                                    column=str(col))
+                Z[:, j] = vals
+        return Z
+
+    def _encode_array(self, X: np.ndarray, strict: bool) -> np.ndarray:
+        if not self.feature_is_discrete_.any():
+            return X
+        Z = np.array(X, dtype=np.float64, copy=True)
+        for j in np.flatnonzero(self.feature_is_discrete_):
+            Z[:, j] = self._map_codes(X[:, j].tolist(), int(j), strict)
+        return Z
+
+    def _encode(self, X) -> np.ndarray:
+        check_is_fitted(self, "tree_")
+        if _is_dataframe(X) and self.input_kind_ == "dataframe":
+            validate_data(self, X, skip_check_array=True, reset=False)
+            return self._encode_frame(X, strict=False)
+        X = validate_data(self, X, dtype=np.float64, ensure_all_finite="allow-nan", reset=False)
+        return self._encode_array(X, strict=False)
+
+    # -- fit / predict ----------------------------------------------------------------------------
+    def _check_params(self) -> None:
+        if not isinstance(self.min_objs, (numbers.Integral, np.integer)) or isinstance(self.min_objs, bool) \
+                or self.min_objs < 1:
+            raise ValueError(f"min_objs must be an integer >= 1, got {self.min_objs!r}")
+        if not isinstance(self.cf, numbers.Real) or not (1e-5 <= float(self.cf) <= 1.0):
+            raise ValueError(f"cf must be a confidence in (0, 1] (0.25 = C4.5's -c 25), got {self.cf!r}")
+
+    def _encode_y(self, y) -> np.ndarray:
+        if y is None:
+            raise ValueError(f"This {type(self).__name__} estimator requires y to be passed, but the target y is None.")
+        y = column_or_1d(y, warn=True)
+        missing = [i for i, v in enumerate(y.tolist()) if _is_missing(v)]
+        if missing:
+            raise DataError(f"label y is NaN/None at row {missing[0]} ({len(missing)} rows): every case needs a class")
+        check_classification_targets(y)
+        if self.classes is not None:
+            classes = np.asarray(list(self.classes))
+            index = {c: i for i, c in enumerate(classes.tolist())}
+            codes = np.empty(len(y), dtype=np.int64)
+            for i, v in enumerate(y.tolist()):
+                if v not in index:
+                    raise DataError(f"label {v!r} at row {i} is not in classes {classes.tolist()}")
+                codes[i] = index[v]
+            self.classes_ = classes
+            return codes
+        self.classes_, codes = np.unique(y, return_inverse=True)
+        return codes.astype(np.int64)
+
+    def fit(self, X, y):
+        """Grow the tree from (X, y) and prune a copy of it."""
+        self._check_params()
+        self.input_kind_ = "dataframe" if _is_dataframe(X) else "array"
+        if y is None:
+            self._encode_y(y)
+        Z = self._encode_fit(X)
+        codes = self._encode_y(y)
+        if len(codes) != Z.shape[0]:
+            raise ValueError(f"X has {Z.shape[0]} rows but y has {len(codes)}")
+        class_names = [_display(c) for c in self.classes_]
+        opts = GrowOptions(min_objs=int(self.min_objs), subset=bool(self.subset), gain_ratio=bool(self.gain_ratio))
+        self.tree_unpruned_ = grow_tree(Z, codes, self.attributes_, class_names, opts)
+        self.tree_pruned_, self.pruning_changed_ = prune_tree(self.tree_unpruned_, Z, codes, float(self.cf),
+                                                              subset=bool(self.subset))
+        self._finish()
+        return self
+
+    def _finish(self) -> None:
+        """Derived state: which tree predicts, and the flat compiled trees."""
+        self.tree_ = self.tree_pruned_ if self.prune else self.tree_unpruned_
+        max_code = max([len(a.values) for a in self.attributes_ if a.is_discrete] or [0])
+        self._max_code = max_code
+        self._flat = FlatTree(self.tree_.root, len(self.classes_), max_code)
+        self._flat_unpruned = FlatTree(self.tree_unpruned_.root, len(self.classes_), max_code)
+        self._class_list = self.classes_.tolist()
+        self._fast_maps = [None if m is None else {float(k) if isinstance(k, (int, float)) else k: v
+                                                   for k, v in m.items()} for m in self._code_maps]
+        self._any_discrete = bool(self.feature_is_discrete_.any())
+
+    def _flat_for(self, tree: str) -> FlatTree:
+        if tree == "pruned":
+            return self._flat if self.prune else FlatTree(self.tree_pruned_.root, len(self.classes_), self._max_code)
+        if tree == "unpruned":
+            return self._flat_unpruned
+        if tree == "default":
+            return self._flat
+        raise ValueError(f"tree must be 'default', 'pruned' or 'unpruned', got {tree!r}")
+
+    def predict_proba(self, X, tree: str = "default") -> np.ndarray:
+        """Class probabilities: the leaf class distributions, unknowns routed fractionally."""
+        Z = self._encode(X)
+        return predict_proba(self._flat_for(tree), Z)
+
+    def predict(self, X, tree: str = "default") -> np.ndarray:
+        """C4.5's Category(): the class with the largest summed weight (first class on ties)."""
+        Z = self._encode(X)
+        return self.classes_[np.argmax(self._flat_for(tree).class_sums(Z), axis=1)]
+
+    def predict_codes(self, Z: np.ndarray, tree: str = "default") -> np.ndarray:
+        """Class indices for an already encoded matrix (internal encoding; no validation)."""
+        return np.argmax(self._flat_for(tree).class_sums(Z), axis=1)
+
+    def decide_one(self, x) -> Any:
+        """Decision-engine fast path: the class of one case (a sequence of numbers), no validation.
+
+        Discrete columns take the same values as at fit (numeric arrays) — unseen values and NaN
+        are unknown. For a DataFrame-fitted model pass the values in column order.
+        """
+        if self._any_discrete:
+            row = list(x)
+            for j, m in enumerate(self._fast_maps):
+                if m is not None:
+                    v = row[j]
+                    row[j] = m.get(v, 0) if not _is_missing(v) else 0
+            return self._class_list[self._flat.decide_one(row)]
+        return self._class_list[self._flat.decide_one(x.tolist() if hasattr(x, "tolist") else x)]
+
+    # -- showing and saving -----------------------------------------------------------------------
+    def _named(self, tree: str, feature_names=None, class_names=None) -> C45Tree:
+        check_is_fitted(self, "tree_")
+        t = {"pruned": self.tree_pruned_, "unpruned": self.tree_unpruned_, "default": self.tree_}.get(tree)
+        if t is None:
+            raise ValueError(f"tree must be 'default', 'pruned' or 'unpruned', got {tree!r}")
+        if feature_names is not None:
+            if len(feature_names) != len(t.attributes):
+                raise ValueError(f"feature_names has {len(feature_names)} names, the model has {len(t.attributes)}")
+            attrs = [Attribute(str(n), a.kind, a.values) for n, a in zip(feature_names, t.attributes, strict=True)]
+        else:
+            attrs = t.attributes
+        if class_names is not None:
+            if len(class_names) != len(t.class_names):
+                raise ValueError(f"class_names has {len(class_names)} names, the model has {len(t.class_names)}")
+            classes = [str(c) for c in class_names]
+        else:
+            classes = t.class_names
+        return C45Tree(t.root, attrs, classes)
+
+    def export_text(self, tree: str = "default", feature_names=None, class_names=None) -> str:
+        """The tree exactly as C4.5 prints it (leaves first, `|   ` indentation, `[S1]` subtrees)."""
+        return tree_text(self._named(tree, feature_names, class_names))
+
+    def print_tree(self, tree: str = "default") -> str:
+        """R8 PrintTree() output, with its "Decision Tree:" heading and blank lines."""
+        return print_tree(self._named(tree))
+
+    def plot(self, tree: str = "default", ax=None, fontsize: float = 8.0):
+        """Draw the tree with matplotlib; returns the Axes."""
+        return plot_tree(self._named(tree), ax=ax, fontsize=fontsize)
+
+    def save(self, path: str | Path, domain: str | None = None) -> Path:
+        """Write the model as a versioned JSON model file (kind "c45")."""
+        from soccerdecide.learn.c45.export import save_model
+
+        return save_model(self, path, domain=domain)
+
+    @classmethod
+    def load(cls, path: str | Path) -> C45Classifier:
+        """Read a model file written by `save` (validated; errors name the file)."""
+        from soccerdecide.learn.c45.export import load_model
+
+        return load_model(path)

@@ -1,0 +1,144 @@
+"""Classifying cases with a C4.5 tree (R8 classify.c: Category, Classify).
+
+A case with a known value follows its branch. A case whose tested value is unknown (NaN) or a
+discrete value the node has no branch for goes down every branch, with weight scaled by
+branch.Items / node.Items; a leaf adds weight·ClassDist/Items (or all the weight to its class when
+it saw no cases). The class is the first index with the largest sum (R8 ties).
+
+`FlatTree` compiles a tree to flat arrays once: `class_sums` routes many cases at once (vectorised,
+one tree level per step), and `decide_one` walks plain Python lists for a single case, the
+decision engine's fast path (no validation, no numpy per step).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from soccerdecide.learn.c45.tree import DISCRETE, LEAF, SUBSET, THRESHOLD, Node
+
+
+class FlatTree:
+    """A tree as arrays: node kind, attribute, cut, children table, per-value branch table, leaf output."""
+
+    def __init__(self, root: Node, n_classes: int, max_code: int) -> None:
+        nodes: list[Node] = list(root.iter_nodes())
+        index = {id(n): i for i, n in enumerate(nodes)}
+        m = len(nodes)
+        forks = max([len(n.branches) for n in nodes if not n.is_leaf] or [1])
+        self.n_classes = n_classes
+        self.kind = np.array([n.kind for n in nodes], dtype=np.int64)
+        self.attribute = np.array([max(n.attribute, 0) for n in nodes], dtype=np.int64)
+        self.cut = np.array([n.cut for n in nodes], dtype=np.float64)
+        self.items = np.array([n.items for n in nodes], dtype=np.float64)
+        self.n_forks = np.array([0 if n.is_leaf else len(n.branches) for n in nodes], dtype=np.int64)
+        self.children = np.full((m, forks), -1, dtype=np.int64)
+        # value_branch[i, code] = branch taken by discrete code at a discrete/subset node, −1 = all
+        self.max_code = max_code
+        self.value_branch = np.full((m, max_code + 2), -1, dtype=np.int64)
+        self.leaf_out = np.zeros((m, n_classes))
+        for i, n in enumerate(nodes):
+            if n.is_leaf:
+                if n.items > 0:
+                    self.leaf_out[i] = n.class_dist / n.items
+                else:
+                    self.leaf_out[i, n.leaf] = 1.0
+                continue
+            for v, b in enumerate(n.branches):
+                self.children[i, v] = index[id(b)]
+            if n.kind == DISCRETE:
+                for v in range(len(n.branches)):
+                    if v + 1 <= max_code:
+                        self.value_branch[i, v + 1] = v
+            elif n.kind == SUBSET:
+                assert n.subsets is not None
+                for v, values in enumerate(n.subsets):
+                    for code in values:
+                        if code <= max_code and self.value_branch[i, code] < 0:
+                            self.value_branch[i, code] = v
+        # the single-case path: Python lists, and the class each leaf decides
+        self._kind = self.kind.tolist()
+        self._att = self.attribute.tolist()
+        self._cut = self.cut.tolist()
+        self._left = self.children[:, 0].tolist()
+        self._right = (self.children[:, 1] if forks > 1 else self.children[:, 0]).tolist()
+        self._vb = self.value_branch.tolist()
+        self._children = self.children.tolist()
+        self._leaf_class = np.argmax(self.leaf_out, axis=1).tolist()
+
+    def class_sums(self, X: np.ndarray) -> np.ndarray:
+        """ClassSum for every row of `X` (internal encoding: discrete codes 1..V, 0/NaN unknown)."""
+        n = X.shape[0]
+        out = np.zeros((n, self.n_classes))
+        rows = np.arange(n, dtype=np.int64)
+        node = np.zeros(n, dtype=np.int64)
+        weight = np.ones(n)
+        while rows.size:
+            kind = self.kind[node]
+            at_leaf = kind == LEAF
+            if at_leaf.any():
+                np.add.at(out, rows[at_leaf], weight[at_leaf, None] * self.leaf_out[node[at_leaf]])
+                keep = ~at_leaf
+                rows, node, weight, kind = rows[keep], node[keep], weight[keep], kind[keep]
+                if not rows.size:
+                    break
+            val = X[rows, self.attribute[node]]
+            missing = np.isnan(val)
+            branch = np.full(rows.size, -1, dtype=np.int64)
+            thr = (kind == THRESHOLD) & ~missing
+            branch[thr] = np.where(val[thr] <= self.cut[node[thr]], 0, 1)
+            disc = (kind != THRESHOLD) & ~missing
+            if disc.any():
+                codes = np.clip(val[disc], 0, self.max_code + 1).astype(np.int64)
+                branch[disc] = self.value_branch[node[disc], codes]
+            known = branch >= 0
+            new_rows = [rows[known]]
+            new_node = [self.children[node[known], branch[known]]]
+            new_weight = [weight[known]]
+            unk = ~known
+            if unk.any():
+                ur, un, uw = rows[unk], node[unk], weight[unk]
+                for v in range(self.children.shape[1]):
+                    has = self.n_forks[un] > v
+                    if not has.any():
+                        continue
+                    child = self.children[un[has], v]
+                    new_rows.append(ur[has])
+                    new_node.append(child)
+                    new_weight.append(uw[has] * self.items[child] / self.items[un[has]])
+            rows = np.concatenate(new_rows)
+            node = np.concatenate(new_node)
+            weight = np.concatenate(new_weight)
+        return out
+
+    def decide_one(self, x) -> int:
+        """Class index for one case given as a list/sequence of floats (internal encoding)."""
+        kind, att, cut, left, right = self._kind, self._att, self._cut, self._left, self._right
+        i = 0
+        k = kind[0]
+        while k:
+            v = x[att[i]]
+            if v != v:  # unknown: fractional routing
+                return int(np.argmax(self.class_sums(np.asarray([x], dtype=np.float64))[0]))
+            if k == THRESHOLD:
+                i = left[i] if v <= cut[i] else right[i]
+            else:
+                code = int(v)
+                b = self._vb[i][code] if 0 <= code <= self.max_code else -1
+                if b < 0:
+                    return int(np.argmax(self.class_sums(np.asarray([x], dtype=np.float64))[0]))
+                i = self._children[i][b]
+            k = kind[i]
+        return self._leaf_class[i]
+
+
+def category(flat: FlatTree, X: np.ndarray) -> np.ndarray:
+    """Category(): class index per row (first index wins ties)."""
+    return np.argmax(flat.class_sums(X), axis=1)
+
+
+def predict_proba(flat: FlatTree, X: np.ndarray) -> np.ndarray:
+    """ClassSum normalised to sum 1 per row."""
+    s = flat.class_sums(X)
+    tot = s.sum(axis=1, keepdims=True)
+    tot[tot == 0] = 1.0
+    return s / tot

@@ -1,0 +1,164 @@
+"""Pessimistic pruning with subtree replacement and subtree raising (R8 prune.c, stats.c).
+
+`add_errs` is R8's AddErrs: the upper confidence bound on a leaf's errors, with the normal
+deviate interpolated from Quinlan's small table (not the exact quantile) and its special cases
+for E = 0, E < 1 and E + 0.5 >= N. `prune_tree` is EstimateErrors(): bottom-up, each subtree is
+replaced by a leaf or by its largest branch when that is not worse by more than 0.1 errors.
+
+Evaluating "how would the largest branch fare with all of this node's cases" routes the cases
+through that branch as R8 does (unknown values split by the known cases' weights at each node),
+vectorised over cases, one tree level at a time.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from soccerdecide.learn.c45.split import F32
+from soccerdecide.learn.c45.tree import LEAF, SUBSET, C45Tree, Node, branch_of_rows
+
+_VAL = [0.0, 0.001, 0.005, 0.01, 0.05, 0.10, 0.20, 0.40, 1.00]
+_DEV = [4.0, 3.09, 2.58, 2.33, 1.65, 1.28, 0.84, 0.25, 0.00]
+
+
+def coefficient(cf: float) -> float:
+    """z² for confidence `cf` (0 < cf <= 1), z interpolated in the R8 table (float arithmetic)."""
+    cf32 = F32(cf)
+    i = 0
+    while cf32 > F32(_VAL[i]):
+        i += 1
+    i = max(i, 1)
+    v0, v1, d0, d1 = (F32(_VAL[i - 1]), F32(_VAL[i]), F32(_DEV[i - 1]), F32(_DEV[i]))
+    z = F32(d0 + (d1 - d0) * (cf32 - v0) / (v1 - v0))
+    return float(F32(z * z))
+
+
+def add_errs(n: float, e: float, cf: float) -> float:
+    """AddErrs(N, e): extra errors so that e + AddErrs(N, e) = N·U_CF(e, N)."""
+    if n <= 0:
+        return 0.0
+    cf = float(F32(cf))
+    coeff = coefficient(cf)
+    if e < 1e-6:
+        return float(F32(n * (1 - math.exp(math.log(cf) / n))))
+    if e < 0.9999:
+        val0 = float(F32(n * (1 - math.exp(math.log(cf) / n))))
+        return float(F32(val0 + e * (add_errs(n, 1.0, cf) - val0)))
+    if e + 0.5 >= n:
+        return float(F32(0.67 * (n - e)))
+    pr = float(F32((e + 0.5 + coeff / 2 + math.sqrt(coeff * ((e + 0.5) * (1 - (e + 0.5) / n) + coeff / 4)))
+                   / (n + coeff)))
+    return float(F32(n * pr - e))
+
+
+def predicted_errors(n: float, e: float, cf: float) -> float:
+    """E + AddErrs(N, E): the figure printed after the slash in a pruned tree's leaf."""
+    return float(F32(F32(e) + F32(add_errs(n, e, cf))))
+
+
+class Pruner:
+    """EstimateErrors over the training cases; mutates the tree it is given."""
+
+    def __init__(self, X: np.ndarray, y: np.ndarray, n_classes: int, cf: float) -> None:
+        self.X, self.y, self.C, self.cf = X, y.astype(np.int64), n_classes, cf
+        self.changed = False
+
+    def _leaf_stats(self, node: Node, yl: np.ndarray, w: np.ndarray) -> tuple[float, np.ndarray, int, float, float]:
+        dist = np.bincount(yl, weights=w, minlength=self.C)
+        cases = float(dist.sum())
+        best = node.leaf
+        for c in range(self.C):
+            if dist[c] > dist[best]:
+                best = c
+        leaf_errors = cases - float(dist[best])
+        return cases, dist, best, leaf_errors, add_errs(cases, leaf_errors, self.cf)
+
+    def _partition(self, node: Node, rows: np.ndarray, w: np.ndarray):
+        """Yield (branch index, child rows, child weights) for branches with known cases."""
+        br = branch_of_rows(node, self.X, rows)
+        unknown = br < 0
+        known_cases = float(w[~unknown].sum())
+        for v in range(len(node.branches)):
+            in_branch = br == v
+            if in_branch.any():
+                factor = float(w[in_branch].sum()) / known_cases
+                mask = in_branch | unknown
+                yield v, factor, rows[mask], np.where(unknown, w * factor, w)[mask]
+
+    def estimate(self, node: Node, rows: np.ndarray, w: np.ndarray) -> float:
+        """EstimateErrors(T, cases, UpdateTree=true): prune `node` in place, return its errors."""
+        cases, dist, best, leaf_errors, extra = self._leaf_stats(node, self.y[rows], w)
+        node.items, node.leaf, node.class_dist = cases, best, dist
+        if node.kind == LEAF:
+            node.errors = float(F32(leaf_errors + extra))
+            return node.errors
+        tree_errors = 0.0
+        max_factor, max_br = 0.0, -1
+        for v, factor, crow, cw in self._partition(node, rows, w):
+            if factor >= max_factor:
+                max_br, max_factor = v, factor
+            tree_errors += self.estimate(node.branches[v], crow, cw)
+        tree_errors = float(F32(tree_errors))
+        leaf_total = float(F32(leaf_errors + extra))
+        if max_br < 0:  # no case has a known value here: nothing to compare with
+            branch_errors = math.inf
+        else:
+            branch_errors = self.evaluate(node.branches[max_br], rows, w)
+        if leaf_total <= branch_errors + 0.1 and leaf_total <= tree_errors + 0.1:
+            node.make_leaf()
+            node.errors = leaf_total
+            self.changed = True
+        elif branch_errors <= tree_errors + 0.1:
+            raised = node.branches[max_br]
+            self.estimate(raised, rows, w)
+            node.assign(raised)
+            self.changed = True
+        else:
+            node.errors = tree_errors
+        return node.errors
+
+    def evaluate(self, node: Node, rows: np.ndarray, w: np.ndarray) -> float:
+        """EstimateErrors(T, cases, UpdateTree=false): predicted errors of `node` on these cases."""
+        total = 0.0
+        frontier: list[tuple[Node, np.ndarray, np.ndarray]] = [(node, rows, w)]
+        while frontier:
+            nxt: list[tuple[Node, np.ndarray, np.ndarray]] = []
+            for nd, r, ww in frontier:
+                if nd.kind == LEAF:
+                    cases, _, _, leaf_errors, extra = self._leaf_stats(nd, self.y[r], ww)
+                    total += leaf_errors + extra
+                else:
+                    for v, _, crow, cw in self._partition(nd, r, ww):
+                        nxt.append((nd.branches[v], crow, cw))
+            frontier = nxt
+        return float(F32(total))
+
+
+def check_possible_values(node: Node, possible: dict[int, frozenset[int]], n_values: list[int]) -> None:
+    """CheckPossibleValues(): drop a subset node's last (default) branch when no value can reach it."""
+    if node.kind == SUBSET:
+        a = node.attribute
+        assert node.subsets is not None
+        allowed = possible.get(a, frozenset(range(1, n_values[a] + 1)))
+        node.subsets[-1] = node.subsets[-1] & allowed
+        if not node.subsets[-1]:
+            node.subsets.pop()
+            node.branches.pop()
+        for v, b in enumerate(node.branches):
+            check_possible_values(b, {**possible, a: node.subsets[v]}, n_values)
+    elif node.kind != LEAF:
+        for b in node.branches:
+            check_possible_values(b, possible, n_values)
+
+
+def prune_tree(tree: C45Tree, X: np.ndarray, y: np.ndarray, cf: float, subset: bool = False) -> tuple[C45Tree, bool]:
+    """Prune a copy of `tree` (R8 Prune); returns the pruned tree and whether anything changed."""
+    pruned = tree.copy()
+    pruner = Pruner(X, y, len(tree.class_names), cf)
+    n = X.shape[0]
+    pruner.estimate(pruned.root, np.arange(n, dtype=np.int64), np.ones(n))
+    if subset:
+        check_possible_values(pruned.root, {}, [len(a.values) for a in tree.attributes])
+    return pruned, pruner.changed

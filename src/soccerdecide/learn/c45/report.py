@@ -1,0 +1,137 @@
+"""The c4.5 program's run report (R8 c4.5.c main, besttree.c Evaluate, confmat.c), line for line.
+
+`run_report` reads STEM.names / STEM.data (and STEM.test with `unseens`), fits `C45Classifier`
+with the given options and returns the text the original program prints, so old C4.5 runs can be
+diffed against ours. Only the date in the header differs; pass `date` to fix it.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from soccerdecide.learn.c45.classifier import C45Classifier
+from soccerdecide.learn.c45.names import Cases, NamesFile, read_cases, read_names
+from soccerdecide.learn.c45.split import F32
+
+TITLE = "C4.5 [release 8] decision tree generator"
+
+
+def ctime_text(epoch: float | None = None) -> str:
+    """C's ctime() text without the newline, e.g. 'Sun Dec 13 15:40:07 2026'."""
+    t = time.localtime(epoch)
+    return time.strftime("%a %b ", t) + f"{t.tm_mday:2d}" + time.strftime(" %H:%M:%S %Y", t)
+
+
+def header(date: str) -> str:
+    return f"\n{TITLE}\t{date}\n" + "-" * len(TITLE) + "\n"
+
+
+@dataclass
+class Option:
+    """One option as the C program echoes it, in command-line order."""
+
+    flag: str
+    value: str | None = None
+
+    def text(self) -> str:
+        if self.flag == "f":
+            return f"\tFile stem <{self.value}>\n"
+        if self.flag == "u":
+            return "\tTrees evaluated on unseen cases\n"
+        if self.flag == "s":
+            return "\tTests on discrete attribute groups\n"
+        if self.flag == "g":
+            return "\tGain criterion used\n"
+        if self.flag == "m":
+            return f"\tSensible test requires 2 branches with >={int(self.value)} cases\n"
+        if self.flag == "c":
+            return f"\tPruning confidence level {'%g' % float(F32(float(self.value)))}%\n"
+        raise ValueError(f"unknown option {self.flag}")
+
+
+def cases_frame(names: NamesFile, cases: Cases):
+    """The cases as a DataFrame: float columns and pandas Categoricals with the declared values."""
+    import pandas as pd
+
+    data = {}
+    for a, col in zip(names.used, cases.columns, strict=True):
+        if a.kind == "continuous":
+            data[a.name] = col
+        else:
+            data[a.name] = pd.Categorical.from_codes(col - 1, categories=pd.Index(list(a.values), dtype=object))
+    return pd.DataFrame(data)
+
+
+def evaluation_table(model: C45Classifier, X, y_codes: np.ndarray, confusion: bool, n_classes: int) -> str:
+    """Evaluate(): the before/after pruning table and (with `confusion`) the confusion matrix."""
+    n = len(y_codes)
+    raw_pred = np.argmax(model._flat_unpruned.class_sums(model._encode(X)), axis=1) if n else np.zeros(0, int)
+    pruned_flat = model._flat_for("pruned")
+    pruned_pred = np.argmax(pruned_flat.class_sums(model._encode(X)), axis=1) if n else np.zeros(0, int)
+    raw_err = int((raw_pred != y_codes).sum())
+    pr_err = int((pruned_pred != y_codes).sum())
+    root = model.tree_pruned_.root
+    estimate = float(F32(F32(100 * F32(root.errors)) / F32(root.items))) if root.items else 0.0
+    denom = n + 0.0 if n else 1.0
+    out = ["\n", "\t Before Pruning           After Pruning\n",
+           "\t----------------   ---------------------------\n",
+           "\tSize      Errors   Size      Errors   Estimate\n\n",
+           "\t%4d  %3d(%4.1f%%)   %4d  %3d(%4.1f%%)    (%4.1f%%)%s\n" % (
+               model.tree_unpruned_.size(), raw_err, 100.0 * raw_err / denom,
+               model.tree_pruned_.size(), pr_err, 100.0 * pr_err / denom, estimate, "   <<")]
+    if confusion and n_classes <= 21:
+        mat = np.zeros((n_classes, n_classes), dtype=np.int64)
+        np.add.at(mat, (y_codes, pruned_pred), 1)
+        names = model.tree_pruned_.class_names
+        out.append("\n\n\t" + "".join(f"  ({chr(97 + c)})" for c in range(n_classes)) + "\t<-classified as\n\t")
+        out.append(" ----" * n_classes + "\n")
+        for r in range(n_classes):
+            cells = "".join(f"{mat[r, c]:5d}" if mat[r, c] else "     " for c in range(n_classes))
+            out.append(f"\t{cells}\t({chr(97 + r)}): class {names[r]}\n")
+        out.append("\n")
+    return "".join(out)
+
+
+@dataclass
+class RunResult:
+    text: str
+    model: C45Classifier
+
+
+def run_report(stem: str, options: list[Option], *, unseens: bool = False, min_objs: int = 2, cf: float = 25.0,
+               subset: bool = False, gain_ratio: bool = True, date: str | None = None) -> RunResult:
+    """What `c4.5 -f STEM [options]` prints, and the fitted model."""
+    out = [header(date if date is not None else ctime_text())]
+    if options:
+        out.append("\n    Options:\n")
+        out.extend(o.text() for o in options)
+    names = read_names(f"{stem}.names")
+    cases = read_cases(f"{stem}.data", names)
+    stem_name = stem
+    out.append(f"\nRead {len(cases.y)} cases ({len(names.attributes)} attributes) from {stem_name}.data\n")
+    X = cases_frame(names, cases)
+    model = C45Classifier(min_objs=min_objs, cf=float(F32(cf)) / 100.0, subset=subset, gain_ratio=gain_ratio,
+                          classes=list(names.class_names))
+    model.fit(X, np.asarray(names.class_names, dtype=object)[cases.y])
+    out.append("\n")
+    out.append(model.print_tree("unpruned"))
+    if model.pruning_changed_:
+        out.append("\nSimplified ")
+        out.append(model.print_tree("pruned"))
+    out.append("\nTree saved\n")
+    n_classes = len(names.class_names)
+    out.append(f"\n\nEvaluation on training data ({len(cases.y)} items):\n")
+    out.append(evaluation_table(model, X, cases.y, False, n_classes))
+    if unseens:
+        test = read_cases(f"{stem}.test", names)
+        out.append(f"\nEvaluation on test data ({len(test.y)} items):\n")
+        out.append(evaluation_table(model, cases_frame(names, test), test.y, True, n_classes))
+    return RunResult("".join(out), model)
+
+
+def stem_path(stem: str | Path) -> str:
+    return str(stem)

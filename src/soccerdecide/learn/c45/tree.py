@@ -1,0 +1,312 @@
+"""Tree nodes and growing the tree (R8 build.c: FormTree, the collapse rule).
+
+A node mirrors R8's `TreeRec`: its type (leaf, discrete branch, threshold cut, subset test), the
+majority class, the (weighted) number of training cases, their class distribution and the errors
+(training errors while growing, predicted errors after pruning).
+
+Growing keeps, at every node, the node's cases as global row numbers with their current weights
+(weights become fractional when cases with an unknown value are passed down every branch) and,
+for every continuous attribute, the node's cases sorted by that attribute (unknowns last). A child
+gets its sorted orders by a stable filter of the parent's, so each attribute is sorted only once.
+"""
+
+from __future__ import annotations
+
+import sys
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from soccerdecide.learn.c45.split import (
+    EPSILON,
+    F32,
+    eval_continuous_batch,
+    eval_discrete,
+    eval_subset,
+    worth,
+)
+
+LEAF, DISCRETE, THRESHOLD, SUBSET = 0, 1, 2, 3
+KIND_NAMES = {LEAF: "leaf", DISCRETE: "discrete", THRESHOLD: "threshold", SUBSET: "subset"}
+
+
+@dataclass(frozen=True)
+class Attribute:
+    """One input column as C4.5 sees it: continuous, or discrete with its value names (codes 1..V)."""
+
+    name: str
+    kind: str  # "continuous" | "discrete"
+    values: tuple[str, ...] = ()
+
+    @property
+    def is_discrete(self) -> bool:
+        return self.kind == "discrete"
+
+
+@dataclass(eq=False)
+class Node:
+    """A tree node (R8 `TreeRec`). Discrete branch v (0-based) holds value code v + 1."""
+
+    kind: int
+    leaf: int
+    items: float
+    class_dist: np.ndarray
+    errors: float
+    attribute: int = -1
+    cut: float = 0.0
+    subsets: list[frozenset[int]] | None = None
+    branches: list[Node] = field(default_factory=list)
+
+    @property
+    def is_leaf(self) -> bool:
+        return self.kind == LEAF
+
+    def make_leaf(self) -> None:
+        self.kind = LEAF
+        self.attribute = -1
+        self.cut = 0.0
+        self.subsets = None
+        self.branches = []
+
+    def copy(self) -> Node:
+        """Deep copy (R8 CopyTree)."""
+        return Node(self.kind, self.leaf, self.items, self.class_dist.copy(), self.errors, self.attribute,
+                    self.cut, None if self.subsets is None else list(self.subsets),
+                    [b.copy() for b in self.branches])
+
+    def assign(self, other: Node) -> None:
+        """Overwrite this node with `other` (R8's memcpy when a branch replaces its parent)."""
+        self.kind, self.leaf, self.items = other.kind, other.leaf, other.items
+        self.class_dist, self.errors, self.attribute = other.class_dist, other.errors, other.attribute
+        self.cut, self.subsets, self.branches = other.cut, other.subsets, other.branches
+
+    def size(self) -> int:
+        """TreeSize(): all nodes, internal and leaves."""
+        return 1 + sum(b.size() for b in self.branches) if not self.is_leaf else 1
+
+    def depth(self) -> int:
+        return 0 if self.is_leaf else 1 + max(b.depth() for b in self.branches)
+
+    def iter_nodes(self):
+        yield self
+        if not self.is_leaf:
+            for b in self.branches:
+                yield from b.iter_nodes()
+
+
+@dataclass
+class C45Tree:
+    """A grown (or pruned) tree with the names needed to print it."""
+
+    root: Node
+    attributes: list[Attribute]
+    class_names: list[str]
+
+    def size(self) -> int:
+        return self.root.size()
+
+    def copy(self) -> C45Tree:
+        return C45Tree(self.root.copy(), list(self.attributes), list(self.class_names))
+
+
+@dataclass
+class GrowOptions:
+    min_objs: int = 2
+    subset: bool = False
+    gain_ratio: bool = True
+
+
+def branch_of_codes(node: Node, codes: np.ndarray) -> np.ndarray:
+    """Branch index (0-based) of each discrete code at a discrete or subset node; −1 = unknown/none."""
+    if node.kind == DISCRETE:
+        out = codes.astype(np.int64) - 1
+        out[(codes <= 0) | (codes > len(node.branches))] = -1
+        return out
+    assert node.subsets is not None
+    out = np.full(codes.shape, -1, dtype=np.int64)
+    for s, values in enumerate(node.subsets):
+        out[np.isin(codes, list(values)) & (out < 0)] = s
+    out[codes <= 0] = -1
+    return out
+
+
+def branch_of_rows(node: Node, X: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    """Branch index of each case at an internal node; −1 where the tested value is unknown."""
+    col = X[rows, node.attribute]
+    if node.kind == THRESHOLD:
+        out = np.where(col <= node.cut, 0, 1)
+        out[np.isnan(col)] = -1
+        return out
+    codes = np.where(np.isnan(col), 0, col).astype(np.int64)
+    return branch_of_codes(node, codes)
+
+
+class Grower:
+    """FormTree over a training matrix.
+
+    `X` (n, F) float64: continuous values (NaN = unknown) and, for discrete attributes, value
+    codes 1..V (0 = unknown). `y` int class indices in 0..n_classes−1.
+    """
+
+    # A batch of continuous attributes is evaluated together while attributes·cases·classes stays
+    # below this many array cells (bounds memory at big nodes, keeps small nodes vectorised).
+    BATCH_CELLS = 1 << 22
+
+    def __init__(self, X: np.ndarray, y: np.ndarray, attributes: list[Attribute], n_classes: int,
+                 options: GrowOptions) -> None:
+        self.X = X
+        self.y = y.astype(np.int64)
+        self.attributes = attributes
+        self.n_classes = n_classes
+        self.opt = options
+        self.n_train = X.shape[0]
+        self.cont = [a for a, at in enumerate(attributes) if not at.is_discrete]
+        self.disc = [a for a, at in enumerate(attributes) if at.is_discrete]
+        self.Xc = np.ascontiguousarray(X[:, self.cont].T) if self.cont else np.zeros((0, self.n_train))
+        self.D = np.ascontiguousarray(X[:, self.disc].T).astype(np.int64) if self.disc else None
+        self.disc_pos = {a: i for i, a in enumerate(self.disc)}
+        # GreatestValueBelow searches all training values of the attribute.
+        self.known_values = []
+        for i in range(len(self.cont)):
+            col = self.Xc[i]
+            self.known_values.append(np.unique(col[~np.isnan(col)]))
+        n_values = [len(at.values) for at in attributes]
+        self.n_values = n_values
+        # MultiVal: every attribute discrete with >= 0.3·N values (and no subsets)
+        self.multi_val = (not options.subset) and all(
+            at.is_discrete and len(at.values) >= 0.3 * self.n_train for at in attributes)
+        self.tested = np.zeros(len(attributes), dtype=np.int64)
+
+    def grow(self) -> Node:
+        rows = np.arange(self.n_train, dtype=np.int64)
+        w = np.ones(self.n_train)
+        if self.cont:
+            order = np.argsort(self.Xc, axis=1, kind="stable").astype(np.int64)  # NaN sorts last
+        else:
+            order = np.zeros((0, self.n_train), dtype=np.int64)
+        limit = sys.getrecursionlimit()
+        sys.setrecursionlimit(max(limit, 20000))
+        try:
+            return self._form_tree(rows, w, order)
+        finally:
+            sys.setrecursionlimit(limit)
+
+    # -- FormTree ---------------------------------------------------------------------------------
+    def _form_tree(self, rows: np.ndarray, w: np.ndarray, order: np.ndarray) -> Node:
+        C = self.n_classes
+        yl = self.y[rows]
+        class_freq = np.bincount(yl, weights=w, minlength=C)
+        cases = float(class_freq.sum())
+        best_class = int(np.argmax(class_freq))
+        no_best = float(class_freq[best_class])
+        node = Node(LEAF, best_class, cases, class_freq, cases - no_best)
+        if no_best == cases or cases < 2 * self.opt.min_objs:
+            return node
+
+        n_att = len(self.attributes)
+        gain = np.full(n_att, -EPSILON)
+        info = np.zeros(n_att)
+        bar = np.zeros(n_att)
+        subsets: dict[int, list[frozenset[int]]] = {}
+
+        # continuous attributes, in batches
+        if self.cont:
+            k = rows.size
+            step = max(1, self.BATCH_CELLS // max(1, k * C))
+            for start in range(0, len(self.cont), step):
+                sl = slice(start, min(len(self.cont), start + step))
+                o = order[sl]
+                g = rows[o]
+                sv = self.Xc[np.arange(sl.start, sl.stop)[:, None], g]
+                res = eval_continuous_batch(sv, yl[o], w[o], C, cases, self.opt.min_objs)
+                for j, r in enumerate(res):
+                    if r is not None:
+                        a = self.cont[sl.start + j]
+                        gain[a], info[a], bar[a] = r.gain, r.info, r.bar
+
+        # discrete attributes
+        for a in self.disc:
+            V = self.n_values[a]
+            codes = self.D[self.disc_pos[a], rows]
+            if self.opt.subset and V > 2:
+                freq = np.bincount(codes * C + yl, weights=w, minlength=(V + 1) * C).reshape(V + 1, C)
+                r = eval_subset(freq, cases, self.opt.min_objs, self.opt.gain_ratio)
+                if r is not None:
+                    gain[a], info[a] = r.gain, r.info
+                    subsets[a] = r.subsets
+            elif not self.tested[a]:
+                freq = np.bincount(codes * C + yl, weights=w, minlength=(V + 1) * C).reshape(V + 1, C)
+                r = eval_discrete(freq, cases, self.opt.min_objs)
+                gain[a], info[a] = r.gain, r.info
+
+        # average gain over the attributes that may take part
+        av_gain = F32(0.0)
+        possible = 0
+        for a in range(n_att):
+            if gain[a] > -EPSILON and (self.multi_val or self.n_values[a] < 0.3 * self.n_train):
+                possible += 1
+                av_gain = F32(av_gain + F32(gain[a]))
+        av = float(F32(av_gain / F32(possible))) if possible else 1e6
+
+        best_val = -EPSILON
+        best_att = -1
+        for a in range(n_att):
+            if gain[a] > -EPSILON:
+                val = worth(info[a], gain[a], av, self.opt.gain_ratio)
+                if val > best_val:
+                    best_att, best_val = a, val
+        if best_att < 0:
+            return node
+
+        # install the test
+        at = self.attributes[best_att]
+        if at.is_discrete:
+            if self.opt.subset and self.n_values[best_att] > 2:
+                node.kind, node.subsets = SUBSET, subsets[best_att]
+                forks = len(node.subsets)
+            else:
+                node.kind = DISCRETE
+                forks = self.n_values[best_att]
+        else:
+            node.kind = THRESHOLD
+            vals = self.known_values[self.cont.index(best_att)]
+            node.cut = float(vals[np.searchsorted(vals, bar[best_att], side="right") - 1])
+            forks = 2
+        node.attribute = best_att
+        br = branch_of_rows(node, self.X, rows)
+        unknown = br < 0
+        known_cases = cases - float(w[unknown].sum())
+
+        self.tested[best_att] += 1
+        errors = 0.0
+        branches: list[Node] = []
+        for v in range(forks):
+            in_branch = br == v
+            if in_branch.any():
+                factor = float(w[in_branch].sum()) / known_cases
+                mask = in_branch | unknown
+                child_w = np.where(unknown, w * factor, w)[mask]
+                if order.shape[0]:
+                    new_index = np.cumsum(mask) - 1
+                    kept = order[mask[order]].reshape(order.shape[0], -1)
+                    child_order = new_index[kept]
+                else:
+                    child_order = np.zeros((0, int(mask.sum())), dtype=np.int64)
+                child = self._form_tree(rows[mask], child_w, child_order)
+            else:
+                child = Node(LEAF, best_class, 0.0, class_freq.copy(), 0.0)
+            errors += child.errors
+            branches.append(child)
+        self.tested[best_att] -= 1
+        node.branches = branches
+        node.errors = errors
+        if errors >= cases - no_best - EPSILON:  # collapse: the subtree is no better than a leaf
+            node.make_leaf()
+        return node
+
+
+def grow_tree(X: np.ndarray, y: np.ndarray, attributes: list[Attribute], class_names: list[str],
+              options: GrowOptions) -> C45Tree:
+    """Grow the unpruned tree (R8 OneTree's FormTree call)."""
+    root = Grower(X, y, attributes, len(class_names), options).grow()
+    return C45Tree(root, list(attributes), list(class_names))
