@@ -136,7 +136,7 @@ class C45Classifier(ClassifierMixin, BaseEstimator):
             for j, col in enumerate(X.columns):
                 dtype = X[col].dtype
                 is_cat = str(dtype) == "category"
-                textual = dtype == object or is_cat or str(dtype).startswith("string") or dtype == bool
+                textual = is_cat or dtype.kind in "OSUb" or str(dtype).startswith("string")
                 if j in declared or textual:
                     self.feature_is_discrete_[j] = True
                     values = self._declared_categories(j, names[j])

@@ -31,7 +31,7 @@ WIDTH = 80
 
 def c_g(x: float) -> str:
     """C's printf("%g")."""
-    return "%g" % x
+    return format(x, "g")
 
 
 class _Printer:

@@ -16,8 +16,9 @@ import math
 
 import numpy as np
 
+from soccerdecide.learn.c45 import kernels
 from soccerdecide.learn.c45.split import F32
-from soccerdecide.learn.c45.tree import LEAF, SUBSET, C45Tree, Node, branch_of_rows
+from soccerdecide.learn.c45.tree import DISCRETE, LEAF, SUBSET, C45Tree, Node, branch_of_rows
 
 _VAL = [0.0, 0.001, 0.005, 0.01, 0.05, 0.10, 0.20, 0.40, 1.00]
 _DEV = [4.0, 3.09, 2.58, 2.33, 1.65, 1.28, 0.84, 0.25, 0.00]
@@ -61,9 +62,34 @@ def predicted_errors(n: float, e: float, cf: float) -> float:
 class Pruner:
     """EstimateErrors over the training cases; mutates the tree it is given."""
 
-    def __init__(self, X: np.ndarray, y: np.ndarray, n_classes: int, cf: float) -> None:
+    def __init__(self, X: np.ndarray, y: np.ndarray, n_classes: int, cf: float, root: Node, max_code: int) -> None:
         self.X, self.y, self.C, self.cf = X, y.astype(np.int64), n_classes, cf
         self.changed = False
+        self.coeff = coefficient(cf)
+        # flat mirror of the tree for the compiled router, kept in step with every change
+        nodes = list(root.iter_nodes())
+        self.index = {id(n): i for i, n in enumerate(nodes)}
+        m = len(nodes)
+        forks = max([len(n.branches) for n in nodes if not n.is_leaf] or [1])
+        self.kind = np.array([n.kind for n in nodes], dtype=np.int64)
+        self.attr = np.array([max(n.attribute, 0) for n in nodes], dtype=np.int64)
+        self.cut = np.array([n.cut for n in nodes], dtype=np.float64)
+        self.children = np.full((m, forks), -1, dtype=np.int64)
+        self.vbranch = np.full((m, max_code + 2), -1, dtype=np.int64)
+        self.leaf_class = np.array([n.leaf for n in nodes], dtype=np.int64)
+        for i, n in enumerate(nodes):
+            for v, b in enumerate(n.branches if not n.is_leaf else []):
+                self.children[i, v] = self.index[id(b)]
+                if n.kind == DISCRETE and v + 1 <= max_code:
+                    self.vbranch[i, v + 1] = v
+            if n.kind == SUBSET:
+                assert n.subsets is not None
+                for v, values in enumerate(n.subsets):
+                    for code in values:
+                        if self.vbranch[i, code] < 0:
+                            self.vbranch[i, code] = v
+        self.scratch = np.zeros((m, n_classes))
+        self.touched = np.zeros(m, dtype=np.int64)
 
     def _leaf_stats(self, node: Node, yl: np.ndarray, w: np.ndarray) -> tuple[float, np.ndarray, int, float, float]:
         dist = np.bincount(yl, weights=w, minlength=self.C)
@@ -91,6 +117,8 @@ class Pruner:
         """EstimateErrors(T, cases, UpdateTree=true): prune `node` in place, return its errors."""
         cases, dist, best, leaf_errors, extra = self._leaf_stats(node, self.y[rows], w)
         node.items, node.leaf, node.class_dist = cases, best, dist
+        me = self.index[id(node)]
+        self.leaf_class[me] = best
         if node.kind == LEAF:
             node.errors = float(F32(leaf_errors + extra))
             return node.errors
@@ -102,18 +130,20 @@ class Pruner:
             tree_errors += self.estimate(node.branches[v], crow, cw)
         tree_errors = float(F32(tree_errors))
         leaf_total = float(F32(leaf_errors + extra))
-        if max_br < 0:  # no case has a known value here: nothing to compare with
-            branch_errors = math.inf
-        else:
-            branch_errors = self.evaluate(node.branches[max_br], rows, w)
+        # (max_br < 0: no case has a known value here, so there is no branch to raise)
+        branch_errors = math.inf if max_br < 0 else self.evaluate(node.branches[max_br], rows, w)
         if leaf_total <= branch_errors + 0.1 and leaf_total <= tree_errors + 0.1:
             node.make_leaf()
             node.errors = leaf_total
+            self.kind[me] = LEAF
             self.changed = True
         elif branch_errors <= tree_errors + 0.1:
             raised = node.branches[max_br]
             self.estimate(raised, rows, w)
             node.assign(raised)
+            src = self.index[id(raised)]
+            for arr in (self.kind, self.attr, self.cut, self.children, self.vbranch, self.leaf_class):
+                arr[me] = arr[src]
             self.changed = True
         else:
             node.errors = tree_errors
@@ -121,6 +151,11 @@ class Pruner:
 
     def evaluate(self, node: Node, rows: np.ndarray, w: np.ndarray) -> float:
         """EstimateErrors(T, cases, UpdateTree=false): predicted errors of `node` on these cases."""
+        fast = kernels.route_errors(self.X, self.y, w, rows, self.index[id(node)], self.kind, self.attr, self.cut,
+                                    self.children, self.vbranch, self.leaf_class, self.C, float(F32(self.cf)),
+                                    self.coeff, self.scratch, self.touched)
+        if not math.isnan(fast):
+            return float(fast)
         total = 0.0
         frontier: list[tuple[Node, np.ndarray, np.ndarray]] = [(node, rows, w)]
         while frontier:
@@ -156,7 +191,8 @@ def check_possible_values(node: Node, possible: dict[int, frozenset[int]], n_val
 def prune_tree(tree: C45Tree, X: np.ndarray, y: np.ndarray, cf: float, subset: bool = False) -> tuple[C45Tree, bool]:
     """Prune a copy of `tree` (R8 Prune); returns the pruned tree and whether anything changed."""
     pruned = tree.copy()
-    pruner = Pruner(X, y, len(tree.class_names), cf)
+    max_code = max([len(a.values) for a in tree.attributes if a.is_discrete] or [0])
+    pruner = Pruner(X, y, len(tree.class_names), cf, pruned.root, max_code)
     n = X.shape[0]
     pruner.estimate(pruned.root, np.arange(n, dtype=np.int64), np.ones(n))
     if subset:

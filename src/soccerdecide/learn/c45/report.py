@@ -49,7 +49,7 @@ class Option:
         if self.flag == "m":
             return f"\tSensible test requires 2 branches with >={int(self.value)} cases\n"
         if self.flag == "c":
-            return f"\tPruning confidence level {'%g' % float(F32(float(self.value)))}%\n"
+            return f"\tPruning confidence level {float(F32(float(self.value))):g}%\n"
         raise ValueError(f"unknown option {self.flag}")
 
 
@@ -80,7 +80,7 @@ def evaluation_table(model: C45Classifier, X, y_codes: np.ndarray, confusion: bo
     out = ["\n", "\t Before Pruning           After Pruning\n",
            "\t----------------   ---------------------------\n",
            "\tSize      Errors   Size      Errors   Estimate\n\n",
-           "\t%4d  %3d(%4.1f%%)   %4d  %3d(%4.1f%%)    (%4.1f%%)%s\n" % (
+           "\t%4d  %3d(%4.1f%%)   %4d  %3d(%4.1f%%)    (%4.1f%%)%s\n" % (  # noqa: UP031 - R8's format
                model.tree_unpruned_.size(), raw_err, 100.0 * raw_err / denom,
                model.tree_pruned_.size(), pr_err, 100.0 * pr_err / denom, estimate, "   <<")]
     if confusion and n_classes <= 21:

@@ -17,10 +17,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from soccerdecide.learn.c45.kernels import best_cuts, child_order, gather_sorted
 from soccerdecide.learn.c45.split import (
     EPSILON,
     F32,
-    eval_continuous_batch,
     eval_discrete,
     eval_subset,
     worth,
@@ -150,7 +150,7 @@ class Grower:
 
     # A batch of continuous attributes is evaluated together while attributes·cases·classes stays
     # below this many array cells (bounds memory at big nodes, keeps small nodes vectorised).
-    BATCH_CELLS = 1 << 22
+    BATCH_CELLS = 1 << 25
 
     def __init__(self, X: np.ndarray, y: np.ndarray, attributes: list[Attribute], n_classes: int,
                  options: GrowOptions) -> None:
@@ -215,14 +215,11 @@ class Grower:
             step = max(1, self.BATCH_CELLS // max(1, k * C))
             for start in range(0, len(self.cont), step):
                 sl = slice(start, min(len(self.cont), start + step))
-                o = order[sl]
-                g = rows[o]
-                sv = self.Xc[np.arange(sl.start, sl.stop)[:, None], g]
-                res = eval_continuous_batch(sv, yl[o], w[o], C, cases, self.opt.min_objs)
-                for j, r in enumerate(res):
-                    if r is not None:
-                        a = self.cont[sl.start + j]
-                        gain[a], info[a], bar[a] = r.gain, r.info, r.bar
+                sv, sy, sw = gather_sorted(self.Xc, rows, order, yl, w, sl.start, sl.stop)
+                ok, g_, i_, b_ = best_cuts(sv, sy, sw, C, cases, float(self.opt.min_objs))
+                for j in np.flatnonzero(ok):
+                    a = self.cont[sl.start + j]
+                    gain[a], info[a], bar[a] = g_[j], i_[j], b_[j]
 
         # discrete attributes
         for a in self.disc:
@@ -287,12 +284,10 @@ class Grower:
                 mask = in_branch | unknown
                 child_w = np.where(unknown, w * factor, w)[mask]
                 if order.shape[0]:
-                    new_index = np.cumsum(mask) - 1
-                    kept = order[mask[order]].reshape(order.shape[0], -1)
-                    child_order = new_index[kept]
+                    c_order = child_order(order, mask)
                 else:
-                    child_order = np.zeros((0, int(mask.sum())), dtype=np.int64)
-                child = self._form_tree(rows[mask], child_w, child_order)
+                    c_order = np.zeros((0, int(mask.sum())), dtype=np.int64)
+                child = self._form_tree(rows[mask], child_w, c_order)
             else:
                 child = Node(LEAF, best_class, 0.0, class_freq.copy(), 0.0)
             errors += child.errors
