@@ -116,11 +116,12 @@ class GrowOptions:
     gain_ratio: bool = True
 
 
-def branch_of_codes(node: Node, codes: np.ndarray) -> np.ndarray:
+def branch_of_codes(node: Node, codes: np.ndarray, forks: int | None = None) -> np.ndarray:
     """Branch index (0-based) of each discrete code at a discrete or subset node; −1 = unknown/none."""
     if node.kind == DISCRETE:
+        n_forks = len(node.branches) if forks is None else forks
         out = codes.astype(np.int64) - 1
-        out[(codes <= 0) | (codes > len(node.branches))] = -1
+        out[(codes <= 0) | (codes > n_forks)] = -1
         return out
     assert node.subsets is not None
     out = np.full(codes.shape, -1, dtype=np.int64)
@@ -130,7 +131,7 @@ def branch_of_codes(node: Node, codes: np.ndarray) -> np.ndarray:
     return out
 
 
-def branch_of_rows(node: Node, X: np.ndarray, rows: np.ndarray) -> np.ndarray:
+def branch_of_rows(node: Node, X: np.ndarray, rows: np.ndarray, forks: int | None = None) -> np.ndarray:
     """Branch index of each case at an internal node; −1 where the tested value is unknown."""
     col = X[rows, node.attribute]
     if node.kind == THRESHOLD:
@@ -138,7 +139,7 @@ def branch_of_rows(node: Node, X: np.ndarray, rows: np.ndarray) -> np.ndarray:
         out[np.isnan(col)] = -1
         return out
     codes = np.where(np.isnan(col), 0, col).astype(np.int64)
-    return branch_of_codes(node, codes)
+    return branch_of_codes(node, codes, forks)
 
 
 class Grower:
@@ -270,7 +271,7 @@ class Grower:
             node.cut = float(vals[np.searchsorted(vals, bar[best_att], side="right") - 1])
             forks = 2
         node.attribute = best_att
-        br = branch_of_rows(node, self.X, rows)
+        br = branch_of_rows(node, self.X, rows, forks)
         unknown = br < 0
         known_cases = cases - float(w[unknown].sum())
 
