@@ -136,8 +136,10 @@ def print_tree(tree: C45Tree) -> str:
 
 def tree_text(tree: C45Tree) -> str:
     """The tree part only (what follows "Decision Tree:"), without the heading's blank lines."""
-    text = print_tree(tree)
-    return text[len("Decision Tree:\n\n"):].rstrip("\n") + "\n"
+    text = print_tree(tree)[len("Decision Tree:\n"):]
+    if text.startswith("\n"):
+        text = text[1:]
+    return text.rstrip("\n") + "\n"
 
 
 # -- JSON -------------------------------------------------------------------------------------------

@@ -65,6 +65,8 @@ class Pruner:
     def __init__(self, X: np.ndarray, y: np.ndarray, n_classes: int, cf: float, root: Node, max_code: int) -> None:
         self.X, self.y, self.C, self.cf = X, y.astype(np.int64), n_classes, cf
         self.changed = False
+        self.replaced = 0  # subtrees replaced by a leaf
+        self.raised = 0  # subtrees replaced by their largest branch
         self.coeff = coefficient(cf)
         # flat mirror of the tree for the compiled router, kept in step with every change
         nodes = list(root.iter_nodes())
@@ -136,6 +138,7 @@ class Pruner:
             node.make_leaf()
             node.errors = leaf_total
             self.kind[me] = LEAF
+            self.replaced += 1
             self.changed = True
         elif branch_errors <= tree_errors + 0.1:
             raised = node.branches[max_br]
@@ -144,6 +147,7 @@ class Pruner:
             src = self.index[id(raised)]
             for arr in (self.kind, self.attr, self.cut, self.children, self.vbranch, self.leaf_class):
                 arr[me] = arr[src]
+            self.raised += 1
             self.changed = True
         else:
             node.errors = tree_errors
@@ -188,13 +192,19 @@ def check_possible_values(node: Node, possible: dict[int, frozenset[int]], n_val
             check_possible_values(b, possible, n_values)
 
 
-def prune_tree(tree: C45Tree, X: np.ndarray, y: np.ndarray, cf: float, subset: bool = False) -> tuple[C45Tree, bool]:
-    """Prune a copy of `tree` (R8 Prune); returns the pruned tree and whether anything changed."""
+def prune_tree(tree: C45Tree, X: np.ndarray, y: np.ndarray, cf: float, subset: bool = False,
+               stats: dict | None = None) -> tuple[C45Tree, bool]:
+    """Prune a copy of `tree` (R8 Prune); returns the pruned tree and whether anything changed.
+
+    `stats`, if given, receives the number of subtrees "replaced" by leaves and "raised".
+    """
     pruned = tree.copy()
     max_code = max([len(a.values) for a in tree.attributes if a.is_discrete] or [0])
     pruner = Pruner(X, y, len(tree.class_names), cf, pruned.root, max_code)
     n = X.shape[0]
     pruner.estimate(pruned.root, np.arange(n, dtype=np.int64), np.ones(n))
+    if stats is not None:
+        stats.update(replaced=pruner.replaced, raised=pruner.raised)
     if subset:
         check_possible_values(pruned.root, {}, [len(a.values) for a in tree.attributes])
     return pruned, pruner.changed
