@@ -246,7 +246,8 @@ class C45Classifier(ClassifierMixin, BaseEstimator):
         y = column_or_1d(y, warn=True)
         missing = [i for i, v in enumerate(y.tolist()) if _is_missing(v)]
         if missing:
-            raise DataError(f"label y is NaN/None at row {missing[0]} ({len(missing)} rows): every case needs a class")
+            more = f" (and {len(missing) - 1} more rows)" if len(missing) > 1 else ""
+            raise DataError(f"label y is NaN/None at row {missing[0]}{more}: every case needs a class")
         check_classification_targets(y)
         if self.classes is not None:
             classes = np.asarray(list(self.classes))

@@ -51,24 +51,27 @@ def best_cuts(sv, sy, sw, n_classes, items, min_objs):
     items32 = np.float32(items)
     for a in range(b):
         kk = 0
-        known = 0.0
+        unknown_w = 0.0
         for c in range(C):
             tot[c] = 0.0
             low_counts[c] = 0.0
         for i in range(k):
             if math.isnan(sv[a, i]):
-                break
-            kk += 1
-            known += sw[a, i]
-            tot[sy[a, i]] += sw[a, i]
-        known32 = np.float32(known)
+                unknown_w += sw[a, i]
+            else:
+                kk += 1
+                tot[sy[a, i]] += sw[a, i]
+        known32 = np.float32(items - unknown_w)  # KnownItems = Items − ValFreq[0]
         if known32 < 2 * min_objs:
             continue
         known = np.float64(known32)
         unknown_rate = np.float64(np.float32(1.0 - np.float32(known32 / items32)))
-        ti = _xlog2x(known)
+        tot_sum = 0.0
+        ti = 0.0
         for c in range(C):
+            tot_sum += tot[c]
             ti -= _xlog2x(tot[c])
+        ti += _xlog2x(tot_sum)
         base_info = np.float64(np.float32(ti / known))
         min_split = np.float64(np.float32(0.10 * known / C))
         if min_split <= min_objs:
@@ -76,7 +79,6 @@ def best_cuts(sv, sy, sw, n_classes, items, min_objs):
         elif min_split > 25:
             min_split = 25.0
         upper = np.float64(known32 - np.float32(min_split))
-        unknown_w = items - known
         low = 0.0
         tries = 0
         for i in range(kk - 1):
@@ -91,7 +93,7 @@ def best_cuts(sv, sy, sw, n_classes, items, min_objs):
             if sv[a, i] < sv[a, i + 1] - 1e-5:
                 high = known - low
                 if low >= min_objs and high >= min_objs:
-                    this_info = _xlog2x(low) + _xlog2x(high)
+                    this_info = _xlog2x(low) + _xlog2x(tot_sum - low)
                     for cc in range(C):
                         this_info -= _xlog2x(low_counts[cc]) + _xlog2x(tot[cc] - low_counts[cc])
                     g = np.float32((1.0 - unknown_rate) * (base_info - this_info / known))

@@ -23,7 +23,7 @@ F32 = np.float32
 
 def xlog2x(x: np.ndarray) -> np.ndarray:
     """x·log2(x) with C4.5's Log(x <= 0) = 0."""
-    return x * np.log2(np.maximum(x, 1e-300))
+    return np.where(x > 0, x * np.log2(np.maximum(x, 1e-300)), 0.0)
 
 
 def total_info(counts: np.ndarray) -> np.ndarray:
@@ -107,13 +107,13 @@ def eval_continuous_batch(sv: np.ndarray, sy: np.ndarray, sw: np.ndarray, n_clas
     known_mask = ~np.isnan(sv)
     kw = np.where(known_mask, sw, 0.0)
     low = np.cumsum(kw, axis=1)
-    known_items = low[:, -1].copy()
+    unknown_items = np.where(known_mask, 0.0, sw).sum(axis=1)
     onehot = np.zeros((b, k, n_classes))
     onehot.reshape(-1)[np.arange(b * k) * n_classes + sy.reshape(-1)] = kw.reshape(-1)
     cum = np.cumsum(onehot, axis=1)
     results: list[ContinuousEval | None] = []
     for a in range(b):
-        known = float(F32(known_items[a]))
+        known = float(F32(items - unknown_items[a]))
         if known < 2 * min_objs:
             results.append(None)
             continue
@@ -142,7 +142,7 @@ def eval_continuous_batch(sv: np.ndarray, sy: np.ndarray, sw: np.ndarray, n_clas
         gains = ((1.0 - unknown_rate) * (base_info - this_info / known)).astype(F32)
         reasonable = (s_left >= min_objs) & (s_right >= min_objs)
         gains[~reasonable] = F32(-EPSILON)
-        unknown_w = items - known
+        unknown_w = unknown_items[a]
         parts = np.stack([np.full_like(s_left, unknown_w), s_left, s_right], axis=1)
         infos = (total_info(parts) / items).astype(F32)
         thresh_cost = F32(np.log2(F32(tries)) / items) if tries > 0 else F32(0.0)

@@ -155,6 +155,8 @@ class Grower:
 
     def __init__(self, X: np.ndarray, y: np.ndarray, attributes: list[Attribute], n_classes: int,
                  options: GrowOptions) -> None:
+        # −0.0 and 0.0 are one value (keeps the snapped cut independent of row order)
+        X = X + 0.0
         self.X = X
         self.y = y.astype(np.int64)
         self.attributes = attributes

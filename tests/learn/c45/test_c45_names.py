@@ -1,0 +1,91 @@
+"""Reading C4.5 .names/.data files: the format, and one clear line naming file and line for bad input."""
+
+import numpy as np
+import pytest
+
+from soccerdecide.errors import DataError
+from soccerdecide.learn.c45.names import read_cases, read_names
+
+
+def write(tmp_path, name, text):
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+GOOD = """| a comment line
+yes, no.   | the classes
+
+size: small, big.
+weight: continuous.
+id: ignore.
+colour: discrete 3.
+"""
+
+
+def test_names_file_types_comments_and_data(tmp_path):
+    names = read_names(write(tmp_path, "t.names", GOOD))
+    assert names.class_names == ["yes", "no"]
+    assert [(a.name, a.kind) for a in names.attributes] == [
+        ("size", "discrete"), ("weight", "continuous"), ("id", "ignore"), ("colour", "discrete")]
+    cases = read_cases(write(tmp_path, "t.data", "small, 1.5, 7, red, yes\nbig,?,8,blue,no.\n\nsmall,2,9,?,no\n"),
+                       names)
+    assert cases.y.tolist() == [0, 1, 1]
+    size, weight, colour = cases.columns
+    assert size.tolist() == [1, 2, 1]
+    assert np.isnan(weight[1]) and weight[0] == 1.5
+    assert colour.tolist() == [1, 2, 0]  # "discrete 3": values collected in order of appearance
+    assert names.attributes[3].values == ["red", "blue"]
+    assert cases.lines.tolist() == [1, 2, 4]
+
+
+def test_values_are_read_as_c_float(tmp_path):
+    names = read_names(write(tmp_path, "t.names", "a, b.\nx: continuous.\n"))
+    cases = read_cases(write(tmp_path, "t.data", "14.23,a\n"), names)
+    assert cases.columns[0][0] == float(np.float32(14.23)) != 14.23
+
+
+@pytest.mark.parametrize(("text", "message"), [
+    ("yes, no.\nsize: real.\n",
+     "line 2: attribute 'size': unknown type 'real' (expected continuous, discrete N, ignore, or a list of "
+     "at least two values)"),
+    ("size: continuous.\nweight: continuous.\n",
+     "line 1: missing class line: 'size:' looks like an attribute, but the file must start with the class "
+     "names, e.g. 'yes, no.'"),
+    ("yes, no.\nsize continuous.\n", "line 2: colon expected after attribute name 'size continuous'"),
+    ("yes, no.\ncolour: discrete 1.\n",
+     "line 2: attribute 'colour': illegal number of discrete values in 'discrete 1' (expected 'discrete N' "
+     "with N >= 2)"),
+    ("yes, no.\nsize: small,", "line 2: unexpected end of file while reading attribute 'size'"),
+    ("yes, no.\nsize: small, big.\nsize: continuous.\n", "line 3: attribute 'size' is declared twice"),
+])
+def test_names_file_errors_name_file_and_line(tmp_path, text, message):
+    p = write(tmp_path, "bad.names", text)
+    with pytest.raises(DataError) as info:
+        read_names(p)
+    assert str(info.value) == f"{p}: {message}"
+
+
+def test_empty_names_file(tmp_path):
+    p = write(tmp_path, "empty.names", "| only a comment\n")
+    with pytest.raises(DataError, match="empty names file: the first entry must be the class list"):
+        read_names(p)
+
+
+@pytest.mark.parametrize(("data", "message"), [
+    ("small,1,7,red,yes\nbig,2,yes\n", "line 2: expected 5 values (4 attributes and the class), found 3"),
+    ("huge,1,7,red,yes\n", "line 1: value 'huge' of attribute 'size' is not declared in t.names "
+                           "(declared: small, big)"),
+    ("small,1,7,red,maybe\n", "line 1: unknown class label 'maybe' (classes in t.names: yes, no)"),
+    ("small,1,7,red,?\n", "line 1: the class is unknown ('?'); every case needs a class"),
+    ("small,heavy,7,red,yes\n", "line 1: value 'heavy' of continuous attribute 'weight' is not a number"),
+    ("small,inf,7,red,yes\n", "line 1: value 'inf' of attribute 'weight' is not finite (write ? for unknown)"),
+    ("small,1,7,red,yes\nbig,1,7,blue,no\nbig,1,7,green,no\nbig,1,7,grey,no\n",
+     "line 4: too many values for attribute 'colour' (declared discrete 3); 'grey' is one more"),
+])
+def test_data_file_errors_name_file_and_line(tmp_path, data, message):
+    names = read_names(write(tmp_path, "t.names", GOOD))
+    p = write(tmp_path, "t.data", data)
+    with pytest.raises(DataError) as info:
+        read_cases(p, names)
+    assert str(info.value) == f"{p}: {message}"
