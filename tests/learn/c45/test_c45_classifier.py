@@ -105,7 +105,7 @@ def test_compiled_cut_scan_equals_numpy_reference():
 def test_deep_trees_break_out_subtrees():
     X, y = make_classification(n_samples=4000, n_features=4, n_informative=4, n_redundant=0, n_classes=4,
                                random_state=1)
-    names = ["a_rather_long_feature_name_number_%d" % j for j in range(4)]
+    names = [f"a_rather_long_feature_name_number_{j}" for j in range(4)]
     model = C45Classifier().fit(pd.DataFrame(X, columns=names), y)
     text = model.export_text("unpruned")
     assert ":[S1]" in text and "\n\nSubtree [S1]\n\n" in text
