@@ -244,7 +244,9 @@ class C45Classifier(ClassifierMixin, BaseEstimator):
         if y is None:
             raise ValueError(f"This {type(self).__name__} estimator requires y to be passed, but the target y is None.")
         y = column_or_1d(y, warn=True)
-        missing = [i for i, v in enumerate(y.tolist()) if _is_missing(v)]
+        import pandas as pd
+
+        missing = np.flatnonzero(np.asarray(pd.isna(y))).tolist() if y.dtype.kind in "fcOSUM" else []
         if missing:
             more = f" (and {len(missing) - 1} more rows)" if len(missing) > 1 else ""
             raise DataError(f"label y is NaN/None at row {missing[0]}{more}: every case needs a class")

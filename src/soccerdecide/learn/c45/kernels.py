@@ -32,8 +32,97 @@ def _midpoint(a: float, b: float) -> float:
 
 
 @njit(cache=True)
+def _scan(sv, sy, sw, k, C, items, min_objs, low_counts, tot, xl_low, xl_high, cand_pos, cand_gain, cand_info):
+    """EvalContinuousAtt for one attribute: (valid, penalised gain, split info, Bar).
+
+    The sum of n·log2 n over the classes below and above the cut is updated incrementally: moving
+    one case changes one class's term on each side.
+    """
+    kk = 0
+    unknown_w = 0.0
+    for c in range(C):
+        tot[c] = 0.0
+        low_counts[c] = 0.0
+    for i in range(k):
+        if math.isnan(sv[i]):
+            unknown_w += sw[i]
+        else:
+            kk += 1
+            tot[sy[i]] += sw[i]
+    known32 = np.float32(items - unknown_w)  # KnownItems = Items − ValFreq[0]
+    if known32 < 2 * min_objs:
+        return False, -EPS, 0.0, 0.0
+    known = np.float64(known32)
+    unknown_rate = np.float64(np.float32(1.0 - np.float32(known32 / np.float32(items))))
+    tot_sum = 0.0
+    ti = 0.0
+    sum_low = 0.0  # Σ_c xlog2x(low_c)
+    sum_high = 0.0  # Σ_c xlog2x(tot_c − low_c)
+    for c in range(C):
+        tot_sum += tot[c]
+        xl_low[c] = 0.0
+        xl_high[c] = _xlog2x(tot[c])
+        ti -= xl_high[c]
+        sum_high += xl_high[c]
+    ti += _xlog2x(tot_sum)
+    base_info = np.float64(np.float32(ti / known))
+    min_split = np.float64(np.float32(0.10 * known / C))
+    if min_split <= min_objs:
+        min_split = np.float64(min_objs)
+    elif min_split > 25:
+        min_split = 25.0
+    upper = np.float64(known32 - np.float32(min_split))
+    xl_unknown = _xlog2x(unknown_w)
+    xl_items = _xlog2x(unknown_w + known)
+    low = 0.0
+    tries = 0
+    for i in range(kk - 1):
+        c = sy[i]
+        wt = sw[i]
+        low += wt
+        low_counts[c] += wt
+        new_low = _xlog2x(low_counts[c])
+        new_high = _xlog2x(tot[c] - low_counts[c])
+        sum_low += new_low - xl_low[c]
+        sum_high += new_high - xl_high[c]
+        xl_low[c] = new_low
+        xl_high[c] = new_high
+        if low < min_split:
+            continue
+        if low > upper:
+            break
+        if sv[i] < sv[i + 1] - 1e-5:
+            high = known - low
+            xlow = _xlog2x(low)
+            xhigh = _xlog2x(high)
+            if low >= min_objs and high >= min_objs:
+                this_info = xlow + _xlog2x(tot_sum - low) - sum_low - sum_high
+                g = np.float32((1.0 - unknown_rate) * (base_info - this_info / known))
+            else:
+                g = np.float32(-EPS)
+            cand_pos[tries] = i
+            cand_gain[tries] = g
+            cand_info[tries] = np.float32((xl_items - xl_unknown - xlow - xhigh) / items)
+            tries += 1
+    if tries == 0:
+        return False, -EPS, 0.0, 0.0
+    cost = np.float32(math.log2(np.float32(tries)) / items)
+    best_val = np.float32(0.0)
+    best = -1
+    for t in range(tries):
+        val = np.float32(cand_gain[t] - cost)
+        if val > best_val:
+            best_val = val
+            best = t
+    if best < 0:
+        return False, -EPS, 0.0, 0.0
+    i = cand_pos[best]
+    return True, np.float64(best_val), np.float64(cand_info[best]), _midpoint(sv[i], sv[i + 1])
+
+
+@njit(cache=True)
 def best_cuts(sv, sy, sw, n_classes, items, min_objs):
-    """EvalContinuousAtt for each row of the (attributes, cases) arrays sorted by value, NaN last.
+    """EvalContinuousAtt for each row of (attributes, cases) arrays sorted by value, NaN last.
 
     Returns (valid, gain, info, bar) per attribute.
     """
@@ -43,84 +132,42 @@ def best_cuts(sv, sy, sw, n_classes, items, min_objs):
     gain_out = np.full(b, -EPS)
     info_out = np.zeros(b)
     bar_out = np.zeros(b)
-    low_counts = np.zeros(C)
-    tot = np.zeros(C)
+    low_counts, tot, xl_low, xl_high = np.zeros(C), np.zeros(C), np.zeros(C), np.zeros(C)
     cand_pos = np.empty(k, dtype=np.int64)
     cand_gain = np.empty(k, dtype=np.float32)
     cand_info = np.empty(k, dtype=np.float32)
-    items32 = np.float32(items)
     for a in range(b):
-        kk = 0
-        unknown_w = 0.0
-        for c in range(C):
-            tot[c] = 0.0
-            low_counts[c] = 0.0
+        ok, g, inf, bar = _scan(sv[a], sy[a], sw[a], k, C, items, min_objs, low_counts, tot, xl_low, xl_high,
+                                cand_pos, cand_gain, cand_info)
+        valid[a], gain_out[a], info_out[a], bar_out[a] = ok, g, inf, bar
+    return valid, gain_out, info_out, bar_out
+
+
+@njit(cache=True)
+def best_cuts_at_node(Xc, rows, order, yl, w, n_classes, items, min_objs):
+    """`best_cuts` for all continuous attributes of a node, gathering each sorted row on the fly."""
+    b, k = order.shape
+    C = n_classes
+    valid = np.zeros(b, dtype=np.bool_)
+    gain_out = np.full(b, -EPS)
+    info_out = np.zeros(b)
+    bar_out = np.zeros(b)
+    low_counts, tot, xl_low, xl_high = np.zeros(C), np.zeros(C), np.zeros(C), np.zeros(C)
+    cand_pos = np.empty(k, dtype=np.int64)
+    cand_gain = np.empty(k, dtype=np.float32)
+    cand_info = np.empty(k, dtype=np.float32)
+    sv = np.empty(k)
+    sy = np.empty(k, dtype=np.int64)
+    sw = np.empty(k)
+    for a in range(b):
         for i in range(k):
-            if math.isnan(sv[a, i]):
-                unknown_w += sw[a, i]
-            else:
-                kk += 1
-                tot[sy[a, i]] += sw[a, i]
-        known32 = np.float32(items - unknown_w)  # KnownItems = Items − ValFreq[0]
-        if known32 < 2 * min_objs:
-            continue
-        known = np.float64(known32)
-        unknown_rate = np.float64(np.float32(1.0 - np.float32(known32 / items32)))
-        tot_sum = 0.0
-        ti = 0.0
-        for c in range(C):
-            tot_sum += tot[c]
-            ti -= _xlog2x(tot[c])
-        ti += _xlog2x(tot_sum)
-        base_info = np.float64(np.float32(ti / known))
-        min_split = np.float64(np.float32(0.10 * known / C))
-        if min_split <= min_objs:
-            min_split = np.float64(min_objs)
-        elif min_split > 25:
-            min_split = 25.0
-        upper = np.float64(known32 - np.float32(min_split))
-        low = 0.0
-        tries = 0
-        for i in range(kk - 1):
-            c = sy[a, i]
-            wt = sw[a, i]
-            low += wt
-            low_counts[c] += wt
-            if low < min_split:
-                continue
-            if low > upper:
-                break
-            if sv[a, i] < sv[a, i + 1] - 1e-5:
-                high = known - low
-                if low >= min_objs and high >= min_objs:
-                    this_info = _xlog2x(low) + _xlog2x(tot_sum - low)
-                    for cc in range(C):
-                        this_info -= _xlog2x(low_counts[cc]) + _xlog2x(tot[cc] - low_counts[cc])
-                    g = np.float32((1.0 - unknown_rate) * (base_info - this_info / known))
-                else:
-                    g = np.float32(-EPS)
-                si = _xlog2x(unknown_w + low + high) - _xlog2x(unknown_w) - _xlog2x(low) - _xlog2x(high)
-                cand_pos[tries] = i
-                cand_gain[tries] = g
-                cand_info[tries] = np.float32(si / items)
-                tries += 1
-        if tries == 0:
-            continue
-        cost = np.float32(math.log2(np.float32(tries)) / items)
-        best_val = np.float32(0.0)
-        best = -1
-        for t in range(tries):
-            val = np.float32(cand_gain[t] - cost)
-            if val > best_val:
-                best_val = val
-                best = t
-        if best < 0:
-            continue
-        i = cand_pos[best]
-        valid[a] = True
-        gain_out[a] = np.float64(best_val)
-        info_out[a] = np.float64(cand_info[best])
-        bar_out[a] = _midpoint(sv[a, i], sv[a, i + 1])
+            j = order[a, i]
+            sv[i] = Xc[a, rows[j]]
+            sy[i] = yl[j]
+            sw[i] = w[j]
+        ok, g, inf, bar = _scan(sv, sy, sw, k, C, items, min_objs, low_counts, tot, xl_low, xl_high,
+                                cand_pos, cand_gain, cand_info)
+        valid[a], gain_out[a], info_out[a], bar_out[a] = ok, g, inf, bar
     return valid, gain_out, info_out, bar_out
 
 
@@ -198,23 +245,6 @@ def route_errors(X, y, w, rows, start, kind, attr, cut, children, vbranch, leaf_
     if failed:
         return np.nan
     return np.float64(np.float32(total))
-
-
-@njit(cache=True)
-def gather_sorted(Xc, rows, order, yl, w, start, stop):
-    """Values, classes and weights of attributes start..stop−1 in each attribute's sorted order."""
-    b = stop - start
-    k = order.shape[1]
-    sv = np.empty((b, k))
-    sy = np.empty((b, k), dtype=np.int64)
-    sw = np.empty((b, k))
-    for a in range(b):
-        for i in range(k):
-            j = order[start + a, i]
-            sv[a, i] = Xc[start + a, rows[j]]
-            sy[a, i] = yl[j]
-            sw[a, i] = w[j]
-    return sv, sy, sw
 
 
 @njit(cache=True)

@@ -12,6 +12,7 @@ vectorised over cases, one tree level at a time.
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -24,6 +25,7 @@ _VAL = [0.0, 0.001, 0.005, 0.01, 0.05, 0.10, 0.20, 0.40, 1.00]
 _DEV = [4.0, 3.09, 2.58, 2.33, 1.65, 1.28, 0.84, 0.25, 0.00]
 
 
+@functools.lru_cache(maxsize=64)
 def coefficient(cf: float) -> float:
     """z² for confidence `cf` (0 < cf <= 1), z interpolated in the R8 table (float arithmetic)."""
     cf32 = F32(cf)

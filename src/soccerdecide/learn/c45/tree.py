@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from soccerdecide.learn.c45.kernels import best_cuts, child_order, gather_sorted
+from soccerdecide.learn.c45.kernels import best_cuts_at_node, child_order
 from soccerdecide.learn.c45.split import (
     EPSILON,
     F32,
@@ -82,16 +82,27 @@ class Node:
 
     def size(self) -> int:
         """TreeSize(): all nodes, internal and leaves."""
-        return 1 + sum(b.size() for b in self.branches) if not self.is_leaf else 1
+        return len(self.iter_nodes())
 
     def depth(self) -> int:
-        return 0 if self.is_leaf else 1 + max(b.depth() for b in self.branches)
+        best, stack = 0, [(self, 0)]
+        while stack:
+            n, d = stack.pop()
+            best = max(best, d)
+            if n.kind != LEAF:
+                stack.extend((b, d + 1) for b in n.branches)
+        return best
 
-    def iter_nodes(self):
-        yield self
-        if not self.is_leaf:
-            for b in self.branches:
-                yield from b.iter_nodes()
+    def iter_nodes(self) -> list[Node]:
+        """All nodes in preorder (node, then its branches in order)."""
+        out: list[Node] = []
+        stack = [self]
+        while stack:
+            n = stack.pop()
+            out.append(n)
+            if n.kind != LEAF:
+                stack.extend(reversed(n.branches))
+        return out
 
 
 @dataclass
@@ -148,10 +159,6 @@ class Grower:
     `X` (n, F) float64: continuous values (NaN = unknown) and, for discrete attributes, value
     codes 1..V (0 = unknown). `y` int class indices in 0..n_classes−1.
     """
-
-    # A batch of continuous attributes is evaluated together while attributes·cases·classes stays
-    # below this many array cells (bounds memory at big nodes, keeps small nodes vectorised).
-    BATCH_CELLS = 1 << 25
 
     def __init__(self, X: np.ndarray, y: np.ndarray, attributes: list[Attribute], n_classes: int,
                  options: GrowOptions) -> None:
@@ -212,17 +219,12 @@ class Grower:
         bar = np.zeros(n_att)
         subsets: dict[int, list[frozenset[int]]] = {}
 
-        # continuous attributes, in batches
+        # continuous attributes
         if self.cont:
-            k = rows.size
-            step = max(1, self.BATCH_CELLS // max(1, k * C))
-            for start in range(0, len(self.cont), step):
-                sl = slice(start, min(len(self.cont), start + step))
-                sv, sy, sw = gather_sorted(self.Xc, rows, order, yl, w, sl.start, sl.stop)
-                ok, g_, i_, b_ = best_cuts(sv, sy, sw, C, cases, float(self.opt.min_objs))
-                for j in np.flatnonzero(ok):
-                    a = self.cont[sl.start + j]
-                    gain[a], info[a], bar[a] = g_[j], i_[j], b_[j]
+            ok, g_, i_, b_ = best_cuts_at_node(self.Xc, rows, order, yl, w, C, cases, float(self.opt.min_objs))
+            for j in np.flatnonzero(ok):
+                a = self.cont[j]
+                gain[a], info[a], bar[a] = g_[j], i_[j], b_[j]
 
         # discrete attributes
         for a in self.disc:
