@@ -56,14 +56,21 @@ class FlatTree:
                         if code <= max_code and self.value_branch[i, code] < 0:
                             self.value_branch[i, code] = v
         # the single-case path: Python lists, and the class each leaf decides
-        self._kind = self.kind.tolist()
-        self._att = self.attribute.tolist()
-        self._cut = self.cut.tolist()
-        self._left = self.children[:, 0].tolist()
-        self._right = (self.children[:, 1] if forks > 1 else self.children[:, 0]).tolist()
+        # one tuple per node: (attribute, cut, left, right) for cuts; a leaf is ~class (negative).
+        # Discrete and subset nodes carry cut = NaN so both comparisons fail and the slow step runs.
+        leaf_class = np.argmax(self.leaf_out, axis=1).tolist()
+        kinds = self.kind.tolist()
+        child = self.children.tolist()
+        ref = [~leaf_class[i] if kinds[i] == LEAF else i for i in range(m)]
+        self._nodes = []
+        for i in range(m):
+            if kinds[i] == THRESHOLD:
+                self._nodes.append((int(self.attribute[i]), float(self.cut[i]), ref[child[i][0]], ref[child[i][1]]))
+            else:
+                self._nodes.append((int(self.attribute[i]), float("nan"), i, i))
+        self._root = ref[0]
         self._vb = self.value_branch.tolist()
-        self._children = self.children.tolist()
-        self._leaf_class = np.argmax(self.leaf_out, axis=1).tolist()
+        self._child_ref = [[ref[c] if c >= 0 else -1 for c in row] for row in child]
 
     def class_sums(self, X: np.ndarray) -> np.ndarray:
         """ClassSum for every row of `X` (internal encoding: discrete codes 1..V, 0/NaN unknown)."""
@@ -112,23 +119,27 @@ class FlatTree:
 
     def decide_one(self, x) -> int:
         """Class index for one case given as a list/sequence of floats (internal encoding)."""
-        kind, att, cut, left, right = self._kind, self._att, self._cut, self._left, self._right
-        i = 0
-        k = kind[0]
-        while k:
-            v = x[att[i]]
-            if v != v:  # unknown: fractional routing
-                return int(np.argmax(self.class_sums(np.asarray([x], dtype=np.float64))[0]))
-            if k == THRESHOLD:
-                i = left[i] if v <= cut[i] else right[i]
-            else:
-                code = int(v)
-                b = self._vb[i][code] if 0 <= code <= self.max_code else -1
-                if b < 0:
+        nodes = self._nodes
+        i = self._root
+        while i >= 0:
+            a, c, left, right = nodes[i]
+            v = x[a]
+            if v <= c:
+                i = left
+            elif v > c:
+                i = right
+            else:  # a discrete test, or an unknown value
+                i = self._slow_step(i, v, x)
+                if i is None:
                     return int(np.argmax(self.class_sums(np.asarray([x], dtype=np.float64))[0]))
-                i = self._children[i][b]
-            k = kind[i]
-        return self._leaf_class[i]
+        return ~i
+
+    def _slow_step(self, i: int, v: float, x) -> int | None:
+        if v != v or self.kind[i] == THRESHOLD:
+            return None  # unknown value: fractional routing over the whole tree
+        code = int(v)
+        b = self._vb[i][code] if 0 <= code <= self.max_code else -1
+        return None if b < 0 else self._child_ref[i][b]
 
 
 def category(flat: FlatTree, X: np.ndarray) -> np.ndarray:

@@ -144,8 +144,9 @@ def best_cuts(sv, sy, sw, n_classes, items, min_objs):
 
 
 @njit(cache=True)
-def best_cuts_at_node(Xc, rows, order, yl, w, n_classes, items, min_objs):
-    """`best_cuts` for all continuous attributes of a node, gathering each sorted row on the fly."""
+def best_cuts_at_node(vals, order, yl, w, n_classes, items, min_objs):
+    """`best_cuts` for all continuous attributes of a node: `vals` are the sorted values, `order` the
+    node-local case positions in that order; classes and weights are gathered on the fly."""
     b, k = order.shape
     C = n_classes
     valid = np.zeros(b, dtype=np.bool_)
@@ -156,16 +157,14 @@ def best_cuts_at_node(Xc, rows, order, yl, w, n_classes, items, min_objs):
     cand_pos = np.empty(k, dtype=np.int64)
     cand_gain = np.empty(k, dtype=np.float32)
     cand_info = np.empty(k, dtype=np.float32)
-    sv = np.empty(k)
     sy = np.empty(k, dtype=np.int64)
     sw = np.empty(k)
     for a in range(b):
         for i in range(k):
             j = order[a, i]
-            sv[i] = Xc[a, rows[j]]
             sy[i] = yl[j]
             sw[i] = w[j]
-        ok, g, inf, bar = _scan(sv, sy, sw, k, C, items, min_objs, low_counts, tot, xl_low, xl_high,
+        ok, g, inf, bar = _scan(vals[a], sy, sw, k, C, items, min_objs, low_counts, tot, xl_low, xl_high,
                                 cand_pos, cand_gain, cand_info)
         valid[a], gain_out[a], info_out[a], bar_out[a] = ok, g, inf, bar
     return valid, gain_out, info_out, bar_out
@@ -248,8 +247,8 @@ def route_errors(X, y, w, rows, start, kind, attr, cut, children, vbranch, leaf_
 
 
 @njit(cache=True)
-def child_order(order, mask):
-    """The child's sorted orders: the parent's orders filtered by `mask`, renumbered to child positions."""
+def child_order(order, vals, mask):
+    """The child's sorted orders and values: the parent's filtered by `mask`, renumbered to child positions."""
     f, k = order.shape
     new_index = np.empty(k, dtype=np.int64)
     kc = 0
@@ -260,11 +259,13 @@ def child_order(order, mask):
         else:
             new_index[i] = -1
     out = np.empty((f, kc), dtype=np.int64)
+    out_vals = np.empty((f, kc))
     for a in range(f):
         p = 0
         for i in range(k):
             j = order[a, i]
             if mask[j]:
                 out[a, p] = new_index[j]
+                out_vals[a, p] = vals[a, i]
                 p += 1
-    return out
+    return out, out_vals

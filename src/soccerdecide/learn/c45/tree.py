@@ -194,15 +194,16 @@ class Grower:
             order = np.argsort(self.Xc, axis=1, kind="stable").astype(np.int64)  # NaN sorts last
         else:
             order = np.zeros((0, self.n_train), dtype=np.int64)
+        vals = np.take_along_axis(self.Xc, order, axis=1)
         limit = sys.getrecursionlimit()
         sys.setrecursionlimit(max(limit, 20000))
         try:
-            return self._form_tree(rows, w, order)
+            return self._form_tree(rows, w, order, vals)
         finally:
             sys.setrecursionlimit(limit)
 
     # -- FormTree ---------------------------------------------------------------------------------
-    def _form_tree(self, rows: np.ndarray, w: np.ndarray, order: np.ndarray) -> Node:
+    def _form_tree(self, rows: np.ndarray, w: np.ndarray, order: np.ndarray, vals: np.ndarray) -> Node:
         C = self.n_classes
         yl = self.y[rows]
         class_freq = np.bincount(yl, weights=w, minlength=C)
@@ -221,7 +222,7 @@ class Grower:
 
         # continuous attributes
         if self.cont:
-            ok, g_, i_, b_ = best_cuts_at_node(self.Xc, rows, order, yl, w, C, cases, float(self.opt.min_objs))
+            ok, g_, i_, b_ = best_cuts_at_node(vals, order, yl, w, C, cases, float(self.opt.min_objs))
             for j in np.flatnonzero(ok):
                 a = self.cont[j]
                 gain[a], info[a], bar[a] = g_[j], i_[j], b_[j]
@@ -271,8 +272,8 @@ class Grower:
                 forks = self.n_values[best_att]
         else:
             node.kind = THRESHOLD
-            vals = self.known_values[self.cont.index(best_att)]
-            node.cut = float(vals[np.searchsorted(vals, bar[best_att], side="right") - 1])
+            seen = self.known_values[self.cont.index(best_att)]
+            node.cut = float(seen[np.searchsorted(seen, bar[best_att], side="right") - 1])
             forks = 2
         node.attribute = best_att
         br = branch_of_rows(node, self.X, rows, forks)
@@ -289,10 +290,11 @@ class Grower:
                 mask = in_branch | unknown
                 child_w = np.where(unknown, w * factor, w)[mask]
                 if order.shape[0]:
-                    c_order = child_order(order, mask)
+                    c_order, c_vals = child_order(order, vals, mask)
                 else:
                     c_order = np.zeros((0, int(mask.sum())), dtype=np.int64)
-                child = self._form_tree(rows[mask], child_w, c_order)
+                    c_vals = np.zeros((0, int(mask.sum())))
+                child = self._form_tree(rows[mask], child_w, c_order, c_vals)
             else:
                 child = Node(LEAF, best_class, 0.0, class_freq.copy(), 0.0)
             errors += child.errors
