@@ -15,6 +15,7 @@ import numpy as np
 from numba import njit
 
 EPS = 1e-3
+LOG2 = 0.69314718055994530942
 
 
 @njit(cache=True)
@@ -32,81 +33,102 @@ def _midpoint(a: float, b: float) -> float:
 
 
 @njit(cache=True)
-def _scan(sv, sy, sw, k, C, items, min_objs, low_counts, tot, xl_low, xl_high, cand_pos, cand_gain, cand_info):
+def c_log(x):
+    """R8's Log(x) macro: log((float)x)/Log2 in double, 0 for x <= 0."""
+    if x <= 0:
+        return 0.0
+    return math.log(np.float64(np.float32(x))) / LOG2
+
+
+@njit(cache=True)
+def _total_info_terms(counts, terms, C):
+    """TotalInfo() over float counts whose N·Log(N) terms (double) are cached in `terms`."""
+    s = np.float32(0.0)
+    tot = np.float32(0.0)
+    for c in range(C):
+        s = np.float32(np.float64(s) + terms[c])
+        tot = np.float32(tot + counts[c])
+    return np.float32(np.float64(tot) * c_log(tot) - np.float64(s))
+
+
+@njit(cache=True)
+def _total_info3(a, b, c):
+    """TotalInfo() of three float values (the unknown / low / high split of a cut)."""
+    s = np.float32(0.0)
+    s = np.float32(np.float64(s) + np.float64(a) * c_log(a))
+    s = np.float32(np.float64(s) + np.float64(b) * c_log(b))
+    s = np.float32(np.float64(s) + np.float64(c) * c_log(c))
+    tot = np.float32(np.float32(a + b) + c)
+    return np.float32(np.float64(tot) * c_log(tot) - np.float64(s))
+
+
+@njit(cache=True)
+def _scan(sv, sy, sw, k, C, items, min_objs, freq1, freq2, terms1, terms2, cand_pos, cand_gain, cand_info):
     """EvalContinuousAtt for one attribute: (valid, penalised gain, split info, Bar).
 
-    The sum of n·log2 n over the classes below and above the cut is updated incrementally: moving
-    one case changes one class's term on each side.
+    Follows contin.c/info.c in C float (float32) arithmetic, operation by operation, so that
+    near-ties between cuts and between attributes are decided as the C program decides them. The
+    n·Log(n) terms of the two class distributions are cached per class: moving one case past the
+    cut changes one class's term on each side.
     """
+    items32 = np.float32(items)
+    unknown_freq = np.zeros(C, dtype=np.float32)
     kk = 0
-    unknown_w = 0.0
     for c in range(C):
-        tot[c] = 0.0
-        low_counts[c] = 0.0
+        freq1[c] = 0.0
+        freq2[c] = 0.0
     for i in range(k):
         if math.isnan(sv[i]):
-            unknown_w += sw[i]
+            unknown_freq[sy[i]] = np.float32(unknown_freq[sy[i]] + np.float32(sw[i]))
         else:
             kk += 1
-            tot[sy[i]] += sw[i]
-    known32 = np.float32(items - unknown_w)  # KnownItems = Items − ValFreq[0]
-    if known32 < 2 * min_objs:
-        return False, -EPS, 0.0, 0.0
-    known = np.float64(known32)
-    unknown_rate = np.float64(np.float32(1.0 - np.float32(known32 / np.float32(items))))
-    tot_sum = 0.0
-    ti = 0.0
-    sum_low = 0.0  # Σ_c xlog2x(low_c)
-    sum_high = 0.0  # Σ_c xlog2x(tot_c − low_c)
+            freq2[sy[i]] = np.float32(freq2[sy[i]] + np.float32(sw[i]))
+    val_freq0 = np.float32(0.0)
     for c in range(C):
-        tot_sum += tot[c]
-        xl_low[c] = 0.0
-        xl_high[c] = _xlog2x(tot[c])
-        ti -= xl_high[c]
-        sum_high += xl_high[c]
-    ti += _xlog2x(tot_sum)
-    base_info = np.float64(np.float32(ti / known))
-    min_split = np.float64(np.float32(0.10 * known / C))
+        val_freq0 = np.float32(val_freq0 + unknown_freq[c])
+    known = np.float32(items32 - val_freq0)
+    unknown_rate = np.float32(1.0 - np.float64(np.float32(known / items32)))
+    if known < 2 * min_objs:
+        return False, -EPS, 0.0, 0.0
+    for c in range(C):
+        terms1[c] = 0.0
+        terms2[c] = np.float64(freq2[c]) * c_log(freq2[c])
+    base_info = np.float32(_total_info_terms(freq2, terms2, C) / known)
+    min_split = np.float32(0.10 * np.float64(known) / C)
     if min_split <= min_objs:
-        min_split = np.float64(min_objs)
+        min_split = np.float32(min_objs)
     elif min_split > 25:
-        min_split = 25.0
-    upper = np.float64(known32 - np.float32(min_split))
-    xl_unknown = _xlog2x(unknown_w)
-    xl_items = _xlog2x(unknown_w + known)
-    low = 0.0
+        min_split = np.float32(25.0)
+    upper = np.float32(known - min_split)
+    one_minus = np.float32(np.float32(1.0) - unknown_rate)
+    low = np.float32(0.0)
     tries = 0
     for i in range(kk - 1):
         c = sy[i]
-        wt = sw[i]
-        low += wt
-        low_counts[c] += wt
-        new_low = _xlog2x(low_counts[c])
-        new_high = _xlog2x(tot[c] - low_counts[c])
-        sum_low += new_low - xl_low[c]
-        sum_high += new_high - xl_high[c]
-        xl_low[c] = new_low
-        xl_high[c] = new_high
+        wt = np.float32(sw[i])
+        low = np.float32(low + wt)
+        freq1[c] = np.float32(freq1[c] + wt)
+        freq2[c] = np.float32(freq2[c] - wt)
+        terms1[c] = np.float64(freq1[c]) * c_log(freq1[c])
+        terms2[c] = np.float64(freq2[c]) * c_log(freq2[c])
         if low < min_split:
             continue
         if low > upper:
             break
         if sv[i] < sv[i + 1] - 1e-5:
-            high = known - low
-            xlow = _xlog2x(low)
-            xhigh = _xlog2x(high)
+            high = np.float32(known - low)
             if low >= min_objs and high >= min_objs:
-                this_info = xlow + _xlog2x(tot_sum - low) - sum_low - sum_high
-                g = np.float32((1.0 - unknown_rate) * (base_info - this_info / known))
+                this_info = np.float32(0.0)
+                this_info = np.float32(this_info + _total_info_terms(freq1, terms1, C))
+                this_info = np.float32(this_info + _total_info_terms(freq2, terms2, C))
+                g = np.float32(one_minus * np.float32(base_info - np.float32(this_info / known)))
             else:
                 g = np.float32(-EPS)
             cand_pos[tries] = i
             cand_gain[tries] = g
-            cand_info[tries] = np.float32((xl_items - xl_unknown - xlow - xhigh) / items)
+            cand_info[tries] = np.float32(_total_info3(val_freq0, low, high) / items32)
             tries += 1
-    if tries == 0:
-        return False, -EPS, 0.0, 0.0
-    cost = np.float32(math.log2(np.float32(tries)) / items)
+    cost = np.float32(c_log(np.float32(tries)) / np.float64(items32))
     best_val = np.float32(0.0)
     best = -1
     for t in range(tries):
@@ -132,12 +154,13 @@ def best_cuts(sv, sy, sw, n_classes, items, min_objs):
     gain_out = np.full(b, -EPS)
     info_out = np.zeros(b)
     bar_out = np.zeros(b)
-    low_counts, tot, xl_low, xl_high = np.zeros(C), np.zeros(C), np.zeros(C), np.zeros(C)
+    freq1, freq2 = np.zeros(C, dtype=np.float32), np.zeros(C, dtype=np.float32)
+    terms1, terms2 = np.zeros(C), np.zeros(C)
     cand_pos = np.empty(k, dtype=np.int64)
     cand_gain = np.empty(k, dtype=np.float32)
     cand_info = np.empty(k, dtype=np.float32)
     for a in range(b):
-        ok, g, inf, bar = _scan(sv[a], sy[a], sw[a], k, C, items, min_objs, low_counts, tot, xl_low, xl_high,
+        ok, g, inf, bar = _scan(sv[a], sy[a], sw[a], k, C, items, min_objs, freq1, freq2, terms1, terms2,
                                 cand_pos, cand_gain, cand_info)
         valid[a], gain_out[a], info_out[a], bar_out[a] = ok, g, inf, bar
     return valid, gain_out, info_out, bar_out
@@ -153,7 +176,8 @@ def best_cuts_at_node(vals, order, yl, w, n_classes, items, min_objs):
     gain_out = np.full(b, -EPS)
     info_out = np.zeros(b)
     bar_out = np.zeros(b)
-    low_counts, tot, xl_low, xl_high = np.zeros(C), np.zeros(C), np.zeros(C), np.zeros(C)
+    freq1, freq2 = np.zeros(C, dtype=np.float32), np.zeros(C, dtype=np.float32)
+    terms1, terms2 = np.zeros(C), np.zeros(C)
     cand_pos = np.empty(k, dtype=np.int64)
     cand_gain = np.empty(k, dtype=np.float32)
     cand_info = np.empty(k, dtype=np.float32)
@@ -164,7 +188,7 @@ def best_cuts_at_node(vals, order, yl, w, n_classes, items, min_objs):
             j = order[a, i]
             sy[i] = yl[j]
             sw[i] = w[j]
-        ok, g, inf, bar = _scan(vals[a], sy, sw, k, C, items, min_objs, low_counts, tot, xl_low, xl_high,
+        ok, g, inf, bar = _scan(vals[a], sy, sw, k, C, items, min_objs, freq1, freq2, terms1, terms2,
                                 cand_pos, cand_gain, cand_info)
         valid[a], gain_out[a], info_out[a], bar_out[a] = ok, g, inf, bar
     return valid, gain_out, info_out, bar_out
