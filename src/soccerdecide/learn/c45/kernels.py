@@ -195,41 +195,58 @@ def best_cuts_at_node(vals, order, yl, w, n_classes, items, min_objs):
 
 
 @njit(cache=True)
-def add_errs(n, e, cf, coeff):
-    """AddErrs(N, e) of R8 stats.c (see prune.add_errs)."""
+def _add_errs_from_one(n, e, coeff):
+    """AddErrs for e >= 0.9999 (the 0.67 rule and the Wilson-type bound)."""
+    if e + 0.5 >= n:
+        return np.float32(0.67 * np.float64(np.float32(np.float32(n) - np.float32(e))))
+    pr = np.float32((e + 0.5 + coeff / 2 + math.sqrt(coeff * ((e + 0.5) * (1 - (e + 0.5) / n) + coeff / 4)))
+                    / (n + coeff))
+    return np.float32(np.float32(np.float32(n) * pr) - np.float32(e))
+
+
+@njit(cache=True)
+def add_errs(n_in, e_in, cf, coeff):
+    """AddErrs(N, e) of R8 stats.c in C float arithmetic (see prune.add_errs)."""
+    n = np.float64(np.float32(n_in))
+    e = np.float64(np.float32(e_in))
     if n <= 0:
         return 0.0
     if e < 1e-6:
         return np.float64(np.float32(n * (1 - math.exp(math.log(cf) / n))))
     if e < 0.9999:
-        val0 = np.float64(np.float32(n * (1 - math.exp(math.log(cf) / n))))
-        return np.float64(np.float32(val0 + e * (add_errs(n, 1.0, cf, coeff) - val0)))
-    if e + 0.5 >= n:
-        return np.float64(np.float32(0.67 * (n - e)))
-    pr = np.float64(np.float32((e + 0.5 + coeff / 2 + math.sqrt(coeff * ((e + 0.5) * (1 - (e + 0.5) / n) + coeff / 4)))
-                               / (n + coeff)))
-    return np.float64(np.float32(n * pr - e))
+        val0 = np.float32(n * (1 - math.exp(math.log(cf) / n)))
+        one = _add_errs_from_one(n, 1.0, coeff)
+        return np.float64(np.float32(val0 + np.float32(np.float32(e) * np.float32(one - val0))))
+    return np.float64(_add_errs_from_one(n, e, coeff))
 
 
 @njit(cache=True)
 def route_errors(X, y, w, rows, start, kind, attr, cut, children, vbranch, leaf_class, n_classes, cf, coeff,
-                 scratch, touched_flag):
+                 scratch, reached, node_val):
     """EstimateErrors(start, cases, UpdateTree=false) when no case meets an unknown value on its way.
 
     Each case follows its branch to a leaf; per reached leaf the class weights give
-    LeafErrors + AddErrs. Returns NaN if some case meets an unknown value (the caller then uses the
-    set-at-a-time Python version, which splits such cases by the known cases' weights).
-    `scratch` (nodes, classes) and `touched_flag` (nodes) must be zero and are left zero.
+    LeafErrors + AddErrs, and the subtree sums them branch by branch in C float arithmetic, in
+    R8's order. Returns NaN if some case meets an unknown value (the caller then uses the
+    set-at-a-time version, which splits such cases by the known cases' weights).
+    `scratch` (nodes, classes) and `reached` (nodes) must be zero and are left zero.
     """
     n = rows.size
-    touched = np.empty(n, dtype=np.int64)
+    m = kind.size
+    touched = np.empty(m, dtype=np.int64)
     n_touched = 0
     max_code = vbranch.shape[1] - 2
     failed = False
     for r in range(n):
         i = rows[r]
         node = start
-        while kind[node] != 0:
+        while True:
+            if reached[node] == 0:
+                reached[node] = 1
+                touched[n_touched] = node
+                n_touched += 1
+            if kind[node] == 0:
+                break
             v = X[i, attr[node]]
             if math.isnan(v):
                 failed = True
@@ -245,29 +262,55 @@ def route_errors(X, y, w, rows, start, kind, attr, cut, children, vbranch, leaf_
                 node = children[node, br]
         if failed:
             break
-        if touched_flag[node] == 0:
-            touched_flag[node] = 1
-            touched[n_touched] = node
-            n_touched += 1
-        scratch[node, y[i]] += w[r]
-    total = 0.0
+        scratch[node, y[i]] += np.float32(w[r])
+    total = np.float32(0.0)
+    if not failed:
+        # preorder of the reached part of the subtree, then sums from the leaves up
+        order = np.empty(n_touched, dtype=np.int64)
+        stack = np.empty(n_touched + 1, dtype=np.int64)
+        sp = 0
+        stack[sp] = start
+        sp += 1
+        p = 0
+        while sp > 0:
+            sp -= 1
+            node = stack[sp]
+            order[p] = node
+            p += 1
+            if kind[node] != 0:
+                for v in range(children.shape[1] - 1, -1, -1):
+                    ch = children[node, v]
+                    if ch >= 0 and reached[ch] == 1:
+                        stack[sp] = ch
+                        sp += 1
+        for q in range(p - 1, -1, -1):
+            node = order[q]
+            if kind[node] == 0:
+                cases = np.float32(0.0)
+                for c in range(n_classes):
+                    cases = np.float32(cases + np.float32(scratch[node, c]))
+                best = leaf_class[node]
+                for c in range(n_classes):
+                    if scratch[node, c] > scratch[node, best]:
+                        best = c
+                e = np.float32(cases - np.float32(scratch[node, best]))
+                node_val[node] = np.float32(e + np.float32(add_errs(cases, e, cf, coeff)))
+            else:
+                s = np.float32(0.0)
+                for v in range(children.shape[1]):
+                    ch = children[node, v]
+                    if ch >= 0 and reached[ch] == 1:
+                        s = np.float32(s + node_val[ch])
+                node_val[node] = s
+        total = node_val[start]
     for t in range(n_touched):
         node = touched[t]
-        cases = 0.0
-        for c in range(n_classes):
-            cases += scratch[node, c]
-        best = leaf_class[node]
-        for c in range(n_classes):
-            if scratch[node, c] > scratch[node, best]:
-                best = c
-        e = cases - scratch[node, best]
-        total += e + add_errs(cases, e, cf, coeff)
+        reached[node] = 0
         for c in range(n_classes):
             scratch[node, c] = 0.0
-        touched_flag[node] = 0
     if failed:
         return np.nan
-    return np.float64(np.float32(total))
+    return np.float64(total)
 
 
 @njit(cache=True)

@@ -39,7 +39,8 @@ def coefficient(cf: float) -> float:
 
 
 def add_errs(n: float, e: float, cf: float) -> float:
-    """AddErrs(N, e): extra errors so that e + AddErrs(N, e) = N·U_CF(e, N)."""
+    """AddErrs(N, e): extra errors so that e + AddErrs(N, e) = N·U_CF(e, N) (C float arithmetic)."""
+    n, e = float(F32(n)), float(F32(e))
     if n <= 0:
         return 0.0
     cf = float(F32(cf))
@@ -47,13 +48,13 @@ def add_errs(n: float, e: float, cf: float) -> float:
     if e < 1e-6:
         return float(F32(n * (1 - math.exp(math.log(cf) / n))))
     if e < 0.9999:
-        val0 = float(F32(n * (1 - math.exp(math.log(cf) / n))))
-        return float(F32(val0 + e * (add_errs(n, 1.0, cf) - val0)))
+        val0 = F32(n * (1 - math.exp(math.log(cf) / n)))
+        return float(F32(val0 + F32(F32(e) * F32(F32(add_errs(n, 1.0, cf)) - val0))))
     if e + 0.5 >= n:
-        return float(F32(0.67 * (n - e)))
-    pr = float(F32((e + 0.5 + coeff / 2 + math.sqrt(coeff * ((e + 0.5) * (1 - (e + 0.5) / n) + coeff / 4)))
-                   / (n + coeff)))
-    return float(F32(n * pr - e))
+        return float(F32(0.67 * float(F32(F32(n) - F32(e)))))
+    pr = F32((e + 0.5 + coeff / 2 + math.sqrt(coeff * ((e + 0.5) * (1 - (e + 0.5) / n) + coeff / 4)))
+             / (n + coeff))
+    return float(F32(F32(F32(n) * pr) - F32(e)))
 
 
 def predicted_errors(n: float, e: float, cf: float) -> float:
@@ -94,28 +95,29 @@ class Pruner:
                             self.vbranch[i, code] = v
         self.scratch = np.zeros((m, n_classes))
         self.touched = np.zeros(m, dtype=np.int64)
+        self.node_val = np.zeros(m, dtype=np.float32)
 
     def _leaf_stats(self, node: Node, yl: np.ndarray, w: np.ndarray) -> tuple[float, np.ndarray, int, float, float]:
-        dist = np.bincount(yl, weights=w, minlength=self.C)
-        cases = float(dist.sum())
+        dist = np.bincount(yl, weights=w, minlength=self.C).astype(F32).astype(np.float64)
+        cases = float(F32(w.sum()))
         best = node.leaf
         for c in range(self.C):
             if dist[c] > dist[best]:
                 best = c
-        leaf_errors = cases - float(dist[best])
+        leaf_errors = float(F32(F32(cases) - F32(dist[best])))
         return cases, dist, best, leaf_errors, add_errs(cases, leaf_errors, self.cf)
 
     def _partition(self, node: Node, rows: np.ndarray, w: np.ndarray):
         """Yield (branch index, child rows, child weights) for branches with known cases."""
         br = branch_of_rows(node, self.X, rows)
         unknown = br < 0
-        known_cases = float(w[~unknown].sum())
+        known_cases = F32(w[~unknown].sum())
         for v in range(len(node.branches)):
             in_branch = br == v
             if in_branch.any():
-                factor = float(w[in_branch].sum()) / known_cases
+                factor = F32(F32(w[in_branch].sum()) / known_cases)
                 mask = in_branch | unknown
-                yield v, factor, rows[mask], np.where(unknown, w * factor, w)[mask]
+                yield v, float(factor), rows[mask], np.where(unknown, (w.astype(F32) * factor).astype(np.float64), w)[mask]
 
     def estimate(self, node: Node, rows: np.ndarray, w: np.ndarray) -> float:
         """EstimateErrors(T, cases, UpdateTree=true): prune `node` in place, return its errors."""
@@ -126,13 +128,13 @@ class Pruner:
         if node.kind == LEAF:
             node.errors = float(F32(leaf_errors + extra))
             return node.errors
-        tree_errors = 0.0
+        tree_errors = F32(0.0)
         max_factor, max_br = 0.0, -1
         for v, factor, crow, cw in self._partition(node, rows, w):
             if factor >= max_factor:
                 max_br, max_factor = v, factor
-            tree_errors += self.estimate(node.branches[v], crow, cw)
-        tree_errors = float(F32(tree_errors))
+            tree_errors = F32(tree_errors + F32(self.estimate(node.branches[v], crow, cw)))
+        tree_errors = float(tree_errors)
         leaf_total = float(F32(leaf_errors + extra))
         # (max_br < 0: no case has a known value here, so there is no branch to raise)
         branch_errors = math.inf if max_br < 0 else self.evaluate(node.branches[max_br], rows, w)
@@ -159,22 +161,20 @@ class Pruner:
         """EstimateErrors(T, cases, UpdateTree=false): predicted errors of `node` on these cases."""
         fast = kernels.route_errors(self.X, self.y, w, rows, self.index[id(node)], self.kind, self.attr, self.cut,
                                     self.children, self.vbranch, self.leaf_class, self.C, float(F32(self.cf)),
-                                    self.coeff, self.scratch, self.touched)
+                                    self.coeff, self.scratch, self.touched, self.node_val)
         if not math.isnan(fast):
             return float(fast)
-        total = 0.0
-        frontier: list[tuple[Node, np.ndarray, np.ndarray]] = [(node, rows, w)]
-        while frontier:
-            nxt: list[tuple[Node, np.ndarray, np.ndarray]] = []
-            for nd, r, ww in frontier:
-                if nd.kind == LEAF:
-                    cases, _, _, leaf_errors, extra = self._leaf_stats(nd, self.y[r], ww)
-                    total += leaf_errors + extra
-                else:
-                    for v, _, crow, cw in self._partition(nd, r, ww):
-                        nxt.append((nd.branches[v], crow, cw))
-            frontier = nxt
-        return float(F32(total))
+        return self._evaluate_sets(node, rows, w)
+
+    def _evaluate_sets(self, node: Node, rows: np.ndarray, w: np.ndarray) -> float:
+        """The set-at-a-time version (cases with unknown values split by the known cases' weights)."""
+        if node.kind == LEAF:
+            _, _, _, leaf_errors, extra = self._leaf_stats(node, self.y[rows], w)
+            return float(F32(F32(leaf_errors) + F32(extra)))
+        total = F32(0.0)
+        for v, _, crow, cw in self._partition(node, rows, w):
+            total = F32(total + F32(self._evaluate_sets(node.branches[v], crow, cw)))
+        return float(total)
 
 
 def check_possible_values(node: Node, possible: dict[int, frozenset[int]], n_values: list[int]) -> None:

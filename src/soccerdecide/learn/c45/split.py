@@ -13,6 +13,7 @@ sum over the sorted weighted class indicators (the spec's performance plan).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -36,27 +37,66 @@ def worth(info: float, gain: float, min_gain: float, gain_ratio: bool) -> float:
     """Worth(): gain ratio when the gain reaches `min_gain` − ε (R8 info.c), else plain gain."""
     info32, gain32 = F32(info), F32(gain)
     if gain_ratio:
-        if float(gain32) >= min_gain - EPSILON and float(info32) > EPSILON:
+        if float(gain32) >= float(F32(min_gain)) - EPSILON and float(info32) > EPSILON:
             return float(F32(gain32 / info32))
         return -EPSILON
     return float(gain32) if (info32 > 0 and gain32 > -EPSILON) else -EPSILON
 
 
-def compute_gain(base_info: float, unknown_rate: float, freq: np.ndarray, val_freq: np.ndarray,
-                 known_items: float, min_objs: float) -> float:
+LOG2 = 0.69314718055994530942
+
+
+def c_log(x: float) -> float:
+    """R8's Log(x) macro: log((float)x)/Log2 in double, 0 for x <= 0."""
+    return 0.0 if x <= 0 else math.log(float(F32(x))) / LOG2
+
+
+def total_info32(values) -> np.float32:
+    """TotalInfo() in C float arithmetic (R8 info.c), value by value."""
+    s = F32(0.0)
+    tot = F32(0.0)
+    for n in values:
+        n = F32(n)
+        s = F32(float(s) + float(n) * c_log(n))
+        tot = F32(tot + n)
+    return F32(float(tot) * c_log(tot) - float(s))
+
+
+def compute_gain(base_info: float, unknown_rate: float, freq, val_freq, known_items: float,
+                 min_objs: float) -> float:
     """ComputeGain(): (1 − F)·(BaseInfo − Σ TotalInfo(T_v)/|T_k|), −ε unless 2 outcomes have ≥ MINOBJS."""
     if not known_items:
         return -EPSILON
-    if int(np.count_nonzero(val_freq >= min_objs)) < 2:
+    if sum(1 for v in val_freq if v >= min_objs) < 2:
         return -EPSILON
-    this_info = float(total_info(freq).sum())
-    return float(F32((1.0 - unknown_rate) * (base_info - this_info / known_items)))
+    this_info = F32(0.0)
+    for row in freq:
+        this_info = F32(this_info + total_info32(row))
+    one_minus = F32(F32(1.0) - F32(unknown_rate))
+    return float(F32(one_minus * F32(F32(base_info) - F32(this_info / F32(known_items)))))
 
 
 def discr_known_base_info(freq: np.ndarray, known_items: float) -> float:
     """DiscrKnownBaseInfo(): entropy of the class distribution of the known-valued cases."""
-    class_count = freq[1:].sum(axis=0)
-    return float((xlog2x(np.float64(known_items)) - xlog2x(class_count).sum()) / known_items)
+    total = 0.0
+    for c in range(freq.shape[1]):
+        count = F32(0.0)
+        for v in range(1, freq.shape[0]):
+            count = F32(count + F32(freq[v, c]))
+        total += float(count) * c_log(count)
+    known = F32(known_items)
+    return float(F32((float(known) * c_log(known) - total) / float(known)))
+
+
+def value_freq(freq: np.ndarray) -> list[np.float32]:
+    """ValFreq[v] = Σ_c Freq[v][c], summed in class order in float."""
+    out = []
+    for v in range(freq.shape[0]):
+        acc = F32(0.0)
+        for c in range(freq.shape[1]):
+            acc = F32(acc + F32(freq[v, c]))
+        out.append(acc)
+    return out
 
 
 @dataclass
@@ -67,13 +107,16 @@ class DiscreteEval:
 
 def eval_discrete(freq: np.ndarray, items: float, min_objs: float) -> DiscreteEval:
     """EvalDiscreteAtt(): `freq[v, c]` is the weight of class c with value v (v = 0: unknown)."""
-    val_freq = freq.sum(axis=1)
-    if items <= val_freq[0]:
+    freq = freq.astype(F32)
+    val_freq = value_freq(freq)
+    items32 = F32(items)
+    if items32 <= val_freq[0]:
         return DiscreteEval(-EPSILON, 0.0)
-    known = items - val_freq[0]
-    unknown_rate = float(F32(val_freq[0] / items))
-    gain = compute_gain(discr_known_base_info(freq, known), unknown_rate, freq[1:], val_freq[1:], known, min_objs)
-    info = float(F32(total_info(val_freq) / items))
+    known = F32(items32 - val_freq[0])
+    unknown_rate = F32(val_freq[0] / items32)
+    gain = compute_gain(discr_known_base_info(freq, known), unknown_rate, list(freq[1:]), val_freq[1:], known,
+                        min_objs)
+    info = float(F32(total_info32(val_freq) / items32))
     return DiscreteEval(gain, info)
 
 
@@ -172,20 +215,22 @@ def eval_subset(freq: np.ndarray, items: float, min_objs: float, gain_ratio: boo
     save_min = min_objs
     mo = 1.0  # MINOBJS is set to 1 inside the subset search
     n_values = freq.shape[0] - 1
-    val_freq0 = freq.sum(axis=1)
-    known = items - val_freq0[0]
+    freq = freq.astype(F32)
+    val_freq0 = value_freq(freq)
+    items = F32(items)
+    known = F32(items - val_freq0[0])
     if known < EPSILON:
         return None
-    unknown_rate = float(F32(val_freq0[0] / items))
+    unknown_rate = F32(val_freq0[0] / items)
     base = discr_known_base_info(freq, known)
 
-    def gain_info(fr: list[np.ndarray], vf: list[float], n_blocks: int, minobjs: float) -> tuple[float, float]:
-        g = compute_gain(base, unknown_rate, np.array(fr[1:n_blocks + 1]), np.array(vf[1:n_blocks + 1]), known, minobjs)
-        inf = float(F32(total_info(np.array(vf[:n_blocks + 1])) / items))
+    def gain_info(fr: list[np.ndarray], vf: list, n_blocks: int, minobjs: float) -> tuple[float, float]:
+        g = compute_gain(base, unknown_rate, fr[1:n_blocks + 1], vf[1:n_blocks + 1], known, minobjs)
+        inf = float(F32(total_info32(vf[:n_blocks + 1]) / items))
         return g, inf
 
     fr: list[np.ndarray] = [freq[0].copy()]
-    vf: list[float] = [float(val_freq0[0])]
+    vf: list = [val_freq0[0]]
     sub: list[set[int]] = [set()]
     missing: set[int] = set()
     prev_gain, prev_info = gain_info([freq[v] for v in range(n_values + 1)], list(val_freq0), n_values, mo)
@@ -193,7 +238,7 @@ def eval_subset(freq: np.ndarray, items: float, min_objs: float, gain_ratio: boo
     for v in range(1, n_values + 1):
         if val_freq0[v] > 0.5:
             fr.append(freq[v].copy())
-            vf.append(float(val_freq0[v]))
+            vf.append(val_freq0[v])
             sub.append({v})
         else:
             missing.add(v)
@@ -203,7 +248,7 @@ def eval_subset(freq: np.ndarray, items: float, min_objs: float, gain_ratio: boo
         saved = (fr[x].copy(), fr[y].copy(), vf[x], vf[y])
         fr[x] = fr[x] + fr[y]
         fr[y] = fr[last].copy()
-        vf[x] = vf[x] + vf[y]
+        vf[x] = F32(vf[x] + vf[y])
         vf[y] = vf[last]
         return saved
 

@@ -206,11 +206,13 @@ class Grower:
     def _form_tree(self, rows: np.ndarray, w: np.ndarray, order: np.ndarray, vals: np.ndarray) -> Node:
         C = self.n_classes
         yl = self.y[rows]
-        class_freq = np.bincount(yl, weights=w, minlength=C)
-        cases = float(class_freq.sum())
+        class_freq = np.bincount(yl, weights=w, minlength=C).astype(F32).astype(np.float64)
+        cases = float(F32(w.sum()))
         best_class = int(np.argmax(class_freq))
         no_best = float(class_freq[best_class])
-        node = Node(LEAF, best_class, cases, class_freq, cases - no_best)
+        if np.count_nonzero(class_freq) <= 1:
+            cases = no_best  # all of one class (a float sum of the weights may differ in the last bit)
+        node = Node(LEAF, best_class, cases, class_freq, float(F32(F32(cases) - F32(no_best))))
         if no_best == cases or cases < 2 * self.opt.min_objs:
             return node
 
@@ -278,17 +280,17 @@ class Grower:
         node.attribute = best_att
         br = branch_of_rows(node, self.X, rows, forks)
         unknown = br < 0
-        known_cases = cases - float(w[unknown].sum())
+        known_cases = F32(F32(cases) - F32(w[unknown].sum()))
 
         self.tested[best_att] += 1
-        errors = 0.0
+        errors = F32(0.0)
         branches: list[Node] = []
         for v in range(forks):
             in_branch = br == v
             if in_branch.any():
-                factor = float(w[in_branch].sum()) / known_cases
+                factor = F32(F32(w[in_branch].sum()) / known_cases)
                 mask = in_branch | unknown
-                child_w = np.where(unknown, w * factor, w)[mask]
+                child_w = np.where(unknown, (w.astype(F32) * factor).astype(np.float64), w)[mask]
                 if order.shape[0]:
                     c_order, c_vals = child_order(order, vals, mask)
                 else:
@@ -297,12 +299,12 @@ class Grower:
                 child = self._form_tree(rows[mask], child_w, c_order, c_vals)
             else:
                 child = Node(LEAF, best_class, 0.0, class_freq.copy(), 0.0)
-            errors += child.errors
+            errors = F32(errors + F32(child.errors))
             branches.append(child)
         self.tested[best_att] -= 1
         node.branches = branches
-        node.errors = errors
-        if errors >= cases - no_best - EPSILON:  # collapse: the subtree is no better than a leaf
+        node.errors = float(errors)
+        if float(errors) >= float(F32(F32(cases) - F32(no_best))) - EPSILON:  # collapse: the subtree is no better than a leaf
             node.make_leaf()
         return node
 
