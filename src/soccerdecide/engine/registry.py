@@ -25,9 +25,10 @@ Loader = Callable[[dict[str, Any], str], tuple[Decider, np.ndarray]]
 # kind -> "module:function"
 LOADERS: dict[str, str] = {
     "mlp": "soccerdecide.engine.registry:load_mlp",
+    "c45": "soccerdecide.learn.c45.export:engine_loader",
 }
 
-SUPPORTED_KIND_VERSIONS: dict[str, int] = {"mlp": 1}
+SUPPORTED_KIND_VERSIONS: dict[str, int] = {"mlp": 1, "c45": 1}
 
 
 def load_mlp(doc: dict[str, Any], source: str) -> tuple[Decider, np.ndarray]:

@@ -80,3 +80,17 @@ def test_broken_model_files_fail_with_one_line(tmp_path, edit, message):
         load_model(path)
     assert str(info.value).startswith(str(path)) and message in str(info.value)
     assert "\n" not in str(info.value)
+
+
+def test_decision_engine_runs_a_c45_model_file(tmp_path):
+    from soccerdecide.engine.engine import DecisionEngine
+
+    X, y = make_classification(n_samples=2000, n_features=5, n_informative=3, n_classes=3, random_state=7)
+    labels = np.array(["dribble", "pass", "shoot"])[y]
+    model = C45Classifier().fit(X, labels)
+    model.save(tmp_path / "m.json", domain="soccer2d")
+    engine = DecisionEngine.load(tmp_path / "m.json", domain="soccer2d")
+    assert engine.kind == "c45" and engine.label_names == ["dribble", "pass", "shoot"]
+    names = [engine.decide_name(row) for row in X[:300]]
+    assert names == model.predict(X[:300]).tolist()
+    assert engine.latency().decisions == 300

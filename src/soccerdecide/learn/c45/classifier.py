@@ -317,11 +317,12 @@ class C45Classifier(ClassifierMixin, BaseEstimator):
         """Class indices for an already encoded matrix (internal encoding; no validation)."""
         return np.argmax(self._flat_for(tree).class_sums(Z), axis=1)
 
-    def decide_one(self, x) -> Any:
-        """Decision-engine fast path: the class of one case (a sequence of numbers), no validation.
+    def decide_index(self, x) -> int:
+        """Decision-engine fast path: the class index (into `classes_`) of one case, no validation.
 
-        Discrete columns take the same values as at fit (numeric arrays) — unseen values and NaN
-        are unknown. For a DataFrame-fitted model pass the values in column order.
+        `x` is a sequence of numbers in column order. Discrete columns take the values seen at fit
+        (numeric arrays) or the category values (DataFrames); unseen values and NaN are unknown and
+        routed fractionally, as C4.5 does.
         """
         if self._any_discrete:
             row = list(x)
@@ -329,8 +330,12 @@ class C45Classifier(ClassifierMixin, BaseEstimator):
                 if m is not None:
                     v = row[j]
                     row[j] = m.get(v, 0) if not _is_missing(v) else 0
-            return self._class_list[self._flat.decide_one(row)]
-        return self._class_list[self._flat.decide_one(x.tolist() if hasattr(x, "tolist") else x)]
+            return self._flat.decide_one(row)
+        return self._flat.decide_one(x.tolist() if hasattr(x, "tolist") else x)
+
+    def decide_one(self, x) -> Any:
+        """The class label of one case via the fast path (see `decide_index`)."""
+        return self._class_list[self.decide_index(x)]
 
     # -- showing and saving -----------------------------------------------------------------------
     def _named(self, tree: str, feature_names=None, class_names=None) -> C45Tree:

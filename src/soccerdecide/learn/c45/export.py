@@ -404,3 +404,19 @@ def load_model(path):
 
     doc = read_model_file(path, expected_kind=KIND, supported_kind_version=KIND_VERSION)
     return model_from_document(doc, str(path))
+
+
+class _EngineDecider:
+    """`decide_one(x)` -> class index, the decision engine's contract."""
+
+    def __init__(self, model) -> None:
+        self.model = model
+
+    def decide_one(self, x) -> int:
+        return self.model.decide_index(x)
+
+
+def engine_loader(doc: dict[str, Any], source: str):
+    """Decision-engine loader for "c45" model files: (decider, class codes into label_names)."""
+    model = model_from_document(doc, source)
+    return _EngineDecider(model), np.arange(len(model.classes_), dtype=np.int64)
