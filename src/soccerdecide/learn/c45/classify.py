@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from soccerdecide.learn.c45.kernels import classify_rows
 from soccerdecide.learn.c45.tree import DISCRETE, LEAF, SUBSET, THRESHOLD, Node
 
 
@@ -36,6 +37,8 @@ class FlatTree:
         self.max_code = max_code
         self.value_branch = np.full((m, max_code + 2), -1, dtype=np.int64)
         self.leaf_out = np.zeros((m, n_classes))
+        self.class_dist = np.array([n.class_dist for n in nodes], dtype=np.float64).reshape(m, n_classes)
+        self.leaf_class = np.array([n.leaf for n in nodes], dtype=np.int64)
         for i, n in enumerate(nodes):
             if n.is_leaf:
                 if n.items > 0:
@@ -74,48 +77,10 @@ class FlatTree:
 
     def class_sums(self, X: np.ndarray) -> np.ndarray:
         """ClassSum for every row of `X` (internal encoding: discrete codes 1..V, 0/NaN unknown)."""
-        n = X.shape[0]
-        out = np.zeros((n, self.n_classes))
-        rows = np.arange(n, dtype=np.int64)
-        node = np.zeros(n, dtype=np.int64)
-        weight = np.ones(n)
-        while rows.size:
-            kind = self.kind[node]
-            at_leaf = kind == LEAF
-            if at_leaf.any():
-                np.add.at(out, rows[at_leaf], weight[at_leaf, None] * self.leaf_out[node[at_leaf]])
-                keep = ~at_leaf
-                rows, node, weight, kind = rows[keep], node[keep], weight[keep], kind[keep]
-                if not rows.size:
-                    break
-            val = X[rows, self.attribute[node]]
-            missing = np.isnan(val)
-            branch = np.full(rows.size, -1, dtype=np.int64)
-            thr = (kind == THRESHOLD) & ~missing
-            branch[thr] = np.where(val[thr] <= self.cut[node[thr]], 0, 1)
-            disc = (kind != THRESHOLD) & ~missing
-            if disc.any():
-                codes = np.clip(val[disc], 0, self.max_code + 1).astype(np.int64)
-                branch[disc] = self.value_branch[node[disc], codes]
-            known = branch >= 0
-            new_rows = [rows[known]]
-            new_node = [self.children[node[known], branch[known]]]
-            new_weight = [weight[known]]
-            unk = ~known
-            if unk.any():
-                ur, un, uw = rows[unk], node[unk], weight[unk]
-                for v in range(self.children.shape[1]):
-                    has = self.n_forks[un] > v
-                    if not has.any():
-                        continue
-                    child = self.children[un[has], v]
-                    new_rows.append(ur[has])
-                    new_node.append(child)
-                    new_weight.append(uw[has] * self.items[child] / self.items[un[has]])
-            rows = np.concatenate(new_rows)
-            node = np.concatenate(new_node)
-            weight = np.concatenate(new_weight)
-        return out
+        X = np.ascontiguousarray(X, dtype=np.float64)
+        return classify_rows(X, self.kind, self.attribute, self.cut, self.children, self.n_forks,
+                             self.value_branch, self.items, self.class_dist, self.leaf_class,
+                             self.n_classes).astype(np.float64)
 
     def decide_one(self, x) -> int:
         """Class index for one case given as a list/sequence of floats (internal encoding)."""

@@ -336,3 +336,60 @@ def child_order(order, vals, mask):
                 out_vals[a, p] = vals[a, i]
                 p += 1
     return out, out_vals
+
+
+@njit(cache=True)
+def classify_rows(X, kind, attr, cut, children, n_forks, vbranch, items, dist, leaf_class, n_classes):
+    """ClassSum for every row: R8 Classify() in its recursion order, in C float arithmetic.
+
+    A known value follows its branch; an unknown value (NaN, or a discrete code without a branch)
+    sends the case down every branch with weight·Items(branch)/Items(node). A leaf adds
+    weight·ClassDist/Items per class (all the weight to its class if it saw no cases).
+    """
+    n = X.shape[0]
+    m = kind.size
+    out = np.zeros((n, n_classes), dtype=np.float32)
+    max_code = vbranch.shape[1] - 2
+    stack_node = np.empty(m + 1, dtype=np.int64)
+    stack_w = np.empty(m + 1, dtype=np.float32)
+    for r in range(n):
+        sp = 0
+        stack_node[0] = 0
+        stack_w[0] = np.float32(1.0)
+        sp = 1
+        while sp > 0:
+            sp -= 1
+            node = stack_node[sp]
+            w = stack_w[sp]
+            k = kind[node]
+            if k == 0:
+                it = np.float32(items[node])
+                if it > 0:
+                    for c in range(n_classes):
+                        d = np.float32(dist[node, c])
+                        if d != 0:
+                            out[r, c] = np.float32(out[r, c] + np.float32(np.float32(w * d) / it))
+                else:
+                    out[r, leaf_class[node]] = np.float32(out[r, leaf_class[node]] + w)
+                continue
+            v = X[r, attr[node]]
+            b = -1
+            if not math.isnan(v):
+                if k == 2:
+                    b = 0 if v <= cut[node] else 1
+                else:
+                    code = int(v)
+                    if 0 <= code <= max_code:
+                        b = vbranch[node, code]
+            if b >= 0:
+                stack_node[sp] = children[node, b]
+                stack_w[sp] = w
+                sp += 1
+            else:
+                it = np.float32(items[node])
+                for q in range(n_forks[node] - 1, -1, -1):
+                    ch = children[node, q]
+                    stack_node[sp] = ch
+                    stack_w[sp] = np.float32(np.float32(w * np.float32(items[ch])) / it)
+                    sp += 1
+    return out
