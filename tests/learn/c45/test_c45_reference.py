@@ -75,3 +75,25 @@ def test_missing_names_file_is_one_line(tmp_path, capsys):
     assert main(["c45", "-f", str(tmp_path / "nothing")]) == 2
     err = capsys.readouterr().err.strip()
     assert err == f"soccerdecide: error: {tmp_path / 'nothing.names'}: cannot open file (not found)"
+
+
+def test_ignored_and_collected_attributes(tmp_path, capsys):
+    (tmp_path / "t.names").write_text("yes, no.\nid: ignore.\nsize: continuous.\ncolour: discrete 4.\n")
+    rows = [f"{i},{s},{c},{k}" for i, (s, c, k) in enumerate(
+        [(1, "red", "yes"), (2, "red", "yes"), (3, "blue", "yes"), (8, "blue", "no"), (9, "red", "no"),
+         (10, "blue", "no"), (2.5, "?", "yes"), (9.5, "green", "no")])]
+    (tmp_path / "t.data").write_text("\n".join(rows) + "\n")
+    assert main(["c45", "-f", str(tmp_path / "t"), "-m", "1", "--date", DATE]) == 0
+    out = capsys.readouterr().out
+    assert f"\nRead 8 cases (3 attributes) from {tmp_path / 't'}.data\n" in out
+    assert "\nDecision Tree:\n\nsize <= 3 : yes (4.0)\nsize > 3 : no (4.0)\n" in out
+    assert "id" not in out.split("Decision Tree:")[1]
+
+
+def test_bad_data_row_through_the_cli(tmp_path, capsys):
+    (tmp_path / "t.names").write_text("yes, no.\nsize: small, big.\n")
+    (tmp_path / "t.data").write_text("small,yes\nhuge,no\n")
+    assert main(["c45", "-f", str(tmp_path / "t")]) == 2
+    assert capsys.readouterr().err.strip() == (
+        f"soccerdecide: error: {tmp_path / 't.data'}: line 2: value 'huge' of attribute 'size' is not declared "
+        "in t.names (declared: small, big)")
