@@ -101,6 +101,16 @@ def _scan(sv, sy, sw, k, C, items, min_objs, freq1, freq2, terms1, terms2, cand_
         min_split = np.float32(25.0)
     upper = np.float32(known - min_split)
     one_minus = np.float32(np.float32(1.0) - unknown_rate)
+    # Pass 1: every candidate cut with a float64 gain from running sums of the cached terms.
+    start2 = np.empty(C, dtype=np.float32)
+    sum1 = 0.0
+    sum2 = 0.0
+    for c in range(C):
+        start2[c] = freq2[c]
+        sum2 += terms2[c]
+    tot_sum = np.float32(0.0)
+    for c in range(C):
+        tot_sum = np.float32(tot_sum + freq2[c])
     low = np.float32(0.0)
     tries = 0
     for i in range(kk - 1):
@@ -109,8 +119,12 @@ def _scan(sv, sy, sw, k, C, items, min_objs, freq1, freq2, terms1, terms2, cand_
         low = np.float32(low + wt)
         freq1[c] = np.float32(freq1[c] + wt)
         freq2[c] = np.float32(freq2[c] - wt)
-        terms1[c] = np.float64(freq1[c]) * c_log(freq1[c])
-        terms2[c] = np.float64(freq2[c]) * c_log(freq2[c])
+        t1 = np.float64(freq1[c]) * c_log(freq1[c])
+        t2 = np.float64(freq2[c]) * c_log(freq2[c])
+        sum1 += t1 - terms1[c]
+        sum2 += t2 - terms2[c]
+        terms1[c] = t1
+        terms2[c] = t2
         if low < min_split:
             continue
         if low > upper:
@@ -118,28 +132,60 @@ def _scan(sv, sy, sw, k, C, items, min_objs, freq1, freq2, terms1, terms2, cand_
         if sv[i] < sv[i + 1] - 1e-5:
             high = np.float32(known - low)
             if low >= min_objs and high >= min_objs:
+                rest = np.float64(tot_sum) - np.float64(low)
+                this_info = np.float64(low) * c_log(low) - sum1 + rest * c_log(rest) - sum2
+                cand_gain[tries] = one_minus * (base_info - this_info / known)
+            else:
+                cand_gain[tries] = -EPS
+            cand_pos[tries] = i
+            tries += 1
+    cost = np.float32(c_log(np.float32(tries)) / np.float64(items32))
+    approx_best = -1e30
+    for t in range(tries):
+        if cand_gain[t] > approx_best:
+            approx_best = cand_gain[t]
+    if tries == 0 or approx_best - cost < -1e-4:
+        return False, -EPS, 0.0, 0.0
+    # Pass 2: the exact C float gain for the candidates that can be the best.
+    for c in range(C):
+        freq1[c] = 0.0
+        freq2[c] = start2[c]
+    low = np.float32(0.0)
+    t = 0
+    best_val = np.float32(0.0)
+    best = -1
+    best_info = np.float32(0.0)
+    for i in range(kk - 1):
+        if t >= tries:
+            break
+        c = sy[i]
+        wt = np.float32(sw[i])
+        low = np.float32(low + wt)
+        freq1[c] = np.float32(freq1[c] + wt)
+        freq2[c] = np.float32(freq2[c] - wt)
+        if i != cand_pos[t]:
+            continue
+        if cand_gain[t] >= approx_best - 1e-4:
+            high = np.float32(known - low)
+            if low >= min_objs and high >= min_objs:
+                for cc in range(C):
+                    terms1[cc] = np.float64(freq1[cc]) * c_log(freq1[cc])
+                    terms2[cc] = np.float64(freq2[cc]) * c_log(freq2[cc])
                 this_info = np.float32(0.0)
                 this_info = np.float32(this_info + _total_info_terms(freq1, terms1, C))
                 this_info = np.float32(this_info + _total_info_terms(freq2, terms2, C))
                 g = np.float32(one_minus * np.float32(base_info - np.float32(this_info / known)))
             else:
                 g = np.float32(-EPS)
-            cand_pos[tries] = i
-            cand_gain[tries] = g
-            cand_info[tries] = np.float32(_total_info3(val_freq0, low, high) / items32)
-            tries += 1
-    cost = np.float32(c_log(np.float32(tries)) / np.float64(items32))
-    best_val = np.float32(0.0)
-    best = -1
-    for t in range(tries):
-        val = np.float32(cand_gain[t] - cost)
-        if val > best_val:
-            best_val = val
-            best = t
+            val = np.float32(g - cost)
+            if val > best_val:
+                best_val = val
+                best = i
+                best_info = np.float32(_total_info3(val_freq0, low, high) / items32)
+        t += 1
     if best < 0:
         return False, -EPS, 0.0, 0.0
-    i = cand_pos[best]
-    return True, np.float64(best_val), np.float64(cand_info[best]), _midpoint(sv[i], sv[i + 1])
+    return True, np.float64(best_val), np.float64(best_info), _midpoint(sv[best], sv[best + 1])
 
 
 @njit(cache=True)
@@ -157,7 +203,7 @@ def best_cuts(sv, sy, sw, n_classes, items, min_objs):
     freq1, freq2 = np.zeros(C, dtype=np.float32), np.zeros(C, dtype=np.float32)
     terms1, terms2 = np.zeros(C), np.zeros(C)
     cand_pos = np.empty(k, dtype=np.int64)
-    cand_gain = np.empty(k, dtype=np.float32)
+    cand_gain = np.empty(k)
     cand_info = np.empty(k, dtype=np.float32)
     for a in range(b):
         ok, g, inf, bar = _scan(sv[a], sy[a], sw[a], k, C, items, min_objs, freq1, freq2, terms1, terms2,
@@ -179,7 +225,7 @@ def best_cuts_at_node(vals, order, yl, w, n_classes, items, min_objs):
     freq1, freq2 = np.zeros(C, dtype=np.float32), np.zeros(C, dtype=np.float32)
     terms1, terms2 = np.zeros(C), np.zeros(C)
     cand_pos = np.empty(k, dtype=np.int64)
-    cand_gain = np.empty(k, dtype=np.float32)
+    cand_gain = np.empty(k)
     cand_info = np.empty(k, dtype=np.float32)
     sy = np.empty(k, dtype=np.int64)
     sw = np.empty(k)

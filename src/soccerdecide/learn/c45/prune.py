@@ -108,9 +108,17 @@ class Pruner:
         return cases, dist, best, leaf_errors, add_errs(cases, leaf_errors, self.cf)
 
     def _partition(self, node: Node, rows: np.ndarray, w: np.ndarray):
-        """Yield (branch index, child rows, child weights) for branches with known cases."""
+        """Yield (branch index, factor, child rows, child weights) for branches with known cases."""
         br = branch_of_rows(node, self.X, rows)
         unknown = br < 0
+        if not unknown.any():
+            known_cases = F32(w.sum())
+            for v in range(len(node.branches)):
+                in_branch = br == v
+                if in_branch.any():
+                    cw = w[in_branch]
+                    yield v, float(F32(F32(cw.sum()) / known_cases)), rows[in_branch], cw
+            return
         known_cases = F32(w[~unknown].sum())
         for v in range(len(node.branches)):
             in_branch = br == v

@@ -208,7 +208,7 @@ class Grower:
         yl = self.y[rows]
         class_freq = np.bincount(yl, weights=w, minlength=C).astype(F32).astype(np.float64)
         cases = float(F32(w.sum()))
-        best_class = int(np.argmax(class_freq))
+        best_class = int(class_freq.argmax())
         no_best = float(class_freq[best_class])
         if np.count_nonzero(class_freq) <= 1:
             cases = no_best  # all of one class (a float sum of the weights may differ in the last bit)
@@ -217,17 +217,19 @@ class Grower:
             return node
 
         n_att = len(self.attributes)
-        gain = np.full(n_att, -EPSILON)
-        info = np.zeros(n_att)
-        bar = np.zeros(n_att)
+        gain = [-EPSILON] * n_att
+        info = [0.0] * n_att
+        bar = [0.0] * n_att
         subsets: dict[int, list[frozenset[int]]] = {}
 
         # continuous attributes
         if self.cont:
             ok, g_, i_, b_ = best_cuts_at_node(vals, order, yl, w, C, cases, float(self.opt.min_objs))
-            for j in np.flatnonzero(ok):
-                a = self.cont[j]
-                gain[a], info[a], bar[a] = g_[j], i_[j], b_[j]
+            g_, i_, b_ = g_.tolist(), i_.tolist(), b_.tolist()
+            for j, good in enumerate(ok.tolist()):
+                if good:
+                    a = self.cont[j]
+                    gain[a], info[a], bar[a] = g_[j], i_[j], b_[j]
 
         # discrete attributes
         for a in self.disc:
@@ -280,7 +282,8 @@ class Grower:
         node.attribute = best_att
         br = branch_of_rows(node, self.X, rows, forks)
         unknown = br < 0
-        known_cases = F32(F32(cases) - F32(w[unknown].sum()))
+        has_unknown = bool(unknown.any())
+        known_cases = F32(F32(cases) - F32(w[unknown].sum())) if has_unknown else F32(cases)
 
         self.tested[best_att] += 1
         errors = F32(0.0)
@@ -288,9 +291,13 @@ class Grower:
         for v in range(forks):
             in_branch = br == v
             if in_branch.any():
-                factor = F32(F32(w[in_branch].sum()) / known_cases)
-                mask = in_branch | unknown
-                child_w = np.where(unknown, (w.astype(F32) * factor).astype(np.float64), w)[mask]
+                if has_unknown:
+                    factor = F32(F32(w[in_branch].sum()) / known_cases)
+                    mask = in_branch | unknown
+                    child_w = np.where(unknown, (w.astype(F32) * factor).astype(np.float64), w)[mask]
+                else:
+                    mask = in_branch
+                    child_w = w[mask]
                 if order.shape[0]:
                     c_order, c_vals = child_order(order, vals, mask)
                 else:
