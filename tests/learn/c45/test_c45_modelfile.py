@@ -5,6 +5,8 @@ import json
 import numpy as np
 import pandas as pd
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from sklearn.datasets import make_classification
 
 from soccerdecide.errors import ModelFileError
@@ -94,3 +96,25 @@ def test_decision_engine_runs_a_c45_model_file(tmp_path):
     names = [engine.decide_name(row) for row in X[:300]]
     assert names == model.predict(X[:300]).tolist()
     assert engine.latency().decisions == 300
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 10_000), n=st.integers(5, 120), n_classes=st.integers(2, 4),
+       unknown=st.floats(0.0, 0.3))
+def test_property_reloaded_model_and_fast_path_agree(tmp_path_factory, seed, n, n_classes, unknown):
+    rng = np.random.default_rng(seed)
+    X = np.round(rng.normal(size=(n, 3)), 1)
+    X[:, 2] = rng.integers(0, 3, size=n)
+    X[rng.random((n, 3)) < unknown] = np.nan
+    y = rng.integers(0, n_classes, size=n)
+    model = C45Classifier(discrete_features=[2]).fit(X, y)
+    path = tmp_path_factory.mktemp("m") / "m.json"
+    model.save(path)
+    again = load_model(path)
+    Xq = np.round(rng.normal(size=(50, 3)), 1)
+    Xq[:, 2] = rng.integers(0, 4, size=50)  # code 3 was never seen: goes down every branch
+    Xq[rng.random((50, 3)) < 0.2] = np.nan
+    np.testing.assert_array_equal(again.predict_proba(Xq), model.predict_proba(Xq))
+    assert [model.decide_one(r) for r in Xq] == model.predict(Xq).tolist()
+    assert again.export_text("unpruned") == model.export_text("unpruned")
+    np.testing.assert_allclose(model.predict_proba(Xq).sum(axis=1), 1.0, rtol=1e-6)
