@@ -20,7 +20,10 @@ def test_stop_signal_keeps_rows(tmp_path, jobs, sig):
     out = tmp_path / "d.parquet"
     proc = subprocess.Popen(
         [sys.executable, "-m", "soccerdecide", "humanoid", "collect", "--rows", "50000000", "--jobs", str(jobs),
-         "-o", str(out)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+         "-o", str(out)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        # a shell that starts the test run in the background leaves SIGINT ignored, and the child
+        # would inherit that: give it the default disposition a terminal's Ctrl-C meets
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     journal = journal_path(out)
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline:
