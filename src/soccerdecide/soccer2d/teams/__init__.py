@@ -49,3 +49,23 @@ def _simple(name: str, arg: str | None) -> Team:
 
 
 register_team("simple", _simple)
+
+
+def _base(name: str, arg: str | None) -> Team:
+    from soccerdecide.soccer2d.teams.base import BaseTeam
+
+    if arg:
+        raise SoccerdecideError(f"team 'base' takes no argument (got 'base:{arg}')")
+    return BaseTeam(name)
+
+
+def _scheme(name: str, arg: str | None) -> Team:
+    from soccerdecide.soccer2d.teams.scheme import SchemeTeam
+
+    if arg:
+        raise SoccerdecideError(f"team 'scheme' takes no argument (got 'scheme:{arg}')")
+    return SchemeTeam(name)
+
+
+register_team("base", _base)
+register_team("scheme", _scheme)

@@ -1,0 +1,128 @@
+"""Seed B's supervision scheme (section 3.3) as code: a prioritised rule list per region and player
+type, whose qualitative tests are the numeric ones of `tactics` (thresholds in docs/team2d.md).
+
+`decide(ego)` returns a `Decision` (the action, and the rule that fired, e.g. "D2 very free team-mate
+ahead"); `scheme_selector(attributes, ego)` is the ball-holder policy of the scheme team. The rules
+start with the paper's published excerpt:
+
+    if scoring prob. is very high then goalshot
+    else if agent in defensive region close to our goal then
+      if no opponent close and agent faces our goal then turn to opponent goal
+      else if there is a very free teammate ahead then pass ball directly to this teammate
+      else if trajectory to opponent goal is fairly free then dribble forward
+      else clear ball
+
+and continue in the same style for the midfield, the wings close to the opponent goal, and the
+attack centre / opponent penalty area (the paper's "...").
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from soccerdecide.soccer2d import tactics as T
+from soccerdecide.soccer2d.actions import Action, leading_pass_target, through_pass_target
+from soccerdecide.soccer2d.attributes import player_type_of
+from soccerdecide.soccer2d.regions import DEFENCE, MIDFIELD, THEIR_PENALTY_AREA, region_of
+from soccerdecide.soccer2d.worldmodel import EgoWorld
+
+CROSS_X = 30.0  # m: on a wing this close to the goal line, a cross is on
+CROWDED = 3  # opponents within CROWDED_RADIUS of me: my wing is blocked (switch wing)
+CROWDED_RADIUS = 15.0
+DEFENDER, MIDFIELDER, ATTACKER = 1, 2, 3
+
+
+@dataclass(frozen=True)
+class Decision:
+    action: Action
+    rule: str
+
+
+def _direct_pass_kind(me_type: int, receiver_unum: int) -> Action:
+    rt = player_type_of(receiver_unum)
+    if rt == ATTACKER:
+        return Action.DIRECT_PASS_ATTACK
+    if rt == MIDFIELDER and me_type in (0, DEFENDER):
+        return Action.DIRECT_PASS_BUILDUP
+    return Action.FORWARD_PASS
+
+
+def _far_wing_free(ego: EgoWorld) -> bool:
+    side = 1.0 if ego.y >= 0 else -1.0
+    return T.least_congested_teammate(ego, "any", keep=lambda x, y: y * side < -5.0 and abs(y - ego.y) >= 15.0,
+                                      max_length=45.0) is not None
+
+
+def decide(ego: EgoWorld) -> Decision:
+    """The scheme's action for the ball holder seen through `ego`."""
+    me_type = player_type_of(ego.unum, ego.goalie)
+    region = region_of(ego.x, ego.y)
+    if T.scoring_probability_very_high(ego):
+        return Decision(Action.SHOOT, "S1 scoring probability very high")
+    if region in DEFENCE:
+        if T.no_opponent_close(ego) and T.faces_our_goal(ego):
+            return Decision(Action.TURN_TO_OPPONENT_GOAL, "D1 no opponent close and agent faces our goal")
+        r = T.very_free_teammate_ahead(ego)
+        if r is not None:
+            return Decision(_direct_pass_kind(me_type, r.unum), "D2 very free team-mate ahead")
+        if T.path_to_goal_fairly_free(ego):
+            return Decision(Action.DRIBBLE, "D3 path toward goal fairly free")
+        if T.opponent_very_close(ego) and abs(ego.y) > 20.0:
+            return Decision(Action.KICK_OUT, "D4 opponent very close on the wing")
+        return Decision(Action.CLEAR_BALL, "D5 otherwise clear ball")
+    if region in MIDFIELD:
+        if T.no_opponent_close(ego) and T.faces_our_goal(ego):
+            return Decision(Action.TURN_TO_OPPONENT_GOAL, "M1 no opponent close and agent faces our goal")
+        if T.path_to_goal_free(ego):
+            return Decision(Action.DRIBBLE, "M2 path toward goal free")
+        if me_type in (MIDFIELDER, ATTACKER) and through_pass_target(ego) is not None:
+            return Decision(Action.THROUGH_PASS, "M3 free space behind the defensive line")
+        r = T.very_free_teammate_ahead(ego)
+        if r is not None:
+            return Decision(_direct_pass_kind(me_type, r.unum), "M4 very free team-mate ahead")
+        if region != 5 and _crowded(ego) and _far_wing_free(ego):
+            return Decision(Action.SWITCH_WING, "M5 own wing crowded, far wing free")
+        if T.path_to_goal_fairly_free(ego):
+            return Decision(Action.DRIBBLE, "M6 path toward goal fairly free")
+        if T.opponent_very_close(ego):
+            if T.least_congested_teammate(ego, "behind", min_free=T.FREE_RADIUS) is not None:
+                return Decision(Action.BACK_PASS, "M7 opponent very close, free team-mate behind")
+            return Decision(Action.HOLD_BALL, "M8 opponent very close, nobody free")
+        return Decision(Action.OUTPLAY_OPPONENT, "M9 otherwise outplay the opponent")
+    if region in (7, 9):
+        if ego.x >= CROSS_X:
+            return Decision(Action.CROSS, "W1 wing close to the opponent goal line")
+        if T.path_to_goal_free(ego):
+            return Decision(Action.DRIBBLE, "W2 path toward goal free")
+        if leading_pass_target(ego) is not None:
+            return Decision(Action.LEADING_PASS, "W3 team-mate can run onto a leading pass")
+        r = T.very_free_teammate_ahead(ego)
+        if r is not None:
+            return Decision(Action.DIRECT_PASS_ATTACK, "W4 very free team-mate ahead")
+        if T.opponent_very_close(ego):
+            return Decision(Action.HOLD_BALL, "W5 opponent very close")
+        return Decision(Action.DRIBBLE, "W6 otherwise dribble")
+    # attack centre (8) and the opponent penalty area (11)
+    if T.scoring_probability_high(ego):
+        return Decision(Action.SHOOT, "A1 scoring probability high")
+    if T.path_to_goal_fairly_free(ego):
+        return Decision(Action.DRIBBLE, "A2 path toward goal fairly free")
+    r = T.very_free_teammate_ahead(ego)
+    if r is not None:
+        return Decision(Action.DIRECT_PASS_ATTACK, "A3 very free team-mate ahead")
+    if through_pass_target(ego) is not None:
+        return Decision(Action.THROUGH_PASS, "A4 free space behind the defensive line")
+    if region == THEIR_PENALTY_AREA:
+        return Decision(Action.SHOOT, "A5 in the penalty area: shoot")
+    return Decision(Action.OUTPLAY_OPPONENT, "A6 otherwise outplay the opponent")
+
+
+def _crowded(ego: EgoWorld) -> bool:
+    return T.opponents_near(ego, ego.x, ego.y, CROWDED_RADIUS) >= CROWDED
+
+
+def scheme_selector(attributes: np.ndarray, ego: EgoWorld) -> int:
+    """Ball-holder policy `(attributes, ego) -> action number` that follows the scheme."""
+    return int(decide(ego).action)

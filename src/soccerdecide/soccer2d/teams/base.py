@@ -1,0 +1,345 @@
+"""`base`: seed B's base team. Everything except the ball holder's choice of action.
+
+* Formation (4-3-3) positions that follow the ball ("move to strategic position"); the team-mate
+  that reaches the ball first (interception over the predicted ball path) intercepts it; the
+  kicker of a DRIBBLE or OUTPLAY_OPPONENT keeps chasing his own ball for a while.
+* The goalie stands on the line from the goal centre to the ball, catches balls in his penalty area
+  (not after a team-mate's back pass), intercepts balls in his area and distributes caught balls.
+* Set plays: kick-off positions and the kick-off taker, kick-in, corner (a cross), goal kick (the
+  goalie), free kick: the nearest player takes it with a pass (or clears), never touching the ball
+  twice in a row (the referee's free-kick fault); opponents' set plays: keep 9.15 m away.
+* An agent that does not see the ball (view-cone matches) searches for it by turning; heads look at
+  the ball, the ball holder's head sweeps to see team-mates.
+
+The ball holder (the ball kickable in play_on) builds his egocentric world model, computes the 35
+attributes and asks the team's `action_selector(attributes, ego) -> action number (1..15)`, then
+executes that meta-level action. This is the hook for other teams: the scheme team passes
+`scheme.scheme_selector`, a model team (`model:PATH`, a later issue) a callable that consults a
+learned model on the attributes. The base team's own selector (`base_selector`) is a small
+hand-written rule on a few attributes.
+
+Team coordination (who intercepts, where the formation is) reads the world model the simulator
+gives (full state by default, like the server's fullstate option).
+"""
+
+from __future__ import annotations
+
+import math
+import time as _time
+from collections.abc import Callable
+
+import numpy as np
+
+from soccerdecide.soccer2d import actions as A
+from soccerdecide.soccer2d import tactics as T
+from soccerdecide.soccer2d.actions import Action, Context
+from soccerdecide.soccer2d.agent import Commands, WorldModel
+from soccerdecide.soccer2d.attributes import INDEX, compute_attributes
+from soccerdecide.soccer2d.geometry import norm_deg
+from soccerdecide.soccer2d.regions import DEFENCE
+from soccerdecide.soccer2d.skills import high
+from soccerdecide.soccer2d.skills.intermediate import move_to
+from soccerdecide.soccer2d.skills.low import Ball, Me, turn_to
+from soccerdecide.soccer2d.worldmodel import EgoWorld
+
+ActionSelector = Callable[[np.ndarray, EgoWorld], int]
+
+# 4-3-3 with the ball at the centre spot (own frame, attacking +x); index = unum - 1
+HOME = np.array([(-50.0, 0.0),
+                 (-28.0, -18.0), (-30.0, -6.0), (-30.0, 6.0), (-28.0, 18.0),
+                 (-12.0, -14.0), (-14.0, 0.0), (-12.0, 14.0),
+                 (4.0, -16.0), (6.0, 0.0), (4.0, 16.0)])
+KICK_OFF = np.array([(-50.0, 0.0),
+                     (-36.0, -18.0), (-38.0, -6.0), (-38.0, 6.0), (-36.0, 18.0),
+                     (-20.0, -14.0), (-20.0, 0.0), (-20.0, 14.0),
+                     (-10.0, -18.0), (-10.5, 0.0), (-10.0, 18.0)])
+KICK_OFF_TAKER = 9  # unum 10
+X_RANGE = [(-50.0, -50.0)] + [(-46.0, 20.0)] * 4 + [(-40.0, 38.0)] * 3 + [(-25.0, 46.0)] * 3
+BALL_FOLLOW_X, BALL_FOLLOW_Y = 0.55, 0.3
+CHASE_OWN_BALL = 20  # cycles a dribbler keeps chasing the ball he kicked ahead
+SET_PLAY_WAIT = 8  # cycles the set-play taker waits (team-mates take positions)
+GOALIE_HOLD = 12  # cycles the goalie holds a caught ball before distributing it
+CATCH_REACH = 1.15  # m: catch when the ball is this close (catchable_area_l 1.2)
+SET_PLAY_DISTANCE = 9.5  # m kept from the ball at the opponents' set plays
+
+
+def base_selector(attributes: np.ndarray, ego: EgoWorld) -> int:
+    """The base team's own ball-holder rule, on the attributes only."""
+    d_goal = attributes[INDEX["MyDistanceToOpponentGoal"]]
+    near = attributes[INDEX["MyDistanceToFirstVisibleOpponent"]]
+    near = math.inf if math.isnan(near) else near
+    region = int(attributes[INDEX["MyCurrentPlayingRegion"]])
+    if d_goal < 20.0:
+        return int(Action.SHOOT)
+    if near < 4.0:
+        return int(Action.CLEAR_BALL if region in DEFENCE else Action.FORWARD_PASS)
+    return int(Action.DRIBBLE)
+
+
+class TeamBrain:
+    """Per-cycle plan shared by a team's 11 agents, plus a little memory."""
+
+    def __init__(self) -> None:
+        self.set_play_kicker = -1
+        self.last_touch = "none"  # 'our' / 'their': who last had the ball in reach
+        self.mode = ""
+        self.mode_start = 0
+        self.decision_seconds: list[float] = []
+
+    def plan(self, w: WorldModel) -> dict:
+        v = w.view
+        cached = v.cache.get("base")
+        if cached is not None:
+            return cached
+        if v.playmode != self.mode:
+            self.mode, self.mode_start = v.playmode, v.time
+            if v.playmode != "play_on":
+                self.set_play_kicker = -1
+        d_ball = np.hypot(v.ball_pos[0] - v.pos[:, 0], v.ball_pos[1] - v.pos[:, 1])
+        kickable = d_ball <= v.kickable_area
+        if kickable.any():
+            k = int(np.argmin(np.where(kickable, d_ball, np.inf)))
+            self.last_touch = "our" if k < 11 else "their"
+            if self.set_play_kicker >= 0 and k != self.set_play_kicker and v.playmode == "play_on":
+                self.set_play_kicker = -1
+        if v.ball_catcher >= 0:
+            self.last_touch = "our" if v.ball_catcher < 11 else "their"
+        path = high.ball_path(*v.ball_pos, *v.ball_vel, float(v.sp.ball_decay))
+        speed = np.array([v.player_types[int(t)].player_speed_max for t in v.type_id])
+        cycles, idx = high.intercept_cycles(v.pos, v.body, speed, v.kickable_area, path)
+        ours = cycles[:11].copy()
+        if self.set_play_kicker >= 0:
+            ours[self.set_play_kicker] = math.inf
+        point0 = path[min(int(idx[0]), len(path) - 1)]
+        if not (point0[0] < -36.0 and abs(point0[1]) < 20.0):
+            ours[0] = math.inf  # the goalie intercepts only in his penalty area
+        chaser = int(np.argmin(ours)) if np.isfinite(ours).any() else int(np.argmin(d_ball[:11]))
+        plan = {"kickable": kickable, "cycles": cycles, "idx": idx, "path": path, "chaser": chaser,
+                "d_ball": d_ball, "mode_age": v.time - self.mode_start}
+        v.cache["base"] = plan
+        return plan
+
+
+def strategic_position(index: int, bx: float, by: float) -> tuple[float, float]:
+    hx, hy = HOME[index]
+    lo, hi = X_RANGE[index]
+    x = float(np.clip(hx + BALL_FOLLOW_X * bx, lo, hi))
+    y = float(np.clip(hy + BALL_FOLLOW_Y * by, -31.0, 31.0))
+    return x, y
+
+
+def we_kick_off(w: WorldModel) -> bool:
+    """Before a kick-off: first half the left team, second half the right; after a goal, the other."""
+    if w.mode_base == "goal":
+        return w.mode_side == "their"
+    half = w.params.half_time_cycles
+    first = (w.time // half) % 2 == 0 if half > 0 else True
+    return (w.our_side == "l") == first
+
+
+def set_play_kick(ctx: Context, c: Commands, corner: bool = False) -> str:
+    """A set-play kick: a cross from a corner, else a pass to the least congested team-mate, else clear."""
+    if corner:
+        return A.cross(ctx, c)
+    r = T.least_congested_teammate(ctx.ego, "ahead") or T.least_congested_teammate(ctx.ego, "any")
+    if r is not None:
+        return high.pass_ball(ctx.me, ctx.ball, r.x, r.y, c)
+    return A.clear_ball(ctx, c)
+
+
+class BaseAgent:
+    def __init__(self, index: int, brain: TeamBrain, selector: ActionSelector) -> None:
+        self.index = index
+        self.brain = brain
+        self.selector = selector
+        self.chase_until = -1
+        self.last_catch = -100
+        self.last_action: int | None = None
+
+    # ------------------------------------------------------------------ helpers
+
+    def look(self, w: WorldModel, c: Commands, holder: bool) -> None:
+        """Head: look at the ball, or sweep (-60, 0, 60) when holding it to see team-mates."""
+        v, i = w.view, self.index
+        if holder:
+            target = (-60.0, 0.0, 60.0)[w.time % 3]
+        else:
+            d = v.ball_pos - v.pos[i]
+            target = norm_deg(math.degrees(math.atan2(d[1], d[0])) - v.body[i])
+        target = max(-90.0, min(90.0, target))
+        delta = target - float(v.neck[i])
+        if abs(delta) > 1.0:
+            c.turn_neck(delta)
+
+    def search_ball(self, w: WorldModel, c: Commands) -> None:
+        c.turn(60.0)
+
+    def position(self, w: WorldModel, c: Commands, me: Me, keep_away: bool = False) -> None:
+        v = w.view
+        bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
+        tx, ty = strategic_position(self.index, bx, by)
+        if keep_away:
+            d = math.hypot(tx - bx, ty - by)
+            if d < SET_PLAY_DISTANCE:
+                ux, uy = ((tx - bx) / d, (ty - by) / d) if d > 0 else (-1.0, 0.0)
+                tx, ty = bx + ux * SET_PLAY_DISTANCE, by + uy * SET_PLAY_DISTANCE
+        power = 80.0 if me.stamina > 4000 else 40.0
+        move_to(me, tx, ty, c, power=power, tolerance=1.5, face=(bx, by))
+
+    def hold_ball(self, w: WorldModel, c: Commands) -> None:
+        ctx = Context.from_world(w)
+        started = _time.perf_counter()
+        attrs = compute_attributes(ctx.ego)
+        action = int(self.selector(attrs, ctx.ego))
+        self.brain.decision_seconds.append(_time.perf_counter() - started)
+        self.last_action = action
+        status = A.execute(action, ctx, c)
+        if action in (Action.DRIBBLE, Action.OUTPLAY_OPPONENT) and status == "kicked":
+            self.chase_until = w.time + CHASE_OWN_BALL
+        else:
+            self.chase_until = -1
+
+    # ------------------------------------------------------------------ the cycle
+
+    def act(self, w: WorldModel, c: Commands) -> None:
+        pm = w.playmode
+        if pm == "time_over":
+            return
+        i = self.index
+        me = Me.from_world(w)
+        if pm == "before_kick_off" or w.mode_base == "goal":
+            self.kick_off_position(w, c, me)
+            return
+        if math.isnan(w.ball[0]):
+            self.search_ball(w, c)
+            return
+        plan = self.brain.plan(w)
+        if i == 0:
+            self.goalie(w, c, me, plan)
+            self.look(w, c, False)
+            return
+        kickable = bool(plan["kickable"][i])
+        if pm != "play_on":
+            self.set_play(w, c, me, plan, kickable)
+            self.look(w, c, False)
+            return
+        if kickable and self.brain.set_play_kicker != i:
+            self.hold_ball(w, c)
+            self.look(w, c, True)
+            return
+        mate_has_ball = bool(plan["kickable"][:11].any()) and not kickable
+        chasing = self.chase_until >= w.time and not mate_has_ball
+        if (plan["chaser"] == i and not mate_has_ball) or chasing:
+            high.intercept(me, Ball.from_world(w), c)
+        else:
+            self.chase_until = -1
+            self.position(w, c, me)
+        self.look(w, c, False)
+
+    def kick_off_position(self, w: WorldModel, c: Commands, me: Me) -> None:
+        v, i = w.view, self.index
+        tx, ty = KICK_OFF[i]
+        if i == KICK_OFF_TAKER and we_kick_off(w):
+            tx, ty = -0.6, 0.0
+        if math.hypot(me.x - tx, me.y - ty) > 0.3:
+            c.move(float(tx), float(ty))
+        else:
+            rel = me.angle_to(float(v.ball_pos[0]), float(v.ball_pos[1]))
+            if abs(rel) > 5.0:
+                turn_to(me, me.body + rel, c)
+
+    def set_play(self, w: WorldModel, c: Commands, me: Me, plan: dict, kickable: bool) -> None:
+        v, i = w.view, self.index
+        base = w.mode_base
+        if w.mode_side != "our":
+            self.position(w, c, me, keep_away=True)
+            return
+        if base == "goal_kick" or v.ball_catcher >= 0:
+            self.position(w, c, me)  # the goalie takes these
+            return
+        d = plan["d_ball"][1:11]
+        taker = KICK_OFF_TAKER if base == "kick_off" else int(np.argmin(d)) + 1
+        if i != taker or self.brain.set_play_kicker >= 0:
+            self.position(w, c, me)
+            return
+        if not kickable:
+            move_to(me, float(v.ball_pos[0]), float(v.ball_pos[1]), c, tolerance=0.7 * me.kickable_area)
+            return
+        if plan["mode_age"] < (2 if base == "kick_off" else SET_PLAY_WAIT):
+            rel = me.angle_to(52.5, 0.0)
+            if abs(rel) > 10.0:
+                turn_to(me, me.body + rel, c)
+            return
+        ctx = Context.from_world(w)
+        set_play_kick(ctx, c, corner=base == "corner_kick")
+        self.brain.set_play_kicker = i
+
+    def goalie(self, w: WorldModel, c: Commands, me: Me, plan: dict) -> None:
+        v = w.view
+        pm = w.playmode
+        bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
+        ball = Ball.from_world(w)
+        if w.ball_caught_by_me:
+            if plan["mode_age"] >= GOALIE_HOLD:
+                set_play_kick(Context.from_world(w), c)
+                self.brain.set_play_kicker = 0
+            return
+        own_set_play = pm != "play_on" and w.mode_side == "our"
+        kickable = bool(plan["kickable"][0])
+        if own_set_play and (w.mode_base == "goal_kick" or plan["d_ball"][0] <= min(plan["d_ball"][1:11])):
+            if self.brain.set_play_kicker == 0:
+                self.guard_goal(w, c, me)
+            elif not kickable:
+                move_to(me, bx, by, c, tolerance=0.7 * me.kickable_area)
+            elif plan["mode_age"] >= SET_PLAY_WAIT:
+                set_play_kick(Context.from_world(w), c)
+                self.brain.set_play_kicker = 0
+            return
+        if pm != "play_on":
+            self.guard_goal(w, c, me)
+            return
+        d = math.hypot(bx - me.x, by - me.y)
+        in_area = bx < -36.0 and abs(by) < 20.0
+        if in_area and d <= CATCH_REACH and self.brain.last_touch == "their" \
+                and w.time - self.last_catch > int(w.params.catch_ban_cycle):
+            self.last_catch = w.time
+            c.catch(me.angle_to(bx, by))
+            return
+        if kickable and self.brain.set_play_kicker != 0:
+            ctx = Context.from_world(w)
+            if T.least_congested_teammate(ctx.ego, "ahead", min_free=T.VERY_FREE_RADIUS) is not None:
+                A.forward_pass(ctx, c)
+            else:
+                A.clear_ball(ctx, c)
+            return
+        if plan["chaser"] == 0:
+            high.intercept(me, ball, c)
+            return
+        self.guard_goal(w, c, me)
+
+    def guard_goal(self, w: WorldModel, c: Commands, me: Me) -> None:
+        v = w.view
+        bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
+        gx = -52.5
+        d = math.hypot(bx - gx, by)
+        r = float(np.clip(0.08 * d + 1.0, 1.0, 4.0))
+        tx, ty = gx + r * (bx - gx) / max(d, 1e-6), r * by / max(d, 1e-6)
+        move_to(me, tx, ty, c, tolerance=0.6, face=(bx, by))
+
+
+class BaseTeam:
+    """A team of `BaseAgent`s; `action_selector(attributes, ego) -> 1..15` chooses the holder's action."""
+
+    def __init__(self, name: str = "base", action_selector: ActionSelector | None = None) -> None:
+        self.name = name
+        self.action_selector = action_selector or base_selector
+        self.brains: list[TeamBrain] = []
+
+    def create_agents(self, side: str) -> list[BaseAgent]:
+        brain = TeamBrain()
+        self.brains.append(brain)
+        return [BaseAgent(k, brain, self.action_selector) for k in range(11)]
+
+    @property
+    def decision_seconds(self) -> list[float]:
+        return [s for b in self.brains for s in b.decision_seconds]
