@@ -159,10 +159,10 @@ class BaseAgent:
     # ------------------------------------------------------------------ helpers
 
     def look(self, w: WorldModel, c: Commands, holder: bool) -> None:
-        """Head: look at the ball, or sweep (-60, 0, 60) when holding it to see team-mates."""
+        """Head: look at the ball, or sweep (-90, 0, 90) when holding it to see team-mates."""
         v, i = w.view, self.index
         if holder:
-            target = (-60.0, 0.0, 60.0)[w.time % 3]
+            target = (-90.0, 0.0, 90.0)[w.time % 3]
         else:
             d = v.ball_pos - v.pos[i]
             target = norm_deg(math.degrees(math.atan2(d[1], d[0])) - v.body[i])
