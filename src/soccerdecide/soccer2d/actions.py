@@ -20,7 +20,7 @@ import numpy as np
 
 from soccerdecide.soccer2d import tactics as T
 from soccerdecide.soccer2d.agent import Commands
-from soccerdecide.soccer2d.geometry import cycles_to_travel, norm_deg
+from soccerdecide.soccer2d.geometry import norm_deg
 from soccerdecide.soccer2d.regions import HALF_LENGTH, HALF_WIDTH
 from soccerdecide.soccer2d.skills import high
 from soccerdecide.soccer2d.skills.intermediate import kick_to_point
@@ -73,6 +73,8 @@ DRIBBLE_LOOK = 20.0  # m: opponents farther away are ignored for the gap
 CROSS_END_SPEED = 1.2
 LONG_END_SPEED = 1.0
 OUTPLAY_RANGE = 8.0
+THROUGH_END_SPEED = 1.0  # m/cycle where the receiver should meet the ball
+LEADING_END_SPEED = 0.9
 
 
 @dataclass
@@ -181,17 +183,6 @@ def forward_pass(ctx: Context, c: Commands) -> str:
     return _pass_to(ctx, c, T.least_congested_teammate(ctx.ego, "ahead"), dribble)
 
 
-def _receivable(ego: EgoWorld, k: int, tx: float, ty: float, end_speed: float,
-                slack: float) -> tuple[bool, float]:
-    """Can team-mate k reach (tx, ty) when the ball does (within `slack` cycles), and the lane margin."""
-    d = math.hypot(tx - ego.ball_x, ty - ego.ball_y)
-    speed = T.pass_speed(d, end_speed)
-    t_ball = cycles_to_travel(d, speed, T.BALL_DECAY)
-    mx, my = ego.mates.pos[k]
-    t_mate = max(math.hypot(tx - mx, ty - my) - T.OPPONENT_REACH, 0.0) / T.OPPONENT_SPEED + 1.0
-    return t_mate <= t_ball + slack, T.lane_margin(ego, ego.ball_x, ego.ball_y, tx, ty, speed)
-
-
 def through_pass_target(ego: EgoWorld) -> tuple[float, float] | None:
     line = T.defensive_line_x(ego)
     best, best_score = None, -math.inf
@@ -206,8 +197,8 @@ def through_pass_target(ego: EgoWorld) -> tuple[float, float] | None:
                 tx, ty = min(max(line, mx) + ahead, HALF_LENGTH - 4.0), max(-30.0, min(30.0, my + dy))
                 if tx <= line or math.hypot(tx - ego.ball_x, ty - ego.ball_y) > 40.0:
                     continue
-                ok, margin = _receivable(ego, k, tx, ty, 0.6, slack=2.0)
-                if not ok or margin < T.LANE_MARGIN_CYCLES:
+                margin = T.pass_race(ego, k, tx, ty, THROUGH_END_SPEED)
+                if margin < T.LANE_MARGIN_CYCLES:
                     continue
                 score = min(margin, 5.0) + 0.1 * tx
                 if score > best_score:
@@ -219,7 +210,7 @@ def through_pass(ctx: Context, c: Commands) -> str:
     target = through_pass_target(ctx.ego)
     if target is None:
         return forward_pass(ctx, c)
-    return kick_to_point(ctx.me, ctx.ball, *target, c, end_speed=0.6)
+    return kick_to_point(ctx.me, ctx.ball, *target, c, end_speed=THROUGH_END_SPEED)
 
 
 def leading_pass_target(ego: EgoWorld) -> tuple[float, float] | None:
@@ -236,8 +227,8 @@ def leading_pass_target(ego: EgoWorld) -> tuple[float, float] | None:
             d = math.hypot(tx - ego.ball_x, ty - ego.ball_y)
             if not _on_pitch(tx, ty) or not T.PASS_MIN <= d <= T.PASS_MAX:
                 continue
-            ok, margin = _receivable(ego, k, tx, ty, 0.7, slack=1.0)
-            if not ok or margin < T.LANE_MARGIN_CYCLES:
+            margin = T.pass_race(ego, k, tx, ty, LEADING_END_SPEED)
+            if margin < T.LANE_MARGIN_CYCLES:
                 continue
             score = min(margin, 5.0) + 0.1 * tx + 0.2 * lead
             if score > best_score:
@@ -249,7 +240,7 @@ def leading_pass(ctx: Context, c: Commands) -> str:
     target = leading_pass_target(ctx.ego)
     if target is None:
         return forward_pass(ctx, c)
-    return kick_to_point(ctx.me, ctx.ball, *target, c, end_speed=0.7)
+    return kick_to_point(ctx.me, ctx.ball, *target, c, end_speed=LEADING_END_SPEED)
 
 
 def cross(ctx: Context, c: Commands) -> str:

@@ -222,3 +222,39 @@ def defensive_line_x(ego: EgoWorld) -> float:
     """x of the last visible field opponent (the defensive line); the goal line if none is seen."""
     opp = ego.opponents.pos[~ego.opponents.goalie]
     return float(opp[:, 0].max()) if len(opp) else HALF_LENGTH
+
+
+def pass_race(ego: EgoWorld, k: int, tx: float, ty: float, end_speed: float) -> float:
+    """Margin (cycles) by which team-mate k wins the ball of a pass to (tx, ty) against the opponents.
+
+    Along the ball path, the team-mate receives at the first point he reaches no later than the ball
+    (the target itself at the latest, where he may arrive `LANE_MARGIN_CYCLES` late); up to there no
+    opponent may reach the path before the ball, and at the receiving point nobody before him.
+    Returns -inf when the team-mate cannot receive; +inf when no opponent is visible.
+    """
+    sx, sy = ego.ball_x, ego.ball_y
+    length = math.hypot(tx - sx, ty - sy)
+    speed = pass_speed(length, end_speed)
+    n = max(2, int(length / 1.0) + 1)
+    s = np.linspace(0.0, length, n)
+    inside = 1.0 - s * (1.0 - BALL_DECAY) / max(speed, 1e-6)
+    ball_t = np.where(inside > 0, np.log(np.maximum(inside, 1e-12)) / math.log(BALL_DECAY), np.inf)
+    ux, uy = ((tx - sx) / length, (ty - sy) / length) if length > 0 else (0.0, 0.0)
+    px, py = sx + ux * s, sy + uy * s
+    mx, my = ego.mates.pos[k]
+    mate_t = np.maximum(np.hypot(px - mx, py - my) - OPPONENT_REACH, 0.0) / OPPONENT_SPEED + 1.0
+    wins = np.flatnonzero(mate_t <= ball_t)
+    if len(wins):
+        j = int(wins[0])
+    elif mate_t[-1] <= ball_t[-1] + LANE_MARGIN_CYCLES:
+        j = n - 1
+    else:
+        return -math.inf
+    opp = ego.opponents.pos
+    if len(opp) == 0:
+        return math.inf
+    d = np.hypot(opp[:, 0, None] - px[None, : j + 1], opp[:, 1, None] - py[None, : j + 1])
+    opp_t = (np.maximum(d - _opponent_reach(ego)[:, None], 0.0) / OPPONENT_SPEED + 1.0).min(axis=0)
+    first = np.maximum(ball_t[: j + 1], 0.0)
+    first[-1] = max(first[-1], mate_t[j])
+    return float((opp_t - first).min())
