@@ -15,16 +15,11 @@ GAMES = 10
 TARGET_STUCK = 100
 
 
-def _game(seed: int):
-    from soccerdecide.soccer2d.games import play_game
-
-    left, right = ("scheme", "base") if seed % 2 else ("base", "scheme")
-    return play_game(left, right, seed=seed)
-
-
 def main() -> str:
+    from soccerdecide.soccer2d.games import scheme_vs_base
+
     with ProcessPoolExecutor(max_workers=2) as pool:
-        reports = list(pool.map(_game, range(1, GAMES + 1)))
+        reports = list(pool.map(scheme_vs_base, range(1, GAMES + 1)))
     rows = ["| seed | left | right | score | kick-offs | slowest kick-off escape (cycles) | wall s | "
             "median decision ms |", "|---|---|---|---|---|---|---|---|"]
     goals = {"scheme": 0, "base": 0}

@@ -146,3 +146,12 @@ def test_kick_out_plays_the_ball_over_the_touch_line() -> None:
 def test_execute_rejects_an_unknown_action_number() -> None:
     with pytest.raises(ValueError, match="meta-level action must be 1..15, got 16"):
         execute(16, None, None)  # type: ignore[arg-type]
+
+
+def test_goalie_catches_a_shot_in_his_penalty_area() -> None:
+    def trial(seed: int) -> bool:
+        m = setup(Action.CLEAR_BALL, seed, {0: (-51.0, 0.0, 0.0)}, {9: (-38.0, 1.0, 180.0)}, ball=(-38.6, 1.0))
+        m.phys.ball_vel[:] = (-2.2, 0.1)
+        run_until(m, lambda m: m.playmode != "play_on", 30)
+        return m.playmode == "free_kick_l" and m.phys.ball_catcher == 0
+    assert rate(trial, 10) >= 0.9

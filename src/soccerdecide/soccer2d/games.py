@@ -56,3 +56,9 @@ def play_game(left: str, right: str, seed: int, cycles: int | None = None, noise
     wall = _time.perf_counter() - started
     decisions = [s for t in (lt, rt) for s in getattr(t, "decision_seconds", [])]
     return GameReport(lt.name, rt.name, seed, m.score, m.time, wall, escapes, decisions, m.agent_errors)
+
+
+def scheme_vs_base(seed: int, cycles: int | None = None) -> GameReport:
+    """Scheme team against base team; the scheme team plays left for odd seeds, right for even ones."""
+    left, right = ("scheme", "base") if seed % 2 else ("base", "scheme")
+    return play_game(left, right, seed=seed, cycles=cycles)

@@ -85,6 +85,23 @@ class TeamBrain:
         self.mode = ""
         self.mode_start = 0
         self.decision_seconds: list[float] = []
+        self.prev: tuple | None = None
+
+    def _track_touch(self, v) -> None:
+        """Who touched the ball last: a velocity change the decay does not explain (a kick, tackle or
+        collision) is given to the player that was nearest to the ball the cycle before. Used for the
+        back-pass rule: the goalie does not catch after a team-mate's kick."""
+        if v.ball_catcher >= 0:
+            self.last_touch = "our" if v.ball_catcher < 11 else "their"
+        elif self.prev is not None and v.time == self.prev[0] + 1:
+            _, bpos, bvel, pos = self.prev
+            expected = bvel * float(v.sp.ball_decay)
+            jump = float(np.hypot(*(v.ball_vel - expected)))
+            if jump > 0.2 + 0.05 * float(np.hypot(*bvel)):
+                k = int(np.argmin(np.hypot(pos[:, 0] - bpos[0], pos[:, 1] - bpos[1])))
+                if k != 0:  # our goalie's own contact does not make a back pass
+                    self.last_touch = "our" if k < 11 else "their"
+        self.prev = (v.time, v.ball_pos.copy(), v.ball_vel.copy(), v.pos.copy())
 
     def plan(self, w: WorldModel) -> dict:
         v = w.view
@@ -99,11 +116,9 @@ class TeamBrain:
         kickable = d_ball <= v.kickable_area
         if kickable.any():
             k = int(np.argmin(np.where(kickable, d_ball, np.inf)))
-            self.last_touch = "our" if k < 11 else "their"
             if self.set_play_kicker >= 0 and k != self.set_play_kicker and v.playmode == "play_on":
                 self.set_play_kicker = -1
-        if v.ball_catcher >= 0:
-            self.last_touch = "our" if v.ball_catcher < 11 else "their"
+        self._track_touch(v)
         path = high.ball_path(*v.ball_pos, *v.ball_vel, float(v.sp.ball_decay))
         speed = np.array([v.player_types[int(t)].player_speed_max for t in v.type_id])
         cycles, idx = high.intercept_cycles(v.pos, v.body, speed, v.kickable_area, path)
@@ -300,7 +315,7 @@ class BaseAgent:
             return
         d = math.hypot(bx - me.x, by - me.y)
         in_area = bx < -36.0 and abs(by) < 20.0
-        if in_area and d <= CATCH_REACH and self.brain.last_touch == "their" \
+        if in_area and d <= CATCH_REACH and self.brain.last_touch != "our" \
                 and w.time - self.last_catch > int(w.params.catch_ban_cycle):
             self.last_catch = w.time
             c.catch(me.angle_to(bx, by))
