@@ -169,3 +169,35 @@ def test_angles_in_range_and_distances_sorted(points, body, neck) -> None:
         known = [x for x in d if math.isfinite(x)]
         assert known == sorted(known)
         assert all(math.isnan(x) for x in d[len(known):])
+
+
+def test_attributes_from_the_game_log_match_the_live_ones(tmp_path) -> None:
+    from soccerdecide.soccer2d.logs.rcg import read_rcg
+    from soccerdecide.soccer2d.teams.base import BaseTeam
+
+    live: dict[int, np.ndarray] = {}
+
+    class Recording(BaseTeam):
+        def create_agents(self, side):
+            agents = super().create_agents(side)
+            inner = agents[6].act
+
+            def act(w, c):
+                live[w.time] = compute_attributes(EgoWorld.from_world(w))
+                inner(w, c)
+            agents[6].act = act
+            return agents
+
+    rcg = tmp_path / "g.rcg"
+    Match(Recording("rec"), BaseTeam("other"), seed=3, rcg=rcg, kick_off_wait=5).run(150)
+    log = read_rcg(rcg)
+    compared = discrete_differ = 0
+    for show in log.shows:
+        if show.time in live and show.playmode == "play_on" and show.time > 10:
+            logged = compute_attributes(EgoWorld.from_show(show, "l", 7))
+            # the log rounds positions to 0.0001 and angles to 0.001 degrees
+            np.testing.assert_allclose(logged[5:], live[show.time][5:], atol=0.02, equal_nan=True)
+            discrete_differ += int(not np.array_equal(logged[:5], live[show.time][:5]))
+            compared += 1
+    assert compared > 100
+    assert discrete_differ <= 0.03 * compared  # only exact ties of "closest to the ball" may flip

@@ -7,7 +7,8 @@ one constructor core (`EgoWorld.from_own_frame`) used by both sources:
 
 * `EgoWorld.from_world(world)`: from the live `agent.WorldModel` of the embedded simulator;
 * `EgoWorld.from_global(side, unum, ...)`: from plain global data of one cycle (positions, body,
-  neck and view width of all 22 players in the server's frame, as a game log holds them).
+  neck and view width of all 22 players in the server's frame, as a game log holds them);
+  `EgoWorld.from_show(show, side, unum)` does this for a parsed `.rcg` show line.
 
 Visibility is the server's view cone: an object is seen when its direction is within half the view
 width of the face direction (body + neck), or when it is within `visible_distance` (the server's
@@ -168,6 +169,25 @@ class EgoWorld:
         return cls.from_own_frame(unum - 1, pos, body, neck, width, bpos, vel=vel, ball_vel=bvel, goalie=gk,
                                   kickable_area=ka, visible_distance=visible_distance, time=time,
                                   full_view=full_view)
+
+    @classmethod
+    def from_show(cls, show, side: str, unum: int, *, kickable_area: np.ndarray | None = None,
+                  visible_distance: float = DEFAULT_VISIBLE_DISTANCE, full_view: bool = False) -> EgoWorld:
+        """From one `(show ...)` of a game log (`logs.rcg.Show`, ours or the real server's)."""
+        players = {(p.side, p.unum): p for p in show.players}
+        keys = [("l", u) for u in range(1, 12)] + [("r", u) for u in range(1, 12)]
+        nan = float("nan")
+        rows = [players.get(k) for k in keys]
+        pos = np.array([(p.x, p.y) if p is not None and p.state else (nan, nan) for p in rows])
+        vel = np.array([(p.vx, p.vy) if p is not None and p.state else (0.0, 0.0) for p in rows])
+        body = np.array([p.body if p is not None else 0.0 for p in rows])
+        neck = np.array([p.neck if p is not None else 0.0 for p in rows])
+        width = np.array([p.view_width if p is not None else 120.0 for p in rows])
+        goalie = np.array([bool(p is not None and p.state & 0x8) for p in rows])
+        bx, by, bvx, bvy = show.ball
+        return cls.from_global(side, unum, pos, body, neck, width, (bx, by), vel=vel, ball_vel=(bvx, bvy),
+                               goalie=goalie, kickable_area=kickable_area, visible_distance=visible_distance,
+                               time=show.time, full_view=full_view)
 
     @classmethod
     def from_world(cls, world, *, full_view: bool = False) -> EgoWorld:
