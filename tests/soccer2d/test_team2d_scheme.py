@@ -52,21 +52,32 @@ def test_defender_pressed_passes_to_a_very_free_midfielder_ahead() -> None:
 
 def test_defender_with_a_fairly_free_path_dribbles() -> None:
     # the opponent is close (4.5 m) but off the path toward the goal; nobody to pass to
-    assert rule(ego(3, (-40.0, 5.0), 0.0, opps=[(-38.0, 9.0)])) == (Action.DRIBBLE, "D3")
+    assert rule(ego(3, (-40.0, 5.0), 0.0, opps=[(-38.0, 9.0)])) == (Action.DRIBBLE, "D4")
 
 
 def test_defender_blocked_with_nobody_free_clears() -> None:
     opps = [(-37.5, 5.0), (-38.0, 2.0), (-37.0, 8.0)]
-    assert rule(ego(3, (-40.0, 5.0), 0.0, opps=opps)) == (Action.CLEAR_BALL, "D5")
+    assert rule(ego(3, (-40.0, 5.0), 0.0, opps=opps)) == (Action.CLEAR_BALL, "D6")
 
 
 def test_defender_pressed_on_the_wing_kicks_out() -> None:
     opps = [(-28.0, -28.0), (-28.5, -30.0), (-28.0, -26.0)]
-    assert rule(ego(2, (-30.0, -28.0), 0.0, opps=opps)) == (Action.KICK_OUT, "D4")
+    assert rule(ego(2, (-30.0, -28.0), 0.0, opps=opps)) == (Action.KICK_OUT, "D5")
 
 
 def test_midfielder_with_a_free_path_dribbles() -> None:
     assert rule(ego(7, (0.0, 0.0), 0.0, opps=[(-10.0, 5.0)])) == (Action.DRIBBLE, "M2")
+
+
+def test_pressed_midfielder_passes_back_to_a_free_teammate() -> None:
+    mates = [(-30.0, -20.0), (-30.0, 20.0), (-40.0, 0.0), (-20.0, 0.0), (-12.0, -8.0)]
+    assert rule(ego(7, (0.0, 0.0), 0.0, mates=mates, opps=[(2.0, 0.5), (1.5, -1.5)])) == (Action.BACK_PASS, "M7")
+
+
+def test_pressed_defender_passes_to_a_free_teammate() -> None:
+    mates = [(-50.0, -30.0), (-50.0, 30.0), (-52.0, 20.0), (-52.0, -20.0), (-30.0, 14.0)]
+    opps = [(-38.0, 3.5), (-38.5, 2.5), (-30.0, 20.0)]  # the mate is free (6 m), not very free (8 m)
+    assert rule(ego(3, (-40.0, 5.0), 0.0, mates=mates, opps=opps)) == (Action.DIRECT_PASS_BUILDUP, "D3")
 
 
 def test_midfielder_facing_back_turns_when_nobody_is_close() -> None:
@@ -86,9 +97,11 @@ def test_midfielder_with_space_behind_the_line_plays_a_through_pass() -> None:
     assert rule(ego(7, (0.0, 0.0), 0.0, mates=mates, opps=opps, goalie=(50.0, 0.0))) == (Action.THROUGH_PASS, "M3")
 
 
-def test_in_the_penalty_area_blocked_without_options_shoots() -> None:
-    opps = [(46.0, 0.0), (45.0, 2.0), (45.0, -2.0), (44.0, 4.0)]
-    assert rule(ego(10, (42.0, 0.0), 0.0, opps=opps, goalie=(51.5, 0.0))) == (Action.SHOOT, "A5")
+def test_attack_centre_blocked_outplays_and_penalty_area_shoots() -> None:
+    opps = [(44.0, 0.0), (44.0, 1.5), (44.0, -1.5), (44.0, 3.0), (44.0, -3.0), (47.0, 5.0), (47.0, -5.0)]
+    assert rule(ego(10, (32.0, 0.0), 0.0, opps=[(34.0, 0.0), (34.0, 2.0), (34.0, -2.0)],
+                    goalie=(51.5, 0.0))) == (Action.OUTPLAY_OPPONENT, "A7")
+    assert rule(ego(10, (42.0, 0.0), 0.0, opps=opps, goalie=(51.5, 0.0))) == (Action.SHOOT, "A2")
 
 
 def test_selector_signature_returns_the_action_number() -> None:

@@ -28,7 +28,9 @@ from soccerdecide.soccer2d.attributes import player_type_of
 from soccerdecide.soccer2d.regions import DEFENCE, MIDFIELD, THEIR_PENALTY_AREA, region_of
 from soccerdecide.soccer2d.worldmodel import EgoWorld
 
-CROSS_X = 30.0  # m: on a wing this close to the goal line, a cross is on
+CROSS_X = 30.0  # m: on a wing this close to the goal line, a cross is on (with a team-mate in the box)
+SHOOT_IN_AREA = 18.0  # m: in the opponent penalty area this close to the goal, shoot before dribbling
+SUPPORT_RADIUS = 10.0  # m: a team-mate this close can come to help: holding the ball is worth it
 CROWDED = 3  # opponents within CROWDED_RADIUS of me: my wing is blocked (switch wing)
 CROWDED_RADIUS = 15.0
 DEFENDER, MIDFIELDER, ATTACKER = 1, 2, 3
@@ -67,11 +69,17 @@ def decide(ego: EgoWorld) -> Decision:
         r = T.very_free_teammate_ahead(ego)
         if r is not None:
             return Decision(_direct_pass_kind(me_type, r.unum), "D2 very free team-mate ahead")
+        if T.opponent_very_close(ego):
+            r = (T.least_congested_teammate(ego, "ahead", min_free=T.FREE_RADIUS)
+                 or T.least_congested_teammate(ego, "any", min_free=T.FREE_RADIUS))
+            if r is not None:
+                return Decision(_direct_pass_kind(me_type, r.unum) if r.x > ego.x else Action.BACK_PASS,
+                                "D3 opponent very close, free team-mate")
         if T.path_to_goal_fairly_free(ego):
-            return Decision(Action.DRIBBLE, "D3 path toward goal fairly free")
+            return Decision(Action.DRIBBLE, "D4 path toward goal fairly free")
         if T.opponent_very_close(ego) and abs(ego.y) > 20.0:
-            return Decision(Action.KICK_OUT, "D4 opponent very close on the wing")
-        return Decision(Action.CLEAR_BALL, "D5 otherwise clear ball")
+            return Decision(Action.KICK_OUT, "D5 opponent very close on the wing")
+        return Decision(Action.CLEAR_BALL, "D6 otherwise clear ball")
     if region in MIDFIELD:
         if T.no_opponent_close(ego) and T.faces_our_goal(ego):
             return Decision(Action.TURN_TO_OPPONENT_GOAL, "M1 no opponent close and agent faces our goal")
@@ -84,16 +92,21 @@ def decide(ego: EgoWorld) -> Decision:
             return Decision(_direct_pass_kind(me_type, r.unum), "M4 very free team-mate ahead")
         if region != 5 and _crowded(ego) and _far_wing_free(ego):
             return Decision(Action.SWITCH_WING, "M5 own wing crowded, far wing free")
-        if T.path_to_goal_fairly_free(ego):
-            return Decision(Action.DRIBBLE, "M6 path toward goal fairly free")
         if T.opponent_very_close(ego):
+            r = T.least_congested_teammate(ego, "ahead", min_free=T.FREE_RADIUS)
+            if r is not None:
+                return Decision(_direct_pass_kind(me_type, r.unum), "M6 opponent very close, free team-mate ahead")
             if T.least_congested_teammate(ego, "behind", min_free=T.FREE_RADIUS) is not None:
                 return Decision(Action.BACK_PASS, "M7 opponent very close, free team-mate behind")
-            return Decision(Action.HOLD_BALL, "M8 opponent very close, nobody free")
-        return Decision(Action.OUTPLAY_OPPONENT, "M9 otherwise outplay the opponent")
+            if len(ego.mates) and float(ego.mates.dist[0]) <= SUPPORT_RADIUS:
+                return Decision(Action.HOLD_BALL, "M8 opponent very close, nobody free, support near")
+        if T.path_to_goal_fairly_free(ego):
+            return Decision(Action.DRIBBLE, "M9 path toward goal fairly free")
+        return Decision(Action.OUTPLAY_OPPONENT, "M10 otherwise outplay the opponent")
+    # the wings of the attack third (7, 9)
     if region in (7, 9):
-        if ego.x >= CROSS_X:
-            return Decision(Action.CROSS, "W1 wing close to the opponent goal line")
+        if ego.x >= CROSS_X and _mate_in_box(ego):
+            return Decision(Action.CROSS, "W1 wing close to the opponent goal line, team-mate in the box")
         if T.path_to_goal_free(ego):
             return Decision(Action.DRIBBLE, "W2 path toward goal free")
         if leading_pass_target(ego) is not None:
@@ -107,16 +120,23 @@ def decide(ego: EgoWorld) -> Decision:
     # attack centre (8) and the opponent penalty area (11)
     if T.scoring_probability_high(ego):
         return Decision(Action.SHOOT, "A1 scoring probability high")
+    if region == THEIR_PENALTY_AREA and T.distance_to_goal(ego) <= SHOOT_IN_AREA:
+        return Decision(Action.SHOOT, "A2 in the penalty area close to the goal")
     if T.path_to_goal_fairly_free(ego):
-        return Decision(Action.DRIBBLE, "A2 path toward goal fairly free")
+        return Decision(Action.DRIBBLE, "A3 path toward goal fairly free")
     r = T.very_free_teammate_ahead(ego)
     if r is not None:
-        return Decision(Action.DIRECT_PASS_ATTACK, "A3 very free team-mate ahead")
+        return Decision(Action.DIRECT_PASS_ATTACK, "A4 very free team-mate ahead")
     if through_pass_target(ego) is not None:
-        return Decision(Action.THROUGH_PASS, "A4 free space behind the defensive line")
+        return Decision(Action.THROUGH_PASS, "A5 free space behind the defensive line")
     if region == THEIR_PENALTY_AREA:
-        return Decision(Action.SHOOT, "A5 in the penalty area: shoot")
-    return Decision(Action.OUTPLAY_OPPONENT, "A6 otherwise outplay the opponent")
+        return Decision(Action.SHOOT, "A6 in the penalty area: shoot")
+    return Decision(Action.OUTPLAY_OPPONENT, "A7 otherwise outplay the opponent")
+
+
+def _mate_in_box(ego: EgoWorld) -> bool:
+    p = ego.mates.pos
+    return bool(((p[:, 0] > 36.0) & (abs(p[:, 1]) < 20.16)).any()) if len(p) else False
 
 
 def _crowded(ego: EgoWorld) -> bool:

@@ -26,6 +26,7 @@ BALL_SPEED_MAX = 2.7  # the fastest one-kick ball (ball_accel_max), m/cycle
 OPPONENT_SPEED = 1.0  # m/cycle, a default player at full dash
 OPPONENT_REACH = 1.0  # m, about the kickable area
 GOALIE_REACH = 1.6  # m, catchable area length with stretch, plus a step
+GOALIE_REACTION = 1.0  # cycles the goalie needs to react to a shot (on top of the turn cycle)
 LANE_MARGIN_CYCLES = 1.0
 PASS_END_SPEED = 0.9
 PASS_MIN, PASS_MAX = 4.0, 35.0  # m: shorter or longer direct passes are not considered
@@ -39,8 +40,8 @@ PATH_FAIRLY_FREE_SECTOR = (20.0, 7.0)
 OPPONENT_CLOSE = 6.0  # m: "no opponent close" = nearest visible opponent farther than this
 OPPONENT_VERY_CLOSE = 3.0
 # scoring probability: the shot lane margin (cycles) and the distance to the goal
-SCORE_VERY_HIGH = (1.0, 22.0)  # margin >= 1 cycle and distance <= 22 m
-SCORE_HIGH = (0.0, 28.0)
+SCORE_VERY_HIGH = (0.5, 22.0)  # margin >= 0.5 cycles and distance <= 22 m
+SCORE_HIGH = (0.0, 25.0)
 SHOT_POST_MARGIN = (1.0, 0.12)  # aim this far inside a post: max(1 m, 12 % of the shot distance)
 GOAL_HALF_WIDTH = 7.01
 
@@ -71,6 +72,7 @@ def lane_margin(ego: EgoWorld, sx: float, sy: float, tx: float, ty: float, speed
     if ignore_goalie:
         reach = np.where(ego.opponents.goalie, -1e9, reach)
     opp_t = np.maximum(d - reach[:, None], 0.0) / OPPONENT_SPEED + 1.0
+    opp_t += np.where(ego.opponents.goalie, GOALIE_REACTION, 0.0)[:, None]
     return float((opp_t - ball_t[None, :]).min())
 
 
@@ -156,12 +158,17 @@ def _sector_empty(ego: EgoWorld, direction: float, half_angle: float, length: fl
     return not bool(((d <= length) & (ang <= half_angle)).any())
 
 
+def distance_to_goal(ego: EgoWorld) -> float:
+    return math.hypot(HALF_LENGTH - ego.x, ego.y)
+
+
 def direction_to_goal(ego: EgoWorld) -> float:
     return math.degrees(math.atan2(-ego.y, HALF_LENGTH - ego.x))
 
 
 def path_to_goal_free(ego: EgoWorld) -> bool:
-    return _sector_empty(ego, direction_to_goal(ego), *PATH_FREE_SECTOR)
+    """The sector toward the goal is empty and no opponent marks me tightly (within 3 m)."""
+    return _sector_empty(ego, direction_to_goal(ego), *PATH_FREE_SECTOR) and not opponent_very_close(ego)
 
 
 def path_to_goal_fairly_free(ego: EgoWorld) -> bool:
