@@ -75,8 +75,8 @@ def test_pressed_midfielder_passes_back_to_a_free_teammate() -> None:
 
 
 def test_pressed_defender_passes_to_a_free_teammate() -> None:
-    mates = [(-50.0, -30.0), (-50.0, 30.0), (-52.0, 20.0), (-52.0, -20.0), (-30.0, 14.0)]
-    opps = [(-38.0, 3.5), (-38.5, 2.5), (-30.0, 20.0)]  # the mate is free (6 m), not very free (8 m)
+    mates = [(-50.0, -30.0), (-50.0, 30.0), (-52.0, 20.0), (-52.0, -20.0), (-33.0, 9.0)]
+    opps = [(-38.5, 3.0), (-40.5, 2.8), (-25.1, 9.0)]  # the mate is free (7.9 m), not very free (8 m)
     assert rule(ego(3, (-40.0, 5.0), 0.0, mates=mates, opps=opps)) == (Action.DIRECT_PASS_BUILDUP, "D3")
 
 
