@@ -24,12 +24,13 @@ import math
 import numpy as np
 
 from soccerdecide.data import Feature
+from soccerdecide.soccer2d._defaults import SERVER_DEFAULTS
 from soccerdecide.soccer2d.params import PITCH_LENGTH
 from soccerdecide.soccer2d.regions import region_of
 from soccerdecide.soccer2d.worldmodel import EgoWorld
 
 GOAL_X = PITCH_LENGTH / 2.0
-GOAL_POST_Y = 14.02 / 2.0
+GOAL_POST_Y = float(SERVER_DEFAULTS["goal_width"]) / 2.0
 PLAYER_TYPES = ("goalie", "defender", "midfielder", "attacker")
 TEAM_VALUES = ("none", "ours", "theirs")
 _ORD = ("First", "Second", "Third")

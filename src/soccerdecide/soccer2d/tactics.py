@@ -17,13 +17,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from soccerdecide.soccer2d._defaults import SERVER_DEFAULTS
 from soccerdecide.soccer2d.geometry import first_speed_for, norm_deg
 from soccerdecide.soccer2d.regions import HALF_LENGTH
 from soccerdecide.soccer2d.worldmodel import EgoWorld
 
-BALL_DECAY = 0.94
-BALL_SPEED_MAX = 2.7  # the fastest one-kick ball (ball_accel_max), m/cycle
-OPPONENT_SPEED = 1.0  # m/cycle, a default player at full dash
+BALL_DECAY = float(SERVER_DEFAULTS["ball_decay"])
+BALL_SPEED_MAX = float(SERVER_DEFAULTS["ball_accel_max"])  # the fastest one-kick ball, m/cycle
+OPPONENT_SPEED = 1.0  # m/cycle, a default player at full dash (player_speed_max 1.05 less the start)
 OPPONENT_REACH = 1.0  # m, about the kickable area
 GOALIE_REACH = 1.6  # m, catchable area length with stretch, plus a step
 GOALIE_REACTION = 1.0  # cycles the goalie needs to react to a shot (on top of the turn cycle)
@@ -43,7 +44,7 @@ OPPONENT_VERY_CLOSE = 3.0
 SCORE_VERY_HIGH = (0.5, 22.0)  # margin >= 0.5 cycles and distance <= 22 m
 SCORE_HIGH = (0.0, 25.0)
 SHOT_POST_MARGIN = (1.0, 0.12)  # aim this far inside a post: max(1 m, 12 % of the shot distance)
-GOAL_HALF_WIDTH = 7.01
+GOAL_HALF_WIDTH = float(SERVER_DEFAULTS["goal_width"]) / 2.0
 
 
 def _opponent_reach(ego: EgoWorld) -> np.ndarray:

@@ -26,10 +26,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from soccerdecide.soccer2d._defaults import SERVER_DEFAULTS
 from soccerdecide.soccer2d.geometry import norm_deg, norm_deg_array
 
-DEFAULT_KICKABLE_AREA = 0.3 + 0.085 + 0.7
-DEFAULT_VISIBLE_DISTANCE = 3.0
+DEFAULT_KICKABLE_AREA = float(SERVER_DEFAULTS["player_size"] + SERVER_DEFAULTS["ball_size"]
+                              + SERVER_DEFAULTS["kickable_margin"])
+DEFAULT_VISIBLE_DISTANCE = float(SERVER_DEFAULTS["visible_distance"])
 
 
 def cone_mask(me_x: float, me_y: float, face_deg: float, view_width_deg: float, points: np.ndarray,
