@@ -15,7 +15,10 @@ REPS = 20
 
 
 def rate(trial, reps: int = REPS) -> float:
-    return sum(bool(trial(seed)) for seed in range(reps)) / reps
+    """Success rate over seeds 0..reps-1 (printed, shown with `pytest -s`, quoted in docs/team2d.md)."""
+    r = sum(bool(trial(seed)) for seed in range(reps)) / reps
+    print(f"success rate {trial.__qualname__.split('.')[0]}: {r:.0%} of {reps}")
+    return r
 
 
 def test_shoot_from_16_m_into_an_empty_goal_scores_at_least_90_percent() -> None:
