@@ -35,10 +35,11 @@ class GameReport:
         return sum(1 for c in self.kick_off_escape if c > STUCK_LIMIT)
 
 
-def play_game(left: str, right: str, seed: int, cycles: int | None = None, noise: bool = True) -> GameReport:
+def play_game(left: str, right: str, seed: int, cycles: int | None = None, noise: bool = True,
+              view_cone: bool = False) -> GameReport:
     """One game (full length unless `cycles`) between team specs `left` and `right`."""
     lt, rt = make_teams(left, right)
-    m = Match(lt, rt, seed=seed, noise=noise)
+    m = Match(lt, rt, seed=seed, noise=noise, view_cone=view_cone)
     limit = cycles if cycles is not None else m.sp.half_time_cycles * int(m.sp.nr_normal_halfs)
     started = _time.perf_counter()
     escapes: list[int] = []

@@ -202,8 +202,8 @@ class BaseAgent:
         move_to(me, tx, ty, c, power=power, tolerance=1.5, face=(bx, by))
 
     def hold_ball(self, w: WorldModel, c: Commands) -> None:
-        ctx = Context.from_world(w)
         started = _time.perf_counter()
+        ctx = Context.from_world(w)
         attrs = compute_attributes(ctx.ego)
         action = int(self.selector(attrs, ctx.ego))
         self.brain.decision_seconds.append(_time.perf_counter() - started)
