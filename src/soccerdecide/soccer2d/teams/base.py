@@ -317,8 +317,12 @@ class BaseAgent:
         in_area = bx < -36.0 and abs(by) < 20.0
         if in_area and d <= CATCH_REACH and self.brain.last_touch != "our" \
                 and w.time - self.last_catch > int(w.params.catch_ban_cycle):
+            rel = me.angle_to(bx, by)
+            if abs(rel) > float(w.params.max_catch_angle):  # behind him: turn first, catch next cycle
+                turn_to(me, me.body + rel, c)
+                return
             self.last_catch = w.time
-            c.catch(me.angle_to(bx, by))
+            c.catch(rel)
             return
         if kickable and self.brain.set_play_kicker != 0:
             ctx = Context.from_world(w)
