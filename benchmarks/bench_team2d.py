@@ -21,10 +21,10 @@ def main() -> str:
     with ProcessPoolExecutor(max_workers=2) as pool:
         reports = list(pool.map(scheme_vs_base, range(1, GAMES + 1)))
     rows = ["| seed | left | right | score | kick-offs | slowest kick-off escape (cycles) | wall s | "
-            "median decision ms |", "|---|---|---|---|---|---|---|---|"]
+            "scheme median decision ms |", "|---|---|---|---|---|---|---|---|"]
     goals = {"scheme": 0, "base": 0}
     wins = {"scheme": 0, "base": 0, "draw": 0}
-    decisions: list[float] = []
+    decisions: dict[str, list[float]] = {"scheme": [], "base": []}
     stuck = 0
     for r in reports:
         goals[r.left] += r.score[0]
@@ -33,14 +33,18 @@ def main() -> str:
             wins["draw"] += 1
         else:
             wins[r.left if r.score[0] > r.score[1] else r.right] += 1
-        decisions += r.decision_seconds
+        for name, secs in r.decision_seconds.items():
+            decisions[name] += secs
         stuck += r.stuck_kick_offs
-        med = statistics.median(r.decision_seconds) * 1e3 if r.decision_seconds else float("nan")
+        med = statistics.median(r.decision_seconds["scheme"]) * 1e3
         rows.append(f"| {r.seed} | {r.left} | {r.right} | {r.score[0]}-{r.score[1]} | {len(r.kick_off_escape)} | "
                     f"{max(r.kick_off_escape) if r.kick_off_escape else '-'} | {r.wall_seconds:.1f} | {med:.2f} |")
     walls = [r.wall_seconds for r in reports]
-    dec_ms = sorted(s * 1e3 for s in decisions)
-    p95 = dec_ms[int(0.95 * (len(dec_ms) - 1))] if dec_ms else float("nan")
+
+    def timing(name: str) -> str:
+        ms = sorted(s * 1e3 for s in decisions[name])
+        return (f"median {statistics.median(ms):.2f} ms, 95th percentile {ms[int(0.95 * (len(ms) - 1))]:.2f} ms "
+                f"over {len(ms)} decisions")
     both = goals["scheme"] > 0 and goals["base"] > 0
     out = [
         "## 2D team: scheme team vs base team (seed B)", "",
@@ -52,8 +56,8 @@ def main() -> str:
         f"- both teams score: {'yes' if both else 'NO'} (target: yes)",
         f"- kick-offs where the ball stayed in the centre circle > {TARGET_STUCK} cycles: {stuck} (target: 0)",
         f"- wall time per game: median {statistics.median(walls):.1f} s",
-        f"- ball-holder decision (egocentric model + 35 attributes + action choice): median "
-        f"{statistics.median(dec_ms):.2f} ms, 95th percentile {p95:.2f} ms over {len(dec_ms)} decisions",
+        "- ball-holder decision per cycle (egocentric model + 35 attributes + action choice): "
+        f"scheme team {timing('scheme')}; base team {timing('base')}",
     ]
     return "\n".join(out) + "\n"
 

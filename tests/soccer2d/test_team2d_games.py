@@ -19,7 +19,7 @@ def test_scheme_and_base_never_get_stuck() -> None:
     assert r.agent_errors == 0
     assert len(r.kick_off_escape) >= 1
     assert max(r.kick_off_escape) <= STUCK_LIMIT
-    assert r.decision_seconds
+    assert r.decision_seconds["scheme"] and r.decision_seconds["base"]
 
 
 @pytest.mark.slow
@@ -49,4 +49,4 @@ def test_teams_play_with_the_view_cone_filter() -> None:
     r = play_game("scheme", "base", seed=2, cycles=300, view_cone=True)
     assert r.agent_errors == 0
     assert r.kick_off_escape and r.kick_off_escape[0] <= STUCK_LIMIT
-    assert r.decision_seconds
+    assert r.decision_seconds["scheme"] and r.decision_seconds["base"]

@@ -71,7 +71,7 @@ def test_midfielder_with_a_free_path_dribbles() -> None:
 
 def test_pressed_midfielder_passes_back_to_a_free_teammate() -> None:
     mates = [(-30.0, -20.0), (-30.0, 20.0), (-40.0, 0.0), (-20.0, 0.0), (-12.0, -8.0)]
-    assert rule(ego(7, (0.0, 0.0), 0.0, mates=mates, opps=[(2.0, 0.5), (1.5, -1.5)])) == (Action.BACK_PASS, "M7")
+    assert rule(ego(7, (0.0, 0.0), 0.0, mates=mates, opps=[(2.0, 0.5), (1.5, -1.5)])) == (Action.BACK_PASS, "M8")
 
 
 def test_pressed_defender_passes_to_a_free_teammate() -> None:

@@ -27,7 +27,7 @@ class GameReport:
     cycles: int
     wall_seconds: float
     kick_off_escape: list[int] = field(default_factory=list)  # cycles per kick-off (inf: never)
-    decision_seconds: list[float] = field(default_factory=list)
+    decision_seconds: dict[str, list[float]] = field(default_factory=dict)  # per team name
     agent_errors: int = 0
 
     @property
@@ -55,7 +55,7 @@ def play_game(left: str, right: str, seed: int, cycles: int | None = None, noise
     if kick_off_at is not None and m.time - kick_off_at > STUCK_LIMIT:
         escapes.append(m.time - kick_off_at)
     wall = _time.perf_counter() - started
-    decisions = [s for t in (lt, rt) for s in getattr(t, "decision_seconds", [])]
+    decisions = {t.name: list(getattr(t, "decision_seconds", [])) for t in (lt, rt)}
     return GameReport(lt.name, rt.name, seed, m.score, m.time, wall, escapes, decisions, m.agent_errors)
 
 

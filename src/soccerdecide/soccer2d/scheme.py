@@ -30,7 +30,6 @@ from soccerdecide.soccer2d.worldmodel import EgoWorld
 
 CROSS_X = 30.0  # m: on a wing this close to the goal line, a cross is on (with a team-mate in the box)
 SHOOT_IN_AREA = 18.0  # m: in the opponent penalty area this close to the goal, shoot before dribbling
-SUPPORT_RADIUS = 10.0  # m: a team-mate this close can come to help: holding the ball is worth it
 CROWDED = 3  # opponents within CROWDED_RADIUS of me: my wing is blocked (switch wing)
 CROWDED_RADIUS = 15.0
 DEFENDER, MIDFIELDER, ATTACKER = 1, 2, 3
@@ -96,10 +95,10 @@ def decide(ego: EgoWorld) -> Decision:
             r = T.least_congested_teammate(ego, "ahead", min_free=T.FREE_RADIUS)
             if r is not None:
                 return Decision(_direct_pass_kind(me_type, r.unum), "M6 opponent very close, free team-mate ahead")
-            if T.least_congested_teammate(ego, "behind", min_free=T.FREE_RADIUS) is not None:
-                return Decision(Action.BACK_PASS, "M7 opponent very close, free team-mate behind")
-            if len(ego.mates) and float(ego.mates.dist[0]) <= SUPPORT_RADIUS:
-                return Decision(Action.HOLD_BALL, "M8 opponent very close, nobody free, support near")
+            if T.path_to_goal_fairly_free(ego):
+                return Decision(Action.DRIBBLE, "M7 opponent very close, path toward goal fairly free")
+            if T.least_congested_teammate(ego, "behind", min_free=T.VERY_FREE_RADIUS) is not None:
+                return Decision(Action.BACK_PASS, "M8 opponent very close, very free team-mate behind")
         if T.path_to_goal_fairly_free(ego):
             return Decision(Action.DRIBBLE, "M9 path toward goal fairly free")
         return Decision(Action.OUTPLAY_OPPONENT, "M10 otherwise outplay the opponent")
