@@ -39,6 +39,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     r.add_argument("--fps", type=int, default=10, help="GIF frames per second (default 10, real time)")
     r.set_defaults(func=run_render)
 
+    from soccerdecide.cli.soccer2d_play_cmd import add_play_command
+
+    add_play_command(sub)
+
 
 def run_match(args: argparse.Namespace) -> int:
     from pathlib import Path

@@ -1,0 +1,49 @@
+"""`soccerdecide soccer2d play`: our team on a real rcssserver (added to the `soccer2d` group)."""
+
+from __future__ import annotations
+
+import argparse
+
+
+def add_play_command(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("play", help="play a team of our agents on a real rcssserver (UDP)",
+                       description="Connect players to a running rcssserver and play with a policy "
+                       "from the team registry (base, scheme, model:PATH, ...).")
+    p.add_argument("--server", default="127.0.0.1:6000", help="HOST:PORT of the server (default 127.0.0.1:6000)")
+    p.add_argument("--team", required=True, help="team name sent in (init TEAM ...)")
+    p.add_argument("--policy", default="base", help="team policy: a registered team kind (default: base)")
+    p.add_argument("--players", type=int, default=11, help="how many players to connect (1..11, default 11)")
+    p.add_argument("--goalie", action="store_true", help="the first player connects as the goalie")
+    p.add_argument("--version", type=int, default=19, help="client protocol version (15..19, default 19)")
+    p.add_argument("--cycles", type=int, default=None, help="stop after this many cycles (default: game end)")
+    p.set_defaults(func=run_play)
+
+
+def run_play(args: argparse.Namespace) -> int:
+    from soccerdecide.errors import SoccerdecideError
+    from soccerdecide.soccer2d.rcss.play import play_team
+    from soccerdecide.soccer2d.teams import make_team
+
+    host, _, port = args.server.rpartition(":")
+    if not host or not port.isdigit():
+        raise SoccerdecideError(f"--server must be HOST:PORT, got '{args.server}'")
+    if not 1 <= args.players <= 11:
+        raise SoccerdecideError(f"--players must be 1..11, got {args.players}")
+    if not 15 <= args.version <= 19:
+        raise SoccerdecideError(f"--version must be 15..19, got {args.version}")
+    make_team(args.policy, args.team)  # unknown policy: one clear line before connecting
+    try:
+        run = play_team(host, int(port), args.team, args.policy, players=args.players, goalie=args.goalie,
+                        version=args.version, max_cycles=args.cycles)
+    except KeyboardInterrupt:
+        print("interrupted: every player said (bye)")
+        return 130
+    for unum, result in sorted(run.results.items()):
+        print(f"player {unum}: {result.cycles} cycles, {result.reason}")
+    if run.errors:
+        first = next(iter(sorted(run.errors.items())))
+        raise SoccerdecideError(f"player {first[0]}: {first[1]}")
+    lost = [r for r in run.results.values() if "gone away" in r.reason]
+    if lost:
+        raise SoccerdecideError(lost[0].reason)
+    return 0

@@ -1,0 +1,86 @@
+"""`soccerdecide soccer2d play`: a team of our agents on a real rcssserver, one thread per player.
+
+Each player speaks UDP on its own; the agents come from the same team registry as the embedded
+simulator (`soccer2d.teams`), so `base`, `scheme` and `model:PATH` play unchanged. Ctrl-C and a
+server that goes away both end every player cleanly (each sends `(bye)` or notices the silence).
+"""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from soccerdecide.soccer2d.rcss.client import ServerLost, UdpClient
+from soccerdecide.soccer2d.rcss.player import PlayerResult, RemotePlayer
+from soccerdecide.soccer2d.rcss.world import RemoteWorld
+from soccerdecide.soccer2d.teams import make_team
+
+
+@dataclass
+class TeamRun:
+    results: dict[int, PlayerResult] = field(default_factory=dict)
+    errors: dict[int, str] = field(default_factory=dict)
+
+
+def _agent_factory(policy: str, team_name: str) -> Callable[[RemoteWorld], object]:
+    team = make_team(policy, team_name)
+    agents: dict[str, list] = {}
+    lock = threading.Lock()
+
+    def make(world: RemoteWorld):
+        with lock:
+            if world.side not in agents:
+                agents[world.side] = team.create_agents(world.side)
+        return agents[world.side][world.unum - 1]
+
+    return make
+
+
+def play_team(host: str, port: int, team: str, policy: str, *, players: int = 11, goalie: bool = True,
+              version: int = 19, loss_timeout: float = 2.0, max_cycles: int | None = None,
+              stop: threading.Event | None = None) -> TeamRun:
+    """Connect `players` agents (the first as goalie when `goalie`) and play until the game ends."""
+    stop = stop or threading.Event()
+    factory = _agent_factory(policy, team)
+    run = TeamRun()
+    remote: list[RemotePlayer] = []
+    for i in range(players):
+        client = UdpClient(host, port, loss_timeout=loss_timeout)
+        p = RemotePlayer(client, team, factory, version=version, goalie=goalie and i == 0)
+        try:
+            p.connect()
+        except ServerLost as exc:
+            for q in remote:
+                q.bye()
+            client.close()
+            run.errors[i + 1] = str(exc)
+            return run
+        remote.append(p)
+
+    def loop(p: RemotePlayer) -> None:
+        try:
+            while not stop.is_set():
+                result = p.step(max_cycles)
+                if result is not None:
+                    run.results[p.world.unum] = result
+                    return
+            run.results[p.world.unum] = PlayerResult(p.cycles, "stopped")
+        except Exception as exc:  # a player's crash must not take the others down silently
+            run.errors[p.world.unum] = f"{exc.__class__.__name__}: {exc}"
+        finally:
+            p.bye()
+
+    threads = [threading.Thread(target=loop, args=(p,), daemon=True) for p in remote]
+    for t in threads:
+        t.start()
+    try:
+        for t in threads:
+            while t.is_alive():
+                t.join(0.2)
+    except KeyboardInterrupt:
+        stop.set()
+        for t in threads:
+            t.join(loss_timeout + 1.0)
+        raise
+    return run

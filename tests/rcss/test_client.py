@@ -1,0 +1,85 @@
+"""The player client against a UDP peer replaying the real server's recorded messages (loopback)."""
+
+import time
+
+import pytest
+
+from soccerdecide.errors import SoccerdecideError
+from soccerdecide.soccer2d.commands import parse_command, split_message
+from soccerdecide.soccer2d.rcss.client import ServerLost, UdpClient, player_init
+from soccerdecide.soccer2d.rcss.player import RemotePlayer
+from soccerdecide.soccer2d.teams import make_team
+from tests.rcss.conftest import recorded
+
+BODY = {"dash", "turn", "kick", "catch", "move", "tackle"}
+
+
+def _factory(world):
+    return make_team("simple", "PROBE").create_agents(world.side)[world.unum - 1]
+
+
+def _play(server, **kw):
+    client = UdpClient("127.0.0.1", server.port, **kw)
+    player = RemotePlayer(client, "PROBE", _factory, version=19)
+    player.connect()
+    result = None
+    while result is None:
+        result = player.step()
+    player.bye()
+    return player, result
+
+
+def test_init_and_one_well_formed_command_set_per_cycle(replay_server):
+    server = replay_server(recorded("player_protocol_v19.txt")[1:])  # the init reply comes first
+    server.messages.insert(0, recorded("player_protocol_v19.txt")[0])
+    player, result = _play(server, loss_timeout=0.6)
+    server.done.wait(5)
+    assert server.init_text == "(init PROBE (version 19))"
+    assert "gone away" in result.reason  # the recording ends: the client notices the silence
+    n_sense = sum(m.startswith("(sense_body") for m in server.messages)
+    assert len(server.cycles) == n_sense and player.cycles == n_sense
+    for cycle in server.cycles:
+        commands = [c for text in cycle for c in (split_message(text) or [])]
+        parsed = [parse_command(c) for c in commands]
+        assert None not in parsed, cycle
+        assert sum(p[0] in BODY for p in parsed) <= 1, cycle
+    assert any(cycle for cycle in server.cycles)  # the agent did act
+    assert server.to_well_known == []  # after init, everything goes to the player's own port
+    assert player.client.stats.received["ServerError"] == 1
+    assert player.client.stats.unparsed == 0
+
+
+def test_server_loss_is_noticed_within_two_seconds(replay_server):
+    server = replay_server(recorded("player_protocol_v19.txt"), silent_after=30)
+    client = UdpClient("127.0.0.1", server.port, loss_timeout=2.0)
+    player = RemotePlayer(client, "PROBE", _factory)
+    player.connect()
+    result = None
+    last_message = time.monotonic()
+    while result is None:
+        before = client.stats.received.total()
+        result = player.step()
+        if client.stats.received.total() != before:
+            last_message = time.monotonic()
+    waited = time.monotonic() - last_message
+    player.bye()
+    assert 1.9 <= waited <= 2.6
+    assert result.reason.endswith("for 2 s: it has gone away")
+
+
+def test_no_server_at_all_is_a_clear_error():
+    import socket
+
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    client = UdpClient("127.0.0.1", port, loss_timeout=0.3)
+    with pytest.raises(ServerLost, match=r"no answer to \(init T \(version 19\)\)|refused the connection"):
+        client.wait_init(player_init("T"), attempts=1)
+
+
+def test_init_message_syntax_and_bad_team_names():
+    assert player_init("soccerdecide", 15, goalie=True) == "(init soccerdecide (version 15) (goalie))"
+    with pytest.raises(SoccerdecideError, match="one word"):
+        player_init("two words")
