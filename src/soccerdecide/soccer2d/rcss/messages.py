@@ -213,7 +213,8 @@ def _seen(item: list) -> SeenObject:
     if len(nums) == 1:  # only a direction (far objects)
         return SeenObject(kind, tuple(str(n) for n in name), None, nums[0], team=team, unum=unum,
                           goalie=goalie, close=close)
-    get = (lambda i: nums[i] if len(nums) > i else None)
+    def get(i):
+        return (nums[i] if len(nums) > i else None)
     return SeenObject(kind, tuple(str(n) for n in name), nums[0], nums[1], get(2), get(3), get(4), get(5),
                       team=team, unum=unum, goalie=goalie, close=close)
 

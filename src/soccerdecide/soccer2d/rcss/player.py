@@ -7,6 +7,7 @@ most one command set is sent per simulation cycle.
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -84,8 +85,6 @@ class RemotePlayer:
         return None
 
     def bye(self) -> None:
-        try:
+        with contextlib.suppress(OSError):
             self.client.send("(bye)")
-        except OSError:
-            pass
         self.client.close()

@@ -12,6 +12,7 @@ Two sources, as on a real team:
 
 from __future__ import annotations
 
+import contextlib
 import math
 
 import numpy as np
@@ -112,10 +113,8 @@ class RemoteWorld:
         if target is not None:
             for k, v in msg.values.items():
                 if k in dict(target.items()):
-                    try:
+                    with contextlib.suppress(ValueError):
                         target.set(k, v)
-                    except ValueError:
-                        pass
             if msg.kind == "server_param":
                 self.player_types[0] = default_player_type(self.sp)
             return
