@@ -41,6 +41,14 @@ class ReplayServer(threading.Thread):
         self.done = threading.Event()
 
     def run(self) -> None:
+        try:
+            self._serve()
+        except OSError:  # the test closed the sockets: stop quietly
+            pass
+        finally:
+            self.done.set()
+
+    def _serve(self) -> None:
         self.well_known.settimeout(5)
         data, client = self.well_known.recvfrom(8192)
         self.init_text = data.rstrip(b"\x00").decode()
@@ -69,6 +77,7 @@ class ReplayServer(threading.Thread):
         self.done.set()
 
     def close(self) -> None:
+        self.join(timeout=10)
         self.well_known.close()
         self.own.close()
 
