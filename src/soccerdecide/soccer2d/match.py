@@ -7,9 +7,10 @@ objects move but time does not; otherwise objects move and time advances; the re
 stamina is updated; the game log is written), then the automatic kick-off after `kick_off_wait`
 cycles of before_kick_off (server `auto_mode`).
 
-The match overrides three server parameters to the rules it referees, and writes them so into the
-log: `use_offside 0`, `nr_extra_halfs 0`, `penalty_shoot_outs 0` (a drawn game ends at 6000, like
-the real recorded HELIOS game). With `noise=False`, `ball_rand`, `player_rand` and `kick_rand` are 0.
+The match overrides two server parameters to the rules it referees, and writes them so into the
+log: `nr_extra_halfs 0`, `penalty_shoot_outs 0` (a drawn game ends at 6000, like the real recorded
+HELIOS game). Offside follows `use_offside` (on by default, as in the server). With `noise=False`,
+`ball_rand`, `player_rand` and `kick_rand` are 0.
 """
 
 from __future__ import annotations
@@ -65,7 +66,7 @@ class Match:
         if left.name == right.name:
             raise SoccerdecideError(f"both teams are named {left.name!r}; the server needs two names "
                                     "(use e.g. a different name for the right team)")
-        sp = (server_params or ServerParams()).copy(use_offside=False, nr_extra_halfs=0,
+        sp = (server_params or ServerParams()).copy(nr_extra_halfs=0,
                                                      penalty_shoot_outs=False, game_log_version=log_version,
                                                      synch_mode=True, auto_mode=True)
         if not noise:
@@ -84,6 +85,7 @@ class Match:
         for side, agents in zip("lr", self.agents, strict=True):
             if len(agents) != 11:
                 raise SoccerdecideError(f"team {self.names[side == 'r']!r} made {len(agents)} agents, need 11")
+        self._choose_types(left, right)
         self.stats = CommandStats()
         self.executor = CommandExecutor(self.phys, self.stats)
         self.agent_errors = 0
@@ -102,6 +104,30 @@ class Match:
                     self.rcl.player(0, 0, name, k + 1, f"(init {name} (version 19){goalie})")
 
     # ------------------------------------------------------------------
+
+    def _choose_types(self, left: Team, right: Team) -> None:
+        """Heterogeneous types: a team may define `choose_types(types) -> 11 type ids` (default all 0).
+
+        As in the server, a non-default type may be used at most `pt_max` times per team.
+        """
+        ids = np.zeros(22, dtype=np.int64)
+        for s, team in enumerate((left, right)):
+            chooser = getattr(team, "choose_types", None)
+            if chooser is None:
+                continue
+            chosen = [int(t) for t in chooser(list(self.player_types))]
+            n_types = len(self.player_types)
+            if len(chosen) != 11 or not all(0 <= t < n_types for t in chosen):
+                raise SoccerdecideError(f"team {team.name!r} chose player types {chosen}; need 11 ids in "
+                                        f"0..{n_types - 1}")
+            for t in set(chosen) - {0}:
+                if chosen.count(t) > int(self.pp.pt_max):
+                    raise SoccerdecideError(f"team {team.name!r} uses player type {t} {chosen.count(t)} times; "
+                                            f"the server allows pt_max = {self.pp.pt_max}")
+            ids[11 * s:11 * s + 11] = chosen
+        if ids.any():
+            self.phys.set_types(ids)
+            self.phys.effort[:] = self.phys.effort_max
 
     def _referee_says(self, message: str) -> None:
         self.referee_log.append((self.ref.time, self.ref.stoppage, message))

@@ -204,7 +204,7 @@ class SimpleAgent:
         ty = HOME[i, 1] * 0.8 + 0.25 * by
         tx = min(tx, 45.0) if i >= 5 else min(tx, 10.0)
         power = 60.0 if v.stamina[i] > 5000 else 30.0
-        self.go_to(w, c, float(np.clip(tx, -48.0, 48.0)), float(np.clip(ty, -32.0, 32.0)), power, tol=2.0)
+        self.go_to(w, c, min(max(float(tx), -48.0), 48.0), min(max(float(ty), -32.0), 32.0), power, tol=2.0)
 
     def _we_kick_off(self, w: WorldModel) -> bool:
         # first half: left kicks off; second half (time >= half time): right
@@ -231,7 +231,10 @@ class SimpleAgent:
         dist = math.hypot(bx - x, by - y)
         if pm == "play_on" and in_area and dist < 1.8:
             ang = norm_deg(math.degrees(math.atan2(by - y, bx - x)) - v.body[0])
-            c.catch(ang)
+            if abs(ang) <= 90.0:  # the catch direction is bounded to [-90, 90] around the body
+                c.catch(ang)
+            else:
+                c.turn(ang)
             return
         if plan["kickable_now"][0]:
             self.kick_to(w, c, 0.0, 30.0 if y < 0 else -30.0, 3.0)
@@ -240,7 +243,7 @@ class SimpleAgent:
             tx, ty = plan["intercept"][0]
             self.go_to(w, c, tx, ty, tol=0.5)
             return
-        ty = float(np.clip(by * 0.2, -5.0, 5.0))
+        ty = min(max(float(by) * 0.2, -5.0), 5.0)
         self.go_to(w, c, -50.5, ty, 100.0, tol=0.7)
 
 
