@@ -120,6 +120,7 @@ class GlobalView:
     objects: tuple[GlobalObject, ...]
     playmode: str | None = None
     score: tuple[int, int] | None = None
+    view_mode: tuple[str, str] | None = None  # fullstate's (vmode quality width)
 
 
 @dataclass(frozen=True)
@@ -259,6 +260,7 @@ def _global_view(kind: str, body: list) -> GlobalView:
     time = int(body[0])
     playmode = None
     score = None
+    view_mode = None
     objects = []
     for item in body[1:]:
         if not isinstance(item, list) or not item:
@@ -269,7 +271,9 @@ def _global_view(kind: str, body: list) -> GlobalView:
             playmode = str(item[1])
         elif item[0] == "score":
             score = (int(item[1]), int(item[2]))
-    return GlobalView(kind, time, tuple(objects), playmode, score)
+        elif item[0] == "vmode" and len(item) >= 3:
+            view_mode = (str(item[1]), str(item[2]))
+    return GlobalView(kind, time, tuple(objects), playmode, score, view_mode)
 
 
 def parse_message(text: str) -> Message:

@@ -46,6 +46,8 @@ class RemotePlayer:
     def connect(self) -> None:
         reply = self.client.wait_init(player_init(self.team, self.version, self.goalie))
         self.world.update(reply)
+        if self.version >= 18:  # see every cycle, as librcsc clients ask (view widths 60/120/180)
+            self.client.send("(synch_see)")
         self.agent = self._agent_factory(self.world)
 
     @property

@@ -20,7 +20,16 @@ import numpy as np
 from soccerdecide.soccer2d.agent import TeamView, WorldModel
 from soccerdecide.soccer2d.params import PlayerParams, PlayerType, ServerParams, default_player_type
 from soccerdecide.soccer2d.rcss.landmarks import landmark
-from soccerdecide.soccer2d.rcss.messages import GlobalView, Hear, InitReply, Message, Params, See, SenseBody
+from soccerdecide.soccer2d.rcss.messages import (
+    GlobalView,
+    Hear,
+    InitReply,
+    Message,
+    Ok,
+    Params,
+    See,
+    SenseBody,
+)
 
 _D2R = math.pi / 180.0
 _PLAYMODES_WITH_SIDE = ("kick_off", "kick_in", "corner_kick", "goal_kick", "free_kick", "goal",
@@ -83,7 +92,8 @@ class RemoteWorld:
         self.ball_pos = np.array([np.nan, np.nan])
         self.ball_vel = np.zeros(2)
         self.ball_seen_time = -1
-        self.view_width_deg = 90.0
+        self.synch_see = False
+        self.view_width_deg = self._view_width("normal")
         self.has_fullstate = False
 
     @property
@@ -107,6 +117,9 @@ class RemoteWorld:
             self._fullstate(msg)
         elif isinstance(msg, Hear) and msg.sender == "referee":
             self._referee(msg.message)
+        elif isinstance(msg, Ok) and msg.command == "synch_see":
+            self.synch_see = True
+            self.view_width_deg = self._view_width("normal")
 
     def _params(self, msg: Params) -> None:
         target = {"server_param": self.sp, "player_param": self.pp}.get(msg.kind)
@@ -133,11 +146,19 @@ class RemoteWorld:
         if sb.capacity is not None:
             self.capacity[me] = sb.capacity
         self.neck[me] = sb.head_angle
-        self.view_width_deg = {"narrow": 60.0, "normal": 90.0, "wide": 180.0}.get(sb.view_width, 90.0)
+        self.view_width_deg = self._view_width(sb.view_width)
         if not self.has_fullstate:
             # speed is relative to the facing direction (body + neck)
             heading = (self.body[me] + self.neck[me] + sb.speed_dir) * _D2R
             self.vel[me] = (sb.speed * math.cos(heading), sb.speed * math.sin(heading))
+
+    def _view_width(self, name: str) -> float:
+        """Degrees of a view width name, as the server computes it from visible_angle: x 2/3, 4/3, 2 in
+        synch_see mode (what the embedded simulator uses), x 1/2, 1, 2 otherwise."""
+        base = float(self.sp.visible_angle)
+        factors = {"narrow": 2 / 3, "normal": 4 / 3, "wide": 2.0} if self.synch_see else \
+            {"narrow": 0.5, "normal": 1.0, "wide": 2.0}
+        return base * factors.get(name, factors["normal"])
 
     def _see(self, see: See) -> None:
         me = self.me
@@ -186,6 +207,8 @@ class RemoteWorld:
             self.playmode = fs.playmode
         if fs.score:
             self.score = fs.score  # already (ours, theirs) for a right-side player
+        if fs.view_mode:
+            self.view_width_deg = self._view_width(fs.view_mode[1])
         s = 1.0 if self.side == "l" else -1.0
         for obj in fs.objects:
             if obj.kind == "ball":
@@ -236,7 +259,7 @@ class RemoteWorld:
         view.goalie = self.goalie.copy()
         view.kickable_area = np.array([self.player_types[min(int(t), len(self.player_types) - 1)].kickable_area
                                        for t in self.type_id])
-        view.view_width = np.full(22, 90.0)
+        view.view_width = np.full(22, self._view_width("normal"))
         view.view_width[self.me] = self.view_width_deg
         view.ball_pos = self.ball_pos.copy()
         view.ball_vel = self.ball_vel.copy()
