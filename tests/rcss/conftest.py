@@ -21,15 +21,17 @@ def recorded(name: str) -> list[str]:
 class ReplayServer(threading.Thread):
     """Answers the first datagram (init) from a fresh port, then sends `messages` in order.
 
-    After each sense_body it waits up to `think_s` for the client's commands and records them per
-    cycle; `silent_after` stops sending after that many messages (server loss).
+    After each message starting with `wait_after` (sense_body; `(think)` for synch mode) it waits up
+    to `think_s` for the client's commands and records them per cycle; `silent_after` stops sending after that many messages (server loss).
     """
 
-    def __init__(self, messages: list[str], think_s: float = 0.05, silent_after: int | None = None) -> None:
+    def __init__(self, messages: list[str], think_s: float = 0.05, silent_after: int | None = None,
+                 wait_after: str = "(sense_body") -> None:
         super().__init__(daemon=True)
         self.messages = messages
         self.think_s = think_s
         self.silent_after = silent_after
+        self.wait_after = wait_after
         self.well_known = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         self.well_known.bind(("127.0.0.1", 0))
         self.port = self.well_known.getsockname()[1]
@@ -57,7 +59,7 @@ class ReplayServer(threading.Thread):
             if self.silent_after is not None and i >= self.silent_after:
                 break
             self.own.sendto(msg.encode() + b"\x00", client)
-            if msg.startswith("(sense_body"):
+            if msg.startswith(self.wait_after):
                 got: list[str] = []
                 deadline = time.monotonic() + self.think_s
                 while time.monotonic() < deadline:

@@ -83,3 +83,23 @@ def test_init_message_syntax_and_bad_team_names():
     assert player_init("soccerdecide", 15, goalie=True) == "(init soccerdecide (version 15) (goalie))"
     with pytest.raises(SoccerdecideError, match="one word"):
         player_init("two words")
+
+
+def test_synch_mode_acts_on_think_and_answers_done(replay_server):
+    real = recorded("player_protocol_v19.txt")
+    params = real[1].replace("(synch_mode 0)", "(synch_mode 1)")
+    cycle = [m for m in real if m.startswith("(sense_body")][:1] + [m for m in real if m.startswith("(see")][:1]
+    messages = [real[0], params] + (cycle + ["(think)"]) * 5
+    server = replay_server(messages, wait_after="(think)")
+    client = UdpClient("127.0.0.1", server.port, loss_timeout=0.5)
+    player = RemotePlayer(client, "PROBE", _factory)
+    player.connect()
+    result = None
+    while result is None:
+        result = player.step()
+    player.bye()
+    server.done.wait(5)
+    assert len(server.cycles) == 5 and player.cycles == 5
+    for got in server.cycles:
+        assert got[-1] == "(done)"  # commands first, then done, once per think
+        assert sum(c == "(done)" for c in got) == 1
