@@ -20,6 +20,7 @@ COMMAND_MODULES: list[str] = [
     "soccerdecide.cli.data_cmd",
     "soccerdecide.cli.demo_cmd",
     "soccerdecide.cli.c45_cmd",
+    "soccerdecide.cli.humanoid_cmd",
 ]
 
 
