@@ -91,5 +91,9 @@ class DecisionEngine:
         a = np.asarray(self._latencies_ns, dtype=np.float64) / 1000.0
         return LatencySummary(a.size, float(np.median(a)), float(np.percentile(a, 99)), float(a.max()))
 
+    def latencies_ns(self) -> np.ndarray:
+        """Every decision's time so far, in nanoseconds (int64), in call order."""
+        return np.asarray(self._latencies_ns, dtype=np.int64)
+
     def reset_latency(self) -> None:
         self._latencies_ns.clear()

@@ -25,9 +25,13 @@ Loader = Callable[[dict[str, Any], str], tuple[Decider, np.ndarray]]
 # kind -> "module:function"
 LOADERS: dict[str, str] = {
     "mlp": "soccerdecide.engine.registry:load_mlp",
+    "frbcs": "soccerdecide.engine.registry:load_frbcs",
+    "c45": "soccerdecide.engine.registry:load_c45",
 }
 
-SUPPORTED_KIND_VERSIONS: dict[str, int] = {"mlp": 1}
+# Newest payload version per kind that the loaders read (each equals its learner's KIND_VERSION;
+# a test keeps them in step without importing every learner here).
+SUPPORTED_KIND_VERSIONS: dict[str, int] = {"mlp": 1, "frbcs": 1, "c45": 1}
 
 
 def load_mlp(doc: dict[str, Any], source: str) -> tuple[Decider, np.ndarray]:
@@ -35,6 +39,35 @@ def load_mlp(doc: dict[str, Any], source: str) -> tuple[Decider, np.ndarray]:
 
     model = MLPBaseline.from_payload(doc["model"], source)
     return model, np.asarray(model.classes_)
+
+
+class LabelToIndex:
+    """Adapts a learner whose `decide_one(x)` returns a class label to the engine's index contract."""
+
+    def __init__(self, model: Any, classes: np.ndarray) -> None:
+        self._decide = model.decide_one
+        self._index = {c: i for i, c in enumerate(classes.tolist())}
+
+    def decide_one(self, x: np.ndarray) -> int:
+        return self._index[self._decide(x)]
+
+
+def load_frbcs(doc: dict[str, Any], source: str) -> tuple[Decider, np.ndarray]:
+    """FuzzyRuleClassifier from its JSON payload; decisions through its compiled single-row path."""
+    from soccerdecide.learn.fuzzy.export import from_document
+
+    model = from_document(doc, source)
+    classes = np.asarray(model.classes_)
+    return LabelToIndex(model, classes), classes
+
+
+def load_c45(doc: dict[str, Any], source: str) -> tuple[Decider, np.ndarray]:
+    """C45Classifier from its JSON payload; decisions through its flat-tree single-case path."""
+    from soccerdecide.learn.c45.export import model_from_document
+
+    model = model_from_document(doc, source)
+    classes = np.asarray(model.classes_)
+    return LabelToIndex(model, classes), classes
 
 
 def loader_for(kind: str, source: str) -> Loader:

@@ -1,0 +1,78 @@
+"""The three learners of seed A's Table 2, by kind: build, measure, save as a model file.
+
+`make_learner(kind, seed)` gives a fresh estimator with the settings used in the experiment:
+FRBCS (`FuzzyRuleClassifier` defaults: rules of length 1-2, 100 candidates per class, e(R)
+selection, 3 passes of weight learning, single winner), C4.5 (`C45Classifier` defaults, the class
+list fixed so every fold model knows all six skills) and the MLP baseline (2 hidden layers,
+scaled inputs, seeded). `model_size` is what the table reports (rules, tree nodes, weights), and
+`save_model` writes each kind through the shared versioned JSON envelope with the domain's names.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from soccerdecide.errors import SoccerdecideError
+from soccerdecide.modelfile import write_model_file
+
+KINDS: tuple[str, ...] = ("frbcs", "mlp", "c45")
+TITLES = {"frbcs": "FRBCS (proposed)", "mlp": "MLP (2 layers)", "c45": "C4.5"}
+SIZE_UNITS = {"frbcs": "rules", "mlp": "weights", "c45": "tree nodes"}
+
+
+def make_learner(kind: str, seed: int, n_classes: int) -> Any:
+    """A fresh, unfitted estimator of `kind` (frbcs, mlp, c45)."""
+    if kind == "frbcs":
+        from soccerdecide.learn.fuzzy.classifier import FuzzyRuleClassifier
+
+        return FuzzyRuleClassifier()
+    if kind == "c45":
+        from soccerdecide.learn.c45.classifier import C45Classifier
+
+        return C45Classifier(classes=list(range(n_classes)))
+    if kind == "mlp":
+        from soccerdecide.learn.baselines import MLPBaseline
+
+        return MLPBaseline(random_state=seed)
+    raise SoccerdecideError(f"unknown learner '{kind}' (expected one of: {', '.join(KINDS)})")
+
+
+def model_size(kind: str, model: Any) -> int:
+    """Rules (FRBCS), nodes of the pruned tree (C4.5) or weights + biases (MLP)."""
+    if kind == "frbcs":
+        return int(model.n_rules_)
+    if kind == "c45":
+        return int(model.tree_.size())
+    if kind == "mlp":
+        return int(sum(W.size + b.size for W, b in model._layers))
+    raise SoccerdecideError(f"unknown learner '{kind}'")
+
+
+def save_model(kind: str, model: Any, path: str | Path, *, feature_names: Sequence[str],
+               label_names: Sequence[str], domain: str) -> Path:
+    """Write a fitted model of `kind` as a model file the DecisionEngine reads."""
+    fn, ln = list(feature_names), list(label_names)
+    if kind == "frbcs":
+        from soccerdecide.learn.fuzzy.export import save_model as save_frbcs
+
+        if len(model.classes_) != len(ln):
+            missing = sorted(set(range(len(ln))) - {int(c) for c in model.classes_})
+            raise SoccerdecideError(f"the training rows hold no '{ln[missing[0]]}' decisions; collect more rows "
+                                    "so that every skill occurs")
+        return save_frbcs(model, path, feature_names=fn, class_names=ln, domain=domain)
+    if kind == "c45":
+        from soccerdecide.learn.c45.export import KIND_VERSION, model_payload
+
+        payload = model_payload(model)
+        for feat, name in zip(payload["features"], fn, strict=True):  # fitted on arrays: x0, x1, ...
+            feat["name"] = name
+        return write_model_file(path, "c45", payload, kind_version=KIND_VERSION, feature_names=fn,
+                                label_names=ln, domain=domain)
+    if kind == "mlp":
+        from soccerdecide.learn.baselines import KIND_VERSION as MLP_VERSION
+
+        return write_model_file(path, "mlp", model.to_payload(), kind_version=MLP_VERSION, feature_names=fn,
+                                label_names=ln, domain=domain)
+    raise SoccerdecideError(f"unknown learner '{kind}'")
