@@ -53,12 +53,10 @@ class LabelToIndex:
 
 
 def load_frbcs(doc: dict[str, Any], source: str) -> tuple[Decider, np.ndarray]:
-    """FuzzyRuleClassifier from its JSON payload; decisions through its compiled single-row path."""
     from soccerdecide.learn.fuzzy.export import from_document
 
-    model = from_document(doc, source)
-    classes = np.asarray(model.classes_)
-    return LabelToIndex(model, classes), classes
+    clf = from_document(doc, source)
+    return clf.code_decider(), np.asarray(clf.classes_)
 
 
 def load_c45(doc: dict[str, Any], source: str) -> tuple[Decider, np.ndarray]:
