@@ -24,7 +24,8 @@ import csv
 import json
 import math
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
+from dataclasses import field as dc_field
 from pathlib import Path
 from typing import Any
 
@@ -32,7 +33,13 @@ import numpy as np
 
 from soccerdecide.atomicio import atomic_write
 from soccerdecide.errors import DataError, SoccerdecideError
-from soccerdecide.experiments.crossval import FitScore, confusion, cross_validate, learning_curve, out_of_fold_predictions
+from soccerdecide.experiments.crossval import (
+    FitScore,
+    confusion,
+    cross_validate,
+    learning_curve,
+    out_of_fold_predictions,
+)
 from soccerdecide.experiments.learners import KINDS, model_size, save_model
 from soccerdecide.humanoid.trials import OperatorSpec, TrialResult, TrialThresholds, WorldSpec, run_trials
 
@@ -56,7 +63,7 @@ class ExperimentConfig:
     folds: int = 10
     jobs: int = 1
     data: str | None = None
-    thresholds: TrialThresholds = field(default_factory=TrialThresholds)
+    thresholds: TrialThresholds = dc_field(default_factory=TrialThresholds)
     curve_points: int = 5
     plot_placements: int = 4
 

@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from soccerdecide.atomicio import atomic_write
+from soccerdecide.experiments.learners import SIZE_UNITS, TITLES
 
 # Seed A (Nasrollahi et al. 2013), as published.
 SEED_A_TABLE2 = {"frbcs": ("73.8", "72.3 (± 1.3)"), "mlp": ("72.62", "70.96 (± 2.2)"), "c45": ("68.41", "65.96 (± 3.2)")}
@@ -24,8 +25,6 @@ SEED_A_TABLE4 = [("Expert Sys.", "40.1", "31 (±12)", "38.4 (±15.8)"), ("Expert
 SEED_A_TABLE5 = [("Expert Sys.", "23", "2"), ("Expert 1", "29", "6"), ("Expert 2", "33", "8")]
 COUNTERPART = {"frbcs_engine": "Expert Sys.", "expert": "Expert 1, Expert 2", "footballer": "Footballer 1-3",
                "regular": "Regular Person", "naive": "Delta3d 2011"}
-TITLES = {"frbcs": "FRBCS (proposed)", "mlp": "MLP (2 layers)", "c45": "C4.5"}
-SIZE_UNITS = {"frbcs": "rules", "mlp": "weights", "c45": "tree nodes"}
 
 
 def _ms(d: dict[str, Any], digits: int = 1, total: int | None = None) -> str:
@@ -42,7 +41,8 @@ def _pct(x: float) -> str:
 
 
 def table2(res: dict[str, Any]) -> list[str]:
-    lines = ["| Method | Train accuracy (%) | Test accuracy (%), 10-fold | Fit time (mean per fold) | "
+    k = res["config"]["folds"]
+    lines = [f"| Method | Train accuracy (%) | Test accuracy (%), {k}-fold | Fit time (mean per fold) | "
              "Model size (mean per fold) | Seed A: train | Seed A: test |",
              "|---|---:|---:|---:|---:|---:|---:|"]
     for kind in ("frbcs", "mlp", "c45"):
@@ -130,7 +130,7 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
         "|---|---:|---:|",
         *[f"| {name} | {b} | {a} |" for name, b, a in cr["histogram"]],
         "",
-        "## Table 2: 10-fold cross-validation on the critical rows",
+        f"## Table 2: {cfg['folds']}-fold cross-validation on the critical rows",
         "",
         *table2(res),
         "",

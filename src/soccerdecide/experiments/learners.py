@@ -57,10 +57,6 @@ def save_model(kind: str, model: Any, path: str | Path, *, feature_names: Sequen
     if kind == "frbcs":
         from soccerdecide.learn.fuzzy.export import save_model as save_frbcs
 
-        if len(model.classes_) != len(ln):
-            missing = sorted(set(range(len(ln))) - {int(c) for c in model.classes_})
-            raise SoccerdecideError(f"the training rows hold no '{ln[missing[0]]}' decisions; collect more rows "
-                                    "so that every skill occurs")
         return save_frbcs(model, path, feature_names=fn, class_names=ln, domain=domain)
     if kind == "c45":
         from soccerdecide.learn.c45.export import KIND_VERSION, model_payload
