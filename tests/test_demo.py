@@ -1,14 +1,19 @@
-"""`make demo`'s job runs end to end and leaves its files."""
+"""`make demo`'s job runs end to end (at a smaller size here) and says where the report is."""
 
-from soccerdecide.cli import main
-from soccerdecide.data.io import read_dataset
+import pytest
+
+from soccerdecide.experiments import demo
 
 
-def test_demo_runs_and_writes_its_outputs(tmp_path, capsys):
-    assert main(["demo", "--out", str(tmp_path)]) == 0
+@pytest.mark.slow
+def test_demo_runs_the_reduced_experiment_and_points_at_the_report(tmp_path, capsys):
+    assert demo.run_demo(tmp_path, rows=4000, trials=2, folds=3, jobs=1) == 0
     out = capsys.readouterr().out
-    assert f"demo output in {tmp_path.resolve()}" in out
-    crit = read_dataset(tmp_path / "figure3_critical.parquet")
-    assert crit.n_rows == 6 and crit.class_histogram()["TURN_LEFT"] == 3
-    assert read_dataset(tmp_path / "figure3.data").n_rows == 19
-    assert (tmp_path / "figure3.arff").read_text().count("\n") > 19
+    report = tmp_path / "experiment" / "report.md"
+    assert f"the report is {report.resolve()}" in out
+    assert "Table 2 (cross-validation):" in out and "| FRBCS engine |" in out
+    text = report.read_text()
+    assert "## Table 4" in text and "## Table 5" in text
+    for name in ("frbcs", "c45", "mlp"):
+        assert (tmp_path / "experiment" / "models" / f"{name}.json").is_file()
+

@@ -12,8 +12,8 @@ from soccerdecide.humanoid.operators import make_controller
 from soccerdecide.humanoid.placements import draw_placement
 from soccerdecide.humanoid.trials import (
     OperatorSpec,
-    TrialThresholds,
     Trajectory,
+    TrialThresholds,
     WorldSpec,
     run_trial,
     run_trials,

@@ -21,6 +21,7 @@ COMMAND_MODULES: list[str] = [
     "soccerdecide.cli.demo_cmd",
     "soccerdecide.cli.c45_cmd",
     "soccerdecide.cli.humanoid_cmd",
+    "soccerdecide.cli.experiment_cmd",
     "soccerdecide.cli.train_cmd",
     "soccerdecide.cli.rules_cmd",
 ]

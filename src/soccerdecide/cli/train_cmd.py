@@ -12,6 +12,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+from soccerdecide.cli import train_baselines as _baselines
+
 
 @dataclass(frozen=True)
 class Learner:
@@ -100,6 +102,10 @@ def _frbcs_run(args: argparse.Namespace, ds) -> list[str]:
 LEARNERS: list[Learner] = [
     Learner("frbcs", "fuzzy rule-based classifier (seed A): rules of 1..L conditions on 14 fuzzy sets",
             _frbcs_options, _frbcs_run),
+    Learner("c45", "C4.5 Release 8 decision tree (seed B; seed A's Table 2 baseline)",
+            _baselines.c45_options, _baselines.c45_run),
+    Learner("mlp", "2-layer MLP on scaled inputs (seed A's Table 2 baseline)", _baselines.mlp_options,
+            _baselines.mlp_run),
 ]
 
 

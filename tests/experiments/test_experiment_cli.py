@@ -1,0 +1,60 @@
+"""`soccerdecide humanoid run`, `train c45`, `train mlp`: real runs and one-line errors."""
+
+import csv
+
+import pytest
+
+from soccerdecide.cli import main
+from soccerdecide.engine.humanoid import load_humanoid_engine
+
+
+@pytest.fixture(scope="module")
+def rows(tmp_path_factory):
+    from soccerdecide.humanoid.collect import CollectConfig, collect
+
+    path = tmp_path_factory.mktemp("cli") / "rows.parquet"
+    collect(CollectConfig(rows=2500, seed=4), path)
+    return path
+
+
+def test_run_an_operator_prints_its_table_rows_and_writes_the_trials(tmp_path, capsys):
+    out_csv = tmp_path / "t.csv"
+    assert main(["humanoid", "run", "--operator", "expert", "--placements", "2", "--seed", "3",
+                 "--csv", str(out_csv)]) == 0
+    text = capsys.readouterr().out
+    assert text.startswith("expert (simulated): 2 placements (seed 3), kinematic world, field simspark\n")
+    assert "| Examiner | Time total (s) | Angle (deg) | Time dis (s) | Success |" in text
+    assert "| Examiner | Action changes | Falls |" in text and "Thresholds: reached the ball" in text
+    with open(out_csv) as fh:
+        trials = list(csv.DictReader(fh))
+    assert [t["trial"] for t in trials] == ["0", "1"] and {t["controller"] for t in trials} == {"expert"}
+
+
+@pytest.mark.parametrize("kind", ["c45", "mlp"])
+def test_train_baselines_write_engine_files_and_run_them(kind, rows, tmp_path, capsys):
+    model = tmp_path / f"{kind}.json"
+    extra = ["--max-iter", "30"] if kind == "mlp" else []
+    assert main(["train", kind, str(rows), "-o", str(model), "--domain", "humanoid", *extra]) == 0
+    out = capsys.readouterr().out
+    assert f"wrote {model}" in out and "training accuracy: " in out
+    assert load_humanoid_engine(model).kind == kind
+    assert main(["humanoid", "run", "--model", str(model), "--placements", "1", "--timeout", "10"]) == 0
+    text = capsys.readouterr().out
+    label = {"c45": "C4.5 engine", "mlp": "MLP engine"}[kind]
+    assert text.startswith(f"{label}: 1 placements (seed 0)") and "decision latency: median " in text
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--model", "missing.json"], "missing.json: no such model file"),
+    (["--operator", "nobody"], "unknown operator 'nobody' (expected one of: expert, footballer, regular, naive)"),
+    (["--operator", "expert", "--placements", "0"], "--placements must be at least 1 (got 0)"),
+    (["--operator", "expert", "--reach-radius", "0"], "trial threshold reach_radius must be a positive number (got 0.0)"),
+])
+def test_run_errors_are_one_line(argv, message, capsys):
+    assert main(["humanoid", "run", *argv]) == 2
+    assert capsys.readouterr().err == f"soccerdecide: error: {message}\n"
+
+
+def test_train_mlp_refuses_bad_layers(rows, tmp_path, capsys):
+    assert main(["train", "mlp", str(rows), "-o", str(tmp_path / "m.json"), "--hidden", "64,x"]) == 2
+    assert capsys.readouterr().err.endswith("error: --hidden must be comma-separated integers (got '64,x')\n")

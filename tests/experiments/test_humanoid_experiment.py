@@ -1,0 +1,98 @@
+"""The reduced experiment end to end: report structure, every controller on every placement, the same
+numbers for the same seed, and parallel = serial."""
+
+import csv
+import json
+import re
+
+import pytest
+
+from soccerdecide.engine.humanoid import load_humanoid_engine
+from soccerdecide.errors import SoccerdecideError
+from soccerdecide.experiments.humanoid_experiment import CONTROLLER_ORDER, ExperimentConfig, run_experiment
+from soccerdecide.humanoid.trials import TrialThresholds
+
+SMALL = {"rows": 5000, "alpha": 10, "trials": 3, "folds": 3, "curve_points": 2, "plot_placements": 2,
+         "thresholds": TrialThresholds(timeout_s=40.0)}
+TIMING = re.compile(r"\d+(\.\d+)? (s|us)\b")
+
+
+def _comparable(text: str, out) -> str:
+    """The report without wall-clock values and the output folder's name."""
+    text = re.sub(r"with \d+ job\(s\)", "with <n> job(s)", text.replace(str(out), "<out>"))
+    return TIMING.sub("<t>", text)
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    a = tmp_path_factory.mktemp("serial")
+    b = tmp_path_factory.mktemp("parallel")
+    ra = run_experiment(ExperimentConfig(**SMALL, jobs=1), a, show_progress=False)
+    rb = run_experiment(ExperimentConfig(**SMALL, jobs=2), b, show_progress=False)
+    return ra, rb
+
+
+@pytest.mark.slow
+def test_report_has_the_papers_tables_and_every_file(runs):
+    res, _ = runs
+    text = res.report.read_text()
+    for heading in ("## Data", "## Table 2: 3-fold cross-validation", "## Table 4", "## Table 5",
+                    "## Does the engine beat the operator it learned from?", "## Decision latency"):
+        assert heading in text
+    assert text.count("Thresholds: reached the ball = robot-ball distance <= 0.5 m") == 2  # under Tables 4 and 5
+    for row in ("| FRBCS (proposed) |", "| MLP (2 layers) |", "| C4.5 |", "| FRBCS engine |", "| C4.5 engine |",
+                "| MLP engine |", "| expert (simulated) |", "| footballer (simulated) |",
+                "| regular person (simulated) |", "| naive turn-then-walk |", "| Expert Sys. | 40.1 |"):
+        assert row in text
+    assert re.search(r"^(Yes|No|Partly): in this run the FRBCS engine", text, re.M)
+    for name in ("trials.csv", "cv.csv", "learning_curve.csv", "results.json", "trajectories.png", "metrics.png",
+                 "confusion.png", "learning_curve.png"):
+        assert (res.out / name).stat().st_size > 0
+    for kind in ("frbcs", "c45", "mlp"):
+        assert load_humanoid_engine(res.out / "models" / f"{kind}.json").kind == kind
+
+
+@pytest.mark.slow
+def test_every_controller_ran_every_placement(runs):
+    res, _ = runs
+    with open(res.out / "trials.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert [(r["controller"], int(r["trial"])) for r in rows] == [(c, i) for c in CONTROLLER_ORDER for i in range(3)]
+    by_trial = {}
+    for r in rows:  # the same placement for every controller
+        by_trial.setdefault(r["trial"], set()).add((r["seed"], r["ball_x"], r["ball_y"], r["robot_x"], r["robot_theta"]))
+    assert all(len(v) == 1 for v in by_trial.values())
+    results = json.loads((res.out / "results.json").read_text())
+    assert [c["name"] for c in results["controllers"]] == list(CONTROLLER_ORDER)
+    assert all(c["trials"] == 3 for c in results["controllers"])
+    assert set(results["latency"]) == {"frbcs_engine", "c45_engine", "mlp_engine"}
+    with open(res.out / "cv.csv") as fh:
+        cv = list(csv.DictReader(fh))
+    assert len(cv) == 9 and {r["learner"] for r in cv} == {"frbcs", "mlp", "c45"}
+
+
+@pytest.mark.slow
+def test_same_seed_same_numbers_for_any_number_of_jobs(runs):
+    a, b = runs
+    for name in ("trials.csv", "cv.csv", "learning_curve.csv"):
+        assert (a.out / name).read_bytes() == (b.out / name).read_bytes(), name
+    for kind in ("frbcs", "c45", "mlp"):
+        assert (a.out / "models" / f"{kind}.json").read_bytes() == (b.out / "models" / f"{kind}.json").read_bytes()
+    assert _comparable(a.report.read_text(), a.out) == _comparable(b.report.read_text(), b.out)
+
+
+def test_bad_configuration_is_one_line(tmp_path):
+    with pytest.raises(SoccerdecideError, match=r"^--alpha must be at least 1 \(got 0\)$"):
+        run_experiment(ExperimentConfig(rows=10, alpha=0), tmp_path, show_progress=False)
+    with pytest.raises(SoccerdecideError, match=r"^--operator must be one of expert, footballer, regular \(got 'naive'\)$"):
+        run_experiment(ExperimentConfig(rows=10, operator="naive"), tmp_path, show_progress=False)
+
+
+def test_a_dataset_that_is_not_humanoid_is_refused(tmp_path, capsys):
+    from soccerdecide.cli import main
+
+    data = tmp_path / "iris.csv"
+    data.write_text("a,b,label\n1,2,x\n3,4,y\n")
+    assert main(["humanoid", "experiment", "--data", str(data), "--out", str(tmp_path / "o"), "--no-progress"]) == 2
+    assert capsys.readouterr().err == (f"soccerdecide: error: {data}: not a humanoid dataset (features a, b..., "
+                                       "expected distance_to_ball, theta_to_ball, ball_x...)\n")
