@@ -15,6 +15,7 @@ import numpy as np
 from numba import njit
 
 EPS = 1e-3
+LOG2 = 0.69314718055994530942
 
 
 @njit(cache=True)
@@ -32,8 +33,118 @@ def _midpoint(a: float, b: float) -> float:
 
 
 @njit(cache=True)
+def c_log(x):
+    """R8's Log(x) macro: log((float)x)/Log2 in double, 0 for x <= 0."""
+    if x <= 0:
+        return 0.0
+    return math.log(np.float64(np.float32(x))) / LOG2
+
+
+@njit(cache=True)
+def _total_info_terms(counts, terms, C):
+    """TotalInfo() over float counts whose N·Log(N) terms (double) are cached in `terms`."""
+    s = np.float32(0.0)
+    tot = np.float32(0.0)
+    for c in range(C):
+        s = np.float32(np.float64(s) + terms[c])
+        tot = np.float32(tot + counts[c])
+    return np.float32(np.float64(tot) * c_log(tot) - np.float64(s))
+
+
+@njit(cache=True)
+def _total_info3(a, b, c):
+    """TotalInfo() of three float values (the unknown / low / high split of a cut)."""
+    s = np.float32(0.0)
+    s = np.float32(np.float64(s) + np.float64(a) * c_log(a))
+    s = np.float32(np.float64(s) + np.float64(b) * c_log(b))
+    s = np.float32(np.float64(s) + np.float64(c) * c_log(c))
+    tot = np.float32(np.float32(a + b) + c)
+    return np.float32(np.float64(tot) * c_log(tot) - np.float64(s))
+
+
+@njit(cache=True)
+def _scan(sv, sy, sw, k, C, items, min_objs, freq1, freq2, terms1, terms2, cand_pos, cand_gain, cand_info):
+    """EvalContinuousAtt for one attribute: (valid, penalised gain, split info, Bar).
+
+    Follows contin.c/info.c in C float (float32) arithmetic, operation by operation, so that
+    near-ties between cuts and between attributes are decided as the C program decides them. The
+    n·Log(n) terms of the two class distributions are cached per class: moving one case past the
+    cut changes one class's term on each side.
+    """
+    items32 = np.float32(items)
+    unknown_freq = np.zeros(C, dtype=np.float32)
+    kk = 0
+    for c in range(C):
+        freq1[c] = 0.0
+        freq2[c] = 0.0
+    for i in range(k):
+        if math.isnan(sv[i]):
+            unknown_freq[sy[i]] = np.float32(unknown_freq[sy[i]] + np.float32(sw[i]))
+        else:
+            kk += 1
+            freq2[sy[i]] = np.float32(freq2[sy[i]] + np.float32(sw[i]))
+    val_freq0 = np.float32(0.0)
+    for c in range(C):
+        val_freq0 = np.float32(val_freq0 + unknown_freq[c])
+    known = np.float32(items32 - val_freq0)
+    unknown_rate = np.float32(1.0 - np.float64(np.float32(known / items32)))
+    if known < 2 * min_objs:
+        return False, -EPS, 0.0, 0.0
+    for c in range(C):
+        terms1[c] = 0.0
+        terms2[c] = np.float64(freq2[c]) * c_log(freq2[c])
+    base_info = np.float32(_total_info_terms(freq2, terms2, C) / known)
+    min_split = np.float32(0.10 * np.float64(known) / C)
+    if min_split <= min_objs:
+        min_split = np.float32(min_objs)
+    elif min_split > 25:
+        min_split = np.float32(25.0)
+    upper = np.float32(known - min_split)
+    one_minus = np.float32(np.float32(1.0) - unknown_rate)
+    low = np.float32(0.0)
+    tries = 0
+    for i in range(kk - 1):
+        c = sy[i]
+        wt = np.float32(sw[i])
+        low = np.float32(low + wt)
+        freq1[c] = np.float32(freq1[c] + wt)
+        freq2[c] = np.float32(freq2[c] - wt)
+        terms1[c] = np.float64(freq1[c]) * c_log(freq1[c])
+        terms2[c] = np.float64(freq2[c]) * c_log(freq2[c])
+        if low < min_split:
+            continue
+        if low > upper:
+            break
+        if sv[i] < sv[i + 1] - 1e-5:
+            high = np.float32(known - low)
+            if low >= min_objs and high >= min_objs:
+                this_info = np.float32(0.0)
+                this_info = np.float32(this_info + _total_info_terms(freq1, terms1, C))
+                this_info = np.float32(this_info + _total_info_terms(freq2, terms2, C))
+                g = np.float32(one_minus * np.float32(base_info - np.float32(this_info / known)))
+            else:
+                g = np.float32(-EPS)
+            cand_pos[tries] = i
+            cand_gain[tries] = g
+            cand_info[tries] = np.float32(_total_info3(val_freq0, low, high) / items32)
+            tries += 1
+    cost = np.float32(c_log(np.float32(tries)) / np.float64(items32))
+    best_val = np.float32(0.0)
+    best = -1
+    for t in range(tries):
+        val = np.float32(cand_gain[t] - cost)
+        if val > best_val:
+            best_val = val
+            best = t
+    if best < 0:
+        return False, -EPS, 0.0, 0.0
+    i = cand_pos[best]
+    return True, np.float64(best_val), np.float64(cand_info[best]), _midpoint(sv[i], sv[i + 1])
+
+
+@njit(cache=True)
 def best_cuts(sv, sy, sw, n_classes, items, min_objs):
-    """EvalContinuousAtt for each row of the (attributes, cases) arrays sorted by value, NaN last.
+    """EvalContinuousAtt for each row of (attributes, cases) arrays sorted by value, NaN last.
 
     Returns (valid, gain, info, bar) per attribute.
     """
@@ -43,121 +154,99 @@ def best_cuts(sv, sy, sw, n_classes, items, min_objs):
     gain_out = np.full(b, -EPS)
     info_out = np.zeros(b)
     bar_out = np.zeros(b)
-    low_counts = np.zeros(C)
-    tot = np.zeros(C)
+    freq1, freq2 = np.zeros(C, dtype=np.float32), np.zeros(C, dtype=np.float32)
+    terms1, terms2 = np.zeros(C), np.zeros(C)
     cand_pos = np.empty(k, dtype=np.int64)
     cand_gain = np.empty(k, dtype=np.float32)
     cand_info = np.empty(k, dtype=np.float32)
-    items32 = np.float32(items)
     for a in range(b):
-        kk = 0
-        known = 0.0
-        for c in range(C):
-            tot[c] = 0.0
-            low_counts[c] = 0.0
-        for i in range(k):
-            if math.isnan(sv[a, i]):
-                break
-            kk += 1
-            known += sw[a, i]
-            tot[sy[a, i]] += sw[a, i]
-        known32 = np.float32(known)
-        if known32 < 2 * min_objs:
-            continue
-        known = np.float64(known32)
-        unknown_rate = np.float64(np.float32(1.0 - np.float32(known32 / items32)))
-        ti = _xlog2x(known)
-        for c in range(C):
-            ti -= _xlog2x(tot[c])
-        base_info = np.float64(np.float32(ti / known))
-        min_split = np.float64(np.float32(0.10 * known / C))
-        if min_split <= min_objs:
-            min_split = np.float64(min_objs)
-        elif min_split > 25:
-            min_split = 25.0
-        upper = np.float64(known32 - np.float32(min_split))
-        unknown_w = items - known
-        low = 0.0
-        tries = 0
-        for i in range(kk - 1):
-            c = sy[a, i]
-            wt = sw[a, i]
-            low += wt
-            low_counts[c] += wt
-            if low < min_split:
-                continue
-            if low > upper:
-                break
-            if sv[a, i] < sv[a, i + 1] - 1e-5:
-                high = known - low
-                if low >= min_objs and high >= min_objs:
-                    this_info = _xlog2x(low) + _xlog2x(high)
-                    for cc in range(C):
-                        this_info -= _xlog2x(low_counts[cc]) + _xlog2x(tot[cc] - low_counts[cc])
-                    g = np.float32((1.0 - unknown_rate) * (base_info - this_info / known))
-                else:
-                    g = np.float32(-EPS)
-                si = _xlog2x(unknown_w + low + high) - _xlog2x(unknown_w) - _xlog2x(low) - _xlog2x(high)
-                cand_pos[tries] = i
-                cand_gain[tries] = g
-                cand_info[tries] = np.float32(si / items)
-                tries += 1
-        if tries == 0:
-            continue
-        cost = np.float32(math.log2(np.float32(tries)) / items)
-        best_val = np.float32(0.0)
-        best = -1
-        for t in range(tries):
-            val = np.float32(cand_gain[t] - cost)
-            if val > best_val:
-                best_val = val
-                best = t
-        if best < 0:
-            continue
-        i = cand_pos[best]
-        valid[a] = True
-        gain_out[a] = np.float64(best_val)
-        info_out[a] = np.float64(cand_info[best])
-        bar_out[a] = _midpoint(sv[a, i], sv[a, i + 1])
+        ok, g, inf, bar = _scan(sv[a], sy[a], sw[a], k, C, items, min_objs, freq1, freq2, terms1, terms2,
+                                cand_pos, cand_gain, cand_info)
+        valid[a], gain_out[a], info_out[a], bar_out[a] = ok, g, inf, bar
     return valid, gain_out, info_out, bar_out
 
 
 @njit(cache=True)
-def add_errs(n, e, cf, coeff):
-    """AddErrs(N, e) of R8 stats.c (see prune.add_errs)."""
+def best_cuts_at_node(vals, order, yl, w, n_classes, items, min_objs):
+    """`best_cuts` for all continuous attributes of a node: `vals` are the sorted values, `order` the
+    node-local case positions in that order; classes and weights are gathered on the fly."""
+    b, k = order.shape
+    C = n_classes
+    valid = np.zeros(b, dtype=np.bool_)
+    gain_out = np.full(b, -EPS)
+    info_out = np.zeros(b)
+    bar_out = np.zeros(b)
+    freq1, freq2 = np.zeros(C, dtype=np.float32), np.zeros(C, dtype=np.float32)
+    terms1, terms2 = np.zeros(C), np.zeros(C)
+    cand_pos = np.empty(k, dtype=np.int64)
+    cand_gain = np.empty(k, dtype=np.float32)
+    cand_info = np.empty(k, dtype=np.float32)
+    sy = np.empty(k, dtype=np.int64)
+    sw = np.empty(k)
+    for a in range(b):
+        for i in range(k):
+            j = order[a, i]
+            sy[i] = yl[j]
+            sw[i] = w[j]
+        ok, g, inf, bar = _scan(vals[a], sy, sw, k, C, items, min_objs, freq1, freq2, terms1, terms2,
+                                cand_pos, cand_gain, cand_info)
+        valid[a], gain_out[a], info_out[a], bar_out[a] = ok, g, inf, bar
+    return valid, gain_out, info_out, bar_out
+
+
+@njit(cache=True)
+def _add_errs_from_one(n, e, coeff):
+    """AddErrs for e >= 0.9999 (the 0.67 rule and the Wilson-type bound)."""
+    if e + 0.5 >= n:
+        return np.float32(0.67 * np.float64(np.float32(np.float32(n) - np.float32(e))))
+    pr = np.float32((e + 0.5 + coeff / 2 + math.sqrt(coeff * ((e + 0.5) * (1 - (e + 0.5) / n) + coeff / 4)))
+                    / (n + coeff))
+    return np.float32(np.float32(np.float32(n) * pr) - np.float32(e))
+
+
+@njit(cache=True)
+def add_errs(n_in, e_in, cf, coeff):
+    """AddErrs(N, e) of R8 stats.c in C float arithmetic (see prune.add_errs)."""
+    n = np.float64(np.float32(n_in))
+    e = np.float64(np.float32(e_in))
     if n <= 0:
         return 0.0
     if e < 1e-6:
         return np.float64(np.float32(n * (1 - math.exp(math.log(cf) / n))))
     if e < 0.9999:
-        val0 = np.float64(np.float32(n * (1 - math.exp(math.log(cf) / n))))
-        return np.float64(np.float32(val0 + e * (add_errs(n, 1.0, cf, coeff) - val0)))
-    if e + 0.5 >= n:
-        return np.float64(np.float32(0.67 * (n - e)))
-    pr = np.float64(np.float32((e + 0.5 + coeff / 2 + math.sqrt(coeff * ((e + 0.5) * (1 - (e + 0.5) / n) + coeff / 4)))
-                               / (n + coeff)))
-    return np.float64(np.float32(n * pr - e))
+        val0 = np.float32(n * (1 - math.exp(math.log(cf) / n)))
+        one = _add_errs_from_one(n, 1.0, coeff)
+        return np.float64(np.float32(val0 + np.float32(np.float32(e) * np.float32(one - val0))))
+    return np.float64(_add_errs_from_one(n, e, coeff))
 
 
 @njit(cache=True)
 def route_errors(X, y, w, rows, start, kind, attr, cut, children, vbranch, leaf_class, n_classes, cf, coeff,
-                 scratch, touched_flag):
+                 scratch, reached, node_val):
     """EstimateErrors(start, cases, UpdateTree=false) when no case meets an unknown value on its way.
 
     Each case follows its branch to a leaf; per reached leaf the class weights give
-    LeafErrors + AddErrs. Returns NaN if some case meets an unknown value (the caller then uses the
-    set-at-a-time Python version, which splits such cases by the known cases' weights).
-    `scratch` (nodes, classes) and `touched_flag` (nodes) must be zero and are left zero.
+    LeafErrors + AddErrs, and the subtree sums them branch by branch in C float arithmetic, in
+    R8's order. Returns NaN if some case meets an unknown value (the caller then uses the
+    set-at-a-time version, which splits such cases by the known cases' weights).
+    `scratch` (nodes, classes) and `reached` (nodes) must be zero and are left zero.
     """
     n = rows.size
-    touched = np.empty(n, dtype=np.int64)
+    m = kind.size
+    touched = np.empty(m, dtype=np.int64)
     n_touched = 0
     max_code = vbranch.shape[1] - 2
     failed = False
     for r in range(n):
         i = rows[r]
         node = start
-        while kind[node] != 0:
+        while True:
+            if reached[node] == 0:
+                reached[node] = 1
+                touched[n_touched] = node
+                n_touched += 1
+            if kind[node] == 0:
+                break
             v = X[i, attr[node]]
             if math.isnan(v):
                 failed = True
@@ -173,51 +262,60 @@ def route_errors(X, y, w, rows, start, kind, attr, cut, children, vbranch, leaf_
                 node = children[node, br]
         if failed:
             break
-        if touched_flag[node] == 0:
-            touched_flag[node] = 1
-            touched[n_touched] = node
-            n_touched += 1
-        scratch[node, y[i]] += w[r]
-    total = 0.0
+        scratch[node, y[i]] += np.float32(w[r])
+    total = np.float32(0.0)
+    if not failed:
+        # preorder of the reached part of the subtree, then sums from the leaves up
+        order = np.empty(n_touched, dtype=np.int64)
+        stack = np.empty(n_touched + 1, dtype=np.int64)
+        sp = 0
+        stack[sp] = start
+        sp += 1
+        p = 0
+        while sp > 0:
+            sp -= 1
+            node = stack[sp]
+            order[p] = node
+            p += 1
+            if kind[node] != 0:
+                for v in range(children.shape[1] - 1, -1, -1):
+                    ch = children[node, v]
+                    if ch >= 0 and reached[ch] == 1:
+                        stack[sp] = ch
+                        sp += 1
+        for q in range(p - 1, -1, -1):
+            node = order[q]
+            if kind[node] == 0:
+                cases = np.float32(0.0)
+                for c in range(n_classes):
+                    cases = np.float32(cases + np.float32(scratch[node, c]))
+                best = leaf_class[node]
+                for c in range(n_classes):
+                    if scratch[node, c] > scratch[node, best]:
+                        best = c
+                e = np.float32(cases - np.float32(scratch[node, best]))
+                node_val[node] = np.float32(e + np.float32(add_errs(cases, e, cf, coeff)))
+            else:
+                s = np.float32(0.0)
+                for v in range(children.shape[1]):
+                    ch = children[node, v]
+                    if ch >= 0 and reached[ch] == 1:
+                        s = np.float32(s + node_val[ch])
+                node_val[node] = s
+        total = node_val[start]
     for t in range(n_touched):
         node = touched[t]
-        cases = 0.0
-        for c in range(n_classes):
-            cases += scratch[node, c]
-        best = leaf_class[node]
-        for c in range(n_classes):
-            if scratch[node, c] > scratch[node, best]:
-                best = c
-        e = cases - scratch[node, best]
-        total += e + add_errs(cases, e, cf, coeff)
+        reached[node] = 0
         for c in range(n_classes):
             scratch[node, c] = 0.0
-        touched_flag[node] = 0
     if failed:
         return np.nan
-    return np.float64(np.float32(total))
+    return np.float64(total)
 
 
 @njit(cache=True)
-def gather_sorted(Xc, rows, order, yl, w, start, stop):
-    """Values, classes and weights of attributes start..stop−1 in each attribute's sorted order."""
-    b = stop - start
-    k = order.shape[1]
-    sv = np.empty((b, k))
-    sy = np.empty((b, k), dtype=np.int64)
-    sw = np.empty((b, k))
-    for a in range(b):
-        for i in range(k):
-            j = order[start + a, i]
-            sv[a, i] = Xc[start + a, rows[j]]
-            sy[a, i] = yl[j]
-            sw[a, i] = w[j]
-    return sv, sy, sw
-
-
-@njit(cache=True)
-def child_order(order, mask):
-    """The child's sorted orders: the parent's orders filtered by `mask`, renumbered to child positions."""
+def child_order(order, vals, mask):
+    """The child's sorted orders and values: the parent's filtered by `mask`, renumbered to child positions."""
     f, k = order.shape
     new_index = np.empty(k, dtype=np.int64)
     kc = 0
@@ -228,11 +326,13 @@ def child_order(order, mask):
         else:
             new_index[i] = -1
     out = np.empty((f, kc), dtype=np.int64)
+    out_vals = np.empty((f, kc))
     for a in range(f):
         p = 0
         for i in range(k):
             j = order[a, i]
             if mask[j]:
                 out[a, p] = new_index[j]
+                out_vals[a, p] = vals[a, i]
                 p += 1
-    return out
+    return out, out_vals

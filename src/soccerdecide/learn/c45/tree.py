@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from soccerdecide.learn.c45.kernels import best_cuts, child_order, gather_sorted
+from soccerdecide.learn.c45.kernels import best_cuts_at_node, child_order
 from soccerdecide.learn.c45.split import (
     EPSILON,
     F32,
@@ -82,16 +82,27 @@ class Node:
 
     def size(self) -> int:
         """TreeSize(): all nodes, internal and leaves."""
-        return 1 + sum(b.size() for b in self.branches) if not self.is_leaf else 1
+        return len(self.iter_nodes())
 
     def depth(self) -> int:
-        return 0 if self.is_leaf else 1 + max(b.depth() for b in self.branches)
+        best, stack = 0, [(self, 0)]
+        while stack:
+            n, d = stack.pop()
+            best = max(best, d)
+            if n.kind != LEAF:
+                stack.extend((b, d + 1) for b in n.branches)
+        return best
 
-    def iter_nodes(self):
-        yield self
-        if not self.is_leaf:
-            for b in self.branches:
-                yield from b.iter_nodes()
+    def iter_nodes(self) -> list[Node]:
+        """All nodes in preorder (node, then its branches in order)."""
+        out: list[Node] = []
+        stack = [self]
+        while stack:
+            n = stack.pop()
+            out.append(n)
+            if n.kind != LEAF:
+                stack.extend(reversed(n.branches))
+        return out
 
 
 @dataclass
@@ -149,12 +160,10 @@ class Grower:
     codes 1..V (0 = unknown). `y` int class indices in 0..n_classes−1.
     """
 
-    # A batch of continuous attributes is evaluated together while attributes·cases·classes stays
-    # below this many array cells (bounds memory at big nodes, keeps small nodes vectorised).
-    BATCH_CELLS = 1 << 25
-
     def __init__(self, X: np.ndarray, y: np.ndarray, attributes: list[Attribute], n_classes: int,
                  options: GrowOptions) -> None:
+        # −0.0 and 0.0 are one value (keeps the snapped cut independent of row order)
+        X = X + 0.0
         self.X = X
         self.y = y.astype(np.int64)
         self.attributes = attributes
@@ -185,22 +194,25 @@ class Grower:
             order = np.argsort(self.Xc, axis=1, kind="stable").astype(np.int64)  # NaN sorts last
         else:
             order = np.zeros((0, self.n_train), dtype=np.int64)
+        vals = np.take_along_axis(self.Xc, order, axis=1)
         limit = sys.getrecursionlimit()
         sys.setrecursionlimit(max(limit, 20000))
         try:
-            return self._form_tree(rows, w, order)
+            return self._form_tree(rows, w, order, vals)
         finally:
             sys.setrecursionlimit(limit)
 
     # -- FormTree ---------------------------------------------------------------------------------
-    def _form_tree(self, rows: np.ndarray, w: np.ndarray, order: np.ndarray) -> Node:
+    def _form_tree(self, rows: np.ndarray, w: np.ndarray, order: np.ndarray, vals: np.ndarray) -> Node:
         C = self.n_classes
         yl = self.y[rows]
-        class_freq = np.bincount(yl, weights=w, minlength=C)
-        cases = float(class_freq.sum())
+        class_freq = np.bincount(yl, weights=w, minlength=C).astype(F32).astype(np.float64)
+        cases = float(F32(w.sum()))
         best_class = int(np.argmax(class_freq))
         no_best = float(class_freq[best_class])
-        node = Node(LEAF, best_class, cases, class_freq, cases - no_best)
+        if np.count_nonzero(class_freq) <= 1:
+            cases = no_best  # all of one class (a float sum of the weights may differ in the last bit)
+        node = Node(LEAF, best_class, cases, class_freq, float(F32(F32(cases) - F32(no_best))))
         if no_best == cases or cases < 2 * self.opt.min_objs:
             return node
 
@@ -210,17 +222,12 @@ class Grower:
         bar = np.zeros(n_att)
         subsets: dict[int, list[frozenset[int]]] = {}
 
-        # continuous attributes, in batches
+        # continuous attributes
         if self.cont:
-            k = rows.size
-            step = max(1, self.BATCH_CELLS // max(1, k * C))
-            for start in range(0, len(self.cont), step):
-                sl = slice(start, min(len(self.cont), start + step))
-                sv, sy, sw = gather_sorted(self.Xc, rows, order, yl, w, sl.start, sl.stop)
-                ok, g_, i_, b_ = best_cuts(sv, sy, sw, C, cases, float(self.opt.min_objs))
-                for j in np.flatnonzero(ok):
-                    a = self.cont[sl.start + j]
-                    gain[a], info[a], bar[a] = g_[j], i_[j], b_[j]
+            ok, g_, i_, b_ = best_cuts_at_node(vals, order, yl, w, C, cases, float(self.opt.min_objs))
+            for j in np.flatnonzero(ok):
+                a = self.cont[j]
+                gain[a], info[a], bar[a] = g_[j], i_[j], b_[j]
 
         # discrete attributes
         for a in self.disc:
@@ -267,36 +274,37 @@ class Grower:
                 forks = self.n_values[best_att]
         else:
             node.kind = THRESHOLD
-            vals = self.known_values[self.cont.index(best_att)]
-            node.cut = float(vals[np.searchsorted(vals, bar[best_att], side="right") - 1])
+            seen = self.known_values[self.cont.index(best_att)]
+            node.cut = float(seen[np.searchsorted(seen, bar[best_att], side="right") - 1])
             forks = 2
         node.attribute = best_att
         br = branch_of_rows(node, self.X, rows, forks)
         unknown = br < 0
-        known_cases = cases - float(w[unknown].sum())
+        known_cases = F32(F32(cases) - F32(w[unknown].sum()))
 
         self.tested[best_att] += 1
-        errors = 0.0
+        errors = F32(0.0)
         branches: list[Node] = []
         for v in range(forks):
             in_branch = br == v
             if in_branch.any():
-                factor = float(w[in_branch].sum()) / known_cases
+                factor = F32(F32(w[in_branch].sum()) / known_cases)
                 mask = in_branch | unknown
-                child_w = np.where(unknown, w * factor, w)[mask]
+                child_w = np.where(unknown, (w.astype(F32) * factor).astype(np.float64), w)[mask]
                 if order.shape[0]:
-                    c_order = child_order(order, mask)
+                    c_order, c_vals = child_order(order, vals, mask)
                 else:
                     c_order = np.zeros((0, int(mask.sum())), dtype=np.int64)
-                child = self._form_tree(rows[mask], child_w, c_order)
+                    c_vals = np.zeros((0, int(mask.sum())))
+                child = self._form_tree(rows[mask], child_w, c_order, c_vals)
             else:
                 child = Node(LEAF, best_class, 0.0, class_freq.copy(), 0.0)
-            errors += child.errors
+            errors = F32(errors + F32(child.errors))
             branches.append(child)
         self.tested[best_att] -= 1
         node.branches = branches
-        node.errors = errors
-        if errors >= cases - no_best - EPSILON:  # collapse: the subtree is no better than a leaf
+        node.errors = float(errors)
+        if float(errors) >= float(F32(F32(cases) - F32(no_best))) - EPSILON:  # collapse: the subtree is no better than a leaf
             node.make_leaf()
         return node
 
