@@ -186,13 +186,15 @@ def test_fall_and_get_up_timing():
     assert s.fallen and s.falls == 1 and s.skill is None
     pose = s.robot
     lying = [s]
-    while s.fallen:
+    while True:
         s = w.step(Skill.LEFT_WALK)  # ignored while lying / getting up
+        if not s.fallen:
+            break
         lying.append(s)
-    assert len(lying) - 1 == round(2.0 / w.dt)  # fallen for exactly get_up_s
-    assert all(x.robot == pose for x in lying)
-    s = w.step(Skill.LEFT_WALK)  # up again: the command is executed (from a standstill, no fall)
-    assert s.skill is Skill.LEFT_WALK and not s.fallen and s.falls == 1
+    assert len(lying) == round(2.0 / w.dt)  # fallen (commands ignored) for exactly get_up_s
+    assert all(x.robot == pose and x.skill is None for x in lying)
+    # Up again: this cycle's command is executed, from a standstill (no switch fall).
+    assert s.skill is Skill.LEFT_WALK and s.falls == 1 and s.cycle == lying[0].cycle + len(lying)
     assert s.robot != pose
 
 
@@ -251,3 +253,13 @@ def test_bad_inputs():
         w.step(7)
     with pytest.raises(SoccerdecideError, match=r"^ball \(20, 0\) is off the simspark field"):
         w.reset(0, ball=(20.0, 0.0))
+
+
+def test_rolling_ball_bounces_off_a_standing_robot(quiet_t1):
+    w = KinematicWorld(quiet_t1)
+    w.reset(0, ball=(2.0, 0.0), robot=(0.0, 0.0, 0.0))
+    w._bvx = -2.0  # test-only: the ball rolls towards the robot
+    contact = quiet_t1.robot_radius_m + quiet_t1.radius_m
+    xs = [w.step(Skill.TURN_LEFT).ball[0] for _ in range(150)]
+    assert min(xs) >= contact - 1e-9  # never inside the robot
+    assert xs[-1] > min(xs) + 0.01  # bounced back
