@@ -12,8 +12,8 @@ from soccerdecide.errors import SoccerdecideError
 from soccerdecide.experiments.humanoid_experiment import CONTROLLER_ORDER, ExperimentConfig, run_experiment
 from soccerdecide.humanoid.trials import TrialThresholds
 
-SMALL = {"rows": 5000, "alpha": 10, "trials": 3, "folds": 3, "curve_points": 2, "plot_placements": 2,
-         "thresholds": TrialThresholds(timeout_s=40.0)}
+SMALL = {"rows": 4000, "alpha": 10, "trials": 3, "folds": 3, "curve_points": 2, "plot_placements": 1,
+         "thresholds": TrialThresholds(timeout_s=30.0)}
 TIMING = re.compile(r"\d+(\.\d+)? (s|us)\b")
 
 

@@ -66,8 +66,8 @@ def plot_trajectories(path: Path, trials: dict[str, list[TrialResult]], labels: 
         d = math.hypot(dx, dy) or 1.0
         ax.plot(bx + behind * dx / d, by + behind * dy / d, "x", color="gold", mew=2.5, ms=10, zorder=6,
                 label="target behind ball")
-        ax.annotate("to goal", xy=(bx - 1.0 * dx / d, by - 1.0 * dy / d), xytext=(bx, by), fontsize=7,
-                    arrowprops={"arrowstyle": "->", "color": "goldenrod"})
+        ax.plot([bx + behind * dx / d, bx - 1.5 * dx / d], [by + behind * dy / d, by - 1.5 * dy / d], ":",
+                color="goldenrod", lw=1.5, zorder=4, label="line to the opponent goal")
         xs += [bx, rx]
         ys += [by, ry]
         cx, cy = (min(xs) + max(xs)) / 2, (min(ys) + max(ys)) / 2

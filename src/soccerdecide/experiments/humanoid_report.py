@@ -137,7 +137,11 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
         f"Stratified {cfg['folds']}-fold CV with seed {cfg['seed']}, the same folds for the three learners; "
         "accuracy in % (test: mean ± standard deviation over folds); FRBCS rejects (no rule fires) count as its "
         "majority class. Seed A's columns are the paper's numbers (SimSpark NAO, human operators). "
-        "Confusion matrices: `confusion.png`; accuracy vs rows collected: `learning_curve.png`.",
+        "Confusion matrices: `confusion.png`; accuracy vs rows collected: `learning_curve.png`. Caveat: rows are "
+        "consecutive 20 ms cycles, so neighbouring rows of an episode are near-duplicates, and random row-level "
+        "folds (seed A's protocol) put such neighbours on both sides of a split; this favours learners that "
+        "memorise (C4.5's train-test gap shows it). At the learning curve's smaller sizes most test rows come from "
+        "episodes that were not collected yet.",
         "",
         "## Table 4: time and angle, the same placements for every controller",
         "",
@@ -157,7 +161,9 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
         *table5(res),
         "",
         thresholds + " Action changes = changes of the commanded skill during the trial; falls = falls during "
-        "the trial (kinematic world: a fall probability that grows with abrupt switches at speed).",
+        "the trial (kinematic world: a fall probability that grows with abrupt switches at speed). The engines "
+        "decide every cycle with no hysteresis or reaction interval (as specified); the simulated operators "
+        "decide every 150-800 ms with hysteresis, which by itself keeps their changes low.",
         "",
         "Seed A's Table 5 for reference:",
         "",
