@@ -26,7 +26,7 @@ Loader = Callable[[dict[str, Any], str], tuple[Decider, np.ndarray]]
 LOADERS: dict[str, str] = {
     "mlp": "soccerdecide.engine.registry:load_mlp",
     "frbcs": "soccerdecide.engine.registry:load_frbcs",
-    "c45": "soccerdecide.engine.registry:load_c45",
+    "c45": "soccerdecide.learn.c45.export:engine_loader",
 }
 
 # Newest payload version per kind that the loaders read (each equals its learner's KIND_VERSION;
@@ -41,31 +41,11 @@ def load_mlp(doc: dict[str, Any], source: str) -> tuple[Decider, np.ndarray]:
     return model, np.asarray(model.classes_)
 
 
-class LabelToIndex:
-    """Adapts a learner whose `decide_one(x)` returns a class label to the engine's index contract."""
-
-    def __init__(self, model: Any, classes: np.ndarray) -> None:
-        self._decide = model.decide_one
-        self._index = {c: i for i, c in enumerate(classes.tolist())}
-
-    def decide_one(self, x: np.ndarray) -> int:
-        return self._index[self._decide(x)]
-
-
 def load_frbcs(doc: dict[str, Any], source: str) -> tuple[Decider, np.ndarray]:
     from soccerdecide.learn.fuzzy.export import from_document
 
     clf = from_document(doc, source)
     return clf.code_decider(), np.asarray(clf.classes_)
-
-
-def load_c45(doc: dict[str, Any], source: str) -> tuple[Decider, np.ndarray]:
-    """C45Classifier from its JSON payload; decisions through its flat-tree single-case path."""
-    from soccerdecide.learn.c45.export import model_from_document
-
-    model = model_from_document(doc, source)
-    classes = np.asarray(model.classes_)
-    return LabelToIndex(model, classes), classes
 
 
 def loader_for(kind: str, source: str) -> Loader:
