@@ -41,7 +41,7 @@ def test_train_baselines_write_engine_files_and_run_them(kind, rows, tmp_path, c
     assert main(["humanoid", "run", "--model", str(model), "--placements", "1", "--timeout", "10"]) == 0
     text = capsys.readouterr().out
     label = {"c45": "C4.5 engine", "mlp": "MLP engine"}[kind]
-    assert text.startswith(f"{label}: 1 placements (seed 0)") and "decision latency: median " in text
+    assert text.startswith(f"{label}: 1 placement (seed 0)") and "decision latency: median " in text
 
 
 @pytest.mark.parametrize("argv, message", [

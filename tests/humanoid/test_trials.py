@@ -119,6 +119,16 @@ def test_metrics_of_a_real_trial_agree_with_the_episode_runner():
             assert metrics.time_dis <= metrics.time_total <= metrics.end_time
 
 
+def test_an_episode_trace_gives_the_same_metrics_as_the_trial_runner():
+    world = make_world("kinematic")
+    th = TrialThresholds(timeout_s=60.0)
+    (seed, placement), = trial_placements(1, seed=8)
+    metrics, _ = run_trial(world, make_controller("footballer"), seed, placement, th)
+    res = run_episode(world, make_controller("footballer"), seed, ball=placement.ball, robot=placement.robot,
+                      goal=th.goal, timeout_s=th.timeout_s, keep_trace=True)
+    assert trial_metrics(Trajectory.from_episode(res.trace, res.final), world.field.opp_goal, th) == metrics
+
+
 @pytest.mark.slow
 def test_parallel_runs_give_the_serial_results():
     specs = [OperatorSpec("footballer"), OperatorSpec("naive")]

@@ -149,7 +149,8 @@ def run_controller_cmd(args: argparse.Namespace) -> int:
         tail = f" (n={d['n']})" if d["n"] < s["trials"] else ""
         return f"{d['mean']:.{digits}f} ± {d['std']:.{digits}f}{tail}"
 
-    print(f"{spec.label}: {args.placements} placements (seed {args.seed}), {args.world} world, field {args.field}")
+    count = f"{args.placements} placement{'s' if args.placements != 1 else ''}"
+    print(f"{spec.label}: {count} (seed {args.seed}), {args.world} world, field {args.field}")
     print("| Examiner | Time total (s) | Angle (deg) | Time dis (s) | Success |")
     print("|---|---:|---:|---:|---:|")
     print(f"| {spec.label} | {ms('time_total', 1)} | {ms('angle', 0)} | {ms('time_dis', 1)} | "

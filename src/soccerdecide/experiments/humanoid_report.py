@@ -82,7 +82,7 @@ def _verdict(metric: str, comp: dict[str, Any], unit: str) -> str:
     p = comp["p"]
     ptxt = "" if math.isnan(p) else f", Wilcoxon signed-rank p = {p:.2g}"
     return (f"{metric}: {word}, {a:.2f}{unit} vs {b:.2f}{unit} ({diff:+.2f}{unit}{rel}; mean over the "
-            f"{comp['n']} placements where both have it{ptxt})")
+            f"{comp['n']} placement{'s' if comp['n'] != 1 else ''} where both have it{ptxt})")
 
 
 def claim_paragraph(res: dict[str, Any]) -> str:

@@ -110,6 +110,12 @@ class Trajectory:
                    ball=[s.ball for s in states], skill=list(skills), fallen=[s.fallen for s in states],
                    falls=[s.falls for s in states])
 
+    @classmethod
+    def from_episode(cls, trace: Sequence[tuple[State, Any]], final: State) -> Trajectory:
+        """From an episode's (state, commanded skill) trace and its final State: `EpisodeResult.trace`
+        and `.final`, which is also what the Trainer's saved trials rebuild (`web.trialfile`)."""
+        return cls.from_states([s for s, _ in trace] + [final], [int(k) for _, k in trace] + [-1])
+
 
 @dataclass(frozen=True)
 class TrialMetrics:
