@@ -8,13 +8,25 @@ seeded), so the accuracies are identical for any number of jobs. Fit times are w
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Sequence
+import warnings
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 import numpy as np
 
 from soccerdecide.experiments.learners import make_learner, model_size
 from soccerdecide.parallel import ordered_map
+
+
+@contextmanager
+def quiet_convergence() -> Iterator[None]:
+    """Silence scikit-learn's ConvergenceWarning (the MLP's epoch cap; its effect is in the scores)."""
+    from sklearn.exceptions import ConvergenceWarning
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ConvergenceWarning)
+        yield
 
 
 @dataclass
@@ -38,7 +50,8 @@ def fit_and_score(kind: str, X: np.ndarray, y: np.ndarray, train: np.ndarray, te
     """Fit `kind` on rows `train`, report accuracy on `train` and `test` and the test predictions."""
     model = make_learner(kind, seed, n_classes)
     t0 = time.perf_counter()
-    model.fit(X[train], y[train])
+    with quiet_convergence():
+        model.fit(X[train], y[train])
     fit_s = time.perf_counter() - t0
     train_acc = float(np.mean(model.predict(X[train]) == y[train]))
     pred = np.asarray(model.predict(X[test])).astype(np.int64)

@@ -256,11 +256,13 @@ def curve_sizes(n_rows: int, points: int) -> list[int]:
 
 def _fit_final(kind: str, X: np.ndarray, y: np.ndarray, seed: int, n_classes: int, path: Path,
                feature_names, label_names, domain: str) -> dict[str, Any]:
+    from soccerdecide.experiments.crossval import quiet_convergence
     from soccerdecide.experiments.learners import make_learner
 
     model = make_learner(kind, seed, n_classes)
     t0 = time.perf_counter()
-    model.fit(X, y)
+    with quiet_convergence():
+        model.fit(X, y)
     fit_s = time.perf_counter() - t0
     save_model(kind, model, path, feature_names=feature_names, label_names=label_names, domain=domain)
     return {"kind": kind, "fit_s": fit_s, "size": model_size(kind, model),
