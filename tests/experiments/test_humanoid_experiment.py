@@ -45,6 +45,9 @@ def test_report_has_the_papers_tables_and_every_file(runs):
                 "| regular person (simulated) |", "| naive turn-then-walk |", "| Expert Sys. | 40.1 |"):
         assert row in text
     assert re.search(r"^(Yes|No|Partly): in this run the FRBCS engine", text, re.M)
+    absent = [name for name, _, after in res.results["critical"]["histogram"] if after == 0]
+    assert ("Skills absent from the critical rows" in text) == bool(absent)
+    assert all(name in text.split("Skills absent")[-1].splitlines()[0] for name in absent)
     for name in ("trials.csv", "cv.csv", "learning_curve.csv", "results.json", "trajectories.png", "metrics.png",
                  "confusion.png", "learning_curve.png"):
         assert (res.out / name).stat().st_size > 0

@@ -191,10 +191,9 @@ def run_experiment(cfg: ExperimentConfig, out: str | Path, *, console=None, show
         source_row = np.flatnonzero(mask)
         X, y = crit.X, crit.y
         present = np.unique(y)
-        if present.size < N_SKILLS:
-            missing = sorted(set(range(N_SKILLS)) - set(present.tolist()))
-            raise SoccerdecideError(f"the critical rows hold no '{SKILL_NAMES[missing[0]]}' decisions "
-                                    f"({crit.n_rows} rows); collect more rows or raise --alpha")
+        if present.size < 2:
+            raise SoccerdecideError(f"the critical rows ({crit.n_rows}) hold fewer than 2 skills; collect more "
+                                    "rows or raise --alpha")
         folds = fold_ids(y, cfg.folds, cfg.seed)
 
         t = time.perf_counter()

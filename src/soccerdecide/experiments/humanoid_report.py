@@ -130,6 +130,8 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
         "|---|---:|---:|",
         *[f"| {name} | {b} | {a} |" for name, b, a in cr["histogram"]],
         "",
+        *([f"Skills absent from the critical rows (the learners never see them): {', '.join(absent)}.", ""]
+          if (absent := [name for name, _, a in cr["histogram"] if a == 0]) else []),
         f"## Table 2: {cfg['folds']}-fold cross-validation on the critical rows",
         "",
         *table2(res),
