@@ -29,6 +29,8 @@ LOADERS: dict[str, str] = {
     "c45": "soccerdecide.learn.c45.export:engine_loader",
 }
 
+# Newest payload version per kind that the loaders read (each equals its learner's KIND_VERSION;
+# a test keeps them in step without importing every learner here).
 SUPPORTED_KIND_VERSIONS: dict[str, int] = {"mlp": 1, "frbcs": 1, "c45": 1}
 
 
