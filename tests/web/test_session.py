@@ -9,7 +9,7 @@ import pytest
 
 from soccerdecide.data.io import read_dataset
 from soccerdecide.errors import SoccerdecideError
-from soccerdecide.humanoid.collect import episode_seed
+from soccerdecide.humanoid.trials import trial_placements, trial_seed
 from soccerdecide.humanoid.episode import DEFAULT_GOAL
 from soccerdecide.humanoid.features import FEATURE_NAMES, features_from_state
 from soccerdecide.humanoid.placements import draw_placement
@@ -231,7 +231,8 @@ def test_trial_success_with_the_expert_is_saved_and_reads_back(tmp_path):
     s.handle({"type": "connect", "operator": "Ann Lee"})
     r = s.handle({"type": "trial_start", "index": index})
     placement = trial_placement(0, index, s.world.field)
-    assert placement == draw_placement(episode_seed(0, index), s.world.field)
+    assert placement == draw_placement(trial_seed(0, index), s.world.field)
+    assert placement == trial_placements(index + 1, 0, s.world.field)[index][1]  # the automated trials' list
     assert r["trial"]["placement"] == {"ball": list(placement.ball), "robot": list(placement.robot)}
     assert s.world.state.cycle == 0
     for _ in range(20):  # no action yet: the timer has not started, the world waits
@@ -250,7 +251,7 @@ def test_trial_success_with_the_expert_is_saved_and_reads_back(tmp_path):
     rec = read_trial(s.data_dir / last["files"][0])
     assert rec.meta["outcome"] == "success" and rec.meta["operator"] == "Ann Lee"
     assert rec.meta["index"] == index and rec.meta["placement_list"]["seed"] == 0
-    assert rec.meta["placement_seed"] == episode_seed(0, index)
+    assert rec.meta["placement_seed"] == trial_seed(0, index)
     res = rec.result
     assert res.start.cycle == 0 and tuple(res.start.robot) == pytest.approx(placement.robot)
     assert DEFAULT_GOAL.reached(res.final, s.world.field)

@@ -42,13 +42,14 @@ from soccerdecide.data.io import FORMATS
 from soccerdecide.data.recorder import RowRecorder, journal_path
 from soccerdecide.data.schema import Provenance
 from soccerdecide.errors import SoccerdecideError
-from soccerdecide.humanoid.collect import created_at, episode_seed
+from soccerdecide.humanoid.collect import created_at
 from soccerdecide.humanoid.episode import DEFAULT_GOAL, DEFAULT_TIMEOUT_S
 from soccerdecide.humanoid.features import FEATURE_NAMES, LABEL, features_from_state, humanoid_schema
 from soccerdecide.humanoid.field import get_field
 from soccerdecide.humanoid.kinematic import KinematicWorld
 from soccerdecide.humanoid.placements import Placement, draw_placement
 from soccerdecide.humanoid.skills import SKILL_NAMES, Skill, parse_skill
+from soccerdecide.humanoid.trials import trial_seed
 from soccerdecide.humanoid.world import HumanoidWorld, State
 from soccerdecide.humanoid.worlds import make_world
 from soccerdecide.web.paths import PathError, resolve_in_folder, slug
@@ -68,7 +69,7 @@ MESSAGE_TYPES: tuple[str, ...] = ("connect", "disconnect", "operator", "drop", "
 DROP_MODES: tuple[str, ...] = ("random", "place", "throw")
 MAX_THROW_SPEED = 12.0  # m/s; a hard kick in the 3D league is about 10 m/s
 MAX_OPERATOR_LEN = 40
-TRIAL_SEED_RULE = ("trial i of list seed S: placement_seed = soccerdecide.humanoid.collect.episode_seed(S, i), "
+TRIAL_SEED_RULE = ("trial i of list seed S: placement_seed = soccerdecide.humanoid.trials.trial_seed(S, i), "
                    "placement = soccerdecide.humanoid.placements.draw_placement(placement_seed, field)")
 
 
@@ -77,8 +78,8 @@ class TrainerError(SoccerdecideError):
 
 
 def trial_placement_seed(seed: int, index: int) -> int:
-    """The seed of trial `index` of the placement list `seed` (the automated trials' rule)."""
-    return episode_seed(seed, index)
+    """The seed of trial `index` of the placement list `seed`: the automated trials' own rule."""
+    return trial_seed(seed, index)
 
 
 def trial_placement(seed: int, index: int, world_field) -> Placement:
