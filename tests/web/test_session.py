@@ -9,11 +9,11 @@ import pytest
 
 from soccerdecide.data.io import read_dataset
 from soccerdecide.errors import SoccerdecideError
-from soccerdecide.humanoid.trials import trial_placements, trial_seed
 from soccerdecide.humanoid.episode import DEFAULT_GOAL
 from soccerdecide.humanoid.features import FEATURE_NAMES, features_from_state
 from soccerdecide.humanoid.placements import draw_placement
 from soccerdecide.humanoid.skills import SKILLS, Skill
+from soccerdecide.humanoid.trials import trial_placements, trial_seed
 from soccerdecide.web.session import TrainerError, trial_placement
 from soccerdecide.web.trialfile import read_trial, read_trials
 
