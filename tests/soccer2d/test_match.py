@@ -114,7 +114,7 @@ def test_right_team_sees_a_mirrored_world() -> None:
 
 
 def test_team_errors_are_one_line() -> None:
-    with pytest.raises(SoccerdecideError, match=r"^unknown team 'hero' \(known: base, scheme, simple\)$"):
+    with pytest.raises(SoccerdecideError, match=r"^unknown team 'hero' \(known: base, model, scheme, simple\)$"):
         make_team("hero")
     with pytest.raises(SoccerdecideError, match="both teams are named 'X'"):
         Match(IdleTeam("X"), IdleTeam("X"))

@@ -67,5 +67,14 @@ def _scheme(name: str, arg: str | None) -> Team:
     return SchemeTeam(name)
 
 
+def _model(name: str, arg: str | None) -> Team:
+    from soccerdecide.engine.soccer2d import model_team
+
+    if not arg:
+        raise SoccerdecideError("team 'model' needs a model file: model:PATH")
+    return model_team(name, arg)
+
+
 register_team("base", _base)
 register_team("scheme", _scheme)
+register_team("model", _model)

@@ -1,0 +1,49 @@
+"""A 2D team whose ball holder consults a trained model (seed B, section 3.4): `model:PATH`.
+
+Whenever one of its players can kick the ball, the 35 attributes of its egocentric world model go to
+a `DecisionEngine` (any model file: C4.5, FRBCS, MLP) and the answer is one of the 15 meta-level
+actions; otherwise the player plays the base team's behaviour ("move to strategic position",
+"search ball", interception, set plays). The model's labels may be the action numbers (as in seed
+B's printed tree, "11") or the action names ("SHOOT").
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from soccerdecide.engine.engine import DecisionEngine
+from soccerdecide.errors import ModelFileError
+from soccerdecide.soccer2d.actions import Action
+from soccerdecide.soccer2d.attributes import ATTRIBUTE_NAMES
+from soccerdecide.soccer2d.teams.base import BaseTeam
+from soccerdecide.soccer2d.worldmodel import EgoWorld
+
+
+def _action_numbers(label_names: list[str], source: str) -> np.ndarray:
+    numbers = []
+    for name in label_names:
+        if name.isdigit() and 1 <= int(name) <= len(Action):
+            numbers.append(int(name))
+        elif name in Action.__members__:
+            numbers.append(int(Action[name]))
+        else:
+            raise ModelFileError(f"{source}: label '{name}' is not a meta-level action (1..15 or its name)")
+    return np.asarray(numbers, dtype=np.int64)
+
+
+class ModelSelector:
+    """attributes -> action number, through the decision engine's fast path."""
+
+    def __init__(self, path: str | Path) -> None:
+        self.engine = DecisionEngine.load(path, feature_names=list(ATTRIBUTE_NAMES), domain="soccer2d")
+        self.actions = _action_numbers(self.engine.label_names, str(path))
+
+    def __call__(self, attributes: np.ndarray, ego: EgoWorld) -> int:
+        return int(self.actions[self.engine.decide(np.asarray(attributes, dtype=np.float64))])
+
+
+def model_team(name: str, path: str | Path) -> BaseTeam:
+    """The base team with a model-driven ball holder."""
+    return BaseTeam(name, action_selector=ModelSelector(path))

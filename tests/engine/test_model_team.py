@@ -1,0 +1,92 @@
+"""`model:PATH`: a team whose ball holder asks a trained model (seed B, section 3.4).
+
+The model is learned here the way seed B's pipeline does it, at small size: situations of a logged
+game where a player can kick the ball are labelled by the supervision scheme, C4.5 learns a tree
+from their 35 attributes, and the tree plays.
+"""
+
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from soccerdecide.errors import ModelFileError
+from soccerdecide.learn.c45 import C45Classifier
+from soccerdecide.learn.c45.export import save_model
+from soccerdecide.soccer2d.attributes import ATTRIBUTE_NAMES, compute_attributes
+from soccerdecide.soccer2d.logs.rcg import read_rcg
+from soccerdecide.soccer2d.match import Match
+from soccerdecide.soccer2d.scheme import decide
+from soccerdecide.soccer2d.teams import make_team
+from soccerdecide.soccer2d.worldmodel import EgoWorld
+
+KICKABLE = 0.3 + 0.085 + 0.7  # default player type: player_size + ball_size + kickable_margin
+
+
+@pytest.fixture(scope="module")
+def tree_file(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("model")
+    rows, labels = [], []
+    for seed in (1, 2):
+        rcg = folder / f"g{seed}.rcg"
+        Match(make_team("scheme", "S"), make_team("base", "B"), seed=seed, rcg=rcg, kick_off_wait=2).run(1500)
+        for show in read_rcg(rcg).shows:
+            bx, by = show.ball[0], show.ball[1]
+            for p in show.players:
+                if p.state and (p.x - bx) ** 2 + (p.y - by) ** 2 <= KICKABLE ** 2 and not p.state & 0x8:
+                    ego = EgoWorld.from_show(show, p.side, p.unum)
+                    if ego.ball_known:
+                        rows.append(compute_attributes(ego))
+                        labels.append(str(int(decide(ego).action)))
+    X = pd.DataFrame(np.array(rows), columns=list(ATTRIBUTE_NAMES))
+    model = C45Classifier().fit(X, np.array(labels))
+    path = folder / "tree.json"
+    save_model(model, path, domain="soccer2d")
+    return path, len(rows)
+
+
+def test_the_tree_team_plays_and_consults_its_model(tree_file):
+    path, n_examples = tree_file
+    assert n_examples >= 100
+    team = make_team(f"model:{path}", "tree")
+    result = Match(team, make_team("base", "B"), seed=7, kick_off_wait=2).run(1200)
+    assert result.agent_errors == 0
+    selector = team.action_selector
+    decisions = selector.engine.latency()
+    assert decisions.decisions > 20  # the ball holder asked the tree whenever the ball was kickable
+    assert decisions.median_us < 200
+
+
+def test_model_files_that_do_not_fit_are_one_line(tree_file, tmp_path):
+    path, _ = tree_file
+    doc = json.loads(path.read_text())
+    doc["feature_names"][0] = "Speed"
+    (tmp_path / "f.json").write_text(json.dumps(doc))
+    with pytest.raises(ModelFileError, match="model features do not match the domain's"):
+        make_team(f"model:{tmp_path / 'f.json'}")
+    doc = json.loads(path.read_text())
+    doc["label_names"][0] = "DANCE"
+    (tmp_path / "l.json").write_text(json.dumps(doc))
+    with pytest.raises(ModelFileError, match="label 'DANCE' is not a meta-level action"):
+        make_team(f"model:{tmp_path / 'l.json'}")
+    with pytest.raises(Exception, match="needs a model file: model:PATH"):
+        make_team("model")
+
+
+def test_the_tree_plays_on_the_real_server_protocol(tree_file, capsys):
+    """`soccer2d play --policy model:PATH` against a peer replaying the real server's messages."""
+    from soccerdecide.cli import main
+    from tests.rcss.conftest import ReplayServer, recorded
+
+    path, _ = tree_file
+    server = ReplayServer(recorded("player_protocol_v19.txt"))
+    server.start()
+    try:
+        rc = main(["soccer2d", "play", "--server", f"127.0.0.1:{server.port}", "--team", "PROBE",
+                   "--policy", f"model:{path}", "--players", "1"])
+    finally:
+        server.close()
+    assert rc == 2 and capsys.readouterr().err.strip().endswith("it has gone away")
+    assert server.init_text == "(init PROBE (version 19))"
+    assert sum(bool(c) for c in server.cycles) > 10  # the model team's agent acted in the cycles
