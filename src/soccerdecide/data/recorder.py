@@ -17,7 +17,7 @@ from types import TracebackType
 import numpy as np
 
 from soccerdecide.atomicio import atomic_write
-from soccerdecide.data.csvio import sidecar_path
+from soccerdecide.data.csvio import sidecar_document, sidecar_path
 from soccerdecide.data.dataset import Dataset
 from soccerdecide.data.io import _format_of, read_dataset, write_dataset
 from soccerdecide.data.schema import Provenance, Schema
@@ -45,8 +45,6 @@ class RowRecorder:
         self._discrete = [list(f.values) if f.kind == "discrete" else None for f in schema.features]
         empty = Dataset(np.empty((0, len(schema.features))), np.empty(0, dtype=np.int64), schema,
                         {b.name: np.empty(0) for b in schema.bookkeeping}, provenance)
-        from soccerdecide.data.csvio import sidecar_document
-
         try:
             with atomic_write(sidecar_path(self.journal)) as fh:
                 fh.write(sidecar_document(empty))

@@ -124,8 +124,9 @@ class RemoteWorld:
     def _params(self, msg: Params) -> None:
         target = {"server_param": self.sp, "player_param": self.pp}.get(msg.kind)
         if target is not None:
+            known = {name for name, _ in target.items()}
             for k, v in msg.values.items():
-                if k in dict(target.items()):
+                if k in known:
                     with contextlib.suppress(ValueError):
                         target.set(k, v)
             if msg.kind == "server_param":
