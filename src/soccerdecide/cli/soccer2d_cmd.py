@@ -43,6 +43,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
     add_play_command(sub)
 
+    from soccerdecide.cli.soccer2d_label_cmd import add_label_command
+
+    add_label_command(sub)
+
 
 def run_match(args: argparse.Namespace) -> int:
     from pathlib import Path
