@@ -47,6 +47,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
     add_label_command(sub)
 
+    from soccerdecide.cli.soccer2d_experiment_cmd import add_experiment_command
+
+    add_experiment_command(sub)
+
 
 def run_match(args: argparse.Namespace) -> int:
     from pathlib import Path
