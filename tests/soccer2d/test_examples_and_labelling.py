@@ -1,0 +1,95 @@
+"""The seed B examples file (attributes + action + provenance) and the scheme labeller, also from the CLI."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from soccerdecide.cli import main as cli_main
+from soccerdecide.data import Dataset
+from soccerdecide.data.io import write_dataset
+from soccerdecide.errors import DataError, SoccerdecideError
+from soccerdecide.soccer2d.actions import Action
+from soccerdecide.soccer2d.attributes import ATTRIBUTE_NAMES
+from soccerdecide.soccer2d.examples import SCHEMA, Example, read_examples, to_dataset, write_examples
+from soccerdecide.soccer2d.labelling import label_logs, label_with_scheme
+from soccerdecide.soccer2d.replay import Replay
+from soccerdecide.soccer2d.scheme import decide
+from tests.shared_paths import SHARED
+
+REAL = SHARED / "rcss2d" / "helios_vs_helios_ulg6_first500.rcg.gz"
+
+
+def _examples(n: int = 4) -> list[Example]:
+    rng = np.random.default_rng(0)
+    out = []
+    for k in range(n):
+        a = rng.normal(size=35) * 10
+        a[:5] = [1, 3, 0, 1, 2]  # discrete codes
+        a[12] = np.nan  # the opponent goalie not seen
+        out.append(Example(a, Action(k % 15 + 1), "g.rcg", 100 + k, k % 2, "lr"[k % 2], k + 2, "human"))
+    return out
+
+
+@pytest.mark.parametrize("ext", [".csv", ".parquet"])
+def test_examples_round_trip_with_provenance(tmp_path, ext) -> None:
+    ex = _examples()
+    path = write_examples(ex, tmp_path / f"ex{ext}")
+    back = read_examples(path)
+    assert [e.key for e in back] == [e.key for e in ex]
+    assert [e.action for e in back] == [e.action for e in ex]
+    assert [e.labeller for e in back] == ["human"] * 4
+    np.testing.assert_array_equal(np.array([e.attributes for e in back]), np.array([e.attributes for e in ex]))
+
+
+def test_examples_file_columns_are_the_35_attributes_then_action_then_provenance(tmp_path) -> None:
+    path = write_examples(_examples(1), tmp_path / "ex.csv")
+    header = path.read_text().splitlines()[0].split(",")
+    assert header == [*ATTRIBUTE_NAMES, "action", "log", "cycle", "stoppage", "side", "unum", "labeller"]
+    row = path.read_text().splitlines()[1].split(",")
+    assert row[0] == "defender" and row[35] == "1"  # discrete values by name, the action by number
+
+
+def test_a_file_of_another_kind_is_refused_in_one_line(tmp_path) -> None:
+    ds = to_dataset(_examples(2))
+    other = Dataset(ds.X[:, 1:], ds.y, type(SCHEMA)(features=SCHEMA.features[1:], label="action",
+                                                     classes=SCHEMA.classes, bookkeeping=SCHEMA.bookkeeping,
+                                                     allow_nan=True), ds.meta, ds.provenance)
+    path = write_dataset(other, tmp_path / "other.csv")
+    with pytest.raises(DataError, match="other.csv: not a seed B examples file: missing MyPlayerType"):
+        read_examples(path)
+
+
+def test_scheme_labels_are_the_schemes_decisions_on_the_real_log() -> None:
+    replay = Replay.open(REAL)
+    situations = list(replay.situations())
+    examples = label_with_scheme(replay, situations)
+    assert len(examples) == len(situations) > 50
+    for s, e in zip(situations, examples, strict=True):
+        assert e.action == decide(s.ego).action
+        assert e.key == (REAL.name, s.time, s.stoppage, s.side, s.unum)
+        assert e.labeller == "scheme"
+    assert len({e.action for e in examples}) >= 4
+
+
+def test_label_logs_unknown_labeller() -> None:
+    with pytest.raises(SoccerdecideError, match="unknown labeller 'coin'"):
+        label_logs([REAL], "coin")
+
+
+def test_cli_label_writes_the_examples_file(tmp_path, capsys) -> None:
+    out = tmp_path / "ex.csv"
+    assert cli_main(["soccer2d", "label", str(REAL), "--by", "scheme", "--side", "l", "-o", str(out)]) == 0
+    printed = capsys.readouterr().out
+    examples = read_examples(out)
+    assert printed.startswith(f"{len(examples)} examples from 1 log(s), labelled by scheme -> {out}")
+    assert examples and {e.side for e in examples} == {"l"}
+    assert "DRIBBLE" in printed
+
+
+def test_cli_label_missing_log_is_one_line(tmp_path, capsys) -> None:
+    code = cli_main(["soccer2d", "label", str(tmp_path / "nope.rcg"), "-o", str(tmp_path / "ex.csv")])
+    assert code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "nope.rcg" in err[0]
+    assert not (tmp_path / "ex.csv").exists()

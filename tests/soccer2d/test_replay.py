@@ -1,0 +1,134 @@
+"""Replay of game logs: frames with their stoppage index, kickable players, situations and kicks,
+on the real server's log and on ours; the situations a replay finds are the ones the live team
+decided in, with the same 35 attributes."""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+
+import numpy as np
+import pytest
+
+from soccerdecide.errors import SoccerdecideError
+from soccerdecide.soccer2d.attributes import compute_attributes
+from soccerdecide.soccer2d.logs.rcg import RcgLog
+from soccerdecide.soccer2d.match import Match
+from soccerdecide.soccer2d.replay import Replay, sibling_rcl
+from soccerdecide.soccer2d.teams.base import BaseTeam
+from soccerdecide.soccer2d.teams.scheme import SchemeTeam
+from tests.shared_paths import SHARED
+
+REAL = SHARED / "rcss2d" / "helios_vs_helios_ulg6_first500.rcg.gz"
+
+
+@pytest.fixture(scope="module")
+def real() -> Replay:
+    return Replay.open(REAL)
+
+
+def test_real_log_frames_and_stoppage_index(real: Replay) -> None:
+    assert real.rcl is not None  # the .rcl.gz next to the .rcg.gz was found
+    times = Counter(s.time for s in real.frames)
+    assert times[291] == 31  # the clock stopped for a foul at cycle 291
+    repeats = [k for s, k in zip(real.frames, real.stoppage, strict=True) if s.time == 291]
+    assert repeats == list(range(31))
+    for i in (0, 100, len(real) - 1):
+        assert real.frame_index(real.frames[i].time, real.stoppage[i]) == i
+    with pytest.raises(SoccerdecideError, match=r"no frame for cycle 99999 \(stoppage 0\)"):
+        real.frame_index(99999)
+
+
+def test_kickable_players_are_within_their_types_kickable_area(real: Replay) -> None:
+    found = 0
+    for i, show in enumerate(real.frames):
+        holders = real.kickable_players(i)
+        bx, by = show.ball[:2]
+        for p in show.players:
+            d = math.hypot(p.x - bx, p.y - by)
+            area = real.player_size + real.ball_size + float(real.log.player_types[p.type_id]["kickable_margin"])
+            assert ((p.side, p.unum) in holders) == (bool(p.state) and d <= area)
+        dists = [math.hypot(show.player(s, u).x - bx, show.player(s, u).y - by) for s, u in holders]
+        assert dists == sorted(dists)
+        found += len(holders)
+    assert found > 100
+
+
+def test_situations_are_play_on_field_players_by_default(real: Replay) -> None:
+    refs = real.situation_refs()
+    assert len(refs) > 50
+    for r in refs:
+        assert real.frames[r.frame].playmode == "play_on"
+        assert not real.is_goalie(r.frame, r.side, r.unum)
+    everything = real.situation_refs(playmodes=None, goalies=True)
+    assert len(everything) > len(refs)
+    only_left = real.situation_refs(sides=("l",))
+    assert {r.side for r in only_left} == {"l"} and 0 < len(only_left) <= len(refs)
+
+
+def test_kicks_from_the_rcl_agree_with_the_kick_counters(real: Replay) -> None:
+    from_rcl = real.kicks
+    from_counters = Replay(real.log, name="no rcl").kicks
+    assert all(math.isfinite(k.power) and math.isfinite(k.direction) for k in from_rcl)
+    assert all(math.isnan(k.power) for k in from_counters)
+    a = {(k.frame, k.side, k.unum) for k in from_rcl}
+    b = {(k.frame, k.side, k.unum) for k in from_counters}
+    assert len(a) > 50
+    assert b <= a and len(a - b) <= 2  # a kick command the server refused (ball not kickable) counts no kick
+    first = from_rcl[0]
+    assert (first.time, first.side, first.unum, first.power) == (23, "l", 11, 100.0)  # the kick-off
+    assert real.kick_at(first.frame, "l", 11) == first
+    assert real.kick_at(first.frame, "r", 11) is None
+
+
+def test_an_empty_log_is_refused_in_one_line() -> None:
+    with pytest.raises(SoccerdecideError, match="^x.rcg: the log has no show lines, nothing to replay$"):
+        Replay(RcgLog(version=6), name="x.rcg")
+
+
+def test_sibling_rcl(tmp_path) -> None:
+    (tmp_path / "a.rcg").write_text("")
+    assert sibling_rcl(tmp_path / "a.rcg") is None
+    (tmp_path / "a.rcl").write_text("")
+    assert sibling_rcl(tmp_path / "a.rcg") == tmp_path / "a.rcl"
+    assert sibling_rcl(tmp_path / "a.txt") is None
+
+
+class RecordingScheme(SchemeTeam):
+    """The scheme team, keeping the attributes each ball holder decided from, by (time, unum)."""
+
+    def __init__(self, name: str) -> None:
+        super().__init__(name)
+        self.live: dict[tuple[int, int], np.ndarray] = {}
+        inner = self.action_selector
+
+        def selector(attributes, ego):
+            self.live[(ego.time, ego.unum)] = np.array(attributes)
+            return inner(attributes, ego)
+
+        self.action_selector = selector
+
+
+@pytest.mark.parametrize("side", ["l", "r"])
+def test_replayed_situations_are_where_the_live_team_decided_with_the_same_attributes(tmp_path, side) -> None:
+    team = RecordingScheme("rec")
+    other = BaseTeam("other")
+    left, right = (team, other) if side == "l" else (other, team)
+    rcg = tmp_path / "g.rcg"
+    Match(left, right, seed=5, rcg=rcg, kick_off_wait=2).run(900)
+    replay = Replay.open(rcg)
+    situations = {(s.time, s.unum): s for s in replay.situations(sides=(side,))}
+    assert len(team.live) > 20
+    # every live decision is a replayed situation (the log is the state the agent saw that cycle)
+    missing = [k for k in team.live if k not in situations]
+    assert len(missing) <= 0.03 * len(team.live)
+    compared = 0
+    for key, live in team.live.items():
+        if key in situations:
+            logged = situations[key].attributes
+            np.testing.assert_allclose(logged[5:], live[5:], atol=0.02, equal_nan=True)
+            compared += 1
+    assert compared > 20
+    # and the replayed situation's attributes are the 35 of that player's world model
+    s = next(iter(situations.values()))
+    np.testing.assert_array_equal(s.attributes, compute_attributes(s.ego))
