@@ -126,6 +126,10 @@ def test_table_3_ratios_recount_from_the_situations_file(runs):
                 of_a = [x for x in mine if x["scheme"] == a]
                 assert d["situations"] == len(of_a)
                 assert d["correct"] == sum(x["tree"] == a for x in of_a)
+            shares = np.bincount([int(x["scheme"]) for x in mine], minlength=16) / len(mine)
+            assert cell["majority_ratio"] == pytest.approx(shares.max())
+            assert cell["majority_action"] == int(shares.argmax())
+            assert cell["mean_per_action"] == pytest.approx(np.mean([d["ratio"] for d in cell["per_action"].values()]))
             matched = [x for x in mine if x["online"] != "0"]
             assert cell["online_matched"] == len(matched)
             assert cell["online_agree"] >= 0.95 * len(matched)  # what the team chose online, where logged

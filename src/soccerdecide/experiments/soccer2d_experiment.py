@@ -484,8 +484,11 @@ def classification(truth: Sequence[int], pred: Sequence[int]) -> dict[str, Any]:
             per[str(a)] = {"situations": int(m.sum()), "correct": int((p[m] == a).sum()),
                            "ratio": float((p[m] == a).mean())}
     n = int(t.size)
+    majority = int(np.bincount(t, minlength=N_ACTIONS + 1).argmax()) if n else 0
     return {"situations": n, "correct": int((t == p).sum()), "ratio": float((t == p).mean()) if n else float("nan"),
-            "per_action": per}
+            "per_action": per, "majority_action": majority,
+            "majority_ratio": float((t == majority).mean()) if n else float("nan"),
+            "mean_per_action": float(np.mean([d["ratio"] for d in per.values()])) if per else float("nan")}
 
 
 def _results(cfg, ds, source, training_games, sizes, draws, fits, tests, matches, learners, truth_ref):

@@ -77,13 +77,18 @@ def table2(res: dict[str, Any]) -> list[str]:
 
 
 def table3(res: dict[str, Any]) -> list[str]:
+    names = res["action_names"]
     lines = ["| Category | Set size | Classification ratio (%), pruned | Unpruned | Test situations (pruned / "
-             "unpruned) | Paper (%) |", "|---:|---:|---:|---:|---:|---:|"]
+             "unpruned) | Most frequent action's share (%) | Mean ratio per action (%), pruned / unpruned | "
+             "Paper (%) |", "|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in res["table3"]:
         p, u = r["pruned"], r["unpruned"]
         paper = f"{PAPER_TABLE3[r['size']]:.1f}" if r["size"] in PAPER_TABLE3 else "-"
+        maj = p["majority_action"]
+        share = f"{_pct(p['majority_ratio'])} / {_pct(u['majority_ratio'])}" + (f" ({names[maj - 1]})" if maj else "")
         lines.append(f"| {r['category']} | {r['size']} | {_pct(p['ratio'])} | {_pct(u['ratio'])} | "
-                     f"{p['situations']} / {u['situations']} | {paper} |")
+                     f"{p['situations']} / {u['situations']} | {share} | "
+                     f"{_pct(p['mean_per_action'])} / {_pct(u['mean_per_action'])} | {paper} |")
     return lines
 
 
@@ -117,8 +122,8 @@ def online_paragraph(res: dict[str, Any]) -> str:
             "the log rounds positions to 0.0001 m and angles to 0.001 deg, which can move a value across a split). "
             f"Of the {unmatched} logged situation(s) without an online decision, {last} at a game's last cycle "
             "(the log shows it, the players no longer act); the others are cycles where the team's own kickable "
-            "test (full state, unrounded) and the log's differ, or the set-play taker right after his kick (the base "
-            "behaviour keeps him off the ball).\n")
+            "test (full state, unrounded) and the log's differ, such as the set-play taker right after his kick (the "
+            "base behaviour keeps him off the ball).")
 
 
 def table4(res: dict[str, Any]) -> list[str]:
@@ -217,7 +222,10 @@ def write_report(path: Path, res: dict[str, Any], tree_text: str) -> Path:
         "consults the tree in play_on, the base behaviour otherwise). Every situation of the tree team in those logs "
         "(a non-goalie player who can kick the ball in play_on) is labelled by the supervision scheme "
         "(\"ground truth\") and classified by the same model file from the logged attributes; the ratio is the share "
-        "where the two agree. Every situation: `table3_test_situations.csv`.",
+        "where the two agree. The scheme's most frequent action and its share in the same situations (what always "
+        "answering that action would score) and the mean of the per-action ratios (each action counts once) stand "
+        "beside it, because the scheme's labels are far from balanced. Every situation: "
+        "`table3_test_situations.csv`.",
         "",
         online_paragraph(res),
         "",

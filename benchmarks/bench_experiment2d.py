@@ -1,0 +1,56 @@
+"""Seed B's full experiment (`soccerdecide soccer2d experiment`, default sizes): wall time per phase.
+
+Environment knobs: BENCH_EXPERIMENT2D_JOBS (2), BENCH_EXPERIMENT2D_OUT (a temporary folder). The
+machine is shared; its load average is printed next to the numbers. Target: the default run well
+under 10-15 minutes on 2 cores (the issue); we hold it to 600 s.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+import time
+from pathlib import Path
+
+TARGET_S = 600.0
+
+
+def main() -> str:
+    from soccerdecide.experiments.soccer2d_experiment import Soccer2dExperimentConfig, run_experiment
+
+    jobs = int(os.environ.get("BENCH_EXPERIMENT2D_JOBS", "2"))
+    out = Path(os.environ.get("BENCH_EXPERIMENT2D_OUT") or tempfile.mkdtemp(prefix="bench_experiment2d_"))
+    cfg = Soccer2dExperimentConfig(jobs=jobs)
+    load_before = os.getloadavg()
+    t0 = time.perf_counter()
+    res = run_experiment(cfg, out, show_progress=False)
+    wall = time.perf_counter() - t0
+    load_after = os.getloadavg()
+    r = res.results
+    t = r["timings_s"]
+    n_games = cfg.games + len(cfg.sizes) * cfg.test_draws * 2 * cfg.test_games + 2 * cfg.match_games
+    met = "met" if wall <= TARGET_S else "NOT met"
+    return "\n".join([
+        "## 2D experiment (seed B's Tables 1-4)",
+        "",
+        f"`soccerdecide soccer2d experiment --jobs {jobs}` (defaults: {cfg.games} training games, sizes "
+        f"{','.join(map(str, cfg.sizes))} x {cfg.draws} draws, {n_games} full games of 6000 cycles in all); load "
+        f"average {load_before[0]:.1f} before, {load_after[0]:.1f} after (2 cores, shared with other work).",
+        "",
+        "| Phase | Wall time (s) |",
+        "|---|---:|",
+        f"| training games + replay + labelling ({cfg.games} games, {r['data']['examples']} examples) | {t['data']:.1f} |",
+        f"| C4.5 trees ({len(cfg.sizes) * cfg.draws}) | {t['trees']:.1f} |",
+        f"| test games ({len(cfg.sizes) * cfg.test_draws * 2 * cfg.test_games}) + replay + classification | "
+        f"{t['test_games']:.1f} |",
+        f"| Table 4 games ({2 * cfg.match_games}) + FRBCS, MLP, C4.5 on every size | {t['table4_and_learners']:.1f} |",
+        f"| report and plots | {t['report']:.1f} |",
+        f"| **total** | **{wall:.1f}** |",
+        "",
+        f"Target: default run <= {TARGET_S:.0f} s on this machine: **{met}** ({wall:.0f} s, {jobs} jobs).",
+        "",
+    ]) + "\n"
+
+
+if __name__ == "__main__":  # pragma: no cover
+    print(main())
