@@ -13,11 +13,14 @@ import numpy as np
 from soccerdecide.experiments.humanoid_plots import _plt, _save
 from soccerdecide.experiments.soccer2d_report import PAPER_TABLE3
 
-LEARNER_STYLE = {"frbcs": ("#d62728", "FRBCS, offline"), "mlp": ("#9467bd", "MLP, offline")}
+LEARNER_STYLE = {"c45": ("#ff7f0e", "C4.5 pruned, offline"), "frbcs": ("#d62728", "FRBCS, offline"),
+                 "mlp": ("#9467bd", "MLP, offline")}
 
 
 def plot_learning_curve(path: Path, res: dict[str, Any]) -> Path:
-    """Figure 6's layout: classification ratio (%) per category (training-set size)."""
+    """Figure 6's layout: classification ratio (%) per category (training-set size). Solid: each tree on
+    the situations of its own test games (Table 3); dotted: models of each size on one fixed set of
+    situations (the largest pruned tree's test games), for the learner comparison."""
     plt = _plt()
     sizes = res["sizes"]
     fig, ax = plt.subplots(figsize=(7.2, 4.6))
@@ -28,7 +31,8 @@ def plot_learning_curve(path: Path, res: dict[str, Any]) -> Path:
     for kind, (colour, label) in LEARNER_STYLE.items():
         rows = res["comparison"].get(kind)
         if rows:
-            ax.plot(x, [100.0 * r["ratio"] for r in rows], marker="^", ls=":", color=colour, label=label)
+            ax.plot(x, [100.0 * r["ratio"] for r in rows], marker="v" if kind == "c45" else "^", ls=":", color=colour,
+                    label=label)
     paper = [(i, PAPER_TABLE3[s]) for i, s in zip(x, sizes, strict=True) if s in PAPER_TABLE3]
     if paper:
         ax.plot([p[0] for p in paper], [p[1] for p in paper], marker="x", ls="--", color="#7f7f7f",
@@ -36,7 +40,7 @@ def plot_learning_curve(path: Path, res: dict[str, Any]) -> Path:
     maj = res["comparison_majority"]
     if maj["action"]:
         ax.axhline(100.0 * maj["ratio"], color="#2ca02c", lw=1, ls="-.",
-                   label=f"always {res['action_names'][maj['action'] - 1]} (test situations)")
+                   label=f"always {res['action_names'][maj['action'] - 1]} (offline test situations)")
     ax.set_xticks(x, [f"{c}\n({s})" for c, s in zip(x, sizes, strict=True)])
     ax.set_xlabel("category (training examples)")
     ax.set_ylabel("classification ratio (%)")
