@@ -79,7 +79,7 @@ def test_too_few_examples_from_games_name_the_games_to_play(capsys, tmp_path):
 
 
 @pytest.mark.slow
-def test_an_human_examples_file_runs_the_whole_evaluation(tmp_path, human_examples, capsys):
+def test_a_hand_labelled_examples_file_runs_the_whole_evaluation(tmp_path, human_examples, capsys):
     path, n = human_examples
     assert n >= 200
     out = tmp_path / "out"
