@@ -112,3 +112,21 @@ def test_run_rejects_a_bad_configuration_before_writing(tmp_path):
     with pytest.raises(SoccerdecideError, match=r"^--label-sides must be 'both' or 'scheme' \(got 'left'\)$"):
         run_experiment(Soccer2dExperimentConfig(label_sides="left"), tmp_path / "x", show_progress=False)
     assert not (tmp_path / "x").exists()
+
+
+def test_a_training_set_of_one_action_still_gives_every_learner_an_answer():
+    import numpy as np
+
+    from soccerdecide.experiments.soccer2d_experiment import fit_and_score_learner, tree_categories
+    from soccerdecide.soccer2d.attributes import ATTRIBUTE_NAMES
+    from soccerdecide.soccer2d.examples import SCHEMA
+
+    rng = np.random.default_rng(1)
+    X = rng.uniform(0.0, 3.0, size=(40, 35)).round()
+    X[:, 5:] = rng.uniform(-50.0, 50.0, size=(40, 30))
+    y = np.zeros(40, dtype=np.int64)  # every example says DRIBBLE
+    discrete, cats = tree_categories(SCHEMA)
+    X[:, 1] = 5.0  # a region
+    for kind in ("c45", "frbcs", "mlp"):
+        r = fit_and_score_learner(kind, 20, X, y, np.arange(20), X[20:], list(ATTRIBUTE_NAMES), 0, discrete, cats)
+        assert r["pred"].tolist() == [1] * 20, kind

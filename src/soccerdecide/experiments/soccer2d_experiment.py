@@ -299,6 +299,10 @@ def fit_and_score_learner(kind: str, size: int, X: np.ndarray, y: np.ndarray, ro
         model.fit(X[rows], y[rows])
         train_pred = model.predict(X[rows])
         pred = model.predict(X_test) if len(X_test) else np.zeros(0, dtype=np.int64)
+    elif np.unique(y[rows]).size < 2:  # FRBCS needs two classes; the answer is that one class anyway
+        only = int(y[rows][0])
+        return {"kind": kind, "size": size, "fit_s": time.perf_counter() - t0, "model_size": 0, "train_acc": 1.0,
+                "pred": np.full(len(X_test), only + 1, dtype=np.int64)}
     else:
         from soccerdecide.experiments.learners import make_learner
 
