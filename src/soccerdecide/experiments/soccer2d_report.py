@@ -92,6 +92,15 @@ def table3(res: dict[str, Any]) -> list[str]:
     return lines
 
 
+def per_draw_text(res: dict[str, Any]) -> str:
+    """With several tested draws: each draw's ratio (Table 3 pools them)."""
+    if res["config"]["test_draws"] < 2:
+        return ""
+    parts = [f"{r['size']}: " + ", ".join(_pct(x) for x in r["pruned"]["per_draw"]) + " pruned, "
+             + ", ".join(_pct(x) for x in r["unpruned"]["per_draw"]) + " unpruned" for r in res["table3"]]
+    return " (the tested draws pooled; per draw: " + "; ".join(parts) + ")"
+
+
 def per_action_table(res: dict[str, Any]) -> list[str]:
     """The largest size's trees: per action (the scheme's label), situations and the share matched."""
     last = res["table3"][-1]
@@ -222,7 +231,8 @@ def write_report(path: Path, res: dict[str, Any], tree_text: str) -> Path:
         "consults the tree in play_on, the base behaviour otherwise). Every situation of the tree team in those logs "
         "(a non-goalie player who can kick the ball in play_on) is labelled by the supervision scheme "
         "(\"ground truth\") and classified by the same model file from the logged attributes; the ratio is the share "
-        "where the two agree. The scheme's most frequent action and its share in the same situations (what always "
+        f"where the two agree{per_draw_text(res)}. The scheme's most frequent action and its share in the same "
+        "situations (what always "
         "answering that action would score) and the mean of the per-action ratios (each action counts once) stand "
         "beside it, because the scheme's labels are far from balanced. Every situation: "
         "`table3_test_situations.csv`.",
