@@ -121,11 +121,12 @@ def test_bad_log_files(tmp_path: Path) -> None:
         read_rcg(bad)
     broken = tmp_path / "y.rcg"
     broken.write_text("ULG6\n(show 1 ((b) 0 0 0 0) ((l 1) zz))\n")
-    with pytest.raises(DataError, match=r"y.rcg, row 2: malformed line"):
-        read_rcg(broken)
+    log = read_rcg(broken)  # a malformed line is kept and reported, not fatal
+    assert log.shows == [] and log.unknown_lines == [(2, "(show 1 ((b) 0 0 0 0) ((l 1) zz))")]
+    assert log.unknown_lines[0].reason == "malformed show line: show line does not close after its last player"
     rcl = tmp_path / "z.rcl"
     rcl.write_text("12 Recv x\n")
-    with pytest.raises(DataError, match=r"z.rcl, row 1: expected 'time,stoppage<TAB>message'"):
+    with pytest.raises(DataError, match=r"z.rcl, row 1: not a command log: expected 'time,stoppage<TAB>message'"):
         read_rcl(rcl)
     with pytest.raises(DataError, match="cannot read log"):
         read_rcg(tmp_path / "missing.rcg")

@@ -39,6 +39,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     r.add_argument("--fps", type=int, default=10, help="GIF frames per second (default 10, real time)")
     r.set_defaults(func=run_render)
 
+    i = sub.add_parser("log-info", help="summarise game logs: teams, score, cycles, repeats, gaps, unknown lines",
+                       description="Read each .rcg (text 4/5/6 or binary 3, plain or gzip) and print what it "
+                       "holds. Unknown or malformed lines are reported, not fatal (exit 0); a file that is "
+                       "not a game log at all is an error (exit 2).")
+    i.add_argument("logs", nargs="+", metavar="LOG", help="game log files (.rcg or .rcg.gz)")
+    i.set_defaults(func=run_log_info)
+
     from soccerdecide.cli.soccer2d_play_cmd import add_play_command
 
     add_play_command(sub)
@@ -88,6 +95,16 @@ def run_match(args: argparse.Namespace) -> int:
           + f"; agent errors {result.agent_errors}")
     if rcg is not None:
         print(f"logs: {rcg} {rcl}")
+    return 0
+
+
+def run_log_info(args: argparse.Namespace) -> int:
+    from soccerdecide.soccer2d.logs.rcg import read_rcg
+
+    for k, path in enumerate(args.logs):
+        if k:
+            print()
+        print(read_rcg(path).summary())
     return 0
 
 

@@ -23,19 +23,24 @@ line can be written back byte for byte (tested on the real ULG6 and ULG5 logs).
 
 from __future__ import annotations
 
+import gc
 import gzip
 import io
 import os
 import re
 import tempfile
+import zlib
+from collections import Counter
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
+from soccerdecide.atomicio import atomic_write
 from soccerdecide.errors import DataError, SoccerdecideError
-from soccerdecide.soccer2d.playmodes import BEFORE_KICK_OFF, TIME_OVER
+from soccerdecide.soccer2d.playmodes import BEFORE_KICK_OFF, PLAYMODE_STRINGS, TIME_OVER
 
 
 def g(value: float) -> str:
@@ -89,11 +94,25 @@ class PlayerShow:
 
 @dataclass(slots=True)
 class Show:
+    """One frame: the state at game time `time`.
+
+    `stoppage` counts the frames before this one with the same `time` (0, 1, 2, ... while the clock
+    is stopped), so `(time, stoppage)` identifies a frame; it equals the `S` of the .rcl lines sent
+    in answer to this frame (checked on the real ULG6 + rcl pair). `row` is the line number (text
+    logs) or the byte offset of the record (binary logs). `teams` are the team names in force
+    (`null` before a team connects); `penalties` are set only by a monitor `(tm ...)` group carrying
+    penalty counts.
+    """
+
     time: int
     ball: tuple[float, float, float, float]
     players: list[PlayerShow]
     playmode: str = ""
     score: tuple[int, int] = (0, 0)
+    stoppage: int = 0
+    row: int = 0
+    teams: tuple[str, str] | None = None
+    penalties: tuple[int, ...] | None = None
 
     def player(self, side: str, unum: int) -> PlayerShow:
         for p in self.players:
@@ -102,8 +121,37 @@ class Show:
         raise KeyError((side, unum))
 
 
+class _UnknownLineFields(NamedTuple):
+    row: int
+    text: str
+
+
+class UnknownLine(_UnknownLineFields):
+    """A line the reader did not use: `(row, text)` (a 2-tuple, as callers unpack it) plus `.reason`.
+
+    `row` is the line number (text logs) or the byte offset (binary logs); `text` the line as read
+    (undecodable bytes kept as surrogate escapes).
+    """
+
+    def __new__(cls, row: int, text: str, reason: str = "unknown line") -> UnknownLine:
+        self = super().__new__(cls, row, text)
+        self.reason = reason
+        return self
+
+    def __repr__(self) -> str:
+        return f"UnknownLine(row={self.row}, text={self.text[:60]!r}, reason={self.reason!r})"
+
+
 @dataclass
 class RcgLog:
+    """A game log in memory: parameters, events, every show, and what could not be read.
+
+    `teams` rows are `(time, left, right, score_l, score_r)`; `penalties` rows `(time, score_l,
+    miss_l, score_r, miss_r)` when the team lines carry penalty counts. `unknown_lines` keeps every
+    line that is not a known record or that failed to parse (with `.reason`); `warnings` notes a
+    cut-off end of file. `format` is "text" or "binary", `compressed` whether the file was gzip.
+    """
+
     version: int
     server_param: dict[str, str] = field(default_factory=dict)
     player_param: dict[str, str] = field(default_factory=dict)
@@ -112,6 +160,13 @@ class RcgLog:
     teams: list[tuple[int, str, str, int, int]] = field(default_factory=list)
     msgs: list[tuple[int, int, str]] = field(default_factory=list)
     shows: list[Show] = field(default_factory=list)
+    unknown_lines: list[UnknownLine] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
+    penalties: list[tuple[int, int, int, int, int]] = field(default_factory=list)
+    path: str = ""
+    format: str = "text"
+    compressed: bool = False
+    n_bytes: int = 0
 
     @property
     def team_names(self) -> tuple[str, str]:
@@ -133,6 +188,32 @@ class RcgLog:
             raise SoccerdecideError(f"no show for cycle {time} in the log (cycles {self.shows[0].time}"
                                     f"..{self.shows[-1].time})" if self.shows else "the log has no show lines")
         return found
+
+    def frame(self, time: int, stoppage: int = 0) -> Show:
+        """The show identified by `(time, stoppage)`."""
+        for s in self.shows:
+            if s.time == time and s.stoppage == stoppage:
+                return s
+        raise SoccerdecideError(f"no show for cycle {time}, stoppage {stoppage} in the log")
+
+    def repeated_cycles(self) -> dict[int, int]:
+        """Cycles logged more than once (the clock stopped): time -> number of shows."""
+        counts = Counter(s.time for s in self.shows)
+        return {t: n for t, n in sorted(counts.items()) if n > 1}
+
+    def missing_cycles(self) -> list[int]:
+        """Cycles between the first and the last show that have no show (e.g. 3000, half time)."""
+        if not self.shows:
+            return []
+        seen = {s.time for s in self.shows}
+        lo, hi = min(seen), max(seen)
+        return [t for t in range(lo, hi + 1) if t not in seen]
+
+    def summary(self):
+        """A `LogSummary` (version, teams, score, cycles, repeats, gaps, unknown lines)."""
+        from soccerdecide.soccer2d.logs.summary import LogSummary
+
+        return LogSummary.of(self)
 
 
 # ---------------------------------------------------------------------- formatting
@@ -238,8 +319,8 @@ class RcgWriter:
     """Writes a game as the server's `Logger` does: header, then per cycle playmode/team/show lines."""
 
     def __init__(self, path: str | Path, *, version: int, server_params, player_params, player_types) -> None:
-        if version not in (5, 6):
-            raise SoccerdecideError(f"game log version {version} is not supported (use 5 or 6)")
+        if version not in (4, 5, 6):
+            raise SoccerdecideError(f"game log version {version} is not supported (use 4, 5 or 6)")
         self.version = version
         self.file = LogFile(path)
         self._mode = ""
@@ -281,104 +362,330 @@ class RcgWriter:
 
 # ---------------------------------------------------------------------- reading
 
-_GROUP = re.compile(r"\((\w+) ([^()]*)\)")
 _PARAM = re.compile(r'\((\w+) ("[^"]*"|[^()\s]*)\)')
+_MSG = re.compile(r'\(msg (-?\d+) (-?\d+) "(.*)"\)$', re.DOTALL)
+_SHOW_HEAD = re.compile(r"\(show (-?\d+)((?:\s*\((?:pm|tm)\b[^()]*\))*)\s*$")
+_HEAD_GROUP = re.compile(r"\((pm|tm)\s+([^()]*)\)")
+_TEXT_HEADER = re.compile(r"ULG([456])\s*$")
+
+
+def _gunzip(raw: bytes, path: str, warnings: list[str]) -> bytes:
+    """Decompress every gzip member; a cut-off or corrupt stream keeps what decoded before it."""
+    out: list[bytes] = []
+    pos = 0
+    while pos < len(raw):
+        d = zlib.decompressobj(16 + zlib.MAX_WBITS)
+        try:
+            for k in range(pos, len(raw), 1 << 20):
+                out.append(d.decompress(raw[k:k + (1 << 20)]))
+                if d.eof:
+                    break
+        except zlib.error as exc:
+            if not out or not any(out):
+                raise DataError(f"not a readable gzip file ({exc})", file=path) from None
+            warnings.append(f"gzip data corrupt ({exc}); kept the {sum(map(len, out))} bytes decoded before it")
+            break
+        out.append(d.flush())
+        if not d.eof:
+            warnings.append(f"gzip stream ends early (file cut off?); kept the {sum(map(len, out))} "
+                            "bytes decoded")
+            break
+        rest = d.unused_data
+        if not rest.strip(b"\0"):
+            break
+        pos = len(raw) - len(rest)
+        if raw[pos:pos + 2] != b"\x1f\x8b":
+            warnings.append(f"{len(rest)} bytes of trailing garbage after the gzip data ignored")
+            break
+    return b"".join(out)
+
+
+def read_bytes(path: str | Path) -> tuple[bytes, bool, list[str]]:
+    """The file's content (gunzipped when it starts with the gzip magic), whether it was gzip, warnings."""
+    try:
+        raw = Path(path).read_bytes()
+    except IsADirectoryError:
+        raise DataError("cannot read log: it is a directory", file=str(path)) from None
+    except OSError as exc:
+        raise DataError(f"cannot read log: {exc.strerror}", file=str(path)) from None
+    warnings: list[str] = []
+    if raw[:2] == b"\x1f\x8b":
+        return _gunzip(raw, str(path), warnings), True, warnings
+    return raw, False, warnings
 
 
 def open_text(path: str | Path) -> io.TextIOBase:
-    path = Path(path)
-    try:
-        with open(path, "rb") as fh:
-            magic = fh.read(2)
-        if magic == b"\x1f\x8b":
-            return io.TextIOWrapper(gzip.open(path, "rb"), encoding="utf-8", errors="replace")
-        return open(path, encoding="utf-8", errors="replace")
-    except OSError as exc:
-        raise DataError(f"cannot read log: {exc.strerror}", file=str(path)) from None
-
-
-def parse_player(chunk: str) -> PlayerShow:
-    """`l 1) 0 0x9 X Y ... (c ...))` (the text after ` ((` of one player)."""
-    head, _, rest = chunk.partition(")")
-    side, unum = head.split()
-    first_group = rest.index("(")
-    nums = rest[:first_group].split()
-    type_id, state = int(nums[0]), int(nums[1], 16)
-    x, y, vx, vy, body, neck = (float(v) for v in nums[2:8])
-    point = (float(nums[8]), float(nums[9])) if len(nums) >= 10 else None
-    vq, vw, fp, st, focus, counts = "h", 0.0, None, (0.0, 0.0, 0.0, None), None, ()
-    for m in re.finditer(r"\((\w+) ([^()]*)\)", rest[first_group:]):
-        key, val = m.group(1), m.group(2).split()
-        if key == "v":
-            vq, vw = val[0], float(val[1])
-        elif key == "fp":
-            fp = (float(val[0]), float(val[1]))
-        elif key == "s":
-            st = (float(val[0]), float(val[1]), float(val[2]), float(val[3]) if len(val) > 3 else None)
-        elif key == "f":
-            focus = (val[0], int(val[1]))
-        elif key == "c":
-            counts = tuple(int(c) for c in val)
-        elif key.startswith("f") and len(key) == 2:  # librcsc writes (fl 5)
-            focus = (key[1], int(val[0]))
-    return PlayerShow(side, int(unum), type_id, state, x, y, vx, vy, body, neck, point, vq, vw, fp,
-                      st[0], st[1], st[2], st[3], focus, counts)
-
-
-def parse_show(line: str) -> Show:
-    parts = line.rstrip().split(" ((")
-    time = int(parts[0].split()[1])
-    ball_vals = parts[1].split(")", 1)[1].strip().rstrip(")").split()
-    ball = tuple(float(v) for v in ball_vals[:4])
-    players = [parse_player(c) for c in parts[2:]]
-    return Show(time, ball, players)
+    """A text stream over a plain or gzip file (undecodable bytes kept as surrogate escapes)."""
+    data, _, _ = read_bytes(path)
+    return io.StringIO(data.decode("utf-8", "surrogateescape"), newline="\n")
 
 
 def iter_lines(path: str | Path) -> Iterator[tuple[int, str]]:
-    with open_text(path) as fh:
-        for row, line in enumerate(fh, start=1):
-            yield row, line.rstrip("\n")
+    data, _, _ = read_bytes(path)
+    for row, line in enumerate(data.decode("utf-8", "surrogateescape").split("\n"), start=1):
+        yield row, line.rstrip("\r")
 
 
-def read_rcg(path: str | Path) -> RcgLog:
-    """Read a text .rcg (v4/v5/v6, plain or gzip) into an `RcgLog`."""
-    lines = iter_lines(path)
-    try:
-        row, header = next(lines)
-    except StopIteration:
-        raise DataError("empty file, expected a ULG4/ULG5/ULG6 header", file=str(path), row=1) from None
-    if not re.fullmatch(r"ULG[456]", header.strip()):
-        raise DataError(f"not a text game log: first line is {header[:20]!r}, expected ULG4, ULG5 or ULG6",
-                        file=str(path), row=1)
-    log = RcgLog(version=int(header.strip()[3]))
-    mode = ""
-    score = (0, 0)
-    for row, line in lines:
+def parse_player(chunk: str) -> PlayerShow:
+    """`l 1) 0 0x9 X Y ... (c ...))` (the text after ` ((` of one player); ValueError if malformed."""
+    head, sep, rest = chunk.partition(") ")
+    if not sep:
+        raise ValueError(f"player {chunk[:12]!r}: no '(side unum)' key")
+    side, unum_text = head.split(" ")
+    unum = int(unum_text)
+    if side not in ("l", "r") or not 1 <= unum <= 11:
+        raise ValueError(f"player key ({head}) is not (l|r 1..11)")
+    first_group = rest.find(" (")
+    if first_group < 0 or not rest.endswith("))"):
+        raise ValueError(f"player ({head}) is incomplete")
+    nums = rest[:first_group].split()
+    if len(nums) not in (8, 10):
+        raise ValueError(f"player ({head}) has {len(nums)} numbers before its groups, expected 8 or 10")
+    type_id, state = int(nums[0]), int(nums[1], 16)
+    x, y, vx, vy, body, neck = float(nums[2]), float(nums[3]), float(nums[4]), float(nums[5]), \
+        float(nums[6]), float(nums[7])
+    point = (float(nums[8]), float(nums[9])) if len(nums) == 10 else None
+    view = stamina = counts = None
+    fp = focus = None
+    for grp in rest[first_group + 2:].rstrip(")").split(") ("):
+        key, _, val = grp.partition(" ")
+        vals = val.split()
+        if key == "v":
+            view = (vals[0], float(vals[1]))
+        elif key == "s":
+            if len(vals) not in (3, 4):
+                raise ValueError(f"player ({head}): (s ...) has {len(vals)} values, expected 3 or 4")
+            stamina = (float(vals[0]), float(vals[1]), float(vals[2]), float(vals[3]) if len(vals) == 4 else None)
+        elif key == "c":
+            counts = tuple(int(c) for c in vals)
+        elif key == "fp":
+            fp = (float(vals[0]), float(vals[1]))
+        elif key == "f":
+            focus = (vals[0], int(vals[1]))
+        elif len(key) == 2 and key[0] == "f" and key[1] in "lr":  # librcsc's serializer writes (fl 5)
+            focus = (key[1], int(vals[0]))
+        else:
+            raise ValueError(f"player ({head}): unknown group ({key} ...)")
+    if view is None or stamina is None or counts is None:
+        raise ValueError(f"player ({head}) lacks its (v ...), (s ...) or (c ...) group")
+    if view[0] not in ("h", "l"):
+        raise ValueError(f"player ({head}): view quality {view[0]!r} is not h or l")
+    return PlayerShow(side, unum, type_id, state, x, y, vx, vy, body, neck, point, view[0], view[1], fp,
+                      stamina[0], stamina[1], stamina[2], stamina[3], focus, counts)
+
+
+def parse_show(line: str) -> Show:
+    """One `(show ...)` line (with optional monitor `(pm N)` / `(tm ...)` groups); ValueError if malformed.
+
+    A show from a monitor stream sets `playmode` / `score` from its pm / tm groups; from a log file
+    they are left for the reader to fill in from the preceding playmode / team lines.
+    """
+    line = line.rstrip()
+    if not line.endswith(")") or line.count("(") != line.count(")"):
+        raise ValueError("unbalanced parentheses (line cut off?)")
+    parts = line.split(" ((")
+    m = _SHOW_HEAD.match(parts[0])
+    if m is None:
+        raise ValueError(f"show head {parts[0][:30]!r} is not '(show TIME'")
+    if len(parts) < 2 or not parts[1].startswith("b) "):
+        raise ValueError("no ((b) ...) ball group")
+    ball_vals = parts[1][3:].rstrip(")").split()
+    if len(ball_vals) != 4:
+        raise ValueError(f"ball has {len(ball_vals)} values, expected 4")
+    ball = (float(ball_vals[0]), float(ball_vals[1]), float(ball_vals[2]), float(ball_vals[3]))
+    chunks = parts[2:]
+    if chunks:
+        if not chunks[-1].endswith(")))"):
+            raise ValueError("show line does not close after its last player")
+        chunks[-1] = chunks[-1][:-1]
+    elif not parts[1].endswith("))"):
+        raise ValueError("show line does not close after the ball")
+    players = [parse_player(c) for c in chunks]
+    if len(players) > 22:
+        raise ValueError(f"{len(players)} players, at most 22")
+    if len({(p.side, p.unum) for p in players}) != len(players):
+        raise ValueError("a player appears twice")
+    show = Show(int(m.group(1)), ball, players)
+    if m.group(2):
+        _monitor_groups(show, m.group(2))
+    return show
+
+
+def _monitor_groups(show: Show, text: str) -> None:
+    """`(pm N)` -> playmode; `(tm L R SL SR [PSL PML PSR PMR])` -> teams, score, penalties."""
+    for key, val in _HEAD_GROUP.findall(text):
+        f = val.split()
+        if key == "pm":
+            idx = int(f[0])
+            show.playmode = PLAYMODE_STRINGS[idx] if 0 <= idx < len(PLAYMODE_STRINGS) else f"playmode_{idx}"
+        elif len(f) not in (4, 8):
+            raise ValueError(f"(tm ...) has {len(f)} fields, expected 4 or 8")
+        else:
+            show.score = (int(f[2]), int(f[3]))
+            show.teams = (f[0], f[1])
+            show.penalties = tuple(int(v) for v in f[4:]) or None
+
+
+def _check_params(line: str) -> dict[str, str]:
+    if not line.endswith(")") or line.count("(") != line.count(")"):
+        raise ValueError("unbalanced parentheses (line cut off?)")
+    items = _PARAM.findall(line)
+    if not items:
+        raise ValueError("no (name value) pairs")
+    return dict(items)
+
+
+def parse_text(text: str, path: str, log: RcgLog) -> RcgLog:
+    """Every line after the header of a text log into `log`; unknown / malformed lines are kept."""
+    lines = text.split("\n")
+    mode, score = "", (0, 0)
+    names = ("null", "null")
+    shows, unknown = log.shows, log.unknown_lines
+    for row, raw in enumerate(lines[1:], start=2):
+        line = raw.strip()
         if not line:
             continue
         try:
             if line.startswith("(show "):
                 show = parse_show(line)
-                show.playmode = mode
-                show.score = score
-                log.shows.append(show)
+                if show.playmode:
+                    if show.playmode != mode:
+                        mode = show.playmode
+                        log.playmodes.append((show.time, mode))
+                else:
+                    show.playmode = mode
+                if show.teams is not None:
+                    if (show.teams, show.score) != (names, score):
+                        names, score = show.teams, show.score
+                        log.teams.append((show.time, names[0], names[1], score[0], score[1]))
+                        if show.penalties:
+                            log.penalties.append((show.time, *show.penalties))
+                else:
+                    show.score = score
+                    show.teams = names
+                show.row = row
+                shows.append(show)
             elif line.startswith("(playmode "):
-                _, t, mode = line.strip("()").split()
-                log.playmodes.append((int(t), mode))
+                f = line[1:-1].split() if line.endswith(")") else []
+                if len(f) != 3 or not f[2].replace("_", "").isalnum():
+                    raise ValueError("expected '(playmode TIME MODE)'")
+                mode = f[2]
+                log.playmodes.append((int(f[1]), mode))
             elif line.startswith("(team "):
-                f = line.strip("()").split()
-                score = (int(f[4]), int(f[5]))
-                log.teams.append((int(f[1]), f[2], f[3], score[0], score[1]))
+                f = line[1:-1].split() if line.endswith(")") else []
+                if len(f) not in (6, 10) or "(" in line[1:] or ")" in line[:-1]:
+                    raise ValueError("expected '(team TIME LEFT RIGHT SCORE_L SCORE_R [4 penalty counts])'")
+                vals = [int(v) for v in f[4:]]
+                t = int(f[1])
+                names, score = (f[2], f[3]), (vals[0], vals[1])
+                log.teams.append((t, f[2], f[3], score[0], score[1]))
+                if len(vals) == 6:
+                    log.penalties.append((t, *vals[2:]))
             elif line.startswith("(msg "):
-                m = re.match(r'\(msg (\d+) (\d+) "(.*)"\)$', line)
-                if m:
-                    log.msgs.append((int(m.group(1)), int(m.group(2)), m.group(3)))
+                m = _MSG.match(line)
+                if m is None:
+                    raise ValueError("expected '(msg TIME BOARD \"text\")'")
+                log.msgs.append((int(m.group(1)), int(m.group(2)), m.group(3)))
             elif line.startswith("(server_param "):
-                log.server_param = dict(_PARAM.findall(line))
+                log.server_param = _check_params(line)
             elif line.startswith("(player_param "):
-                log.player_param = dict(_PARAM.findall(line))
+                log.player_param = _check_params(line)
             elif line.startswith("(player_type "):
-                log.player_types.append(dict(_PARAM.findall(line)))
-        except (ValueError, IndexError) as exc:
-            raise DataError(f"malformed line ({exc}): {line[:60]!r}", file=str(path), row=row) from None
+                params = _check_params(line)
+                if "id" not in params:
+                    raise ValueError("player_type without (id N)")
+                log.player_types.append(params)
+            else:
+                unknown.append(UnknownLine(row, raw.rstrip("\r"), "unknown line"))
+        except (ValueError, IndexError, KeyError) as exc:
+            kind = line[1:].split(" ", 1)[0]
+            unknown.append(UnknownLine(row, raw.rstrip("\r"), f"malformed {kind} line: {exc}"))
+    finish_stoppage(shows)
     return log
+
+
+def finish_stoppage(shows: list[Show]) -> None:
+    """Number the shows of each run of equal times 0, 1, 2, ... (`Show.stoppage`)."""
+    prev, k = None, 0
+    for show in shows:
+        if show.time == prev:
+            k += 1
+        else:
+            prev, k = show.time, 0
+        show.stoppage = k
+
+
+def detect_version(head: bytes) -> int:
+    """The game log version from the first bytes, as librcsc's `Parser::create` decides it.
+
+    `ULG` + '4'..'6' (ASCII) -> text 4..6; `ULG` + byte 2 or 3 -> binary 2 or 3; '[' -> JSON (-1);
+    anything else -> 1 (the headerless binary format 1). Returns 0 for an empty input.
+    """
+    if not head:
+        return 0
+    if head[:1] == b"[":
+        return -1
+    if head[:3] == b"ULG" and len(head) >= 4:
+        c = head[3]
+        if 0x30 <= c <= 0x39:
+            return c - 0x30
+        return c
+    return 1
+
+
+def read_rcg(path: str | Path) -> RcgLog:
+    """Read a game log: text formats 4, 5, 6 or binary format 3, plain or gzip (detected by content).
+
+    Unknown or malformed lines are kept in `RcgLog.unknown_lines` (never an error); a file that is
+    not a supported game log at all raises a one-line `DataError` naming the file (and row / byte).
+    """
+    # a full game is ~150,000 small objects that all stay alive: the cyclic collector would rescan
+    # them over and over while they are built (about a quarter of the time), so pause it meanwhile
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        return _read_rcg(path)
+    finally:
+        if enabled:
+            gc.enable()
+
+
+def _read_rcg(path: str | Path) -> RcgLog:
+    data, compressed, warnings = read_bytes(path)
+    p = str(path)
+    if not data.strip():
+        raise DataError("empty file, expected a game log (ULG4/ULG5/ULG6 text or ULG\\x03 binary)",
+                        file=p, row=1)
+    version = detect_version(data[:4])
+    log = RcgLog(version=version, path=p, compressed=compressed, n_bytes=len(data), warnings=warnings)
+    if version == 3:
+        from soccerdecide.soccer2d.logs.rcg3 import parse_v3
+
+        log.format = "binary"
+        return parse_v3(data, p, log)
+    if version in (4, 5, 6):
+        text = data.decode("utf-8", "surrogateescape")
+        header = text.split("\n", 1)[0]
+        if _TEXT_HEADER.match(header) is None:
+            raise DataError(f"not a text game log: first line is {header[:20]!r}, expected ULG4, ULG5 or ULG6",
+                            file=p, row=1)
+        return parse_text(text, p, log)
+    if version == -1:
+        raise DataError("JSON game logs (game_log_version -1) are not supported; write text logs (version 6)",
+                        file=p, row=1)
+    if data[:3] == b"ULG":
+        raise DataError(f"game log version {version} is not supported (text 4, 5, 6 and binary 3 are)",
+                        file=p, row=1)
+    first = data.split(b"\n", 1)[0][:20].decode("utf-8", "backslashreplace")
+    raise DataError(f"not a text game log: first line is {first!r}, expected ULG4, ULG5 or ULG6",
+                    file=p, row=1)
+
+
+def atomic_bytes(path: str | Path, payload: bytes) -> Path:
+    """Write `payload` to `path` atomically (gzip-compressed, mtime 0, when the name ends in .gz)."""
+    target = Path(path)
+    if target.suffix == ".gz":
+        payload = gzip.compress(payload, mtime=0)
+    with atomic_write(target, "wb") as fh:
+        fh.write(payload)
+    return target

@@ -16,9 +16,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from soccerdecide.errors import DataError
-from soccerdecide.soccer2d.logs.rcg import LogFile, iter_lines
+from soccerdecide.soccer2d.logs.rcg import LogFile, UnknownLine, read_bytes
 
-_LINE = re.compile(r"^(\d+),(\d+)\t(.*)$")
+_LINE = re.compile(r"^(\d+)(?:,(\d+))?\t(.*)$", re.DOTALL)
 _RECV = re.compile(r"^Recv (.+)_(\d+|Coach): (.*)$")
 
 
@@ -56,25 +56,67 @@ class RclWriter:
         self.file.abort()
 
 
-def read_rcl(path: str | Path) -> list[RclEntry]:
-    """Read a .rcl (plain or gzip; `T,S<TAB>` prefixes, as since rcssserver 13)."""
-    out: list[RclEntry] = []
-    for row, line in iter_lines(path):
-        if not line:
+class RclLog(list):
+    """The entries of a .rcl (a `list[RclEntry]`, so older callers keep working) plus what was not read.
+
+    `unknown_lines`: `UnknownLine(row, text)` with `.reason`, for every non-blank line that is not
+    `T,S<TAB>message` (or the pre-13 `T<TAB>message`, read with stoppage 0). `warnings`: a cut-off
+    gzip end. `path`: the file.
+    """
+
+    def __init__(self, entries=(), *, path: str = "") -> None:
+        super().__init__(entries)
+        self.path = path
+        self.unknown_lines: list[UnknownLine] = []
+        self.warnings: list[str] = []
+
+    @property
+    def entries(self) -> list[RclEntry]:
+        return list(self)
+
+
+def parse_entry(t: int, s: int, msg: str) -> RclEntry:
+    r = _RECV.match(msg)
+    if r:
+        who = r.group(2)
+        if who == "Coach":
+            return RclEntry(t, s, "coach", r.group(1), None, r.group(3))
+        return RclEntry(t, s, "player", r.group(1), int(who), r.group(3))
+    if msg.startswith("Recv Coach: "):
+        return RclEntry(t, s, "coach", None, None, msg[len("Recv Coach: "):])
+    if msg.startswith("(referee ") and msg.endswith(")"):
+        return RclEntry(t, s, "referee", None, None, msg[len("(referee "):-1])
+    return RclEntry(t, s, "other", None, None, msg)
+
+
+def read_rcl(path: str | Path) -> RclLog:
+    """Read a .rcl (plain or gzip; `T,S<TAB>` prefixes as since rcssserver 13, or the older `T<TAB>`).
+
+    Lines of another shape are kept in `.unknown_lines` (counted, never an error). An empty file,
+    or one in which no line has the rcl shape, raises a one-line `DataError`.
+    """
+    data, _, warnings = read_bytes(path)
+    out = RclLog(path=str(path))
+    out.warnings.extend(warnings)
+    first: tuple[int, str] | None = None
+    for row, raw in enumerate(data.decode("utf-8", "surrogateescape").split("\n"), start=1):
+        line = raw.rstrip("\r")
+        if not line.strip():
             continue
+        if first is None:
+            first = (row, line)
         m = _LINE.match(line)
         if m is None:
-            raise DataError(f"expected 'time,stoppage<TAB>message', got {line[:40]!r}", file=str(path), row=row)
-        t, s, msg = int(m.group(1)), int(m.group(2)), m.group(3)
-        r = _RECV.match(msg)
-        if r:
-            who = r.group(2)
-            if who == "Coach":
-                out.append(RclEntry(t, s, "coach", r.group(1), None, r.group(3)))
-            else:
-                out.append(RclEntry(t, s, "player", r.group(1), int(who), r.group(3)))
-        elif msg.startswith("(referee ") and msg.endswith(")"):
-            out.append(RclEntry(t, s, "referee", None, None, msg[len("(referee "):-1]))
-        else:
-            out.append(RclEntry(t, s, "other", None, None, msg))
+            out.unknown_lines.append(UnknownLine(row, line, "expected 'time,stoppage<TAB>message'"))
+            continue
+        out.append(parse_entry(int(m.group(1)), int(m.group(2) or 0), m.group(3)))
+    if first is None:
+        raise DataError("empty file, expected a command log (time,stoppage<TAB>message lines)",
+                        file=str(path), row=1)
+    if not out:
+        raise DataError(f"not a command log: expected 'time,stoppage<TAB>message', got {first[1][:40]!r}",
+                        file=str(path), row=first[0])
     return out
+
+
+read_rcl_log = read_rcl

@@ -1,0 +1,115 @@
+"""What a game log holds, in a few lines: `LogSummary.of(read_rcg(path))` and its text form.
+
+Used by `soccerdecide soccer2d log-info`, and by anyone who wants to check a log before using it
+(how many shows, which cycles repeat or are missing, whether the reader met lines it does not know).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from soccerdecide.soccer2d.logs.rcg import RcgLog
+
+EXAMPLES = 3
+
+
+def printable(text: str, width: int = 70) -> str:
+    """One line of log text safe to print: undecodable bytes as \\x.., cut to `width` characters."""
+    safe = text.encode("utf-8", "surrogateescape").decode("utf-8", "backslashreplace")
+    safe = "".join(c if c.isprintable() else repr(c)[1:-1] for c in safe)
+    return safe if len(safe) <= width else safe[:width - 3] + "..."
+
+
+def ranges(values: list[int]) -> str:
+    """`[1, 2, 3, 7]` -> `"1-3, 7"`."""
+    out: list[str] = []
+    i = 0
+    while i < len(values):
+        j = i
+        while j + 1 < len(values) and values[j + 1] == values[j] + 1:
+            j += 1
+        out.append(str(values[i]) if i == j else f"{values[i]}-{values[j]}")
+        i = j + 1
+    return ", ".join(out)
+
+
+@dataclass
+class LogSummary:
+    path: str
+    format: str
+    version: int
+    compressed: bool
+    n_bytes: int
+    team_names: tuple[str, str]
+    final_score: tuple[int, int]
+    penalties: tuple[int, int, int, int] | None
+    n_shows: int
+    first_cycle: int | None
+    last_cycle: int | None
+    n_cycles: int
+    repeated: dict[int, int]
+    missing: list[int]
+    n_playmode_changes: int
+    n_team_lines: int
+    n_msgs: int
+    n_player_types: int
+    n_unknown: int
+    unknown_examples: list[tuple[int, str, str]] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
+
+    @classmethod
+    def of(cls, log: RcgLog) -> LogSummary:
+        times = [s.time for s in log.shows]
+        return cls(
+            path=log.path, format=log.format, version=log.version, compressed=log.compressed,
+            n_bytes=log.n_bytes, team_names=log.team_names, final_score=log.final_score,
+            penalties=tuple(log.penalties[-1][1:]) if log.penalties else None,
+            n_shows=len(log.shows), first_cycle=min(times) if times else None,
+            last_cycle=max(times) if times else None, n_cycles=len(set(times)),
+            repeated=log.repeated_cycles(), missing=log.missing_cycles(),
+            n_playmode_changes=len(log.playmodes), n_team_lines=len(log.teams), n_msgs=len(log.msgs),
+            n_player_types=len(log.player_types), n_unknown=len(log.unknown_lines),
+            unknown_examples=[(u.row, u.reason, u.text) for u in log.unknown_lines[:EXAMPLES]],
+            warnings=list(log.warnings))
+
+    @property
+    def extra_frames(self) -> int:
+        """Shows beyond the first of each cycle (the stopped-clock repeats)."""
+        return sum(n - 1 for n in self.repeated.values())
+
+    def lines(self) -> list[str]:
+        kind = f"{self.format} v{self.version}" + (", gzip" if self.compressed else "")
+        where = "byte" if self.format == "binary" else "row"
+        score = f"{self.final_score[0]}-{self.final_score[1]}"
+        if self.penalties:
+            score += f" (penalties {self.penalties[0]}-{self.penalties[2]})"
+        out = [f"{self.path}",
+               f"  format     {kind}, {self.n_bytes:,} bytes{' uncompressed' if self.compressed else ''}",
+               f"  teams      {self.team_names[0]} vs {self.team_names[1]}, final score {score}"]
+        if self.n_shows:
+            out.append(f"  shows      {self.n_shows} over cycles {self.first_cycle}..{self.last_cycle} "
+                       f"({self.n_cycles} distinct cycles)")
+        else:
+            out.append("  shows      none")
+        if self.repeated:
+            rep = ", ".join(f"{t} x{n}" for t, n in list(self.repeated.items())[:8])
+            more = f", ... ({len(self.repeated)} cycles)" if len(self.repeated) > 8 else ""
+            out.append(f"  repeated   {len(self.repeated)} cycles, {self.extra_frames} extra shows "
+                       f"(stopped clock): {rep}{more}")
+        else:
+            out.append("  repeated   none")
+        out.append(f"  missing    {ranges(self.missing) if self.missing else 'none'}")
+        out.append(f"  events     {self.n_playmode_changes} playmode changes, {self.n_team_lines} team lines, "
+                   f"{self.n_msgs} messages, {self.n_player_types} player types")
+        out.append(f"  unknown    {self.n_unknown} lines" if self.format == "text"
+                   else f"  unknown    {self.n_unknown} records")
+        for row, reason, text in self.unknown_examples:
+            out.append(f"    {where} {row}: {reason}: {printable(text, 60)}")
+        if self.n_unknown > len(self.unknown_examples):
+            out.append(f"    ... and {self.n_unknown - len(self.unknown_examples)} more")
+        for w in self.warnings:
+            out.append(f"  warning    {w}")
+        return out
+
+    def __str__(self) -> str:
+        return "\n".join(self.lines())
