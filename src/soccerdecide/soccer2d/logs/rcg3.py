@@ -452,6 +452,9 @@ def encode_v3(log: RcgLog) -> bytes:
             values.extend(_player_values(p) if p is not None else (0,) * _PLAYER_VALUES)
         values.append(show.time)
         out += _MODE.pack(SHOW_MODE) + SHOW_STRUCT.pack(*values)
+        while k < len(msgs) and msgs[k][0] <= show.time:  # the server logs a message after the show
+            out += _msg_record(msgs[k][1], msgs[k][2])
+            k += 1
     for m in msgs[k:]:
         out += _msg_record(m[1], m[2])
     return bytes(out)
