@@ -427,7 +427,10 @@ def iter_lines(path: str | Path) -> Iterator[tuple[int, str]]:
 
 
 def parse_player(chunk: str) -> PlayerShow:
-    """`l 1) 0 0x9 X Y ... (c ...))` (the text after ` ((` of one player); ValueError if malformed."""
+    """`l 1) 0 0x9 X Y ... (c ...))` (the text after ` ((` of one player); ValueError if malformed.
+
+    Groups in any order; librcsc's `(fl 5)` spelling of the attention target is accepted too.
+    """
     head, sep, rest = chunk.partition(") ")
     if not sep:
         raise ValueError(f"player {chunk[:12]!r}: no '(side unum)' key")
@@ -457,7 +460,7 @@ def parse_player(chunk: str) -> PlayerShow:
                 raise ValueError(f"player ({head}): (s ...) has {len(vals)} values, expected 3 or 4")
             stamina = (float(vals[0]), float(vals[1]), float(vals[2]), float(vals[3]) if len(vals) == 4 else None)
         elif key == "c":
-            counts = tuple(int(c) for c in vals)
+            counts = tuple(map(int, vals))
         elif key == "fp":
             fp = (float(vals[0]), float(vals[1]))
         elif key == "f":
