@@ -73,18 +73,24 @@ def main() -> str:
     rows = []
     n_shows = len(log.shows)
     repeats = log.repeated_cycles()
+    old = old_reader(folder)
+    old_walls: list[float] = []
     for label, path in (("text v6, plain", text), ("text v6, gzip", packed), ("binary v3, plain", binary),
                         ("binary v3, gzip", binary_gz)):
-        wall, got = timed(lambda p=path: read_rcg(p))
-        assert len(got.shows) == n_shows and not got.unknown_lines
-        disk = path.stat().st_size
-        rows.append((label, disk, raw_sizes[path], wall))
-    old = old_reader(folder)
+        walls = []
+        for _ in range(REPEATS):
+            wall, got = timed(lambda p=path: read_rcg(p), 1)
+            assert len(got.shows) == n_shows and not got.unknown_lines
+            walls.append(wall)
+            if path is text and old is not None:  # interleaved, so both see the same machine load
+                wall, got = timed(lambda: old(text), 1)
+                assert len(got.shows) == n_shows
+                old_walls.append(wall)
+        rows.append((label, path.stat().st_size, raw_sizes[path], statistics.median(walls)))
     old_row = None
-    if old is not None:
-        wall, got = timed(lambda: old(text))
-        assert len(got.shows) == n_shows
-        old_row = ("text v6, plain: reader on main before", text.stat().st_size, text.stat().st_size, wall)
+    if old_walls:
+        old_row = ("text v6, plain: reader on main before", text.stat().st_size, text.stat().st_size,
+                   statistics.median(old_walls))
 
     lines = ["## rcg: reading game logs (`read_rcg`)", "",
              f"One full game of our simulator (`simple` vs `simple`, seed 0, 6000 cycles, {result.score[0]}-"

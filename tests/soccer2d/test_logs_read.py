@@ -248,7 +248,8 @@ def test_summary_and_log_info(capsys, tmp_path: Path) -> None:
     assert "  format     text v6, gzip, 1,753,671 bytes uncompressed\n" in out
     assert "  teams      HELIOS_A vs HELIOS_B, final score 0-0\n" in out
     assert "  shows      530 over cycles 1..500 (500 distinct cycles)\n" in out
-    assert "  repeated   1 cycles, 30 extra shows (stopped clock): 291 x31\n" in out
+    assert "  repeated   1 cycle, 30 extra shows (stopped clock): 291 x31\n" in out
+    assert "  events     12 playmode changes, 1 team line, 0 messages, 18 player types\n" in out
     assert "  unknown    2 lines\n" in out
     assert "    row 2: malformed show line: unbalanced parentheses (line cut off?): (show 1 ((b) 0 0\n" in out
     assert "    row 3: unknown line: hello\n" in out

@@ -1,4 +1,4 @@
-"""Game logs (.rcg) in the soccer server's text formats 5 and 6: write and read.
+"""Game logs (.rcg): write text formats 4, 5, 6; read text 4, 5, 6 and (via `rcg3`) binary 3.
 
 The writer lays lines out as rcssserver 19.0.0 does (`Logger::writeGameLogImpl`,
 `DispSenderLoggerV4::sendShow`, `SerializerMonitorStdv3/v4/v5`, `InitSenderLoggerV4/5/6`):
@@ -15,10 +15,17 @@ The writer lays lines out as rcssserver 19.0.0 does (`Logger::writeGameLogImpl`,
 
 Numbers: positions and velocities `Quantize(v, 0.0001)`, angles `Quantize(v, 0.001)`, printed like
 C++ `ostream` (`%g`, 6 significant digits; `-0` kept); STATE in hex with `0x`; version 5 has no
-`(fp ...)` and 11 counters. Shows are written outside before_kick_off, plus one at time_over.
+`(fp ...)` and 11 counters; version 4 has no capacity either. Shows are written outside
+before_kick_off, plus one at time_over.
 
-The reader parses both ours and the real server's logs (gzip or plain) into `RcgLog`; every parsed
-line can be written back byte for byte (tested on the real ULG6 and ULG5 logs).
+`read_rcg` detects the format from the first bytes (gzip or not) as librcsc's `Parser::create`
+does and reads ours and the real server's logs into `RcgLog`; every parsed show line can be
+written back byte for byte (tested on the real ULG6 and ULG5 logs). It never stops at a bad
+line: unknown lines and known lines that do not parse are kept in `RcgLog.unknown_lines` with the
+reason. Each show gets its bookkeeping (playmode, score, team names in force; its `stoppage`
+index among the shows of the same cycle). Parsing is by hand (split / partition on the fixed
+layout): no maintained Python library reads these logs, and the hand parser can say which part of
+a line is wrong.
 """
 
 from __future__ import annotations

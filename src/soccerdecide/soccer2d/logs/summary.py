@@ -20,6 +20,11 @@ def printable(text: str, width: int = 70) -> str:
     return safe if len(safe) <= width else safe[:width - 3] + "..."
 
 
+def n_of(n: int, word: str) -> str:
+    """`n_of(1, "cycle")` -> "1 cycle", `n_of(2, "cycle")` -> "2 cycles"."""
+    return f"{n} {word}" if n == 1 else f"{n} {word}s"
+
+
 def ranges(values: list[int]) -> str:
     """`[1, 2, 3, 7]` -> `"1-3, 7"`."""
     out: list[str] = []
@@ -94,15 +99,15 @@ class LogSummary:
         if self.repeated:
             rep = ", ".join(f"{t} x{n}" for t, n in list(self.repeated.items())[:8])
             more = f", ... ({len(self.repeated)} cycles)" if len(self.repeated) > 8 else ""
-            out.append(f"  repeated   {len(self.repeated)} cycles, {self.extra_frames} extra shows "
+            out.append(f"  repeated   {n_of(len(self.repeated), 'cycle')}, {n_of(self.extra_frames, 'extra show')} "
                        f"(stopped clock): {rep}{more}")
         else:
             out.append("  repeated   none")
         out.append(f"  missing    {ranges(self.missing) if self.missing else 'none'}")
-        out.append(f"  events     {self.n_playmode_changes} playmode changes, {self.n_team_lines} team lines, "
-                   f"{self.n_msgs} messages, {self.n_player_types} player types")
-        out.append(f"  unknown    {self.n_unknown} lines" if self.format == "text"
-                   else f"  unknown    {self.n_unknown} records")
+        out.append(f"  events     {n_of(self.n_playmode_changes, 'playmode change')}, "
+                   f"{n_of(self.n_team_lines, 'team line')}, {n_of(self.n_msgs, 'message')}, "
+                   f"{n_of(self.n_player_types, 'player type')}")
+        out.append(f"  unknown    {n_of(self.n_unknown, 'line' if self.format == 'text' else 'record')}")
         for row, reason, text in self.unknown_examples:
             out.append(f"    {where} {row}: {reason}: {printable(text, 60)}")
         if self.n_unknown > len(self.unknown_examples):
