@@ -256,3 +256,20 @@ def test_summary_and_log_info(capsys, tmp_path: Path) -> None:
     assert main(["soccer2d", "log-info", str(tmp_path / "none.rcg")]) == 2
     assert capsys.readouterr().err.strip() == (
         f"soccerdecide: error: {tmp_path / 'none.rcg'}: cannot read log: No such file or directory")
+
+
+def test_lenient_player_forms() -> None:
+    """librcsc's `(fl 1)` attention spelling, and a pointing player's arm target after the neck."""
+    line = next(x for x in raw_lines(ULG6) if x.startswith("(show ") and " (f l 1) " in x)
+    from soccerdecide.soccer2d.logs.rcg import parse_show
+
+    base = parse_show(line)
+    librcsc = parse_show(line.replace(" (f l 1) ", " (fl 1) "))
+    assert librcsc.players == base.players
+    key = "((l 2) "
+    start = line.index(key)
+    head = line[start:].split(" (v ", 1)[0]
+    pointing = parse_show(line.replace(head, head + " 10.5 -3.25", 1))
+    p = pointing.player("l", 2)
+    assert p.point == (10.5, -3.25) and format_show(pointing, 6) == line.replace(head, head + " 10.5 -3.25", 1)
+    assert [q for q in pointing.players if q is not p] == [q for q in base.players if q.unum != 2 or q.side != "l"]
