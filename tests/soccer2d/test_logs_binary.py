@@ -143,12 +143,20 @@ def test_bad_binary_logs(tmp_path: Path) -> None:
     with pytest.raises(DataError) as err:
         read_rcg(p)
     assert str(err.value) == f"{p}: binary log cut off at byte 4: a show record needs 1428 bytes, 100 left"
-    data = encode_v3(read_rcg(ULG5))
-    bad_at = 4 + 2 + 396 + 2 + 132
-    p = _write(tmp_path / "mode.rcg", data[:bad_at] + struct.pack(">h", 77) + data[bad_at + 2:])
+    p = _write(tmp_path / "mode.rcg", b"ULG\x03" + struct.pack(">h", 77) + bytes(30))
     with pytest.raises(DataError) as err:
         read_rcg(p)
-    assert str(err.value) == f"{p}: binary record at byte {bad_at}: unknown record mode 77 (expected 0-2 or 5-9)"
+    assert str(err.value) == f"{p}: binary record at byte 4: unknown record mode 77 (expected 0-2 or 5-9)"
+    # garbage after valid records: what came before is kept, the rest reported (boundaries are lost)
+    good = read_rcg(ULG5)
+    data = encode_v3(good)
+    starts = [s.row for s in read_rcg(_write(tmp_path / "ok.rcg", data)).shows]
+    bad_at = starts[50]
+    p = _write(tmp_path / "mode2.rcg", data[:bad_at] + struct.pack(">h", 77) + data[bad_at + 2:])
+    log = read_rcg(p)
+    assert len(log.shows) == 50 and log.unknown_lines == [(bad_at, f"<{len(data) - bad_at} bytes>")]
+    assert log.warnings == [f"byte {bad_at}: unknown record mode 77 (expected 0-2 or 5-9); reading stopped there "
+                            "(record boundaries are lost), the 50 shows before it are kept"]
     p = _write(tmp_path / "v2.rcg", b"ULG\x02" + bytes(50))
     with pytest.raises(DataError) as err:
         read_rcg(p)

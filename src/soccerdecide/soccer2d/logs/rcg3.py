@@ -297,8 +297,8 @@ def parse_v3(data: bytes, path: str, log: RcgLog) -> RcgLog:
                 break
             board, length = _MSG_HEAD.unpack_from(data, pos)
             if length < 0:
-                raise DataError(f"binary record at byte {start}: message length {length} is negative",
-                                file=path)
+                _unreadable(log, path, start, len(raws), n - start, f"message length {length} is negative")
+                break
             if n - pos - 4 < length:
                 _truncated(log, path, start, len(raws), "a message", n - pos - 4, length)
                 break
@@ -311,8 +311,8 @@ def parse_v3(data: bytes, path: str, log: RcgLog) -> RcgLog:
         size = sizes.get(mode)
         if size is None:
             # librcsc stops at an unknown mode too: past it, record boundaries are lost
-            raise DataError(f"binary record at byte {start}: unknown record mode {mode} "
-                            f"(expected 0-2 or 5-9)", file=path)
+            _unreadable(log, path, start, len(raws), n - start, f"unknown record mode {mode} (expected 0-2 or 5-9)")
+            break
         if n - pos < size:
             _truncated(log, path, start, len(raws), f"a {_MODE_NAMES[mode]} record", n - pos, size)
             break
@@ -348,6 +348,15 @@ def parse_v3(data: bytes, path: str, log: RcgLog) -> RcgLog:
     log.shows = _build_shows(raws, metas)
     finish_stoppage(log.shows)
     return log
+
+
+def _unreadable(log: RcgLog, path: str, start: int, n_shows: int, n_left: int, reason: str) -> None:
+    """Garbage where a record should start: keep the records before it (if any), report the rest."""
+    if not n_shows and not log.server_param:
+        raise DataError(f"binary record at byte {start}: {reason}", file=path)
+    log.unknown_lines.append(UnknownLine(start, f"<{n_left} bytes>", reason))
+    log.warnings.append(f"byte {start}: {reason}; reading stopped there (record boundaries are lost), "
+                        f"the {n_shows} shows before it are kept")
 
 
 def _stamp(log: RcgLog, pending: list[tuple[str, int]], time: int) -> None:
