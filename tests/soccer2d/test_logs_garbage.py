@@ -96,8 +96,7 @@ def test_rcl_garbage_is_counted(tmp_path_factory, junk) -> None:
     (b"ULG55\n", "row 1: not a text game log: first line is 'ULG55', expected ULG4, ULG5 or ULG6"),
     (b'[{"type": "show"}]', "row 1: JSON game logs (game_log_version -1) are not supported; write text logs "
                             "(version 6)"),
-    (b"\x1f\x8bnot really gzip", "not a readable gzip file (Error -3 while decompressing data: "
-                                 "unknown compression method)"),
+    (b"\x1f\x8bnot really gzip", "not a readable gzip file (Unknown compression method)"),
 ])
 def test_not_a_log_is_one_exact_line(tmp_path: Path, content: bytes, message: str) -> None:
     path = tmp_path / "bad.rcg"
@@ -141,3 +140,19 @@ def test_cut_off_gzip_keeps_what_was_logged(tmp_path: Path) -> None:
     cut_rcl.write_bytes(rcl_raw[:len(rcl_raw) // 2])
     entries = read_rcl(cut_rcl)
     assert len(entries) > 1000 and entries.warnings[0].startswith("gzip stream ends early")
+
+
+def test_gzip_members_and_trailing_bytes(tmp_path: Path) -> None:
+    data = gzip.decompress(ULG5.read_bytes())
+    cut = data.index(b"(show 50 ")
+    multi = tmp_path / "multi.rcg.gz"
+    multi.write_bytes(gzip.compress(data[:cut]) + gzip.compress(data[cut:]))  # as `cat a.gz b.gz`
+    full = read_rcg(ULG5)
+    log = read_rcg(multi)
+    assert log.shows == full.shows and log.warnings == []
+    trailing = tmp_path / "trailing.rcg.gz"
+    trailing.write_bytes(ULG5.read_bytes() + b"garbage!")
+    log = read_rcg(trailing)
+    assert log.shows == full.shows
+    assert log.warnings == [f"gzip data corrupt (Not a gzipped file (b'ga')); kept the {len(data)} bytes "
+                            "decoded before it"]

@@ -377,33 +377,19 @@ _TEXT_HEADER = re.compile(r"ULG([456])\s*$")
 
 
 def _gunzip(raw: bytes, path: str, warnings: list[str]) -> bytes:
-    """Decompress every gzip member; a cut-off or corrupt stream keeps what decoded before it."""
+    """Decompress (all gzip members); a cut-off or corrupt stream keeps what decoded before it."""
     out: list[bytes] = []
-    pos = 0
-    while pos < len(raw):
-        d = zlib.decompressobj(16 + zlib.MAX_WBITS)
+    with gzip.GzipFile(fileobj=io.BytesIO(raw)) as fh:
         try:
-            for k in range(pos, len(raw), 1 << 20):
-                out.append(d.decompress(raw[k:k + (1 << 20)]))
-                if d.eof:
-                    break
-        except zlib.error as exc:
-            if not out or not any(out):
-                raise DataError(f"not a readable gzip file ({exc})", file=path) from None
-            warnings.append(f"gzip data corrupt ({exc}); kept the {sum(map(len, out))} bytes decoded before it")
-            break
-        out.append(d.flush())
-        if not d.eof:
+            while chunk := fh.read1(1 << 16):
+                out.append(chunk)
+        except EOFError:
             warnings.append(f"gzip stream ends early (file cut off?); kept the {sum(map(len, out))} "
                             "bytes decoded")
-            break
-        rest = d.unused_data
-        if not rest.strip(b"\0"):
-            break
-        pos = len(raw) - len(rest)
-        if raw[pos:pos + 2] != b"\x1f\x8b":
-            warnings.append(f"{len(rest)} bytes of trailing garbage after the gzip data ignored")
-            break
+        except (OSError, zlib.error) as exc:
+            if not any(out):
+                raise DataError(f"not a readable gzip file ({exc})", file=path) from None
+            warnings.append(f"gzip data corrupt ({exc}); kept the {sum(map(len, out))} bytes decoded before it")
     return b"".join(out)
 
 
