@@ -137,6 +137,12 @@ def test_our_game_bookkeeping(short_game) -> None:
     assert sum(log.final_score) == len(goals)
     for t in goals:  # the goal cycle repeats while the clock is stopped (51 shows, as the real server)
         assert log.repeated_cycles()[t] == Counter(times)[t] == 51
+    # as in the real pair: the rcl's stoppage steps at a repeated cycle run one past the last frame
+    _, rcl = short_game
+    max_s = {}
+    for e in read_rcl(rcl):
+        max_s[e.time] = max(max_s.get(e.time, 0), e.stoppage)
+    assert {t: max_s[t] for t in log.repeated_cycles()} == {t: n for t, n in log.repeated_cycles().items()}
 
 
 def test_version_4_fixture_from_the_real_ulg5() -> None:
@@ -273,3 +279,14 @@ def test_lenient_player_forms() -> None:
     p = pointing.player("l", 2)
     assert p.point == (10.5, -3.25) and format_show(pointing, 6) == line.replace(head, head + " 10.5 -3.25", 1)
     assert [q for q in pointing.players if q is not p] == [q for q in base.players if q.unum != 2 or q.side != "l"]
+
+
+def test_log_info_on_command_logs(capsys) -> None:
+    assert main(["soccer2d", "log-info", str(RCL)]) == 0
+    assert capsys.readouterr().out == (
+        f"{RCL}\n"
+        "  format     command log (rcl)\n"
+        "  entries    15819 (coach 1325, player 14480, referee 14) over cycles 0..500\n"
+        "  teams      HELIOS_A, HELIOS_B\n"
+        "  stoppage   2 cycles with stoppage steps: 0 S<=174, 291 S<=31\n"
+        "  unknown    0 lines\n")

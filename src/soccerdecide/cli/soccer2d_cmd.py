@@ -41,9 +41,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
     i = sub.add_parser("log-info", help="summarise game logs: teams, score, cycles, repeats, gaps, unknown lines",
                        description="Read each .rcg (text 4/5/6 or binary 3, plain or gzip) and print what it "
-                       "holds. Unknown or malformed lines are reported, not fatal (exit 0); a file that is "
-                       "not a game log at all is an error (exit 2).")
-    i.add_argument("logs", nargs="+", metavar="LOG", help="game log files (.rcg or .rcg.gz)")
+                       "holds; a command log (.rcl) gets its own summary. Unknown or malformed lines are "
+                       "reported, not fatal (exit 0); a file that is not a log at all is an error (exit 2).")
+    i.add_argument("logs", nargs="+", metavar="LOG", help="log files (.rcg, .rcl, optionally .gz)")
     i.set_defaults(func=run_log_info)
 
     from soccerdecide.cli.soccer2d_play_cmd import add_play_command
@@ -99,12 +99,12 @@ def run_match(args: argparse.Namespace) -> int:
 
 
 def run_log_info(args: argparse.Namespace) -> int:
-    from soccerdecide.soccer2d.logs.rcg import read_rcg
+    from soccerdecide.soccer2d.logs.summary import describe
 
     for k, path in enumerate(args.logs):
         if k:
             print()
-        print(read_rcg(path).summary())
+        print(describe(path))
     return 0
 
 

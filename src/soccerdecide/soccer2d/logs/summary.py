@@ -1,4 +1,4 @@
-"""What a game log holds, in a few lines: `LogSummary.of(read_rcg(path))` and its text form.
+"""What a log holds, in a few lines: `LogSummary.of(read_rcg(path))`, `RclSummary.of(read_rcl(path))`.
 
 Used by `soccerdecide soccer2d log-info`, and by anyone who wants to check a log before using it
 (how many shows, which cycles repeat or are missing, whether the reader met lines it does not know).
@@ -6,6 +6,7 @@ Used by `soccerdecide soccer2d log-info`, and by anyone who wants to check a log
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 from soccerdecide.soccer2d.logs.rcg import RcgLog
@@ -118,3 +119,75 @@ class LogSummary:
 
     def __str__(self) -> str:
         return "\n".join(self.lines())
+
+
+@dataclass
+class RclSummary:
+    """What a command log (.rcl) holds: entries by kind, teams, cycles, stopped-clock steps, unknown lines."""
+
+    path: str
+    n_entries: int
+    kinds: dict[str, int]
+    teams: list[str]
+    first_cycle: int | None
+    last_cycle: int | None
+    stopped: dict[int, int]
+    n_unknown: int
+    unknown_examples: list[tuple[int, str, str]] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
+
+    @classmethod
+    def of(cls, log) -> RclSummary:
+        kinds: dict[str, int] = {}
+        teams: list[str] = []
+        stopped: dict[int, int] = {}
+        for e in log:
+            kinds[e.kind] = kinds.get(e.kind, 0) + 1
+            if e.team is not None and e.team not in teams:
+                teams.append(e.team)
+            if e.stoppage > stopped.get(e.time, 0):
+                stopped[e.time] = e.stoppage
+        times = [e.time for e in log]
+        return cls(path=log.path, n_entries=len(log), kinds=kinds, teams=teams,
+                   first_cycle=min(times) if times else None, last_cycle=max(times) if times else None,
+                   stopped=stopped, n_unknown=len(log.unknown_lines),
+                   unknown_examples=[(u.row, u.reason, u.text) for u in log.unknown_lines[:EXAMPLES]],
+                   warnings=list(log.warnings))
+
+    def lines(self) -> list[str]:
+        by_kind = ", ".join(f"{k} {v}" for k, v in sorted(self.kinds.items()))
+        out = [self.path, "  format     command log (rcl)",
+               f"  entries    {self.n_entries} ({by_kind}) over cycles {self.first_cycle}..{self.last_cycle}",
+               f"  teams      {', '.join(self.teams) if self.teams else 'none'}"]
+        if self.stopped:
+            st = ", ".join(f"{t} S<={s}" for t, s in list(self.stopped.items())[:8])
+            more = ", ..." if len(self.stopped) > 8 else ""
+            out.append(f"  stoppage   {n_of(len(self.stopped), 'cycle')} with stoppage steps: {st}{more}")
+        else:
+            out.append("  stoppage   none")
+        out.append(f"  unknown    {n_of(self.n_unknown, 'line')}")
+        for row, reason, text in self.unknown_examples:
+            out.append(f"    row {row}: {reason}: {printable(text, 60)}")
+        if self.n_unknown > len(self.unknown_examples):
+            out.append(f"    ... and {self.n_unknown - len(self.unknown_examples)} more")
+        for w in self.warnings:
+            out.append(f"  warning    {w}")
+        return out
+
+    def __str__(self) -> str:
+        return "\n".join(self.lines())
+
+
+_RCL_LINE = re.compile(rb"^\d+(,\d+)?\t")
+
+
+def describe(path: str) -> str:
+    """The summary of a game log, or of a command log when the file has the rcl shape."""
+    from soccerdecide.soccer2d.logs.rcg import read_bytes, read_rcg
+    from soccerdecide.soccer2d.logs.rcl import read_rcl
+
+    data, _, _ = read_bytes(path)
+    first = next((x for x in data[:4096].split(b"\n") if x.strip()), b"")
+    if _RCL_LINE.match(first):
+        return str(RclSummary.of(read_rcl(path)))
+    return str(read_rcg(path).summary())
