@@ -132,3 +132,15 @@ def test_replayed_situations_are_where_the_live_team_decided_with_the_same_attri
     # and the replayed situation's attributes are the 35 of that player's world model
     s = next(iter(situations.values()))
     np.testing.assert_array_equal(s.attributes, compute_attributes(s.ego))
+
+
+def test_a_binary_v3_copy_replays_to_the_same_situations(real: Replay, tmp_path) -> None:
+    from soccerdecide.soccer2d.logs.rcg3 import write_rcg_v3
+
+    copy = write_rcg_v3(real.log, tmp_path / "copy.rcg")
+    binary = Replay.open(copy)
+    assert binary.log.version == 3
+    assert binary.situation_refs() == real.situation_refs()
+    a = np.array([s.attributes for s in real.situations()])
+    b = np.array([s.attributes for s in binary.situations()])
+    np.testing.assert_allclose(a, b, atol=0.01, equal_nan=True)  # 1/65536 m positions, radians

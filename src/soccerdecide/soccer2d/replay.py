@@ -101,12 +101,7 @@ class Replay:
         self.name = name
         self.rcl = rcl
         self.frames: list[Show] = log.shows
-        self.stoppage: list[int] = []
-        last, k = None, 0
-        for show in self.frames:
-            k = k + 1 if show.time == last else 0
-            last = show.time
-            self.stoppage.append(k)
+        self.stoppage: list[int] = [show.stoppage for show in self.frames]  # the rcl's S of the frame
         self._frame_of = {(s.time, k): i for i, (s, k) in enumerate(zip(self.frames, self.stoppage, strict=True))}
         sp = log.server_param
         self.player_size = float(sp.get("player_size", SERVER_DEFAULTS["player_size"]))
