@@ -6,11 +6,16 @@ from soccerdecide.experiments import demo
 
 
 @pytest.mark.slow
-def test_demo_runs_the_reduced_experiment_and_points_at_the_report(tmp_path, capsys):
-    assert demo.run_demo(tmp_path, rows=4000, trials=2, folds=3, jobs=1) == 0
+def test_demo_runs_both_reduced_experiments_and_points_at_the_reports(tmp_path, capsys):
+    seed_b = ("--games", "1", "--cycles", "1500", "--sizes", "200,400", "--draws", "2", "--test-cycles", "400",
+              "--match-games", "1", "--match-cycles", "300", "--kick-off-wait", "2", "--no-compare")
+    assert demo.run_demo(tmp_path, rows=4000, trials=2, folds=3, jobs=1, seed_b=seed_b) == 0
     out = capsys.readouterr().out
     report = tmp_path / "experiment" / "report.md"
-    assert f"the report is {report.resolve()}" in out
+    report_b = tmp_path / "soccer2d" / "report.md"
+    assert f"the reports are {report.resolve()} (seed A) and {report_b.resolve()} (seed B)" in out
+    assert "Table 3 (classification ratio in the test games):" in out
+    assert "## Table 4" in report_b.read_text()
     assert "Table 2 (cross-validation):" in out and "| FRBCS engine |" in out
     text = report.read_text()
     assert "## Table 4" in text and "## Table 5" in text

@@ -1,10 +1,14 @@
-"""The demo behind `make demo`: a reduced but complete run of seed A's evaluation.
+"""The demo behind `make demo`: reduced but complete runs of both seeds' evaluations.
 
-A simulated expert drives the robot for `rows` rows; the critical rows go through 10-fold CV of
-FRBCS, MLP and C4.5 (Table 2); the final models become decision engines and run, with the simulated
-operators and the naive controller, on the same `trials` placements (Tables 4 and 5). The full-size
-run is `soccerdecide humanoid experiment` (256,000 rows, 100 trials). The demo prints the tables and
-where the report is.
+Seed A: a simulated expert drives the robot for `rows` rows; the critical rows go through 10-fold CV
+of FRBCS, MLP and C4.5 (Table 2); the final models become decision engines and run, with the
+simulated operators and the naive controller, on the same `trials` placements (Tables 4 and 5). The
+full-size run is `soccerdecide humanoid experiment` (256,000 rows, 100 trials).
+
+Seed B: a game of the scheme team against the base team, its kickable-ball situations replayed and
+labelled by the scheme, C4.5 trees from 500..1500 examples, each tree playing a test game, the
+largest one playing base and scheme. The full-size run is `soccerdecide soccer2d experiment`.
+The demo prints the tables and where the reports are.
 """
 
 from __future__ import annotations
@@ -17,10 +21,13 @@ DEMO_ROWS = 20_000
 DEMO_TRIALS = 12
 DEMO_FOLDS = 10
 DEMO_JOBS = 2
+DEMO_SEED_B: tuple[str, ...] = ("--games", "1", "--cycles", "3000", "--sizes", "500,1000,1500", "--draws", "2",
+                                "--test-games", "1", "--test-cycles", "1500", "--match-games", "1",
+                                "--match-cycles", "1500")
 
 
 def run_demo(out: str | Path, *, rows: int = DEMO_ROWS, trials: int = DEMO_TRIALS, folds: int = DEMO_FOLDS,
-             jobs: int = DEMO_JOBS) -> int:
+             jobs: int = DEMO_JOBS, seed_b: tuple[str, ...] = DEMO_SEED_B) -> int:
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     argv = ["humanoid", "experiment", "--rows", str(rows), "--alpha", "10", "--trials", str(trials),
@@ -30,5 +37,12 @@ def run_demo(out: str | Path, *, rows: int = DEMO_ROWS, trials: int = DEMO_TRIAL
     rc = cli(argv)
     if rc:
         return rc
-    print(f"\ndemo output in {out.resolve()}; the report is {(out / 'experiment' / 'report.md').resolve()}")
+    argv_b = ["soccer2d", "experiment", *seed_b, "--seed", "0", "--jobs", str(jobs), "--no-progress",
+              "--out", str(out / "soccer2d")]
+    print(f"\n$ soccerdecide {' '.join(argv_b)}", flush=True)
+    rc = cli(argv_b)
+    if rc:
+        return rc
+    print(f"\ndemo output in {out.resolve()}; the reports are {(out / 'experiment' / 'report.md').resolve()} "
+          f"(seed A) and {(out / 'soccer2d' / 'report.md').resolve()} (seed B)")
     return 0
