@@ -1,0 +1,485 @@
+"""The supervisor monitor of seed B (section 3.3) as a plain Python class (no web code in here).
+
+A person replays a game log, stops at each situation (a cycle where a player, not a goalie, can
+kick the ball; play_on only unless `--all-modes`), sees the attributes the player's own egocentric
+world model gives and the scheme's suggestion, and picks one of the 15 actions. Each choice is a
+seed B `Example` (labeller "human") in one examples file, the same file kind the automatic
+labellers write (`soccer2d.examples`).
+
+Saving: after every label and every undo the whole file is written again atomically
+(`write_examples`), so the file on disk is always the session's state: a crash loses nothing and a
+restart resumes (the examples already in the file mark their situations as labelled). Examples in
+the file from other logs, or of situations outside this session's list, are kept untouched. The
+file lists examples in the order they were labelled (a relabelled situation moves to the end), so
+its last row of this log is always the most recent label.
+
+Undo: the session keeps a history of its own changes; undo reverts the last one (removes a new
+label, or restores the label a relabel replaced) and goes back to that situation. After a restart
+the history is empty and undo removes the last human label of this log in the file.
+
+`handle(message)` takes the page's commands (`label`, `accept`, `undo`, `goto`, `next`, `prev`,
+`skip`) and returns the new state; bad input raises `SupervisorError` naming the field.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from soccerdecide.data import make_provenance
+from soccerdecide.errors import SoccerdecideError
+from soccerdecide.soccer2d.actions import DESCRIPTIONS, Action
+from soccerdecide.soccer2d.attributes import FEATURES
+from soccerdecide.soccer2d.examples import Example, read_examples, write_examples
+from soccerdecide.soccer2d.labelling import example_of
+from soccerdecide.soccer2d.params import (
+    GOAL_AREA_LENGTH,
+    GOAL_AREA_WIDTH,
+    GOAL_DEPTH,
+    KICK_OFF_CLEAR_DISTANCE,
+    PENALTY_AREA_LENGTH,
+    PENALTY_AREA_WIDTH,
+    PITCH_LENGTH,
+    PITCH_WIDTH,
+)
+from soccerdecide.soccer2d.regions import REGION_NAMES
+from soccerdecide.soccer2d.replay import GOALIE_FLAG, SIDES, Replay, Situation, SituationRef
+from soccerdecide.soccer2d.scheme import Decision, decide
+
+LABELLER = "human"
+#: Keyboard keys (KeyboardEvent.key, lower case) of the 15 actions: digits for 1..10, mnemonic
+#: letters for the rest (s shoot, c clear, t turn, w switch wing, o kick out). Shown on the buttons.
+ACTION_KEYS: dict[Action, str] = {
+    Action.DRIBBLE: "1", Action.OUTPLAY_OPPONENT: "2", Action.DIRECT_PASS_ATTACK: "3",
+    Action.THROUGH_PASS: "4", Action.LEADING_PASS: "5", Action.DIRECT_PASS_BUILDUP: "6",
+    Action.BACK_PASS: "7", Action.FORWARD_PASS: "8", Action.CROSS: "9", Action.HOLD_BALL: "0",
+    Action.SHOOT: "s", Action.CLEAR_BALL: "c", Action.TURN_TO_OPPONENT_GOAL: "t",
+    Action.SWITCH_WING: "w", Action.KICK_OUT: "o",
+}
+#: The other keys: (command, keys, what it does). The page handles play/step itself.
+CONTROL_KEYS: tuple[tuple[str, tuple[str, ...], str], ...] = (
+    ("accept", ("enter",), "accept the scheme's suggestion"),
+    ("undo", ("backspace", "z"), "undo the last label"),
+    ("next", ("n",), "next situation"),
+    ("prev", ("p",), "previous situation"),
+    ("skip", ("u",), "skip to the next unlabelled situation"),
+    ("play", (" ",), "play / pause the replay"),
+    ("step", ("arrowright",), "one frame forward"),
+    ("back", ("arrowleft",), "one frame back"),
+    ("home", ("home",), "back to the situation's frame"),
+)
+COMMANDS: tuple[str, ...] = ("label", "accept", "undo", "goto", "next", "prev", "skip")
+assert sorted(ACTION_KEYS) == list(Action) and len(set(ACTION_KEYS.values())) == len(Action)
+
+
+class SupervisorError(SoccerdecideError):
+    """A command the session cannot carry out; `field` names the bad part of the input, if any."""
+
+    def __init__(self, message: str, field: str | None = None) -> None:
+        super().__init__(message)
+        self.field = field
+
+
+class SaveError(SupervisorError):
+    """The examples file could not be written (the label or undo was not applied)."""
+
+
+def default_examples_path(log: Path, folder: Path | None = None) -> Path:
+    """`<folder or the log's folder>/<log name without .rcg[.gz]>.examples.csv`."""
+    name = log.name
+    for suffix in (".rcg.gz", ".rcg", ".gz"):
+        if name.endswith(suffix):
+            name = name[: -len(suffix)]
+            break
+    return (folder if folder is not None else log.parent) / f"{name}.examples.csv"
+
+
+def open_replay(log: Path) -> Replay:
+    """The log opened for replay; a missing file or a file that is no game log is one clear line."""
+    if not log.exists():
+        raise SoccerdecideError(f"log '{log}' not found")
+    if log.is_dir():
+        raise SoccerdecideError(f"log '{log}' is a folder, not a game log")
+    try:
+        return Replay.open(log)
+    except SoccerdecideError:
+        raise
+    except (OSError, EOFError, UnicodeDecodeError) as exc:  # e.g. a broken gzip stream, a binary file
+        raise SoccerdecideError(f"{log}: not a readable game log ({type(exc).__name__}: {exc})") from None
+
+
+def _display(value: float, feature) -> str:
+    if value is None or not math.isfinite(value):
+        return "unknown"
+    if feature.kind == "discrete":
+        code = int(value)
+        if feature.name == "MyCurrentPlayingRegion" and code in REGION_NAMES:
+            return f"{code} ({REGION_NAMES[code]})"
+        return feature.values[code] if 0 <= code < len(feature.values) else f"code {code}"
+    if feature.unit == "count":
+        return str(int(value))
+    return f"{value:.1f} {feature.unit}".strip()
+
+
+def attribute_rows(values: np.ndarray) -> list[dict[str, Any]]:
+    """The 35 attributes as the page shows them: name, unit, readable value (value names, 'unknown')."""
+    rows = []
+    for f, v in zip(FEATURES, values, strict=True):
+        v = float(v)
+        rows.append({"name": f.name, "unit": f.unit, "kind": f.kind, "description": f.description,
+                     "value": v if math.isfinite(v) else None, "text": _display(v, f)})
+    return rows
+
+
+def parse_action(value: object) -> Action:
+    """An action number 1..15 (or its name, e.g. "SHOOT"); anything else names the field."""
+    if isinstance(value, str) and value.strip().upper() in Action.__members__:
+        return Action[value.strip().upper()]
+    if isinstance(value, str) and value.strip().isdigit():
+        value = int(value.strip())
+    if isinstance(value, int) and not isinstance(value, bool) and 1 <= value <= len(Action):
+        return Action(value)
+    raise SupervisorError(f"unknown action {value!r}: give a number 1..15 ({Action(1).name} .. {Action(15).name})",
+                          field="action")
+
+
+def _index(value: object, n: int, what: str) -> int:
+    if not isinstance(value, int) or isinstance(value, bool):
+        raise SupervisorError(f"{what} must be a whole number, got {value!r}", field=what)
+    if not 0 <= value < n:
+        span = f"0..{n - 1}" if n else "none"
+        raise SupervisorError(f"{what} {value} is out of range (this log has {n} {what}s: {span})", field=what)
+    return value
+
+
+@dataclass(frozen=True)
+class _Change:
+    """One change of the examples list, to undo it: the new example's key, what it replaced (and where)."""
+
+    key: tuple
+    previous: Example | None
+    previous_at: int | None
+
+
+class SupervisorSession:
+    """One log being labelled into one examples file."""
+
+    def __init__(self, replay: Replay, examples_path: Path, *, sides: tuple[str, ...] = SIDES,
+                 playmodes: tuple[str, ...] | None = ("play_on",), log_path: Path | None = None) -> None:
+        self.replay = replay
+        self.examples_path = Path(examples_path)
+        self.log_path = log_path
+        self.sides = tuple(sides)
+        self.playmodes = playmodes
+        self.refs: list[SituationRef] = replay.situation_refs(sides=self.sides, playmodes=playmodes)
+        self._ref_index = {self._key_of(r): i for i, r in enumerate(self.refs)}
+        self._at_frame: dict[int, list[int]] = {}
+        for i, r in enumerate(self.refs):
+            self._at_frame.setdefault(r.frame, []).append(i)
+        self._situations: dict[int, Situation] = {}
+        self._decisions: dict[int, Decision] = {}
+        self.examples: list[Example] = self._load()
+        self.loaded = len(self.examples)
+        self.history: list[_Change] = []
+        self.saves = 0
+        self.saved_at: str | None = None
+        self.message = ""
+        self.pos: int | None = self._first_unlabelled(0) if self.refs else None
+        if self.pos is None and self.refs:
+            self.pos = 0
+
+    # ------------------------------------------------------------------ setup
+
+    def _key_of(self, ref: SituationRef) -> tuple:
+        return (self.replay.name, ref.time, ref.stoppage, ref.side, ref.unum)
+
+    def _load(self) -> list[Example]:
+        p = self.examples_path
+        if not p.exists():
+            return []
+        if p.is_dir():
+            raise SoccerdecideError(f"examples file '{p}' is a folder")
+        return read_examples(p)  # not a seed B examples file: one DataError line naming it
+
+    # ------------------------------------------------------------------ lookups
+
+    def situation(self, i: int) -> Situation:
+        if i not in self._situations:
+            self._situations[i] = self.replay.situation(self.refs[i])
+        return self._situations[i]
+
+    def suggestion(self, i: int) -> Decision:
+        if i not in self._decisions:
+            self._decisions[i] = decide(self.situation(i).ego)
+        return self._decisions[i]
+
+    def _labels(self) -> dict[tuple, Example]:
+        return {e.key: e for e in self.examples}
+
+    def label_of(self, i: int) -> Example | None:
+        key = self._key_of(self.refs[i])
+        for e in reversed(self.examples):
+            if e.key == key:
+                return e
+        return None
+
+    def labels(self) -> list[int]:
+        """Per situation: the action number labelled (any labeller), 0 when unlabelled."""
+        known = self._labels()
+        return [int(known[k].action) if (k := self._key_of(r)) in known else 0 for r in self.refs]
+
+    @property
+    def labelled(self) -> int:
+        """Situations of this session's list that have a label."""
+        known = self._labels()
+        return sum(1 for r in self.refs if self._key_of(r) in known)
+
+    def _first_unlabelled(self, start: int) -> int | None:
+        """The first unlabelled situation at or after `start`, wrapping around; None if all are labelled."""
+        labels = self.labels()
+        n = len(labels)
+        for k in range(n):
+            i = (start + k) % n
+            if not labels[i]:
+                return i
+        return None
+
+    # ------------------------------------------------------------------ saving
+
+    def _save(self) -> None:
+        prov = make_provenance("soccerdecide supervisor", None, log=self.replay.name)
+        try:
+            write_examples(self.examples, self.examples_path, prov)
+        except SoccerdecideError:
+            raise
+        except OSError as exc:
+            raise SaveError(f"cannot save the examples to '{self.examples_path}' "
+                                  f"({exc.strerror or exc}); nothing was changed") from None
+        self.saves += 1
+        self.saved_at = time.strftime("%H:%M:%S")
+
+    def _apply(self, new_list: list[Example]) -> None:
+        """Make `new_list` the examples and save it; on a failed save the old list stays."""
+        old = self.examples
+        self.examples = new_list
+        try:
+            self._save()
+        except Exception:
+            self.examples = old
+            raise
+
+    # ------------------------------------------------------------------ commands
+
+    def _need_situation(self) -> int:
+        if self.pos is None:
+            raise SupervisorError("this log has no situation to label (no kickable ball for the chosen side "
+                                  "and play modes)", field="situation")
+        return self.pos
+
+    def label(self, action: object) -> dict[str, Any]:
+        """Label the current situation (replacing a label it had), save, go to the next unlabelled one."""
+        i = self._need_situation()
+        act = parse_action(action)
+        s = self.situation(i)
+        example = example_of(self.replay, s, int(act), LABELLER)
+        key = example.key
+        at = next((k for k, e in enumerate(self.examples) if e.key == key), None)
+        previous = self.examples[at] if at is not None else None
+        new_list = [e for e in self.examples if e.key != key] + [example]
+        self._apply(new_list)
+        self.history.append(_Change(key, previous, at))
+        who = self._who(self.refs[i])
+        was = f" (was {int(previous.action)} {previous.action.name})" if previous is not None else ""
+        nxt = self._first_unlabelled(i + 1)
+        self.message = f"{who}: {int(act)} {act.name}{was}; saved"
+        if nxt is None:
+            self.message += f"; all {len(self.refs)} situations are labelled"
+        else:
+            self.pos = nxt
+        return self.state()
+
+    def accept(self) -> dict[str, Any]:
+        """Label the current situation with the scheme's suggestion."""
+        i = self._need_situation()
+        return self.label(int(self.suggestion(i).action))
+
+    def undo(self) -> dict[str, Any]:
+        """Revert the last label (restoring what it replaced) and go back to that situation."""
+        if self.history:
+            change = self.history[-1]
+            new_list = [e for e in self.examples if e.key != change.key]
+            if change.previous is not None:
+                new_list.insert(min(change.previous_at or 0, len(new_list)), change.previous)
+            self._apply(new_list)
+            self.history.pop()
+            key = change.key
+        else:
+            mine = [k for k, e in enumerate(self.examples)
+                    if e.labeller == LABELLER and e.key in self._ref_index]
+            if not mine:
+                raise SupervisorError("nothing to undo: no human label of this log's situations")
+            key = self.examples[mine[-1]].key
+            self._apply([e for k, e in enumerate(self.examples) if k != mine[-1]])
+        i = self._ref_index.get(key)
+        if i is not None:
+            self.pos = i
+        self.message = f"undone: {self._who(self.refs[i]) if i is not None else key}; saved"
+        return self.state()
+
+    def goto(self, situation: object) -> dict[str, Any]:
+        self.pos = _index(situation, len(self.refs), "situation")
+        self.message = ""
+        return self.state()
+
+    def _from_frame(self, from_frame: object) -> int | None:
+        if from_frame is None:
+            return None
+        return _index(from_frame, len(self.replay), "frame")
+
+    def next(self, from_frame: object = None) -> dict[str, Any]:
+        """The next situation: after the current one, or after `from_frame` when the replay moved away."""
+        i = self._need_situation()
+        frame = self._from_frame(from_frame)
+        if frame is None or frame == self.refs[i].frame:
+            target = i + 1
+        else:
+            target = next((k for k, r in enumerate(self.refs) if r.frame > frame), len(self.refs))
+        if target >= len(self.refs):
+            raise SupervisorError("no situation after this one (the end of the log)", field="situation")
+        self.pos, self.message = target, ""
+        return self.state()
+
+    def prev(self, from_frame: object = None) -> dict[str, Any]:
+        i = self._need_situation()
+        frame = self._from_frame(from_frame)
+        if frame is None or frame == self.refs[i].frame:
+            target = i - 1
+        else:
+            target = max((k for k, r in enumerate(self.refs) if r.frame < frame), default=-1)
+        if target < 0:
+            raise SupervisorError("no situation before this one (the start of the log)", field="situation")
+        self.pos, self.message = target, ""
+        return self.state()
+
+    def skip(self) -> dict[str, Any]:
+        """Leave this situation as it is and go to the next unlabelled one."""
+        i = self._need_situation()
+        nxt = self._first_unlabelled(i + 1)
+        if nxt is None or nxt == i:
+            self.message = f"no other unlabelled situation (all {len(self.refs)} labelled"
+            self.message += ")" if nxt is None else " but this one)"
+        else:
+            self.pos, self.message = nxt, ""
+        return self.state()
+
+    def handle(self, message: object) -> dict[str, Any]:
+        """One command from the page: {"type": "label", "action": 3}, {"type": "undo"}, ..."""
+        if not isinstance(message, dict):
+            raise SupervisorError("a command must be a JSON object with a 'type'", field="type")
+        kind = message.get("type")
+        if kind == "label":
+            if "action" not in message:
+                raise SupervisorError("label needs an 'action' (1..15)", field="action")
+            return self.label(message["action"])
+        if kind == "accept":
+            return self.accept()
+        if kind == "undo":
+            return self.undo()
+        if kind == "goto":
+            if "situation" not in message:
+                raise SupervisorError("goto needs a 'situation' index", field="situation")
+            return self.goto(message["situation"])
+        if kind == "next":
+            return self.next(message.get("from_frame"))
+        if kind == "prev":
+            return self.prev(message.get("from_frame"))
+        if kind == "skip":
+            return self.skip()
+        raise SupervisorError(f"unknown command type {kind!r} (known: {', '.join(COMMANDS)})", field="type")
+
+    # ------------------------------------------------------------------ what the page shows
+
+    def _who(self, ref: SituationRef) -> str:
+        return f"cycle {ref.time}" + (f".{ref.stoppage}" if ref.stoppage else "") + f" {ref.side}{ref.unum}"
+
+    def hello(self) -> dict[str, Any]:
+        """What does not change during the session: the log, the field, the actions and their keys."""
+        left, right = self.replay.log.team_names
+        sp = self.replay.log.server_param
+        return {
+            "type": "hello",
+            "log": self.replay.name,
+            "log_path": str(self.log_path) if self.log_path is not None else self.replay.name,
+            "teams": [left, right],
+            "frames": len(self.replay),
+            "sides": list(self.sides),
+            "playmodes": list(self.playmodes) if self.playmodes is not None else None,
+            "situations": [{"index": i, "frame": r.frame, "time": r.time, "stoppage": r.stoppage,
+                            "side": r.side, "unum": r.unum} for i, r in enumerate(self.refs)],
+            "actions": [{"number": int(a), "name": a.name, "description": DESCRIPTIONS[a], "key": ACTION_KEYS[a]}
+                        for a in Action],
+            "keys": [{"command": c, "keys": list(k), "label": t} for c, k, t in CONTROL_KEYS],
+            "features": [{"name": f.name, "unit": f.unit, "kind": f.kind, "values": list(f.values)}
+                         for f in FEATURES],
+            "field": {"length": PITCH_LENGTH, "width": PITCH_WIDTH,
+                      "goal_width": float(sp.get("goal_width", 14.02)), "goal_depth": GOAL_DEPTH,
+                      "penalty_length": PENALTY_AREA_LENGTH, "penalty_width": PENALTY_AREA_WIDTH,
+                      "goal_area_length": GOAL_AREA_LENGTH, "goal_area_width": GOAL_AREA_WIDTH,
+                      "centre_circle": KICK_OFF_CLEAR_DISTANCE},
+            "examples_file": str(self.examples_path.resolve()),
+        }
+
+    def state(self) -> dict[str, Any]:
+        """The current situation (attributes, suggestion, label), the counters and the save status."""
+        current = None
+        if self.pos is not None:
+            i = self.pos
+            ref = self.refs[i]
+            s = self.situation(i)
+            d = self.suggestion(i)
+            lab = self.label_of(i)
+            current = {
+                "index": i, "frame": ref.frame, "time": ref.time, "stoppage": ref.stoppage, "side": ref.side,
+                "unum": ref.unum, "playmode": s.playmode, "who": self._who(ref),
+                "attributes": attribute_rows(s.attributes),
+                "suggestion": {"action": int(d.action), "name": d.action.name, "rule": d.rule},
+                "label": None if lab is None else {"action": int(lab.action), "name": lab.action.name,
+                                                   "labeller": lab.labeller},
+            }
+        mine = sum(1 for e in self.examples if e.log == self.replay.name)
+        return {
+            "type": "state",
+            "position": self.pos,
+            "situation": current,
+            "labels": self.labels(),
+            "labelled": self.labelled,
+            "total": len(self.refs),
+            "file_rows": len(self.examples),
+            "log_rows": mine,
+            "examples_file": str(self.examples_path.resolve()),
+            "saved": self.examples_path.exists(),
+            "saves": self.saves,
+            "saved_at": self.saved_at,
+            "can_undo": bool(self.history) or any(e.labeller == LABELLER and e.key in self._ref_index
+                                                  for e in self.examples),
+            "message": self.message,
+        }
+
+    def frame(self, index: object) -> dict[str, Any]:
+        """One frame of the replay as the page draws it (every player on the field, the ball, who can kick)."""
+        i = _index(index, len(self.replay), "frame")
+        show = self.replay.frames[i]
+        kickable = set(self.replay.kickable_players(i))
+        players = [{"side": p.side, "unum": p.unum, "x": p.x, "y": p.y, "body": p.body, "neck": p.neck,
+                    "view_width": p.view_width, "goalie": bool(p.state & GOALIE_FLAG),
+                    "kickable": (p.side, p.unum) in kickable}
+                   for p in show.players if p.state]
+        here = self._at_frame.get(i, [])
+        return {"type": "frame", "index": i, "time": show.time, "stoppage": self.replay.stoppage[i],
+                "playmode": show.playmode, "score": list(show.score), "ball": list(show.ball),
+                "players": players, "situations": here}
