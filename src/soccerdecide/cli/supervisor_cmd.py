@@ -101,7 +101,7 @@ def run_supervisor(args: argparse.Namespace) -> int:
     if not _is_loopback(args.host):
         print(f"soccerdecide supervisor: warning: listening on {args.host}: anyone who can reach this machine "
               "can label and overwrite the examples file", flush=True)
-    uvicorn.run(app, host=args.host, port=args.port, log_level="warning")
+    uvicorn.run(app, host=args.host, port=args.port, log_level="warning", ws="none")
     print(f"soccerdecide supervisor: stopped; {len(session.examples)} example(s) in {path.resolve()} "
           f"({session.labelled} of {len(session.refs)} situations labelled)", flush=True)
     return 0

@@ -138,12 +138,13 @@ def attribute_rows(values: np.ndarray) -> list[dict[str, Any]]:
 
 def parse_action(value: object) -> Action:
     """An action number 1..15 (or its name, e.g. "SHOOT"); anything else names the field."""
+    number = value
     if isinstance(value, str) and value.strip().upper() in Action.__members__:
         return Action[value.strip().upper()]
     if isinstance(value, str) and value.strip().isdigit():
-        value = int(value.strip())
-    if isinstance(value, int) and not isinstance(value, bool) and 1 <= value <= len(Action):
-        return Action(value)
+        number = int(value.strip())
+    if isinstance(number, int) and not isinstance(number, bool) and 1 <= number <= len(Action):
+        return Action(number)
     raise SupervisorError(f"unknown action {value!r}: give a number 1..15 ({Action(1).name} .. {Action(15).name})",
                           field="action")
 
@@ -255,8 +256,10 @@ class SupervisorSession:
         prov = make_provenance("soccerdecide supervisor", None, log=self.replay.name)
         try:
             write_examples(self.examples, self.examples_path, prov)
-        except SoccerdecideError:
-            raise
+        except SoccerdecideError as exc:
+            reason = getattr(exc, "reason", str(exc))
+            raise SaveError(f"cannot save the examples to '{self.examples_path}' ({reason}); nothing was changed") \
+                from None
         except OSError as exc:
             raise SaveError(f"cannot save the examples to '{self.examples_path}' "
                                   f"({exc.strerror or exc}); nothing was changed") from None

@@ -279,7 +279,8 @@ function drawField(f) {
     c.beginPath(); c.arc(x, y, r, 0, 2 * Math.PI); c.fill();
     const b = (p.body * Math.PI) / 180;
     c.strokeStyle = "#111"; c.lineWidth = 2;
-    c.beginPath(); c.moveTo(x, y); c.lineTo(x + Math.cos(b) * r * 1.8, y + Math.sin(b) * r * 1.8); c.stroke();
+    c.beginPath(); c.moveTo(x + Math.cos(b) * r, y + Math.sin(b) * r);
+    c.lineTo(x + Math.cos(b) * r * 1.9, y + Math.sin(b) * r * 1.9); c.stroke();
     if (p.kickable || isHolder) {
       c.strokeStyle = isHolder ? "#ffffff" : "#00e5ff";
       c.lineWidth = isHolder ? 3.5 : 2;
