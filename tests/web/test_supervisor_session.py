@@ -7,6 +7,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from soccerdecide.data import Dataset, Feature, Schema, make_provenance
 from soccerdecide.data.io import write_dataset
@@ -334,3 +336,42 @@ def test_our_own_game_log(tmp_path):
     s.label(8)
     assert [r[0] for r in rows(s.examples_path)] == ["g.rcg", "g.rcg"]
     assert rows(s.examples_path)[1][5] == 8
+
+
+_OPS = st.one_of(
+    st.tuples(st.just("label"), st.integers(1, 15)),
+    st.tuples(st.just("accept"), st.none()),
+    st.tuples(st.just("undo"), st.none()),
+    st.tuples(st.just("goto"), st.integers(0, 7)),
+    st.tuples(st.just("skip"), st.none()),
+)
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(ops=st.lists(_OPS, min_size=1, max_size=10))
+def test_any_command_sequence_keeps_file_and_page_in_step(replay, tmp_path_factory, ops):
+    """Whatever is pressed: the file equals the session, one example per situation, undo inverts a label."""
+    path = tmp_path_factory.mktemp("prop") / "ex.csv"
+    s = SupervisorSession(replay, path, playmodes=("play_on",))
+    for kind, arg in ops:
+        before = list(s.examples)
+        msg = {"type": kind} | ({"action": arg} if kind == "label" else {"situation": arg} if kind == "goto" else {})
+        try:
+            s.handle(msg)
+        except SupervisorError as exc:
+            assert kind == "undo" and str(exc).startswith("nothing to undo")
+            continue
+        if path.exists():
+            assert rows(path) == [(e.log, e.cycle, e.stoppage, e.side, e.unum, int(e.action), e.labeller)
+                                  for e in s.examples]
+        keys = [e.key for e in s.examples]
+        assert len(keys) == len(set(keys))
+        assert s.labelled == len(keys) == sum(1 for v in s.labels() if v)
+        if kind in ("label", "accept"):
+            pos = s.pos
+            s.undo()  # undo right after a label gives back the file as it was, at the labelled situation
+            assert [(e.key, e.action) for e in s.examples] == [(e.key, e.action) for e in before]
+            assert rows(path) == [
+                (e.log, e.cycle, e.stoppage, e.side, e.unum, int(e.action), e.labeller) for e in before]
+            s.label(arg) if kind == "label" else s.accept()
+            assert s.pos == pos
