@@ -180,3 +180,24 @@ def test_label_three_with_keys_undo_one_reload_two_saved(browser, server, folder
     assert lines[1] == (f"soccerdecide supervisor: examples file {examples.resolve()} (2 example(s) read, 2 of these "
                         "situations labelled)")
     assert time.monotonic() - t0 < 60
+
+
+def test_buttons_with_the_mouse_then_keys_label_once_each(browser, server, folder):  # noqa: F811
+    """A clicked button keeps no focus: Enter / Space afterwards do only what the key does."""
+    examples = folder / EXAMPLES_NAME
+    page = browser.new_page(viewport={"width": 1720, "height": 900})
+    page.goto(server.url + "/")
+    settle(page)
+    page.click("#actions button[data-action='7']")  # BACK_PASS with the mouse
+    settle(page)
+    suggestion = sup(page)["situation"]["suggestion"]["action"]
+    press(page, "Enter")  # accept: one label, not a second click on BACK_PASS
+    assert [int(e.action) for e in read_examples(examples)] == [7, suggestion]
+    page.click("#undo")
+    settle(page)
+    press(page, " ")  # play, not a second undo
+    page.wait_for_function("window.supervisor.playing === false && window.supervisor.pending === 0",
+                           timeout=20_000)
+    assert [int(e.action) for e in read_examples(examples)] == [7]
+    assert page.locator("#counter").inner_text() == "1 / 105 labelled"
+    page.close()

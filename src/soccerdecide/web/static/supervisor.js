@@ -210,13 +210,24 @@ document.addEventListener("keydown", (ev) => {
   const c = keyCommand.get(key);
   if (!c) return;
   ev.preventDefault();
-  if (ev.repeat && c.type === "label") return;
+  if (ev.repeat && c.type !== "step" && c.type !== "back") return; // holding a key labels (or undoes) once
+
   if (c.type === "play") play();
   else if (c.type === "step") { pause(); show(sup.shown + 1); }
   else if (c.type === "back") { pause(); show(sup.shown - 1); }
   else if (c.type === "home") { pause(); if (sup.state.situation) show(sup.state.situation.frame); }
   else if (c.type === "next" || c.type === "prev") situationJump(c.type);
   else command(c);
+});
+
+// A clicked button must not keep the focus: Enter or Space would then "click" it again on top of
+// what the key itself does (e.g. a second label).
+document.addEventListener("click", (ev) => {
+  const b = ev.target.closest && ev.target.closest("button");
+  if (b) b.blur();
+});
+document.addEventListener("keyup", (ev) => {
+  if (keyCommand.has(ev.key.toLowerCase()) && ev.target && ev.target.tagName === "BUTTON") ev.preventDefault();
 });
 
 // ------------------------------------------------------------------ drawing
