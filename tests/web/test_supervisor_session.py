@@ -375,3 +375,12 @@ def test_any_command_sequence_keeps_file_and_page_in_step(replay, tmp_path_facto
                 (e.log, e.cycle, e.stoppage, e.side, e.unum, int(e.action), e.labeller) for e in before]
             s.label(arg) if kind == "label" else s.accept()
             assert s.pos == pos
+
+
+def test_the_state_says_what_the_player_did_in_the_log(session, replay):
+    kicked = [i for i, r in enumerate(session.refs) if replay.kick_at(r.frame, r.side, r.unum) is not None]
+    assert kicked and len(kicked) < len(session.refs)
+    k = replay.kick_at(session.refs[kicked[0]].frame, session.refs[kicked[0]].side, session.refs[kicked[0]].unum)
+    assert session.goto(kicked[0])["situation"]["kicked"] == {"power": k.power, "direction": k.direction}
+    idle = next(i for i in range(len(session.refs)) if i not in kicked)
+    assert session.goto(idle)["situation"]["kicked"] is None

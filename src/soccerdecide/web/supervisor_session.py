@@ -33,6 +33,7 @@ import numpy as np
 
 from soccerdecide.data import make_provenance
 from soccerdecide.errors import SoccerdecideError
+from soccerdecide.soccer2d._defaults import SERVER_DEFAULTS
 from soccerdecide.soccer2d.actions import DESCRIPTIONS, Action
 from soccerdecide.soccer2d.attributes import FEATURES
 from soccerdecide.soccer2d.examples import Example, read_examples, write_examples
@@ -430,10 +431,11 @@ class SupervisorSession:
             "features": [{"name": f.name, "unit": f.unit, "kind": f.kind, "values": list(f.values)}
                          for f in FEATURES],
             "field": {"length": PITCH_LENGTH, "width": PITCH_WIDTH,
-                      "goal_width": float(sp.get("goal_width", 14.02)), "goal_depth": GOAL_DEPTH,
+                      "goal_width": float(sp.get("goal_width", SERVER_DEFAULTS["goal_width"])), "goal_depth": GOAL_DEPTH,
                       "penalty_length": PENALTY_AREA_LENGTH, "penalty_width": PENALTY_AREA_WIDTH,
                       "goal_area_length": GOAL_AREA_LENGTH, "goal_area_width": GOAL_AREA_WIDTH,
-                      "centre_circle": KICK_OFF_CLEAR_DISTANCE},
+                      "centre_circle": KICK_OFF_CLEAR_DISTANCE,
+                      "ball_decay": float(sp.get("ball_decay", SERVER_DEFAULTS["ball_decay"]))},
             "examples_file": str(self.examples_path.resolve()),
         }
 
@@ -446,6 +448,7 @@ class SupervisorSession:
             s = self.situation(i)
             d = self.suggestion(i)
             lab = self.label_of(i)
+            kick = self.replay.kick_at(ref.frame, ref.side, ref.unum)
             current = {
                 "index": i, "frame": ref.frame, "time": ref.time, "stoppage": ref.stoppage, "side": ref.side,
                 "unum": ref.unum, "playmode": s.playmode, "who": self._who(ref),
@@ -453,6 +456,9 @@ class SupervisorSession:
                 "suggestion": {"action": int(d.action), "name": d.action.name, "rule": d.rule},
                 "label": None if lab is None else {"action": int(lab.action), "name": lab.action.name,
                                                    "labeller": lab.labeller},
+                "kicked": None if kick is None else {
+                    "power": kick.power if math.isfinite(kick.power) else None,
+                    "direction": kick.direction if math.isfinite(kick.direction) else None},
             }
         mine = sum(1 for e in self.examples if e.log == self.replay.name)
         return {

@@ -118,8 +118,11 @@ async function onState(st) {
     const team = h.teams[s.side === "l" ? 0 : 1];
     $("who").textContent = `#${s.index + 1} of ${st.total}: ${team} ${s.unum} (${s.side}) at ${s.who.split(" ")[0]} ` +
       `${s.time}${s.stoppage ? "." + s.stoppage : ""}, ${s.playmode}`;
-    $("labelnow").textContent = s.label ? `labelled: ${s.label.action} ${s.label.name} (by ${s.label.labeller})`
-                                        : "not labelled yet";
+    const k = s.kicked;
+    const did = !k ? "did not kick in this cycle"
+      : k.power === null ? "kicked in this cycle" : `kicked: power ${k.power.toFixed(0)}, direction ${k.direction.toFixed(1)}° (to his body)`;
+    $("labelnow").textContent = (s.label ? `labelled: ${s.label.action} ${s.label.name} (by ${s.label.labeller})`
+                                         : "not labelled yet") + ` · in the log he ${did}`;
     $("suggestion").innerHTML = `scheme suggests <b>${s.suggestion.action} ${s.suggestion.name}</b>` +
       `<div class="rule">rule ${escapeHtml(s.suggestion.rule)}</div>`;
     const rows = s.attributes.map((a) =>
@@ -300,7 +303,10 @@ function drawField(f) {
     c.fillStyle = p.side === "l" ? "#111" : "#fff";
     c.fillText(String(p.unum), x, y + 0.5);
   }
-  const [bx, by] = f.ball;
+  const [bx, by, bvx, bvy] = f.ball;
+  const d = g.F.ball_decay, way = (1 - d ** 5) / (1 - d); // where the ball is 5 cycles on, if nobody kicks
+  c.strokeStyle = "rgba(255,255,255,.9)"; c.lineWidth = 1.5;
+  c.beginPath(); c.moveTo(X(bx), Y(by)); c.lineTo(X(bx + way * bvx), Y(by + way * bvy)); c.stroke();
   c.fillStyle = "#fff"; c.strokeStyle = "#000"; c.lineWidth = 1;
   c.beginPath(); c.arc(X(bx), Y(by), Math.max(3.5, 0.35 * s), 0, 2 * Math.PI); c.fill(); c.stroke();
 }
