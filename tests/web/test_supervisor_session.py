@@ -384,3 +384,16 @@ def test_the_state_says_what_the_player_did_in_the_log(session, replay):
     assert session.goto(kicked[0])["situation"]["kicked"] == {"power": k.power, "direction": k.direction}
     idle = next(i for i in range(len(session.refs)) if i not in kicked)
     assert session.goto(idle)["situation"]["kicked"] is None
+
+
+def test_a_binary_v3_log_is_labelled_like_its_text_original(replay, tmp_path):
+    from soccerdecide.soccer2d.logs.rcg3 import write_rcg_v3
+
+    copy = write_rcg_v3(replay.log, tmp_path / "copy.rcg")
+    s = SupervisorSession(open_replay(copy), tmp_path / "copy.examples.csv")
+    text = SupervisorSession(replay, tmp_path / "text.examples.csv")
+    assert s.replay.log.version == 3 and len(s.refs) == len(text.refs) == 105
+    s.label(4)
+    ex = read_examples(s.examples_path)[0]
+    assert (ex.log, ex.cycle, int(ex.action)) == ("copy.rcg", text.refs[0].time, 4)
+    np.testing.assert_allclose(ex.attributes, replay.situation(text.refs[0]).attributes, atol=0.01, equal_nan=True)
