@@ -68,6 +68,8 @@ class ReplayServer(threading.Thread):
                         got.append(data.rstrip(b"\x00").decode())
                     except TimeoutError:
                         break
+                    if self.wait_after == "(think)" and got[-1].endswith("(done)"):
+                        break  # synch mode: the client said it is done with this cycle
                 self.cycles.append(got)
         self.well_known.settimeout(0.05)
         try:

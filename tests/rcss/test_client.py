@@ -30,7 +30,9 @@ def _play(server, **kw):
 
 
 def test_init_and_one_well_formed_command_set_per_cycle(replay_server):
-    server = replay_server(recorded("player_protocol_v19.txt")[1:])  # the init reply comes first
+    # a generous think time: on a loaded machine a reply later than the window would be counted in
+    # the next cycle and look like two command sets in one
+    server = replay_server(recorded("player_protocol_v19.txt")[1:], think_s=0.25)  # the init reply comes first
     server.messages.insert(0, recorded("player_protocol_v19.txt")[0])
     player, result = _play(server, loss_timeout=0.6)
     server.done.wait(5)
@@ -90,7 +92,7 @@ def test_synch_mode_acts_on_think_and_answers_done(replay_server):
     params = real[1].replace("(synch_mode 0)", "(synch_mode 1)")
     cycle = [m for m in real if m.startswith("(sense_body")][:1] + [m for m in real if m.startswith("(see")][:1]
     messages = [real[0], params] + (cycle + ["(think)"]) * 5
-    server = replay_server(messages, wait_after="(think)")
+    server = replay_server(messages, wait_after="(think)", think_s=1.0)  # the window ends at (done)
     client = UdpClient("127.0.0.1", server.port, loss_timeout=0.5)
     player = RemotePlayer(client, "PROBE", _factory)
     player.connect()
