@@ -30,10 +30,20 @@ def run_label(args: argparse.Namespace) -> int:
     from soccerdecide.soccer2d.replay import SIDES
 
     sides = SIDES if args.side == "both" else (args.side,)
-    examples = label_logs(args.logs, args.by, sides=sides, playmodes=None if args.all_modes else ("play_on",))
+    modes = None if args.all_modes else ("play_on",)
+    stats = None
+    if args.by == "observed":
+        from soccerdecide.soccer2d.observed import ObservedStats, label_logs_observed
+
+        stats = ObservedStats()
+        examples = label_logs_observed(args.logs, sides=sides, playmodes=modes, stats=stats)
+    else:
+        examples = label_logs(args.logs, args.by, sides=sides, playmodes=modes)
     write_examples(examples, args.out)
     counts = Counter(e.action.name for e in examples)
     print(f"{len(examples)} examples from {len(args.logs)} log(s), labelled by {args.by} -> {args.out}")
     for name, n in counts.most_common():
         print(f"  {name:<24} {n:6d}")
+    for line in stats.lines() if stats is not None else ():
+        print(line)
     return 0

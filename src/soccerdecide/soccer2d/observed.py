@@ -95,6 +95,8 @@ CLEAR_SPEED = 2.2  # m/cycle: a kick this fast, not at the goal nor at a team-ma
 CLEAR_ARRIVAL = 1.6  # m/cycle: a ball this fast where the receiver stood was not passed to him
 KICK_OUT_SPEED = 1.6  # m/cycle: a deliberate kick out
 KICK_OUT_ANGLE = 55.0  # deg: the ball heads to the touch line within this of its normal
+KICK_OUT_PRESSURE = 6.0  # m: "under pressure", an opponent this close (tactics.OPPONENT_CLOSE)
+CLEAR_X = -17.5  # m (own frame): a clearance is kicked from behind this line (the own third)
 DRIBBLE_SPEED = 1.6  # m/cycle: a kick this slow that nobody of his team reached is a dribble
 OUTPLAY_RANGE = 8.0  # m (as actions.OUTPLAY_RANGE)
 OUTPLAY_ANGLE = 45.0  # deg between the kick and the direction to the opponent it is played past
@@ -347,7 +349,7 @@ class ObservedLabeller:
             if abs(by) > HALF_WIDTH or (abs(bx) > HALF_LENGTH and abs(by) >= GOAL_HALF_WIDTH):
                 return Outcome("out", t, None, None, "touch" if abs(by) > HALF_WIDTH else "goal_line")
             mine = bool(g.kickable[t, k])
-            others = [j for j in np.flatnonzero(g.kickable[t]) if j != k]
+            others = [int(j) for j in np.flatnonzero(g.kickable[t]) if j != k]
             if mine and not left_reach:
                 if g.touched(t, k) or others:
                     return Outcome("touch", t, *g.who(k))  # still his (perhaps with another player close)
@@ -512,8 +514,8 @@ class ObservedLabeller:
             if geo.is_shot() and aimed != j:
                 return Verdict(Action.SHOOT, "shot, a team-mate got the ball")
             received = tuple(float(v) for v in g.own(side, g.ball[out.end, :2]))
-            if geo.speed >= CLEAR_SPEED and geo.kx < 0.0 and geo.arrival_speed(geo.mate_pos(j)) >= CLEAR_ARRIVAL:
-                return Verdict(Action.CLEAR_BALL, "full-speed kick from the own half, a team-mate got it")
+            if geo.speed >= CLEAR_SPEED and geo.kx < CLEAR_X and geo.arrival_speed(geo.mate_pos(j)) >= CLEAR_ARRIVAL:
+                return Verdict(Action.CLEAR_BALL, "full-speed kick from the own third, a team-mate got it")
             if geo.speed <= DRIBBLE_SPEED and aimed != j and geo.kicker_chased(out.end):
                 return geo.dribble_verdict("dribble, a team-mate got it")
             return geo.pass_verdict(j, received)
@@ -522,15 +524,15 @@ class ObservedLabeller:
         # not reached by his team (or only the intent is known)
         if geo.is_shot():
             return Verdict(Action.SHOOT, f"shot ({kind})")
-        if geo.speed >= KICK_OUT_SPEED and geo.heads_to_touch() and (
+        if geo.speed >= KICK_OUT_SPEED and geo.heads_to_touch() and geo.pressed() and (
                 (out is not None and out.kind == "out" and out.detail == "touch") or (out is None and geo.crosses_touch())):
             return Verdict(Action.KICK_OUT, f"kicked out over the touch line ({kind})")
         if aimed is not None:
             return geo.pass_verdict(aimed, None, prefix=f"pass aimed at a team-mate ({kind})")
+        if geo.speed >= CLEAR_SPEED and abs(geo.direction) <= 90.0 and geo.kx < CLEAR_X:
+            return Verdict(Action.CLEAR_BALL, f"full-speed kick ahead from the own third ({kind})")
         if geo.into_space_behind_line():
             return Verdict(Action.THROUGH_PASS, f"into the space behind the defensive line ({kind})")
-        if geo.speed >= CLEAR_SPEED and abs(geo.direction) <= 90.0:
-            return Verdict(Action.CLEAR_BALL, f"full-speed kick ahead ({kind})")
         if geo.speed <= DRIBBLE_SPEED:
             return geo.dribble_verdict(f"dribble ({kind})")
         return Verdict(None, "unclassified kick")
@@ -613,6 +615,10 @@ class _KickGeometry:
             return False
         normal = 90.0 if self.vy > 0 else -90.0
         return abs(_norm(self.direction - normal)) <= KICK_OUT_ANGLE
+
+    def pressed(self) -> bool:
+        d = np.hypot(self.opps[:, 0] - self.kx, self.opps[:, 1] - self.ky)
+        return bool((d[np.isfinite(d)] <= KICK_OUT_PRESSURE).any())
 
     def crosses_touch(self) -> bool:
         if abs(self.vy) < 1e-9:
@@ -770,4 +776,14 @@ def label_observed(replay: Replay, situations: Sequence[Situation], *,
     st.seconds = _time.perf_counter() - started
     if stats is not None:
         stats.merge(st)
+    return out
+
+
+def label_logs_observed(paths, *, sides: tuple[str, ...] = ("l", "r"), playmodes: tuple[str, ...] | None = ("play_on",),
+                        stats: ObservedStats | None = None) -> list[Example]:
+    """`labelling.label_logs(paths, "observed")` that also fills `stats` (for the CLI's summary)."""
+    out: list[Example] = []
+    for path in paths:
+        replay = Replay.open(path)
+        out.extend(label_observed(replay, list(replay.situations(sides=sides, playmodes=playmodes)), stats=stats))
     return out
