@@ -52,7 +52,7 @@ def _section(title: str, results) -> list[str]:
             teams[side].add(part)
     n_skip = total.total() - total.labelled()
     lines = [f"### {title}", "",
-             f"{total.total()} decisions of the scheme team, {total.labelled()} labelled, {n_skip} skipped. "
+             f"{total.total()} decisions of both teams, {total.labelled()} labelled, {n_skip} skipped. "
              f"Agreement on the labelled: **{total.overall():.3f}** overall; "
              f"{total.grouped(GROUPS):.3f} with the passes as one group and dribble + outplay as another. "
              f"SHOOT: recall {total.recall('SHOOT'):.2f}, precision {total.precision('SHOOT'):.2f}. "
@@ -76,7 +76,7 @@ def main() -> str:
     read_s = statistics.median(r[2][0] for r in with_rcl)
     attr_s = statistics.median(r[2][1] for r in with_rcl)
     frames = statistics.median(r[3] for r in with_rcl)
-    out = ["## Observed labeller (what the player did next) against the scheme team's decisions", "",
+    out = ["## Observed labeller (what the player did next) against the teams' recorded decisions", "",
            f"Seeds {', '.join(map(str, SEEDS))}, {CYCLES} cycles each, scheme (left) against base (right), "
            "the decisions of both recorded. Rows: the action the team executed (the chosen one after the "
            f"actions' own fallbacks: {n_fell} of {n_chosen} decisions fell back, mostly the base team's "

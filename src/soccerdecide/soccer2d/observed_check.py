@@ -141,12 +141,12 @@ class Agreement:
         return ok / max(self.labelled(), 1)
 
     def table(self) -> str:
-        """The confusion matrix as Markdown: rows = chosen action, columns = observed label."""
+        """The confusion matrix as Markdown: rows = the recorded (true) action, columns = observed label."""
         names = [a.name for a in Action]
         rows = [n for n in names if self.total(n)]
         cols = [n for n in names if any(p == n for (_, p) in self.confusion)] + [SKIP]
         short = {n: "".join(w[0] for w in n.split("_")) if n != SKIP else "skip" for n in cols}
-        head = "| chosen \\ observed | " + " | ".join(short[c] for c in cols) + " | n | agree |"
+        head = "| true \\ observed | " + " | ".join(short[c] for c in cols) + " | n | agree |"
         out = [head, "|" + "---|" * (len(cols) + 3)]
         for r in rows:
             cells = [str(self.confusion[(r, c)]) if self.confusion[(r, c)] else "." for c in cols]
