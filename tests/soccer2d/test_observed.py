@@ -335,8 +335,8 @@ def test_helios_every_kick_accounted_for(helios):
     assert rcl_kicks == len(out_of_reach) + sum(1 for f, ks in lab.g.ball_commands.items() for k in ks
                                                   if "kick" in lab.g.commands[(f, k)])
     # every kick of a play_on field player is in a situation; the rest are set plays / goalie / tackles
-    assert set(stats.kicks) <= {"in a labelled situation", "in a skipped situation", "set play", "goalie",
-                                "tackle out of reach"}
+    assert set(stats.kicks) <= {"in a labelled situation", "in a skipped situation", "set-play kick not asked for",
+                                "goalie kick not asked for", "tackle out of reach"}
     assert stats.kicks["in a labelled situation"] >= 70
     assert len(examples) >= 95 and stats.situations == 105
     dist = Counter(e.action for e in examples)

@@ -22,39 +22,44 @@ A release kick (the ball leaves his kickable area), first rule that fits:
 2. Reached by a team-mate (or a team-mate called offside on it, or his goalie catching it) = a
    pass. CROSS: from a wing (|y| > LANE_Y, x >= CROSS_X) into the opponent penalty area.
    SWITCH_WING: to the far side (y changes side by > 5 m and by >= SWITCH_DY in all). THROUGH_PASS:
-   received behind the opponents' defensive line (their last field player's x at the kick), at
+   received behind the opponents' defensive line (the last field opponent the kicker saw), at
    least THROUGH_SPACE farther along the kick than the receiver stood. LEADING_PASS: received at
    least LEAD_RUN farther along the kick than the receiver stood (he ran onto it). Else a direct
    pass: BACK_PASS (receiver stood behind, x < kicker - AHEAD_MARGIN), then by player types
    (`attributes.player_type_of`): DIRECT_PASS_ATTACK (to an attacker), DIRECT_PASS_BUILDUP
    (defender or goalie to a midfielder), FORWARD_PASS (otherwise). A full-speed kick from the own
-   half that passes where the receiver stood at >= CLEAR_ARRIVAL m/cycle was no pass to him:
+   third that passes where the receiver stood at >= CLEAR_ARRIVAL m/cycle was no pass to him:
    CLEAR_BALL. A slow kick (<= DRIBBLE_SPEED) not aimed at him, after which the kicker ran after
-   the ball, was a dribble that a team-mate picked up.
-3. Regained by the kicker himself: OUTPLAY_OPPONENT if it was played past an opponent who stood
-   within OUTPLAY_RANGE (ahead along the kick, within OUTPLAY_LATERAL of its line, and the ball went
-   beyond him), else DRIBBLE.
+   the ball, was a dribble that a team-mate picked up (rule 3).
+3. Regained by the kicker himself: DRIBBLE, or OUTPLAY_OPPONENT if it was played past a close
+   opponent (within OUTPLAY_RANGE of the kicker, within OUTPLAY_ANGLE of the kick's direction, and
+   kicked hard enough to roll OUTPLAY_BEHIND beyond him and still arrive at OUTPLAY_END_SPEED).
 4. Not reached by his team (an opponent, out of play, horizon): KICK_OUT if it went out over a touch
-   line at >= KICK_OUT_SPEED heading to that line; a pass of the kinds above if it was aimed at a
-   team-mate (he stood within the kick's corridor and the ball would pass him at a pass's speed);
-   THROUGH_PASS if it was kicked into the space behind the defensive line where a team-mate is
-   nearer than any opponent; CLEAR_BALL for a full-speed kick (>= CLEAR_SPEED) ahead; DRIBBLE or
-   OUTPLAY_OPPONENT for a slow kick (<= DRIBBLE_SPEED); else unclassified (skipped).
+   line, at >= KICK_OUT_SPEED, heading to that line (within KICK_OUT_ANGLE of its normal), under
+   pressure (an opponent within KICK_OUT_PRESSURE); a pass of the kinds above if it was aimed at a
+   team-mate (he stood within the kick's CORRIDOR and the ball would pass him at a pass's speed,
+   PASS_ARRIVAL); CLEAR_BALL for a full-speed kick (>= CLEAR_SPEED) ahead from the own third;
+   THROUGH_PASS if a team-mate wins the race for a point of its path behind the defensive line
+   before any opponent the kicker saw reaches the path (as `tactics.pass_race` judges it); DRIBBLE
+   or OUTPLAY_OPPONENT for a slow kick (<= DRIBBLE_SPEED); else unclassified (skipped).
 
-A kick in a cycle where another player also kicked or tackled the ball (contested) is judged by its
-intended velocity alone (rules 1, 4 without an outcome); without an .rcl it is skipped.
+A kick in a cycle where another player also kicked or tackled the ball (contested, common in a
+tussle) is judged by its intended velocity alone (rules 1 and 4 without an outcome); without an
+.rcl it is skipped.
 
 Cycles without a release (the ball stays with him): a turn from facing his own half toward the
 opponent goal (by >= TURN_GAIN) with no opponent within TURN_FREE is TURN_TO_OPPONENT_GOAL.
-Otherwise the cycle belongs to what follows: it gets the label of the next release kick or such turn
-of the same possession within PREPARE_WINDOW cycles (a kick that prepares a shot or a pass, a
-freeze before a turn); the team consults its model every kickable cycle, so every cycle of an
-action carries that action. With nothing decisive that soon: DRIBBLE if he pushed the ball on
-along his body (>= TOUCH_SPEED faster than himself), HOLD_BALL if the ball stayed within reach.
+Otherwise the cycle belongs to what the player is doing: the label of the next release kick or such
+turn of the same possession within PREPARE_WINDOW cycles (a kick that prepares a shot or a pass, a
+freeze before a turn). Every cycle of an action carries that action, because the team consults its
+model every kickable cycle and must keep choosing it. With nothing decisive that soon: DRIBBLE if he
+pushed the ball on along his body (>= TOUCH_SPEED faster than himself); the label of his own release
+kick of the last PREPARE_WINDOW cycles if the ball is still on its way from it (he turns or dashes
+after his dribble kick); HOLD_BALL if the ball stayed within reach.
 
 Skipped (counted by reason in `ObservedStats`): a goalie's catch, a contested kick without an .rcl,
-a possession that ends without his kick, the log ending or the play stopping (foul, half time)
-before the outcome, unclassifiable kicks.
+a possession that ends without his kick (the ball taken or rolling away), the log ending or the play
+stopping (foul, half time) before the outcome, unclassifiable kicks.
 
 Written by hand: reading intent from a game log's trajectories is specific to this game and its log
 format; no library does it.
@@ -165,7 +170,7 @@ class ObservedStats:
             out.append(f"  {sum(self.kicks.values())} kicks/tackles in the log: "
                        + ", ".join(f"{k} {v}" for k, v in self.kicks.most_common()))
         if self.outcomes:
-            out.append("  after the kicks of labelled situations: "
+            out.append("  where the ball went after the situations' kicks: "
                        + ", ".join(f"{k} {v}" for k, v in self.outcomes.most_common()))
         return out
 
@@ -452,7 +457,7 @@ class ObservedLabeller:
                 break
         if f + 1 < g.n and g.kickable[f + 1, k]:
             return Verdict(Action.HOLD_BALL, "kept the ball within reach")
-        return Verdict(None, "lost without a kick")
+        return Verdict(None, "lost the ball without a kick")
 
     def _stays(self, f: int, k: int) -> bool:
         """Would the ball stay within his reach after his kick alone (his step as observed)?"""
@@ -767,8 +772,9 @@ def label_observed(replay: Replay, situations: Sequence[Situation], *,
         for k in ks:
             what = asked.get((f, k))
             if what is None:
-                what = ("tackle out of reach" if not g.kickable[f, k] else "goalie" if g.goalie[f, k]
-                        else "set play" if g.playmode[f] != "play_on" else "situation not asked for")
+                what = ("tackle out of reach" if not g.kickable[f, k] else "goalie kick not asked for"
+                        if g.goalie[f, k] else "set-play kick not asked for" if g.playmode[f] != "play_on"
+                        else "kick not asked for")
                 st.kicks[what] += 1
                 continue
             st.kicks[f"in a {what} situation"] += 1
