@@ -412,3 +412,17 @@ def test_the_truth_is_the_executed_action_not_the_chosen_one(recorded):
     chosen = agreement(Replay.open(rcg), rec.chosen, ("r",))
     executed = agreement(Replay.open(rcg), rec.executed, ("r",))
     assert executed.overall() > chosen.overall() + 0.3
+
+
+def test_cli_label_by_observed_prints_the_summary(tmp_path, capsys):
+    from soccerdecide.cli import main
+
+    out = tmp_path / "helios.csv"
+    assert main(["soccer2d", "label", str(HELIOS), "--by", "observed", "-o", str(out)]) == 0
+    printed = capsys.readouterr().out.splitlines()
+    assert printed[0] == f"103 examples from 1 log(s), labelled by observed -> {out}"
+    assert any(line.startswith("observed: 105 situations, 103 labelled, 2 skipped (") for line in printed)
+    assert "  skipped: lost the ball without a kick 2" in printed
+    assert any(line.startswith("  83 kicks/tackles in the log: in a labelled situation 76") for line in printed)
+    examples = read_examples(out)
+    assert len(examples) == 103 and {e.labeller for e in examples} == {"observed"}
