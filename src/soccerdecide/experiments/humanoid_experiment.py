@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import csv
 import json
-import math
 import time
 from dataclasses import asdict, dataclass
 from dataclasses import field as dc_field
@@ -41,6 +40,7 @@ from soccerdecide.experiments.crossval import (
     out_of_fold_predictions,
 )
 from soccerdecide.experiments.learners import KINDS, model_size, save_model
+from soccerdecide.experiments.results_json import jsonable
 from soccerdecide.humanoid.trials import OperatorSpec, TrialResult, TrialThresholds, WorldSpec, run_trials
 
 OPERATORS: tuple[str, ...] = ("expert", "footballer", "regular", "naive")
@@ -244,7 +244,7 @@ def run_experiment(cfg: ExperimentConfig, out: str | Path, *, console=None, show
 
     report = write_report(out / "report.md", results)
     with atomic_write(out / "results.json") as fh:
-        fh.write(json.dumps(_jsonable(results), indent=1, allow_nan=False) + "\n")
+        fh.write(json.dumps(jsonable(results), indent=1, allow_nan=False) + "\n")
     return ExperimentResult(out, report, results, trials)
 
 
@@ -328,18 +328,6 @@ def _results(cfg, ds, data_path, operator, crit_report, cv, curve, sizes, finals
         "comparison": comparison,
         "confusion": {k: v.tolist() for k, v in confusions.items()},
     }
-
-
-def _jsonable(obj: Any) -> Any:
-    if isinstance(obj, dict):
-        return {str(k): _jsonable(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_jsonable(v) for v in obj]
-    if isinstance(obj, float) and not math.isfinite(obj):
-        return None
-    if isinstance(obj, np.generic):
-        return _jsonable(obj.item())
-    return obj
 
 
 def _write_csv(path: Path, rows: list[dict[str, Any]]) -> None:

@@ -42,6 +42,7 @@ import numpy as np
 
 from soccerdecide.atomicio import atomic_write
 from soccerdecide.errors import SoccerdecideError
+from soccerdecide.experiments.results_json import jsonable
 
 N_ACTIONS = 15
 LABELS: tuple[str, ...] = tuple(str(a) for a in range(1, N_ACTIONS + 1))  # model labels: action numbers
@@ -457,7 +458,7 @@ def run_experiment(cfg: Soccer2dExperimentConfig, out: str | Path, *, console=No
 
     report = write_report(out / "report.md", results, tree_text)
     with atomic_write(out / "results.json") as fh:
-        fh.write(json.dumps(_jsonable(results), indent=1, allow_nan=False) + "\n")
+        fh.write(json.dumps(jsonable(results), indent=1, allow_nan=False) + "\n")
     return Soccer2dExperimentResult(out, report, results)
 
 
@@ -573,20 +574,6 @@ def _results(cfg, ds, source, training_games, sizes, draws, fits, tests, matches
                                 "ratio": float(np.mean(truth_ref == majority)) if truth_ref.size else float("nan")},
         "tree": {"size": largest, "draw": 0, "file": f"models/c45_{largest}_d0_pruned.json"},
     }
-
-
-def _jsonable(obj: Any) -> Any:
-    if isinstance(obj, dict):
-        return {str(k): _jsonable(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_jsonable(v) for v in obj]
-    if isinstance(obj, float) and not math.isfinite(obj):
-        return None
-    if isinstance(obj, np.ndarray):
-        return _jsonable(obj.tolist())
-    if isinstance(obj, np.generic):
-        return _jsonable(obj.item())
-    return obj
 
 
 def _write_csv(path: Path, header: list[str], rows: list[dict[str, Any]]) -> None:
