@@ -39,6 +39,17 @@ def ranges(values: list[int]) -> str:
     return ", ".join(out)
 
 
+
+def unknown_and_warning_lines(n_unknown: int, unit: str, where: str, examples, warnings) -> list[str]:
+    """The `unknown` count, its first examples and the warnings, as both summaries print them."""
+    out = [f"  unknown    {n_of(n_unknown, unit)}"]
+    for row, reason, text in examples:
+        out.append(f"    {where} {row}: {reason}: {printable(text, 60)}")
+    if n_unknown > len(examples):
+        out.append(f"    ... and {n_unknown - len(examples)} more")
+    out.extend(f"  warning    {w}" for w in warnings)
+    return out
+
 @dataclass
 class LogSummary:
     path: str
@@ -108,14 +119,8 @@ class LogSummary:
         out.append(f"  events     {n_of(self.n_playmode_changes, 'playmode change')}, "
                    f"{n_of(self.n_team_lines, 'team line')}, {n_of(self.n_msgs, 'message')}, "
                    f"{n_of(self.n_player_types, 'player type')}")
-        out.append(f"  unknown    {n_of(self.n_unknown, 'line' if self.format == 'text' else 'record')}")
-        for row, reason, text in self.unknown_examples:
-            out.append(f"    {where} {row}: {reason}: {printable(text, 60)}")
-        if self.n_unknown > len(self.unknown_examples):
-            out.append(f"    ... and {self.n_unknown - len(self.unknown_examples)} more")
-        for w in self.warnings:
-            out.append(f"  warning    {w}")
-        return out
+        unit = "line" if self.format == "text" else "record"
+        return out + unknown_and_warning_lines(self.n_unknown, unit, where, self.unknown_examples, self.warnings)
 
     def __str__(self) -> str:
         return "\n".join(self.lines())
@@ -165,14 +170,7 @@ class RclSummary:
             out.append(f"  stoppage   {n_of(len(self.stopped), 'cycle')} with stoppage steps: {st}{more}")
         else:
             out.append("  stoppage   none")
-        out.append(f"  unknown    {n_of(self.n_unknown, 'line')}")
-        for row, reason, text in self.unknown_examples:
-            out.append(f"    row {row}: {reason}: {printable(text, 60)}")
-        if self.n_unknown > len(self.unknown_examples):
-            out.append(f"    ... and {self.n_unknown - len(self.unknown_examples)} more")
-        for w in self.warnings:
-            out.append(f"  warning    {w}")
-        return out
+        return out + unknown_and_warning_lines(self.n_unknown, "line", "row", self.unknown_examples, self.warnings)
 
     def __str__(self) -> str:
         return "\n".join(self.lines())
