@@ -60,6 +60,22 @@ def test_an_examples_file_of_another_kind_is_one_line(capsys, tmp_path):
                    "(expected the 35 attributes)")
 
 
+def test_a_bad_examples_file_is_one_line_before_any_folder_or_progress_bar(capsys, tmp_path):
+    # with the progress bars on (the default), the error is still the only line on stderr
+    assert main(["soccer2d", "experiment", "--examples", str(tmp_path / "nope.csv"),
+                 "--out", str(tmp_path / "out")]) == 2
+    assert capsys.readouterr().err == f"soccerdecide: error: {tmp_path / 'nope.csv'}: no such file\n"
+    assert not (tmp_path / "out").exists()
+
+
+def test_an_output_folder_that_cannot_be_made_is_one_line(capsys, tmp_path, human_examples):
+    path, _ = human_examples
+    (tmp_path / "taken").write_text("a file, not a folder")
+    err = _error(capsys, ["--examples", str(path), "--sizes", "100", "--out", str(tmp_path / "taken"),
+                          "--no-progress"])
+    assert err == f"soccerdecide: error: {tmp_path / 'taken'}: cannot create the output folder (File exists)"
+
+
 def test_too_few_examples_say_how_many_and_how_to_get_more(capsys, tmp_path, human_examples):
     path, n = human_examples
     err = _error(capsys, ["--examples", str(path), "--sizes", "100,100000", "--out", str(tmp_path), "--no-progress"])

@@ -353,10 +353,15 @@ def run_experiment(cfg: Soccer2dExperimentConfig, out: str | Path, *, console=No
     from soccerdecide.soccer2d.examples import read_examples_dataset, to_dataset, write_examples
 
     cfg.check()
+    # a given examples file is read first: a bad one is one line, before any folder or progress bar
+    given = read_examples_dataset(cfg.examples) if cfg.examples is not None else None
     out = Path(out)
     logs, models = out / "logs", out / "models"
     for folder in (out, logs, models):
-        folder.mkdir(parents=True, exist_ok=True)
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise SoccerdecideError(f"{folder}: cannot create the output folder ({exc.strerror})") from None
     console = console or Console(stderr=True, highlight=False)
     timings: dict[str, float] = {}
     t_start = time.perf_counter()
@@ -366,8 +371,8 @@ def run_experiment(cfg: Soccer2dExperimentConfig, out: str | Path, *, console=No
     with _progress(console, show_progress) as bar:
         # 1. training data
         t = time.perf_counter()
-        if cfg.examples is not None:
-            ds = read_examples_dataset(cfg.examples)
+        if given is not None:
+            ds = given
             source = cfg.examples
         else:
             task = bar.add_task("training games (scheme vs base)", total=cfg.games)
