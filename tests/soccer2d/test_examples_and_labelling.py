@@ -93,3 +93,12 @@ def test_cli_label_missing_log_is_one_line(tmp_path, capsys) -> None:
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "nope.rcg" in err[0]
     assert not (tmp_path / "ex.csv").exists()
+
+
+def test_an_examples_csv_without_its_sidecar_is_one_line_naming_the_sidecar(tmp_path) -> None:
+    path = write_examples(_examples(2), tmp_path / "ex.csv")
+    (tmp_path / "ex.schema.json").unlink()
+    with pytest.raises(DataError) as err:
+        read_examples(path)
+    assert str(err.value) == (f"{path}: no schema sidecar ex.schema.json beside it (an examples CSV is read "
+                              "with its .schema.json: copy both files)")

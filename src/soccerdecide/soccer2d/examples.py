@@ -93,12 +93,22 @@ def check_examples_schema(ds: Dataset, source: str | Path) -> None:
 
 def read_examples(path: str | Path) -> list[Example]:
     """Read an examples file written by any labeller; a file of another kind fails with one line."""
-    ds = read_dataset(path)
-    check_examples_schema(ds, path)
-    return from_dataset(ds)
+    return from_dataset(read_examples_dataset(path))
 
 
 def read_examples_dataset(path: str | Path) -> Dataset:
+    _check_csv_sidecar(path)
     ds = read_dataset(path)
     check_examples_schema(ds, path)
     return ds
+
+
+def _check_csv_sidecar(path: str | Path) -> None:
+    """An examples CSV copied without its `.schema.json` would fail on its first discrete value
+    ('midfielder' is not a number): say what is really missing instead."""
+    from soccerdecide.data.csvio import sidecar_path
+
+    p = Path(path)
+    if p.suffix == ".csv" and p.is_file() and not sidecar_path(p).exists():
+        raise DataError(f"no schema sidecar {sidecar_path(p).name} beside it (an examples CSV is read with "
+                        "its .schema.json: copy both files)", file=p)
