@@ -58,3 +58,13 @@ def test_run_errors_are_one_line(argv, message, capsys):
 def test_train_mlp_refuses_bad_layers(rows, tmp_path, capsys):
     assert main(["train", "mlp", str(rows), "-o", str(tmp_path / "m.json"), "--hidden", "64,x"]) == 2
     assert capsys.readouterr().err.endswith("error: --hidden must be comma-separated integers (got '64,x')\n")
+
+
+def test_train_refuses_a_dataset_of_another_domain_in_one_line(rows, tmp_path, capsys):
+    model = tmp_path / "t.json"
+    assert main(["train", "c45", str(rows), "-o", str(model), "--domain", "soccer2d"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"soccerdecide: error: {rows}: its ") and err.count("\n") == 1
+    assert "features are not the soccer2d domain's 35 (position 0: " in err
+    assert err.endswith(", expected 'MyPlayerType'); leave out --domain or give a soccer2d dataset\n")
+    assert not model.exists()

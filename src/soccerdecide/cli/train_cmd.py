@@ -128,6 +128,8 @@ def _runner(learner: Learner) -> Callable[[argparse.Namespace], int]:
         from soccerdecide.data.io import read_dataset
 
         ds = read_dataset(args.data)
+        if args.domain is not None:
+            _check_domain_features(list(ds.feature_names), args.domain, args.data)
         print(f"{args.data}: {ds.n_rows} rows, {len(ds.feature_names)} features, {len(ds.classes)} classes")
         for line in learner.run(args, ds):
             print(line)
@@ -135,3 +137,23 @@ def _runner(learner: Learner) -> Callable[[argparse.Namespace], int]:
         return 0
 
     return run
+
+
+def _check_domain_features(names: list[str], domain: str, data: str) -> None:
+    """A model file saying `--domain D` must take D's features in D's order, or the decision engine
+    refuses it later (at `match --left model:...` or `humanoid run --model`): refuse it here instead."""
+    from soccerdecide.errors import SoccerdecideError
+
+    if domain == "soccer2d":
+        from soccerdecide.soccer2d.attributes import ATTRIBUTE_NAMES as expected
+    else:
+        from soccerdecide.humanoid.features import FEATURE_NAMES as expected
+    expected = list(expected)
+    if names != expected:
+        pairs = enumerate(zip(names, expected, strict=False))
+        at = next((i for i, (a, b) in pairs if a != b), min(len(names), len(expected)))
+        got = repr(names[at]) if at < len(names) else "nothing"
+        want = repr(expected[at]) if at < len(expected) else "nothing"
+        raise SoccerdecideError(f"{data}: its {len(names)} features are not the {domain} domain's {len(expected)} "
+                                f"(position {at}: {got}, expected {want}); leave out --domain or give a {domain} "
+                                "dataset")
