@@ -122,13 +122,18 @@ def test_replayed_situations_are_where_the_live_team_decided_with_the_same_attri
     # every live decision is a replayed situation (the log is the state the agent saw that cycle)
     missing = [k for k in team.live if k not in situations]
     assert len(missing) <= 0.03 * len(team.live)
-    compared = 0
+    compared = closest_flips = 0
     for key, live in team.live.items():
         if key in situations:
             logged = situations[key].attributes
+            np.testing.assert_array_equal(logged[:2], live[:2])  # MyPlayerType, MyCurrentPlayingRegion
+            # AmIClosestToBall, ClosestTeamToBall, BallPossessingTeam: a near tie between two players'
+            # distances to the ball can flip on the log's 0.0001 m rounding
+            closest_flips += not np.array_equal(logged[2:5], live[2:5])
             np.testing.assert_allclose(logged[5:], live[5:], atol=0.02, equal_nan=True)
             compared += 1
     assert compared > 20
+    assert closest_flips <= 0.02 * compared
     # and the replayed situation's attributes are the 35 of that player's world model
     s = next(iter(situations.values()))
     np.testing.assert_array_equal(s.attributes, compute_attributes(s.ego))
