@@ -102,3 +102,15 @@ def test_an_examples_csv_without_its_sidecar_is_one_line_naming_the_sidecar(tmp_
         read_examples(path)
     assert str(err.value) == (f"{path}: no schema sidecar ex.schema.json beside it (an examples CSV is read "
                               "with its .schema.json: copy both files)")
+
+
+def test_cli_label_same_log_same_bytes_with_source_date_epoch(tmp_path, capsys, monkeypatch) -> None:
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "1700000000")
+    files = []
+    for name in ("a.parquet", "b.parquet"):
+        assert cli_main(["soccer2d", "label", str(REAL), "--side", "r", "-o", str(tmp_path / name)]) == 0
+        files.append((tmp_path / name).read_bytes())
+    assert files[0] == files[1]
+    from soccerdecide.soccer2d.examples import read_examples_dataset
+
+    assert read_examples_dataset(tmp_path / "a.parquet").provenance.created_at == "2023-11-14T22:13:20+00:00"

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import datetime as _dt
+import os
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -14,8 +15,12 @@ from soccerdecide.errors import DataError
 
 
 def now_iso() -> str:
-    """UTC time stamp for provenance (seconds resolution)."""
-    return _dt.datetime.now(_dt.UTC).replace(microsecond=0).isoformat()
+    """UTC time stamp for provenance (seconds resolution); SOURCE_DATE_EPOCH fixes it, so that the same
+    seed gives the same bytes (sidecars, Parquet metadata), as `humanoid.collect.created_at` does."""
+    epoch = os.environ.get("SOURCE_DATE_EPOCH")
+    when = (_dt.datetime.fromtimestamp(int(epoch), _dt.UTC) if epoch and epoch.isdigit()
+            else _dt.datetime.now(_dt.UTC))
+    return when.replace(microsecond=0).isoformat()
 
 
 def make_provenance(source: str, seed: int | None = None, **extra: Any) -> Provenance:
