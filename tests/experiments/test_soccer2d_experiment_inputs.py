@@ -80,7 +80,7 @@ def test_too_few_examples_say_how_many_and_how_to_get_more(capsys, tmp_path, hum
     path, n = human_examples
     err = _error(capsys, ["--examples", str(path), "--sizes", "100,100000", "--out", str(tmp_path), "--no-progress"])
     assert err == (f"soccerdecide: error: {path} holds {n} examples, fewer than the largest training set (100000): "
-                   "label more logs into it (soccerdecide soccer2d label) or choose smaller --sizes")
+                   "label more logs into it (soccerdecide soccer2d label --append) or choose smaller --sizes")
 
 
 @pytest.mark.slow

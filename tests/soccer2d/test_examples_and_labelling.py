@@ -114,3 +114,27 @@ def test_cli_label_same_log_same_bytes_with_source_date_epoch(tmp_path, capsys, 
     from soccerdecide.soccer2d.examples import read_examples_dataset
 
     assert read_examples_dataset(tmp_path / "a.parquet").provenance.created_at == "2023-11-14T22:13:20+00:00"
+
+
+def test_cli_label_keeps_hand_labels_refuses_or_appends(tmp_path, capsys) -> None:
+    out = tmp_path / "ex.csv"
+    human = [Example(e.attributes, Action.SHOOT, e.log, e.cycle, e.stoppage, e.side, e.unum, "human")
+             for e in label_with_scheme(Replay.open(REAL), list(Replay.open(REAL).situations(sides=("l",))))[:3]]
+    write_examples(human, out)
+    # labelling into a file with a person's labels is refused before any work ...
+    assert cli_main(["soccer2d", "label", str(REAL), "-o", str(out)]) == 2
+    assert capsys.readouterr().err == (f"soccerdecide: error: {out} already holds 3 examples, some labelled by "
+                                       "human: --append adds to them, --overwrite replaces the file\n")
+    assert [e.labeller for e in read_examples(out)] == ["human"] * 3
+    # ... --append keeps them (and their labels) and adds the other situations
+    assert cli_main(["soccer2d", "label", str(REAL), "--append", "-o", str(out)]) == 0
+    printed = capsys.readouterr().out
+    back = read_examples(out)
+    n = len(Replay.open(REAL).situation_refs())
+    assert len(back) == n and [(e.key, e.action) for e in back[:3]] == [(e.key, e.action) for e in human]
+    assert f"  appended {n - 3} to the 3 already there (3 situation(s) already labelled kept their label)" in printed
+    # the same labeller again replaces its own file; --overwrite replaces anything
+    assert cli_main(["soccer2d", "label", str(REAL), "--side", "r", "--overwrite", "-o", str(out)]) == 0
+    assert {e.side for e in read_examples(out)} == {"r"}
+    assert cli_main(["soccer2d", "label", str(REAL), "--side", "l", "-o", str(out)]) == 0
+    assert {e.side for e in read_examples(out)} == {"l"}

@@ -19,7 +19,32 @@ def add_label_command(sub: argparse._SubParsersAction) -> None:
                    help="label the left team, the right team or both (default both)")
     p.add_argument("--all-modes", action="store_true",
                    help="also situations in set plays (default: play_on only, as the team consults its model)")
+    keep = p.add_mutually_exclusive_group()
+    keep.add_argument("--append", action="store_true",
+                      help="keep the examples already in the file (e.g. labelled by hand in the supervisor) and "
+                      "add these; a situation already in it keeps its label")
+    keep.add_argument("--overwrite", action="store_true",
+                      help="replace a file that holds examples of another labeller (default: refuse)")
     p.set_defaults(func=run_label)
+
+
+def existing_examples(out: str, by: str, *, append: bool, overwrite: bool) -> list:
+    """The examples already in `out` that must be kept; refuse (one line) to overwrite other labellers' work."""
+    from pathlib import Path
+
+    from soccerdecide.errors import SoccerdecideError
+    from soccerdecide.soccer2d.examples import read_examples
+
+    if overwrite or not Path(out).exists():
+        return []
+    old = read_examples(out)  # a file of another kind is one line here, before any work
+    if append:
+        return old
+    others = sorted({e.labeller for e in old} - {by})
+    if others:
+        raise SoccerdecideError(f"{out} already holds {len(old)} examples, some labelled by {', '.join(others)}: "
+                                "--append adds to them, --overwrite replaces the file")
+    return []
 
 
 def run_label(args: argparse.Namespace) -> int:
@@ -29,6 +54,7 @@ def run_label(args: argparse.Namespace) -> int:
     from soccerdecide.soccer2d.labelling import label_logs
     from soccerdecide.soccer2d.replay import SIDES
 
+    kept = existing_examples(args.out, args.by, append=args.append, overwrite=args.overwrite)
     sides = SIDES if args.side == "both" else (args.side,)
     modes = None if args.all_modes else ("play_on",)
     stats = None
@@ -39,9 +65,14 @@ def run_label(args: argparse.Namespace) -> int:
         examples = label_logs_observed(args.logs, sides=sides, playmodes=modes, stats=stats)
     else:
         examples = label_logs(args.logs, args.by, sides=sides, playmodes=modes)
-    write_examples(examples, args.out)
+    known = {e.key for e in kept}
+    added = [e for e in examples if e.key not in known]
+    write_examples([*kept, *added], args.out)
     counts = Counter(e.action.name for e in examples)
     print(f"{len(examples)} examples from {len(args.logs)} log(s), labelled by {args.by} -> {args.out}")
+    if args.append:
+        print(f"  appended {len(added)} to the {len(kept)} already there "
+              f"({len(examples) - len(added)} situation(s) already labelled kept their label)")
     for name, n in counts.most_common():
         print(f"  {name:<24} {n:6d}")
     for line in stats.lines() if stats is not None else ():

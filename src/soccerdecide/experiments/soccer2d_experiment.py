@@ -327,7 +327,7 @@ def _progress(console, enabled: bool):
 
 def _too_few(n: int, largest: int, cfg: Soccer2dExperimentConfig, source: str) -> SoccerdecideError:
     if cfg.examples is not None:
-        how = "label more logs into it (soccerdecide soccer2d label) or choose smaller --sizes"
+        how = "label more logs into it (soccerdecide soccer2d label --append) or choose smaller --sizes"
     else:
         per = n / max(1, cfg.games)
         more = math.ceil(largest / per) if per > 0 else "more"
