@@ -138,3 +138,16 @@ def test_cli_label_keeps_hand_labels_refuses_or_appends(tmp_path, capsys) -> Non
     assert {e.side for e in read_examples(out)} == {"r"}
     assert cli_main(["soccer2d", "label", str(REAL), "--side", "l", "-o", str(out)]) == 0
     assert {e.side for e in read_examples(out)} == {"l"}
+
+
+@pytest.mark.parametrize("learner", ["frbcs", "mlp"])
+def test_train_on_examples_with_unknowns_is_one_line_for_learners_without_them(tmp_path, capsys, learner) -> None:
+    out = tmp_path / "ex.csv"
+    assert cli_main(["soccer2d", "label", str(REAL), "-o", str(out)]) == 0
+    capsys.readouterr()
+    assert cli_main(["train", learner, str(out), "-o", str(tmp_path / "m.json"), "--domain", "soccer2d"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"soccerdecide: error: {out}, column '") and err.count("\n") == 1
+    assert err.endswith(f": {learner} takes none; C4.5 (train c45) takes unknown values, or fill them in first\n")
+    assert not (tmp_path / "m.json").exists()
+    assert cli_main(["train", "c45", str(out), "-o", str(tmp_path / "t.json"), "--domain", "soccer2d"]) == 0

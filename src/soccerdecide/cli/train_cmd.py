@@ -21,6 +21,7 @@ class Learner:
     help: str
     add_options: Callable[[argparse.ArgumentParser], None]
     run: Callable[[argparse.Namespace, Any], list[str]]  # (args, dataset) -> lines to print; writes args.output
+    takes_unknowns: bool = False  # NaN features (a player not seen) are C4.5's unknown values
 
 
 # ---- frbcs ---------------------------------------------------------------------------------------------
@@ -103,7 +104,7 @@ LEARNERS: list[Learner] = [
     Learner("frbcs", "fuzzy rule-based classifier (seed A): rules of 1..L conditions on 14 fuzzy sets",
             _frbcs_options, _frbcs_run),
     Learner("c45", "C4.5 Release 8 decision tree (seed B; seed A's Table 2 baseline)",
-            _baselines.c45_options, _baselines.c45_run),
+            _baselines.c45_options, _baselines.c45_run, takes_unknowns=True),
     Learner("mlp", "2-layer MLP on scaled inputs (seed A's Table 2 baseline)", _baselines.mlp_options,
             _baselines.mlp_run),
 ]
@@ -130,6 +131,8 @@ def _runner(learner: Learner) -> Callable[[argparse.Namespace], int]:
         ds = read_dataset(args.data)
         if args.domain is not None:
             _check_domain_features(list(ds.feature_names), args.domain, args.data)
+        if not learner.takes_unknowns:
+            _refuse_unknowns(ds, learner.name, args.data)
         print(f"{args.data}: {ds.n_rows} rows, {len(ds.feature_names)} features, {len(ds.classes)} classes")
         for line in learner.run(args, ds):
             print(line)
@@ -157,3 +160,19 @@ def _check_domain_features(names: list[str], domain: str, data: str) -> None:
         raise SoccerdecideError(f"{data}: its {len(names)} features are not the {domain} domain's {len(expected)} "
                                 f"(position {at}: {got}, expected {want}); leave out --domain or give a {domain} "
                                 "dataset")
+
+
+def _refuse_unknowns(ds, learner: str, data: str) -> None:
+    """FRBCS and the MLP need a value in every cell; seed B examples leave unseen players unknown (NaN)."""
+    import numpy as np
+
+    from soccerdecide.errors import DataError
+
+    missing = np.isnan(ds.X)
+    if missing.any():
+        rows, cols = np.nonzero(missing)  # row-major: the first unknown cell of the file
+        first, col = int(rows[0]), int(cols[0])
+        raise DataError(f"{int(missing[:, col].sum())} unknown value(s) (first in data row {first + 1}; "
+                        f"{int(missing.any(axis=1).sum())} rows have some): {learner} takes none; C4.5 "
+                        "(train c45) takes unknown values, or fill them in first", file=data,
+                        column=ds.feature_names[col])
