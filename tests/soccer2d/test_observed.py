@@ -354,6 +354,22 @@ def test_helios_hand_checked_situations(helios, time, side, unum, action):
     assert v.action is action, v.why
 
 
+def test_a_cut_off_rcl_leaves_the_later_situations_unlabelled(helios):
+    """An .rcl that ends before the .rcg (a crash mid-write, a partial copy) has no commands for the later
+    cycles; reading that as "he did not kick" would label them wrongly, so they are skipped and counted."""
+    cut = 250
+    short = Replay(helios.log, name=helios.name, rcl=[e for e in helios.rcl if e.time <= cut])
+    situations = list(short.situations())
+    stats = ObservedStats()
+    examples = label_observed(short, situations, stats=stats)
+    after = sum(s.time > cut for s in situations)
+    assert after > 20 and stats.skipped["after the end of the .rcl (cut off?)"] == after
+    assert max(e.cycle for e in examples) <= cut
+    full = {e.key: e.action for e in label_observed(helios, list(helios.situations()))}
+    early = [e for e in examples if e.cycle < cut - 50]  # outcomes there end before the cut
+    assert len(early) > 20 and all(full[e.key] == e.action for e in early)
+
+
 def test_helios_pass_receiver_is_the_team_mate_who_got_it(helios):
     lab = ObservedLabeller(helios)
     out = lab.follow(helios.frame_index(371), lab.g.index("l", 2))

@@ -216,6 +216,9 @@ class _Game:
         self.time = [f.time for f in frames]
         self.kick_args: dict[tuple[int, int], tuple[float, float]] = {}
         self.commands = self._commands_from_rcl() if replay.rcl is not None else self._commands_from_counters()
+        # a command log cut off before the game log ends (a crash mid-write, a partial copy) says nothing
+        # about the later cycles: judging them would read "no command" as "did not kick"
+        self.rcl_end = max((e.time for e in replay.rcl), default=-1) if replay.rcl is not None else None
         self.ball_commands: dict[int, list[int]] = {}
         for (f, k), names in sorted(self.commands.items()):
             # only commands that can move the ball count (a kick out of reach does nothing)
@@ -404,6 +407,8 @@ class ObservedLabeller:
 
     def _verdict(self, f: int, k: int) -> Verdict:
         g = self.g
+        if g.rcl_end is not None and g.time[f] > g.rcl_end:
+            return Verdict(None, "after the end of the .rcl (cut off?)")
         cmds = g.commands.get((f, k), set())
         if "catch" in cmds:
             return Verdict(None, "goalie catch")
