@@ -672,8 +672,8 @@ def _read_rcg(path: str | Path) -> RcgLog:
     if data[:3] == b"ULG":
         raise DataError(f"game log version {version} is not supported (text 4, 5, 6 and binary 3 are)",
                         file=p, row=1)
-    first = data.split(b"\n", 1)[0][:20].decode("utf-8", "backslashreplace")
-    raise DataError(f"not a text game log: first line is {first!r}, expected ULG4, ULG5 or ULG6",
+    first = repr(data.split(b"\n", 1)[0][:20])[1:]  # bytes' repr: every byte that is not ASCII as one \xNN
+    raise DataError(f"not a text game log: first line is {first}, expected ULG4, ULG5 or ULG6",
                     file=p, row=1)
 
 
