@@ -90,3 +90,32 @@ def test_the_tree_plays_on_the_real_server_protocol(tree_file, capsys):
     assert rc == 2 and capsys.readouterr().err.strip().endswith("it has gone away")
     assert server.init_text == "(init PROBE (version 19))"
     assert sum(bool(c) for c in server.cycles) > 10  # the model team's agent acted in the cycles
+
+
+def test_a_model_without_unknown_values_is_consulted_with_unseen_players_imputed(tree_file, tmp_path):
+    """An MLP learned as the experiment learns it (unseen players at 150 m, angle 0) gets the same
+    imputation when it plays; raw NaN inputs would all give its first class."""
+    from soccerdecide.engine.soccer2d import ModelSelector
+    from soccerdecide.experiments.learners import save_model as save_any
+    from soccerdecide.learn.baselines import MLPBaseline
+    from soccerdecide.soccer2d.attributes import impute_unknowns
+
+    rng = np.random.default_rng(3)
+    X = rng.uniform(0, 60, size=(400, 35))
+    X[:, :5] = rng.integers(0, 3, size=(400, 5))
+    X[::3, 11] = np.nan  # the opponent goalie not seen
+    y = np.where(np.isnan(X[:, 11]), 2, np.where(X[:, 5] > 30, 1, 0))  # unseen -> 13, else by distance
+    Xi = impute_unknowns(X, ATTRIBUTE_NAMES)
+    model = MLPBaseline(hidden_layer_sizes=(16,), max_iter=400, random_state=0).fit(Xi, y)
+    path = tmp_path / "mlp.json"
+    save_any("mlp", model, path, feature_names=list(ATTRIBUTE_NAMES), label_names=["1", "11", "13"],
+             domain="soccer2d")
+    sel = ModelSelector(path)
+    assert sel.impute
+    for row, row_i in zip(X[:60], Xi[:60], strict=True):
+        assert sel(row, None) == sel(row_i, None)
+    assert [sel(r, None) for r in X[:60:3]].count(13) >= 18  # the unseen-goalie rows get their class
+    seen = ~np.isnan(X[:, 11])
+    answers = {sel(r, None) for r in X[seen][:60]}
+    assert len(answers) > 1  # a real model, not a constant
+    assert not ModelSelector(tree_file[0]).impute  # C4.5 keeps its unknowns

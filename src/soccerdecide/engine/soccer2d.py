@@ -16,7 +16,7 @@ import numpy as np
 from soccerdecide.engine.engine import DecisionEngine
 from soccerdecide.errors import ModelFileError
 from soccerdecide.soccer2d.actions import Action
-from soccerdecide.soccer2d.attributes import ATTRIBUTE_NAMES
+from soccerdecide.soccer2d.attributes import ATTRIBUTE_NAMES, impute_unknowns
 from soccerdecide.soccer2d.teams.base import BaseTeam
 from soccerdecide.soccer2d.worldmodel import EgoWorld
 
@@ -39,9 +39,15 @@ class ModelSelector:
     def __init__(self, path: str | Path) -> None:
         self.engine = DecisionEngine.load(path, feature_names=list(ATTRIBUTE_NAMES), domain="soccer2d")
         self.actions = _action_numbers(self.engine.label_names, str(path))
+        # only C4.5 knows unknown values; FRBCS and the MLP learned with unseen players imputed (the
+        # experiment's `impute_unknowns`), and a NaN input would silently give their first class
+        self.impute = self.engine.kind != "c45"
 
     def __call__(self, attributes: np.ndarray, ego: EgoWorld) -> int:
-        return int(self.actions[self.engine.decide(np.asarray(attributes, dtype=np.float64))])
+        x = np.asarray(attributes, dtype=np.float64)
+        if self.impute and np.isnan(x).any():
+            x = impute_unknowns(x, ATTRIBUTE_NAMES)
+        return int(self.actions[self.engine.decide(x)])
 
 
 def model_team(name: str, path: str | Path) -> BaseTeam:

@@ -42,12 +42,12 @@ import numpy as np
 
 from soccerdecide.atomicio import atomic_write
 from soccerdecide.errors import SoccerdecideError
+from soccerdecide.soccer2d.attributes import UNSEEN_DISTANCE, impute_unknowns  # noqa: F401 (re-exported)
 
 N_ACTIONS = 15
 LABELS: tuple[str, ...] = tuple(str(a) for a in range(1, N_ACTIONS + 1))  # model labels: action numbers
 VARIANTS: tuple[str, ...] = ("pruned", "unpruned")
 PHASES = {"train": 1, "draw": 2, "test": 3, "match": 4, "learner": 5}
-UNSEEN_DISTANCE = 150.0  # m, imputed for a player not seen (beyond any distance on the field)
 TREE_TEAM, BASE_TEAM, SCHEME_TEAM = "tree", "base", "scheme"
 
 
@@ -269,17 +269,6 @@ def play_match_game(opponent: str, index: int, seed: int, cycles: int, model_fil
     return {"opponent": opponent, "game": index, "seed": seed, "tree_side": tree_side,
             "score": [int(tree_goals), int(other_goals)], "cycles": result.time, "agent_errors": result.agent_errors,
             "rcg": rcg.name, "total_s": time.perf_counter() - t0}
-
-
-def impute_unknowns(X: np.ndarray, feature_names: Sequence[str]) -> np.ndarray:
-    """FRBCS and the MLP take no unknown values (C4.5 does): a player or goalie not seen gets the
-    distance UNSEEN_DISTANCE and the angle 0; any other unknown value becomes 0."""
-    Z = np.array(X, dtype=np.float64, copy=True)
-    for j, name in enumerate(feature_names):
-        col = Z[:, j]
-        fill = UNSEEN_DISTANCE if "Distance" in name else 0.0
-        col[np.isnan(col)] = fill
-    return Z
 
 
 def fit_and_score_learner(kind: str, size: int, X: np.ndarray, y: np.ndarray, rows: np.ndarray,

@@ -150,3 +150,17 @@ def compute_attributes(ego: EgoWorld) -> np.ndarray:
 
 def as_dict(values: np.ndarray) -> dict[str, float]:
     return {name: float(v) for name, v in zip(ATTRIBUTE_NAMES, values, strict=True)}
+
+
+UNSEEN_DISTANCE = 150.0  # m, imputed for a player not seen (beyond any distance on the field)
+
+
+def impute_unknowns(X: np.ndarray, feature_names) -> np.ndarray:
+    """For learners that take no unknown values (FRBCS, the MLP; C4.5 does): a player or goalie not
+    seen gets the distance UNSEEN_DISTANCE and the angle 0; any other unknown value becomes 0. The
+    experiment trains them this way and the `model:PATH` team consults them this way."""
+    Z = np.array(X, dtype=np.float64, copy=True)
+    for j, name in enumerate(feature_names):
+        col = Z[..., j]
+        col[np.isnan(col)] = UNSEEN_DISTANCE if "Distance" in name else 0.0
+    return Z
