@@ -94,6 +94,8 @@ def test_rcl_garbage_is_counted(tmp_path_factory, junk) -> None:
     (b"hello\n(show 1)\n", "row 1: not a text game log: first line is 'hello', expected ULG4, ULG5 or ULG6"),
     (b"zO\x95\x99ab\x1e\n", "row 1: not a text game log: first line is 'zO\\x95\\x99ab\\x1e', expected ULG4, ULG5 "
                               "or ULG6"),
+    (b"0,20\tRecv HELIOS_A_1: (init HELIOS_A (version 18))\n", "row 1: this is a command log (.rcl), not a game "
+                                                              "log: give the .rcg (the .rcl next to it is read with it)"),
     (b"ULG7\n", "row 1: game log version 7 is not supported (text 4, 5, 6 and binary 3 are)"),
     (b"ULG55\n", "row 1: not a text game log: first line is 'ULG55', expected ULG4, ULG5 or ULG6"),
     (b'[{"type": "show"}]', "row 1: JSON game logs (game_log_version -1) are not supported; write text logs "

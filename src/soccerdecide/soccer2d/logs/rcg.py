@@ -374,6 +374,7 @@ _MSG = re.compile(r'\(msg (-?\d+) (-?\d+) "(.*)"\)$', re.DOTALL)
 _SHOW_HEAD = re.compile(r"\(show (-?\d+)((?:\s*\((?:pm|tm)\b[^()]*\))*)\s*$")
 _HEAD_GROUP = re.compile(r"\((pm|tm)\s+([^()]*)\)")
 _TEXT_HEADER = re.compile(r"ULG([456])\s*$")
+_RCL_LINE = re.compile(rb"\d+(,\d+)?\t")  # "T,S<TAB>message" (or "T<TAB>" before version 13)
 
 
 def _gunzip(raw: bytes, path: str, warnings: list[str]) -> bytes:
@@ -672,6 +673,9 @@ def _read_rcg(path: str | Path) -> RcgLog:
     if data[:3] == b"ULG":
         raise DataError(f"game log version {version} is not supported (text 4, 5, 6 and binary 3 are)",
                         file=p, row=1)
+    if _RCL_LINE.match(data):
+        raise DataError("this is a command log (.rcl), not a game log: give the .rcg (the .rcl next to it is "
+                        "read with it)", file=p, row=1)
     first = repr(data.split(b"\n", 1)[0][:20])[1:]  # bytes' repr: every byte that is not ASCII as one \xNN
     raise DataError(f"not a text game log: first line is {first}, expected ULG4, ULG5 or ULG6",
                     file=p, row=1)
