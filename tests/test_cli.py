@@ -38,3 +38,18 @@ def test_unknown_command_exits_nonzero(capsys):
     with pytest.raises(SystemExit) as exc:
         main(["no-such-command"])
     assert exc.value.code == 2
+
+
+def test_output_piped_into_head_stops_quietly():
+    """`soccerdecide soccer2d log-info LOG | head -1`: no BrokenPipeError traceback when the reader goes away."""
+    import subprocess
+    import sys
+
+    from tests.shared_paths import SHARED
+
+    log = SHARED / "rcss2d" / "helios_vs_helios_ulg5_first100.rcg.gz"
+    proc = subprocess.Popen([sys.executable, "-m", "soccerdecide", "soccer2d", "log-info", str(log), str(log)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    proc.stdout.close()  # the reader is gone before anything is written
+    err = proc.stderr.read().decode()
+    assert proc.wait(60) == 141 and err == ""
