@@ -93,3 +93,61 @@ def test_cli_label_missing_log_is_one_line(tmp_path, capsys) -> None:
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "nope.rcg" in err[0]
     assert not (tmp_path / "ex.csv").exists()
+
+
+def test_an_examples_csv_without_its_sidecar_is_one_line_naming_the_sidecar(tmp_path) -> None:
+    path = write_examples(_examples(2), tmp_path / "ex.csv")
+    (tmp_path / "ex.schema.json").unlink()
+    with pytest.raises(DataError) as err:
+        read_examples(path)
+    assert str(err.value) == (f"{path}: no schema sidecar ex.schema.json beside it (an examples CSV is read "
+                              "with its .schema.json: copy both files)")
+
+
+def test_cli_label_same_log_same_bytes_with_source_date_epoch(tmp_path, capsys, monkeypatch) -> None:
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "1700000000")
+    files = []
+    for name in ("a.parquet", "b.parquet"):
+        assert cli_main(["soccer2d", "label", str(REAL), "--side", "r", "-o", str(tmp_path / name)]) == 0
+        files.append((tmp_path / name).read_bytes())
+    assert files[0] == files[1]
+    from soccerdecide.soccer2d.examples import read_examples_dataset
+
+    assert read_examples_dataset(tmp_path / "a.parquet").provenance.created_at == "2023-11-14T22:13:20+00:00"
+
+
+def test_cli_label_keeps_hand_labels_refuses_or_appends(tmp_path, capsys) -> None:
+    out = tmp_path / "ex.csv"
+    human = [Example(e.attributes, Action.SHOOT, e.log, e.cycle, e.stoppage, e.side, e.unum, "human")
+             for e in label_with_scheme(Replay.open(REAL), list(Replay.open(REAL).situations(sides=("l",))))[:3]]
+    write_examples(human, out)
+    # labelling into a file with a person's labels is refused before any work ...
+    assert cli_main(["soccer2d", "label", str(REAL), "-o", str(out)]) == 2
+    assert capsys.readouterr().err == (f"soccerdecide: error: {out} already holds 3 examples, some labelled by "
+                                       "human: --append adds to them, --overwrite replaces the file\n")
+    assert [e.labeller for e in read_examples(out)] == ["human"] * 3
+    # ... --append keeps them (and their labels) and adds the other situations
+    assert cli_main(["soccer2d", "label", str(REAL), "--append", "-o", str(out)]) == 0
+    printed = capsys.readouterr().out
+    back = read_examples(out)
+    n = len(Replay.open(REAL).situation_refs())
+    assert len(back) == n and [(e.key, e.action) for e in back[:3]] == [(e.key, e.action) for e in human]
+    assert f"  appended {n - 3} to the 3 already there (3 situation(s) already labelled kept their label)" in printed
+    # the same labeller again replaces its own file; --overwrite replaces anything
+    assert cli_main(["soccer2d", "label", str(REAL), "--side", "r", "--overwrite", "-o", str(out)]) == 0
+    assert {e.side for e in read_examples(out)} == {"r"}
+    assert cli_main(["soccer2d", "label", str(REAL), "--side", "l", "-o", str(out)]) == 0
+    assert {e.side for e in read_examples(out)} == {"l"}
+
+
+@pytest.mark.parametrize("learner", ["frbcs", "mlp"])
+def test_train_on_examples_with_unknowns_is_one_line_for_learners_without_them(tmp_path, capsys, learner) -> None:
+    out = tmp_path / "ex.csv"
+    assert cli_main(["soccer2d", "label", str(REAL), "-o", str(out)]) == 0
+    capsys.readouterr()
+    assert cli_main(["train", learner, str(out), "-o", str(tmp_path / "m.json"), "--domain", "soccer2d"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"soccerdecide: error: {out}, column '") and err.count("\n") == 1
+    assert err.endswith(f": {learner} takes none; C4.5 (train c45) takes unknown values, or fill them in first\n")
+    assert not (tmp_path / "m.json").exists()
+    assert cli_main(["train", "c45", str(out), "-o", str(tmp_path / "t.json"), "--domain", "soccer2d"]) == 0

@@ -43,12 +43,12 @@ import numpy as np
 from soccerdecide.atomicio import atomic_write
 from soccerdecide.errors import SoccerdecideError
 from soccerdecide.experiments.results_json import jsonable
+from soccerdecide.soccer2d.attributes import UNSEEN_DISTANCE, impute_unknowns  # noqa: F401 (re-exported)
 
 N_ACTIONS = 15
 LABELS: tuple[str, ...] = tuple(str(a) for a in range(1, N_ACTIONS + 1))  # model labels: action numbers
 VARIANTS: tuple[str, ...] = ("pruned", "unpruned")
 PHASES = {"train": 1, "draw": 2, "test": 3, "match": 4, "learner": 5}
-UNSEEN_DISTANCE = 150.0  # m, imputed for a player not seen (beyond any distance on the field)
 TREE_TEAM, BASE_TEAM, SCHEME_TEAM = "tree", "base", "scheme"
 
 
@@ -272,17 +272,6 @@ def play_match_game(opponent: str, index: int, seed: int, cycles: int, model_fil
             "rcg": rcg.name, "total_s": time.perf_counter() - t0}
 
 
-def impute_unknowns(X: np.ndarray, feature_names: Sequence[str]) -> np.ndarray:
-    """FRBCS and the MLP take no unknown values (C4.5 does): a player or goalie not seen gets the
-    distance UNSEEN_DISTANCE and the angle 0; any other unknown value becomes 0."""
-    Z = np.array(X, dtype=np.float64, copy=True)
-    for j, name in enumerate(feature_names):
-        col = Z[:, j]
-        fill = UNSEEN_DISTANCE if "Distance" in name else 0.0
-        col[np.isnan(col)] = fill
-    return Z
-
-
 def fit_and_score_learner(kind: str, size: int, X: np.ndarray, y: np.ndarray, rows: np.ndarray,
                           X_test: np.ndarray, feature_names: list[str], seed: int, discrete: list[int],
                           cats: dict[int, list[float]]) -> dict[str, Any]:
@@ -328,7 +317,7 @@ def _progress(console, enabled: bool):
 
 def _too_few(n: int, largest: int, cfg: Soccer2dExperimentConfig, source: str) -> SoccerdecideError:
     if cfg.examples is not None:
-        how = "label more logs into it (soccerdecide soccer2d label) or choose smaller --sizes"
+        how = "label more logs into it (soccerdecide soccer2d label --append) or choose smaller --sizes"
     else:
         per = n / max(1, cfg.games)
         more = math.ceil(largest / per) if per > 0 else "more"
@@ -354,10 +343,15 @@ def run_experiment(cfg: Soccer2dExperimentConfig, out: str | Path, *, console=No
     from soccerdecide.soccer2d.examples import read_examples_dataset, to_dataset, write_examples
 
     cfg.check()
+    # a given examples file is read first: a bad one is one line, before any folder or progress bar
+    given = read_examples_dataset(cfg.examples) if cfg.examples is not None else None
     out = Path(out)
     logs, models = out / "logs", out / "models"
     for folder in (out, logs, models):
-        folder.mkdir(parents=True, exist_ok=True)
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise SoccerdecideError(f"{folder}: cannot create the output folder ({exc.strerror})") from None
     console = console or Console(stderr=True, highlight=False)
     timings: dict[str, float] = {}
     t_start = time.perf_counter()
@@ -367,8 +361,8 @@ def run_experiment(cfg: Soccer2dExperimentConfig, out: str | Path, *, console=No
     with _progress(console, show_progress) as bar:
         # 1. training data
         t = time.perf_counter()
-        if cfg.examples is not None:
-            ds = read_examples_dataset(cfg.examples)
+        if given is not None:
+            ds = given
             source = cfg.examples
         else:
             task = bar.add_task("training games (scheme vs base)", total=cfg.games)
