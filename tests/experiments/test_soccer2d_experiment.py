@@ -52,6 +52,7 @@ def test_report_has_the_four_tables_the_figures_the_tree_and_the_other_learners(
                 "| AllemaniACs : UvaTrilearn | 0 : 9 |", "| 1 | scheme | base |"):
         assert row in text
     assert "![Figure 6: learning curve](learning_curve.png)" in text
+    assert "**Note:** the training examples were labelled by" not in text  # scheme labels, scheme truth
     for png in ("learning_curve.png", "class_distribution.png"):
         assert (res.out / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     for name in ("examples.csv", "examples.schema.json", "tree.txt", "table1_training_sets.csv", "table2_trees.csv",

@@ -114,6 +114,7 @@ def test_a_hand_labelled_examples_file_runs_the_whole_evaluation(tmp_path, human
     text = (out / "report.md").read_text()
     assert f"{n} examples read from `{path}`" in text and "labelled by human" in text
     assert "(not run: --no-compare)" in text
+    assert "**Note:** the training examples were labelled by human, not (only) by the scheme" in text
 
 
 def test_reduced_configuration_is_valid_and_small():

@@ -92,6 +92,16 @@ def table3(res: dict[str, Any]) -> list[str]:
     return lines
 
 
+def teacher_note(res: dict[str, Any]) -> list[str]:
+    """A warning when the trees learned from another teacher than the scheme Table 3 scores them against."""
+    others = [lab for lab in res["data"].get("labellers", []) if lab != "scheme"]
+    if not others:
+        return []
+    return ["", f"**Note:** the training examples were labelled by {', '.join(others)}, not (only) by the scheme, "
+                "so this table measures how far that teacher's tree agrees with the scheme, not how well it "
+                "learned its own teacher."]
+
+
 def per_draw_text(res: dict[str, Any]) -> str:
     """With several tested draws: each draw's ratio (Table 3 pools them)."""
     if res["config"]["test_draws"] < 2:
@@ -236,6 +246,7 @@ def write_report(path: Path, res: dict[str, Any], tree_text: str) -> Path:
         "answering that action would score) and the mean of the per-action ratios (each action counts once) stand "
         "beside it, because the scheme's labels are far from balanced. Every situation: "
         "`table3_test_situations.csv`.",
+        *teacher_note(res),
         "",
         online_paragraph(res),
         "",
