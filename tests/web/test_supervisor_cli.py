@@ -82,3 +82,15 @@ def test_port_in_use(capsys, tmp_path):
 def test_bad_port(capsys, tmp_path, port):
     assert run([str(LOG), "--folder", str(tmp_path), "--port", port], capsys) == (
         2, f"soccerdecide: error: --port must be 1-65535 (got {port})")
+
+
+def test_a_log_without_situations_says_there_is_nothing_to_label(capsys, tmp_path):
+    from soccerdecide.soccer2d.match import Match
+    from soccerdecide.soccer2d.teams import make_team
+
+    rcg = tmp_path / "short.rcg"
+    Match(make_team("base", "A"), make_team("base", "B"), seed=0, rcg=rcg, kick_off_wait=2).run(3)
+    code, line = run([str(rcg), "--folder", str(tmp_path)], capsys)
+    assert code == 2 and line == (f"soccerdecide: error: {rcg}: nothing to label: no field player can kick the ball "
+                                  "(play_on, both sides); try --all-modes or --side both")
+    assert not list(tmp_path.glob("*.examples.*"))  # nothing written

@@ -85,12 +85,15 @@ def run_supervisor(args: argparse.Namespace) -> int:
     sides = SIDES if args.side == "both" else (args.side,)
     playmodes = None if args.all_modes else ("play_on",)
     session = SupervisorSession(replay, path, sides=sides, playmodes=playmodes, log_path=log)
+    modes = "all play modes" if args.all_modes else "play_on"
+    who = "both sides" if args.side == "both" else f"side {args.side}"
+    if not session.refs:
+        hint = "" if args.all_modes and args.side == "both" else "; try --all-modes or --side both"
+        raise SoccerdecideError(f"{log}: nothing to label: no field player can kick the ball ({modes}, {who}){hint}")
     _check_port_free(args.host, args.port)
     app = create_app(session)
     host = "[" + args.host + "]" if ":" in args.host else args.host
     left, right = replay.log.team_names
-    modes = "all play modes" if args.all_modes else "play_on"
-    who = "both sides" if args.side == "both" else f"side {args.side}"
     print(f"soccerdecide supervisor: {replay.name} ({left} vs {right}): {len(replay)} frames, "
           f"{len(session.refs)} situations ({modes}, {who}, no goalies)", flush=True)
     status = (f"{session.loaded} example(s) read, {session.labelled} of these situations labelled"
