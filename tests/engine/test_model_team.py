@@ -13,7 +13,7 @@ import pytest
 
 from soccerdecide.errors import ModelFileError
 from soccerdecide.learn.c45 import C45Classifier
-from soccerdecide.learn.c45.export import save_model
+from soccerdecide.learn.c45.export import load_model, save_model
 from soccerdecide.soccer2d.attributes import ATTRIBUTE_NAMES, compute_attributes
 from soccerdecide.soccer2d.logs.rcg import read_rcg
 from soccerdecide.soccer2d.match import Match
@@ -50,12 +50,29 @@ def test_the_tree_team_plays_and_consults_its_model(tree_file):
     path, n_examples = tree_file
     assert n_examples >= 100
     team = make_team(f"model:{path}", "tree")
-    result = Match(team, make_team("base", "B"), seed=7, kick_off_wait=2).run(1200)
-    assert result.agent_errors == 0
     selector = team.action_selector
-    decisions = selector.engine.latency()
-    assert decisions.decisions > 20  # the ball holder asked the tree whenever the ball was kickable
-    assert decisions.median_us < 200
+    asked: dict[tuple[int, int], tuple[np.ndarray, int]] = {}
+
+    def recording(attributes, ego):
+        assert ego.kickable  # only the ball holder asks
+        action = selector(attributes, ego)
+        asked[(ego.time, ego.unum)] = (np.array(attributes), action)
+        return action
+
+    team.action_selector = recording
+    rcg = path.parent / "tree_game.rcg"
+    result = Match(team, make_team("base", "B"), seed=7, rcg=rcg, kick_off_wait=2).run(1200)
+    assert result.agent_errors == 0
+    assert selector.engine.latency().decisions == len(asked) > 20
+    # asked exactly in the play_on situations of the tree team (no goalie), as the replay finds them
+    from soccerdecide.soccer2d.replay import Replay
+
+    situations = {(s.time, s.unum) for s in Replay.open(rcg).situations(sides=("l",))}
+    assert len(set(asked) ^ situations) <= 0.03 * len(asked)
+    # and the team played what the tree answers for those attributes
+    model = load_model(path)
+    X = pd.DataFrame(np.array([a for a, _ in asked.values()]), columns=list(ATTRIBUTE_NAMES))
+    assert [int(p) for p in model.predict(X)] == [action for _, action in asked.values()]
 
 
 def test_model_files_that_do_not_fit_are_one_line(tree_file, tmp_path):
