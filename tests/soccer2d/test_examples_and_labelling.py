@@ -145,9 +145,20 @@ def test_train_on_examples_with_unknowns_is_one_line_for_learners_without_them(t
     out = tmp_path / "ex.csv"
     assert cli_main(["soccer2d", "label", str(REAL), "-o", str(out)]) == 0
     capsys.readouterr()
-    assert cli_main(["train", learner, str(out), "-o", str(tmp_path / "m.json"), "--domain", "soccer2d"]) == 2
+    assert cli_main(["train", learner, str(out), "-o", str(tmp_path / "m.json")]) == 2
     err = capsys.readouterr().err
     assert err.startswith(f"soccerdecide: error: {out}, column '") and err.count("\n") == 1
-    assert err.endswith(f": {learner} takes none; C4.5 (train c45) takes unknown values, or fill them in first\n")
+    assert err.endswith(f": {learner} takes none; C4.5 (train c45) takes unknown values; for seed B examples give "
+                        "--domain soccer2d to fill unseen players as the model:PATH team does\n")
     assert not (tmp_path / "m.json").exists()
+    # with the domain named, unseen players are filled as the model:PATH team fills them, and it plays
+    assert cli_main(["train", learner, str(out), "-o", str(tmp_path / "m.json"), "--domain", "soccer2d"]) == 0
+    printed = capsys.readouterr().out
+    assert "unknown value(s) (players not seen: distance 150 m, angle 0)" in printed
+    from soccerdecide.soccer2d.match import Match
+    from soccerdecide.soccer2d.teams import make_team
+
+    team = make_team(f"model:{tmp_path / 'm.json'}", "learned")
+    assert Match(team, make_team("base", "B"), seed=1, kick_off_wait=2).run(300).agent_errors == 0
+    assert team.action_selector.engine.latency().decisions > 0
     assert cli_main(["train", "c45", str(out), "-o", str(tmp_path / "t.json"), "--domain", "soccer2d"]) == 0

@@ -131,9 +131,15 @@ def _runner(learner: Learner) -> Callable[[argparse.Namespace], int]:
         ds = read_dataset(args.data)
         if args.domain is not None:
             _check_domain_features(list(ds.feature_names), args.domain, args.data)
+        filled = 0
+        if not learner.takes_unknowns and args.domain == "soccer2d":
+            ds, filled = _fill_unseen_players(ds)
         if not learner.takes_unknowns:
             _refuse_unknowns(ds, learner.name, args.data)
         print(f"{args.data}: {ds.n_rows} rows, {len(ds.feature_names)} features, {len(ds.classes)} classes")
+        if filled:
+            print(f"filled {filled} unknown value(s) (players not seen: distance {_unseen_distance():g} m, angle 0) "
+                  "as the model:PATH team fills them when it consults this model")
         for line in learner.run(args, ds):
             print(line)
         print(f"wrote {args.output}")
@@ -162,6 +168,26 @@ def _check_domain_features(names: list[str], domain: str, data: str) -> None:
                                 "dataset")
 
 
+def _unseen_distance() -> float:
+    from soccerdecide.soccer2d.attributes import UNSEEN_DISTANCE
+
+    return float(UNSEEN_DISTANCE)
+
+
+def _fill_unseen_players(ds):
+    """Seed B examples for FRBCS/the MLP: unknown values filled as `engine.soccer2d.ModelSelector` does."""
+    import dataclasses
+
+    import numpy as np
+
+    from soccerdecide.soccer2d.attributes import impute_unknowns
+
+    n = int(np.isnan(ds.X).sum())
+    if not n:
+        return ds, 0
+    return dataclasses.replace(ds, X=impute_unknowns(ds.X, list(ds.feature_names))), n
+
+
 def _refuse_unknowns(ds, learner: str, data: str) -> None:
     """FRBCS and the MLP need a value in every cell; seed B examples leave unseen players unknown (NaN)."""
     import numpy as np
@@ -174,5 +200,6 @@ def _refuse_unknowns(ds, learner: str, data: str) -> None:
         first, col = int(rows[0]), int(cols[0])
         raise DataError(f"{int(missing[:, col].sum())} unknown value(s) (first in data row {first + 1}; "
                         f"{int(missing.any(axis=1).sum())} rows have some): {learner} takes none; C4.5 "
-                        "(train c45) takes unknown values, or fill them in first", file=data,
+                        "(train c45) takes unknown values; for seed B examples give --domain soccer2d to fill unseen "
+                        "players as the model:PATH team does", file=data,
                         column=ds.feature_names[col])
