@@ -59,12 +59,11 @@ def run_label(args: argparse.Namespace) -> int:
     modes = None if args.all_modes else ("play_on",)
     stats = None
     if args.by == "observed":
-        from soccerdecide.soccer2d.observed import ObservedStats, label_logs_observed
+        from soccerdecide.soccer2d.observed import ObservedStats
 
         stats = ObservedStats()
-        examples = label_logs_observed(args.logs, sides=sides, playmodes=modes, stats=stats)
-    else:
-        examples = label_logs(args.logs, args.by, sides=sides, playmodes=modes)
+    options = {"stats": stats} if stats is not None else {}
+    examples = label_logs(args.logs, args.by, sides=sides, playmodes=modes, **options)
     known = {e.key for e in kept}
     added = [e for e in examples if e.key not in known]
     write_examples([*kept, *added], args.out)

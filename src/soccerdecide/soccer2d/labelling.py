@@ -16,7 +16,7 @@ from soccerdecide.soccer2d.examples import Example
 from soccerdecide.soccer2d.replay import SIDES, Replay, Situation
 from soccerdecide.soccer2d.scheme import decide
 
-Labeller = Callable[[Replay, Sequence[Situation]], list[Example]]
+Labeller = Callable[..., list[Example]]  # (replay, situations, **options) -> examples
 
 
 def example_of(replay: Replay, s: Situation, action: int, labeller: str) -> Example:
@@ -30,18 +30,20 @@ def label_with_scheme(replay: Replay, situations: Sequence[Situation]) -> list[E
     return [example_of(replay, s, decide(s.ego).action, "scheme") for s in situations]
 
 
-def _observed(replay: Replay, situations: Sequence[Situation]) -> list[Example]:
+def _observed(replay: Replay, situations: Sequence[Situation], *, stats=None) -> list[Example]:
     from soccerdecide.soccer2d.observed import label_observed
 
-    return label_observed(replay, situations)
+    return label_observed(replay, situations, stats=stats)
 
 
 LABELLER_FUNCTIONS: dict[str, Labeller] = {"scheme": label_with_scheme, "observed": _observed}
 
 
 def label_logs(paths: Iterable[str | Path], by: str, *, sides: tuple[str, ...] = SIDES,
-               playmodes: tuple[str, ...] | None = ("play_on",)) -> list[Example]:
-    """Label the situations of every log with the labeller named `by`, in log order."""
+               playmodes: tuple[str, ...] | None = ("play_on",), **options) -> list[Example]:
+    """Label the situations of every log with the labeller named `by`, in log order.
+
+    `options` go to the labeller (e.g. `stats=ObservedStats()` for `observed`)."""
     try:
         labeller = LABELLER_FUNCTIONS[by]
     except KeyError:
@@ -50,5 +52,5 @@ def label_logs(paths: Iterable[str | Path], by: str, *, sides: tuple[str, ...] =
     for path in paths:
         replay = Replay.open(path)
         situations = list(replay.situations(sides=sides, playmodes=playmodes))
-        out.extend(labeller(replay, situations))
+        out.extend(labeller(replay, situations, **options))
     return out

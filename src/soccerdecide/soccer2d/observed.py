@@ -68,7 +68,6 @@ format; no library does it.
 from __future__ import annotations
 
 import math
-import re
 import time as _time
 from collections import Counter
 from collections.abc import Sequence
@@ -82,7 +81,7 @@ from soccerdecide.soccer2d.attributes import player_type_of
 from soccerdecide.soccer2d.examples import Example
 from soccerdecide.soccer2d.physics import kick_effective_power
 from soccerdecide.soccer2d.regions import HALF_LENGTH, HALF_WIDTH, LANE_Y, PENALTY_X, PENALTY_Y
-from soccerdecide.soccer2d.replay import GOALIE_FLAG, Replay, Situation
+from soccerdecide.soccer2d.replay import GOALIE_FLAG, Replay, Situation, parse_kick
 
 LABELLER = "observed"
 HORIZON = 50  # cycles the ball is followed after a kick
@@ -119,7 +118,6 @@ TACKLE_DIST = 2.0  # m: the server's tackle_dist (a tackle farther from the ball
 # command counters of a show, `(c kick dash turn catch move turn_neck change_view say tackle ...)`
 COUNTERS = {0: "kick", 1: "dash", 2: "turn", 3: "catch", 8: "tackle"}
 OUT_MODES = ("kick_in_", "corner_kick_", "goal_kick_")
-_KICK = re.compile(r"\(kick\s+([-+0-9.eE]+)\s+([-+0-9.eE]+)\)")
 
 
 @dataclass(frozen=True, slots=True)
@@ -247,12 +245,11 @@ class _Game:
     def _commands_from_rcl(self) -> dict[tuple[int, int], set[str]]:
         r = self.replay
         sides = r.team_sides
-        frame_of = {(t, s): i for i, (t, s) in enumerate(zip(self.time, r.stoppage, strict=True))}
         out: dict[tuple[int, int], set[str]] = {}
         for e in r.rcl or ():
             if e.kind != "player" or e.team not in sides or not e.unum:
                 continue
-            f = frame_of.get((e.time, e.stoppage))
+            f = r.frame_at(e.time, e.stoppage)
             if f is None:
                 continue
             names = {grp[1:].split(maxsplit=1)[0].rstrip(")") for grp in e.commands if len(grp) > 2}
@@ -261,9 +258,9 @@ class _Game:
                 continue
             k = self.index(sides[e.team], e.unum)
             out.setdefault((f, k), set()).update(names)
-            m = _KICK.search(e.text) if "kick" in names else None
-            if m is not None and (f, k) not in self.kick_args:  # the server executes the first kick
-                self.kick_args[(f, k)] = (float(m.group(1)), float(m.group(2)))
+            args = parse_kick(e.text) if "kick" in names else None
+            if args is not None and (f, k) not in self.kick_args:  # the server executes the first kick
+                self.kick_args[(f, k)] = args
         return out
 
     def _commands_from_counters(self) -> dict[tuple[int, int], set[str]]:
@@ -789,12 +786,3 @@ def label_observed(replay: Replay, situations: Sequence[Situation], *,
         stats.merge(st)
     return out
 
-
-def label_logs_observed(paths, *, sides: tuple[str, ...] = ("l", "r"), playmodes: tuple[str, ...] | None = ("play_on",),
-                        stats: ObservedStats | None = None) -> list[Example]:
-    """`labelling.label_logs(paths, "observed")` that also fills `stats` (for the CLI's summary)."""
-    out: list[Example] = []
-    for path in paths:
-        replay = Replay.open(path)
-        out.extend(label_observed(replay, list(replay.situations(sides=sides, playmodes=playmodes)), stats=stats))
-    return out

@@ -36,6 +36,12 @@ SIDES = ("l", "r")
 _KICK = re.compile(r"\(kick\s+([-+0-9.eE]+)\s+([-+0-9.eE]+)\)")
 
 
+def parse_kick(text: str) -> tuple[float, float] | None:
+    """(power, direction) of the first `(kick POWER DIR)` in a player's message (the one the server executes)."""
+    m = _KICK.search(text)
+    return None if m is None else (float(m.group(1)), float(m.group(2)))
+
+
 @dataclass(frozen=True, slots=True)
 class Situation:
     """One player who can kick the ball in one frame, with his view of the game."""
@@ -131,10 +137,14 @@ class Replay:
         return len(self.frames)
 
     def frame_index(self, time: int, stoppage: int = 0) -> int:
-        try:
-            return self._frame_of[(time, stoppage)]
-        except KeyError:
-            raise SoccerdecideError(f"{self.name}: no frame for cycle {time} (stoppage {stoppage})") from None
+        found = self.frame_at(time, stoppage)
+        if found is None:
+            raise SoccerdecideError(f"{self.name}: no frame for cycle {time} (stoppage {stoppage})")
+        return found
+
+    def frame_at(self, time: int, stoppage: int = 0) -> int | None:
+        """The frame of `(time, stoppage)` (an rcl line's `T,S`), or None if the rcg has none."""
+        return self._frame_of.get((time, stoppage))
 
     def kickable_area(self, type_id: int) -> float:
         return self.player_size + self.ball_size + self._margins.get(type_id, self._default_margin)
@@ -210,14 +220,11 @@ class Replay:
         for e in self.rcl or ():
             if e.kind != "player" or e.team not in sides or "(kick" not in e.text:
                 continue
-            m = _KICK.search(e.text)
-            if m is None:
+            args = parse_kick(e.text)
+            frame = self.frame_at(e.time, e.stoppage)
+            if args is None or frame is None:  # frame None: a stopped-clock repeat the rcg does not have
                 continue
-            frame = self._frame_of.get((e.time, e.stoppage))
-            if frame is None:  # a stopped-clock repeat the rcg does not have (e.g. before kick-off)
-                continue
-            out.append(Kick(frame, e.time, e.stoppage, sides[e.team], int(e.unum or 0), float(m.group(1)),
-                            float(m.group(2))))
+            out.append(Kick(frame, e.time, e.stoppage, sides[e.team], int(e.unum or 0), *args))
         return out
 
     def _kicks_from_counters(self) -> list[Kick]:
