@@ -19,12 +19,38 @@ import math
 from pathlib import Path
 from typing import Any
 
-from soccerdecide import __version__
+from soccerdecide import __version__, strictjson
 from soccerdecide.atomicio import atomic_write
 from soccerdecide.errors import ModelFileError
 
 FORMAT_NAME = "soccerdecide-model"
 FORMAT_VERSION = 1
+
+
+def is_int(value: Any) -> bool:
+    """An integer of JSON, not `true`/`false` (Python's bool is an int)."""
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def is_number(value: Any) -> bool:
+    """A finite JSON number, not `true`/`false`."""
+    return isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def number_array(value: Any, where: str, source: str) -> list:
+    """`value` (a number or nested lists of numbers) checked: every leaf a finite number, no booleans.
+
+    Returns it unchanged; a bad leaf is one `ModelFileError` line naming the file and the field.
+    """
+    stack = [(value, where)]
+    while stack:
+        v, w = stack.pop()
+        if isinstance(v, list):
+            stack.extend((x, f"{w}[{i}]") for i, x in enumerate(v))
+        elif not is_number(v):
+            got = "true/false" if isinstance(v, bool) else type(v).__name__
+            raise ModelFileError(f"{source}: {w}: expected a finite number, got {got}")
+    return value
 
 
 def _check_finite(obj: Any, where: str = "model") -> None:
@@ -82,15 +108,13 @@ def parse_model_document(
 ) -> dict[str, Any]:
     """Validate an envelope given as text; `source` names the file in error messages."""
     try:
-        doc = json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise ModelFileError(
-            f"{source}: not a valid model file (JSON error at line {exc.lineno}, column {exc.colno}: {exc.msg})"
-        ) from None
+        doc = strictjson.loads(text)  # no NaN/Infinity, no 1e999, nesting bounded: one line, never a crash
+    except strictjson.StrictJSONError as exc:
+        raise ModelFileError(f"{source}: not a valid model file (JSON: {exc})") from None
     if not isinstance(doc, dict) or doc.get("format") != FORMAT_NAME:
         raise ModelFileError(f"{source}: not a soccerdecide model file (no \"format\": \"{FORMAT_NAME}\")")
     fv = doc.get("format_version")
-    if not isinstance(fv, int):
+    if not is_int(fv):
         raise ModelFileError(f"{source}: field 'format_version' is missing or not an integer")
     if fv > FORMAT_VERSION:
         raise ModelFileError(
@@ -98,7 +122,7 @@ def parse_model_document(
         )
     for field, typ in (("kind", str), ("kind_version", int), ("feature_names", list),
                        ("label_names", list), ("model", dict)):
-        if not isinstance(doc.get(field), typ):
+        if not isinstance(doc.get(field), typ) or (typ is int and not is_int(doc[field])):
             raise ModelFileError(f"{source}: field '{field}' is missing or not a {typ.__name__}")
     if expected_kind is not None and doc["kind"] != expected_kind:
         raise ModelFileError(f"{source}: holds a '{doc['kind']}' model, expected '{expected_kind}'")

@@ -67,3 +67,19 @@ def state_from_snapshot(snap: dict) -> State:
 def expert_choice(snap: dict, current: Skill | None, field: str = "simspark") -> Skill:
     """What the simulated expert's planner would press now (no reaction delay, no mistakes)."""
     return plan_skill(state_from_snapshot(snap), get_field(field), DEFAULT_GOAL, EXPERT, current)
+
+#: The base URL of TestClient requests: a loopback Host, as a browser on this machine sends it (the
+#: apps refuse TestClient's default `testserver` host like any foreign Host header).
+LOCAL = "http://127.0.0.1:8000"
+
+
+def as_the_page_sends(message: dict, state: dict) -> dict:
+    """A supervisor command as the page sends it: label/accept name the situation shown (`position`),
+    undo the one whose label it reverts (`undo_situation`), unless the message names one itself."""
+    if "situation" in message or message.get("type") not in ("label", "accept", "undo"):
+        return message
+    key = "undo_situation" if message["type"] == "undo" else "position"
+    return {**message, "situation": state[key]}
+
+#: The Trainer's WebSocket as TestClient must name it (its default host is `testserver` too).
+LOCAL_WS = "ws://127.0.0.1:8000/ws"

@@ -12,14 +12,14 @@ from soccerdecide.humanoid.skills import SKILLS
 from soccerdecide.web.trainer_app import create_app
 from soccerdecide.web.trialfile import read_trial
 
-from .helpers import files_under, make_session
+from .helpers import LOCAL, LOCAL_WS, files_under, make_session
 
 
 @pytest.fixture
 def env(tmp_path):
     session = make_session(tmp_path / "data", trial_timeout_s=0.2)
     app = create_app(session, realtime=False)
-    with TestClient(app) as client:
+    with TestClient(app, base_url=LOCAL) as client:
         yield client, session, tmp_path
     session.close()
 
@@ -55,7 +55,7 @@ def test_the_page_and_its_files_are_served(env):
 
 def test_every_action_over_the_websocket_logs_its_label(env):
     client, session, _ = env
-    with client.websocket_connect("/ws") as ws:
+    with client.websocket_connect(LOCAL_WS) as ws:
         hello = ws.receive_json()
         assert hello["type"] == "hello" and hello["field"]["length"] == 30.0
         assert ws.receive_json()["type"] == "state"
@@ -100,7 +100,7 @@ def test_drops_over_the_api(env):
 @pytest.mark.parametrize(("body", "error"), [
     (b'{"type": "action", ', "malformed JSON: Expecting property name enclosed in double quotes at line 1 column 20"),
     (b"", "malformed JSON: Expecting value at line 1 column 1"),
-    (b"\xff\xfe", "malformed JSON: not UTF-8"),
+    (b"\xff\xfe", "malformed JSON: not UTF-8 (byte 0)"),
     (b"[1]", "a message must be a JSON object, got list"),
     (b'{"type": "action", "skill": "SHOOT"}',
      "unknown skill 'SHOOT' (expected 0-5 or one of FORWARD_WALK, TURN_LEFT, TURN_RIGHT, LEFT_WALK, RIGHT_WALK, BACKWARD_WALK)"),
@@ -124,7 +124,7 @@ def test_bad_commands_get_a_clear_error_and_write_nothing(env, body, error):
 
 def test_bad_messages_over_the_websocket_keep_the_channel_open(env):
     client, session, tmp_path = env
-    with client.websocket_connect("/ws") as ws:
+    with client.websocket_connect(LOCAL_WS) as ws:
         ws.receive_json(), ws.receive_json()
         ws.send_text("not json")
         err = ws.receive_json()
@@ -142,7 +142,7 @@ def test_bad_messages_over_the_websocket_keep_the_channel_open(env):
 
 def test_trial_start_and_finish_over_the_websocket(env):
     client, session, _ = env
-    with client.websocket_connect("/ws") as ws:
+    with client.websocket_connect(LOCAL_WS) as ws:
         ws.receive_json(), ws.receive_json()
         command(ws, {"type": "connect", "operator": "Ann"})
         r = command(ws, {"type": "trial_start", "index": 5})
@@ -165,7 +165,7 @@ def test_trial_start_and_finish_over_the_websocket(env):
 
 def test_a_browser_that_disconnects_pauses_the_world_and_keeps_the_rows(env):
     client, session, _ = env
-    with client.websocket_connect("/ws") as ws:
+    with client.websocket_connect(LOCAL_WS) as ws:
         ws.receive_json(), ws.receive_json()
         command(ws, {"type": "connect", "operator": "Ann"})
         command(ws, {"type": "drop"})
@@ -178,7 +178,7 @@ def test_a_browser_that_disconnects_pauses_the_world_and_keeps_the_rows(env):
     assert session.viewers == 0 and session.action is None and session.world is not None
     cycle = session.world.state.cycle
     assert not session.tick() and session.world.state.cycle == cycle
-    with client.websocket_connect("/ws") as ws:
+    with client.websocket_connect(LOCAL_WS) as ws:
         ws.receive_json()
         state = ws.receive_json()
         assert state["paused"] == "browser disconnected: the world is paused"
@@ -190,7 +190,7 @@ def test_a_browser_that_disconnects_pauses_the_world_and_keeps_the_rows(env):
 
 def test_server_shutdown_writes_the_final_file(tmp_path):
     session = make_session(tmp_path / "data")
-    with TestClient(create_app(session, realtime=False)) as client:
+    with TestClient(create_app(session, realtime=False), base_url=LOCAL) as client:
         post(client, {"type": "connect", "operator": "Ann", "file": "ann.csv"})
         post(client, {"type": "drop"})
         post(client, {"type": "action", "skill": 0})
@@ -202,7 +202,7 @@ def test_server_shutdown_writes_the_final_file(tmp_path):
 
 def test_the_clock_steps_the_world_in_real_time(tmp_path):
     session = make_session(tmp_path / "data")
-    with TestClient(create_app(session)) as client, client.websocket_connect("/ws") as ws:
+    with TestClient(create_app(session), base_url=LOCAL) as client, client.websocket_connect(LOCAL_WS) as ws:
         ws.receive_json()
         command(ws, {"type": "connect", "operator": "Ann"})
         command(ws, {"type": "drop"})
@@ -278,7 +278,7 @@ def test_a_failing_cycle_stops_the_robot_and_tells_the_page(tmp_path):
             return super().step(skill)
 
     session = make_session(tmp_path / "data", world_factory=lambda w, p, f: BrokenWorld(profile=p, field=f))
-    with TestClient(create_app(session)) as client, client.websocket_connect("/ws") as ws:
+    with TestClient(create_app(session), base_url=LOCAL) as client, client.websocket_connect(LOCAL_WS) as ws:
         ws.receive_json()
         command(ws, {"type": "connect", "operator": "Ann"})
         command(ws, {"type": "drop"})

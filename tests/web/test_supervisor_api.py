@@ -12,6 +12,7 @@ from soccerdecide.web.supervisor_app import create_app
 from soccerdecide.web.supervisor_session import SupervisorSession, open_replay
 
 from ..shared_paths import SHARED
+from .helpers import LOCAL, as_the_page_sends
 
 LOG = SHARED / "rcss2d" / "helios_vs_helios_ulg6_first500.rcg.gz"
 
@@ -25,11 +26,14 @@ def replay():
 def env(replay, tmp_path):
     session = SupervisorSession(replay, tmp_path / "out" / "ex.csv", log_path=LOG)
     (tmp_path / "out").mkdir()
-    with TestClient(create_app(session)) as client:
+    with TestClient(create_app(session), base_url=LOCAL) as client:
         yield client, session
 
 
 def post(client, message) -> tuple[int, dict]:
+    """POST a command as the page does (label/accept/undo name the situation the page shows)."""
+    if isinstance(message, dict):
+        message = as_the_page_sends(message, client.get("/api/state").json())
     r = client.post("/api/command", json=message)
     return r.status_code, r.json()
 
@@ -114,11 +118,11 @@ def test_bad_commands_are_400_naming_the_field(env, message, text, field):
 
 def test_malformed_json_and_nothing_to_undo(env):
     client, _ = env
-    r = client.post("/api/command", content=b"{not json")
+    r = client.post("/api/command", content=b"{not json", headers={"content-type": "application/json"})
     assert r.status_code == 400 and r.json()["field"] == "body"
     assert r.json()["message"].startswith("malformed JSON: Expecting property name enclosed in double quotes")
-    r = client.post("/api/command", content=b"\xff\xfe")
-    assert r.status_code == 400 and r.json() == {"type": "error", "message": "malformed JSON: not UTF-8",
+    r = client.post("/api/command", content=b"\xff\xfe", headers={"content-type": "application/json"})
+    assert r.status_code == 400 and r.json() == {"type": "error", "message": "malformed JSON: not UTF-8 (byte 0)",
                                                  "field": "body"}
     code, body = post(client, {"type": "undo"})
     assert code == 400 and body == {"type": "error", "message": "nothing to undo: no human label of this log's "

@@ -30,6 +30,7 @@ from soccerdecide.web.supervisor_session import (
 )
 
 from ..shared_paths import SHARED
+from .helpers import as_the_page_sends
 
 LOG = SHARED / "rcss2d" / "helios_vs_helios_ulg6_first500.rcg.gz"
 LOG_NAME = LOG.name
@@ -90,7 +91,7 @@ def test_every_label_and_undo_is_saved_at_once(session):
     history = []
     for cmd in ({"type": "label", "action": 1}, {"type": "accept"}, {"type": "label", "action": "SHOOT"},
                 {"type": "undo"}, {"type": "label", "action": 15}, {"type": "undo"}, {"type": "undo"}):
-        session.handle(cmd)
+        session.handle(as_the_page_sends(cmd, session.state()))
         on_disk = rows(session.examples_path)
         history.append(len(on_disk))
         assert on_disk == [(e.log, e.cycle, e.stoppage, e.side, e.unum, int(e.action), e.labeller)
@@ -143,6 +144,7 @@ def test_a_restart_resumes_from_the_file(replay, tmp_path):
     first.label(4)
     first.label(6)
     first.label(7)
+    first.close()  # the first supervisor stops (it held the file's lock)
     second = SupervisorSession(replay, path)
     assert second.loaded == 3 and second.labelled == 3 and second.pos == 3  # the first unlabelled
     assert second.labels()[:4] == [4, 6, 7, 0]
@@ -357,7 +359,7 @@ def test_any_command_sequence_keeps_file_and_page_in_step(replay, tmp_path_facto
         before = list(s.examples)
         msg = {"type": kind} | ({"action": arg} if kind == "label" else {"situation": arg} if kind == "goto" else {})
         try:
-            s.handle(msg)
+            s.handle(as_the_page_sends(msg, s.state()))
         except SupervisorError as exc:
             assert kind == "undo" and str(exc).startswith("nothing to undo")
             continue

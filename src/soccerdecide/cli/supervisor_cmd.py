@@ -28,6 +28,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--host", default="127.0.0.1",
                    help="address to listen on (default: 127.0.0.1, this machine only)")
     p.add_argument("--port", type=int, default=DEFAULT_PORT, help=f"port to listen on (default: {DEFAULT_PORT})")
+    p.add_argument("--allow-host", action="append", default=[], metavar="NAME",
+                   help="also accept requests naming this host (e.g. the machine's name when --host is not "
+                   "loopback); repeatable. Other Host and Origin headers are refused (403)")
     p.set_defaults(func=run_supervisor)
 
 
@@ -69,12 +72,8 @@ def examples_path(args: argparse.Namespace):
 def run_supervisor(args: argparse.Namespace) -> int:
     from pathlib import Path
 
-    import uvicorn
-
-    from soccerdecide.cli.trainer_cmd import _check_port_free, _is_loopback
     from soccerdecide.errors import SoccerdecideError
     from soccerdecide.soccer2d.replay import SIDES
-    from soccerdecide.web.supervisor_app import create_app
     from soccerdecide.web.supervisor_session import SupervisorSession, open_replay
 
     if not 0 < args.port < 65536:
@@ -84,14 +83,27 @@ def run_supervisor(args: argparse.Namespace) -> int:
     path = examples_path(args)
     sides = SIDES if args.side == "both" else (args.side,)
     playmodes = None if args.all_modes else ("play_on",)
-    session = SupervisorSession(replay, path, sides=sides, playmodes=playmodes, log_path=log)
+    # the examples file is locked from here until the server stops: a second supervisor on it is one line
+    with SupervisorSession(replay, path, sides=sides, playmodes=playmodes, log_path=log) as session:
+        return _serve(args, session, log, path)
+
+
+def _serve(args: argparse.Namespace, session, log, path) -> int:
+    import uvicorn
+
+    from soccerdecide.cli.trainer_cmd import SERVER_LIMITS, _check_port_free, _is_loopback
+    from soccerdecide.errors import SoccerdecideError
+    from soccerdecide.web.guard import allowed_hosts
+    from soccerdecide.web.supervisor_app import create_app
+
+    replay = session.replay
     modes = "all play modes" if args.all_modes else "play_on"
     who = "both sides" if args.side == "both" else f"side {args.side}"
     if not session.refs:
         hint = "" if args.all_modes and args.side == "both" else "; try --all-modes or --side both"
         raise SoccerdecideError(f"{log}: nothing to label: no field player can kick the ball ({modes}, {who}){hint}")
     _check_port_free(args.host, args.port)
-    app = create_app(session)
+    app = create_app(session, hosts=allowed_hosts(args.host, args.allow_host), port=args.port)
     host = "[" + args.host + "]" if ":" in args.host else args.host
     left, right = replay.log.team_names
     print(f"soccerdecide supervisor: {replay.name} ({left} vs {right}): {len(replay)} frames, "
@@ -104,7 +116,7 @@ def run_supervisor(args: argparse.Namespace) -> int:
     if not _is_loopback(args.host):
         print(f"soccerdecide supervisor: warning: listening on {args.host}: anyone who can reach this machine "
               "can label and overwrite the examples file", flush=True)
-    uvicorn.run(app, host=args.host, port=args.port, log_level="warning", ws="none")
+    uvicorn.run(app, host=args.host, port=args.port, log_level="warning", ws="none", **SERVER_LIMITS)
     print(f"soccerdecide supervisor: stopped; {len(session.examples)} example(s) in {path.resolve()} "
           f"({session.labelled} of {len(session.refs)} situations labelled)", flush=True)
     return 0

@@ -23,6 +23,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--host", default="127.0.0.1",
                    help="address to listen on (default: 127.0.0.1, this machine only)")
     p.add_argument("--port", type=int, default=8000, help="port to listen on (default: 8000)")
+    p.add_argument("--allow-host", action="append", default=[], metavar="NAME",
+                   help="also accept requests naming this host (e.g. the machine's name when --host is not "
+                   "loopback); repeatable. Other Host and Origin headers are refused (403)")
     p.add_argument("--seed", type=int, default=0,
                    help="seed of the trial placement list and of random drops (default: 0)")
     p.add_argument("--trials", type=int, default=100, help="length of the trial placement list (default: 100)")
@@ -38,6 +41,7 @@ def run_trainer(args: argparse.Namespace) -> int:
 
     from soccerdecide.errors import SoccerdecideError
     from soccerdecide.humanoid.worlds import make_world
+    from soccerdecide.web.guard import MAX_BODY_BYTES, allowed_hosts
     from soccerdecide.web.session import TrainerConfig, TrainerSession
     from soccerdecide.web.trainer_app import create_app
 
@@ -59,7 +63,7 @@ def run_trainer(args: argparse.Namespace) -> int:
     config = TrainerConfig(data_dir=data_dir, world=args.world, profile=args.profile, field=args.field,
                            seed=args.seed, trials=args.trials, trial_timeout_s=args.trial_timeout)
     session = TrainerSession(config)
-    app = create_app(session)
+    app = create_app(session, hosts=allowed_hosts(args.host, args.allow_host), port=args.port)
     host = "[" + args.host + "]" if ":" in args.host else args.host
     print(f"soccerdecide trainer: world {args.world}, data folder {data_dir.resolve()}", flush=True)
     print(f"soccerdecide trainer: open http://{host}:{args.port}/ (Ctrl-C stops and writes the data file)",
@@ -67,13 +71,18 @@ def run_trainer(args: argparse.Namespace) -> int:
     if not _is_loopback(args.host):
         print(f"soccerdecide trainer: warning: listening on {args.host}: anyone who can reach this machine "
               "can drive the robot and write files into the data folder", flush=True)
-    uvicorn.run(app, host=args.host, port=args.port, log_level="warning", ws="websockets-sansio")
+    uvicorn.run(app, host=args.host, port=args.port, log_level="warning", ws="websockets-sansio",
+                ws_max_size=MAX_BODY_BYTES, **SERVER_LIMITS)
     written = session.finished_files
     trials = session.trials_written
     print(f"soccerdecide trainer: stopped; {len(written)} data file(s) written"
           + (f" ({', '.join(written)})" if written else "")
           + f", {trials} trial(s) saved under {data_dir / 'trials'}", flush=True)
     return 0
+
+
+#: uvicorn's bounds for both web apps: open connections (beyond: 503), and keep-alive idle time.
+SERVER_LIMITS = {"limit_concurrency": 64, "timeout_keep_alive": 5}
 
 
 def _is_loopback(host: str) -> bool:

@@ -105,7 +105,14 @@ class MLPBaseline(ClassifierMixin, BaseEstimator):
 
     @classmethod
     def from_payload(cls, payload: dict[str, Any], source: str = "model") -> MLPBaseline:
+        from soccerdecide.modelfile import number_array
+
         try:
+            for key in ("mean", "scale"):  # finite numbers, no true/false standing in for 1/0
+                number_array(payload[key], f"model.{key}", source)
+            for i, L in enumerate(payload["layers"]):
+                number_array(L["W"], f"model.layers[{i}].W", source)
+                number_array(L["b"], f"model.layers[{i}].b", source)
             params = dict(payload["params"])
             params["hidden_layer_sizes"] = tuple(params["hidden_layer_sizes"])
             model = cls(**params)
@@ -114,9 +121,17 @@ class MLPBaseline(ClassifierMixin, BaseEstimator):
             model._scale = np.asarray(payload["scale"], dtype=np.float64)
             model._layers = [(np.asarray(L["W"], dtype=np.float64), np.asarray(L["b"], dtype=np.float64))
                              for L in payload["layers"]]
+        except ModelFileError:
+            raise
         except (KeyError, TypeError, ValueError) as exc:
             raise ModelFileError(f"{source}: broken MLP model ({exc.__class__.__name__}: {exc})") from None
-        n = model._mean.shape[0]
+        n = model._mean.shape[0] if model._mean.ndim == 1 else -1
+        if n < 1 or model._scale.shape != (n,):
+            raise ModelFileError(f"{source}: broken MLP model (mean and scale must be lists of one length)")
+        if not np.all(model._scale > 0):
+            j = int(np.argmin(model._scale > 0))
+            raise ModelFileError(f"{source}: broken MLP model (scale[{j}] is {model._scale[j]:g}: every input "
+                                 "is divided by its scale, which must be positive)")
         prev = n
         for i, (W, b) in enumerate(model._layers):
             if W.ndim != 2 or W.shape[0] != prev or b.shape != (W.shape[1],):

@@ -10,12 +10,17 @@
 
 Plain request/response (no websocket: nothing changes unless the person acts). The handlers are
 `async`, so they all run on the event loop's thread one after another and the session needs no lock.
+
+Protections (`web.guard`): foreign Host headers are refused everywhere and foreign Origins on
+commands (403 and one log line); commands must be `application/json`, at most
+`guard.MAX_BODY_BYTES`, strict JSON (400 otherwise). `label`, `accept` and `undo` name the situation
+they apply to; another tab or script having moved on since is a 409 (`SupervisorConflict`).
 """
 
 from __future__ import annotations
 
-import json
 import logging
+from collections.abc import Iterable
 from typing import Any
 
 from fastapi import FastAPI, Request
@@ -23,7 +28,13 @@ from fastapi.responses import FileResponse, JSONResponse
 from fastapi.staticfiles import StaticFiles
 
 from soccerdecide.errors import SoccerdecideError
-from soccerdecide.web.supervisor_session import SaveError, SupervisorError, SupervisorSession
+from soccerdecide.web.guard import LOOPBACK_HOSTS, BodyError, LocalOnlyMiddleware, read_json_body
+from soccerdecide.web.supervisor_session import (
+    SaveError,
+    SupervisorConflict,
+    SupervisorError,
+    SupervisorSession,
+)
 from soccerdecide.web.trainer_app import STATIC_DIR
 
 log = logging.getLogger("soccerdecide.supervisor")
@@ -41,6 +52,8 @@ def _run(fn, *args) -> JSONResponse:
         return JSONResponse(fn(*args))
     except SaveError as exc:
         return error(str(exc), None, 500)
+    except SupervisorConflict as exc:
+        return error(str(exc), exc.field, 409)
     except SupervisorError as exc:
         return error(str(exc), exc.field)
     except SoccerdecideError as exc:
@@ -50,9 +63,12 @@ def _run(fn, *args) -> JSONResponse:
         return error(f"internal error: {type(exc).__name__}: {exc}", None, 500)
 
 
-def create_app(session: SupervisorSession) -> FastAPI:
+def create_app(session: SupervisorSession, *, hosts: Iterable[str] = LOOPBACK_HOSTS,
+               port: int | None = None) -> FastAPI:
+    """The app serving `session`; `hosts`/`port` as in `trainer_app.create_app` (None: any port)."""
     app = FastAPI(title="soccerdecide supervisor")
     app.state.session = session
+    app.add_middleware(LocalOnlyMiddleware, hosts=hosts, port=port, logger=log, name="soccerdecide supervisor")
     app.mount("/static", StaticFiles(directory=STATIC_DIR), name="static")
 
     @app.get("/", include_in_schema=False)
@@ -77,13 +93,10 @@ def create_app(session: SupervisorSession) -> FastAPI:
 
     @app.post("/api/command")
     async def command(request: Request) -> JSONResponse:
-        raw = await request.body()
         try:
-            message = json.loads(raw.decode("utf-8"))
-        except UnicodeDecodeError:
-            return error("malformed JSON: not UTF-8", "body")
-        except json.JSONDecodeError as exc:
-            return error(f"malformed JSON: {exc.msg} at line {exc.lineno} column {exc.colno}", "body")
+            message = await read_json_body(request)
+        except BodyError as exc:
+            return error(exc.message, "body", exc.status)
         return _run(session.handle, message)
 
     return app

@@ -19,6 +19,13 @@ the history is empty and undo removes the last human label of this log in the fi
 
 `handle(message)` takes the page's commands (`label`, `accept`, `undo`, `goto`, `next`, `prev`,
 `skip`) and returns the new state; bad input raises `SupervisorError` naming the field.
+
+Two tabs (or a tab and a script) on one session: `label` and `accept` name the situation they
+label and `undo` the situation whose label it reverts (`state()["undo_situation"]`); when the
+session has moved on (another tab labelled or navigated), the command is refused with
+`SupervisorConflict` (409) and changes nothing, so a label never lands on a situation the person
+did not see. Two processes on one examples file: the session holds an exclusive lock on it
+(`filelock.FileLock`) from start to `close()`; a second one fails at start with one line.
 """
 
 from __future__ import annotations
@@ -33,6 +40,7 @@ import numpy as np
 
 from soccerdecide.data import make_provenance
 from soccerdecide.errors import SoccerdecideError
+from soccerdecide.filelock import FileLock
 from soccerdecide.soccer2d._defaults import SERVER_DEFAULTS
 from soccerdecide.soccer2d.actions import DESCRIPTIONS, Action
 from soccerdecide.soccer2d.attributes import FEATURES
@@ -84,6 +92,10 @@ class SupervisorError(SoccerdecideError):
     def __init__(self, message: str, field: str | None = None) -> None:
         super().__init__(message)
         self.field = field
+
+
+class SupervisorConflict(SupervisorError):
+    """The command names a situation that is not the one it would apply to (another tab moved on)."""
 
 
 class SaveError(SupervisorError):
@@ -185,7 +197,14 @@ class SupervisorSession:
             self._at_frame.setdefault(r.frame, []).append(i)
         self._situations: dict[int, Situation] = {}
         self._decisions: dict[int, Decision] = {}
-        self.examples: list[Example] = self._load()
+        self.lock = FileLock(self.examples_path, "supervisor")
+        if self.examples_path.parent.is_dir():
+            self.lock.acquire()  # before reading: one writer (a missing folder: taken before the first save)
+        try:
+            self.examples: list[Example] = self._load()
+        except BaseException:
+            self.lock.release()
+            raise
         self.loaded = len(self.examples)
         self.history: list[_Change] = []
         self.saves = 0
@@ -196,6 +215,16 @@ class SupervisorSession:
             self.pos = 0
 
     # ------------------------------------------------------------------ setup
+
+    def close(self) -> None:
+        """Release the examples file (another supervisor may then open it). Safe to call twice."""
+        self.lock.release()
+
+    def __enter__(self) -> SupervisorSession:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
 
     def _key_of(self, ref: SituationRef) -> tuple:
         return (self.replay.name, ref.time, ref.stoppage, ref.side, ref.unum)
@@ -256,6 +285,7 @@ class SupervisorSession:
     def _save(self) -> None:
         prov = make_provenance("soccerdecide supervisor", None, log=self.replay.name)
         try:
+            self.lock.acquire()
             write_examples(self.examples, self.examples_path, prov)
         except SoccerdecideError as exc:
             reason = getattr(exc, "reason", str(exc))
@@ -285,10 +315,32 @@ class SupervisorSession:
                                   "and play modes)", field="situation")
         return self.pos
 
-    def label(self, action: object) -> dict[str, Any]:
-        """Label the current situation (replacing a label it had), save, go to the next unlabelled one."""
+    def _check_current(self, situation: object, what: str) -> int:
+        """The current situation, if `situation` names it (None: no check); SupervisorConflict if not."""
         i = self._need_situation()
+        if situation is None:
+            return i
+        k = _index(situation, len(self.refs), "situation")
+        if k != i:
+            raise SupervisorConflict(
+                f"{what} refused: situation {k} ({self._who(self.refs[k])}) is not the current one; the session "
+                f"is at situation {i} ({self._who(self.refs[i])}), moved there by another tab or script: "
+                "nothing was changed, the page now shows the current situation", field="situation")
+        return i
+
+    def undo_target(self) -> int | None:
+        """The situation whose label `undo` would revert (None: nothing to undo)."""
+        if self.history:
+            return self._ref_index.get(self.history[-1].key)
+        mine = [e for e in self.examples if e.labeller == LABELLER and e.key in self._ref_index]
+        return self._ref_index[mine[-1].key] if mine else None
+
+    def label(self, action: object, situation: object = None) -> dict[str, Any]:
+        """Label the current situation (replacing a label it had), save, go to the next unlabelled one.
+
+        `situation`: the index the caller shows; when given and not the current one, SupervisorConflict."""
         act = parse_action(action)
+        i = self._check_current(situation, "label")
         s = self.situation(i)
         example = example_of(self.replay, s, int(act), LABELLER)
         key = example.key
@@ -307,13 +359,25 @@ class SupervisorSession:
             self.pos = nxt
         return self.state()
 
-    def accept(self) -> dict[str, Any]:
+    def accept(self, situation: object = None) -> dict[str, Any]:
         """Label the current situation with the scheme's suggestion."""
-        i = self._need_situation()
+        i = self._check_current(situation, "accept")
         return self.label(int(self.suggestion(i).action))
 
-    def undo(self) -> dict[str, Any]:
-        """Revert the last label (restoring what it replaced) and go back to that situation."""
+    def undo(self, situation: object = None) -> dict[str, Any]:
+        """Revert the last label (restoring what it replaced) and go back to that situation.
+
+        `situation`: the situation whose label the caller means to revert (`undo_situation` of its
+        state); when given and not the one undo would revert, SupervisorConflict."""
+        if situation is not None:
+            target = self.undo_target()
+            k = _index(situation, len(self.refs), "situation")
+            if target != k:
+                now = "nothing is left to undo" if target is None else \
+                    f"the last label is now situation {target}'s ({self._who(self.refs[target])})"
+                raise SupervisorConflict(f"undo refused: it would not revert situation {k} ({self._who(self.refs[k])}): "
+                                         f"{now}, labelled by another tab or script; nothing was changed",
+                                         field="situation")
         if self.history:
             change = self.history[-1]
             new_list = [e for e in self.examples if e.key != change.key]
@@ -386,14 +450,24 @@ class SupervisorSession:
         if not isinstance(message, dict):
             raise SupervisorError("a command must be a JSON object with a 'type'", field="type")
         kind = message.get("type")
+        if kind == "undo" and self.undo_target() is None:
+            raise SupervisorError("nothing to undo: no human label of this log's situations")
         if kind == "label":
             if "action" not in message:
                 raise SupervisorError("label needs an 'action' (1..15)", field="action")
-            return self.label(message["action"])
+            parse_action(message["action"])  # a bad action is named before a missing situation
+        if kind in ("label", "accept", "undo") and message.get("situation") is None:
+            what = "the situation it labels" if kind != "undo" else "the situation whose label it reverts"
+            raise SupervisorError(f"{kind} needs a 'situation': {what} (the index the page shows; "
+                                  "GET /api/state gives 'position' and 'undo_situation')", field="situation")
+        if kind == "label":
+            if "action" not in message:
+                raise SupervisorError("label needs an 'action' (1..15)", field="action")
+            return self.label(message["action"], message["situation"])
         if kind == "accept":
-            return self.accept()
+            return self.accept(message["situation"])
         if kind == "undo":
-            return self.undo()
+            return self.undo(message["situation"])
         if kind == "goto":
             if "situation" not in message:
                 raise SupervisorError("goto needs a 'situation' index", field="situation")
@@ -474,8 +548,8 @@ class SupervisorSession:
             "saved": self.examples_path.exists(),
             "saves": self.saves,
             "saved_at": self.saved_at,
-            "can_undo": bool(self.history) or any(e.labeller == LABELLER and e.key in self._ref_index
-                                                  for e in self.examples),
+            "can_undo": (undo := self.undo_target()) is not None,
+            "undo_situation": undo,
             "message": self.message,
         }
 

@@ -8,9 +8,14 @@
 
 The clock is an asyncio task: one `session.tick()` per 20 ms of real time (it resynchronises instead
 of catching up in a burst after a stall), then the snapshot goes to every page. Each page has its own
-sender with a one-slot mailbox for states (a slow page skips states, never delays the world) and an
-unbounded queue for replies (never dropped). Everything runs on the event loop's thread, so the
-session needs no locks.
+sender with a one-slot mailbox for states (a slow page skips states, never delays the world) and a
+bounded queue for replies (`MAX_PENDING_REPLIES`; replies are never dropped: a page that lets more
+pile up unread is disconnected, with one line in the log). Everything runs on the event loop's
+thread, so the session needs no locks.
+
+Protections (`web.guard`): foreign Host headers are refused everywhere, foreign Origins on commands
+and on the WebSocket upgrade (403 and one log line); commands must be `application/json`, at most
+`guard.MAX_BODY_BYTES`, strict JSON (400 otherwise); a WebSocket message is held to the same rules.
 """
 
 from __future__ import annotations
@@ -19,7 +24,8 @@ import asyncio
 import contextlib
 import json
 import logging
-from collections.abc import AsyncIterator
+from collections import deque
+from collections.abc import AsyncIterator, Iterable
 from pathlib import Path
 from typing import Any
 
@@ -28,24 +34,40 @@ from fastapi.responses import FileResponse, JSONResponse
 from fastapi.staticfiles import StaticFiles
 
 from soccerdecide.errors import SoccerdecideError
+from soccerdecide.web.guard import (
+    LOOPBACK_HOSTS,
+    BodyError,
+    LocalOnlyMiddleware,
+    parse_json_text,
+    read_json_body,
+)
 from soccerdecide.web.session import TrainerSession
 
 STATIC_DIR = Path(__file__).parent / "static"
 CYCLE_S = 0.02
+#: Replies a page may leave unread before it is disconnected (it sends commands but reads nothing).
+MAX_PENDING_REPLIES = 256
 log = logging.getLogger("soccerdecide.trainer")
 
 
 class _Page:
     """One connected page: replies in order, plus the latest state (older ones are skipped)."""
 
-    def __init__(self, ws: WebSocket) -> None:
+    def __init__(self, ws: WebSocket, max_pending: int = MAX_PENDING_REPLIES) -> None:
         self.ws = ws
-        self.replies: list[str] = []
+        self.replies: deque[str] = deque()
+        self.max_pending = max_pending
+        self.overflowed = False
         self.state: str | None = None
         self.wake = asyncio.Event()
 
     def reply(self, text: str) -> None:
-        self.replies.append(text)
+        if len(self.replies) >= self.max_pending:
+            if not self.overflowed:
+                log.warning("trainer: a page left %d replies unread: disconnected", len(self.replies))
+            self.overflowed = True  # the pump closes the socket; nothing more is queued
+        else:
+            self.replies.append(text)
         self.wake.set()
 
     def offer_state(self, text: str) -> None:
@@ -56,8 +78,11 @@ class _Page:
         while True:
             await self.wake.wait()
             self.wake.clear()
+            if self.overflowed:
+                await self.ws.close(code=1008, reason="too many unread replies")
+                return
             while self.replies:
-                await self.ws.send_text(self.replies.pop(0))
+                await self.ws.send_text(self.replies.popleft())
             if self.state is not None:
                 text, self.state = self.state, None
                 await self.ws.send_text(text)
@@ -66,11 +91,14 @@ class _Page:
 def process(session: TrainerSession, text: str | bytes) -> tuple[bool, dict[str, Any]]:
     """Parse one command and hand it to the session: (ok, reply or error message)."""
     try:
-        message = json.loads(text.decode("utf-8") if isinstance(text, bytes) else text)
-    except UnicodeDecodeError:
-        return False, {"type": "error", "message": "malformed JSON: not UTF-8"}
-    except json.JSONDecodeError as exc:
-        return False, {"type": "error", "message": f"malformed JSON: {exc.msg} at line {exc.lineno} column {exc.colno}"}
+        message = parse_json_text(text)
+    except BodyError as exc:
+        return False, {"type": "error", "message": exc.message}
+    return handle(session, message)
+
+
+def handle(session: TrainerSession, message: Any) -> tuple[bool, dict[str, Any]]:
+    """Hand one parsed command to the session: (ok, reply or error message)."""
     ident = message.get("id") if isinstance(message, dict) else None
     try:
         reply = session.handle(message)
@@ -82,8 +110,12 @@ def process(session: TrainerSession, text: str | bytes) -> tuple[bool, dict[str,
     return True, {**reply, "type": "reply", "command": reply.get("type"), "id": ident}
 
 
-def create_app(session: TrainerSession, realtime: bool = True) -> FastAPI:
-    """The app serving `session`; with `realtime=False` no clock runs (tests tick by hand)."""
+def create_app(session: TrainerSession, realtime: bool = True, *, hosts: Iterable[str] = LOOPBACK_HOSTS,
+               port: int | None = None) -> FastAPI:
+    """The app serving `session`; with `realtime=False` no clock runs (tests tick by hand).
+
+    `hosts` and `port`: what a request's Host (and a command's Origin) may name; `port=None` takes
+    any port (the CLI gives the one it listens on)."""
     pages: set[_Page] = set()
     seq = 0
 
@@ -137,6 +169,7 @@ def create_app(session: TrainerSession, realtime: bool = True) -> FastAPI:
     app = FastAPI(title="soccerdecide Trainer", lifespan=lifespan)
     app.state.session = session
     app.state.broadcast_state = broadcast_state
+    app.add_middleware(LocalOnlyMiddleware, hosts=hosts, port=port, logger=log, name="soccerdecide trainer")
     app.mount("/static", StaticFiles(directory=STATIC_DIR), name="static")
 
     @app.get("/", include_in_schema=False)
@@ -153,7 +186,11 @@ def create_app(session: TrainerSession, realtime: bool = True) -> FastAPI:
 
     @app.post("/api/command")
     async def command(request: Request) -> JSONResponse:
-        ok, reply = process(session, await request.body())
+        try:
+            message = await read_json_body(request)
+        except BodyError as exc:
+            return JSONResponse({"type": "error", "message": exc.message, "id": None}, status_code=exc.status)
+        ok, reply = handle(session, message)
         return JSONResponse(reply, status_code=200 if ok else 400)
 
     @app.websocket("/ws")
@@ -177,7 +214,7 @@ def create_app(session: TrainerSession, realtime: bool = True) -> FastAPI:
                 page.reply(json.dumps(reply))
                 if ok and reply.get("command") == "connect":
                     page.reply(json.dumps(session.hello()))  # the world's camera and field
-        except WebSocketDisconnect:
+        except (WebSocketDisconnect, RuntimeError):  # gone, or closed by the pump (too many unread replies)
             pass
         finally:
             pages.discard(page)

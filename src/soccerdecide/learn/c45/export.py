@@ -205,11 +205,11 @@ def tree_from_json(data: Any, attributes: list[Attribute], n_classes: int, sourc
                 subs = d.get("subsets")
                 nv = len(attributes[a].values)
                 if not isinstance(subs, list) or not all(
-                        isinstance(s, list) and all(isinstance(v, int) and 1 <= v <= nv for v in s) for s in subs):
+                        isinstance(s, list) and all(isinstance(v, int) and not isinstance(v, bool) and 1 <= v <= nv for v in s) for s in subs):
                     raise bad(i, f"'subsets' must be lists of value codes in 1..{nv}")
                 node.subsets = [frozenset(s) for s in subs]
             br = d.get("branches")
-            if not isinstance(br, list) or not br or not all(isinstance(b, int) and i < b < len(data) for b in br):
+            if not isinstance(br, list) or not br or not all(isinstance(b, int) and not isinstance(b, bool) and i < b < len(data) for b in br):
                 raise bad(i, "'branches' must list later node positions")
             expected = {THRESHOLD: 2, DISCRETE: len(attributes[a].values)}.get(kind, len(node.subsets or []))
             if len(br) != expected:
@@ -354,6 +354,14 @@ def model_from_document(doc: dict[str, Any], source: str):
         raise ModelFileError(f"{source}: model field 'input' must be 'array' or 'dataframe'")
     if not classes:
         raise ModelFileError(f"{source}: model field 'classes' is empty")
+    kinds = {"min_objs": "int", "cf": "number", "subset": "bool", "gain_ratio": "bool", "prune": "bool"}
+    for key, kind in kinds.items():  # `true` is no integer and 1 is no boolean
+        v = params.get(key)
+        ok = (isinstance(v, bool) if kind == "bool" else isinstance(v, int | float) and not isinstance(v, bool)
+              and (kind == "number" or isinstance(v, int)))
+        if key in params and not ok:
+            raise ModelFileError(f"{source}: model field 'params.{key}' must be a{'n' if kind == 'int' else ''} "
+                                 f"{'integer' if kind == 'int' else kind}, got {v!r}")
     try:
         model = C45Classifier(min_objs=int(params["min_objs"]), cf=float(params["cf"]),
                               subset=bool(params["subset"]), gain_ratio=bool(params["gain_ratio"]),

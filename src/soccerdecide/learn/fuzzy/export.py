@@ -171,7 +171,7 @@ def from_document(doc: dict[str, Any], source: str):
     if len(classes) < 2 or len(set(map(repr, classes))) != len(classes):
         raise ck.fail("classes", "needs at least 2 distinct labels")
     counts = ck.get(m, "class_counts", list, "")
-    if len(counts) != len(classes) or not all(isinstance(c, int) and c >= 0 for c in counts):
+    if len(counts) != len(classes) or not all(isinstance(c, int) and not isinstance(c, bool) and c >= 0 for c in counts):
         raise ck.fail("class_counts", f"expected {len(classes)} non-negative integers")
     norm = ck.get(m, "normalisation", dict, "")
     lo = ck.get(norm, "min", list, "normalisation")
@@ -198,7 +198,7 @@ def from_document(doc: dict[str, Any], source: str):
         if not 1 <= len(conds) <= 3:
             raise ck.fail(f"{w}.if", "a rule has 1 to 3 conditions")
         for c in conds:
-            if (not isinstance(c, list) or len(c) != 2 or not all(isinstance(v, int) for v in c)
+            if (not isinstance(c, list) or len(c) != 2 or not all(isinstance(v, int) and not isinstance(v, bool) for v in c)
                     or not 0 <= c[0] < n or not 1 <= c[1] <= N_SETS or ante[q, c[0]] != 0):
                 raise ck.fail(f"{w}.if", f"condition {c!r} is not [attribute 0..{n - 1}, set 1..{N_SETS}] "
                               "on a distinct attribute")

@@ -23,16 +23,22 @@ async function getJSON(url) {
   return body;
 }
 
-// Commands go one after another (a fast typist's keys are never reordered or lost).
+// Commands go one after another (a fast typist's keys are never reordered or lost). Label, accept and
+// undo name the situation this page shows (filled in when the command is sent, after the replies
+// before it): if another tab moved the session on, the server refuses (409) and the page reloads.
 function command(message) {
   sup.pending += 1;
   chain = chain.then(async () => {
     try {
+      const st = sup.state || {};
+      if (message.type === "label" || message.type === "accept") message = { ...message, situation: st.position };
+      else if (message.type === "undo") message = { ...message, situation: st.undo_situation };
       const r = await fetch("/api/command", { method: "POST", headers: { "Content-Type": "application/json" },
                                               body: JSON.stringify(message) });
       const body = await r.json();
       if (!r.ok) {
         sup.errors.push(body);
+        if (r.status === 409) await onState(await getJSON("/api/state"));
         say(body.message, false);
         return;
       }
