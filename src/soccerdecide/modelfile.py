@@ -110,7 +110,8 @@ def parse_model_document(
     try:
         doc = strictjson.loads(text)  # no NaN/Infinity, no 1e999, nesting bounded: one line, never a crash
     except strictjson.StrictJSONError as exc:
-        raise ModelFileError(f"{source}: not a valid model file (JSON: {exc})") from None
+        where = f" at line {exc.lineno}, column {exc.colno}" if exc.lineno is not None else ""
+        raise ModelFileError(f"{source}: not a valid model file (JSON error{where}: {exc.msg})") from None
     if not isinstance(doc, dict) or doc.get("format") != FORMAT_NAME:
         raise ModelFileError(f"{source}: not a soccerdecide model file (no \"format\": \"{FORMAT_NAME}\")")
     fv = doc.get("format_version")

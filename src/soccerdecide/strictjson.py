@@ -22,7 +22,14 @@ _TOKENS = re.compile(r'"(?:[^"\\]|\\.)*"|[\[\]{}]', re.DOTALL)
 
 
 class StrictJSONError(ValueError):
-    """The text is not strict JSON (syntax, nesting too deep, a non-finite number); one line."""
+    """The text is not strict JSON (syntax, nesting too deep, a non-finite number); one line.
+
+    `msg`, `lineno`, `colno` as `json.JSONDecodeError` has them (position None when not known)."""
+
+    def __init__(self, msg: str, lineno: int | None = None, colno: int | None = None) -> None:
+        where = f" at line {lineno} column {colno}" if lineno is not None else ""
+        super().__init__(msg + where)
+        self.msg, self.lineno, self.colno = msg, lineno, colno
 
 
 def nesting_depth(text: str, limit: int = MAX_DEPTH) -> int:
@@ -69,7 +76,7 @@ def loads(text: str | bytes, *, max_depth: int = MAX_DEPTH) -> Any:
     try:
         return json.loads(text, parse_constant=_refuse_constant, parse_float=_finite_float)
     except json.JSONDecodeError as exc:
-        raise StrictJSONError(f"{exc.msg} at line {exc.lineno} column {exc.colno}") from None
+        raise StrictJSONError(exc.msg, exc.lineno, exc.colno) from None
     except RecursionError:  # pragma: no cover - the depth check comes first
         raise StrictJSONError(f"nested deeper than {max_depth} levels") from None
     except ValueError as exc:  # e.g. an integer of more than 4300 digits

@@ -46,11 +46,25 @@ def histogram_table(title: str, columns: list[str], rows: list[tuple]):
     return table
 
 
-def run_info(args: argparse.Namespace) -> int:
+def _read(path: str):
+    """The dataset, and a note when it is a journal whose cut-off last row was dropped."""
+    from soccerdecide.data.csvio import JOURNAL_SUFFIX
     from soccerdecide.data.io import read_dataset
+    from soccerdecide.data.recorder import read_journal
 
-    ds = read_dataset(args.file)
+    if not path.endswith(JOURNAL_SUFFIX):
+        return read_dataset(path), None
+    ds, dropped = read_journal(path)
+    note = (f"{path}: journal of an interrupted run; dropped {dropped} cut-off last row (the run stopped "
+            "while writing it), kept the {n} complete rows") if dropped else None
+    return ds, None if note is None else note.replace("{n}", str(ds.n_rows))
+
+
+def run_info(args: argparse.Namespace) -> int:
+    ds, note = _read(args.file)
     con = _console()
+    if note:
+        con.print(note)
     con.print(f"[bold]{args.file}[/bold]: {ds.n_rows} rows, {len(ds.feature_names)} features, "
               f"label '{ds.schema.label}' with {len(ds.classes)} classes")
     cols = histogram_table("Columns", ["column", "role", "unit"],
@@ -90,9 +104,11 @@ def run_critical(args: argparse.Namespace) -> int:
 
 
 def run_convert(args: argparse.Namespace) -> int:
-    from soccerdecide.data.io import read_dataset, write_dataset
+    from soccerdecide.data.io import write_dataset
 
-    ds = read_dataset(args.input)
+    ds, note = _read(args.input)
+    if note:
+        print(note)
     write_dataset(ds, args.output)
     print(f"{args.input} -> {args.output}: {ds.n_rows} rows")
     return 0

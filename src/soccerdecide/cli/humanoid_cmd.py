@@ -28,6 +28,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     col.add_argument("--timeout", type=float, default=120.0, help="episode timeout in seconds (default 120)")
     col.add_argument("--jobs", type=int, default=1, help="worker processes; output is identical for any N")
     col.add_argument("-o", "--output", required=True, help="dataset file (.parquet, .csv, .arff, .names)")
+    again = col.add_mutually_exclusive_group()
+    again.add_argument("--overwrite", action="store_true",
+                       help="replace an existing output (and the journal of an interrupted run); by default "
+                       "both are refused")
+    again.add_argument("--resume", action="store_true",
+                       help="continue the journal OUT.partial.csv an interrupted run (killed, disk full) left: "
+                       "the same options give the file an uninterrupted run would have written")
     world_options(col)
     col.set_defaults(func=run_collect)
 
@@ -93,13 +100,18 @@ def run_collect(args: argparse.Namespace) -> int:
 
     cfg = CollectConfig(rows=args.rows, operator=args.operator, seed=args.seed, world=args.world,
                         profile=args.profile, field=args.field, timeout_s=args.timeout, jobs=args.jobs)
-    run = Collection(cfg, args.output)  # bad input fails here, before the bar or any file
+    run = Collection(cfg, args.output, overwrite=args.overwrite, resume=args.resume)  # bad input fails here
+    rec = run.recorder
+    if args.resume:
+        cut = f", {rec.dropped_rows} cut-off row dropped" if rec.dropped_rows else ""
+        print(f"resuming {rec.journal}: {rec.resumed_rows} rows kept{cut}; continuing at episode "
+              f"{run.first_episode}", flush=True)
     _stop_on_sigterm()
     con = _stderr_console()
     with Progress(TextColumn("collecting"), BarColumn(), MofNCompleteColumn(), TextColumn("rows"),
                   TextColumn("{task.fields[episodes]} episodes"), TimeElapsedColumn(), TimeRemainingColumn(),
                   console=con, transient=False) as bar:
-        task = bar.add_task("collect", total=cfg.rows, episodes=0)
+        task = bar.add_task("collect", total=cfg.rows, episodes=0, completed=rec.rows)
 
         def progress(rows: int, episodes: int) -> None:
             bar.update(task, completed=rows, episodes=episodes)

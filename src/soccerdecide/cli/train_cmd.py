@@ -129,6 +129,10 @@ def _runner(learner: Learner) -> Callable[[argparse.Namespace], int]:
         from soccerdecide.data.io import read_dataset
 
         ds = read_dataset(args.data)
+        if ds.n_rows == 0:
+            from soccerdecide.errors import DataError
+
+            raise DataError("the dataset has no rows (only its header): nothing to learn from", file=args.data)
         if args.domain is not None:
             _check_domain_features(list(ds.feature_names), args.domain, args.data)
         filled = 0

@@ -94,6 +94,8 @@ def read_arff(path: str | Path) -> Dataset:
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise DataError("no such file", file=path) from None
+    except UnicodeDecodeError as exc:
+        raise DataError(f"not a text file (byte {exc.start} is not UTF-8)", file=path) from None
     if not text.strip():
         raise DataError("empty file", file=path)
     stored: dict | None = None

@@ -94,6 +94,8 @@ def read_names(path: Path) -> tuple[Schema, Provenance, list[str]]:
         raw = path.read_text(encoding="utf-8").splitlines()
     except FileNotFoundError:
         raise DataError("no such file", file=path) from None
+    except UnicodeDecodeError as exc:
+        raise DataError(f"not a text file (byte {exc.start} is not UTF-8)", file=path) from None
     stored = None
     body: list[tuple[int, str]] = []
     for lineno, line in enumerate(raw, start=1):
@@ -146,6 +148,8 @@ def read_c45(path: str | Path, part: str = ".data") -> Dataset:
         lines = data_path.read_text(encoding="utf-8").splitlines()
     except FileNotFoundError:
         raise DataError("no such file", file=data_path) from None
+    except UnicodeDecodeError as exc:
+        raise DataError(f"not a text file (byte {exc.start} is not UTF-8)", file=data_path) from None
     rows, first = [], None
     for lineno, line in enumerate(lines, start=1):
         s = _strip_comment(line).strip()

@@ -2,6 +2,12 @@
 
 Without a sidecar a plain CSV is still readable: the label is `current_skill` if present, else the
 last column, the classes are the label's distinct values, the other numeric columns are features.
+
+A file cut inside its last line (a crash or a full disk mid-row) is never read silently: our files
+always end with a newline, so a CSV with a sidecar whose last line has none is an error naming that
+row; a plain CSV whose unterminated last line has too few fields is too. A journal
+(`*.partial.csv`, written row by row by `RowRecorder`) is what a killed run leaves: there the cut
+row is dropped and counted (`read_csv_counted`), and every complete row is kept.
 """
 
 from __future__ import annotations
@@ -63,6 +69,30 @@ def read_sidecar(path: str | Path) -> tuple[Schema, Provenance] | None:
     return Schema.from_dict(doc["schema"], source=str(side)), Provenance.from_dict(doc.get("provenance"))
 
 
+JOURNAL_SUFFIX = ".partial.csv"
+
+
+def last_line(path: Path) -> tuple[bool, bytes]:
+    """(whether the file ends with a newline, its last line without it); reads only the tail."""
+    with open(path, "rb") as fh:
+        size = fh.seek(0, 2)
+        start = max(0, size - (1 << 16))
+        fh.seek(start)
+        tail = fh.read()
+    if not tail:
+        return True, b""
+    if tail.endswith(b"\n"):
+        return True, tail[:-1].rsplit(b"\n", 1)[-1]
+    return False, tail.rsplit(b"\n", 1)[-1]
+
+
+def _fields(line: bytes) -> int:
+    try:
+        return len(next(csv.reader([line.decode("utf-8")])))
+    except (UnicodeDecodeError, StopIteration, csv.Error):
+        return -1
+
+
 def _read_frame(path: Path) -> pd.DataFrame:
     try:
         frame = pd.read_csv(path, dtype=str, keep_default_na=False)
@@ -97,10 +127,27 @@ def infer_schema(frame: pd.DataFrame, file: str, label: str | None = None) -> Sc
 
 
 def read_csv(path: str | Path, label: str | None = None) -> Dataset:
+    """Read a CSV dataset (see the module docstring for a cut-off last line)."""
+    return read_csv_counted(path, label)[0]
+
+
+def read_csv_counted(path: str | Path, label: str | None = None) -> tuple[Dataset, int]:
+    """`read_csv`, and how many cut-off last rows were dropped (0, or 1 for a journal cut mid-row)."""
     path = Path(path)
     frame = _read_frame(path)
     header = [str(c) for c in frame.columns]
     side = read_sidecar(path)
+    dropped = 0
+    complete, tail = last_line(path)
+    if not complete and len(frame):
+        row = len(frame) + 1  # file line of the last row (row 1 is the header)
+        if path.name.endswith(JOURNAL_SUFFIX):
+            frame, dropped = frame.iloc[:-1], 1
+        elif side is not None or _fields(tail) != len(header):
+            raise DataError("the last line is cut off (the file ends inside this row, without a newline: "
+                            "truncated?)", file=path, row=row)
+    elif not complete and path.name.endswith(JOURNAL_SUFFIX):
+        raise DataError("the journal's header line is cut off: no row was logged", file=path, row=1)
     if side is None:
         schema, prov = infer_schema(frame, str(path), label), Provenance(source=str(path))
     else:
@@ -109,7 +156,7 @@ def read_csv(path: str | Path, label: str | None = None) -> Dataset:
     X = feature_matrix(frame, schema, str(path))
     y = label_column(frame[schema.label], schema, str(path))
     meta = bookkeeping_columns(frame, schema, str(path))
-    return Dataset(X, y, schema, meta, prov)
+    return Dataset(X, y, schema, meta, prov), dropped
 
 
 def empty_like(schema: Schema) -> Dataset:

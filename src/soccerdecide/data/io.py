@@ -32,9 +32,25 @@ def read_dataset(path: str | Path) -> Dataset:
     """Read any supported format; every problem is one `DataError` line naming file, row and column."""
     path = Path(path)
     reader = _format_of(path)[0]
+    for part in _files_of(path):
+        if part.is_dir():
+            raise DataError("is a folder, not a dataset file", file=part)
     if path.suffix.lower() not in (".names", ".data") and not path.exists():
+        journal = path.with_name(path.name + ".partial.csv")
+        if journal.is_file():
+            raise DataError(f"no such file, but its journal {journal.name} is there (a run that wrote it was "
+                            f"interrupted): recover it with `soccerdecide data convert {journal} {path}`, or "
+                            "continue the run with --resume", file=path)
         raise DataError("no such file", file=path)
     return reader(path)
+
+
+def _files_of(path: Path) -> list[Path]:
+    """The file(s) a dataset path stands for (.names/.data: both)."""
+    if path.suffix.lower() in (".names", ".data"):
+        stem = path.with_suffix("")
+        return [stem.with_name(stem.name + ".names"), stem.with_name(stem.name + ".data")]
+    return [path]
 
 
 def write_dataset(ds: Dataset, path: str | Path) -> Path:
@@ -43,5 +59,8 @@ def write_dataset(ds: Dataset, path: str | Path) -> Path:
     writer = _format_of(path)[1]
     if not path.parent.exists():
         raise DataError(f"folder '{path.parent}' does not exist", file=path)
+    for part in _files_of(path):
+        if part.is_dir():
+            raise DataError("is a folder: give a file name to write", file=part)
     writer(ds, path)
     return path

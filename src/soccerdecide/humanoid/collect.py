@@ -9,10 +9,17 @@ and operator, and depends on nothing else: with `jobs > 1`, episodes are compute
 in a window ahead of the writer and written in episode order, so the output is identical for any
 number of jobs. Workers are started by forkserver (or spawn): forking a parent that runs threads
 (a progress bar, pytest-xdist, pyarrow's pools) can deadlock or kill the children.
+
+Reruns lose nothing: an existing output or journal is refused unless `overwrite`; `resume`
+continues the journal a killed run left. Because every episode depends only on its seed, a resumed
+run regenerates the episode that was cut off, checks that its first rows are the ones in the
+journal, and appends the rest: the final file is the one an uninterrupted run writes. A write that
+fails (disk full) ends the run with one line naming the journal, which stays recoverable.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import datetime as _dt
 import multiprocessing as mp
 import os
@@ -25,6 +32,8 @@ from concurrent.futures.process import BrokenProcessPool
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 from soccerdecide import __version__
 from soccerdecide.data.schema import Provenance
@@ -154,16 +163,59 @@ class Collection:
     """A collection run: `Collection(cfg, output)` validates everything and opens the recorder (so bad
     input fails before anything is shown or written); `run(progress)` logs the rows."""
 
-    def __init__(self, cfg: CollectConfig, output: str | Path) -> None:
+    def __init__(self, cfg: CollectConfig, output: str | Path, *, overwrite: bool = False,
+                 resume: bool = False) -> None:
         from soccerdecide.data.recorder import RowRecorder
 
         cfg.check()
+        if overwrite and resume:
+            raise SoccerdecideError("--overwrite and --resume exclude each other")
         self.cfg = cfg
         self.output = Path(output)
         self.runner = _Runner(cfg)  # validates world, profile, field and operator
         self.label = self.runner.controller.label
         self.provenance = collection_provenance(cfg, self.runner.world.info(), self.label)
-        self.recorder = RowRecorder(self.output, humanoid_schema(), self.provenance)
+        self.recorder = RowRecorder(self.output, humanoid_schema(), self.provenance, overwrite=overwrite,
+                                    resume=resume)
+        self.first_episode, self.skip_rows = 0, 0
+        if resume:
+            self._continue_from_journal()
+
+    def _continue_from_journal(self) -> None:
+        """Check the journal was collected with these settings; find where to go on."""
+        rec = self.recorder
+        kept = rec.provenance
+        mine = self.provenance
+        checks = [("seed", kept.seed, mine.seed)] + [
+            (k, kept.extra.get(k), mine.extra.get(k)) for k in ("operator", "world", "profile", "field", "timeout_s")]
+        for name, theirs, ours in checks:
+            if theirs != ours:
+                rec.abandon()
+                raise SoccerdecideError(f"{rec.journal}: cannot resume: it was collected with {name} {theirs!r}, "
+                                        f"this run has {ours!r} (give the same options, or --overwrite)")
+        rec.provenance = dataclasses.replace(kept, extra=dict(kept.extra, rows_requested=self.cfg.rows))
+        ds = rec.recovered
+        if ds is not None and ds.n_rows > self.cfg.rows:
+            rec.abandon()
+            raise SoccerdecideError(f"{rec.journal}: cannot resume: it already holds {ds.n_rows} rows, more than "
+                                    f"--rows {self.cfg.rows}")
+        if ds is not None and ds.n_rows:
+            episodes = ds.meta["episode"]
+            last = int(episodes[-1])
+            self.first_episode, self.skip_rows = last, int(np.sum(episodes == last))
+            self._journal_tail = (ds.X[-self.skip_rows:], ds.y[-self.skip_rows:],
+                                  ds.meta["cycle"][-self.skip_rows:])
+
+    def _check_tail(self, ep: EpisodeRows) -> None:
+        """The re-run episode must start with the rows the journal has of it (same code, same seed)."""
+        X, y, cycles = self._journal_tail
+        rows = ep.rows[: len(y)]
+        same = len(rows) == len(y) and all(
+            code == int(y[k]) and cycle == int(cycles[k]) and np.array_equal(np.asarray(feats), X[k])
+            for k, (feats, code, cycle, _t) in enumerate(rows))
+        if not same:
+            raise SoccerdecideError(f"{self.recorder.journal}: cannot resume: episode {ep.index} does not start with "
+                                    "the rows the journal holds of it (written by another version or setting?)")
 
     def run(self, progress: Callable[[int, int], None] | None = None) -> CollectSummary:
         """Log `cfg.rows` rows; `progress(rows, episodes)` after each episode.
@@ -174,7 +226,9 @@ class Collection:
         cfg, runner, recorder = self.cfg, self.runner, self.recorder
         world_name = runner.world.name
         label = self.label
-        written = episodes = successes = falls = 0
+        written = recorder.rows  # rows already in a resumed journal
+        episodes = successes = falls = 0
+        first, skip = self.first_episode, self.skip_rows
         interrupted = False
         pool: ProcessPoolExecutor | None = None
         try:
@@ -182,8 +236,9 @@ class Collection:
                 pool = ProcessPoolExecutor(max_workers=cfg.jobs, mp_context=_worker_context(),
                                            initializer=_init_worker, initargs=(cfg,))
                 window = 4 * cfg.jobs
-                pending: deque[Future[EpisodeRows]] = deque(pool.submit(_worker_episode, i) for i in range(window))
-                next_index = window
+                pending: deque[Future[EpisodeRows]] = deque(pool.submit(_worker_episode, i)
+                                                             for i in range(first, first + window))
+                next_index = first + window
 
                 def next_episode() -> EpisodeRows:
                     nonlocal next_index
@@ -196,7 +251,7 @@ class Collection:
                     next_index += 1
                     return result
             else:
-                counter = iter(range(1 << 62))
+                counter = iter(range(first, 1 << 62))
 
                 def next_episode() -> EpisodeRows:
                     return runner.episode(next(counter))
@@ -207,7 +262,11 @@ class Collection:
                 successes += ep.success
                 falls += ep.falls
                 meta = {"episode": ep.index, "cycle": 0, "time_s": 0.0, "operator": label, "world": world_name}
-                for feats, code, cycle, time_s in ep.rows[: cfg.rows - written]:
+                start = 0
+                if skip:  # the episode a killed run was cutting off: its first rows are in the journal
+                    self._check_tail(ep)
+                    start, skip = len(self._journal_tail[1]), 0
+                for feats, code, cycle, time_s in ep.rows[start: start + cfg.rows - written]:
                     meta["cycle"] = cycle
                     meta["time_s"] = time_s
                     recorder.append(feats, code, meta)
@@ -219,15 +278,18 @@ class Collection:
         finally:
             if pool is not None:
                 pool.shutdown(wait=True, cancel_futures=True)  # running episodes finish, queued ones are dropped
-            written = recorder.close().n_rows  # what the file holds, even if Ctrl-C hit mid-row
+            if recorder.failed is not None:  # disk full: the journal stays for `data convert` / --resume
+                recorder.abandon()
+            else:
+                written = recorder.close().n_rows  # what the file holds, even if Ctrl-C hit mid-row
         return CollectSummary(written, episodes, successes, falls, interrupted, self.output)
 
 
-def collect(cfg: CollectConfig, output: str | Path,
-            progress: Callable[[int, int], None] | None = None) -> CollectSummary:
+def collect(cfg: CollectConfig, output: str | Path, progress: Callable[[int, int], None] | None = None, *,
+            overwrite: bool = False, resume: bool = False) -> CollectSummary:
     """Collect `cfg.rows` rows into `output` (see `Collection.run`).
 
     With `jobs > 1` the workers re-import the main module: call this from a script only under
     `if __name__ == "__main__":` (the usual multiprocessing rule; the CLI does).
     """
-    return Collection(cfg, output).run(progress)
+    return Collection(cfg, output, overwrite=overwrite, resume=resume).run(progress)

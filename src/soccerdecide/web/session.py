@@ -256,12 +256,14 @@ class TrainerSession:
         return self._disconnect()
 
     def _disconnect(self) -> dict[str, Any]:
-        trial = self._end_trial("aborted") if self.trial is not None else None
-        written = self._finish_file()
-        world, self.world = self.world, None
-        self.action = None
-        if world is not None:
-            world.close()
+        try:
+            trial = self._end_trial("aborted") if self.trial is not None else None
+            written = self._finish_file()  # a full disk: one line saying where the rows are kept
+        finally:
+            world, self.world = self.world, None
+            self.action = None
+            if world is not None:
+                world.close()
         return {"file": written, "rows": self.rows, "trial": trial}
 
     def _finish_file(self) -> str | None:
@@ -269,6 +271,10 @@ class TrainerSession:
         if self.recorder is None:
             return None
         recorder, self.recorder = self.recorder, None
+        if recorder.failed is not None:
+            recorder.abandon()
+            raise TrainerError(f"{self._rel(recorder.journal)}: the journal could not be written ({recorder.failed}); "
+                               f"its {recorder.rows} rows are kept: `soccerdecide data convert` recovers them")
         recorder.close()
         rel = self._rel(recorder.output)
         self.finished_files.append(rel)

@@ -142,7 +142,10 @@ def create_app(session: TrainerSession, realtime: bool = True, *, hosts: Iterabl
             try:
                 session.tick()
             except Exception as exc:  # e.g. the disk is full: stop, say so, keep serving
-                log.exception("cycle failed")
+                if isinstance(exc, SoccerdecideError):
+                    log.error("trainer: cycle failed, stopped: %s", exc)  # one line: it says what to do
+                else:
+                    log.exception("cycle failed")
                 with contextlib.suppress(Exception):
                     session.handle({"type": "stop"})
                 broadcast({"type": "error", "message": f"cycle failed, stopped: {exc}"})

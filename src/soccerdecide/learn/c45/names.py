@@ -108,6 +108,10 @@ def read_names(path: str | Path) -> NamesFile:
         text = p.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise DataError("cannot open file (not found)", file=p) from None
+    except IsADirectoryError:
+        raise DataError("cannot open file (it is a folder)", file=p) from None
+    except UnicodeDecodeError as exc:
+        raise DataError(f"not a text file (byte {exc.start} is not UTF-8)", file=p) from None
     r = _Reader(text)
 
     def err(line: int, msg: str) -> DataError:
@@ -203,6 +207,10 @@ def read_cases(path: str | Path, names: NamesFile) -> Cases:
         text = p.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise DataError("cannot open file (not found)", file=p) from None
+    except IsADirectoryError:
+        raise DataError("cannot open file (it is a folder)", file=p) from None
+    except UnicodeDecodeError as exc:
+        raise DataError(f"not a text file (byte {exc.start} is not UTF-8)", file=p) from None
     attrs = names.attributes
     n_fields = len(attrs) + 1
     class_index = {c: i for i, c in enumerate(names.class_names)}

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from soccerdecide.errors import DataError
 from soccerdecide.learn.c45.classifier import C45Classifier
 from soccerdecide.learn.c45.names import Cases, NamesFile, read_cases, read_names
 from soccerdecide.learn.c45.split import F32
@@ -111,6 +112,8 @@ def run_report(stem: str, options: list[Option], *, unseens: bool = False, min_o
         out.extend(o.text() for o in options)
     names = read_names(f"{stem}.names")
     cases = read_cases(f"{stem}.data", names)
+    if not len(cases.y):
+        raise DataError("no cases (the file holds no data line): nothing to learn from", file=f"{stem}.data")
     stem_name = stem
     out.append(f"\nRead {len(cases.y)} cases ({len(names.attributes)} attributes) from {stem_name}.data\n")
     X = cases_frame(names, cases)
