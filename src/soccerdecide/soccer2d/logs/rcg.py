@@ -33,10 +33,10 @@ from __future__ import annotations
 import gc
 import gzip
 import io
+import itertools
 import os
 import re
 import tempfile
-import zlib
 from collections import Counter
 from collections.abc import Iterator
 from dataclasses import dataclass, field
@@ -47,6 +47,16 @@ import numpy as np
 
 from soccerdecide.atomicio import atomic_write
 from soccerdecide.errors import DataError, SoccerdecideError
+from soccerdecide.soccer2d.logs.source import (
+    MAX_LINE_BYTES,
+    MAX_RECORDS,
+    ChunkReader,
+    LogSource,
+    StopReading,
+    Unreadable,
+    stop_line,
+)
+from soccerdecide.soccer2d.logs.source import iter_lines as iter_log_lines
 from soccerdecide.soccer2d.playmodes import BEFORE_KICK_OFF, PLAYMODE_STRINGS, TIME_OVER
 
 
@@ -377,47 +387,23 @@ _TEXT_HEADER = re.compile(r"ULG([456])\s*$")
 _RCL_LINE = re.compile(rb"\d+(,\d+)?\t")  # "T,S<TAB>message" (or "T<TAB>" before version 13)
 
 
-def _gunzip(raw: bytes, path: str, warnings: list[str]) -> bytes:
-    """Decompress (all gzip members); a cut-off or corrupt stream keeps what decoded before it."""
+def read_bytes(path: str | Path, limit: int = 1 << 16) -> tuple[bytes, bool, list[str]]:
+    """The first `limit` bytes of the file's content (gunzipped if gzip), whether it was gzip, warnings.
+
+    For sniffing a file's kind; the readers stream (`logs.source`), they never hold the whole file."""
+    src = LogSource(path)
     out: list[bytes] = []
-    with gzip.GzipFile(fileobj=io.BytesIO(raw)) as fh:
-        try:
-            while chunk := fh.read1(1 << 16):
-                out.append(chunk)
-        except EOFError:
-            warnings.append(f"gzip stream ends early (file cut off?); kept the {sum(map(len, out))} "
-                            "bytes decoded")
-        except (OSError, zlib.error) as exc:
-            if not any(out):
-                raise DataError(f"not a readable gzip file ({exc})", file=path) from None
-            warnings.append(f"gzip data corrupt ({exc}); kept the {sum(map(len, out))} bytes decoded before it")
-    return b"".join(out)
-
-
-def read_bytes(path: str | Path) -> tuple[bytes, bool, list[str]]:
-    """The file's content (gunzipped when it starts with the gzip magic), whether it was gzip, warnings."""
+    have = 0
+    chunks = src.chunks()
     try:
-        raw = Path(path).read_bytes()
-    except IsADirectoryError:
-        raise DataError("cannot read log: it is a directory", file=str(path)) from None
-    except OSError as exc:
-        raise DataError(f"cannot read log: {exc.strerror}", file=str(path)) from None
-    warnings: list[str] = []
-    if raw[:2] == b"\x1f\x8b":
-        return _gunzip(raw, str(path), warnings), True, warnings
-    return raw, False, warnings
-
-
-def open_text(path: str | Path) -> io.TextIOBase:
-    """A text stream over a plain or gzip file (undecodable bytes kept as surrogate escapes)."""
-    data, _, _ = read_bytes(path)
-    return io.StringIO(data.decode("utf-8", "surrogateescape"), newline="\n")
-
-
-def iter_lines(path: str | Path) -> Iterator[tuple[int, str]]:
-    data, _, _ = read_bytes(path)
-    for row, line in enumerate(data.decode("utf-8", "surrogateescape").split("\n"), start=1):
-        yield row, line.rstrip("\r")
+        for chunk in chunks:
+            out.append(chunk)
+            have += len(chunk)
+            if have >= limit:
+                break
+    finally:
+        chunks.close()
+    return b"".join(out)[:limit], src.compressed, src.warnings
 
 
 def parse_player(chunk: str) -> PlayerShow:
@@ -533,72 +519,104 @@ def _check_params(line: str) -> dict[str, str]:
 
 
 def parse_text(text: str, path: str, log: RcgLog) -> RcgLog:
-    """Every line after the header of a text log into `log`; unknown / malformed lines are kept."""
-    lines = text.split("\n")
+    """Every line after the header of a text log (given whole) into `log`; see `parse_lines`."""
+    data = text.encode("utf-8", "surrogateescape")
+    lines = iter_log_lines(iter([data]))
+    next(lines, None)  # the header
+    return parse_lines(lines, path, log)
+
+
+def parse_lines(lines: Iterator[tuple[int, bytes, int]], path: str, log: RcgLog) -> RcgLog:
+    """The lines after the header (`source.iter_lines`) into `log`; unknown / malformed lines are kept,
+    within the bounds of `logs.source` (past them: one line, see `_stopped`)."""
     mode, score = "", (0, 0)
     names = ("null", "null")
     shows, unknown = log.shows, log.unknown_lines
-    for row, raw in enumerate(lines[1:], start=2):
-        line = raw.strip()
-        if not line:
-            continue
-        try:
-            if line.startswith("(show "):
-                show = parse_show(line)
-                if show.playmode:
-                    if show.playmode != mode:
-                        mode = show.playmode
-                        log.playmodes.append((show.time, mode))
+    bad = Unreadable(unknown)
+    records = 0
+    try:
+        for row, data, length in lines:
+            raw = data.decode("utf-8", "surrogateescape")
+            line = raw.strip()
+            if not line:
+                continue
+            if length > MAX_LINE_BYTES:
+                reason = f"line of more than {MAX_LINE_BYTES:,} bytes, longer than any log line"
+                bad.add(UnknownLine(row, raw, reason), length)
+                continue
+            records += 1
+            if records > MAX_RECORDS:
+                raise StopReading(row, f"more than {MAX_RECORDS:,} records, more than a game log holds")
+            try:
+                if line.startswith("(show "):
+                    show = parse_show(line)
+                    if show.playmode:
+                        if show.playmode != mode:
+                            mode = show.playmode
+                            log.playmodes.append((show.time, mode))
+                    else:
+                        show.playmode = mode
+                    if show.teams is not None:
+                        if (show.teams, show.score) != (names, score):
+                            names, score = show.teams, show.score
+                            log.teams.append((show.time, names[0], names[1], score[0], score[1]))
+                            if show.penalties:
+                                log.penalties.append((show.time, *show.penalties))
+                    else:
+                        show.score = score
+                        show.teams = names
+                    show.row = row
+                    shows.append(show)
+                elif line.startswith("(playmode "):
+                    f = line[1:-1].split() if line.endswith(")") else []
+                    if len(f) != 3 or not f[2].replace("_", "").isalnum():
+                        raise ValueError("expected '(playmode TIME MODE)'")
+                    mode = f[2]
+                    log.playmodes.append((int(f[1]), mode))
+                elif line.startswith("(team "):
+                    f = line[1:-1].split() if line.endswith(")") else []
+                    if len(f) not in (6, 10) or "(" in line[1:] or ")" in line[:-1]:
+                        raise ValueError("expected '(team TIME LEFT RIGHT SCORE_L SCORE_R [4 penalty counts])'")
+                    vals = [int(v) for v in f[4:]]
+                    t = int(f[1])
+                    names, score = (f[2], f[3]), (vals[0], vals[1])
+                    log.teams.append((t, f[2], f[3], score[0], score[1]))
+                    if len(vals) == 6:
+                        log.penalties.append((t, *vals[2:]))
+                elif line.startswith("(msg "):
+                    m = _MSG.match(line)
+                    if m is None:
+                        raise ValueError("expected '(msg TIME BOARD \"text\")'")
+                    log.msgs.append((int(m.group(1)), int(m.group(2)), m.group(3)))
+                elif line.startswith("(server_param "):
+                    log.server_param = _check_params(line)
+                elif line.startswith("(player_param "):
+                    log.player_param = _check_params(line)
+                elif line.startswith("(player_type "):
+                    params = _check_params(line)
+                    if "id" not in params:
+                        raise ValueError("player_type without (id N)")
+                    log.player_types.append(params)
                 else:
-                    show.playmode = mode
-                if show.teams is not None:
-                    if (show.teams, show.score) != (names, score):
-                        names, score = show.teams, show.score
-                        log.teams.append((show.time, names[0], names[1], score[0], score[1]))
-                        if show.penalties:
-                            log.penalties.append((show.time, *show.penalties))
-                else:
-                    show.score = score
-                    show.teams = names
-                show.row = row
-                shows.append(show)
-            elif line.startswith("(playmode "):
-                f = line[1:-1].split() if line.endswith(")") else []
-                if len(f) != 3 or not f[2].replace("_", "").isalnum():
-                    raise ValueError("expected '(playmode TIME MODE)'")
-                mode = f[2]
-                log.playmodes.append((int(f[1]), mode))
-            elif line.startswith("(team "):
-                f = line[1:-1].split() if line.endswith(")") else []
-                if len(f) not in (6, 10) or "(" in line[1:] or ")" in line[:-1]:
-                    raise ValueError("expected '(team TIME LEFT RIGHT SCORE_L SCORE_R [4 penalty counts])'")
-                vals = [int(v) for v in f[4:]]
-                t = int(f[1])
-                names, score = (f[2], f[3]), (vals[0], vals[1])
-                log.teams.append((t, f[2], f[3], score[0], score[1]))
-                if len(vals) == 6:
-                    log.penalties.append((t, *vals[2:]))
-            elif line.startswith("(msg "):
-                m = _MSG.match(line)
-                if m is None:
-                    raise ValueError("expected '(msg TIME BOARD \"text\")'")
-                log.msgs.append((int(m.group(1)), int(m.group(2)), m.group(3)))
-            elif line.startswith("(server_param "):
-                log.server_param = _check_params(line)
-            elif line.startswith("(player_param "):
-                log.player_param = _check_params(line)
-            elif line.startswith("(player_type "):
-                params = _check_params(line)
-                if "id" not in params:
-                    raise ValueError("player_type without (id N)")
-                log.player_types.append(params)
-            else:
-                unknown.append(UnknownLine(row, raw.rstrip("\r"), "unknown line"))
-        except (ValueError, IndexError, KeyError) as exc:
-            kind = line[1:].split(" ", 1)[0]
-            unknown.append(UnknownLine(row, raw.rstrip("\r"), f"malformed {kind} line: {exc}"))
+                    records -= 1
+                    bad.add(UnknownLine(row, raw.rstrip("\r"), "unknown line"), length)
+            except (ValueError, IndexError, KeyError, OverflowError) as exc:
+                records -= 1
+                kind = line[1:].split(" ", 1)[0][:40]
+                bad.add(UnknownLine(row, raw.rstrip("\r"), f"malformed {kind} line: {exc}"), length)
+    except StopReading as stop:
+        _stopped(log, path, stop, "row")
     finish_stoppage(shows)
     return log
+
+
+def _stopped(log: RcgLog, path: str, stop: StopReading, where: str) -> None:
+    """A bound of `logs.source` was reached: one line. Nothing usable read yet: a DataError; else a
+    warning, and the shows read before it are kept."""
+    if not log.shows and not log.server_param:
+        raise DataError(f"stopped reading: {stop.reason}; not a game log", file=path,
+                        row=stop.row if where == "row" else None) from None
+    log.warnings.append(stop_line(where, stop, f"the {len(log.shows)} shows"))
 
 
 def finish_stoppage(shows: list[Show]) -> None:
@@ -648,37 +666,55 @@ def read_rcg(path: str | Path) -> RcgLog:
 
 
 def _read_rcg(path: str | Path) -> RcgLog:
-    data, compressed, warnings = read_bytes(path)
+    src = LogSource(path)
     p = str(path)
-    if not data.strip():
+    chunks = src.chunks()
+    try:
+        return _read_stream(src, chunks, p)
+    finally:
+        chunks.close()
+
+
+def _read_stream(src: LogSource, chunks: Iterator[bytes], p: str) -> RcgLog:
+    head = b""
+    for chunk in chunks:  # the first bytes decide the format
+        head += chunk
+        if len(head) >= 64 or head.strip():
+            break
+    if not head.strip() and not any(c.strip() for c in chunks):  # streams through a file of blanks
         raise DataError("empty file, expected a game log (ULG4/ULG5/ULG6 text or ULG\\x03 binary)",
                         file=p, row=1)
-    version = detect_version(data[:4])
-    log = RcgLog(version=version, path=p, compressed=compressed, n_bytes=len(data), warnings=warnings)
+    stream = itertools.chain([head], chunks)
+    version = detect_version(head[:4])
+    log = RcgLog(version=version, path=p, compressed=src.compressed, warnings=src.warnings)
     if version == 3:
-        from soccerdecide.soccer2d.logs.rcg3 import parse_v3
+        from soccerdecide.soccer2d.logs.rcg3 import parse_v3_stream
 
         log.format = "binary"
-        return parse_v3(data, p, log)
-    if version in (4, 5, 6):
-        text = data.decode("utf-8", "surrogateescape")
-        header = text.split("\n", 1)[0]
-        if _TEXT_HEADER.match(header) is None:
+        parse_v3_stream(ChunkReader(stream), p, log)
+    elif version in (4, 5, 6):
+        lines = iter_log_lines(stream)
+        first = next(lines, (1, b"", 0))
+        header = first[1].decode("utf-8", "surrogateescape")
+        if first[2] > MAX_LINE_BYTES or _TEXT_HEADER.match(header) is None:
             raise DataError(f"not a text game log: first line is {header[:20]!r}, expected ULG4, ULG5 or ULG6",
                             file=p, row=1)
-        return parse_text(text, p, log)
-    if version == -1:
+        parse_lines(lines, p, log)
+    elif version == -1:
         raise DataError("JSON game logs (game_log_version -1) are not supported; write text logs (version 6)",
                         file=p, row=1)
-    if data[:3] == b"ULG":
+    elif head[:3] == b"ULG":
         raise DataError(f"game log version {version} is not supported (text 4, 5, 6 and binary 3 are)",
                         file=p, row=1)
-    if _RCL_LINE.match(data):
+    elif _RCL_LINE.match(head):
         raise DataError("this is a command log (.rcl), not a game log: give the .rcg (the .rcl next to it is "
                         "read with it)", file=p, row=1)
-    first = repr(data.split(b"\n", 1)[0][:20])[1:]  # bytes' repr: every byte that is not ASCII as one \xNN
-    raise DataError(f"not a text game log: first line is {first}, expected ULG4, ULG5 or ULG6",
-                    file=p, row=1)
+    else:
+        first_line = repr(head.split(b"\n", 1)[0][:20])[1:]  # bytes' repr: every non-ASCII byte as one \xNN
+        raise DataError(f"not a text game log: first line is {first_line}, expected ULG4, ULG5 or ULG6",
+                        file=p, row=1)
+    log.n_bytes = src.n_bytes  # read so far: a reader that stopped early reads no further
+    return log
 
 
 def atomic_bytes(path: str | Path, payload: bytes) -> Path:

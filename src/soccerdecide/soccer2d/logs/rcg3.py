@@ -51,6 +51,7 @@ from soccerdecide.soccer2d.logs.rcg import (
     atomic_bytes,
     finish_stoppage,
 )
+from soccerdecide.soccer2d.logs.source import MAX_RECORDS, MAX_UNREADABLE_BYTES, ChunkReader, StopReading
 from soccerdecide.soccer2d.playmodes import PLAYMODE_INDEX, PLAYMODE_STRINGS
 
 SCALE = 65536.0
@@ -267,85 +268,111 @@ def _build_shows(raws: list[tuple], metas: list[tuple]) -> list[Show]:
 
 
 def parse_v3(data: bytes, path: str, log: RcgLog) -> RcgLog:
-    """Decode a whole v3 stream (header included) into `log`; see the module docstring."""
-    n = len(data)
-    pos = 4
+    """Decode a whole v3 stream (header included) into `log`; see `parse_v3_stream`."""
+    parse_v3_stream(ChunkReader(iter([data])), path, log)
+    log.n_bytes = len(data)
+    return log
+
+
+def parse_v3_stream(reader: ChunkReader, path: str, log: RcgLog) -> RcgLog:
+    """Decode a v3 stream (header included) record by record as it streams (see the module docstring);
+    at most `MAX_RECORDS` records (past them: one line, as `rcg._stopped` says)."""
+    from soccerdecide.soccer2d.logs.rcg import _stopped
+
+    reader.read(4)  # ULG\x03
     mode_name, score = "", (0, 0)
     names = ("null", "null")
-    show_size = SHOW_STRUCT.size
     time_pos = 4 + 22 * _PLAYER_VALUES
     unpack_show = SHOW_STRUCT.unpack_from
     pending: list[tuple[str, int]] = []  # PM / TEAM records dated by the show that follows them
     raws: list[tuple] = []
     metas: list[tuple] = []
     last_time = 0
+    records = blanks = 0
     sizes = {PM_MODE: 1, TEAM_MODE: 2 * ctypes.sizeof(TeamT), PT_MODE: ctypes.sizeof(PlayerTypeT),
              PARAM_MODE: ctypes.sizeof(ServerParamsT), PPARAM_MODE: ctypes.sizeof(PlayerParamsT),
-             SHOW_MODE: show_size}
-    while pos < n:
-        start = pos
-        if n - pos < 2:
-            _truncated(log, path, start, len(raws), "a record mode", n - pos, 2)
-            break
-        (mode,) = _MODE.unpack_from(data, pos)
-        pos += 2
-        if mode == NO_INFO:
-            continue
-        if mode == MSG_MODE:
-            if n - pos < 4:
-                _truncated(log, path, start, len(raws), "a message header", n - pos, 4)
+             SHOW_MODE: SHOW_STRUCT.size}
+    try:
+        while True:
+            start = reader.offset
+            head = reader.read(2)
+            if not head:
                 break
-            board, length = _MSG_HEAD.unpack_from(data, pos)
-            if length < 0:
-                _unreadable(log, path, start, len(raws), n - start, f"message length {length} is negative")
+            if len(head) < 2:
+                _truncated(log, path, start, len(raws), "a record mode", len(head), 2)
                 break
-            if n - pos - 4 < length:
-                _truncated(log, path, start, len(raws), "a message", n - pos - 4, length)
+            (mode,) = _MODE.unpack(head)
+            if mode == NO_INFO:
+                blanks += 2
+                if blanks > MAX_UNREADABLE_BYTES:
+                    raise StopReading(start, f"more than {MAX_UNREADABLE_BYTES >> 20} MiB of empty (NO_INFO) "
+                                      "records")
+                continue
+            records += 1
+            if records > MAX_RECORDS:
+                raise StopReading(start, f"more than {MAX_RECORDS:,} records, more than a game log holds")
+            if mode == MSG_MODE:
+                mh = reader.read(4)
+                if len(mh) < 4:
+                    _truncated(log, path, start, len(raws), "a message header", len(mh), 4)
+                    break
+                board, length = _MSG_HEAD.unpack(mh)
+                if length < 0:
+                    _unreadable(log, path, start, len(raws), 6 + reader.drain(),
+                                f"message length {length} is negative")
+                    break
+                raw = reader.read(length)
+                if len(raw) < length:
+                    _truncated(log, path, start, len(raws), "a message", len(raw), length)
+                    break
+                if raw.endswith(b"\0"):
+                    raw = raw.split(b"\0", 1)[0]
+                log.msgs.append((last_time, board, raw.decode("utf-8", "surrogateescape")))
+                continue
+            size = sizes.get(mode)
+            if size is None:
+                # librcsc stops at an unknown mode too: past it, record boundaries are lost
+                _unreadable(log, path, start, len(raws), 2 + reader.drain(),
+                            f"unknown record mode {mode} (expected 0-2 or 5-9)")
                 break
-            raw = data[pos + 4: pos + 4 + length]
-            pos += 4 + length
-            if raw.endswith(b"\0"):
-                raw = raw.split(b"\0", 1)[0]
-            log.msgs.append((last_time, board, raw.decode("utf-8", "surrogateescape")))
-            continue
-        size = sizes.get(mode)
-        if size is None:
-            # librcsc stops at an unknown mode too: past it, record boundaries are lost
-            _unreadable(log, path, start, len(raws), n - start, f"unknown record mode {mode} (expected 0-2 or 5-9)")
-            break
-        if n - pos < size:
-            _truncated(log, path, start, len(raws), f"a {_MODE_NAMES[mode]} record", n - pos, size)
-            break
-        if mode == SHOW_MODE:
-            v = unpack_show(data, pos)
-            raws.append(v)
-            metas.append((mode_name, score, start, names))
-            last_time = v[time_pos]
-            if pending:
-                _stamp(log, pending, last_time)
-        elif mode == PM_MODE:
-            idx = data[pos]
-            idx = idx - 256 if idx > 127 else idx
-            mode_name = PLAYMODE_STRINGS[idx] if 0 <= idx < len(PLAYMODE_STRINGS) else f"playmode_{idx}"
-            log.playmodes.append((-1, mode_name))
-            pending.append(("pm", len(log.playmodes) - 1))
-        elif mode == TEAM_MODE:
-            left = TeamT.from_buffer_copy(data, pos)
-            right = TeamT.from_buffer_copy(data, pos + ctypes.sizeof(TeamT))
-            names = (_team_name(left.name), _team_name(right.name))
-            score = (left.score, right.score)
-            log.teams.append((-1, names[0], names[1], score[0], score[1]))
-            pending.append(("team", len(log.teams) - 1))
-        elif mode == PT_MODE:
-            pt = PlayerTypeT.from_buffer_copy(data, pos)
-            log.player_types.append({"id": str(pt.id), **_param_dict(pt, {}, skip=("id",))})
-        elif mode == PARAM_MODE:
-            log.server_param = _param_dict(ServerParamsT.from_buffer_copy(data, pos), SERVER_PARAM_NAMES)
-        elif mode == PPARAM_MODE:
-            log.player_param = _param_dict(PlayerParamsT.from_buffer_copy(data, pos), PLAYER_PARAM_NAMES)
-        pos += size
+            data = reader.read(size)
+            if len(data) < size:
+                _truncated(log, path, start, len(raws), f"a {_MODE_NAMES[mode]} record", len(data), size)
+                break
+            if mode == SHOW_MODE:
+                v = unpack_show(data, 0)
+                raws.append(v)
+                metas.append((mode_name, score, start, names))
+                last_time = v[time_pos]
+                if pending:
+                    _stamp(log, pending, last_time)
+            elif mode == PM_MODE:
+                idx = data[0]
+                idx = idx - 256 if idx > 127 else idx
+                mode_name = PLAYMODE_STRINGS[idx] if 0 <= idx < len(PLAYMODE_STRINGS) else f"playmode_{idx}"
+                log.playmodes.append((-1, mode_name))
+                pending.append(("pm", len(log.playmodes) - 1))
+            elif mode == TEAM_MODE:
+                left = TeamT.from_buffer_copy(data, 0)
+                right = TeamT.from_buffer_copy(data, ctypes.sizeof(TeamT))
+                names = (_team_name(left.name), _team_name(right.name))
+                score = (left.score, right.score)
+                log.teams.append((-1, names[0], names[1], score[0], score[1]))
+                pending.append(("team", len(log.teams) - 1))
+            elif mode == PT_MODE:
+                pt = PlayerTypeT.from_buffer_copy(data, 0)
+                log.player_types.append({"id": str(pt.id), **_param_dict(pt, {}, skip=("id",))})
+            elif mode == PARAM_MODE:
+                log.server_param = _param_dict(ServerParamsT.from_buffer_copy(data, 0), SERVER_PARAM_NAMES)
+            elif mode == PPARAM_MODE:
+                log.player_param = _param_dict(PlayerParamsT.from_buffer_copy(data, 0), PLAYER_PARAM_NAMES)
+    except StopReading as stop:
+        log.shows = _build_shows(raws, metas)
+        _stopped(log, path, stop, "byte")
+        raws, metas = [], []
     _stamp(log, pending, last_time)
-    log.shows = _build_shows(raws, metas)
+    if raws:
+        log.shows = _build_shows(raws, metas)
     finish_stoppage(log.shows)
     return log
 

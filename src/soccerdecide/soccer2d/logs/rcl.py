@@ -16,7 +16,16 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from soccerdecide.errors import DataError
-from soccerdecide.soccer2d.logs.rcg import LogFile, UnknownLine, read_bytes
+from soccerdecide.soccer2d.logs.rcg import LogFile, UnknownLine
+from soccerdecide.soccer2d.logs.source import (
+    MAX_LINE_BYTES,
+    MAX_RCL_ENTRIES,
+    LogSource,
+    StopReading,
+    Unreadable,
+    iter_lines,
+    stop_line,
+)
 
 _LINE = re.compile(r"^(\d+)(?:,(\d+))?\t(.*)$", re.DOTALL)
 _RECV = re.compile(r"^Recv (.+)_(\d+|Coach): (.*)$")
@@ -92,24 +101,42 @@ def parse_entry(t: int, s: int, msg: str) -> RclEntry:
 def read_rcl(path: str | Path) -> RclLog:
     """Read a .rcl (plain or gzip; `T,S<TAB>` prefixes as since rcssserver 13, or the older `T<TAB>`).
 
-    Lines of another shape are kept in `.unknown_lines` (counted, never an error). An empty file,
-    or one in which no line has the rcl shape, raises a one-line `DataError`.
+    Lines of another shape are kept in `.unknown_lines` (counted, never an error), within the bounds
+    of `logs.source` (the file streams; past them, one line: a DataError when no entry came before,
+    else a warning and the entries before it). An empty file, or one in which no line has the rcl
+    shape, raises a one-line `DataError`.
     """
-    data, _, warnings = read_bytes(path)
+    src = LogSource(path)
     out = RclLog(path=str(path))
-    out.warnings.extend(warnings)
     first: tuple[int, str] | None = None
-    for row, raw in enumerate(data.decode("utf-8", "surrogateescape").split("\n"), start=1):
-        line = raw.rstrip("\r")
-        if not line.strip():
-            continue
-        if first is None:
-            first = (row, line)
-        m = _LINE.match(line)
-        if m is None:
-            out.unknown_lines.append(UnknownLine(row, line, "expected 'time,stoppage<TAB>message'"))
-            continue
-        out.append(parse_entry(int(m.group(1)), int(m.group(2) or 0), m.group(3)))
+    bad = Unreadable(out.unknown_lines)
+    chunks = src.chunks()
+    try:
+        for row, data, length in iter_lines(chunks):
+            line = data.decode("utf-8", "surrogateescape").rstrip("\r")
+            if not line.strip():
+                continue
+            if first is None:
+                first = (row, line)
+            if length > MAX_LINE_BYTES:
+                reason = f"line of more than {MAX_LINE_BYTES:,} bytes, longer than any log line"
+                bad.add(UnknownLine(row, line, reason), length)
+                continue
+            m = _LINE.match(line)
+            if m is None:
+                bad.add(UnknownLine(row, line, "expected 'time,stoppage<TAB>message'"), length)
+                continue
+            if len(out) >= MAX_RCL_ENTRIES:
+                raise StopReading(row, f"more than {MAX_RCL_ENTRIES:,} entries, more than a command log holds")
+            out.append(parse_entry(int(m.group(1)), int(m.group(2) or 0), m.group(3)))
+    except StopReading as stop:
+        if not out:
+            raise DataError(f"stopped reading: {stop.reason}; not a command log", file=str(path),
+                            row=stop.row) from None
+        out.warnings.append(stop_line("row", stop, f"the {len(out)} entries"))
+    finally:
+        chunks.close()
+    out.warnings[:0] = src.warnings
     if first is None:
         raise DataError("empty file, expected a command log (time,stoppage<TAB>message lines)",
                         file=str(path), row=1)

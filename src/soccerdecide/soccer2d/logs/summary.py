@@ -16,6 +16,7 @@ EXAMPLES = 3
 
 def printable(text: str, width: int = 70) -> str:
     """One line of log text safe to print: undecodable bytes as \\x.., cut to `width` characters."""
+    text = text[: width * 4]  # cut first: a 150 MB line must not become 150 M strings
     safe = text.encode("utf-8", "surrogateescape").decode("utf-8", "backslashreplace")
     safe = "".join(c if c.isprintable() else repr(c)[1:-1] for c in safe)
     return safe if len(safe) <= width else safe[:width - 3] + "..."
@@ -184,8 +185,8 @@ def describe(path: str) -> str:
     from soccerdecide.soccer2d.logs.rcg import read_bytes, read_rcg
     from soccerdecide.soccer2d.logs.rcl import read_rcl
 
-    data, _, _ = read_bytes(path)
-    first = next((x for x in data[:4096].split(b"\n") if x.strip()), b"")
+    data, _, _ = read_bytes(path, limit=4096)  # the first bytes only: the readers stream the rest
+    first = next((x for x in data.split(b"\n") if x.strip()), b"")
     if _RCL_LINE.match(first):
         return str(RclSummary.of(read_rcl(path)))
     return str(read_rcg(path).summary())
