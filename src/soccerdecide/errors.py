@@ -27,6 +27,7 @@ class DataError(SoccerdecideError, ValueError):
         self.file = None if file is None else str(file)
         self.row = row
         self.column = column
+        message = " ".join(line.strip() for line in message.splitlines() if line.strip())  # one line, always
         self.reason = message
         where = []
         if self.file is not None:

@@ -149,3 +149,22 @@ def read_model_file(
     return parse_model_document(
         text, str(p), expected_kind=expected_kind, supported_kind_version=supported_kind_version
     )
+
+
+def rebuild(loader, doc: dict[str, Any], source: str, *args: Any) -> Any:
+    """`loader(doc, source, *args)`, with any failure of a broken payload as one ModelFileError line.
+
+    The loaders check every field they know; this is the net under them (a value of a shape no check
+    foresaw must still be one line naming the file, never a traceback)."""
+    try:
+        return loader(doc, source, *args)
+    except ModelFileError:
+        raise
+    except (TypeError, ValueError, KeyError, IndexError, AttributeError, OverflowError) as exc:
+        text = " ".join(str(exc).split())[:160]
+        raise ModelFileError(f"{source}: broken '{doc.get('kind')}' model ({type(exc).__name__}: {text})") from None
+
+
+def is_label(value: Any) -> bool:
+    """A class label a model file may hold: a string or a (non-boolean) number."""
+    return isinstance(value, str) or is_number(value)

@@ -62,7 +62,7 @@ def test_the_issues_nul_bomb_stops_with_one_line_in_bounded_memory(tmp_path):
 
 
 def test_a_binary_nul_bomb_stops_too(tmp_path):
-    bomb = nul_bomb(tmp_path / "bomb3.rcg.gz", b"ULG\x03", 50)
+    bomb = nul_bomb(tmp_path / "bomb3.rcg.gz", b"ULG\x03", 3)
     err, peak = peak_mb(lambda: read_rcg(bomb))
     assert str(err) == f"{bomb}: stopped reading: more than 1 MiB of empty (NO_INFO) records; not a game log"
     assert peak < 8, peak

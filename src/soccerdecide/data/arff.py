@@ -16,7 +16,7 @@ import pandas as pd
 
 from soccerdecide.atomicio import atomic_write
 from soccerdecide.data.dataset import Dataset
-from soccerdecide.data.schema import Feature, Provenance, Schema
+from soccerdecide.data.schema import Feature, Provenance, Schema, schema_document
 from soccerdecide.data.textformat import feature_texts, label_texts
 from soccerdecide.data.validate import feature_matrix, label_column
 from soccerdecide.errors import DataError
@@ -75,7 +75,9 @@ def _tokens(spec: str) -> list[str]:
 
 def _split_name(rest: str) -> tuple[str, str]:
     rest = rest.strip()
-    if rest[:1] in "'\"":
+    if not rest:
+        return "", ""
+    if rest[0] in "'\"":
         q = rest[0]
         i, name = 1, []
         while i < len(rest) and rest[i] != q:
@@ -98,7 +100,7 @@ def read_arff(path: str | Path) -> Dataset:
         raise DataError(f"not a text file (byte {exc.start} is not UTF-8)", file=path) from None
     if not text.strip():
         raise DataError("empty file", file=path)
-    stored: dict | None = None
+    stored: tuple[Schema, Provenance] | None = None
     attributes: list[tuple[str, str]] = []
     rows: list[list[str]] = []
     row_numbers: list[int] = []
@@ -106,7 +108,7 @@ def read_arff(path: str | Path) -> Dataset:
     for lineno, line in enumerate(text.splitlines(), start=1):
         s = line.strip()
         if s.startswith(SCHEMA_TAG.strip()) and stored is None:
-            stored = json.loads(s[len(SCHEMA_TAG.strip()):])
+            stored = schema_document(s[len(SCHEMA_TAG.strip()):], f"{path}, row {lineno}", "schema comment")
             continue
         if not s or s.startswith("%"):
             continue
@@ -124,6 +126,8 @@ def read_arff(path: str | Path) -> Dataset:
             continue
         if key == "@attribute":
             name, typ = _split_name(s.split(None, 1)[1] if len(s.split(None, 1)) > 1 else "")
+            if not name or not typ:
+                raise DataError("@attribute line without a name and a type", file=path, row=lineno)
             attributes.append((name, typ))
         elif key == "@data":
             in_data = True
@@ -133,8 +137,7 @@ def read_arff(path: str | Path) -> Dataset:
         raise DataError("no @attribute lines", file=path)
     names = [a[0] for a in attributes]
     if stored is not None:
-        schema = Schema.from_dict(stored["schema"], source=str(path))
-        prov = Provenance.from_dict(stored.get("provenance"))
+        schema, prov = stored
         if names != schema.feature_names + [schema.label]:
             raise DataError("attributes differ from the stored schema", file=path)
     else:

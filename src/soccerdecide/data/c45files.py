@@ -15,7 +15,7 @@ import pandas as pd
 
 from soccerdecide.atomicio import atomic_write
 from soccerdecide.data.dataset import Dataset
-from soccerdecide.data.schema import Bookkeeping, Feature, Provenance, Schema
+from soccerdecide.data.schema import Bookkeeping, Feature, Provenance, Schema, schema_document
 from soccerdecide.data.textformat import bookkeeping_texts, feature_texts, label_texts
 from soccerdecide.data.validate import bookkeeping_columns, feature_matrix, label_column
 from soccerdecide.errors import DataError
@@ -100,7 +100,7 @@ def read_names(path: Path) -> tuple[Schema, Provenance, list[str]]:
     body: list[tuple[int, str]] = []
     for lineno, line in enumerate(raw, start=1):
         if line.startswith(SCHEMA_TAG.strip()) and stored is None:
-            stored = json.loads(line[len(SCHEMA_TAG.strip()):])
+            stored = schema_document(line[len(SCHEMA_TAG.strip()):], f"{path}, row {lineno}", "schema comment")
             continue
         s = _strip_comment(line).strip()
         if s:
@@ -130,8 +130,9 @@ def read_names(path: Path) -> tuple[Schema, Provenance, list[str]]:
                 raise DataError(f"attribute '{name}': unknown type '{kind}'", file=path, row=lineno)
             features.append(Feature(name, kind="discrete", values=values))
     if stored is not None:
-        schema = Schema.from_dict(stored["schema"], source=str(path))
-        prov = Provenance.from_dict(stored.get("provenance"))
+        schema, prov = stored
+        if sorted(order) != sorted(schema.feature_names + schema.bookkeeping_names) or len(set(order)) != len(order):
+            raise DataError("the attribute lines differ from the stored schema (edited by hand?)", file=path)
     else:
         schema = Schema(tuple(features), "class", classes, bookkeeping=tuple(Bookkeeping(n, "str") for n in ignored),
                         allow_nan=True, name=path.stem)

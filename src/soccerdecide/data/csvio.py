@@ -22,7 +22,7 @@ import pandas as pd
 
 from soccerdecide.atomicio import atomic_write
 from soccerdecide.data.dataset import Dataset
-from soccerdecide.data.schema import Feature, Provenance, Schema
+from soccerdecide.data.schema import Feature, Provenance, Schema, schema_document
 from soccerdecide.data.textformat import bookkeeping_texts, feature_texts, label_texts
 from soccerdecide.data.validate import (
     bookkeeping_columns,
@@ -61,12 +61,10 @@ def read_sidecar(path: str | Path) -> tuple[Schema, Provenance] | None:
     if not side.exists():
         return None
     try:
-        doc = json.loads(side.read_text(encoding="utf-8"))
-    except json.JSONDecodeError as exc:
-        raise DataError(f"schema sidecar is not valid JSON (line {exc.lineno}: {exc.msg})", file=side) from None
-    if not isinstance(doc, dict) or "schema" not in doc:
-        raise DataError("schema sidecar has no 'schema' field", file=side)
-    return Schema.from_dict(doc["schema"], source=str(side)), Provenance.from_dict(doc.get("provenance"))
+        raw = side.read_bytes()
+    except IsADirectoryError:
+        raise DataError("schema sidecar is a folder", file=side) from None
+    return schema_document(raw, str(side), "schema sidecar")
 
 
 JOURNAL_SUFFIX = ".partial.csv"

@@ -42,7 +42,12 @@ def read_dataset(path: str | Path) -> Dataset:
                             f"interrupted): recover it with `soccerdecide data convert {journal} {path}`, or "
                             "continue the run with --resume", file=path)
         raise DataError("no such file", file=path)
-    return reader(path)
+    try:
+        return reader(path)
+    except DataError as exc:
+        if exc.file is None:  # e.g. a schema the file declares is inconsistent: say which file
+            raise DataError(exc.reason, file=path, row=exc.row, column=exc.column) from None
+        raise
 
 
 def _files_of(path: Path) -> list[Path]:

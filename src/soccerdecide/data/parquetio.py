@@ -11,7 +11,7 @@ import pyarrow.parquet as pq
 
 from soccerdecide.atomicio import atomic_write_path
 from soccerdecide.data.dataset import Dataset
-from soccerdecide.data.schema import Provenance, Schema
+from soccerdecide.data.schema import schema_document
 from soccerdecide.data.validate import check_finite, check_header, label_column
 from soccerdecide.errors import DataError
 
@@ -46,9 +46,7 @@ def read_parquet(path: str | Path) -> Dataset:
     raw = (table.schema.metadata or {}).get(METADATA_KEY)
     if raw is None:
         raise DataError("Parquet file has no soccerdecide schema in its metadata", file=path)
-    doc = json.loads(raw)
-    schema = Schema.from_dict(doc["schema"], source=str(path))
-    prov = Provenance.from_dict(doc.get("provenance"))
+    schema, prov = schema_document(raw, str(path), "the Parquet file's soccerdecide metadata")
     check_header(table.column_names, schema.column_order, str(path))
     X = np.empty((table.num_rows, len(schema.features)), dtype=np.float64)
     for j, feat in enumerate(schema.features):

@@ -32,6 +32,10 @@ class Feature:
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> Feature:
+        if d.get("kind", "continuous") not in ("continuous", "discrete"):
+            raise ValueError(f"feature kind {d.get('kind')!r} is not continuous or discrete")
+        if d.get("kind") == "discrete" and not d.get("values"):
+            raise ValueError(f"discrete feature {d.get('name')!r} lists no values")
         return cls(
             name=str(d["name"]),
             unit=str(d.get("unit", "")),
@@ -54,6 +58,8 @@ class Bookkeeping:
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> Bookkeeping:
+        if d.get("kind", "int") not in ("int", "float", "str"):
+            raise ValueError(f"bookkeeping kind {d.get('kind')!r} is not int, float or str")
         return cls(name=str(d["name"]), kind=d.get("kind", "int"), unit=str(d.get("unit", "")))
 
 
@@ -121,8 +127,9 @@ class Schema:
                 allow_nan=bool(d.get("allow_nan", False)),
                 name=str(d.get("name", "")),
             )
-        except (KeyError, TypeError) as exc:
-            raise DataError(f"schema is incomplete or malformed ({exc})", file=source) from None
+        except (KeyError, TypeError, ValueError, AttributeError) as exc:
+            reason = exc.reason if isinstance(exc, DataError) else f"{type(exc).__name__}: {exc}"
+            raise DataError(f"schema is incomplete or malformed ({reason})", file=source) from None
 
 
 @dataclass(frozen=True)
@@ -142,7 +149,31 @@ class Provenance:
     @classmethod
     def from_dict(cls, d: dict[str, Any] | None) -> Provenance:
         d = d or {}
+        if not isinstance(d, dict) or not isinstance(d.get("extra", {}), dict):
+            raise DataError("provenance must be an object (with an object 'extra')")
         seed = d.get("seed")
+        if seed is not None and (not isinstance(seed, int) or isinstance(seed, bool)):
+            raise DataError(f"provenance seed must be an integer, got {seed!r}")
         return cls(source=str(d.get("source", "")), seed=None if seed is None else int(seed),
                    tool_version=str(d.get("tool_version", "")), created_at=str(d.get("created_at", "")),
                    extra=dict(d.get("extra", {})))
+
+
+def schema_document(text: str | bytes, source: str, what: str = "schema") -> tuple[Schema, Provenance]:
+    """The schema and provenance stored as JSON in a file (a sidecar, an ARFF/C4.5 comment, Parquet
+    metadata), validated: anything malformed is one `DataError` naming `source`."""
+    from soccerdecide import strictjson
+
+    try:
+        doc = strictjson.loads(text)
+    except strictjson.StrictJSONError as exc:
+        where = f"line {exc.lineno}: " if exc.lineno is not None else ""
+        raise DataError(f"{what} is not valid JSON ({where}{exc.msg})", file=source) from None
+    if not isinstance(doc, dict) or not isinstance(doc.get("schema"), dict):
+        raise DataError(f"{what} has no 'schema' object", file=source)
+    schema = Schema.from_dict(doc["schema"], source=source)
+    try:
+        prov = Provenance.from_dict(doc.get("provenance"))
+    except DataError as exc:
+        raise DataError(exc.reason, file=source) from None
+    return schema, prov

@@ -11,7 +11,7 @@ import numpy as np
 
 from soccerdecide.engine.registry import SUPPORTED_KIND_VERSIONS, Decider, loader_for
 from soccerdecide.errors import ModelFileError
-from soccerdecide.modelfile import read_model_file
+from soccerdecide.modelfile import read_model_file, rebuild
 
 
 @dataclass(frozen=True)
@@ -70,7 +70,7 @@ class DecisionEngine:
         if label_names is not None and list(doc["label_names"]) != list(label_names):
             raise ModelFileError(f"{source}: model labels do not match the domain's "
                                  f"({_first_difference(doc['label_names'], list(label_names))})")
-        decider, codes = loader_for(kind, source)(doc, source)
+        decider, codes = rebuild(loader_for(kind, source), doc, source)
         return cls(decider, codes, kind=kind, feature_names=doc["feature_names"],
                    label_names=doc["label_names"], domain=doc.get("domain"), source=source)
 

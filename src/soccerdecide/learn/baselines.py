@@ -137,6 +137,14 @@ class MLPBaseline(ClassifierMixin, BaseEstimator):
             if W.ndim != 2 or W.shape[0] != prev or b.shape != (W.shape[1],):
                 raise ModelFileError(f"{source}: broken MLP model (layer {i} has shape {W.shape})")
             prev = W.shape[1]
+        k = len(model.classes_) if model.classes_.ndim == 1 else -1
+        if k < 1 or len(set(map(repr, model.classes_.tolist()))) != k:
+            raise ModelFileError(f"{source}: broken MLP model ('classes' must be a list of distinct labels)")
+        outputs = model._layers[-1][0].shape[1] if model._layers else None
+        if outputs is not None and outputs != (1 if k == 2 else k):
+            raise ModelFileError(f"{source}: broken MLP model (the last layer has {outputs} outputs for {k} classes)")
+        if outputs is None and k != 1:
+            raise ModelFileError(f"{source}: broken MLP model (no layers, but {k} classes)")
         model.n_features_in_ = n
         model.scaler_ = None
         model.mlp_ = None

@@ -23,6 +23,7 @@ from soccerdecide.learn.c45.tree import (
     C45Tree,
     Node,
 )
+from soccerdecide.modelfile import is_label
 
 TAB = "|   "
 TAB_SIZE = 4
@@ -176,7 +177,7 @@ def tree_from_json(data: Any, attributes: list[Attribute], n_classes: int, sourc
     for i, d in enumerate(data):
         if not isinstance(d, dict):
             raise bad(i, "not an object")
-        kind = kinds.get(d.get("kind"))
+        kind = kinds.get(d["kind"]) if isinstance(d.get("kind"), str) else None
         if kind is None:
             raise bad(i, f"unknown kind {d.get('kind')!r} (expected one of {sorted(kinds)})")
         for key in ("items", "errors"):
@@ -354,6 +355,8 @@ def model_from_document(doc: dict[str, Any], source: str):
         raise ModelFileError(f"{source}: model field 'input' must be 'array' or 'dataframe'")
     if not classes:
         raise ModelFileError(f"{source}: model field 'classes' is empty")
+    if not all(is_label(c) for c in classes) or len(set(map(repr, classes))) != len(classes):
+        raise ModelFileError(f"{source}: model field 'classes' must hold distinct strings or numbers")
     kinds = {"min_objs": "int", "cf": "number", "subset": "bool", "gain_ratio": "bool", "prune": "bool"}
     for key, kind in kinds.items():  # `true` is no integer and 1 is no boolean
         v = params.get(key)
@@ -408,10 +411,10 @@ def model_from_document(doc: dict[str, Any], source: str):
 
 def load_model(path):
     """Read and validate a "c45" model file; returns a fitted C45Classifier."""
-    from soccerdecide.modelfile import read_model_file
+    from soccerdecide.modelfile import read_model_file, rebuild
 
     doc = read_model_file(path, expected_kind=KIND, supported_kind_version=KIND_VERSION)
-    return model_from_document(doc, str(path))
+    return rebuild(model_from_document, doc, str(path))
 
 
 class _EngineDecider:

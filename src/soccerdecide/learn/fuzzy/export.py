@@ -25,6 +25,7 @@ from soccerdecide.learn.fuzzy.partitions import (
     set_triangle,
 )
 from soccerdecide.learn.fuzzy.rules import RuleBase
+from soccerdecide.modelfile import is_label
 
 KIND = "frbcs"
 KIND_VERSION = 1
@@ -168,6 +169,8 @@ def from_document(doc: dict[str, Any], source: str):
     except (ValueError, TypeError) as exc:
         raise ck.fail("params", str(exc).splitlines()[0]) from None
     classes = ck.get(m, "classes", list, "")
+    if not all(is_label(c) for c in classes):
+        raise ck.fail("classes", "labels must be strings or numbers")
     if len(classes) < 2 or len(set(map(repr, classes))) != len(classes):
         raise ck.fail("classes", "needs at least 2 distinct labels")
     counts = ck.get(m, "class_counts", list, "")
@@ -235,18 +238,18 @@ def from_document(doc: dict[str, Any], source: str):
 
 def load_model(path: str | Path):
     """Read and validate a "frbcs" model file; returns a fitted `FuzzyRuleClassifier`."""
-    from soccerdecide.modelfile import read_model_file
+    from soccerdecide.modelfile import read_model_file, rebuild
 
     doc = read_model_file(path, expected_kind=KIND, supported_kind_version=KIND_VERSION)
-    return from_document(doc, str(path))
+    return rebuild(from_document, doc, str(path))
 
 
 def loads(text: str, source: str = "<string>"):
     """Like `load_model`, from the file's text."""
-    from soccerdecide.modelfile import parse_model_document
+    from soccerdecide.modelfile import parse_model_document, rebuild
 
     doc = parse_model_document(text, source, expected_kind=KIND, supported_kind_version=KIND_VERSION)
-    return from_document(doc, source)
+    return rebuild(from_document, doc, source)
 
 
 # ---- plot ---------------------------------------------------------------------------------------------
