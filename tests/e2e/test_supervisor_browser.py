@@ -201,3 +201,27 @@ def test_buttons_with_the_mouse_then_keys_label_once_each(browser, server, folde
     assert [int(e.action) for e in read_examples(examples)] == [7]
     assert page.locator("#counter").inner_text() == "1 / 105 labelled"
     page.close()
+
+
+def test_two_tabs_a_stale_tab_labels_nothing_and_shows_the_current_situation(browser, server, folder):  # noqa: F811
+    """Issue 20: a label went to the server's current situation, not the one the tab showed. Now the stale
+    tab's key is refused (409), the tab says so and shows the current situation; nothing else changes."""
+    examples = folder / EXAMPLES_NAME
+    a = browser.new_page(viewport={"width": 1400, "height": 900})
+    b = browser.new_page(viewport={"width": 1400, "height": 900})
+    for page in (a, b):
+        page.goto(server.url + "/")
+        settle(page)
+    assert sup(a)["position"] == sup(b)["position"] == 0
+    press(a, "3")  # tab a labels situation 0: the session moves to 1
+    assert sup(a)["position"] == 1 and sup(b)["position"] == 0  # b still shows 0
+    press(b, "s")  # b's SHOOT would have gone to situation 1
+    assert [int(e.action) for e in read_examples(examples)] == [3]
+    assert sup(b)["position"] == 1  # b reloaded the state
+    assert b.locator("#message").inner_text().startswith("label refused: situation 0 (")
+    press(b, "s")  # now b labels what it shows
+    press(a, "z")  # a's undo would revert b's label, not its own: refused too
+    assert [int(e.action) for e in read_examples(examples)] == [3, 11]
+    assert a.locator("#message").inner_text().startswith("undo refused: it would not revert situation 0")
+    press(a, "z")  # a, reloaded, undoes what it now sees as the last label
+    assert [int(e.action) for e in read_examples(examples)] == [3]

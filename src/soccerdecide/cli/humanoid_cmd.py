@@ -121,7 +121,8 @@ def run_collect(args: argparse.Namespace) -> int:
     if summary.interrupted:
         print(f"interrupted: kept {summary.rows} rows of {summary.episodes} episodes in {summary.output}")
         return 130
-    print(f"wrote {summary.rows} rows ({summary.episodes} episodes, {rate:.0%} reached behind the ball, "
+    kept = f"{rec.resumed_rows} from the journal, then " if args.resume else ""
+    print(f"wrote {summary.rows} rows ({kept}{summary.episodes} episodes, {rate:.0%} reached behind the ball, "
           f"{summary.falls} falls) to {summary.output}")
     return 0
 
