@@ -86,7 +86,7 @@ class Timings:
         return out
 
 
-def trainer_load(tmp: Path) -> tuple[Timings, tuple, tuple, tuple[int, int]]:
+def trainer_load(tmp: Path) -> tuple[Timings, tuple, tuple, tuple[int, int, float]]:
     port = free_port()
     base = f"http://127.0.0.1:{port}"
     server = Server(["trainer", "--data-dir", "data", "--port", str(port)], tmp)
@@ -108,6 +108,7 @@ def trainer_load(tmp: Path) -> tuple[Timings, tuple, tuple, tuple[int, int]]:
 
     tab = threading.Thread(target=page, daemon=True)
     tab.start()
+    t0 = time.perf_counter()
     cmd = {"content-type": "application/json", "origin": base}
     with httpx.Client(base_url=base, timeout=30) as c:
         t.call("command", lambda: c.post("/api/command", json={"type": "connect", "operator": "Bench"},
@@ -134,7 +135,7 @@ def trainer_load(tmp: Path) -> tuple[Timings, tuple, tuple, tuple[int, int]]:
     stop.set()
     tab.join(timeout=5)
     server.stop()
-    return t, before, after, (rows, states[0])
+    return t, before, after, (rows, states[0], time.perf_counter() - t0)
 
 
 def supervisor_load(tmp: Path) -> tuple[Timings, tuple, tuple, int]:
@@ -166,8 +167,8 @@ def supervisor_load(tmp: Path) -> tuple[Timings, tuple, tuple, int]:
                 "/api/command", json={"type": "label", "action": a, "situation": st["position"]},
                 headers=cmd), 200).json()
             target = (5 * i) % situations
-            t.call("navigation", lambda g=target: c.post("/api/command", json={"type": "goto", "situation": g},
-                                                         headers=cmd), 200)
+            st = t.call("navigation", lambda g=target: c.post("/api/command", json={"type": "goto", "situation": g},
+                                                              headers=cmd), 200).json()
             t.call("refused (foreign Origin)", lambda: c.post("/api/command", content=json.dumps({"type": "skip"}),
                                                              headers={"content-type": "text/plain",
                                                                       "origin": EVIL}), 403)
@@ -206,7 +207,8 @@ def main() -> str:
             total = sum(len(v) for v in t.ms.values())
             for kind, n, p50, p99 in t.rows():
                 lines.append(f"| {name} | {kind} | {n:,} | {p50:.2f} | {p99:.2f} |")
-            what = (f"{extra[1]:,} states sent to the page, {extra[0]} rows logged meanwhile" if name == "Trainer"
+            what = (f"the page took {extra[1]:,} states in {extra[2]:.0f} s (a slow page skips states), "
+                    f"{extra[0]} rows logged" if name == "Trainer"
                     else f"{extra} examples in the file")
             mem.append(f"| {name} ({total:,} requests) | {before[0]:.0f} | {after[0]:.0f} | {after[1]:.0f} | {what} |")
     load = os.getloadavg()[0]

@@ -37,6 +37,14 @@ def append_rows(rec: RowRecorder, ds, rows: range) -> None:
         rec.append(ds.X[i], ds.y[i], {k: v[i] for k, v in ds.meta.items()})
 
 
+def killed_run(out: Path, ds, rows: int) -> Path:
+    """A run that logged `rows` rows of `ds` to `out` and was killed: its journal is all that is left."""
+    rec = RowRecorder(out, ds.schema, ds.provenance)
+    append_rows(rec, ds, range(rows))
+    rec.abandon()
+    return journal_path(out)
+
+
 @pytest.fixture
 def umask():
     """Set the process umask for one test (and put the old one back)."""
@@ -123,10 +131,7 @@ def test_the_recorder_never_replaces_an_output_or_journal_unasked(tmp_path):
 def test_a_journal_cut_mid_row_is_recovered_with_the_cut_row_dropped_and_counted(tmp_path, capsys):
     ds = make_dataset(n=9)
     out = tmp_path / "cut.parquet"
-    rec = RowRecorder(out, ds.schema, ds.provenance)
-    append_rows(rec, ds, range(6))
-    rec.abandon()
-    journal = journal_path(out)
+    journal = killed_run(out, ds, 6)
     journal.write_bytes(journal.read_bytes()[:-7])  # the process died while writing row 6
     back, dropped = read_journal(journal)
     assert (back.n_rows, dropped) == (5, 1) and np.array_equal(back.X, ds.X[:5])
@@ -144,9 +149,7 @@ def test_a_journal_cut_mid_row_is_recovered_with_the_cut_row_dropped_and_counted
 def test_data_info_on_a_missing_file_names_its_journal(tmp_path, capsys):
     ds = make_dataset(n=4)
     out = tmp_path / "x.csv"
-    rec = RowRecorder(out, ds.schema, ds.provenance)
-    append_rows(rec, ds, range(3))
-    rec.abandon()
+    killed_run(out, ds, 3)
     assert main(["data", "info", str(out)]) == 2
     err = capsys.readouterr().err
     assert err == (f"soccerdecide: error: {out}: no such file, but its journal x.csv.partial.csv is there (a run "

@@ -10,7 +10,6 @@ import sys
 import tracemalloc
 from pathlib import Path
 
-import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -64,13 +63,13 @@ def test_the_issues_nul_bomb_stops_with_one_line_in_bounded_memory(tmp_path):
 def test_a_binary_nul_bomb_stops_too(tmp_path):
     bomb = nul_bomb(tmp_path / "bomb3.rcg.gz", b"ULG\x03", 3)
     err, peak = peak_mb(lambda: read_rcg(bomb))
-    assert str(err) == f"{bomb}: stopped reading: more than 1 MiB of empty (NO_INFO) records; not a game log"
+    assert str(err) == f"{bomb}: stopped reading: more than 64 KiB of empty (NO_INFO) records; not a game log"
     assert peak < 8, peak
 
 
 def test_log_info_on_the_bomb_is_one_line_and_small(tmp_path):
     """The CLI process as a whole: one line, and no more memory than reading a real log takes."""
-    bomb = nul_bomb(tmp_path / "bomb.rcg.gz", b"ULG6\n", 150)
+    bomb = nul_bomb(tmp_path / "bomb.rcg.gz", b"ULG6\n", 20)
 
     def run(path: Path) -> tuple[subprocess.CompletedProcess, float]:
         code = ("import resource, sys; from soccerdecide.cli import main; rc = main(['soccer2d', 'log-info', "

@@ -51,10 +51,11 @@ from soccerdecide.soccer2d.logs.rcg import (
     atomic_bytes,
     finish_stoppage,
 )
-from soccerdecide.soccer2d.logs.source import MAX_RECORDS, MAX_UNREADABLE_BYTES, ChunkReader, StopReading
+from soccerdecide.soccer2d.logs.source import MAX_RECORDS, ChunkReader, StopReading
 from soccerdecide.soccer2d.playmodes import PLAYMODE_INDEX, PLAYMODE_STRINGS
 
 SCALE = 65536.0
+MAX_BLANK_BYTES = 1 << 16  # of NO_INFO records in a row or not: a real log has next to none
 HEADER = b"ULG\x03"
 NO_INFO, SHOW_MODE, MSG_MODE, DRAW_MODE, BLANK_MODE = 0, 1, 2, 3, 4
 PM_MODE, TEAM_MODE, PT_MODE, PARAM_MODE, PPARAM_MODE = 5, 6, 7, 8, 9
@@ -304,9 +305,8 @@ def parse_v3_stream(reader: ChunkReader, path: str, log: RcgLog) -> RcgLog:
             (mode,) = _MODE.unpack(head)
             if mode == NO_INFO:
                 blanks += 2
-                if blanks > MAX_UNREADABLE_BYTES:
-                    raise StopReading(start, f"more than {MAX_UNREADABLE_BYTES >> 20} MiB of empty (NO_INFO) "
-                                      "records")
+                if blanks > MAX_BLANK_BYTES:
+                    raise StopReading(start, f"more than {MAX_BLANK_BYTES >> 10} KiB of empty (NO_INFO) records")
                 continue
             records += 1
             if records > MAX_RECORDS:
