@@ -26,6 +26,7 @@ from soccerdecide.errors import DataError, SoccerdecideError
 from soccerdecide.modelfile import write_model_file
 from soccerdecide.soccer2d.logs.rcg import LogFile
 from tests.data.conftest import make_dataset
+from tests.faults import FullDisk
 
 
 def mode(path: Path) -> int:
@@ -158,21 +159,6 @@ def test_data_info_on_a_missing_file_names_its_journal(tmp_path, capsys):
 
 
 # ---------------------------------------------------------------- full disk
-
-class FullDisk:
-    """`os.write` that accepts `room` more bytes, then writes part of a row and fails with ENOSPC."""
-
-    def __init__(self, room: int) -> None:
-        self.room = room
-        self.real = os.write
-
-    def __call__(self, fd: int, data) -> int:
-        if self.room <= 0:
-            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
-        n = min(len(data), self.room)
-        self.room -= n
-        return self.real(fd, bytes(data[:n]))
-
 
 def test_a_full_disk_is_one_line_and_the_journal_stays_recoverable(tmp_path, monkeypatch):
     ds = make_dataset(n=40)

@@ -4,7 +4,6 @@ overwritten unasked; `--resume` gives the bytes an uninterrupted run writes; a f
 
 from __future__ import annotations
 
-import errno
 import os
 import shutil
 import signal
@@ -19,6 +18,7 @@ from soccerdecide.cli import main
 from soccerdecide.data import recorder as recorder_module
 from soccerdecide.data.recorder import journal_path, read_journal
 from soccerdecide.humanoid.collect import CollectConfig, collect
+from tests.faults import FullDisk
 
 ROWS = 3000
 CLI = [sys.executable, "-m", "soccerdecide"]
@@ -79,20 +79,11 @@ def test_an_injected_full_disk_ends_in_one_line_and_resume_finishes(tmp_path, mo
     monkeypatch.setenv("SOURCE_DATE_EPOCH", "1700000000")
     whole = tmp_path / "whole.parquet"
     collect(CollectConfig(rows=2500, seed=2), whole)
-    real_write = os.write
-    room = {"bytes": 150_000}
-
-    def disk(fd, data):
-        if room["bytes"] <= 0:
-            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
-        n = min(len(data), room["bytes"])
-        room["bytes"] -= n
-        return real_write(fd, bytes(data[:n]))
-
     out = tmp_path / "d.parquet"
+    disk = FullDisk(room=150_000)
     monkeypatch.setattr(recorder_module.os, "write", disk)
     assert main(["humanoid", "collect", "--rows", "2500", "--seed", "2", "-o", str(out)]) == 2
-    monkeypatch.setattr(recorder_module.os, "write", real_write)
+    monkeypatch.setattr(recorder_module.os, "write", disk.real)
     err = capsys.readouterr().err
     lines = [ln for ln in err.splitlines() if ln.startswith("soccerdecide")]
     assert len(lines) == 1 and "Traceback" not in err

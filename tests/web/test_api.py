@@ -296,36 +296,25 @@ def test_a_failing_cycle_stops_the_robot_and_tells_the_page(tmp_path):
 def test_a_full_disk_while_the_trainer_logs_stops_in_one_line_and_keeps_the_journal(tmp_path, monkeypatch):
     """ENOSPC in the journal (not in the world): the robot stops, the page gets one line naming the journal,
     disconnect says where the rows are, and the journal (its cut row dropped) holds every row logged."""
-    import errno
-    import os
-
     from soccerdecide.data import recorder as recorder_module
     from soccerdecide.data.recorder import read_journal
     from soccerdecide.errors import DataError
+    from tests.faults import FullDisk
 
     session = make_session(tmp_path / "data")
-    real_write = os.write
     with TestClient(create_app(session, realtime=False), base_url=LOCAL) as client:
         post(client, {"type": "connect", "operator": "Ann", "file": "ann.csv"})
         post(client, {"type": "drop"})
         post(client, {"type": "action", "skill": 0})
         for _ in range(10):
             session.tick()
-        room = {"bytes": 80}
-
-        def disk(fd, data):
-            if room["bytes"] <= 0:
-                raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
-            n = min(len(data), room["bytes"])
-            room["bytes"] -= n
-            return real_write(fd, bytes(data[:n]))
-
+        disk = FullDisk(room=80)
         monkeypatch.setattr(recorder_module.os, "write", disk)
         with pytest.raises(DataError) as err:
             for _ in range(5):
                 session.tick()
         assert "cannot write the journal (No space left on device); the 10 rows logged so far are kept" in str(err.value)
-        monkeypatch.setattr(recorder_module.os, "write", real_write)
+        monkeypatch.setattr(recorder_module.os, "write", disk.real)
         code, reply = post(client, {"type": "disconnect"})
         assert code == 400 and reply["message"].startswith("ann.csv.partial.csv: the journal could not be written "
                                                            "(No space left on device); its 10 rows are kept")
