@@ -44,7 +44,7 @@ class Server:
         self.proc = subprocess.Popen(
             [sys.executable, "-m", "soccerdecide", "supervisor", str(LOG), "--folder", str(folder),
              "--port", str(self.port)], stdout=self.out, stderr=subprocess.STDOUT)
-        deadline = time.monotonic() + 30
+        deadline = time.monotonic() + 90  # a loaded 2-core CI machine takes a while to open the replay
         while True:
             try:
                 with urllib.request.urlopen(self.url + "/api/hello", timeout=1) as r:
