@@ -19,12 +19,38 @@ import math
 from pathlib import Path
 from typing import Any
 
-from soccerdecide import __version__
+from soccerdecide import __version__, strictjson
 from soccerdecide.atomicio import atomic_write
 from soccerdecide.errors import ModelFileError
 
 FORMAT_NAME = "soccerdecide-model"
 FORMAT_VERSION = 1
+
+
+def is_int(value: Any) -> bool:
+    """An integer of JSON, not `true`/`false` (Python's bool is an int)."""
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def is_number(value: Any) -> bool:
+    """A finite JSON number, not `true`/`false`."""
+    return isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def number_array(value: Any, where: str, source: str) -> list:
+    """`value` (a number or nested lists of numbers) checked: every leaf a finite number, no booleans.
+
+    Returns it unchanged; a bad leaf is one `ModelFileError` line naming the file and the field.
+    """
+    stack = [(value, where)]
+    while stack:
+        v, w = stack.pop()
+        if isinstance(v, list):
+            stack.extend((x, f"{w}[{i}]") for i, x in enumerate(v))
+        elif not is_number(v):
+            got = "true/false" if isinstance(v, bool) else type(v).__name__
+            raise ModelFileError(f"{source}: {w}: expected a finite number, got {got}")
+    return value
 
 
 def _check_finite(obj: Any, where: str = "model") -> None:
@@ -82,15 +108,14 @@ def parse_model_document(
 ) -> dict[str, Any]:
     """Validate an envelope given as text; `source` names the file in error messages."""
     try:
-        doc = json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise ModelFileError(
-            f"{source}: not a valid model file (JSON error at line {exc.lineno}, column {exc.colno}: {exc.msg})"
-        ) from None
+        doc = strictjson.loads(text)  # no NaN/Infinity, no 1e999, nesting bounded: one line, never a crash
+    except strictjson.StrictJSONError as exc:
+        where = f" at line {exc.lineno}, column {exc.colno}" if exc.lineno is not None else ""
+        raise ModelFileError(f"{source}: not a valid model file (JSON error{where}: {exc.msg})") from None
     if not isinstance(doc, dict) or doc.get("format") != FORMAT_NAME:
         raise ModelFileError(f"{source}: not a soccerdecide model file (no \"format\": \"{FORMAT_NAME}\")")
     fv = doc.get("format_version")
-    if not isinstance(fv, int):
+    if not is_int(fv):
         raise ModelFileError(f"{source}: field 'format_version' is missing or not an integer")
     if fv > FORMAT_VERSION:
         raise ModelFileError(
@@ -98,7 +123,7 @@ def parse_model_document(
         )
     for field, typ in (("kind", str), ("kind_version", int), ("feature_names", list),
                        ("label_names", list), ("model", dict)):
-        if not isinstance(doc.get(field), typ):
+        if not isinstance(doc.get(field), typ) or (typ is int and not is_int(doc[field])):
             raise ModelFileError(f"{source}: field '{field}' is missing or not a {typ.__name__}")
     if expected_kind is not None and doc["kind"] != expected_kind:
         raise ModelFileError(f"{source}: holds a '{doc['kind']}' model, expected '{expected_kind}'")
@@ -124,3 +149,22 @@ def read_model_file(
     return parse_model_document(
         text, str(p), expected_kind=expected_kind, supported_kind_version=supported_kind_version
     )
+
+
+def rebuild(loader, doc: dict[str, Any], source: str, *args: Any) -> Any:
+    """`loader(doc, source, *args)`, with any failure of a broken payload as one ModelFileError line.
+
+    The loaders check every field they know; this is the net under them (a value of a shape no check
+    foresaw must still be one line naming the file, never a traceback)."""
+    try:
+        return loader(doc, source, *args)
+    except ModelFileError:
+        raise
+    except (TypeError, ValueError, KeyError, IndexError, AttributeError, OverflowError) as exc:
+        text = " ".join(str(exc).split())[:160]
+        raise ModelFileError(f"{source}: broken '{doc.get('kind')}' model ({type(exc).__name__}: {text})") from None
+
+
+def is_label(value: Any) -> bool:
+    """A class label a model file may hold: a string or a (non-boolean) number."""
+    return isinstance(value, str) or is_number(value)
