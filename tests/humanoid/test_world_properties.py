@@ -55,5 +55,7 @@ def test_invariants(key, seed, plan):
             assert all(math.isfinite(v) for v in f)
             assert -180.0 < f[1] <= 180.0 and -180.0 < f[6] <= 180.0
             assert state.ball_seen_cycle <= state.cycle
-    if key[0] == "t1-fall-prone" and sum(c for _, c in plan) > 400:
+    # 30 falls/min while moving: over 20 s of walking the chance of no fall is about e^-10 (400 cycles
+    # left it at ~2 %, which Hypothesis found: seed 110).
+    if key[0] == "t1-fall-prone" and sum(c for _, c in plan) > 1000:
         assert fell
