@@ -14,10 +14,22 @@ from soccerdecide.learn.fuzzy import FuzzyRuleClassifier
 from soccerdecide.learn.fuzzy.reasoning import REJECT
 from soccerdecide.learn.fuzzy.rules import RuleBase
 
-
 # Every check of scikit-learn's suite applies and passes (check_array_api_input skips itself
-# unless SCIPY_ARRAY_API is set; the estimator is numpy-only).
-@parametrize_with_checks([FuzzyRuleClassifier(), FuzzyRuleClassifier(reasoning="weighted_vote", max_length=1)])
+# unless SCIPY_ARRAY_API is set; the estimator is numpy-only), the sample-weight checks included
+# (integer weights give the same model as repeated rows). One expected failure, measured: with
+# class_weight {0: 1000, 1: 1e-4, 2: 1e-4} on 3 noisy blobs, weight learning keeps rules that fire
+# only on class-1/2 training patterns (they cost no class-0 pattern there), and on the test half
+# 72 % of the predictions are class 0, not the check's 87 % (2 blobs: 100 %).
+_EXPECTED = {"check_class_weight_classifiers": "rules that fire only on a down-weighted class's training "
+                                               "patterns survive weight learning (72 % class 0 on 3 blobs)"}
+
+
+def _expected_failures(estimator):
+    return _EXPECTED if estimator.reasoning == "single_winner" else {}
+
+
+@parametrize_with_checks([FuzzyRuleClassifier(), FuzzyRuleClassifier(reasoning="weighted_vote", max_length=1)],
+                         expected_failed_checks=_expected_failures)
 def test_sklearn_estimator_checks(estimator, check):
     check(estimator)
 

@@ -76,7 +76,7 @@ def _broken(tmp_path, fitted, edit):
     (lambda d: d["model"]["rules"][0].pop("support"), r"model.rules\[0\]: missing field 'support'$"),
     (lambda d: d["model"]["normalisation"].update({"min": [0, 0]}),
      r"model.normalisation: min and max must be equal-length lists of numbers$"),
-    (lambda d: d["model"]["params"].update({"reasoning": "majority_vote"}), r"model.params: The 'reasoning' parameter"),
+    (lambda d: d["model"]["params"].update({"reasoning": "majority_vote"}), r"model.params: FuzzyRuleClassifier: parameter reasoning must be one of 'single_winner', 'weighted_vote', got 'majority_vote'$"),
     (lambda d: d.update({"kind_version": 2}), r"'frbcs' model version 2 is newer than this soccerdecide supports \(1\)"),
     (lambda d: d.update({"kind": "c45"}), r"holds a 'c45' model, expected 'frbcs'$"),
 ])

@@ -25,6 +25,15 @@ from soccerdecide.learn.c45.classify import FlatTree, predict_proba
 from soccerdecide.learn.c45.export import c_g, plot_tree, print_tree, tree_text
 from soccerdecide.learn.c45.prune import prune_tree
 from soccerdecide.learn.c45.tree import Attribute, C45Tree, GrowOptions, grow_tree
+from soccerdecide.learn.case_weights import check_sample_weight, class_weight_factors
+from soccerdecide.learn.constraints import (
+    Boolean,
+    InstanceOf,
+    Interval,
+    NoneValue,
+    StrOptions,
+    validate_params,
+)
 
 
 def _is_dataframe(X: Any) -> bool:
@@ -50,6 +59,25 @@ def _is_missing(v: Any) -> bool:
         return False
 
 
+def _n_rows(X: Any) -> int:
+    shape = getattr(X, "shape", None)
+    if shape is not None and len(shape) >= 1:
+        return int(shape[0])
+    try:
+        return len(X)
+    except TypeError:  # array-likes with only __array__
+        return int(np.asarray(X).shape[0])
+
+
+def _keep_rows(X: Any, y: Any, w: np.ndarray, keep: np.ndarray):
+    """X, y and w without the rows where `keep` is False (zero weight = the row is not there)."""
+    if keep.all():
+        return X, y, w
+    X = X.iloc[np.flatnonzero(keep)] if _is_dataframe(X) else np.asarray(X)[keep]
+    y = y.iloc[np.flatnonzero(keep)] if hasattr(y, "iloc") else np.asarray(y)[keep]
+    return X, y, w[keep]
+
+
 class C45Classifier(ClassifierMixin, BaseEstimator):
     """C4.5 Release 8 decision tree.
 
@@ -73,10 +101,35 @@ class C45Classifier(ClassifierMixin, BaseEstimator):
     classes : None or list
         All class labels in order (C4.5's names-file order; ties go to the earliest class).
         Default: the sorted unique labels of `y`.
+    class_weight : None, "balanced" or dict {label: weight}
+        Multiplies the case weights of each class ("balanced": total weight / (classes · class
+        weight)). Combined with `fit(..., sample_weight=...)`, these are the initial case weights
+        of R8's fractional-case machinery (R8 starts every case at 1).
+
+    Attributes
+    ----------
+    classes_, n_features_in_, feature_names_in_ (DataFrames) : as in scikit-learn.
+    tree_, tree_pruned_, tree_unpruned_ : C45Tree; pruning_changed_ : bool.
+    feature_importances_ : (n_features,) gain-ratio importances of `tree_` (sum 1, or all 0 for a leaf).
+    attributes_, feature_is_discrete_, category_values_ : how each column is read.
     """
 
+    _parameter_constraints: dict = {
+        "min_objs": [Interval(numbers.Integral, 1, None, closed="left")],
+        "cf": [Interval(numbers.Real, 0.00001, 1.0, closed="both")],
+        "subset": [Boolean()],
+        "gain_ratio": [Boolean()],
+        "prune": [Boolean()],
+        "discrete_features": [NoneValue(), InstanceOf((list, tuple, np.ndarray),
+                                                      "a list of column indices or names, or a boolean mask")],
+        "categories": [NoneValue(), InstanceOf((dict,), "a dict {column: [values]}")],
+        "classes": [NoneValue(), InstanceOf((list, tuple, np.ndarray), "a list of class labels")],
+        "class_weight": [NoneValue(), StrOptions(("balanced",)), InstanceOf((dict,), "a dict {label: weight}")],
+    }
+
     def __init__(self, min_objs: int = 2, cf: float = 0.25, subset: bool = False, gain_ratio: bool = True,
-                 prune: bool = True, discrete_features=None, categories=None, classes=None) -> None:
+                 prune: bool = True, discrete_features=None, categories=None, classes=None,
+                 class_weight=None) -> None:
         self.min_objs = min_objs
         self.cf = cf
         self.subset = subset
@@ -85,6 +138,7 @@ class C45Classifier(ClassifierMixin, BaseEstimator):
         self.discrete_features = discrete_features
         self.categories = categories
         self.classes = classes
+        self.class_weight = class_weight
 
     def __sklearn_tags__(self):
         tags = super().__sklearn_tags__()
@@ -233,13 +287,6 @@ class C45Classifier(ClassifierMixin, BaseEstimator):
         return self._encode_array(X, strict=False)
 
     # -- fit / predict ----------------------------------------------------------------------------
-    def _check_params(self) -> None:
-        if not isinstance(self.min_objs, (numbers.Integral, np.integer)) or isinstance(self.min_objs, bool) \
-                or self.min_objs < 1:
-            raise ValueError(f"min_objs must be an integer >= 1, got {self.min_objs!r}")
-        if not isinstance(self.cf, numbers.Real) or not (1e-5 <= float(self.cf) <= 1.0):
-            raise ValueError(f"cf must be a confidence in (0, 1] (0.25 = C4.5's -c 25), got {self.cf!r}")
-
     def _encode_y(self, y) -> np.ndarray:
         if y is None:
             raise ValueError(f"This {type(self).__name__} estimator requires y to be passed, but the target y is None.")
@@ -264,23 +311,67 @@ class C45Classifier(ClassifierMixin, BaseEstimator):
         self.classes_, codes = np.unique(y, return_inverse=True)
         return codes.astype(np.int64)
 
-    def fit(self, X, y):
-        """Grow the tree from (X, y) and prune a copy of it."""
-        self._check_params()
+    def fit(self, X, y, sample_weight=None):
+        """Grow the tree from (X, y) and prune a copy of it.
+
+        `sample_weight` (n,) non-negative: initial case weights (a weight of k counts a case k
+        times; rows of weight 0 are left out), multiplied by `class_weight`. Weights that sum to
+        less than the number of rows with a weight (AdaBoost's sum to 1) are relative: they are
+        rescaled to average 1, so that `min_objs` and MinSplit still count cases.
+        """
+        validate_params(self)
         self.input_kind_ = "dataframe" if _is_dataframe(X) else "array"
         if y is None:
             self._encode_y(y)
+        weights = None
+        if sample_weight is not None:
+            weights = check_sample_weight(sample_weight, _n_rows(X))
+            X, y, weights = _keep_rows(X, y, weights, weights > 0)
         Z = self._encode_fit(X)
         codes = self._encode_y(y)
         if len(codes) != Z.shape[0]:
             raise ValueError(f"X has {Z.shape[0]} rows but y has {len(codes)}")
+        if self.class_weight is not None:
+            base = np.ones(len(codes)) if weights is None else weights
+            weights = base * class_weight_factors(self.class_weight, self.classes_, codes, base)[codes]
+            keep = weights > 0
+            if not keep.any():
+                raise DataError("sample weights are all zero after class_weight: at least one row needs a "
+                                "non-zero weight")
+            Z, codes, weights = Z[keep], codes[keep], weights[keep]
+        if weights is not None and float(weights.sum()) < len(weights):
+            # Relative weights (AdaBoost's sum to 1): rescaled to average 1, so that MINOBJS and
+            # MinSplit still count cases. Weights summing to at least the rows count as given.
+            weights = weights * (len(weights) / float(weights.sum()))
         class_names = [_display(c) for c in self.classes_]
         opts = GrowOptions(min_objs=int(self.min_objs), subset=bool(self.subset), gain_ratio=bool(self.gain_ratio))
-        self.tree_unpruned_ = grow_tree(Z, codes, self.attributes_, class_names, opts)
+        self.tree_unpruned_ = grow_tree(Z, codes, self.attributes_, class_names, opts, weights)
         self.tree_pruned_, self.pruning_changed_ = prune_tree(self.tree_unpruned_, Z, codes, float(self.cf),
-                                                              subset=bool(self.subset))
+                                                              subset=bool(self.subset), weights=weights)
         self._finish()
         return self
+
+    @property
+    def feature_importances_(self) -> np.ndarray:
+        """Gain-ratio importances of `tree_`: per attribute, the sum over its tests of
+        (cases at the node / cases at the root) x the test's gain ratio (its gain with
+        gain_ratio=False), normalised to sum to 1 (all zeros when the tree is a single leaf)."""
+        check_is_fitted(self, "tree_")
+        imp = np.zeros(len(self.attributes_))
+        root = self.tree_.root
+        for node in root.iter_nodes():
+            if not node.is_leaf and root.items > 0:
+                imp[node.attribute] += node.items / root.items * max(node.worth, 0.0)
+        total = imp.sum()
+        return imp / total if total > 0 else imp
+
+    def get_depth(self, tree: str = "default") -> int:
+        """Depth of the tree (a single leaf has depth 0), as scikit-learn's trees count it."""
+        return self._named(tree).root.depth()
+
+    def get_n_leaves(self, tree: str = "default") -> int:
+        """Number of leaves of the tree (empty `(0.0)` branches count: C4.5 prints them)."""
+        return self._named(tree).root.n_leaves()
 
     def _finish(self) -> None:
         """Derived state: which tree predicts, and the flat compiled trees."""

@@ -159,6 +159,7 @@ def tree_to_json(root: Node) -> list[dict[str, Any]]:
                 assert n.subsets is not None
                 d["subsets"] = [sorted(int(v) for v in s) for s in n.subsets]
             d["branches"] = [index[id(b)] for b in n.branches]
+            d["gain"], d["worth"] = float(n.gain), float(n.worth)
         out.append(d)
     return out
 
@@ -195,6 +196,11 @@ def tree_from_json(data: Any, attributes: list[Attribute], n_classes: int, sourc
             if not isinstance(a, int) or isinstance(a, bool) or not 0 <= a < len(attributes):
                 raise bad(i, f"'attribute' must be an integer in 0..{len(attributes) - 1}")
             node.attribute = a
+            for key in ("gain", "worth"):  # optional (files before feature_importances_ lack them)
+                g = d.get(key, 0.0)
+                if not isinstance(g, (int, float)) or isinstance(g, bool) or not np.isfinite(g):
+                    raise bad(i, f"'{key}' must be a finite number")
+                setattr(node, key, float(g))
             if (kind == THRESHOLD) == attributes[a].is_discrete:
                 raise bad(i, f"a {KIND_NAMES[kind]} test cannot use {attributes[a].kind} attribute {attributes[a].name!r}")
             if kind == THRESHOLD:

@@ -203,8 +203,10 @@ def check_possible_values(node: Node, possible: dict[int, frozenset[int]], n_val
 
 
 def prune_tree(tree: C45Tree, X: np.ndarray, y: np.ndarray, cf: float, subset: bool = False,
-               stats: dict | None = None) -> tuple[C45Tree, bool]:
+               stats: dict | None = None, weights: np.ndarray | None = None) -> tuple[C45Tree, bool]:
     """Prune a copy of `tree` (R8 Prune); returns the pruned tree and whether anything changed.
+
+    `weights` are the initial case weights (R8: 1 for every case), as given to `grow_tree`.
 
     `stats`, if given, receives the number of subtrees "replaced" by leaves and "raised".
     """
@@ -212,7 +214,8 @@ def prune_tree(tree: C45Tree, X: np.ndarray, y: np.ndarray, cf: float, subset: b
     max_code = max([len(a.values) for a in tree.attributes if a.is_discrete] or [0])
     pruner = Pruner(X, y, len(tree.class_names), cf, pruned.root, max_code)
     n = X.shape[0]
-    pruner.estimate(pruned.root, np.arange(n, dtype=np.int64), np.ones(n))
+    w = np.ones(n) if weights is None else np.asarray(weights, dtype=np.float64)
+    pruner.estimate(pruned.root, np.arange(n, dtype=np.int64), w)
     if stats is not None:
         stats.update(replaced=pruner.replaced, raised=pruner.raised)
     if subset:

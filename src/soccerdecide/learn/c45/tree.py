@@ -56,6 +56,8 @@ class Node:
     cut: float = 0.0
     subsets: list[frozenset[int]] | None = None
     branches: list[Node] = field(default_factory=list)
+    gain: float = 0.0  # the test's (MDL-penalised) information gain when it was chosen
+    worth: float = 0.0  # what chose it: gain ratio (or the gain with gain_ratio=False)
 
     @property
     def is_leaf(self) -> bool:
@@ -63,6 +65,7 @@ class Node:
 
     def make_leaf(self) -> None:
         self.kind = LEAF
+        self.gain = self.worth = 0.0
         self.attribute = -1
         self.cut = 0.0
         self.subsets = None
@@ -72,17 +75,21 @@ class Node:
         """Deep copy (R8 CopyTree)."""
         return Node(self.kind, self.leaf, self.items, self.class_dist.copy(), self.errors, self.attribute,
                     self.cut, None if self.subsets is None else list(self.subsets),
-                    [b.copy() for b in self.branches])
+                    [b.copy() for b in self.branches], self.gain, self.worth)
 
     def assign(self, other: Node) -> None:
         """Overwrite this node with `other` (R8's memcpy when a branch replaces its parent)."""
         self.kind, self.leaf, self.items = other.kind, other.leaf, other.items
         self.class_dist, self.errors, self.attribute = other.class_dist, other.errors, other.attribute
         self.cut, self.subsets, self.branches = other.cut, other.subsets, other.branches
+        self.gain, self.worth = other.gain, other.worth
 
     def size(self) -> int:
         """TreeSize(): all nodes, internal and leaves."""
         return len(self.iter_nodes())
+
+    def n_leaves(self) -> int:
+        return sum(1 for n in self.iter_nodes() if n.kind == LEAF)
 
     def depth(self) -> int:
         best, stack = 0, [(self, 0)]
@@ -161,7 +168,7 @@ class Grower:
     """
 
     def __init__(self, X: np.ndarray, y: np.ndarray, attributes: list[Attribute], n_classes: int,
-                 options: GrowOptions) -> None:
+                 options: GrowOptions, weights: np.ndarray | None = None) -> None:
         # −0.0 and 0.0 are one value (keeps the snapped cut independent of row order)
         X = X + 0.0
         self.X = X
@@ -170,6 +177,11 @@ class Grower:
         self.n_classes = n_classes
         self.opt = options
         self.n_train = X.shape[0]
+        # R8's initial case weights are 1 (InitialiseWeights); sample weights start the same
+        # fractional-case machinery from other values.
+        self.weights = np.ones(self.n_train) if weights is None else np.asarray(weights, dtype=np.float64)
+        # 0.3·(number of cases) in the MultiVal and average-gain tests: the weighted count
+        self.n_cases = float(self.weights.sum())
         self.cont = [a for a, at in enumerate(attributes) if not at.is_discrete]
         self.disc = [a for a, at in enumerate(attributes) if at.is_discrete]
         self.Xc = np.ascontiguousarray(X[:, self.cont].T) if self.cont else np.zeros((0, self.n_train))
@@ -184,12 +196,12 @@ class Grower:
         self.n_values = n_values
         # MultiVal: every attribute discrete with >= 0.3·N values (and no subsets)
         self.multi_val = (not options.subset) and all(
-            at.is_discrete and len(at.values) >= 0.3 * self.n_train for at in attributes)
+            at.is_discrete and len(at.values) >= 0.3 * self.n_cases for at in attributes)
         self.tested = np.zeros(len(attributes), dtype=np.int64)
 
     def grow(self) -> Node:
         rows = np.arange(self.n_train, dtype=np.int64)
-        w = np.ones(self.n_train)
+        w = self.weights.copy()
         if self.cont:
             order = np.argsort(self.Xc, axis=1, kind="stable").astype(np.int64)  # NaN sorts last
         else:
@@ -250,7 +262,7 @@ class Grower:
         av_gain = F32(0.0)
         possible = 0
         for a in range(n_att):
-            if gain[a] > -EPSILON and (self.multi_val or self.n_values[a] < 0.3 * self.n_train):
+            if gain[a] > -EPSILON and (self.multi_val or self.n_values[a] < 0.3 * self.n_cases):
                 possible += 1
                 av_gain = F32(av_gain + F32(gain[a]))
         av = float(F32(av_gain / F32(possible))) if possible else 1e6
@@ -280,6 +292,7 @@ class Grower:
             node.cut = float(seen[np.searchsorted(seen, bar[best_att], side="right") - 1])
             forks = 2
         node.attribute = best_att
+        node.gain, node.worth = float(gain[best_att]), float(best_val)
         br = branch_of_rows(node, self.X, rows, forks)
         unknown = br < 0
         has_unknown = bool(unknown.any())
@@ -317,7 +330,7 @@ class Grower:
 
 
 def grow_tree(X: np.ndarray, y: np.ndarray, attributes: list[Attribute], class_names: list[str],
-              options: GrowOptions) -> C45Tree:
-    """Grow the unpruned tree (R8 OneTree's FormTree call)."""
-    root = Grower(X, y, attributes, len(class_names), options).grow()
+              options: GrowOptions, weights: np.ndarray | None = None) -> C45Tree:
+    """Grow the unpruned tree (R8 OneTree's FormTree call); `weights` are the initial case weights."""
+    root = Grower(X, y, attributes, len(class_names), options, weights).grow()
     return C45Tree(root, list(attributes), list(class_names))

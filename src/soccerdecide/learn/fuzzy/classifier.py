@@ -22,11 +22,12 @@ from numbers import Integral, Real
 
 import numpy as np
 from sklearn.base import BaseEstimator, ClassifierMixin
-from sklearn.utils._param_validation import Interval, StrOptions
 from sklearn.utils.multiclass import check_classification_targets
 from sklearn.utils.validation import check_is_fitted, validate_data
 
 from soccerdecide.errors import DataError
+from soccerdecide.learn.case_weights import check_sample_weight, class_weight_factors
+from soccerdecide.learn.constraints import InstanceOf, Interval, NoneValue, StrOptions, validate_params
 from soccerdecide.learn.fuzzy.partitions import MinMaxScaling
 from soccerdecide.learn.fuzzy.reasoning import REASONING, REJECT, CompiledRules
 from soccerdecide.learn.fuzzy.rules import CRITERIA, RULE_WEIGHTS, RuleBase, generate_candidates, select_rules
@@ -57,31 +58,38 @@ class FuzzyRuleClassifier(ClassifierMixin, BaseEstimator):
         Optional thresholds a candidate rule must reach.
     reject_fallback : "majority" or a training label, default "majority"
         What `predict` answers for a rejected pattern.
+    class_weight : None, "balanced" or dict {label: weight}, default None
+        Multiplies the weights of each class's patterns (with `fit`'s `sample_weight`): a
+        pattern's weight scales its compatibility in beta (so in support, confidence, the
+        heuristic rule weights and e(R)) and its vote in weight learning. A training-time
+        setting: model files do not store it.
 
     Attributes
     ----------
     classes_ : (M,) labels; n_features_in_ : int; scaling_ : MinMaxScaling (training min/max);
     rules_ : RuleBase (sorted by class); compiled_ : CompiledRules (the fast decision path);
     n_candidates_ : int, candidates generated; n_selected_ : int, rules kept before learning;
-    class_counts_ : (M,) training patterns per class; weight_history_ : list of PassReport;
+    class_counts_ : (M,) training patterns per class (their summed weights when weighted); weight_history_ : list of PassReport;
     fit_times_, fit_cpu_times_ : dicts of wall and CPU seconds per step.
     """
 
     _parameter_constraints: dict = {
         "max_length": [Interval(Integral, 1, 3, closed="both")],
         "rules_per_class": [Interval(Integral, 1, None, closed="left")],
-        "criterion": [StrOptions(set(CRITERIA))],
-        "rule_weight": [StrOptions(set(RULE_WEIGHTS))],
-        "reasoning": [StrOptions(set(REASONING))],
+        "criterion": [StrOptions(tuple(CRITERIA))],
+        "rule_weight": [StrOptions(tuple(RULE_WEIGHTS))],
+        "reasoning": [StrOptions(tuple(REASONING))],
         "weight_passes": [Interval(Integral, 0, None, closed="left")],
         "min_support": [Interval(Real, 0, 1, closed="both")],
         "min_confidence": [Interval(Real, 0, 1, closed="both")],
         "reject_fallback": "no_validation",
+        "class_weight": [NoneValue(), StrOptions(("balanced",)), InstanceOf((dict,), "a dict {label: weight}")],
     }
 
     def __init__(self, max_length: int = 2, rules_per_class: int = 100, criterion: str = "e",
                  rule_weight: str = "CF_II", reasoning: str = "single_winner", weight_passes: int = 3,
-                 min_support: float = 0.0, min_confidence: float = 0.0, reject_fallback="majority"):
+                 min_support: float = 0.0, min_confidence: float = 0.0, reject_fallback="majority",
+                 class_weight=None):
         self.max_length = max_length
         self.rules_per_class = rules_per_class
         self.criterion = criterion
@@ -91,6 +99,7 @@ class FuzzyRuleClassifier(ClassifierMixin, BaseEstimator):
         self.min_support = min_support
         self.min_confidence = min_confidence
         self.reject_fallback = reject_fallback
+        self.class_weight = class_weight
 
     # ---- validation ------------------------------------------------------------------------------
     def _validate_X(self, X, *, reset: bool, y="no_validation"):
@@ -100,27 +109,50 @@ class FuzzyRuleClassifier(ClassifierMixin, BaseEstimator):
         except ValueError as exc:
             raise DataError(_one_line(exc)) from None
 
-    def fit(self, X, y) -> FuzzyRuleClassifier:
-        """Learn the rule base from X (m, n) and labels y (m,)."""
-        self._validate_params()
+    def fit(self, X, y, sample_weight=None) -> FuzzyRuleClassifier:
+        """Learn the rule base from X (m, n) and labels y (m,).
+
+        `sample_weight` (m,) non-negative: a weight of k counts a pattern k times (weight 0
+        leaves it out), multiplied by `class_weight`.
+        """
+        validate_params(self)
         clock = _Clock()
         X, y = self._validate_X(X, reset=True, y=y)
         try:
             check_classification_targets(y)
         except ValueError as exc:
             raise DataError(_one_line(exc)) from None
+        weights = None
+        if sample_weight is not None:
+            weights = check_sample_weight(sample_weight, X.shape[0])
+            keep = weights > 0
+            X, y, weights = X[keep], y[keep], weights[keep]
         self.classes_, codes = np.unique(y, return_inverse=True)
         codes = codes.astype(np.int64)
         n_classes = len(self.classes_)
         if n_classes < 2:
-            raise DataError(f"y holds one class only ({self.classes_[0]}); a classifier needs at least 2 classes")
-        self.class_counts_ = np.bincount(codes, minlength=n_classes)
+            among = "" if sample_weight is None else " among the rows with a non-zero weight"
+            raise DataError(f"y holds one class only ({self.classes_[0]}){among}; a classifier needs at least 2 classes")
+        if self.class_weight is not None:
+            base = np.ones(len(codes)) if weights is None else weights
+            weights = base * class_weight_factors(self.class_weight, self.classes_, codes, base)[codes]
+            keep = weights > 0
+            if keep.sum() < 2 or len(np.unique(codes[keep])) < 2:
+                raise DataError("class_weight leaves fewer than 2 classes with a non-zero weight")
+            X, codes, weights = X[keep], codes[keep], weights[keep]
+        if weights is not None and np.all(weights == 1.0):
+            weights = None  # unweighted: the exact arithmetic of the unweighted method
+        if weights is None:
+            self.class_counts_ = np.bincount(codes, minlength=n_classes)
+        else:
+            self.class_counts_ = np.bincount(codes, weights=weights, minlength=n_classes)
         self.fallback_code_ = self._fallback_code()
         clock.lap("validate")
         self.scaling_ = MinMaxScaling.fit(X)
         Z = self.scaling_.transform(X)
         clock.lap("normalise")
-        cand = generate_candidates(Z, codes, n_classes, self.max_length, usable=~self.scaling_.constant)
+        cand = generate_candidates(Z, codes, n_classes, self.max_length, usable=~self.scaling_.constant,
+                                   weights=weights)
         del Z
         self.n_candidates_ = int(cand.antecedents.shape[0])
         clock.lap("generate")
@@ -141,7 +173,7 @@ class FuzzyRuleClassifier(ClassifierMixin, BaseEstimator):
                 mu[:, a:b] = compiled.memberships(X[a:b])
             clock.lap("memberships")
             learner = WeightLearner(mu, compiled.cond, compiled.classes, codes, n_classes, base.weights,
-                                    self.reasoning)
+                                    self.reasoning, pattern_weights=weights)
             weights = learner.run(self.weight_passes)
             del mu, learner.mu
             self.weight_history_ = learner.history

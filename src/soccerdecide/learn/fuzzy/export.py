@@ -95,7 +95,7 @@ def model_payload(clf) -> dict[str, Any]:
     return {
         "params": params,
         "classes": [_label_json(c) for c in clf.classes_],
-        "class_counts": [int(c) for c in clf.class_counts_],
+        "class_counts": [int(c) if float(c).is_integer() else float(c) for c in clf.class_counts_],
         "normalisation": {"min": [float(v) for v in clf.scaling_.data_min],
                           "max": [float(v) for v in clf.scaling_.data_max]},
         "training": {"n_candidates": int(clf.n_candidates_), "n_selected": int(clf.n_selected_),
@@ -163,16 +163,19 @@ def from_document(doc: dict[str, Any], source: str):
             raise ck.fail("params", f"missing field '{k}'")
         kwargs[k] = params[k]
     clf = FuzzyRuleClassifier(**kwargs)
+    from soccerdecide.learn.constraints import validate_params
+
     try:
-        clf._validate_params()
+        validate_params(clf)
     except (ValueError, TypeError) as exc:
         raise ck.fail("params", str(exc).splitlines()[0]) from None
     classes = ck.get(m, "classes", list, "")
     if len(classes) < 2 or len(set(map(repr, classes))) != len(classes):
         raise ck.fail("classes", "needs at least 2 distinct labels")
     counts = ck.get(m, "class_counts", list, "")
-    if len(counts) != len(classes) or not all(isinstance(c, int) and c >= 0 for c in counts):
-        raise ck.fail("class_counts", f"expected {len(classes)} non-negative integers")
+    if len(counts) != len(classes) or not all(isinstance(c, num) and not isinstance(c, bool) and np.isfinite(c)
+                                              and c >= 0 for c in counts):
+        raise ck.fail("class_counts", f"expected {len(classes)} non-negative numbers (summed pattern weights)")
     norm = ck.get(m, "normalisation", dict, "")
     lo = ck.get(norm, "min", list, "normalisation")
     hi = ck.get(norm, "max", list, "normalisation")
@@ -213,7 +216,7 @@ def from_document(doc: dict[str, Any], source: str):
             raise ck.fail(f"{w}.weight", "must be positive")
     clf.classes_ = np.asarray(classes)
     clf.n_features_in_ = n
-    clf.class_counts_ = np.asarray(counts, dtype=np.int64)
+    clf.class_counts_ = np.asarray(counts, dtype=np.int64 if all(isinstance(c, int) for c in counts) else np.float64)
     clf.scaling_ = MinMaxScaling(np.asarray(lo, dtype=np.float64), np.asarray(hi, dtype=np.float64))
     try:
         clf.fallback_code_ = clf._fallback_code()

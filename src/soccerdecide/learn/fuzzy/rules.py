@@ -38,8 +38,8 @@ class Candidates:
     """All generated antecedents with their per-class compatibility sums."""
 
     antecedents: np.ndarray  # (C, n) int8: 0 = don't care, 1..14 = fuzzy set index
-    beta: np.ndarray  # (C, M) float64: sum of compatibilities per class
-    n_patterns: int
+    beta: np.ndarray  # (C, M) float64: sum of (weighted) compatibilities per class
+    n_patterns: float  # number of patterns, or their total weight
 
 
 @dataclass
@@ -82,18 +82,20 @@ def _antecedent_block(n: int, feats: tuple[int, ...]) -> np.ndarray:
 
 
 def generate_candidates(Z: np.ndarray, y: np.ndarray, n_classes: int, max_length: int,
-                        usable: np.ndarray | None = None) -> Candidates:
+                        usable: np.ndarray | None = None, weights: np.ndarray | None = None) -> Candidates:
     """Enumerate antecedents of length 1..max_length on the `usable` attributes and compute beta.
 
-    Z: normalised training rows (m, n) in [0, 1]; y: class codes 0..M-1.
+    Z: normalised training rows (m, n) in [0, 1]; y: class codes 0..M-1; weights: (m,) pattern
+    weights (None = 1 each): beta sums weight x compatibility, and supports divide by the total weight.
     """
     Z = np.asarray(Z, dtype=np.float64)
     m, n = Z.shape
     feats = np.arange(n) if usable is None else np.flatnonzero(usable)
     nu = feats.size
     blocks: list[np.ndarray] = []
+    total = float(m) if weights is None else float(np.sum(weights))
     if nu == 0 or max_length < 1:
-        return Candidates(np.zeros((0, n), np.int8), np.zeros((0, n_classes)), m)
+        return Candidates(np.zeros((0, n), np.int8), np.zeros((0, n_classes)), total)
 
     groups = [tuple(g) for k in range(1, min(max_length, nu) + 1) for g in combinations(range(nu), k)]
     for g in groups:
@@ -106,23 +108,28 @@ def generate_candidates(Z: np.ndarray, y: np.ndarray, n_classes: int, max_length
     from threadpoolctl import threadpool_limits
 
     with threadpool_limits(limits=1, user_api="blas"):
-        _accumulate(Z, y, n_classes, max_length, feats, per_group, group_index)
-    return Candidates(np.concatenate(blocks), np.concatenate(per_group), m)
+        _accumulate(Z, y, n_classes, max_length, feats, per_group, group_index, weights)
+    return Candidates(np.concatenate(blocks), np.concatenate(per_group), total)
 
 
-def _accumulate(Z, y, n_classes, max_length, feats, per_group, group_index) -> None:
-    """Fill beta (per_group) class by class from the Gram matrices of the class's memberships."""
+def _accumulate(Z, y, n_classes, max_length, feats, per_group, group_index, weights=None) -> None:
+    """Fill beta (per_group) class by class from the Gram matrices of the class's memberships.
+
+    With pattern weights the right-hand factor of every product carries them (WV = w x V), so
+    beta sums weight x compatibility.
+    """
     nu = feats.size
     for h in range(n_classes):
         rows = np.ascontiguousarray(Z[y == h][:, feats])
         if rows.shape[0] == 0:
             continue
         V = membership_tensor(rows).reshape(rows.shape[0], nu * N_SETS)
-        ones = V.sum(axis=0)
+        WV = V if weights is None else V * np.asarray(weights, dtype=np.float64)[y == h][:, None]
+        ones = WV.sum(axis=0)
         for i in range(nu):
             per_group[group_index[(i,)]][:, h] = ones[i * N_SETS:(i + 1) * N_SETS]
         if max_length >= 2 and nu >= 2:
-            G = V.T @ V
+            G = V.T @ WV
             for i, j in combinations(range(nu), 2):
                 per_group[group_index[(i, j)]][:, h] = G[i * N_SETS:(i + 1) * N_SETS,
                                                          j * N_SETS:(j + 1) * N_SETS].ravel()
@@ -131,7 +138,7 @@ def _accumulate(Z, y, n_classes, max_length, feats, per_group, group_index) -> N
                 if j + 1 >= nu:
                     continue
                 W = (V[:, i * N_SETS:(i + 1) * N_SETS, None] * V[:, None, j * N_SETS:(j + 1) * N_SETS])
-                prod = W.reshape(rows.shape[0], N_SETS * N_SETS).T @ V[:, (j + 1) * N_SETS:]
+                prod = W.reshape(rows.shape[0], N_SETS * N_SETS).T @ WV[:, (j + 1) * N_SETS:]
                 for kk, k in enumerate(range(j + 1, nu)):
                     per_group[group_index[(i, j, k)]][:, h] = prod[:, kk * N_SETS:(kk + 1) * N_SETS].ravel()
 
@@ -172,7 +179,7 @@ def heuristic_weights(conf: np.ndarray, cons: np.ndarray, method: str) -> np.nda
     raise ValueError(f"unknown rule weight {method!r}; choose one of {', '.join(RULE_WEIGHTS)}")
 
 
-def criterion_values(beta: np.ndarray, cons: np.ndarray, n_patterns: int, criterion: str) -> np.ndarray:
+def criterion_values(beta: np.ndarray, cons: np.ndarray, n_patterns: float, criterion: str) -> np.ndarray:
     """Rule evaluation criterion (spec §4.2): support s_h, confidence c_h, product s_h*c_h, and the
     seed's e(R) = sum of mu over the consequent class minus the sum over the others, divided by m."""
     idx = np.arange(beta.shape[0])

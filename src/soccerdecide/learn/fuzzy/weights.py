@@ -33,25 +33,39 @@ import numpy as np
 EPS_REL = 1e-6
 
 
-def best_threshold(pos_scores: np.ndarray, neg_scores: np.ndarray, eps_rel: float = EPS_REL) -> tuple[float, int]:
+def best_threshold(pos_scores: np.ndarray, neg_scores: np.ndarray, eps_rel: float = EPS_REL,
+                   pos_weights: np.ndarray | None = None, neg_weights: np.ndarray | None = None):
     """The weight that classifies the most critical patterns correctly, and that count.
 
     pos_scores: scores of critical patterns of the rule's class (correct once w > score);
     neg_scores: scores of critical patterns of other classes (correct while w < score).
-    Candidates: 0, midpoints of consecutive sorted scores, max + eps (eps relative to max, or 1
-    when every score is 0). Ties go to the smallest candidate.
+    Candidates: 0, midpoints of consecutive distinct sorted scores, max + eps (eps relative to max,
+    or 1 when every score is 0). Ties go to the smallest candidate. With pattern weights the
+    count is the weight of the patterns classified correctly (an int without weights).
     """
-    pos = np.sort(np.asarray(pos_scores, dtype=np.float64))
-    neg = np.sort(np.asarray(neg_scores, dtype=np.float64))
-    all_s = np.sort(np.concatenate([pos, neg]))
+    pos_scores = np.asarray(pos_scores, dtype=np.float64)
+    neg_scores = np.asarray(neg_scores, dtype=np.float64)
+    po, no = np.argsort(pos_scores, kind="stable"), np.argsort(neg_scores, kind="stable")
+    pos, neg = pos_scores[po], neg_scores[no]
+    all_s = np.unique(np.concatenate([pos, neg]))
     if all_s.size == 0:
         return 0.0, 0
     s_max = float(all_s[-1])
     top = s_max * (1.0 + eps_rel) if s_max > 0 else 1.0
     cands = np.concatenate([[0.0], (all_s[:-1] + all_s[1:]) / 2.0, [top]])
-    gain = np.searchsorted(pos, cands, side="left") + (neg.size - np.searchsorted(neg, cands, side="right"))
+    lo_pos = np.searchsorted(pos, cands, side="left")
+    hi_neg = np.searchsorted(neg, cands, side="right")
+    if pos_weights is None and neg_weights is None:
+        gain = lo_pos + (neg.size - hi_neg)
+        j = int(np.argmax(gain))
+        return float(cands[j]), int(gain[j])
+    pw = np.ones(pos.size) if pos_weights is None else np.asarray(pos_weights, dtype=np.float64)[po]
+    nw = np.ones(neg.size) if neg_weights is None else np.asarray(neg_weights, dtype=np.float64)[no]
+    cp = np.concatenate([[0.0], np.cumsum(pw)])
+    cn = np.concatenate([[0.0], np.cumsum(nw)])
+    gain = cp[lo_pos] + (cn[-1] - cn[hi_neg])
     j = int(np.argmax(gain))
-    return float(cands[j]), int(gain[j])
+    return float(cands[j]), float(gain[j])
 
 
 @dataclass
@@ -81,6 +95,7 @@ class WeightLearner:
     n_classes: int
     weights: np.ndarray
     reasoning: str = "single_winner"
+    pattern_weights: np.ndarray | None = None  # (m,) weight of each training pattern; None = 1 each
     eps_rel: float = EPS_REL
     use_numba: bool | None = None  # None: use numba when it is installed
     history: list[PassReport] = field(default_factory=list)
@@ -254,8 +269,14 @@ class WeightLearner:
 
     def visit(self, i: int) -> bool:
         """Learn the weight of rule i given all others; True when it changed."""
-        _, scores, own, _ = self.critical(i)
-        new, _ = best_threshold(scores[own], scores[~own], self.eps_rel) if scores.size else (0.0, 0)
+        idx, scores, own, _ = self.critical(i)
+        if not scores.size:
+            new = 0.0
+        elif self.pattern_weights is None:
+            new, _ = best_threshold(scores[own], scores[~own], self.eps_rel)
+        else:
+            pw = self.pattern_weights[idx]
+            new, _ = best_threshold(scores[own], scores[~own], self.eps_rel, pw[own], pw[~own])
         old = float(self.weights[i])
         if new == old:
             return False
