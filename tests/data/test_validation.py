@@ -114,7 +114,8 @@ def test_c45_data_row_with_wrong_number_of_values(tmp_path, dataset):
     lines = (tmp_path / "w.data").read_text().splitlines()
     lines[4] = lines[4] + ",9"
     (tmp_path / "w.data").write_text("\n".join(lines) + "\n")
-    assert _error(tmp_path / "w.data") == f"{tmp_path / 'w.data'}, row 5: 8 values, expected 7"
+    assert _error(tmp_path / "w.data") == (f"{tmp_path / 'w.data'}: line 5: expected 7 values (6 attributes and the class), "
+                                          "found 8")
 
 
 def test_arff_unknown_label(tmp_path):

@@ -1,5 +1,8 @@
 """Quinlan's C4.5 `.names` / `.data` files, so the same data goes into the original C4.5 unchanged.
 
+Reading goes through the one faithful reader of the format (`c45names`, R8's getnames/getdata);
+this module maps its result to a `Dataset` (text -> numbers through `validate`, exact floats).
+
 `.names`: the class values on the first line, then one line per attribute (`continuous`, a value
 list, or `ignore` for bookkeeping columns, which C4.5 reads and skips). `.data`: one case per line,
 attributes in `.names` order, class last, `?` for unknown. The full schema (units, readable class
@@ -14,6 +17,7 @@ from pathlib import Path
 import pandas as pd
 
 from soccerdecide.atomicio import atomic_write
+from soccerdecide.data import c45names
 from soccerdecide.data.dataset import Dataset
 from soccerdecide.data.schema import Bookkeeping, Feature, Provenance, Schema
 from soccerdecide.data.textformat import bookkeeping_texts, feature_texts, label_texts
@@ -53,86 +57,40 @@ def write_c45(ds: Dataset, path: str | Path) -> None:
             fh.write(",".join(row) + "\n")
 
 
-def _split(line: str, seps: str) -> list[str]:
-    """Split on unescaped separators, dropping the backslashes of escapes."""
-    out, cur, esc = [], [], False
-    for ch in line:
-        if esc:
-            cur.append(ch)
-            esc = False
-        elif ch == "\\":
-            esc = True
-        elif ch in seps:
-            out.append("".join(cur).strip())
-            cur = []
-        else:
-            cur.append(ch)
-    out.append("".join(cur).strip())
-    return out
-
-
-def _strip_comment(line: str) -> str:
-    esc = False
-    for i, ch in enumerate(line):
-        if esc:
-            esc = False
-        elif ch == "\\":
-            esc = True
-        elif ch == "|":
-            return line[:i]
-    return line
-
-
-def _strip_period(text: str) -> str:
-    text = text.rstrip()
-    return text[:-1] if text.endswith(".") and not text.endswith("\\.") else text
-
-
 def read_names(path: Path) -> tuple[Schema, Provenance, list[str]]:
-    """Return the schema, provenance and the `.data` column order (attributes then class)."""
-    try:
-        raw = path.read_text(encoding="utf-8").splitlines()
-    except FileNotFoundError:
-        raise DataError("no such file", file=path) from None
+    """Return the schema, provenance and the `.data` column order (attributes then class).
+
+    The file is read by the faithful R8 reader (`c45names.read_names`); a schema stored by
+    `write_c45` in its `| soccerdecide-schema:` comment line gives units and readable names back.
+    """
+    names = c45names.read_names(path)
     stored = None
-    body: list[tuple[int, str]] = []
-    for lineno, line in enumerate(raw, start=1):
-        if line.startswith(SCHEMA_TAG.strip()) and stored is None:
-            stored = json.loads(line[len(SCHEMA_TAG.strip()):])
-            continue
-        s = _strip_comment(line).strip()
-        if s:
-            body.append((lineno, s))
-    if not body:
-        raise DataError("no class line (the first non-comment line lists the classes)", file=path)
-    classes = tuple(_split(_strip_period(body[0][1]), ","))
+    for line in path.read_text(encoding="utf-8").split("\n"):
+        if line.startswith(SCHEMA_TAG.strip()):
+            try:
+                stored = json.loads(line[len(SCHEMA_TAG.strip()):])
+            except json.JSONDecodeError as exc:
+                raise DataError(f"the soccerdecide-schema comment is not valid JSON ({exc.msg})", file=path) from None
+            break
     features: list[Feature] = []
     ignored: list[str] = []
-    order: list[str] = []
-    for lineno, s in body[1:]:
-        parts = _split(s, ":")
-        if len(parts) < 2:
-            raise DataError(f"attribute line without ':' ('{s[:40]}')", file=path, row=lineno)
-        name, kind = parts[0], _strip_period(":".join(parts[1:])).strip()
-        order.append(name)
-        if kind == "continuous":
-            features.append(Feature(name))
-        elif kind == "ignore":
-            ignored.append(name)
-        elif kind.startswith("discrete"):
-            raise DataError(f"attribute '{name}': 'discrete N' values are not declared; list them", file=path,
-                            row=lineno)
-        elif "," in kind or kind:
-            values = tuple(_split(kind, ","))
-            if len(values) < 2 and kind in ("integer", "real", "numeric", "float"):
-                raise DataError(f"attribute '{name}': unknown type '{kind}'", file=path, row=lineno)
-            features.append(Feature(name, kind="discrete", values=values))
+    for a in names.attributes:
+        if a.kind == "continuous":
+            features.append(Feature(a.name))
+        elif a.kind == "ignore":
+            ignored.append(a.name)
+        elif a.collect:
+            raise DataError(f"attribute '{a.name}': 'discrete {a.max_values}' values are not declared; list them "
+                            "(a dataset needs its values up front)", file=path)
+        else:
+            features.append(Feature(a.name, kind="discrete", values=tuple(a.values)))
+    order = [a.name for a in names.attributes]
     if stored is not None:
         schema = Schema.from_dict(stored["schema"], source=str(path))
         prov = Provenance.from_dict(stored.get("provenance"))
     else:
-        schema = Schema(tuple(features), "class", classes, bookkeeping=tuple(Bookkeeping(n, "str") for n in ignored),
-                        allow_nan=True, name=path.stem)
+        schema = Schema(tuple(features), "class", tuple(names.class_names),
+                        bookkeeping=tuple(Bookkeeping(n, "str") for n in ignored), allow_nan=True, name=path.stem)
         prov = Provenance(source=str(path))
     return schema, prov, order + [schema.label]
 
@@ -142,24 +100,12 @@ def read_c45(path: str | Path, part: str = ".data") -> Dataset:
     stem = stem_of(path)
     schema, prov, order = read_names(stem.with_name(stem.name + ".names"))
     data_path = stem.with_name(stem.name + part)
-    try:
-        lines = data_path.read_text(encoding="utf-8").splitlines()
-    except FileNotFoundError:
-        raise DataError("no such file", file=data_path) from None
-    rows, first = [], None
-    for lineno, line in enumerate(lines, start=1):
-        s = _strip_comment(line).strip()
-        if not s:
-            continue
-        values = _split(_strip_period(s), ",")
-        if len(values) != len(order):
-            raise DataError(f"{len(values)} values, expected {len(order)}", file=data_path, row=lineno)
-        first = lineno if first is None else first
-        rows.append(values)
-    if not rows and not lines:
+    if data_path.exists() and data_path.stat().st_size == 0:
         raise DataError("empty file", file=data_path)
+    rows, lines = c45names.case_texts(data_path, len(order))
+    first = lines[0] if lines else 1
     frame = pd.DataFrame(rows, columns=order, dtype=object) if rows else pd.DataFrame(columns=order)
-    X = feature_matrix(frame, schema, str(data_path), first_row=first or 1)
-    y = label_column(frame[schema.label], schema, str(data_path), first_row=first or 1)
-    meta = bookkeeping_columns(frame, schema, str(data_path), first_row=first or 1)
+    X = feature_matrix(frame, schema, str(data_path), first_row=first)
+    y = label_column(frame[schema.label], schema, str(data_path), first_row=first)
+    meta = bookkeeping_columns(frame, schema, str(data_path), first_row=first)
     return Dataset(X, y, schema, meta, prov)

@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
+from soccerdecide.data.c45names import Cases, NamesFile, read_cases, read_names
 from soccerdecide.learn.c45.classifier import C45Classifier
-from soccerdecide.learn.c45.names import Cases, NamesFile, read_cases, read_names
 from soccerdecide.learn.c45.split import F32
 
 TITLE = "C4.5 [release 8] decision tree generator"

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
+from soccerdecide.data.c45names import read_cases, read_names
 from soccerdecide.errors import DataError
-from soccerdecide.learn.c45.names import read_cases, read_names
 
 
 def write(tmp_path, name, text):
@@ -89,3 +89,65 @@ def test_data_file_errors_name_file_and_line(tmp_path, data, message):
     with pytest.raises(DataError) as info:
         read_cases(p, names)
     assert str(info.value) == f"{p}: {message}"
+
+
+# ---- what R8 refuses is refused, what it accepts is accepted (the one reader) ----------------------
+def test_crlf_files_are_refused_as_the_c_program_refuses_their_classes(tmp_path):
+    # R8's Space() is ' ', '\t', '\n': in "yes.\r\n" the '.' is followed by '\r', so the class
+    # read is "yes.\r" and the C program prints "case 1's class of 'yes.\r' is illegal".
+    names = read_names(write(tmp_path, "t.names", GOOD))
+    p = tmp_path / "t.data"
+    p.write_bytes(b"small,1,7,red,yes.\r\nbig,2,8,blue,no.\r\n")
+    with pytest.raises(DataError) as info:
+        read_cases(p, names)
+    assert str(info.value) == (f"{p}: line 1: CRLF line endings: C4.5 reads the carriage return as part of the "
+                               "name or value before it (so the C program refuses such a file's classes and values "
+                               "as illegal); save it with LF line endings")
+    crlf_names = tmp_path / "c.names"
+    crlf_names.write_bytes(GOOD.replace("\n", "\r\n").encode())
+    with pytest.raises(DataError, match=r"c\.names: line 1: CRLF line endings"):
+        read_names(crlf_names)
+
+
+def test_value_list_wrapped_onto_the_next_line_is_read_by_both_paths(tmp_path):
+    from soccerdecide.data.io import read_dataset
+
+    (tmp_path / "w.names").write_text("yes, no.\ncolour: red,\n   green, blue.\nsize: continuous.\n")
+    (tmp_path / "w.data").write_text("red,1.5,yes\nblue,\n  2,no\n")
+    names = read_names(tmp_path / "w.names")
+    assert names.attributes[0].values == ["red", "green", "blue"]
+    cases = read_cases(tmp_path / "w.data", names)
+    assert cases.lines.tolist() == [1, 2] and cases.columns[0].tolist() == [1, 3]
+    ds = read_dataset(tmp_path / "w.names")  # the data layer reads through the same reader
+    assert ds.schema.features[0].values == ("red", "green", "blue")
+    assert ds.X[:, 1].tolist() == [1.5, 2.0]
+
+
+def test_short_case_is_not_read_into_the_next_line(tmp_path):
+    names = read_names(write(tmp_path, "t.names", GOOD))
+    p = write(tmp_path, "t.data", "small,1,7,\nred,yes\nbig,1\n")
+    with pytest.raises(DataError) as info:
+        read_cases(p, names)
+    assert str(info.value) == f"{p}: line 3: expected 5 values (4 attributes and the class), found 2"
+    p = write(tmp_path, "u.data", "small,1,7,red,yes\nbig,1,\n")
+    with pytest.raises(DataError, match=r"line 2: the file ends inside a case \(2 of 5 values\)"):
+        read_cases(p, names)
+
+
+@pytest.mark.parametrize(("value", "ok"), [("1.5", True), ("1_5", False), ("1.5x", False), ("1e3", True)])
+def test_continuous_values_are_what_strtod_reads_whole(tmp_path, value, ok):
+    names = read_names(write(tmp_path, "t.names", "a, b.\nx: continuous.\n"))
+    p = write(tmp_path, "t.data", f"{value},a\n")
+    if ok:
+        assert read_cases(p, names).columns[0][0] == float(np.float32(float(value)))
+    else:
+        with pytest.raises(DataError, match="is not a number"):
+            read_cases(p, names)
+
+
+def test_escapes_comments_and_periods_as_readname(tmp_path):
+    names = read_names(write(tmp_path, "t.names", "a\\,b, c.  | classes\nx: p\\.q, r.s, t.\n"))
+    assert names.class_names == ["a,b", "c"]
+    assert names.attributes[0].values == ["p.q", "r.s", "t"]
+    cases = read_cases(write(tmp_path, "t.data", "r.s, a\\,b | a comment\np\\.q,c.\n"), names)
+    assert cases.y.tolist() == [0, 1] and cases.columns[0].tolist() == [2, 1]
