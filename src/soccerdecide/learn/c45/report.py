@@ -122,6 +122,11 @@ def run_report(stem: str, options: list[Option], *, unseens: bool = False, min_o
     if model.pruning_changed_:
         out.append("\nSimplified ")
         out.append(model.print_tree("pruned"))
+    # R8 saves the unpruned tree(s) for c4.5rules and the pruned one ("Tree saved"); ours are JSON
+    from soccerdecide.learn.c45.treefile import save_trees
+
+    save_trees(f"{stem}.unpruned", [model.tree_unpruned_.root], model.attributes_, model.tree_.class_names)
+    model.save(f"{stem}.tree")
     out.append("\nTree saved\n")
     n_classes = len(names.class_names)
     out.append(f"\n\nEvaluation on training data ({len(cases.y)} items):\n")
@@ -135,3 +140,94 @@ def run_report(stem: str, options: list[Option], *, unseens: bool = False, min_o
 
 def stem_path(stem: str | Path) -> str:
     return str(stem)
+
+
+# -- c4.5rules -----------------------------------------------------------------------------------------
+RULES_TITLE = "C4.5 [release 8] rule generator"
+
+
+@dataclass
+class RulesOption:
+    """One c4.5rules option as the C program echoes it, in command-line order."""
+
+    flag: str
+    value: str | None = None
+
+    def text(self) -> str:
+        if self.flag == "f":
+            return f"\tFile stem <{self.value}>\n"
+        if self.flag == "u":
+            return "\tRulesets evaluated on unseen cases\n"
+        if self.flag == "c":
+            return f"\tPruning confidence level {float(F32(float(self.value))):g}%\n"
+        if self.flag == "r":
+            return f"\tRedundancy factor {float(F32(float(self.value))):g}\n"
+        if self.flag == "F":
+            return ("\tSignificance test in rule pruning, "
+                    f"threshold {float(F32(float(self.value))):g}%\n")
+        if self.flag == "a":
+            return "\tSimulated annealing for selecting rules\n"
+        raise ValueError(f"unknown option {self.flag}")
+
+
+def cases_matrix(cases: Cases) -> np.ndarray:
+    """The cases in the estimator's internal encoding: floats (NaN = ?) and value codes (0 = ?)."""
+    return np.column_stack([c.astype(np.float64) for c in cases.columns]) if cases.columns else \
+        np.zeros((len(cases.y), 0))
+
+
+def tree_attributes(names: NamesFile):
+    from soccerdecide.learn.c45.tree import Attribute
+
+    return [Attribute(a.name, "continuous") if a.kind == "continuous" else Attribute(a.name, "discrete", tuple(a.values))
+            for a in names.used]
+
+
+@dataclass
+class RulesResult:
+    text: str
+    rulesets: list  # RuleSet per tree, then the composite one when there are several trees
+
+
+def run_rules_report(stem: str, options: list[RulesOption], *, unseens: bool = False, cf: float = 25.0,
+                     redundancy: float = 1.0, sig_threshold: float | None = None, anneal: bool = False,
+                     date: str | None = None) -> RulesResult:
+    """What `c4.5rules -f STEM [options]` prints after a `c4.5 -f STEM` run saved STEM.unpruned."""
+    from soccerdecide.learn.c45.rules import RuleBuilder, RuleOptions, evaluate_rulesets
+    from soccerdecide.learn.c45.treefile import load_trees
+
+    d = date if date is not None else ctime_text()
+    out = [f"\n{RULES_TITLE}\t{d}\n" + "-" * len(RULES_TITLE) + "\n"]
+    if options:
+        out.append("\n    Options:\n")
+        out.extend(o.text() for o in options)
+    names = read_names(f"{stem}.names")
+    cases = read_cases(f"{stem}.data", names)
+    out.append(f"\nRead {len(cases.y)} cases ({len(names.attributes)} attributes) from {stem}\n")
+    attributes = tree_attributes(names)
+    trees = load_trees(f"{stem}.unpruned", attributes, names.class_names)
+    X = cases_matrix(cases)
+    opts = RuleOptions(cf=float(F32(F32(cf) / F32(100.0))),
+                       redundancy=float(F32(redundancy)),
+                       sig_threshold=None if sig_threshold is None else float(F32(F32(sig_threshold) / F32(100.0))),
+                       anneal=anneal)
+    builder = RuleBuilder(X, cases.y, attributes, list(names.class_names), opts)
+    rulesets = []
+    for t, tree in enumerate(trees):
+        out.append(f"\n------------------\nProcessing tree {t}\n")
+        rs = builder.ruleset_from_tree(tree, t)
+        out.append(f"\nFinal rules from tree {t}:\n")
+        out.append(rs.text())
+        rulesets.append(rs)
+    if len(rulesets) > 1:
+        comp = builder.composite(rulesets)
+        out.append("\nComposite ruleset:\n")
+        out.append(comp.text())
+        rulesets.append(comp)
+    out.append(f"\n\nEvaluation on training data ({len(cases.y)} items):\n")
+    out.append(evaluate_rulesets(rulesets, X, cases.y, True))
+    if unseens:
+        test = read_cases(f"{stem}.test", names)
+        out.append(f"\nEvaluation on test data ({len(test.y)} items):\n")
+        out.append(evaluate_rulesets(rulesets, cases_matrix(test), test.y, False))
+    return RulesResult("".join(out), rulesets)
