@@ -33,6 +33,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="tests on groups of values of discrete attributes")
     p.add_argument("-g", dest="gain", nargs=0, action=_Ordered, default=False,
                    help="use the gain criterion instead of the gain ratio")
+    p.add_argument("-t", dest="trials", type=int, action=_Ordered, default=None, metavar="N",
+                   help="windowing with N trials (each grows a tree from a growing window of the cases)")
+    p.add_argument("-w", dest="window", type=int, action=_Ordered, default=0, metavar="N",
+                   help="initial window size for windowing (default: max(20%%, 2 x sqrt) of the cases)")
+    p.add_argument("-i", dest="increment", type=int, action=_Ordered, default=0, metavar="N",
+                   help="largest window increment per cycle (default: 20%% of the window)")
+    p.add_argument("-p", dest="probthresh", nargs=0, action=_Ordered, default=False,
+                   help="soft thresholds: print a [lower,upper] band for every cut of the saved tree")
     p.add_argument("-o", "--model", dest="model", default=None, metavar="MODEL.json",
                    help="also save the fitted model as a versioned JSON model file")
     p.add_argument("--date", default=None, metavar="TEXT",
@@ -49,12 +57,21 @@ def run(args: argparse.Namespace) -> int:
         raise SoccerdecideError(f"-m must be at least 1, got {args.min_objs}")
     if not 0.001 <= args.cf <= 100:
         raise SoccerdecideError(f"-c must be a percentage in [0.001, 100], got {args.cf:g}")
-    flags = {"stem": "f", "unseens": "u", "min_objs": "m", "cf": "c", "subset": "s", "gain": "g"}
+    for flag, value, high in (("-t", args.trials, 10000), ("-w", args.window, 1000000),
+                              ("-i", args.increment, 1000000)):
+        if value is not None and value != 0 and not 1 <= value <= high:
+            raise SoccerdecideError(f"{flag} must be in [1, {high}], got {value}")
+    if args.trials == 0:
+        raise SoccerdecideError("-t must be in [1, 10000], got 0")
+    flags = {"stem": "f", "unseens": "u", "min_objs": "m", "cf": "c", "subset": "s", "gain": "g", "trials": "t",
+             "window": "w", "increment": "i", "probthresh": "p"}
     options = []
     for dest, value in getattr(args, "c45_order", []) or []:
         options.append(Option(flags[dest], None if isinstance(value, list) else str(value)))
     result = run_report(args.stem, options, unseens=bool(args.unseens), min_objs=args.min_objs, cf=args.cf,
-                        subset=bool(args.subset), gain_ratio=not args.gain, date=args.date)
+                        subset=bool(args.subset), gain_ratio=not args.gain, trials=args.trials,
+                        window=args.window, increment=args.increment, probthresh=bool(args.probthresh),
+                        date=args.date)
     print(result.text, end="")
     if args.model:
         result.model.save(args.model)

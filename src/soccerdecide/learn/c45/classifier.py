@@ -351,6 +351,54 @@ class C45Classifier(ClassifierMixin, BaseEstimator):
         self._finish()
         return self
 
+    def to_rules(self, X, y, *, cf: float = 0.25, redundancy: float = 1.0, significance: float | None = None,
+                 anneal: bool = False):
+        """The rule set R8's c4.5rules makes from the unpruned tree and the training cases (X, y).
+
+        Paths to leaves become rules whose conditions are pruned with the pessimistic estimate at
+        confidence `cf` (`-c`), optionally Fisher's test at `significance` (`-F`, a fraction);
+        rule subsets are sifted by MDL (`redundancy` is `-r`; `anneal` is `-a`), ordered, given a
+        default class, and rules that do more harm than good on (X, y) are dropped, as the C
+        program does before it saves the rule set. Returns a `C45Rules` (`.text()`, `.predict`).
+        """
+        from soccerdecide.learn.c45.rules import C45Rules, RuleBuilder, RuleOptions, interpret
+
+        check_is_fitted(self, "tree_")
+        Z = self._encode(X)
+        labels = column_or_1d(np.asarray(y, dtype=object) if not hasattr(y, "dtype") else y)
+        index = {c: i for i, c in enumerate(self.classes_.tolist())}
+        try:
+            codes = np.asarray([index[v] for v in labels.tolist()], dtype=np.int64)
+        except KeyError as exc:
+            raise DataError(f"label {exc.args[0]!r} is not among the model's classes {self.classes_.tolist()}") from None
+        if len(codes) != Z.shape[0]:
+            raise DataError(f"X has {Z.shape[0]} rows but y has {len(codes)}")
+        opts = RuleOptions(cf=float(cf), redundancy=float(redundancy), sig_threshold=significance, anneal=anneal)
+        builder = RuleBuilder(Z, codes, self.attributes_, self._tree_class_names(), opts)
+        ruleset = builder.ruleset_from_tree(self.tree_unpruned_.root)
+        interpret(ruleset, Z, codes, delete_rules=True, cm_info=False, arrow=False)
+        return C45Rules(ruleset, self)
+
+    # -- for the c4.5 program's own drivers (windowing grows the trees itself) ---------------------
+    def _prepare(self, X, y) -> np.ndarray:
+        """Validate and encode (X, y) as `fit` does, without growing; returns the internal matrix."""
+        validate_params(self)
+        self.input_kind_ = "dataframe" if _is_dataframe(X) else "array"
+        Z = self._encode_fit(X)
+        self._encode_y(y)
+        return Z
+
+    def _tree_class_names(self) -> list[str]:
+        return [_display(c) for c in self.classes_]
+
+    def _install_trees(self, unpruned, pruned, changed: bool) -> None:
+        """Make grown trees (nodes) this model's trees, as `fit` would have."""
+        names = self._tree_class_names()
+        self.tree_unpruned_ = C45Tree(unpruned, list(self.attributes_), names)
+        self.tree_pruned_ = C45Tree(pruned, list(self.attributes_), names)
+        self.pruning_changed_ = bool(changed)
+        self._finish()
+
     @property
     def feature_importances_(self) -> np.ndarray:
         """Gain-ratio importances of `tree_`: per attribute, the sum over its tests of

@@ -88,7 +88,8 @@ class _Printer:
             self.w(f"{att.name} = {att.values[v]}:")
         elif t.kind == THRESHOLD:
             self.indent(sh)
-            self.w(f"{att.name} {'<=' if v == 0 else '>'} {c_g(t.cut)} :")
+            soft = f"[{c_g(t.soft[0])},{c_g(t.soft[1])}]" if t.soft is not None and t.soft[0] != t.soft[1] else ""
+            self.w(f"{att.name} {'<=' if v == 0 else '>'} {c_g(t.cut)} {soft}:")
         elif t.kind == SUBSET:
             assert t.subsets is not None
             members = sorted(t.subsets[v])
@@ -155,6 +156,8 @@ def tree_to_json(root: Node) -> list[dict[str, Any]]:
             d["attribute"] = int(n.attribute)
             if n.kind == THRESHOLD:
                 d["cut"] = float(n.cut)
+                if n.soft is not None:
+                    d["soft"] = [float(n.soft[0]), float(n.soft[1])]
             if n.kind == SUBSET:
                 assert n.subsets is not None
                 d["subsets"] = [sorted(int(v) for v in s) for s in n.subsets]
@@ -207,6 +210,12 @@ def tree_from_json(data: Any, attributes: list[Attribute], n_classes: int, sourc
                 if not isinstance(d.get("cut"), (int, float)) or isinstance(d.get("cut"), bool):
                     raise bad(i, "'cut' must be a number")
                 node.cut = float(d["cut"])
+                soft = d.get("soft")
+                if soft is not None:
+                    if (not isinstance(soft, list) or len(soft) != 2 or not all(
+                            isinstance(v, (int, float)) and not isinstance(v, bool) and np.isfinite(v) for v in soft)):
+                        raise bad(i, "'soft' must be [lower, upper]")
+                    node.soft = (float(soft[0]), float(soft[1]))
             if kind == SUBSET:
                 subs = d.get("subsets")
                 nv = len(attributes[a].values)

@@ -16,6 +16,7 @@ import numpy as np
 from soccerdecide.data.c45names import Cases, NamesFile, read_cases, read_names
 from soccerdecide.learn.c45.classifier import C45Classifier
 from soccerdecide.learn.c45.split import F32
+from soccerdecide.learn.c45.tree import Node
 
 TITLE = "C4.5 [release 8] decision tree generator"
 
@@ -50,6 +51,14 @@ class Option:
             return f"\tSensible test requires 2 branches with >={int(self.value)} cases\n"
         if self.flag == "c":
             return f"\tPruning confidence level {float(F32(float(self.value))):g}%\n"
+        if self.flag == "t":
+            return f"\tWindowing enabled with {int(self.value)} trials\n"
+        if self.flag == "w":
+            return f"\tInitial window size of {int(self.value)} items\n"
+        if self.flag == "i":
+            return f"\tMaximum window increment of {int(self.value)} items\n"
+        if self.flag == "p":
+            return "\tProbability thresholds used\n"
         raise ValueError(f"unknown option {self.flag}")
 
 
@@ -66,33 +75,39 @@ def cases_frame(names: NamesFile, cases: Cases):
     return pd.DataFrame(data)
 
 
-def evaluation_table(model: C45Classifier, X, y_codes: np.ndarray, confusion: bool, n_classes: int) -> str:
-    """Evaluate(): the before/after pruning table and (with `confusion`) the confusion matrix."""
+def evaluation_table(pairs: list[tuple[Node, Node]], Z: np.ndarray, y_codes: np.ndarray, saved: int,
+                     confusion: bool, class_names: list[str], max_code: int) -> str:
+    """Evaluate(): per trial the before/after pruning table (a "Trial" column when there are
+    several), and with `confusion` the confusion matrix of the saved tree."""
+    from soccerdecide.learn.c45.rules import confusion_text
+    from soccerdecide.learn.c45.window import category
+
     n = len(y_codes)
-    raw_pred = np.argmax(model._flat_unpruned.class_sums(model._encode(X)), axis=1) if n else np.zeros(0, int)
-    pruned_flat = model._flat_for("pruned")
-    pruned_pred = np.argmax(pruned_flat.class_sums(model._encode(X)), axis=1) if n else np.zeros(0, int)
-    raw_err = int((raw_pred != y_codes).sum())
-    pr_err = int((pruned_pred != y_codes).sum())
-    root = model.tree_pruned_.root
-    estimate = float(F32(F32(100 * F32(root.errors)) / F32(root.items))) if root.items else 0.0
+    k = len(class_names)
+    many = len(pairs) > 1
+    out = ["\n"]
+    if many:
+        out.append("Trial\t Before Pruning           After Pruning\n"
+                   "-----\t----------------   ---------------------------\n")
+    else:
+        out.append("\t Before Pruning           After Pruning\n\t----------------   ---------------------------\n")
+    out.append("\tSize      Errors   Size      Errors   Estimate\n\n")
     denom = n + 0.0 if n else 1.0
-    out = ["\n", "\t Before Pruning           After Pruning\n",
-           "\t----------------   ---------------------------\n",
-           "\tSize      Errors   Size      Errors   Estimate\n\n",
-           "\t%4d  %3d(%4.1f%%)   %4d  %3d(%4.1f%%)    (%4.1f%%)%s\n" % (  # noqa: UP031 - R8's format
-               model.tree_unpruned_.size(), raw_err, 100.0 * raw_err / denom,
-               model.tree_pruned_.size(), pr_err, 100.0 * pr_err / denom, estimate, "   <<")]
-    if confusion and n_classes <= 21:
-        mat = np.zeros((n_classes, n_classes), dtype=np.int64)
-        np.add.at(mat, (y_codes, pruned_pred), 1)
-        names = model.tree_pruned_.class_names
-        out.append("\n\n\t" + "".join(f"  ({chr(97 + c)})" for c in range(n_classes)) + "\t<-classified as\n\t")
-        out.append(" ----" * n_classes + "\n")
-        for r in range(n_classes):
-            cells = "".join(f"{mat[r, c]:5d}" if mat[r, c] else "     " for c in range(n_classes))
-            out.append(f"\t{cells}\t({chr(97 + r)}): class {names[r]}\n")
-        out.append("\n")
+    mat = np.zeros((k, k), dtype=np.int64)
+    for t, (raw, pruned) in enumerate(pairs):
+        raw_pred = category(raw, Z, k, max_code)
+        pruned_pred = category(pruned, Z, k, max_code)
+        raw_err = int((raw_pred != y_codes).sum())
+        pr_err = int((pruned_pred != y_codes).sum())
+        if t == saved:
+            np.add.at(mat, (y_codes, pruned_pred), 1)
+        estimate = float(F32(F32(100 * F32(pruned.errors)) / F32(pruned.items))) if pruned.items else 0.0
+        out.append(("%4d" % t if many else "")  # noqa: UP031 - R8's format
+                   + "\t%4d  %3d(%4.1f%%)   %4d  %3d(%4.1f%%)    (%4.1f%%)%s\n" % (  # noqa: UP031
+                       raw.size(), raw_err, 100.0 * raw_err / denom, pruned.size(), pr_err, 100.0 * pr_err / denom,
+                       estimate, "   <<" if t == saved else ""))
+    if confusion:
+        out.append(confusion_text(mat, class_names))
     return "".join(out)
 
 
@@ -103,39 +118,76 @@ class RunResult:
 
 
 def run_report(stem: str, options: list[Option], *, unseens: bool = False, min_objs: int = 2, cf: float = 25.0,
-               subset: bool = False, gain_ratio: bool = True, date: str | None = None) -> RunResult:
-    """What `c4.5 -f STEM [options]` prints, and the fitted model."""
+               subset: bool = False, gain_ratio: bool = True, trials: int | None = None, window: int = 0,
+               increment: int = 0, probthresh: bool = False, date: str | None = None) -> RunResult:
+    """What `c4.5 -f STEM [options]` prints, and the fitted model (the saved tree).
+
+    `trials`/`window`/`increment` turn windowing on (R8's -t/-w/-i; 10 trials unless given),
+    `probthresh` soft thresholds (-p). Writes STEM.unpruned (every trial's tree, for c45rules) and
+    STEM.tree (the saved pruned tree, a model file) as the C program writes its tree files.
+    """
+    from soccerdecide.learn.c45.classifier import C45Classifier
+    from soccerdecide.learn.c45.tree import GrowOptions
+    from soccerdecide.learn.c45.treefile import save_trees
+    from soccerdecide.learn.c45.window import Softener, Windowing
+
     out = [header(date if date is not None else ctime_text())]
     if options:
         out.append("\n    Options:\n")
         out.extend(o.text() for o in options)
     names = read_names(f"{stem}.names")
     cases = read_cases(f"{stem}.data", names)
-    stem_name = stem
-    out.append(f"\nRead {len(cases.y)} cases ({len(names.attributes)} attributes) from {stem_name}.data\n")
+    out.append(f"\nRead {len(cases.y)} cases ({len(names.attributes)} attributes) from {stem}.data\n")
     X = cases_frame(names, cases)
     model = C45Classifier(min_objs=min_objs, cf=float(F32(cf)) / 100.0, subset=subset, gain_ratio=gain_ratio,
                           classes=list(names.class_names))
-    model.fit(X, np.asarray(names.class_names, dtype=object)[cases.y])
-    out.append("\n")
-    out.append(model.print_tree("unpruned"))
-    if model.pruning_changed_:
-        out.append("\nSimplified ")
-        out.append(model.print_tree("pruned"))
+    batch = trials is None and not window and not increment
+    class_names = list(names.class_names)
+    if batch:
+        model.fit(X, np.asarray(names.class_names, dtype=object)[cases.y])
+        out.append("\n")
+        out.append(model.print_tree("unpruned"))
+        if model.pruning_changed_:
+            out.append("\nSimplified ")
+            out.append(model.print_tree("pruned"))
+        pairs = [(model.tree_unpruned_.root, model.tree_pruned_.root)]
+        best = 0
+        items = None
+    else:
+        Z = model._prepare(X, np.asarray(names.class_names, dtype=object)[cases.y])
+        opts = GrowOptions(min_objs=int(min_objs), subset=bool(subset), gain_ratio=bool(gain_ratio))
+        win = Windowing(Z, cases.y, model.attributes_, model._tree_class_names(), opts, float(model.cf),
+                        10 if trials is None else trials, window, increment)
+        found, best = win.run(out)
+        pairs = [(t.raw, t.pruned) for t in found]
+        model._install_trees(found[best].raw, found[best].pruned, found[best].changed)
+        items = win.items
+    if probthresh:
+        out.append("Softening thresholds" + ("" if batch else f" for best tree from trial {best}") + "\n")
+        Z = model._encode(X)
+        Softener(Z, cases.y, len(class_names), model.attributes_, items).soften(pairs[best][1], out)
+        out.append("\n")
+        out.append(print_tree_of(pairs[best][1], model))
     # R8 saves the unpruned tree(s) for c4.5rules and the pruned one ("Tree saved"); ours are JSON
-    from soccerdecide.learn.c45.treefile import save_trees
-
-    save_trees(f"{stem}.unpruned", [model.tree_unpruned_.root], model.attributes_, model.tree_.class_names)
+    save_trees(f"{stem}.unpruned", [raw for raw, _ in pairs], model.attributes_, model._tree_class_names())
     model.save(f"{stem}.tree")
-    out.append("\nTree saved\n")
-    n_classes = len(names.class_names)
+    out.append("\nTree saved\n" if len(pairs) == 1 else f"\nBest tree from trial {best} saved\n")
+    max_code = max([len(a.values) for a in model.attributes_ if a.is_discrete] or [0])
     out.append(f"\n\nEvaluation on training data ({len(cases.y)} items):\n")
-    out.append(evaluation_table(model, X, cases.y, False, n_classes))
+    out.append(evaluation_table(pairs, model._encode(X), cases.y, best, False, class_names, max_code))
     if unseens:
         test = read_cases(f"{stem}.test", names)
         out.append(f"\nEvaluation on test data ({len(test.y)} items):\n")
-        out.append(evaluation_table(model, cases_frame(names, test), test.y, True, n_classes))
+        out.append(evaluation_table(pairs, model._encode(cases_frame(names, test)), test.y, best, True, class_names,
+                                    max_code))
     return RunResult("".join(out), model)
+
+
+def print_tree_of(root: Node, model) -> str:
+    from soccerdecide.learn.c45.export import print_tree
+    from soccerdecide.learn.c45.tree import C45Tree
+
+    return print_tree(C45Tree(root, list(model.attributes_), model._tree_class_names()))
 
 
 def stem_path(stem: str | Path) -> str:

@@ -753,3 +753,34 @@ def evaluate_rulesets(rulesets: list[RuleSet], X: np.ndarray, y: np.ndarray, del
     out.append("\t\t\t\tAv size = %.1f,  av errors = %.1f (%.1f%%)\n" % (  # noqa: UP031
         float(av_size), float(av_errs), 100 * float(av_errs) / (n + 0.0)))
     return "".join(out)
+
+
+class C45Rules:
+    """A fitted C4.5 tree's rule set (`C45Classifier.to_rules`): `text()` as c4.5rules prints it,
+    `predict(X)` takes the first rule that fires, else the default class."""
+
+    def __init__(self, ruleset: RuleSet, model) -> None:
+        self.ruleset = ruleset
+        self.model = model
+        self.classes_ = model.classes_
+
+    @property
+    def rules(self) -> list[Rule]:
+        """The rules in the order they are tried."""
+        return self.ruleset.indexed
+
+    @property
+    def default_class(self):
+        return self.classes_[self.ruleset.default]
+
+    def __len__(self) -> int:
+        return len(self.ruleset.order)
+
+    def text(self) -> str:
+        return self.ruleset.text()
+
+    def predict(self, X) -> np.ndarray:
+        return self.classes_[self.ruleset.predict_codes(self.model._encode(X))]
+
+    def score(self, X, y) -> float:
+        return float(np.mean(self.predict(X) == np.asarray(y)))

@@ -58,6 +58,7 @@ class Node:
     branches: list[Node] = field(default_factory=list)
     gain: float = 0.0  # the test's (MDL-penalised) information gain when it was chosen
     worth: float = 0.0  # what chose it: gain ratio (or the gain with gain_ratio=False)
+    soft: tuple[float, float] | None = None  # soft threshold [Lower, Upper] (c4.5 -p), printed only
 
     @property
     def is_leaf(self) -> bool:
@@ -66,6 +67,7 @@ class Node:
     def make_leaf(self) -> None:
         self.kind = LEAF
         self.gain = self.worth = 0.0
+        self.soft = None
         self.attribute = -1
         self.cut = 0.0
         self.subsets = None
@@ -75,14 +77,14 @@ class Node:
         """Deep copy (R8 CopyTree)."""
         return Node(self.kind, self.leaf, self.items, self.class_dist.copy(), self.errors, self.attribute,
                     self.cut, None if self.subsets is None else list(self.subsets),
-                    [b.copy() for b in self.branches], self.gain, self.worth)
+                    [b.copy() for b in self.branches], self.gain, self.worth, self.soft)
 
     def assign(self, other: Node) -> None:
         """Overwrite this node with `other` (R8's memcpy when a branch replaces its parent)."""
         self.kind, self.leaf, self.items = other.kind, other.leaf, other.items
         self.class_dist, self.errors, self.attribute = other.class_dist, other.errors, other.attribute
         self.cut, self.subsets, self.branches = other.cut, other.subsets, other.branches
-        self.gain, self.worth = other.gain, other.worth
+        self.gain, self.worth, self.soft = other.gain, other.worth, other.soft
 
     def size(self) -> int:
         """TreeSize(): all nodes, internal and leaves."""
@@ -160,6 +162,21 @@ def branch_of_rows(node: Node, X: np.ndarray, rows: np.ndarray, forks: int | Non
     return branch_of_codes(node, codes, forks)
 
 
+@dataclass
+class Trace:
+    """What one FormTree call did, for replaying R8's in-place reordering of the cases (windowing).
+
+    `evaluated`: the attributes were evaluated (the node was not a leaf at once); `test`: the test
+    installed (also when the subtree later collapsed to a leaf); `kids`: the calls for the branches
+    that had cases, in branch order.
+    """
+
+    evaluated: bool = False
+    test: Node | None = None
+    forks: int = 0
+    kids: list[Trace] = field(default_factory=list)
+
+
 class Grower:
     """FormTree over a training matrix.
 
@@ -168,7 +185,8 @@ class Grower:
     """
 
     def __init__(self, X: np.ndarray, y: np.ndarray, attributes: list[Attribute], n_classes: int,
-                 options: GrowOptions, weights: np.ndarray | None = None) -> None:
+                 options: GrowOptions, weights: np.ndarray | None = None, *, snap_X: np.ndarray | None = None,
+                 n_cases: float | None = None) -> None:
         # −0.0 and 0.0 are one value (keeps the snapped cut independent of row order)
         X = X + 0.0
         self.X = X
@@ -180,17 +198,20 @@ class Grower:
         # R8's initial case weights are 1 (InitialiseWeights); sample weights start the same
         # fractional-case machinery from other values.
         self.weights = np.ones(self.n_train) if weights is None else np.asarray(weights, dtype=np.float64)
-        # 0.3·(number of cases) in the MultiVal and average-gain tests: the weighted count
-        self.n_cases = float(self.weights.sum())
+        # 0.3·(number of cases) in the MultiVal and average-gain tests: the weighted count (R8's
+        # MaxItem+1: all training cases, also when a window of them grows the tree)
+        self.n_cases = float(self.weights.sum()) if n_cases is None else float(n_cases)
         self.cont = [a for a, at in enumerate(attributes) if not at.is_discrete]
         self.disc = [a for a, at in enumerate(attributes) if at.is_discrete]
         self.Xc = np.ascontiguousarray(X[:, self.cont].T) if self.cont else np.zeros((0, self.n_train))
         self.D = np.ascontiguousarray(X[:, self.disc].T).astype(np.int64) if self.disc else None
         self.disc_pos = {a: i for i, a in enumerate(self.disc)}
-        # GreatestValueBelow searches all training values of the attribute.
+        # GreatestValueBelow searches all training values of the attribute (`snap_X`: all the
+        # cases when a window of them grows the tree).
         self.known_values = []
+        snap = self.Xc if snap_X is None else np.ascontiguousarray((snap_X + 0.0)[:, self.cont].T)
         for i in range(len(self.cont)):
-            col = self.Xc[i]
+            col = snap[i]
             self.known_values.append(np.unique(col[~np.isnan(col)]))
         n_values = [len(at.values) for at in attributes]
         self.n_values = n_values
@@ -198,8 +219,12 @@ class Grower:
         self.multi_val = (not options.subset) and all(
             at.is_discrete and len(at.values) >= 0.3 * self.n_cases for at in attributes)
         self.tested = np.zeros(len(attributes), dtype=np.int64)
+        self.trace: Trace | None = None  # set by grow(record=True)
+        self._trace_stack: list[Trace] | None = None
 
-    def grow(self) -> Node:
+    def grow(self, record: bool = False) -> Node:
+        """FormTree over all rows; `record` keeps a `Trace` of the calls in `self.trace`."""
+        self._trace_stack = [] if record else None
         rows = np.arange(self.n_train, dtype=np.int64)
         w = self.weights.copy()
         if self.cont:
@@ -225,8 +250,17 @@ class Grower:
         if np.count_nonzero(class_freq) <= 1:
             cases = no_best  # all of one class (a float sum of the weights may differ in the last bit)
         node = Node(LEAF, best_class, cases, class_freq, float(F32(F32(cases) - F32(no_best))))
+        tr = None
+        if self._trace_stack is not None:
+            tr = Trace()
+            if self._trace_stack:
+                self._trace_stack[-1].kids.append(tr)
+            else:
+                self.trace = tr
         if no_best == cases or cases < 2 * self.opt.min_objs:
             return node
+        if tr is not None:
+            tr.evaluated = True
 
         n_att = len(self.attributes)
         gain = [-EPSILON] * n_att
@@ -299,6 +333,11 @@ class Grower:
         known_cases = F32(F32(cases) - F32(w[unknown].sum())) if has_unknown else F32(cases)
 
         self.tested[best_att] += 1
+        if tr is not None:
+            tr.test = Node(node.kind, node.leaf, node.items, node.class_dist, 0.0, node.attribute, node.cut,
+                           node.subsets)
+            tr.forks = forks
+            self._trace_stack.append(tr)
         errors = F32(0.0)
         branches: list[Node] = []
         for v in range(forks):
@@ -322,6 +361,8 @@ class Grower:
             errors = F32(errors + F32(child.errors))
             branches.append(child)
         self.tested[best_att] -= 1
+        if tr is not None:
+            self._trace_stack.pop()
         node.branches = branches
         node.errors = float(errors)
         if float(errors) >= float(F32(F32(cases) - F32(no_best))) - EPSILON:  # collapse: the subtree is no better than a leaf
@@ -330,7 +371,12 @@ class Grower:
 
 
 def grow_tree(X: np.ndarray, y: np.ndarray, attributes: list[Attribute], class_names: list[str],
-              options: GrowOptions, weights: np.ndarray | None = None) -> C45Tree:
-    """Grow the unpruned tree (R8 OneTree's FormTree call); `weights` are the initial case weights."""
-    root = Grower(X, y, attributes, len(class_names), options, weights).grow()
+              options: GrowOptions, weights: np.ndarray | None = None, *, snap_X: np.ndarray | None = None,
+              n_cases: float | None = None) -> C45Tree:
+    """Grow the unpruned tree (R8 OneTree's FormTree call); `weights` are the initial case weights.
+
+    `snap_X` and `n_cases` are for windowing: cuts snap to the values of all cases and the 0.3·N
+    tests count all of them, while (X, y) is the window.
+    """
+    root = Grower(X, y, attributes, len(class_names), options, weights, snap_X=snap_X, n_cases=n_cases).grow()
     return C45Tree(root, list(attributes), list(class_names))
