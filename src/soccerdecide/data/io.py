@@ -1,4 +1,4 @@
-"""Read and write datasets by file extension: .csv (+ .schema.json), .parquet, .arff, .names/.data."""
+"""Read and write datasets by file extension: .csv (+ .schema.json), .parquet, .arff, .names/.data, .dat (KEEL)."""
 
 from __future__ import annotations
 
@@ -8,6 +8,7 @@ from soccerdecide.data.arff import read_arff, write_arff
 from soccerdecide.data.c45files import read_c45, write_c45
 from soccerdecide.data.csvio import read_csv, write_csv
 from soccerdecide.data.dataset import Dataset
+from soccerdecide.data.keel import read_keel, write_keel
 from soccerdecide.data.parquetio import read_parquet, write_parquet
 from soccerdecide.errors import DataError
 
@@ -17,6 +18,7 @@ FORMATS = {
     ".arff": (read_arff, write_arff),
     ".names": (read_c45, write_c45),
     ".data": (read_c45, write_c45),
+    ".dat": (read_keel, write_keel),
 }
 
 
