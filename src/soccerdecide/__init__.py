@@ -11,4 +11,8 @@ try:
 except PackageNotFoundError:  # running from a source tree that is not installed
     __version__ = "0.0.0+unknown"
 
+from soccerdecide import _gym_hook
+
+_gym_hook.install()  # registers soccerdecide/GoBehindBall-v0 with Gymnasium (now, or once it is imported)
+
 __all__ = ["__version__"]

@@ -21,6 +21,36 @@ def test_check_env_passes():
     env = GoBehindBallEnv()
     check_env(env, skip_render_check=True)
     env.close()
+    env = GoBehindBallEnv(render_mode="rgb_array")
+    check_env(env)  # the render check too
+    env.close()
+
+
+def test_rgb_array_render_shows_the_scene():
+    env = GoBehindBallEnv(render_mode="rgb_array")
+    env.reset(seed=0, options={"ball": (5.0, 0.0), "robot": (0.0, 0.0, 0.0)})
+    img = env.render()
+    assert img.dtype == np.uint8 and img.ndim == 3 and img.shape[2] == 3
+    fld = env.world.field
+    h, w = img.shape[:2]
+    assert (w, h) == (round(2 * (fld.half_length + fld.border) * 20), round(2 * (fld.half_width + fld.border) * 20))
+    colours = {tuple(c) for c in img.reshape(-1, 3)}
+    assert {(255, 140, 0), (30, 60, 200), (235, 235, 235)} <= colours  # ball, robot, lines
+    assert GoBehindBallEnv().render() is None
+    with pytest.raises(ValueError, match="render_mode must be None or one of"):
+        GoBehindBallEnv(render_mode="human")
+
+
+@pytest.mark.parametrize("order", ["soccerdecide first", "gymnasium first"])
+def test_import_soccerdecide_registers_the_env_with_its_time_limit(order):
+    import subprocess
+    import sys
+
+    imports = "import soccerdecide; import gymnasium as gym" if order == "soccerdecide first" else \
+        "import gymnasium as gym; import soccerdecide"
+    code = f"{imports}; e = gym.make('{ENV_ID}'); print(e.spec.max_episode_steps)"
+    out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True).stdout
+    assert out.strip() == "6000"  # the 120 s timeout in 20 ms cycles
 
 
 def test_registered_and_spaces():

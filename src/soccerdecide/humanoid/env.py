@@ -4,7 +4,13 @@ Actions: `Discrete(6)`, the skills of seed A's Table 1 (one per 20 ms cycle). Ob
 features of seed A's Figure 3 from the robot's world model (float32 `Box`, clipped to its bounds).
 Reward: 10 x the decrease in distance (m) to the point behind the ball, -0.01 per cycle, -1 per fall,
 +10 on success. `terminated` on success (`referee.BehindBallGoal`, ground truth); `truncated` at
-the timeout. `reset(seed=..., options={"ball": (x, y), "robot": (x, y, theta)})` places the scene.
+the timeout (registered as `max_episode_steps` too). `reset(seed=..., options={"ball": (x, y),
+"robot": (x, y, theta)})` places the scene. `render_mode="rgb_array"` gives a top view of the
+field (green pitch, white lines, the ball, the robot with its heading, the target behind the
+ball) as an (H, W, 3) uint8 array, drawn with numpy alone.
+
+`import soccerdecide` registers the env (see `soccerdecide._gym_hook`: at once if Gymnasium is
+already imported, else when it is), so `gym.make(ENV_ID)` needs no other import.
 """
 
 from __future__ import annotations
@@ -29,11 +35,13 @@ ENV_ID = "soccerdecide/GoBehindBall-v0"
 class GoBehindBallEnv(gym.Env[np.ndarray, np.int64]):
     """Wraps a humanoid world (kinematic by default) as a Gymnasium env. See the module docstring."""
 
-    metadata: dict[str, Any] = {"render_modes": [], "render_fps": 50}
+    metadata: dict[str, Any] = {"render_modes": ["rgb_array"], "render_fps": 50}
 
     def __init__(self, world: str | HumanoidWorld = "kinematic", profile: str = "t1", field: str = "simspark",
                  timeout_s: float = DEFAULT_TIMEOUT_S, goal: BehindBallGoal = DEFAULT_GOAL,
                  render_mode: str | None = None) -> None:
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
         self.world = make_world(world, profile, field) if isinstance(world, str) else world
         self.goal = goal
         self.timeout_s = float(timeout_s)
@@ -87,11 +95,58 @@ class GoBehindBallEnv(gym.Env[np.ndarray, np.int64]):
         truncated = not success and state.cycle >= self._max_cycles
         return self._obs(state), float(reward), success, truncated, self._info(state, success)
 
+    def render(self) -> np.ndarray | None:
+        """The top view as an RGB array (render_mode "rgb_array"); None without a render mode."""
+        if self.render_mode is None:
+            return None
+        if self._state is None:
+            raise RuntimeError("reset() the environment before render()")
+        return top_view(self._state, self.world.field, self.goal.target(self._state.ball, self.world.field))
+
     def close(self) -> None:
         self.world.close()
+
+
+PIXELS_PER_M = 20
+
+
+def top_view(state: State, fld, target: tuple[float, float], scale: int = PIXELS_PER_M) -> np.ndarray:
+    """Field, ball, robot and target drawn into an (H, W, 3) uint8 image (x to the right, y up)."""
+    xr, yr = fld.half_length + fld.border, fld.half_width + fld.border
+    w, h = int(round(2 * xr * scale)), int(round(2 * yr * scale))
+    img = np.empty((h, w, 3), dtype=np.uint8)
+    img[:] = (34, 110, 34)
+    cols = (np.arange(w) + 0.5) / scale - xr  # x of each pixel column
+    rows = yr - (np.arange(h) + 0.5) / scale  # y of each pixel row
+    X, Y = np.meshgrid(cols, rows)
+    line = 0.06
+    on_lines = ((np.abs(np.abs(X) - fld.half_length) < line) & (np.abs(Y) <= fld.half_width + line)) | (
+        (np.abs(np.abs(Y) - fld.half_width) < line) & (np.abs(X) <= fld.half_length + line)) | (
+        (np.abs(X) < line) & (np.abs(Y) <= fld.half_width))
+    img[on_lines] = (235, 235, 235)
+    goal = (np.abs(np.abs(X) - fld.half_length - 0.3) < 0.3) & (np.abs(Y) <= fld.goal_width / 2)
+    img[goal] = (200, 200, 60)
+
+    def disc(x: float, y: float, r: float, color: tuple[int, int, int]) -> None:
+        img[(X - x) ** 2 + (Y - y) ** 2 <= r * r] = color
+
+    tx, ty = target
+    cross = ((np.abs(X - tx) < 0.05) | (np.abs(Y - ty) < 0.05)) & (np.abs(X - tx) < 0.3) & (np.abs(Y - ty) < 0.3)
+    img[cross] = (255, 255, 0)
+    bx, by = state.ball
+    disc(bx, by, 0.15, (255, 140, 0))
+    rx, ry, th = state.robot.x, state.robot.y, state.robot.theta
+    disc(rx, ry, 0.3, (200, 30, 30) if state.fallen else (30, 60, 200))
+    for k in np.linspace(0.0, 0.55, 12):
+        disc(rx + k * math.cos(th), ry + k * math.sin(th), 0.06, (255, 255, 255))
+    return img
+
+
+MAX_EPISODE_STEPS = int(round(DEFAULT_TIMEOUT_S / 0.02))  # the default timeout, in 20 ms cycles
 
 
 def register_env() -> None:
     """Register `soccerdecide/GoBehindBall-v0` with Gymnasium (idempotent)."""
     if ENV_ID not in gym.registry:
-        gym.register(id=ENV_ID, entry_point="soccerdecide.humanoid.env:GoBehindBallEnv")
+        gym.register(id=ENV_ID, entry_point="soccerdecide.humanoid.env:GoBehindBallEnv",
+                     max_episode_steps=MAX_EPISODE_STEPS)
