@@ -59,6 +59,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     except SoccerdecideError as exc:
         print(f"soccerdecide: error: {exc}", file=sys.stderr)
         return 2
+    except ModuleNotFoundError as exc:
+        from soccerdecide.extras import missing_extra_message
+
+        message = missing_extra_message(exc.name, getattr(args, "command", None))
+        if message is None:
+            raise
+        print(f"soccerdecide: error: {message}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print("soccerdecide: interrupted", file=sys.stderr)
         return 130

@@ -1,4 +1,4 @@
-"""`soccerdecide data info|critical|convert`: look at, balance and convert datasets."""
+"""`soccerdecide data info|critical|convert|sample`: look at, balance, convert datasets; write samples."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import argparse
 def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser("data", help="inspect, balance (critical rows) and convert datasets",
                               description="Inspect, balance and convert datasets "
-                              "(.csv + .schema.json, .parquet, .arff, C4.5 .names/.data).")
+                              "(.csv + .schema.json, .parquet, .arff, C4.5 .names/.data, KEEL .dat).")
     sub = p.add_subparsers(dest="data_command", metavar="ACTION", required=True)
 
     info = sub.add_parser("info", help="rows, columns, class histogram and provenance of a dataset")
@@ -27,6 +27,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     conv.add_argument("input", help="input dataset")
     conv.add_argument("output", help="output dataset")
     conv.set_defaults(func=run_convert)
+
+    samp = sub.add_parser("sample", help="write a sample dataset (iris, wine, golf) to try things with")
+    samp.add_argument("name", choices=("iris", "wine", "golf"), help="which sample")
+    samp.add_argument("-o", "--output", required=True, help="output dataset (format by extension; .names "
+                                                            "writes STEM.names and STEM.data)")
+    samp.set_defaults(func=run_sample)
 
 
 def _console():
@@ -95,4 +101,15 @@ def run_convert(args: argparse.Namespace) -> int:
     ds = read_dataset(args.input)
     write_dataset(ds, args.output)
     print(f"{args.input} -> {args.output}: {ds.n_rows} rows")
+    return 0
+
+
+def run_sample(args: argparse.Namespace) -> int:
+    from soccerdecide.data.io import write_dataset
+    from soccerdecide.data.samples import sample
+
+    ds = sample(args.name)
+    write_dataset(ds, args.output)
+    print(f"{args.name}: {ds.n_rows} rows, {len(ds.feature_names)} features, {len(ds.classes)} classes "
+          f"-> {args.output}")
     return 0
