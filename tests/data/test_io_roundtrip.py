@@ -107,3 +107,28 @@ def test_property_csv_and_parquet_roundtrip(tmp_path, ds, ext):
     assert np.array_equal(back.meta["episode"], ds.meta["episode"])
     assert np.array_equal(back.meta["time_s"], ds.meta["time_s"])
     assert list(back.meta["operator"]) == list(ds.meta["operator"])
+
+
+def test_parquet_label_is_a_category_of_class_names_and_columns_carry_units(tmp_path, dataset):
+    import json
+
+    import pandas as pd
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    path = write_dataset(dataset, tmp_path / "d.parquet")
+    frame = pd.read_parquet(path)  # as another tool reads it
+    assert isinstance(frame["current_skill"].dtype, pd.CategoricalDtype)
+    assert list(frame["current_skill"].cat.categories) == ["FORWARD_WALK", "TURN_LEFT", "TURN_RIGHT"]
+    assert frame["current_skill"].tolist() == [dataset.schema.class_names[c] for c in dataset.y]
+    schema = pq.read_schema(path)
+    assert schema.field("distance_to_ball").metadata[b"unit"] == b"m"
+    assert schema.field("time_s").metadata[b"unit"] == b"s"
+    assert json.loads(schema.field("current_skill").metadata[b"classes"]) == ["0", "1", "2"]
+    np.testing.assert_array_equal(read_dataset(path).y, dataset.y)
+    # the layout before (the label as class-value strings) still reads
+    table = pq.read_table(path)
+    old = table.set_column(table.schema.get_field_index("current_skill"), "current_skill",
+                           pa.array([dataset.schema.classes[c] for c in dataset.y], type=pa.string()))
+    pq.write_table(old.replace_schema_metadata(table.schema.metadata), tmp_path / "old.parquet")
+    np.testing.assert_array_equal(read_dataset(tmp_path / "old.parquet").y, dataset.y)

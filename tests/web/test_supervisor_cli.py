@@ -48,7 +48,7 @@ def test_examples_file_of_another_kind(capsys, tmp_path):
 def test_unknown_examples_file_type(capsys, tmp_path):
     code, line = run([str(LOG), "--examples", str(tmp_path / "ex.txt")], capsys)
     assert code == 2 and line == (f"soccerdecide: error: examples file '{tmp_path / 'ex.txt'}': unknown file type "
-                                  "'.txt' (known: .csv, .parquet, .arff, .names, .data)")
+                                  "'.txt' (known: .csv, .parquet, .arff, .names, .data, .dat)")
 
 
 def test_examples_folder_missing(capsys, tmp_path):
