@@ -128,7 +128,7 @@ def test_cli_unwritable_output(tmp_path, capsys):
 def test_cli_walk_and_episodes(capsys):
     assert main(["humanoid", "walk", "--skill", "TURN_RIGHT", "--seconds", "5"]) == 0
     out = capsys.readouterr().out.splitlines()
-    assert out[0].startswith("TURN_RIGHT for 5 s (kinematic world, t1): moved ")
+    assert out[0].startswith("TURN_RIGHT for 5 s (kinematic world, profile t1): moved ")
     assert re.match(r"profile t1 predicts: 0\.00 m, -\d+\.\d deg", out[1])
     assert main(["humanoid", "walk", "--skill", "9"]) == 2
     assert capsys.readouterr().err.startswith("soccerdecide: error: unknown skill '9' (expected 0-5 or one of")

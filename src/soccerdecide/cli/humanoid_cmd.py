@@ -189,7 +189,9 @@ def run_walk(args: argparse.Namespace) -> int:
         turn += math.degrees(math.remainder(state.robot.theta - before, 2 * math.pi))
     end = state.robot
     dist = math.hypot(end.x - start.x, end.y - start.y)
-    print(f"{skill.name} for {args.seconds:g} s ({world.name} world, {world.info().get('profile', '')}): "
+    profile = world.info().get("profile")
+    where = f"{world.name} world, profile {profile}" if profile else f"{world.name} world"
+    print(f"{skill.name} for {args.seconds:g} s ({where}): "
           f"moved {dist:.2f} m, turned {turn:+.1f} deg, falls {state.falls}")
     prof = getattr(world, "profile", None)
     if prof is not None:
