@@ -26,7 +26,7 @@ Convention (also in docs/DESIGN.md, "The README doctest"), for anyone adding a R
       (`27.5 s`, `(0.18 s)`) and clock times `0:00:08`;
     - C4.5 header dates (`Thu Dec 17 04:53:27 2026`) become `<date>`;
     - the run folder's absolute path becomes `<run>`.
-  An expected line `...` matches any number of actual lines (so a section may show the head of a
+  An expected line `...` (indented or not) matches any number of actual lines (so a section may show the head of a
   long output); every other expected line must equal the next actual line.
 * A command that exits non-zero fails the test unless its expected output starts with
   `soccerdecide: error:` (the README shows an error on purpose).
@@ -155,7 +155,7 @@ def matches(expected: list[str], actual: list[str]) -> bool:
     if not expected:
         return not actual
     head, rest = expected[0], expected[1:]
-    if head == "...":
+    if head.strip() == "...":
         return any(matches(rest, actual[i:]) for i in range(len(actual) + 1))
     return bool(actual) and actual[0] == head and matches(rest, actual[1:])
 
@@ -180,6 +180,7 @@ def test_readme_is_parsed_as_sessions():
     assert sample[0].reason == "smaller" and sample[0].commands[0].text == "a --rows 9 \n  --seed 1"
     assert sample[0].commands[0].expected == ["out 1", "..."]
     assert matches(["a", "...", "d"], ["a", "b", "c", "d"]) and not matches(["a", "d"], ["a", "b", "d"])
+    assert matches(["a", "  ...", "d"], ["a", "d"])
     assert normalise(["took 27.5 s, 0:00:08 ━━━", "(0.18 s) at Thu Dec 17 04:53:27 2026"], Path("/x")) == [
         "(<t>) at <date>"]
 

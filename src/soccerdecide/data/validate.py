@@ -36,7 +36,10 @@ def numeric_column(
     """Parse a column of strings as float64; unknown tokens become NaN only if `allow_nan`."""
     text = pd.Series(np.asarray(values, dtype=object)).astype(str).str.strip()
     missing = text.isin(MISSING_TOKENS)
-    parsed = pd.to_numeric(text.where(~missing, "nan"), errors="coerce").to_numpy(dtype=np.float64)
+    parsed = pd.to_numeric(text.where(~missing, "nan"), errors="coerce").to_numpy(dtype=np.float64, copy=True)
+    good = ~np.isnan(parsed)
+    if good.any():  # pandas < 3 parses some decimals off by an ulp; Python's float() is correctly rounded
+        parsed[good] = np.asarray(text.to_numpy(dtype=object)[good], dtype=np.float64)
     bad = np.isnan(parsed) & ~missing.to_numpy()
     if bad.any():
         i = int(np.argmax(bad))
