@@ -111,3 +111,45 @@ def test_to_rules_gives_the_reference_rules_and_predicts_with_them():
     assert rules.text() == printed
     assert len(rules) == 4 and rules.default_class == "setosa"
     assert rules.score(X, y) == 1 - 4 / 150  # "Tested 150, errors 4 (2.7%)"
+
+
+@pytest.mark.slow
+def test_large_rule_sets_use_the_random_searches_and_are_repeatable(tmp_path, capsys, monkeypatch):
+    # more than 10 rules per class: R8 sifts them by greedy search from random starts (-a: annealing)
+    import numpy as np
+    from sklearn.datasets import make_classification
+
+    from soccerdecide.data import Dataset, Feature, Schema
+    from soccerdecide.data.io import write_dataset
+
+    monkeypatch.chdir(tmp_path)
+    X, y = make_classification(n_samples=800, n_features=5, n_informative=4, n_redundant=0, n_classes=3,
+                               flip_y=0.15, random_state=4)
+    schema = Schema(tuple(Feature(f"x{i}") for i in range(5)), "class", ("a", "b", "c"), name="big")
+    write_dataset(Dataset(np.round(X, 3), y, schema), tmp_path / "big.names")
+    shutil.copy(tmp_path / "big.data", tmp_path / "big.test")
+    assert main(["c45", "-f", "big", "-m", "1"]) == 0
+    capsys.readouterr()
+    runs = {}
+    for extra in ([], ["-a"], ["-c", "10", "-r", "2", "-F", "5"]):
+        first = _run(capsys, "c45rules", "-f", "big", "-u", "--date", "D", *extra)
+        assert _run(capsys, "c45rules", "-f", "big", "-u", "--date", "D", *extra) == first  # same draws, same rules
+        runs[tuple(extra)] = first
+        tested = [ln for ln in first.splitlines() if ln.startswith("Tested 800")]
+        errors = int(tested[0].split("errors ")[1].split(" ")[0])
+        assert errors < 800 * 0.5  # far better than one class for all
+    assert "\tSimulated annealing for selecting rules\n" in runs[("-a",)]
+    assert "\tSignificance test in rule pruning, threshold 5%\n" in runs[("-c", "10", "-r", "2", "-F", "5")]
+    assert runs[()] != runs[("-c", "10", "-r", "2", "-F", "5")]
+    # the search really had more than 10 rules for a class to choose from
+    from soccerdecide.data.c45names import read_cases, read_names
+    from soccerdecide.learn.c45.report import cases_matrix, tree_attributes
+    from soccerdecide.learn.c45.rules import RuleBuilder
+    from soccerdecide.learn.c45.treefile import load_trees
+
+    names = read_names(tmp_path / "big.names")
+    cases = read_cases(tmp_path / "big.data", names)
+    attrs = tree_attributes(names)
+    b = RuleBuilder(cases_matrix(cases), cases.y, attrs, list(names.class_names))
+    rules = b.form_rules(load_trees(tmp_path / "big.unpruned", attrs, names.class_names)[0])
+    assert max(sum(r.rhs == c for r in rules) for c in range(3)) > 10

@@ -198,28 +198,19 @@ def stem_path(stem: str | Path) -> str:
 RULES_TITLE = "C4.5 [release 8] rule generator"
 
 
-@dataclass
-class RulesOption:
-    """One c4.5rules option as the C program echoes it, in command-line order."""
-
-    flag: str
-    value: str | None = None
+class RulesOption(Option):
+    """One c4.5rules option as the C program echoes it (the shared ones as c4.5 echoes them)."""
 
     def text(self) -> str:
-        if self.flag == "f":
-            return f"\tFile stem <{self.value}>\n"
         if self.flag == "u":
             return "\tRulesets evaluated on unseen cases\n"
-        if self.flag == "c":
-            return f"\tPruning confidence level {float(F32(float(self.value))):g}%\n"
         if self.flag == "r":
             return f"\tRedundancy factor {float(F32(float(self.value))):g}\n"
         if self.flag == "F":
-            return ("\tSignificance test in rule pruning, "
-                    f"threshold {float(F32(float(self.value))):g}%\n")
+            return f"\tSignificance test in rule pruning, threshold {float(F32(float(self.value))):g}%\n"
         if self.flag == "a":
             return "\tSimulated annealing for selecting rules\n"
-        raise ValueError(f"unknown option {self.flag}")
+        return super().text()
 
 
 def cases_matrix(cases: Cases) -> np.ndarray:
