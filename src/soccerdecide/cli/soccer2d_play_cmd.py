@@ -16,6 +16,13 @@ def add_play_command(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--goalie", action="store_true", help="the first player connects as the goalie")
     p.add_argument("--version", type=int, default=19, help="client protocol version (15..19, default 19)")
     p.add_argument("--cycles", type=int, default=None, help="stop after this many cycles (default: game end)")
+    p.add_argument("--report", metavar="FILE.json", default=None,
+                   help="write what each player saw of the server (messages, errors, warnings) here at the end")
+    p.add_argument("--record", metavar="DIR", default=None,
+                   help="keep every message each player received and sent (DIR/TEAM_UNUM.session.gz)")
+    p.add_argument("--ignore-fullstate", action="store_true",
+                   help="build the world model from see and sense_body even when the server sends fullstate "
+                        "(to compare the two)")
     p.set_defaults(func=run_play)
 
 
@@ -34,10 +41,13 @@ def run_play(args: argparse.Namespace) -> int:
     make_team(args.policy, args.team)  # unknown policy: one clear line before connecting
     try:
         run = play_team(host, int(port), args.team, args.policy, players=args.players, goalie=args.goalie,
-                        version=args.version, max_cycles=args.cycles)
+                        version=args.version, max_cycles=args.cycles, record_dir=args.record,
+                        use_fullstate=not args.ignore_fullstate)
     except KeyboardInterrupt:
         print("interrupted: every player said (bye)")
         return 130
+    if args.report:
+        _write_report(args.report, args.team, run)
     for unum, result in sorted(run.results.items()):
         print(f"player {unum}: {result.cycles} cycles, {result.reason}")
     if run.errors:
@@ -47,3 +57,17 @@ def run_play(args: argparse.Namespace) -> int:
     if lost:
         raise SoccerdecideError(lost[0].reason)
     return 0
+
+
+def _write_report(path: str, team: str, run) -> None:
+    import json
+
+    from soccerdecide.atomicio import atomic_write
+
+    players = {}
+    for unum, rep in sorted(run.reports.items()):
+        result = run.results.get(unum)
+        players[str(unum)] = dict(rep, result=result.reason if result else None, error=run.errors.get(unum))
+    with atomic_write(path) as f:
+        f.write(json.dumps({"team": team, "players": players, "errors": {str(k): v for k, v in run.errors.items()}},
+                           indent=1))

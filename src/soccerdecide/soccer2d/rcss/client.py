@@ -14,11 +14,11 @@ from __future__ import annotations
 import socket
 import time
 from collections import Counter
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 
 from soccerdecide.errors import SoccerdecideError
-from soccerdecide.soccer2d.rcss.messages import InitReply, Message, ServerError, Unparsed, parse_message
+from soccerdecide.soccer2d.rcss.messages import InitReply, Message, ServerError, Unparsed, Warning_, parse_message
 
 MAX_DATAGRAM = 8192
 
@@ -32,6 +32,7 @@ class ClientStats:
     received: Counter = field(default_factory=Counter)
     unparsed: int = 0
     errors: Counter = field(default_factory=Counter)
+    warnings: Counter = field(default_factory=Counter)
     sent: int = 0
     unparsed_examples: list[str] = field(default_factory=list)
 
@@ -47,6 +48,7 @@ class UdpClient:
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         self.sock.bind(("127.0.0.1" if host in ("127.0.0.1", "localhost") else "0.0.0.0", 0))
         self._last_heard = time.monotonic()
+        self.on_receive: Callable[[str], None] | None = None  # sees every message text (recording)
 
     def send(self, text: str) -> None:
         target = self.peer or self.server
@@ -75,6 +77,8 @@ class UdpClient:
             return None
         self._last_heard = now
         text, addr = got
+        if self.on_receive is not None:
+            self.on_receive(text)
         msg = parse_message(text)
         self.stats.received[type(msg).__name__] += 1
         if isinstance(msg, Unparsed):
@@ -83,6 +87,8 @@ class UdpClient:
                 self.stats.unparsed_examples.append(f"{msg.reason}: {text[:120]}")
         elif isinstance(msg, ServerError):
             self.stats.errors[msg.text] += 1
+        elif isinstance(msg, Warning_):
+            self.stats.warnings[msg.text] += 1
         if isinstance(msg, InitReply) and self.peer is None:
             self.peer = addr
         return msg
@@ -104,6 +110,8 @@ class UdpClient:
                 if got is None:
                     break
                 text, addr = got
+                if self.on_receive is not None:
+                    self.on_receive(text)
                 msg = parse_message(text)
                 if isinstance(msg, InitReply):
                     self.peer = addr

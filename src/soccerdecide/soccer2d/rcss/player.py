@@ -2,7 +2,12 @@
 
 Synch mode: the server sends `(think)` when a cycle's sensing is complete and waits for `(done)`;
 we act then. Real-time mode: we act on each new `sense_body` (it opens the cycle). Either way at
-most one command set is sent per simulation cycle.
+most one command set is sent per simulation cycle, and the world model is told what was sent (its
+prediction of the next step uses it).
+
+The view width is this layer's choice (`view.choose_view_width`) unless the agent sent its own
+`change_view`. A `SessionRecorder` can keep every message received and sent (`r TEXT` / `s TEXT`
+lines, gzip) for replaying the world model offline.
 """
 
 from __future__ import annotations
@@ -15,6 +20,8 @@ from soccerdecide.soccer2d.agent import Agent, Commands
 from soccerdecide.soccer2d.commands import format_command
 from soccerdecide.soccer2d.rcss.client import ServerLost, UdpClient, player_init
 from soccerdecide.soccer2d.rcss.messages import Other, SenseBody
+from soccerdecide.soccer2d.rcss.session import SessionRecorder
+from soccerdecide.soccer2d.rcss.view import choose_view_width
 from soccerdecide.soccer2d.rcss.world import RemoteWorld
 
 
@@ -33,22 +40,35 @@ class RemotePlayer:
     """One agent connected to the server."""
 
     def __init__(self, client: UdpClient, team: str, agent_factory: Callable[[RemoteWorld], Agent], *,
-                 version: int = 19, goalie: bool = False) -> None:
+                 version: int = 19, goalie: bool = False, recorder: SessionRecorder | None = None,
+                 auto_view: bool = True, use_fullstate: bool = True) -> None:
         self.client = client
         self.team = team
         self.version = version
         self.goalie = goalie
-        self.world = RemoteWorld(team)
+        self.world = RemoteWorld(team, use_fullstate=use_fullstate)
         self._agent_factory = agent_factory
         self.agent: Agent | None = None
         self.cycles = 0
+        self.recorder = recorder
+        self.auto_view = auto_view
+        if recorder is not None:
+            client.on_receive = recorder.received
 
     def connect(self) -> None:
-        reply = self.client.wait_init(player_init(self.team, self.version, self.goalie))
+        init = player_init(self.team, self.version, self.goalie)
+        if self.recorder is not None:
+            self.recorder.sent(init)
+        reply = self.client.wait_init(init)
         self.world.update(reply)
         if self.version >= 18:  # see every cycle, as librcsc clients ask (view widths 60/120/180)
-            self.client.send("(synch_see)")
+            self._send("(synch_see)")
         self.agent = self._agent_factory(self.world)
+
+    def _send(self, text: str) -> None:
+        if self.recorder is not None:
+            self.recorder.sent(text)
+        self.client.send(text)
 
     @property
     def synch(self) -> bool:
@@ -59,10 +79,16 @@ class RemotePlayer:
         if self.agent is None:
             return
         commands = Commands()
-        self.agent.act(self.world.world_model(), commands)
+        wm = self.world.world_model()
+        self.agent.act(wm, commands)
         text = render_commands(commands)
+        if self.auto_view and "(change_view" not in text:
+            width = choose_view_width(self.world, wm, text)
+            if width is not None:
+                text += f"(change_view {width} high)"
+        self.world.sent_commands(text)
         if text:
-            self.client.send(text)
+            self._send(text)
         self.cycles += 1
 
     def step(self, max_cycles: int | None = None) -> PlayerResult | None:
@@ -77,7 +103,7 @@ class RemotePlayer:
         if self.synch:
             if isinstance(msg, Other) and msg.head == "think":
                 self._act()
-                self.client.send("(done)")
+                self._send("(done)")
         elif isinstance(msg, SenseBody):  # real time: sense_body opens each cycle
             self._act()
         if self.world.playmode == "time_over":
@@ -86,7 +112,17 @@ class RemotePlayer:
             return PlayerResult(self.cycles, f"played {self.cycles} cycles")
         return None
 
+    def report(self) -> dict:
+        """What this player saw of the server: messages by kind, errors, warnings, unparsed ones."""
+        st = self.client.stats
+        return {"unum": self.world.unum, "side": self.world.side, "cycles": self.cycles,
+                "received": dict(st.received), "sent": st.sent, "errors": dict(st.errors),
+                "warnings": dict(st.warnings), "unparsed": st.unparsed,
+                "unparsed_examples": st.unparsed_examples[:5]}
+
     def bye(self) -> None:
         with contextlib.suppress(OSError):
-            self.client.send("(bye)")
+            self._send("(bye)")
         self.client.close()
+        if self.recorder is not None:
+            self.recorder.close()
