@@ -11,6 +11,8 @@ from __future__ import annotations
 import re
 
 _TOKEN = re.compile(r'\s*(?:(\()|(\))|"((?:[^"\\]|\\.)*)"|([^\s()"]+))')
+# fast path: every token as one string (a lone '"' or other stray character means an error)
+_FAST = re.compile(r'\(|\)|"(?:[^"\\]|\\.)*"|[^\s()"]+|\S')
 
 
 class Quoted(str):
@@ -26,6 +28,38 @@ Sexp = list["Sexp"] | str
 
 def parse(text: str) -> list:
     """Parse one message (a single top-level list) into nested Python lists of strings."""
+    tokens = _FAST.findall(text.rstrip("\x00 \n\r\t"))
+    if not tokens or tokens[0] != "(":
+        return _parse_checked(text)
+    root: list = []
+    stack = [root]
+    top = root
+    last = len(tokens) - 1
+    for k in range(1, len(tokens)):
+        tok = tokens[k]
+        if tok == "(":
+            new: list = []
+            top.append(new)
+            stack.append(new)
+            top = new
+        elif tok == ")":
+            stack.pop()
+            if not stack:
+                if k != last:
+                    return _parse_checked(text)  # text after the end of the message
+                return root
+            top = stack[-1]
+        elif tok[0] == '"':
+            if len(tok) < 2 or tok[-1] != '"':
+                return _parse_checked(text)
+            top.append(Quoted(tok[1:-1]))
+        else:
+            top.append(tok)
+    return _parse_checked(text)  # unclosed '('
+
+
+def _parse_checked(text: str) -> list:
+    """The careful parser: the same result, or a SexpError naming the offset of the problem."""
     stack: list[list] = []
     result: list | None = None
     pos = 0

@@ -279,16 +279,21 @@ class RemoteWorld:
             self.ball_vel[:] = 0.0
 
     def _predict_others(self) -> None:
-        me = self.me
-        for k in range(22):
-            if k == me or math.isnan(self.pos[k, 0]):
-                continue
-            self.pos[k] += self.vel[k]
-            self.vel[k] *= self.player_types[min(int(self.type_id[k]), len(self.player_types) - 1)].player_decay
-            self.count[k] = min(NEVER, self.count[k] + 1)
-            if self.count[k] > PLAYER_STALE:
-                self.pos[k] = np.nan
-                self.vel[k] = 0.0
+        known = ~np.isnan(self.pos[:, 0])
+        known[self.me] = False
+        if not known.any():
+            return
+        decay = self._decays()
+        self.pos[known] += self.vel[known]
+        self.vel[known] *= decay[known, None]
+        self.count[known] = np.minimum(NEVER, self.count[known] + 1)
+        stale = known & (self.count > PLAYER_STALE)
+        self.pos[stale] = np.nan
+        self.vel[stale] = 0.0
+
+    def _decays(self) -> np.ndarray:
+        types = self.player_types
+        return np.array([types[min(int(t), len(types) - 1)].player_decay for t in self.type_id])
 
     def _view_width(self, name: str) -> float:
         """Degrees of a view width name, as the server computes it from visible_angle: x 2/3, 4/3, 2 in

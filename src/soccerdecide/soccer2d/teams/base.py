@@ -55,12 +55,21 @@ KICK_OFF = np.array([(-50.0, 0.0),
                      (-10.0, -18.0), (-10.5, 0.0), (-10.0, 18.0)])
 KICK_OFF_TAKER = 9  # unum 10
 X_RANGE = [(-50.0, -50.0)] + [(-46.0, 20.0)] * 4 + [(-40.0, 38.0)] * 3 + [(-25.0, 46.0)] * 3
+# when the opponents have the ball: a compact block that shifts toward the ball, goal-side of it
+DEF_HOME = np.array([(-50.0, 0.0),
+                     (-37.0, -13.0), (-39.0, -4.5), (-39.0, 4.5), (-37.0, 13.0),
+                     (-28.0, -10.0), (-30.0, 0.0), (-28.0, 10.0),
+                     (-14.0, -14.0), (-8.0, 0.0), (-14.0, 14.0)])
+DEF_X_RANGE = [(-50.0, -50.0)] + [(-47.0, 5.0)] * 4 + [(-42.0, 20.0)] * 3 + [(-32.0, 35.0)] * 3
+DEF_FOLLOW_X, DEF_FOLLOW_Y, DEF_NARROW = 0.45, 0.45, 0.8
 BALL_FOLLOW_X, BALL_FOLLOW_Y = 0.55, 0.3
 CHASE_OWN_BALL = 20  # cycles a dribbler keeps chasing the ball he kicked ahead
 SET_PLAY_WAIT = 8  # cycles the set-play taker waits (team-mates take positions)
 GOALIE_HOLD = 12  # cycles the goalie holds a caught ball before distributing it
 CATCH_REACH = 1.15  # m: catch when the ball is this close (catchable_area_l 1.2)
 SET_PLAY_DISTANCE = 9.5  # m kept from the ball at the opponents' set plays
+TACKLE_FAIL_MAX = 0.2  # tackle only when the server's failure probability is below this
+BLOCK_GAP = 0.9  # m in front of the opponent's ball, toward our goal, where the presser stands
 
 
 def base_selector(attributes: np.ndarray, ego: EgoWorld) -> int:
@@ -129,13 +138,33 @@ class TeamBrain:
         if not (point0[0] < -36.0 and abs(point0[1]) < 20.0):
             ours[0] = math.inf  # the goalie intercepts only in his penalty area
         chaser = int(np.argmin(ours)) if np.isfinite(ours).any() else int(np.argmin(d_ball[:11]))
+        theirs = cycles[11:]
+        opp_first = float(np.min(theirs)) if np.isfinite(theirs).any() else math.inf
+        opp_control = bool(kickable[11:].any()) and not bool(kickable[:11].any())
+        our_first = float(np.min(ours)) if np.isfinite(ours).any() else math.inf
+        defending = opp_control or (opp_first < our_first and not bool(kickable[:11].any()))
+        field = ours.copy()
+        field[0] = math.inf
+        order = [int(k) for k in np.argsort(field) if np.isfinite(field[k])]
         plan = {"kickable": kickable, "cycles": cycles, "idx": idx, "path": path, "chaser": chaser,
-                "d_ball": d_ball, "mode_age": v.time - self.mode_start}
+                "d_ball": d_ball, "mode_age": v.time - self.mode_start, "opp_first": opp_first,
+                "opp_control": opp_control, "defending": defending, "pressers": order[:2]}
         v.cache["base"] = plan
         return plan
 
 
-def strategic_position(index: int, bx: float, by: float) -> tuple[float, float]:
+def strategic_position(index: int, bx: float, by: float, defending: bool = False) -> tuple[float, float]:
+    """The formation position of player `index` for the ball at (bx, by); `defending` (the opponents
+    have the ball) gives a compact block goal-side of the ball instead of the 4-3-3 that follows it."""
+    if defending:
+        hx, hy = DEF_HOME[index]
+        lo, hi = DEF_X_RANGE[index]
+        x = float(np.clip(hx + DEF_FOLLOW_X * (bx + 10.0), lo, hi))
+        if 1 <= index <= 7:
+            x = min(x, bx - 3.0) if bx > -44.0 else x
+            x = max(x, lo)
+        y = float(np.clip(hy * DEF_NARROW + DEF_FOLLOW_Y * by, -31.0, 31.0))
+        return x, y
     hx, hy = HOME[index]
     lo, hi = X_RANGE[index]
     x = float(np.clip(hx + BALL_FOLLOW_X * bx, lo, hi))
@@ -189,10 +218,11 @@ class BaseAgent:
     def search_ball(self, w: WorldModel, c: Commands) -> None:
         c.turn(60.0)
 
-    def position(self, w: WorldModel, c: Commands, me: Me, keep_away: bool = False) -> None:
+    def position(self, w: WorldModel, c: Commands, me: Me, keep_away: bool = False,
+                 defending: bool = False) -> None:
         v = w.view
         bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
-        tx, ty = strategic_position(self.index, bx, by)
+        tx, ty = strategic_position(self.index, bx, by, defending)
         if keep_away:
             d = math.hypot(tx - bx, ty - by)
             if d < SET_PLAY_DISTANCE:
@@ -243,13 +273,64 @@ class BaseAgent:
             self.look(w, c, True)
             return
         mate_has_ball = bool(plan["kickable"][:11].any()) and not kickable
+        if not mate_has_ball and self.tackle(w, c, me, plan):
+            return
         chasing = self.chase_until >= w.time and not mate_has_ball
-        if (plan["chaser"] == i and not mate_has_ball) or chasing:
+        pressers = plan["pressers"]
+        if plan["defending"] and i in pressers and not chasing:
+            self.press(w, c, me, plan, block=i == pressers[0])
+        elif (plan["chaser"] == i and not mate_has_ball) or chasing:
             high.intercept(me, Ball.from_world(w), c)
         else:
             self.chase_until = -1
-            self.position(w, c, me)
+            self.position(w, c, me, defending=plan["defending"])
         self.look(w, c, False)
+
+    def tackle(self, w: WorldModel, c: Commands, me: Me, plan: dict) -> bool:
+        """Tackle the ball away when an opponent has (or gets first) the ball and the server's failure
+        probability `(x/tackle_dist)^e + (|y|/tackle_width)^e` (ball in my body frame) is small.
+        The tackle drives the ball forward (power falls with the angle off the body)."""
+        v, i = w.view, self.index
+        if not (plan["opp_control"] or plan["opp_first"] <= 1):
+            return False
+        sp = w.params
+        rx, ry = v.ball_pos[0] - me.x, v.ball_pos[1] - me.y
+        a = math.radians(me.body)
+        bx, by = rx * math.cos(a) + ry * math.sin(a), -rx * math.sin(a) + ry * math.cos(a)
+        if bx <= 0.0 or plan["kickable"][i]:
+            return False
+        e = float(sp.tackle_exponent)
+        fail = (bx / float(sp.tackle_dist)) ** e + (abs(by) / float(sp.tackle_width)) ** e
+        if fail > TACKLE_FAIL_MAX:
+            return False
+        # forward (toward the opponent goal), but never more than 90 deg off the body
+        goal = math.degrees(math.atan2(0.0 - me.y, 52.5 - me.x))
+        rel = max(-90.0, min(90.0, norm_deg(goal - me.body)))
+        c.tackle(rel)
+        return True
+
+    def press(self, w: WorldModel, c: Commands, me: Me, plan: dict, block: bool = True) -> None:
+        """The opponents have the ball: the first presser stands in the ball's way toward our goal
+        (`BLOCK_GAP` in front of it), the second goes at the ball; both face it, ready to tackle."""
+        v = w.view
+        bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
+        d_opp = np.where(np.isfinite(plan["d_ball"][11:]), plan["d_ball"][11:], np.inf)
+        owner = int(np.argmin(d_opp)) + 11
+        ox, oy = (float(v.vel[owner, 0]), float(v.vel[owner, 1])) if np.isfinite(d_opp).any() else (0.0, 0.0)
+        if not plan["opp_control"]:
+            ox, oy = float(v.ball_vel[0]), float(v.ball_vel[1])
+        gx, gy = -52.5, 0.0
+        d = math.hypot(gx - bx, gy - by)
+        ux, uy = ((gx - bx) / d, (gy - by) / d) if d > 1e-6 else (-1.0, 0.0)
+        lead = min(4.0, math.hypot(bx - me.x, by - me.y) / max(me.ptype.player_speed_max, 0.1))
+        gap = BLOCK_GAP if block else 0.0
+        tx, ty = bx + ux * gap + ox * lead, by + uy * gap + oy * lead
+        if math.hypot(tx - me.x, ty - me.y) < 0.6:
+            rel = me.angle_to(bx, by)
+            if abs(rel) > 15.0:
+                turn_to(me, me.body + rel, c)
+            return
+        move_to(me, tx, ty, c, tolerance=0.5)
 
     def kick_off_position(self, w: WorldModel, c: Commands, me: Me) -> None:
         v, i = w.view, self.index
