@@ -94,6 +94,15 @@ def dribble(me: Me, ball: Ball, direction: float, kind: str, c: Commands) -> str
         nx, ny = ball.x + ball.vx, ball.y + ball.vy
         mx, my = me.x + me.vx, me.y + me.vy
         if math.hypot(nx - mx, ny - my) > me.kickable_area * 0.85:
+            rvx, rvy = ball.vx - me.vx, ball.vy - me.vy
+            if math.hypot(rvx, rvy) < 0.1:
+                # already still at the edge of reach: freezing would repeat forever; pull it in
+                rx, ry = ball.x - me.x, ball.y - me.y
+                d = max(math.hypot(rx, ry), 1e-6)
+                near = me.ptype.player_size + float(me.sp.ball_size) + 0.25
+                tx, ty = mx + rx / d * near, my + ry / d * near
+                accelerate_ball(me, ball, tx - ball.x, ty - ball.y, c, several=False)
+                return "pulled"
             freeze_ball(me, ball, c)
             return "froze"
         turn_to(me, direction, c)

@@ -67,20 +67,29 @@ CHASE_OWN_BALL = 20  # cycles a dribbler keeps chasing the ball he kicked ahead
 SET_PLAY_WAIT = 8  # cycles the set-play taker waits (team-mates take positions)
 GOALIE_HOLD = 12  # cycles the goalie holds a caught ball before distributing it
 CATCH_REACH = 1.15  # m: catch when the ball is this close (catchable_area_l 1.2)
+GOAL_HALF = 7.01
 SET_PLAY_DISTANCE = 9.5  # m kept from the ball at the opponents' set plays
 TACKLE_FAIL_MAX = 0.2  # tackle only when the server's failure probability is below this
 BLOCK_GAP = 0.9  # m in front of the opponent's ball, toward our goal, where the presser stands
 
 
 def base_selector(attributes: np.ndarray, ego: EgoWorld) -> int:
-    """The base team's own ball-holder rule, on the attributes only."""
+    """The base team's own ball-holder rule, on the attributes and the pass lanes.
+
+    Shoot within 20 m of the goal; pressed (an opponent within 4 m, or within 8 m in our defensive
+    third): pass forward if a team-mate is free with a safe lane, else clear (defence) or pass
+    forward (elsewhere); free: dribble.
+    """
     d_goal = attributes[INDEX["MyDistanceToOpponentGoal"]]
     near = attributes[INDEX["MyDistanceToFirstVisibleOpponent"]]
     near = math.inf if math.isnan(near) else near
     region = int(attributes[INDEX["MyCurrentPlayingRegion"]])
     if d_goal < 20.0:
         return int(Action.SHOOT)
-    if near < 4.0:
+    danger = 8.0 if region in DEFENCE else 4.0
+    if near < danger:
+        if T.least_congested_teammate(ego, "ahead") is not None:
+            return int(Action.FORWARD_PASS)
         return int(Action.CLEAR_BALL if region in DEFENCE else Action.FORWARD_PASS)
     return int(Action.DRIBBLE)
 
@@ -281,7 +290,7 @@ class BaseAgent:
             self.press(w, c, me, plan, block=i == pressers[0])
         elif (plan["chaser"] == i and not mate_has_ball) or chasing:
             high.intercept(me, Ball.from_world(w), c)
-        else:
+        elif not (plan["defending"] and self.mark(w, c, me, plan)):
             self.chase_until = -1
             self.position(w, c, me, defending=plan["defending"])
         self.look(w, c, False)
@@ -303,10 +312,54 @@ class BaseAgent:
         fail = (bx / float(sp.tackle_dist)) ** e + (abs(by) / float(sp.tackle_width)) ** e
         if fail > TACKLE_FAIL_MAX:
             return False
-        # forward (toward the opponent goal), but never more than 90 deg off the body
-        goal = math.degrees(math.atan2(0.0 - me.y, 52.5 - me.x))
-        rel = max(-90.0, min(90.0, norm_deg(goal - me.body)))
-        c.tackle(rel)
+        # away from our goal (and forward), never more than 90 deg off the body (no back tackle power)
+        gx, gy = float(v.ball_pos[0]) + 52.5, float(v.ball_pos[1])
+        gd = max(math.hypot(gx, gy), 1e-6)
+        best, best_score = 0.0, -math.inf
+        for rel in range(-90, 91, 15):
+            th = math.radians(me.body + rel)
+            power = 1.0 - abs(rel) / 180.0
+            score = (math.cos(th) * gx / gd + math.sin(th) * gy / gd + 0.5 * math.cos(th)) * power
+            if score > best_score:
+                best, best_score = float(rel), score
+        c.tackle(best)
+        return True
+
+    def mark(self, w: WorldModel, c: Commands, me: Me, plan: dict) -> bool:
+        """Defending near our goal: the defenders and midfielders not pressing each take the opponent
+        nearest to their formation place (a greedy matching every player computes the same way) and
+        stand between him and our goal."""
+        v, i = w.view, self.index
+        bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
+        if bx > -15.0 or not 1 <= i <= 7:
+            return False
+        homes = {k: strategic_position(k, bx, by, True) for k in range(1, 8) if k not in plan["pressers"]}
+        if i not in homes:
+            return False
+        opps = [k for k in range(11, 22) if np.isfinite(v.pos[k]).all() and v.pos[k, 0] < -20.0
+                and math.hypot(v.pos[k, 0] - bx, v.pos[k, 1] - by) > 3.0 and not v.goalie[k]]
+        pairs = sorted((math.hypot(v.pos[o, 0] - hx, v.pos[o, 1] - hy), k, o)
+                       for k, (hx, hy) in homes.items() for o in opps)
+        taken_k: set[int] = set()
+        taken_o: set[int] = set()
+        target = None
+        for d, k, o in pairs:
+            if d > 12.0:
+                break
+            if k in taken_k or o in taken_o:
+                continue
+            taken_k.add(k)
+            taken_o.add(o)
+            if k == i:
+                target = o
+                break
+        if target is None:
+            return False
+        ox, oy = float(v.pos[target, 0]), float(v.pos[target, 1])
+        gdx, gdy = -52.5 - ox, 0.0 - oy
+        gd = max(math.hypot(gdx, gdy), 1e-6)
+        tx, ty = ox + 1.5 * gdx / gd, oy + 1.5 * gdy / gd
+        move_to(me, tx, ty, c, tolerance=0.7, face=(bx, by))
         return True
 
     def press(self, w: WorldModel, c: Commands, me: Me, plan: dict, block: bool = True) -> None:
@@ -412,19 +465,93 @@ class BaseAgent:
             else:
                 A.clear_ball(ctx, c)
             return
+        if self.save_shot(w, c, me, ball):
+            return
         if plan["chaser"] == 0:
             high.intercept(me, ball, c)
             return
         self.guard_goal(w, c, me)
 
+    def save_shot(self, w: WorldModel, c: Commands, me: Me, ball: Ball) -> bool:
+        """A ball on its way into our goal: go to the first point of its path I can reach within catch
+        reach, dashing in that direction at once (v19's dash takes a direction: sideways at
+        `side_dash_rate`) or turning first when that is sooner."""
+        sp = w.params
+        decay = float(sp.ball_decay)
+        x, y, vx, vy = ball.x, ball.y, ball.vx, ball.vy
+        if vx >= -0.3:
+            return False
+        path = []
+        for _ in range(25):
+            x, y = x + vx, y + vy
+            vx, vy = vx * decay, vy * decay
+            path.append((x, y))
+            if x < -52.5:
+                break
+        if path[-1][0] >= -52.5 or abs(path[-1][1]) > GOAL_HALF + 1.5:
+            return False
+        reach = CATCH_REACH * 0.95
+        best = None
+        for k, (px, py) in enumerate(path, start=1):
+            if px < -52.5 - 0.3:
+                break
+            dist = math.hypot(px - me.x, py - me.y) - reach
+            if dist <= 0.0:
+                best = (k, px, py, False)
+                break
+            rel = me.angle_to(px, py)
+            if _run_distance(me, k, rel, turn_first=False) >= dist:
+                best = (k, px, py, False)
+                break
+            if _run_distance(me, k, rel, turn_first=True) >= dist:
+                best = (k, px, py, True)
+                break
+        if best is None:  # out of reach: at least go for the point where it crosses the line
+            px, py = path[-1]
+            best = (len(path), -52.0, max(-GOAL_HALF, min(GOAL_HALF, py)), False)
+        _, px, py, turn_first = best
+        rel = me.angle_to(px, py)
+        if math.hypot(px - me.x, py - me.y) <= reach:
+            return False  # the catch rule above takes it next
+        if turn_first and abs(rel) > 20.0:
+            turn_to(me, me.body + rel, c)
+        else:
+            c.dash(100.0, float(round(rel)))
+        return True
+
     def guard_goal(self, w: WorldModel, c: Commands, me: Me) -> None:
+        """Stand on the bisector of the angle the ball sees our goal under, farther out as the ball
+        comes closer (the angle to cover narrows)."""
         v = w.view
         bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
         gx = -52.5
-        d = math.hypot(bx - gx, by)
-        r = float(np.clip(0.08 * d + 1.0, 1.0, 4.0))
-        tx, ty = gx + r * (bx - gx) / max(d, 1e-6), r * by / max(d, 1e-6)
-        move_to(me, tx, ty, c, tolerance=0.6, face=(bx, by))
+        a1 = math.atan2(GOAL_HALF - by, gx - bx)
+        a2 = math.atan2(-GOAL_HALF - by, gx - bx)
+        mid = math.atan2(math.sin(a1) + math.sin(a2), math.cos(a1) + math.cos(a2))
+        # where the bisector meets the goal line
+        t = (gx - bx) / math.cos(mid) if abs(math.cos(mid)) > 1e-6 else 0.0
+        cy = max(-GOAL_HALF, min(GOAL_HALF, by + t * math.sin(mid)))
+        d = math.hypot(bx - gx, by - cy)
+        r = float(np.clip(0.1 * d + 1.0, 1.0, 4.5))
+        tx, ty = gx + r * (bx - gx) / max(d, 1e-6), cy + r * (by - cy) / max(d, 1e-6)
+        move_to(me, tx, ty, c, tolerance=0.5, face=(bx, by))
+
+
+def _run_distance(me: Me, cycles: int, rel: float, turn_first: bool) -> float:
+    """How far a player gets in `cycles` dashing at full power toward a direction `rel` degrees off
+    his body: at once with the server's direction rate, or after one turn cycle at the full rate."""
+    from soccerdecide.soccer2d.physics import dash_dir_rate
+
+    sp = me.sp
+    n = cycles - (1 if turn_first and abs(rel) > 20.0 else 0)
+    rate = 1.0 if turn_first else dash_dir_rate(abs(rel), float(sp.side_dash_rate), float(sp.back_dash_rate))
+    accel = float(sp.maxpower) * me.ptype.dash_power_rate * me.effort * rate
+    v = dist = 0.0
+    for _ in range(max(n, 0)):
+        v = min(v + accel, me.ptype.player_speed_max)
+        dist += v
+        v *= me.ptype.player_decay
+    return dist
 
 
 class BaseTeam:
