@@ -50,6 +50,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
     add_play_command(sub)
 
+    from soccerdecide.cli.soccer2d_realgame_cmd import add_realgame_command
+
+    add_realgame_command(sub)
+
     from soccerdecide.cli.soccer2d_label_cmd import add_label_command
 
     add_label_command(sub)

@@ -5,6 +5,7 @@ Definitions (all on `play_on` cycles unless said otherwise):
 * possession: cycles in which a player of the side has the ball within his kickable area (his
   type's `player_size + kickable_margin` plus `ball_size`); when players of both sides do, the
   nearer one's side. `possession_share` = ours / (ours + theirs).
+* near_ball: cycles in which a player of the side is within 3 m of the ball (contesting it).
 * kicks: a player's kick counter (the show's `(c ...)`) went up between two shows.
 * shots: kicks after which the ball, left to roll with `ball_decay` from the next show, crosses the
   attacked goal line between the posts plus 1 m (left attacks +x).
@@ -34,6 +35,7 @@ from soccerdecide.soccer2d.logs.rcl import RclLog, read_rcl
 BODY_COMMANDS = ("dash", "turn", "kick", "catch", "move", "tackle")
 GOAL_HALF_WIDTH = 7.01
 SHOT_MARGIN = 1.0
+NEAR_BALL = 3.0
 # argument bounds of rcssserver 19's defaults (server_param), checked when the log does not say
 _BOUNDS = {"dash": [("min_dash_power", "max_dash_power"), ("min_dash_angle", "max_dash_angle")],
            "turn": [("minmoment", "maxmoment")], "turn_neck": [("minneckmoment", "maxneckmoment")],
@@ -46,6 +48,7 @@ _ALWAYS_LEGAL = ("(init ", "(reconnect ", "(bye")
 class SideStats:
     team: str
     possession: int = 0
+    near_ball: int = 0  # play_on cycles with a player of the side within NEAR_BALL m of the ball
     kicks: int = 0
     shots: int = 0
     passes: int = 0
@@ -137,6 +140,7 @@ def game_stats(rcg: str | Path | RcgLog, rcl: str | Path | RclLog | None = None)
         bx, by = show.ball[0], show.ball[1]
         near: list[tuple[float, str, int]] = []
         kicked: list[tuple[str, int]] = []
+        close = {"l": False, "r": False}
         for p in show.players:
             key = (p.side, p.unum)
             if p.counts:
@@ -145,6 +149,8 @@ def game_stats(rcg: str | Path | RcgLog, rcl: str | Path | RclLog | None = None)
                     kicked.append(key)
                 prev_counts[key] = c
             d = math.hypot(p.x - bx, p.y - by)
+            if d <= NEAR_BALL:
+                close[p.side] = True
             if d <= areas.get(p.type_id, 1.085):
                 near.append((d, p.side, p.unum))
         if not on:
@@ -152,6 +158,8 @@ def game_stats(rcg: str | Path | RcgLog, rcl: str | Path | RclLog | None = None)
             pending_kicks = []
             continue
         play_on += 1
+        for side in sides:
+            sides[side].near_ball += close[side]
         for side, unum in kicked:
             sides[side].kicks += 1
             goal_x = 52.5 if side == "l" else -52.5
@@ -235,7 +243,7 @@ def _command_stats(rcl: RclLog, log: RcgLog, sides: dict[str, SideStats]) -> Non
         k = bisect.bisect_right(mode_times, t) - 1
         mode = mode_names[k] if k >= 0 else "before_kick_off"
         # a command received during cycle t acts in the step to t + 1, under the mode in force at t
-        if mode == "play_on" and s == 0:
+        if mode == "play_on" and s == 0 and t > 0:
             st.body_commands[name] += 1
     for (_, _, team, _), n in step_body.items():
         st = by_team[team]

@@ -40,9 +40,10 @@ class ServerWatch(threading.Thread):
     """Reads the server's stdout (a pseudo-terminal, so that it is line-buffered): keeps every line
     and counts connected players per team."""
 
-    def __init__(self, proc: subprocess.Popen, master_fd: int, log: Path) -> None:
+    def __init__(self, proc: subprocess.Popen, master_fd: int, log: Path, alive) -> None:
         super().__init__(daemon=True)
         self.proc = proc
+        self.alive = alive
         self.master_fd = master_fd
         self.log = log
         self.lines: list[str] = []
@@ -86,7 +87,7 @@ class ServerWatch(threading.Thread):
     def wait_players(self, team: str, n: int, timeout: float) -> int:
         deadline = time.monotonic() + timeout
         with self.changed:
-            while len(self.connected.get(team, ())) < n and self.proc.poll() is None:
+            while len(self.connected.get(team, ())) < n and self.alive(self.proc):
                 left = deadline - time.monotonic()
                 if left <= 0:
                     break
@@ -99,7 +100,8 @@ class Started:
 
     def __init__(self) -> None:
         self.procs: list[tuple[str, subprocess.Popen]] = []
-        self.usage: dict[int, tuple[int, float, float]] = {}  # pid -> (exit code, user s, system s)
+        self.usage: dict[int, tuple[int | None, float, float]] = {}  # pid -> (exit code, user s, system s)
+        self.lock = threading.Lock()
 
     def start(self, owner: str, argv: list[str], **kw) -> subprocess.Popen:
         p = subprocess.Popen(argv, **kw)
@@ -112,20 +114,30 @@ class Started:
             return True
         deadline = time.monotonic() + timeout
         while True:
-            pid, status, ru = os.wait4(p.pid, os.WNOHANG)
-            if pid == p.pid:
-                code = os.waitstatus_to_exitcode(status)
-                p.returncode = code
-                self.usage[p.pid] = (code, ru.ru_utime, ru.ru_stime)
-                return True
+            with self.lock:
+                if p.pid in self.usage:
+                    return True
+                try:
+                    pid, status, ru = os.wait4(p.pid, os.WNOHANG)
+                except ChildProcessError:  # reaped elsewhere: ended, usage unknown
+                    self.usage[p.pid] = (p.returncode, 0.0, 0.0)
+                    return True
+                if pid == p.pid:
+                    code = os.waitstatus_to_exitcode(status)
+                    p.returncode = code
+                    self.usage[p.pid] = (code, ru.ru_utime, ru.ru_stime)
+                    return True
             if time.monotonic() >= deadline:
                 return False
             time.sleep(0.05)
 
+    def alive(self, p: subprocess.Popen) -> bool:
+        return not self.reap(p, 0.0)
+
     def end_all(self, grace: float) -> None:
         """Ask every process still running to stop (SIGTERM by pid), then SIGKILL after `grace` s."""
         for _, p in self.procs:
-            if p.pid not in self.usage and p.poll() is None:
+            if self.alive(p):
                 with _quiet():
                     p.send_signal(signal.SIGTERM)
         for _, p in self.procs:
@@ -155,9 +167,9 @@ def run(spec: dict) -> dict:
         server = started.start("server", spec["server_argv"], env=env, cwd=str(out_dir), stdout=slave,
                                stderr=slave, stdin=subprocess.DEVNULL)
         os.close(slave)
-        watch = ServerWatch(server, master, out_dir / "server.out")
+        watch = ServerWatch(server, master, out_dir / "server.out", started.alive)
         watch.start()
-        if not watch.ready.wait(15.0) or server.poll() is not None:
+        if not watch.ready.wait(15.0) or not started.alive(server):
             raise RuntimeError("rcssserver did not start: " + " | ".join(watch.lines[-3:]))
         time.sleep(0.2)
         for client in spec["clients"]:

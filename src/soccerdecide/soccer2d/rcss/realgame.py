@@ -64,15 +64,17 @@ class Client:
     extra_args: tuple[str, ...] = ()
 
 
-def ours(policy: str = "base", team: str | None = None, *, record: bool = False,
+def ours(policy: str = "base", team: str | None = None, *, record: bool = False, use_fullstate: bool = True,
          extra_args: tuple[str, ...] = ()) -> Client:
     """Our team (`soccerdecide soccer2d play --policy POLICY --goalie`), one process, 11 players.
 
-    `record=True` keeps every message each player received and sent (`TEAM-sessions/`), for
-    replaying the world model offline.
+    `record=True` keeps every message each player received and sent (`out_dir/TEAM-sessions/`), for
+    replaying the world model offline; `use_fullstate=False` makes the players build their world
+    from see/sense_body even when the server sends fullstate (to compare the two).
     """
     name = team or policy.partition(":")[0]
-    args = tuple(extra_args) + (("--record", "{out}/" + name + "-sessions") if record else ())
+    args = tuple(extra_args) + (("--record", "{out}/" + name + "-sessions") if record else ()) \
+        + (() if use_fullstate else ("--ignore-fullstate",))
     return Client(team=name, kind="ours", policy=policy, extra_args=args)
 
 

@@ -6,7 +6,7 @@ world models: one that uses only `see` and `sense_body` (what the player has in 
 when the server sent `fullstate` too (`server::fullstate_l/r`), one that reads it (the truth). At
 every `(think)` (when the player decides) it compares them: `CycleError` per cycle, with whether a
 `see` came that cycle, the own position / body / neck error, the ball's position and velocity error
-(when both know the ball) and the nearest-players' position error.
+(when both know the ball) and the position error of the players within 20 m seen lately.
 """
 
 from __future__ import annotations
@@ -30,10 +30,10 @@ class SessionRecorder:
         self.file = gzip.open(self.path, "wt", encoding="utf-8", compresslevel=3)
 
     def received(self, text: str) -> None:
-        self.file.write("r " + text.replace("\n", "\\n") + "\n")
+        self.file.write("r " + _escape(text) + "\n")
 
     def sent(self, text: str) -> None:
-        self.file.write("s " + text.replace("\n", "\\n") + "\n")
+        self.file.write("s " + _escape(text) + "\n")
 
     def close(self) -> None:
         with contextlib.suppress(OSError, ValueError):
@@ -47,8 +47,17 @@ def read_session(path: str | Path) -> list[tuple[str, str]]:
         for line in f:
             kind, _, text = line.rstrip("\n").partition(" ")
             if kind in ("r", "s"):
-                out.append((kind, text.replace("\\n", "\n")))
+                out.append((kind, _unescape(text)))
     return out
+
+
+def _escape(text: str) -> str:
+    """One line per message, reversibly (backslashes, newlines and any other control characters)."""
+    return text.encode("unicode_escape").decode("ascii")
+
+
+def _unescape(line: str) -> str:
+    return line.encode("ascii").decode("unicode_escape")
 
 
 @dataclass(frozen=True)
@@ -62,7 +71,7 @@ class CycleError:
     ball_pos: float  # m; NaN when one of the models does not know the ball
     ball_vel: float  # m/cycle
     ball_dist: float  # m, true distance from the player to the ball
-    players: float  # m, mean position error of the players both know within 20 m
+    players: float  # m, mean position error of the players within 20 m seen in the last 3 cycles
 
 
 def _ang(a: float) -> float:
@@ -110,7 +119,7 @@ def _compare(model: RemoteWorld, truth: RemoteWorld, saw: bool) -> CycleError:
     bd = math.hypot(*(truth.ball_pos - truth.pos[me]))
     errs = []
     for k in range(22):
-        if k == me or math.isnan(model.pos[k, 0]) or math.isnan(truth.pos[k, 0]):
+        if k == me or math.isnan(model.pos[k, 0]) or math.isnan(truth.pos[k, 0]) or model.count[k] > 3:
             continue
         if math.hypot(*(truth.pos[k] - truth.pos[me])) <= 20.0:
             errs.append(math.hypot(*(model.pos[k] - truth.pos[k])))

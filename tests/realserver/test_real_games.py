@@ -1,0 +1,97 @@
+"""Our teams on the real rcssserver 19 against HELIOS-base and against each other (short synch games).
+
+Each game asserts what a user of the team cares about: all 11 players stay connected to the end,
+the server never answers `(error ...)` or `(warning ...)`, the server's .rcl holds no command it
+would reject or bound, no player sends two body commands in one step, and the team plays: its
+share of turns among its body commands is not above HELIOS's in the same game (the bug was 93 %
+turns around a still ball), it dashes, it goes for the ball, and against an equal team it has the
+ball a fair share of the time.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from soccerdecide.learn.c45 import C45Classifier
+from soccerdecide.learn.c45.export import save_model
+from soccerdecide.soccer2d.attributes import ATTRIBUTE_NAMES
+from soccerdecide.soccer2d.labelling import label_logs
+from soccerdecide.soccer2d.rcss.realgame import RealGame, RealGameError, ServerOptions, helios, ours, play_game, program
+from tests.shared_paths import SHARED
+
+pytestmark = pytest.mark.slow
+CYCLES = 300
+
+
+@pytest.fixture(scope="module")
+def helios_tree(tmp_path_factory) -> str:
+    """A C4.5 tree taught by HELIOS: the shared real HELIOS vs HELIOS log labelled `--by observed`."""
+    rcg = SHARED / "rcss2d" / "helios_vs_helios_ulg6_first500.rcg.gz"
+    examples = label_logs([rcg], "observed")
+    X = pd.DataFrame(np.array([e.attributes for e in examples]), columns=list(ATTRIBUTE_NAMES))
+    y = np.array([str(int(e.action)) for e in examples])
+    path = tmp_path_factory.mktemp("helios_tree") / "tree.json"
+    save_model(C45Classifier().fit(X, y), path, domain="soccer2d")
+    return str(path)
+
+
+def check_our_side(game: RealGame, side: str) -> None:
+    rep = game.left if side == "l" else game.right
+    st = game.stats.side(side)
+    assert rep.connected == 11
+    assert len(rep.players) == 11, rep.players.keys()
+    for unum, p in rep.players.items():
+        assert p["result"] and "time_over" in p["result"], (unum, p["result"], p.get("error"))
+        assert not p["errors"] and not p["warnings"], (unum, p["errors"], p["warnings"])
+        assert p["unparsed"] == 0, p["unparsed_examples"]
+        assert p["cycles"] >= CYCLES - 5
+    assert st.players_in_rcl == 11
+    assert st.illegal == 0, st.illegal_examples
+    assert st.max_body_per_step <= 1
+    assert st.dash_share > 0.4, dict(st.body_commands)
+
+
+@pytest.mark.parametrize("policy", ["base", "scheme", "model"])
+def test_our_team_plays_helios_on_the_real_server(real_stack, tmp_path, policy, request):
+    spec = request.getfixturevalue("helios_tree") if policy == "model" else None
+    team = ours(f"model:{spec}" if spec else policy, "ours")
+    game = play_game(team, helios(), out_dir=tmp_path, options=ServerOptions(cycles=CYCLES))
+    print(game.summary())
+    assert game.cycles == CYCLES
+    check_our_side(game, "l")
+    ours_st, theirs = game.stats.left, game.stats.right
+    assert game.right.connected == 11
+    assert ours_st.turn_share <= theirs.turn_share, (ours_st.body_commands, theirs.body_commands)
+    # it goes for the ball: a player within 3 m of it in >= 15 % of the play_on cycles (the dithering team
+    # this issue started from: 9 %; HELIOS about 60 %), and it kicks it
+    assert ours_st.near_ball >= 0.15 * game.stats.play_on_cycles, (ours_st.near_ball, game.stats.play_on_cycles)
+    assert ours_st.kicks >= 1 and ours_st.possession >= 1
+    assert game.result_line and f"ours_{game.score[0]}-vs-HELIOS_{game.score[1]}" in game.result_line
+
+
+def test_ours_against_ours_on_the_real_server(real_stack, tmp_path):
+    game = play_game(ours("base", "base"), ours("scheme", "scheme"), out_dir=tmp_path,
+                     options=ServerOptions(cycles=CYCLES))
+    print(game.summary())
+    for side in "lr":
+        check_our_side(game, side)
+    share = game.stats.possession_share
+    assert min(share) >= 0.2, share  # two equal teams share the ball
+    assert game.stats.left.kicks + game.stats.right.kicks >= 10
+
+
+def test_a_client_that_never_connects_is_one_line(real_stack, tmp_path):
+    with pytest.raises(RealGameError) as err:
+        play_game(program("nobody", ["true"]), helios(), out_dir=tmp_path, options=ServerOptions(cycles=100),
+                  connect_timeout=3.0)
+    msg = str(err.value)
+    assert "\n" not in msg and "only 0 of 11 players of nobody connected" in msg
+
+
+def test_bad_options_are_refused_before_starting(tmp_path):
+    with pytest.raises(Exception, match="multiple of 20"):
+        ServerOptions(cycles=301).argv(tmp_path, tmp_path)
+    with pytest.raises(Exception, match="both teams are called"):
+        play_game(ours("base"), ours("base"), out_dir=tmp_path)
