@@ -18,7 +18,15 @@ from soccerdecide.learn.c45 import C45Classifier
 from soccerdecide.learn.c45.export import save_model
 from soccerdecide.soccer2d.attributes import ATTRIBUTE_NAMES
 from soccerdecide.soccer2d.labelling import label_logs
-from soccerdecide.soccer2d.rcss.realgame import RealGame, RealGameError, ServerOptions, helios, ours, play_game, program
+from soccerdecide.soccer2d.rcss.realgame import (
+    RealGame,
+    RealGameError,
+    ServerOptions,
+    helios,
+    ours,
+    play_game,
+    program,
+)
 from tests.shared_paths import SHARED
 
 pytestmark = pytest.mark.slow

@@ -386,7 +386,7 @@ def recorded(tmp_path_factory):
 @pytest.mark.slow
 def test_agreement_with_the_decisions_the_teams_really_took(recorded):
     rcg, rec = recorded
-    assert len(rec.chosen) == len(rec.executed) > 2000
+    assert len(rec.chosen) == len(rec.executed) > 1500  # 1693 since #18 (the base holder passes when pressed)
     a = agreement(Replay.open(rcg), rec.executed)
     assert a.labelled() >= 0.95 * a.total()  # few skipped
     assert a.overall() >= 0.83

@@ -15,6 +15,7 @@ HELIOS game). Offside follows `use_offside` (on by default, as in the server). W
 
 from __future__ import annotations
 
+import os
 import re
 import time as _time
 from collections.abc import Callable
@@ -50,6 +51,23 @@ class MatchResult:
     rcg: Path | None = None
     rcl: Path | None = None
     referee_log: list[tuple[int, int, str]] = field(default_factory=list)
+
+
+def _start_time() -> float:
+    """When the game started (the result line's date): SOURCE_DATE_EPOCH when set (byte-reproducible
+    logs), else now."""
+    epoch = os.environ.get("SOURCE_DATE_EPOCH")
+    if epoch is not None:
+        try:
+            return float(int(epoch))
+        except ValueError:
+            raise SoccerdecideError(f"SOURCE_DATE_EPOCH must be whole seconds, got {epoch!r}") from None
+    return _time.time()
+
+
+def result_stamp(start_time: float) -> str:
+    """The date in the result line: local time of the game's start, `%Y%m%d%H%M` as rcssserver writes it."""
+    return _time.strftime("%Y%m%d%H%M", _time.localtime(start_time))
 
 
 class Match:
@@ -97,6 +115,7 @@ class Match:
         self.rcl = RclWriter(rcl) if rcl is not None else None
         self.rcg_path = Path(rcg) if rcg is not None else None
         self.rcl_path = Path(rcl) if rcl is not None else None
+        self.start_time = _start_time()
         if self.rcl is not None:
             for name in self.names:
                 for k in range(11):
@@ -247,6 +266,8 @@ class Match:
                 if w is not None:
                     w.abort()
             raise
+        if self.rcg is not None:
+            self.rcg.write_result(self.ref.time, result_stamp(self.start_time), self.names, self.score)
         for w in (self.rcg, self.rcl):
             if w is not None:
                 w.close()

@@ -89,7 +89,11 @@ class DecisionRecorder:
 
 def play_recorded(seed: int, cycles: int, folder: str | Path, *, left: str = "scheme", right: str = "base",
                   name: str | None = None) -> tuple[Path, DecisionRecorder]:
-    """Play `left` against `right` for `cycles`, logging .rcg/.rcl into `folder`; both teams' decisions."""
+    """Play `left` against `right` for `cycles`, logging .rcg/.rcl into `folder`; both teams' decisions.
+
+    Base-family teams play with `defend=False`: against pressing and tackling teams (the default
+    since issue #18) a decision is often cut short by the opponent, and the observed labeller then
+    reads another outcome (agreement 0.70 instead of 0.90 on the same set-up, measured in #18)."""
     from soccerdecide.soccer2d.match import Match
     from soccerdecide.soccer2d.teams import make_team
 
@@ -97,6 +101,9 @@ def play_recorded(seed: int, cycles: int, folder: str | Path, *, left: str = "sc
     folder.mkdir(parents=True, exist_ok=True)
     stem = name or f"{left}_vs_{right}_{seed}"
     lt, rt = make_team(left, "S"), make_team(right, "B")
+    for team in (lt, rt):  # decisions run to their outcome: no pressing or tackles cutting them short
+        if hasattr(team, "defend"):
+            team.defend = False
     rec = DecisionRecorder()
     rec.wrap(lt, "l")
     rec.wrap(rt, "r")

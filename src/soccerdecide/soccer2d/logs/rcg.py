@@ -360,6 +360,14 @@ class RcgWriter:
     def write_msg(self, time: int, board: int, text: str) -> None:
         self.file.write_line(f'(msg {time} {board} "{text.replace(chr(10), " ")}")')
 
+    def write_result(self, time: int, stamp: str, names: tuple[str, str], score: tuple[int, int]) -> None:
+        """The end of a game as rcssserver's `Logger::closeGameLog` writes it: the result message
+        `(msg T 1 "(result YYYYmmddHHMM L_n-vs-R_m)")` (rcgresultprinter takes the date from it), then
+        the team line once more."""
+        left, right = names[0] or "null", names[1] or "null"
+        self.write_msg(time, 1, f"(result {stamp} {left}_{score[0]}-vs-{right}_{score[1]})")
+        self.file.write_line(f"(team {time} {left} {right} {score[0]} {score[1]})")
+
     def close(self) -> None:
         self.file.close()
 

@@ -18,7 +18,14 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 
 from soccerdecide.errors import SoccerdecideError
-from soccerdecide.soccer2d.rcss.messages import InitReply, Message, ServerError, Unparsed, Warning_, parse_message
+from soccerdecide.soccer2d.rcss.messages import (
+    InitReply,
+    Message,
+    ServerError,
+    Unparsed,
+    Warning_,
+    parse_message,
+)
 
 MAX_DATAGRAM = 8192
 

@@ -133,7 +133,6 @@ def game_stats(rcg: str | Path | RcgLog, rcl: str | Path | RclLog | None = None)
     decay = float(log.server_param.get("ball_decay", 0.94))
     prev_counts: dict[tuple[str, int], int] = {}
     last_holder: tuple[str, int] | None = None
-    pending_kicks: list[tuple[str, int]] = []
     play_on = 0
     for show in log.shows:
         on = show.playmode == "play_on"
@@ -155,12 +154,11 @@ def game_stats(rcg: str | Path | RcgLog, rcl: str | Path | RclLog | None = None)
                 near.append((d, p.side, p.unum))
         if not on:
             last_holder = None
-            pending_kicks = []
             continue
         play_on += 1
         for side in sides:
             sides[side].near_ball += close[side]
-        for side, unum in kicked:
+        for side, _unum in kicked:
             sides[side].kicks += 1
             goal_x = 52.5 if side == "l" else -52.5
             if _crosses_goal(bx, by, show.ball[2], show.ball[3], decay, goal_x):

@@ -27,7 +27,7 @@ class SessionRecorder:
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self.file = gzip.open(self.path, "wt", encoding="utf-8", compresslevel=3)
+        self.file = gzip.open(self.path, "wt", encoding="utf-8", compresslevel=3)  # noqa: SIM115 (open for the session)
 
     def received(self, text: str) -> None:
         self.file.write("r " + _escape(text) + "\n")

@@ -51,7 +51,14 @@ from soccerdecide.soccer2d.rcss.messages import (
     SeenObject,
     SenseBody,
 )
-from soccerdecide.soccer2d.rcss.prediction import SelfState, SentCommands, kick_accel, norm_deg, step_ball, step_self
+from soccerdecide.soccer2d.rcss.prediction import (
+    SelfState,
+    SentCommands,
+    kick_accel,
+    norm_deg,
+    step_ball,
+    step_self,
+)
 
 _D2R = math.pi / 180.0
 NEVER = 1000  # confidence counter of an object never seen
@@ -422,10 +429,7 @@ class RemoteWorld:
     def _match_player(self, obj: SeenObject, px: float, py: float, taken: set[int]) -> int | None:
         """The slot of a player seen without his number: the nearest estimate of his team (or of
         either team when the team is not told) that this see has not placed yet, within reach."""
-        if obj.team is None:
-            slots = range(22)
-        else:
-            slots = range(0, 11) if obj.team == self.team else range(11, 22)
+        slots = range(22) if obj.team is None else range(0, 11) if obj.team == self.team else range(11, 22)
         best, best_d = None, math.inf
         for k in slots:
             if k == self.me or k in taken or math.isnan(self.pos[k, 0]):

@@ -201,12 +201,14 @@ def set_play_kick(ctx: Context, c: Commands, corner: bool = False) -> str:
 
 
 class BaseAgent:
-    def __init__(self, index: int, brain: TeamBrain, selector: ActionSelector) -> None:
+    def __init__(self, index: int, brain: TeamBrain, selector: ActionSelector, defend: bool = True) -> None:
         self.index = index
         self.brain = brain
         self.selector = selector
+        self.defend = defend
         self.chase_until = -1
         self.last_catch = -100
+        self.last_tackle = -100
         self.last_action: int | None = None
 
     # ------------------------------------------------------------------ helpers
@@ -268,6 +270,9 @@ class BaseAgent:
             self.search_ball(w, c)
             return
         plan = self.brain.plan(w)
+        if 0 <= w.time - self.last_tackle < int(w.params.tackle_cycles):
+            self.look(w, c, False)  # a tackle freezes the body for tackle_cycles: body commands are ignored
+            return
         if i == 0:
             self.goalie(w, c, me, plan)
             self.look(w, c, False)
@@ -282,17 +287,18 @@ class BaseAgent:
             self.look(w, c, True)
             return
         mate_has_ball = bool(plan["kickable"][:11].any()) and not kickable
-        if not mate_has_ball and self.tackle(w, c, me, plan):
+        if self.defend and not mate_has_ball and self.tackle(w, c, me, plan):
             return
         chasing = self.chase_until >= w.time and not mate_has_ball
         pressers = plan["pressers"]
-        if plan["defending"] and i in pressers and not chasing:
+        defending = self.defend and plan["defending"]
+        if defending and i in pressers and not chasing:
             self.press(w, c, me, plan, block=i == pressers[0])
         elif (plan["chaser"] == i and not mate_has_ball) or chasing:
             high.intercept(me, Ball.from_world(w), c)
-        elif not (plan["defending"] and self.mark(w, c, me, plan)):
+        elif not (defending and self.mark(w, c, me, plan)):
             self.chase_until = -1
-            self.position(w, c, me, defending=plan["defending"])
+            self.position(w, c, me, defending=defending)
         self.look(w, c, False)
 
     def tackle(self, w: WorldModel, c: Commands, me: Me, plan: dict) -> bool:
@@ -323,6 +329,7 @@ class BaseAgent:
             if score > best_score:
                 best, best_score = float(rel), score
         c.tackle(best)
+        self.last_tackle = w.time
         return True
 
     def mark(self, w: WorldModel, c: Commands, me: Me, plan: dict) -> bool:
@@ -555,17 +562,24 @@ def _run_distance(me: Me, cycles: int, rel: float, turn_first: bool) -> float:
 
 
 class BaseTeam:
-    """A team of `BaseAgent`s; `action_selector(attributes, ego) -> 1..15` chooses the holder's action."""
+    """A team of `BaseAgent`s; `action_selector(attributes, ego) -> 1..15` chooses the holder's action.
 
-    def __init__(self, name: str = "base", action_selector: ActionSelector | None = None) -> None:
+    `defend=False` plays without the defending behaviour (no compact block, pressing, tackles or
+    marking: the formation follows the ball and the fastest player intercepts), as the team played
+    before issue #18; the observed labeller's validation uses it (decisions there run to their
+    outcome instead of being cut short by a tackle)."""
+
+    def __init__(self, name: str = "base", action_selector: ActionSelector | None = None,
+                 defend: bool = True) -> None:
         self.name = name
         self.action_selector = action_selector or base_selector
+        self.defend = defend
         self.brains: list[TeamBrain] = []
 
     def create_agents(self, side: str) -> list[BaseAgent]:
         brain = TeamBrain()
         self.brains.append(brain)
-        return [BaseAgent(k, brain, self.action_selector) for k in range(11)]
+        return [BaseAgent(k, brain, self.action_selector, self.defend) for k in range(11)]
 
     @property
     def decision_seconds(self) -> list[float]:
