@@ -1,0 +1,139 @@
+"""Strength on the real rcssserver 19: our teams against HELIOS-base, full games in synch mode.
+
+For each configuration N full games (`REALGAME_GAMES`, default 3; `REALGAME_CYCLES`, default 6000)
+on the shared stack (`soccer2d.rcss.realgame.play_game`, private network namespace): goals for and
+against per game with a 95 % t-interval, possession share, shots, passes completed, turn share and
+CPU per cycle of each side. HELIOS vs HELIOS is the reference, and its games are also the teacher of
+seed B's loop with a real team: their situations labelled `--by observed` (what the HELIOS player
+did next), a C4.5 tree and FRBCS rules learned from the 35 attributes, and the tree played as the
+`model:PATH` team against HELIOS and against our `base`. Games run one at a time (the machine has
+two cores; a game of two teams already uses both).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import statistics
+import tempfile
+from collections import Counter
+from pathlib import Path
+
+GAMES = int(os.environ.get("REALGAME_GAMES", "3"))
+CYCLES = int(os.environ.get("REALGAME_CYCLES", "6000"))
+OUT = Path(os.environ.get("REALGAME_OUT", "") or tempfile.mkdtemp(prefix="realgame-bench-"))
+
+
+def _ci(values: list[float]) -> str:
+    from scipy import stats
+
+    m = statistics.fmean(values)
+    if len(values) < 2:
+        return f"{m:.2f}"
+    half = stats.t.ppf(0.975, len(values) - 1) * statistics.stdev(values) / math.sqrt(len(values))
+    return f"{m:.2f} ± {half:.2f}"
+
+
+def _play(label: str, left, right, k: int):
+    from soccerdecide.soccer2d.rcss.realgame import ServerOptions, play_game
+
+    game = play_game(left, right, out_dir=OUT / label, name=f"{label}-{k}", options=ServerOptions(cycles=CYCLES))
+    print(f"  {label} {k}: {game.summary()}", flush=True)
+    return game
+
+
+def _row(label: str, games: list, side: str = "l") -> str:
+    other = "r" if side == "l" else "l"
+    gf = [g.score[0 if side == "l" else 1] for g in games]
+    ga = [g.score[1 if side == "l" else 0] for g in games]
+    diff = [a - b for a, b in zip(gf, ga, strict=True)]
+    poss = statistics.fmean(g.stats.possession_share[0 if side == "l" else 1] for g in games)
+    st = [g.stats.side(side) for g in games]
+    so = [g.stats.side(other) for g in games]
+    return (f"| {label} | {len(games)} | {' '.join(f'{a}-{b}' for a, b in zip(gf, ga, strict=True))} | {_ci(gf)} | "
+            f"{_ci(ga)} | {_ci(diff)} | {poss:.0%} | {statistics.fmean(s.shots for s in st):.1f} - "
+            f"{statistics.fmean(s.shots for s in so):.1f} | {statistics.fmean(s.passes for s in st):.1f} - "
+            f"{statistics.fmean(s.passes for s in so):.1f} | {statistics.fmean(s.turn_share for s in st):.0%} - "
+            f"{statistics.fmean(s.turn_share for s in so):.0%} | "
+            f"{statistics.median(g.cpu_per_cycle_ms(side) for g in games):.1f} - "
+            f"{statistics.median(g.cpu_per_cycle_ms(other) for g in games):.1f} | "
+            f"{statistics.median(g.wall_seconds for g in games):.0f} |")
+
+
+def _learn(rcgs: list[Path]) -> tuple[list[str], dict[str, Path]]:
+    """Label the HELIOS games `--by observed`, learn C4.5 and FRBCS with the CLI a user would use."""
+    from soccerdecide.cli import main as cli
+    from soccerdecide.soccer2d.actions import Action
+    from soccerdecide.soccer2d.examples import read_examples
+
+    examples = OUT / "helios_observed.csv"
+    assert cli(["soccer2d", "label", *map(str, rcgs), "--by", "observed", "-o", str(examples), "--overwrite"]) == 0
+    models = {"c45": OUT / "helios_tree.json", "frbcs": OUT / "helios_rules.json"}
+    assert cli(["train", "c45", str(examples), "-o", str(models["c45"]), "--domain", "soccer2d"]) == 0
+    assert cli(["train", "frbcs", str(examples), "-o", str(models["frbcs"]), "--domain", "soccer2d"]) == 0
+    ex = read_examples(examples)
+    counts = Counter(Action(int(e.action)).name for e in ex)
+    lines = [f"- {len(ex)} situations of {len(rcgs)} HELIOS vs HELIOS games labelled by what the player did next "
+             f"(`soccerdecide soccer2d label ... --by observed`): "
+             + ", ".join(f"{k} {v}" for k, v in counts.most_common(8))]
+    lines.append(f"- models: `soccerdecide train c45 ... --domain soccer2d` ({_size(models['c45'])}), "
+                 f"`soccerdecide train frbcs ...` ({_size(models['frbcs'])})")
+    return lines, models
+
+
+def _size(path: Path) -> str:
+    """The model's size, as its learner counts it (tree nodes, rules)."""
+    import json
+
+    kind = json.loads(path.read_text()).get("kind")
+    if kind == "c45":
+        from soccerdecide.learn.c45.export import load_model
+
+        return f"{load_model(path).tree_pruned_.size()} tree nodes"
+    from soccerdecide.learn.fuzzy.export import load_model
+
+    return f"{len(load_model(path).rules_.consequents)} rules"
+
+
+def main() -> str:
+    from soccerdecide.soccer2d.rcss.realgame import helios, ours
+
+    print(f"real games into {OUT}", flush=True)
+    hh = [_play("helios-helios", helios("HELIOS_A"), helios("HELIOS_B"), k) for k in range(max(2, GAMES - 1))]
+    learn_lines, models = _learn([g.rcg for g in hh])
+    rows = {}
+    for policy in ("base", "scheme"):
+        rows[policy] = [_play(f"{policy}-helios", ours(policy), helios(), k) for k in range(GAMES)]
+    tree = f"model:{models['c45']}"
+    rows["tree"] = [_play("tree-helios", ours(tree, "tree"), helios(), k) for k in range(GAMES)]
+    rules = f"model:{models['frbcs']}"
+    rows["rules"] = [_play("rules-helios", ours(rules, "rules"), helios(), k) for k in range(max(1, GAMES - 2))]
+    vs_base = [_play("tree-base", ours(tree, "tree"), ours("base"), k) for k in range(max(1, GAMES - 2))]
+    header = ("| left team vs right team | games | scores | goals for | goals against | goal difference | "
+              "possession | shots | passes completed | turn share | CPU ms/cycle | wall s |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|")
+    table = [header,
+             _row("base vs HELIOS", rows["base"]),
+             _row("scheme vs HELIOS", rows["scheme"]),
+             _row("model: HELIOS-taught tree vs HELIOS", rows["tree"]),
+             _row("model: HELIOS-taught FRBCS vs HELIOS", rows["rules"]),
+             _row("model: HELIOS-taught tree vs base", vs_base),
+             _row("HELIOS vs HELIOS (reference)", hh)]
+    return "\n".join([
+        "## Real rcssserver 19: our teams against HELIOS-base",
+        "",
+        f"Full games of {CYCLES} cycles in synch mode on the shared stack (`shared/rcss2d/real`), each in its "
+        "own private network namespace (`soccerdecide.soccer2d.rcss.realgame`); one game at a time, the "
+        "machine shared with other work. Goals per game as mean ± half-width of the 95 % t-interval; pairs "
+        "are left - right (possession is the left team's share of the cycles either side had the ball; "
+        "CPU is per simulation cycle for all 11 players of a side: our team is one Python process, HELIOS "
+        "11 C++ processes).",
+        "",
+        *table,
+        "",
+        "Seed B's loop with the champion as the teacher:",
+        "",
+        *learn_lines,
+        "",
+        f"Logs: `{OUT}`.",
+    ])
