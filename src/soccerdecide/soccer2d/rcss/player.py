@@ -6,7 +6,8 @@ most one command set is sent per simulation cycle, and the world model is told w
 prediction of the next step uses it).
 
 The view width is this layer's choice (`view.choose_view_width`) unless the agent sent its own
-`change_view`. A `SessionRecorder` can keep every message received and sent (`r TEXT` / `s TEXT`
+`change_view`; so is the ball message to team-mates (`comm.ball_message`) unless the agent says
+something itself. A `SessionRecorder` can keep every message received and sent (`r TEXT` / `s TEXT`
 lines, gzip) for replaying the world model offline.
 """
 
@@ -19,6 +20,7 @@ from dataclasses import dataclass
 from soccerdecide.soccer2d.agent import Agent, Commands
 from soccerdecide.soccer2d.commands import format_command
 from soccerdecide.soccer2d.rcss.client import ServerLost, UdpClient, player_init
+from soccerdecide.soccer2d.rcss.comm import ball_message
 from soccerdecide.soccer2d.rcss.messages import Other, SenseBody
 from soccerdecide.soccer2d.rcss.session import SessionRecorder
 from soccerdecide.soccer2d.rcss.view import choose_view_width
@@ -41,7 +43,7 @@ class RemotePlayer:
 
     def __init__(self, client: UdpClient, team: str, agent_factory: Callable[[RemoteWorld], Agent], *,
                  version: int = 19, goalie: bool = False, recorder: SessionRecorder | None = None,
-                 auto_view: bool = True, use_fullstate: bool = True) -> None:
+                 auto_view: bool = True, use_fullstate: bool = True, auto_say: bool = True) -> None:
         self.client = client
         self.team = team
         self.version = version
@@ -52,6 +54,7 @@ class RemotePlayer:
         self.cycles = 0
         self.recorder = recorder
         self.auto_view = auto_view
+        self.auto_say = auto_say
         if recorder is not None:
             client.on_receive = recorder.received
 
@@ -86,6 +89,10 @@ class RemotePlayer:
             width = choose_view_width(self.world, wm, text)
             if width is not None:
                 text += f"(change_view {width} high)"
+        if self.auto_say and "(say" not in text:
+            said = ball_message(self.world)
+            if said is not None:
+                text += f'(say "{said}")'
         self.world.sent_commands(text)
         if text:
             self._send(text)

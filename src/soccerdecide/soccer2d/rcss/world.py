@@ -22,7 +22,9 @@ deg). So each step:
    within `visible_distance`), their velocity from `dist_chg`/`dir_chg` when given; unidentified
    players (too far for their number) are matched to the nearest known player of their team; the
    ball and players that should have been in view but were not are forgotten (NaN);
-4. `fullstate` (when the server has `fullstate_l/r` on) replaces everything with the exact state.
+4. **hear**: a team-mate who saw the ball says where it is (`comm.py`); a player whose own sight
+   of it is older takes that, advanced by one step;
+5. `fullstate` (when the server has `fullstate_l/r` on) replaces everything with the exact state.
 
 Heterogeneous types (`change_player_type`) are tracked for team-mates and the player itself. A
 right-side player's own frame is the mirror of the server's (as librcsc does it). Objects never
@@ -38,6 +40,7 @@ import numpy as np
 
 from soccerdecide.soccer2d.agent import TeamView, WorldModel
 from soccerdecide.soccer2d.params import PlayerParams, PlayerType, ServerParams, default_player_type
+from soccerdecide.soccer2d.rcss.comm import decode_ball
 from soccerdecide.soccer2d.rcss.landmarks import landmark
 from soccerdecide.soccer2d.rcss.messages import (
     GlobalView,
@@ -137,6 +140,7 @@ class RemoteWorld:
         self.ball_pos = np.array([np.nan, np.nan])
         self.ball_vel = np.zeros(2)
         self.ball_seen_time = -1
+        self.last_ball_pos = np.array([np.nan, np.nan])  # where the ball was believed before it was lost
         self.ball_count = NEVER
         self.ball_vel_count = NEVER
         self.synch_see = False
@@ -150,6 +154,7 @@ class RemoteWorld:
         self._counts: dict[str, int] | None = None
         self._last_ball_seen: tuple[int, float, float] | None = None  # (step, x, y)
         self._last_player_seen: dict[int, tuple[int, float, float]] = {}
+        self.heard_ball = 0  # ball messages from team-mates taken
 
     @property
     def me(self) -> int:
@@ -176,6 +181,8 @@ class RemoteWorld:
             self._fullstate(msg)
         elif isinstance(msg, Hear) and msg.sender == "referee":
             self._referee(msg.message)
+        elif isinstance(msg, Hear) and msg.sender.startswith("our ") and not self.has_fullstate:
+            self._hear_mate(msg)
         elif isinstance(msg, Ok) and msg.command == "synch_see":
             self.synch_see = True
             self.view_width_deg = self._view_width(self.view_width_name)
@@ -282,6 +289,7 @@ class RemoteWorld:
         self.ball_count = min(NEVER, self.ball_count + 1)
         self.ball_vel_count = min(NEVER, self.ball_vel_count + 1)
         if self.ball_count > BALL_STALE:
+            self.last_ball_pos[:] = self.ball_pos
             self.ball_pos[:] = np.nan
             self.ball_vel[:] = 0.0
 
@@ -460,6 +468,7 @@ class RemoteWorld:
             return rel < half and d < 40.0
 
         if not ball_seen and not math.isnan(self.ball_pos[0]) and in_view(*self.ball_pos):
+            self.last_ball_pos[:] = self.ball_pos
             self.ball_pos[:] = np.nan
             self.ball_vel[:] = 0.0
             self.ball_count = NEVER
@@ -501,6 +510,20 @@ class RemoteWorld:
                     self.stamina[k], self.effort[k], self.recovery[k], self.capacity[k] = obj.stamina[:4]
                 self.seen_time[k] = fs.time
                 self.count[k] = 0
+
+    # ---- team-mates
+    def _hear_mate(self, msg: Hear) -> None:
+        """A team-mate's ball message (`comm.py`), said last cycle: taken when my own sight is older."""
+        ball = decode_ball(msg.message)
+        if ball is None or (self.ball_count < 2 and not math.isnan(self.ball_pos[0])):
+            return
+        x, y, vx, vy = ball
+        x, y, vx, vy = step_ball(x, y, vx, vy, 0.0, 0.0, self.sp)
+        self.ball_pos[:] = (x, y)
+        self.ball_vel[:] = (vx, vy)
+        self.ball_count = 1
+        self.ball_vel_count = 1
+        self.heard_ball += 1
 
     # ---- referee
     def _referee(self, text: str) -> None:
@@ -551,7 +574,8 @@ class RemoteWorld:
         view.ball_vel = self.ball_vel.copy()
         view.score_ours, view.score_theirs = self.score
         view.ball_catcher = -1
-        view.cache = {"counts": self.count.copy(), "ball_count": self.ball_count, "remote": True}
+        view.cache = {"counts": self.count.copy(), "ball_count": self.ball_count, "remote": True,
+                      "last_ball": self.last_ball_pos.copy()}
         return view
 
     def world_model(self) -> WorldModel:

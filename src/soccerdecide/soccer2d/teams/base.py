@@ -227,7 +227,25 @@ class BaseAgent:
             c.turn_neck(delta)
 
     def search_ball(self, w: WorldModel, c: Commands) -> None:
-        c.turn(60.0)
+        """The ball is not known. With a last estimate (the real server's world model keeps one), keep
+        the formation place for it and sweep the head (-90 / +90 every third cycle: a wide view sees
+        the whole circle in two looks); without one, turn the body to find it."""
+        v, i = w.view, self.index
+        last = v.cache.get("last_ball")
+        if last is None or not np.isfinite(last).all() or w.playmode == "before_kick_off":
+            c.turn(60.0)
+            return
+        me = Me.from_world(w)
+        tx, ty = strategic_position(i, float(last[0]), float(last[1]))
+        if i == 0:
+            tx, ty = -50.0, 0.0
+        move_to(me, tx, ty, c, tolerance=1.5)
+        if not c.queue:
+            c.turn(60.0)
+        target = (-90.0, 90.0)[(w.time // 3) % 2]
+        delta = target - float(v.neck[i])
+        if abs(delta) > 1.0:
+            c.turn_neck(delta)
 
     def position(self, w: WorldModel, c: Commands, me: Me, keep_away: bool = False,
                  defending: bool = False) -> None:
