@@ -1,6 +1,7 @@
 """Strength on the real rcssserver 19: our teams against HELIOS-base, full games in synch mode.
 
-For each configuration N full games (`REALGAME_GAMES`, default 3; `REALGAME_CYCLES`, default 6000)
+For each configuration N full games (`REALGAME_GAMES` for base, default 5, the others 3;
+`REALGAME_CYCLES`, default 6000)
 on the shared stack (`soccer2d.rcss.realgame.play_game`, private network namespace): goals for and
 against per game with a 95 % t-interval, possession share, shots, passes completed, turn share and
 CPU per cycle of each side. HELIOS vs HELIOS is the reference, and its games are also the teacher of
@@ -19,7 +20,8 @@ import tempfile
 from collections import Counter
 from pathlib import Path
 
-GAMES = int(os.environ.get("REALGAME_GAMES", "3"))
+GAMES = int(os.environ.get("REALGAME_GAMES", "5"))  # base vs HELIOS; the other teams play min(3, GAMES)
+OTHER = min(3, GAMES)
 CYCLES = int(os.environ.get("REALGAME_CYCLES", "6000"))
 OUT = Path(os.environ.get("REALGAME_OUT", "") or tempfile.mkdtemp(prefix="realgame-bench-"))
 
@@ -99,16 +101,16 @@ def main() -> str:
     from soccerdecide.soccer2d.rcss.realgame import helios, ours
 
     print(f"real games into {OUT}", flush=True)
-    hh = [_play("helios-helios", helios("HELIOS_A"), helios("HELIOS_B"), k) for k in range(max(2, GAMES - 1))]
+    hh = [_play("helios-helios", helios("HELIOS_A"), helios("HELIOS_B"), k) for k in range(max(2, OTHER - 1))]
     learn_lines, models = _learn([g.rcg for g in hh])
     rows = {}
-    for policy in ("base", "scheme"):
-        rows[policy] = [_play(f"{policy}-helios", ours(policy), helios(), k) for k in range(GAMES)]
+    rows["base"] = [_play("base-helios", ours("base"), helios(), k) for k in range(GAMES)]
+    rows["scheme"] = [_play("scheme-helios", ours("scheme"), helios(), k) for k in range(OTHER)]
     tree = f"model:{models['c45']}"
-    rows["tree"] = [_play("tree-helios", ours(tree, "tree"), helios(), k) for k in range(GAMES)]
+    rows["tree"] = [_play("tree-helios", ours(tree, "tree"), helios(), k) for k in range(OTHER)]
     rules = f"model:{models['frbcs']}"
-    rows["rules"] = [_play("rules-helios", ours(rules, "rules"), helios(), k) for k in range(max(1, GAMES - 2))]
-    vs_base = [_play("tree-base", ours(tree, "tree"), ours("base"), k) for k in range(max(1, GAMES - 2))]
+    rows["rules"] = [_play("rules-helios", ours(rules, "rules"), helios(), k) for k in range(max(1, OTHER - 2))]
+    vs_base = [_play("tree-base", ours(tree, "tree"), ours("base"), k) for k in range(max(1, OTHER - 2))]
     header = ("| left team vs right team | games | scores | goals for | goals against | goal difference | "
               "possession | shots | passes completed | turn share | CPU ms/cycle | wall s |\n"
               "|---|---|---|---|---|---|---|---|---|---|---|---|")
