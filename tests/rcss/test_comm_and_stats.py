@@ -1,0 +1,104 @@
+"""Ball messages between team-mates, the game statistics, and the stack's set-up (no server needed)."""
+
+import math
+import os
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from soccerdecide.errors import SoccerdecideError
+from soccerdecide.soccer2d.rcss import stack as stack_mod
+from soccerdecide.soccer2d.rcss.comm import ALPHABET, decode_ball, encode_ball
+from soccerdecide.soccer2d.rcss.gamestats import game_stats, illegal_groups
+from soccerdecide.soccer2d.rcss.messages import InitReply, parse_message
+from soccerdecide.soccer2d.rcss.world import RemoteWorld
+from tests.shared_paths import SHARED
+
+SAY_ALPHABET = set(ALPHABET) | set("().+-*/?<>_ ")
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.floats(-57.5, 57.5), st.floats(-39, 39), st.floats(-3, 3), st.floats(-3, 3))
+def test_ball_message_round_trip_within_its_quantisation(x, y, vx, vy):
+    msg = encode_ball(x, y, vx, vy)
+    assert len(msg) <= 10 and set(msg) <= SAY_ALPHABET  # the server's say limits (v19)
+    dx, dy, dvx, dvy = decode_ball(msg)
+    assert abs(dx - x) <= 0.051 and abs(dy - y) <= 0.051 and abs(dvx - vx) <= 0.026 and abs(dvy - vy) <= 0.026
+
+
+@pytest.mark.parametrize("text", ["", "b", "bzzzzzz", "x123456", "b12345", "b1234567", "b12?456", '"b!23456"'])
+def test_other_messages_are_not_ball_messages(text):
+    assert decode_ball(text) is None
+
+
+def test_a_heard_ball_is_taken_when_my_own_sight_is_older():
+    w = RemoteWorld("T")
+    w.update(InitReply("l", 5, "play_on"))
+    w.update(parse_message(f'(hear 10 -30 our 7 "{encode_ball(10.0, -5.0, 1.0, 0.0)}")'))
+    assert w.ball_count == 1 and math.isclose(w.ball_pos[0], 11.0, abs_tol=0.06)  # advanced one step
+    assert math.isclose(w.ball_vel[0], 0.94, abs_tol=0.06)
+    w.update(parse_message(f'(hear 10 -30 opp 7 "{encode_ball(-20.0, 0.0, 0.0, 0.0)}")'))
+    assert w.ball_pos[0] > 0  # an opponent's message is not taken
+    w.ball_count = 0
+    w.update(parse_message(f'(hear 11 -30 our 8 "{encode_ball(-20.0, 0.0, 0.0, 0.0)}")'))
+    assert w.ball_pos[0] > 0  # my fresh sight wins
+
+
+HELIOS = SHARED / "rcss2d" / "helios_vs_helios_ulg6_first500.rcg.gz"
+
+
+def test_game_stats_of_the_real_helios_log():
+    s = game_stats(HELIOS, HELIOS.with_name("helios_vs_helios_ulg6_first500.rcl.gz"))
+    assert (s.left.team, s.right.team) == ("HELIOS_A", "HELIOS_B")
+    assert s.cycles == 500 and 300 < s.play_on_cycles < 500
+    for side in (s.left, s.right):
+        assert side.illegal == 0, side.illegal_examples  # the real champion sends only legal commands
+        assert side.max_body_per_step == 1 and side.players_in_rcl == 11
+        assert side.kicks > 10 and side.passes > 3 and side.possession > 30
+        assert 0.2 < side.turn_share < 0.6 and side.near_ball > side.possession
+    assert math.isclose(sum(s.possession_share), 1.0)
+
+
+def test_illegal_commands_are_found():
+    bounds = {"dash": [(-100.0, 100.0), (-180.0, 180.0)], "turn": [(-180.0, 180.0)]}
+    assert illegal_groups("(dash 100)(turn_neck 3)(done)", bounds) == []
+    assert illegal_groups("(init T (version 19))", bounds) == []
+    assert illegal_groups("(dash 100)(turn 400)", bounds) == ["(turn 400)"]
+    assert illegal_groups("(dash nan)", bounds) == ["(dash nan)"]
+    assert illegal_groups("(fly 3)", bounds) == ["(fly 3)"]
+    assert illegal_groups("(dash 100", bounds) == ["(dash 100"]
+
+
+def test_a_copied_stack_with_flattened_links_gets_a_library_folder(tmp_path, monkeypatch):
+    lib = tmp_path / "real" / "lib"
+    lib.mkdir(parents=True)
+    (lib / "librcsc.so.19.0.0").write_bytes(b"\x7fELF" + b"\0" * 300)
+    (lib / "librcsc.so.19").write_text("librcsc.so.19.0.0")  # what a plain copy leaves of a link
+    (tmp_path / "real" / "bin").mkdir()
+    (tmp_path / "real" / "bin" / "rcssserver").write_text("#!/bin/sh\n")
+    monkeypatch.setenv(stack_mod.ENV_VAR, str(tmp_path / "real"))
+    st = stack_mod.find_stack()
+    env = st.env({"PATH": "/bin"})
+    fixed = env["LD_LIBRARY_PATH"].split(os.pathsep)[0]
+    assert os.path.realpath(os.path.join(fixed, "librcsc.so.19")) == str((lib / "librcsc.so.19.0.0").resolve())
+    monkeypatch.setenv(stack_mod.ENV_VAR, str(tmp_path / "nothing"))
+    with pytest.raises(SoccerdecideError) as err:
+        stack_mod.find_stack()
+    assert "\n" not in str(err.value) and "unshare --net --map-root-user" in str(err.value)
+
+
+def test_the_namespace_command_for_root_and_for_others(monkeypatch):
+    monkeypatch.setattr(os, "geteuid", lambda: 0)
+    assert stack_mod.namespace_prefix()[1:] == ["--net"]
+    monkeypatch.setattr(os, "geteuid", lambda: 1000)
+    assert stack_mod.namespace_prefix()[1:] == ["--net", "--map-root-user"]
+
+
+def test_world_view_cache_tells_the_confidence():
+    w = RemoteWorld("T")
+    w.update(InitReply("l", 5, "play_on"))
+    view = w.team_view()
+    assert view.cache["ball_count"] >= 1000 and (view.cache["counts"] >= 1000).all()
+    assert np.isnan(view.cache["last_ball"]).all()
