@@ -62,12 +62,14 @@ DEF_HOME = np.array([(-50.0, 0.0),
                      (-14.0, -14.0), (-8.0, 0.0), (-14.0, 14.0)])
 DEF_X_RANGE = [(-50.0, -50.0)] + [(-47.0, 5.0)] * 4 + [(-42.0, 20.0)] * 3 + [(-32.0, 35.0)] * 3
 DEF_FOLLOW_X, DEF_FOLLOW_Y, DEF_NARROW = 0.45, 0.45, 0.8
+DEF_LINE_X = -43.0  # the defenders' deepest line while the ball is in front of it
 BALL_FOLLOW_X, BALL_FOLLOW_Y = 0.55, 0.3
 CHASE_OWN_BALL = 20  # cycles a dribbler keeps chasing the ball he kicked ahead
 SET_PLAY_WAIT = 8  # cycles the set-play taker waits (team-mates take positions)
 GOALIE_HOLD = 12  # cycles the goalie holds a caught ball before distributing it
 CATCH_REACH = 1.15  # m: catch when the ball is this close (catchable_area_l 1.2)
 GOAL_HALF = 7.01
+GOALIE_STEP = 4.0  # m: the goalie closes shorter gaps with directional dashes, facing the ball
 SET_PLAY_DISTANCE = 9.5  # m kept from the ball at the opponents' set plays
 TACKLE_FAIL_MAX = 0.2  # tackle only when the server's failure probability is below this
 BLOCK_GAP = 0.9  # m in front of the opponent's ball, toward our goal, where the presser stands
@@ -172,6 +174,8 @@ def strategic_position(index: int, bx: float, by: float, defending: bool = False
         if 1 <= index <= 7:
             x = min(x, bx - 3.0) if bx > -44.0 else x
             x = max(x, lo)
+        if 1 <= index <= 4:  # the back line holds at the line DEF_LINE_X unless the ball is deeper
+            x = max(x, min(DEF_LINE_X, bx))
         y = float(np.clip(hy * DEF_NARROW + DEF_FOLLOW_Y * by, -31.0, 31.0))
         return x, y
     hx, hy = HOME[index]
@@ -559,6 +563,16 @@ class BaseAgent:
         d = math.hypot(bx - gx, by - cy)
         r = float(np.clip(0.1 * d + 1.0, 1.0, 4.5))
         tx, ty = gx + r * (bx - gx) / max(d, 1e-6), cy + r * (by - cy) / max(d, 1e-6)
+        gap = math.hypot(tx - me.x, ty - me.y)
+        rel_ball = me.angle_to(bx, by)
+        if gap <= 0.5:
+            if abs(rel_ball) > 15.0:
+                turn_to(me, me.body + rel_ball, c)
+            return
+        if gap < GOALIE_STEP and abs(rel_ball) < 60.0:
+            # a short step: dash toward it in its direction (v19), keeping the body toward the ball
+            c.dash(100.0 if gap > 1.0 else 60.0, float(round(me.angle_to(tx, ty))))
+            return
         move_to(me, tx, ty, c, tolerance=0.5, face=(bx, by))
 
 
