@@ -116,11 +116,14 @@ class RealStack:
         problem = namespace_problem()
         if problem:
             return problem
-        try:
-            out = subprocess.run([str(self.rcssserver), "--version"], env=self.env(), capture_output=True,
-                                 text=True, timeout=20)
-        except (OSError, subprocess.TimeoutExpired) as exc:
-            return f"{self.rcssserver} does not run: {exc}"
+        with tempfile.TemporaryDirectory(prefix="soccerdecide-rcss-conf-") as conf:
+            env = self.env()
+            env["RCSS_CONF_DIR"] = conf  # else the server writes its conf files into ~/.rcssserver/
+            try:
+                out = subprocess.run([str(self.rcssserver), "--version"], env=env, capture_output=True,
+                                     text=True, timeout=20, cwd=conf)
+            except (OSError, subprocess.TimeoutExpired) as exc:
+                return f"{self.rcssserver} does not run: {exc}"
         text = (out.stdout + out.stderr).strip()
         if "rcssserver" not in text:
             return f"{self.rcssserver} does not run: {text.splitlines()[-1] if text else f'exit {out.returncode}'}"
