@@ -137,5 +137,5 @@ def main() -> str:
         "",
         *learn_lines,
         "",
-        f"Logs: `{OUT}`.",
+        f"Logs: `{OUT}` (`REALGAME_OUT` keeps them elsewhere).",
     ])

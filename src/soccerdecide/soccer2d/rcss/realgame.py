@@ -152,6 +152,7 @@ class RealGame:
     wall_seconds: float
     server_lines: list[str]
     result_line: str | None
+    missed_cycles: int = 0  # "Someone missed a cycle": a client did not answer (done) within 1.25 s
 
     @property
     def score(self) -> tuple[int, int]:
@@ -179,7 +180,8 @@ class RealGame:
                 f"{self.wall_seconds:.0f} s; possession {pl:.0%}-{pr:.0%}, shots {s.left.shots}-{s.right.shots}, "
                 f"passes {s.left.passes}-{s.right.passes}, turn share {s.left.turn_share:.0%}-"
                 f"{s.right.turn_share:.0%}, CPU/cycle {self.cpu_per_cycle_ms('l'):.1f}-"
-                f"{self.cpu_per_cycle_ms('r'):.1f} ms)")
+                f"{self.cpu_per_cycle_ms('r'):.1f} ms"
+                + (f"; {self.missed_cycles} cycles a client missed" if self.missed_cycles else "") + ")")
 
 
 def _argvs(client: Client, stack: RealStack, out_dir: Path) -> tuple[list[list[str]], str | None]:
@@ -256,9 +258,12 @@ def play_game(left: Client, right: Client, *, out_dir: str | Path, options: Serv
             report.replace(out / f"{name}.{c.team}-report.json")
         reports.append(rep)
     lines = outcome.get("server", {}).get("lines", [])
+    server_out = out / f"{name}.server.out"
+    missed = server_out.read_text(errors="replace").count("missed a cycle") if server_out.is_file() else 0
     result_line = _result_line(rcg)
     shutil.rmtree(work, ignore_errors=True)
-    return RealGame(reports[0], reports[1], rcg, rcl, stats, time.monotonic() - started, lines, result_line)
+    return RealGame(reports[0], reports[1], rcg, rcl, stats, time.monotonic() - started, lines, result_line,
+                    missed)
 
 
 def _result_line(rcg: Path) -> str | None:

@@ -564,12 +564,7 @@ class BaseAgent:
         r = float(np.clip(0.1 * d + 1.0, 1.0, 4.5))
         tx, ty = gx + r * (bx - gx) / max(d, 1e-6), cy + r * (by - cy) / max(d, 1e-6)
         gap = math.hypot(tx - me.x, ty - me.y)
-        rel_ball = me.angle_to(bx, by)
-        if gap <= 0.5:
-            if abs(rel_ball) > 15.0:
-                turn_to(me, me.body + rel_ball, c)
-            return
-        if gap < GOALIE_STEP and abs(rel_ball) < 60.0:
+        if self.defend and 0.5 < gap < GOALIE_STEP and abs(me.angle_to(bx, by)) < 60.0:
             # a short step: dash toward it in its direction (v19), keeping the body toward the ball
             c.dash(100.0 if gap > 1.0 else 60.0, float(round(me.angle_to(tx, ty))))
             return
@@ -596,8 +591,8 @@ def _run_distance(me: Me, cycles: int, rel: float, turn_first: bool) -> float:
 class BaseTeam:
     """A team of `BaseAgent`s; `action_selector(attributes, ego) -> 1..15` chooses the holder's action.
 
-    `defend=False` plays without the defending behaviour (no compact block, pressing, tackles or
-    marking: the formation follows the ball and the fastest player intercepts), as the team played
+    `defend=False` plays without the defending behaviour (no compact block, pressing, tackles,
+    marking or goalie side steps: the formation follows the ball and the fastest player intercepts), as the team played
     before issue #18; the observed labeller's validation uses it (decisions there run to their
     outcome instead of being cut short by a tackle)."""
 
