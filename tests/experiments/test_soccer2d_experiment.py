@@ -1,14 +1,15 @@
 """The reduced 2D experiment end to end: the report's structure (Tables 1-4, Figure 4, Figure 6, the
-FRBCS and MLP rows), its numbers against recounts from the files it wrote, and the same numbers for
---jobs 1 and --jobs 2."""
+FRBCS and MLP rows), its numbers against recounts from the files it wrote (scikit-learn's metrics on
+the situations file, the held-out set re-predicted from the model files, Table 4 from the games),
+and the same numbers for --jobs 1 and --jobs 2."""
 
 import csv
-import json
 import re
 
 import numpy as np
 import pytest
 
+from soccerdecide.experiments.results_json import jsonable
 from soccerdecide.experiments.soccer2d_experiment import Soccer2dExperimentConfig, draw_rows, run_experiment
 from soccerdecide.learn.c45.classifier import C45Classifier
 from soccerdecide.soccer2d.attributes import ATTRIBUTE_NAMES
@@ -28,7 +29,7 @@ def runs(tmp_path_factory):
 
 
 def _without_times(results: dict) -> dict:
-    r = json.loads(json.dumps(results))
+    r = jsonable(results)  # NaN -> None, so two runs compare equal
     r.pop("timings_s")
     r["config"].pop("jobs")
     return r
@@ -42,23 +43,32 @@ def _report_body(text: str) -> str:
 def test_report_has_the_four_tables_the_figures_the_tree_and_the_other_learners(runs):
     res, _ = runs
     text = res.report.read_text()
-    for heading in ("## Training data", "## Table 1: training sets", "## Table 2: error rates on the training set",
-                    "## Table 3 and Figure 6: classification of the test games' situations",
-                    "## Table 4: games of the tree team", "## Figure 4: the learned tree",
-                    "## FRBCS and MLP on the same examples", "## Run"):
+    for heading in ("## Training data", "## The labels: what each labelled set holds", "## Table 1: training sets",
+                    "## Table 2: error rates on the training set",
+                    "## Table 3: classification of the test games' situations",
+                    "## Figure 6: learning curve over the draws", "## Table 4: games that decide something",
+                    "## Figure 4: the learned tree", "## FRBCS and MLP on the same examples", "## Run"):
         assert heading in text
     for row in ("| Set size | 200 | 400 |", "| Cat. | Set size | Before pruning: tree size |",
-                "| FRBCS (seed A's learner) |", "| MLP (2 layers) |", "| C4.5 (pruned) |",
-                "| AllemaniACs : UvaTrilearn | 0 : 9 |", "| 1 | scheme | base |"):
+                "| FRBCS (seed A's learner) |", "| MLP (2 layers) |", "| C4.5 (pruned) |", "| Majority baseline |",
+                "| Prior-random baseline |", "| AllemaniACs : UvaTrilearn | 0 : 9 |", "| 1 | scheme | base |",
+                "| base | tree (C4.5) | 3 |", "| base | scheme (the teacher) | 3 |", "| scheme | tree (C4.5) | 3 |",
+                "| Action | Training examples | (%) | Test situations (scheme's labels) | (%) |"):
         assert row in text
-    assert "![Figure 6: learning curve](learning_curve.png)" in text
+    # a reduced run says that its Table 4 decides nothing
+    assert "**Reduced run:** 3 game(s) per pairing, fewer than the 20 of a full-size run" in text
+    assert "The learned team's goal, not worse than the teacher that labelled it (scheme):" in text
+    assert "macro avg" in text  # scikit-learn's classification report
+    for image in ("learning_curve.png", "confusion_matrix.png", "class_distribution.png"):
+        assert f"]({image})" in text
+        assert (res.out / image).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "**Note:** the training examples were labelled by" not in text  # scheme labels, scheme truth
-    for png in ("learning_curve.png", "class_distribution.png"):
-        assert (res.out / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     for name in ("examples.csv", "examples.schema.json", "tree.txt", "table1_training_sets.csv", "table2_trees.csv",
-                 "table3_test_situations.csv", "table4_games.csv", "results.json", "logs/train_000.rcg.gz",
-                 "logs/train_000.rcl.gz", "logs/match_scheme_00.rcg.gz", "models/c45_400_d0_pruned.json"):
+                 "table3_test_situations.csv", "table3_scores.csv", "figure6_heldout.csv", "table4_games.csv",
+                 "results.json", "logs/train_000.rcg.gz", "logs/train_000.rcl.gz", "models/c45_400_d0_pruned.json",
+                 "models/c45_400_d1_unpruned.json"):
         assert (res.out / name).stat().st_size > 0
+    assert not list((res.out / "logs").glob("match_*"))  # Table 4 logs only with --match-logs
 
 
 @pytest.mark.slow
@@ -110,51 +120,120 @@ def test_tables_1_and_2_equal_the_drawn_sets_and_the_real_trees(runs):
 
 
 @pytest.mark.slow
-def test_table_3_ratios_recount_from_the_situations_file(runs):
+def test_table_3_scores_recount_from_the_situations_file_with_scikit_learn(runs):
+    from sklearn.metrics import accuracy_score, balanced_accuracy_score, confusion_matrix, f1_score
+
     res, _ = runs
     r = res.results
     with open(res.out / "table3_test_situations.csv") as fh:
         rows = list(csv.DictReader(fh))
     assert rows
+    ds = read_examples_dataset(res.out / "examples.csv")
     for t in r["table3"]:
         for variant in ("pruned", "unpruned"):
             mine = [x for x in rows if int(x["size"]) == t["size"] and x["variant"] == variant]
             cell = t[variant]
+            truth = [int(x["scheme"]) for x in mine]
+            pred = [int(x["tree"]) for x in mine]
             assert cell["situations"] == len(mine) > 0
-            assert 0.0 <= cell["ratio"] <= 1.0
-            assert cell["ratio"] == pytest.approx(np.mean([x["scheme"] == x["tree"] for x in mine]))
-            for a, d in cell["per_action"].items():
-                of_a = [x for x in mine if x["scheme"] == a]
-                assert d["situations"] == len(of_a)
-                assert d["correct"] == sum(x["tree"] == a for x in of_a)
-            shares = np.bincount([int(x["scheme"]) for x in mine], minlength=16) / len(mine)
-            assert cell["majority_ratio"] == pytest.approx(shares.max())
-            assert cell["majority_action"] == int(shares.argmax())
-            assert cell["mean_per_action"] == pytest.approx(np.mean([d["ratio"] for d in cell["per_action"].values()]))
+            assert cell["accuracy"] == pytest.approx(accuracy_score(truth, pred))
+            assert cell["balanced_accuracy"] == pytest.approx(balanced_accuracy_score(truth, pred))
+            assert cell["macro_f1"] == pytest.approx(f1_score(truth, pred, average="macro", zero_division=0))
+            assert cell["confusion"] == confusion_matrix(truth, pred, labels=list(range(1, 16))).tolist()
+            for a, d in cell["per_class"].items():
+                assert d["support"] == truth.count(int(a))
+                assert d["correct"] == sum(p == int(a) == q for p, q in zip(pred, truth, strict=True))
+            # the majority baseline answers the training set's most frequent action everywhere
+            y_train = ds.y[draw_rows(ds.n_rows, t["size"], 0, 0)] + 1
+            majority = int(np.bincount(y_train).argmax())
+            assert cell["baselines"]["majority"]["accuracy"] == pytest.approx(truth.count(majority) / len(truth))
+            assert cell["baselines"]["majority"]["balanced_accuracy"] == pytest.approx(1.0 / len(set(truth)))
+            assert 0.0 <= cell["baselines"]["prior"]["accuracy"] <= 1.0
             matched = [x for x in mine if x["online"] != "0"]
             assert cell["online_matched"] == len(matched)
             assert cell["online_agree"] >= 0.95 * len(matched)  # what the team chose online, where logged
-    # the comparison's C4.5 row is the same tree on the same situations as Table 3's largest pruned cell
-    assert r["comparison"]["c45"][-1]["ratio"] == pytest.approx(r["table3"][-1]["pruned"]["ratio"])
-    for kind in ("frbcs", "mlp"):
-        assert [c["size"] for c in r["comparison"][kind]] == r["sizes"]
-        assert all(0.0 <= c["ratio"] <= 1.0 for c in r["comparison"][kind])
+    with open(res.out / "table3_scores.csv") as fh:
+        scores = list(csv.DictReader(fh))
+    assert [float(x["balanced_accuracy"]) for x in scores] == [t[v]["balanced_accuracy"] for t in r["table3"]
+                                                                  for v in ("pruned", "unpruned")]
 
 
 @pytest.mark.slow
-def test_table_4_totals_add_up(runs):
+def test_figure_6_scores_every_draws_trees_on_the_pooled_test_situations(runs):
+    from sklearn.metrics import balanced_accuracy_score
+
     res, _ = runs
     r = res.results
-    assert [(g["opponent"], g["game"]) for g in r["table4"]] == [("base", 0), ("scheme", 0)]
+    with open(res.out / "table3_test_situations.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    truth = [int(x["scheme"]) for x in rows]
+    f6 = r["figure6"]
+    assert f6["situations"] == len(rows) and f6["games"] == 4
+    assert r["labels"]["test"]["counts"] == np.bincount(truth, minlength=16)[1:].tolist()
+    # the pooled situations' attributes are the test games' logged ones: re-predicting them with each
+    # model file gives the curve's per-draw scores
+    X = []
+    from soccerdecide.soccer2d.replay import Replay
+
+    games = {x["log"]: int(x["game"]) for x in rows}
+    for log, game in games.items():  # the tree team plays left in even games
+        replay = Replay.open(res.out / "logs" / log)
+        X += [s.attributes for s in replay.situations(sides=("l" if game % 2 == 0 else "r",))]
+    X = np.array(X)
+    assert len(X) == len(rows)
+    for entry in f6["curve"]:
+        for variant in ("pruned", "unpruned"):
+            per = entry[variant]["per_draw"]
+            assert len(per) == 2
+            for d, p in enumerate(per):
+                model = C45Classifier.load(res.out / "models" / f"c45_{entry['size']}_d{d}_{variant}.json")
+                pred = model.predict(X).astype(int) + 1
+                assert p["balanced_accuracy"] == pytest.approx(balanced_accuracy_score(truth, pred))
+            assert entry[variant]["balanced_accuracy"]["mean"] == pytest.approx(
+                np.mean([p["balanced_accuracy"] for p in per]))
+        assert set(entry["baselines"]) == {"majority", "prior"}
+    # the comparison's C4.5 row is the draw-1 pruned tree on the same held-out set
+    for c, e in zip(r["comparison"]["c45"], f6["curve"], strict=True):
+        assert c["balanced_accuracy"] == pytest.approx(e["pruned"]["per_draw"][0]["balanced_accuracy"])
+    for kind in ("frbcs", "mlp"):
+        assert [c["size"] for c in r["comparison"][kind]] == r["sizes"]
+        assert all(0.0 <= c["balanced_accuracy"] <= 1.0 for c in r["comparison"][kind])
+
+
+@pytest.mark.slow
+def test_table_4_pairs_the_tree_and_its_teacher_on_the_same_seeds(runs):
+    from scipy.stats import ttest_rel
+
+    res, _ = runs
+    r = res.results
+    t4 = r["table4"]
+    assert [(p["opponent"], list(p["teams"])) for p in t4["pairings"]] == [("base", ["tree", "scheme"]),
+                                                                          ("scheme", ["tree"])]
+    assert t4["full_size"] is False
     with open(res.out / "table4_games.csv") as fh:
         rows = list(csv.DictReader(fh))
-    for opp, tot in r["table4_totals"].items():
-        games = [x for x in rows if x["opponent"] == opp]
-        assert tot["games"] == len(games)
-        assert tot["goals_for"] == sum(int(x["tree_goals"]) for x in games)
-        assert tot["goals_against"] == sum(int(x["opponent_goals"]) for x in games)
-        assert tot["wins"] + tot["draws"] + tot["losses"] == len(games)
-    assert all(g["agent_errors"] == 0 for g in r["table4"])
+    assert len(rows) == 9
+    seeds = r["seeds"]["match"]
+    for p in t4["pairings"]:
+        for team, summary in p["teams"].items():
+            games = [x for x in rows if x["opponent"] == p["opponent"] and x["team"] == team]
+            assert [int(x["seed"]) for x in games] == seeds  # every team of every pairing: the same seeds
+            assert [x["side"] for x in games] == ["l", "r", "l"]
+            assert summary["games"] == 3
+            assert summary["goals_for"] == sum(int(x["goals_for"]) for x in games)
+            assert summary["goal_difference"]["mean"] == pytest.approx(
+                np.mean([int(x["goal_difference"]) for x in games]))
+            assert summary["wins"] + summary["draws"] + summary["losses"] == 3
+    tree = [int(x["goal_difference"]) for x in rows if x["opponent"] == "base" and x["team"] == "tree"]
+    scheme = [int(x["goal_difference"]) for x in rows if x["opponent"] == "base" and x["team"] == "scheme"]
+    paired = t4["pairings"][0]["paired"]["scheme"]
+    assert paired["mean"] == pytest.approx(np.mean(tree) - np.mean(scheme))
+    if np.std(np.subtract(tree, scheme)) > 0:
+        assert paired["t_p"] == pytest.approx(ttest_rel(tree, scheme).pvalue)
+    assert t4["teacher"]["teacher"] == "scheme" and len(t4["teacher"]["checks"]) == 2
+    assert all(g["agent_errors"] == 0 for g in t4["games"])
+    # the seeds that score the trees are not the seeds the examples came from
+    assert r["seeds"]["disjoint"] and not set(r["seeds"]["train"]) & set(seeds + r["seeds"]["test"])
 
 
 @pytest.mark.slow

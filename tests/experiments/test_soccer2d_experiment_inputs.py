@@ -47,6 +47,11 @@ def human_examples(tmp_path_factory):
     (["--games", "0"], "--games must be at least 1 (got 0)"),
     (["--test-cycles", "0"], "--test-cycles must be at least 1 (got 0)"),
     (["--draws", "2", "--test-draws", "3"], "--test-draws (3) cannot exceed --draws (2)"),
+    (["--match-games", "0"], "--match-games must be at least 1 (got 0)"),
+    (["--opponents", "base,helios2003"],
+     "unknown opponent 'helios2003' for Table 4 (choose from base, scheme)"),
+    (["--opponents", "base,base"], "--opponents must not repeat an opponent"),
+    (["--opponents", ","], "--opponents needs at least one opponent"),
 ])
 def test_bad_options_are_one_line(capsys, tmp_path, argv, message):
     err = _error(capsys, [*argv, "--out", str(tmp_path / "out"), "--no-progress"])
@@ -104,9 +109,13 @@ def test_a_hand_labelled_examples_file_runs_the_whole_evaluation(tmp_path, human
                "--no-compare", "--out", str(out), "--no-progress"])
     assert rc == 0
     printed = capsys.readouterr().out
-    for part in ("Table 1 (training sets):", "Table 2 (error rates", "Table 3 (classification ratio",
-                 "Table 4 (the largest pruned tree's games):", f"report: {(out / 'report.md').resolve()}"):
+    for part in ("Actions in the labelled sets:", "Table 1 (training sets):", "Table 2 (error rates",
+                 "Table 3 (classification of the test games' situations", "Figure 6 (every draw's trees",
+                 "Table 4 (games that decide", "**Reduced run:** 1 game(s) per pairing",
+                 f"report: {(out / 'report.md').resolve()}"):
         assert part in printed
+    # a human's labels: no team of ours is the teacher, so there is no teacher check
+    assert "there is no teacher team to compare the tree team with here" in printed
     res = json.loads((out / "results.json").read_text())
     assert res["data"] == {**res["data"], "source": str(path), "examples": n, "labellers": ["human"]}
     assert res["training_games"] == [] and res["comparison"] == {}

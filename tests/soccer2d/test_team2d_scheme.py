@@ -1,4 +1,7 @@
-"""The supervision scheme on canned situations from the paper's text (section 3.3)."""
+"""The supervision scheme on canned situations from the paper's text (section 3.3).
+
+The defensive block is the paper's printed excerpt, so its tests follow the excerpt line by line:
+turn, pass to a very free team-mate ahead, dribble when the path is fairly free, else clear."""
 
 from __future__ import annotations
 
@@ -52,17 +55,18 @@ def test_defender_pressed_passes_to_a_very_free_midfielder_ahead() -> None:
 
 def test_defender_with_a_fairly_free_path_dribbles() -> None:
     # the opponent is close (4.5 m) but off the path toward the goal; nobody to pass to
-    assert rule(ego(3, (-40.0, 5.0), 0.0, opps=[(-38.0, 9.0)])) == (Action.DRIBBLE, "D4")
+    assert rule(ego(3, (-40.0, 5.0), 0.0, opps=[(-38.0, 9.0)])) == (Action.DRIBBLE, "D3")
 
 
 def test_defender_blocked_with_nobody_free_clears() -> None:
     opps = [(-37.5, 5.0), (-38.0, 2.0), (-37.0, 8.0)]
-    assert rule(ego(3, (-40.0, 5.0), 0.0, opps=opps)) == (Action.CLEAR_BALL, "D6")
+    assert rule(ego(3, (-40.0, 5.0), 0.0, opps=opps)) == (Action.CLEAR_BALL, "D4")
 
 
-def test_defender_pressed_on_the_wing_kicks_out() -> None:
+def test_defender_pressed_on_the_wing_clears_as_the_paper_says() -> None:
+    # the paper's block ends in "else clear ball" for every defensive region, the wings too
     opps = [(-28.0, -28.0), (-28.5, -30.0), (-28.0, -26.0)]
-    assert rule(ego(2, (-30.0, -28.0), 0.0, opps=opps)) == (Action.KICK_OUT, "D5")
+    assert rule(ego(2, (-30.0, -28.0), 0.0, opps=opps)) == (Action.CLEAR_BALL, "D4")
 
 
 def test_midfielder_with_a_free_path_dribbles() -> None:
@@ -74,10 +78,34 @@ def test_pressed_midfielder_passes_back_to_a_free_teammate() -> None:
     assert rule(ego(7, (0.0, 0.0), 0.0, mates=mates, opps=[(2.0, 0.5), (1.5, -1.5)])) == (Action.BACK_PASS, "M8")
 
 
-def test_pressed_defender_passes_to_a_free_teammate() -> None:
+def test_pressed_defender_with_a_free_but_not_very_free_teammate_clears() -> None:
+    # the paper passes only to a *very* free team-mate ahead; this one is free (7.9 m), not very free (8 m),
+    # and an opponent 3.5 m ahead blocks the path: clear ball
     mates = [(-50.0, -30.0), (-50.0, 30.0), (-52.0, 20.0), (-52.0, -20.0), (-33.0, 9.0)]
-    opps = [(-38.5, 3.0), (-40.5, 2.8), (-25.1, 9.0)]  # the mate is free (7.9 m), not very free (8 m)
-    assert rule(ego(3, (-40.0, 5.0), 0.0, mates=mates, opps=opps)) == (Action.DIRECT_PASS_BUILDUP, "D3")
+    opps = [(-38.5, 3.0), (-40.5, 2.8), (-25.1, 9.0), (-36.5, 4.5)]
+    assert rule(ego(3, (-40.0, 5.0), 0.0, mates=mates, opps=opps)) == (Action.CLEAR_BALL, "D4")
+
+
+@pytest.mark.parametrize("me, receiver, ahead, kind", [
+    (3, 10, True, Action.DIRECT_PASS_ATTACK),   # attacker to attacker
+    (1, 7, True, Action.DIRECT_PASS_BUILDUP),   # defender to midfielder
+    (0, 6, True, Action.DIRECT_PASS_BUILDUP),   # the goalie counts as a defender
+    (1, 10, True, Action.FORWARD_PASS),         # defender to attacker: a pass in front
+    (2, 9, True, Action.FORWARD_PASS),          # midfielder to attacker
+    (3, 7, True, Action.FORWARD_PASS),          # attacker to midfielder in front
+    (2, 3, False, Action.BACK_PASS),            # anyone to a team-mate behind
+])
+def test_direct_pass_kinds_follow_the_papers_categories(me, receiver, ahead, kind) -> None:
+    from soccerdecide.soccer2d.scheme import direct_pass_kind
+
+    assert direct_pass_kind(me, receiver, ahead) == kind
+
+
+def test_defender_passes_to_a_very_free_attacker_ahead_as_a_forward_pass() -> None:
+    # unum 3 (defender); only unum 10 (an attacker) stands ahead, very free
+    mates = [(-50.0, -30.0), (-50.0, 30.0), (-52.0, 20.0), (-52.0, -20.0), (-52.0, 0.0), (-52.0, 10.0), (-52.0, -10.0),
+             (-25.0, 15.0)]
+    assert rule(ego(3, (-40.0, 5.0), 0.0, mates=mates, opps=[(-37.0, 3.0)])) == (Action.FORWARD_PASS, "D2")
 
 
 def test_midfielder_facing_back_turns_when_nobody_is_close() -> None:

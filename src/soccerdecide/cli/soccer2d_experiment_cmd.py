@@ -12,8 +12,10 @@ _DESCRIPTION = (
     "Play seeded games of the scheme team against the base team, label their kickable-ball situations with the "
     "supervision scheme (or read an examples file), learn C4.5 trees from training sets of several sizes and "
     "random draws (Tables 1 and 2), play test games with each tree and classify their situations by the scheme "
-    "(Table 3, Figure 6), play the largest tree against the base and the scheme team (Table 4), print the tree "
-    "(Figure 4), compare FRBCS and an MLP on the same examples, and write report.md, CSVs, results.json, PNGs.")
+    "(Table 3: accuracy, balanced accuracy, macro-F1 beside two chance baselines; Figure 6 over the draws), play "
+    "the largest tree and its teacher on the same seeds against base, and the tree against the scheme team (Table "
+    "4: goal differences with confidence intervals and paired tests), print the tree (Figure 4), compare FRBCS and "
+    "an MLP on the same examples, and write report.md, CSVs, results.json, PNGs.")
 
 
 def add_experiment_command(sub: argparse._SubParsersAction) -> None:
@@ -35,9 +37,13 @@ def add_experiment_command(sub: argparse._SubParsersAction) -> None:
                    help="draws per size whose trees play test games (default 1)")
     p.add_argument("--test-games", type=int, default=1, help="test games per tree and variant (default 1)")
     p.add_argument("--test-cycles", type=int, default=6000, help="length of a test game (default 6000)")
-    p.add_argument("--match-games", type=int, default=2,
-                   help="Table 4 games against each opponent, base and scheme (default 2)")
+    p.add_argument("--match-games", type=int, default=20,
+                   help="Table 4 games (seeds) per team and opponent (default 20; fewer is a reduced run)")
     p.add_argument("--match-cycles", type=int, default=6000, help="length of a Table 4 game (default 6000)")
+    p.add_argument("--opponents", default="base,scheme",
+                   help="Table 4's opponents, comma-separated (default base,scheme: the tree and the scheme team "
+                        "against base, the tree against scheme)")
+    p.add_argument("--match-logs", action="store_true", help="write the Table 4 games' logs too (default: not)")
     p.add_argument("--no-compare", action="store_true", help="skip FRBCS and the MLP")
     p.add_argument("--seed", type=int, default=0, help="master seed of games, draws and learners (default 0)")
     p.add_argument("--jobs", type=int, default=1,
@@ -60,24 +66,41 @@ def parse_sizes(text: str) -> tuple[int, ...]:
 
 def run_experiment_cmd(args: argparse.Namespace) -> int:
     from soccerdecide.experiments.soccer2d_experiment import Soccer2dExperimentConfig, run_experiment
-    from soccerdecide.experiments.soccer2d_report import table1, table2, table3, table4_totals
+    from soccerdecide.experiments.soccer2d_report import (
+        figure6_table,
+        labels_table,
+        reduced_note,
+        table1,
+        table2,
+        table3,
+        table4_totals,
+        teacher_text,
+    )
 
     cfg = Soccer2dExperimentConfig(
         games=args.games, cycles=args.cycles, examples=args.examples, label_sides=args.label_sides,
         sizes=parse_sizes(args.sizes), draws=args.draws, test_draws=args.test_draws, test_games=args.test_games,
         test_cycles=args.test_cycles, match_games=args.match_games, match_cycles=args.match_cycles,
+        opponents=tuple(v.strip() for v in args.opponents.split(",") if v.strip()), match_logs=args.match_logs,
         compare=not args.no_compare, seed=args.seed, jobs=args.jobs, kick_off_wait=args.kick_off_wait,
         gzip_logs=not args.plain_logs)
     res = run_experiment(cfg, args.out, show_progress=not args.no_progress)
     r = res.results
     print(f"{r['data']['examples']} examples ({r['data']['source']})")
+    print("\nActions in the labelled sets:")
+    print("\n".join(labels_table(r)))
     print("\nTable 1 (training sets):")
     print("\n".join(table1(r)))
     print("\nTable 2 (error rates on the training set):")
     print("\n".join(table2(r)))
-    print("\nTable 3 (classification ratio in the test games):")
+    print("\nTable 3 (classification of the test games' situations, beside two chance baselines):")
     print("\n".join(table3(r)))
-    print("\nTable 4 (the largest pruned tree's games):")
+    print("\nFigure 6 (every draw's trees on the held-out situations, mean ± sd over draws):")
+    print("\n".join(figure6_table(r)))
+    print("\nTable 4 (games that decide: goal difference per game with 95% CI and tests):")
+    if reduced_note(r):
+        print(reduced_note(r))
     print("\n".join(table4_totals(r)))
+    print("\n" + teacher_text(r))
     print(f"\nreport: {res.report.resolve()} (wall time {r['timings_s']['total']:.0f} s)")
     return 0

@@ -4,27 +4,40 @@ Steps (`run_experiment`):
 1. training data: `games` seeded games of the scheme team against the base team (sides alternate),
    logged to out/logs/ (.rcg.gz + .rcl.gz); every kickable-ball situation of the chosen sides is
    replayed (`soccer2d.replay`, the supervisor's path) and labelled by the supervision scheme ->
-   out/examples.csv. Or an existing examples file (`examples`), labelled by any labeller;
+   out/examples.csv (which rule fired is counted too). Or an existing examples file (`examples`),
+   labelled by any labeller;
 2. Table 1: training sets of each size in `sizes`, `draws` random draws each (without replacement,
-   seeded per size and draw) and their class distributions;
-3. Table 2: a C4.5 tree per set: size and training error before and after pruning;
-4. Table 3 + Figure 6: the first `test_draws` draws' trees, pruned and unpruned, play `test_games`
-   games (`model:PATH`-style team vs the base team); the tree team's situations in those logs are
-   labelled by the scheme ("ground truth") and re-predicted with the same model file from the logged
-   attributes; what the team chose online is recorded too and compared where the situation matches;
-5. Table 4: the largest size's pruned tree (draw 0) against the base and the scheme team;
-6. the printed tree (tree.txt, the c4.5 program's layout);
-7. FRBCS and MLP learned on the same training sets (draw 0 of each size), scored offline on the
-   test situations next to C4.5 (unknown attribute values imputed, see `impute_unknowns`);
-8. report.md, CSVs, results.json and the PNGs.
+   seeded per size and draw) and their action distributions;
+3. Table 2: a C4.5 tree per set: size and training error before and after pruning; every tree is
+   written as a model file;
+4. Table 3: the first `test_draws` draws' trees, pruned and unpruned, play `test_games` games
+   (`model:PATH`-style team vs the base team); the tree team's situations in those logs are labelled
+   by the scheme ("ground truth") and re-predicted with the same model file from the logged
+   attributes; what the team chose online is recorded too and compared where the situation matches.
+   Scored by accuracy (seed B's "classification ratio"), balanced accuracy, macro-F1, per action,
+   beside two chance baselines (`classmetrics`);
+5. Figure 6: every draw's trees classify one fixed held-out set, all test games' situations pooled:
+   mean and spread over the draws, the baselines as lines;
+6. Table 4: the largest size's pruned tree (draw 0) in every pairing (`soccer2d_matches`): by default
+   the tree team and its teacher (the scheme team) against base on the same `match_games` seeds, and
+   the tree team against the scheme team; goal differences with intervals and paired tests, and the
+   learned team's goal (not worse than the teacher);
+7. the printed tree (tree.txt, the c4.5 program's layout);
+8. FRBCS and MLP learned on the same training sets (draw 0 of each size), scored on the held-out set
+   next to C4.5 and the baselines (unknown attribute values imputed, see `impute_unknowns`);
+9. report.md, CSVs, results.json and the PNGs.
+
+The seeds of the test and Table 4 games are disjoint from the training games' seeds (`game_seeds`),
+and nothing is chosen on the test games: their situations are only scored.
 
 If the training data hold fewer examples than the largest size, the run stops with one line saying
 how many there are and how to get more (it does not play more games by itself: the number of games
 is part of the configuration, so the same configuration always means the same data).
 
-Every random thing (game seeds, draws, MLP weights) derives from `seed` through `SeedSequence`, and
-every task is a pure function of its arguments run through `parallel.ordered_map`, so the numbers
-are the same for any `jobs`; only wall-clock times vary (results.json keeps them under `timings_s`).
+Every random thing (game seeds, draws, MLP weights, the random baseline) derives from `seed` through
+`SeedSequence`, and every task is a pure function of its arguments run through `parallel.ordered_map`,
+so the numbers are the same for any `jobs`; only wall-clock times vary (results.json keeps them under
+`timings_s`).
 """
 
 from __future__ import annotations
@@ -42,14 +55,17 @@ import numpy as np
 
 from soccerdecide.atomicio import atomic_write
 from soccerdecide.errors import SoccerdecideError
+from soccerdecide.experiments.classmetrics import baseline_scores, headline, scores
 from soccerdecide.experiments.results_json import jsonable
+from soccerdecide.experiments.soccer2d_matches import FULL_SIZE_GAMES, TEACHER_TEAMS, game_calls, pairing
 from soccerdecide.soccer2d.attributes import UNSEEN_DISTANCE, impute_unknowns  # noqa: F401 (re-exported)
 
 N_ACTIONS = 15
 LABELS: tuple[str, ...] = tuple(str(a) for a in range(1, N_ACTIONS + 1))  # model labels: action numbers
 VARIANTS: tuple[str, ...] = ("pruned", "unpruned")
-PHASES = {"train": 1, "draw": 2, "test": 3, "match": 4, "learner": 5}
+PHASES = {"train": 1, "draw": 2, "test": 3, "match": 4, "learner": 5, "baseline": 6}
 TREE_TEAM, BASE_TEAM, SCHEME_TEAM = "tree", "base", "scheme"
+ACTION_NUMBERS: tuple[int, ...] = tuple(range(1, N_ACTIONS + 1))
 
 
 @dataclass(frozen=True)
@@ -66,8 +82,10 @@ class Soccer2dExperimentConfig:
     test_draws: int = 1
     test_games: int = 1
     test_cycles: int = 6000
-    match_games: int = 2
+    match_games: int = 20
     match_cycles: int = 6000
+    opponents: tuple[str, ...] = ("base", "scheme")
+    match_logs: bool = False
     compare: bool = True
     seed: int = 0
     jobs: int = 1
@@ -78,7 +96,7 @@ class Soccer2dExperimentConfig:
     def reduced(cls, **overrides: Any) -> Soccer2dExperimentConfig:
         """A few short games and small sets: the whole pipeline in well under a minute."""
         base = dict(games=1, cycles=1500, sizes=(200, 400), draws=2, test_games=1, test_cycles=400,
-                    match_games=1, match_cycles=300, kick_off_wait=2)
+                    match_games=3, match_cycles=200, kick_off_wait=2)
         base.update(overrides)
         return cls(**base)
 
@@ -105,6 +123,17 @@ class Soccer2dExperimentConfig:
             raise SoccerdecideError(f"--label-sides must be 'both' or 'scheme' (got '{self.label_sides}')")
         if self.kick_off_wait is not None and self.kick_off_wait < 0:
             raise SoccerdecideError(f"--kick-off-wait must be 0 or more (got {self.kick_off_wait})")
+        if not self.opponents:
+            raise SoccerdecideError("--opponents needs at least one opponent")
+        if len(set(self.opponents)) != len(self.opponents):
+            raise SoccerdecideError("--opponents must not repeat an opponent")
+        for name in self.opponents:
+            pairing(name)
+
+    @property
+    def full_size_games(self) -> bool:
+        """Table 4 plays enough games per pairing to decide something (20 or more)."""
+        return self.match_games >= FULL_SIZE_GAMES
 
     @property
     def sorted_sizes(self) -> list[int]:
@@ -124,6 +153,27 @@ def derive_seed(master: int, phase: str, *index: int) -> int:
     return int(state.generate_state(1, dtype=np.uint32)[0] % 2 ** 31)
 
 
+def game_seeds(cfg: Soccer2dExperimentConfig) -> dict[str, list[int]]:
+    """The game seeds of every phase; test and Table 4 seeds never equal a training game's seed.
+
+    Seed k of a phase is `derive_seed(seed, phase, k)`; in the (rare) case it equals a training seed,
+    the next candidate `derive_seed(seed, phase, k, attempt)` is taken, so the games that score a tree
+    never replay a game its examples came from.
+    """
+    train = [derive_seed(cfg.seed, "train", i) for i in range(cfg.games)] if cfg.examples is None else []
+    taken = set(train)
+
+    def fresh(phase: str, k: int) -> int:
+        value, attempt = derive_seed(cfg.seed, phase, k), 0
+        while value in taken:
+            attempt += 1
+            value = derive_seed(cfg.seed, phase, k, attempt)
+        return value
+
+    return {"train": train, "test": [fresh("test", k) for k in range(cfg.test_games)],
+            "match": [fresh("match", k) for k in range(cfg.match_games)]}
+
+
 def _log_paths(folder: Path, stem: str, gz: bool) -> tuple[Path, Path]:
     suffix = ".gz" if gz else ""
     return folder / f"{stem}.rcg{suffix}", folder / f"{stem}.rcl{suffix}"
@@ -133,7 +183,7 @@ def _log_paths(folder: Path, stem: str, gz: bool) -> tuple[Path, Path]:
 def play_training_game(index: int, seed: int, cycles: int, logs: str, gz: bool, kick_off_wait: int | None,
                        label_sides: str) -> dict[str, Any]:
     """Scheme team vs base team (the scheme team left in even games), logged and labelled by the scheme."""
-    from soccerdecide.soccer2d.labelling import label_with_scheme
+    from soccerdecide.soccer2d.labelling import example_of
     from soccerdecide.soccer2d.match import Match
     from soccerdecide.soccer2d.replay import Replay
     from soccerdecide.soccer2d.teams import make_team
@@ -147,10 +197,28 @@ def play_training_game(index: int, seed: int, cycles: int, logs: str, gz: bool, 
     game_s = time.perf_counter() - t0
     replay = Replay.open(rcg)
     sides = ("l", "r") if label_sides == "both" else (scheme_side,)
-    examples = label_with_scheme(replay, list(replay.situations(sides=sides)))
+    situations = list(replay.situations(sides=sides))
+    decisions = scheme_decisions(situations)
+    examples = [example_of(replay, s, d.action, "scheme") for s, d in zip(situations, decisions, strict=True)]
     return {"index": index, "seed": seed, "left": result.left, "right": result.right, "score": list(result.score),
             "cycles": result.time, "scheme_side": scheme_side, "agent_errors": result.agent_errors,
-            "rcg": rcg.name, "examples": examples, "game_s": game_s, "total_s": time.perf_counter() - t0}
+            "rcg": rcg.name, "examples": examples, "rules": rule_counts(decisions), "game_s": game_s,
+            "total_s": time.perf_counter() - t0}
+
+
+def scheme_decisions(situations) -> list:
+    """The supervision scheme's decision (action and rule) for every situation (what `label_with_scheme` labels)."""
+    from soccerdecide.soccer2d.scheme import decide
+
+    return [decide(s.ego) for s in situations]
+
+
+def rule_counts(decisions) -> dict[str, int]:
+    """How often each scheme rule fired, by the rule ('M7 opponent very close, ...': 120)."""
+    counts: dict[str, int] = {}
+    for d in decisions:
+        counts[d.rule] = counts.get(d.rule, 0) + 1
+    return counts
 
 
 def tree_categories(schema) -> tuple[list[int], dict[int, list[float]]]:
@@ -168,8 +236,9 @@ def tree_categories(schema) -> tuple[list[int], dict[int, list[float]]]:
 
 
 def fit_tree(size: int, draw: int, rows: np.ndarray, X: np.ndarray, y: np.ndarray, discrete: list[int],
-             cats: dict[int, list[float]], feature_names: list[str], models: str | None) -> dict[str, Any]:
-    """C4.5 on the drawn rows: Table 2's sizes and training errors; the model files when `models`."""
+             cats: dict[int, list[float]], feature_names: list[str], models: str, want_text: bool) -> dict[str, Any]:
+    """C4.5 on the drawn rows: Table 2's sizes and training errors, both trees as model files in `models`,
+    and the pruned tree printed when `want_text`."""
     from soccerdecide.experiments.learners import save_model
     from soccerdecide.learn.c45.classifier import C45Classifier
 
@@ -189,18 +258,26 @@ def fit_tree(size: int, draw: int, rows: np.ndarray, X: np.ndarray, y: np.ndarra
     }
     out["unpruned_error"] = out["unpruned_errors"] / size
     out["pruned_error"] = out["pruned_errors"] / size
-    if models is not None:
-        for variant in VARIANTS:
-            model.prune = variant == "pruned"
-            model._finish()
-            path = Path(models) / f"c45_{size}_d{draw}_{variant}.json"
-            save_model("c45", model, path, feature_names=feature_names, label_names=list(LABELS), domain="soccer2d")
-            out["files"][variant] = f"models/{path.name}"
-        model.prune = True
+    for variant in VARIANTS:
+        model.prune = variant == "pruned"
         model._finish()
-        out["tree_text"] = model.export_text(tree="pruned", feature_names=feature_names,
-                                             class_names=list(LABELS))
+        path = Path(models) / f"c45_{size}_d{draw}_{variant}.json"
+        save_model("c45", model, path, feature_names=feature_names, label_names=list(LABELS), domain="soccer2d")
+        out["files"][variant] = f"models/{path.name}"
+    model.prune = True
+    model._finish()
+    if want_text:
+        out["tree_text"] = model.export_text(tree="pruned", feature_names=feature_names, class_names=list(LABELS))
     return out
+
+
+def predict_file(model_file: str, X: np.ndarray) -> np.ndarray:
+    """Action numbers a C4.5 model file gives for the rows of X (Figure 6's held-out set)."""
+    from soccerdecide.learn.c45.classifier import C45Classifier
+
+    if len(X) == 0:
+        return np.zeros(0, dtype=np.int64)
+    return np.asarray(C45Classifier.load(model_file).predict(X), dtype=np.int64) + 1
 
 
 class RecordingSelector:
@@ -236,7 +313,6 @@ def play_test_game(size: int, draw: int, variant: str, index: int, seed: int, cy
                    logs: str, gz: bool, kick_off_wait: int | None) -> dict[str, Any]:
     """One test game of a tree vs the base team; its tree-side situations: scheme vs tree vs online."""
     from soccerdecide.engine.soccer2d import ModelSelector
-    from soccerdecide.soccer2d.labelling import label_with_scheme
     from soccerdecide.soccer2d.replay import Replay
 
     rcg, rcl = _log_paths(Path(logs), f"test_{size}_d{draw}_{variant}_{index:02d}", gz)
@@ -244,7 +320,8 @@ def play_test_game(size: int, draw: int, variant: str, index: int, seed: int, cy
     result, selector, tree_side = _tree_game(model_file, "base", index, seed, cycles, rcg, rcl, kick_off_wait)
     replay = Replay.open(rcg)
     situations = list(replay.situations(sides=(tree_side,)))
-    truth = [int(e.action) for e in label_with_scheme(replay, situations)]
+    decisions = scheme_decisions(situations)
+    truth = [int(d.action) for d in decisions]
     offline = ModelSelector(model_file)  # the same model file, a fresh engine
     rows = []
     for s, t in zip(situations, truth, strict=True):
@@ -257,19 +334,7 @@ def play_test_game(size: int, draw: int, variant: str, index: int, seed: int, cy
     return {"size": size, "draw": draw, "variant": variant, "game": index, "seed": seed, "tree_side": tree_side,
             "score": [int(tree_goals), int(other_goals)], "cycles": result.time,
             "agent_errors": result.agent_errors, "online_decisions": len(selector.chosen), "rows": rows,
-            "X": X, "rcg": rcg.name, "total_s": time.perf_counter() - t0}
-
-
-def play_match_game(opponent: str, index: int, seed: int, cycles: int, model_file: str, logs: str, gz: bool,
-                    kick_off_wait: int | None) -> dict[str, Any]:
-    """One Table 4 game: the tree team against `opponent` (base or scheme)."""
-    rcg, rcl = _log_paths(Path(logs), f"match_{opponent}_{index:02d}", gz)
-    t0 = time.perf_counter()
-    result, selector, tree_side = _tree_game(model_file, opponent, index, seed, cycles, rcg, rcl, kick_off_wait)
-    tree_goals, other_goals = result.score if tree_side == "l" else result.score[::-1]
-    return {"opponent": opponent, "game": index, "seed": seed, "tree_side": tree_side,
-            "score": [int(tree_goals), int(other_goals)], "cycles": result.time, "agent_errors": result.agent_errors,
-            "rcg": rcg.name, "total_s": time.perf_counter() - t0}
+            "rules": rule_counts(decisions), "X": X, "rcg": rcg.name, "total_s": time.perf_counter() - t0}
 
 
 def fit_and_score_learner(kind: str, size: int, X: np.ndarray, y: np.ndarray, rows: np.ndarray,
@@ -357,6 +422,7 @@ def run_experiment(cfg: Soccer2dExperimentConfig, out: str | Path, *, console=No
     t_start = time.perf_counter()
     sizes = cfg.sorted_sizes
     largest = sizes[-1]
+    seeds = game_seeds(cfg)
     training_games: list[dict[str, Any]] = []
     with _progress(console, show_progress) as bar:
         # 1. training data
@@ -366,7 +432,7 @@ def run_experiment(cfg: Soccer2dExperimentConfig, out: str | Path, *, console=No
             source = cfg.examples
         else:
             task = bar.add_task("training games (scheme vs base)", total=cfg.games)
-            calls = [(play_training_game, (i, derive_seed(cfg.seed, "train", i), cfg.cycles, str(logs), cfg.gzip_logs,
+            calls = [(play_training_game, (i, seeds["train"][i], cfg.cycles, str(logs), cfg.gzip_logs,
                                            cfg.kick_off_wait, cfg.label_sides)) for i in range(cfg.games)]
             examples = []
             for g in ordered_map(cfg.jobs, calls):
@@ -388,55 +454,64 @@ def run_experiment(cfg: Soccer2dExperimentConfig, out: str | Path, *, console=No
         feature_names = list(ds.feature_names)
         discrete, cats = tree_categories(ds.schema)
 
-        # 2-3. draws and trees
+        # 2-3. draws and trees (every tree a model file: Figure 6 scores every draw)
         t = time.perf_counter()
         draws = {(s, d): draw_rows(ds.n_rows, s, d, cfg.seed) for s in sizes for d in range(cfg.draws)}
         task = bar.add_task("C4.5 trees (Tables 1, 2)", total=len(draws))
-        calls = [(fit_tree, (s, d, rows, X, y, discrete, cats, feature_names,
-                             str(models) if d < cfg.test_draws else None)) for (s, d), rows in draws.items()]
+        calls = [(fit_tree, (s, d, rows, X, y, discrete, cats, feature_names, str(models), s == largest and d == 0))
+                 for (s, d), rows in draws.items()]
         fits = []
         for f in ordered_map(cfg.jobs, calls):
             fits.append(f)
             bar.advance(task)
         timings["trees"] = time.perf_counter() - t
 
-        # 4. test games
+        # 4. test games (Table 3)
         t = time.perf_counter()
         file_of = {(f["size"], f["draw"], v): str(out / p) for f in fits for v, p in f["files"].items()}
         test_keys = [(s, d, v, k) for s in sizes for d in range(cfg.test_draws) for v in VARIANTS
                      for k in range(cfg.test_games)]
         task = bar.add_task("test games (tree vs base)", total=len(test_keys))
-        calls = [(play_test_game, (s, d, v, k, derive_seed(cfg.seed, "test", k), cfg.test_cycles,
-                                   file_of[(s, d, v)], str(logs), cfg.gzip_logs, cfg.kick_off_wait))
-                 for s, d, v, k in test_keys]
+        calls = [(play_test_game, (s, d, v, k, seeds["test"][k], cfg.test_cycles, file_of[(s, d, v)], str(logs),
+                                   cfg.gzip_logs, cfg.kick_off_wait)) for s, d, v, k in test_keys]
         tests = []
         for g in ordered_map(cfg.jobs, calls):
             tests.append(g)
             bar.advance(task)
         timings["test_games"] = time.perf_counter() - t
 
-        # 5 + 7. Table 4 games and the learner comparison
+        # 5-6, 8. Table 4's pairings, every tree on the held-out situations, FRBCS and MLP
         t = time.perf_counter()
         best = file_of[(largest, 0, "pruned")]
-        match_calls = [(play_match_game, (opp, k, derive_seed(cfg.seed, "match", k), cfg.match_cycles, best,
-                                          str(logs), cfg.gzip_logs, cfg.kick_off_wait))
-                       for opp in ("base", "scheme") for k in range(cfg.match_games)]
-        ref = [g for g in tests if g["size"] == largest and g["draw"] == 0 and g["variant"] == "pruned"]
-        X_test = np.vstack([g["X"] for g in ref]) if ref else np.zeros((0, X.shape[1]))
-        kinds = ("c45", "frbcs", "mlp") if cfg.compare else ()
-        learner_calls = [(fit_and_score_learner, (kind, s, X, y, draws[(s, 0)], X_test, feature_names,
+        policies = {TREE_TEAM: f"model:{Path(best).resolve()}", SCHEME_TEAM: SCHEME_TEAM}
+        match_calls, serial_calls = game_calls(cfg.opponents, seeds["match"], cfg.match_cycles, policies,
+                                               cfg.kick_off_wait, str(logs) if cfg.match_logs else None, cfg.gzip_logs)
+        X_pool = np.vstack([g["X"] for g in tests]) if tests else np.zeros((0, X.shape[1]))
+        pool_calls = [(predict_file, (file_of[(s, d, v)], X_pool)) for s in sizes for d in range(cfg.draws)
+                      for v in VARIANTS]
+        kinds = ("frbcs", "mlp") if cfg.compare else ()
+        learner_calls = [(fit_and_score_learner, (kind, s, X, y, draws[(s, 0)], X_pool, feature_names,
                                                   derive_seed(cfg.seed, "learner", s), discrete, cats))
                          for kind in kinds for s in sizes]
-        task = bar.add_task("Table 4 games, FRBCS and MLP", total=len(match_calls) + len(learner_calls))
-        matches, learners = [], []
-        for r in ordered_map(cfg.jobs, match_calls + learner_calls):
-            (learners if "kind" in r else matches).append(r)
+        task = bar.add_task("Table 4 games, learners", total=len(match_calls) + len(serial_calls)
+                            + len(pool_calls) + len(learner_calls))
+        matches, learners, pool_preds = [], [], []
+        for r in ordered_map(cfg.jobs, match_calls + pool_calls + learner_calls):
+            if isinstance(r, np.ndarray):
+                pool_preds.append(r)
+            else:
+                (learners if "kind" in r else matches).append(r)
+            bar.advance(task)
+        for r in ordered_map(1, serial_calls):  # runners that must not run in parallel (a real server)
+            matches.append(r)
             bar.advance(task)
         timings["table4_and_learners"] = time.perf_counter() - t
 
     t = time.perf_counter()
-    truth_ref = np.array([r["scheme"] for g in ref for r in g["rows"]], dtype=np.int64)
-    results = _results(cfg, ds, source, training_games, sizes, draws, fits, tests, matches, learners, truth_ref)
+    pool_keys = [(s, d, v) for s in sizes for d in range(cfg.draws) for v in VARIANTS]
+    pool = {"truth": np.array([r["scheme"] for g in tests for r in g["rows"]], dtype=np.int64),
+            "pred": dict(zip(pool_keys, pool_preds, strict=True))}
+    results = _results(cfg, ds, source, training_games, sizes, draws, fits, tests, matches, learners, pool, seeds)
     _write_csvs(out, results, fits, tests, matches)
     tree_text = next(f["tree_text"] for f in fits if f["size"] == largest and f["draw"] == 0)
     with atomic_write(out / "tree.txt") as fh:
@@ -473,25 +548,104 @@ def _distribution(y: np.ndarray) -> list[int]:
     return np.bincount(y, minlength=N_ACTIONS).astype(int).tolist()
 
 
-def classification(truth: Sequence[int], pred: Sequence[int]) -> dict[str, Any]:
-    """Overall ratio and, per action (the scheme's category), situations and how many the model matched."""
-    t, p = np.asarray(truth, dtype=np.int64), np.asarray(pred, dtype=np.int64)
-    per = {}
-    for a in range(1, N_ACTIONS + 1):
-        m = t == a
-        if m.any():
-            per[str(a)] = {"situations": int(m.sum()), "correct": int((p[m] == a).sum()),
-                           "ratio": float((p[m] == a).mean())}
-    n = int(t.size)
-    majority = int(np.bincount(t, minlength=N_ACTIONS + 1).argmax()) if n else 0
-    return {"situations": n, "correct": int((t == p).sum()), "ratio": float((t == p).mean()) if n else float("nan"),
-            "per_action": per, "majority_action": majority,
-            "majority_ratio": float((t == majority).mean()) if n else float("nan"),
-            "mean_per_action": float(np.mean([d["ratio"] for d in per.values()])) if per else float("nan")}
+def _counts(actions: Sequence[int]) -> list[int]:
+    """Situations per action 1..15 (index 0 = action 1)."""
+    a = np.asarray(actions, dtype=np.int64)
+    return np.bincount(a, minlength=N_ACTIONS + 1)[1:].astype(int).tolist() if a.size else [0] * N_ACTIONS
 
 
-def _results(cfg, ds, source, training_games, sizes, draws, fits, tests, matches, learners, truth_ref):
+def _merge_rules(parts: Sequence[dict[str, int]]) -> dict[str, int]:
+    total: dict[str, int] = {}
+    for part in parts:
+        for rule, n in part.items():
+            total[rule] = total.get(rule, 0) + n
+    return dict(sorted(total.items(), key=lambda kv: (-kv[1], kv[0])))
+
+
+def scored(truth: Sequence[int], pred: Sequence[int], y_train: Sequence[int], seed: int) -> dict[str, Any]:
+    """A classifier's scores on `truth` and the two chance baselines' (fitted on the action numbers `y_train`)."""
+    out = scores(truth, pred, ACTION_NUMBERS)
+    out["baselines"] = {name: {**headline(b), "per_class": b["per_class"]}
+                        for name, b in baseline_scores(y_train, truth, ACTION_NUMBERS, seed).items()} if len(truth) else {}
+    return out
+
+
+def teacher_of(ds) -> str | None:
+    """Our team that labelled the examples (the scheme team for scheme labels), or None."""
+    labellers = sorted(set(ds.meta["labeller"].tolist())) if "labeller" in ds.meta else []
+    return TEACHER_TEAMS.get(labellers[0]) if len(labellers) == 1 else None
+
+
+def _table3(cfg, sizes, draws, y, tests) -> list[dict[str, Any]]:
+    table3 = []
+    for c, s in enumerate(sizes, start=1):
+        row: dict[str, Any] = {"category": c, "size": s}
+        y_train = np.concatenate([y[draws[(s, d)]] for d in range(cfg.test_draws)]) + 1
+        for v in VARIANTS:
+            gs = [g for g in tests if g["size"] == s and g["variant"] == v]
+            rows = [r for g in gs for r in g["rows"]]
+            cl = scored([r["scheme"] for r in rows], [r["tree"] for r in rows], y_train,
+                        derive_seed(cfg.seed, "baseline", s))
+            matched = [r for r in rows if r["online"]]
+            cl["online_matched"] = len(matched)
+            cl["online_agree"] = sum(r["online"] == r["tree"] for r in matched)
+            cl["online_decisions"] = sum(g["online_decisions"] for g in gs)
+            last = {(g["game"], g["draw"]): g["cycles"] for g in gs}
+            cl["online_unmatched_last_cycle"] = sum(not r["online"] and r["cycle"] == last[(r["game"], r["draw"])]
+                                                    for r in rows)
+            cl["per_draw"] = []
+            for d in range(cfg.test_draws):
+                mine = [r for g in gs if g["draw"] == d for r in g["rows"]]
+                cl["per_draw"].append(headline(scores([r["scheme"] for r in mine], [r["tree"] for r in mine],
+                                                      ACTION_NUMBERS)))
+            cl["games"] = [{"game": g["game"], "draw": g["draw"], "tree_side": g["tree_side"], "score": g["score"],
+                            "situations": len(g["rows"]), "agent_errors": g["agent_errors"]} for g in gs]
+            row[v] = cl
+        table3.append(row)
+    return table3
+
+
+def _figure6(cfg, sizes, draws, y, fits, pool) -> dict[str, Any]:
+    """Every draw's trees and the baselines on the held-out set: per size and variant, mean ± sd over draws."""
+    truth = pool["truth"]
+    curve = []
+    for s in sizes:
+        entry: dict[str, Any] = {"size": s}
+        for v in VARIANTS:
+            per = [headline(scores(truth, pool["pred"][(s, d, v)], ACTION_NUMBERS)) for d in range(cfg.draws)]
+            entry[v] = {"per_draw": per, **{k: mean_sd([p[k] for p in per]) for k in per[0]}}
+        base = [baseline_scores(y[draws[(s, d)]] + 1, truth, ACTION_NUMBERS, derive_seed(cfg.seed, "baseline", s, d))
+                for d in range(cfg.draws)] if truth.size else []
+        entry["baselines"] = {}
+        for name in base[0] if base else {}:
+            per_base = [headline(b[name]) for b in base]
+            entry["baselines"][name] = {"per_draw": per_base, **{k: mean_sd([p[k] for p in per_base]) for k in per_base[0]}}
+        curve.append(entry)
+    largest = sizes[-1]
+    detail = {v: scores(truth, pool["pred"][(largest, 0, v)], ACTION_NUMBERS) for v in VARIANTS}
+    return {"situations": int(truth.size), "games": None, "curve": curve, "largest_draw1": detail}
+
+
+def _comparison(cfg, sizes, draws, y, fits, learners, pool) -> dict[str, Any]:
+    """FRBCS and MLP (draw 1 of each size) beside the pruned C4.5 tree of the same draw, on the held-out set."""
+    truth = pool["truth"]
+    comparison: dict[str, list[dict[str, Any]]] = {}
+    if not cfg.compare:
+        return comparison
+    fit0 = {f["size"]: f for f in fits if f["draw"] == 0}
+    comparison["c45"] = [{"size": s, "model_size": fit0[s]["pruned_size"], "train_acc": 1.0 - fit0[s]["pruned_error"],
+                          **headline(scores(truth, pool["pred"][(s, 0, "pruned")], ACTION_NUMBERS))} for s in sizes]
+    for kind in ("frbcs", "mlp"):
+        ls = [r for r in learners if r["kind"] == kind]
+        if ls:
+            comparison[kind] = [{"size": r["size"], "model_size": r["model_size"], "train_acc": r["train_acc"],
+                                 **headline(scores(truth, r["pred"], ACTION_NUMBERS))} for r in ls]
+    return comparison
+
+
+def _results(cfg, ds, source, training_games, sizes, draws, fits, tests, matches, learners, pool, seeds):
     from soccerdecide import __version__
+    from soccerdecide.experiments.soccer2d_matches import summarise
     from soccerdecide.soccer2d.actions import ACTION_NAMES
 
     y = ds.y
@@ -508,64 +662,31 @@ def _results(cfg, ds, source, training_games, sizes, draws, fits, tests, matches
                                                     "pruned_size", "pruned_errors", "pruned_error")} for f in fs],
                        **{k: mean_sd([f[k] for f in fs])
                           for k in ("unpruned_size", "unpruned_error", "pruned_size", "pruned_error")}})
-    table3 = []
-    for c, s in enumerate(sizes, start=1):
-        row: dict[str, Any] = {"category": c, "size": s}
-        for v in VARIANTS:
-            gs = [g for g in tests if g["size"] == s and g["variant"] == v]
-            rows = [r for g in gs for r in g["rows"]]
-            cl = classification([r["scheme"] for r in rows], [r["tree"] for r in rows])
-            matched = [r for r in rows if r["online"]]
-            cl["online_matched"] = len(matched)
-            cl["online_agree"] = sum(r["online"] == r["tree"] for r in matched)
-            cl["online_decisions"] = sum(g["online_decisions"] for g in gs)
-            last = {(g["game"], g["draw"]): g["cycles"] for g in gs}
-            cl["online_unmatched_last_cycle"] = sum(not r["online"] and r["cycle"] == last[(r["game"], r["draw"])]
-                                                    for r in rows)
-            cl["per_draw"] = [classification([r["scheme"] for g in gs if g["draw"] == d for r in g["rows"]],
-                                             [r["tree"] for g in gs if g["draw"] == d for r in g["rows"]])["ratio"]
-                              for d in range(cfg.test_draws)]
-            cl["games"] = [{"game": g["game"], "draw": g["draw"], "tree_side": g["tree_side"], "score": g["score"],
-                            "situations": len(g["rows"]), "agent_errors": g["agent_errors"]} for g in gs]
-            row[v] = cl
-        table3.append(row)
-    table4 = [{"opponent": m["opponent"], "game": m["game"], "tree_side": m["tree_side"], "score": m["score"],
-               "cycles": m["cycles"], "agent_errors": m["agent_errors"]} for m in matches]
-    totals = {}
-    for opp in ("base", "scheme"):
-        ms = [m for m in matches if m["opponent"] == opp]
-        w = sum(m["score"][0] > m["score"][1] for m in ms)
-        d_ = sum(m["score"][0] == m["score"][1] for m in ms)
-        totals[opp] = {"games": len(ms), "goals_for": sum(m["score"][0] for m in ms),
-                       "goals_against": sum(m["score"][1] for m in ms), "wins": w, "draws": d_,
-                       "losses": len(ms) - w - d_}
-    comparison = {}
-    for kind in ("c45", "frbcs", "mlp"):
-        ls = [r for r in learners if r["kind"] == kind]
-        if not ls:
-            continue
-        comparison[kind] = [{"size": r["size"], "model_size": r["model_size"], "train_acc": r["train_acc"],
-                             **{k: v for k, v in classification(truth_ref, r["pred"]).items()}} for r in ls]
-    majority = (int(np.bincount(truth_ref, minlength=N_ACTIONS + 1).argmax()) if truth_ref.size else 0)
+    teacher = teacher_of(ds)
+    figure6 = _figure6(cfg, sizes, draws, y, fits, pool)
+    figure6["games"] = len(tests)
+    train_seeds = set(seeds["train"])
     largest = sizes[-1]
     return {
-        "config": {**asdict(cfg), "sizes": list(cfg.sizes)},
+        "config": {**asdict(cfg), "sizes": list(cfg.sizes), "opponents": list(cfg.opponents)},
         "version": __version__,
         "action_names": list(ACTION_NAMES),
         "data": {"source": str(source), "examples": int(ds.n_rows), "class_counts": _distribution(y),
                  "labellers": sorted(set(ds.meta["labeller"].tolist())) if "labeller" in ds.meta else [],
                  "logs": int(np.unique(ds.meta["log"]).size) if "log" in ds.meta else 0},
+        "labels": {"training": {"counts": _distribution(y),
+                                "rules": _merge_rules([g["rules"] for g in training_games])},
+                   "test": {"counts": _counts(pool["truth"]), "rules": _merge_rules([g["rules"] for g in tests])}},
+        "seeds": {**seeds, "disjoint": not (train_seeds & (set(seeds["test"]) | set(seeds["match"])))},
         "training_games": [{k: v for k, v in g.items() if not k.endswith("_s")} for g in training_games],
         "sizes": sizes,
         "table1": table1,
         "table2": table2,
-        "table3": table3,
-        "table4": table4,
-        "table4_totals": totals,
-        "comparison": comparison,
-        "comparison_situations": int(truth_ref.size),
-        "comparison_majority": {"action": majority,
-                                "ratio": float(np.mean(truth_ref == majority)) if truth_ref.size else float("nan")},
+        "table3": _table3(cfg, sizes, draws, y, tests),
+        "figure6": figure6,
+        "table4": {"games": [{k: v for k, v in m.items() if not k.endswith("_s")} for m in matches],
+                   "full_size": cfg.full_size_games, **summarise(cfg.opponents, matches, teacher)},
+        "comparison": _comparison(cfg, sizes, draws, y, fits, learners, pool),
         "tree": {"size": largest, "draw": 0, "file": f"models/c45_{largest}_d0_pruned.json"},
     }
 
@@ -589,7 +710,20 @@ def _write_csvs(out: Path, results: dict[str, Any], fits, tests, matches) -> Non
     rows = [r for g in tests for r in g["rows"]]
     _write_csv(out / "table3_test_situations.csv", ["size", "draw", "variant", "game", "log", "cycle", "unum",
                                                     "scheme", "tree", "online"], rows)
-    t4 = [{"opponent": m["opponent"], "game": m["game"], "tree_side": m["tree_side"], "tree_goals": m["score"][0],
-           "opponent_goals": m["score"][1], "cycles": m["cycles"]} for m in matches]
-    _write_csv(out / "table4_games.csv", ["opponent", "game", "tree_side", "tree_goals", "opponent_goals", "cycles"],
-               t4)
+    t3 = [{"category": r["category"], "size": r["size"], "variant": v, "situations": r[v]["situations"],
+           "accuracy": r[v]["accuracy"], "balanced_accuracy": r[v]["balanced_accuracy"], "macro_f1": r[v]["macro_f1"],
+           **{f"{b}_{k}": r[v]["baselines"][b][k] for b in r[v]["baselines"]
+              for k in ("accuracy", "balanced_accuracy", "macro_f1")}}
+          for r in results["table3"] for v in VARIANTS]
+    t3_head = ["category", "size", "variant", "situations", "accuracy", "balanced_accuracy", "macro_f1",
+               *[f"{b}_{k}" for b in ("majority", "prior") for k in ("accuracy", "balanced_accuracy", "macro_f1")]]
+    _write_csv(out / "table3_scores.csv", t3_head, t3)
+    f6 = [{"size": e["size"], "variant": v, "draw": d, **p} for e in results["figure6"]["curve"] for v in VARIANTS
+          for d, p in enumerate(e[v]["per_draw"])]
+    _write_csv(out / "figure6_heldout.csv", ["size", "variant", "draw", "accuracy", "balanced_accuracy", "macro_f1"],
+               f6)
+    t4 = [{"opponent": m["opponent"], "team": m["team"], "game": m["game"], "seed": m["seed"], "side": m["side"],
+           "runner": m["runner"], "goals_for": m["score"][0], "goals_against": m["score"][1],
+           "goal_difference": m["score"][0] - m["score"][1], "cycles": m["cycles"]} for m in matches]
+    _write_csv(out / "table4_games.csv", ["opponent", "team", "game", "seed", "side", "runner", "goals_for",
+                                          "goals_against", "goal_difference", "cycles"], t4)

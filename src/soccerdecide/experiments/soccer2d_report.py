@@ -76,19 +76,45 @@ def table2(res: dict[str, Any]) -> list[str]:
     return lines
 
 
+METRICS = ("accuracy", "balanced_accuracy", "macro_f1")
+METRIC_TITLES = {"accuracy": "accuracy", "balanced_accuracy": "balanced accuracy", "macro_f1": "macro-F1"}
+
+
+def _three(d: dict[str, Any]) -> str:
+    """'accuracy / balanced accuracy / macro-F1' in percent."""
+    return " / ".join(_pct(d[k]) for k in METRICS)
+
+
+def _three_ms(d: dict[str, Any]) -> str:
+    return " / ".join(_ms(d[k], 1, 100.0) for k in METRICS)
+
+
 def table3(res: dict[str, Any]) -> list[str]:
-    names = res["action_names"]
-    lines = ["| Category | Set size | Classification ratio (%), pruned | Unpruned | Test situations (pruned / "
-             "unpruned) | Most frequent action's share (%) | Mean ratio per action (%), pruned / unpruned | "
-             "Paper (%) |", "|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    """Each tree on its own test games: the three scores, the two baselines on the same situations, the paper."""
+    lines = ["| Cat. | Set size | Tree | Test situations | Accuracy (%) | Balanced accuracy (%) | Macro-F1 (%) | "
+             "Majority baseline: acc. / bal. / F1 (%) | Prior-random baseline: acc. / bal. / F1 (%) | Paper: ratio (%) |",
+             "|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|"]
     for r in res["table3"]:
-        p, u = r["pruned"], r["unpruned"]
         paper = f"{PAPER_TABLE3[r['size']]:.1f}" if r["size"] in PAPER_TABLE3 else "-"
-        maj = p["majority_action"]
-        share = f"{_pct(p['majority_ratio'])} / {_pct(u['majority_ratio'])}" + (f" ({names[maj - 1]})" if maj else "")
-        lines.append(f"| {r['category']} | {r['size']} | {_pct(p['ratio'])} | {_pct(u['ratio'])} | "
-                     f"{p['situations']} / {u['situations']} | {share} | "
-                     f"{_pct(p['mean_per_action'])} / {_pct(u['mean_per_action'])} | {paper} |")
+        for v in ("pruned", "unpruned"):
+            c = r[v]
+            b = c["baselines"]
+            base = [(_three(b[k]) if k in b else "-") for k in ("majority", "prior")]
+            lines.append(f"| {r['category']} | {r['size']} | {v} | {c['situations']} | {_pct(c['accuracy'])} | "
+                         f"{_pct(c['balanced_accuracy'])} | {_pct(c['macro_f1'])} | {base[0]} | {base[1]} | "
+                         f"{paper if v == 'pruned' else ''} |")
+    return lines
+
+
+def figure6_table(res: dict[str, Any]) -> list[str]:
+    """Every draw's trees on the held-out set: mean ± sd over draws, and the baselines."""
+    lines = ["| Cat. | Set size | Pruned: acc. / bal. / F1 (%) | Unpruned: acc. / bal. / F1 (%) | "
+             "Majority baseline (%) | Prior-random baseline (%) |", "|---:|---:|---:|---:|---:|---:|"]
+    for c, e in enumerate(res["figure6"]["curve"], start=1):
+        b = e["baselines"]
+        base = [(_three_ms(b[k]) if k in b else "-") for k in ("majority", "prior")]
+        lines.append(f"| {c} | {e['size']} | {_three_ms(e['pruned'])} | {_three_ms(e['unpruned'])} | {base[0]} | "
+                     f"{base[1]} |")
     return lines
 
 
@@ -103,27 +129,62 @@ def teacher_note(res: dict[str, Any]) -> list[str]:
 
 
 def per_draw_text(res: dict[str, Any]) -> str:
-    """With several tested draws: each draw's ratio (Table 3 pools them)."""
+    """With several tested draws: each draw's accuracy (Table 3 pools them)."""
     if res["config"]["test_draws"] < 2:
         return ""
-    parts = [f"{r['size']}: " + ", ".join(_pct(x) for x in r["pruned"]["per_draw"]) + " pruned, "
-             + ", ".join(_pct(x) for x in r["unpruned"]["per_draw"]) + " unpruned" for r in res["table3"]]
-    return " (the tested draws pooled; per draw: " + "; ".join(parts) + ")"
+    parts = [f"{r['size']}: " + ", ".join(_pct(x["accuracy"]) for x in r["pruned"]["per_draw"]) + " pruned, "
+             + ", ".join(_pct(x["accuracy"]) for x in r["unpruned"]["per_draw"]) + " unpruned" for r in res["table3"]]
+    return " (the tested draws pooled; accuracy per draw: " + "; ".join(parts) + ")"
 
 
 def per_action_table(res: dict[str, Any]) -> list[str]:
-    """The largest size's trees: per action (the scheme's label), situations and the share matched."""
+    """The largest size's trees on their test games: per action (the scheme's label) support, precision, recall, F1."""
     last = res["table3"][-1]
     names = res["action_names"]
-    lines = ["| Action (scheme) | Situations (pruned) | Matched by the tree (%) | Situations (unpruned) | "
-             "Matched (%) |", "|---|---:|---:|---:|---:|"]
-    actions = sorted({int(a) for v in ("pruned", "unpruned") for a in last[v]["per_action"]})
+    lines = ["| Action | Pruned: situations | predicted | precision (%) | recall (%) | F1 (%) | Unpruned: situations | "
+             "predicted | precision (%) | recall (%) | F1 (%) |", "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    actions = sorted({int(a) for v in ("pruned", "unpruned") for a in last[v]["per_class"]})
     for a in actions:
         cells = []
         for v in ("pruned", "unpruned"):
-            d = last[v]["per_action"].get(str(a))
-            cells += [str(d["situations"]), _pct(d["ratio"])] if d else ["0", "-"]
+            d = last[v]["per_class"].get(str(a))
+            cells += ([str(d["support"]), str(d["predicted"]), _pct(d["precision"]), _pct(d["recall"]), _pct(d["f1"])]
+                      if d else ["0", "0", "-", "-", "-"])
         lines.append(f"| {a} {names[a - 1]} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def labels_table(res: dict[str, Any]) -> list[str]:
+    """The action distribution of each labelled set: the training examples and the test situations."""
+    names = res["action_names"]
+    train = res["labels"]["training"]["counts"]
+    test = res["labels"]["test"]["counts"]
+    nt, ns = sum(train), sum(test)
+    lines = ["| Action | Training examples | (%) | Test situations (scheme's labels) | (%) |", "|---|---:|---:|---:|---:|"]
+    for a, name in enumerate(names):
+        if train[a] == 0 and test[a] == 0:
+            continue
+        lines.append(f"| {a + 1} {name} | {train[a]} | {_pct(train[a] / nt if nt else float('nan'))} | {test[a]} | "
+                     f"{_pct(test[a] / ns if ns else float('nan'))} |")
+    lines.append(f"| all | {nt} | 100.0 | {ns} | 100.0 |")
+    return lines
+
+
+def rules_table(res: dict[str, Any], top: int = 12) -> list[str]:
+    """Which scheme rules gave the labels (most frequent first)."""
+    train = res["labels"]["training"]["rules"]
+    test = res["labels"]["test"]["rules"]
+    nt, ns = sum(train.values()), sum(test.values())
+    order = sorted(set(train) | set(test), key=lambda r: (-(train.get(r, 0) + test.get(r, 0)), r))
+    lines = ["| Scheme rule | Training examples (%) | Test situations (%) |", "|---|---:|---:|"]
+    for rule in order[:top]:
+        lines.append(f"| {rule} | {_pct(train.get(rule, 0) / nt) if nt else '-'} | "
+                     f"{_pct(test.get(rule, 0) / ns) if ns else '-'} |")
+    if len(order) > top:
+        rest_t = sum(train.get(r, 0) for r in order[top:])
+        rest_s = sum(test.get(r, 0) for r in order[top:])
+        lines.append(f"| {len(order) - top} other rules | {_pct(rest_t / nt) if nt else '-'} | "
+                     f"{_pct(rest_s / ns) if ns else '-'} |")
     return lines
 
 
@@ -145,20 +206,101 @@ def online_paragraph(res: dict[str, Any]) -> str:
             "base behaviour keeps him off the ball).")
 
 
-def table4(res: dict[str, Any]) -> list[str]:
-    lines = ["| Game | Tree team side | tree : opponent | Score |", "|---|---|---|---:|"]
-    for m in res["table4"]:
-        lines.append(f"| {m['game'] + 1} | {m['tree_side']} | tree : {m['opponent']} | "
-                     f"{m['score'][0]} : {m['score'][1]} |")
+def _gd(d: dict[str, Any], digits: int = 2) -> str:
+    lo, hi = d["ci"]
+    if math.isnan(lo):
+        return f"{d['mean']:+.{digits}f}"
+    return f"{d['mean']:+.{digits}f} [{lo:+.{digits}f}, {hi:+.{digits}f}]"
+
+
+def _p(x: float) -> str:
+    return "-" if x is None or math.isnan(x) else (f"{x:.3f}" if x >= 0.001 else "< 0.001")
+
+
+TEAM_TITLES = {"tree": "tree (C4.5)", "scheme": "scheme (the teacher)"}
+
+
+def table4_summary(res: dict[str, Any]) -> list[str]:
+    """Per pairing and team: games, results, goals, the mean goal difference with its interval, the tests."""
+    lines = ["| Opponent | Team | Games | Won | Drawn | Lost | Goals | Goal difference per game [95% CI] | t test p | "
+             "Wilcoxon p |", "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for p in res["table4"]["pairings"]:
+        runner = "" if p["runner"] == "embedded" else f" ({p['runner']})"
+        for team, t in p["teams"].items():
+            gd = t["goal_difference"]
+            lines.append(f"| {p['opponent']}{runner} | {TEAM_TITLES.get(team, team)} | {t['games']} | {t['wins']} | "
+                         f"{t['draws']} | {t['losses']} | {t['goals_for']} : {t['goals_against']} | {_gd(gd)} | "
+                         f"{_p(gd['t_p'])} | {_p(gd['wilcoxon_p'])} |")
+    return lines
+
+
+def table4_paired(res: dict[str, Any]) -> list[str]:
+    """The tree against each other team of a pairing, seed by seed."""
+    rows = [(p, other, d) for p in res["table4"]["pairings"] for other, d in p["paired"].items()]
+    if not rows:
+        return []
+    lines = ["| Opponent | Tree - team, goal difference per game [95% CI] | Seeds: tree better / same / worse | "
+             "Paired t p | Wilcoxon p | Reading |", "|---|---:|---:|---:|---:|---|"]
+    for p, other, d in rows:
+        lines.append(f"| {p['opponent']} | tree - {other}: {_gd(d)} | {d['positive']} / {d['zero']} / {d['negative']} | "
+                     f"{_p(d['t_p'])} | {_p(d['wilcoxon_p'])} | {d['verdict']} |")
+    return lines
+
+
+def teacher_text(res: dict[str, Any]) -> str:
+    """The learned team's goal, read from the teacher check."""
+    t = res["table4"]["teacher"]
+    if t["teacher"] is None:
+        return ("The examples were not labelled by one of our teams, so there is no teacher team to compare the tree "
+                "team with here.")
+    if not t["checks"]:
+        return f"No pairing compares the tree team with its teacher ({t['teacher']})."
+    parts = [f"{c['what']}: {c['mean']:+.2f} goals per game, 95% CI "
+             + ("n/a" if math.isnan(c["ci"][0]) else f"[{c['ci'][0]:+.2f}, {c['ci'][1]:+.2f}]")
+             + f" ({c['verdict']}, {c['n']} games)" for c in t["checks"]]
+    if t["met"] is None:
+        verdict = "**undecided** (no interval: too few games, or every game the same goal difference)"
+    elif t["met"]:
+        verdict = ("**met**: no check finds the tree team worse than its teacher"
+                   + (f"; the data exclude a deficit larger than {-t['worst_low']:.2f} goals per game"
+                      if t["worst_low"] < 0 else "; every interval lies at or above 0"))
+    else:
+        verdict = "**not met**: the tree team is worse than its teacher (an interval lies below 0)"
+    return (f"The learned team's goal, not worse than the teacher that labelled it ({t['teacher']}): {verdict}. "
+            + "; ".join(parts) + ".")
+
+
+def table4_games(res: dict[str, Any]) -> list[str]:
+    """One row per seed: every team's score in every pairing."""
+    games = res["table4"]["games"]
+    columns = [(p["name"], team) for p in res["table4"]["pairings"] for team in p["teams"]]
+    lines = ["| Game | Seed | Our side | " + " | ".join(f"{team} : {name}" for name, team in columns) + " |",
+             "|---:|---:|---|" + "---:|" * len(columns)]
+    by_key = {(g["pairing"], g["team"], g["game"]): g for g in games}
+    for k in sorted({g["game"] for g in games}):
+        first = next(g for g in games if g["game"] == k)
+        cells = []
+        for name, team in columns:
+            g = by_key.get((name, team, k))
+            cells.append(f"{g['score'][0]} : {g['score'][1]}" if g else "-")
+        lines.append(f"| {k + 1} | {first['seed']} | {first['side']} | " + " | ".join(cells) + " |")
     return lines
 
 
 def table4_totals(res: dict[str, Any]) -> list[str]:
-    lines = ["| Opponent | Games | Goals (tree : opponent) | Won | Drawn | Lost |", "|---|---:|---:|---:|---:|---:|"]
-    for opp, t in res["table4_totals"].items():
-        lines.append(f"| {opp} | {t['games']} | {t['goals_for']} : {t['goals_against']} | {t['wins']} | "
-                     f"{t['draws']} | {t['losses']} |")
-    return lines
+    """The summary and the paired comparisons (what the CLI prints)."""
+    out = table4_summary(res)
+    paired = table4_paired(res)
+    return out + ([""] + paired if paired else [])
+
+
+def reduced_note(res: dict[str, Any]) -> str:
+    n = res["config"]["match_games"]
+    if res["table4"]["full_size"]:
+        return ""
+    return (f"**Reduced run:** {n} game(s) per pairing, fewer than the 20 of a full-size run "
+            f"({res['config']['match_cycles']} cycles each): the intervals are wide and the tests have little power; "
+            "this table shows the layout, not a result.")
 
 
 def training_games_table(res: dict[str, Any]) -> list[str]:
@@ -177,22 +319,31 @@ def comparison_table(res: dict[str, Any]) -> list[str]:
     lines = ["| Learner | " + " | ".join(f"{s} examples" for s in sizes) + " | Model size (largest) | "
              "Training accuracy (largest) |", "|---|" + "---:|" * (len(sizes) + 2)]
     for kind, rows in comp.items():
-        cells = [_pct(r["ratio"]) for r in rows]
+        cells = [_three(r) for r in rows]
         last = rows[-1]
         lines.append(f"| {LEARNER_TITLES[kind]} | " + " | ".join(cells) + f" | {last['model_size']} "
                      f"{SIZE_UNITS[kind]} | {_pct(last['train_acc'])} |")
-    maj = res["comparison_majority"]
-    if maj["action"]:
-        lines.append(f"| Always action {maj['action']} ({res['action_names'][maj['action'] - 1]}) | "
-                     + " | ".join(_pct(maj["ratio"]) for _ in sizes) + " | - | - |")
+    curve = res["figure6"]["curve"]
+    for name, title in (("majority", "Majority baseline"), ("prior", "Prior-random baseline")):
+        if all(name in e["baselines"] for e in curve):
+            lines.append(f"| {title} | " + " | ".join(_three(e["baselines"][name]["per_draw"][0]) for e in curve)
+                         + " | - | - |")
     return lines
+
+
+def classification_report_block(res: dict[str, Any]) -> list[str]:
+    """scikit-learn's classification report of the largest pruned tree on its test games."""
+    from soccerdecide.experiments.classmetrics import classification_report_text
+
+    names = {a + 1: n for a, n in enumerate(res["action_names"])}
+    return ["```", classification_report_text(res["table3"][-1]["pruned"], names).rstrip("\n"), "```"]
 
 
 def write_report(path: Path, res: dict[str, Any], tree_text: str) -> Path:
     cfg, data = res["config"], res["data"]
     t = res["timings_s"]
     largest = res["sizes"][-1]
-    n_test = res["comparison_situations"]
+    f6 = res["figure6"]
     if res["training_games"]:
         data_text = (f"{data['examples']} examples: the kickable-ball situations (play_on, no goalies) of "
                      f"{'both teams' if cfg['label_sides'] == 'both' else 'the scheme team'} in {len(res['training_games'])} "
@@ -202,19 +353,37 @@ def write_report(path: Path, res: dict[str, Any], tree_text: str) -> Path:
     else:
         data_text = (f"{data['examples']} examples read from `{data['source']}` ({data['logs']} logs; labelled by "
                      f"{', '.join(data['labellers']) or 'unknown'}).")
+    seeds = res["seeds"]
+    seed_text = ("The test and Table 4 games' seeds are disjoint from the training games' seeds (checked)."
+                 if seeds["train"] else "The examples came from a file, so their games' seeds are not known here.")
+    logs_text = ("Their logs are in `logs/match_*`." if cfg["match_logs"] else
+                 "Their logs are not written (`--match-logs` writes them); every game is a seed and a side, listed "
+                 "below and in `table4_games.csv`.")
     lines = [
         "# Seed B's evaluation, reproduced (2D simulation league, C4.5 action selection)",
         "",
         f"soccerdecide {res['version']}; seed {cfg['seed']}; training sets {', '.join(map(str, res['sizes']))} with "
         f"{cfg['draws']} random draw(s) each; {cfg['test_games']} test game(s) of {cfg['test_cycles']} cycles per tree; "
-        f"{cfg['match_games']} Table 4 game(s) of {cfg['match_cycles']} cycles per opponent. Our embedded simulator, "
-        "our base and scheme teams: seed B's numbers (marked *paper*) are shown for reference only.",
+        f"{cfg['match_games']} Table 4 game(s) of {cfg['match_cycles']} cycles per team and opponent. Our embedded "
+        "simulator, our base and scheme teams: seed B's numbers (marked *paper*) are shown for reference only.",
         "",
         "## Training data",
         "",
         data_text,
         "",
         *([*training_games_table(res), ""] if res["training_games"] else []),
+        "## The labels: what each labelled set holds",
+        "",
+        "Actions in the training examples and in the test situations (the tree teams' situations in the test "
+        "games, labelled by the scheme: the ground truth of Table 3 and Figure 6). One action dominating both is "
+        "why every score below stands beside the chance baselines.",
+        "",
+        *labels_table(res),
+        "",
+        *(["Which rules of the supervision scheme gave these labels (docs/team2d.md lists them):", "",
+           *rules_table(res), ""] if res["labels"]["training"]["rules"] or res["labels"]["test"]["rules"] else []),
+        "![labels per action](class_distribution.png)",
+        "",
         "## Table 1: training sets",
         "",
         *table1(res),
@@ -232,7 +401,7 @@ def write_report(path: Path, res: dict[str, Any], tree_text: str) -> Path:
         "nodes (C4.5's TreeSize); error = training examples the tree misclassifies (unknown values routed "
         "fractionally, as C4.5 does); pruning with C4.5's default confidence 25%, m = 2.",
         "",
-        "## Table 3 and Figure 6: classification of the test games' situations",
+        "## Table 3: classification of the test games' situations",
         "",
         *table3(res),
         "",
@@ -240,30 +409,57 @@ def write_report(path: Path, res: dict[str, Any], tree_text: str) -> Path:
         f"unpruned, played {cfg['test_games']} game(s) against the base team as the `model:PATH` team (the ball holder "
         "consults the tree in play_on, the base behaviour otherwise). Every situation of the tree team in those logs "
         "(a non-goalie player who can kick the ball in play_on) is labelled by the supervision scheme "
-        "(\"ground truth\") and classified by the same model file from the logged attributes; the ratio is the share "
-        f"where the two agree{per_draw_text(res)}. The scheme's most frequent action and its share in the same "
-        "situations (what always "
-        "answering that action would score) and the mean of the per-action ratios (each action counts once) stand "
-        "beside it, because the scheme's labels are far from balanced. Every situation: "
-        "`table3_test_situations.csv`.",
+        "(\"ground truth\") and classified by the same model file from the logged attributes. Accuracy is seed B's "
+        "classification ratio; balanced accuracy is the mean recall over the actions in the truth (each action "
+        "counts once); macro-F1 the mean F1 over the actions in the truth or the answers (scikit-learn's "
+        "metrics). The baselines answer the same situations: always the training set's most frequent action, and "
+        f"a random action drawn from the training set's action shares{per_draw_text(res)}. {seed_text} Every "
+        "situation: `table3_test_situations.csv`; the scores: `table3_scores.csv`.",
         *teacher_note(res),
         "",
         online_paragraph(res),
         "",
-        "![Figure 6: learning curve](learning_curve.png)",
-        "",
-        f"Per action, the largest set ({largest} examples):",
+        f"Per action, the largest set's trees ({largest} examples) on their test games (the confusion matrices: "
+        "`confusion_matrix.png`):",
         "",
         *per_action_table(res),
         "",
-        "## Table 4: games of the tree team",
+        "![confusion matrices](confusion_matrix.png)",
         "",
-        f"The pruned tree of {largest} examples (draw 1) as the `model:PATH` team against the base team and the "
-        "scheme team (sides alternate; seeds from --seed):",
+        "scikit-learn's classification report, pruned tree:",
         "",
-        *table4(res),
+        *classification_report_block(res),
         "",
-        *table4_totals(res),
+        "## Figure 6: learning curve over the draws",
+        "",
+        f"Every draw's trees ({cfg['draws']} per size, pruned and unpruned) classify one fixed held-out set: the "
+        f"{f6['situations']} situations of all {f6['games']} test games pooled (labelled by the scheme; no tree and no "
+        "setting was chosen on them). Mean ± sd over the draws; the baselines are fitted on each draw's training set. "
+        "Per draw: `figure6_heldout.csv`.",
+        "",
+        *figure6_table(res),
+        "",
+        "![Figure 6: learning curve](learning_curve.png)",
+        "",
+        "## Table 4: games that decide something",
+        "",
+        f"The pruned tree of {largest} examples (draw 1) as the `model:PATH` team, and the scheme team that labelled "
+        f"its examples, against each opponent on the same {cfg['match_games']} seeds (game k: the same seed and side "
+        "for every team; sides alternate). Goal difference = goals for - goals against per game; the interval is "
+        "the t interval of the mean; the tests are the one-sample t test and the Wilcoxon signed-rank test of 0 "
+        f"(scipy.stats). {logs_text}",
+        "",
+        *([reduced_note(res), ""] if reduced_note(res) else []),
+        *table4_summary(res),
+        "",
+        *([("The tree team against the other team of a pairing, seed by seed (the paired t test, "
+            "`scipy.stats.ttest_rel`, and the Wilcoxon signed-rank test of the per-seed differences):"), "",
+           *table4_paired(res), ""] if table4_paired(res) else []),
+        teacher_text(res),
+        "",
+        "Every game:",
+        "",
+        *table4_games(res),
         "",
         "Seed B's Table 4 (*paper*; against 2003 league teams, for reference):",
         "",
@@ -285,25 +481,25 @@ def write_report(path: Path, res: dict[str, Any], tree_text: str) -> Path:
         "",
         "## FRBCS and MLP on the same examples",
         "",
-        f"Agreement (%) with the scheme on the {n_test} test situations of the largest pruned tree's test games, for "
-        "models learned on draw 1 of each training size (offline: these learners do not play). C4.5's row is the "
-        "same protocol, so its last cell equals Table 3's pruned ratio for the largest set. FRBCS and MLP take no "
-        "unknown values: a player or goalie not seen gets distance 150 m and angle 0.",
+        f"Accuracy / balanced accuracy / macro-F1 (%) on the held-out set of Figure 6 ({f6['situations']} situations), "
+        "for models learned on draw 1 of each training size (offline: these learners do not play), beside the "
+        "pruned C4.5 tree of the same draw and the two baselines fitted on that draw. FRBCS and MLP take no unknown "
+        "values: a player or goalie not seen gets distance 150 m and angle 0.",
         "",
         *comparison_table(res),
         "",
         "## Files",
         "",
-        "`examples.csv` (+ `.schema.json`) when games were played, `logs/` (every game's .rcg and .rcl), `models/` "
-        "(the tested trees as model files), `tree.txt`, `table1_training_sets.csv`, `table2_trees.csv`, "
-        "`table3_test_situations.csv`, `table4_games.csv`, `results.json`, "
+        "`examples.csv` (+ `.schema.json`) when games were played, `logs/` (the training and test games' .rcg and "
+        ".rcl), `models/` (every tree as a model file), `tree.txt`, `table1_training_sets.csv`, `table2_trees.csv`, "
+        "`table3_test_situations.csv`, `table3_scores.csv`, `figure6_heldout.csv`, `table4_games.csv`, `results.json`, "
         + ", ".join(f"`{p}`" for p in res["pngs"]) + ".",
         "",
         "## Run",
         "",
         f"Wall time {t['total']:.1f} s with {cfg['jobs']} job(s): training data {t['data']:.1f} s, trees "
-        f"{t['trees']:.1f} s, test games {t['test_games']:.1f} s, Table 4 games and the other learners "
-        f"{t['table4_and_learners']:.1f} s, report and plots {t['report']:.1f} s.",
+        f"{t['trees']:.1f} s, test games {t['test_games']:.1f} s, Table 4 games, held-out scoring and the other "
+        f"learners {t['table4_and_learners']:.1f} s, report and plots {t['report']:.1f} s.",
         "",
     ]
     with atomic_write(path) as fh:

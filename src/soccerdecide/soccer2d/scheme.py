@@ -14,6 +14,12 @@ start with the paper's published excerpt:
 
 and continue in the same style for the midfield, the wings close to the opponent goal, and the
 attack centre / opponent penalty area (the paper's "...").
+
+The defensive block is the paper's, rule for rule and in its order (D1-D4), over the whole defence
+third and our penalty area: read as "the defensive regions, close to our goal", as "wings close to
+opponent goalie" names the attack wings. "Pass ball directly to this teammate" becomes the direct
+pass the paper's categories name for passer and receiver (`direct_pass_kind`). Everything else is
+our choice where the paper says "...", and docs/team2d.md says why, rule by rule.
 """
 
 from __future__ import annotations
@@ -41,11 +47,20 @@ class Decision:
     rule: str
 
 
-def _direct_pass_kind(me_type: int, receiver_unum: int) -> Action:
+def direct_pass_kind(me_type: int, receiver_unum: int, ahead: bool = True) -> Action:
+    """Which of seed B's direct passes a pass from a player of `me_type` to `receiver_unum` is.
+
+    The paper distinguishes "direct passes of an attacker and between a defensive player and a
+    midfielder", and "a pass action for back passes and passes in front of the player": attacker to
+    attacker is DIRECT_PASS_ATTACK, defender (or goalie) to midfielder DIRECT_PASS_BUILDUP, any other
+    pass to a team-mate in front FORWARD_PASS, and one to a team-mate behind BACK_PASS.
+    """
+    if not ahead:
+        return Action.BACK_PASS
     rt = player_type_of(receiver_unum)
-    if rt == ATTACKER:
+    if me_type == ATTACKER and rt == ATTACKER:
         return Action.DIRECT_PASS_ATTACK
-    if rt == MIDFIELDER and me_type in (0, DEFENDER):
+    if me_type in (0, DEFENDER) and rt == MIDFIELDER:
         return Action.DIRECT_PASS_BUILDUP
     return Action.FORWARD_PASS
 
@@ -62,23 +77,15 @@ def decide(ego: EgoWorld) -> Decision:
     region = region_of(ego.x, ego.y)
     if T.scoring_probability_very_high(ego):
         return Decision(Action.SHOOT, "S1 scoring probability very high")
-    if region in DEFENCE:
+    if region in DEFENCE:  # the paper's printed block, rule for rule
         if T.no_opponent_close(ego) and T.faces_our_goal(ego):
             return Decision(Action.TURN_TO_OPPONENT_GOAL, "D1 no opponent close and agent faces our goal")
         r = T.very_free_teammate_ahead(ego)
         if r is not None:
-            return Decision(_direct_pass_kind(me_type, r.unum), "D2 very free team-mate ahead")
-        if T.opponent_very_close(ego):
-            r = (T.least_congested_teammate(ego, "ahead", min_free=T.FREE_RADIUS)
-                 or T.least_congested_teammate(ego, "any", min_free=T.FREE_RADIUS))
-            if r is not None:
-                return Decision(_direct_pass_kind(me_type, r.unum) if r.x > ego.x else Action.BACK_PASS,
-                                "D3 opponent very close, free team-mate")
+            return Decision(direct_pass_kind(me_type, r.unum), "D2 very free team-mate ahead")
         if T.path_to_goal_fairly_free(ego):
-            return Decision(Action.DRIBBLE, "D4 path toward goal fairly free")
-        if T.opponent_very_close(ego) and abs(ego.y) > 20.0:
-            return Decision(Action.KICK_OUT, "D5 opponent very close on the wing")
-        return Decision(Action.CLEAR_BALL, "D6 otherwise clear ball")
+            return Decision(Action.DRIBBLE, "D3 path toward goal fairly free")
+        return Decision(Action.CLEAR_BALL, "D4 otherwise clear ball")
     if region in MIDFIELD:
         if T.no_opponent_close(ego) and T.faces_our_goal(ego):
             return Decision(Action.TURN_TO_OPPONENT_GOAL, "M1 no opponent close and agent faces our goal")
@@ -88,13 +95,13 @@ def decide(ego: EgoWorld) -> Decision:
             return Decision(Action.THROUGH_PASS, "M3 free space behind the defensive line")
         r = T.very_free_teammate_ahead(ego)
         if r is not None:
-            return Decision(_direct_pass_kind(me_type, r.unum), "M4 very free team-mate ahead")
+            return Decision(direct_pass_kind(me_type, r.unum), "M4 very free team-mate ahead")
         if region != 5 and _crowded(ego) and _far_wing_free(ego):
             return Decision(Action.SWITCH_WING, "M5 own wing crowded, far wing free")
         if T.opponent_very_close(ego):
             r = T.least_congested_teammate(ego, "ahead", min_free=T.FREE_RADIUS)
             if r is not None:
-                return Decision(_direct_pass_kind(me_type, r.unum), "M6 opponent very close, free team-mate ahead")
+                return Decision(direct_pass_kind(me_type, r.unum), "M6 opponent very close, free team-mate ahead")
             if T.path_to_goal_fairly_free(ego):
                 return Decision(Action.DRIBBLE, "M7 opponent very close, path toward goal fairly free")
             if T.least_congested_teammate(ego, "behind", min_free=T.VERY_FREE_RADIUS) is not None:
@@ -112,7 +119,7 @@ def decide(ego: EgoWorld) -> Decision:
             return Decision(Action.LEADING_PASS, "W3 team-mate can run onto a leading pass")
         r = T.very_free_teammate_ahead(ego)
         if r is not None:
-            return Decision(Action.DIRECT_PASS_ATTACK, "W4 very free team-mate ahead")
+            return Decision(direct_pass_kind(me_type, r.unum), "W4 very free team-mate ahead")
         if T.opponent_very_close(ego):
             return Decision(Action.HOLD_BALL, "W5 opponent very close")
         return Decision(Action.DRIBBLE, "W6 otherwise dribble")
@@ -125,7 +132,7 @@ def decide(ego: EgoWorld) -> Decision:
         return Decision(Action.DRIBBLE, "A3 path toward goal fairly free")
     r = T.very_free_teammate_ahead(ego)
     if r is not None:
-        return Decision(Action.DIRECT_PASS_ATTACK, "A4 very free team-mate ahead")
+        return Decision(direct_pass_kind(me_type, r.unum), "A4 very free team-mate ahead")
     if through_pass_target(ego) is not None:
         return Decision(Action.THROUGH_PASS, "A5 free space behind the defensive line")
     if region == THEIR_PENALTY_AREA:

@@ -1,0 +1,208 @@
+"""Table 4 of seed B's evaluation: games that decide something.
+
+A *pairing* is an opponent and the teams of ours that play it on the same list of seeds (the same
+seed and side for every team in game k, sides alternating with k): by default the tree team and the
+scheme team (the teacher that labelled the tree's examples) against `base`, and the tree team against
+`scheme` head to head. Each team's games give a mean goal difference with a confidence interval and
+tests; two teams of one pairing are compared seed by seed (`gamestats.paired_comparison`).
+
+Games are played by a *runner*, named in the pairing: `embedded` (our simulator, `Match`) is built
+in. A runner is a function `GameSpec -> {"score": [ours, theirs], "cycles": int, "agent_errors":
+int}` registered by dotted path (so worker processes can import it) with `register_runner`; one
+that must not run in parallel (a real server on fixed ports) says `parallel=False` and its games run
+one at a time in the main process. A pairing against HELIOS-base on the real rcssserver is one
+`register_runner("rcssserver", "module:function", parallel=False)` and one `register_pairing(Pairing(
+"helios", runner="rcssserver"))` away; `GameSpec.policy` is what `soccerdecide soccer2d play --policy`
+takes (`model:PATH`, `scheme`).
+"""
+
+from __future__ import annotations
+
+import importlib
+import math
+import time
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+from soccerdecide.errors import SoccerdecideError
+from soccerdecide.experiments import gamestats
+
+TREE, SCHEME = "tree", "scheme"
+FULL_SIZE_GAMES = 20  # games per pairing at full size (fewer: a reduced run, and the report says so)
+# which of our teams is the teacher that labelled the examples, by the examples' labeller
+TEACHER_TEAMS: dict[str, str] = {"scheme": SCHEME}
+
+
+@dataclass(frozen=True)
+class GameSpec:
+    """One game of one of our teams against a pairing's opponent."""
+
+    team: str  # which of our teams: 'tree' or 'scheme'
+    policy: str  # its ball-holder policy as `soccer2d play --policy` takes it: 'model:PATH' or 'scheme'
+    opponent: str  # the opponent's team name (embedded: a registered team kind)
+    seed: int
+    cycles: int
+    side: str  # our side, 'l' or 'r'
+    kick_off_wait: int | None = None
+    rcg: str | None = None  # write the game log here (and the command log to `rcl`), or not at all
+    rcl: str | None = None
+
+
+@dataclass(frozen=True)
+class Runner:
+    name: str
+    target: str  # 'package.module:function'
+    parallel: bool = True
+
+
+@dataclass(frozen=True)
+class Pairing:
+    """An opponent, who plays it (our teams, on the same seeds), and which runner plays the games."""
+
+    opponent: str
+    runner: str = "embedded"
+    teams: tuple[str, ...] = (TREE, SCHEME)
+
+
+RUNNERS: dict[str, Runner] = {}
+PAIRINGS: dict[str, Pairing] = {}
+
+
+def register_runner(name: str, target: str, *, parallel: bool = True) -> None:
+    """Make runner `name` available to pairings; `target` is 'module:function' taking a GameSpec."""
+    if ":" not in target:
+        raise SoccerdecideError(f"runner target must be 'module:function' (got '{target}')")
+    RUNNERS[name] = Runner(name, target, parallel)
+
+
+def register_pairing(pairing: Pairing, name: str | None = None) -> None:
+    """Make a pairing selectable by name (`--opponents NAME`); the name defaults to the opponent."""
+    PAIRINGS[name or pairing.opponent] = pairing
+
+
+register_runner("embedded", "soccerdecide.experiments.soccer2d_matches:embedded_game")
+register_pairing(Pairing("base", teams=(TREE, SCHEME)))
+register_pairing(Pairing("scheme", teams=(TREE,)))
+
+
+def pairing(name: str) -> Pairing:
+    try:
+        return PAIRINGS[name]
+    except KeyError:
+        raise SoccerdecideError(f"unknown opponent '{name}' for Table 4 (choose from {', '.join(PAIRINGS)})") from None
+
+
+def _resolve(target: str):
+    module, _, fn = target.partition(":")
+    return getattr(importlib.import_module(module), fn)
+
+
+def embedded_game(spec: GameSpec) -> dict[str, Any]:
+    """A game in our simulator: the tree team (`model:PATH`) or the scheme team against `spec.opponent`."""
+    from soccerdecide.engine.soccer2d import ModelSelector
+    from soccerdecide.soccer2d.match import Match
+    from soccerdecide.soccer2d.teams import make_team
+    from soccerdecide.soccer2d.teams.base import BaseTeam
+
+    if spec.policy.startswith("model:"):
+        ours = BaseTeam(spec.team, action_selector=ModelSelector(spec.policy[len("model:"):]))
+    else:
+        ours = make_team(spec.policy, spec.team)
+    other = make_team(spec.opponent, spec.opponent if spec.opponent != spec.team else f"{spec.opponent}2")
+    left, right = (ours, other) if spec.side == "l" else (other, ours)
+    result = Match(left, right, seed=spec.seed, rcg=Path(spec.rcg) if spec.rcg else None,
+                   rcl=Path(spec.rcl) if spec.rcl else None, kick_off_wait=spec.kick_off_wait).run(spec.cycles)
+    ours_goals, theirs = result.score if spec.side == "l" else result.score[::-1]
+    return {"score": [int(ours_goals), int(theirs)], "cycles": int(result.time), "agent_errors": int(result.agent_errors)}
+
+
+def play_pairing_game(runner: str, target: str, pairing_name: str, game: int, spec: GameSpec) -> dict[str, Any]:
+    """One Table 4 game through its runner (a pure function of its arguments for the embedded one)."""
+    t0 = time.perf_counter()
+    out = _resolve(target)(spec)
+    return {"pairing": pairing_name, "opponent": spec.opponent, "team": spec.team, "game": game, "seed": spec.seed,
+            "side": spec.side, "runner": runner, "score": [int(v) for v in out["score"]],
+            "cycles": int(out.get("cycles", spec.cycles)), "agent_errors": int(out.get("agent_errors", 0)),
+            "rcg": Path(spec.rcg).name if spec.rcg else None, "total_s": time.perf_counter() - t0}
+
+
+def game_calls(names: Sequence[str], seeds: Sequence[int], cycles: int, policies: dict[str, str],
+               kick_off_wait: int | None, logs: str | None, gz: bool) -> tuple[list, list]:
+    """(parallel calls, serial calls) of every pairing's games; game k of every team: seeds[k], side by k."""
+    parallel, serial = [], []
+    for name in names:
+        p = pairing(name)
+        try:
+            runner = RUNNERS[p.runner]
+        except KeyError:
+            raise SoccerdecideError(f"opponent '{name}' needs runner '{p.runner}', which is not registered") from None
+        for team in p.teams:
+            for k, seed in enumerate(seeds):
+                rcg = rcl = None
+                if logs is not None:
+                    suffix = ".gz" if gz else ""
+                    stem = Path(logs) / f"match_{name}_{team}_{k:02d}"
+                    rcg, rcl = f"{stem}.rcg{suffix}", f"{stem}.rcl{suffix}"
+                spec = GameSpec(team, policies[team], p.opponent, int(seed), cycles, "l" if k % 2 == 0 else "r",
+                                kick_off_wait, rcg, rcl)
+                (parallel if runner.parallel else serial).append(
+                    (play_pairing_game, (runner.name, runner.target, name, k, spec)))
+    return parallel, serial
+
+
+def summarise(names: Sequence[str], games: list[dict[str, Any]], teacher: str | None) -> dict[str, Any]:
+    """Per pairing: each team's summary, the tree against every other team paired by seed; the teacher check."""
+    pairings = []
+    for name in names:
+        p = pairing(name)
+        mine = [g for g in games if g["pairing"] == name]
+        by_team = {t: sorted((g for g in mine if g["team"] == t), key=lambda g: g["game"]) for t in p.teams}
+        teams = {t: gamestats.team_summary([g["score"] for g in gs]) for t, gs in by_team.items()}
+        paired = {}
+        if TREE in by_team:
+            for other in p.teams:
+                if other == TREE:
+                    continue
+                a, b = by_team[TREE], by_team[other]
+                if [g["seed"] for g in a] != [g["seed"] for g in b] or [g["side"] for g in a] != [g["side"] for g in b]:
+                    raise SoccerdecideError(f"pairing '{name}': {TREE} and {other} did not play the same seeds and sides")
+                d = gamestats.paired_comparison([g["score"] for g in a], [g["score"] for g in b])
+                d["verdict"] = gamestats.verdict(d)
+                paired[other] = d
+        for t in teams.values():
+            t["goal_difference"]["verdict"] = gamestats.verdict(t["goal_difference"])
+        pairings.append({"name": name, **asdict(p), "teams": teams, "paired": paired,
+                         "seeds": [g["seed"] for g in by_team[p.teams[0]]]})
+    return {"pairings": pairings, "teacher": teacher_check(pairings, teacher)}
+
+
+def teacher_check(pairings: list[dict[str, Any]], teacher: str | None) -> dict[str, Any]:
+    """The learned team's goal: not worse than the teacher that labelled it.
+
+    Evidence: every pairing where the teacher played the same opponent on the same seeds (the paired
+    difference of goal differences, tree - teacher), and every pairing where the teacher was the
+    opponent (the tree's goal difference). Met when no check finds the tree worse (its interval below
+    0); `worst_low` is the lowest interval bound: a deficit larger than that is excluded.
+    """
+    if teacher is None:
+        return {"teacher": None, "checks": [], "met": None}
+    checks = []
+    for p in pairings:
+        if teacher in p["paired"]:
+            d = p["paired"][teacher]
+            checks.append({"pairing": p["name"], "kind": "paired", "what": f"{TREE} - {teacher} vs {p['opponent']}",
+                           "mean": d["mean"], "ci": d["ci"], "t_p": d["t_p"], "wilcoxon_p": d["wilcoxon_p"],
+                           "n": d["n"], "verdict": d["verdict"]})
+        elif p["opponent"] == teacher and TREE in p["teams"]:
+            d = p["teams"][TREE]["goal_difference"]
+            checks.append({"pairing": p["name"], "kind": "head-to-head", "what": f"{TREE} vs {teacher}",
+                           "mean": d["mean"], "ci": d["ci"], "t_p": d["t_p"], "wilcoxon_p": d["wilcoxon_p"],
+                           "n": d["n"], "verdict": d["verdict"]})
+    if not checks:
+        return {"teacher": teacher, "checks": [], "met": None}
+    decided = [c for c in checks if c["verdict"] != "undecided"]
+    met = (not any(c["verdict"] == "worse" for c in checks)) if decided else None
+    lows = [c["ci"][0] for c in decided if not math.isnan(c["ci"][0])]
+    return {"teacher": teacher, "checks": checks, "met": met, "worst_low": min(lows) if lows else float("nan")}
