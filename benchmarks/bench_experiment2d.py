@@ -28,29 +28,32 @@ def main() -> str:
     load_after = os.getloadavg()
     r = res.results
     t = r["timings_s"]
-    n_games = cfg.games + len(cfg.sizes) * cfg.test_draws * 2 * cfg.test_games + 2 * cfg.match_games
+    n_train = cfg.games
+    n_test = len(cfg.sizes) * cfg.test_draws * 2 * cfg.test_games
+    n_match = len(r["table4"]["games"])
+    n_games = n_train + n_test + n_match
     met = "met" if wall <= TARGET_S else "NOT met"
     return "\n".join([
         "## 2D experiment (seed B's Tables 1-4)",
         "",
         f"`soccerdecide soccer2d experiment --jobs {jobs}` (defaults: {cfg.games} training games, sizes "
-        f"{','.join(map(str, cfg.sizes))} x {cfg.draws} draws, {n_games} full games of 6000 cycles in all); load "
-        f"average {load_before[0]:.1f} before, {load_after[0]:.1f} after (2 cores, shared with other work).",
+        f"{','.join(map(str, cfg.sizes))} x {cfg.draws} draws, {cfg.match_games} Table 4 games per team and "
+        f"opponent; {n_games} full games of 6000 cycles in all); load average {load_before[0]:.1f} before, "
+        f"{load_after[0]:.1f} after (2 cores, shared with other work).",
         "",
         "| Phase | Wall time (s) |",
         "|---|---:|",
-        f"| training games + replay + labelling ({cfg.games} games, {r['data']['examples']} examples) | {t['data']:.1f} |",
-        f"| C4.5 trees ({len(cfg.sizes) * cfg.draws}) | {t['trees']:.1f} |",
-        f"| test games ({len(cfg.sizes) * cfg.test_draws * 2 * cfg.test_games}) + replay + classification | "
-        f"{t['test_games']:.1f} |",
-        f"| Table 4 games ({2 * cfg.match_games}) + FRBCS, MLP, C4.5 on every size | {t['table4_and_learners']:.1f} |",
+        f"| training games + replay + labelling ({n_train} games, {r['data']['examples']} examples) | {t['data']:.1f} |",
+        f"| C4.5 trees ({len(cfg.sizes) * cfg.draws}, each written as two model files) | {t['trees']:.1f} |",
+        f"| Table 3 test games ({n_test}) + replay + labelling + classification | {t['test_games']:.1f} |",
+        f"| Table 4 games ({n_match}, no logs) + every tree on the held-out set + FRBCS, MLP | "
+        f"{t['table4_and_learners']:.1f} |",
         f"| report and plots | {t['report']:.1f} |",
         f"| **total** | **{wall:.1f}** |",
         "",
         f"Target: default run <= {TARGET_S:.0f} s on this machine: **{met}** ({wall:.0f} s, {jobs} jobs).",
         "",
     ]) + "\n"
-
 
 if __name__ == "__main__":  # pragma: no cover
     print(main())

@@ -14,7 +14,8 @@ def test_demo_runs_both_reduced_experiments_and_points_at_the_reports(tmp_path, 
     report = tmp_path / "experiment" / "report.md"
     report_b = tmp_path / "soccer2d" / "report.md"
     assert f"the reports are {report.resolve()} (seed A) and {report_b.resolve()} (seed B)" in out
-    assert "Table 3 (classification ratio in the test games):" in out
+    assert "Table 3 (classification of the test games' situations, beside two chance baselines):" in out
+    assert "**Reduced run:** 1 game(s) per pairing" in out  # the demo's Table 4 says it decides nothing
     assert "## Table 4" in report_b.read_text()
     assert "Table 2 (cross-validation):" in out and "| FRBCS engine |" in out
     text = report.read_text()

@@ -87,12 +87,13 @@ def test_pressed_defender_with_a_free_but_not_very_free_teammate_clears() -> Non
 
 
 @pytest.mark.parametrize("me, receiver, ahead, kind", [
-    (3, 10, True, Action.DIRECT_PASS_ATTACK),   # attacker to attacker
+    (3, 10, True, Action.DIRECT_PASS_ATTACK),   # to an attacker (what the action plays) ...
+    (1, 10, True, Action.DIRECT_PASS_ATTACK),   # ... whoever passes
     (1, 7, True, Action.DIRECT_PASS_BUILDUP),   # defender to midfielder
     (0, 6, True, Action.DIRECT_PASS_BUILDUP),   # the goalie counts as a defender
-    (1, 10, True, Action.FORWARD_PASS),         # defender to attacker: a pass in front
-    (2, 9, True, Action.FORWARD_PASS),          # midfielder to attacker
+    (2, 7, True, Action.FORWARD_PASS),          # midfielder to midfielder in front
     (3, 7, True, Action.FORWARD_PASS),          # attacker to midfielder in front
+    (1, 3, True, Action.FORWARD_PASS),          # defender to defender in front
     (2, 3, False, Action.BACK_PASS),            # anyone to a team-mate behind
 ])
 def test_direct_pass_kinds_follow_the_papers_categories(me, receiver, ahead, kind) -> None:
@@ -101,11 +102,11 @@ def test_direct_pass_kinds_follow_the_papers_categories(me, receiver, ahead, kin
     assert direct_pass_kind(me, receiver, ahead) == kind
 
 
-def test_defender_passes_to_a_very_free_attacker_ahead_as_a_forward_pass() -> None:
+def test_defender_passes_to_a_very_free_attacker_ahead_directly() -> None:
     # unum 3 (defender); only unum 10 (an attacker) stands ahead, very free
     mates = [(-50.0, -30.0), (-50.0, 30.0), (-52.0, 20.0), (-52.0, -20.0), (-52.0, 0.0), (-52.0, 10.0), (-52.0, -10.0),
              (-25.0, 15.0)]
-    assert rule(ego(3, (-40.0, 5.0), 0.0, mates=mates, opps=[(-37.0, 3.0)])) == (Action.FORWARD_PASS, "D2")
+    assert rule(ego(3, (-40.0, 5.0), 0.0, mates=mates, opps=[(-37.0, 3.0)])) == (Action.DIRECT_PASS_ATTACK, "D2")
 
 
 def test_midfielder_facing_back_turns_when_nobody_is_close() -> None:

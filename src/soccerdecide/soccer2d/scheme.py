@@ -18,8 +18,8 @@ attack centre / opponent penalty area (the paper's "...").
 The defensive block is the paper's, rule for rule and in its order (D1-D4), over the whole defence
 third and our penalty area: read as "the defensive regions, close to our goal", as "wings close to
 opponent goalie" names the attack wings. "Pass ball directly to this teammate" becomes the direct
-pass the paper's categories name for passer and receiver (`direct_pass_kind`). Everything else is
-our choice where the paper says "...", and docs/team2d.md says why, rule by rule.
+pass the paper's categories name for it (`direct_pass_kind`). Everything else is our choice where
+the paper says "...", and docs/team2d.md says why, rule by rule.
 """
 
 from __future__ import annotations
@@ -51,14 +51,18 @@ def direct_pass_kind(me_type: int, receiver_unum: int, ahead: bool = True) -> Ac
     """Which of seed B's direct passes a pass from a player of `me_type` to `receiver_unum` is.
 
     The paper distinguishes "direct passes of an attacker and between a defensive player and a
-    midfielder", and "a pass action for back passes and passes in front of the player": attacker to
-    attacker is DIRECT_PASS_ATTACK, defender (or goalie) to midfielder DIRECT_PASS_BUILDUP, any other
-    pass to a team-mate in front FORWARD_PASS, and one to a team-mate behind BACK_PASS.
+    midfielder", and "a pass action for back passes and passes in front of the player". "Of an
+    attacker" can be read as by or to one; we read it as *to* an attacker, because that is what the
+    DIRECT_PASS_ATTACK action does when it is played (a pass to the least congested attacker, whoever
+    passes) and how the observed labeller names such a pass: the label must mean what the action does
+    (the paper: the supervisor must have "the semantics of the respective meta-level action in mind").
+    So: to an attacker DIRECT_PASS_ATTACK, defender (or goalie) to midfielder DIRECT_PASS_BUILDUP, any
+    other pass in front FORWARD_PASS, a pass to a team-mate behind BACK_PASS.
     """
     if not ahead:
         return Action.BACK_PASS
     rt = player_type_of(receiver_unum)
-    if me_type == ATTACKER and rt == ATTACKER:
+    if rt == ATTACKER:
         return Action.DIRECT_PASS_ATTACK
     if me_type in (0, DEFENDER) and rt == MIDFIELDER:
         return Action.DIRECT_PASS_BUILDUP
