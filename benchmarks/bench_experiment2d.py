@@ -51,7 +51,9 @@ def main() -> str:
         f"| report and plots | {t['report']:.1f} |",
         f"| **total** | **{wall:.1f}** |",
         "",
-        f"Target: default run <= {TARGET_S:.0f} s on this machine: **{met}** ({wall:.0f} s, {jobs} jobs).",
+        f"Target: default run <= {TARGET_S:.0f} s on this machine: **{met}** ({wall:.0f} s, {jobs} jobs)"
+        + (" - measured under load, not the idle machine's figure." if max(load_before[0], load_after[0]) > 2.5
+           else "."),
         "",
     ]) + "\n"
 

@@ -114,6 +114,15 @@ def test_tables_1_and_2_equal_the_drawn_sets_and_the_real_trees(runs):
         assert t2["pruned_size"]["mean"] == pytest.approx(np.mean(sizes))
         assert t2["pruned_size"]["sd"] == pytest.approx(np.std(sizes, ddof=1))
         assert all(d["pruned_size"] <= d["unpruned_size"] for d in t2["draws"])
+    # the action distribution of the labelled training set, and which scheme rules gave it
+    assert r["labels"]["training"]["counts"] == np.bincount(ds.y, minlength=15).tolist()
+    assert sum(r["labels"]["training"]["rules"].values()) == ds.n_rows
+    text = res.report.read_text().split("## The labels: what each labelled set holds")[1].split("## Table 1")[0]
+    total = ds.n_rows
+    for a, n in enumerate(r["labels"]["training"]["counts"]):
+        if n:
+            assert f"| {a + 1} {r['action_names'][a]} | {n} | {100.0 * n / total:.1f} |" in text
+    assert f"| all | {total} | 100.0 | {r['figure6']['situations']} | 100.0 |" in text
     with open(res.out / "table2_trees.csv") as fh:
         csv_rows = list(csv.DictReader(fh))
     assert [int(c["pruned_size"]) for c in csv_rows] == [d["pruned_size"] for t in r["table2"] for d in t["draws"]]

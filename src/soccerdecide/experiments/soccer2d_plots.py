@@ -101,13 +101,16 @@ def plot_class_distribution(path: Path, res: dict[str, Any]) -> Path:
     for k, (label, counts, colour) in enumerate(sets):
         c = np.asarray(counts, dtype=np.float64)
         share = 100.0 * c / c.sum() if c.sum() else c
-        ax.barh(y + (k - 0.5) * 0.38, share, height=0.38, color=colour, label=f"{label} ({int(c.sum())})")
+        ax.barh(y + (k - 0.5) * 0.38, np.where(share > 0, share, np.nan), height=0.38, color=colour,
+                label=f"{label} ({int(c.sum())})")
         for i, v in enumerate(share):
             if counts[i]:
-                ax.text(v + 0.3, i + (k - 0.5) * 0.38, f"{v:.1f}", va="center", fontsize=6)
+                ax.text(v * 1.1, i + (k - 0.5) * 0.38, f"{v:.2g} ({int(counts[i])})", va="center", fontsize=6)
     ax.set_yticks(y, names, fontsize=8)
     ax.invert_yaxis()
-    ax.set_xlabel("share of the set (%)")
+    ax.set_xscale("log")
+    ax.set_xlim(0.005, 300.0)
+    ax.set_xlabel("share of the set (%, log scale)")
     ax.set_title("Actions in the labelled sets")
     ax.legend(fontsize=8, loc="lower right")
     fig.tight_layout()
