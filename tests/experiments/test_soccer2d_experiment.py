@@ -39,6 +39,14 @@ def _report_body(text: str) -> str:
     return text.split("## Run")[0]
 
 
+def _situations(res) -> list[dict]:
+    """Every test situation the run wrote (table3_test_situations.csv)."""
+    with open(res.out / "table3_test_situations.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert rows
+    return rows
+
+
 @pytest.mark.slow
 def test_report_has_the_four_tables_the_figures_the_tree_and_the_other_learners(runs):
     res, _ = runs
@@ -58,6 +66,7 @@ def test_report_has_the_four_tables_the_figures_the_tree_and_the_other_learners(
     # a reduced run says that its Table 4 decides nothing
     assert "**Reduced run:** 3 game(s) per pairing, fewer than the 20 of a full-size run" in text
     assert "The learned team's goal, not worse than the teacher that labelled it (scheme):" in text
+    assert "(A reduced run: too few games for this to mean much.)" in text
     assert "macro avg" in text  # scikit-learn's classification report
     for image in ("learning_curve.png", "confusion_matrix.png", "class_distribution.png"):
         assert f"]({image})" in text
@@ -134,9 +143,7 @@ def test_table_3_scores_recount_from_the_situations_file_with_scikit_learn(runs)
 
     res, _ = runs
     r = res.results
-    with open(res.out / "table3_test_situations.csv") as fh:
-        rows = list(csv.DictReader(fh))
-    assert rows
+    rows = _situations(res)
     ds = read_examples_dataset(res.out / "examples.csv")
     for t in r["table3"]:
         for variant in ("pruned", "unpruned"):
@@ -173,8 +180,7 @@ def test_figure_6_scores_every_draws_trees_on_the_pooled_test_situations(runs):
 
     res, _ = runs
     r = res.results
-    with open(res.out / "table3_test_situations.csv") as fh:
-        rows = list(csv.DictReader(fh))
+    rows = _situations(res)
     truth = [int(x["scheme"]) for x in rows]
     f6 = r["figure6"]
     assert f6["situations"] == len(rows) and f6["games"] == 4

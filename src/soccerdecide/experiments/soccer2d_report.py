@@ -266,8 +266,9 @@ def teacher_text(res: dict[str, Any]) -> str:
                       if t["worst_low"] < 0 else "; every interval lies at or above 0"))
     else:
         verdict = "**not met**: the tree team is worse than its teacher (an interval lies below 0)"
+    reduced = "" if res["table4"]["full_size"] else " (A reduced run: too few games for this to mean much.)"
     return (f"The learned team's goal, not worse than the teacher that labelled it ({t['teacher']}): {verdict}. "
-            + "; ".join(parts) + ".")
+            + "; ".join(parts) + "." + reduced)
 
 
 def table4_games(res: dict[str, Any]) -> list[str]:
