@@ -35,3 +35,30 @@ def test_minmax_clips_and_handles_constant_columns():
     scaler = fit_minmax(X)
     assert np.allclose(scaler.transform(X), [[0, 0], [1, 0], [0.5, 0]])
     assert np.allclose(scaler.transform([[-5.0, 7.0], [20.0, 1.0]]), [[0, 0], [1, 0]])
+
+
+def test_grouped_folds_keep_every_episode_in_one_fold():
+    import numpy as np
+
+    from soccerdecide.data.folds import group_fold_ids
+
+    rng = np.random.default_rng(3)
+    episodes = np.repeat(np.arange(40), rng.integers(5, 60, 40))
+    y = rng.integers(0, 4, episodes.size)
+    ids = group_fold_ids(y, episodes, n_splits=10, seed=1)
+    assert set(ids.tolist()) == set(range(10))
+    for e in np.unique(episodes):
+        assert np.unique(ids[episodes == e]).size == 1  # no episode in two folds
+    assert (group_fold_ids(y, episodes, 10, 1) == ids).all()  # same seed, same folds
+    assert not (group_fold_ids(y, episodes, 10, 2) == ids).all()
+
+
+def test_grouped_folds_refuse_too_few_episodes_in_one_line():
+    import numpy as np
+    import pytest
+
+    from soccerdecide.data.folds import group_fold_ids
+    from soccerdecide.errors import DataError
+
+    with pytest.raises(DataError, match=r"^3 episode\(s\) cannot make 10 episode-grouped folds; collect more"):
+        group_fold_ids(np.array([0, 1, 0, 1, 0, 1]), np.array([0, 0, 1, 1, 2, 2]), 10, 0)

@@ -9,11 +9,15 @@ import pytest
 
 from soccerdecide.engine.humanoid import load_humanoid_engine
 from soccerdecide.errors import SoccerdecideError
-from soccerdecide.experiments.humanoid_experiment import CONTROLLER_ORDER, ExperimentConfig, run_experiment
+from soccerdecide.experiments.humanoid_experiment import ExperimentConfig, run_experiment
 from soccerdecide.humanoid.trials import TrialThresholds
 
 SMALL = {"rows": 4000, "alpha": 10, "trials": 3, "folds": 3, "curve_points": 2, "plot_placements": 1,
-         "thresholds": TrialThresholds(timeout_s=30.0)}
+         "validation_trials": 2, "consistency_candidates": ((1, 1), (3, 10)), "extensions": ("ego",),
+         "search": False, "thresholds": TrialThresholds(timeout_s=30.0)}
+ENGINES = ("frbcs_engine", "frbcs_engine_per_cycle", "mlp_engine", "mlp_engine_per_cycle", "c45_engine",
+           "c45_engine_per_cycle", "frbcs_engine_ego", "frbcs_engine_ego_per_cycle")
+CONTROLLER_ORDER = (*ENGINES, "expert", "footballer", "regular", "naive")
 TIMING = re.compile(r"\d+(\.\d+)? (s|us)\b")
 
 
@@ -36,23 +40,26 @@ def runs(tmp_path_factory):
 def test_report_has_the_papers_tables_and_every_file(runs):
     res, _ = runs
     text = res.report.read_text()
-    for heading in ("## Data", "## Table 2: 3-fold cross-validation", "## Table 4", "## Table 5",
+    for heading in ("## Data", "## Table 2: 3-fold cross-validation, two protocols", "## Table 4", "## Table 5",
+                    "## Engine options chosen on validation placements", "## The goal: drive as well as the person",
                     "## Does the engine beat the operator it learned from?", "## Decision latency"):
         assert heading in text
     assert text.count("Thresholds: reached the ball = robot-ball distance <= 0.5 m") == 2  # under Tables 4 and 5
-    for row in ("| FRBCS (proposed) |", "| MLP (2 layers) |", "| C4.5 |", "| FRBCS engine |", "| C4.5 engine |",
-                "| MLP engine |", "| expert (simulated) |", "| footballer (simulated) |",
+    for row in ("| FRBCS (proposed) |", "| MLP (2 layers) |", "| C4.5 |", "| FRBCS (proposed) + ego inputs (extension) |",
+                "| FRBCS engine (hold ", "| FRBCS engine, per cycle |", "| C4.5 engine (hold ", "| MLP engine (hold ",
+                "| FRBCS engine + ego inputs (extension) (hold ", "| expert (simulated) |", "| footballer (simulated) |",
                 "| regular person (simulated) |", "| naive turn-then-walk |", "| Expert Sys. | 40.1 |"):
         assert row in text
     assert re.search(r"^(Yes|No|Partly): in this run the FRBCS engine", text, re.M)
+    assert re.search(r"^\*\*(Met|Not met)\*\* by the seed-faithful FRBCS engine", text, re.M)
     absent = [name for name, _, after in res.results["critical"]["histogram"] if after == 0]
     assert ("Skills absent from the critical rows" in text) == bool(absent)
     assert all(name in text.split("Skills absent")[-1].splitlines()[0] for name in absent)
-    for name in ("trials.csv", "cv.csv", "learning_curve.csv", "results.json", "trajectories.png", "metrics.png",
-                 "confusion.png", "learning_curve.png"):
+    for name in ("trials.csv", "cv.csv", "cv_by_episode.csv", "validation.csv", "learning_curve.csv", "results.json",
+                 "trajectories.png", "metrics.png", "confusion.png", "learning_curve.png"):
         assert (res.out / name).stat().st_size > 0
-    for kind in ("frbcs", "c45", "mlp"):
-        assert load_humanoid_engine(res.out / "models" / f"{kind}.json").kind == kind
+    for kind in ("frbcs", "c45", "mlp", "frbcs_ego"):
+        assert load_humanoid_engine(res.out / "models" / f"{kind}.json").kind == kind.split("_")[0]
 
 
 @pytest.mark.slow
@@ -68,10 +75,45 @@ def test_every_controller_ran_every_placement(runs):
     results = json.loads((res.out / "results.json").read_text())
     assert [c["name"] for c in results["controllers"]] == list(CONTROLLER_ORDER)
     assert all(c["trials"] == 3 for c in results["controllers"])
-    assert set(results["latency"]) == {"frbcs_engine", "c45_engine", "mlp_engine"}
+    assert set(results["latency"]) == set(ENGINES)
     with open(res.out / "cv.csv") as fh:
         cv = list(csv.DictReader(fh))
     assert len(cv) == 9 and {r["learner"] for r in cv} == {"frbcs", "mlp", "c45"}
+    with open(res.out / "cv_by_episode.csv") as fh:
+        cv = list(csv.DictReader(fh))
+    assert len(cv) == 12 and {r["learner"] for r in cv} == {"frbcs", "mlp", "c45", "frbcs_ego"}
+
+
+@pytest.mark.slow
+def test_results_json_keeps_its_contract(runs):
+    res, _ = runs
+    r = json.loads((res.out / "results.json").read_text())
+    fold_keys = {"train_acc", "test_acc", "test_std", "fit_s", "size", "folds"}
+    assert set(r["cv"]) == {"frbcs", "mlp", "c45"} and all(fold_keys <= set(v) for v in r["cv"].values())
+    assert set(r["cv_by_episode"]) == {"frbcs", "mlp", "c45", "frbcs_ego"}
+    for v in r["cv_by_episode"].values():  # the same shape, plus held-out all rows and recall per class
+        assert fold_keys <= set(v) and {"all_rows_acc", "recall", "recall_all_rows"} <= set(v)
+        assert len(v["recall"]) == 6 and len(v["folds"]) == 3
+    for c in r["controllers"]:
+        assert {"name", "successes", "trials", "time_total", "action_changes", "falls"} <= set(c)
+        assert ("engine_config" in c) == (c["name"] in ENGINES)
+    configs = {c["name"]: c["engine_config"] for c in r["controllers"] if "engine_config" in c}
+    assert all(set(v) == {"hold", "period", "features"} for v in configs.values())
+    assert configs["frbcs_engine_per_cycle"] == {"hold": 1, "period": 1, "features": "seed"}
+    assert configs["frbcs_engine_ego"]["features"] == "ego"
+    chosen = [row for row in r["validation"]["frbcs_engine"] if row["chosen"]]
+    assert len(chosen) == 1 and (chosen[0]["hold"], chosen[0]["period"]) == (configs["frbcs_engine"]["hold"],
+                                                                            configs["frbcs_engine"]["period"])
+    assert set(r["goal"]) == set(ENGINES) and isinstance(r["goal"]["frbcs_engine"]["met"], bool)
+
+
+@pytest.mark.slow
+def test_no_test_placement_is_a_validation_placement(runs):
+    from soccerdecide.humanoid.trials import trial_placements
+
+    test = {s for s, _ in trial_placements(200, 0)}
+    validation = {s for s, _ in trial_placements(200, 0, namespace="validation")}
+    assert not test & validation
 
 
 @pytest.mark.slow
@@ -79,7 +121,9 @@ def test_same_seed_same_numbers_for_any_number_of_jobs(runs):
     a, b = runs
     for name in ("trials.csv", "cv.csv", "learning_curve.csv"):
         assert (a.out / name).read_bytes() == (b.out / name).read_bytes(), name
-    for kind in ("frbcs", "c45", "mlp"):
+    for name in ("cv_by_episode.csv", "validation.csv"):
+        assert (a.out / name).read_bytes() == (b.out / name).read_bytes(), name
+    for kind in ("frbcs", "c45", "mlp", "frbcs_ego"):
         assert (a.out / "models" / f"{kind}.json").read_bytes() == (b.out / "models" / f"{kind}.json").read_bytes()
     assert _comparable(a.report.read_text(), a.out) == _comparable(b.report.read_text(), b.out)
 

@@ -55,15 +55,16 @@ def test_labels_say_simulated():
         make_controller("pro")
 
 
-def test_decisions_only_every_reaction_interval():
+def test_presses_come_a_reaction_time_apart():
     world = KinematicWorld("t1")
     op = make_controller("regular")
     res = run_episode(world, op, 11, keep_trace=True)
-    lo = OPERATOR_PROFILES["regular"].reaction_s[0]
     change_cycles = [st.cycle for (st, sk), (_, prev) in zip(res.trace[1:], res.trace, strict=False) if sk is not prev]
     assert change_cycles
     gaps = [b - a for a, b in zip(change_cycles, change_cycles[1:], strict=False)]
-    assert min(gaps) >= round(lo / world.dt)
+    assert min(gaps) >= round(0.1 / world.dt)  # no human presses two keys within 0.1 s
+    drawn = op.stats.reaction_s
+    assert drawn and min(drawn) >= 0.1
 
 
 def _state(x, y, th, ball) -> State:
@@ -93,39 +94,87 @@ def test_planner_geometry():
 def test_hysteresis_keeps_walking_slightly_off_heading():
     prof = OPERATOR_PROFILES["expert"]
     goal = BehindBallGoal()
-    off = math.radians(prof.walk_cone_deg + prof.hysteresis_deg / 2)  # between the two thresholds
+    off = math.radians(prof.precision.walk_cone_deg + prof.precision.hysteresis_deg / 2)  # between the thresholds
     st = _state(0.0, 0.0, off, (5.0, 0.0))
     assert plan_skill(st, SIMSPARK_2012, goal, prof, Skill.FORWARD_WALK) is Skill.FORWARD_WALK
     assert plan_skill(st, SIMSPARK_2012, goal, prof, Skill.TURN_RIGHT) is Skill.TURN_RIGHT
 
 
-def test_mistakes_happen_at_the_profile_rate():
+def test_slips_hit_a_neighbouring_key_at_the_profile_rate():
+    from soccerdecide.humanoid.operators import NEIGHBOUR_KEYS
+
     base = OPERATOR_PROFILES["expert"]
     world = KinematicWorld("t1")
     st = world.reset(0, ball=(5.0, 0.0), robot=(0.0, 0.0, 0.0))
-    sloppy = ScriptedOperator(replace(base, mistake_prob=1.0, reaction_s=(0.02, 0.02)))
+    sloppy = ScriptedOperator(replace(base, slip_prob=1.0))
     sloppy.reset(0, world.field)
-    choices = [sloppy.act(replace(st, cycle=i)) for i in range(200)]
-    assert Skill.FORWARD_WALK not in choices  # the planner says walk; a mistake is always another skill
-    careful = ScriptedOperator(replace(base, mistake_prob=0.0, reaction_s=(0.02, 0.02)))
+    first = sloppy.act(st)
+    assert first in NEIGHBOUR_KEYS[Skill.FORWARD_WALK]  # the planner says walk; W's neighbours were hit
+    careful = ScriptedOperator(replace(base, slip_prob=0.0))
     careful.reset(0, world.field)
-    assert {careful.act(replace(st, cycle=i)) for i in range(200)} == {Skill.FORWARD_WALK}
+    assert careful.act(st) is Skill.FORWARD_WALK
+    res = run_episode(world, ScriptedOperator(replace(base, slip_prob=0.3)), 5, timeout_s=60)
+    assert res.action_changes > 0
+    op = ScriptedOperator(replace(base, slip_prob=0.3))
+    run_episode(world, op, 5, timeout_s=60)
+    assert 0 < op.stats.slips < op.stats.presses  # some presses slipped, and were corrected
 
 
-def test_naive_controller_turns_then_walks():
+def test_people_press_stop_only_while_collecting():
+    world = KinematicWorld("t1")
+    collecting = ScriptedOperator("regular", pauses=True)
+    run_episode(world, collecting, 3)
+    in_trial = ScriptedOperator("regular", pauses=False)
+    run_episode(world, in_trial, 3)
+    assert collecting.stats.stops > 0 and in_trial.stats.stops == 0
+    assert in_trial.stats.hesitations > 0  # hesitation is not STOP: it happens in trials too
+
+
+def test_operator_statistics_are_deterministic_per_seed():
+    world = KinematicWorld("t1")
+
+    def run(name, seed):
+        op = make_controller(name)
+        res = run_episode(world, op, seed, keep_trace=True)
+        return [int(s) for _, s in res.trace], op.stats
+
+    a, sa = run("footballer", 42)
+    b, sb = run("footballer", 42)
+    c, _ = run("footballer", 43)
+    assert a == b and sa == sb
+    assert a != c
+
+
+@pytest.mark.slow
+def test_experts_fastest_regular_person_slowest():
+    from soccerdecide.experiments.humanoid_experiment import summarise_trials
+    from soccerdecide.humanoid.trials import OperatorSpec, run_trials
+
+    out = run_trials([OperatorSpec(n) for n in ("expert", "footballer", "regular")], 60, seed=7, jobs=2)
+    end = {n: summarise_trials(o.results)["end_time"]["mean"] for n, o in out.items()}
+    assert end["expert"] < end["footballer"] < end["regular"]
+    assert all(summarise_trials(o.results)["successes"] >= 55 for o in out.values())
+
+
+def test_naive_controller_turns_in_place_then_walks_and_gets_there():
     world = KinematicWorld("t1")
     naive = NaiveController()
     res = run_episode(world, naive, 0, ball=(4.0, 0.0), robot=(0.0, 0.0, math.pi / 2), keep_trace=True,
-                      timeout_s=30)
+                      timeout_s=60)
     skills = [sk for _, sk in res.trace]
     first_walk = skills.index(Skill.FORWARD_WALK)
-    assert set(skills[:first_walk]) == {Skill.TURN_RIGHT}
-    at_ball = [st for st, _ in res.trace if math.dist(st.robot[:2], st.ball) <= naive.reach_radius]
-    assert at_ball  # gets to the ball
-    gx, gy = world.field.opp_goal
-    facing = [abs(math.remainder(math.atan2(gy - st.robot.y, gx - st.robot.x) - st.robot.theta, 2 * math.pi))
-              for st in at_ball]
-    assert min(facing) <= math.radians(2 * naive.facing_tolerance_deg)  # turns to face the goal there
+    assert set(skills[:first_walk]) == {Skill.TURN_RIGHT}  # turns in place first
+    start_heading = res.trace[first_walk][0].robot.theta
+    assert abs(start_heading) < math.radians(10)  # ... until it faces the way to go
+    assert res.success  # and it ends behind the ball facing the goal
+
+
+@pytest.mark.slow
+def test_naive_controller_reaches_the_target_on_most_placements():
+    from soccerdecide.humanoid.trials import OperatorSpec, run_trials
+
+    out = run_trials([OperatorSpec("naive")], 40, seed=0, jobs=2)["naive"]
+    assert sum(r.metrics.success for r in out.results) >= 36
 
 
 def test_operator_is_deterministic():

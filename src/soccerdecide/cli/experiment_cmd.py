@@ -66,6 +66,17 @@ def _experiment_options(exp: argparse.ArgumentParser) -> None:
                      help="simulated operator whose decisions are collected: expert (default), footballer, regular")
     exp.add_argument("--data", default=None, metavar="FILE",
                      help="use this humanoid dataset instead of collecting one (--rows is then ignored)")
+    exp.add_argument("--validation-trials", type=int, default=30, metavar="N",
+                     help="validation placements the engine options are chosen on (default 30; a seed namespace "
+                     "of their own, never a test placement)")
+    exp.add_argument("--candidates", default=None, metavar="HxP,...",
+                     help="engine options tried on the validation placements, hold x period "
+                     "(default 1x1,3x1,8x1,1x10,2x10,1x25,2x25)")
+    exp.add_argument("--extensions", default="ego,skill", metavar="SET,...",
+                     help="FRBCS engines on input sets beyond seed A's 8 columns, each in its own rows: ego, skill, "
+                     "ego+skill (default ego,skill; '' for none)")
+    exp.add_argument("--no-search", action="store_true",
+                     help="use the learners' default settings instead of the nested search on training folds")
     exp.add_argument("--out", default="results", help="output folder (default results/)")
     exp.add_argument("--no-progress", action="store_true", help="no progress bars")
     _trial_options(exp)
@@ -78,10 +89,36 @@ def _run_options(run: argparse.ArgumentParser) -> None:
     who.add_argument("--model", metavar="MODEL.json", help="model file (frbcs, c45 or mlp) to use as the engine")
     who.add_argument("--operator", help="a simulated operator instead: expert, footballer, regular or naive")
     run.add_argument("--placements", type=int, default=100, metavar="N", help="number of placements (default 100)")
+    _engine_options(run)
     run.add_argument("--csv", metavar="FILE", help="also write every trial as a CSV row")
     _trial_options(run)
     _world_options(run)
     run.set_defaults(func=run_controller_cmd)
+
+
+def _engine_options(q: argparse.ArgumentParser) -> None:
+    q.add_argument("--hold", type=int, default=1, metavar="K",
+                   help="engine: a new decision must win K consecutive consultations before it replaces the "
+                   "current one (default 1: every answer is taken)")
+    q.add_argument("--period", type=int, default=1, metavar="P",
+                   help="engine: consult the model every P cycles (default 1: every 20 ms cycle)")
+
+
+def parse_candidates(text: str | None) -> tuple[tuple[int, int], ...] | None:
+    """'1x1,3x1,2x10' -> ((1, 1), (3, 1), (2, 10)); one-line error for anything else."""
+    from soccerdecide.errors import SoccerdecideError
+
+    if text is None:
+        return None
+    out = []
+    for part in (p.strip() for p in text.split(",") if p.strip()):
+        h, sep, p = part.lower().partition("x")
+        if not sep or not h.strip().isdigit() or not p.strip().isdigit():
+            raise SoccerdecideError(f"--candidates: '{part}' is not HOLDxPERIOD (e.g. 3x1 or 2x10)")
+        out.append((int(h), int(p)))
+    if not out:
+        raise SoccerdecideError("--candidates needs at least one hold x period pair")
+    return tuple(out)
 
 
 def _thresholds(args: argparse.Namespace):
@@ -92,20 +129,35 @@ def _thresholds(args: argparse.Namespace):
 
 
 def run_experiment_cmd(args: argparse.Namespace) -> int:
-    from soccerdecide.experiments.humanoid_experiment import ExperimentConfig, run_experiment
-    from soccerdecide.experiments.humanoid_report import claim_paragraph, table2, table4, table5
+    from soccerdecide.experiments.humanoid_experiment import (
+        DEFAULT_CANDIDATES,
+        ExperimentConfig,
+        run_experiment,
+    )
+    from soccerdecide.experiments.humanoid_report import (
+        claim_paragraph,
+        goal_paragraph,
+        table2,
+        table4,
+        table5,
+    )
 
+    cands = parse_candidates(args.candidates) or DEFAULT_CANDIDATES
+    extensions = tuple(e.strip() for e in args.extensions.split(",") if e.strip())
     cfg = ExperimentConfig(rows=args.rows, alpha=args.alpha, trials=args.trials, seed=args.seed, world=args.world,
                            profile=args.profile, field=args.field, operator=args.operator, folds=args.folds,
-                           jobs=args.jobs, data=args.data, thresholds=_thresholds(args))
+                           jobs=args.jobs, data=args.data, thresholds=_thresholds(args),
+                           validation_trials=args.validation_trials, consistency_candidates=cands,
+                           extensions=extensions, search=not args.no_search)
     res = run_experiment(cfg, args.out, show_progress=not args.no_progress)
     r = res.results
-    print("Table 2 (cross-validation):")
+    print("Table 2 (cross-validation; grouped by episode = primary, row-level = seed A's protocol):")
     print("\n".join(table2(r)))
-    print("\nTable 4 (time and angle):")
+    print("\nTable 4 (time and angle, test placements):")
     print("\n".join(table4(r)))
     print("\nTable 5 (action changes and falls):")
     print("\n".join(table5(r)))
+    print("\nGoal: " + goal_paragraph(r))
     print("\n" + claim_paragraph(r))
     print(f"\nreport: {res.report.resolve()} (wall time {r['timings_s']['total']:.0f} s)")
     return 0
@@ -126,10 +178,17 @@ def run_controller_cmd(args: argparse.Namespace) -> int:
         raise SoccerdecideError(f"--placements must be at least 1 (got {args.placements})")
     th = _thresholds(args)
     if args.model:
+        from soccerdecide.engine.consistency import Consistency
         from soccerdecide.engine.humanoid import EngineSpec
 
-        spec = EngineSpec.from_file(args.model)
+        consistency = Consistency(hold=args.hold, period=args.period)
+        spec = EngineSpec.from_file(args.model, consistency=consistency)
+        if not consistency.per_cycle:
+            spec = EngineSpec(spec.name, f"{spec.label} ({consistency.describe()})", spec.model_path, consistency,
+                              spec.features)
     else:
+        if args.hold != 1 or args.period != 1:
+            raise SoccerdecideError("--hold and --period apply to an engine (--model), not to --operator")
         from soccerdecide.humanoid.operators import get_operator_profile
 
         if args.operator != "naive":

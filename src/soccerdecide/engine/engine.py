@@ -22,7 +22,7 @@ class LatencySummary:
     max_us: float
 
 
-def _first_difference(a: Sequence[str], b: Sequence[str]) -> str:
+def first_difference(a: Sequence[str], b: Sequence[str]) -> str:
     for i, (x, y) in enumerate(zip(a, b, strict=False)):
         if x != y:
             return f"position {i}: '{x}' vs '{y}'"
@@ -66,10 +66,10 @@ class DecisionEngine:
             raise ModelFileError(f"{source}: model is for the '{doc['domain']}' domain, not '{domain}'")
         if feature_names is not None and list(doc["feature_names"]) != list(feature_names):
             raise ModelFileError(f"{source}: model features do not match the domain's "
-                                 f"({_first_difference(doc['feature_names'], list(feature_names))})")
+                                 f"({first_difference(doc['feature_names'], list(feature_names))})")
         if label_names is not None and list(doc["label_names"]) != list(label_names):
             raise ModelFileError(f"{source}: model labels do not match the domain's "
-                                 f"({_first_difference(doc['label_names'], list(label_names))})")
+                                 f"({first_difference(doc['label_names'], list(label_names))})")
         decider, codes = loader_for(kind, source)(doc, source)
         return cls(decider, codes, kind=kind, feature_names=doc["feature_names"],
                    label_names=doc["label_names"], domain=doc.get("domain"), source=source)

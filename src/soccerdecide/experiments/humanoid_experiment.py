@@ -1,17 +1,29 @@
-"""Seed A's evaluation end to end: dataset -> critical rows -> Table 2 (10-fold CV) -> final models ->
-Tables 4 and 5 (the same placements for every controller) -> report.md, CSVs and PNGs.
+"""Seed A's evaluation end to end: dataset -> critical rows -> Table 2 (two CV protocols) -> final
+models -> engine options chosen on validation placements -> Tables 4 and 5 on the test placements ->
+report.md, CSVs and PNGs.
 
 Steps (`run_experiment`):
-1. collect `rows` rows with a simulated operator (`humanoid.collect`, identical for any --jobs) or
-   read a dataset file (`data`);
+1. collect `rows` rows with a simulated person (`humanoid.collect`, identical for any --jobs) or read a
+   dataset file (`data`);
 2. keep the critical rows (alpha before and after each skill change, within an episode);
-3. stratified k-fold CV (one seed, the same folds) for FRBCS, MLP and C4.5, and a learning curve
-   (accuracy vs rows collected, fold 0 as the fixed test set);
-4. final models trained on all critical rows, saved as JSON model files (models/<kind>.json);
-5. trials: the three engines (each a `DecisionEngine` consulted every cycle), the simulated operators
-   (expert, footballer, regular person) and the naive controller on the same `trials` placements;
-6. report.md (tables, seed A's numbers beside ours for reference, thresholds under each table, the
-   verdict on seed A's claim as measured), cv.csv, learning_curve.csv, trials.csv, results.json, PNGs.
+3. Table 2 twice, the same learners: **episode-grouped folds** (the primary protocol: no episode in
+   two folds, stratified where whole episodes allow; accuracy on the critical rows and on *every* row
+   of the held-out episodes; per-class recall) and seed A's **row-level folds** (random stratified rows:
+   neighbouring 20 ms cycles of one episode fall on both sides). In both, each fold's learner settings
+   are chosen on that fold's training rows only (`experiments.search`, nested). The extensions
+   (`extensions`: FRBCS on the `ego` and `skill` input sets, `humanoid.feature_sets`) get their own
+   rows in the grouped table. A learning curve (grouped fold 0 held out, default settings);
+4. final models on all critical rows (settings chosen the same way) saved as models/<learner>.json;
+5. engine options: every engine runs every (hold, period) candidate of `consistency_candidates` on
+   the **validation placements** (`trials.trial_placements(..., namespace="validation")`, never a
+   test placement) beside the operator it learned from; `choose_consistency` picks one per engine by
+   the rule written in the report;
+6. trials on the test placements: every engine with its chosen options (`<kind>_engine`) and per cycle
+   (`<kind>_engine_per_cycle`, hold 1, period 1), extensions (`frbcs_engine_ego`, ...), the simulated
+   people (expert, footballer, regular person) and the naive controller;
+7. report.md (tables, seed A's numbers for reference, thresholds, the goal and the verdict on seed A's
+   claim per configuration with paired tests), cv.csv, cv_by_episode.csv, validation.csv,
+   learning_curve.csv, trials.csv, results.json, PNGs.
 
 Everything random is seeded from `seed`; learners, folds and trials are pure functions of their
 inputs, so the same configuration gives the same numbers for any `jobs` (only wall-clock times vary;
@@ -31,21 +43,50 @@ from typing import Any
 import numpy as np
 
 from soccerdecide.atomicio import atomic_write
+from soccerdecide.engine.consistency import Consistency
 from soccerdecide.errors import DataError, SoccerdecideError
 from soccerdecide.experiments.crossval import (
     FitScore,
     confusion,
     cross_validate,
+    learner_kind,
     learning_curve,
     out_of_fold_predictions,
+    recall_per_class,
 )
 from soccerdecide.experiments.learners import KINDS, model_size, save_model
 from soccerdecide.experiments.results_json import jsonable
 from soccerdecide.humanoid.trials import OperatorSpec, TrialResult, TrialThresholds, WorldSpec, run_trials
 
 OPERATORS: tuple[str, ...] = ("expert", "footballer", "regular", "naive")
-CONTROLLER_ORDER: tuple[str, ...] = ("frbcs_engine", "c45_engine", "mlp_engine", *OPERATORS)
 METRICS: tuple[str, ...] = ("time_total", "angle", "time_dis", "action_changes", "falls")
+#: (hold, period) candidates tried on the validation placements; (1, 1) is the per-cycle engine.
+DEFAULT_CANDIDATES: tuple[tuple[int, int], ...] = ((1, 1), (3, 1), (8, 1), (1, 10), (2, 10), (1, 25), (2, 25))
+EXTENSIONS: tuple[str, ...] = ("ego", "skill")
+#: The goal of issue 16, as fractions/ratios: successes >= 95 % of trials, changes and falls <= the
+#: operator's means, mean time total <= 1.15 x the operator's on the placements where both have it.
+GOAL_SUCCESS = 0.95
+GOAL_TIME_RATIO = 1.15
+
+
+def learner_names(extensions: tuple[str, ...]) -> list[str]:
+    """frbcs, mlp, c45 (seed A's inputs), then frbcs_<set> per extension input set."""
+    from soccerdecide.humanoid.feature_sets import SUFFIX
+
+    return [*KINDS, *(f"frbcs{SUFFIX[e]}" for e in extensions)]
+
+
+def feature_set_of_learner(name: str) -> str:
+    from soccerdecide.humanoid.feature_sets import SUFFIX
+
+    tail = name[len(learner_kind(name)):]
+    return next(k for k, v in SUFFIX.items() if v == tail)
+
+
+def engine_name(learner: str, per_cycle: bool = False) -> str:
+    """frbcs -> frbcs_engine, frbcs_ego -> frbcs_engine_ego (+ _per_cycle)."""
+    kind = learner_kind(learner)
+    return f"{kind}_engine{learner[len(kind):]}{'_per_cycle' if per_cycle else ''}"
 
 
 @dataclass(frozen=True)
@@ -66,20 +107,36 @@ class ExperimentConfig:
     thresholds: TrialThresholds = dc_field(default_factory=TrialThresholds)
     curve_points: int = 5
     plot_placements: int = 4
+    validation_trials: int = 30
+    consistency_candidates: tuple[tuple[int, int], ...] = DEFAULT_CANDIDATES
+    extensions: tuple[str, ...] = EXTENSIONS
+    search: bool = True
 
     def check(self) -> None:
+        from soccerdecide.humanoid.feature_sets import FEATURE_SETS
+
         if self.data is None and self.rows < 1:
             raise SoccerdecideError(f"--rows must be at least 1 (got {self.rows})")
         if self.alpha < 1:
             raise SoccerdecideError(f"--alpha must be at least 1 (got {self.alpha})")
         if self.trials < 1:
             raise SoccerdecideError(f"--trials must be at least 1 (got {self.trials})")
+        if self.validation_trials < 1:
+            raise SoccerdecideError(f"--validation-trials must be at least 1 (got {self.validation_trials})")
         if self.folds < 2:
             raise SoccerdecideError(f"--folds must be at least 2 (got {self.folds})")
         if self.jobs < 1:
             raise SoccerdecideError(f"--jobs must be at least 1 (got {self.jobs})")
         if self.operator not in OPERATORS[:3]:
             raise SoccerdecideError(f"--operator must be one of {', '.join(OPERATORS[:3])} (got '{self.operator}')")
+        if not self.consistency_candidates:
+            raise SoccerdecideError("--candidates needs at least one hold x period pair")
+        for h, p in self.consistency_candidates:
+            Consistency(hold=h, period=p)  # one-line error for a bad value
+        for e in self.extensions:
+            if e not in FEATURE_SETS or e == "seed":
+                raise SoccerdecideError(f"unknown extension '{e}' (expected any of: "
+                                        f"{', '.join(k for k in FEATURE_SETS if k != 'seed')})")
 
 
 @dataclass
@@ -103,7 +160,7 @@ def mean_std(values: np.ndarray) -> tuple[float, float, int]:
 def summarise_trials(results: list[TrialResult]) -> dict[str, Any]:
     rows = [r.metrics for r in results]
     out: dict[str, Any] = {"trials": len(rows), "successes": int(sum(m.success for m in rows))}
-    for name in METRICS:
+    for name in (*METRICS, "end_time"):
         m, s, n = mean_std(np.array([getattr(x, name) for x in rows], dtype=np.float64))
         out[name] = {"mean": m, "std": s, "n": n}
     return out
@@ -124,11 +181,47 @@ def paired_comparison(a: list[TrialResult], b: list[TrialResult], metric: str) -
     return {"n": n, "a": float(va[ok].mean()), "b": float(vb[ok].mean()), "p": p}
 
 
+def goal_check(engine: list[TrialResult], operator: list[TrialResult]) -> dict[str, Any]:
+    """Issue 16's goal for one engine against the operator it learned from (see GOAL_*)."""
+    se, so = summarise_trials(engine), summarise_trials(operator)
+    t = paired_comparison(engine, operator, "time_total")
+    ratio = t["a"] / t["b"] if t["n"] and t["b"] > 0 else float("nan")
+    out = {
+        "successes": se["successes"], "trials": se["trials"],
+        "success_ok": se["successes"] >= GOAL_SUCCESS * se["trials"],
+        "changes": se["action_changes"]["mean"], "operator_changes": so["action_changes"]["mean"],
+        "changes_ok": se["action_changes"]["mean"] <= so["action_changes"]["mean"],
+        "falls": se["falls"]["mean"], "operator_falls": so["falls"]["mean"],
+        "falls_ok": se["falls"]["mean"] <= so["falls"]["mean"],
+        "time_ratio": ratio, "time_n": t["n"], "time_ok": bool(np.isfinite(ratio) and ratio <= GOAL_TIME_RATIO),
+    }
+    out["met"] = all(out[k] for k in ("success_ok", "changes_ok", "falls_ok", "time_ok"))
+    out["criteria_met"] = int(sum(out[k] for k in ("success_ok", "changes_ok", "falls_ok", "time_ok")))
+    return out
+
+
+def choose_consistency(candidates: dict[tuple[int, int], list[TrialResult]],
+                       operator: list[TrialResult]) -> tuple[tuple[int, int], list[dict[str, Any]]]:
+    """The rule (validation placements only): the most successes; ties: the most of the goal's four
+    criteria met against the operator, then the lower mean end time (time to the goal state, the
+    timeout where not reached), then fewer action changes, then the earlier candidate."""
+    rows = []
+    for (h, p), res in candidates.items():
+        g = goal_check(res, operator)
+        s = summarise_trials(res)
+        rows.append({"hold": h, "period": p, **g, "end_time": s["end_time"]["mean"]})
+    best = min(range(len(rows)), key=lambda i: (-rows[i]["successes"], -rows[i]["criteria_met"],
+                                               round(rows[i]["end_time"], 9), round(rows[i]["changes"], 9), i))
+    for i, r in enumerate(rows):
+        r["chosen"] = i == best
+    return (rows[best]["hold"], rows[best]["period"]), rows
+
+
 # ---- pipeline -----------------------------------------------------------------------------------------
 def _progress(console, enabled: bool):
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-    return Progress(TextColumn("{task.description:<28}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+    return Progress(TextColumn("{task.description:<34}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                     console=console, disable=not enabled, transient=False)
 
 
@@ -162,14 +255,21 @@ def _check_dataset(ds, source: Path) -> None:
         raise DataError(f"{source}: label has {len(ds.schema.classes)} classes, expected the {N_SKILLS} skills")
 
 
+def _episode_folds(episodes: np.ndarray, crit_episodes: np.ndarray, crit_folds: np.ndarray) -> np.ndarray:
+    """The grouped fold of every row of the full dataset (its episode's fold; -1: no critical row)."""
+    lookup = dict(zip(crit_episodes.tolist(), crit_folds.tolist(), strict=True))
+    return np.array([lookup.get(e, -1) for e in episodes.tolist()], dtype=np.int64)
+
+
 def run_experiment(cfg: ExperimentConfig, out: str | Path, *, console=None, show_progress: bool = True) -> ExperimentResult:
     """Run the whole evaluation into folder `out` (see the module docstring)."""
     from rich.console import Console
 
     from soccerdecide.data.critical import critical_mask, select_critical
-    from soccerdecide.data.folds import fold_ids
+    from soccerdecide.data.folds import fold_ids, group_fold_ids
     from soccerdecide.engine.humanoid import DOMAIN, EngineSpec
-    from soccerdecide.humanoid.features import FEATURE_NAMES
+    from soccerdecide.humanoid.feature_sets import FEATURE_SETS, dataset_columns
+    from soccerdecide.humanoid.field import get_field
     from soccerdecide.humanoid.skills import N_SKILLS, SKILL_NAMES
 
     cfg.check()
@@ -179,60 +279,101 @@ def run_experiment(cfg: ExperimentConfig, out: str | Path, *, console=None, show
     console = console or Console(stderr=True, highlight=False)
     timings: dict[str, float] = {}
     t_start = time.perf_counter()
+    learners = learner_names(cfg.extensions)
+    world = WorldSpec(cfg.world, cfg.profile, cfg.field)
     with _progress(console, show_progress) as bar:
         t = time.perf_counter()
         ds, data_path, operator = _load_or_collect(cfg, out, bar)
         _check_dataset(ds, data_path)
         timings["data"] = time.perf_counter() - t
 
-        episodes = ds.meta["episode"] if "episode" in ds.meta else np.zeros(ds.n_rows, dtype=np.int64)
+        episodes = np.asarray(ds.meta["episode"]) if "episode" in ds.meta else np.zeros(ds.n_rows, dtype=np.int64)
+        cycles = np.asarray(ds.meta["cycle"]) if "cycle" in ds.meta else np.arange(ds.n_rows)
+        goal_xy = get_field(cfg.field).opp_goal
+        X_sets = {fs: dataset_columns(ds.X, FEATURE_SETS[fs], goal_xy, episodes=episodes, cycles=cycles, labels=ds.y)
+                  for fs in ("seed", *cfg.extensions)}
         mask = critical_mask(ds.y, episodes, cfg.alpha)
         crit, crit_report = select_critical(ds, cfg.alpha)
         source_row = np.flatnonzero(mask)
-        X, y = crit.X, crit.y
-        present = np.unique(y)
-        if present.size < 2:
+        y = crit.y
+        groups = episodes[mask]
+        if np.unique(y).size < 2:
             raise SoccerdecideError(f"the critical rows ({crit.n_rows}) hold fewer than 2 skills; collect more "
                                     "rows or raise --alpha")
-        folds = fold_ids(y, cfg.folds, cfg.seed)
+        folds_row = fold_ids(y, cfg.folds, cfg.seed)
+        folds_ep = group_fold_ids(y, groups, cfg.folds, cfg.seed)
+        all_folds = _episode_folds(episodes, groups, folds_ep)
 
         t = time.perf_counter()
-        cv_task = bar.add_task(f"{cfg.folds}-fold CV x {len(KINDS)} learners", total=cfg.folds * len(KINDS))
-        cv = cross_validate(KINDS, X, y, folds, seed=cfg.seed, n_classes=N_SKILLS, jobs=cfg.jobs,
-                            progress=lambda r: bar.advance(cv_task))
+        n_cv = cfg.folds * (len(KINDS) + len(learners))
+        cv_task = bar.add_task(f"{cfg.folds}-fold CV, 2 protocols", total=n_cv)
+        tick = lambda r: bar.advance(cv_task)  # noqa: E731
+        cv_ep: dict[str, list[FitScore]] = {}
+        for fs in ("seed", *cfg.extensions):
+            names = [n for n in learners if feature_set_of_learner(n) == fs]
+            Xc = X_sets[fs][mask]
+            cv_ep.update(cross_validate(names, Xc, y, folds_ep, seed=cfg.seed, n_classes=N_SKILLS, jobs=cfg.jobs,
+                                        progress=tick, groups=groups, search=cfg.search, X_all=X_sets[fs],
+                                        y_all=ds.y, all_folds=all_folds))
+        cv_row = cross_validate(KINDS, X_sets["seed"][mask], y, folds_row, seed=cfg.seed, n_classes=N_SKILLS,
+                                jobs=cfg.jobs, progress=tick, groups=groups, search=cfg.search)
         timings["cross_validation"] = time.perf_counter() - t
 
         t = time.perf_counter()
         sizes = curve_sizes(ds.n_rows, cfg.curve_points)
         lc_task = bar.add_task("learning curve", total=len(sizes) * len(KINDS))
-        curve = learning_curve(KINDS, X, y, source_row, folds, sizes, seed=cfg.seed, n_classes=N_SKILLS,
-                               jobs=cfg.jobs, progress=lambda r: bar.advance(lc_task))
+        curve = learning_curve(KINDS, X_sets["seed"][mask], y, source_row, folds_ep, sizes, seed=cfg.seed,
+                               n_classes=N_SKILLS, jobs=cfg.jobs, progress=lambda r: bar.advance(lc_task))
         timings["learning_curve"] = time.perf_counter() - t
 
         t = time.perf_counter()
-        fm_task = bar.add_task("final models", total=len(KINDS))
-        finals = _train_final_models(KINDS, X, y, cfg, out / "models", FEATURE_NAMES, SKILL_NAMES, DOMAIN,
-                                     lambda: bar.advance(fm_task))
+        fm_task = bar.add_task("final models", total=len(learners))
+        finals = _train_final_models(learners, {n: X_sets[feature_set_of_learner(n)][mask] for n in learners}, y,
+                                     groups, cfg, out / "models", DOMAIN, lambda: bar.advance(fm_task))
         timings["final_models"] = time.perf_counter() - t
 
         t = time.perf_counter()
-        specs = [EngineSpec.from_file(out / "models" / f"{k}.json") for k in ("frbcs", "c45", "mlp")]
+        cands = [Consistency(h, p) for h, p in cfg.consistency_candidates]
+        vspecs = [EngineSpec.from_file(out / "models" / f"{n}.json", name=f"{n}@{c.hold}x{c.period}", consistency=c)
+                  for n in learners for c in cands]
+        vspecs.append(OperatorSpec(operator))
+        va_task = bar.add_task(f"validation ({len(vspecs)} runs)", total=len(vspecs) * cfg.validation_trials)
+        vout = run_trials(vspecs, cfg.validation_trials, cfg.seed, world=world, thresholds=cfg.thresholds,
+                          jobs=cfg.jobs, progress=lambda name, n: bar.advance(va_task, n), namespace="validation")
+        chosen: dict[str, Consistency] = {}
+        validation: dict[str, Any] = {}
+        for n in learners:
+            pick, rows = choose_consistency({(c.hold, c.period): vout[f"{n}@{c.hold}x{c.period}"].results
+                                             for c in cands}, vout[operator].results)
+            chosen[n] = Consistency(*pick)
+            validation[engine_name(n)] = rows
+        timings["validation"] = time.perf_counter() - t
+
+        t = time.perf_counter()
+        specs = []
+        for n in learners:
+            path = out / "models" / f"{n}.json"
+            base = EngineSpec.from_file(path)
+            label = engine_label(n, base.label)
+            specs.append(EngineSpec.from_file(path, name=engine_name(n), label=f"{label} (hold {chosen[n].hold}, period {chosen[n].period})",
+                                              consistency=chosen[n]))
+            specs.append(EngineSpec.from_file(path, name=engine_name(n, per_cycle=True), label=f"{label}, per cycle"))
         specs += [OperatorSpec(name) for name in OPERATORS]
         tr_task = bar.add_task(f"trials ({len(specs)} controllers)", total=len(specs) * cfg.trials)
-        outputs = run_trials(specs, cfg.trials, cfg.seed, world=WorldSpec(cfg.world, cfg.profile, cfg.field),
-                             thresholds=cfg.thresholds, jobs=cfg.jobs, keep_trajectories=cfg.plot_placements,
-                             progress=lambda name, n: bar.advance(tr_task, n))
+        outputs = run_trials(specs, cfg.trials, cfg.seed, world=world, thresholds=cfg.thresholds, jobs=cfg.jobs,
+                             keep_trajectories=cfg.plot_placements, progress=lambda name, n: bar.advance(tr_task, n))
         timings["trials"] = time.perf_counter() - t
     trials = {name: o.results for name, o in outputs.items()}
     latency = {name: _latency(o.latencies_ns) for name, o in outputs.items() if o.latencies_ns.size}
+    engine_configs = {s.name: s.engine_config() for s in specs if isinstance(s, EngineSpec)}
     labels = {s.name: s.label for s in specs}
 
     t = time.perf_counter()
-    oof = {k: out_of_fold_predictions(cv[k], crit.n_rows) for k in KINDS}
+    oof = {k: out_of_fold_predictions(v, crit.n_rows) for k, v in cv_ep.items()}
     confusions = {k: confusion(y, oof[k], N_SKILLS) for k in KINDS}
-    results = _results(cfg, ds, data_path, operator, crit_report, cv, curve, sizes, finals, trials, labels,
-                       latency, confusions)
-    _write_csvs(out, cv, curve, sizes, trials)
+    results = _results(cfg, ds, data_path, operator, crit_report, cv_row, cv_ep, curve, sizes, finals, trials,
+                       labels, latency, engine_configs, validation, y, oof)
+    _write_csvs(out, cv_row, cv_ep, curve, sizes, trials, [s.name for s in specs], validation)
     from soccerdecide.experiments import humanoid_plots
 
     pngs = humanoid_plots.write_all(out, results, trials, confusions, SKILL_NAMES, cfg)
@@ -248,36 +389,47 @@ def run_experiment(cfg: ExperimentConfig, out: str | Path, *, console=None, show
     return ExperimentResult(out, report, results, trials)
 
 
+def engine_label(learner: str, base: str) -> str:
+    """'FRBCS engine' or, for an extension, 'FRBCS engine + ego inputs (extension)'."""
+    fs = feature_set_of_learner(learner)
+    return base if fs == "seed" else f"{base} + {fs} inputs (extension)"
+
+
 def curve_sizes(n_rows: int, points: int) -> list[int]:
     """Rows collected at each learning-curve point: n/2^(points-1), ..., n/2, n."""
     return sorted({max(1, int(round(n_rows / 2 ** k))) for k in range(points)})
 
 
-def _fit_final(kind: str, X: np.ndarray, y: np.ndarray, seed: int, n_classes: int, path: Path,
-               feature_names, label_names, domain: str) -> dict[str, Any]:
+def _fit_final(name: str, X: np.ndarray, y: np.ndarray, groups: np.ndarray, seed: int, n_classes: int,
+               search: bool, path: Path, feature_names, label_names, domain: str) -> dict[str, Any]:
     from soccerdecide.experiments.crossval import quiet_convergence
     from soccerdecide.experiments.learners import make_learner
+    from soccerdecide.experiments.search import choose_settings
 
-    model = make_learner(kind, seed, n_classes)
+    kind = learner_kind(name)
+    params, scores = choose_settings(kind, X, y, groups, seed, n_classes) if search else ({}, [])
+    model = make_learner(kind, seed, n_classes, params)
     t0 = time.perf_counter()
     with quiet_convergence():
         model.fit(X, y)
     fit_s = time.perf_counter() - t0
     save_model(kind, model, path, feature_names=feature_names, label_names=label_names, domain=domain)
-    return {"kind": kind, "fit_s": fit_s, "size": model_size(kind, model),
-            "train_acc": float(np.mean(np.asarray(model.predict(X)) == y)), "file": f"models/{path.name}"}
+    return {"learner": name, "kind": kind, "fit_s": fit_s, "size": model_size(kind, model), "params": params,
+            "search_scores": scores, "train_acc": float(np.mean(np.asarray(model.predict(X)) == y)),
+            "file": f"models/{path.name}"}
 
 
-def _train_final_models(kinds, X, y, cfg: ExperimentConfig, folder: Path, feature_names, label_names, domain,
-                        tick) -> dict[str, dict[str, Any]]:
-    from soccerdecide.humanoid.skills import N_SKILLS
+def _train_final_models(learners, Xs: dict[str, np.ndarray], y, groups, cfg: ExperimentConfig, folder: Path,
+                        domain, tick) -> dict[str, dict[str, Any]]:
+    from soccerdecide.humanoid.feature_sets import FEATURE_SETS
+    from soccerdecide.humanoid.skills import N_SKILLS, SKILL_NAMES
     from soccerdecide.parallel import ordered_map
 
-    calls = [(_fit_final, (k, X, y, cfg.seed, N_SKILLS, folder / f"{k}.json", list(feature_names),
-                           list(label_names), domain)) for k in kinds]
+    calls = [(_fit_final, (n, Xs[n], y, groups, cfg.seed, N_SKILLS, cfg.search, folder / f"{n}.json",
+                           list(FEATURE_SETS[feature_set_of_learner(n)]), list(SKILL_NAMES), domain)) for n in learners]
     finals = {}
     for res in ordered_map(cfg.jobs, calls):
-        finals[res["kind"]] = res
+        finals[res["learner"]] = res
         tick()
     return finals
 
@@ -290,22 +442,43 @@ def _latency(ns: np.ndarray) -> dict[str, float]:
 def _cv_summary(scores: list[FitScore]) -> dict[str, Any]:
     tr = np.array([s.train_acc for s in scores])
     te = np.array([s.test_acc for s in scores])
-    return {"train_acc": float(tr.mean()), "test_acc": float(te.mean()),
-            "test_std": float(te.std(ddof=1)) if te.size > 1 else 0.0,
-            "fit_s": float(np.mean([s.fit_s for s in scores])),
-            "size": float(np.mean([s.size for s in scores])),
-            "folds": [{"fold": s.split, "n_train": s.n_train, "n_test": s.n_test, "train_acc": s.train_acc,
-                       "test_acc": s.test_acc, "size": s.size} for s in scores]}
+    out = {"train_acc": float(tr.mean()), "test_acc": float(te.mean()),
+           "test_std": float(te.std(ddof=1)) if te.size > 1 else 0.0,
+           "fit_s": float(np.mean([s.fit_s for s in scores])),
+           "size": float(np.mean([s.size for s in scores])),
+           "folds": [{"fold": s.split, "n_train": s.n_train, "n_test": s.n_test, "train_acc": s.train_acc,
+                      "test_acc": s.test_acc, "size": s.size, "params": s.params,
+                      **({"all_rows_acc": s.all_acc, "n_all_rows": int(s.all_index.size)}
+                         if s.all_index is not None else {})} for s in scores]}
+    if all(s.all_index is not None for s in scores):
+        acc = np.array([s.all_acc for s in scores])
+        out["all_rows_acc"] = float(acc.mean())
+        out["all_rows_std"] = float(acc.std(ddof=1)) if acc.size > 1 else 0.0
+    return out
 
 
-def _results(cfg, ds, data_path, operator, crit_report, cv, curve, sizes, finals, trials, labels, latency,
-             confusions) -> dict[str, Any]:
+def _results(cfg, ds, data_path, operator, crit_report, cv_row, cv_ep, curve, sizes, finals, trials, labels,
+             latency, engine_configs, validation, y_crit, oof) -> dict[str, Any]:
     from soccerdecide import __version__
+    from soccerdecide.humanoid.skills import N_SKILLS
 
-    engine = "frbcs_engine"
-    comparison = {m: paired_comparison(trials[engine], trials[operator], m)
-                  for m in ("time_total", "time_dis", "action_changes", "falls")}
+    engines = [n for n in trials if n in engine_configs]
+    comparisons = {e: {m: paired_comparison(trials[e], trials[operator], m)
+                       for m in ("time_total", "time_dis", "action_changes", "falls")} for e in engines}
+    goals = {e: goal_check(trials[e], trials[operator]) for e in engines}
+    by_episode = {k: _cv_summary(v) for k, v in cv_ep.items()}
+    for k, v in cv_ep.items():
+        by_episode[k]["recall"] = recall_per_class(y_crit, oof[k], N_SKILLS)
+        idx = np.concatenate([s.all_index for s in v if s.all_index is not None] or [np.zeros(0, np.int64)])
+        pred = np.concatenate([s.all_pred for s in v if s.all_pred is not None] or [np.zeros(0, np.int64)])
+        by_episode[k]["recall_all_rows"] = recall_per_class(np.asarray(ds.y)[idx], pred, N_SKILLS)
     prov = ds.provenance
+    controllers = []
+    for n in trials:
+        entry = {"name": n, "label": labels[n], **summarise_trials(trials[n])}
+        if n in engine_configs:
+            entry["engine_config"] = engine_configs[n]
+        controllers.append(entry)
     return {
         "config": {**{k: v for k, v in asdict(cfg).items() if k != "thresholds"},
                    "thresholds": asdict(cfg.thresholds)},
@@ -317,16 +490,19 @@ def _results(cfg, ds, data_path, operator, crit_report, cv, curve, sizes, finals
         "critical": {"alpha": crit_report.alpha, "rows_before": crit_report.rows_before,
                      "rows_after": crit_report.rows_after, "changes": crit_report.changes,
                      "histogram": crit_report.as_table()},
-        "cv": {k: _cv_summary(v) for k, v in cv.items()},
+        "cv": {k: _cv_summary(v) for k, v in cv_row.items()},
+        "cv_by_episode": by_episode,
         "learning_curve": {k: [{"rows_collected": sizes[s.split], "n_train": s.n_train, "train_acc": s.train_acc,
                                 "test_acc": s.test_acc} for s in v] for k, v in curve.items()},
         "final_models": finals,
-        "controllers": [{"name": n, "label": labels[n], **summarise_trials(trials[n])}
-                        for n in CONTROLLER_ORDER if n in trials],
+        "validation": validation,
+        "controllers": controllers,
         "latency": latency,
         "learned_from": operator,
-        "comparison": comparison,
-        "confusion": {k: v.tolist() for k, v in confusions.items()},
+        "comparison": comparisons.get("frbcs_engine", {}),
+        "comparisons": comparisons,
+        "goal": goals,
+        "confusion": {k: confusion(y_crit, oof[k], N_SKILLS).tolist() for k in oof},
     }
 
 
@@ -338,11 +514,18 @@ def _write_csv(path: Path, rows: list[dict[str, Any]]) -> None:
             w.writerow({k: (repr(v) if isinstance(v, float) else v) for k, v in r.items()})
 
 
-def _write_csvs(out: Path, cv, curve, sizes, trials) -> None:
-    _write_csv(out / "cv.csv", [{"learner": s.kind, "fold": s.split, "n_train": s.n_train, "n_test": s.n_test,
-                                 "train_acc": s.train_acc, "test_acc": s.test_acc, "size": s.size}
-                                for k in cv for s in cv[k]])
+def _cv_rows(cv: dict[str, list[FitScore]]) -> list[dict[str, Any]]:
+    return [{"learner": s.kind, "fold": s.split, "n_train": s.n_train, "n_test": s.n_test, "train_acc": s.train_acc,
+             "test_acc": s.test_acc, "all_rows_acc": s.all_acc, "size": s.size,
+             "params": json.dumps(s.params, sort_keys=True)} for k in cv for s in cv[k]]
+
+
+def _write_csvs(out: Path, cv_row, cv_ep, curve, sizes, trials, order, validation) -> None:
+    _write_csv(out / "cv.csv", _cv_rows(cv_row))
+    _write_csv(out / "cv_by_episode.csv", _cv_rows(cv_ep))
     _write_csv(out / "learning_curve.csv", [{"learner": s.kind, "rows_collected": sizes[s.split],
                                              "n_train": s.n_train, "n_test": s.n_test, "train_acc": s.train_acc,
                                              "test_acc": s.test_acc} for k in curve for s in curve[k]])
-    _write_csv(out / "trials.csv", [r.row() for n in CONTROLLER_ORDER if n in trials for r in trials[n]])
+    _write_csv(out / "validation.csv", [{"engine": e, **{k: v for k, v in r.items()}}
+                                        for e, rows in validation.items() for r in rows])
+    _write_csv(out / "trials.csv", [r.row() for n in order if n in trials for r in trials[n]])

@@ -14,8 +14,13 @@ import numpy as np
 from soccerdecide.atomicio import atomic_write_path
 from soccerdecide.humanoid.trials import TrialResult
 
-COLOURS = {"frbcs_engine": "#d62728", "c45_engine": "#ff7f0e", "mlp_engine": "#9467bd", "expert": "#1f77b4",
-           "footballer": "#2ca02c", "regular": "#17becf", "naive": "#7f7f7f"}
+COLOURS = {"frbcs_engine": "#d62728", "frbcs_engine_per_cycle": "#f4a6a6", "c45_engine": "#ff7f0e",
+           "c45_engine_per_cycle": "#ffcc99", "mlp_engine": "#9467bd", "mlp_engine_per_cycle": "#cdb5e6",
+           "frbcs_engine_ego": "#8c564b", "frbcs_engine_ego_per_cycle": "#c9a79f", "frbcs_engine_skill": "#e377c2",
+           "frbcs_engine_skill_per_cycle": "#f3c1e3", "expert": "#1f77b4", "footballer": "#2ca02c",
+           "regular": "#17becf", "naive": "#7f7f7f"}
+#: Controllers drawn on the trajectory plot (all of them would hide each other).
+TRAJECTORY_CONTROLLERS = ("frbcs_engine", "frbcs_engine_per_cycle", "mlp_engine", "c45_engine", "expert", "naive")
 
 
 def _plt():
@@ -170,9 +175,10 @@ def write_all(out: Path, results: dict[str, Any], trials: dict[str, list[TrialRe
 
     labels = {c["name"]: c["label"] for c in results["controllers"]}
     ordered = {c["name"]: trials[c["name"]] for c in results["controllers"]}
+    drawn = {n: v for n, v in ordered.items() if n in TRAJECTORY_CONTROLLERS or n == results["learned_from"]}
     goal = get_field(cfg.field).opp_goal
     return [
-        plot_trajectories(out / "trajectories.png", ordered, labels, goal, cfg.thresholds.behind_distance),
+        plot_trajectories(out / "trajectories.png", drawn, labels, goal, cfg.thresholds.behind_distance),
         plot_metrics(out / "metrics.png", ordered, labels),
         plot_confusions(out / "confusion.png", confusions, class_names, TITLES),
         plot_learning_curve(out / "learning_curve.png", results["learning_curve"], TITLES),

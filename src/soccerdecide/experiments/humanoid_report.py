@@ -9,6 +9,7 @@ action changes and falls) is computed from the paired trials, whichever way it f
 
 from __future__ import annotations
 
+import json
 import math
 from pathlib import Path
 from typing import Any
@@ -23,7 +24,8 @@ SEED_A_TABLE4 = [("Expert Sys.", "40.1", "31 (±12)", "38.4 (±15.8)"), ("Expert
                  ("Footballer 2", "50.3", "37 (±13)", "46.9 (±20.5)"), ("Footballer 3", "52.5", "40 (±12)", "48.5 (±22)"),
                  ("Regular Person", "61.95", "30 (±18)", "59.4 (±16.8)"), ("Delta3d 2011", "81.2", "7 (±3)", "80.4 (±28.8)")]
 SEED_A_TABLE5 = [("Expert Sys.", "23", "2"), ("Expert 1", "29", "6"), ("Expert 2", "33", "8")]
-COUNTERPART = {"frbcs_engine": "Expert Sys.", "expert": "Expert 1, Expert 2", "footballer": "Footballer 1-3",
+COUNTERPART = {"frbcs_engine": "Expert Sys.", "frbcs_engine_per_cycle": "Expert Sys. (as specified)",
+               "expert": "Expert 1, Expert 2", "footballer": "Footballer 1-3",
                "regular": "Regular Person", "naive": "Delta3d 2011"}
 
 
@@ -37,29 +39,77 @@ def _ms(d: dict[str, Any], digits: int = 1, total: int | None = None) -> str:
 
 
 def _pct(x: float) -> str:
-    return f"{100.0 * x:.2f}"
+    return "n/a" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{100.0 * x:.2f}"
+
+
+def _title(name: str) -> str:
+    kind, _, ext = name.partition("_")
+    return TITLES[kind] if not ext else f"{TITLES[kind]} + {ext.replace('_', '+')} inputs (extension)"
+
+
+def _settings(c: dict[str, Any]) -> str:
+    """The settings the nested search chose per fold, as 'value xN' (most frequent first)."""
+    from collections import Counter
+
+    counts = Counter(json.dumps(f.get("params", {}), sort_keys=True) for f in c["folds"])
+    parts = []
+    for text, n in counts.most_common():
+        p = json.loads(text)
+        parts.append(("defaults" if not p else ", ".join(f"{k}={v}" for k, v in p.items())) + f" x{n}")
+    return "; ".join(parts)
 
 
 def table2(res: dict[str, Any]) -> list[str]:
     k = res["config"]["folds"]
-    lines = [f"| Method | Train accuracy (%) | Test accuracy (%), {k}-fold | Fit time (mean per fold) | "
-             "Model size (mean per fold) | Seed A: train | Seed A: test |",
-             "|---|---:|---:|---:|---:|---:|---:|"]
-    for kind in ("frbcs", "mlp", "c45"):
-        c = res["cv"][kind]
-        sa = SEED_A_TABLE2[kind]
-        lines.append(f"| {TITLES[kind]} | {_pct(c['train_acc'])} | {_pct(c['test_acc'])} (± {_pct(c['test_std'])}) | "
-                     f"{c['fit_s']:.2f} s | {c['size']:.0f} {SIZE_UNITS[kind]} | {sa[0]} | {sa[1]} |")
+    lines = [f"| Method | Grouped: train (%) | Grouped: test, critical rows (%) | Grouped: test, all rows of the "
+             f"held-out episodes (%) | Row-level (seed A's protocol): train (%) | Row-level: test (%), {k}-fold | "
+             "Fit time (mean per fold) | Model size (mean per fold) | Seed A: train | Seed A: test |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for name, c in res["cv_by_episode"].items():
+        r = res["cv"].get(name)
+        sa = SEED_A_TABLE2.get(name, ("-", "-"))
+        kind = name.split("_")[0]
+        row = (f"| {_title(name)} | {_pct(c['train_acc'])} | {_pct(c['test_acc'])} (± {_pct(c['test_std'])}) | "
+               f"{_pct(c.get('all_rows_acc'))} (± {_pct(c.get('all_rows_std'))}) | ")
+        row += (f"{_pct(r['train_acc'])} | {_pct(r['test_acc'])} (± {_pct(r['test_std'])}) | " if r else "- | - | ")
+        row += f"{c['fit_s']:.2f} s | {c['size']:.0f} {SIZE_UNITS[kind]} | {sa[0]} | {sa[1]} |"
+        lines.append(row)
     return lines
+
+
+def settings_table(res: dict[str, Any]) -> list[str]:
+    lines = ["| Method | Grouped folds: settings chosen (per fold) | Row-level folds | Final model |", "|---|---|---|---|"]
+    for name, c in res["cv_by_episode"].items():
+        r = res["cv"].get(name)
+        fin = res["final_models"].get(name, {}).get("params", {})
+        lines.append(f"| {_title(name)} | {_settings(c)} | {_settings(r) if r else '-'} | "
+                     f"{', '.join(f'{k}={v}' for k, v in fin.items()) or 'defaults'} |")
+    return lines
+
+
+def recall_table(res: dict[str, Any], key: str) -> list[str]:
+    from soccerdecide.humanoid.skills import SKILL_NAMES
+
+    lines = ["| Method | " + " | ".join(SKILL_NAMES) + " |", "|---|" + "---:|" * len(SKILL_NAMES)]
+    for name, c in res["cv_by_episode"].items():
+        lines.append(f"| {_title(name)} | " + " | ".join(_pct(v) for v in c[key]) + " |")
+    return lines
+
+
+def _config_text(c: dict[str, Any]) -> str:
+    ec = c.get("engine_config")
+    if not ec:
+        return "-"
+    return f"hold {ec['hold']}, period {ec['period']}, {ec['features']}"
 
 
 def table4(res: dict[str, Any]) -> list[str]:
     n = res["config"]["trials"]
-    lines = ["| Examiner | Time total (s) | Angle (deg) | Time dis (s) | Success | Seed A counterpart |",
-             "|---|---:|---:|---:|---:|---|"]
+    lines = ["| Examiner | Time total (s) | Angle (deg) | Time dis (s) | Success | Engine config | Seed A counterpart |",
+             "|---|---:|---:|---:|---:|---|---|"]
     for c in res["controllers"]:
         lines.append(f"| {c['label']} | {_ms(c['time_total'], 1, n)} | {_ms(c['angle'], 0, n)} | "
-                     f"{_ms(c['time_dis'], 1, n)} | {c['successes']}/{c['trials']} | "
+                     f"{_ms(c['time_dis'], 1, n)} | {c['successes']}/{c['trials']} | {_config_text(c)} | "
                      f"{COUNTERPART.get(c['name'], '-')} |")
     return lines
 
@@ -69,6 +119,37 @@ def table5(res: dict[str, Any]) -> list[str]:
     for c in res["controllers"]:
         lines.append(f"| {c['label']} | {_ms(c['action_changes'], 1)} | {_ms(c['falls'], 2)} | "
                      f"{COUNTERPART.get(c['name'], '-')} |")
+    return lines
+
+
+def validation_table(res: dict[str, Any]) -> list[str]:
+    n = res["config"]["validation_trials"]
+    lines = [f"| Engine | Hold | Period | Success (of {n}) | Action changes | Falls | Time total / operator's | "
+             "End time (s) | Goal criteria met | Chosen |", "|---|---:|---:|---:|---:|---:|---:|---:|---:|:---:|"]
+    for engine, rows in res["validation"].items():
+        for r in rows:
+            ratio = "n/a" if not math.isfinite(r["time_ratio"]) else f"{r['time_ratio']:.2f}"
+            lines.append(f"| {engine} | {r['hold']} | {r['period']} | {r['successes']} | {r['changes']:.1f} | "
+                         f"{r['falls']:.2f} | {ratio} | {r['end_time']:.1f} | {r['criteria_met']}/4 | "
+                         f"{'**yes**' if r['chosen'] else ''} |")
+    return lines
+
+
+def goal_table(res: dict[str, Any]) -> list[str]:
+    op = res["learned_from"]
+    by = {c["name"]: c for c in res["controllers"]}
+    lines = [f"| Engine | Success (>= 95%) | Action changes (<= {op}'s) | Falls (<= {op}'s) | "
+             "Time total / operator's (<= 1.15) | Goal |", "|---|---:|---:|---:|---:|:---:|"]
+
+    def mark(ok: bool) -> str:
+        return "ok" if ok else "**no**"
+
+    for name, g in res["goal"].items():
+        ratio = "n/a" if not math.isfinite(g["time_ratio"]) else f"{g['time_ratio']:.2f} (n={g['time_n']})"
+        lines.append(f"| {by[name]['label']} | {g['successes']}/{g['trials']} {mark(g['success_ok'])} | "
+                     f"{g['changes']:.1f} vs {g['operator_changes']:.1f} {mark(g['changes_ok'])} | "
+                     f"{g['falls']:.2f} vs {g['operator_falls']:.2f} {mark(g['falls_ok'])} | "
+                     f"{ratio} {mark(g['time_ok'])} | {'**met**' if g['met'] else 'not met'} |")
     return lines
 
 
@@ -85,27 +166,47 @@ def _verdict(metric: str, comp: dict[str, Any], unit: str) -> str:
             f"{comp['n']} placement{'s' if comp['n'] != 1 else ''} where both have it{ptxt})")
 
 
-def claim_paragraph(res: dict[str, Any]) -> str:
-    """Whether the FRBCS engine beats the operator it learned from, as measured."""
+def claim_paragraph(res: dict[str, Any], engine: str = "frbcs_engine") -> str:
+    """Whether one engine (default: the recommended FRBCS engine) beats the operator it learned from."""
     op = res["learned_from"]
     by_name = {c["name"]: c for c in res["controllers"]}
-    eng, opr = by_name["frbcs_engine"], by_name[op]
-    comp = res["comparison"]
+    eng, opr = by_name[engine], by_name[op]
+    comp = res["comparisons"][engine]
     parts = [_verdict("time total", comp["time_total"], " s"), _verdict("action changes", comp["action_changes"], ""),
              _verdict("falls", comp["falls"], "")]
     wins = [comp[m]["n"] > 0 and comp[m]["a"] < comp[m]["b"] for m in ("time_total", "action_changes", "falls")]
     if all(wins):
-        head = "Yes: in this run the FRBCS engine beats"
+        head = f"Yes: in this run the {eng['label']} beats"
     elif any(wins):
-        head = "Partly: in this run the FRBCS engine beats, on some measures only,"
+        head = f"Partly: in this run the {eng['label']} beats, on some measures only,"
     else:
-        head = "No: in this run the FRBCS engine does not beat"
-    return (f"{head} the operator it learned from ({opr['label']}). It reached the goal state in "
+        head = f"No: in this run the {eng['label']} does not beat"
+    text = (f"{head} the operator it learned from ({opr['label']}). It reached the goal state in "
             f"{eng['successes']}/{eng['trials']} trials against {opr['successes']}/{opr['trials']}. "
-            + "; ".join(parts) + ". Seed A reports its engine beating its experts on action changes (23 vs 29 and "
-            "33) and falls (2 vs 6 and 8) at about the same time (40.1 s vs 39.2 and 41.6 s).")
+            + "; ".join(parts) + ".")
+    if engine == "frbcs_engine":
+        text += (" Seed A reports its engine beating its experts on action changes (23 vs 29 and 33) and falls "
+                 "(2 vs 6 and 8) at about the same time (40.1 s vs 39.2 and 41.6 s).")
+    return text
 
 
+def goal_paragraph(res: dict[str, Any]) -> str:
+    """Issue 16's goal for the recommended FRBCS engine, and which configurations meet it."""
+    g = res["goal"].get("frbcs_engine")
+    if g is None:
+        return "No FRBCS engine ran."
+    by = {c["name"]: c for c in res["controllers"]}
+    met = [n for n, v in res["goal"].items() if v["met"]]
+    head = ("**Met** by the seed-faithful FRBCS engine" if g["met"] else
+            "**Not met** by the seed-faithful FRBCS engine")
+    ratio = "n/a" if not math.isfinite(g["time_ratio"]) else f"{g['time_ratio']:.2f}"
+    text = (f"{head} ({by['frbcs_engine']['label']}): {g['successes']}/{g['trials']} successes, "
+            f"{g['changes']:.1f} action changes and {g['falls']:.2f} falls per trial against the operator's "
+            f"{g['operator_changes']:.1f} and {g['operator_falls']:.2f}, time total {ratio} x the operator's.")
+    others = [n for n in met if n != "frbcs_engine"]
+    text += (" Configurations that meet it: " + ", ".join(f"{by[n]['label']}" for n in others) + "."
+             if others else " No other configuration of this run meets it.")
+    return text
 def write_report(path: Path, res: dict[str, Any]) -> Path:
     cfg, ds, cr = res["config"], res["dataset"], res["critical"]
     th = cfg["thresholds"]
@@ -113,12 +214,15 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
 
     thresholds = TrialThresholds(**th).describe()
     t = res["timings_s"]
+    op = res["learned_from"]
+    cands = ", ".join(f"{h}x{p}" for h, p in cfg["consistency_candidates"])
     lines = [
         "# Seed A's evaluation, reproduced (humanoid, go behind the ball)",
         "",
         f"soccerdecide {res['version']}; world `{cfg['world']}` (profile `{cfg['profile']}`, field `{cfg['field']}`); "
-        f"seed {cfg['seed']}; {cfg['folds']}-fold CV; {cfg['trials']} trials per controller. Operators are "
-        "**simulated** (scripted people, not the paper's humans); seed A's numbers are shown for reference only.",
+        f"seed {cfg['seed']}; {cfg['folds']}-fold CV; {cfg['validation_trials']} validation placements; "
+        f"{cfg['trials']} test placements per controller. Operators are **simulated** people (docs/humanoid.md), "
+        "not the paper's humans; seed A's numbers are shown for reference only.",
         "",
         "## Data",
         "",
@@ -132,25 +236,60 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
         "",
         *([f"Skills absent from the critical rows (the learners never see them): {', '.join(absent)}.", ""]
           if (absent := [name for name, _, a in cr["histogram"] if a == 0]) else []),
-        f"## Table 2: {cfg['folds']}-fold cross-validation on the critical rows",
+        f"## Table 2: {cfg['folds']}-fold cross-validation, two protocols",
         "",
         *table2(res),
         "",
-        f"Stratified {cfg['folds']}-fold CV with seed {cfg['seed']}, the same folds for the three learners; "
-        "accuracy in % (test: mean ± standard deviation over folds); FRBCS rejects (no rule fires) count as its "
-        "majority class. Seed A's columns are the paper's numbers (SimSpark NAO, human operators). "
-        "Confusion matrices: `confusion.png`; accuracy vs rows collected: `learning_curve.png`. Caveat: rows are "
-        "consecutive 20 ms cycles, so neighbouring rows of an episode are near-duplicates, and random row-level "
-        "folds (seed A's protocol) put such neighbours on both sides of a split; this favours learners that "
-        "memorise (C4.5's train-test gap shows it). At the learning curve's smaller sizes most test rows come from "
-        "episodes that were not collected yet.",
+        f"**Grouped** (the primary protocol): folds of whole episodes (scikit-learn's StratifiedGroupKFold, seed "
+        f"{cfg['seed']}): no episode has rows in two folds, classes stratified as far as whole episodes allow; the "
+        "learners are scored on the critical rows of the held-out episodes and on *every* row of them (what an "
+        "engine meets when it drives). **Row-level** (seed A's protocol, for comparison only): random stratified "
+        "folds of the critical rows, so neighbouring 20 ms cycles of one episode (near-duplicates) sit on both "
+        "sides of a split; the gap between the two protocols is that leakage. The same folds for every learner; "
+        "accuracy in % (mean ± standard deviation over folds); FRBCS rejects (no rule fires) count as its "
+        "majority class. Extensions (other inputs than seed A's 8 columns) are scored on the grouped folds only. "
+        "Seed A's columns are the paper's numbers (SimSpark NAO, human operators).",
         "",
-        "## Table 4: time and angle, the same placements for every controller",
+        "Settings: " + ("chosen inside every fold on that fold's training rows only (nested): an inner split by "
+                        "episode of the training rows, the grid of `experiments/search.py` (FRBCS: seed A's "
+                        "method as published, not searched). The final models use the same search on all "
+                        "critical rows." if cfg["search"] else "the learners' defaults (no search)."),
+        "",
+        *settings_table(res),
+        "",
+        "Recall per class, grouped folds, critical rows of the held-out episodes (%):",
+        "",
+        *recall_table(res, "recall"),
+        "",
+        "Recall per class, grouped folds, every row of the held-out episodes (%):",
+        "",
+        *recall_table(res, "recall_all_rows"),
+        "",
+        "Confusion matrices (grouped folds, out of fold): `confusion.png`; accuracy vs rows collected (grouped "
+        "fold 0 held out, default settings): `learning_curve.png`.",
+        "",
+        "## Engine options chosen on validation placements",
+        "",
+        f"Every engine ran every (hold, period) candidate ({cands}) on {cfg['validation_trials']} validation "
+        "placements (a seed namespace of their own: no test placement among them), beside the operator it "
+        f"learned from ({op}, simulated). Hold k: a new decision must win k consecutive consultations; period p: "
+        "the model is consulted every p cycles (20 ms). **Rule**: the candidate with the most successes on the "
+        "validation placements; ties: the most of the goal's four criteria met against the operator there "
+        "(successes >= 95 %, action changes and falls per trial no more than the operator's, mean time total "
+        "<= 1.15 x the operator's), then the lower mean end time (the timeout where the goal state was not "
+        "reached), then fewer action changes. The test placements below were not used for any choice.",
+        "",
+        *validation_table(res),
+        "",
+        "## Table 4: time and angle, the same test placements for every controller",
         "",
         *table4(res),
         "",
         thresholds + " Mean ± standard deviation over trials; (n=...) = trials where the event happened when "
-        "fewer than all. Engines decide every cycle (20 ms) from the world model.",
+        "fewer than all. Engines decide from the world model; `<engine>` rows use the options chosen above, "
+        "`per cycle` rows the same model consulted every cycle with no hold (seed A's protocol). Simulated "
+        "people decide with reaction times, perception error, hesitation and slips (docs/humanoid.md); in "
+        "trials they do not press STOP (it ends the trial).",
         "",
         "Seed A's Table 4 for reference (human examiners, SimSpark):",
         "",
@@ -163,9 +302,7 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
         *table5(res),
         "",
         thresholds + " Action changes = changes of the commanded skill during the trial; falls = falls during "
-        "the trial (kinematic world: a fall probability that grows with abrupt switches at speed). The engines "
-        "decide every cycle with no hysteresis or reaction interval (as specified); the simulated operators "
-        "decide every 150-800 ms with hysteresis, which by itself keeps their changes low.",
+        "the trial (kinematic world: a fall probability that grows with abrupt switches at speed).",
         "",
         "Seed A's Table 5 for reference:",
         "",
@@ -173,9 +310,23 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
         "|---|---:|---:|",
         *[f"| {a} | {b} | {c} |" for a, b, c in SEED_A_TABLE5],
         "",
+        "## The goal: drive as well as the person it learned from",
+        "",
+        goal_paragraph(res),
+        "",
+        *goal_table(res),
+        "",
+        f"Goal (issue 16), on the {cfg['trials']} test placements against the operator the engine learned from: "
+        "success in >= 95 % of the trials, no more action changes and falls per trial (means), mean time total "
+        "no more than 15 % above the operator's (paired: placements where both have it; faster is fine).",
+        "",
         "## Does the engine beat the operator it learned from?",
         "",
         claim_paragraph(res),
+        "",
+        "Per configuration:",
+        "",
+        *[f"- {claim_paragraph(res, name)}" for name in res["comparisons"] if name != "frbcs_engine"],
         "",
         "## Decision latency",
         "",
@@ -184,13 +335,14 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
         *[f"| {name} | {v['decisions']} | {v['median_us']:.1f} us | {v['p99_us']:.1f} us |"
           for name, v in res["latency"].items()],
         "",
-        "Time inside `DecisionEngine.decide` (the model's fast path), per cycle, measured during the trials.",
+        "Time inside `DecisionEngine.decide` (the model's fast path), per consultation, measured during the "
+        "trials; an engine with period p consults its model on one cycle in p and costs nothing in between.",
         "",
         "## Files",
         "",
-        "`trials.csv` (every trial), `cv.csv` (every fold), `learning_curve.csv`, `results.json`, "
-        "`models/frbcs.json`, `models/c45.json`, `models/mlp.json`, and the plots: "
-        + ", ".join(f"`{p}`" for p in res["pngs"]) + ".",
+        "`trials.csv` (every test trial), `validation.csv` (every candidate on the validation placements), "
+        "`cv.csv` (row-level folds), `cv_by_episode.csv` (grouped folds), `learning_curve.csv`, `results.json`, "
+        "`models/*.json`, and the plots: " + ", ".join(f"`{p}`" for p in res["pngs"]) + ".",
         "",
         "![trajectories](trajectories.png)",
         "",
@@ -200,7 +352,8 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
         "",
         f"Wall time {t['total']:.1f} s with {cfg['jobs']} job(s): data {t['data']:.1f} s, cross-validation "
         f"{t['cross_validation']:.1f} s, learning curve {t['learning_curve']:.1f} s, final models "
-        f"{t['final_models']:.1f} s, trials {t['trials']:.1f} s, report and plots {t['report']:.1f} s.",
+        f"{t['final_models']:.1f} s, validation {t['validation']:.1f} s, trials {t['trials']:.1f} s, report and "
+        f"plots {t['report']:.1f} s.",
         "",
     ]
     with atomic_write(path) as fh:

@@ -1,10 +1,10 @@
 """The three learners of seed A's Table 2, by kind: build, measure, save as a model file.
 
-`make_learner(kind, seed)` gives a fresh estimator with the settings used in the experiment:
-FRBCS (`FuzzyRuleClassifier` defaults: rules of length 1-2, 100 candidates per class, e(R)
-selection, 3 passes of weight learning, single winner), C4.5 (`C45Classifier` defaults, the class
-list fixed so every fold model knows all six skills) and the MLP baseline (2 hidden layers,
-scaled inputs, seeded). `model_size` is what the table reports (rules, tree nodes, weights), and
+`make_learner(kind, seed, n_classes, params)` gives a fresh estimator: FRBCS
+(`FuzzyRuleClassifier` defaults: rules of length 1-2, 100 candidates per class, e(R) selection, 3
+passes of weight learning, single winner: seed A's method as published), C4.5 (`C45Classifier`, the
+class list fixed so every fold model knows all six skills) and the MLP baseline (2 hidden layers,
+scaled inputs, seeded); `params` are the settings chosen by `experiments.search` on training data. `model_size` is what the table reports (rules, tree nodes, weights), and
 `save_model` writes each kind through the shared versioned JSON envelope with the domain's names.
 """
 
@@ -22,20 +22,23 @@ TITLES = {"frbcs": "FRBCS (proposed)", "mlp": "MLP (2 layers)", "c45": "C4.5"}
 SIZE_UNITS = {"frbcs": "rules", "mlp": "weights", "c45": "tree nodes"}
 
 
-def make_learner(kind: str, seed: int, n_classes: int) -> Any:
-    """A fresh, unfitted estimator of `kind` (frbcs, mlp, c45)."""
+def make_learner(kind: str, seed: int, n_classes: int, params: dict[str, Any] | None = None) -> Any:
+    """A fresh, unfitted estimator of `kind` (frbcs, mlp, c45); `params` override its defaults."""
+    params = dict(params or {})
+    if "hidden_layer_sizes" in params:
+        params["hidden_layer_sizes"] = tuple(params["hidden_layer_sizes"])
     if kind == "frbcs":
         from soccerdecide.learn.fuzzy.classifier import FuzzyRuleClassifier
 
-        return FuzzyRuleClassifier()
+        return FuzzyRuleClassifier(**params)
     if kind == "c45":
         from soccerdecide.learn.c45.classifier import C45Classifier
 
-        return C45Classifier(classes=list(range(n_classes)))
+        return C45Classifier(classes=list(range(n_classes)), **params)
     if kind == "mlp":
         from soccerdecide.learn.baselines import MLPBaseline
 
-        return MLPBaseline(random_state=seed)
+        return MLPBaseline(random_state=seed, **params)
     raise SoccerdecideError(f"unknown learner '{kind}' (expected one of: {', '.join(KINDS)})")
 
 

@@ -1,20 +1,38 @@
-"""Who chooses the skill: scripted operators (simulated humans) and the naive baseline controller.
+"""Who chooses the skill: simulated people at the Trainer, the hand-written controller, and engines.
 
 A controller has `name`, `label`, `reset(seed, field)` and `act(state) -> Skill` (called once per
 20 ms cycle). `FeatureController` turns any `decide(features) -> skill code` (e.g. a decision engine)
-into a controller that sees only the robot's world model. Scripted operators stand in for the people who drove the robot in seed A's Trainer; like
-them they watch the scene (ground truth), not the robot's world model, while the dataset records the
-robot's world model. They are labelled "(simulated)" everywhere.
+into a controller that sees only the robot's world model.
 
-`plan_skill` is the planner: go to the point behind the ball (on the line from the opponent goal
-centre through the ball, `behind_distance` beyond it), detouring around the ball when it lies in the
-way; turn when the waypoint is off the heading, walk forward when roughly facing it; near the target
-use side and back steps for the final alignment, then turn to face the goal with the ball in front.
+**Simulated people** (`ScriptedOperator` with an `OperatorProfile`) stand in for the people who drove
+the robot in seed A's Trainer. Like them they watch the Trainer's field view (ground truth, with the
+perception error of a person reading a screen), not the robot's world model, while the dataset
+records the robot's world model. They are labelled "(simulated)" everywhere. A person, each cycle:
 
-Human-likeness (`OperatorProfile`): a decision only every reaction interval (drawn uniformly from
-`reaction_s`), hysteresis on the heading thresholds (keep walking until the error exceeds
-`walk_cone_deg + hysteresis_deg`, keep turning until it falls below `walk_cone_deg - hysteresis_deg`),
-and occasional wrong choices (probability `mistake_prob` per decision: a random other skill).
+1. *perceives* the robot's position and heading with an error that wanders slowly (an Ornstein-
+   Uhlenbeck process: `heading_sd_deg`, `position_sd_m`, correlation time `perception_tau_s`), and,
+   with practice, *anticipates* where the robot will be when their key press takes effect
+   (`anticipation` x their mean reaction time, from the motion they see);
+2. asks the planner (`planner.plan`, with the person's `precision`) which key the situation calls
+   for; while it is the key already pressed, nothing happens;
+3. when it differs, *reacts*: the press follows after a choice reaction time drawn from an
+   ex-Gaussian (`reaction_mu_s`, `reaction_sigma_s`, `reaction_tau_s`), with the key chosen when the
+   change was noticed (the robot meanwhile keeps doing what it did: overshoot is real); with
+   probability `hesitation_prob` the person first *hesitates* for an exponential time
+   (`hesitation_mean_s`), looks again and presses only if a change is still needed;
+4. *slips* with probability `slip_prob` per press: a neighbouring key of the Trainer's keyboard (W
+   forward, Q / E turns, A / D side steps, S back) is hit instead; the planner then sees the wrong
+   skill running and the person *corrects* it after another reaction;
+5. while collecting data (`pauses=True`), presses **STOP** before a new action with probability
+   `stop_prob`: STOP needs only a simple reaction (`STOP_REACTION`), the Trainer freezes the world and
+   pauses logging while the person thinks, and the new key is chosen on the frozen scene (no world
+   time passes, no rows are logged). In trials STOP ends the trial (seed A's timer), so people do
+   not pause there (`OperatorSpec` builds them with `pauses=False`).
+
+The first key of an episode is chosen before the clock starts (the Trainer's timer starts with the
+first action), so it has no reaction time. Every random draw comes from one `random.Random` seeded
+with the profile's name and the episode seed. docs/humanoid.md says which human factor each parameter
+models and where its value comes from.
 """
 
 from __future__ import annotations
@@ -22,7 +40,7 @@ from __future__ import annotations
 import math
 import random
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Protocol
 
 import numpy as np
@@ -30,8 +48,9 @@ import numpy as np
 from soccerdecide.errors import SoccerdecideError
 from soccerdecide.humanoid.features import N_FEATURES, features_from_state, wrap_deg
 from soccerdecide.humanoid.field import Field
+from soccerdecide.humanoid.planner import Precision, plan, waypoint
 from soccerdecide.humanoid.referee import BehindBallGoal
-from soccerdecide.humanoid.skills import SKILLS, Skill, parse_skill
+from soccerdecide.humanoid.skills import Skill, parse_skill
 from soccerdecide.humanoid.world import CYCLE_S, State
 
 _DEG = 180.0 / math.pi
@@ -49,182 +68,249 @@ class Controller(Protocol):
 
 
 @dataclass(frozen=True)
+class ExGaussian:
+    """A response-time distribution: normal(mu, sigma) + exponential(tau), seconds (floor 0.1 s)."""
+
+    mu: float
+    sigma: float
+    tau: float
+
+    @property
+    def mean(self) -> float:
+        return self.mu + self.tau
+
+    def draw(self, rng: random.Random) -> float:
+        return max(0.1, rng.gauss(self.mu, self.sigma) + (rng.expovariate(1.0 / self.tau) if self.tau > 0 else 0.0))
+
+
+#: Simple (one-key) visual reaction time, the same for everyone: pressing STOP needs no choice.
+STOP_REACTION = ExGaussian(0.22, 0.03, 0.05)
+
+
+@dataclass(frozen=True)
 class OperatorProfile:
-    """How a simulated person drives the robot. Angles in deg, times in s, distances in m."""
+    """How a simulated person drives the robot at the Trainer (see the module docstring). s, deg, m."""
 
     name: str
     label: str
-    reaction_s: tuple[float, float]
-    hysteresis_deg: float
-    mistake_prob: float
-    walk_cone_deg: float
-    align_radius: float = 0.4
-    position_tolerance: float = 0.08
-    facing_tolerance_deg: float = 8.0
-    clearance: float = 0.6
+    precision: Precision
+    reaction: ExGaussian
+    anticipation: float
+    heading_sd_deg: float
+    position_sd_m: float
+    perception_tau_s: float
+    hesitation_prob: float
+    hesitation_mean_s: float
+    slip_prob: float
+    stop_prob: float
+
+    # the planner reads a profile's precision directly (plan_skill(state, field, goal, profile, ...))
+    def __getattr__(self, item: str):
+        if item in Precision.__dataclass_fields__:
+            return getattr(self.precision, item)
+        raise AttributeError(item)
 
 
 OPERATOR_PROFILES: dict[str, OperatorProfile] = {
-    "expert": OperatorProfile("expert", "expert (simulated)", (0.15, 0.30), 8.0, 0.01, 14.0),
-    "footballer": OperatorProfile("footballer", "footballer (simulated)", (0.25, 0.50), 6.0, 0.04, 22.0,
-                                  align_radius=0.45, position_tolerance=0.1, facing_tolerance_deg=10.0,
-                                  clearance=0.8),
-    "regular": OperatorProfile("regular", "regular person (simulated)", (0.40, 0.80), 4.0, 0.08, 32.0,
-                               align_radius=0.5, position_tolerance=0.12, facing_tolerance_deg=12.0,
-                               clearance=1.0),
+    "expert": OperatorProfile(
+        "expert", "expert (simulated)", Precision(14.0, 8.0, 0.4, 0.08, 8.0, 0.6),
+        reaction=ExGaussian(0.30, 0.04, 0.08), anticipation=0.8, heading_sd_deg=3.0, position_sd_m=0.03,
+        perception_tau_s=0.5, hesitation_prob=0.05, hesitation_mean_s=0.3, slip_prob=0.01, stop_prob=0.1),
+    "footballer": OperatorProfile(
+        "footballer", "footballer (simulated)", Precision(22.0, 6.0, 0.45, 0.1, 10.0, 0.8),
+        reaction=ExGaussian(0.36, 0.05, 0.12), anticipation=0.4, heading_sd_deg=4.0, position_sd_m=0.04,
+        perception_tau_s=0.5, hesitation_prob=0.10, hesitation_mean_s=0.4, slip_prob=0.03, stop_prob=0.2),
+    "regular": OperatorProfile(
+        "regular", "regular person (simulated)", Precision(32.0, 4.0, 0.5, 0.12, 12.0, 1.0),
+        reaction=ExGaussian(0.42, 0.06, 0.18), anticipation=0.1, heading_sd_deg=6.0, position_sd_m=0.06,
+        perception_tau_s=0.5, hesitation_prob=0.20, hesitation_mean_s=0.6, slip_prob=0.05, stop_prob=0.3),
 }
 OPERATOR_NAMES: tuple[str, ...] = (*OPERATOR_PROFILES, "naive")
 
+#: Keys next to each other on the Trainer's keyboard (W forward, Q/E turns, A/D side steps, S back).
+NEIGHBOUR_KEYS: dict[Skill, tuple[Skill, ...]] = {
+    Skill.FORWARD_WALK: (Skill.TURN_LEFT, Skill.TURN_RIGHT, Skill.BACKWARD_WALK),
+    Skill.TURN_LEFT: (Skill.FORWARD_WALK, Skill.LEFT_WALK),
+    Skill.TURN_RIGHT: (Skill.FORWARD_WALK, Skill.RIGHT_WALK),
+    Skill.LEFT_WALK: (Skill.TURN_LEFT, Skill.BACKWARD_WALK),
+    Skill.RIGHT_WALK: (Skill.TURN_RIGHT, Skill.BACKWARD_WALK),
+    Skill.BACKWARD_WALK: (Skill.FORWARD_WALK, Skill.LEFT_WALK, Skill.RIGHT_WALK),
+}
 
 _wrap_deg = wrap_deg
+_waypoint = waypoint
 
 
-def _waypoint(x: float, y: float, ball: tuple[float, float], target: tuple[float, float],
-              clearance: float, direct_deg: float = 45.0, step_deg: float = 60.0) -> tuple[float, float]:
-    """Where to walk now: the target when approaching from behind the ball, else round the ball.
-
-    Seen from the ball, if the robot's direction and the target's direction differ by more than
-    `direct_deg`, the waypoint is on the circle of radius `clearance` round the ball, `step_deg`
-    further round towards the target (the shorter way): the robot circles the ball without touching it.
-    """
-    bx, by = ball
-    phi_r = math.atan2(y - by, x - bx)
-    phi_t = math.atan2(target[1] - by, target[0] - bx)
-    delta = math.pi - ((math.pi - (phi_t - phi_r)) % (2.0 * math.pi))
-    if abs(delta) * _DEG <= direct_deg:
-        return target
-    step = min(abs(delta), step_deg / _DEG)
-    a = phi_r + (step if delta > 0.0 else -step)
-    return (bx + clearance * math.cos(a), by + clearance * math.sin(a))
-
-
-def plan_skill(state: State, field: Field, goal: BehindBallGoal, prof: OperatorProfile,
+def plan_skill(state: State, field: Field, goal: BehindBallGoal, prof: OperatorProfile | Precision,
                current: Skill | None) -> Skill:
-    """The planner's skill for this state (ground truth), with hysteresis around `current`."""
+    """The planner's key for a State's ground truth (no perception error, no delay)."""
     x, y, th = state.robot
-    target = goal.target(state.ball, field)
-    dist = math.hypot(target[0] - x, target[1] - y)
-    hyst = prof.hysteresis_deg
-    if dist > prof.align_radius:
-        wx, wy = _waypoint(x, y, state.ball, target, prof.clearance)
-        err = _wrap_deg(math.atan2(wy - y, wx - x) * _DEG - th * _DEG)
-        if current is Skill.FORWARD_WALK:
-            walk = abs(err) <= prof.walk_cone_deg + hyst
-        elif current in (Skill.TURN_LEFT, Skill.TURN_RIGHT):
-            walk = abs(err) <= max(1.0, prof.walk_cone_deg - hyst)
-        else:
-            walk = abs(err) <= prof.walk_cone_deg
-        if walk:
-            return Skill.FORWARD_WALK
-        return Skill.TURN_LEFT if err > 0.0 else Skill.TURN_RIGHT
-    # Final alignment: face the goal roughly, step sideways/back to the target, fine-turn.
-    gx, gy = field.opp_goal
-    gerr = _wrap_deg(math.atan2(gy - y, gx - x) * _DEG - th * _DEG)
-    tol = prof.facing_tolerance_deg
-    if abs(gerr) > 4.0 * tol:
-        return Skill.TURN_LEFT if gerr > 0.0 else Skill.TURN_RIGHT
-    c, s = math.cos(th), math.sin(th)
-    dx, dy = target[0] - x, target[1] - y
-    fwd, left = c * dx + s * dy, -s * dx + c * dy
-    ptol = prof.position_tolerance
-    keep = 0.5 * ptol  # hysteresis: keep stepping until well inside the tolerance
-    if current is Skill.BACKWARD_WALK and fwd < -keep or fwd < -ptol:
-        return Skill.BACKWARD_WALK
-    if current is Skill.LEFT_WALK and left > keep or left > ptol:
-        return Skill.LEFT_WALK
-    if current is Skill.RIGHT_WALK and left < -keep or left < -ptol:
-        return Skill.RIGHT_WALK
-    if fwd > ptol and (current is not Skill.FORWARD_WALK or fwd > keep):
-        return Skill.FORWARD_WALK
-    if current in (Skill.TURN_LEFT, Skill.TURN_RIGHT):
-        if abs(gerr) > 0.4 * tol:
-            return Skill.TURN_LEFT if gerr > 0.0 else Skill.TURN_RIGHT
-    elif abs(gerr) > tol:
-        return Skill.TURN_LEFT if gerr > 0.0 else Skill.TURN_RIGHT
-    return current if current is not None else Skill.FORWARD_WALK
+    return plan(x, y, th, state.ball, field, goal, getattr(prof, "precision", prof), current)
+
+
+@dataclass
+class OperatorStats:
+    """What the person did in the current episode (for tests and docs)."""
+
+    presses: int = 0
+    slips: int = 0
+    hesitations: int = 0
+    cancelled: int = 0
+    stops: int = 0
+    reaction_s: list[float] = field(default_factory=list)
 
 
 class ScriptedOperator:
-    """A simulated person driving the planner with reaction intervals, hysteresis and mistakes."""
+    """A simulated person at the Trainer (see the module docstring)."""
 
-    def __init__(self, profile: OperatorProfile | str = "expert", goal: BehindBallGoal | None = None) -> None:
+    def __init__(self, profile: OperatorProfile | str = "expert", goal: BehindBallGoal | None = None, *,
+                 pauses: bool = True) -> None:
         if isinstance(profile, str):
             profile = get_operator_profile(profile)
         self.profile = profile
         self.name = profile.name
         self.label = profile.label
         self.goal = goal or BehindBallGoal()
+        self.pauses = pauses
         self._rng = random.Random(0)
         self._field: Field | None = None
+        self._decay = math.exp(-CYCLE_S / profile.perception_tau_s) if profile.perception_tau_s > 0 else 0.0
+        self._horizon = profile.anticipation * profile.reaction.mean
+        self._reset_state()
+
+    def _reset_state(self) -> None:
         self._current: Skill | None = None
-        self._next_decision = 0
+        self._pending: tuple[int, str, Skill | None] | None = None  # (cycle, 'press' | 'look' | 'stop', key)
+        self._err = [0.0, 0.0, 0.0]  # perception error: x (m), y (m), heading (deg)
+        self._last_pose: tuple[float, float, float] | None = None
+        self.stats = OperatorStats()
 
     def reset(self, seed: int, field: Field) -> None:
         self._rng = random.Random(f"operator:{self.name}:{int(seed)}")
         self._field = field
-        self._current = None
-        self._next_decision = 0
+        self._reset_state()
+        p = self.profile
+        g = self._rng.gauss
+        self._err = [g(0.0, p.position_sd_m), g(0.0, p.position_sd_m), g(0.0, p.heading_sd_deg)]
+
+    # ---- perception ---------------------------------------------------------------------------------
+    def _perceive(self, state: State) -> tuple[float, float, float]:
+        """The pose as this person reads it off the screen, anticipated by their horizon."""
+        p, err, a = self.profile, self._err, self._decay
+        g = self._rng.gauss
+        k = math.sqrt(1.0 - a * a)
+        err[0] = a * err[0] + k * g(0.0, p.position_sd_m)
+        err[1] = a * err[1] + k * g(0.0, p.position_sd_m)
+        err[2] = a * err[2] + k * g(0.0, p.heading_sd_deg)
+        x, y, th = state.robot
+        last = self._last_pose
+        self._last_pose = (x, y, th)
+        if last is not None and self._horizon > 0.0 and not state.fallen:
+            h = self._horizon / CYCLE_S
+            x += (x - last[0]) * h
+            y += (y - last[1]) * h
+            th += math.remainder(th - last[2], 2.0 * math.pi) * h
+        return x + err[0], y + err[1], th + err[2] / _DEG
+
+    def _intended(self, state: State, pose: tuple[float, float, float]) -> Skill:
+        return plan(pose[0], pose[1], pose[2], state.ball, self._field, self.goal, self.profile.precision,
+                    self._current)
+
+    # ---- acting -------------------------------------------------------------------------------------
+    def _press(self, key: Skill) -> None:
+        rng, p = self._rng, self.profile
+        self.stats.presses += 1
+        if rng.random() < p.slip_prob:
+            key = rng.choice(NEIGHBOUR_KEYS[key])
+            self.stats.slips += 1
+        self._current = key
+
+    def _cycles(self, seconds: float) -> int:
+        return max(1, round(seconds / CYCLE_S))
 
     def act(self, state: State) -> Skill:
         if self._field is None:
             raise RuntimeError("reset() the operator before act()")
-        if state.cycle >= self._next_decision or self._current is None:
-            rng = self._rng
-            lo, hi = self.profile.reaction_s
-            self._next_decision = state.cycle + max(1, round(rng.uniform(lo, hi) / CYCLE_S))
-            choice = plan_skill(state, self._field, self.goal, self.profile, self._current)
-            if rng.random() < self.profile.mistake_prob:
-                choice = rng.choice([s for s in SKILLS if s is not choice])
-            self._current = choice
+        pose = self._perceive(state)
+        if self._current is None:  # the first key: chosen before the clock starts
+            self._press(self._intended(state, pose))
+            return self._current
+        pending = self._pending
+        if pending is not None:
+            at, kind, key = pending
+            if state.cycle < at:
+                return self._current
+            self._pending = None
+            if kind == "press":
+                self._press(key)
+                return self._current
+            want = self._intended(state, pose)  # after a hesitation or at STOP: look again
+            if want is self._current:
+                self.stats.cancelled += 1
+            elif kind == "stop":
+                self._press(want)  # chosen while the world is frozen: takes effect on this very cycle
+            else:
+                self._schedule(state, want, hesitate=False)
+            return self._current
+        want = self._intended(state, pose)
+        if want is not self._current:
+            self._schedule(state, want, hesitate=True)
         return self._current
+
+    def _schedule(self, state: State, want: Skill, *, hesitate: bool) -> None:
+        rng, p = self._rng, self.profile
+        if hesitate and p.hesitation_prob > 0.0 and rng.random() < p.hesitation_prob:
+            self.stats.hesitations += 1
+            self._pending = (state.cycle + self._cycles(rng.expovariate(1.0 / p.hesitation_mean_s)), "look", None)
+            return
+        if self.pauses and p.stop_prob > 0.0 and rng.random() < p.stop_prob:
+            self.stats.stops += 1
+            t = STOP_REACTION.draw(rng)
+            self.stats.reaction_s.append(t)
+            self._pending = (state.cycle + self._cycles(t), "stop", None)
+            return
+        t = p.reaction.draw(rng)
+        self.stats.reaction_s.append(t)
+        self._pending = (state.cycle + self._cycles(t), "press", want)
 
 
 class NaiveController:
-    """The naive baseline: turn until facing the ball, walk to it, then turn to face the goal and walk on.
+    """The hand-written controller of seed A's "Delta3D 2011" row: plan, turn in place, walk, align.
 
-    Stands in for the earlier hand-written controller of seed A's Delta3D 2011 row. Decides every cycle.
+    What a team writes by hand before learning anything: the planner of the simulated people
+    (`planner.plan`: the point behind the ball, round the ball when it lies in the way, final
+    alignment with side and back steps) applied strictly, turn-then-walk: it walks only when the
+    waypoint is within `cone_deg` of the heading and turns in place until it is within half of it
+    again; it decides every cycle from the robot's *world model* (believed pose, last seen ball), as
+    a controller on the robot must, with no reaction time and no mistakes. Slow (it stops to turn)
+    but it gets there.
     """
 
     name = "naive"
     label = "naive turn-then-walk"
 
-    def __init__(self, reach_radius: float = 0.45, cone_deg: float = 10.0, facing_tolerance_deg: float = 8.0) -> None:
-        self.reach_radius = reach_radius
-        self.cone_deg = cone_deg
-        self.facing_tolerance_deg = facing_tolerance_deg
+    def __init__(self, cone_deg: float = 6.0, facing_tolerance_deg: float = 6.0, position_tolerance: float = 0.06,
+                 clearance: float = 0.8, goal: BehindBallGoal | None = None) -> None:
+        self.precision = Precision(walk_cone_deg=cone_deg, hysteresis_deg=cone_deg / 2.0, align_radius=0.35,
+                                   position_tolerance=position_tolerance, facing_tolerance_deg=facing_tolerance_deg,
+                                   clearance=clearance)
+        self.goal = goal or BehindBallGoal()
         self._field: Field | None = None
-        self._current: Skill = Skill.FORWARD_WALK
-        self._at_ball = False
+        self._current: Skill | None = None
+
+    @property
+    def facing_tolerance_deg(self) -> float:
+        return self.precision.facing_tolerance_deg
 
     def reset(self, seed: int, field: Field) -> None:
         self._field = field
-        self._current = Skill.FORWARD_WALK
-        self._at_ball = False
+        self._current = None
 
     def act(self, state: State) -> Skill:
         if self._field is None:
             raise RuntimeError("reset() the controller before act()")
-        x, y, th = state.robot
-        bx, by = state.ball
-        at_ball = self._at_ball
-        reach = self.reach_radius * (1.6 if at_ball else 1.0)  # hysteresis between the two phases
-        if math.hypot(bx - x, by - y) > reach:
-            self._at_ball = False
-            err = _wrap_deg(math.atan2(by - y, bx - x) * _DEG - th * _DEG)
-            cone = self.cone_deg * (2.0 if self._current is Skill.FORWARD_WALK else 1.0)
-            if abs(err) <= cone:
-                self._current = Skill.FORWARD_WALK
-            else:
-                self._current = Skill.TURN_LEFT if err > 0.0 else Skill.TURN_RIGHT
-            return self._current
-        self._at_ball = True
-        gx, gy = self._field.opp_goal
-        gerr = _wrap_deg(math.atan2(gy - y, gx - x) * _DEG - th * _DEG)
-        tol = self.facing_tolerance_deg * (2.0 if self._current is Skill.FORWARD_WALK else 1.0)
-        if abs(gerr) <= tol:
-            self._current = Skill.FORWARD_WALK
-        else:
-            self._current = Skill.TURN_LEFT if gerr > 0.0 else Skill.TURN_RIGHT
+        x, y, th = state.believed
+        self._current = plan(x, y, th, state.seen_ball, self._field, self.goal, self.precision, self._current)
         return self._current
 
 
@@ -259,8 +345,11 @@ def get_operator_profile(name: str) -> OperatorProfile:
         raise SoccerdecideError(f"unknown operator '{name}' (expected one of: {', '.join(OPERATOR_NAMES)})") from None
 
 
-def make_controller(name: str, goal: BehindBallGoal | None = None) -> Controller:
-    """A controller by name: expert, footballer, regular (simulated operators) or naive."""
+def make_controller(name: str, goal: BehindBallGoal | None = None, *, pauses: bool = True) -> Controller:
+    """A controller by name: expert, footballer, regular (simulated people) or naive (hand-written).
+
+    `pauses`: whether a simulated person may press STOP to think (collecting data: yes; trials: no).
+    """
     if name == "naive":
-        return NaiveController()
-    return ScriptedOperator(get_operator_profile(name), goal)
+        return NaiveController(goal=goal)
+    return ScriptedOperator(get_operator_profile(name), goal, pauses=pauses)

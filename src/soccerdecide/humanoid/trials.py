@@ -183,19 +183,30 @@ def trial_metrics(traj: Trajectory, goal_xy: tuple[float, float], th: TrialThres
 
 
 # ---- placements -----------------------------------------------------------------------------------------
-def trial_seed(master_seed: int, index: int) -> int:
+#: Placement lists: "trial" = the test placements of Tables 4 and 5; "validation" = the placements an
+#: experiment chooses engine options on (a separate seed namespace: never a test placement).
+NAMESPACES: tuple[str, ...] = ("trial", "validation")
+
+
+def trial_seed(master_seed: int, index: int, namespace: str = "trial") -> int:
     """The seed of trial `index` of a run with `master_seed` (stable across Python versions)."""
-    return random.Random(f"trial:{int(master_seed)}:{int(index)}").getrandbits(62)
+    if namespace not in NAMESPACES:
+        raise SoccerdecideError(f"unknown placement list '{namespace}' (expected one of: {', '.join(NAMESPACES)})")
+    return random.Random(f"{namespace}:{int(master_seed)}:{int(index)}").getrandbits(62)
 
 
-def trial_placements(n: int, seed: int = 0, field: Field | str = "simspark") -> list[tuple[int, Placement]]:
-    """(trial seed, placement) for trials 0..n-1: the same list for every controller and the Trainer."""
+def trial_placements(n: int, seed: int = 0, field: Field | str = "simspark",
+                     namespace: str = "trial") -> list[tuple[int, Placement]]:
+    """(trial seed, placement) for trials 0..n-1: the same list for every controller and the Trainer.
+
+    `namespace="validation"` gives the validation list (disjoint seeds, for choosing engine options).
+    """
     if n < 1:
         raise SoccerdecideError(f"the number of trials must be at least 1 (got {n})")
     fld = get_field(field)
     out = []
     for i in range(n):
-        s = trial_seed(seed, i)
+        s = trial_seed(seed, i, namespace)
         out.append((s, draw_placement(s, fld)))
     return out
 
@@ -212,7 +223,11 @@ class ControllerSpec(Protocol):
 
 @dataclass(frozen=True)
 class OperatorSpec:
-    """A scripted operator (expert, footballer, regular) or the naive controller, by name."""
+    """A simulated person (expert, footballer, regular) or the naive controller, by name.
+
+    People are built with `pauses=False`: in a trial STOP ends the trial (the Trainer's timer), so
+    nobody presses it to think.
+    """
 
     name: str
 
@@ -221,7 +236,7 @@ class OperatorSpec:
         return make_controller(self.name).label
 
     def build(self) -> Controller:
-        return make_controller(self.name)
+        return make_controller(self.name, pauses=False)
 
 
 @dataclass(frozen=True)
@@ -290,19 +305,19 @@ def _run_task(spec: ControllerSpec, world_spec: WorldSpec, items: list[tuple[int
 
 def run_trials(specs: Sequence[ControllerSpec], n: int, seed: int = 0, *, world: WorldSpec = WorldSpec(),
                thresholds: TrialThresholds = TrialThresholds(), jobs: int = 1, keep_trajectories: int = 0,
-               progress: Callable[[str, int], None] | None = None) -> dict[str, TaskOutput]:
+               progress: Callable[[str, int], None] | None = None, namespace: str = "trial") -> dict[str, TaskOutput]:
     """Every controller of `specs` on the same `n` placements; `progress(controller, trials done)`.
 
     Returns controller name -> TaskOutput with the results in trial order (identical for any `jobs`)
     and, for engine controllers, every decision's latency. Trajectories are kept for the first
-    `keep_trajectories` trials (for plots).
+    `keep_trajectories` trials (for plots). `namespace` picks the placement list ("trial" or "validation").
     """
     if jobs < 1:
         raise SoccerdecideError(f"--jobs must be at least 1 (got {jobs})")
     names = [s.name for s in specs]
     if len(set(names)) != len(names):
         raise SoccerdecideError(f"controller names must be unique (got {', '.join(names)})")
-    placements = trial_placements(n, seed, world.field)
+    placements = trial_placements(n, seed, world.field, namespace)
     items = [(i, s, p) for i, (s, p) in enumerate(placements)]
     keep = frozenset(range(min(keep_trajectories, n)))
     tasks = [(spec, items[a:a + TRIALS_PER_TASK]) for spec in specs for a in range(0, n, TRIALS_PER_TASK)]
