@@ -1,5 +1,6 @@
-"""Seed A's full experiment: wall time (256,000 rows, 10-fold CV, 100 trials x 7 controllers) and the
-decision latency of each engine kind (median and p99).
+"""Seed A's full experiment: wall time (256,000 rows, 10-fold CV in two protocols, engine options on the
+validation placements, 100 test trials x every controller), the decision latency of each engine kind
+(median and p99), and the per-cycle cost of an engine controller per cycle / with a hold / with a period.
 
 Environment knobs (defaults = the issue's full size): BENCH_EXPERIMENT_ROWS (256000),
 BENCH_EXPERIMENT_TRIALS (100), BENCH_EXPERIMENT_JOBS (2), BENCH_EXPERIMENT_OUT (a temporary folder).
@@ -38,6 +39,27 @@ def _standalone_latency(models: Path, X: np.ndarray) -> dict[str, tuple[float, f
     return out
 
 
+def _controller_cost(models: Path, states, field) -> list[tuple[str, float, float]]:
+    """us per act() of an EngineController over recorded states: per cycle, hold 5, period 10 (median of 3)."""
+    from soccerdecide.engine.consistency import Consistency
+    from soccerdecide.engine.humanoid import EngineController, load_humanoid_engine
+
+    out = []
+    for label, cons in (("per cycle (hold 1, period 1)", Consistency()), ("hold 5", Consistency(hold=5)),
+                        ("period 10", Consistency(period=10))):
+        rounds = []
+        for _ in range(3):
+            ctl = EngineController(load_humanoid_engine(models / "frbcs.json"), consistency=cons)
+            ctl.reset(0, field)
+            t0 = time.perf_counter_ns()
+            for st in states:
+                ctl.act(st)
+            rounds.append((time.perf_counter_ns() - t0) / 1000.0 / len(states))
+        rounds.sort()
+        out.append((label, rounds[1], float(ctl.engine.latencies_ns().size) / len(states)))
+    return out
+
+
 def main() -> str:
     from soccerdecide.data.io import read_dataset
     from soccerdecide.experiments.humanoid_experiment import ExperimentConfig, run_experiment
@@ -59,6 +81,15 @@ def main() -> str:
     pick = np.random.default_rng(0).choice(ds.n_rows, size=min(STANDALONE_ROWS, ds.n_rows), replace=False)
     standalone = _standalone_latency(out / "models", np.ascontiguousarray(ds.X[np.sort(pick)]))
 
+    from soccerdecide.humanoid.episode import run_episode
+    from soccerdecide.humanoid.operators import make_controller
+    from soccerdecide.humanoid.worlds import make_world
+
+    world = make_world("kinematic", "t1", "simspark")
+    ep = run_episode(world, make_controller("expert"), 5, keep_trace=True)
+    states = [st for st, _ in ep.trace] * max(1, 20_000 // max(1, len(ep.trace)))
+    cost = _controller_cost(out / "models", states, world.field)
+
     full = rows == 256_000 and trials == 100
     met = "met" if wall <= TARGET_S else "NOT met"
     lines = [
@@ -71,7 +102,7 @@ def main() -> str:
         "| Phase | Wall time (s) |",
         "|---|---:|",
         *[f"| {name.replace('_', ' ')} | {t[name]:.1f} |" for name in
-          ("data", "cross_validation", "learning_curve", "final_models", "trials", "report")],
+          ("data", "cross_validation", "learning_curve", "final_models", "validation", "trials", "report")],
         f"| **total** | **{wall:.1f}** |",
         "",
         f"Target: full experiment <= {TARGET_S:.0f} s on this machine: **{met}** ({wall:.0f} s, {jobs} jobs"
@@ -86,9 +117,15 @@ def main() -> str:
         med, p99, total = standalone[kind]
         lines.append(f"| {kind} | {lt['median_us']:.1f} | {lt['p99_us']:.1f} | {lt['decisions']} | {med:.1f} | "
                      f"{p99:.1f} | {total:.2f} |")
-    lines += ["", "Latency = time inside `DecisionEngine.decide` (model fast path; the 8 features are computed "
+    lines += ["", "Latency = time inside `DecisionEngine.decide` (model fast path; the features are computed "
               "before). A 20 ms cycle leaves the budget untouched for every kind; p99 in trials includes "
-              "preemption by other processes on the loaded machine."]
+              "preemption by other processes on the loaded machine.", "",
+              f"Engine controller per cycle (FRBCS, `EngineController.act` on {len(states)} recorded states of an "
+              "expert episode: features + model + hold/period filter; median of 3 rounds, side by side):", "",
+              "| Options | us per cycle | Model consultations per cycle |", "|---|---:|---:|",
+              *[f"| {label} | {us:.2f} | {frac:.2f} |" for label, us, frac in cost], "",
+              "The hold costs a few integer comparisons per cycle beyond the model; a period p skips the "
+              "features and the model on p - 1 cycles in p."]
     return "\n".join(lines) + "\n"
 
 

@@ -46,6 +46,7 @@ class FitScore:
     test_index: np.ndarray
     test_pred: np.ndarray
     params: dict[str, Any] = field(default_factory=dict)
+    search_s: float = 0.0  # wall time of the settings search inside this fold
     all_acc: float = float("nan")  # accuracy on every row of the test fold's episodes (grouped folds)
     all_index: np.ndarray | None = None
     all_pred: np.ndarray | None = None
@@ -67,9 +68,11 @@ def fit_and_score(name: str, X: np.ndarray, y: np.ndarray, train: np.ndarray, te
 
     kind = learner_kind(name)
     params: dict[str, Any] = {}
+    t_search = time.perf_counter()
     if search:
         params, _ = choose_settings(kind, X[train], y[train], groups[train] if groups is not None
                                     else np.zeros(train.size), seed, n_classes)
+    search_s = time.perf_counter() - t_search
     model = make_learner(kind, seed, n_classes, params)
     t0 = time.perf_counter()
     with quiet_convergence():
@@ -78,7 +81,7 @@ def fit_and_score(name: str, X: np.ndarray, y: np.ndarray, train: np.ndarray, te
     train_acc = float(np.mean(model.predict(X[train]) == y[train]))
     pred = np.asarray(model.predict(X[test])).astype(np.int64)
     out = FitScore(name, split, int(train.size), int(test.size), train_acc, float(np.mean(pred == y[test])),
-                   fit_s, model_size(kind, model), test, pred, params)
+                   fit_s, model_size(kind, model), test, pred, params, search_s=search_s)
     if X_all is not None and all_test is not None and y_all is not None and all_test.size:
         all_pred = np.asarray(model.predict(X_all[all_test])).astype(np.int64)
         out.all_acc, out.all_index, out.all_pred = float(np.mean(all_pred == y_all[all_test])), all_test, all_pred

@@ -9,8 +9,9 @@ Steps (`run_experiment`):
 3. Table 2 twice, the same learners: **episode-grouped folds** (the primary protocol: no episode in
    two folds, stratified where whole episodes allow; accuracy on the critical rows and on *every* row
    of the held-out episodes; per-class recall) and seed A's **row-level folds** (random stratified rows:
-   neighbouring 20 ms cycles of one episode fall on both sides). In both, each fold's learner settings
-   are chosen on that fold's training rows only (`experiments.search`, nested). The extensions
+   neighbouring 20 ms cycles of one episode fall on both sides; the learners' default settings, as
+   seed A ran it). In the grouped protocol each fold's learner settings are chosen on that fold's
+   training rows only (`experiments.search`, nested). The extensions
    (`extensions`: FRBCS on the `ego` and `skill` input sets, `humanoid.feature_sets`) get their own
    rows in the grouped table. A learning curve (grouped fold 0 held out, default settings);
 4. final models on all critical rows (settings chosen the same way) saved as models/<learner>.json;
@@ -315,8 +316,9 @@ def run_experiment(cfg: ExperimentConfig, out: str | Path, *, console=None, show
             cv_ep.update(cross_validate(names, Xc, y, folds_ep, seed=cfg.seed, n_classes=N_SKILLS, jobs=cfg.jobs,
                                         progress=tick, groups=groups, search=cfg.search, X_all=X_sets[fs],
                                         y_all=ds.y, all_folds=all_folds))
+        # seed A's protocol as seed A ran it: row-level folds, the learners' default settings
         cv_row = cross_validate(KINDS, X_sets["seed"][mask], y, folds_row, seed=cfg.seed, n_classes=N_SKILLS,
-                                jobs=cfg.jobs, progress=tick, groups=groups, search=cfg.search)
+                                jobs=cfg.jobs, progress=tick)
         timings["cross_validation"] = time.perf_counter() - t
 
         t = time.perf_counter()
@@ -445,6 +447,7 @@ def _cv_summary(scores: list[FitScore]) -> dict[str, Any]:
     out = {"train_acc": float(tr.mean()), "test_acc": float(te.mean()),
            "test_std": float(te.std(ddof=1)) if te.size > 1 else 0.0,
            "fit_s": float(np.mean([s.fit_s for s in scores])),
+           "search_s": float(np.mean([s.search_s for s in scores])),
            "size": float(np.mean([s.size for s in scores])),
            "folds": [{"fold": s.split, "n_train": s.n_train, "n_test": s.n_test, "train_acc": s.train_acc,
                       "test_acc": s.test_acc, "size": s.size, "params": s.params,

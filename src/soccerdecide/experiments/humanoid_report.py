@@ -250,10 +250,11 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
         "majority class. Extensions (other inputs than seed A's 8 columns) are scored on the grouped folds only. "
         "Seed A's columns are the paper's numbers (SimSpark NAO, human operators).",
         "",
-        "Settings: " + ("chosen inside every fold on that fold's training rows only (nested): an inner split by "
-                        "episode of the training rows, the grid of `experiments/search.py` (FRBCS: seed A's "
-                        "method as published, not searched). The final models use the same search on all "
-                        "critical rows." if cfg["search"] else "the learners' defaults (no search)."),
+        "Settings: " + ("grouped folds: chosen inside every fold on that fold's training rows only (nested): an "
+                        "inner split by episode of the training rows, the grid of `experiments/search.py` (FRBCS: "
+                        "seed A's method as published, not searched); the final models use the same search on "
+                        "all critical rows. Row-level folds: the learners' default settings, as seed A ran its "
+                        "protocol." if cfg["search"] else "the learners' defaults (no search)."),
         "",
         *settings_table(res),
         "",

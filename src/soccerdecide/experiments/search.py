@@ -37,7 +37,7 @@ GRIDS: dict[str, list[dict[str, Any]]] = {
             {"hidden_layer_sizes": [64, 32], "early_stopping": False, "max_iter": 100}],
 }
 INNER_VALIDATION = 0.25
-INNER_MAX_ROWS = 10_000
+INNER_MAX_ROWS = 6_000
 
 
 def inner_split(groups: np.ndarray, seed: int, max_rows: int = INNER_MAX_ROWS) -> tuple[np.ndarray, np.ndarray]:
