@@ -9,16 +9,19 @@ from soccerdecide.experiments import demo
 def test_demo_runs_both_reduced_experiments_and_points_at_the_reports(tmp_path, capsys):
     seed_b = ("--games", "1", "--cycles", "1500", "--sizes", "200,400", "--draws", "2", "--test-cycles", "400",
               "--match-games", "1", "--match-cycles", "300", "--kick-off-wait", "2", "--no-compare")
-    assert demo.run_demo(tmp_path, rows=4000, trials=2, folds=3, jobs=1, seed_b=seed_b) == 0
+    seed_a = ("--candidates", "1x1,2x10", "--extensions", "ego", "--no-search", "--timeout", "40")
+    assert demo.run_demo(tmp_path, rows=4000, trials=2, folds=3, jobs=1, seed_b=seed_b, validation_trials=2,
+                         seed_a=seed_a) == 0
     out = capsys.readouterr().out
     report = tmp_path / "experiment" / "report.md"
     report_b = tmp_path / "soccer2d" / "report.md"
     assert f"the reports are {report.resolve()} (seed A) and {report_b.resolve()} (seed B)" in out
     assert "Table 3 (classification ratio in the test games):" in out
     assert "## Table 4" in report_b.read_text()
-    assert "Table 2 (cross-validation):" in out and "| FRBCS engine |" in out
+    assert "Table 2 (cross-validation; grouped by episode" in out and "| FRBCS engine (hold " in out
+    assert "| FRBCS engine, per cycle |" in out and "Goal: **" in out
     text = report.read_text()
     assert "## Table 4" in text and "## Table 5" in text
-    for name in ("frbcs", "c45", "mlp"):
+    for name in ("frbcs", "c45", "mlp", "frbcs_ego"):
         assert (tmp_path / "experiment" / "models" / f"{name}.json").is_file()
 

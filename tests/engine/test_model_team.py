@@ -136,3 +136,30 @@ def test_a_model_without_unknown_values_is_consulted_with_unseen_players_imputed
     answers = {sel(r, None) for r in X[seen][:60]}
     assert len(answers) > 1  # a real model, not a constant
     assert not ModelSelector(tree_file[0]).impute  # C4.5 keeps its unknowns
+
+
+def test_a_hold_is_kept_per_player(tmp_path):
+    """`ModelSelector(path, Consistency(hold=2))`: each player's new action must win two consultations
+    of that player in a row; another player's answers do not count for it."""
+    from types import SimpleNamespace
+
+    from soccerdecide.engine.consistency import Consistency
+    from soccerdecide.engine.soccer2d import ModelSelector
+    from soccerdecide.experiments.learners import save_model as save_any
+
+    rng = np.random.default_rng(0)
+    X = rng.uniform(0, 60, size=(300, 35))
+    y = (X[:, 5] > 30).astype(int)
+    model = C45Classifier().fit(X, y)
+    path = tmp_path / "t.json"
+    save_any("c45", model, path, feature_names=list(ATTRIBUTE_NAMES), label_names=["1", "11"], domain="soccer2d")
+    near, far = X[y == 0][0], X[y == 1][0]
+    per_cycle = ModelSelector(path)
+    assert (per_cycle(near, None), per_cycle(far, None)) == (1, 11)
+    sel = ModelSelector(path, Consistency(hold=2))
+    p7, p9 = SimpleNamespace(unum=7), SimpleNamespace(unum=9)
+    assert sel(near, p7) == 1 and sel(far, p9) == 11  # first answers are taken at once, per player
+    assert sel(far, p7) == 1  # one win for 11 is not enough for player 7
+    assert sel(near, p9) == 11
+    assert sel(far, p7) == 11  # the second win in a row
+    assert sel(near, p7) == 11 and sel(far, p7) == 11  # a single flip back does not switch

@@ -5,6 +5,11 @@ a `DecisionEngine` (any model file: C4.5, FRBCS, MLP) and the answer is one of t
 actions; otherwise the player plays the base team's behaviour ("move to strategic position",
 "search ball", interception, set plays). The model's labels may be the action numbers (as in seed
 B's printed tree, "11") or the action names ("SHOOT").
+
+`ModelSelector(path, consistency=Consistency(hold=k))` gives each player (by uniform number) its own
+`engine.DecisionFilter`: a new action must win k consecutive consultations of that player before it
+replaces the player's current one (the default, hold 1, period 1, takes every answer: seed B's
+protocol). The team built by `model:PATH` uses the default.
 """
 
 from __future__ import annotations
@@ -13,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from soccerdecide.engine.consistency import Consistency, DecisionFilter
 from soccerdecide.engine.engine import DecisionEngine
 from soccerdecide.errors import ModelFileError
 from soccerdecide.soccer2d.actions import Action
@@ -36,18 +42,28 @@ def _action_numbers(label_names: list[str], source: str) -> np.ndarray:
 class ModelSelector:
     """attributes -> action number, through the decision engine's fast path."""
 
-    def __init__(self, path: str | Path) -> None:
+    def __init__(self, path: str | Path, consistency: Consistency | None = None) -> None:
         self.engine = DecisionEngine.load(path, feature_names=list(ATTRIBUTE_NAMES), domain="soccer2d")
+        self.consistency = consistency or Consistency()
+        self._filters: dict[int, DecisionFilter] = {}
         self.actions = _action_numbers(self.engine.label_names, str(path))
         # only C4.5 knows unknown values; FRBCS and the MLP learned with unseen players imputed (the
         # experiment's `impute_unknowns`), and a NaN input would silently give their first class
         self.impute = self.engine.kind != "c45"
 
-    def __call__(self, attributes: np.ndarray, ego: EgoWorld) -> int:
+    def _decide(self, attributes: np.ndarray) -> int:
         x = np.asarray(attributes, dtype=np.float64)
         if self.impute and np.isnan(x).any():
             x = impute_unknowns(x, ATTRIBUTE_NAMES)
-        return int(self.actions[self.engine.decide(x)])
+        return self.engine.decide(x)
+
+    def __call__(self, attributes: np.ndarray, ego: EgoWorld) -> int:
+        if self.consistency.per_cycle:
+            return int(self.actions[self._decide(attributes)])
+        filt = self._filters.get(ego.unum)
+        if filt is None:
+            filt = self._filters[ego.unum] = self.consistency.new_filter()
+        return int(self.actions[filt.step(lambda: attributes, self._decide)])
 
 
 def model_team(name: str, path: str | Path) -> BaseTeam:

@@ -1,8 +1,9 @@
 """The demo behind `make demo`: reduced but complete runs of both seeds' evaluations.
 
 Seed A: a simulated expert drives the robot for `rows` rows; the critical rows go through 10-fold CV
-of FRBCS, MLP and C4.5 (Table 2); the final models become decision engines and run, with the
-simulated operators and the naive controller, on the same `trials` placements (Tables 4 and 5). The
+of FRBCS, MLP and C4.5, grouped by episode and row-level (Table 2); the final models become decision
+engines whose hold/period are chosen on 10 validation placements, and run, with the simulated people
+and the naive controller, on the same `trials` test placements (Tables 4 and 5). The
 full-size run is `soccerdecide humanoid experiment` (256,000 rows, 100 trials).
 
 Seed B: a game of the scheme team against the base team, its kickable-ball situations replayed and
@@ -19,6 +20,7 @@ from soccerdecide.cli import main as cli
 
 DEMO_ROWS = 20_000
 DEMO_TRIALS = 12
+DEMO_VALIDATION_TRIALS = 10
 DEMO_FOLDS = 10
 DEMO_JOBS = 2
 DEMO_SEED_B: tuple[str, ...] = ("--games", "1", "--cycles", "3000", "--sizes", "500,1000,1500", "--draws", "2",
@@ -27,12 +29,13 @@ DEMO_SEED_B: tuple[str, ...] = ("--games", "1", "--cycles", "3000", "--sizes", "
 
 
 def run_demo(out: str | Path, *, rows: int = DEMO_ROWS, trials: int = DEMO_TRIALS, folds: int = DEMO_FOLDS,
-             jobs: int = DEMO_JOBS, seed_b: tuple[str, ...] = DEMO_SEED_B) -> int:
+             jobs: int = DEMO_JOBS, seed_b: tuple[str, ...] = DEMO_SEED_B,
+             validation_trials: int = DEMO_VALIDATION_TRIALS, seed_a: tuple[str, ...] = ()) -> int:
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     argv = ["humanoid", "experiment", "--rows", str(rows), "--alpha", "10", "--trials", str(trials),
-            "--folds", str(folds), "--seed", "0", "--world", "kinematic", "--jobs", str(jobs),
-            "--out", str(out / "experiment")]
+            "--validation-trials", str(validation_trials), "--folds", str(folds), *seed_a, "--seed", "0",
+            "--world", "kinematic", "--jobs", str(jobs), "--out", str(out / "experiment")]
     print(f"$ soccerdecide {' '.join(argv)}", flush=True)
     rc = cli(argv)
     if rc:
