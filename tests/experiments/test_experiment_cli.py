@@ -44,7 +44,22 @@ def test_train_baselines_write_engine_files_and_run_them(kind, rows, tmp_path, c
     assert text.startswith(f"{label}: 1 placement (seed 0)") and "decision latency: median " in text
 
 
+def test_run_an_engine_with_a_hold_and_a_period(rows, tmp_path, capsys):
+    model = tmp_path / "c45.json"
+    assert main(["train", "c45", str(rows), "-o", str(model), "--domain", "humanoid"]) == 0
+    capsys.readouterr()
+    assert main(["humanoid", "run", "--model", str(model), "--placements", "1", "--timeout", "10", "--hold", "3",
+                 "--period", "5"]) == 0
+    text = capsys.readouterr().out
+    assert text.startswith("C4.5 engine (hold 3, period 5): 1 placement (seed 0)")
+    decisions = int(text.split(" over ")[1].split()[0])
+    assert decisions <= 10 * 50 // 5 + 1  # one consultation every 5 cycles, at most
+    assert main(["humanoid", "run", "--model", str(model), "--placements", "1", "--hold", "0"]) == 2
+    assert capsys.readouterr().err == "soccerdecide: error: engine hold must be a whole number >= 1 (got 0)\n"
+
+
 @pytest.mark.parametrize("argv, message", [
+    (["--operator", "expert", "--hold", "3"], "--hold and --period apply to an engine (--model), not to --operator"),
     (["--model", "missing.json"], "missing.json: no such model file"),
     (["--operator", "nobody"], "unknown operator 'nobody' (expected one of: expert, footballer, regular, naive)"),
     (["--operator", "expert", "--placements", "0"], "--placements must be at least 1 (got 0)"),
@@ -68,3 +83,14 @@ def test_train_refuses_a_dataset_of_another_domain_in_one_line(rows, tmp_path, c
     assert "features are not the soccer2d domain's 35 (position 0: " in err
     assert err.endswith(", expected 'MyPlayerType'); leave out --domain or give a soccer2d dataset\n")
     assert not model.exists()
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--candidates", "3"], "--candidates: '3' is not HOLDxPERIOD (e.g. 3x1 or 2x10)"),
+    (["--candidates", "0x5"], "engine hold must be a whole number >= 1 (got 0)"),
+    (["--extensions", "polar"], "unknown extension 'polar' (expected any of: ego, skill, ego+skill)"),
+    (["--validation-trials", "0"], "--validation-trials must be at least 1 (got 0)"),
+])
+def test_experiment_option_errors_are_one_line(argv, message, tmp_path, capsys):
+    assert main(["humanoid", "experiment", "--rows", "100", "--out", str(tmp_path / "o"), "--no-progress", *argv]) == 2
+    assert capsys.readouterr().err == f"soccerdecide: error: {message}\n"

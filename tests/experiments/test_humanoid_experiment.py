@@ -16,7 +16,7 @@ SMALL = {"rows": 4000, "alpha": 10, "trials": 3, "folds": 3, "curve_points": 2, 
          "validation_trials": 2, "consistency_candidates": ((1, 1), (3, 10)), "extensions": ("ego",),
          "search": False, "thresholds": TrialThresholds(timeout_s=30.0)}
 ENGINES = ("frbcs_engine", "frbcs_engine_per_cycle", "mlp_engine", "mlp_engine_per_cycle", "c45_engine",
-           "c45_engine_per_cycle", "frbcs_engine_ego", "frbcs_engine_ego_per_cycle")
+           "c45_engine_per_cycle", "frbcs_engine_ego")
 CONTROLLER_ORDER = (*ENGINES, "expert", "footballer", "regular", "naive")
 TIMING = re.compile(r"\d+(\.\d+)? (s|us)\b")
 

@@ -19,8 +19,9 @@ Steps (`run_experiment`):
    the **validation placements** (`trials.trial_placements(..., namespace="validation")`, never a
    test placement) beside the operator it learned from; `choose_consistency` picks one per engine by
    the rule written in the report;
-6. trials on the test placements: every engine with its chosen options (`<kind>_engine`) and per cycle
-   (`<kind>_engine_per_cycle`, hold 1, period 1), extensions (`frbcs_engine_ego`, ...), the simulated
+6. trials on the test placements: every engine with its chosen options (`<kind>_engine`) and, on seed
+   A's inputs, per cycle (`<kind>_engine_per_cycle`, hold 1, period 1), extensions with their chosen
+   options (`frbcs_engine_ego`, ...), the simulated
    people (expert, footballer, regular person) and the naive controller;
 7. report.md (tables, seed A's numbers for reference, thresholds, the goal and the verdict on seed A's
    claim per configuration with paired tests), cv.csv, cv_by_episode.csv, validation.csv,
@@ -359,7 +360,9 @@ def run_experiment(cfg: ExperimentConfig, out: str | Path, *, console=None, show
             label = engine_label(n, base.label)
             specs.append(EngineSpec.from_file(path, name=engine_name(n), label=f"{label} (hold {chosen[n].hold}, period {chosen[n].period})",
                                               consistency=chosen[n]))
-            specs.append(EngineSpec.from_file(path, name=engine_name(n, per_cycle=True), label=f"{label}, per cycle"))
+            if feature_set_of_learner(n) == "seed":  # extensions: the chosen engine only (time budget)
+                specs.append(EngineSpec.from_file(path, name=engine_name(n, per_cycle=True),
+                                                  label=f"{label}, per cycle"))
         specs += [OperatorSpec(name) for name in OPERATORS]
         tr_task = bar.add_task(f"trials ({len(specs)} controllers)", total=len(specs) * cfg.trials)
         outputs = run_trials(specs, cfg.trials, cfg.seed, world=world, thresholds=cfg.thresholds, jobs=cfg.jobs,
