@@ -11,7 +11,8 @@ hysteresis_deg`). Within `align_radius` of the target: turn to face the goal rou
 back-steps to the point, fine turn.
 
 `Precision` is how precisely a driver asks the robot to do it (cones and tolerances); each simulated
-person (`operators.OperatorProfile`) carries one.
+person (`operators.OperatorProfile`) carries one. `operators.plan_skill(state, ...)` applies `plan` to
+a State's ground truth.
 """
 
 from __future__ import annotations
@@ -23,7 +24,6 @@ from soccerdecide.humanoid.features import wrap_deg
 from soccerdecide.humanoid.field import Field
 from soccerdecide.humanoid.referee import BehindBallGoal
 from soccerdecide.humanoid.skills import Skill
-from soccerdecide.humanoid.world import State
 
 _DEG = 180.0 / math.pi
 _wrap_deg = wrap_deg
@@ -104,8 +104,3 @@ def plan(x: float, y: float, th: float, ball: tuple[float, float], field: Field,
         return Skill.TURN_LEFT if gerr > 0.0 else Skill.TURN_RIGHT
     return current if current is not None else Skill.FORWARD_WALK
 
-
-def plan_skill(state: State, field: Field, goal: BehindBallGoal, prec: Precision, current: Skill | None) -> Skill:
-    """The planner's skill for a State's ground truth (no perception error, no delay)."""
-    x, y, th = state.robot
-    return plan(x, y, th, state.ball, field, goal, prec, current)
