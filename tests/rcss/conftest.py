@@ -51,7 +51,7 @@ class ReplayServer(threading.Thread):
             self.done.set()
 
     def _serve(self) -> None:
-        self.well_known.settimeout(5)
+        self.well_known.settimeout(30)  # the client may first import the whole CLI on a loaded machine
         data, client = self.well_known.recvfrom(8192)
         self.init_text = data.rstrip(b"\x00").decode()
         self.own.settimeout(self.think_s)

@@ -41,6 +41,7 @@ class ClientStats:
     errors: Counter = field(default_factory=Counter)
     warnings: Counter = field(default_factory=Counter)
     sent: int = 0
+    foreign: int = 0  # datagrams from another address than the server's, dropped unread
     unparsed_examples: list[str] = field(default_factory=list)
 
 
@@ -54,8 +55,19 @@ class UdpClient:
         self.stats = ClientStats()
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         self.sock.bind(("127.0.0.1" if host in ("127.0.0.1", "localhost") else "0.0.0.0", 0))
+        try:
+            self._server_ip = socket.gethostbyname(host)
+        except OSError as exc:
+            self.sock.close()
+            raise SoccerdecideError(f"server host {host!r}: cannot resolve it ({exc})") from None
         self._last_heard = time.monotonic()
         self.on_receive: Callable[[str], None] | None = None  # sees every message text (recording)
+
+    def _from_server(self, addr: tuple[str, int]) -> bool:
+        """After init only the server's port for this client may talk to it; before, only its host."""
+        if self.peer is not None:
+            return addr == self.peer
+        return addr[0] == self._server_ip
 
     def send(self, text: str) -> None:
         target = self.peer or self.server
@@ -77,13 +89,16 @@ class UdpClient:
         limit = self.loss_timeout if timeout is None else min(timeout, self.loss_timeout)
         got = self._receive_raw(limit)
         now = time.monotonic()
+        if got is not None and not self._from_server(got[1]):
+            self.stats.foreign += 1  # another program's datagram: neither read nor taken as a sign of life
+            got = None
         if got is None:
             if now - self._last_heard >= self.loss_timeout:
                 raise ServerLost(f"no message from the server {self.server[0]}:{self.server[1]} for "
                                  f"{self.loss_timeout:g} s: it has gone away")
             return None
-        self._last_heard = now
         text, addr = got
+        self._last_heard = now
         if self.on_receive is not None:
             self.on_receive(text)
         msg = parse_message(text)
@@ -117,6 +132,9 @@ class UdpClient:
                 if got is None:
                     break
                 text, addr = got
+                if not self._from_server(addr):
+                    self.stats.foreign += 1
+                    continue
                 if self.on_receive is not None:
                     self.on_receive(text)
                 msg = parse_message(text)

@@ -8,27 +8,61 @@ are read when present.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any
 
 from soccerdecide.soccer2d.rcss.sexp import Quoted, SexpError, parse
 
 
-def _num(tok: str) -> float:
-    return float(tok)
+MAX_MAGNITUDE = 1e9  # no number of the protocol comes near (stamina capacity is 130,600 by default)
+MAX_TIME = 10**7  # cycles: more than a thousand games
+
+
+def _num(tok: Any) -> float:
+    """A finite number of sane size from an atom (ValueError otherwise, so the message is Unparsed)."""
+    if not isinstance(tok, str) or isinstance(tok, Quoted):
+        raise ValueError(f"expected a number, got ({_flat(tok)})")
+    value = float(tok)
+    if not math.isfinite(value) or abs(value) > MAX_MAGNITUDE:
+        raise ValueError(f"number {tok} is out of range")
+    return value
+
+
+def _int(tok: Any, lo: int, hi: int, what: str) -> int:
+    """An integer atom within [lo, hi] (ValueError otherwise)."""
+    if not isinstance(tok, str) or isinstance(tok, Quoted):
+        raise ValueError(f"expected {what}, got ({_flat(tok)})")
+    value = int(tok)
+    if not lo <= value <= hi:
+        raise ValueError(f"{what} {value} is outside {lo}..{hi}")
+    return value
+
+
+def _time(tok: Any) -> int:
+    return _int(tok, 0, MAX_TIME, "time")
+
+
+def _unum(tok: Any) -> int:
+    return _int(tok, 1, 11, "uniform number")
 
 
 def _value(tok: Any) -> Any:
     """A parameter value: int, float, or string (quoted strings stay strings)."""
-    if isinstance(tok, Quoted) or not isinstance(tok, str):
-        return str(tok) if isinstance(tok, str) else tok
+    if isinstance(tok, Quoted):
+        return str(tok)
+    if not isinstance(tok, str):
+        raise ValueError(f"bad parameter value ({_flat(tok)})")
     try:
         return int(tok)
     except ValueError:
         try:
-            return float(tok)
+            value = float(tok)
         except ValueError:
             return tok
+        if not math.isfinite(value):
+            raise ValueError(f"parameter value {tok} is not finite") from None
+        return value
 
 
 @dataclass(frozen=True)
@@ -176,7 +210,7 @@ def _params(kind: str, body: list) -> Params:
 
 
 def _sense_body(body: list) -> SenseBody:
-    time = int(body[0])
+    time = _time(body[0])
     parts: dict[str, list] = {}
     for item in body[1:]:
         if isinstance(item, list) and item and isinstance(item[0], str):
@@ -185,10 +219,12 @@ def _sense_body(body: list) -> SenseBody:
     st = parts["stamina"]
     sp = parts["speed"]
     counted = ("kick", "dash", "turn", "say", "turn_neck", "catch", "move", "change_view", "change_focus")
-    counts = {k: int(parts[k][0]) for k in counted if k in parts}
+    counts = {k: _int(parts[k][0], 0, MAX_TIME * 10, k) for k in counted if k in parts}
     collision = tuple(_flat(c) for c in parts.get("collision", []))
     extra = {k: v for k, v in parts.items() if k not in counted and k not in
              ("view_mode", "stamina", "speed", "head_angle", "collision")}
+    if vm[0] not in ("high", "low") or vm[1] not in ("narrow", "normal", "wide"):
+        raise ValueError(f"bad view_mode ({_flat(vm)})")
     return SenseBody(time=time, view_quality=str(vm[0]), view_width=str(vm[1]), stamina=_num(st[0]),
                      effort=_num(st[1]), capacity=_num(st[2]) if len(st) > 2 else None, speed=_num(sp[0]),
                      speed_dir=_num(sp[1]), head_angle=_num(parts["head_angle"][0]), counts=counts,
@@ -203,13 +239,15 @@ def _seen(item: list) -> SeenObject:
     kind = _OBJECT_KIND.get(head)
     if kind is None:
         raise ValueError(f"unknown object '{head}'")
-    nums = [_num(v) for v in item[1:] if v not in _STATE_FLAGS]
+    nums = [_num(v) for v in item[1:] if not (isinstance(v, str) and v in _STATE_FLAGS)]
+    if not nums:
+        raise ValueError(f"object without a direction ({_flat(item)})")
     close = head.isupper()
     team = unum = None
     goalie = False
     if kind == "player" and not close:
         team = str(name[1]) if len(name) > 1 else None
-        unum = int(name[2]) if len(name) > 2 else None
+        unum = _unum(name[2]) if len(name) > 2 else None
         goalie = len(name) > 3 and name[3] == "goalie"
     if len(nums) == 1:  # only a direction (far objects)
         return SeenObject(kind, tuple(str(n) for n in name), None, nums[0], team=team, unum=unum,
@@ -221,16 +259,18 @@ def _seen(item: list) -> SeenObject:
 
 
 def _see(body: list) -> See:
-    return See(int(body[0]), tuple(_seen(item) for item in body[1:]))
+    return See(_time(body[0]), tuple(_seen(item) for item in body[1:]))
 
 
 def _hear(body: list) -> Hear:
-    time = int(body[0])
+    time = _time(body[0])
+    if not isinstance(body[1], str):
+        raise ValueError(f"bad sender ({_flat(body[1])})")
     sender = str(body[1])
     if len(body) >= 4 and sender not in ("referee", "self", "coach", "online_coach_left", "online_coach_right"):
         # (hear T dir our|opp unum "msg") or (hear T dir our|opp "msg")
         if len(body) == 5:
-            return Hear(time, f"{body[2]} {sender}", _flat(body[4]), unum=int(body[3]))
+            return Hear(time, f"{body[2]} {sender}", _flat(body[4]), unum=_unum(body[3]))
         return Hear(time, f"{body[2]} {sender}", _flat(body[3]))
     return Hear(time, sender, _flat(body[2]) if len(body) > 2 else "")
 
@@ -240,6 +280,8 @@ def _global_object(item: list) -> GlobalObject:
     head = str(name[0])
     rest = item[1:]
     nums = [_num(v) for v in rest if not isinstance(v, list) and v not in _STATE_FLAGS]
+    if len(nums) < 2:
+        raise ValueError(f"object without a position ({_flat(item)})")
     subs = {str(s[0]): s[1:] for s in rest if isinstance(s, list) and s}
     if head == "b":
         return GlobalObject("ball", ("b",), nums[0], nums[1], nums[2], nums[3])
@@ -247,7 +289,7 @@ def _global_object(item: list) -> GlobalObject:
         return GlobalObject("goal", tuple(str(n) for n in name), nums[0], nums[1])
     if head == "p":
         team = str(name[1])
-        unum = int(name[2]) if len(name) > 2 else None
+        unum = _unum(name[2]) if len(name) > 2 else None
         goalie = "g" in [str(n) for n in name[3:]] or "goalie" in [str(n) for n in name[3:]]
         stamina = tuple(_num(v) for v in subs.get("stamina", []))
         return GlobalObject("player", tuple(str(n) for n in name), nums[0], nums[1], nums[2], nums[3],
@@ -257,7 +299,7 @@ def _global_object(item: list) -> GlobalObject:
 
 
 def _global_view(kind: str, body: list) -> GlobalView:
-    time = int(body[0])
+    time = _time(body[0])
     playmode = None
     score = None
     view_mode = None
@@ -270,7 +312,7 @@ def _global_view(kind: str, body: list) -> GlobalView:
         elif item[0] == "pmode":
             playmode = str(item[1])
         elif item[0] == "score":
-            score = (int(item[1]), int(item[2]))
+            score = (_int(item[1], 0, 10**6, "score"), _int(item[2], 0, 10**6, "score"))
         elif item[0] == "vmode" and len(item) >= 3:
             view_mode = (str(item[1]), str(item[2]))
     return GlobalView(kind, time, tuple(objects), playmode, score, view_mode)
@@ -289,7 +331,9 @@ def parse_message(text: str) -> Message:
         if head in ("init", "reconnect"):
             if body and body[0] == "ok":
                 return InitReply(None, None, None)
-            return InitReply(str(body[0]), int(body[1]), str(body[2]) if len(body) > 2 else None,
+            if body[0] not in ("l", "r"):
+                raise ValueError(f"side must be l or r, not ({_flat(body[0])})")
+            return InitReply(str(body[0]), _unum(body[1]), str(body[2]) if len(body) > 2 else None,
                              reconnect=head == "reconnect")
         if head in ("server_param", "player_param", "player_type"):
             return _params(head, body)
@@ -311,6 +355,6 @@ def parse_message(text: str) -> Message:
             return Warning_(_flat(body))
         if head in _OTHER_HEADS:
             return Other(head, tuple(body))
-    except (IndexError, KeyError, ValueError) as exc:
+    except (IndexError, KeyError, ValueError, TypeError, OverflowError, RecursionError) as exc:
         return Unparsed(text, f"malformed '{head}' ({exc.__class__.__name__}: {exc})")
     return Unparsed(text, f"unknown message '{head}'")

@@ -70,6 +70,7 @@ PLAYER_STALE = 30
 SEE_POS_VAR_MIN = 0.01  # m^2: variance of a self-localisation from many near flags
 DEAD_RECKON_VAR = 0.0004  # m^2 per step added to the own position between sees
 COLLISION_VAR = 1.0
+MAX_PLAYER_TYPES = 64  # more than any server sends (18 by default): a bound on what a datagram can grow
 _BALL_PLACED = {"kick_off": (0.0, 0.0)}  # modes that put the ball at a known spot (own frame)
 
 
@@ -205,19 +206,28 @@ class RemoteWorld:
                 self.player_types[0] = default_player_type(self.sp)
             return
         values = dict(msg.values)
-        with contextlib.suppress(ValueError, TypeError):
+        with contextlib.suppress(ValueError, TypeError, OverflowError):
             tid = int(values.pop("id", 0))
+            if not 0 <= tid < self._type_count():  # an id the server's player_types does not allow
+                return
             known = {f for f, _ in default_player_type(self.sp).items()}
             ptype = PlayerType(id=tid, **{k: float(v) for k, v in values.items() if k in known})
-            if 0 <= tid < 64:
+            if all(math.isfinite(v) for _, v in ptype.items()):
                 while len(self.player_types) <= tid:
                     self.player_types.append(self.player_types[0])
                 self.player_types[tid] = ptype
 
+    def _type_count(self) -> int:
+        """How many player types the server said it has (player_param's player_types), at most 64."""
+        try:
+            return max(1, min(int(self.pp.player_types), MAX_PLAYER_TYPES))
+        except (TypeError, ValueError, OverflowError):
+            return 1
+
     def _change_type(self, args: tuple) -> None:
         """`(change_player_type UNUM TYPE)` for a team-mate or me; `(change_player_type UNUM)` for an
         opponent (his new type is not told)."""
-        with contextlib.suppress(ValueError, TypeError, IndexError):
+        with contextlib.suppress(ValueError, TypeError, IndexError, OverflowError):
             unum = int(args[0])
             if not 1 <= unum <= 11:
                 return
