@@ -10,14 +10,8 @@ ball a fair share of the time.
 
 from __future__ import annotations
 
-import numpy as np
-import pandas as pd
 import pytest
 
-from soccerdecide.learn.c45 import C45Classifier
-from soccerdecide.learn.c45.export import save_model
-from soccerdecide.soccer2d.attributes import ATTRIBUTE_NAMES
-from soccerdecide.soccer2d.labelling import label_logs
 from soccerdecide.soccer2d.rcss.realgame import (
     RealGame,
     RealGameError,
@@ -27,22 +21,11 @@ from soccerdecide.soccer2d.rcss.realgame import (
     play_game,
     program,
 )
-from tests.shared_paths import SHARED
 
 pytestmark = pytest.mark.slow
 CYCLES = 300
 
 
-@pytest.fixture(scope="module")
-def helios_tree(tmp_path_factory) -> str:
-    """A C4.5 tree taught by HELIOS: the shared real HELIOS vs HELIOS log labelled `--by observed`."""
-    rcg = SHARED / "rcss2d" / "helios_vs_helios_ulg6_first500.rcg.gz"
-    examples = label_logs([rcg], "observed")
-    X = pd.DataFrame(np.array([e.attributes for e in examples]), columns=list(ATTRIBUTE_NAMES))
-    y = np.array([str(int(e.action)) for e in examples])
-    path = tmp_path_factory.mktemp("helios_tree") / "tree.json"
-    save_model(C45Classifier().fit(X, y), path, domain="soccer2d")
-    return str(path)
 
 
 def check_our_side(game: RealGame, side: str) -> None:

@@ -10,9 +10,8 @@ Games are played by a *runner*, named in the pairing: `embedded` (our simulator,
 in. A runner is a function `GameSpec -> {"score": [ours, theirs], "cycles": int, "agent_errors":
 int}` registered by dotted path (so worker processes can import it) with `register_runner`; one
 that must not run in parallel (a real server on fixed ports) says `parallel=False` and its games run
-one at a time in the main process. A pairing against HELIOS-base on the real rcssserver is one
-`register_runner("rcssserver", "module:function", parallel=False)` and one `register_pairing(Pairing(
-"helios", runner="rcssserver"))` away; `GameSpec.policy` is what `soccerdecide soccer2d play --policy`
+one at a time in the main process. `helios` is such a pairing: HELIOS-base on the real rcssserver
+(`experiments/soccer2d_realserver.py`); `GameSpec.policy` is what `soccerdecide soccer2d play --policy`
 takes (`model:PATH`, `scheme`).
 """
 
@@ -85,6 +84,9 @@ def register_pairing(pairing: Pairing, name: str | None = None) -> None:
 register_runner("embedded", "soccerdecide.experiments.soccer2d_matches:embedded_game")
 register_pairing(Pairing("base", teams=(TREE, SCHEME)))
 register_pairing(Pairing("scheme", teams=(TREE,)))
+# HELIOS-base on the real rcssserver 19 (the shared stack, in a private network namespace): one game at a time
+register_runner("rcssserver", "soccerdecide.experiments.soccer2d_realserver:real_server_game", parallel=False)
+register_pairing(Pairing("helios", runner="rcssserver", teams=(TREE, SCHEME)))
 
 
 def pairing(name: str) -> Pairing:

@@ -124,7 +124,7 @@ class RemotePlayer:
         st = self.client.stats
         return {"unum": self.world.unum, "side": self.world.side, "cycles": self.cycles,
                 "received": dict(st.received), "sent": st.sent, "errors": dict(st.errors),
-                "warnings": dict(st.warnings), "unparsed": st.unparsed,
+                "warnings": dict(st.warnings), "unparsed": st.unparsed, "foreign": st.foreign,
                 "unparsed_examples": st.unparsed_examples[:5]}
 
     def bye(self) -> None:

@@ -1,0 +1,39 @@
+"""Table 4's `helios` pairing: the tree team and its teacher against HELIOS-base on the real server.
+
+One short game per team (a real game costs half a minute or more to start and play) through the experiment's own machinery (`game_calls`, the registered
+`rcssserver` runner, `summarise`): same seeds and sides for both teams, real scores, a paired
+comparison and the teacher check computed from them.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from soccerdecide.errors import SoccerdecideError
+from soccerdecide.experiments.soccer2d_matches import GameSpec, game_calls, pairing, summarise
+from soccerdecide.experiments.soccer2d_realserver import real_server_cycles, real_server_game
+
+pytestmark = pytest.mark.slow
+
+
+def test_the_helios_pairing_plays_real_games_and_is_summarised(real_stack, helios_tree, tmp_path):
+    assert pairing("helios").runner == "rcssserver"
+    policies = {"tree": f"model:{helios_tree}", "scheme": "scheme"}
+    parallel, serial = game_calls(["helios"], [11], 200, policies, None, str(tmp_path), False)
+    assert parallel == [] and len(serial) == 2  # a real server's games run one at a time
+    games = [fn(*args) for fn, args in serial]
+    assert [(g["team"], g["side"], g["seed"]) for g in games] == [("tree", "l", 11), ("scheme", "l", 11)]
+    for g in games:
+        assert g["runner"] == "rcssserver" and g["cycles"] == 200 and g["agent_errors"] == 0
+        assert min(g["score"]) >= 0
+        assert (tmp_path / g["rcg"]).is_file()  # the game's real server log is kept where asked
+    table = summarise(["helios"], games, "scheme")
+    p = table["pairings"][0]
+    assert p["teams"]["tree"]["games"] == 1 and p["paired"]["scheme"]["n"] == 1
+    assert table["teacher"]["checks"][0]["what"] == "tree - scheme vs helios"
+
+
+def test_the_real_server_runner_refuses_other_opponents_and_rounds_cycles():
+    assert [real_server_cycles(c) for c in (1, 20, 201, 6000)] == [20, 20, 220, 6000]
+    with pytest.raises(SoccerdecideError, match="plays HELIOS-base only, not 'base'"):
+        real_server_game(GameSpec("tree", "scheme", "base", 0, 100, "l"))
