@@ -7,7 +7,7 @@ from soccerdecide.experiments import demo
 
 @pytest.mark.slow
 def test_demo_runs_both_reduced_experiments_and_points_at_the_reports(tmp_path, capsys):
-    seed_b = ("--games", "1", "--cycles", "1500", "--sizes", "200,400", "--draws", "2", "--test-cycles", "400",
+    seed_b = ("--games", "1", "--cycles", "1500", "--sizes", "150,300", "--draws", "2", "--test-cycles", "400",
               "--match-games", "1", "--match-cycles", "300", "--kick-off-wait", "2", "--no-compare")
     seed_a = ("--candidates", "1x1,2x10", "--extensions", "ego", "--no-search", "--timeout", "40")
     assert demo.run_demo(tmp_path, rows=4000, trials=2, folds=3, jobs=1, seed_b=seed_b, validation_trials=2,

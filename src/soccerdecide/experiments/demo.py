@@ -7,7 +7,7 @@ and the naive controller, on the same `trials` test placements (Tables 4 and 5).
 full-size run is `soccerdecide humanoid experiment` (256,000 rows, 100 trials).
 
 Seed B: a game of the scheme team against the base team, its kickable-ball situations replayed and
-labelled by the scheme, C4.5 trees from 500..1500 examples, each tree playing a test game, the
+labelled by the scheme, C4.5 trees from 250..750 examples, each tree playing a test game, the
 largest one and the scheme team playing base on the same 3 short seeds, and the tree playing the
 scheme team (a reduced Table 4: the report says it decides nothing). The full-size run is
 `soccerdecide soccer2d experiment`.
@@ -27,7 +27,7 @@ DEMO_FOLDS = 10
 DEMO_JOBS = 2
 # seed B reduced: Table 4 plays 3 seeds of 1000 cycles per team and opponent (a full run: 20 of 6000), and
 # its report and output say that such a Table 4 decides nothing
-DEMO_SEED_B: tuple[str, ...] = ("--games", "1", "--cycles", "3000", "--sizes", "500,1000,1500", "--draws", "2",
+DEMO_SEED_B: tuple[str, ...] = ("--games", "1", "--cycles", "3000", "--sizes", "250,500,750", "--draws", "2",
                                 "--test-games", "1", "--test-cycles", "1500", "--match-games", "3",
                                 "--match-cycles", "1000")
 

@@ -95,7 +95,7 @@ class Soccer2dExperimentConfig:
     @classmethod
     def reduced(cls, **overrides: Any) -> Soccer2dExperimentConfig:
         """A few short games and small sets: the whole pipeline in well under a minute."""
-        base = dict(games=1, cycles=1500, sizes=(200, 400), draws=2, test_games=1, test_cycles=400,
+        base = dict(games=1, cycles=1500, sizes=(150, 300), draws=2, test_games=1, test_cycles=400,
                     match_games=3, match_cycles=200, kick_off_wait=2)
         base.update(overrides)
         return cls(**base)

@@ -198,7 +198,7 @@ def _argvs(client: Client, stack: RealStack, out_dir: Path) -> tuple[list[list[s
 
 
 def play_game(left: Client, right: Client, *, out_dir: str | Path, options: ServerOptions | None = None,
-              name: str | None = None, stack: RealStack | None = None, connect_timeout: float = 30.0,
+              name: str | None = None, stack: RealStack | None = None, connect_timeout: float = 90.0,
               game_timeout: float | None = None) -> RealGame:
     """Play one game on the real server (see the module docstring); the logs go to `out_dir`."""
     if left.team == right.team:
