@@ -57,7 +57,7 @@ def test_report_has_the_four_tables_the_figures_the_tree_and_the_other_learners(
                     "## Figure 6: learning curve over the draws", "## Table 4: games that decide something",
                     "## Figure 4: the learned tree", "## FRBCS and MLP on the same examples", "## Run"):
         assert heading in text
-    for row in ("| Set size | 200 | 400 |", "| Cat. | Set size | Before pruning: tree size |",
+    for row in ("| Set size | 150 | 300 |", "| Cat. | Set size | Before pruning: tree size |",
                 "| FRBCS (seed A's learner) |", "| MLP (2 layers) |", "| C4.5 (pruned) |", "| Majority baseline |",
                 "| Prior-random baseline |", "| AllemaniACs : UvaTrilearn | 0 : 9 |", "| 1 | scheme | base |",
                 "| base | tree (C4.5) | 3 |", "| base | scheme (the teacher) | 3 |", "| scheme | tree (C4.5) | 3 |",
@@ -74,8 +74,8 @@ def test_report_has_the_four_tables_the_figures_the_tree_and_the_other_learners(
     assert "**Note:** the training examples were labelled by" not in text  # scheme labels, scheme truth
     for name in ("examples.csv", "examples.schema.json", "tree.txt", "table1_training_sets.csv", "table2_trees.csv",
                  "table3_test_situations.csv", "table3_scores.csv", "figure6_heldout.csv", "table4_games.csv",
-                 "results.json", "logs/train_000.rcg.gz", "logs/train_000.rcl.gz", "models/c45_400_d0_pruned.json",
-                 "models/c45_400_d1_unpruned.json"):
+                 "results.json", "logs/train_000.rcg.gz", "logs/train_000.rcl.gz", "models/c45_300_d0_pruned.json",
+                 "models/c45_300_d1_unpruned.json"):
         assert (res.out / name).stat().st_size > 0
     assert not list((res.out / "logs").glob("match_*"))  # Table 4 logs only with --match-logs
 
@@ -96,7 +96,7 @@ def test_the_printed_tree_is_the_largest_pruned_tree_in_the_c45_layout(runs):
     body = res.report.read_text().split("## Figure 4: the learned tree")[1]
     assert tree[len("Decision Tree:\n\n"):].rstrip("\n") in body
     leaf_items = sum(float(m.group(2)) for m in leaves)
-    assert leaf_items == pytest.approx(400.0, abs=0.5)  # every training example reaches a leaf
+    assert leaf_items == pytest.approx(300.0, abs=0.5)  # every training example reaches a leaf
 
 
 @pytest.mark.slow

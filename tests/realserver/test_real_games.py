@@ -10,6 +10,8 @@ ball a fair share of the time.
 
 from __future__ import annotations
 
+import sys
+
 import pytest
 
 from soccerdecide.soccer2d.rcss.realgame import (
@@ -83,6 +85,15 @@ def test_a_client_that_never_connects_is_one_line(real_stack, tmp_path):
                   connect_timeout=3.0)
     msg = str(err.value)
     assert "\n" not in msg and "only 0 of 11 players of nobody connected" in msg
+
+
+def test_a_team_that_is_slow_to_start_still_plays_the_game(real_stack, tmp_path):
+    # the server's auto mode used to kick off an empty game after connect_wait cycles, which an empty synch
+    # server runs in seconds: a team starting 15 s late (our Python process on a busy machine) found it over
+    argv = ["bash", "-c", f"sleep 15; exec {sys.executable} -m soccerdecide soccer2d play --server {{host}}:{{port}} "
+            "--team late --policy base --goalie --players 11"]
+    game = play_game(program("late", argv), helios(), out_dir=tmp_path, options=ServerOptions(cycles=100))
+    assert game.left.connected == 11 and game.cycles == 100
 
 
 def test_bad_options_are_refused_before_starting(tmp_path):

@@ -46,6 +46,9 @@ HOST, PORT = "127.0.0.1", 6000
 LOG_NAME = "rcssserver"
 
 
+CONNECT_WAIT_CYCLES = 100_000_000
+
+
 class RealGameError(SoccerdecideError):
     """A real game could not be played (one line: what failed, where its logs are)."""
 
@@ -111,6 +114,10 @@ class ServerOptions:
                 "server::text_log_compression": 0, "server::game_log_fixed": True,
                 "server::text_log_fixed": True, "server::game_log_fixed_name": LOG_NAME,
                 "server::text_log_fixed_name": LOG_NAME, "server::fullstate_l": self.fullstate[0],
+                # auto mode kicks off after connect_wait cycles even with nobody there, and in synch mode an
+                # empty server runs them in seconds: a slow-starting team (our Python process on a busy
+                # machine) found the game over. The runner's connect_timeout decides how long to wait.
+                "server::connect_wait": CONNECT_WAIT_CYCLES,
                 "server::fullstate_r": self.fullstate[1], "server::game_log_version": 6}
         if self.player_seed is not None:
             opts["player::random_seed"] = int(self.player_seed)
