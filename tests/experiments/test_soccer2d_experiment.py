@@ -91,7 +91,7 @@ def test_the_printed_tree_is_the_largest_pruned_tree_in_the_c45_layout(runs):
     assert all(1 <= int(m.group(1)) <= 15 for m in leaves)
     tested = {w for line in lines for w in re.findall(r"([A-Za-z]+) (?:<=|>|=)", line)}
     assert tested and tested <= set(ATTRIBUTE_NAMES)  # the Figure 4 names, not x0, x1, ...
-    model = C45Classifier.load(res.out / "models" / "c45_400_d0_pruned.json")
+    model = C45Classifier.load(res.out / "models" / "c45_300_d0_pruned.json")
     assert tree == "Decision Tree:\n\n" + model.export_text(tree="pruned", class_names=LABELS)
     body = res.report.read_text().split("## Figure 4: the learned tree")[1]
     assert tree[len("Decision Tree:\n\n"):].rstrip("\n") in body
