@@ -26,9 +26,9 @@ GROUPS = {"pass": PASSES, "dribble": ("DRIBBLE", "OUTPLAY_OPPONENT")}
 
 
 def _measure(rcg: str, truth, with_rcl: bool):
-    from soccerdecide.soccer2d.observed import ObservedStats, label_observed
-    from soccerdecide.soccer2d.observed_check import agreement
-    from soccerdecide.soccer2d.replay import Replay
+    from soccerdecide.soccer2d.labels.observed import ObservedStats, label_observed
+    from soccerdecide.soccer2d.labels.observed_check import agreement
+    from soccerdecide.soccer2d.labels.replay import Replay
 
     t0 = time.perf_counter()
     replay = Replay.open(rcg, find_rcl=with_rcl)
@@ -43,7 +43,7 @@ def _measure(rcg: str, truth, with_rcl: bool):
 
 
 def _section(title: str, results) -> list[str]:
-    from soccerdecide.soccer2d.observed_check import Agreement
+    from soccerdecide.soccer2d.labels.observed_check import Agreement
 
     total, teams = Agreement(), {"l": Agreement(), "r": Agreement()}
     for a, _, _, _, per_side in results:
@@ -63,7 +63,7 @@ def _section(title: str, results) -> list[str]:
 
 
 def main() -> str:
-    from soccerdecide.soccer2d.observed_check import play_recorded
+    from soccerdecide.soccer2d.labels.observed_check import play_recorded
 
     with tempfile.TemporaryDirectory() as tmp:
         with ProcessPoolExecutor(max_workers=2) as pool:

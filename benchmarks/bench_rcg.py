@@ -21,10 +21,10 @@ import tempfile
 import time
 from pathlib import Path
 
-from soccerdecide.soccer2d.logs.rcg import read_rcg
-from soccerdecide.soccer2d.logs.rcg3 import write_rcg_v3
-from soccerdecide.soccer2d.match import Match
-from soccerdecide.soccer2d.teams import make_teams
+from soccerdecide.soccer2d.server.logs.rcg import read_rcg
+from soccerdecide.soccer2d.server.logs.rcg3 import write_rcg_v3
+from soccerdecide.soccer2d.server.match import Match
+from soccerdecide.soccer2d.team.teams import make_teams
 
 REPEATS = 5
 HERE = Path(__file__).resolve().parent

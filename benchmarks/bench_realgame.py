@@ -2,7 +2,7 @@
 
 For each configuration N full games (`REALGAME_GAMES` for base, default 5, the others 3;
 `REALGAME_CYCLES`, default 6000)
-on the shared stack (`soccer2d.rcss.realgame.play_game`, private network namespace): goals for and
+on the shared stack (`soccer2d.team.rcss.realgame.play_game`, private network namespace): goals for and
 against per game with a 95 % t-interval, possession share, shots, passes completed, turn share and
 CPU per cycle of each side. HELIOS vs HELIOS is the reference, and its games are also the teacher of
 seed B's loop with a real team: their situations labelled `--by observed` (what the HELIOS player
@@ -37,7 +37,7 @@ def _ci(values: list[float]) -> str:
 
 
 def _play(label: str, left, right, k: int):
-    from soccerdecide.soccer2d.rcss.realgame import ServerOptions, play_game
+    from soccerdecide.soccer2d.team.rcss.realgame import ServerOptions, play_game
 
     game = play_game(left, right, out_dir=OUT / label, name=f"{label}-{k}", options=ServerOptions(cycles=CYCLES))
     print(f"  {label} {k}: {game.summary()}", flush=True)
@@ -65,8 +65,8 @@ def _row(label: str, games: list, side: str = "l") -> str:
 def _learn(rcgs: list[Path]) -> tuple[list[str], dict[str, Path]]:
     """Label the HELIOS games `--by observed`, learn C4.5 and FRBCS with the CLI a user would use."""
     from soccerdecide.cli import main as cli
-    from soccerdecide.soccer2d.actions import Action
-    from soccerdecide.soccer2d.examples import read_examples
+    from soccerdecide.soccer2d.labels.examples import read_examples
+    from soccerdecide.soccer2d.team.actions import Action
 
     examples = OUT / "helios_observed.csv"
     assert cli(["soccer2d", "label", *map(str, rcgs), "--by", "observed", "-o", str(examples), "--overwrite"]) == 0
@@ -98,7 +98,7 @@ def _size(path: Path) -> str:
 
 
 def main() -> str:
-    from soccerdecide.soccer2d.rcss.realgame import helios, ours
+    from soccerdecide.soccer2d.team.rcss.realgame import helios, ours
 
     print(f"real games into {OUT}", flush=True)
     hh = [_play("helios-helios", helios("HELIOS_A"), helios("HELIOS_B"), k) for k in range(max(2, OTHER - 1))]
@@ -125,7 +125,7 @@ def main() -> str:
         "## Real rcssserver 19: our teams against HELIOS-base",
         "",
         f"Full games of {CYCLES} cycles in synch mode on the shared stack (`shared/rcss2d/real`), each in its "
-        "own private network namespace (`soccerdecide.soccer2d.rcss.realgame`); one game at a time, the "
+        "own private network namespace (`soccerdecide.soccer2d.team.rcss.realgame`); one game at a time, the "
         "machine shared with other work. Goals per game as mean ± half-width of the 95 % t-interval; pairs "
         "are left - right (possession is the left team's share of the cycles either side had the ball; "
         "CPU is per simulation cycle for all 11 players of a side: our team is one Python process, HELIOS "

@@ -16,8 +16,8 @@ TARGET_S = 44.0
 
 
 def one_game(seed: int, folder: Path | None) -> tuple[float, float, int, int, tuple[int, int]]:
-    from soccerdecide.soccer2d.match import Match
-    from soccerdecide.soccer2d.teams import make_teams
+    from soccerdecide.soccer2d.server.match import Match
+    from soccerdecide.soccer2d.team.teams import make_teams
 
     left, right = make_teams("simple", "simple")
     rcg = folder / f"g{seed}.rcg" if folder else None

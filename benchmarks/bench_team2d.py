@@ -16,7 +16,7 @@ TARGET_STUCK = 100
 
 
 def main() -> str:
-    from soccerdecide.soccer2d.games import scheme_vs_base
+    from soccerdecide.soccer2d.labels.games import scheme_vs_base
 
     with ProcessPoolExecutor(max_workers=2) as pool:
         reports = list(pool.map(scheme_vs_base, range(1, GAMES + 1)))

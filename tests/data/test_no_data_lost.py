@@ -24,7 +24,7 @@ from soccerdecide.data.io import read_dataset, write_dataset
 from soccerdecide.data.recorder import RowRecorder, journal_path, read_journal
 from soccerdecide.errors import DataError, SoccerdecideError
 from soccerdecide.modelfile import write_model_file
-from soccerdecide.soccer2d.logs.rcg import LogFile
+from soccerdecide.soccer2d.server.logs.rcg import LogFile
 from tests.data.conftest import make_dataset
 from tests.faults import FullDisk
 

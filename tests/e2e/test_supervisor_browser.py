@@ -21,7 +21,7 @@ from pathlib import Path
 
 import pytest
 
-from soccerdecide.soccer2d.examples import read_examples
+from soccerdecide.soccer2d.labels.examples import read_examples
 
 from ..shared_paths import SHARED
 from .test_trainer_browser import _free_port, browser  # noqa: F401  (the Chromium fixture)

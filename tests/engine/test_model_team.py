@@ -14,12 +14,12 @@ import pytest
 from soccerdecide.errors import ModelFileError
 from soccerdecide.learn.c45 import C45Classifier
 from soccerdecide.learn.c45.export import load_model, save_model
-from soccerdecide.soccer2d.attributes import ATTRIBUTE_NAMES, compute_attributes
-from soccerdecide.soccer2d.logs.rcg import read_rcg
-from soccerdecide.soccer2d.match import Match
-from soccerdecide.soccer2d.scheme import decide
-from soccerdecide.soccer2d.teams import make_team
-from soccerdecide.soccer2d.worldmodel import EgoWorld
+from soccerdecide.soccer2d.server.logs.rcg import read_rcg
+from soccerdecide.soccer2d.server.match import Match
+from soccerdecide.soccer2d.team.attributes import ATTRIBUTE_NAMES, compute_attributes
+from soccerdecide.soccer2d.team.scheme import decide
+from soccerdecide.soccer2d.team.teams import make_team
+from soccerdecide.soccer2d.team.worldmodel import EgoWorld
 
 KICKABLE = 0.3 + 0.085 + 0.7  # default player type: player_size + ball_size + kickable_margin
 
@@ -65,7 +65,7 @@ def test_the_tree_team_plays_and_consults_its_model(tree_file):
     assert result.agent_errors == 0
     assert selector.engine.latency().decisions == len(asked) > 20
     # asked exactly in the play_on situations of the tree team (no goalie), as the replay finds them
-    from soccerdecide.soccer2d.replay import Replay
+    from soccerdecide.soccer2d.labels.replay import Replay
 
     situations = {(s.time, s.unum) for s in Replay.open(rcg).situations(sides=("l",))}
     assert len(set(asked) ^ situations) <= 0.03 * len(asked)
@@ -115,7 +115,7 @@ def test_a_model_without_unknown_values_is_consulted_with_unseen_players_imputed
     from soccerdecide.engine.soccer2d import ModelSelector
     from soccerdecide.experiments.learners import save_model as save_any
     from soccerdecide.learn.baselines import MLPBaseline
-    from soccerdecide.soccer2d.attributes import impute_unknowns
+    from soccerdecide.soccer2d.team.attributes import impute_unknowns
 
     rng = np.random.default_rng(3)
     X = rng.uniform(0, 60, size=(400, 35))

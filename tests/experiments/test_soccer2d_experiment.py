@@ -12,8 +12,8 @@ import pytest
 from soccerdecide.experiments.results_json import jsonable
 from soccerdecide.experiments.soccer2d_experiment import Soccer2dExperimentConfig, draw_rows, run_experiment
 from soccerdecide.learn.c45.classifier import C45Classifier
-from soccerdecide.soccer2d.attributes import ATTRIBUTE_NAMES
-from soccerdecide.soccer2d.examples import read_examples_dataset
+from soccerdecide.soccer2d.labels.examples import read_examples_dataset
+from soccerdecide.soccer2d.team.attributes import ATTRIBUTE_NAMES
 
 LABELS = [str(a) for a in range(1, 16)]
 LEAF = re.compile(r": (\d+) \((\d+\.\d)(/(\d+\.\d))?\)$")
@@ -188,7 +188,7 @@ def test_figure_6_scores_every_draws_trees_on_the_pooled_test_situations(runs):
     # the pooled situations' attributes are the test games' logged ones: re-predicting them with each
     # model file gives the curve's per-draw scores
     X = []
-    from soccerdecide.soccer2d.replay import Replay
+    from soccerdecide.soccer2d.labels.replay import Replay
 
     games = {x["log"]: int(x["game"]) for x in rows}
     for log, game in games.items():  # the tree team plays left in even games

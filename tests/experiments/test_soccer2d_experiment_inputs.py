@@ -9,12 +9,12 @@ import pytest
 
 from soccerdecide.cli import main
 from soccerdecide.experiments.soccer2d_experiment import Soccer2dExperimentConfig, run_experiment
-from soccerdecide.soccer2d.examples import write_examples
-from soccerdecide.soccer2d.labelling import example_of
-from soccerdecide.soccer2d.match import Match
-from soccerdecide.soccer2d.replay import Replay
-from soccerdecide.soccer2d.teams import make_team
-from soccerdecide.soccer2d.teams.base import base_selector
+from soccerdecide.soccer2d.labels.examples import write_examples
+from soccerdecide.soccer2d.labels.labelling import example_of
+from soccerdecide.soccer2d.labels.replay import Replay
+from soccerdecide.soccer2d.server.match import Match
+from soccerdecide.soccer2d.team.teams import make_team
+from soccerdecide.soccer2d.team.teams.base import base_selector
 
 SAMPLE = "src/soccerdecide/data/samples/seedA_figure3.csv"
 
@@ -92,7 +92,7 @@ def test_too_few_examples_say_how_many_and_how_to_get_more(capsys, tmp_path, hum
 def test_too_few_examples_from_games_name_the_games_to_play(capsys, tmp_path):
     err = _error(capsys, ["--games", "1", "--cycles", "200", "--kick-off-wait", "2", "--sizes", "100000",
                           "--out", str(tmp_path), "--no-progress"])
-    n = len(__import__("soccerdecide.soccer2d.examples", fromlist=["x"]).read_examples(tmp_path / "examples.csv"))
+    n = len(__import__("soccerdecide.soccer2d.labels.examples", fromlist=["x"]).read_examples(tmp_path / "examples.csv"))
     games = -(-100000 // n)
     assert err == (f"soccerdecide: error: the 1 training game(s) gave {n} examples, fewer than the largest training "
                    f"set (100000): play more games (--games {games} or more; about {n} examples per game of 200 "
@@ -144,8 +144,8 @@ def test_a_training_set_of_one_action_still_gives_every_learner_an_answer():
     import numpy as np
 
     from soccerdecide.experiments.soccer2d_experiment import fit_and_score_learner, tree_categories
-    from soccerdecide.soccer2d.attributes import ATTRIBUTE_NAMES
-    from soccerdecide.soccer2d.examples import SCHEMA
+    from soccerdecide.soccer2d.labels.examples import SCHEMA
+    from soccerdecide.soccer2d.team.attributes import ATTRIBUTE_NAMES
 
     rng = np.random.default_rng(1)
     X = rng.uniform(0.0, 3.0, size=(40, 35)).round()

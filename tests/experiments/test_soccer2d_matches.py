@@ -107,8 +107,8 @@ def test_unknown_opponents_runners_and_targets_are_one_line():
 
 
 def test_the_embedded_runner_reports_our_goals_first_on_either_side():
-    from soccerdecide.soccer2d.match import Match
-    from soccerdecide.soccer2d.teams import make_team
+    from soccerdecide.soccer2d.server.match import Match
+    from soccerdecide.soccer2d.team.teams import make_team
 
     for side in ("l", "r"):
         spec = M.GameSpec("scheme", "scheme", "base", seed=7, cycles=300, side=side, kick_off_wait=2)

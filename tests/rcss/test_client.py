@@ -5,10 +5,10 @@ import time
 import pytest
 
 from soccerdecide.errors import SoccerdecideError
-from soccerdecide.soccer2d.commands import parse_command, split_message
-from soccerdecide.soccer2d.rcss.client import ServerLost, UdpClient, player_init
-from soccerdecide.soccer2d.rcss.player import RemotePlayer
-from soccerdecide.soccer2d.teams import make_team
+from soccerdecide.soccer2d.server.commands import parse_command, split_message
+from soccerdecide.soccer2d.team.rcss.client import ServerLost, UdpClient, player_init
+from soccerdecide.soccer2d.team.rcss.player import RemotePlayer
+from soccerdecide.soccer2d.team.teams import make_team
 from tests.rcss.conftest import recorded
 
 BODY = {"dash", "turn", "kick", "catch", "move", "tackle"}

@@ -9,11 +9,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from soccerdecide.errors import SoccerdecideError
-from soccerdecide.soccer2d.rcss import stack as stack_mod
-from soccerdecide.soccer2d.rcss.comm import ALPHABET, decode_ball, encode_ball
-from soccerdecide.soccer2d.rcss.gamestats import game_stats, illegal_groups
-from soccerdecide.soccer2d.rcss.messages import InitReply, parse_message
-from soccerdecide.soccer2d.rcss.world import RemoteWorld
+from soccerdecide.soccer2d.team.rcss import stack as stack_mod
+from soccerdecide.soccer2d.team.rcss.comm import ALPHABET, decode_ball, encode_ball
+from soccerdecide.soccer2d.team.rcss.gamestats import game_stats, illegal_groups
+from soccerdecide.soccer2d.team.rcss.messages import InitReply, parse_message
+from soccerdecide.soccer2d.team.rcss.world import RemoteWorld
 from tests.shared_paths import SHARED
 
 SAY_ALPHABET = set(ALPHABET) | set("().+-*/?<>_ ")

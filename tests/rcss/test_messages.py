@@ -6,8 +6,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from soccerdecide.soccer2d.params import PlayerParams, ServerParams
-from soccerdecide.soccer2d.rcss.messages import (
+from soccerdecide.soccer2d.server.params import PlayerParams, ServerParams
+from soccerdecide.soccer2d.team.rcss.messages import (
     GlobalView,
     Hear,
     InitReply,

@@ -7,10 +7,16 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from soccerdecide.soccer2d.params import ServerParams, default_player_type
-from soccerdecide.soccer2d.physics import Physics
-from soccerdecide.soccer2d.playmodes import PLAY_ON
-from soccerdecide.soccer2d.rcss.prediction import SelfState, SentCommands, kick_accel, step_ball, step_self
+from soccerdecide.soccer2d.server.params import ServerParams, default_player_type
+from soccerdecide.soccer2d.server.physics import Physics
+from soccerdecide.soccer2d.server.playmodes import PLAY_ON
+from soccerdecide.soccer2d.team.rcss.prediction import (
+    SelfState,
+    SentCommands,
+    kick_accel,
+    step_ball,
+    step_self,
+)
 
 SP = ServerParams()
 PT = default_player_type(SP)

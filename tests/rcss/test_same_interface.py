@@ -9,16 +9,16 @@ compared with those computed from the log itself. The base and scheme teams then
 import numpy as np
 import pytest
 
-from soccerdecide.soccer2d.agent import Commands
-from soccerdecide.soccer2d.attributes import compute_attributes
-from soccerdecide.soccer2d.logs.rcg import read_rcg
-from soccerdecide.soccer2d.match import Match
-from soccerdecide.soccer2d.rcss.messages import InitReply, parse_message
-from soccerdecide.soccer2d.rcss.player import render_commands
-from soccerdecide.soccer2d.rcss.world import RemoteWorld
-from soccerdecide.soccer2d.scheme import decide
-from soccerdecide.soccer2d.teams import make_team
-from soccerdecide.soccer2d.worldmodel import EgoWorld
+from soccerdecide.soccer2d.server.agent import Commands
+from soccerdecide.soccer2d.server.logs.rcg import read_rcg
+from soccerdecide.soccer2d.server.match import Match
+from soccerdecide.soccer2d.team.attributes import compute_attributes
+from soccerdecide.soccer2d.team.rcss.messages import InitReply, parse_message
+from soccerdecide.soccer2d.team.rcss.player import render_commands
+from soccerdecide.soccer2d.team.rcss.world import RemoteWorld
+from soccerdecide.soccer2d.team.scheme import decide
+from soccerdecide.soccer2d.team.teams import make_team
+from soccerdecide.soccer2d.team.worldmodel import EgoWorld
 
 WIDTH_NAME = {60.0: "narrow", 120.0: "normal", 180.0: "wide"}
 
@@ -64,7 +64,7 @@ def test_attributes_and_scheme_from_fullstate_equal_those_from_the_log(shows, si
 
 @pytest.mark.parametrize("policy", ["base", "scheme"])
 def test_teams_act_on_the_remote_world_with_valid_commands(shows, policy):
-    from soccerdecide.soccer2d.commands import parse_command, split_message
+    from soccerdecide.soccer2d.server.commands import parse_command, split_message
 
     for side in ("l", "r"):
         agents = make_team(policy, "T").create_agents(side)

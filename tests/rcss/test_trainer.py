@@ -3,7 +3,7 @@
 import pytest
 
 from soccerdecide.errors import SoccerdecideError
-from soccerdecide.soccer2d.rcss.trainer import TrainerClient
+from soccerdecide.soccer2d.team.rcss.trainer import TrainerClient
 from tests.rcss.conftest import recorded
 
 

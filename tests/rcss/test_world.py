@@ -6,9 +6,9 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from soccerdecide.soccer2d.rcss.landmarks import LANDMARKS, landmark
-from soccerdecide.soccer2d.rcss.messages import InitReply, parse_message
-from soccerdecide.soccer2d.rcss.world import RemoteWorld, localise
+from soccerdecide.soccer2d.team.rcss.landmarks import LANDMARKS, landmark
+from soccerdecide.soccer2d.team.rcss.messages import InitReply, parse_message
+from soccerdecide.soccer2d.team.rcss.world import RemoteWorld, localise
 from tests.rcss.conftest import recorded
 
 

@@ -9,7 +9,7 @@ The live version of this check is `tests/realserver/test_world_vs_fullstate.py`.
 
 from pathlib import Path
 
-from soccerdecide.soccer2d.rcss.session import read_session, replay_world
+from soccerdecide.soccer2d.team.rcss.session import read_session, replay_world
 from tests.rcss.world_checks import check_pose_holds
 
 SESSION = Path(__file__).parent / "data" / "base_vs_helios_player7.session.gz"
@@ -26,8 +26,8 @@ def test_recorded_session_pose_ball_and_players_against_fullstate():
 
 def test_without_the_prediction_the_body_would_lag_a_turn_behind():
     """The bug this model fixes: a body updated only from see is a whole turn late on see-less cycles."""
-    from soccerdecide.soccer2d.rcss import session as S
-    from soccerdecide.soccer2d.rcss.world import RemoteWorld
+    from soccerdecide.soccer2d.team.rcss import session as S
+    from soccerdecide.soccer2d.team.rcss.world import RemoteWorld
 
     class SeeOnly(RemoteWorld):
         def sent_commands(self, text):  # forget what was sent: no prediction from the commands
@@ -45,7 +45,7 @@ def test_without_the_prediction_the_body_would_lag_a_turn_behind():
 
 
 def test_session_file_round_trip(tmp_path):
-    from soccerdecide.soccer2d.rcss.session import SessionRecorder
+    from soccerdecide.soccer2d.team.rcss.session import SessionRecorder
 
     rec = SessionRecorder(tmp_path / "s.session.gz")
     rec.sent("(init T (version 19))")

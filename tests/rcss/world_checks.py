@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from soccerdecide.soccer2d.rcss.session import CycleError
+from soccerdecide.soccer2d.team.rcss.session import CycleError
 
 
 def q(values, p: float) -> float:

@@ -11,7 +11,7 @@ import os
 import pytest
 
 from soccerdecide.errors import SoccerdecideError
-from soccerdecide.soccer2d.rcss.stack import HOW_TO_GET, RealStack, find_stack
+from soccerdecide.soccer2d.team.rcss.stack import HOW_TO_GET, RealStack, find_stack
 
 
 def _missing(reason: str) -> None:

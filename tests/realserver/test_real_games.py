@@ -16,9 +16,9 @@ import pytest
 
 from soccerdecide.learn.c45 import C45Classifier
 from soccerdecide.learn.c45.export import save_model
-from soccerdecide.soccer2d.attributes import ATTRIBUTE_NAMES
-from soccerdecide.soccer2d.labelling import label_logs
-from soccerdecide.soccer2d.rcss.realgame import (
+from soccerdecide.soccer2d.labels.labelling import label_logs
+from soccerdecide.soccer2d.team.attributes import ATTRIBUTE_NAMES
+from soccerdecide.soccer2d.team.rcss.realgame import (
     RealGame,
     RealGameError,
     ServerOptions,

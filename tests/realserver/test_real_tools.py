@@ -10,9 +10,9 @@ import time
 
 import pytest
 
-from soccerdecide.soccer2d.logs.rcg import read_rcg
-from soccerdecide.soccer2d.match import Match
-from soccerdecide.soccer2d.teams import make_team
+from soccerdecide.soccer2d.server.logs.rcg import read_rcg
+from soccerdecide.soccer2d.server.match import Match
+from soccerdecide.soccer2d.team.teams import make_team
 
 pytestmark = pytest.mark.slow
 EPOCH = 1781352000  # fixed: the same bytes every run (SOURCE_DATE_EPOCH)

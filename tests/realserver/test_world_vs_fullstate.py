@@ -8,8 +8,8 @@ players ignore fullstate for playing (`use_fullstate=False`) and record their se
 
 import pytest
 
-from soccerdecide.soccer2d.rcss.realgame import ServerOptions, helios, ours, play_game
-from soccerdecide.soccer2d.rcss.session import replay_world
+from soccerdecide.soccer2d.team.rcss.realgame import ServerOptions, helios, ours, play_game
+from soccerdecide.soccer2d.team.rcss.session import replay_world
 from tests.rcss.world_checks import check_pose_holds
 from tests.realserver.test_real_games import CYCLES, check_against_helios
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import math
 
-from soccerdecide.soccer2d.match import Match
-from soccerdecide.soccer2d.teams.base import BaseAgent, TeamBrain
+from soccerdecide.soccer2d.server.match import Match
+from soccerdecide.soccer2d.team.teams.base import BaseAgent, TeamBrain
 
 from .helpers import Idle, IdleTeam
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from soccerdecide.cli import main
-from soccerdecide.soccer2d.logs.rcg import read_rcg
-from soccerdecide.soccer2d.render import render_gif, render_png
+from soccerdecide.soccer2d.server.logs.rcg import read_rcg
+from soccerdecide.soccer2d.server.render import render_gif, render_png
 
 from ..shared_paths import SHARED
 

@@ -6,9 +6,9 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from soccerdecide.soccer2d.commands import CommandExecutor, CommandStats, parse_command, split_message
-from soccerdecide.soccer2d.params import ServerParams, default_player_type
-from soccerdecide.soccer2d.physics import Physics
+from soccerdecide.soccer2d.server.commands import CommandExecutor, CommandStats, parse_command, split_message
+from soccerdecide.soccer2d.server.params import ServerParams, default_player_type
+from soccerdecide.soccer2d.server.physics import Physics
 
 NAMES = st.sampled_from(["dash", "turn", "kick", "turn_neck", "catch", "move", "tackle", "change_view",
                          "say", "fly", "", "dash dash"])

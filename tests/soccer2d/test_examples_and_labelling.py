@@ -9,12 +9,12 @@ from soccerdecide.cli import main as cli_main
 from soccerdecide.data import Dataset
 from soccerdecide.data.io import write_dataset
 from soccerdecide.errors import DataError, SoccerdecideError
-from soccerdecide.soccer2d.actions import Action
-from soccerdecide.soccer2d.attributes import ATTRIBUTE_NAMES
-from soccerdecide.soccer2d.examples import SCHEMA, Example, read_examples, to_dataset, write_examples
-from soccerdecide.soccer2d.labelling import label_logs, label_with_scheme
-from soccerdecide.soccer2d.replay import Replay
-from soccerdecide.soccer2d.scheme import decide
+from soccerdecide.soccer2d.labels.examples import SCHEMA, Example, read_examples, to_dataset, write_examples
+from soccerdecide.soccer2d.labels.labelling import label_logs, label_with_scheme
+from soccerdecide.soccer2d.labels.replay import Replay
+from soccerdecide.soccer2d.team.actions import Action
+from soccerdecide.soccer2d.team.attributes import ATTRIBUTE_NAMES
+from soccerdecide.soccer2d.team.scheme import decide
 from tests.shared_paths import SHARED
 
 REAL = SHARED / "rcss2d" / "helios_vs_helios_ulg6_first500.rcg.gz"
@@ -111,7 +111,7 @@ def test_cli_label_same_log_same_bytes_with_source_date_epoch(tmp_path, capsys, 
         assert cli_main(["soccer2d", "label", str(REAL), "--side", "r", "-o", str(tmp_path / name)]) == 0
         files.append((tmp_path / name).read_bytes())
     assert files[0] == files[1]
-    from soccerdecide.soccer2d.examples import read_examples_dataset
+    from soccerdecide.soccer2d.labels.examples import read_examples_dataset
 
     assert read_examples_dataset(tmp_path / "a.parquet").provenance.created_at == "2023-11-14T22:13:20+00:00"
 
@@ -155,8 +155,8 @@ def test_train_on_examples_with_unknowns_is_one_line_for_learners_without_them(t
     assert cli_main(["train", learner, str(out), "-o", str(tmp_path / "m.json"), "--domain", "soccer2d"]) == 0
     printed = capsys.readouterr().out
     assert "unknown value(s) (players not seen: distance 150 m, angle 0)" in printed
-    from soccerdecide.soccer2d.match import Match
-    from soccerdecide.soccer2d.teams import make_team
+    from soccerdecide.soccer2d.server.match import Match
+    from soccerdecide.soccer2d.team.teams import make_team
 
     team = make_team(f"model:{tmp_path / 'm.json'}", "learned")
     assert Match(team, make_team("base", "B"), seed=1, kick_off_wait=2).run(300).agent_errors == 0

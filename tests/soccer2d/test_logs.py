@@ -9,11 +9,11 @@ from pathlib import Path
 import pytest
 
 from soccerdecide.errors import DataError
-from soccerdecide.soccer2d.logs.rcg import format_show, parse_show, read_rcg
-from soccerdecide.soccer2d.logs.rcl import read_rcl
-from soccerdecide.soccer2d.match import Match
-from soccerdecide.soccer2d.params import ServerParams
-from soccerdecide.soccer2d.teams import make_teams
+from soccerdecide.soccer2d.server.logs.rcg import format_show, parse_show, read_rcg
+from soccerdecide.soccer2d.server.logs.rcl import read_rcl
+from soccerdecide.soccer2d.server.match import Match
+from soccerdecide.soccer2d.server.params import ServerParams
+from soccerdecide.soccer2d.team.teams import make_teams
 
 from ..shared_paths import SHARED
 

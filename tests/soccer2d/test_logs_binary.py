@@ -11,12 +11,12 @@ from pathlib import Path
 import pytest
 
 from soccerdecide.errors import DataError
-from soccerdecide.soccer2d.logs import rcg3
-from soccerdecide.soccer2d.logs.rcg import RcgLog, read_rcg
-from soccerdecide.soccer2d.logs.rcg3 import encode_v3, write_rcg_v3
-from soccerdecide.soccer2d.match import Match
-from soccerdecide.soccer2d.params import ServerParams
-from soccerdecide.soccer2d.teams import make_teams
+from soccerdecide.soccer2d.server.logs import rcg3
+from soccerdecide.soccer2d.server.logs.rcg import RcgLog, read_rcg
+from soccerdecide.soccer2d.server.logs.rcg3 import encode_v3, write_rcg_v3
+from soccerdecide.soccer2d.server.match import Match
+from soccerdecide.soccer2d.server.params import ServerParams
+from soccerdecide.soccer2d.team.teams import make_teams
 
 from ..shared_paths import SHARED
 

@@ -14,11 +14,11 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from soccerdecide.errors import DataError
-from soccerdecide.soccer2d.logs import rcg as rcg_module
-from soccerdecide.soccer2d.logs import source
-from soccerdecide.soccer2d.logs.rcg import read_rcg
-from soccerdecide.soccer2d.logs.rcl import read_rcl
-from soccerdecide.soccer2d.logs.summary import describe, printable
+from soccerdecide.soccer2d.server.logs import rcg as rcg_module
+from soccerdecide.soccer2d.server.logs import source
+from soccerdecide.soccer2d.server.logs.rcg import read_rcg
+from soccerdecide.soccer2d.server.logs.rcl import read_rcl
+from soccerdecide.soccer2d.server.logs.summary import describe, printable
 
 from ..shared_paths import SHARED
 

@@ -13,8 +13,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from soccerdecide.errors import DataError
-from soccerdecide.soccer2d.logs.rcg import read_rcg
-from soccerdecide.soccer2d.logs.rcl import read_rcl
+from soccerdecide.soccer2d.server.logs.rcg import read_rcg
+from soccerdecide.soccer2d.server.logs.rcl import read_rcl
 
 from ..shared_paths import SHARED
 

@@ -14,11 +14,11 @@ from pathlib import Path
 import pytest
 
 from soccerdecide.cli import main
-from soccerdecide.soccer2d.logs.rcg import format_show, read_rcg
-from soccerdecide.soccer2d.logs.rcl import read_rcl
-from soccerdecide.soccer2d.match import Match
-from soccerdecide.soccer2d.params import ServerParams
-from soccerdecide.soccer2d.teams import make_teams
+from soccerdecide.soccer2d.server.logs.rcg import format_show, read_rcg
+from soccerdecide.soccer2d.server.logs.rcl import read_rcl
+from soccerdecide.soccer2d.server.match import Match
+from soccerdecide.soccer2d.server.params import ServerParams
+from soccerdecide.soccer2d.team.teams import make_teams
 
 from ..shared_paths import SHARED
 
@@ -151,7 +151,7 @@ def test_version_4_fixture_from_the_real_ulg5() -> None:
     v4 = ["ULG4"] + [re.sub(r"\(s (\S+) (\S+) (\S+) \S+\)", r"(s \1 \2 \3)", x) if x.startswith("(show ") else x
                      for x in lines[1:]]
     assert v4 != lines
-    from soccerdecide.soccer2d.logs.rcg import RcgLog, parse_text
+    from soccerdecide.soccer2d.server.logs.rcg import RcgLog, parse_text
 
     log4 = parse_text("\n".join(v4), "v4.rcg", RcgLog(version=4))
     log5 = read_rcg(ULG5)
@@ -188,7 +188,7 @@ def test_monitor_stream_pm_and_tm_groups() -> None:
     show_line = next(x for x in raw_lines(ULG5) if x.startswith("(show 30 "))
     stream = show_line.replace("(show 30 ", "(show 30 (pm 3) (tm HELIOS_A HELIOS_B 2 1) ", 1)
     later = show_line.replace("(show 30 ", "(show 31 (pm 15) (tm HELIOS_A HELIOS_B 2 2 1 0 3 1) ", 1)
-    from soccerdecide.soccer2d.logs.rcg import RcgLog, parse_text
+    from soccerdecide.soccer2d.server.logs.rcg import RcgLog, parse_text
 
     log = parse_text("ULG5\n" + stream + "\n" + later + "\n", "stream", RcgLog(version=5))
     assert log.unknown_lines == []
@@ -267,7 +267,7 @@ def test_summary_and_log_info(capsys, tmp_path: Path) -> None:
 def test_lenient_player_forms() -> None:
     """librcsc's `(fl 1)` attention spelling, and a pointing player's arm target after the neck."""
     line = next(x for x in raw_lines(ULG6) if x.startswith("(show ") and " (f l 1) " in x)
-    from soccerdecide.soccer2d.logs.rcg import parse_show
+    from soccerdecide.soccer2d.server.logs.rcg import parse_show
 
     base = parse_show(line)
     librcsc = parse_show(line.replace(" (f l 1) ", " (fl 1) "))

@@ -8,8 +8,8 @@ from pathlib import Path
 import pytest
 
 from soccerdecide.errors import SoccerdecideError
-from soccerdecide.soccer2d.match import Match
-from soccerdecide.soccer2d.teams import make_team, make_teams
+from soccerdecide.soccer2d.server.match import Match
+from soccerdecide.soccer2d.team.teams import make_team, make_teams
 
 from .helpers import IdleTeam, ScriptTeam
 

@@ -14,13 +14,13 @@ from collections import Counter
 
 import pytest
 
-from soccerdecide.soccer2d.actions import Action
-from soccerdecide.soccer2d.examples import read_examples
-from soccerdecide.soccer2d.logs.rcg import PlayerShow, RcgLog, Show
-from soccerdecide.soccer2d.logs.rcl import RclEntry
-from soccerdecide.soccer2d.observed import ObservedLabeller, ObservedStats, label_observed
-from soccerdecide.soccer2d.observed_check import agreement, play_recorded
-from soccerdecide.soccer2d.replay import Replay
+from soccerdecide.soccer2d.labels.examples import read_examples
+from soccerdecide.soccer2d.labels.observed import ObservedLabeller, ObservedStats, label_observed
+from soccerdecide.soccer2d.labels.observed_check import agreement, play_recorded
+from soccerdecide.soccer2d.labels.replay import Replay
+from soccerdecide.soccer2d.server.logs.rcg import PlayerShow, RcgLog, Show
+from soccerdecide.soccer2d.server.logs.rcl import RclEntry
+from soccerdecide.soccer2d.team.actions import Action
 from tests.shared_paths import SHARED
 
 HELIOS = SHARED / "rcss2d" / "helios_vs_helios_ulg6_first500.rcg.gz"
@@ -308,7 +308,7 @@ def test_label_observed_writes_examples_with_provenance(tmp_path):
     examples = label_observed(r, list(r.situations()))
     assert [(e.cycle, e.side, e.unum, e.action, e.labeller) for e in examples][:1] == [
         (1, "l", 7, Action.DIRECT_PASS_ATTACK, "observed")]
-    from soccerdecide.soccer2d.examples import write_examples
+    from soccerdecide.soccer2d.labels.examples import write_examples
 
     back = read_examples(write_examples(examples, tmp_path / "ex.csv"))
     assert [e.key for e in back] == [e.key for e in examples]

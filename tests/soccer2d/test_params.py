@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from soccerdecide.errors import DataError
-from soccerdecide.soccer2d.params import (
+from soccerdecide.soccer2d.server.params import (
     PlayerParams,
     ServerParams,
     default_player_type,

@@ -7,8 +7,14 @@ import math
 import numpy as np
 import pytest
 
-from soccerdecide.soccer2d.params import ServerParams, default_player_type
-from soccerdecide.soccer2d.physics import BALL_COLLIDE, KICK_FAULT, PLAYER_COLLIDE, Physics, dash_dir_rate
+from soccerdecide.soccer2d.server.params import ServerParams, default_player_type
+from soccerdecide.soccer2d.server.physics import (
+    BALL_COLLIDE,
+    KICK_FAULT,
+    PLAYER_COLLIDE,
+    Physics,
+    dash_dir_rate,
+)
 
 
 def make(noise: bool = False, seed: int = 0) -> Physics:

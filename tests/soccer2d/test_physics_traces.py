@@ -8,8 +8,8 @@ import re
 import numpy as np
 import pytest
 
-from soccerdecide.soccer2d.params import ServerParams, default_player_type
-from soccerdecide.soccer2d.physics import Physics
+from soccerdecide.soccer2d.server.params import ServerParams, default_player_type
+from soccerdecide.soccer2d.server.physics import Physics
 
 from ..shared_paths import SHARED
 

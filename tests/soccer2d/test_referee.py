@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from soccerdecide.soccer2d.match import Match
-from soccerdecide.soccer2d.params import ServerParams
+from soccerdecide.soccer2d.server.match import Match
+from soccerdecide.soccer2d.server.params import ServerParams
 
 from .helpers import IdleTeam
 

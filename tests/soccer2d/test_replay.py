@@ -11,12 +11,12 @@ import numpy as np
 import pytest
 
 from soccerdecide.errors import SoccerdecideError
-from soccerdecide.soccer2d.attributes import compute_attributes
-from soccerdecide.soccer2d.logs.rcg import RcgLog
-from soccerdecide.soccer2d.match import Match
-from soccerdecide.soccer2d.replay import Replay, sibling_rcl
-from soccerdecide.soccer2d.teams.base import BaseTeam
-from soccerdecide.soccer2d.teams.scheme import SchemeTeam
+from soccerdecide.soccer2d.labels.replay import Replay, sibling_rcl
+from soccerdecide.soccer2d.server.logs.rcg import RcgLog
+from soccerdecide.soccer2d.server.match import Match
+from soccerdecide.soccer2d.team.attributes import compute_attributes
+from soccerdecide.soccer2d.team.teams.base import BaseTeam
+from soccerdecide.soccer2d.team.teams.scheme import SchemeTeam
 from tests.shared_paths import SHARED
 
 REAL = SHARED / "rcss2d" / "helios_vs_helios_ulg6_first500.rcg.gz"
@@ -140,7 +140,7 @@ def test_replayed_situations_are_where_the_live_team_decided_with_the_same_attri
 
 
 def test_a_binary_v3_copy_replays_to_the_same_situations(real: Replay, tmp_path) -> None:
-    from soccerdecide.soccer2d.logs.rcg3 import write_rcg_v3
+    from soccerdecide.soccer2d.server.logs.rcg3 import write_rcg_v3
 
     copy = write_rcg_v3(real.log, tmp_path / "copy.rcg")
     binary = Replay.open(copy)

@@ -6,8 +6,8 @@ import math
 
 import pytest
 
-from soccerdecide.soccer2d.actions import Action, execute
-from soccerdecide.soccer2d.regions import HALF_WIDTH
+from soccerdecide.soccer2d.team.actions import Action, execute
+from soccerdecide.soccer2d.team.regions import HALF_WIDTH
 
 from .setups import ball_distance_to, kickable_by, run_until, setup
 

@@ -9,11 +9,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from soccerdecide.soccer2d.agent import WorldModel
-from soccerdecide.soccer2d.attributes import ATTRIBUTE_NAMES, FEATURES, INDEX, compute_attributes
-from soccerdecide.soccer2d.match import Match
-from soccerdecide.soccer2d.regions import region_of
-from soccerdecide.soccer2d.worldmodel import EgoWorld
+from soccerdecide.soccer2d.server.agent import WorldModel
+from soccerdecide.soccer2d.server.match import Match
+from soccerdecide.soccer2d.team.attributes import ATTRIBUTE_NAMES, FEATURES, INDEX, compute_attributes
+from soccerdecide.soccer2d.team.regions import region_of
+from soccerdecide.soccer2d.team.worldmodel import EgoWorld
 
 from .helpers import IdleTeam
 
@@ -172,8 +172,8 @@ def test_angles_in_range_and_distances_sorted(points, body, neck) -> None:
 
 
 def test_attributes_from_the_game_log_match_the_live_ones(tmp_path) -> None:
-    from soccerdecide.soccer2d.logs.rcg import read_rcg
-    from soccerdecide.soccer2d.teams.base import BaseTeam
+    from soccerdecide.soccer2d.server.logs.rcg import read_rcg
+    from soccerdecide.soccer2d.team.teams.base import BaseTeam
 
     live: dict[int, np.ndarray] = {}
 

@@ -5,9 +5,9 @@ from __future__ import annotations
 import pytest
 
 from soccerdecide.errors import SoccerdecideError
-from soccerdecide.soccer2d.games import STUCK_LIMIT, play_game
-from soccerdecide.soccer2d.match import Match
-from soccerdecide.soccer2d.teams import make_team
+from soccerdecide.soccer2d.labels.games import STUCK_LIMIT, play_game
+from soccerdecide.soccer2d.server.match import Match
+from soccerdecide.soccer2d.team.teams import make_team
 
 from .helpers import IdleTeam
 

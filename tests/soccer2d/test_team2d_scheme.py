@@ -8,10 +8,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from soccerdecide.soccer2d.actions import Action
-from soccerdecide.soccer2d.attributes import compute_attributes
-from soccerdecide.soccer2d.scheme import decide, scheme_selector
-from soccerdecide.soccer2d.worldmodel import EgoWorld
+from soccerdecide.soccer2d.team.actions import Action
+from soccerdecide.soccer2d.team.attributes import compute_attributes
+from soccerdecide.soccer2d.team.scheme import decide, scheme_selector
+from soccerdecide.soccer2d.team.worldmodel import EgoWorld
 
 
 def ego(unum: int, me, body: float, mates=(), opps=(), goalie=None, ball_offset=0.6) -> EgoWorld:
@@ -97,7 +97,7 @@ def test_pressed_defender_with_a_free_but_not_very_free_teammate_clears() -> Non
     (2, 3, False, Action.BACK_PASS),            # anyone to a team-mate behind
 ])
 def test_direct_pass_kinds_follow_the_papers_categories(me, receiver, ahead, kind) -> None:
-    from soccerdecide.soccer2d.scheme import direct_pass_kind
+    from soccerdecide.soccer2d.team.scheme import direct_pass_kind
 
     assert direct_pass_kind(me, receiver, ahead) == kind
 

@@ -235,7 +235,7 @@ def test_any_body_gets_an_answer_never_a_500(trainer, supervisor, body):
         assert client.get("/api/state").status_code == 200
     # the supervisor's file is always what its session holds
     if supervisor[1].examples_path.exists():
-        from soccerdecide.soccer2d.examples import read_examples
+        from soccerdecide.soccer2d.labels.examples import read_examples
         assert len(read_examples(supervisor[1].examples_path)) == len(supervisor[1].examples)
 
 

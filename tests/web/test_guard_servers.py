@@ -18,7 +18,7 @@ import pytest
 from websockets.exceptions import InvalidStatus
 from websockets.sync.client import connect
 
-from soccerdecide.soccer2d.examples import read_examples
+from soccerdecide.soccer2d.labels.examples import read_examples
 
 from ..shared_paths import SHARED
 

@@ -7,7 +7,7 @@ import shutil
 import pytest
 from fastapi.testclient import TestClient
 
-from soccerdecide.soccer2d.examples import read_examples
+from soccerdecide.soccer2d.labels.examples import read_examples
 from soccerdecide.web.supervisor_app import create_app
 from soccerdecide.web.supervisor_session import SupervisorSession, open_replay
 

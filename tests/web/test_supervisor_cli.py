@@ -85,8 +85,8 @@ def test_bad_port(capsys, tmp_path, port):
 
 
 def test_a_log_without_situations_says_there_is_nothing_to_label(capsys, tmp_path):
-    from soccerdecide.soccer2d.match import Match
-    from soccerdecide.soccer2d.teams import make_team
+    from soccerdecide.soccer2d.server.match import Match
+    from soccerdecide.soccer2d.team.teams import make_team
 
     rcg = tmp_path / "short.rcg"
     Match(make_team("base", "A"), make_team("base", "B"), seed=0, rcg=rcg, kick_off_wait=2).run(3)

@@ -13,11 +13,11 @@ from hypothesis import strategies as st
 from soccerdecide.data import Dataset, Feature, Schema, make_provenance
 from soccerdecide.data.io import write_dataset
 from soccerdecide.errors import DataError, SoccerdecideError
-from soccerdecide.soccer2d.actions import Action
-from soccerdecide.soccer2d.examples import Example, read_examples, write_examples
-from soccerdecide.soccer2d.match import Match
-from soccerdecide.soccer2d.scheme import decide
-from soccerdecide.soccer2d.teams import make_team
+from soccerdecide.soccer2d.labels.examples import Example, read_examples, write_examples
+from soccerdecide.soccer2d.server.match import Match
+from soccerdecide.soccer2d.team.actions import Action
+from soccerdecide.soccer2d.team.scheme import decide
+from soccerdecide.soccer2d.team.teams import make_team
 from soccerdecide.web.supervisor_session import (
     ACTION_KEYS,
     SaveError,
@@ -389,7 +389,7 @@ def test_the_state_says_what_the_player_did_in_the_log(session, replay):
 
 
 def test_a_binary_v3_log_is_labelled_like_its_text_original(replay, tmp_path):
-    from soccerdecide.soccer2d.logs.rcg3 import write_rcg_v3
+    from soccerdecide.soccer2d.server.logs.rcg3 import write_rcg_v3
 
     copy = write_rcg_v3(replay.log, tmp_path / "copy.rcg")
     s = SupervisorSession(open_replay(copy), tmp_path / "copy.examples.csv")

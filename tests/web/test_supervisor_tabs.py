@@ -8,7 +8,7 @@ import pytest
 from fastapi.testclient import TestClient
 
 from soccerdecide.filelock import LockedError
-from soccerdecide.soccer2d.examples import read_examples
+from soccerdecide.soccer2d.labels.examples import read_examples
 from soccerdecide.web.supervisor_app import create_app
 from soccerdecide.web.supervisor_session import SupervisorConflict, SupervisorSession, open_replay
 

@@ -70,9 +70,9 @@ def run_match(args: argparse.Namespace) -> int:
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
     from soccerdecide.errors import SoccerdecideError
-    from soccerdecide.soccer2d.match import Match
-    from soccerdecide.soccer2d.params import PlayerParams, ServerParams
-    from soccerdecide.soccer2d.teams import make_teams
+    from soccerdecide.soccer2d.server.match import Match
+    from soccerdecide.soccer2d.server.params import PlayerParams, ServerParams
+    from soccerdecide.soccer2d.team.teams import make_teams
 
     if args.cycles is not None and args.cycles <= 0:
         raise SoccerdecideError(f"--cycles must be positive, got {args.cycles}")
@@ -111,7 +111,7 @@ def run_match(args: argparse.Namespace) -> int:
 
 
 def run_log_info(args: argparse.Namespace) -> int:
-    from soccerdecide.soccer2d.logs.summary import describe
+    from soccerdecide.soccer2d.server.logs.summary import describe
 
     for k, path in enumerate(args.logs):
         if k:
@@ -121,7 +121,7 @@ def run_log_info(args: argparse.Namespace) -> int:
 
 
 def run_render(args: argparse.Namespace) -> int:
-    from soccerdecide.soccer2d.render import render_gif, render_png
+    from soccerdecide.soccer2d.server.render import render_gif, render_png
 
     if args.gif:
         out = render_gif(args.log, args.cycle, args.frames, args.out, fps=args.fps, step=args.step)

@@ -33,7 +33,7 @@ def existing_examples(out: str, by: str, *, append: bool, overwrite: bool) -> li
     from pathlib import Path
 
     from soccerdecide.errors import SoccerdecideError
-    from soccerdecide.soccer2d.examples import read_examples
+    from soccerdecide.soccer2d.labels.examples import read_examples
 
     if overwrite or not Path(out).exists():
         return []
@@ -50,16 +50,16 @@ def existing_examples(out: str, by: str, *, append: bool, overwrite: bool) -> li
 def run_label(args: argparse.Namespace) -> int:
     from collections import Counter
 
-    from soccerdecide.soccer2d.examples import write_examples
-    from soccerdecide.soccer2d.labelling import label_logs
-    from soccerdecide.soccer2d.replay import SIDES
+    from soccerdecide.soccer2d.labels.examples import write_examples
+    from soccerdecide.soccer2d.labels.labelling import label_logs
+    from soccerdecide.soccer2d.labels.replay import SIDES
 
     kept = existing_examples(args.out, args.by, append=args.append, overwrite=args.overwrite)
     sides = SIDES if args.side == "both" else (args.side,)
     modes = None if args.all_modes else ("play_on",)
     stats = None
     if args.by == "observed":
-        from soccerdecide.soccer2d.observed import ObservedStats
+        from soccerdecide.soccer2d.labels.observed import ObservedStats
 
         stats = ObservedStats()
     options = {"stats": stats} if stats is not None else {}

@@ -28,8 +28,8 @@ def add_play_command(sub: argparse._SubParsersAction) -> None:
 
 def run_play(args: argparse.Namespace) -> int:
     from soccerdecide.errors import SoccerdecideError
-    from soccerdecide.soccer2d.rcss.play import play_team
-    from soccerdecide.soccer2d.teams import make_team
+    from soccerdecide.soccer2d.team.rcss.play import play_team
+    from soccerdecide.soccer2d.team.teams import make_team
 
     host, _, port = args.server.rpartition(":")
     if not host or not port.isdigit():

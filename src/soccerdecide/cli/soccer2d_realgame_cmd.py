@@ -30,8 +30,8 @@ def add_realgame_command(sub: argparse._SubParsersAction) -> None:
 
 def client_for(spec: str, team: str | None = None, *, record: bool = False, use_fullstate: bool = True):
     """A `realgame` client from a CLI team spec: `helios` or one of our team kinds."""
-    from soccerdecide.soccer2d.rcss.realgame import helios, ours
-    from soccerdecide.soccer2d.teams import make_team
+    from soccerdecide.soccer2d.team.rcss.realgame import helios, ours
+    from soccerdecide.soccer2d.team.teams import make_team
 
     if spec == "helios":
         return helios(team or "HELIOS")
@@ -44,7 +44,7 @@ def run_realgame(args: argparse.Namespace) -> int:
 
     from soccerdecide.atomicio import atomic_write
     from soccerdecide.errors import SoccerdecideError
-    from soccerdecide.soccer2d.rcss.realgame import ServerOptions, play_game
+    from soccerdecide.soccer2d.team.rcss.realgame import ServerOptions, play_game
 
     extra = {}
     for item in args.server_option:

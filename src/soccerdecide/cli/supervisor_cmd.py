@@ -73,7 +73,7 @@ def run_supervisor(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     from soccerdecide.errors import SoccerdecideError
-    from soccerdecide.soccer2d.replay import SIDES
+    from soccerdecide.soccer2d.labels.replay import SIDES
     from soccerdecide.web.supervisor_session import SupervisorSession, open_replay
 
     if not 0 < args.port < 65536:

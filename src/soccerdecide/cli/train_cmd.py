@@ -158,7 +158,7 @@ def _check_domain_features(names: list[str], domain: str, data: str) -> None:
     from soccerdecide.errors import SoccerdecideError
 
     if domain == "soccer2d":
-        from soccerdecide.soccer2d.attributes import ATTRIBUTE_NAMES as expected
+        from soccerdecide.soccer2d.team.attributes import ATTRIBUTE_NAMES as expected
     else:
         from soccerdecide.humanoid.features import FEATURE_NAMES as expected
     expected = list(expected)
@@ -173,7 +173,7 @@ def _check_domain_features(names: list[str], domain: str, data: str) -> None:
 
 
 def _unseen_distance() -> float:
-    from soccerdecide.soccer2d.attributes import UNSEEN_DISTANCE
+    from soccerdecide.soccer2d.team.attributes import UNSEEN_DISTANCE
 
     return float(UNSEEN_DISTANCE)
 
@@ -184,7 +184,7 @@ def _fill_unseen_players(ds):
 
     import numpy as np
 
-    from soccerdecide.soccer2d.attributes import impute_unknowns
+    from soccerdecide.soccer2d.team.attributes import impute_unknowns
 
     n = int(np.isnan(ds.X).sum())
     if not n:

@@ -21,10 +21,10 @@ import numpy as np
 from soccerdecide.engine.consistency import Consistency, DecisionFilter
 from soccerdecide.engine.engine import DecisionEngine
 from soccerdecide.errors import ModelFileError
-from soccerdecide.soccer2d.actions import Action
-from soccerdecide.soccer2d.attributes import ATTRIBUTE_NAMES, impute_unknowns
-from soccerdecide.soccer2d.teams.base import BaseTeam
-from soccerdecide.soccer2d.worldmodel import EgoWorld
+from soccerdecide.soccer2d.team.actions import Action
+from soccerdecide.soccer2d.team.attributes import ATTRIBUTE_NAMES, impute_unknowns
+from soccerdecide.soccer2d.team.teams.base import BaseTeam
+from soccerdecide.soccer2d.team.worldmodel import EgoWorld
 
 
 def _action_numbers(label_names: list[str], source: str) -> np.ndarray:

@@ -3,7 +3,7 @@
 Steps (`run_experiment`):
 1. training data: `games` seeded games of the scheme team against the base team (sides alternate),
    logged to out/logs/ (.rcg.gz + .rcl.gz); every kickable-ball situation of the chosen sides is
-   replayed (`soccer2d.replay`, the supervisor's path) and labelled by the supervision scheme ->
+   replayed (`soccer2d.labels.replay`, the supervisor's path) and labelled by the supervision scheme ->
    out/examples.csv (which rule fired is counted too). Or an existing examples file (`examples`),
    labelled by any labeller;
 2. Table 1: training sets of each size in `sizes`, `draws` random draws each (without replacement,
@@ -58,7 +58,7 @@ from soccerdecide.errors import SoccerdecideError
 from soccerdecide.experiments.classmetrics import baseline_scores, headline, scores
 from soccerdecide.experiments.results_json import jsonable
 from soccerdecide.experiments.soccer2d_matches import FULL_SIZE_GAMES, TEACHER_TEAMS, game_calls, pairing
-from soccerdecide.soccer2d.attributes import UNSEEN_DISTANCE, impute_unknowns  # noqa: F401 (re-exported)
+from soccerdecide.soccer2d.team.attributes import UNSEEN_DISTANCE, impute_unknowns  # noqa: F401 (re-exported)
 
 N_ACTIONS = 15
 LABELS: tuple[str, ...] = tuple(str(a) for a in range(1, N_ACTIONS + 1))  # model labels: action numbers
@@ -183,10 +183,10 @@ def _log_paths(folder: Path, stem: str, gz: bool) -> tuple[Path, Path]:
 def play_training_game(index: int, seed: int, cycles: int, logs: str, gz: bool, kick_off_wait: int | None,
                        label_sides: str) -> dict[str, Any]:
     """Scheme team vs base team (the scheme team left in even games), logged and labelled by the scheme."""
-    from soccerdecide.soccer2d.labelling import example_of
-    from soccerdecide.soccer2d.match import Match
-    from soccerdecide.soccer2d.replay import Replay
-    from soccerdecide.soccer2d.teams import make_team
+    from soccerdecide.soccer2d.labels.labelling import example_of
+    from soccerdecide.soccer2d.labels.replay import Replay
+    from soccerdecide.soccer2d.server.match import Match
+    from soccerdecide.soccer2d.team.teams import make_team
 
     scheme_side = "l" if index % 2 == 0 else "r"
     teams = [make_team("scheme", SCHEME_TEAM), make_team("base", BASE_TEAM)]
@@ -208,7 +208,7 @@ def play_training_game(index: int, seed: int, cycles: int, logs: str, gz: bool, 
 
 def scheme_decisions(situations) -> list:
     """The supervision scheme's decision (action and rule) for every situation (what `label_with_scheme` labels)."""
-    from soccerdecide.soccer2d.scheme import decide
+    from soccerdecide.soccer2d.team.scheme import decide
 
     return [decide(s.ego) for s in situations]
 
@@ -296,9 +296,9 @@ class RecordingSelector:
 def _tree_game(model_file: str, opponent: str, index: int, seed: int, cycles: int, rcg: Path, rcl: Path,
                kick_off_wait: int | None):
     from soccerdecide.engine.soccer2d import ModelSelector
-    from soccerdecide.soccer2d.match import Match
-    from soccerdecide.soccer2d.teams import make_team
-    from soccerdecide.soccer2d.teams.base import BaseTeam
+    from soccerdecide.soccer2d.server.match import Match
+    from soccerdecide.soccer2d.team.teams import make_team
+    from soccerdecide.soccer2d.team.teams.base import BaseTeam
 
     selector = RecordingSelector(ModelSelector(model_file))
     tree = BaseTeam(TREE_TEAM, action_selector=selector)
@@ -313,7 +313,7 @@ def play_test_game(size: int, draw: int, variant: str, index: int, seed: int, cy
                    logs: str, gz: bool, kick_off_wait: int | None) -> dict[str, Any]:
     """One test game of a tree vs the base team; its tree-side situations: scheme vs tree vs online."""
     from soccerdecide.engine.soccer2d import ModelSelector
-    from soccerdecide.soccer2d.replay import Replay
+    from soccerdecide.soccer2d.labels.replay import Replay
 
     rcg, rcl = _log_paths(Path(logs), f"test_{size}_d{draw}_{variant}_{index:02d}", gz)
     t0 = time.perf_counter()
@@ -405,7 +405,7 @@ def run_experiment(cfg: Soccer2dExperimentConfig, out: str | Path, *, console=No
 
     from soccerdecide.data import make_provenance
     from soccerdecide.parallel import ordered_map
-    from soccerdecide.soccer2d.examples import read_examples_dataset, to_dataset, write_examples
+    from soccerdecide.soccer2d.labels.examples import read_examples_dataset, to_dataset, write_examples
 
     cfg.check()
     # a given examples file is read first: a bad one is one line, before any folder or progress bar
@@ -646,7 +646,7 @@ def _comparison(cfg, sizes, draws, y, fits, learners, pool) -> dict[str, Any]:
 def _results(cfg, ds, source, training_games, sizes, draws, fits, tests, matches, learners, pool, seeds):
     from soccerdecide import __version__
     from soccerdecide.experiments.soccer2d_matches import summarise
-    from soccerdecide.soccer2d.actions import ACTION_NAMES
+    from soccerdecide.soccer2d.team.actions import ACTION_NAMES
 
     y = ds.y
     table1 = []

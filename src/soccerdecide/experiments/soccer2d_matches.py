@@ -102,9 +102,9 @@ def _resolve(target: str):
 def embedded_game(spec: GameSpec) -> dict[str, Any]:
     """A game in our simulator: the tree team (`model:PATH`) or the scheme team against `spec.opponent`."""
     from soccerdecide.engine.soccer2d import ModelSelector
-    from soccerdecide.soccer2d.match import Match
-    from soccerdecide.soccer2d.teams import make_team
-    from soccerdecide.soccer2d.teams.base import BaseTeam
+    from soccerdecide.soccer2d.server.match import Match
+    from soccerdecide.soccer2d.team.teams import make_team
+    from soccerdecide.soccer2d.team.teams.base import BaseTeam
 
     if spec.policy.startswith("model:"):
         ours = BaseTeam(spec.team, action_selector=ModelSelector(spec.policy[len("model:"):]))

@@ -4,7 +4,7 @@ A person replays a game log, stops at each situation (a cycle where a player, no
 kick the ball; play_on only unless `--all-modes`), sees the attributes the player's own egocentric
 world model gives and the scheme's suggestion, and picks one of the 15 actions. Each choice is a
 seed B `Example` (labeller "human") in one examples file, the same file kind the automatic
-labellers write (`soccer2d.examples`).
+labellers write (`soccer2d.labels.examples`).
 
 Saving: after every label and every undo the whole file is written again atomically
 (`write_examples`), so the file on disk is always the session's state: a crash loses nothing and a
@@ -41,12 +41,11 @@ import numpy as np
 from soccerdecide.data import make_provenance
 from soccerdecide.errors import SoccerdecideError
 from soccerdecide.filelock import FileLock
-from soccerdecide.soccer2d._defaults import SERVER_DEFAULTS
-from soccerdecide.soccer2d.actions import DESCRIPTIONS, Action
-from soccerdecide.soccer2d.attributes import FEATURES
-from soccerdecide.soccer2d.examples import Example, read_examples, write_examples
-from soccerdecide.soccer2d.labelling import example_of
-from soccerdecide.soccer2d.params import (
+from soccerdecide.soccer2d.labels.examples import Example, read_examples, write_examples
+from soccerdecide.soccer2d.labels.labelling import example_of
+from soccerdecide.soccer2d.labels.replay import GOALIE_FLAG, SIDES, Replay, Situation, SituationRef
+from soccerdecide.soccer2d.server._defaults import SERVER_DEFAULTS
+from soccerdecide.soccer2d.server.params import (
     GOAL_AREA_LENGTH,
     GOAL_AREA_WIDTH,
     GOAL_DEPTH,
@@ -56,9 +55,10 @@ from soccerdecide.soccer2d.params import (
     PITCH_LENGTH,
     PITCH_WIDTH,
 )
-from soccerdecide.soccer2d.regions import REGION_NAMES
-from soccerdecide.soccer2d.replay import GOALIE_FLAG, SIDES, Replay, Situation, SituationRef
-from soccerdecide.soccer2d.scheme import Decision, decide
+from soccerdecide.soccer2d.team.actions import DESCRIPTIONS, Action
+from soccerdecide.soccer2d.team.attributes import FEATURES
+from soccerdecide.soccer2d.team.regions import REGION_NAMES
+from soccerdecide.soccer2d.team.scheme import Decision, decide
 
 LABELLER = "human"
 #: Keyboard keys (KeyboardEvent.key, lower case) of the 15 actions: digits for 1..10, mnemonic

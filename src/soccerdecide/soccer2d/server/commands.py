@@ -1,0 +1,227 @@
+"""Player commands in the soccer server's syntax: parse, validate, execute, count the bad ones.
+
+What the server does with a bad command, and what we do:
+
+* unknown command or malformed arguments: the server answers `(error illegal_command_form)` and
+  drops the rest of that message (earlier commands of the message stand). Counted as `unknown`.
+* argument out of range (or not finite): the server bounds it (`NormalizeDashPower`, ...; a NaN
+  ends at the lower bound). Executed bounded, counted as `out_of_range`.
+* a second body command (dash, turn, kick, catch, move, tackle) in one cycle, or a second
+  turn_neck: ignored by the server. Counted as `repeated`.
+* a command not allowed now (move during play, catch by a field player or outside play_on, kick
+  without the ball in reach): the server ignores it or marks a kick/catch fault. Counted as
+  `not_allowed`.
+
+Nothing here raises on bad input: agents cannot crash the match.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections import Counter
+from dataclasses import dataclass, field
+
+from soccerdecide.soccer2d.server.physics import (
+    C_ATTENTIONTO,
+    C_CHANGE_FOCUS,
+    C_POINTTO,
+    C_SAY,
+    Physics,
+)
+
+BAD_KINDS = ("unknown", "out_of_range", "repeated", "not_allowed")
+_NUMBER = re.compile(r"^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$|^[+-]?(nan|inf)$", re.I)
+# name -> (number of numeric arguments: min, max), bounds per argument (server parameter names)
+_SIGNATURES: dict[str, tuple[int, int]] = {
+    "dash": (1, 2), "turn": (1, 1), "turn_neck": (1, 1), "kick": (2, 2), "catch": (1, 1),
+    "move": (2, 2), "tackle": (1, 1), "change_focus": (2, 2),
+}
+_WORD_COMMANDS = {"change_view", "say", "pointto", "attentionto", "done", "ear", "clang", "synch_see",
+                  "sense_body", "score", "bye", "compression"}
+
+
+@dataclass
+class CommandStats:
+    """Bad commands per (team side, kind); every command seen per side."""
+
+    bad: Counter = field(default_factory=Counter)
+    total: Counter = field(default_factory=Counter)
+
+    def count(self, side: str, kind: str) -> None:
+        self.bad[(side, kind)] += 1
+
+    def by_kind(self) -> dict[str, int]:
+        out = dict.fromkeys(BAD_KINDS, 0)
+        for (_, kind), n in self.bad.items():
+            out[kind] += n
+        return out
+
+
+def format_number(value: float) -> str:
+    return format(value, ".6g")
+
+
+def format_command(name: str, args: tuple) -> str:
+    """The server-syntax text of a command, e.g. `(dash 100)`, `(kick 85.9 -7.78)`."""
+    parts = [name]
+    for a in args:
+        parts.append(format_number(a) if isinstance(a, float | int) and not isinstance(a, bool) else str(a))
+    return "(" + " ".join(parts) + ")"
+
+
+def split_message(text: str) -> list[str] | None:
+    """Top-level parenthesised groups of a message; None if the parentheses do not balance."""
+    groups: list[str] = []
+    depth = 0
+    start = -1
+    in_string = False
+    for k, ch in enumerate(text):
+        if ch == '"':
+            in_string = not in_string
+        if in_string:
+            continue
+        if ch == "(":
+            if depth == 0:
+                start = k
+            depth += 1
+        elif ch == ")":
+            depth -= 1
+            if depth < 0:
+                return None
+            if depth == 0:
+                groups.append(text[start:k + 1])
+        elif depth == 0 and not ch.isspace():
+            return None
+    return groups if depth == 0 and not in_string else None
+
+
+def parse_command(group: str) -> tuple[str, tuple] | None:
+    """(name, args) of one `(name args...)` group, or None if the server would reject it."""
+    inner = group[1:-1].strip()
+    if not inner:
+        return None
+    name, _, rest = inner.partition(" ")
+    rest = rest.strip()
+    if name in _SIGNATURES:
+        lo, hi = _SIGNATURES[name]
+        tokens = rest.split()
+        if not lo <= len(tokens) <= hi or not all(_NUMBER.match(t) for t in tokens):
+            if name == "tackle" and len(tokens) == 2 and _NUMBER.match(tokens[0]) and tokens[1] in ("on", "off"):
+                return name, (float(tokens[0]),)
+            return None
+        return name, tuple(float(t) for t in tokens)
+    if name in _WORD_COMMANDS:
+        if name == "change_view":
+            tokens = rest.split()
+            if not tokens or tokens[0] not in ("narrow", "normal", "wide") or len(tokens) > 2:
+                return None
+            return name, (tokens[0],)
+        if name == "say":
+            return name, (rest,)
+        return name, (rest,) if rest else ()
+    return None
+
+
+class CommandExecutor:
+    """Executes one player's commands on the physics, with the server's rules, and counts bad ones."""
+
+    def __init__(self, phys: Physics, stats: CommandStats) -> None:
+        self.phys = phys
+        self.stats = stats
+        sp = phys.sp
+        self.bounds = {
+            "dash": ((sp.min_dash_power, sp.max_dash_power), (sp.min_dash_angle, sp.max_dash_angle)),
+            "turn": ((sp.minmoment, sp.maxmoment),),
+            "turn_neck": ((sp.minneckmoment, sp.maxneckmoment),),
+            "kick": ((sp.minpower, sp.maxpower), (sp.minmoment, sp.maxmoment)),
+            "catch": ((sp.min_catch_angle, sp.max_catch_angle),),
+            "tackle": ((sp.minmoment, sp.maxmoment),),
+            # the server does not bound move; we keep it on the pitch plus margin so that an
+            # absurd value cannot put a player at infinity (counted as out_of_range)
+            "move": ((-57.5, 57.5), (-39.0, 39.0)),
+        }
+
+    def _checked(self, side: str, name: str, args: tuple) -> tuple:
+        """Arguments bounded like the server; out-of-range or non-finite ones are counted."""
+        bounds = self.bounds.get(name)
+        if bounds is None:
+            return args
+        out = []
+        bad = False
+        for value, (lo, hi) in zip(args, bounds, strict=False):
+            if not math.isfinite(value):
+                bad = True
+                value = hi if value == math.inf else lo
+            elif value < lo or value > hi:
+                bad = True
+                value = min(max(value, lo), hi)
+            out.append(float(value))
+        if bad:
+            self.stats.count(side, "out_of_range")
+        return tuple(out)
+
+    def execute(self, i: int, side: str, name: str, args: tuple) -> None:
+        """One command of player index `i` (0..21) of team `side` ('l'/'r')."""
+        phys = self.phys
+        self.stats.total[side] += 1
+        if name in ("dash", "turn", "turn_neck", "kick", "catch", "move", "tackle"):
+            args = self._checked(side, name, args)
+        if name == "dash":
+            ok = phys.dash(i, *args)
+            if not ok:
+                self.stats.count(side, "repeated")
+        elif name == "turn":
+            if not phys.turn(i, args[0]):
+                self.stats.count(side, "repeated")
+        elif name == "turn_neck":
+            if not phys.turn_neck(i, args[0]):
+                self.stats.count(side, "repeated")
+        elif name == "kick":
+            result = phys.kick(i, args[0], args[1])
+            if result == "repeated":
+                self.stats.count(side, "repeated")
+            elif result == "fault":
+                self.stats.count(side, "not_allowed")
+        elif name == "catch":
+            result = phys.catch(i, args[0])
+            if result == "repeated":
+                self.stats.count(side, "repeated")
+            elif result == "fault":
+                self.stats.count(side, "not_allowed")
+        elif name == "move":
+            result = phys.move(i, args[0], args[1])
+            if result != "moved":
+                self.stats.count(side, "repeated" if result == "repeated" else "not_allowed")
+        elif name == "tackle":
+            if phys.tackle(i, args[0]) == "repeated":
+                self.stats.count(side, "repeated")
+        elif name == "change_view":
+            phys.change_view(i, args[0])
+        elif name == "say":
+            if len(args[0]) <= int(phys.sp.say_msg_size) + 2:
+                phys.counts[i, C_SAY] += 1
+            else:
+                self.stats.count(side, "out_of_range")
+        elif name == "pointto":
+            phys.counts[i, C_POINTTO] += 1
+        elif name == "attentionto":
+            phys.counts[i, C_ATTENTIONTO] += 1
+        elif name == "change_focus":
+            phys.counts[i, C_CHANGE_FOCUS] += 1
+        # done, ear, clang, synch_see, sense_body, score, bye, compression: accepted, no effect here
+
+    def execute_text(self, i: int, side: str, text: str) -> None:
+        """A raw message: commands run in order until the first one the server would reject."""
+        groups = split_message(text)
+        if groups is None or not groups:
+            self.stats.total[side] += 1
+            self.stats.count(side, "unknown")
+            return
+        for group in groups:
+            parsed = parse_command(group)
+            if parsed is None:
+                self.stats.total[side] += 1
+                self.stats.count(side, "unknown")
+                return
+            self.execute(i, side, *parsed)

@@ -1,0 +1,316 @@
+"""The soccer server's messages to players and trainers, as typed records.
+
+`parse_message(text)` never raises: a message it cannot make sense of comes back as `Unparsed` with
+the reason, so a client counts and logs it and goes on (the server is not ours to trust). Protocol
+versions 15 to 19 differ only in optional fields (e.g. `change_focus` counts, `focus_point`), which
+are read when present.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from soccerdecide.soccer2d.team.rcss.sexp import Quoted, SexpError, parse
+
+
+def _num(tok: str) -> float:
+    return float(tok)
+
+
+def _value(tok: Any) -> Any:
+    """A parameter value: int, float, or string (quoted strings stay strings)."""
+    if isinstance(tok, Quoted) or not isinstance(tok, str):
+        return str(tok) if isinstance(tok, str) else tok
+    try:
+        return int(tok)
+    except ValueError:
+        try:
+            return float(tok)
+        except ValueError:
+            return tok
+
+
+@dataclass(frozen=True)
+class InitReply:
+    side: str | None  # 'l' / 'r' for players; None for a trainer's "(init ok)"
+    unum: int | None
+    playmode: str | None
+    reconnect: bool = False
+
+
+@dataclass(frozen=True)
+class Params:
+    """server_param, player_param or one player_type: name -> value."""
+
+    kind: str
+    values: dict[str, Any]
+
+
+@dataclass(frozen=True)
+class SenseBody:
+    time: int
+    view_quality: str
+    view_width: str
+    stamina: float
+    effort: float
+    capacity: float | None
+    speed: float
+    speed_dir: float
+    head_angle: float
+    counts: dict[str, int]
+    collision: tuple[str, ...] = ()
+    extra: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class SeenObject:
+    """One object of a `see`: kind flag|goal|line|ball|player (capital-letter close objects too)."""
+
+    kind: str
+    name: tuple[str, ...]
+    distance: float | None
+    direction: float
+    dist_change: float | None = None
+    dir_change: float | None = None
+    body_dir: float | None = None
+    head_dir: float | None = None
+    team: str | None = None
+    unum: int | None = None
+    goalie: bool = False
+    close: bool = False  # only the kind is known (F, G, B, P)
+
+
+@dataclass(frozen=True)
+class See:
+    time: int
+    objects: tuple[SeenObject, ...]
+
+
+@dataclass(frozen=True)
+class Hear:
+    time: int
+    sender: str  # referee, self, coach, online_coach_left/right, our/opp, or a direction in degrees
+    message: str
+    unum: int | None = None
+
+
+@dataclass(frozen=True)
+class GlobalObject:
+    """An object of a trainer's `look`/`see_global` or a player's `fullstate`, global coordinates."""
+
+    kind: str  # ball, player, goal
+    name: tuple[str, ...]
+    x: float
+    y: float
+    vx: float = 0.0
+    vy: float = 0.0
+    body: float | None = None
+    neck: float | None = None
+    team: str | None = None
+    unum: int | None = None
+    goalie: bool = False
+    stamina: tuple[float, ...] = ()
+
+
+@dataclass(frozen=True)
+class GlobalView:
+    kind: str  # look, see_global, fullstate
+    time: int
+    objects: tuple[GlobalObject, ...]
+    playmode: str | None = None
+    score: tuple[int, int] | None = None
+    view_mode: tuple[str, str] | None = None  # fullstate's (vmode quality width)
+
+
+@dataclass(frozen=True)
+class Ok:
+    command: str
+    args: tuple[Any, ...] = ()
+
+
+@dataclass(frozen=True)
+class ServerError:
+    text: str
+
+
+@dataclass(frozen=True)
+class Warning_:
+    text: str
+
+
+@dataclass(frozen=True)
+class Other:
+    """A known but (for playing) uninteresting message: think, score, clang, change_player_type..."""
+
+    head: str
+    args: tuple[Any, ...]
+
+
+@dataclass(frozen=True)
+class Unparsed:
+    text: str
+    reason: str
+
+
+Message = (InitReply | Params | SenseBody | See | Hear | GlobalView | Ok | ServerError | Warning_ | Other
+           | Unparsed)
+
+_OBJECT_KIND = {"f": "flag", "g": "goal", "l": "line", "b": "ball", "p": "player",
+                "F": "flag", "G": "goal", "B": "ball", "P": "player"}
+_STATE_FLAGS = {"k", "t", "f", "y", "r"}  # kicking, tackling, fouled, yellow/red card markers
+_OTHER_HEADS = {"think", "score", "clang", "change_player_type", "player_type_change", "reconnect_ok"}
+
+
+def _flat(x: Any) -> str:
+    return " ".join(_flat(i) for i in x) if isinstance(x, list) else str(x)
+
+
+def _params(kind: str, body: list) -> Params:
+    values = {}
+    for item in body:
+        if not isinstance(item, list) or len(item) != 2 or isinstance(item[0], list):
+            raise ValueError(f"bad parameter entry ({_flat(item)})")
+        values[str(item[0])] = _value(item[1])
+    return Params(kind, values)
+
+
+def _sense_body(body: list) -> SenseBody:
+    time = int(body[0])
+    parts: dict[str, list] = {}
+    for item in body[1:]:
+        if isinstance(item, list) and item and isinstance(item[0], str):
+            parts[item[0]] = item[1:]
+    vm = parts["view_mode"]
+    st = parts["stamina"]
+    sp = parts["speed"]
+    counted = ("kick", "dash", "turn", "say", "turn_neck", "catch", "move", "change_view", "change_focus")
+    counts = {k: int(parts[k][0]) for k in counted if k in parts}
+    collision = tuple(_flat(c) for c in parts.get("collision", []))
+    extra = {k: v for k, v in parts.items() if k not in counted and k not in
+             ("view_mode", "stamina", "speed", "head_angle", "collision")}
+    return SenseBody(time=time, view_quality=str(vm[0]), view_width=str(vm[1]), stamina=_num(st[0]),
+                     effort=_num(st[1]), capacity=_num(st[2]) if len(st) > 2 else None, speed=_num(sp[0]),
+                     speed_dir=_num(sp[1]), head_angle=_num(parts["head_angle"][0]), counts=counts,
+                     collision=collision, extra=extra)
+
+
+def _seen(item: list) -> SeenObject:
+    name = item[0]
+    if not isinstance(name, list) or not name:
+        raise ValueError(f"bad object ({_flat(item)})")
+    head = str(name[0])
+    kind = _OBJECT_KIND.get(head)
+    if kind is None:
+        raise ValueError(f"unknown object '{head}'")
+    nums = [_num(v) for v in item[1:] if v not in _STATE_FLAGS]
+    close = head.isupper()
+    team = unum = None
+    goalie = False
+    if kind == "player" and not close:
+        team = str(name[1]) if len(name) > 1 else None
+        unum = int(name[2]) if len(name) > 2 else None
+        goalie = len(name) > 3 and name[3] == "goalie"
+    if len(nums) == 1:  # only a direction (far objects)
+        return SeenObject(kind, tuple(str(n) for n in name), None, nums[0], team=team, unum=unum,
+                          goalie=goalie, close=close)
+    def get(i):
+        return (nums[i] if len(nums) > i else None)
+    return SeenObject(kind, tuple(str(n) for n in name), nums[0], nums[1], get(2), get(3), get(4), get(5),
+                      team=team, unum=unum, goalie=goalie, close=close)
+
+
+def _see(body: list) -> See:
+    return See(int(body[0]), tuple(_seen(item) for item in body[1:]))
+
+
+def _hear(body: list) -> Hear:
+    time = int(body[0])
+    sender = str(body[1])
+    if len(body) >= 4 and sender not in ("referee", "self", "coach", "online_coach_left", "online_coach_right"):
+        # (hear T dir our|opp unum "msg") or (hear T dir our|opp "msg")
+        if len(body) == 5:
+            return Hear(time, f"{body[2]} {sender}", _flat(body[4]), unum=int(body[3]))
+        return Hear(time, f"{body[2]} {sender}", _flat(body[3]))
+    return Hear(time, sender, _flat(body[2]) if len(body) > 2 else "")
+
+
+def _global_object(item: list) -> GlobalObject:
+    name = item[0]
+    head = str(name[0])
+    rest = item[1:]
+    nums = [_num(v) for v in rest if not isinstance(v, list) and v not in _STATE_FLAGS]
+    subs = {str(s[0]): s[1:] for s in rest if isinstance(s, list) and s}
+    if head == "b":
+        return GlobalObject("ball", ("b",), nums[0], nums[1], nums[2], nums[3])
+    if head == "g":
+        return GlobalObject("goal", tuple(str(n) for n in name), nums[0], nums[1])
+    if head == "p":
+        team = str(name[1])
+        unum = int(name[2]) if len(name) > 2 else None
+        goalie = "g" in [str(n) for n in name[3:]] or "goalie" in [str(n) for n in name[3:]]
+        stamina = tuple(_num(v) for v in subs.get("stamina", []))
+        return GlobalObject("player", tuple(str(n) for n in name), nums[0], nums[1], nums[2], nums[3],
+                            body=nums[4] if len(nums) > 4 else None, neck=nums[5] if len(nums) > 5 else None,
+                            team=team, unum=unum, goalie=goalie, stamina=stamina)
+    raise ValueError(f"unknown object '{head}'")
+
+
+def _global_view(kind: str, body: list) -> GlobalView:
+    time = int(body[0])
+    playmode = None
+    score = None
+    view_mode = None
+    objects = []
+    for item in body[1:]:
+        if not isinstance(item, list) or not item:
+            raise ValueError(f"bad entry ({_flat(item)})")
+        if isinstance(item[0], list):
+            objects.append(_global_object(item))
+        elif item[0] == "pmode":
+            playmode = str(item[1])
+        elif item[0] == "score":
+            score = (int(item[1]), int(item[2]))
+        elif item[0] == "vmode" and len(item) >= 3:
+            view_mode = (str(item[1]), str(item[2]))
+    return GlobalView(kind, time, tuple(objects), playmode, score, view_mode)
+
+
+def parse_message(text: str) -> Message:
+    """The typed record of one server message (Unparsed, with the reason, if it makes no sense)."""
+    try:
+        sx = parse(text)
+    except SexpError as exc:
+        return Unparsed(text, str(exc))
+    if not sx or not isinstance(sx[0], str):
+        return Unparsed(text, "message has no head")
+    head, body = sx[0], sx[1:]
+    try:
+        if head in ("init", "reconnect"):
+            if body and body[0] == "ok":
+                return InitReply(None, None, None)
+            return InitReply(str(body[0]), int(body[1]), str(body[2]) if len(body) > 2 else None,
+                             reconnect=head == "reconnect")
+        if head in ("server_param", "player_param", "player_type"):
+            return _params(head, body)
+        if head == "sense_body":
+            return _sense_body(body)
+        if head == "see":
+            return _see(body)
+        if head == "hear":
+            return _hear(body)
+        if head in ("see_global", "fullstate"):
+            return _global_view(head, body)
+        if head == "ok":
+            if body and body[0] == "look":
+                return _global_view("look", body[1:])
+            return Ok(str(body[0]) if body else "", tuple(body[1:]))
+        if head == "error":
+            return ServerError(_flat(body))
+        if head == "warning":
+            return Warning_(_flat(body))
+        if head in _OTHER_HEADS:
+            return Other(head, tuple(body))
+    except (IndexError, KeyError, ValueError) as exc:
+        return Unparsed(text, f"malformed '{head}' ({exc.__class__.__name__}: {exc})")
+    return Unparsed(text, f"unknown message '{head}'")

@@ -1,0 +1,135 @@
+"""Run one of our agents as a player on rcssserver: messages in, one set of commands per cycle out.
+
+Synch mode: the server sends `(think)` when a cycle's sensing is complete and waits for `(done)`;
+we act then. Real-time mode: we act on each new `sense_body` (it opens the cycle). Either way at
+most one command set is sent per simulation cycle, and the world model is told what was sent (its
+prediction of the next step uses it).
+
+The view width is this layer's choice (`view.choose_view_width`) unless the agent sent its own
+`change_view`; so is the ball message to team-mates (`comm.ball_message`) unless the agent says
+something itself. A `SessionRecorder` can keep every message received and sent (`r TEXT` / `s TEXT`
+lines, gzip) for replaying the world model offline.
+"""
+
+from __future__ import annotations
+
+import contextlib
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from soccerdecide.soccer2d.server.agent import Agent, Commands
+from soccerdecide.soccer2d.server.commands import format_command
+from soccerdecide.soccer2d.team.rcss.client import ServerLost, UdpClient, player_init
+from soccerdecide.soccer2d.team.rcss.comm import ball_message
+from soccerdecide.soccer2d.team.rcss.messages import Other, SenseBody
+from soccerdecide.soccer2d.team.rcss.session import SessionRecorder
+from soccerdecide.soccer2d.team.rcss.view import choose_view_width
+from soccerdecide.soccer2d.team.rcss.world import RemoteWorld
+
+
+def render_commands(commands: Commands) -> str:
+    """The queued commands in the server's syntax, in order."""
+    return "".join(item if isinstance(item, str) else format_command(*item) for item in commands.queue)
+
+
+@dataclass
+class PlayerResult:
+    cycles: int
+    reason: str
+
+
+class RemotePlayer:
+    """One agent connected to the server."""
+
+    def __init__(self, client: UdpClient, team: str, agent_factory: Callable[[RemoteWorld], Agent], *,
+                 version: int = 19, goalie: bool = False, recorder: SessionRecorder | None = None,
+                 auto_view: bool = True, use_fullstate: bool = True, auto_say: bool = True) -> None:
+        self.client = client
+        self.team = team
+        self.version = version
+        self.goalie = goalie
+        self.world = RemoteWorld(team, use_fullstate=use_fullstate)
+        self._agent_factory = agent_factory
+        self.agent: Agent | None = None
+        self.cycles = 0
+        self.recorder = recorder
+        self.auto_view = auto_view
+        self.auto_say = auto_say
+        if recorder is not None:
+            client.on_receive = recorder.received
+
+    def connect(self) -> None:
+        init = player_init(self.team, self.version, self.goalie)
+        if self.recorder is not None:
+            self.recorder.sent(init)
+        reply = self.client.wait_init(init)
+        self.world.update(reply)
+        if self.version >= 18:  # see every cycle, as librcsc clients ask (view widths 60/120/180)
+            self._send("(synch_see)")
+        self.agent = self._agent_factory(self.world)
+
+    def _send(self, text: str) -> None:
+        if self.recorder is not None:
+            self.recorder.sent(text)
+        self.client.send(text)
+
+    @property
+    def synch(self) -> bool:
+        """The server runs in synch mode (server_param synch_mode): act on (think), answer (done)."""
+        return bool(self.world.sp.synch_mode)
+
+    def _act(self) -> None:
+        if self.agent is None:
+            return
+        commands = Commands()
+        wm = self.world.world_model()
+        self.agent.act(wm, commands)
+        text = render_commands(commands)
+        if self.auto_view and "(change_view" not in text:
+            width = choose_view_width(self.world, wm, text)
+            if width is not None:
+                text += f"(change_view {width} high)"
+        if self.auto_say and "(say" not in text:
+            said = ball_message(self.world)
+            if said is not None:
+                text += f'(say "{said}")'
+        self.world.sent_commands(text)
+        if text:
+            self._send(text)
+        self.cycles += 1
+
+    def step(self, max_cycles: int | None = None) -> PlayerResult | None:
+        """Handle one message; a result when the game is over, the server is gone, or enough cycles."""
+        try:
+            msg = self.client.receive()
+        except ServerLost as exc:
+            return PlayerResult(self.cycles, str(exc))
+        if msg is None:
+            return None
+        self.world.update(msg)
+        if self.synch:
+            if isinstance(msg, Other) and msg.head == "think":
+                self._act()
+                self._send("(done)")
+        elif isinstance(msg, SenseBody):  # real time: sense_body opens each cycle
+            self._act()
+        if self.world.playmode == "time_over":
+            return PlayerResult(self.cycles, "the game is over (time_over)")
+        if max_cycles is not None and self.cycles >= max_cycles:
+            return PlayerResult(self.cycles, f"played {self.cycles} cycles")
+        return None
+
+    def report(self) -> dict:
+        """What this player saw of the server: messages by kind, errors, warnings, unparsed ones."""
+        st = self.client.stats
+        return {"unum": self.world.unum, "side": self.world.side, "cycles": self.cycles,
+                "received": dict(st.received), "sent": st.sent, "errors": dict(st.errors),
+                "warnings": dict(st.warnings), "unparsed": st.unparsed,
+                "unparsed_examples": st.unparsed_examples[:5]}
+
+    def bye(self) -> None:
+        with contextlib.suppress(OSError):
+            self._send("(bye)")
+        self.client.close()
+        if self.recorder is not None:
+            self.recorder.close()

@@ -1,0 +1,80 @@
+"""Teams by name for `soccerdecide soccer2d match --left TEAM --right TEAM`.
+
+A spec is a registered kind (`simple`), optionally with an argument after a colon (`model:PATH`, for
+kinds that take one). Later issues add kinds with `register_team("base", factory)`; a factory takes
+(team name, argument or None) and returns an object with `name` and `create_agents(side)`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from soccerdecide.errors import SoccerdecideError
+from soccerdecide.soccer2d.server.agent import Team
+
+TeamFactory = Callable[[str, str | None], Team]
+_FACTORIES: dict[str, TeamFactory] = {}
+
+
+def register_team(kind: str, factory: TeamFactory) -> None:
+    _FACTORIES[kind] = factory
+
+
+def known_teams() -> list[str]:
+    return sorted(_FACTORIES)
+
+
+def make_team(spec: str, name: str | None = None) -> Team:
+    kind, _, arg = spec.partition(":")
+    factory = _FACTORIES.get(kind)
+    if factory is None:
+        raise SoccerdecideError(f"unknown team {spec!r} (known: {', '.join(known_teams())})")
+    return factory(name or kind, arg or None)
+
+
+def make_teams(left: str, right: str) -> tuple[Team, Team]:
+    """Both teams; the same kind on both sides gets the names KIND_A and KIND_B."""
+    lk, rk = left.partition(":")[0], right.partition(":")[0]
+    if lk == rk:
+        return make_team(left, f"{lk}_A"), make_team(right, f"{rk}_B")
+    return make_team(left), make_team(right)
+
+
+def _simple(name: str, arg: str | None) -> Team:
+    from soccerdecide.soccer2d.team.teams.simple import SimpleTeam
+
+    if arg:
+        raise SoccerdecideError(f"team 'simple' takes no argument (got 'simple:{arg}')")
+    return SimpleTeam(name)
+
+
+register_team("simple", _simple)
+
+
+def _base(name: str, arg: str | None) -> Team:
+    from soccerdecide.soccer2d.team.teams.base import BaseTeam
+
+    if arg:
+        raise SoccerdecideError(f"team 'base' takes no argument (got 'base:{arg}')")
+    return BaseTeam(name)
+
+
+def _scheme(name: str, arg: str | None) -> Team:
+    from soccerdecide.soccer2d.team.teams.scheme import SchemeTeam
+
+    if arg:
+        raise SoccerdecideError(f"team 'scheme' takes no argument (got 'scheme:{arg}')")
+    return SchemeTeam(name)
+
+
+def _model(name: str, arg: str | None) -> Team:
+    from soccerdecide.engine.soccer2d import model_team
+
+    if not arg:
+        raise SoccerdecideError("team 'model' needs a model file: model:PATH")
+    return model_team(name, arg)
+
+
+register_team("base", _base)
+register_team("scheme", _scheme)
+register_team("model", _model)
