@@ -11,6 +11,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+import soccerdecide.engine.soccer2d  # noqa: F401  (registers the model:PATH team)
 from soccerdecide.errors import ModelFileError
 from soccerdecide.learn.c45 import C45Classifier
 from soccerdecide.learn.c45.export import load_model, save_model

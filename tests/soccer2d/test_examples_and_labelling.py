@@ -155,6 +155,7 @@ def test_train_on_examples_with_unknowns_is_one_line_for_learners_without_them(t
     assert cli_main(["train", learner, str(out), "-o", str(tmp_path / "m.json"), "--domain", "soccer2d"]) == 0
     printed = capsys.readouterr().out
     assert "unknown value(s) (players not seen: distance 150 m, angle 0)" in printed
+    import soccerdecide.engine.soccer2d  # noqa: F401  (registers the model:PATH team)
     from soccerdecide.soccer2d.server.match import Match
     from soccerdecide.soccer2d.team.teams import make_team
 

@@ -128,37 +128,26 @@ def _thresholds(args: argparse.Namespace):
                            timeout_s=args.timeout)
 
 
-def run_experiment_cmd(args: argparse.Namespace) -> int:
-    from soccerdecide.experiments.humanoid_experiment import (
-        DEFAULT_CANDIDATES,
-        ExperimentConfig,
-        run_experiment,
-    )
-    from soccerdecide.experiments.humanoid_report import (
-        claim_paragraph,
-        goal_paragraph,
-        table2,
-        table4,
-        table5,
-    )
+def experiment_config(args: argparse.Namespace):
+    """The parsed `humanoid experiment` options as the experiment's config."""
+    from soccerdecide.experiments.humanoid_experiment import DEFAULT_CANDIDATES, ExperimentConfig
 
     cands = parse_candidates(args.candidates) or DEFAULT_CANDIDATES
     extensions = tuple(e.strip() for e in args.extensions.split(",") if e.strip())
-    cfg = ExperimentConfig(rows=args.rows, alpha=args.alpha, trials=args.trials, seed=args.seed, world=args.world,
-                           profile=args.profile, field=args.field, operator=args.operator, folds=args.folds,
-                           jobs=args.jobs, data=args.data, thresholds=_thresholds(args),
-                           validation_trials=args.validation_trials, consistency_candidates=cands,
-                           extensions=extensions, search=not args.no_search)
-    res = run_experiment(cfg, args.out, show_progress=not args.no_progress)
+    return ExperimentConfig(rows=args.rows, alpha=args.alpha, trials=args.trials, seed=args.seed, world=args.world,
+                            profile=args.profile, field=args.field, operator=args.operator, folds=args.folds,
+                            jobs=args.jobs, data=args.data, thresholds=_thresholds(args),
+                            validation_trials=args.validation_trials, consistency_candidates=cands,
+                            extensions=extensions, search=not args.no_search)
+
+
+def run_experiment_cmd(args: argparse.Namespace) -> int:
+    from soccerdecide.experiments.humanoid_experiment import run_experiment
+    from soccerdecide.experiments.humanoid_report import printed_summary
+
+    res = run_experiment(experiment_config(args), args.out, show_progress=not args.no_progress)
     r = res.results
-    print("Table 2 (cross-validation; grouped by episode = primary, row-level = seed A's protocol):")
-    print("\n".join(table2(r)))
-    print("\nTable 4 (time and angle, test placements):")
-    print("\n".join(table4(r)))
-    print("\nTable 5 (action changes and falls):")
-    print("\n".join(table5(r)))
-    print("\nGoal: " + goal_paragraph(r))
-    print("\n" + claim_paragraph(r))
+    print("\n".join(printed_summary(r)))
     print(f"\nreport: {res.report.resolve()} (wall time {r['timings_s']['total']:.0f} s)")
     return 0
 

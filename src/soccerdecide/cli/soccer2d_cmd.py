@@ -69,6 +69,7 @@ def run_match(args: argparse.Namespace) -> int:
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
+    import soccerdecide.engine.soccer2d  # noqa: F401  (registers the model:PATH team)
     from soccerdecide.errors import SoccerdecideError
     from soccerdecide.soccer2d.server.match import Match
     from soccerdecide.soccer2d.server.params import PlayerParams, ServerParams

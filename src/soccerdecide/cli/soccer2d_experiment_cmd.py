@@ -64,43 +64,25 @@ def parse_sizes(text: str) -> tuple[int, ...]:
         raise SoccerdecideError(f"--sizes must be comma-separated whole numbers (got '{text}')") from None
 
 
-def run_experiment_cmd(args: argparse.Namespace) -> int:
-    from soccerdecide.experiments.soccer2d_experiment import Soccer2dExperimentConfig, run_experiment
-    from soccerdecide.experiments.soccer2d_report import (
-        figure6_table,
-        labels_table,
-        reduced_note,
-        table1,
-        table2,
-        table3,
-        table4_totals,
-        teacher_text,
-    )
+def experiment_config(args: argparse.Namespace):
+    """The parsed `soccer2d experiment` options as the experiment's config."""
+    from soccerdecide.experiments.soccer2d_experiment import Soccer2dExperimentConfig
 
-    cfg = Soccer2dExperimentConfig(
+    return Soccer2dExperimentConfig(
         games=args.games, cycles=args.cycles, examples=args.examples, label_sides=args.label_sides,
         sizes=parse_sizes(args.sizes), draws=args.draws, test_draws=args.test_draws, test_games=args.test_games,
         test_cycles=args.test_cycles, match_games=args.match_games, match_cycles=args.match_cycles,
         opponents=tuple(v.strip() for v in args.opponents.split(",") if v.strip()), match_logs=args.match_logs,
         compare=not args.no_compare, seed=args.seed, jobs=args.jobs, kick_off_wait=args.kick_off_wait,
         gzip_logs=not args.plain_logs)
-    res = run_experiment(cfg, args.out, show_progress=not args.no_progress)
+
+
+def run_experiment_cmd(args: argparse.Namespace) -> int:
+    from soccerdecide.experiments.soccer2d_experiment import run_experiment
+    from soccerdecide.experiments.soccer2d_report import printed_summary
+
+    res = run_experiment(experiment_config(args), args.out, show_progress=not args.no_progress)
     r = res.results
-    print(f"{r['data']['examples']} examples ({r['data']['source']})")
-    print("\nActions in the labelled sets:")
-    print("\n".join(labels_table(r)))
-    print("\nTable 1 (training sets):")
-    print("\n".join(table1(r)))
-    print("\nTable 2 (error rates on the training set):")
-    print("\n".join(table2(r)))
-    print("\nTable 3 (classification of the test games' situations, beside two chance baselines):")
-    print("\n".join(table3(r)))
-    print("\nFigure 6 (every draw's trees on the held-out situations, mean ± sd over draws):")
-    print("\n".join(figure6_table(r)))
-    print("\nTable 4 (games that decide: goal difference per game with 95% CI and tests):")
-    if reduced_note(r):
-        print(reduced_note(r))
-    print("\n".join(table4_totals(r)))
-    print("\n" + teacher_text(r))
+    print("\n".join(printed_summary(r)))
     print(f"\nreport: {res.report.resolve()} (wall time {r['timings_s']['total']:.0f} s)")
     return 0

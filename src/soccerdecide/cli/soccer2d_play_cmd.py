@@ -27,6 +27,7 @@ def add_play_command(sub: argparse._SubParsersAction) -> None:
 
 
 def run_play(args: argparse.Namespace) -> int:
+    import soccerdecide.engine.soccer2d  # noqa: F401  (registers the model:PATH team)
     from soccerdecide.errors import SoccerdecideError
     from soccerdecide.soccer2d.team.rcss.play import play_team
     from soccerdecide.soccer2d.team.teams import make_team

@@ -30,6 +30,7 @@ def add_realgame_command(sub: argparse._SubParsersAction) -> None:
 
 def client_for(spec: str, team: str | None = None, *, record: bool = False, use_fullstate: bool = True):
     """A `realgame` client from a CLI team spec: `helios` or one of our team kinds."""
+    import soccerdecide.engine.soccer2d  # noqa: F401  (registers the model:PATH team)
     from soccerdecide.soccer2d.team.rcss.realgame import helios, ours
     from soccerdecide.soccer2d.team.teams import make_team
 

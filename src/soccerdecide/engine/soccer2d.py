@@ -10,6 +10,9 @@ B's printed tree, "11") or the action names ("SHOOT").
 `engine.DecisionFilter`: a new action must win k consecutive consultations of that player before it
 replaces the player's current one (the default, hold 1, period 1, takes every answer: seed B's
 protocol). The team built by `model:PATH` uses the default.
+
+Importing this module registers the `model` kind in `soccer2d.team.teams` (the 2D domain never imports
+the engine): the command-line tools that take a team spec import it first.
 """
 
 from __future__ import annotations
@@ -20,9 +23,10 @@ import numpy as np
 
 from soccerdecide.engine.consistency import Consistency, DecisionFilter
 from soccerdecide.engine.engine import DecisionEngine
-from soccerdecide.errors import ModelFileError
+from soccerdecide.errors import ModelFileError, SoccerdecideError
 from soccerdecide.soccer2d.team.actions import Action
 from soccerdecide.soccer2d.team.attributes import ATTRIBUTE_NAMES, impute_unknowns
+from soccerdecide.soccer2d.team.teams import register_team
 from soccerdecide.soccer2d.team.teams.base import BaseTeam
 from soccerdecide.soccer2d.team.worldmodel import EgoWorld
 
@@ -69,3 +73,12 @@ class ModelSelector:
 def model_team(name: str, path: str | Path) -> BaseTeam:
     """The base team with a model-driven ball holder."""
     return BaseTeam(name, action_selector=ModelSelector(path))
+
+
+def _model(name: str, arg: str | None) -> BaseTeam:
+    if not arg:
+        raise SoccerdecideError("team 'model' needs a model file: model:PATH")
+    return model_team(name, arg)
+
+
+register_team("model", _model)

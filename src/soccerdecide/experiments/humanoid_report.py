@@ -360,3 +360,14 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
     with atomic_write(path) as fh:
         fh.write("\n".join(lines))
     return path
+
+
+def printed_summary(res: dict[str, Any]) -> list[str]:
+    """What `soccerdecide humanoid experiment` (and the demo) prints: Tables 2, 4 and 5, the goal check and
+    the claim, as lines (the report file has them all, and more)."""
+    return ["Table 2 (cross-validation; grouped by episode = primary, row-level = seed A's protocol):",
+            "\n".join(table2(res)),
+            "", "Table 4 (time and angle, test placements):", "\n".join(table4(res)),
+            "", "Table 5 (action changes and falls):", "\n".join(table5(res)),
+            "", "Goal: " + goal_paragraph(res),
+            "", claim_paragraph(res)]

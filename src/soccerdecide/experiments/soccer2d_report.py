@@ -506,3 +506,19 @@ def write_report(path: Path, res: dict[str, Any], tree_text: str) -> Path:
     with atomic_write(path) as fh:
         fh.write("\n".join(lines))
     return path
+
+
+def printed_summary(res: dict[str, Any]) -> list[str]:
+    """What `soccerdecide soccer2d experiment` (and the demo) prints: the labelled sets, Tables 1-3,
+    Figure 6's numbers, Table 4 and the teacher check, as lines (the report file has them all, and more)."""
+    out = [f"{res['data']['examples']} examples ({res['data']['source']})",
+           "", "Actions in the labelled sets:", "\n".join(labels_table(res)),
+           "", "Table 1 (training sets):", "\n".join(table1(res)),
+           "", "Table 2 (error rates on the training set):", "\n".join(table2(res)),
+           "", "Table 3 (classification of the test games' situations, beside two chance baselines):", "\n".join(table3(res)),
+           "", "Figure 6 (every draw's trees on the held-out situations, mean ± sd over draws):",
+           "\n".join(figure6_table(res)),
+           "", "Table 4 (games that decide: goal difference per game with 95% CI and tests):"]
+    if reduced_note(res):
+        out.append(reduced_note(res))
+    return [*out, "\n".join(table4_totals(res)), "", teacher_text(res)]

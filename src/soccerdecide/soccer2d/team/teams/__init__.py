@@ -1,8 +1,10 @@
 """Teams by name for `soccerdecide soccer2d match --left TEAM --right TEAM`.
 
 A spec is a registered kind (`simple`), optionally with an argument after a colon (`model:PATH`, for
-kinds that take one). Later issues add kinds with `register_team("base", factory)`; a factory takes
-(team name, argument or None) and returns an object with `name` and `create_agents(side)`.
+kinds that take one). Kinds are added with `register_team("base", factory)`; a factory takes (team name,
+argument or None) and returns an object with `name` and `create_agents(side)`. `simple`, `base` and
+`scheme` are registered here; `model` (a trained model as the ball holder) by `engine/soccer2d.py` when
+it is imported, so that this package never imports the engine.
 """
 
 from __future__ import annotations
@@ -67,14 +69,5 @@ def _scheme(name: str, arg: str | None) -> Team:
     return SchemeTeam(name)
 
 
-def _model(name: str, arg: str | None) -> Team:
-    from soccerdecide.engine.soccer2d import model_team
-
-    if not arg:
-        raise SoccerdecideError("team 'model' needs a model file: model:PATH")
-    return model_team(name, arg)
-
-
 register_team("base", _base)
 register_team("scheme", _scheme)
-register_team("model", _model)
