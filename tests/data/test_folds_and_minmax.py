@@ -2,8 +2,8 @@ import numpy as np
 import pytest
 
 from soccerdecide.data.folds import fold_ids, stratified_folds
-from soccerdecide.data.normalize import fit_minmax
 from soccerdecide.errors import DataError
+from soccerdecide.learn.fuzzy.partitions import MinMaxScaling
 
 
 def test_same_seed_same_folds_other_seed_other_folds():
@@ -31,8 +31,9 @@ def test_folds_bad_requests():
 
 
 def test_minmax_clips_and_handles_constant_columns():
+    """Seed A's formula 1, the one min-max scaling of the package (the FRBCS's)."""
     X = np.array([[0.0, 5.0], [10.0, 5.0], [5.0, 5.0]])
-    scaler = fit_minmax(X)
+    scaler = MinMaxScaling.fit(X)
     assert np.allclose(scaler.transform(X), [[0, 0], [1, 0], [0.5, 0]])
     assert np.allclose(scaler.transform([[-5.0, 7.0], [20.0, 1.0]]), [[0, 0], [1, 0]])
 

@@ -95,6 +95,36 @@ def test_replacing_a_file_keeps_its_mode(tmp_path, umask):
     assert target.read_text() == "new" and mode(target) == 0o640
 
 
+
+def test_the_one_atomic_writer_gzips_reproducibly_and_treats_logs_like_every_file(tmp_path, umask):
+    """Game logs go through the same writer as everything else: gzip with mtime 0 (same content, same
+    bytes), the umask's mode for a new file, the old mode kept when one is replaced, nothing on discard."""
+    import gzip
+
+    from soccerdecide.atomicio import AtomicFile
+
+    umask(0o027)
+    for name in ("a.rcg.gz", "b.rcg.gz"):
+        log = LogFile(tmp_path / name)
+        log.write_line("ULG6")
+        log.write_line("(show 1)")
+        log.close()
+        assert log.closed
+    a, b = (tmp_path / "a.rcg.gz").read_bytes(), (tmp_path / "b.rcg.gz").read_bytes()
+    assert a == b and gzip.decompress(a) == b"ULG6\n(show 1)\n" and mode(tmp_path / "a.rcg.gz") == 0o640
+    os.chmod(tmp_path / "a.rcg.gz", 0o600)
+    out = AtomicFile(tmp_path / "a.rcg.gz", "wb", compress=True)
+    out.file.write(b"other")
+    assert (tmp_path / "a.rcg.gz").read_bytes() == a  # nothing visible before the commit
+    out.commit()
+    assert gzip.decompress((tmp_path / "a.rcg.gz").read_bytes()) == b"other" and mode(tmp_path / "a.rcg.gz") == 0o600
+    log = LogFile(tmp_path / "b.rcg.gz")
+    log.write_line("half a game")
+    log.abort()
+    assert (tmp_path / "b.rcg.gz").read_bytes() == b and not list(tmp_path.glob(".tmp-*"))
+    with pytest.raises(ValueError, match="mode 'w' or 'wb'"):
+        AtomicFile(tmp_path / "c.txt", "a")
+
 def test_a_folder_as_the_target_is_one_line(tmp_path):
     (tmp_path / "out.csv").mkdir()
     with pytest.raises(SoccerdecideError) as err, atomic_write(tmp_path / "out.csv") as fh:

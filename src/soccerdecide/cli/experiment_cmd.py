@@ -160,6 +160,7 @@ def run_controller_cmd(args: argparse.Namespace) -> int:
 
     from soccerdecide.atomicio import atomic_write
     from soccerdecide.errors import SoccerdecideError
+    from soccerdecide.experiments import markdown as md
     from soccerdecide.experiments.humanoid_experiment import summarise_trials
     from soccerdecide.humanoid.trials import OperatorSpec, WorldSpec, run_trials
 
@@ -199,13 +200,11 @@ def run_controller_cmd(args: argparse.Namespace) -> int:
 
     count = f"{args.placements} placement{'s' if args.placements != 1 else ''}"
     print(f"{spec.label}: {count} (seed {args.seed}), {args.world} world, field {args.field}")
-    print("| Examiner | Time total (s) | Angle (deg) | Time dis (s) | Success |")
-    print("|---|---:|---:|---:|---:|")
-    print(f"| {spec.label} | {ms('time_total', 1)} | {ms('angle', 0)} | {ms('time_dis', 1)} | "
-          f"{s['successes']}/{s['trials']} |")
-    print("| Examiner | Action changes | Falls |")
-    print("|---|---:|---:|")
-    print(f"| {spec.label} | {ms('action_changes', 1)} | {ms('falls', 2)} |")
+    print("\n".join(md.table(["Examiner", "Time total (s)", "Angle (deg)", "Time dis (s)", "Success"],
+                            [[spec.label, ms("time_total", 1), ms("angle", 0), ms("time_dis", 1),
+                              f"{s['successes']}/{s['trials']}"]], "lrrrr")))
+    print("\n".join(md.table(["Examiner", "Action changes", "Falls"],
+                            [[spec.label, ms("action_changes", 1), ms("falls", 2)]], "lrr")))
     print(th.describe())
     if out.latencies_ns.size:
         import numpy as np

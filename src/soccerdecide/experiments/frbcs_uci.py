@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from soccerdecide.experiments import markdown as md
+
 
 def _models():
     from sklearn.dummy import DummyClassifier
@@ -32,8 +34,8 @@ def accuracy_table(n_splits: int = 10, seed: int = 0) -> str:
     from soccerdecide.data.folds import stratified_folds
 
     sets = [("iris", load_iris(return_X_y=True)), ("wine", load_wine(return_X_y=True))]
-    header = "| model | " + " | ".join(f"{name} accuracy | {name} strict | {name} rules" for name, _ in sets) + " |"
-    lines = [header, "|---|" + "---|---|---|" * len(sets)]
+    lines = md.table(["model", *(f"{name} {what}" for name, _ in sets for what in ("accuracy", "strict", "rules"))],
+                     [], "l" * (1 + 3 * len(sets)))
     for label, make, fuzzy in _models():
         cells = []
         for _, (X, y) in sets:
@@ -47,7 +49,7 @@ def accuracy_table(n_splits: int = 10, seed: int = 0) -> str:
             cells.append(f"{np.mean(acc):.3f} ± {np.std(acc):.3f}")
             cells.append(f"{np.mean(strict):.3f} ± {np.std(strict):.3f}" if fuzzy else "")
             cells.append(f"{np.mean(rules):.1f}" if fuzzy else "")
-        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+        lines.append(md.row([label, *cells]))
     return "\n".join(lines)
 
 

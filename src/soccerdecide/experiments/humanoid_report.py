@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from soccerdecide.atomicio import atomic_write
+from soccerdecide.experiments import markdown as md
 from soccerdecide.experiments.learners import SIZE_UNITS, TITLES
 
 # Seed A (Nasrollahi et al. 2013), as published.
@@ -61,39 +62,38 @@ def _settings(c: dict[str, Any]) -> str:
 
 def table2(res: dict[str, Any]) -> list[str]:
     k = res["config"]["folds"]
-    lines = [f"| Method | Grouped: train (%) | Grouped: test, critical rows (%) | Grouped: test, all rows of the "
-             f"held-out episodes (%) | Row-level (seed A's protocol): train (%) | Row-level: test (%), {k}-fold | "
-             "Fit time (mean per fold) | Model size (mean per fold) | Seed A: train | Seed A: test |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    rows = []
     for name, c in res["cv_by_episode"].items():
         r = res["cv"].get(name)
         sa = SEED_A_TABLE2.get(name, ("-", "-"))
         kind = name.split("_")[0]
-        row = (f"| {_title(name)} | {_pct(c['train_acc'])} | {_pct(c['test_acc'])} (± {_pct(c['test_std'])}) | "
-               f"{_pct(c.get('all_rows_acc'))} (± {_pct(c.get('all_rows_std'))}) | ")
-        row += (f"{_pct(r['train_acc'])} | {_pct(r['test_acc'])} (± {_pct(r['test_std'])}) | " if r else "- | - | ")
-        row += f"{c['fit_s']:.2f} s | {c['size']:.0f} {SIZE_UNITS[kind]} | {sa[0]} | {sa[1]} |"
-        lines.append(row)
-    return lines
+        row_level = ([_pct(r["train_acc"]), f"{_pct(r['test_acc'])} (± {_pct(r['test_std'])})"] if r else ["-", "-"])
+        rows.append([_title(name), _pct(c["train_acc"]), f"{_pct(c['test_acc'])} (± {_pct(c['test_std'])})",
+                     f"{_pct(c.get('all_rows_acc'))} (± {_pct(c.get('all_rows_std'))})", *row_level,
+                     f"{c['fit_s']:.2f} s", f"{c['size']:.0f} {SIZE_UNITS[kind]}", *sa])
+    return md.table(["Method", "Grouped: train (%)", "Grouped: test, critical rows (%)",
+                     "Grouped: test, all rows of the held-out episodes (%)", "Row-level (seed A's protocol): train (%)",
+                     f"Row-level: test (%), {k}-fold", "Fit time (mean per fold)", "Model size (mean per fold)",
+                     "Seed A: train", "Seed A: test"], rows, "l" + "r" * 9)
 
 
 def settings_table(res: dict[str, Any]) -> list[str]:
-    lines = ["| Method | Grouped folds: settings chosen (per fold) | Row-level folds | Final model |", "|---|---|---|---|"]
+    rows = []
     for name, c in res["cv_by_episode"].items():
         r = res["cv"].get(name)
         fin = res["final_models"].get(name, {}).get("params", {})
-        lines.append(f"| {_title(name)} | {_settings(c)} | {_settings(r) if r else '-'} | "
-                     f"{', '.join(f'{k}={v}' for k, v in fin.items()) or 'defaults'} |")
-    return lines
+        rows.append([_title(name), _settings(c), _settings(r) if r else "-",
+                     ", ".join(f"{k}={v}" for k, v in fin.items()) or "defaults"])
+    return md.table(["Method", "Grouped folds: settings chosen (per fold)", "Row-level folds", "Final model"], rows,
+                    "llll")
 
 
 def recall_table(res: dict[str, Any], key: str) -> list[str]:
     from soccerdecide.humanoid.skills import SKILL_NAMES
 
-    lines = ["| Method | " + " | ".join(SKILL_NAMES) + " |", "|---|" + "---:|" * len(SKILL_NAMES)]
-    for name, c in res["cv_by_episode"].items():
-        lines.append(f"| {_title(name)} | " + " | ".join(_pct(v) for v in c[key]) + " |")
-    return lines
+    return md.table(["Method", *SKILL_NAMES], [[_title(name), *(_pct(v) for v in c[key])]
+                                               for name, c in res["cv_by_episode"].items()],
+                    "l" + "r" * len(SKILL_NAMES))
 
 
 def _config_text(c: dict[str, Any]) -> str:
@@ -105,51 +105,47 @@ def _config_text(c: dict[str, Any]) -> str:
 
 def table4(res: dict[str, Any]) -> list[str]:
     n = res["config"]["trials"]
-    lines = ["| Examiner | Time total (s) | Angle (deg) | Time dis (s) | Success | Engine config | Seed A counterpart |",
-             "|---|---:|---:|---:|---:|---|---|"]
-    for c in res["controllers"]:
-        lines.append(f"| {c['label']} | {_ms(c['time_total'], 1, n)} | {_ms(c['angle'], 0, n)} | "
-                     f"{_ms(c['time_dis'], 1, n)} | {c['successes']}/{c['trials']} | {_config_text(c)} | "
-                     f"{COUNTERPART.get(c['name'], '-')} |")
-    return lines
+    return md.table(["Examiner", "Time total (s)", "Angle (deg)", "Time dis (s)", "Success", "Engine config",
+                     "Seed A counterpart"],
+                    [[c["label"], _ms(c["time_total"], 1, n), _ms(c["angle"], 0, n), _ms(c["time_dis"], 1, n),
+                      f"{c['successes']}/{c['trials']}", _config_text(c), COUNTERPART.get(c["name"], "-")]
+                     for c in res["controllers"]], "lrrrrll")
 
 
 def table5(res: dict[str, Any]) -> list[str]:
-    lines = ["| Examiner | Action changes | Falls | Seed A counterpart |", "|---|---:|---:|---|"]
-    for c in res["controllers"]:
-        lines.append(f"| {c['label']} | {_ms(c['action_changes'], 1)} | {_ms(c['falls'], 2)} | "
-                     f"{COUNTERPART.get(c['name'], '-')} |")
-    return lines
+    return md.table(["Examiner", "Action changes", "Falls", "Seed A counterpart"],
+                    [[c["label"], _ms(c["action_changes"], 1), _ms(c["falls"], 2), COUNTERPART.get(c["name"], "-")]
+                     for c in res["controllers"]], "lrrl")
 
 
 def validation_table(res: dict[str, Any]) -> list[str]:
     n = res["config"]["validation_trials"]
-    lines = [f"| Engine | Hold | Period | Success (of {n}) | Action changes | Falls | Time total / operator's | "
-             "End time (s) | Goal criteria met | Chosen |", "|---|---:|---:|---:|---:|---:|---:|---:|---:|:---:|"]
+    lines = md.table(["Engine", "Hold", "Period", f"Success (of {n})", "Action changes", "Falls",
+                      "Time total / operator's", "End time (s)", "Goal criteria met", "Chosen"], [], "l" + "r" * 8 + "c")
     for engine, rows in res["validation"].items():
         for r in rows:
             ratio = "n/a" if not math.isfinite(r["time_ratio"]) else f"{r['time_ratio']:.2f}"
-            lines.append(f"| {engine} | {r['hold']} | {r['period']} | {r['successes']} | {r['changes']:.1f} | "
-                         f"{r['falls']:.2f} | {ratio} | {r['end_time']:.1f} | {r['criteria_met']}/4 | "
-                         f"{'**yes**' if r['chosen'] else ''} |")
+            lines.append(md.row([engine, r["hold"], r["period"], r["successes"], f"{r['changes']:.1f}",
+                                 f"{r['falls']:.2f}", ratio, f"{r['end_time']:.1f}", f"{r['criteria_met']}/4",
+                                 "**yes**" if r["chosen"] else ""]))
     return lines
 
 
 def goal_table(res: dict[str, Any]) -> list[str]:
     op = res["learned_from"]
     by = {c["name"]: c for c in res["controllers"]}
-    lines = [f"| Engine | Success (>= 95%) | Action changes (<= {op}'s) | Falls (<= {op}'s) | "
-             "Time total / operator's (<= 1.15) | Goal |", "|---|---:|---:|---:|---:|:---:|"]
+    lines = md.table(["Engine", "Success (>= 95%)", f"Action changes (<= {op}'s)", f"Falls (<= {op}'s)",
+                      "Time total / operator's (<= 1.15)", "Goal"], [], "lrrrrc")
 
     def mark(ok: bool) -> str:
         return "ok" if ok else "**no**"
 
     for name, g in res["goal"].items():
         ratio = "n/a" if not math.isfinite(g["time_ratio"]) else f"{g['time_ratio']:.2f} (n={g['time_n']})"
-        lines.append(f"| {by[name]['label']} | {g['successes']}/{g['trials']} {mark(g['success_ok'])} | "
-                     f"{g['changes']:.1f} vs {g['operator_changes']:.1f} {mark(g['changes_ok'])} | "
-                     f"{g['falls']:.2f} vs {g['operator_falls']:.2f} {mark(g['falls_ok'])} | "
-                     f"{ratio} {mark(g['time_ok'])} | {'**met**' if g['met'] else 'not met'} |")
+        lines.append(md.row([by[name]["label"], f"{g['successes']}/{g['trials']} {mark(g['success_ok'])}",
+                             f"{g['changes']:.1f} vs {g['operator_changes']:.1f} {mark(g['changes_ok'])}",
+                             f"{g['falls']:.2f} vs {g['operator_falls']:.2f} {mark(g['falls_ok'])}",
+                             f"{ratio} {mark(g['time_ok'])}", "**met**" if g["met"] else "not met"]))
     return lines
 
 
@@ -230,9 +226,7 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
         f"(`{ds['file']}`). Critical rows (alpha = {cr['alpha']} rows before and after each of the "
         f"{cr['changes']} skill changes, within episodes): {cr['rows_after']} of {cr['rows_before']}.",
         "",
-        "| Skill | Rows before | Critical rows |",
-        "|---|---:|---:|",
-        *[f"| {name} | {b} | {a} |" for name, b, a in cr["histogram"]],
+        *md.table(["Skill", "Rows before", "Critical rows"], cr["histogram"], "lrr"),
         "",
         *([f"Skills absent from the critical rows (the learners never see them): {', '.join(absent)}.", ""]
           if (absent := [name for name, _, a in cr["histogram"] if a == 0]) else []),
@@ -294,9 +288,7 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
         "",
         "Seed A's Table 4 for reference (human examiners, SimSpark):",
         "",
-        "| Examiner | Time total | Angle (deg) | Time dis (sec) |",
-        "|---|---:|---:|---:|",
-        *[f"| {a} | {b} | {c} | {d} |" for a, b, c, d in SEED_A_TABLE4],
+        *md.table(["Examiner", "Time total", "Angle (deg)", "Time dis (sec)"], SEED_A_TABLE4, "lrrr"),
         "",
         "## Table 5: action changes and falls",
         "",
@@ -307,9 +299,8 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
         "",
         "Seed A's Table 5 for reference:",
         "",
-        "| Examiner | Average number of action changes | Average number of robot falls |",
-        "|---|---:|---:|",
-        *[f"| {a} | {b} | {c} |" for a, b, c in SEED_A_TABLE5],
+        *md.table(["Examiner", "Average number of action changes", "Average number of robot falls"], SEED_A_TABLE5,
+                  "lrr"),
         "",
         "## The goal: drive as well as the person it learned from",
         "",
@@ -331,10 +322,9 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
         "",
         "## Decision latency",
         "",
-        "| Engine | Decisions | Median | p99 |",
-        "|---|---:|---:|---:|",
-        *[f"| {name} | {v['decisions']} | {v['median_us']:.1f} us | {v['p99_us']:.1f} us |"
-          for name, v in res["latency"].items()],
+        *md.table(["Engine", "Decisions", "Median", "p99"],
+                  [[name, v["decisions"], f"{v['median_us']:.1f} us", f"{v['p99_us']:.1f} us"]
+                   for name, v in res["latency"].items()], "lrrr"),
         "",
         "Time inside `DecisionEngine.decide` (the model's fast path), per consultation, measured during the "
         "trials; an engine with period p consults its model on one cycle in p and costs nothing in between.",

@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from soccerdecide.atomicio import atomic_write
+from soccerdecide.experiments import markdown as md
 
 # Seed B (AllemaniACs, C4.5 in the simulation league), as published.
 PAPER_SIZES = (500, 1000, 1500, 2000, 2500, 3000)
@@ -41,11 +42,9 @@ def _paper(size: int, value: str) -> str:
 
 def table1(res: dict[str, Any]) -> list[str]:
     sizes = res["sizes"]
-    lines = ["| Category | " + " | ".join(str(r["category"]) for r in res["table1"]) + " |",
-             "|---|" + "---:|" * len(sizes),
-             "| Set size | " + " | ".join(str(s) for s in sizes) + " |",
-             "| Set size (paper) | " + " | ".join(_paper(s, str(s)) for s in sizes) + " |"]
-    return lines
+    return md.table(["Category", *(r["category"] for r in res["table1"])],
+                    [["Set size", *sizes], ["Set size (paper)", *(_paper(s, str(s)) for s in sizes)]],
+                    "l" + "r" * len(sizes))
 
 
 def class_table(res: dict[str, Any]) -> list[str]:
@@ -53,27 +52,23 @@ def class_table(res: dict[str, Any]) -> list[str]:
     names = res["action_names"]
     pool = res["data"]["class_counts"]
     total = sum(pool)
-    head = "| Action | " + " | ".join(f"Cat. {r['category']} ({r['size']})" for r in res["table1"]) + " | All examples |"
-    lines = [head, "|---|" + "---:|" * (len(res["table1"]) + 1)]
-    for a, name in enumerate(names):
-        if pool[a] == 0 and all(r["class_counts_mean"][a] == 0 for r in res["table1"]):
-            continue
-        cells = [f"{r['class_counts_mean'][a]:.1f}" for r in res["table1"]]
-        lines.append(f"| {a + 1} {name} | " + " | ".join(cells) + f" | {pool[a]} ({100.0 * pool[a] / total:.1f}%) |")
-    return lines
+    rows = [[f"{a + 1} {name}", *(f"{r['class_counts_mean'][a]:.1f}" for r in res["table1"]),
+             f"{pool[a]} ({100.0 * pool[a] / total:.1f}%)"]
+            for a, name in enumerate(names)
+            if pool[a] != 0 or any(r["class_counts_mean"][a] != 0 for r in res["table1"])]
+    return md.table(["Action", *(f"Cat. {r['category']} ({r['size']})" for r in res["table1"]), "All examples"], rows,
+                    "l" + "r" * (len(res["table1"]) + 1))
 
 
 def table2(res: dict[str, Any]) -> list[str]:
-    lines = ["| Cat. | Set size | Before pruning: tree size | Error (%) | After pruning: tree size | Error (%) | "
-             "Paper: before, size | error (%) | Paper: after, size | error (%) |",
-             "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    rows = []
     for r in res["table2"]:
         p = PAPER_TABLE2.get(r["size"])
-        paper = (f"{p[0]} | {p[1]:.2f} | {p[2]} | {p[3]:.2f}" if p else "- | - | - | -")
-        lines.append(f"| {r['category']} | {r['size']} | {_ms(r['unpruned_size'])} | "
-                     f"{_ms(r['unpruned_error'], 2, 100.0)} | {_ms(r['pruned_size'])} | "
-                     f"{_ms(r['pruned_error'], 2, 100.0)} | {paper} |")
-    return lines
+        paper = [p[0], f"{p[1]:.2f}", p[2], f"{p[3]:.2f}"] if p else ["-"] * 4
+        rows.append([r["category"], r["size"], _ms(r["unpruned_size"]), _ms(r["unpruned_error"], 2, 100.0),
+                     _ms(r["pruned_size"]), _ms(r["pruned_error"], 2, 100.0), *paper])
+    return md.table(["Cat.", "Set size", "Before pruning: tree size", "Error (%)", "After pruning: tree size",
+                     "Error (%)", "Paper: before, size", "error (%)", "Paper: after, size", "error (%)"], rows, "r" * 10)
 
 
 METRICS = ("accuracy", "balanced_accuracy", "macro_f1")
@@ -91,31 +86,29 @@ def _three_ms(d: dict[str, Any]) -> str:
 
 def table3(res: dict[str, Any]) -> list[str]:
     """Each tree on its own test games: the three scores, the two baselines on the same situations, the paper."""
-    lines = ["| Cat. | Set size | Tree | Test situations | Accuracy (%) | Balanced accuracy (%) | Macro-F1 (%) | "
-             "Majority baseline: acc. / bal. / F1 (%) | Prior-random baseline: acc. / bal. / F1 (%) | Paper: ratio (%) |",
-             "|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|"]
+    rows = []
     for r in res["table3"]:
         paper = f"{PAPER_TABLE3[r['size']]:.1f}" if r["size"] in PAPER_TABLE3 else "-"
         for v in ("pruned", "unpruned"):
             c = r[v]
             b = c["baselines"]
             base = [(_three(b[k]) if k in b else "-") for k in ("majority", "prior")]
-            lines.append(f"| {r['category']} | {r['size']} | {v} | {c['situations']} | {_pct(c['accuracy'])} | "
-                         f"{_pct(c['balanced_accuracy'])} | {_pct(c['macro_f1'])} | {base[0]} | {base[1]} | "
-                         f"{paper if v == 'pruned' else ''} |")
-    return lines
+            rows.append([r["category"], r["size"], v, c["situations"], _pct(c["accuracy"]),
+                         _pct(c["balanced_accuracy"]), _pct(c["macro_f1"]), *base, paper if v == "pruned" else ""])
+    return md.table(["Cat.", "Set size", "Tree", "Test situations", "Accuracy (%)", "Balanced accuracy (%)",
+                     "Macro-F1 (%)", "Majority baseline: acc. / bal. / F1 (%)",
+                     "Prior-random baseline: acc. / bal. / F1 (%)", "Paper: ratio (%)"], rows, "rrlrrrrrrr")
 
 
 def figure6_table(res: dict[str, Any]) -> list[str]:
     """Every draw's trees on the held-out set: mean ± sd over draws, and the baselines."""
-    lines = ["| Cat. | Set size | Pruned: acc. / bal. / F1 (%) | Unpruned: acc. / bal. / F1 (%) | "
-             "Majority baseline (%) | Prior-random baseline (%) |", "|---:|---:|---:|---:|---:|---:|"]
+    rows = []
     for c, e in enumerate(res["figure6"]["curve"], start=1):
         b = e["baselines"]
         base = [(_three_ms(b[k]) if k in b else "-") for k in ("majority", "prior")]
-        lines.append(f"| {c} | {e['size']} | {_three_ms(e['pruned'])} | {_three_ms(e['unpruned'])} | {base[0]} | "
-                     f"{base[1]} |")
-    return lines
+        rows.append([c, e["size"], _three_ms(e["pruned"]), _three_ms(e["unpruned"]), *base])
+    return md.table(["Cat.", "Set size", "Pruned: acc. / bal. / F1 (%)", "Unpruned: acc. / bal. / F1 (%)",
+                     "Majority baseline (%)", "Prior-random baseline (%)"], rows, "r" * 6)
 
 
 def teacher_note(res: dict[str, Any]) -> list[str]:
@@ -141,8 +134,8 @@ def per_action_table(res: dict[str, Any]) -> list[str]:
     """The largest size's trees on their test games: per action (the scheme's label) support, precision, recall, F1."""
     last = res["table3"][-1]
     names = res["action_names"]
-    lines = ["| Action | Pruned: situations | predicted | precision (%) | recall (%) | F1 (%) | Unpruned: situations | "
-             "predicted | precision (%) | recall (%) | F1 (%) |", "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    lines = md.table(["Action", "Pruned: situations", "predicted", "precision (%)", "recall (%)", "F1 (%)",
+                      "Unpruned: situations", "predicted", "precision (%)", "recall (%)", "F1 (%)"], [], "l" + "r" * 10)
     actions = sorted({int(a) for v in ("pruned", "unpruned") for a in last[v]["per_class"]})
     for a in actions:
         cells = []
@@ -150,7 +143,7 @@ def per_action_table(res: dict[str, Any]) -> list[str]:
             d = last[v]["per_class"].get(str(a))
             cells += ([str(d["support"]), str(d["predicted"]), _pct(d["precision"]), _pct(d["recall"]), _pct(d["f1"])]
                       if d else ["0", "0", "-", "-", "-"])
-        lines.append(f"| {a} {names[a - 1]} | " + " | ".join(cells) + " |")
+        lines.append(md.row([f"{a} {names[a - 1]}", *cells]))
     return lines
 
 
@@ -160,14 +153,10 @@ def labels_table(res: dict[str, Any]) -> list[str]:
     train = res["labels"]["training"]["counts"]
     test = res["labels"]["test"]["counts"]
     nt, ns = sum(train), sum(test)
-    lines = ["| Action | Training examples | (%) | Test situations (scheme's labels) | (%) |", "|---|---:|---:|---:|---:|"]
-    for a, name in enumerate(names):
-        if train[a] == 0 and test[a] == 0:
-            continue
-        lines.append(f"| {a + 1} {name} | {train[a]} | {_pct(train[a] / nt if nt else float('nan'))} | {test[a]} | "
-                     f"{_pct(test[a] / ns if ns else float('nan'))} |")
-    lines.append(f"| all | {nt} | 100.0 | {ns} | 100.0 |")
-    return lines
+    rows = [[f"{a + 1} {name}", train[a], _pct(train[a] / nt if nt else float("nan")), test[a],
+             _pct(test[a] / ns if ns else float("nan"))] for a, name in enumerate(names) if train[a] or test[a]]
+    return md.table(["Action", "Training examples", "(%)", "Test situations (scheme's labels)", "(%)"],
+                    [*rows, ["all", nt, "100.0", ns, "100.0"]], "lrrrr")
 
 
 def rules_table(res: dict[str, Any], top: int = 12) -> list[str]:
@@ -176,15 +165,14 @@ def rules_table(res: dict[str, Any], top: int = 12) -> list[str]:
     test = res["labels"]["test"]["rules"]
     nt, ns = sum(train.values()), sum(test.values())
     order = sorted(set(train) | set(test), key=lambda r: (-(train.get(r, 0) + test.get(r, 0)), r))
-    lines = ["| Scheme rule | Training examples (%) | Test situations (%) |", "|---|---:|---:|"]
-    for rule in order[:top]:
-        lines.append(f"| {rule} | {_pct(train.get(rule, 0) / nt) if nt else '-'} | "
-                     f"{_pct(test.get(rule, 0) / ns) if ns else '-'} |")
+    lines = md.table(["Scheme rule", "Training examples (%)", "Test situations (%)"],
+                     [[rule, _pct(train.get(rule, 0) / nt) if nt else "-", _pct(test.get(rule, 0) / ns) if ns else "-"]
+                      for rule in order[:top]], "lrr")
     if len(order) > top:
         rest_t = sum(train.get(r, 0) for r in order[top:])
         rest_s = sum(test.get(r, 0) for r in order[top:])
-        lines.append(f"| {len(order) - top} other rules | {_pct(rest_t / nt) if nt else '-'} | "
-                     f"{_pct(rest_s / ns) if ns else '-'} |")
+        lines.append(md.row([f"{len(order) - top} other rules", _pct(rest_t / nt) if nt else "-",
+                             _pct(rest_s / ns) if ns else "-"]))
     return lines
 
 
@@ -222,16 +210,16 @@ TEAM_TITLES = {"tree": "tree (C4.5)", "scheme": "scheme (the teacher)"}
 
 def table4_summary(res: dict[str, Any]) -> list[str]:
     """Per pairing and team: games, results, goals, the mean goal difference with its interval, the tests."""
-    lines = ["| Opponent | Team | Games | Won | Drawn | Lost | Goals | Goal difference per game [95% CI] | t test p | "
-             "Wilcoxon p |", "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    rows = []
     for p in res["table4"]["pairings"]:
         runner = "" if p["runner"] == "embedded" else f" ({p['runner']})"
         for team, t in p["teams"].items():
             gd = t["goal_difference"]
-            lines.append(f"| {p['opponent']}{runner} | {TEAM_TITLES.get(team, team)} | {t['games']} | {t['wins']} | "
-                         f"{t['draws']} | {t['losses']} | {t['goals_for']} : {t['goals_against']} | {_gd(gd)} | "
-                         f"{_p(gd['t_p'])} | {_p(gd['wilcoxon_p'])} |")
-    return lines
+            rows.append([f"{p['opponent']}{runner}", TEAM_TITLES.get(team, team), t["games"], t["wins"], t["draws"],
+                         t["losses"], f"{t['goals_for']} : {t['goals_against']}", _gd(gd), _p(gd["t_p"]),
+                         _p(gd["wilcoxon_p"])])
+    return md.table(["Opponent", "Team", "Games", "Won", "Drawn", "Lost", "Goals", "Goal difference per game [95% CI]",
+                     "t test p", "Wilcoxon p"], rows, "ll" + "r" * 8)
 
 
 def table4_paired(res: dict[str, Any]) -> list[str]:
@@ -239,12 +227,10 @@ def table4_paired(res: dict[str, Any]) -> list[str]:
     rows = [(p, other, d) for p in res["table4"]["pairings"] for other, d in p["paired"].items()]
     if not rows:
         return []
-    lines = ["| Opponent | Tree - team, goal difference per game [95% CI] | Seeds: tree better / same / worse | "
-             "Paired t p | Wilcoxon p | Reading |", "|---|---:|---:|---:|---:|---|"]
-    for p, other, d in rows:
-        lines.append(f"| {p['opponent']} | tree - {other}: {_gd(d)} | {d['positive']} / {d['zero']} / {d['negative']} | "
-                     f"{_p(d['t_p'])} | {_p(d['wilcoxon_p'])} | {d['verdict']} |")
-    return lines
+    return md.table(["Opponent", "Tree - team, goal difference per game [95% CI]", "Seeds: tree better / same / worse",
+                     "Paired t p", "Wilcoxon p", "Reading"],
+                    [[p["opponent"], f"tree - {other}: {_gd(d)}", f"{d['positive']} / {d['zero']} / {d['negative']}",
+                      _p(d["t_p"]), _p(d["wilcoxon_p"]), d["verdict"]] for p, other, d in rows], "lrrrrl")
 
 
 def teacher_text(res: dict[str, Any]) -> str:
@@ -275,8 +261,8 @@ def table4_games(res: dict[str, Any]) -> list[str]:
     """One row per seed: every team's score in every pairing."""
     games = res["table4"]["games"]
     columns = [(p["name"], team) for p in res["table4"]["pairings"] for team in p["teams"]]
-    lines = ["| Game | Seed | Our side | " + " | ".join(f"{team} : {name}" for name, team in columns) + " |",
-             "|---:|---:|---|" + "---:|" * len(columns)]
+    lines = md.table(["Game", "Seed", "Our side", *(f"{team} : {name}" for name, team in columns)], [],
+                     "rrl" + "r" * len(columns))
     by_key = {(g["pairing"], g["team"], g["game"]): g for g in games}
     for k in sorted({g["game"] for g in games}):
         first = next(g for g in games if g["game"] == k)
@@ -284,7 +270,7 @@ def table4_games(res: dict[str, Any]) -> list[str]:
         for name, team in columns:
             g = by_key.get((name, team, k))
             cells.append(f"{g['score'][0]} : {g['score'][1]}" if g else "-")
-        lines.append(f"| {k + 1} | {first['seed']} | {first['side']} | " + " | ".join(cells) + " |")
+        lines.append(md.row([k + 1, first["seed"], first["side"], *cells]))
     return lines
 
 
@@ -305,11 +291,9 @@ def reduced_note(res: dict[str, Any]) -> str:
 
 
 def training_games_table(res: dict[str, Any]) -> list[str]:
-    lines = ["| Game | Left | Right | Score | Examples labelled |", "|---:|---|---|---:|---:|"]
-    for g in res["training_games"]:
-        lines.append(f"| {g['index'] + 1} | {g['left']} | {g['right']} | {g['score'][0]} : {g['score'][1]} | "
-                     f"{g['examples']} |")
-    return lines
+    return md.table(["Game", "Left", "Right", "Score", "Examples labelled"],
+                    [[g["index"] + 1, g["left"], g["right"], f"{g['score'][0]} : {g['score'][1]}", g["examples"]]
+                     for g in res["training_games"]], "rllrr")
 
 
 def comparison_table(res: dict[str, Any]) -> list[str]:
@@ -317,19 +301,14 @@ def comparison_table(res: dict[str, Any]) -> list[str]:
     if not comp:
         return ["(not run: --no-compare)"]
     sizes = res["sizes"]
-    lines = ["| Learner | " + " | ".join(f"{s} examples" for s in sizes) + " | Model size (largest) | "
-             "Training accuracy (largest) |", "|---|" + "---:|" * (len(sizes) + 2)]
-    for kind, rows in comp.items():
-        cells = [_three(r) for r in rows]
-        last = rows[-1]
-        lines.append(f"| {LEARNER_TITLES[kind]} | " + " | ".join(cells) + f" | {last['model_size']} "
-                     f"{SIZE_UNITS[kind]} | {_pct(last['train_acc'])} |")
+    table = [[LEARNER_TITLES[kind], *(_three(r) for r in rows), f"{rows[-1]['model_size']} {SIZE_UNITS[kind]}",
+              _pct(rows[-1]["train_acc"])] for kind, rows in comp.items()]
     curve = res["figure6"]["curve"]
     for name, title in (("majority", "Majority baseline"), ("prior", "Prior-random baseline")):
         if all(name in e["baselines"] for e in curve):
-            lines.append(f"| {title} | " + " | ".join(_three(e["baselines"][name]["per_draw"][0]) for e in curve)
-                         + " | - | - |")
-    return lines
+            table.append([title, *(_three(e["baselines"][name]["per_draw"][0]) for e in curve), "-", "-"])
+    return md.table(["Learner", *(f"{s} examples" for s in sizes), "Model size (largest)", "Training accuracy (largest)"],
+                    table, "l" + "r" * (len(sizes) + 2))
 
 
 def classification_report_block(res: dict[str, Any]) -> list[str]:
@@ -464,9 +443,7 @@ def write_report(path: Path, res: dict[str, Any], tree_text: str) -> Path:
         "",
         "Seed B's Table 4 (*paper*; against 2003 league teams, for reference):",
         "",
-        "| Game | Score |",
-        "|---|---:|",
-        *[f"| {a} | {b} |" for a, b in PAPER_TABLE4],
+        *md.table(["Game", "Score"], PAPER_TABLE4, "lr"),
         "",
         "## Figure 4: the learned tree",
         "",

@@ -36,6 +36,7 @@ from typing import Any
 
 import numpy as np
 
+from soccerdecide.angles import wrap_rad as _wrap
 from soccerdecide.atomicio import atomic_write
 from soccerdecide.humanoid.profile import PROFILE_FIELDS, Profile, profile_from_dict
 from soccerdecide.humanoid.skills import SKILLS, Skill
@@ -96,10 +97,6 @@ class Track:
     side: np.ndarray
     yaw: np.ndarray
     falls: int
-
-
-def _wrap(a: float) -> float:
-    return (a + math.pi) % (2.0 * math.pi) - math.pi
 
 
 def run_track(world: HumanoidWorld, skills: list[Skill], start: State) -> Track:

@@ -24,6 +24,7 @@ import math
 
 import numpy as np
 
+from soccerdecide.angles import wrap_deg_incl_180_array as _wrap_deg_array
 from soccerdecide.errors import SoccerdecideError
 from soccerdecide.humanoid.features import FEATURE_NAMES, features_from_pose, wrap_deg
 from soccerdecide.humanoid.world import State
@@ -101,11 +102,6 @@ def feature_row(state: State, goal: tuple[float, float], names: tuple[str, ...])
     if names[-1] == SKILL_NAME:
         row.append(-1.0 if state.skill is None else float(int(state.skill)))
     return np.array(row, dtype=np.float64)
-
-
-def _wrap_deg_array(a: np.ndarray) -> np.ndarray:
-    w = 180.0 - np.mod(180.0 - a, 360.0)
-    return np.where(w <= -180.0, 180.0, w)
 
 
 def _ego_columns(X8: np.ndarray, goal: tuple[float, float]) -> np.ndarray:

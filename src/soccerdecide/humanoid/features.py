@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 
+from soccerdecide.angles import wrap_deg_incl_180 as wrap_deg  # (-180, 180], seed A's features
 from soccerdecide.data import Bookkeeping, Feature, Schema
 from soccerdecide.humanoid.field import Field
 from soccerdecide.humanoid.skills import N_SKILLS, SKILL_NAMES
@@ -41,12 +42,6 @@ BOOKKEEPING: tuple[Bookkeeping, ...] = (
 BOOKKEEPING_NAMES: tuple[str, ...] = tuple(b.name for b in BOOKKEEPING)
 
 _DEG = 180.0 / math.pi
-
-
-def wrap_deg(angle: float) -> float:
-    """An angle in degrees mapped into (-180, 180] (also at the rounding edge just above 180)."""
-    w = 180.0 - ((180.0 - angle) % 360.0)
-    return 180.0 if w <= -180.0 else w
 
 
 def features_from_pose(pose: Pose, ball: tuple[float, float], goal: tuple[float, float]) -> tuple[float, ...]:

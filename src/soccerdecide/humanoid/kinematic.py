@@ -31,6 +31,7 @@ import math
 import random
 from typing import Any
 
+from soccerdecide.angles import wrap_rad_incl_pi as _wrap
 from soccerdecide.humanoid.field import DEFAULT_FIELD, Field, get_field
 from soccerdecide.humanoid.placements import DEFAULT_RULES, PlacementRules, check_placement, draw_placement
 from soccerdecide.humanoid.profile import Profile, load_profile
@@ -39,12 +40,6 @@ from soccerdecide.humanoid.world import CYCLE_S, Pose, State
 
 _TWO_PI = 2.0 * math.pi
 _DEG = math.pi / 180.0
-
-
-def _wrap(a: float) -> float:
-    """Radians into (-pi, pi]."""
-    w = math.pi - ((math.pi - a) % _TWO_PI)
-    return math.pi if w <= -math.pi else w
 
 
 def _ramp(v: float, target: float, up: float, down: float) -> float:

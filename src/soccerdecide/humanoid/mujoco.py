@@ -22,7 +22,6 @@ Two modes: in-process (default, `InProcessLink`) or TCP to a running `rcssserver
 
 from __future__ import annotations
 
-import math
 import os
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -30,6 +29,7 @@ from typing import Any
 
 import numpy as np
 
+from soccerdecide.angles import wrap_rad as _wrap
 from soccerdecide.errors import SoccerdecideError
 from soccerdecide.humanoid.field import RCSSSMJ_7V7, Field
 from soccerdecide.humanoid.placements import PlacementRules, check_placement, draw_placement
@@ -68,10 +68,6 @@ class MujocoSettings:
 def is_fallen(p: Perception, settings: MujocoSettings = MujocoSettings()) -> bool:
     """The README's fall rule (no false alarm in > 1000 s of walking)."""
     return up_z(p.quat) < settings.fall_up_z or float(p.pos[2]) < settings.fall_z
-
-
-def _wrap(a: float) -> float:
-    return (a + math.pi) % (2.0 * math.pi) - math.pi
 
 
 class MujocoWorld:

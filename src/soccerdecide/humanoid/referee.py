@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from soccerdecide.angles import wrap_rad
 from soccerdecide.humanoid.features import wrap_deg
 from soccerdecide.humanoid.field import Field
 from soccerdecide.humanoid.world import Pose, State
@@ -30,7 +31,7 @@ def straight_deg(pose: Pose | tuple[float, float, float], ball: tuple[float, flo
     """Seed A's 'straight': angle (deg, [0, 180]) between robot->ball and robot->goal."""
     a = math.atan2(ball[1] - pose[1], ball[0] - pose[0])
     b = math.atan2(goal[1] - pose[1], goal[0] - pose[0])
-    d = abs((a - b + math.pi) % (2 * math.pi) - math.pi)
+    d = abs(wrap_rad(a - b))
     return d * _DEG
 
 

@@ -27,6 +27,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from soccerdecide.angles import wrap_deg_incl_180_array
 from soccerdecide.errors import SoccerdecideError
 from soccerdecide.humanoid.episode import run_episode
 from soccerdecide.humanoid.field import Field, get_field
@@ -149,7 +150,7 @@ def success_mask(traj: Trajectory, goal_xy: tuple[float, float], th: TrialThresh
     x, y, theta = traj.pose[:, 0], traj.pose[:, 1], traj.pose[:, 2]
     at_target = np.hypot(x - tx, y - ty) <= th.target_tolerance
     err = np.degrees(np.arctan2(gy - y, gx - x) - theta)
-    err = 180.0 - ((180.0 - err) % 360.0)
+    err = wrap_deg_incl_180_array(err)
     return ~traj.fallen & at_target & (np.abs(err) <= th.facing_tolerance_deg)
 
 

@@ -76,6 +76,7 @@ from functools import cached_property
 
 import numpy as np
 
+from soccerdecide.angles import wrap_deg as _norm
 from soccerdecide.soccer2d.labels.examples import Example
 from soccerdecide.soccer2d.labels.replay import GOALIE_FLAG, Replay, Situation, parse_kick
 from soccerdecide.soccer2d.server.physics import kick_effective_power
@@ -171,10 +172,6 @@ class ObservedStats:
             out.append("  where the ball went after the situations' kicks: "
                        + ", ".join(f"{k} {v}" for k, v in self.outcomes.most_common()))
         return out
-
-
-def _norm(a: float) -> float:
-    return (a + 180.0) % 360.0 - 180.0
 
 
 class _Game:

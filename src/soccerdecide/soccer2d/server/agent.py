@@ -36,6 +36,7 @@ from typing import Protocol
 
 import numpy as np
 
+from soccerdecide.angles import wrap_deg
 from soccerdecide.soccer2d.server.params import PlayerType, ServerParams
 
 
@@ -91,7 +92,7 @@ class TeamView:
         self.pos = phys.pos[order] * s
         self.vel = phys.vel[order] * s
         body = np.degrees(phys.body[order]) + (180.0 if flip else 0.0)
-        self.body = (body + 180.0) % 360.0 - 180.0
+        self.body = wrap_deg(body)
         self.neck = np.degrees(phys.neck[order])
         self.stamina = phys.stamina[order].copy()
         self.effort = phys.effort[order].copy()
@@ -225,7 +226,7 @@ class WorldModel:
         rel = v.pos - me
         dist = np.hypot(rel[:, 0], rel[:, 1])
         face = v.body[self.index] + v.neck[self.index]
-        ang = (np.degrees(np.arctan2(rel[:, 1], rel[:, 0])) - face + 180.0) % 360.0 - 180.0
+        ang = wrap_deg(np.degrees(np.arctan2(rel[:, 1], rel[:, 0])) - face)
         seen = (np.abs(ang) <= v.view_width[self.index] * 0.5) | (dist <= float(v.sp.visible_distance))
         seen[self.index] = True
         return seen
@@ -234,7 +235,7 @@ class WorldModel:
         v = self.view
         rel = v.ball_pos - v.pos[self.index]
         face = v.body[self.index] + v.neck[self.index]
-        ang = (math.degrees(math.atan2(rel[1], rel[0])) - face + 180.0) % 360.0 - 180.0
+        ang = wrap_deg(math.degrees(math.atan2(rel[1], rel[0])) - face)
         return abs(ang) <= v.view_width[self.index] * 0.5 or math.hypot(*rel) <= float(v.sp.visible_distance)
 
 

@@ -33,6 +33,7 @@ from typing import Protocol
 
 import numpy as np
 
+from soccerdecide.angles import server_normalize_angle as normalize_angle
 from soccerdecide.soccer2d.server.params import (
     EPS,
     GOAL_POST_RADIUS,
@@ -63,17 +64,6 @@ class PhysicsListener(Protocol):
     def ball_touched(self, player: int) -> None: ...
     def ball_caught(self, player: int) -> None: ...
     def ball_punched(self, player: int) -> None: ...
-
-
-def normalize_angle(a: float) -> float:
-    """Into [-pi, pi], as the server's `normalize_angle`."""
-    if abs(a) > 2.0 * math.pi:
-        a = math.fmod(a, 2.0 * math.pi)
-    if a < -math.pi:
-        a += 2.0 * math.pi
-    if a > math.pi:
-        a -= 2.0 * math.pi
-    return a
 
 
 def _bound(lo: float, x: float, hi: float) -> float:

@@ -7,7 +7,6 @@ goalies darker, the ball white with a black edge.
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import matplotlib
@@ -97,16 +96,8 @@ def render_png(log: RcgLog | str | Path, cycle: int, out: str | Path, dpi: int =
     out = Path(out)
     with atomic_write_path(out) as tmp:
         fig.savefig(tmp, format="png", dpi=dpi)
-        _readable(tmp)
     plt.close(fig)
     return out
-
-
-def _readable(path: Path) -> None:
-    """Temporary files are created 0600; give the picture the usual umask permissions."""
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(path, 0o666 & ~umask)
 
 
 def render_gif(log: RcgLog | str | Path, start: int, frames: int, out: str | Path, fps: int = 10,
@@ -131,14 +122,9 @@ def render_gif(log: RcgLog | str | Path, start: int, frames: int, out: str | Pat
 
     anim = FuncAnimation(fig, update, frames=len(shows), blit=False)
     out = Path(out)
-    if not out.parent.is_dir():
-        raise SoccerdecideError(f"{out}: cannot write, folder '{out.parent}' does not exist")
-    tmp = out.with_name(f".tmp-{out.stem}-{os.getpid()}.gif")  # Pillow picks the format by suffix
     try:
-        anim.save(str(tmp), writer=PillowWriter(fps=fps), dpi=dpi)
-        _readable(tmp)
-        os.replace(tmp, out)
+        with atomic_write_path(out, keep_suffix=True) as tmp:  # Pillow picks the format by the suffix
+            anim.save(str(tmp), writer=PillowWriter(fps=fps), dpi=dpi)
     finally:
-        tmp.unlink(missing_ok=True)
         plt.close(fig)
     return out

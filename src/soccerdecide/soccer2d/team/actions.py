@@ -18,6 +18,7 @@ from enum import IntEnum
 
 import numpy as np
 
+from soccerdecide.angles import wrap_deg
 from soccerdecide.soccer2d.server.agent import Commands
 from soccerdecide.soccer2d.team import tactics as T
 from soccerdecide.soccer2d.team.geometry import norm_deg
@@ -114,7 +115,7 @@ def widest_direction(ego: EgoWorld) -> tuple[float, float]:
         rad = math.radians(direction)
         if not _on_pitch(ego.x + 8.0 * math.cos(rad), ego.y + 8.0 * math.sin(rad)):
             continue
-        gap = float(np.abs((angs - direction + 180.0) % 360.0 - 180.0).min()) if len(angs) else 180.0
+        gap = float(np.abs(wrap_deg(angs - direction)).min()) if len(angs) else 180.0
         gap -= abs(off) * 0.1  # prefer directions toward the goal on a near tie
         if gap > best_gap:
             best, best_gap = direction, gap

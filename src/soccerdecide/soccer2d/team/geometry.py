@@ -6,21 +6,8 @@ import math
 
 import numpy as np
 
-
-def norm_deg(a: float) -> float:
-    """Angle into (-180, 180]."""
-    a = math.fmod(a, 360.0)
-    if a <= -180.0:
-        a += 360.0
-    elif a > 180.0:
-        a -= 360.0
-    return a
-
-
-def norm_deg_array(a: np.ndarray) -> np.ndarray:
-    """Angles into (-180, 180] (vectorised `norm_deg`)."""
-    out = np.mod(np.asarray(a, dtype=float) + 180.0, 360.0) - 180.0
-    return np.where(out == -180.0, 180.0, out)
+from soccerdecide.angles import server_norm_deg as norm_deg  # noqa: F401  (re-exported: (-180, 180])
+from soccerdecide.angles import server_norm_deg_array as norm_deg_array  # noqa: F401
 
 
 def direction(x0: float, y0: float, x1: float, y1: float) -> float:

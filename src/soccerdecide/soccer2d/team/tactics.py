@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from soccerdecide.angles import wrap_deg
 from soccerdecide.soccer2d.server._defaults import SERVER_DEFAULTS
 from soccerdecide.soccer2d.team.geometry import first_speed_for, norm_deg
 from soccerdecide.soccer2d.team.regions import HALF_LENGTH
@@ -155,7 +156,7 @@ def _sector_empty(ego: EgoWorld, direction: float, half_angle: float, length: fl
         return True
     rel = opp - (ego.x, ego.y)
     d = np.hypot(rel[:, 0], rel[:, 1])
-    ang = np.abs((np.degrees(np.arctan2(rel[:, 1], rel[:, 0])) - direction + 180.0) % 360.0 - 180.0)
+    ang = np.abs(wrap_deg(np.degrees(np.arctan2(rel[:, 1], rel[:, 0])) - direction))
     return not bool(((d <= length) & (ang <= half_angle)).any())
 
 

@@ -32,11 +32,8 @@ from __future__ import annotations
 
 import gc
 import gzip
-import io
 import itertools
-import os
 import re
-import tempfile
 from collections import Counter
 from collections.abc import Iterator
 from dataclasses import dataclass, field
@@ -45,7 +42,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from soccerdecide.atomicio import atomic_write
+from soccerdecide.atomicio import AtomicFile, atomic_write
 from soccerdecide.errors import DataError, SoccerdecideError
 from soccerdecide.soccer2d.server.logs.source import (
     MAX_LINE_BYTES,
@@ -287,49 +284,27 @@ def show_from_physics(time: int, phys, version: int) -> Show:
 # ---------------------------------------------------------------------- writing
 
 class LogFile:
-    """A text log written to a temporary file and moved into place on `close` (gzip if `.gz`)."""
+    """A text log written to a temporary file and moved into place on `close` (gzip if `.gz`):
+    `atomicio.AtomicFile`, line by line."""
 
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
-        folder = self.path.parent if str(self.path.parent) else Path(".")
-        if not folder.is_dir():
-            raise SoccerdecideError(f"{self.path}: cannot write, folder '{folder}' does not exist")
-        fd, tmp = tempfile.mkstemp(prefix=f".tmp-{self.path.name}.", dir=folder)
-        self.tmp = Path(tmp)
-        self._raw = os.fdopen(fd, "wb")
-        if self.path.suffix == ".gz":
-            self._gz = gzip.GzipFile(filename="", mode="wb", fileobj=self._raw, mtime=0)
-            self._fh = io.TextIOWrapper(self._gz, encoding="utf-8", newline="\n")
-        else:
-            self._gz = None
-            self._fh = io.TextIOWrapper(self._raw, encoding="utf-8", newline="\n")
-        self.closed = False
+        self._out = AtomicFile(self.path, "w", compress=self.path.suffix == ".gz")
+        self._fh = self._out.file
+
+    @property
+    def closed(self) -> bool:
+        return self._out.closed
 
     def write_line(self, line: str) -> None:
         self._fh.write(line)
         self._fh.write("\n")
 
     def close(self) -> None:
-        if self.closed:
-            return
-        self._fh.flush()
-        self._fh.detach()
-        if self._gz is not None:
-            self._gz.close()
-        self._raw.flush()
-        os.fsync(self._raw.fileno())
-        self._raw.close()
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(self.tmp, 0o666 & ~umask)
-        os.replace(self.tmp, self.path)
-        self.closed = True
+        self._out.commit()
 
     def abort(self) -> None:
-        if not self.closed:
-            self._raw.close()
-            self.tmp.unlink(missing_ok=True)
-            self.closed = True
+        self._out.discard()
 
 
 class RcgWriter:

@@ -22,16 +22,13 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from soccerdecide.angles import wrap_deg as norm_deg
 from soccerdecide.soccer2d.server.commands import parse_command, split_message
 from soccerdecide.soccer2d.server.params import PlayerType, ServerParams
 from soccerdecide.soccer2d.server.physics import dash_dir_rate, kick_effective_power
 
 BODY = ("dash", "turn", "kick", "catch", "move", "tackle")
 _D2R = math.pi / 180.0
-
-
-def norm_deg(a: float) -> float:
-    return (a + 180.0) % 360.0 - 180.0
 
 
 @dataclass(frozen=True)

@@ -17,6 +17,7 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
+from soccerdecide.angles import wrap_deg
 from soccerdecide.soccer2d.team.rcss.messages import GlobalView, InitReply, Other, See, parse_message
 from soccerdecide.soccer2d.team.rcss.world import RemoteWorld
 
@@ -75,7 +76,7 @@ class CycleError:
 
 
 def _ang(a: float) -> float:
-    return abs((a + 180.0) % 360.0 - 180.0)
+    return abs(wrap_deg(a))
 
 
 def replay_world(path: str | Path) -> list[CycleError]:

@@ -11,6 +11,7 @@ import math
 
 import numpy as np
 
+from soccerdecide.angles import wrap_deg as norm_deg_arr
 from soccerdecide.soccer2d.server.agent import Commands
 from soccerdecide.soccer2d.team.geometry import norm_deg
 from soccerdecide.soccer2d.team.skills.intermediate import kick_to_point, move_to
@@ -51,10 +52,6 @@ def intercept_cycles(pos: np.ndarray, body: np.ndarray, speed_max: np.ndarray, k
     idx = np.where(ok.any(axis=1), ok.argmax(axis=1), path.shape[0] - 1)
     cycles = np.where(ok.any(axis=1), idx.astype(float), math.inf)
     return cycles, idx
-
-
-def norm_deg_arr(a: np.ndarray) -> np.ndarray:
-    return np.mod(a + 180.0, 360.0) - 180.0
 
 
 def intercept_point(me: Me, ball: Ball) -> tuple[float, float, float]:

@@ -20,16 +20,13 @@ import math
 
 import numpy as np
 
+from soccerdecide.angles import wrap_deg as norm_deg
 from soccerdecide.soccer2d.server.agent import Commands, WorldModel
 
 HOME = np.array([(-50.0, 0.0), (-36.0, -14.0), (-37.0, -5.0), (-37.0, 5.0), (-36.0, 14.0),
                  (-20.0, -20.0), (-22.0, -6.0), (-22.0, 6.0), (-20.0, 20.0), (-6.0, -8.0), (-6.0, 8.0)])
 ATTACK_SHIFT = np.array([0.0, 0.55, 0.6, 0.6, 0.55, 0.75, 0.7, 0.7, 0.75, 0.8, 0.8])
 GOAL_X = 52.5
-
-
-def norm_deg(a: float) -> float:
-    return (a + 180.0) % 360.0 - 180.0
 
 
 class TeamBrain:
