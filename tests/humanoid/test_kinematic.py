@@ -263,3 +263,14 @@ def test_rolling_ball_bounces_off_a_standing_robot(quiet_t1):
     xs = [w.step(Skill.TURN_LEFT).ball[0] for _ in range(150)]
     assert min(xs) >= contact - 1e-9  # never inside the robot
     assert xs[-1] > min(xs) + 0.01  # bounced back
+
+
+def test_a_thrown_ball_rolls_from_the_next_cycle_and_slows_down():
+    """`throw_ball` is part of the world interface (the Trainer's thrown drop uses it)."""
+    w = KinematicWorld()
+    w.reset(0, ball=(0.0, 5.0), robot=(-10.0, -5.0, 0.0))
+    w.throw_ball(2.0, 0.0)
+    xs = [w.step(Skill.TURN_LEFT).ball[0] for _ in range(30)]  # turning on the spot, far from the ball
+    steps = [b - a for a, b in zip([0.0, *xs], xs, strict=False)]
+    assert steps[0] > 0.0 and all(s >= 0.0 for s in steps) and steps[-1] < steps[0]
+    assert w.state.ball[1] == pytest.approx(5.0)

@@ -54,9 +54,12 @@ def model_size(kind: str, model: Any) -> int:
 
 
 def save_model(kind: str, model: Any, path: str | Path, *, feature_names: Sequence[str],
-               label_names: Sequence[str], domain: str) -> Path:
-    """Write a fitted model of `kind` as a model file the DecisionEngine reads."""
+               label_names: Sequence[str], domain: str, tree: str = "default") -> Path:
+    """Write a fitted model of `kind` as a model file the DecisionEngine reads (C4.5: `tree` chooses
+    the pruned or unpruned tree for the file, without touching the fitted model)."""
     fn, ln = list(feature_names), list(label_names)
+    if tree != "default" and kind != "c45":
+        raise SoccerdecideError(f"learner '{kind}' has no choice of tree (tree={tree!r} is for c45)")
     if kind == "frbcs":
         from soccerdecide.learn.fuzzy.export import save_model as save_frbcs
 
@@ -64,7 +67,7 @@ def save_model(kind: str, model: Any, path: str | Path, *, feature_names: Sequen
     if kind == "c45":
         from soccerdecide.learn.c45.export import KIND_VERSION, model_payload
 
-        payload = model_payload(model)
+        payload = model_payload(model, tree)
         for feat, name in zip(payload["features"], fn, strict=True):  # fitted on arrays: x0, x1, ...
             feat["name"] = name
         return write_model_file(path, "c45", payload, kind_version=KIND_VERSION, feature_names=fn,

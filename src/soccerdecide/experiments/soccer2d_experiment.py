@@ -259,13 +259,10 @@ def fit_tree(size: int, draw: int, rows: np.ndarray, X: np.ndarray, y: np.ndarra
     out["unpruned_error"] = out["unpruned_errors"] / size
     out["pruned_error"] = out["pruned_errors"] / size
     for variant in VARIANTS:
-        model.prune = variant == "pruned"
-        model._finish()
         path = Path(models) / f"c45_{size}_d{draw}_{variant}.json"
-        save_model("c45", model, path, feature_names=feature_names, label_names=list(LABELS), domain="soccer2d")
+        save_model("c45", model, path, feature_names=feature_names, label_names=list(LABELS), domain="soccer2d",
+                   tree=variant)
         out["files"][variant] = f"models/{path.name}"
-    model.prune = True
-    model._finish()
     if want_text:
         out["tree_text"] = model.export_text(tree="pruned", feature_names=feature_names, class_names=list(LABELS))
     return out

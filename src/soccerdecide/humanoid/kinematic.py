@@ -304,6 +304,11 @@ class KinematicWorld:
             self._by = min(max(self._by, -self._by_lim), self._by_lim)
             self._bvy = 0.0
 
+    def throw_ball(self, vx: float, vy: float) -> None:
+        """Give the ball a velocity (m/s, field frame); it rolls with the profile's deceleration from the
+        next cycle on."""
+        self._bvx, self._bvy = float(vx), float(vy)
+
     # ------------------------------------------------------------------ perception
     def ball_in_view(self) -> bool:
         """True if the true ball lies inside the camera's field of view and range (ground truth)."""

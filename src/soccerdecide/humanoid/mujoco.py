@@ -206,6 +206,10 @@ class MujocoWorld:
         self._state = self._make_state(ball_seen=seen)
         return self._state
 
+    def throw_ball(self, vx: float, vy: float) -> None:
+        """Not offered: the links place the ball but cannot set its velocity."""
+        raise SoccerdecideError(f"world '{self.name}' cannot throw the ball")
+
     def close(self) -> None:
         if not self._closed:
             self._closed = True

@@ -101,6 +101,11 @@ class HumanoidWorld(Protocol):
         """Provenance of the world: at least {"world": name, "field": field.name}, plus e.g. "profile"."""
         ...
 
+    def throw_ball(self, vx: float, vy: float) -> None:
+        """Give the ball a velocity (m/s, field frame) from the next cycle on (the Trainer's thrown drop);
+        a world that cannot: SoccerdecideError."""
+        ...
+
     def close(self) -> None:
         """Release resources (simulator processes, sockets). Safe to call twice."""
         ...

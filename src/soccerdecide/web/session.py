@@ -46,7 +46,6 @@ from soccerdecide.humanoid.collect import created_at
 from soccerdecide.humanoid.episode import DEFAULT_GOAL, DEFAULT_TIMEOUT_S
 from soccerdecide.humanoid.features import FEATURE_NAMES, LABEL, features_from_state, humanoid_schema
 from soccerdecide.humanoid.field import get_field
-from soccerdecide.humanoid.kinematic import KinematicWorld
 from soccerdecide.humanoid.placements import Placement, draw_placement
 from soccerdecide.humanoid.skills import SKILL_NAMES, Skill, parse_skill
 from soccerdecide.humanoid.trials import trial_seed
@@ -148,19 +147,12 @@ def _operator_name(value: object) -> str:
 
 
 def throw_ball(world: HumanoidWorld, velocity: tuple[float, float]) -> None:
-    """Give the ball a velocity (m/s, field frame) right after a drop.
-
-    A world may offer `throw_ball(vx, vy)`; the kinematic world keeps its ball velocity in `_bvx`,
-    `_bvy` (it rolls with the profile's deceleration from the next cycle on), which is set here until
-    the world interface has a public call for it.
-    """
-    method = getattr(world, "throw_ball", None)
-    if callable(method):
-        method(*velocity)
-    elif isinstance(world, KinematicWorld):
-        world._bvx, world._bvy = float(velocity[0]), float(velocity[1])
-    else:
-        raise TrainerError(f"world '{world.name}' cannot throw the ball (use a drop without velocity)")
+    """Give the ball a velocity (m/s, field frame) right after a drop, through the world's `throw_ball`;
+    a world that cannot is one line for the operator."""
+    try:
+        world.throw_ball(*velocity)
+    except SoccerdecideError as exc:
+        raise TrainerError(f"{exc} (use a drop without velocity)") from None
 
 
 class TrainerSession:

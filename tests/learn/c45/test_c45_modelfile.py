@@ -48,6 +48,28 @@ def test_reloaded_dataframe_model_predicts_identically(tmp_path):
     assert again.predict(Xt).dtype == model.predict(Xt).dtype
 
 
+
+def test_a_chosen_tree_is_exported_without_touching_the_fitted_model(tmp_path):
+    """The seed B experiment writes a pruned and an unpruned model file from one fit: the file predicts with
+    the chosen tree, the model keeps its parameters and its own predictions."""
+    from soccerdecide.learn.c45.export import save_model
+
+    X, y = mixed_data(n=400, seed=3)
+    flip = np.random.default_rng(0).random(len(y)) < 0.2  # label noise, so that pruning changes the tree
+    y = np.where(flip, np.where(y == "kick", "pass", "kick"), y)
+    model = C45Classifier().fit(X, y)
+    assert (model.predict(X, tree="pruned") != model.predict(X, tree="unpruned")).any()
+    before = (model.get_params(), model.predict(X).tolist())
+    for tree in ("pruned", "unpruned"):
+        save_model(model, tmp_path / f"{tree}.json", tree=tree)
+        again = load_model(tmp_path / f"{tree}.json")
+        assert again.predict(X).tolist() == model.predict(X, tree=tree).tolist()
+    assert (model.get_params(), model.predict(X).tolist()) == before
+    save_model(model, tmp_path / "default.json")
+    assert (tmp_path / "default.json").read_bytes() == (tmp_path / "pruned.json").read_bytes()
+    with pytest.raises(ValueError, match="tree must be 'default', 'pruned' or 'unpruned'"):
+        save_model(model, tmp_path / "x.json", tree="best")
+
 def test_reloaded_array_model_with_discrete_column(tmp_path):
     X, y = make_classification(n_samples=800, n_features=4, n_informative=3, n_redundant=0, random_state=3)
     X[:, 2] = np.round(np.abs(X[:, 2]))  # a discrete column with a few integer values

@@ -318,8 +318,13 @@ def _json_scalar(v: Any) -> Any:
     return str(v)
 
 
-def model_payload(model) -> dict[str, Any]:
-    """The kind-specific part of a "c45" model file."""
+def model_payload(model, tree: str = "default") -> dict[str, Any]:
+    """The kind-specific part of a "c45" model file. The file holds both trees; `tree` ("pruned",
+    "unpruned", or "default": the model's own `prune`) is the one it predicts with when loaded. The
+    fitted model is not touched."""
+    if tree not in ("default", "pruned", "unpruned"):
+        raise ValueError(f"tree must be 'default', 'pruned' or 'unpruned', got {tree!r}")
+    prune = bool(model.prune) if tree == "default" else tree == "pruned"
     features = []
     for j, a in enumerate(model.attributes_):
         d: dict[str, Any] = {"name": a.name, "type": a.kind}
@@ -329,7 +334,7 @@ def model_payload(model) -> dict[str, Any]:
         features.append(d)
     return {
         "params": {"min_objs": int(model.min_objs), "cf": float(model.cf), "subset": bool(model.subset),
-                   "gain_ratio": bool(model.gain_ratio), "prune": bool(model.prune)},
+                   "gain_ratio": bool(model.gain_ratio), "prune": prune},
         "input": model.input_kind_,
         "classes": [_json_scalar(c) for c in model.classes_],
         "features": features,
@@ -339,14 +344,15 @@ def model_payload(model) -> dict[str, Any]:
     }
 
 
-def save_model(model, path, domain: str | None = None):
-    """Write `model` (a fitted C45Classifier) through the shared versioned envelope."""
+def save_model(model, path, domain: str | None = None, tree: str = "default"):
+    """Write `model` (a fitted C45Classifier) through the shared versioned envelope; `tree` as in
+    `model_payload` (which of its trees the file predicts with)."""
     from sklearn.utils.validation import check_is_fitted
 
     from soccerdecide.modelfile import write_model_file
 
     check_is_fitted(model, "tree_")
-    return write_model_file(path, KIND, model_payload(model), kind_version=KIND_VERSION,
+    return write_model_file(path, KIND, model_payload(model, tree), kind_version=KIND_VERSION,
                             feature_names=[a.name for a in model.attributes_],
                             label_names=list(model.tree_.class_names), domain=domain)
 
