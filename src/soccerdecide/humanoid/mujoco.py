@@ -36,6 +36,7 @@ from soccerdecide.humanoid.placements import PlacementRules, check_placement, dr
 from soccerdecide.humanoid.policy import POLICY_SHA256, WalkingController, load_policy, resolve_policy_path
 from soccerdecide.humanoid.rcsssmj_link import (
     InProcessLink,
+    Link,
     LinkError,
     Perception,
     TcpLink,
@@ -92,7 +93,7 @@ class MujocoWorld:
         self._controller = WalkingController(load_policy(self.policy_path))
         self.server = server
         if server is None:
-            self._link: InProcessLink | TcpLink = InProcessLink(team=settings.team, unum=settings.unum)
+            self._link: Link = InProcessLink(team=settings.team, unum=settings.unum)
         else:
             host, aport, mport = parse_address(server)
             self._link = TcpLink(host, aport, mport, team=settings.team, unum=settings.unum)

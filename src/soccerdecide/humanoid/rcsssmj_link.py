@@ -36,6 +36,7 @@ import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Protocol, runtime_checkable
 
 import numpy as np
 
@@ -174,6 +175,31 @@ def parse_perception(data: bytes) -> Perception:
         time=t, play_mode=pm, quat=quat, pos=pos, gyro=gyro, acc=acc if acc is not None else np.zeros(3),
         q=q, dq=dq, vision=vision, ball_polar=ball,
     )  # fmt: skip
+
+
+@runtime_checkable
+class Link(Protocol):
+    """What the MuJoCo world needs of its connection to rcsssmj; `InProcessLink` and `TcpLink` are the two."""
+
+    def first_perception(self) -> Perception:
+        """The perception the simulator sends before the first action."""
+        ...
+
+    def exchange(self, targets: np.ndarray | None) -> Perception:
+        """Send one cycle's joint targets (None: hold) and return the next perception."""
+        ...
+
+    def place_robot(self, x: float, y: float, theta: float, z: float = DROP_Z) -> None:
+        """Put the robot at (x, y) facing `theta`, dropped from height `z`."""
+        ...
+
+    def place_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
+        """Put the ball at (x, y) with velocity (vx, vy)."""
+        ...
+
+    def close(self) -> None:
+        """Release the simulator or the connection. Safe to call twice."""
+        ...
 
 
 def action_message(targets: np.ndarray | None) -> bytes:
