@@ -18,21 +18,17 @@ def c45_options(p: argparse.ArgumentParser) -> None:
 
 
 def c45_run(args: argparse.Namespace, ds) -> list[str]:
-    import numpy as np
 
-    from soccerdecide.errors import SoccerdecideError
+    from soccerdecide.cli.train_cmd import fit_with_options
     from soccerdecide.experiments.learners import save_model
     from soccerdecide.learn.c45.classifier import C45Classifier
 
-    if args.min_objs < 1:
-        raise SoccerdecideError("--min-objs must be at least 1")
-    if not 0.001 <= args.cf <= 100.0:
-        raise SoccerdecideError("--cf must be a percentage in (0, 100]")
-    model = C45Classifier(min_objs=args.min_objs, cf=args.cf / 100.0, prune=not args.unpruned,
-                          classes=list(range(len(ds.classes)))).fit(ds.X, ds.y)
+    model = fit_with_options(C45Classifier(min_objs=args.min_objs, cf=args.cf / 100.0, prune=not args.unpruned,
+                                           classes=list(range(len(ds.classes)))), ds.X, ds.y,
+                             {"min_objs": "--min-objs", "cf": "--cf (given in percent)"})
     save_model("c45", model, args.output, feature_names=ds.feature_names, label_names=list(ds.class_names),
                domain=args.domain)
-    acc = float(np.mean(model.predict(ds.X) == ds.y))
+    acc = model.score(ds.X, ds.y)
     return [f"tree: {model.tree_.size()} nodes ({'unpruned' if args.unpruned else 'pruned'}; "
             f"unpruned {model.tree_unpruned_.size()})", f"training accuracy: {acc:.4f}"]
 

@@ -24,6 +24,21 @@ class Learner:
     takes_unknowns: bool = False  # NaN features (a player not seen) are C4.5's unknown values
 
 
+def fit_with_options(estimator: Any, X: Any, y: Any, options: dict[str, str]) -> Any:
+    """`estimator.fit(X, y)`; a parameter its constraints refuse is one line that names the option too
+    (`options`: parameter -> command-line option). The estimator checks its parameters, not the CLI."""
+    from soccerdecide.errors import SoccerdecideError
+    from soccerdecide.learn.constraints import InvalidParameterError
+
+    try:
+        return estimator.fit(X, y)
+    except InvalidParameterError as exc:
+        option = options.get(exc.parameter or "")
+        if option is None:
+            raise
+        raise SoccerdecideError(f"{option}: {exc}") from None
+
+
 # ---- frbcs ---------------------------------------------------------------------------------------------
 def _frbcs_options(p: argparse.ArgumentParser) -> None:
     from soccerdecide.learn.fuzzy.reasoning import REASONING
@@ -66,25 +81,19 @@ def _frbcs_run(args: argparse.Namespace, ds) -> list[str]:
         else:
             raise SoccerdecideError(f"--reject-fallback '{fallback}' is not 'majority' or one of the classes "
                                     f"({', '.join(names)})")
-    if args.rules_per_class < 1:
-        raise SoccerdecideError("--rules-per-class must be at least 1")
-    if args.passes < 0:
-        raise SoccerdecideError("--passes must be 0 or more")
-    for opt in ("min_support", "min_confidence"):
-        if not 0.0 <= getattr(args, opt) <= 1.0:
-            raise SoccerdecideError(f"--{opt.replace('_', '-')} must be between 0 and 1")
     clf = FuzzyRuleClassifier(max_length=args.max_length, rules_per_class=args.rules_per_class,
                               criterion=args.criterion, rule_weight=args.rule_weight, reasoning=args.reasoning,
                               weight_passes=args.passes, min_support=args.min_support,
                               min_confidence=args.min_confidence, reject_fallback=fallback)
     present = np.unique(ds.y)
-    clf.fit(ds.X, ds.y)
+    fit_with_options(clf, ds.X, ds.y, {"rules_per_class": "--rules-per-class", "weight_passes": "--passes",
+                                       "min_support": "--min-support", "min_confidence": "--min-confidence",
+                                       "max_length": "--max-length"})
     # classes_ are the codes present in the data; the model file names the whole label set
     save_model(clf, args.output, feature_names=ds.feature_names, class_names=list(ds.class_names),
                domain=args.domain)
     codes = clf.predict_with_reject(ds.X)
-    acc = float(np.mean(clf.classes_[np.where(codes < 0, clf.fallback_code_, codes)] == ds.y))
-    strict = float(np.mean((codes >= 0) & (clf.classes_[np.maximum(codes, 0)] == ds.y)))
+    acc, strict = clf.score(ds.X, ds.y), clf.score_strict(ds.X, ds.y)
     times = ", ".join(f"{k} {v:.2f} s" for k, v in clf.fit_times_.items())
     lines = [
         f"classes present: {len(present)} of {len(ds.classes)}",

@@ -24,7 +24,12 @@ from soccerdecide.errors import SoccerdecideError
 
 
 class InvalidParameterError(SoccerdecideError, ValueError, TypeError):
-    """A constructor parameter has a value the estimator does not accept (raised by `fit`)."""
+    """A constructor parameter has a value the estimator does not accept (raised by `fit`); `parameter`
+    names it (a command line maps it to its option)."""
+
+    def __init__(self, message: str, parameter: str | None = None) -> None:
+        super().__init__(message)
+        self.parameter = parameter
 
 
 @dataclass(frozen=True)
@@ -121,4 +126,4 @@ def validate_params(estimator: Any) -> None:
             continue
         wants = " or ".join(str(c) for c in allowed)
         raise InvalidParameterError(f"{type(estimator).__name__}: parameter {name} must be {wants}, "
-                                    f"got {value!r}")
+                                    f"got {value!r}", parameter=name)
