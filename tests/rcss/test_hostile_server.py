@@ -17,8 +17,8 @@ from pathlib import Path
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from soccerdecide.soccer2d.rcss.client import UdpClient
-from soccerdecide.soccer2d.rcss.messages import (
+from soccerdecide.soccer2d.team.rcss.client import UdpClient
+from soccerdecide.soccer2d.team.rcss.messages import (
     GlobalView,
     InitReply,
     See,
@@ -26,8 +26,8 @@ from soccerdecide.soccer2d.rcss.messages import (
     Unparsed,
     parse_message,
 )
-from soccerdecide.soccer2d.rcss.session import read_session
-from soccerdecide.soccer2d.rcss.world import RemoteWorld
+from soccerdecide.soccer2d.team.rcss.session import read_session
+from soccerdecide.soccer2d.team.rcss.world import RemoteWorld
 
 SESSION = Path(__file__).parent / "data" / "base_vs_helios_player7.session.gz"
 ATOM = re.compile(r'[^\s()"]+')

@@ -15,9 +15,9 @@ import pytest
 from soccerdecide.errors import SoccerdecideError
 from soccerdecide.learn.c45 import C45Classifier
 from soccerdecide.learn.c45.export import save_model
-from soccerdecide.soccer2d.attributes import ATTRIBUTE_NAMES
-from soccerdecide.soccer2d.labelling import label_logs
-from soccerdecide.soccer2d.rcss.stack import HOW_TO_GET, RealStack, find_stack
+from soccerdecide.soccer2d.labels.labelling import label_logs
+from soccerdecide.soccer2d.team.attributes import ATTRIBUTE_NAMES
+from soccerdecide.soccer2d.team.rcss.stack import HOW_TO_GET, RealStack, find_stack
 from tests.shared_paths import SHARED
 
 

@@ -14,7 +14,7 @@ import sys
 
 import pytest
 
-from soccerdecide.soccer2d.rcss.realgame import (
+from soccerdecide.soccer2d.team.rcss.realgame import (
     RealGame,
     RealGameError,
     ServerOptions,

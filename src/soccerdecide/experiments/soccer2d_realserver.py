@@ -28,7 +28,7 @@ def real_server_cycles(cycles: int) -> int:
 
 def real_server_game(spec: GameSpec) -> dict[str, Any]:
     """One game of our team (`spec.policy`) against `spec.opponent` (HELIOS-base) on the real server."""
-    from soccerdecide.soccer2d.rcss.realgame import ServerOptions, helios, ours, play_game
+    from soccerdecide.soccer2d.team.rcss.realgame import ServerOptions, helios, ours, play_game
 
     if spec.opponent != HELIOS:
         raise SoccerdecideError(f"the real-server runner plays HELIOS-base only, not '{spec.opponent}'")

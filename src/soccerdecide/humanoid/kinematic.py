@@ -31,6 +31,7 @@ import math
 import random
 from typing import Any
 
+from soccerdecide.angles import wrap_rad_incl_pi as _wrap
 from soccerdecide.humanoid.field import DEFAULT_FIELD, Field, get_field
 from soccerdecide.humanoid.placements import DEFAULT_RULES, PlacementRules, check_placement, draw_placement
 from soccerdecide.humanoid.profile import Profile, load_profile
@@ -39,12 +40,6 @@ from soccerdecide.humanoid.world import CYCLE_S, Pose, State
 
 _TWO_PI = 2.0 * math.pi
 _DEG = math.pi / 180.0
-
-
-def _wrap(a: float) -> float:
-    """Radians into (-pi, pi]."""
-    w = math.pi - ((math.pi - a) % _TWO_PI)
-    return math.pi if w <= -math.pi else w
 
 
 def _ramp(v: float, target: float, up: float, down: float) -> float:
@@ -308,6 +303,11 @@ class KinematicWorld:
         if self._by > self._by_lim or self._by < -self._by_lim:
             self._by = min(max(self._by, -self._by_lim), self._by_lim)
             self._bvy = 0.0
+
+    def throw_ball(self, vx: float, vy: float) -> None:
+        """Give the ball a velocity (m/s, field frame); it rolls with the profile's deceleration from the
+        next cycle on."""
+        self._bvx, self._bvy = float(vx), float(vy)
 
     # ------------------------------------------------------------------ perception
     def ball_in_view(self) -> bool:

@@ -22,7 +22,6 @@ Two modes: in-process (default, `InProcessLink`) or TCP to a running `rcssserver
 
 from __future__ import annotations
 
-import math
 import os
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -30,12 +29,14 @@ from typing import Any
 
 import numpy as np
 
+from soccerdecide.angles import wrap_rad as _wrap
 from soccerdecide.errors import SoccerdecideError
 from soccerdecide.humanoid.field import RCSSSMJ_7V7, Field
 from soccerdecide.humanoid.placements import PlacementRules, check_placement, draw_placement
 from soccerdecide.humanoid.policy import POLICY_SHA256, WalkingController, load_policy, resolve_policy_path
 from soccerdecide.humanoid.rcsssmj_link import (
     InProcessLink,
+    Link,
     LinkError,
     Perception,
     TcpLink,
@@ -70,10 +71,6 @@ def is_fallen(p: Perception, settings: MujocoSettings = MujocoSettings()) -> boo
     return up_z(p.quat) < settings.fall_up_z or float(p.pos[2]) < settings.fall_z
 
 
-def _wrap(a: float) -> float:
-    return (a + math.pi) % (2.0 * math.pi) - math.pi
-
-
 class MujocoWorld:
     """A T1 in rcsssmj (in-process, or over TCP when `server` is given) behind the HumanoidWorld interface."""
 
@@ -96,7 +93,7 @@ class MujocoWorld:
         self._controller = WalkingController(load_policy(self.policy_path))
         self.server = server
         if server is None:
-            self._link: InProcessLink | TcpLink = InProcessLink(team=settings.team, unum=settings.unum)
+            self._link: Link = InProcessLink(team=settings.team, unum=settings.unum)
         else:
             host, aport, mport = parse_address(server)
             self._link = TcpLink(host, aport, mport, team=settings.team, unum=settings.unum)
@@ -209,6 +206,10 @@ class MujocoWorld:
         seen = self._observe_ball()
         self._state = self._make_state(ball_seen=seen)
         return self._state
+
+    def throw_ball(self, vx: float, vy: float) -> None:
+        """Not offered: the links place the ball but cannot set its velocity."""
+        raise SoccerdecideError(f"world '{self.name}' cannot throw the ball")
 
     def close(self) -> None:
         if not self._closed:
