@@ -19,7 +19,7 @@ def test_demo_runs_both_reduced_experiments_and_points_at_the_reports(tmp_path, 
     assert (f"$ soccerdecide humanoid experiment --rows 4000 --alpha 10 --trials 2 --validation-trials 2 --folds 3 "
             f"--candidates 1x1,2x10 --extensions ego --no-search --timeout 40 --seed 0 --world kinematic --jobs 1 "
             f"--out {tmp_path / 'experiment'}\n") in out
-    assert (f"$ soccerdecide soccer2d experiment --games 1 --cycles 1500 --sizes 200,400 --draws 2 --test-cycles 400 "
+    assert (f"$ soccerdecide soccer2d experiment --games 1 --cycles 1500 --sizes 150,300 --draws 2 --test-cycles 400 "
             f"--match-games 1 --match-cycles 300 --kick-off-wait 2 --no-compare --seed 0 --jobs 1 --no-progress "
             f"--out {tmp_path / 'soccer2d'}\n") in out
     report = tmp_path / "experiment" / "report.md"
