@@ -216,6 +216,19 @@ class ScriptedOperator:
         return plan(pose[0], pose[1], pose[2], state.ball, self._field, self.goal, self.profile.precision,
                     self._current)
 
+    def would_choose(self, state: State, running: Skill | None) -> Skill:
+        """The key this person would choose for `state` while `running` is the skill being executed.
+
+        A label, not a press: what they see (perception error and anticipation, as when driving) and
+        what their planner makes of it, with no reaction time and no slip. DAgger asks this on the
+        states an engine visits (`experiments.dagger`); `act` is not affected beyond the shared
+        perception process (call one or the other in an episode, not both).
+        """
+        if self._field is None:
+            raise RuntimeError("reset() the operator before would_choose()")
+        pose = self._perceive(state)
+        return plan(pose[0], pose[1], pose[2], state.ball, self._field, self.goal, self.profile.precision, running)
+
     # ---- acting -------------------------------------------------------------------------------------
     def _press(self, key: Skill) -> None:
         rng, p = self._rng, self.profile

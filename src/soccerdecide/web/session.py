@@ -26,6 +26,15 @@ dataset rows (they are evaluation, not training data).
 When the last browser leaves (`viewer_left`), the session does what STOP does to the world (it
 freezes; a running trial is kept, its clock is the world's and does not run); nothing is lost, since
 every row is already flushed.
+
+Correction mode (`engine_load`, `engine_drive`, `retrain`; `web.correction`): a model file from the
+data folder becomes the engine (optionally with the dataset it learned from); `engine_drive` lets it
+drive the robot; any action key takes over (the person drives; each logged row holds the person's
+choice as label and the engine's proposal for the same state, in a corrections file with
+`humanoid.corrections.correction_schema()`: round, source `correction`, engine_skill, driver);
+`engine_drive` again hands back. `retrain` fits the next round's model on the base data's critical
+rows and every correction row, writes it under `models/` and loads it in place. Engine-driven
+cycles log nothing: nobody labelled them.
 """
 
 from __future__ import annotations
@@ -43,6 +52,7 @@ from soccerdecide.data.recorder import RowRecorder, journal_path
 from soccerdecide.data.schema import Provenance
 from soccerdecide.errors import SoccerdecideError
 from soccerdecide.humanoid.collect import created_at
+from soccerdecide.humanoid.corrections import correction_schema
 from soccerdecide.humanoid.episode import DEFAULT_GOAL, DEFAULT_TIMEOUT_S
 from soccerdecide.humanoid.features import FEATURE_NAMES, LABEL, features_from_state, humanoid_schema
 from soccerdecide.humanoid.field import get_field
@@ -52,6 +62,7 @@ from soccerdecide.humanoid.skills import SKILL_NAMES, Skill, parse_skill
 from soccerdecide.humanoid.trials import trial_seed
 from soccerdecide.humanoid.world import HumanoidWorld, State
 from soccerdecide.humanoid.worlds import make_world
+from soccerdecide.web.correction import CorrectionMode, RetrainResult
 from soccerdecide.web.paths import PathError, resolve_in_folder, slug
 from soccerdecide.web.trialfile import write_trial
 
@@ -65,7 +76,10 @@ KEYMAP: tuple[tuple[str, tuple[str, ...], str], ...] = (
     ("BACKWARD_WALK", ("s", "arrowdown"), "Backward"),
     ("stop", (" ", "x"), "STOP"),
 )
-MESSAGE_TYPES: tuple[str, ...] = ("connect", "disconnect", "operator", "drop", "action", "stop", "trial_start")
+MESSAGE_TYPES: tuple[str, ...] = ("connect", "disconnect", "operator", "drop", "action", "stop", "trial_start",
+                                  "engine_load", "engine_drive", "retrain")
+#: Keys that hand the robot (back) to the loaded engine in correction mode.
+ENGINE_KEYS: tuple[str, ...] = ("g", "enter")
 DROP_MODES: tuple[str, ...] = ("random", "place", "throw")
 MAX_THROW_SPEED = 12.0  # m/s; a hard kick in the 3D league is about 10 m/s
 MAX_OPERATOR_LEN = 40
@@ -188,6 +202,9 @@ class TrainerSession:
         self.paused_reason: str | None = None
         self.dropped = False  # a drop since connect / the last trial: data actions are allowed
         self._draws = 0
+        self.correction: CorrectionMode | None = None
+        self.driver: str | None = None  # correction mode: "engine" or "person" while the world runs
+        self._correction_stem = ""
 
     # ------------------------------------------------------------------ messages
     def handle(self, message: object) -> dict[str, Any]:
@@ -262,6 +279,7 @@ class TrainerSession:
         finally:
             world, self.world = self.world, None
             self.action = None
+            self.correction, self.driver = None, None
             if world is not None:
                 world.close()
         return {"file": written, "rows": self.rows, "trial": trial}
@@ -321,6 +339,9 @@ class TrainerSession:
         if velocity is not None:
             throw_ball(world, velocity)  # type: ignore[arg-type]
         self.action = None
+        self.driver = None
+        if self.correction is not None:
+            self.correction.reset(seed, world.field)
         self.episode += 1
         self.dropped = True
         return {"episode": self.episode, "ball": list(ball), "robot": list(robot),
@@ -335,10 +356,14 @@ class TrainerSession:
             raise TrainerError("no ball dropped yet: use Drop Ball first")
         self.action = skill
         self.paused_reason = None
-        return {"action": skill.name}
+        taking_over = self.driver == "engine"
+        if self.correction is not None and self.trial is None:
+            self.driver = "person"
+        return {"action": skill.name, **({"took_over": True} if taking_over else {})}
 
     def _on_stop(self, msg: Mapping) -> dict[str, Any]:
         self.action = None
+        self.driver = None
         self.paused_reason = None
         if self.trial is not None:
             return {"trial": self._end_trial("stopped")}
@@ -357,19 +382,134 @@ class TrainerSession:
         placement = trial_placement(self.config.seed, index, world.field)
         world.reset(seed, ball=placement.ball, robot=placement.robot)
         self.action = None
+        self.driver = None
         self.dropped = False  # after the trial, data collection starts with a new drop
         self.trial = TrialRun(index=index, placement_seed=seed, placement=placement, started_at=created_at())
         return {"trial": self._trial_view()}
+
+    # ------------------------------------------------------------------ correction mode
+    def _data_file(self, msg: Mapping, key: str, what: str) -> Path:
+        name = msg.get(key)
+        if not isinstance(name, str) or not name.strip():
+            raise TrainerError(f"{what}: give the name of a file in the data folder")
+        try:
+            path = resolve_in_folder(self.data_dir, name.strip())
+        except PathError as exc:
+            raise TrainerError(f"{what}: {exc}") from None
+        if not path.is_file():
+            raise TrainerError(f"{what}: file '{name.strip()}' is not in the data folder")
+        return path
+
+    def _on_engine_load(self, msg: Mapping) -> dict[str, Any]:
+        world = self._require_world()
+        if self.trial is not None:
+            raise TrainerError("a trial is running: finish it (STOP) before loading a model")
+        path = self._data_file(msg, "file", "model")
+        base = None
+        if msg.get("data") not in (None, ""):
+            from soccerdecide.data.io import read_dataset
+
+            data_path = self._data_file(msg, "data", "base data")
+            try:
+                base = read_dataset(data_path)
+            except SoccerdecideError as exc:
+                raise TrainerError(f"base data: {exc}") from None
+            if list(base.feature_names) != list(FEATURE_NAMES) or len(base.schema.classes) != len(SKILL_NAMES):
+                raise TrainerError(f"base data: '{msg['data']}' is not a humanoid dataset")
+        try:
+            corr = CorrectionMode(path, self.data_dir / "models", base)
+        except SoccerdecideError as exc:
+            raise TrainerError(f"model: {exc}") from None
+        self._finish_file()  # correction rows go to a file of their own (more columns)
+        self.correction, self.driver, self.action = corr, None, None
+        corr.reset(0, world.field)
+        stamp = created_at().replace(":", "").replace("-", "").replace("+0000", "Z")
+        self._correction_stem = f"corrections-{slug(self.operator)}-{stamp}"
+        self.output = self._free_name(self._correction_stem)
+        self.rows = 0
+        return {"model": self._rel(path), "kind": corr.kind, "round": corr.round, "text": corr.text,
+                "file": self._rel(self.output), "base_rows": 0 if base is None else base.n_rows}
+
+    def _free_name(self, stem: str) -> Path:
+        for k in range(1, 10_000):
+            path = self.data_dir / (f"{stem}.csv" if k == 1 else f"{stem}-{k}.csv")
+            if not path.exists() and not journal_path(path).exists():
+                return path
+        raise TrainerError("no free file name in the data folder")  # pragma: no cover
+
+    def _on_engine_drive(self, msg: Mapping) -> dict[str, Any]:
+        self._require_world()
+        if self.correction is None:
+            raise TrainerError("no model loaded: load one in Correction first")
+        if self.trial is not None:
+            raise TrainerError("a trial is running: the engine drives only outside trials")
+        if not self.dropped:
+            raise TrainerError("no ball dropped yet: use Drop Ball first")
+        self.action = None
+        self.driver = "engine"
+        self.paused_reason = None
+        return {"driver": "engine", "round": self.correction.round}
+
+    def begin_retrain(self) -> Callable[[], RetrainResult]:
+        """Check and start a retrain: the returned job fits and writes the model (may run in a thread)."""
+        corr = self.correction
+        if corr is None:
+            raise TrainerError("no model loaded: load one in Correction first")
+        if corr.busy:
+            raise TrainerError("a retrain is already running")
+        job = corr.retrain_job(self._correction_stem)
+        corr.busy = True
+        return job
+
+    def finish_retrain(self, result: RetrainResult | None) -> dict[str, Any]:
+        """Load the retrained engine in place (None: the job failed; just clear the busy flag)."""
+        corr = self.correction
+        if corr is None:  # disconnected meanwhile: the model file is written, nothing to load it into
+            return {"round": None if result is None else result.round}
+        corr.busy = False
+        if result is None:
+            return {}
+        corr.finish_retrain(result)
+        return {"round": result.round, "model": self._rel(result.path), "rows": result.rows,
+                "base_rows": result.base_rows, "correction_rows": result.correction_rows,
+                "fit_s": result.fit_s, "text": result.text}
+
+    def _on_retrain(self, msg: Mapping) -> dict[str, Any]:
+        job = self.begin_retrain()
+        try:
+            result = job()
+        except BaseException:
+            self.finish_retrain(None)
+            raise
+        return self.finish_retrain(result)
+
+    def _engine_view(self) -> dict[str, Any] | None:
+        corr = self.correction
+        if corr is None:
+            return None
+        last = corr.last_retrain
+        return {"model": self._rel(corr.model_path), "kind": corr.kind, "round": corr.round, "driver": self.driver,
+                "proposal": None if corr.proposal is None else corr.proposal.name, "corrections": len(corr.y),
+                "busy": corr.busy,
+                "last_retrain": None if last is None else {"round": last.round, "rows": last.rows,
+                                                           "fit_s": last.fit_s}}
 
     # ------------------------------------------------------------------ the clock
     def tick(self) -> bool:
         """One 20 ms cycle: log, step the world with the active action, referee a trial. True if stepped."""
         world = self.world
         skill = self.action
-        if world is None or skill is None:
+        corr = self.correction if self.trial is None else None
+        if world is None or (skill is None and not (corr is not None and self.driver == "engine")):
             return False
         state = world.state
         assert state is not None
+        proposal = corr.propose(state) if corr is not None else None
+        if corr is not None and self.driver == "engine":
+            assert proposal is not None
+            world.step(proposal)  # the engine drives: nobody labels the state, no row
+            return True
+        assert skill is not None
         trial = self.trial
         if trial is not None:
             if trial.last is not None and skill is not trial.last:
@@ -377,7 +517,7 @@ class TrainerSession:
             trial.last = skill
             trial.trace.append((state, skill))
         elif not state.fallen:
-            self._log(state, skill, world)
+            self._log(state, skill, world, proposal)
         new = world.step(skill)
         if trial is not None:
             if DEFAULT_GOAL.reached(new, world.field):
@@ -386,18 +526,27 @@ class TrainerSession:
                 self._end_trial("timeout")
         return True
 
-    def _log(self, state: State, skill: Skill, world: HumanoidWorld) -> None:
+    def _log(self, state: State, skill: Skill, world: HumanoidWorld, proposal: Skill | None = None) -> None:
+        corr = self.correction
         if self.recorder is None:
             assert self.output is not None
             self.output.parent.mkdir(parents=True, exist_ok=True)
-            self.recorder = RowRecorder(self.output, humanoid_schema(), self._provenance(world))
-        self.recorder.append(features_from_state(state, world.field), int(skill), {
-            "episode": self.episode, "cycle": state.cycle, "time_s": state.time_s,
-            "operator": self.operator, "world": world.name})
+            schema = humanoid_schema() if corr is None else correction_schema()
+            self.recorder = RowRecorder(self.output, schema, self._provenance(world))
+        feats = features_from_state(state, world.field)
+        meta: dict[str, Any] = {"episode": self.episode, "cycle": state.cycle, "time_s": state.time_s,
+                                "operator": self.operator, "world": world.name}
+        if corr is not None:
+            meta.update({"round": corr.round, "source": "correction",
+                         "engine_skill": -1 if proposal is None else int(proposal), "driver": "operator"})
+        self.recorder.append(feats, int(skill), meta)
+        if corr is not None:
+            corr.add_row(feats, int(skill))
         self.rows += 1
 
     def _provenance(self, world: HumanoidWorld) -> Provenance:
         extra = {**world.info(), "operator": self.operator, "simulated_operator": False,
+                 **({"correction_of": self._rel(self.correction.model_path)} if self.correction else {}),
                  "drop_seeds": f"draw n of the session: Random('trainer:{self.config.seed}:<n>').getrandbits(62)",
                  "logging": "one row per 20 ms cycle while an action is active, not while fallen"}
         return Provenance(source="soccerdecide trainer", seed=self.config.seed,
@@ -471,9 +620,10 @@ class TrainerSession:
         """The last page gone: freeze the world as STOP does (a running trial is kept, its clock frozen)."""
         self.viewers = max(0, self.viewers - 1)
         if self.viewers == 0 and self.world is not None:
-            if self.action is not None:
+            if self.action is not None or self.driver == "engine":
                 self.paused_reason = "browser disconnected: the world is paused"
             self.action = None
+            self.driver = None
 
     def close(self) -> None:
         """Server shutdown: end a trial, write the data file, release the world. Safe to call twice."""
@@ -499,6 +649,7 @@ class TrainerSession:
                       "border": fld.border},
             "skills": list(SKILL_NAMES),
             "keys": [{"action": a, "keys": list(k), "label": label} for a, k, label in KEYMAP],
+            "engine_keys": list(ENGINE_KEYS),
             "features": [*FEATURE_NAMES, LABEL],
             "trials": {"seed": self.config.seed, "count": self.config.trials,
                        "timeout_s": self.config.trial_timeout_s},
@@ -518,6 +669,7 @@ class TrainerSession:
                         "journal": None if self.recorder is None else self._rel(self.recorder.journal),
                         "finished": self.finished_files[-5:]},
             "trial": self._trial_view(), "last_trial": self.last_trial, "next_trial": self.next_trial,
+            "engine": self._engine_view(),
         }
         if world is None or world.state is None:
             return snap

@@ -6,6 +6,10 @@
   `error` messages (echoing the command's `id` when it has one);
 - `GET /api/hello`, `GET /api/state`, `POST /api/command` the same, as plain JSON (scripts, tests).
 
+`retrain` (correction mode) fits a model: it runs in a worker thread (`retrain`), so the clock keeps
+stepping the world with the old engine until the new one is loaded in place; its reply comes when it
+is done.
+
 The clock is an asyncio task: one `session.tick()` per 20 ms of real time (it resynchronises instead
 of catching up in a burst after a stall), then the snapshot goes to every page. Each page has its own
 sender with a one-slot mailbox for states (a slow page skips states, never delays the world) and a
@@ -110,6 +114,28 @@ def handle(session: TrainerSession, message: Any) -> tuple[bool, dict[str, Any]]
     return True, {**reply, "type": "reply", "command": reply.get("type"), "id": ident}
 
 
+async def retrain(session: TrainerSession, message: Any) -> tuple[bool, dict[str, Any]]:
+    """`retrain` off the event loop: check and start on the loop, fit in a thread, load on the loop."""
+    ident = message.get("id") if isinstance(message, dict) else None
+    try:
+        job = session.begin_retrain()
+    except SoccerdecideError as exc:
+        return False, {"type": "error", "message": str(exc), "id": ident}
+    try:
+        result = await asyncio.to_thread(job)
+    except Exception as exc:
+        session.finish_retrain(None)
+        if not isinstance(exc, SoccerdecideError):
+            log.exception("retrain failed")
+        return False, {"type": "error", "message": f"retrain failed: {exc}", "id": ident}
+    reply = session.finish_retrain(result)
+    return True, {"ok": True, **reply, "type": "reply", "command": "retrain", "id": ident}
+
+
+def _is_retrain(message: Any) -> bool:
+    return isinstance(message, dict) and message.get("type") == "retrain"
+
+
 def create_app(session: TrainerSession, realtime: bool = True, *, hosts: Iterable[str] = LOOPBACK_HOSTS,
                port: int | None = None) -> FastAPI:
     """The app serving `session`; with `realtime=False` no clock runs (tests tick by hand).
@@ -193,7 +219,7 @@ def create_app(session: TrainerSession, realtime: bool = True, *, hosts: Iterabl
             message = await read_json_body(request)
         except BodyError as exc:
             return JSONResponse({"type": "error", "message": exc.message, "id": None}, status_code=exc.status)
-        ok, reply = handle(session, message)
+        ok, reply = await retrain(session, message) if _is_retrain(message) else handle(session, message)
         return JSONResponse(reply, status_code=200 if ok else 400)
 
     @app.websocket("/ws")
@@ -205,6 +231,12 @@ def create_app(session: TrainerSession, realtime: bool = True, *, hosts: Iterabl
         page.reply(json.dumps(session.hello()))
         page.offer_state(json.dumps(session.snapshot()))
         sender = asyncio.create_task(page.pump())
+        jobs: set[asyncio.Task] = set()
+
+        async def retrain_for_page(message: Any) -> None:
+            ok, reply = await retrain(session, message)
+            page.reply(json.dumps(reply))
+
         try:
             while True:
                 msg = await ws.receive()
@@ -213,6 +245,15 @@ def create_app(session: TrainerSession, realtime: bool = True, *, hosts: Iterabl
                 data = msg.get("text")
                 if data is None:
                     data = msg.get("bytes") or b""
+                try:
+                    parsed = parse_json_text(data)
+                except BodyError:
+                    parsed = None
+                if _is_retrain(parsed):  # the page keeps talking (and the world moving) while it fits
+                    task = asyncio.create_task(retrain_for_page(parsed))
+                    jobs.add(task)
+                    task.add_done_callback(jobs.discard)
+                    continue
                 ok, reply = process(session, data)
                 page.reply(json.dumps(reply))
                 if ok and reply.get("command") == "connect":

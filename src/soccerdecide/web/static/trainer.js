@@ -99,7 +99,12 @@ function onReply(r) {
     stop: () => (r.trial ? `trial ${r.trial.index}: ${r.trial.outcome}` : "STOP: logging paused"),
     trial_start: () => `trial ${r.trial.index}: waiting for the first action`,
     operator: () => `operator: ${r.operator}`,
+    engine_load: () => `model ${r.model} (${r.kind}) loaded: round ${r.round}; corrections go to ${r.file}`,
+    engine_drive: () => `the engine drives (round ${r.round}); an action key takes over`,
+    retrain: () => `retrained in ${fmt(r.fit_s, 1)} s on ${r.rows} rows (${r.correction_rows} corrections): ` +
+      `round ${r.round} engine ${r.model} drives from now on`,
   };
+  if (r.command === "engine_load" || r.command === "retrain") $("engine-text").textContent = r.text;
   say((texts[r.command] || (() => r.command))(), true);
 }
 
@@ -130,6 +135,14 @@ function onState(s) {
       if (cell) cell.textContent = k === "current_skill" ? (v === null ? "- (STOP)" : `${v} ${trainer.hello.skills[v]}`) : fmt(v);
     }
   }
+  const e = s.engine;
+  $("engine-info").textContent = e
+    ? `${e.model} (${e.kind}), round ${e.round} · ${e.driver === "engine" ? "the engine drives" :
+      e.driver === "person" ? "you drive (correcting)" : "nobody drives"} · engine proposes ${e.proposal || "-"} · ` +
+      `${e.corrections} correction rows${e.busy ? " · retraining…" : ""}`
+    : "no model loaded";
+  $("engine-drive").disabled = !e;
+  $("retrain").disabled = !e || e.busy;
   const t = s.trial;
   if (t) {
     const p = t.placement;
@@ -311,6 +324,9 @@ for (const b of document.querySelectorAll(".actions button")) {
   b.onclick = () => send({ type: "action", skill: b.dataset.skill });
 }
 $("stop").onclick = () => send({ type: "stop" });
+$("engine-load").onclick = () => send({ type: "engine_load", file: $("engine-file").value, data: $("engine-data").value || null });
+$("engine-drive").onclick = () => send({ type: "engine_drive" });
+$("retrain").onclick = () => send({ type: "retrain" });
 $("trial-start").onclick = () => send({ type: "trial_start", index: parseInt($("trial-index").value, 10) });
 
 // A clicked button gives the focus back, so that Space means STOP and never "press this button again".
@@ -322,6 +338,11 @@ document.addEventListener("keydown", (ev) => {
   const tag = (ev.target && ev.target.tagName) || "";
   if (tag === "INPUT" || tag === "TEXTAREA" || tag === "SELECT" || !trainer.hello) return;
   const key = ev.key.toLowerCase();
+  if ((trainer.hello.engine_keys || []).includes(key)) {
+    ev.preventDefault();
+    if (!ev.repeat && trainer.state && trainer.state.engine) send({ type: "engine_drive" });
+    return;
+  }
   const entry = trainer.hello.keys.find((k) => k.keys.includes(key));
   if (!entry) return;
   ev.preventDefault();
