@@ -85,7 +85,8 @@ def test_the_engine_drives_the_person_corrects_and_retrain_reloads_it(session, t
     assert out["round"] == 2 and out["correction_rows"] == rows_round1 and out["rows"] > rows_round1
     new_model = s.data_dir / out["model"]
     assert new_model.is_file() and new_model.parent.name == "models"
-    assert out["text"].strip() and s.snapshot()["engine"]["model"] == out["model"]
+    assert s.snapshot()["engine"]["model"] == out["model"]
+    assert "distance_to_ball" in out["text"] or "theta_to" in out["text"]  # the tree, with the features' names
 
     s.handle({"type": "action", "skill": "TURN_RIGHT"})  # correct the new engine
     _ticks(s, 20)

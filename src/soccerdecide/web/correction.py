@@ -155,8 +155,9 @@ class CorrectionMode:
             self.models_dir.mkdir(parents=True, exist_ok=True)
             save_model(kind, model, path, feature_names=list(FEATURE_NAMES), label_names=list(SKILL_NAMES),
                        domain=DOMAIN)
-            return RetrainResult(new_round, path, int(y.size), base_rows, n_corr, time.perf_counter() - t0,
-                                 model_text(kind, model))
+            fit_s = time.perf_counter() - t0
+            # the text of the file as written: with the features' and skills' names
+            return RetrainResult(new_round, path, int(y.size), base_rows, n_corr, fit_s, model_file_text(path))
 
         return job
 
