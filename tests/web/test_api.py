@@ -105,7 +105,8 @@ def test_drops_over_the_api(env):
     (b'{"type": "action", "skill": "SHOOT"}',
      "unknown skill 'SHOOT' (expected 0-5 or one of FORWARD_WALK, TURN_LEFT, TURN_RIGHT, LEFT_WALK, RIGHT_WALK, BACKWARD_WALK)"),
     (b'{"type": "teleport"}',
-     "unknown message type 'teleport' (expected one of: connect, disconnect, operator, drop, action, stop, trial_start)"),
+     "unknown message type 'teleport' (expected one of: connect, disconnect, operator, drop, action, stop, trial_start, "
+     "engine_load, engine_drive, retrain)"),
     (b'{"type": "connect", "operator": "Ann", "file": "../../evil.csv"}',
      "file name '../../evil.csv' leaves the data folder ('..' is not allowed)"),
     (b'{"type": "connect", "operator": "Ann", "file": "/etc/evil.csv"}',

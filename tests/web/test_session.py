@@ -136,8 +136,10 @@ def test_throw_gives_the_ball_a_velocity(session):
     ({"type": "action", "skill": 6},
      "unknown skill 6 (expected 0-5 or one of FORWARD_WALK, TURN_LEFT, TURN_RIGHT, LEFT_WALK, RIGHT_WALK, BACKWARD_WALK)"),
     ({"type": "action"}, "action message has no 'skill'"),
-    ({"type": "fly"}, "unknown message type 'fly' (expected one of: connect, disconnect, operator, drop, action, stop, trial_start)"),
-    ({"kind": "stop"}, "message has no 'type' (expected one of: connect, disconnect, operator, drop, action, stop, trial_start)"),
+    ({"type": "fly"}, "unknown message type 'fly' (expected one of: connect, disconnect, operator, drop, action, stop, trial_start, "
+     "engine_load, engine_drive, retrain)"),
+    ({"kind": "stop"}, "message has no 'type' (expected one of: connect, disconnect, operator, drop, action, stop, trial_start, "
+     "engine_load, engine_drive, retrain)"),
     ({"type": "trial_start", "index": 100}, "trial index must be a whole number 0-99, got 100"),
     ({"type": "trial_start", "index": "3"}, "trial index must be a whole number 0-99, got '3'"),
     ({"type": "connect", "operator": "B"}, "already connected (Disconnect first)"),

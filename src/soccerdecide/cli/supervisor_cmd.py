@@ -25,6 +25,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="label the left team, the right team or both (default both)")
     p.add_argument("--all-modes", action="store_true",
                    help="also situations in set plays (default: play_on only, as the team consults its model)")
+    p.add_argument("--model", metavar="MODEL.json", default=None,
+                   help="a 2D model file (e.g. a tree team's): its decision is shown beside the scheme's "
+                   "suggestion and stored with each label in EXAMPLES.decisions.csv")
     p.add_argument("--host", default="127.0.0.1",
                    help="address to listen on (default: 127.0.0.1, this machine only)")
     p.add_argument("--port", type=int, default=DEFAULT_PORT, help=f"port to listen on (default: {DEFAULT_PORT})")
@@ -84,7 +87,8 @@ def run_supervisor(args: argparse.Namespace) -> int:
     sides = SIDES if args.side == "both" else (args.side,)
     playmodes = None if args.all_modes else ("play_on",)
     # the examples file is locked from here until the server stops: a second supervisor on it is one line
-    with SupervisorSession(replay, path, sides=sides, playmodes=playmodes, log_path=log) as session:
+    model = Path(args.model) if args.model else None
+    with SupervisorSession(replay, path, sides=sides, playmodes=playmodes, log_path=log, model=model) as session:
         return _serve(args, session, log, path)
 
 

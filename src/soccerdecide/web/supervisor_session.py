@@ -26,6 +26,13 @@ session has moved on (another tab labelled or navigated), the command is refused
 `SupervisorConflict` (409) and changes nothing, so a label never lands on a situation the person
 did not see. Two processes on one examples file: the session holds an exclusive lock on it
 (`filelock.FileLock`) from start to `close()`; a second one fails at start with one line.
+
+Correcting a model (`model=PATH`, issue 17): the page also shows what a trained model (a tree team's
+`model:PATH`, any 2D model file) decides at each situation, beside the scheme's suggestion, and each
+label is stored with both in `<examples>.decisions.csv` (`decisions_path`: the situation's key, the
+label, the scheme's action and rule, the model's action and the model file), written atomically with
+the examples after every label and undo. The examples file itself stays seed B's format, so
+`soccerdecide train c45 <examples>` retrains the team on its corrected games.
 """
 
 from __future__ import annotations
@@ -83,6 +90,8 @@ CONTROL_KEYS: tuple[tuple[str, tuple[str, ...], str], ...] = (
     ("home", ("home",), "back to the situation's frame"),
 )
 COMMANDS: tuple[str, ...] = ("label", "accept", "undo", "goto", "next", "prev", "skip")
+DECISION_COLUMNS: tuple[str, ...] = ("log", "cycle", "stoppage", "side", "unum", "label", "labeller", "scheme",
+                                     "scheme_rule", "model", "model_file")
 assert sorted(ACTION_KEYS) == list(Action) and len(set(ACTION_KEYS.values())) == len(Action)
 
 
@@ -100,6 +109,11 @@ class SupervisorConflict(SupervisorError):
 
 class SaveError(SupervisorError):
     """The examples file could not be written (the label or undo was not applied)."""
+
+
+def decisions_path(examples_path: Path) -> Path:
+    """`<examples file>.decisions.csv`: each label with the scheme's and the model's decisions."""
+    return examples_path.with_name(examples_path.name + ".decisions.csv")
 
 
 def default_examples_path(log: Path, folder: Path | None = None) -> Path:
@@ -184,8 +198,16 @@ class SupervisorSession:
     """One log being labelled into one examples file."""
 
     def __init__(self, replay: Replay, examples_path: Path, *, sides: tuple[str, ...] = SIDES,
-                 playmodes: tuple[str, ...] | None = ("play_on",), log_path: Path | None = None) -> None:
+                 playmodes: tuple[str, ...] | None = ("play_on",), log_path: Path | None = None,
+                 model: Path | None = None) -> None:
         self.replay = replay
+        self.model_path = Path(model) if model is not None else None
+        self.model = None
+        if self.model_path is not None:
+            from soccerdecide.engine.soccer2d import ModelSelector
+
+            self.model = ModelSelector(self.model_path)  # a bad model file fails here, in one line
+        self._model_actions: dict[int, Action] = {}
         self.examples_path = Path(examples_path)
         self.log_path = log_path
         self.sides = tuple(sides)
@@ -202,6 +224,7 @@ class SupervisorSession:
             self.lock.acquire()  # before reading: one writer (a missing folder: taken before the first save)
         try:
             self.examples: list[Example] = self._load()
+            self._decisions_file_rows = self._read_decisions()
         except BaseException:
             self.lock.release()
             raise
@@ -249,6 +272,15 @@ class SupervisorSession:
             self._decisions[i] = decide(self.situation(i).ego)
         return self._decisions[i]
 
+    def model_decision(self, i: int) -> Action | None:
+        """What the loaded model decides at situation `i` (None without a model)."""
+        if self.model is None:
+            return None
+        if i not in self._model_actions:
+            number = self.model.actions[self.model._decide(self.situation(i).attributes)]
+            self._model_actions[i] = Action(int(number))
+        return self._model_actions[i]
+
     def _labels(self) -> dict[tuple, Example]:
         return {e.key: e for e in self.examples}
 
@@ -287,6 +319,8 @@ class SupervisorSession:
         try:
             self.lock.acquire()
             write_examples(self.examples, self.examples_path, prov)
+            if self.model is not None or self._decisions_file_rows:
+                self._write_decisions()
         except SoccerdecideError as exc:
             reason = getattr(exc, "reason", str(exc))
             raise SaveError(f"cannot save the examples to '{self.examples_path}' ({reason}); nothing was changed") \
@@ -296,6 +330,48 @@ class SupervisorSession:
                                   f"({exc.strerror or exc}); nothing was changed") from None
         self.saves += 1
         self.saved_at = time.strftime("%H:%M:%S")
+
+    def _decision_row(self, e: Example) -> list[str]:
+        """The stored decisions of one label: kept from the file, or computed for this session's situations."""
+        kept = self._decisions_file_rows.get(e.key)
+        i = self._ref_index.get(e.key)
+        if i is None or (kept is not None and kept[5] == str(int(e.action))):  # as shown when it was labelled
+            return kept if kept is not None else [*map(str, e.key), str(int(e.action)), e.labeller, "", "", "", ""]
+        d = self.suggestion(i)
+        m = self.model_decision(i)
+        return [*map(str, e.key), str(int(e.action)), e.labeller, str(int(d.action)), d.rule,
+                "" if m is None else str(int(m)), "" if self.model_path is None else str(self.model_path)]
+
+    def _write_decisions(self) -> None:
+        import csv
+
+        from soccerdecide.atomicio import atomic_write
+
+        rows = [self._decision_row(e) for e in self.examples]
+        with atomic_write(decisions_path(self.examples_path)) as fh:
+            w = csv.writer(fh, lineterminator="\n")
+            w.writerow(DECISION_COLUMNS)
+            w.writerows(rows)
+        self._decisions_file_rows = {(r[0], int(r[1]), int(r[2]), r[3], int(r[4])): r for r in rows}
+
+    def _read_decisions(self) -> dict[tuple, list[str]]:
+        import csv
+
+        path = decisions_path(self.examples_path)
+        if not path.is_file():
+            return {}
+        out = {}
+        with open(path, newline="", encoding="utf-8") as fh:
+            reader = csv.reader(fh)
+            header = next(reader, None)
+            if header != list(DECISION_COLUMNS):
+                raise SoccerdecideError(f"{path}: not a decisions file (header {header!r})")
+            for n, r in enumerate(reader, start=2):
+                if len(r) != len(DECISION_COLUMNS) or not (r[1].isdigit() and r[2].isdigit() and r[4].isdigit()):
+                    raise SoccerdecideError(f"{path}, row {n}: expected {len(DECISION_COLUMNS)} fields "
+                                            "(log, cycle, stoppage, side, unum, ...)")
+                out[(r[0], int(r[1]), int(r[2]), r[3], int(r[4]))] = r
+        return out
 
     def _apply(self, new_list: list[Example]) -> None:
         """Make `new_list` the examples and save it; on a failed save the old list stays."""
@@ -511,6 +587,8 @@ class SupervisorSession:
                       "centre_circle": KICK_OFF_CLEAR_DISTANCE,
                       "ball_decay": float(sp.get("ball_decay", SERVER_DEFAULTS["ball_decay"]))},
             "examples_file": str(self.examples_path.resolve()),
+            "model_file": None if self.model_path is None else str(self.model_path),
+            "decisions_file": str(decisions_path(self.examples_path).resolve()),
         }
 
     def state(self) -> dict[str, Any]:
@@ -528,6 +606,7 @@ class SupervisorSession:
                 "unum": ref.unum, "playmode": s.playmode, "who": self._who(ref),
                 "attributes": attribute_rows(s.attributes),
                 "suggestion": {"action": int(d.action), "name": d.action.name, "rule": d.rule},
+                "model": None if (m := self.model_decision(i)) is None else {"action": int(m), "name": m.name},
                 "label": None if lab is None else {"action": int(lab.action), "name": lab.action.name,
                                                    "labeller": lab.labeller},
                 "kicked": None if kick is None else {

@@ -110,6 +110,7 @@ async function onState(st) {
   for (const b of $("actions").querySelectorAll("button")) {
     const n = Number(b.dataset.action);
     b.classList.toggle("suggested", !!s && s.suggestion.action === n);
+    b.classList.toggle("model", !!(s && s.model && s.model.action === n));
     b.classList.toggle("chosen", !!(s && s.label && s.label.action === n));
     b.disabled = !s;
   }
@@ -130,7 +131,9 @@ async function onState(st) {
     $("labelnow").textContent = (s.label ? `labelled: ${s.label.action} ${s.label.name} (by ${s.label.labeller})`
                                          : "not labelled yet") + ` · in the log he ${did}`;
     $("suggestion").innerHTML = `scheme suggests <b>${s.suggestion.action} ${s.suggestion.name}</b>` +
-      `<div class="rule">rule ${escapeHtml(s.suggestion.rule)}</div>`;
+      `<div class="rule">rule ${escapeHtml(s.suggestion.rule)}</div>` +
+      (s.model ? `<div id="model-decision">model decides <b>${s.model.action} ${s.model.name}</b>` +
+        `${s.model.action === s.suggestion.action ? " (the same)" : ""}</div>` : "");
     const rows = s.attributes.map((a) =>
       `<tr><th title="${escapeHtml(a.description)}">${a.name}</th>` +
       `<td class="${a.value === null ? "unknown" : ""}">${escapeHtml(a.text)}</td></tr>`);
