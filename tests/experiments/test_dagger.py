@@ -17,7 +17,7 @@ from soccerdecide.humanoid.collect import episode_seed
 from soccerdecide.humanoid.corrections import correction_schema, read_training_rows
 
 SMALL = {"learner": "c45", "rounds": 2, "episodes": 2, "initial_episodes": 3, "trials": 3, "timeout_s": 20.0,
-         "alpha": 10}
+         "alpha": 10, "hold": 1}
 ROUND_KEYS = ("round", "rows", "trials", "successes", "time_total", "action_changes", "falls")
 
 

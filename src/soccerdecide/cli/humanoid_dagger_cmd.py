@@ -29,10 +29,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--mixing", default="1",
                    help="the engine's share of the driving per round: 1 (default: the engine always drives), "
                    "0.5,0.75,1 (round 1, 2, ...; the last repeats) or decay:P (round r: 1 - P^r)")
-    p.add_argument("--hold", type=int, default=1, help="engine hold k (engine.Consistency; default 1)")
+    p.add_argument("--hold", type=int, default=5,
+                   help="engine hold k (engine.Consistency; default 5, chosen on validation placements)")
     p.add_argument("--period", type=int, default=1, help="engine period p (default 1: consulted every cycle)")
-    p.add_argument("--alpha", type=int, default=10,
-                   help="train on the critical rows, alpha before and after each label change (default 10; 0: every row)")
+    p.add_argument("--alpha", type=int, default=0,
+                   help="train on every row (0, default, chosen on validation placements) or on seed A's critical "
+                   "rows, alpha before and after each label change")
     p.add_argument("--label-memory", action="store_true",
                    help="the operator's labels keep its planner's hysteresis around the skill being executed "
                    "(default: the label depends on the state alone)")

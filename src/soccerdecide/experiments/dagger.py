@@ -25,9 +25,10 @@ state the learner visits; the labelled states join the data and the learner is t
 
 Instead of a simulated operator's rounds, `corrections` (files of the Trainer's correction mode, or
 any humanoid dataset) supply the rounds: their rows keep their `round` (or get the next one), `data`
-may replace the simulated round 0. The learner's settings are its defaults, the training rows the
-critical rows (alpha, seed A's balancing; alpha 0 = every row); hold, period, alpha and the mixing
-are options, and docs/dagger.md says on which validation runs the defaults were chosen.
+may replace the simulated round 0. The learner's settings are its defaults; the training rows are every row
+(alpha 0) or seed A's critical rows (alpha > 0); hold, period, alpha and the mixing are options. The
+defaults (hold 5, alpha 0, labels without the planner's hysteresis) were chosen on the validation
+placements (`placements="validation"`); docs/dagger.md has those runs.
 
 Writes `results.json` (`rounds`: one entry per round with `round`, `rows`, `trials`, `successes`,
 `time_total`, `action_changes`, `falls`, and more; `operator`: the same for the operator),
@@ -78,9 +79,9 @@ class DaggerConfig:
     initial_episodes: int | None = None
     operator: str = "expert"
     mixing: tuple[float, ...] = (1.0,)
-    hold: int = 1
+    hold: int = 5
     period: int = 1
-    alpha: int = 10
+    alpha: int = 0
     trials: int = 100
     seed: int = 0
     world: str = "kinematic"
