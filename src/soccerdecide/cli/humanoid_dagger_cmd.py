@@ -67,13 +67,19 @@ def run_dagger_cmd(args: argparse.Namespace) -> int:
                        trials=args.trials, seed=args.seed, world=args.world, profile=args.profile, field=args.field,
                        timeout_s=args.timeout, jobs=args.jobs, data=args.data, corrections=tuple(args.corrections),
                        placements=args.placements, label_memory=args.label_memory)
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
     cfg.check()
-    err = Console(stderr=True, highlight=False)
+    tasks: dict[str, int] = {}
+    with Progress(TextColumn("{task.description:<28}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                  console=Console(stderr=True, highlight=False), transient=False) as bar:
 
-    def progress(phase: str, done: int, total: int) -> None:
-        err.print(f"{phase}: {done}/{total}", highlight=False)
+        def progress(phase: str, done: int, total: int) -> None:
+            if phase not in tasks:
+                tasks[phase] = bar.add_task(phase, total=total)
+            bar.update(tasks[phase], completed=done)
 
-    result = run_dagger(cfg, args.out, progress=progress, overwrite=args.overwrite)
-    print_table(result.results, Console(highlight=False, width=160))
+        result = run_dagger(cfg, args.out, progress=progress, overwrite=args.overwrite)
+    print_table(result.results, Console(highlight=False))
     print(f"wrote {result.out}/results.json, dataset.parquet, dagger.md, dagger.png, models/")
     return 0

@@ -417,7 +417,7 @@ def run_dagger(cfg: DaggerConfig, out: str | Path, *, progress: Callable[[str, i
                              namespace=cfg.placements)[spec.name].results
             trials[f"round{r}"] = res
             timings[f"round{r}_trials"] = time.perf_counter() - t
-            tick(f"round {r} done", r + 1, len(plan))
+            tick("rounds done", r + 1, len(plan))
             rounds.append(_round_entry(r, kind, share, agg, eps, episode_ids, X, fit, res))
     finally:
         if recorder.failed is not None:

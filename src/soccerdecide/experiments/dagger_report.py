@@ -57,7 +57,8 @@ def describe(results: dict[str, Any]) -> str:
 
 def write_table(path: Path, results: dict[str, Any]) -> Path:
     text = (f"# DAgger: {results['learner_title']}\n\n{describe(results)}\n\n{markdown_table(results)}\n\n"
-            "rows: rows in the dataset after the round (rows the engine was trained on: the critical rows). "
+            "rows: rows in the dataset after the round (in brackets: the rows the engine was trained on; "
+            "fewer than all with alpha > 0, the critical rows). "
             "agreement: share of the visited states where the engine's proposal was the operator's label. "
             "time total: mean over the trials that reached it (n). action changes, falls: means per trial.\n")
     with atomic_write(path) as fh:
