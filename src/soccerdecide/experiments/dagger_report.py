@@ -67,9 +67,11 @@ def write_table(path: Path, results: dict[str, Any]) -> Path:
 
 
 def print_table(results: dict[str, Any], console) -> None:
+    from rich import box
     from rich.table import Table
 
-    table = Table(title=describe(results), title_justify="left")
+    console.print(describe(results), highlight=False)
+    table = Table(box=box.SIMPLE_HEAD)
     for c in COLUMNS:
         table.add_column(c, justify="left" if c == "round" else "right")
     for r in table_rows(results):
