@@ -261,12 +261,7 @@ class TrainerSession:
 
     def _default_output(self, operator: str) -> Path:
         stamp = created_at().replace(":", "").replace("-", "").replace("+0000", "Z")
-        base = f"trainer-{slug(operator)}-{stamp}"
-        for k in range(1, 10_000):
-            path = self.data_dir / (f"{base}.csv" if k == 1 else f"{base}-{k}.csv")
-            if not path.exists() and not journal_path(path).exists():
-                return path
-        raise TrainerError("no free file name in the data folder")  # pragma: no cover
+        return self._free_name(f"trainer-{slug(operator)}-{stamp}")
 
     def _on_disconnect(self, msg: Mapping) -> dict[str, Any]:
         self._require_world()
@@ -431,6 +426,7 @@ class TrainerSession:
                 "file": self._rel(self.output), "base_rows": 0 if base is None else base.n_rows}
 
     def _free_name(self, stem: str) -> Path:
+        """`<stem>.csv` in the data folder, or `<stem>-2.csv`, ...: the first name no file or journal has."""
         for k in range(1, 10_000):
             path = self.data_dir / (f"{stem}.csv" if k == 1 else f"{stem}-{k}.csv")
             if not path.exists() and not journal_path(path).exists():
