@@ -65,9 +65,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     walk.set_defaults(func=run_walk)
 
     # The real (mujoco) world: `calibrate`, and --policy / --server on the sub-commands above.
-    from soccerdecide.cli import humanoid_mujoco_cmd
+    from soccerdecide.cli import humanoid_dagger_cmd, humanoid_mujoco_cmd
 
     humanoid_mujoco_cmd.add_commands(sub)
+    humanoid_dagger_cmd.add_commands(sub)  # teach by correcting (issue 17)
 
 
 def _stderr_console():

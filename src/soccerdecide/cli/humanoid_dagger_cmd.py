@@ -1,6 +1,7 @@
 """`soccerdecide humanoid dagger`: teach by correcting (the engine drives, the operator labels, retrain).
 
-Joins the `humanoid` group that `humanoid_cmd` registers (listed after it in `COMMAND_MODULES`).
+A helper of the `humanoid` group: `humanoid_cmd.register` calls `add_commands` (no `register` here, so
+this module adds no top-level command).
 """
 
 from __future__ import annotations
@@ -14,10 +15,8 @@ _DESCRIPTION = (
     "placements. Writes results.json, dataset.parquet, models/round<r>.json, trials.csv, dagger.md, dagger.png.")
 
 
-def register(subparsers: argparse._SubParsersAction) -> None:
-    from soccerdecide.cli.experiment_cmd import _humanoid_actions
-
-    sub = _humanoid_actions(subparsers)
+def add_commands(sub: argparse._SubParsersAction) -> None:
+    """Add `dagger` to the humanoid group's actions `sub`."""
     p = sub.add_parser("dagger", help="teach by correcting: the engine drives, the operator labels, retrain (DAgger)",
                        description=_DESCRIPTION)
     p.add_argument("--learner", default="frbcs", choices=("frbcs", "c45", "mlp"), help="learner (default frbcs)")
