@@ -14,10 +14,10 @@ import pytest
 from sklearn.datasets import make_classification
 
 from soccerdecide.cli import main
-from soccerdecide.experiments.learners import save_model
 from soccerdecide.learn.baselines import MLPBaseline
 from soccerdecide.learn.c45 import C45Classifier
 from soccerdecide.learn.fuzzy import FuzzyRuleClassifier
+from soccerdecide.learn.kinds import save_model
 
 pytestmark = pytest.mark.skipif(shutil.which("gcc") is None or shutil.which("g++") is None,
                                 reason="needs the system C and C++ compilers")

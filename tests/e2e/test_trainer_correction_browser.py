@@ -14,11 +14,11 @@ import pytest
 from soccerdecide.data.critical import critical_mask
 from soccerdecide.data.io import read_dataset
 from soccerdecide.engine.humanoid import DOMAIN, load_humanoid_engine
-from soccerdecide.experiments.learners import make_learner, save_model
 from soccerdecide.humanoid.collect import CollectConfig, collect
 from soccerdecide.humanoid.corrections import read_training_rows
 from soccerdecide.humanoid.features import FEATURE_NAMES
 from soccerdecide.humanoid.skills import SKILL_NAMES
+from soccerdecide.learn.kinds import make_learner, save_model
 
 from .test_trainer_browser import browser, server, state, wait_for  # noqa: F401 (fixtures)
 

@@ -9,7 +9,7 @@ from sklearn.datasets import load_iris
 from soccerdecide.engine import DecisionEngine
 from soccerdecide.engine.registry import LOADERS, SUPPORTED_KIND_VERSIONS
 from soccerdecide.errors import ModelFileError
-from soccerdecide.experiments.learners import KINDS, make_learner, save_model
+from soccerdecide.learn.kinds import KINDS, make_learner, save_model
 
 FEATURES = ["sepal_length", "sepal_width", "petal_length", "petal_width"]
 LABELS = ["setosa", "versicolor", "virginica"]

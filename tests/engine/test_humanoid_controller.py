@@ -7,7 +7,6 @@ import pytest
 
 from soccerdecide.engine.humanoid import EngineController, EngineSpec, load_humanoid_engine
 from soccerdecide.errors import ModelFileError
-from soccerdecide.experiments.learners import make_learner, save_model
 from soccerdecide.humanoid.collect import CollectConfig, collect
 from soccerdecide.humanoid.features import FEATURE_NAMES, features_from_pose
 from soccerdecide.humanoid.field import SIMSPARK_2012
@@ -15,6 +14,7 @@ from soccerdecide.humanoid.skills import SKILL_NAMES, Skill
 from soccerdecide.humanoid.trials import TrialThresholds, run_trial, trial_placements
 from soccerdecide.humanoid.world import Pose, State
 from soccerdecide.humanoid.worlds import make_world
+from soccerdecide.learn.kinds import make_learner, save_model
 
 
 @pytest.fixture(scope="module")

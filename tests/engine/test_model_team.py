@@ -114,8 +114,8 @@ def test_a_model_without_unknown_values_is_consulted_with_unseen_players_imputed
     """An MLP learned as the experiment learns it (unseen players at 150 m, angle 0) gets the same
     imputation when it plays; raw NaN inputs would all give its first class."""
     from soccerdecide.engine.soccer2d import ModelSelector
-    from soccerdecide.experiments.learners import save_model as save_any
     from soccerdecide.learn.baselines import MLPBaseline
+    from soccerdecide.learn.kinds import save_model as save_any
     from soccerdecide.soccer2d.team.attributes import impute_unknowns
 
     rng = np.random.default_rng(3)
@@ -146,7 +146,7 @@ def test_a_hold_is_kept_per_player(tmp_path):
 
     from soccerdecide.engine.consistency import Consistency
     from soccerdecide.engine.soccer2d import ModelSelector
-    from soccerdecide.experiments.learners import save_model as save_any
+    from soccerdecide.learn.kinds import save_model as save_any
 
     rng = np.random.default_rng(0)
     X = rng.uniform(0, 60, size=(300, 35))

@@ -20,8 +20,8 @@ def c45_options(p: argparse.ArgumentParser) -> None:
 def c45_run(args: argparse.Namespace, ds) -> list[str]:
 
     from soccerdecide.cli.train_cmd import fit_with_options
-    from soccerdecide.experiments.learners import save_model
     from soccerdecide.learn.c45.classifier import C45Classifier
+    from soccerdecide.learn.kinds import save_model
 
     model = fit_with_options(C45Classifier(min_objs=args.min_objs, cf=args.cf / 100.0, prune=not args.unpruned,
                                            classes=list(range(len(ds.classes)))), ds.X, ds.y,
@@ -46,8 +46,8 @@ def mlp_run(args: argparse.Namespace, ds) -> list[str]:
     import numpy as np
 
     from soccerdecide.errors import SoccerdecideError
-    from soccerdecide.experiments.learners import model_size, save_model
     from soccerdecide.learn.baselines import MLPBaseline
+    from soccerdecide.learn.kinds import model_size, save_model
 
     try:
         hidden = tuple(int(v) for v in args.hidden.split(","))

@@ -9,26 +9,14 @@ seeded), so the accuracies are identical for any number of jobs. Fit times are w
 from __future__ import annotations
 
 import time
-import warnings
-from collections.abc import Callable, Iterator, Sequence
-from contextlib import contextmanager
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
-from soccerdecide.experiments.learners import make_learner, model_size
+from soccerdecide.learn.kinds import make_learner, model_size, quiet_convergence
 from soccerdecide.parallel import ordered_map
-
-
-@contextmanager
-def quiet_convergence() -> Iterator[None]:
-    """Silence scikit-learn's ConvergenceWarning (the MLP's epoch cap; its effect is in the scores)."""
-    from sklearn.exceptions import ConvergenceWarning
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", ConvergenceWarning)
-        yield
 
 
 @dataclass

@@ -55,9 +55,9 @@ import numpy as np
 from soccerdecide.atomicio import atomic_write
 from soccerdecide.engine.consistency import Consistency
 from soccerdecide.errors import SoccerdecideError
-from soccerdecide.experiments.learners import KINDS
 from soccerdecide.experiments.results_json import jsonable
 from soccerdecide.humanoid.trials import TrialResult, TrialThresholds, WorldSpec
+from soccerdecide.learn.kinds import KINDS
 
 #: Cycles of one mixing block: who drives is drawn once per block (0.5 s at 50 Hz).
 MIX_BLOCK_CYCLES = 25
@@ -280,10 +280,9 @@ class _Aggregate:
 
 def _fit_and_save(kind: str, X: np.ndarray, y: np.ndarray, seed: int, path: Path) -> dict[str, Any]:
     from soccerdecide.engine.humanoid import DOMAIN
-    from soccerdecide.experiments.crossval import quiet_convergence
-    from soccerdecide.experiments.learners import make_learner, model_size, save_model
     from soccerdecide.humanoid.features import FEATURE_NAMES
     from soccerdecide.humanoid.skills import N_SKILLS, SKILL_NAMES
+    from soccerdecide.learn.kinds import make_learner, model_size, quiet_convergence, save_model
 
     if np.unique(y).size < 2:
         raise SoccerdecideError(f"the training rows ({y.size}) hold fewer than 2 skills; give more episodes "
@@ -482,7 +481,7 @@ def _round_entry(r: int, kind: str, share: float, agg: _Aggregate, eps: list[Epi
 
 def _results(cfg: DaggerConfig, op_label: str, op_trials: list[TrialResult], rounds: list[dict[str, Any]]):
     from soccerdecide import __version__
-    from soccerdecide.experiments.learners import TITLES
+    from soccerdecide.learn.kinds import TITLES
 
     return {
         "config": {**{k: v for k, v in asdict(cfg).items() if k != "jobs"}, "mixing": list(cfg.mixing[:max(1, cfg.rounds)])},

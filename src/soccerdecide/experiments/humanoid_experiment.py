@@ -56,9 +56,9 @@ from soccerdecide.experiments.crossval import (
     out_of_fold_predictions,
     recall_per_class,
 )
-from soccerdecide.experiments.learners import KINDS, model_size, save_model
 from soccerdecide.experiments.results_json import jsonable
 from soccerdecide.humanoid.trials import OperatorSpec, TrialResult, TrialThresholds, WorldSpec, run_trials
+from soccerdecide.learn.kinds import KINDS, model_size, save_model
 
 OPERATORS: tuple[str, ...] = ("expert", "footballer", "regular", "naive")
 METRICS: tuple[str, ...] = ("time_total", "angle", "time_dis", "action_changes", "falls")
@@ -407,9 +407,8 @@ def curve_sizes(n_rows: int, points: int) -> list[int]:
 
 def _fit_final(name: str, X: np.ndarray, y: np.ndarray, groups: np.ndarray, seed: int, n_classes: int,
                search: bool, path: Path, feature_names, label_names, domain: str) -> dict[str, Any]:
-    from soccerdecide.experiments.crossval import quiet_convergence
-    from soccerdecide.experiments.learners import make_learner
     from soccerdecide.experiments.search import choose_settings
+    from soccerdecide.learn.kinds import make_learner, quiet_convergence
 
     kind = learner_kind(name)
     params, scores = choose_settings(kind, X, y, groups, seed, n_classes) if search else ({}, [])

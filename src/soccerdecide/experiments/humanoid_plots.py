@@ -170,8 +170,8 @@ def plot_learning_curve(path: Path, curve: dict[str, list[dict[str, Any]]], titl
 
 def write_all(out: Path, results: dict[str, Any], trials: dict[str, list[TrialResult]],
               confusions: dict[str, np.ndarray], class_names: tuple[str, ...], cfg) -> list[Path]:
-    from soccerdecide.experiments.learners import TITLES
     from soccerdecide.humanoid.field import get_field
+    from soccerdecide.learn.kinds import TITLES
 
     labels = {c["name"]: c["label"] for c in results["controllers"]}
     ordered = {c["name"]: trials[c["name"]] for c in results["controllers"]}

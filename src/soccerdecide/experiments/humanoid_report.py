@@ -16,7 +16,7 @@ from typing import Any
 
 from soccerdecide.atomicio import atomic_write
 from soccerdecide.experiments import markdown as md
-from soccerdecide.experiments.learners import SIZE_UNITS, TITLES
+from soccerdecide.learn.kinds import SIZE_UNITS, TITLES
 
 # Seed A (Nasrollahi et al. 2013), as published.
 SEED_A_TABLE2 = {"frbcs": ("73.8", "72.3 (± 1.3)"), "mlp": ("72.62", "70.96 (± 2.2)"), "c45": ("68.41", "65.96 (± 3.2)")}

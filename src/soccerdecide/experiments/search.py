@@ -27,7 +27,7 @@ from typing import Any
 
 import numpy as np
 
-from soccerdecide.experiments.learners import make_learner
+from soccerdecide.learn.kinds import make_learner
 
 GRIDS: dict[str, list[dict[str, Any]]] = {
     "frbcs": [{}],
@@ -64,7 +64,7 @@ def inner_split(groups: np.ndarray, seed: int, max_rows: int = INNER_MAX_ROWS) -
 def choose_settings(kind: str, X: np.ndarray, y: np.ndarray, groups: np.ndarray, seed: int,
                     n_classes: int) -> tuple[dict[str, Any], list[float]]:
     """The grid candidate of `kind` with the best inner validation accuracy, and every candidate's score."""
-    from soccerdecide.experiments.crossval import quiet_convergence
+    from soccerdecide.learn.kinds import quiet_convergence
 
     grid = GRIDS[kind]
     if len(grid) == 1:

@@ -239,8 +239,8 @@ def fit_tree(size: int, draw: int, rows: np.ndarray, X: np.ndarray, y: np.ndarra
              cats: dict[int, list[float]], feature_names: list[str], models: str, want_text: bool) -> dict[str, Any]:
     """C4.5 on the drawn rows: Table 2's sizes and training errors, both trees as model files in `models`,
     and the pruned tree printed when `want_text`."""
-    from soccerdecide.experiments.learners import save_model
     from soccerdecide.learn.c45.classifier import C45Classifier
+    from soccerdecide.learn.kinds import save_model
 
     Xs, ys = X[rows], y[rows]
     # categories may name a code the rows lack (that gives C4.5's empty "(0.0)" branch) but must not
@@ -338,8 +338,7 @@ def fit_and_score_learner(kind: str, size: int, X: np.ndarray, y: np.ndarray, ro
                           X_test: np.ndarray, feature_names: list[str], seed: int, discrete: list[int],
                           cats: dict[int, list[float]]) -> dict[str, Any]:
     """A learner on the drawn rows, its predictions for the test situations (offline agreement)."""
-    from soccerdecide.experiments.crossval import quiet_convergence
-    from soccerdecide.experiments.learners import model_size
+    from soccerdecide.learn.kinds import model_size, quiet_convergence
 
     t0 = time.perf_counter()
     if kind == "c45":
@@ -356,7 +355,7 @@ def fit_and_score_learner(kind: str, size: int, X: np.ndarray, y: np.ndarray, ro
         return {"kind": kind, "size": size, "fit_s": time.perf_counter() - t0, "model_size": 0, "train_acc": 1.0,
                 "pred": np.full(len(X_test), only + 1, dtype=np.int64)}
     else:
-        from soccerdecide.experiments.learners import make_learner
+        from soccerdecide.learn.kinds import make_learner
 
         model = make_learner(kind, seed, N_ACTIONS)
         Xi = impute_unknowns(X[rows], feature_names)

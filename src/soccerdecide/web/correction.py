@@ -55,7 +55,7 @@ def model_text(kind: str, model: Any) -> str:
     elif kind == "c45":
         text = model.print_tree()
     else:
-        from soccerdecide.experiments.learners import model_size
+        from soccerdecide.learn.kinds import model_size
 
         text = f"{kind}: {model_size(kind, model)} weights (no readable form; use FRBCS or C4.5 to read it)"
     lines = text.splitlines()
@@ -144,9 +144,8 @@ class CorrectionMode:
 
         def job() -> RetrainResult:
             from soccerdecide.engine.humanoid import DOMAIN
-            from soccerdecide.experiments.crossval import quiet_convergence
-            from soccerdecide.experiments.learners import make_learner, save_model
             from soccerdecide.humanoid.features import FEATURE_NAMES
+            from soccerdecide.learn.kinds import make_learner, quiet_convergence, save_model
 
             t0 = time.perf_counter()
             model = make_learner(kind, 0, len(SKILL_NAMES))

@@ -10,7 +10,9 @@ scaled inputs, seeded); `params` are the settings chosen by `experiments.search`
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import warnings
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -20,6 +22,16 @@ from soccerdecide.modelfile import write_model_file
 KINDS: tuple[str, ...] = ("frbcs", "mlp", "c45")
 TITLES = {"frbcs": "FRBCS (proposed)", "mlp": "MLP (2 layers)", "c45": "C4.5"}
 SIZE_UNITS = {"frbcs": "rules", "mlp": "weights", "c45": "tree nodes"}
+
+
+@contextmanager
+def quiet_convergence() -> Iterator[None]:
+    """Silence scikit-learn's ConvergenceWarning (the MLP's epoch cap; its effect is in the scores)."""
+    from sklearn.exceptions import ConvergenceWarning
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ConvergenceWarning)
+        yield
 
 
 def make_learner(kind: str, seed: int, n_classes: int, params: dict[str, Any] | None = None) -> Any:
