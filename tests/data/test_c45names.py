@@ -151,3 +151,39 @@ def test_escapes_comments_and_periods_as_readname(tmp_path):
     assert names.attributes[0].values == ["p.q", "r.s", "t"]
     cases = read_cases(write(tmp_path, "t.data", "r.s, a\\,b | a comment\np\\.q,c.\n"), names)
     assert cases.y.tolist() == [0, 1] and cases.columns[0].tolist() == [2, 1]
+
+
+PLAIN_FILES = [
+    ("size: small, big.\nweight: continuous.\nid: ignore.\ncolour: discrete 3.\n",
+     "small,1.5,7,red,yes\nbig,?,8,blue,no\n?,2.25,9,red,no\nbig,3,x,green,yes\n"),
+    ("w: continuous.\nv: continuous.\n", "".join(f"{i * 0.37:.6g},{-i / 7:.9g},{'yes' if i % 3 else 'no'}\n"
+                                                  for i in range(300))),
+]
+
+
+@pytest.mark.parametrize(("names_text", "data"), PLAIN_FILES)
+def test_plain_files_read_column_at_a_time_give_the_line_by_line_cases(tmp_path, monkeypatch, names_text, data):
+    from soccerdecide.data import c45names
+
+    names_path = write(tmp_path, "t.names", "yes, no.\n" + names_text)
+    data_path = write(tmp_path, "t.data", data)
+    fast_names = read_names(names_path)
+    assert c45names._plain_cases(data_path, data, fast_names) is not None
+    fast = read_cases(data_path, fast_names)
+    monkeypatch.setattr(c45names, "_plain_cases", lambda *args: None)
+    slow_names = read_names(names_path)
+    slow = read_cases(data_path, slow_names)
+    assert [a.values for a in fast_names.attributes] == [a.values for a in slow_names.attributes]
+    assert len(fast.columns) == len(slow.columns)
+    for f, s in zip(fast.columns, slow.columns, strict=True):
+        assert f.dtype == s.dtype and np.array_equal(f, s, equal_nan=True)
+    assert np.array_equal(fast.y, slow.y) and np.array_equal(fast.lines, slow.lines)
+
+
+@pytest.mark.parametrize("data", ["1,yes\n\n2,no\n", "1,yes\n2,\nno\n", "1,yes.\n", "1_0,yes\n", "inf,yes\n",
+                                  "1,maybe\n", "1,yes | c\n", "1 ,yes\n", "x,yes\n"])
+def test_files_that_are_not_plain_go_line_by_line(tmp_path, data):
+    from soccerdecide.data import c45names
+
+    names = read_names(write(tmp_path, "t.names", "yes, no.\nw: continuous.\n"))
+    assert c45names._plain_cases(tmp_path / "t.data", data, names) is None

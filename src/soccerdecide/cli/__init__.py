@@ -16,7 +16,6 @@ import pkgutil
 import sys
 from collections.abc import Sequence
 
-from soccerdecide import __version__
 from soccerdecide.errors import SoccerdecideError
 
 # Order in `soccerdecide --help`; modules not named here follow alphabetically.
@@ -36,13 +35,27 @@ def _command_modules() -> list[str]:
 COMMAND_MODULES: list[str] = _command_modules()
 
 
+class _VersionAction(argparse.Action):
+    """`--version`: the version is looked up only when asked for (see `soccerdecide.__getattr__`)."""
+
+    def __init__(self, option_strings, dest=argparse.SUPPRESS, default=argparse.SUPPRESS, help=None):
+        super().__init__(option_strings, dest=dest, default=default, nargs=0,
+                         help=help or "show program's version number and exit")
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        from soccerdecide import __version__
+
+        print(f"soccerdecide {__version__}")  # on stdout, as argparse's "version" action prints it
+        parser.exit()
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="soccerdecide",
         description="Teach simulated soccer robots what to do next from human examples, "
         "in rules a person can read.",
     )
-    parser.add_argument("--version", action="version", version=f"soccerdecide {__version__}")
+    parser.add_argument("--version", action=_VersionAction)
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for name in COMMAND_MODULES:
         module = importlib.import_module(name)

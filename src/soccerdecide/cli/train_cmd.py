@@ -26,8 +26,7 @@ class Learner:
 
 # ---- frbcs ---------------------------------------------------------------------------------------------
 def _frbcs_options(p: argparse.ArgumentParser) -> None:
-    from soccerdecide.learn.fuzzy.reasoning import REASONING
-    from soccerdecide.learn.fuzzy.rules import CRITERIA, RULE_WEIGHTS
+    from soccerdecide.learn.fuzzy.options import CRITERIA, REASONING, RULE_WEIGHTS
 
     p.add_argument("--max-length", type=int, default=2, choices=(1, 2, 3),
                    help="longest rule, in conditions (default: 2, as seed A)")

@@ -260,12 +260,14 @@ def _is_c_number(s: str) -> bool:
     return "_" not in s and s.strip() == s and s != ""
 
 
-def case_texts(path: str | Path, n_fields: int) -> tuple[list[list[str]], list[int]]:
+def case_texts(path: str | Path, n_fields: int, text: str | None = None) -> tuple[list[list[str]], list[int]]:
     """The value texts of every case of a data file (R8's names, `n_fields` per case) and the line
-    each case starts on; wrong counts are one line naming the file and line(s)."""
+    each case starts on (`text`: the file's text if already read); wrong counts are one line naming
+    the file and line(s)."""
     p = Path(path)
-    text = _read_text(p)
-    _refuse_cr(p, text)
+    if text is None:
+        text = _read_text(p)
+        _refuse_cr(p, text)
     cases: list[list[str]] = []
     lines: list[int] = []
     pending: list[str] = []
@@ -294,15 +296,81 @@ def case_texts(path: str | Path, n_fields: int) -> tuple[list[list[str]], list[i
     return cases, lines
 
 
+_NOT_PLAIN = "|\\ \t:"  # comments, escapes, white space or ':' need the full reader
+
+
+def _plain_cases(p: Path, text: str, names: NamesFile) -> Cases | None:
+    """The cases of a file whose every line is one whole case of plain comma-separated values, read
+    column at a time (a 256,000-row file in a fraction of a second); None when anything is not that
+    simple (comments, escapes, blank or continued lines, a final period, undeclared or bad values):
+    `read_cases` then reads it line by line, which gives the same cases or the one-line error."""
+    attrs = names.attributes
+    n_fields = len(attrs) + 1
+    if any(c in text for c in _NOT_PLAIN):
+        return None
+    rows = text.split("\n")
+    if rows and rows[-1] == "":
+        rows.pop()
+    commas = n_fields - 1
+    if not rows or any(not r or r.count(",") != commas or r.endswith((",", ".")) for r in rows):
+        return None
+    fields = ",".join(rows).split(",")
+    n = len(rows)
+    columns: list[np.ndarray] = []
+    collected: list[tuple[NamesAttribute, list[str]]] = []
+    for j, a in enumerate(attrs):
+        if a.kind == "ignore":
+            continue
+        col = fields[j::n_fields]
+        if a.kind == "continuous":
+            if "_" in "".join(col):
+                return None  # C's strtod reads no underscores (Python's float does)
+            unknown = None
+            if "?" in col:
+                unknown = np.fromiter((s == "?" for s in col), dtype=bool, count=n)
+                col = ["nan" if s == "?" else s for s in col]
+            try:
+                values = np.array(list(map(float, col)), dtype=np.float64)
+            except ValueError:
+                return None
+            if not np.isfinite(values if unknown is None else values[~unknown]).all():
+                return None
+            columns.append(values.astype(np.float32).astype(np.float64))
+            continue
+        index = {v: i + 1 for i, v in enumerate(a.values)}
+        index["?"] = 0
+        new = [v for v in dict.fromkeys(col) if v not in index]
+        if new:
+            if not a.collect or len(a.values) + len(new) > a.max_values:
+                return None
+            for v in new:
+                index[v] = len(index)  # codes after the declared ones, in order of first appearance
+            collected.append((a, new))
+        columns.append(np.fromiter((index[s] for s in col), dtype=np.int64, count=n))
+    class_index = {c: i for i, c in enumerate(names.class_names)}
+    labels = fields[n_fields - 1::n_fields]
+    if any(label not in class_index for label in dict.fromkeys(labels)):
+        return None
+    for a, new in collected:
+        a.values.extend(new)
+    y = np.fromiter((class_index[label] for label in labels), dtype=np.int64, count=n)
+    return Cases(p, columns, y, np.arange(1, n + 1, dtype=np.int64))
+
+
 def read_cases(path: str | Path, names: NamesFile) -> Cases:
     """Read a `.data`/`.test` file against `names` (collects values of `discrete N` attributes)."""
     p = Path(path)
+    text = _read_text(p)
+    _refuse_cr(p, text)
+    fast = _plain_cases(p, text, names)
+    if fast is not None:
+        return fast
     attrs = names.attributes
     class_index = {c: i for i, c in enumerate(names.class_names)}
     value_index = [{v: i + 1 for i, v in enumerate(a.values)} for a in attrs]
     cols: list[list] = [[] for _ in attrs]
     ys: list[int] = []
-    texts, lines = case_texts(p, len(attrs) + 1)
+    texts, lines = case_texts(p, len(attrs) + 1, text)
     for parts, start in zip(texts, lines, strict=True):
         _add_case(p, names, parts, start, cols, value_index)
         label = parts[-1]

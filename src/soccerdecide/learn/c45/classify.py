@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from soccerdecide.learn.c45.kernels import classify_rows
+from soccerdecide.learn.c45 import kernels
 from soccerdecide.learn.c45.tree import DISCRETE, LEAF, SUBSET, THRESHOLD, Node
 
 
@@ -78,7 +78,8 @@ class FlatTree:
     def class_sums(self, X: np.ndarray) -> np.ndarray:
         """ClassSum for every row of `X` (internal encoding: discrete codes 1..V, 0/NaN unknown)."""
         X = np.ascontiguousarray(X, dtype=np.float64)
-        return classify_rows(X, self.kind, self.attribute, self.cut, self.children, self.n_forks,
+        kernels.use_compiled(X.shape[0] * len(self.kind))
+        return kernels.classify_rows(X, self.kind, self.attribute, self.cut, self.children, self.n_forks,
                              self.value_branch, self.items, self.class_dist, self.leaf_class,
                              self.n_classes).astype(np.float64)
 

@@ -1,10 +1,17 @@
-"""Compiled inner loops (numba): the continuous-cut scan and routing cases during pruning.
+"""The loops of C4.5, compiled with numba for big jobs: growing, pruning and classifying.
 
 Why numba: a profile of the numpy version on the 20,000-row benchmark set spent most of its time
 in per-node numpy call overhead (thousands of small nodes, about 25 numpy calls per attribute per
-node); the 256,000-row tree has tens of thousands of nodes, so numpy alone could not reach the
-20 s target. These loops follow R8's contin.c and prune.c statement by statement, with the same
-float32 rounding points as `split.py` (which keeps the readable numpy reference version).
+node), and the per-node Python of `tree.Grower` and `prune.Pruner` (which stay as the readable
+reference versions) still cost the 256,000-row tree (tens of thousands of nodes) about 5 s. So
+`grow` is the whole of FormTree (build.c) for trees without value subsets, `prune_estimate` the
+whole of EstimateErrors (prune.c), and `classify_rows` Classify (classify.c), statement by
+statement, with the float32 rounding points of the reference (`split.py`, `tree.py`, `prune.py`).
+
+The functions are plain Python in numba's subset: `_jit.compile_module` compiles them (cached on
+disk) only when a job is big enough to pay for numba's start-up, so small files never import it.
+Every float32 operand is cast explicitly, which keeps plain-Python runs (numpy scalars) and
+compiled runs bit for bit the same. Callers use `kernels.NAME` at call time.
 """
 
 from __future__ import annotations
@@ -12,18 +19,13 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+
+from soccerdecide.learn import _jit
 
 EPS = 1e-3
 LOG2 = 0.69314718055994530942
 
 
-@njit(cache=True)
-def _xlog2x(x: float) -> float:
-    return x * math.log2(x) if x > 0 else 0.0
-
-
-@njit(cache=True)
 def _midpoint(a: float, b: float) -> float:
     fa = np.float32(a)
     fb = np.float32(b)
@@ -32,15 +34,13 @@ def _midpoint(a: float, b: float) -> float:
     return (a + b) / 2.0
 
 
-@njit(cache=True)
 def c_log(x):
     """R8's Log(x) macro: log((float)x)/Log2 in double, 0 for x <= 0."""
     if x <= 0:
-        return 0.0
-    return math.log(np.float64(np.float32(x))) / LOG2
+        return np.float64(0.0)
+    return np.float64(math.log(np.float64(np.float32(x))) / LOG2)
 
 
-@njit(cache=True)
 def _total_info_terms(counts, terms, C):
     """TotalInfo() over float counts whose N·Log(N) terms (double) are cached in `terms`."""
     s = np.float32(0.0)
@@ -51,7 +51,6 @@ def _total_info_terms(counts, terms, C):
     return np.float32(np.float64(tot) * c_log(tot) - np.float64(s))
 
 
-@njit(cache=True)
 def _total_info3(a, b, c):
     """TotalInfo() of three float values (the unknown / low / high split of a cut)."""
     s = np.float32(0.0)
@@ -62,7 +61,6 @@ def _total_info3(a, b, c):
     return np.float32(np.float64(tot) * c_log(tot) - np.float64(s))
 
 
-@njit(cache=True)
 def _scan(sv, sy, sw, k, C, items, min_objs, freq1, freq2, terms1, terms2, cand_pos, cand_gain, cand_info):
     """EvalContinuousAtt for one attribute: (valid, penalised gain, split info, Bar).
 
@@ -72,6 +70,7 @@ def _scan(sv, sy, sw, k, C, items, min_objs, freq1, freq2, terms1, terms2, cand_
     cut changes one class's term on each side.
     """
     items32 = np.float32(items)
+    min_objs = np.float64(min_objs)
     unknown_freq = np.zeros(C, dtype=np.float32)
     kk = 0
     for c in range(C):
@@ -188,7 +187,6 @@ def _scan(sv, sy, sw, k, C, items, min_objs, freq1, freq2, terms1, terms2, cand_
     return True, np.float64(best_val), np.float64(best_info), _midpoint(sv[best], sv[best + 1])
 
 
-@njit(cache=True)
 def best_cuts(sv, sy, sw, n_classes, items, min_objs):
     """EvalContinuousAtt for each row of (attributes, cases) arrays sorted by value, NaN last.
 
@@ -212,7 +210,6 @@ def best_cuts(sv, sy, sw, n_classes, items, min_objs):
     return valid, gain_out, info_out, bar_out
 
 
-@njit(cache=True)
 def best_cuts_at_node(vals, order, yl, w, n_classes, items, min_objs):
     """`best_cuts` for all continuous attributes of a node: `vals` are the sorted values, `order` the
     node-local case positions in that order; classes and weights are gathered on the fly."""
@@ -240,7 +237,6 @@ def best_cuts_at_node(vals, order, yl, w, n_classes, items, min_objs):
     return valid, gain_out, info_out, bar_out
 
 
-@njit(cache=True)
 def _add_errs_from_one(n, e, coeff):
     """AddErrs for e >= 0.9999 (the 0.67 rule and the Wilson-type bound)."""
     if e + 0.5 >= n:
@@ -250,7 +246,6 @@ def _add_errs_from_one(n, e, coeff):
     return np.float32(np.float32(np.float32(n) * pr) - np.float32(e))
 
 
-@njit(cache=True)
 def add_errs(n_in, e_in, cf, coeff):
     """AddErrs(N, e) of R8 stats.c in C float arithmetic (see prune.add_errs)."""
     n = np.float64(np.float32(n_in))
@@ -266,7 +261,6 @@ def add_errs(n_in, e_in, cf, coeff):
     return np.float64(_add_errs_from_one(n, e, coeff))
 
 
-@njit(cache=True)
 def route_errors(X, y, w, rows, start, kind, attr, cut, children, vbranch, leaf_class, n_classes, cf, coeff,
                  scratch, reached, node_val):
     """EstimateErrors(start, cases, UpdateTree=false) when no case meets an unknown value on its way.
@@ -359,7 +353,6 @@ def route_errors(X, y, w, rows, start, kind, attr, cut, children, vbranch, leaf_
     return np.float64(total)
 
 
-@njit(cache=True)
 def child_order(order, vals, mask):
     """The child's sorted orders and values: the parent's filtered by `mask`, renumbered to child positions."""
     f, k = order.shape
@@ -384,7 +377,6 @@ def child_order(order, vals, mask):
     return out, out_vals
 
 
-@njit(cache=True)
 def classify_rows(X, kind, attr, cut, children, n_forks, vbranch, items, dist, leaf_class, n_classes):
     """ClassSum for every row: R8 Classify() in its recursion order, in C float arithmetic.
 
@@ -439,3 +431,478 @@ def classify_rows(X, kind, attr, cut, children, n_forks, vbranch, items, dist, l
                     stack_w[sp] = np.float32(np.float32(w * np.float32(items[ch])) / it)
                     sp += 1
     return out
+
+
+# -- FormTree (build.c) for trees without value subsets ----------------------------------------------
+# Node table columns: ints (kind, class, attribute, forks), floats (items, errors, cut, gain, worth).
+LEAF, DISCRETE, THRESHOLD, SUBSET = 0, 1, 2, 3
+I_KIND, I_CLASS, I_ATTR, I_FORKS = 0, 1, 2, 3
+F_ITEMS, F_ERRORS, F_CUT, F_GAIN, F_WORTH = 0, 1, 2, 3, 4
+
+
+def seq_sum(w):
+    """Σ w in index order, in double (the reference's sums; numpy's `sum` would add pairwise)."""
+    s = np.float64(0.0)
+    for i in range(w.size):
+        s += w[i]
+    return s
+
+
+def _total_info32(values, n):
+    """TotalInfo() of values[0..n) in C float arithmetic (split.total_info32)."""
+    s = np.float32(0.0)
+    tot = np.float32(0.0)
+    for i in range(n):
+        v = np.float32(values[i])
+        s = np.float32(np.float64(s) + np.float64(v) * c_log(v))
+        tot = np.float32(tot + v)
+    return np.float32(np.float64(tot) * c_log(tot) - np.float64(s))
+
+
+def _eval_discrete(freq64, n_values, C, items, min_objs):
+    """EvalDiscreteAtt() (split.eval_discrete): (gain, split info) from freq[v, c], v = 0 unknown."""
+    freq = np.empty((n_values + 1, C), dtype=np.float32)
+    for v in range(n_values + 1):
+        for c in range(C):
+            freq[v, c] = np.float32(freq64[v, c])
+    val_freq = np.empty(n_values + 1, dtype=np.float32)
+    for v in range(n_values + 1):
+        acc = np.float32(0.0)
+        for c in range(C):
+            acc = np.float32(acc + freq[v, c])
+        val_freq[v] = acc
+    items32 = np.float32(items)
+    if items32 <= val_freq[0]:
+        return np.float64(-EPS), np.float64(0.0)
+    known = np.float32(items32 - val_freq[0])
+    unknown_rate = np.float32(val_freq[0] / items32)
+    # DiscrKnownBaseInfo
+    total = np.float64(0.0)
+    for c in range(C):
+        count = np.float32(0.0)
+        for v in range(1, n_values + 1):
+            count = np.float32(count + freq[v, c])
+        total += np.float64(count) * c_log(count)
+    base_info = np.float32((np.float64(known) * c_log(known) - total) / np.float64(known))
+    # ComputeGain
+    gain = np.float64(-EPS)
+    if known != 0:
+        reasonable = 0
+        for v in range(1, n_values + 1):
+            if np.float64(val_freq[v]) >= min_objs:
+                reasonable += 1
+        if reasonable >= 2:
+            this_info = np.float32(0.0)
+            for v in range(1, n_values + 1):
+                this_info = np.float32(this_info + _total_info32(freq[v], C))
+            one_minus = np.float32(np.float32(1.0) - unknown_rate)
+            gain = np.float64(np.float32(one_minus * np.float32(base_info - np.float32(this_info / known))))
+    info = np.float64(np.float32(_total_info32(val_freq, n_values + 1) / items32))
+    return gain, info
+
+
+def _worth(info, gain, min_gain, gain_ratio):
+    """Worth() (split.worth): gain ratio when the gain reaches min_gain − ε, else −ε; or plain gain."""
+    info32 = np.float32(info)
+    gain32 = np.float32(gain)
+    if gain_ratio:
+        if np.float64(gain32) >= np.float64(np.float32(min_gain)) - EPS and np.float64(info32) > EPS:
+            return np.float64(np.float32(gain32 / info32))
+        return np.float64(-EPS)
+    if np.float64(info32) > 0 and np.float64(gain32) > -EPS:
+        return np.float64(gain32)
+    return np.float64(-EPS)
+
+
+def _new_node(node_i, node_f, dist, counter, kind, leaf, items, class_freq, errors):
+    """Append a node; returns its index, or −1 (and sets the overflow flag) when the table is full."""
+    me = counter[0]
+    if me >= node_i.shape[0]:
+        counter[1] = 1
+        return -1
+    counter[0] = me + 1
+    node_i[me, I_KIND] = kind
+    node_i[me, I_CLASS] = leaf
+    node_i[me, I_ATTR] = -1
+    node_i[me, I_FORKS] = 0
+    node_f[me, F_ITEMS] = items
+    node_f[me, F_ERRORS] = errors
+    node_f[me, F_CUT] = 0.0
+    node_f[me, F_GAIN] = 0.0
+    node_f[me, F_WORTH] = 0.0
+    for c in range(class_freq.size):
+        dist[me, c] = class_freq[c]
+    return me
+
+
+def grow(rows, w, order, vals, Xc, D, y, C, att_kind, att_pos, n_values, tested, gain_ratio, multi_val,
+         min_objs, n_cases, known_vals, known_start, node_i, node_f, dist, child, counter):
+    """FormTree(rows) as `tree.Grower._form_tree` does it; returns the node's index (preorder).
+
+    `rows` are global case numbers with weights `w`; `order`/`vals` the node's cases sorted by each
+    continuous attribute (node-local positions) and their values. `Xc` (continuous attributes,
+    cases) and `D` (discrete attributes, cases; 0 = unknown) hold the training cases; `att_kind`
+    (0 continuous, 1 discrete) and `att_pos` (row in Xc or D) describe each attribute.
+    `known_vals[known_start[j]:known_start[j + 1]]` are the sorted distinct values of continuous
+    attribute j (GreatestValueBelow). The tree goes into `node_i`, `node_f`, `dist`, `child`;
+    `counter` = [nodes used, overflow flag].
+    """
+    if counter[1]:
+        return -1
+    k = rows.size
+    min_objs = np.float64(min_objs)
+    yl = np.empty(k, dtype=np.int64)
+    acc = np.zeros(C)
+    for i in range(k):
+        yl[i] = y[rows[i]]
+        acc[yl[i]] += w[i]
+    class_freq = np.empty(C)
+    nonzero = 0
+    for c in range(C):
+        class_freq[c] = np.float64(np.float32(acc[c]))
+        if class_freq[c] != 0:
+            nonzero += 1
+    cases = np.float64(np.float32(seq_sum(w)))
+    best_class = 0
+    for c in range(1, C):
+        if class_freq[c] > class_freq[best_class]:
+            best_class = c
+    no_best = class_freq[best_class]
+    if nonzero <= 1:
+        cases = no_best
+    leaf_err = np.float64(np.float32(np.float32(cases) - np.float32(no_best)))
+    me = _new_node(node_i, node_f, dist, counter, LEAF, best_class, cases, class_freq, leaf_err)
+    if me < 0:
+        return -1
+    if no_best == cases or cases < 2 * min_objs:
+        return me
+
+    n_att = att_kind.size
+    gain = np.full(n_att, -EPS)
+    info = np.zeros(n_att)
+    bar = np.zeros(n_att)
+    if order.shape[0] > 0:
+        ok, g_, i_, b_ = best_cuts_at_node(vals, order, yl, w, C, cases, min_objs)
+    for a in range(n_att):
+        if att_kind[a] == 0:
+            j = att_pos[a]
+            if ok[j]:
+                gain[a] = g_[j]
+                info[a] = i_[j]
+                bar[a] = b_[j]
+        elif tested[a] == 0:
+            V = n_values[a]
+            freq = np.zeros((V + 1, C))
+            drow = D[att_pos[a]]
+            for i in range(k):
+                freq[drow[rows[i]], yl[i]] += w[i]
+            gain[a], info[a] = _eval_discrete(freq, V, C, cases, min_objs)
+
+    av_gain = np.float32(0.0)
+    possible = 0
+    for a in range(n_att):
+        if gain[a] > -EPS and (multi_val or n_values[a] < 0.3 * n_cases):
+            possible += 1
+            av_gain = np.float32(av_gain + np.float32(gain[a]))
+    av = np.float64(1e6)
+    if possible:
+        av = np.float64(np.float32(av_gain / np.float32(possible)))
+    best_val = np.float64(-EPS)
+    best_att = -1
+    for a in range(n_att):
+        if gain[a] > -EPS:
+            val = _worth(info[a], gain[a], av, gain_ratio)
+            if val > best_val:
+                best_att = a
+                best_val = val
+    if best_att < 0:
+        return me
+
+    # install the test
+    if att_kind[best_att] == 1:
+        kind = DISCRETE
+        forks = n_values[best_att]
+    else:
+        kind = THRESHOLD
+        forks = 2
+        j = att_pos[best_att]
+        lo = known_start[j]
+        hi = known_start[j + 1]
+        # searchsorted(seen, bar, "right") − 1: the greatest value <= bar (the last if none)
+        left = lo
+        right = hi
+        while left < right:
+            mid = (left + right) // 2
+            if known_vals[mid] <= bar[best_att]:
+                left = mid + 1
+            else:
+                right = mid
+        pick = left - 1
+        if pick < lo:
+            pick = hi - 1
+        node_f[me, F_CUT] = known_vals[pick]
+    node_i[me, I_KIND] = kind
+    node_i[me, I_ATTR] = best_att
+    node_i[me, I_FORKS] = forks
+    node_f[me, F_GAIN] = gain[best_att]
+    node_f[me, F_WORTH] = best_val
+    br = np.empty(k, dtype=np.int64)
+    has_unknown = False
+    unknown_w = np.float64(0.0)
+    cut = node_f[me, F_CUT]
+    for i in range(k):
+        if kind == THRESHOLD:
+            v = Xc[att_pos[best_att], rows[i]]
+            if math.isnan(v):
+                br[i] = -1
+            elif v <= cut:
+                br[i] = 0
+            else:
+                br[i] = 1
+        else:
+            code = D[att_pos[best_att], rows[i]]
+            br[i] = code - 1 if 1 <= code <= forks else -1
+        if br[i] < 0:
+            has_unknown = True
+            unknown_w += w[i]
+    known_cases = np.float32(cases)
+    if has_unknown:
+        known_cases = np.float32(np.float32(cases) - np.float32(unknown_w))
+    tested[best_att] += 1
+    errors = np.float32(0.0)
+    mask = np.empty(k, dtype=np.bool_)
+    for v in range(forks):
+        n_in = 0
+        in_w = np.float64(0.0)
+        for i in range(k):
+            if br[i] == v:
+                n_in += 1
+                in_w += w[i]
+        if n_in > 0:
+            factor = np.float32(1.0)
+            if has_unknown:
+                factor = np.float32(np.float32(in_w) / known_cases)
+            kc = 0
+            for i in range(k):
+                mask[i] = br[i] == v or (has_unknown and br[i] < 0)
+                if mask[i]:
+                    kc += 1
+            c_rows = np.empty(kc, dtype=np.int64)
+            c_w = np.empty(kc)
+            p = 0
+            for i in range(k):
+                if mask[i]:
+                    c_rows[p] = rows[i]
+                    if br[i] < 0:
+                        c_w[p] = np.float64(np.float32(np.float32(w[i]) * factor))
+                    else:
+                        c_w[p] = w[i]
+                    p += 1
+            c_order, c_vals = child_order(order, vals, mask)
+            ch = grow(c_rows, c_w, c_order, c_vals, Xc, D, y, C, att_kind, att_pos, n_values, tested, gain_ratio,
+                      multi_val, min_objs, n_cases, known_vals, known_start, node_i, node_f, dist, child, counter)
+        else:
+            ch = _new_node(node_i, node_f, dist, counter, LEAF, best_class, 0.0, class_freq, 0.0)
+        if ch < 0:
+            return -1
+        child[me, v] = ch
+        errors = np.float32(errors + np.float32(node_f[ch, F_ERRORS]))
+    tested[best_att] -= 1
+    node_f[me, F_ERRORS] = np.float64(errors)
+    if np.float64(errors) >= np.float64(np.float32(np.float32(cases) - np.float32(no_best))) - EPS:
+        # collapse: the subtree is no better than a leaf (its nodes are dropped from the table)
+        node_i[me, I_KIND] = LEAF
+        node_i[me, I_ATTR] = -1
+        node_i[me, I_FORKS] = 0
+        node_f[me, F_CUT] = 0.0
+        node_f[me, F_GAIN] = 0.0
+        node_f[me, F_WORTH] = 0.0
+        counter[0] = me + 1
+    return me
+
+
+# -- EstimateErrors (prune.c) --------------------------------------------------------------------------
+def _branches_of(X, rows, node, kind, attr, cut, vbranch):
+    """Branch index of each case at an internal node (prune.branch_of_rows); −1 = unknown value."""
+    k = rows.size
+    br = np.empty(k, dtype=np.int64)
+    a = attr[node]
+    max_code = vbranch.shape[1] - 2
+    for i in range(k):
+        v = X[rows[i], a]
+        if math.isnan(v):
+            br[i] = -1
+        elif kind[node] == THRESHOLD:
+            br[i] = 0 if v <= cut[node] else 1
+        else:
+            code = int(v)
+            br[i] = vbranch[node, code] if 1 <= code <= max_code else -1
+    return br
+
+
+def _branch_cases(rows, w, br, v, has_unknown, known_cases):
+    """The cases of branch v (those with an unknown value too, weighted by the branch's share)."""
+    k = rows.size
+    kc = 0
+    in_w = np.float64(0.0)
+    for i in range(k):
+        if br[i] == v:
+            in_w += w[i]
+        if br[i] == v or (has_unknown and br[i] < 0):
+            kc += 1
+    factor = np.float32(np.float32(in_w) / known_cases)
+    c_rows = np.empty(kc, dtype=np.int64)
+    c_w = np.empty(kc)
+    p = 0
+    for i in range(k):
+        if br[i] == v:
+            c_rows[p] = rows[i]
+            c_w[p] = w[i]
+            p += 1
+        elif has_unknown and br[i] < 0:
+            c_rows[p] = rows[i]
+            c_w[p] = np.float64(np.float32(np.float32(w[i]) * factor))
+            p += 1
+    return factor, c_rows, c_w
+
+
+def _leaf_stats(rows, w, y, C, leaf):
+    """prune.Pruner._leaf_stats: (cases, class weights, best class, leaf errors)."""
+    d = np.zeros(C)
+    for i in range(rows.size):
+        d[y[rows[i]]] += w[i]
+    for c in range(C):
+        d[c] = np.float64(np.float32(d[c]))
+    cases = np.float64(np.float32(seq_sum(w)))
+    best = leaf
+    for c in range(C):
+        if d[c] > d[best]:
+            best = c
+    leaf_errors = np.float64(np.float32(np.float32(cases) - np.float32(d[best])))
+    return cases, d, best, leaf_errors
+
+
+def _known_cases(w, br):
+    known = np.float64(0.0)
+    has_unknown = False
+    for i in range(w.size):
+        if br[i] < 0:
+            has_unknown = True
+        else:
+            known += w[i]
+    return has_unknown, np.float32(known)
+
+
+def evaluate_sets(node, rows, w, X, y, C, cf, coeff, kind, attr, cut, child, n_forks, vbranch, leaf_class):
+    """EstimateErrors(T, cases, UpdateTree=false), set at a time (prune.Pruner._evaluate_sets)."""
+    if kind[node] == LEAF:
+        cases, d, best, leaf_errors = _leaf_stats(rows, w, y, C, leaf_class[node])
+        return np.float64(np.float32(np.float32(leaf_errors) + np.float32(add_errs(cases, leaf_errors, cf, coeff))))
+    br = _branches_of(X, rows, node, kind, attr, cut, vbranch)
+    has_unknown, known_cases = _known_cases(w, br)
+    total = np.float32(0.0)
+    for v in range(n_forks[node]):
+        n_in = 0
+        for i in range(rows.size):
+            if br[i] == v:
+                n_in += 1
+        if n_in == 0:
+            continue
+        factor, c_rows, c_w = _branch_cases(rows, w, br, v, has_unknown, known_cases)
+        total = np.float32(total + np.float32(evaluate_sets(child[node, v], c_rows, c_w, X, y, C, cf, coeff, kind, attr,
+                                                            cut, child, n_forks, vbranch, leaf_class)))
+    return np.float64(total)
+
+
+def prune_estimate(node, rows, w, X, y, C, cf, coeff, kind, attr, cut, child, n_forks, vbranch, leaf_class,
+                   items, dist, errors, gain, worth, origin, scratch, reached, node_val, stats):
+    """EstimateErrors(T, cases, UpdateTree=true) as `prune.Pruner.estimate`: prunes the flat tree in
+    place (subtree replacement and raising) and returns the node's predicted errors.
+    `stats` = [replaced, raised]."""
+    cases, d, best, leaf_errors = _leaf_stats(rows, w, y, C, leaf_class[node])
+    items[node] = cases
+    for c in range(C):
+        dist[node, c] = d[c]
+    leaf_class[node] = best
+    extra = add_errs(cases, leaf_errors, cf, coeff)
+    if kind[node] == LEAF:
+        errors[node] = np.float64(np.float32(leaf_errors + extra))
+        return errors[node]
+    br = _branches_of(X, rows, node, kind, attr, cut, vbranch)
+    has_unknown, known_cases = _known_cases(w, br)
+    tree_errors = np.float32(0.0)
+    max_factor = np.float64(0.0)
+    max_br = -1
+    for v in range(n_forks[node]):
+        n_in = 0
+        for i in range(rows.size):
+            if br[i] == v:
+                n_in += 1
+        if n_in == 0:
+            continue
+        factor, c_rows, c_w = _branch_cases(rows, w, br, v, has_unknown, known_cases)
+        if np.float64(factor) >= max_factor:
+            max_br = v
+            max_factor = np.float64(factor)
+        e = prune_estimate(child[node, v], c_rows, c_w, X, y, C, cf, coeff, kind, attr, cut, child, n_forks, vbranch,
+                           leaf_class, items, dist, errors, gain, worth, origin, scratch, reached, node_val, stats)
+        tree_errors = np.float32(tree_errors + np.float32(e))
+    tree_total = np.float64(tree_errors)
+    leaf_total = np.float64(np.float32(leaf_errors + extra))
+    branch_errors = np.inf
+    if max_br >= 0:
+        big = child[node, max_br]
+        branch_errors = route_errors(X, y, w, rows, big, kind, attr, cut, child, vbranch, leaf_class, C, cf, coeff,
+                                     scratch, reached, node_val)
+        if math.isnan(branch_errors):
+            branch_errors = evaluate_sets(big, rows, w, X, y, C, cf, coeff, kind, attr, cut, child, n_forks, vbranch,
+                                          leaf_class)
+    if leaf_total <= branch_errors + 0.1 and leaf_total <= tree_total + 0.1:
+        kind[node] = LEAF
+        attr[node] = 0
+        cut[node] = 0.0
+        n_forks[node] = 0
+        gain[node] = 0.0
+        worth[node] = 0.0
+        errors[node] = leaf_total
+        stats[0] += 1
+    elif branch_errors <= tree_total + 0.1:
+        src = child[node, max_br]
+        prune_estimate(src, rows, w, X, y, C, cf, coeff, kind, attr, cut, child, n_forks, vbranch, leaf_class,
+                       items, dist, errors, gain, worth, origin, scratch, reached, node_val, stats)
+        kind[node] = kind[src]
+        attr[node] = attr[src]
+        cut[node] = cut[src]
+        n_forks[node] = n_forks[src]
+        leaf_class[node] = leaf_class[src]
+        items[node] = items[src]
+        errors[node] = errors[src]
+        gain[node] = gain[src]
+        worth[node] = worth[src]
+        origin[node] = origin[src]
+        for c in range(C):
+            dist[node, c] = dist[src, c]
+        for v in range(child.shape[1]):
+            child[node, v] = child[src, v]
+        for v in range(vbranch.shape[1]):
+            vbranch[node, v] = vbranch[src, v]
+        stats[1] += 1
+    else:
+        errors[node] = tree_total
+    return errors[node]
+
+
+KERNELS = ["_midpoint", "c_log", "_total_info_terms", "_total_info3", "_scan", "best_cuts", "best_cuts_at_node",
+           "_add_errs_from_one", "add_errs", "route_errors", "child_order", "classify_rows", "seq_sum",
+           "_total_info32", "_eval_discrete", "_worth", "_new_node", "grow", "_branches_of", "_branch_cases",
+           "_leaf_stats", "_known_cases", "evaluate_sets", "prune_estimate"]
+
+
+def use_compiled(work: float) -> bool:
+    """Compile (or load from the cache) the kernels when `work` (cases x attributes) is worth it."""
+    return _jit.wanted(globals(), work, COMPILE_ABOVE)
+
+
+# cases x attributes above which compiling pays (plain Python grows a 150 x 4 tree in ~20 ms and a
+# 2,000 x 8 one in ~1 s; numba's start-up costs ~0.5 s of CPU)
+COMPILE_ABOVE = 5_000

@@ -19,7 +19,7 @@ import numpy as np
 
 from soccerdecide.learn.c45 import kernels
 from soccerdecide.learn.c45.split import F32
-from soccerdecide.learn.c45.tree import DISCRETE, LEAF, SUBSET, C45Tree, Node, branch_of_rows
+from soccerdecide.learn.c45.tree import DISCRETE, LEAF, SUBSET, C45Tree, FlatNodes, Node, branch_of_rows, wsum
 
 _VAL = [0.0, 0.001, 0.005, 0.01, 0.05, 0.10, 0.20, 0.40, 1.00]
 _DEV = [4.0, 3.09, 2.58, 2.33, 1.65, 1.28, 0.84, 0.25, 0.00]
@@ -99,7 +99,7 @@ class Pruner:
 
     def _leaf_stats(self, node: Node, yl: np.ndarray, w: np.ndarray) -> tuple[float, np.ndarray, int, float, float]:
         dist = np.bincount(yl, weights=w, minlength=self.C).astype(F32).astype(np.float64)
-        cases = float(F32(w.sum()))
+        cases = float(F32(wsum(w)))
         best = node.leaf
         for c in range(self.C):
             if dist[c] > dist[best]:
@@ -112,18 +112,18 @@ class Pruner:
         br = branch_of_rows(node, self.X, rows)
         unknown = br < 0
         if not unknown.any():
-            known_cases = F32(w.sum())
+            known_cases = F32(wsum(w))
             for v in range(len(node.branches)):
                 in_branch = br == v
                 if in_branch.any():
                     cw = w[in_branch]
-                    yield v, float(F32(F32(cw.sum()) / known_cases)), rows[in_branch], cw
+                    yield v, float(F32(F32(wsum(cw)) / known_cases)), rows[in_branch], cw
             return
-        known_cases = F32(w[~unknown].sum())
+        known_cases = F32(wsum(w[~unknown]))
         for v in range(len(node.branches)):
             in_branch = br == v
             if in_branch.any():
-                factor = F32(F32(w[in_branch].sum()) / known_cases)
+                factor = F32(F32(wsum(w[in_branch])) / known_cases)
                 mask = in_branch | unknown
                 yield v, float(factor), rows[mask], np.where(unknown, (w.astype(F32) * factor).astype(np.float64), w)[mask]
 
@@ -202,14 +202,74 @@ def check_possible_values(node: Node, possible: dict[int, frozenset[int]], n_val
             check_possible_values(b, possible, n_values)
 
 
+def prune_flat(flat: FlatNodes, X: np.ndarray, y: np.ndarray, n_classes: int, cf: float, max_code: int,
+               weights: np.ndarray | None = None) -> tuple[FlatNodes, int, int]:
+    """EstimateErrors over all cases by `kernels.prune_estimate` on a copy of the flat tree (the same
+    pruning as `Pruner`); returns the pruned tree and the numbers of subtrees replaced and raised."""
+    n = X.shape[0]
+    kernels.use_compiled(n * max(1, X.shape[1]))
+    m = flat.ints.shape[0]
+    kind = np.ascontiguousarray(flat.ints[:, 0])
+    leaf_class = np.ascontiguousarray(flat.ints[:, 1])
+    attr = np.maximum(flat.ints[:, 2], 0)
+    n_forks = np.ascontiguousarray(flat.ints[:, 3])
+    items = np.ascontiguousarray(flat.floats[:, 0])
+    errors = np.ascontiguousarray(flat.floats[:, 1])
+    cut = np.ascontiguousarray(flat.floats[:, 2])
+    gain = np.ascontiguousarray(flat.floats[:, 3])
+    worth = np.ascontiguousarray(flat.floats[:, 4])
+    dist = flat.dist.copy()
+    child = flat.child.copy()
+    vbranch = np.full((m, max_code + 2), -1, dtype=np.int64)
+    for i in np.flatnonzero(kind == DISCRETE).tolist():
+        f = min(int(n_forks[i]), max_code)
+        vbranch[i, 1:f + 1] = np.arange(f)
+    for i in np.flatnonzero(kind == SUBSET).tolist():
+        for v, values in enumerate(flat.subsets[i]):
+            for code in values:
+                if vbranch[i, code] < 0:
+                    vbranch[i, code] = v
+    origin = np.arange(m, dtype=np.int64)
+    stats = np.zeros(2, dtype=np.int64)
+    cf32 = float(F32(cf))
+    w = np.ones(n) if weights is None else np.ascontiguousarray(weights, dtype=np.float64)
+    kernels.prune_estimate(0, np.arange(n, dtype=np.int64), w, np.ascontiguousarray(X, dtype=np.float64),
+                           y.astype(np.int64), int(n_classes), cf32, coefficient(cf32), kind, attr, cut, child, n_forks,
+                           vbranch, leaf_class, items, dist, errors, gain, worth, origin,
+                           np.zeros((m, n_classes)), np.zeros(m, dtype=np.int64), np.zeros(m, dtype=np.float32), stats)
+    ints = np.column_stack([kind, leaf_class, np.where(kind == LEAF, -1, attr), np.where(kind == LEAF, 0, n_forks)])
+    floats = np.column_stack([items, errors, cut, gain, worth])
+    subsets = None if flat.subsets is None else [flat.subsets[o] for o in origin.tolist()]
+    return FlatNodes(ints, floats, dist, child, subsets), int(stats[0]), int(stats[1])
+
+
 def prune_tree(tree: C45Tree, X: np.ndarray, y: np.ndarray, cf: float, subset: bool = False,
-               stats: dict | None = None, weights: np.ndarray | None = None) -> tuple[C45Tree, bool]:
+               stats: dict | None = None, weights: np.ndarray | None = None,
+               flat: FlatNodes | None = None) -> tuple[C45Tree, bool]:
     """Prune a copy of `tree` (R8 Prune); returns the pruned tree and whether anything changed.
 
-    `weights` are the initial case weights (R8: 1 for every case), as given to `grow_tree`.
+    `weights` are the initial case weights (R8: 1 for every case), as given to `grow_tree`;
+    `flat` the tree's rows if the caller has them. The kernels prune (`prune_flat`); `Pruner`
+    is the reference.
 
     `stats`, if given, receives the number of subtrees "replaced" by leaves and "raised".
     """
+    max_code = max([len(a.values) for a in tree.attributes if a.is_discrete] or [0])
+    if flat is None:
+        flat = FlatNodes.from_nodes(tree.root, len(tree.class_names))
+    pruned_flat, replaced, raised = prune_flat(flat, X, y, len(tree.class_names), cf, max_code, weights)
+    pruned = C45Tree(pruned_flat.to_nodes(), list(tree.attributes), list(tree.class_names))
+    pruned.flat = pruned_flat
+    if stats is not None:
+        stats.update(replaced=replaced, raised=raised)
+    if subset:
+        check_possible_values(pruned.root, {}, [len(a.values) for a in tree.attributes])
+    return pruned, bool(replaced or raised)
+
+
+def prune_tree_reference(tree: C45Tree, X: np.ndarray, y: np.ndarray, cf: float, subset: bool = False,
+                         stats: dict | None = None, weights: np.ndarray | None = None) -> tuple[C45Tree, bool]:
+    """`prune_tree` by `Pruner` (the Python reference the kernels are tested against)."""
     pruned = tree.copy()
     max_code = max([len(a.values) for a in tree.attributes if a.is_discrete] or [0])
     pruner = Pruner(X, y, len(tree.class_names), cf, pruned.root, max_code)

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from soccerdecide.learn.c45.kernels import best_cuts_at_node, child_order
+from soccerdecide.learn.c45 import kernels
 from soccerdecide.learn.c45.split import (
     EPSILON,
     F32,
@@ -136,6 +136,12 @@ class GrowOptions:
     gain_ratio: bool = True
 
 
+def wsum(w: np.ndarray) -> float:
+    """Σ w in case order, in double: the order every sum of case weights uses (numpy's `sum` adds
+    pairwise, which the compiled kernels would have to imitate; R8 adds in case order too)."""
+    return float(np.cumsum(w)[-1]) if w.size else 0.0
+
+
 def branch_of_codes(node: Node, codes: np.ndarray, forks: int | None = None) -> np.ndarray:
     """Branch index (0-based) of each discrete code at a discrete or subset node; −1 = unknown/none."""
     if node.kind == DISCRETE:
@@ -244,7 +250,7 @@ class Grower:
         C = self.n_classes
         yl = self.y[rows]
         class_freq = np.bincount(yl, weights=w, minlength=C).astype(F32).astype(np.float64)
-        cases = float(F32(w.sum()))
+        cases = float(F32(wsum(w)))
         best_class = int(class_freq.argmax())
         no_best = float(class_freq[best_class])
         if np.count_nonzero(class_freq) <= 1:
@@ -270,7 +276,7 @@ class Grower:
 
         # continuous attributes
         if self.cont:
-            ok, g_, i_, b_ = best_cuts_at_node(vals, order, yl, w, C, cases, float(self.opt.min_objs))
+            ok, g_, i_, b_ = kernels.best_cuts_at_node(vals, order, yl, w, C, cases, float(self.opt.min_objs))
             g_, i_, b_ = g_.tolist(), i_.tolist(), b_.tolist()
             for j, good in enumerate(ok.tolist()):
                 if good:
@@ -330,7 +336,7 @@ class Grower:
         br = branch_of_rows(node, self.X, rows, forks)
         unknown = br < 0
         has_unknown = bool(unknown.any())
-        known_cases = F32(F32(cases) - F32(w[unknown].sum())) if has_unknown else F32(cases)
+        known_cases = F32(F32(cases) - F32(wsum(w[unknown]))) if has_unknown else F32(cases)
 
         self.tested[best_att] += 1
         if tr is not None:
@@ -344,14 +350,14 @@ class Grower:
             in_branch = br == v
             if in_branch.any():
                 if has_unknown:
-                    factor = F32(F32(w[in_branch].sum()) / known_cases)
+                    factor = F32(F32(wsum(w[in_branch])) / known_cases)
                     mask = in_branch | unknown
                     child_w = np.where(unknown, (w.astype(F32) * factor).astype(np.float64), w)[mask]
                 else:
                     mask = in_branch
                     child_w = w[mask]
                 if order.shape[0]:
-                    c_order, c_vals = child_order(order, vals, mask)
+                    c_order, c_vals = kernels.child_order(order, vals, mask)
                 else:
                     c_order = np.zeros((0, int(mask.sum())), dtype=np.int64)
                     c_vals = np.zeros((0, int(mask.sum())))
@@ -370,13 +376,123 @@ class Grower:
         return node
 
 
+class FlatNodes:
+    """A tree as the kernels hold it: one row per node in preorder (node 0 is the root).
+
+    `ints[:, 0..3]` kind, class, attribute (−1 at leaves), forks; `floats[:, 0..4]` items, errors,
+    cut, gain, worth; `dist` the class weights; `child[i, v]` branch v of node i.
+    """
+
+    def __init__(self, ints: np.ndarray, floats: np.ndarray, dist: np.ndarray, child: np.ndarray,
+                 subsets: list | None = None) -> None:
+        self.ints, self.floats, self.dist, self.child = ints, floats, dist, child
+        self.subsets = subsets  # per row: the value subsets of a SUBSET node (else None)
+
+    @classmethod
+    def from_nodes(cls, root: Node, n_classes: int) -> FlatNodes:
+        nodes = root.iter_nodes()
+        index = {id(n): i for i, n in enumerate(nodes)}
+        m = len(nodes)
+        forks = max([len(n.branches) for n in nodes if n.kind != LEAF] or [1])
+        ints = np.array([(n.kind, n.leaf, n.attribute if n.kind != LEAF else -1,
+                          len(n.branches) if n.kind != LEAF else 0) for n in nodes], dtype=np.int64).reshape(m, 4)
+        floats = np.array([(n.items, n.errors, n.cut, n.gain, n.worth) for n in nodes],
+                          dtype=np.float64).reshape(m, 5)
+        dist = np.array([n.class_dist for n in nodes], dtype=np.float64).reshape(m, n_classes)
+        child = np.full((m, forks), -1, dtype=np.int64)
+        for i, n in enumerate(nodes):
+            if n.kind != LEAF:
+                child[i, :len(n.branches)] = [index[id(b)] for b in n.branches]
+        subsets = [n.subsets if n.kind == SUBSET else None for n in nodes]
+        return cls(ints, floats, dist, child, subsets if any(s is not None for s in subsets) else None)
+
+    def to_nodes(self, root: int = 0) -> Node:
+        """Node objects for the tree reachable from row `root`."""
+        ints = self.ints.tolist()
+        floats = self.floats.tolist()
+        child = self.child.tolist()
+        dist = self.dist
+        made: dict[int, Node] = {}
+        order: list[int] = []
+        stack = [root]
+        while stack:
+            i = stack.pop()
+            order.append(i)
+            kind, _, _, forks = ints[i]
+            if kind != LEAF:
+                stack.extend(child[i][:forks])
+        for i in reversed(order):
+            kind, leaf, attr, forks = ints[i]
+            items, errors, cut, gain, worth = floats[i]
+            node = Node(kind, leaf, items, dist[i].copy(), errors)
+            if kind != LEAF:
+                node.attribute, node.cut, node.gain, node.worth = attr, cut, gain, worth
+                node.branches = [made[c] for c in child[i][:forks]]
+                if kind == SUBSET:
+                    assert self.subsets is not None and self.subsets[i] is not None
+                    node.subsets = list(self.subsets[i])
+            made[i] = node
+        return made[root]
+
+
+def grow_flat(X: np.ndarray, y: np.ndarray, attributes: list[Attribute], n_classes: int, options: GrowOptions,
+              weights: np.ndarray | None = None, *, snap_X: np.ndarray | None = None,
+              n_cases: float | None = None) -> FlatNodes:
+    """FormTree over all cases by `kernels.grow` (no value subsets): the same tree as `Grower`.
+
+    The kernels run compiled when the job is big enough (`kernels.use_compiled`), else as Python.
+    """
+    assert not options.subset, "value-subset tests are grown by Grower"
+    X = X + 0.0  # −0.0 and 0.0 are one value
+    n = X.shape[0]
+    kernels.use_compiled(n * max(1, len(attributes)))
+    w = np.ones(n) if weights is None else np.ascontiguousarray(weights, dtype=np.float64)
+    n_cases = float(w.sum()) if n_cases is None else float(n_cases)
+    cont = [a for a, at in enumerate(attributes) if not at.is_discrete]
+    disc = [a for a, at in enumerate(attributes) if at.is_discrete]
+    Xc = np.ascontiguousarray(X[:, cont].T) if cont else np.zeros((0, n))
+    D = np.ascontiguousarray(X[:, disc].T).astype(np.int64) if disc else np.zeros((0, n), dtype=np.int64)
+    snap = Xc if snap_X is None else np.ascontiguousarray((snap_X + 0.0)[:, cont].T)
+    known = [np.unique(col[~np.isnan(col)]) for col in snap]
+    known_start = np.cumsum([0] + [len(k) for k in known]).astype(np.int64)
+    known_vals = np.concatenate(known) if known else np.zeros(0)
+    att_kind = np.array([1 if at.is_discrete else 0 for at in attributes], dtype=np.int64)
+    att_pos = np.array([disc.index(a) if at.is_discrete else cont.index(a) for a, at in enumerate(attributes)],
+                       dtype=np.int64)
+    n_values = np.array([len(at.values) for at in attributes], dtype=np.int64)
+    multi_val = all(at.is_discrete and len(at.values) >= 0.3 * n_cases for at in attributes)
+    order = np.argsort(Xc, axis=1, kind="stable").astype(np.int64) if cont else np.zeros((0, n), dtype=np.int64)
+    vals = np.ascontiguousarray(np.take_along_axis(Xc, order, axis=1))
+    forks = max([2] + [len(at.values) for at in attributes if at.is_discrete])
+    capacity = n + 64
+    while True:
+        ints = np.zeros((capacity, 4), dtype=np.int64)
+        floats = np.zeros((capacity, 5))
+        dist = np.zeros((capacity, n_classes))
+        child = np.full((capacity, forks), -1, dtype=np.int64)
+        counter = np.zeros(2, dtype=np.int64)
+        kernels.grow(np.arange(n, dtype=np.int64), w.copy(), order, vals, Xc, D, y.astype(np.int64), int(n_classes),
+                     att_kind, att_pos, n_values, np.zeros(len(attributes), dtype=np.int64), bool(options.gain_ratio),
+                     bool(multi_val), float(options.min_objs), n_cases, known_vals, known_start, ints, floats, dist,
+                     child, counter)
+        if not counter[1]:
+            m = int(counter[0])
+            return FlatNodes(ints[:m], floats[:m], dist[:m], child[:m])
+        capacity *= 2  # more nodes than cases (unknown values copy cases into every branch): again, bigger
+
+
 def grow_tree(X: np.ndarray, y: np.ndarray, attributes: list[Attribute], class_names: list[str],
               options: GrowOptions, weights: np.ndarray | None = None, *, snap_X: np.ndarray | None = None,
               n_cases: float | None = None) -> C45Tree:
     """Grow the unpruned tree (R8 OneTree's FormTree call); `weights` are the initial case weights.
 
     `snap_X` and `n_cases` are for windowing: cuts snap to the values of all cases and the 0.3·N
-    tests count all of them, while (X, y) is the window.
+    tests count all of them, while (X, y) is the window. Trees without value subsets are grown by
+    the kernels (`grow_flat`), value-subset trees by `Grower` (the reference for both).
     """
-    root = Grower(X, y, attributes, len(class_names), options, weights, snap_X=snap_X, n_cases=n_cases).grow()
-    return C45Tree(root, list(attributes), list(class_names))
+    if options.subset:
+        root = Grower(X, y, attributes, len(class_names), options, weights, snap_X=snap_X, n_cases=n_cases).grow()
+        return C45Tree(root, list(attributes), list(class_names))
+    flat = grow_flat(X, y, attributes, len(class_names), options, weights, snap_X=snap_X, n_cases=n_cases)
+    tree = C45Tree(flat.to_nodes(), list(attributes), list(class_names))
+    return tree

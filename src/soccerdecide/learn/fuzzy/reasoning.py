@@ -23,11 +23,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from soccerdecide.learn.fuzzy.options import REASONING
 from soccerdecide.learn.fuzzy.partitions import SET_HALFWIDTH, SET_PEAK, MinMaxScaling
 from soccerdecide.learn.fuzzy.rules import RuleBase
 
 REJECT = -1
-REASONING = ("single_winner", "weighted_vote")
 _CHUNK = 4096
 
 

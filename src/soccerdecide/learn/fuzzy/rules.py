@@ -24,10 +24,8 @@ from itertools import combinations
 
 import numpy as np
 
+from soccerdecide.learn.fuzzy.options import CRITERIA, RULE_WEIGHTS
 from soccerdecide.learn.fuzzy.partitions import N_SETS, membership_tensor
-
-RULE_WEIGHTS = ("CF_I", "CF_II", "CF_III", "CF_IV", "none")
-CRITERIA = ("e", "support", "confidence", "product")
 
 # Two classes whose beta differ by less than this fraction of beta are a tie (summation-order noise).
 TIE_RTOL = 1e-12
