@@ -3,6 +3,8 @@
 import json
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from soccerdecide.errors import ModelFileError
 from soccerdecide.modelfile import FORMAT_VERSION, read_model_file, write_model_file
@@ -56,3 +58,16 @@ def test_non_finite_numbers_are_refused(tmp_path):
     with pytest.raises(ModelFileError, match=r"non-finite number at model.w"):
         write_model_file(tmp_path / "n.json", "frbcs", {"w": float("nan")}, kind_version=1,
                          feature_names=[], label_names=[])
+
+
+_json_values = st.recursive(
+    st.none() | st.booleans() | st.integers() | st.floats(allow_nan=False, allow_infinity=False) | st.text(),
+    lambda inner: st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=5), inner, max_size=4),
+    max_leaves=30)
+
+
+@given(st.dictionaries(st.text(max_size=5), _json_values, max_size=5))
+def test_dumps_model_writes_what_json_dumps_writes(doc):
+    from soccerdecide.modelfile import dumps_model
+
+    assert dumps_model(doc) == json.dumps(doc, indent=1, allow_nan=False) + "\n"

@@ -72,8 +72,10 @@ def model_document(
     feature_names: list[str],
     label_names: list[str],
     domain: str | None = None,
+    check: bool = True,
 ) -> dict[str, Any]:
-    """Build the envelope dictionary (what `write_model_file` writes)."""
+    """Build the envelope dictionary (what `write_model_file` writes); `check`: refuse non-finite
+    numbers now (`write_model_file` lets the serialiser find them, one pass less)."""
     doc = {
         "format": FORMAT_NAME,
         "format_version": FORMAT_VERSION,
@@ -85,19 +87,88 @@ def model_document(
         "domain": domain,
         "model": model,
     }
-    _check_finite(model)
+    if check:
+        _check_finite(model)
     return doc
 
 
 def dumps_model(doc: dict[str, Any]) -> str:
-    """Serialise deterministically (same document, same bytes)."""
-    return json.dumps(doc, indent=1, allow_nan=False) + "\n"
+    """Serialise deterministically (same document, same bytes): `json.dumps(doc, indent=1,
+    allow_nan=False)`, written by `_indented`, which gives the same text several times faster
+    (json's indenting encoder is pure Python; a 256,000-row C4.5 tree is millions of values)."""
+    out: list[str] = []
+    try:
+        _indented(doc, "\n", out)
+    except _NotPlain:
+        return json.dumps(doc, indent=1, allow_nan=False) + "\n"
+    out.append("\n")
+    return "".join(out)
+
+
+class _NotPlain(Exception):
+    """A value `_indented` leaves to the json module (a non-string key, a subclass, an unknown type)."""
+
+
+_encode_string = json.encoder.encode_basestring_ascii
+_float_repr = float.__repr__
+_int_repr = int.__repr__
+
+
+def _indented(obj: Any, newline: str, out: list[str]) -> None:
+    """Append `obj` as json.dumps(indent=1) writes it at the depth whose line break is `newline`."""
+    t = type(obj)
+    if t is str:
+        out.append(_encode_string(obj))
+    elif t is float:
+        if obj != obj or obj in (math.inf, -math.inf):
+            raise ValueError("Out of range float values are not JSON compliant: " + repr(obj))
+        out.append(_float_repr(obj))
+    elif t is int:
+        out.append(_int_repr(obj))
+    elif obj is True:
+        out.append("true")
+    elif obj is False:
+        out.append("false")
+    elif obj is None:
+        out.append("null")
+    elif t is dict:
+        if not obj:
+            out.append("{}")
+            return
+        inner = newline + " "
+        sep = "{" + inner
+        for key, value in obj.items():
+            if type(key) is not str:
+                raise _NotPlain
+            out.append(sep)
+            out.append(_encode_string(key))
+            out.append(": ")
+            _indented(value, inner, out)
+            sep = "," + inner
+        out.append(newline + "}")
+    elif t is list or t is tuple:
+        if not obj:
+            out.append("[]")
+            return
+        inner = newline + " "
+        sep = "[" + inner
+        for value in obj:
+            out.append(sep)
+            _indented(value, inner, out)
+            sep = "," + inner
+        out.append(newline + "]")
+    else:
+        raise _NotPlain
 
 
 def write_model_file(path: str | Path, kind: str, model: dict[str, Any], **envelope: Any) -> Path:
     """Write a model file atomically; `envelope` takes the keyword arguments of `model_document`."""
-    doc = model_document(kind, model, **envelope)
-    text = dumps_model(doc)
+    doc = model_document(kind, model, check=False, **envelope)
+    try:
+        text = dumps_model(doc)
+    except ValueError:
+        _check_finite(model)  # the one-line error naming the field
+        raise
     with atomic_write(path) as fh:
         fh.write(text)
     return Path(path)

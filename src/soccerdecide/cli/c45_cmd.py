@@ -74,5 +74,5 @@ def run(args: argparse.Namespace) -> int:
                         date=args.date)
     print(result.text, end="")
     if args.model:
-        result.model.save(args.model)
+        result.save_model(args.model)
     return 0

@@ -97,3 +97,32 @@ def test_bad_data_row_through_the_cli(tmp_path, capsys):
     assert capsys.readouterr().err.strip() == (
         f"soccerdecide: error: {tmp_path / 't.data'}: line 2: value 'huge' of attribute 'size' is not declared "
         "in t.names (declared: small, big)")
+
+
+@pytest.mark.parametrize(("stem", "options"), [("golf", ()), ("wine", ("-m", "3", "-c", "10")), ("iris", ("-p",)),
+                                               ("wine", ("-t", "3"))])
+def test_saved_tree_is_the_model_file_the_estimator_saves(tmp_path, capsys, stem, options):
+    """The command grows its trees without the estimator; STEM.tree and -o are still its model file."""
+    import numpy as np
+
+    from soccerdecide.data.c45names import read_cases, read_names
+    from soccerdecide.learn.c45 import C45Classifier, load_model
+    from soccerdecide.learn.c45.report import cases_frame
+
+    run_cli(tmp_path, stem, *options, "-o", str(tmp_path / "o.json"), "--date", DATE, capsys=capsys)
+    saved = (tmp_path / f"{stem}.tree").read_bytes()
+    assert (tmp_path / "o.json").read_bytes() == saved
+    if "-t" in options or "-p" in options:  # windowing picks, -p softens: the file still loads and predicts
+        names = read_names(tmp_path / f"{stem}.names")
+        cases = read_cases(tmp_path / f"{stem}.data", names)
+        predicted = load_model(tmp_path / f"{stem}.tree").predict(cases_frame(names, cases))
+        assert (predicted == np.asarray(names.class_names, dtype=object)[cases.y]).mean() > 0.8
+        return
+    names = read_names(tmp_path / f"{stem}.names")
+    cases = read_cases(tmp_path / f"{stem}.data", names)
+    m = dict(zip(options[::2], options[1::2], strict=True))
+    model = C45Classifier(min_objs=int(m.get("-m", 2)), cf=float(np.float32(m.get("-c", 25))) / 100.0,
+                          classes=list(names.class_names))
+    model.fit(cases_frame(names, cases), np.asarray(names.class_names, dtype=object)[cases.y])
+    model.save(tmp_path / "estimator.json")
+    assert (tmp_path / "estimator.json").read_bytes() == saved

@@ -320,35 +320,50 @@ def _json_scalar(v: Any) -> Any:
 
 def model_payload(model) -> dict[str, Any]:
     """The kind-specific part of a "c45" model file."""
+    return tree_payload(model.attributes_, model.category_values_, list(model.classes_), model.input_kind_,
+                        {"min_objs": model.min_objs, "cf": model.cf, "subset": model.subset,
+                         "gain_ratio": model.gain_ratio, "prune": model.prune},
+                        model.pruning_changed_, model.tree_pruned_.root, model.tree_unpruned_.root)
+
+
+def tree_payload(attributes, category_values, classes: list, input_kind: str, params: dict[str, Any],
+                 pruning_changed: bool, pruned: Node, unpruned: Node,
+                 unpruned_json: list[dict[str, Any]] | None = None) -> dict[str, Any]:
+    """`model_payload` from its parts (the c45 command writes its STEM.tree without an estimator);
+    `unpruned_json`: `tree_to_json(unpruned)` if made already."""
     features = []
-    for j, a in enumerate(model.attributes_):
+    for j, a in enumerate(attributes):
         d: dict[str, Any] = {"name": a.name, "type": a.kind}
         if a.is_discrete:
             d["values"] = list(a.values)
-            d["raw_values"] = [_json_scalar(v) for v in model.category_values_[j]]
+            d["raw_values"] = [_json_scalar(v) for v in category_values[j]]
         features.append(d)
     return {
-        "params": {"min_objs": int(model.min_objs), "cf": float(model.cf), "subset": bool(model.subset),
-                   "gain_ratio": bool(model.gain_ratio), "prune": bool(model.prune)},
-        "input": model.input_kind_,
-        "classes": [_json_scalar(c) for c in model.classes_],
+        "params": {"min_objs": int(params["min_objs"]), "cf": float(params["cf"]), "subset": bool(params["subset"]),
+                   "gain_ratio": bool(params["gain_ratio"]), "prune": bool(params["prune"])},
+        "input": input_kind,
+        "classes": [_json_scalar(c) for c in classes],
         "features": features,
-        "pruning_changed": bool(model.pruning_changed_),
-        "pruned_tree": tree_to_json(model.tree_pruned_.root),
-        "unpruned_tree": tree_to_json(model.tree_unpruned_.root),
+        "pruning_changed": bool(pruning_changed),
+        "pruned_tree": tree_to_json(pruned),
+        "unpruned_tree": tree_to_json(unpruned) if unpruned_json is None else unpruned_json,
     }
+
+
+def write_tree_model(path, payload: dict[str, Any], attributes, label_names: list[str], domain: str | None = None):
+    """Write a `tree_payload` through the shared versioned envelope."""
+    from soccerdecide.modelfile import write_model_file
+
+    return write_model_file(path, KIND, payload, kind_version=KIND_VERSION, feature_names=[a.name for a in attributes],
+                            label_names=list(label_names), domain=domain)
 
 
 def save_model(model, path, domain: str | None = None):
     """Write `model` (a fitted C45Classifier) through the shared versioned envelope."""
     from sklearn.utils.validation import check_is_fitted
 
-    from soccerdecide.modelfile import write_model_file
-
     check_is_fitted(model, "tree_")
-    return write_model_file(path, KIND, model_payload(model), kind_version=KIND_VERSION,
-                            feature_names=[a.name for a in model.attributes_],
-                            label_names=list(model.tree_.class_names), domain=domain)
+    return write_tree_model(path, model_payload(model), model.attributes_, list(model.tree_.class_names), domain)
 
 
 def model_from_document(doc: dict[str, Any], source: str):

@@ -1,8 +1,13 @@
 """The c4.5 program's run report (R8 c4.5.c main, besttree.c Evaluate, confmat.c), line for line.
 
-`run_report` reads STEM.names / STEM.data (and STEM.test with `unseens`), fits `C45Classifier`
-with the given options and returns the text the original program prints, so old C4.5 runs can be
-diffed against ours. Only the date in the header differs; pass `date` to fix it.
+`run_report` reads STEM.names / STEM.data (and STEM.test with `unseens`), grows and prunes the
+tree with the given options and returns the text the original program prints, so old C4.5 runs can
+be diffed against ours. Only the date in the header differs; pass `date` to fix it.
+
+It works on the cases as read (`internal_matrix`), not through `C45Classifier`: the estimator
+would import scikit-learn and pandas, which cost a process more than C4.5 takes on a file of a
+few hundred cases. The model file it writes (STEM.tree) is the one `C45Classifier.save` writes
+for the same fit (`C45Classifier.load` reads it).
 """
 
 from __future__ import annotations
@@ -15,9 +20,8 @@ import numpy as np
 
 from soccerdecide.data.c45names import Cases, NamesFile, read_cases, read_names
 from soccerdecide.errors import DataError
-from soccerdecide.learn.c45.classifier import C45Classifier
 from soccerdecide.learn.c45.split import F32
-from soccerdecide.learn.c45.tree import Node
+from soccerdecide.learn.c45.tree import Attribute, Node
 
 TITLE = "C4.5 [release 8] decision tree generator"
 
@@ -112,23 +116,51 @@ def evaluation_table(pairs: list[tuple[Node, Node]], Z: np.ndarray, y_codes: np.
     return "".join(out)
 
 
+def internal_matrix(names: NamesFile, cases: Cases, n_values: list[int] | None = None) -> np.ndarray:
+    """The cases as the tree code reads them (what `C45Classifier` makes of `cases_frame`):
+    continuous values (NaN unknown) and discrete codes 1..V (0 unknown). `n_values`: per used
+    attribute, the number of values the tree knows; codes past it (values a test file added to a
+    `discrete N` attribute) become unknown, as the estimator encodes unseen values."""
+    cols = []
+    for j, (a, col) in enumerate(zip(names.used, cases.columns, strict=True)):
+        if a.kind == "continuous":
+            cols.append(col)
+            continue
+        codes = col.astype(np.float64)
+        if n_values is not None:
+            codes[col > n_values[j]] = 0.0
+        cols.append(codes)
+    return np.column_stack(cols) if cols else np.zeros((len(cases.y), 0))
+
+
 @dataclass
 class RunResult:
+    """The report's text and the saved tree's model-file payload (STEM.tree)."""
+
     text: str
-    model: C45Classifier
+    payload: dict
+    attributes: list[Attribute]
+    class_names: list[str]
+
+    def save_model(self, path: str | Path) -> Path:
+        """Write the model file the run saved as STEM.tree to `path` too."""
+        from soccerdecide.learn.c45.export import write_tree_model
+
+        return write_tree_model(path, self.payload, self.attributes, self.class_names)
 
 
 def run_report(stem: str, options: list[Option], *, unseens: bool = False, min_objs: int = 2, cf: float = 25.0,
                subset: bool = False, gain_ratio: bool = True, trials: int | None = None, window: int = 0,
                increment: int = 0, probthresh: bool = False, date: str | None = None) -> RunResult:
-    """What `c4.5 -f STEM [options]` prints, and the fitted model (the saved tree).
+    """What `c4.5 -f STEM [options]` prints, and the saved tree's model file.
 
     `trials`/`window`/`increment` turn windowing on (R8's -t/-w/-i; 10 trials unless given),
     `probthresh` soft thresholds (-p). Writes STEM.unpruned (every trial's tree, for c45rules) and
     STEM.tree (the saved pruned tree, a model file) as the C program writes its tree files.
     """
-    from soccerdecide.learn.c45.classifier import C45Classifier
-    from soccerdecide.learn.c45.tree import GrowOptions
+    from soccerdecide.learn.c45.export import print_tree, tree_payload, tree_to_json, write_tree_model
+    from soccerdecide.learn.c45.prune import prune_tree
+    from soccerdecide.learn.c45.tree import C45Tree, GrowOptions, grow_tree
     from soccerdecide.learn.c45.treefile import save_trees
     from soccerdecide.learn.c45.window import Softener, Windowing
 
@@ -141,56 +173,54 @@ def run_report(stem: str, options: list[Option], *, unseens: bool = False, min_o
     if not len(cases.y):
         raise DataError("no cases (the file holds no data line): nothing to learn from", file=f"{stem}.data")
     out.append(f"\nRead {len(cases.y)} cases ({len(names.attributes)} attributes) from {stem}.data\n")
-    X = cases_frame(names, cases)
-    model = C45Classifier(min_objs=min_objs, cf=float(F32(cf)) / 100.0, subset=subset, gain_ratio=gain_ratio,
-                          classes=list(names.class_names))
-    batch = trials is None and not window and not increment
+    attributes = tree_attributes(names)
     class_names = list(names.class_names)
+    Z = internal_matrix(names, cases)
+    cf_fraction = float(F32(cf)) / 100.0
+    opts = GrowOptions(min_objs=int(min_objs), subset=bool(subset), gain_ratio=bool(gain_ratio))
+    batch = trials is None and not window and not increment
     if batch:
-        model.fit(X, np.asarray(names.class_names, dtype=object)[cases.y])
+        unpruned = grow_tree(Z, cases.y, attributes, class_names, opts)
+        pruned, changed = prune_tree(unpruned, Z, cases.y, cf_fraction, subset=bool(subset))
         out.append("\n")
-        out.append(model.print_tree("unpruned"))
-        if model.pruning_changed_:
+        out.append(print_tree(unpruned))
+        if changed:
             out.append("\nSimplified ")
-            out.append(model.print_tree("pruned"))
-        pairs = [(model.tree_unpruned_.root, model.tree_pruned_.root)]
+            out.append(print_tree(pruned))
+        pairs = [(unpruned.root, pruned.root)]
         best = 0
         items = None
     else:
-        Z = model._prepare(X, np.asarray(names.class_names, dtype=object)[cases.y])
-        opts = GrowOptions(min_objs=int(min_objs), subset=bool(subset), gain_ratio=bool(gain_ratio))
-        win = Windowing(Z, cases.y, model.attributes_, model._tree_class_names(), opts, float(model.cf),
+        win = Windowing(Z, cases.y, attributes, class_names, opts, cf_fraction,
                         10 if trials is None else trials, window, increment)
         found, best = win.run(out)
         pairs = [(t.raw, t.pruned) for t in found]
-        model._install_trees(found[best].raw, found[best].pruned, found[best].changed)
+        changed = found[best].changed
         items = win.items
     if probthresh:
         out.append("Softening thresholds" + ("" if batch else f" for best tree from trial {best}") + "\n")
-        Z = model._encode(X)
-        Softener(Z, cases.y, len(class_names), model.attributes_, items).soften(pairs[best][1], out)
+        Softener(Z, cases.y, len(class_names), attributes, items).soften(pairs[best][1], out)
         out.append("\n")
-        out.append(print_tree_of(pairs[best][1], model))
+        out.append(print_tree(C45Tree(pairs[best][1], list(attributes), class_names)))
     # R8 saves the unpruned tree(s) for c4.5rules and the pruned one ("Tree saved"); ours are JSON
-    save_trees(f"{stem}.unpruned", [raw for raw, _ in pairs], model.attributes_, model._tree_class_names())
-    model.save(f"{stem}.tree")
+    node_lists = [tree_to_json(raw) for raw, _ in pairs]
+    save_trees(f"{stem}.unpruned", [raw for raw, _ in pairs], attributes, class_names, node_lists)
+    payload = tree_payload(attributes, [list(a.values) if a.kind != "continuous" else None for a in names.used],
+                           class_names, "dataframe", {"min_objs": min_objs, "cf": cf_fraction, "subset": subset,
+                                                      "gain_ratio": gain_ratio, "prune": True},
+                           changed, pairs[best][1], pairs[best][0], node_lists[best])
+    write_tree_model(f"{stem}.tree", payload, attributes, class_names)
     out.append("\nTree saved\n" if len(pairs) == 1 else f"\nBest tree from trial {best} saved\n")
-    max_code = max([len(a.values) for a in model.attributes_ if a.is_discrete] or [0])
+    max_code = max([len(a.values) for a in attributes if a.is_discrete] or [0])
     out.append(f"\n\nEvaluation on training data ({len(cases.y)} items):\n")
-    out.append(evaluation_table(pairs, model._encode(X), cases.y, best, False, class_names, max_code))
+    out.append(evaluation_table(pairs, Z, cases.y, best, False, class_names, max_code))
     if unseens:
+        known = [len(a.values) for a in attributes]
         test = read_cases(f"{stem}.test", names)
         out.append(f"\nEvaluation on test data ({len(test.y)} items):\n")
-        out.append(evaluation_table(pairs, model._encode(cases_frame(names, test)), test.y, best, True, class_names,
+        out.append(evaluation_table(pairs, internal_matrix(names, test, known), test.y, best, True, class_names,
                                     max_code))
-    return RunResult("".join(out), model)
-
-
-def print_tree_of(root: Node, model) -> str:
-    from soccerdecide.learn.c45.export import print_tree
-    from soccerdecide.learn.c45.tree import C45Tree
-
-    return print_tree(C45Tree(root, list(model.attributes_), model._tree_class_names()))
+    return RunResult("".join(out), payload, attributes, class_names)
 
 
 def stem_path(stem: str | Path) -> str:
@@ -222,9 +252,8 @@ def cases_matrix(cases: Cases) -> np.ndarray:
         np.zeros((len(cases.y), 0))
 
 
-def tree_attributes(names: NamesFile):
-    from soccerdecide.learn.c45.tree import Attribute
-
+def tree_attributes(names: NamesFile) -> list[Attribute]:
+    """The used attributes as the tree code describes them."""
     return [Attribute(a.name, "continuous") if a.kind == "continuous" else Attribute(a.name, "discrete", tuple(a.values))
             for a in names.used]
 

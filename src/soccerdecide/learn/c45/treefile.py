@@ -18,8 +18,9 @@ FORMAT = "soccerdecide-c45-trees"
 VERSION = 1
 
 
-def save_trees(path: str | Path, trees: list[Node], attributes: list[Attribute], class_names: list[str]) -> Path:
-    """Write the trees (in trial order) atomically."""
+def save_trees(path: str | Path, trees: list[Node], attributes: list[Attribute], class_names: list[str],
+               node_lists: list[list] | None = None) -> Path:
+    """Write the trees (in trial order) atomically; `node_lists`: their `tree_to_json` if made already."""
     from soccerdecide.atomicio import atomic_write
     from soccerdecide.learn.c45.export import tree_to_json
 
@@ -27,11 +28,10 @@ def save_trees(path: str | Path, trees: list[Node], attributes: list[Attribute],
            "attributes": [{"name": a.name, "type": a.kind, **({"values": list(a.values)} if a.is_discrete else {})}
                           for a in attributes],
            "classes": list(class_names),
-           "trees": [tree_to_json(t) for t in trees]}
+           "trees": node_lists if node_lists is not None else [tree_to_json(t) for t in trees]}
     p = Path(path)
     with atomic_write(p) as fh:
-        json.dump(doc, fh, separators=(",", ":"))
-        fh.write("\n")
+        fh.write(json.dumps(doc, separators=(",", ":")) + "\n")  # dumps: json's C encoder (dump's is Python)
     return p
 
 
