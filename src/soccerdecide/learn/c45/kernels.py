@@ -41,6 +41,24 @@ def c_log(x):
     return np.float64(math.log(np.float64(np.float32(x))) / LOG2)
 
 
+def nlogn_table(n):
+    """N·Log(N) (double, as `_scan` forms it) for the whole numbers 0..n, the class counts of
+    unit-weight cases: a lookup instead of a logarithm for every case moved past a cut."""
+    out = np.empty(n + 1)
+    for i in range(n + 1):
+        f = np.float32(i)
+        out[i] = np.float64(f) * c_log(f)
+    return out
+
+
+def _nlogn(f, table):
+    """np.float64(f) * c_log(f) for a count f (float32, or a float64 that float32 holds exactly when
+    it is a whole number below 2**24), looked up when f is a whole number in the table."""
+    if f < table.size and f == math.floor(f):
+        return table[int(f)]
+    return np.float64(f) * c_log(f)
+
+
 def _total_info_terms(counts, terms, C):
     """TotalInfo() over float counts whose N·Log(N) terms (double) are cached in `terms`."""
     s = np.float32(0.0)
@@ -61,13 +79,13 @@ def _total_info3(a, b, c):
     return np.float32(np.float64(tot) * c_log(tot) - np.float64(s))
 
 
-def _scan(sv, sy, sw, k, C, items, min_objs, freq1, freq2, terms1, terms2, cand_pos, cand_gain, cand_info):
+def _scan(sv, sy, sw, k, C, items, min_objs, freq1, freq2, terms1, terms2, cand_pos, cand_gain, cand_info, table):
     """EvalContinuousAtt for one attribute: (valid, penalised gain, split info, Bar).
 
     Follows contin.c/info.c in C float (float32) arithmetic, operation by operation, so that
     near-ties between cuts and between attributes are decided as the C program decides them. The
     n·Log(n) terms of the two class distributions are cached per class: moving one case past the
-    cut changes one class's term on each side.
+    cut changes one class's term on each side (looked up in `table`, `nlogn_table`, for whole counts).
     """
     items32 = np.float32(items)
     min_objs = np.float64(min_objs)
@@ -91,7 +109,7 @@ def _scan(sv, sy, sw, k, C, items, min_objs, freq1, freq2, terms1, terms2, cand_
         return False, -EPS, 0.0, 0.0
     for c in range(C):
         terms1[c] = 0.0
-        terms2[c] = np.float64(freq2[c]) * c_log(freq2[c])
+        terms2[c] = _nlogn(freq2[c], table)
     base_info = np.float32(_total_info_terms(freq2, terms2, C) / known)
     min_split = np.float32(0.10 * np.float64(known) / C)
     if min_split <= min_objs:
@@ -118,8 +136,8 @@ def _scan(sv, sy, sw, k, C, items, min_objs, freq1, freq2, terms1, terms2, cand_
         low = np.float32(low + wt)
         freq1[c] = np.float32(freq1[c] + wt)
         freq2[c] = np.float32(freq2[c] - wt)
-        t1 = np.float64(freq1[c]) * c_log(freq1[c])
-        t2 = np.float64(freq2[c]) * c_log(freq2[c])
+        t1 = _nlogn(freq1[c], table)
+        t2 = _nlogn(freq2[c], table)
         sum1 += t1 - terms1[c]
         sum2 += t2 - terms2[c]
         terms1[c] = t1
@@ -132,7 +150,7 @@ def _scan(sv, sy, sw, k, C, items, min_objs, freq1, freq2, terms1, terms2, cand_
             high = np.float32(known - low)
             if low >= min_objs and high >= min_objs:
                 rest = np.float64(tot_sum) - np.float64(low)
-                this_info = np.float64(low) * c_log(low) - sum1 + rest * c_log(rest) - sum2
+                this_info = _nlogn(low, table) - sum1 + _nlogn(rest, table) - sum2
                 cand_gain[tries] = one_minus * (base_info - this_info / known)
             else:
                 cand_gain[tries] = -EPS
@@ -168,8 +186,8 @@ def _scan(sv, sy, sw, k, C, items, min_objs, freq1, freq2, terms1, terms2, cand_
             high = np.float32(known - low)
             if low >= min_objs and high >= min_objs:
                 for cc in range(C):
-                    terms1[cc] = np.float64(freq1[cc]) * c_log(freq1[cc])
-                    terms2[cc] = np.float64(freq2[cc]) * c_log(freq2[cc])
+                    terms1[cc] = _nlogn(freq1[cc], table)
+                    terms2[cc] = _nlogn(freq2[cc], table)
                 this_info = np.float32(0.0)
                 this_info = np.float32(this_info + _total_info_terms(freq1, terms1, C))
                 this_info = np.float32(this_info + _total_info_terms(freq2, terms2, C))
@@ -203,16 +221,18 @@ def best_cuts(sv, sy, sw, n_classes, items, min_objs):
     cand_pos = np.empty(k, dtype=np.int64)
     cand_gain = np.empty(k)
     cand_info = np.empty(k, dtype=np.float32)
+    table = nlogn_table(k)
     for a in range(b):
         ok, g, inf, bar = _scan(sv[a], sy[a], sw[a], k, C, items, min_objs, freq1, freq2, terms1, terms2,
-                                cand_pos, cand_gain, cand_info)
+                                cand_pos, cand_gain, cand_info, table)
         valid[a], gain_out[a], info_out[a], bar_out[a] = ok, g, inf, bar
     return valid, gain_out, info_out, bar_out
 
 
-def best_cuts_at_node(vals, order, yl, w, n_classes, items, min_objs):
+def best_cuts_at_node(vals, order, yl, w, n_classes, items, min_objs, table):
     """`best_cuts` for all continuous attributes of a node: `vals` are the sorted values, `order` the
-    node-local case positions in that order; classes and weights are gathered on the fly."""
+    node-local case positions in that order; classes and weights are gathered on the fly. `table`:
+    `nlogn_table` of at least the node's cases."""
     b, k = order.shape
     C = n_classes
     valid = np.zeros(b, dtype=np.bool_)
@@ -232,7 +252,7 @@ def best_cuts_at_node(vals, order, yl, w, n_classes, items, min_objs):
             sy[i] = yl[j]
             sw[i] = w[j]
         ok, g, inf, bar = _scan(vals[a], sy, sw, k, C, items, min_objs, freq1, freq2, terms1, terms2,
-                                cand_pos, cand_gain, cand_info)
+                                cand_pos, cand_gain, cand_info, table)
         valid[a], gain_out[a], info_out[a], bar_out[a] = ok, g, inf, bar
     return valid, gain_out, info_out, bar_out
 
@@ -536,7 +556,7 @@ def _new_node(node_i, node_f, dist, counter, kind, leaf, items, class_freq, erro
 
 
 def grow(rows, w, order, vals, Xc, D, y, C, att_kind, att_pos, n_values, tested, gain_ratio, multi_val,
-         min_objs, n_cases, known_vals, known_start, node_i, node_f, dist, child, counter):
+         min_objs, n_cases, known_vals, known_start, node_i, node_f, dist, child, counter, table):
     """FormTree(rows) as `tree.Grower._form_tree` does it; returns the node's index (preorder).
 
     `rows` are global case numbers with weights `w`; `order`/`vals` the node's cases sorted by each
@@ -582,7 +602,7 @@ def grow(rows, w, order, vals, Xc, D, y, C, att_kind, att_pos, n_values, tested,
     info = np.zeros(n_att)
     bar = np.zeros(n_att)
     if order.shape[0] > 0:
-        ok, g_, i_, b_ = best_cuts_at_node(vals, order, yl, w, C, cases, min_objs)
+        ok, g_, i_, b_ = best_cuts_at_node(vals, order, yl, w, C, cases, min_objs, table)
     for a in range(n_att):
         if att_kind[a] == 0:
             j = att_pos[a]
@@ -700,7 +720,8 @@ def grow(rows, w, order, vals, Xc, D, y, C, att_kind, att_pos, n_values, tested,
                     p += 1
             c_order, c_vals = child_order(order, vals, mask)
             ch = grow(c_rows, c_w, c_order, c_vals, Xc, D, y, C, att_kind, att_pos, n_values, tested, gain_ratio,
-                      multi_val, min_objs, n_cases, known_vals, known_start, node_i, node_f, dist, child, counter)
+                      multi_val, min_objs, n_cases, known_vals, known_start, node_i, node_f, dist, child, counter,
+                      table)
         else:
             ch = _new_node(node_i, node_f, dist, counter, LEAF, best_class, 0.0, class_freq, 0.0)
         if ch < 0:
@@ -892,7 +913,7 @@ def prune_estimate(node, rows, w, X, y, C, cf, coeff, kind, attr, cut, child, n_
     return errors[node]
 
 
-KERNELS = ["_midpoint", "c_log", "_total_info_terms", "_total_info3", "_scan", "best_cuts", "best_cuts_at_node",
+KERNELS = ["_midpoint", "c_log", "nlogn_table", "_nlogn", "_total_info_terms", "_total_info3", "_scan", "best_cuts", "best_cuts_at_node",
            "_add_errs_from_one", "add_errs", "route_errors", "child_order", "classify_rows", "seq_sum",
            "_total_info32", "_eval_discrete", "_worth", "_new_node", "grow", "_branches_of", "_branch_cases",
            "_leaf_stats", "_known_cases", "evaluate_sets", "prune_estimate"]

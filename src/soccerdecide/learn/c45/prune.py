@@ -67,6 +67,7 @@ class Pruner:
 
     def __init__(self, X: np.ndarray, y: np.ndarray, n_classes: int, cf: float, root: Node, max_code: int) -> None:
         self.X, self.y, self.C, self.cf = X, y.astype(np.int64), n_classes, cf
+        kernels.use_compiled(X.shape[0] * max(1, X.shape[1]))  # route_errors: compiled for big jobs
         self.changed = False
         self.replaced = 0  # subtrees replaced by a leaf
         self.raised = 0  # subtrees replaced by their largest branch

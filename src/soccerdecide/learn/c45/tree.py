@@ -201,6 +201,8 @@ class Grower:
         self.n_classes = n_classes
         self.opt = options
         self.n_train = X.shape[0]
+        kernels.use_compiled(self.n_train * max(1, len(attributes)))  # the cut scans: compiled for big jobs
+        self.nlogn = kernels.nlogn_table(self.n_train)
         # R8's initial case weights are 1 (InitialiseWeights); sample weights start the same
         # fractional-case machinery from other values.
         self.weights = np.ones(self.n_train) if weights is None else np.asarray(weights, dtype=np.float64)
@@ -276,7 +278,8 @@ class Grower:
 
         # continuous attributes
         if self.cont:
-            ok, g_, i_, b_ = kernels.best_cuts_at_node(vals, order, yl, w, C, cases, float(self.opt.min_objs))
+            ok, g_, i_, b_ = kernels.best_cuts_at_node(vals, order, yl, w, C, cases, float(self.opt.min_objs),
+                                                       self.nlogn)
             g_, i_, b_ = g_.tolist(), i_.tolist(), b_.tolist()
             for j, good in enumerate(ok.tolist()):
                 if good:
@@ -474,7 +477,7 @@ def grow_flat(X: np.ndarray, y: np.ndarray, attributes: list[Attribute], n_class
         kernels.grow(np.arange(n, dtype=np.int64), w.copy(), order, vals, Xc, D, y.astype(np.int64), int(n_classes),
                      att_kind, att_pos, n_values, np.zeros(len(attributes), dtype=np.int64), bool(options.gain_ratio),
                      bool(multi_val), float(options.min_objs), n_cases, known_vals, known_start, ints, floats, dist,
-                     child, counter)
+                     child, counter, kernels.nlogn_table(n))
         if not counter[1]:
             m = int(counter[0])
             return FlatNodes(ints[:m], floats[:m], dist[:m], child[:m])
