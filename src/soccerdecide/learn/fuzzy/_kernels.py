@@ -71,20 +71,40 @@ def _rule_row(mu, cond, i, out):  # pragma: no cover
 
 
 @njit(cache=True, nogil=True)
-def sw_critical(mu, cond, i, y, a1, r1, a2, g1, gc, gtie, h, out_idx, out_score, out_own, out_u,
-                urow):  # pragma: no cover
+def rule_fire(mu, cond, i, lead, nz_start, nz_idx, fire_idx, fire_u):  # pragma: no cover
+    """The patterns rule i fires on (compatibility > 0), ascending, and its compatibility there
+    (float32, the product order of `_compat`); returns how many. Only the patterns where the
+    rule's condition `lead` (its rarest set) is non-zero are looked at: `nz_idx[nz_start[r]:
+    nz_start[r + 1]]` are the patterns where membership row r is > 0. A pattern outside that list
+    has a zero factor, so a zero product: skipping it changes nothing."""
+    r = cond[i, lead]
+    n = 0
+    for q in range(nz_start[r], nz_start[r + 1]):
+        p = nz_idx[q]
+        u = mu[cond[i, 0], p]
+        for k in range(1, cond.shape[1]):
+            u = u * mu[cond[i, k], p]
+        if u > 0:
+            fire_idx[n] = p
+            fire_u[n] = u
+            n += 1
+    return n
+
+
+@njit(cache=True, nogil=True)
+def sw_critical(y, a1, r1, a2, g1, gc, gtie, i, h, fire_idx, fire_u, n_fire, out_idx, out_score, out_own,
+                out_u):  # pragma: no cover
     """Critical patterns of rule i (class h) under single winner; returns how many were written.
 
+    `fire_idx[:n_fire]`, `fire_u[:n_fire]`: where rule i fires and its compatibility (`rule_fire`).
     The competitor of pattern p is the best rule other than i: the overall best (g1, gc, gtie)
     unless rule i is its class's best at p, then class h counts with its second best a2.
     """
     k = 0
     M = a1.shape[0]
-    _rule_row(mu, cond, i, urow)
-    for p in range(mu.shape[1]):
-        u32 = urow[p]
-        if not u32 > 0:
-            continue
+    for q in range(n_fire):
+        p = fire_idx[q]
+        u32 = fire_u[q]
         if r1[h, p] == i:
             best = -1.0
             bc = -1
@@ -114,16 +134,14 @@ def sw_critical(mu, cond, i, y, a1, r1, a2, g1, gc, gtie, h, out_idx, out_score,
 
 
 @njit(cache=True, nogil=True)
-def sw_update(mu, cond, i, h, old, new, a1, r1, a2, g1, gc, gtie, hard_out, urow):  # pragma: no cover
+def sw_update(i, h, old, new, a1, r1, a2, g1, gc, gtie, hard_out, fire_idx, fire_u, n_fire):  # pragma: no cover
     """Update the per-class best/second best of class h after w_i: old -> new; returns the number
-    of patterns written to hard_out (whose best or second best must be recomputed). `urow` holds
-    rule i's compatibilities from the `sw_critical` call of the same visit."""
+    of patterns written to hard_out (whose best or second best must be recomputed). `fire_idx`,
+    `fire_u` hold where rule i fires (`rule_fire`, the same visit)."""
     nh = 0
-    for p in range(mu.shape[1]):
-        u32 = urow[p]
-        if not u32 > 0:
-            continue
-        u = np.float64(u32)
+    for q in range(n_fire):
+        p = fire_idx[q]
+        u = np.float64(fire_u[q])
         v = new * u
         ov = old * u
         if r1[h, p] == i:
@@ -176,9 +194,90 @@ def sw_top2(mu, cond, active, w, cols, a1, r1, a2, g1, gc, gtie, h):  # pragma: 
         _refresh(a1, p, g1, gc, gtie)
 
 
+@njit(cache=True, nogil=True)
+def sw_top2_all(mu, cond, active, w, lead, nz_start, nz_idx, fire_idx, fire_u, a1, r1, a2, g1, gc, gtie,
+                h):  # pragma: no cover
+    """`sw_top2` at every pattern, each rule visiting only the patterns it fires on (`rule_fire`).
+
+    Where a rule does not fire its strength is 0, which `sw_top2` counts and this skips; the results
+    are the same: best and second best start below 0 and end as max(., 0), and the rule of a
+    pattern no rule fires on is the first active rule in both."""
+    m = mu.shape[1]
+    best = np.full(m, -1.0)
+    second = np.full(m, -1.0)
+    r = np.full(m, active[0] if active.shape[0] else -1, dtype=np.int64)
+    for q in range(active.shape[0]):
+        j = active[q]
+        wj = w[j]
+        n = rule_fire(mu, cond, j, lead[j], nz_start, nz_idx, fire_idx, fire_u)
+        for t in range(n):
+            p = fire_idx[t]
+            s = np.float64(fire_u[t]) * wj
+            if s > best[p]:
+                second[p] = best[p]
+                best[p] = s
+                r[p] = j
+            elif s > second[p]:
+                second[p] = s
+    for p in range(m):
+        a1[h, p] = max(best[p], 0.0)
+        r1[h, p] = r[p]
+        a2[h, p] = max(second[p], 0.0)
+        _refresh(a1, p, g1, gc, gtie)
+
+
+@njit(cache=True, nogil=True)
+def sw_top2_sparse(mu, cond, active, w, lead, nz_start, nz_idx, fire_idx, fire_u, cols, slot, a1, r1, a2, g1, gc,
+                   gtie, h):  # pragma: no cover
+    """`sw_top2` at the patterns `cols` (ascending), each rule visiting the patterns it fires on
+    (`rule_fire`) and skipping those not in `cols`: cheaper than `sw_top2` when `cols` is many
+    patterns. `slot` (m, all −1) maps a pattern to its place in `cols` and is left all −1 again.
+    Same results as `sw_top2` for the reason given at `sw_top2_all`."""
+    nb = cols.shape[0]
+    for t in range(nb):
+        slot[cols[t]] = t
+    best = np.full(nb, -1.0)
+    second = np.full(nb, -1.0)
+    r = np.full(nb, active[0] if active.shape[0] else -1, dtype=np.int64)
+    for q in range(active.shape[0]):
+        j = active[q]
+        wj = w[j]
+        n = rule_fire(mu, cond, j, lead[j], nz_start, nz_idx, fire_idx, fire_u)
+        for f in range(n):
+            t = slot[fire_idx[f]]
+            if t < 0:
+                continue
+            s = np.float64(fire_u[f]) * wj
+            if s > best[t]:
+                second[t] = best[t]
+                best[t] = s
+                r[t] = j
+            elif s > second[t]:
+                second[t] = s
+    for t in range(nb):
+        p = cols[t]
+        slot[p] = -1
+        a1[h, p] = max(best[t], 0.0)
+        r1[h, p] = r[t]
+        a2[h, p] = max(second[t], 0.0)
+        _refresh(a1, p, g1, gc, gtie)
+
+
 def empty_buffers(m: int) -> tuple[np.ndarray, ...]:
+    """(indices, scores, own-class flags, compatibilities, a compatibility row, firing patterns, their
+    compatibilities) for m patterns."""
     return (np.empty(m, np.int64), np.empty(m, np.float64), np.empty(m, np.bool_), np.empty(m, np.float64),
-            np.empty(m, np.float32))
+            np.empty(m, np.float32), np.empty(m, np.int64), np.empty(m, np.float32))
+
+
+def nonzero_lists(mu: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per membership row r, the patterns where it is > 0: `idx[start[r]:start[r + 1]]` (ascending)."""
+    start = np.zeros(mu.shape[0] + 1, dtype=np.int64)
+    np.cumsum(np.count_nonzero(mu > 0, axis=1), out=start[1:])
+    idx = np.empty(int(start[-1]), dtype=np.int32)
+    for r in range(mu.shape[0]):
+        idx[start[r]:start[r + 1]] = np.flatnonzero(mu[r] > 0)
+    return start, idx
 
 
 @njit(cache=True, nogil=True)

@@ -119,6 +119,18 @@ class WeightLearner:
             self._buf = _kernels.empty_buffers(self.m)
             self._P = np.empty(self.m, np.int64)
             self._own = np.empty(self.m, np.float64)
+        if self._fast:
+            # where each membership row is > 0, and per rule its condition with the fewest such
+            # patterns: a visit looks at the patterns the rule can fire on, not at all m of them
+            self._nz_start, self._nz_idx = _kernels.nonzero_lists(self.mu)
+            nnz = np.diff(self._nz_start)
+            self._lead = np.argmin(nnz[self.cond], axis=1).astype(np.int64) if self.cond.size else \
+                np.zeros(len(self.cond), np.int64)
+            self._lead_nnz = nnz[self.cond[np.arange(len(self.cond)), self._lead]] if self.cond.size else \
+                np.zeros(len(self.cond), np.int64)
+            self._slot = np.full(self.m, -1, np.int64)
+            self._fire_of = -1
+            self._n_fire = 0
         self.span: dict[int, tuple[int, int]] = {}
         for c in np.unique(self.classes):
             idx = np.flatnonzero(self.classes == c)
@@ -169,9 +181,17 @@ class WeightLearner:
         return a1, a + am, a2
 
     def _top2_fast(self, c: int, cols: np.ndarray) -> None:
-        from soccerdecide.learn.fuzzy._kernels import sw_top2
+        from soccerdecide.learn.fuzzy._kernels import sw_top2, sw_top2_sparse
 
         active = self._active(c)
+        if 2 * int(self._lead_nnz[active].sum()) < len(active) * len(cols):
+            # the rules' firing lists are fewer steps than every (rule, pattern) pair (a step of
+            # theirs costs about two pairs)
+            sw_top2_sparse(self.mu, self.cond, active, self.weights, self._lead, self._nz_start, self._nz_idx,
+                           self._buf[5], self._buf[6], cols, self._slot, self.a1, self.r1, self.a2, self.g1,
+                           self.gc, self.gtie, c)
+            self._fire_of = -1  # rule_fire overwrote the firing buffers
+            return
         sw_top2(self.mu, self.cond, active, self.weights, cols, self.a1, self.r1, self.a2, self.g1, self.gc,
                 self.gtie, c)
 
@@ -198,7 +218,13 @@ class WeightLearner:
             self.gtie = np.ones(m, dtype=np.bool_)
             for c in self.span:
                 if self._fast:
-                    self._top2_fast(c, np.arange(m))
+                    from soccerdecide.learn.fuzzy._kernels import sw_top2_all
+
+                    # rule_fire overwrites the firing buffers
+                    sw_top2_all(self.mu, self.cond, self._active(c), self.weights, self._lead, self._nz_start,
+                                self._nz_idx, self._buf[5], self._buf[6], self.a1, self.r1, self.a2, self.g1,
+                                self.gc, self.gtie, c)
+                    self._fire_of = -1
                     continue
                 for lo in range(0, m, 65536):
                     cols = np.arange(lo, min(m, lo + 65536))
@@ -227,15 +253,15 @@ class WeightLearner:
         if self._fast:
             from soccerdecide.learn.fuzzy._kernels import sw_critical
 
-            idx, sc, own_b, uu, urow = self._buf
-            k = sw_critical(self.mu, self.cond, i, self.y, self.a1, self.r1, self.a2, self.g1, self.gc,
-                            self.gtie, h, idx, sc, own_b, uu, urow)
-            self._urow_of = i
+            idx, sc, own_b, uu = self._buf[:4]
+            n_fire = self._fire(i)
+            k = sw_critical(self.y, self.a1, self.r1, self.a2, self.g1, self.gc, self.gtie, i, h, self._buf[5],
+                            self._buf[6], n_fire, idx, sc, own_b, uu)
             return idx[:k].copy(), sc[:k].copy(), own_b[:k].copy(), uu[:k].copy()
         if self._fast_wv:
             from soccerdecide.learn.fuzzy._kernels import wv_critical
 
-            idx, sc, own_b, uu, urow = self._buf
+            idx, sc, own_b, uu, urow = self._buf[:5]
             k = wv_critical(self.mu, self.cond, i, self.y, self.S, self.weights, self._active(h), h, idx, sc,
                             own_b, uu, urow, self._P, self._own)
             self._urow_of = i
@@ -283,6 +309,16 @@ class WeightLearner:
         self._set_weight(i, old, new)
         return True
 
+    def _fire(self, i: int) -> int:
+        """Fill the firing buffers (`_kernels.rule_fire`) for rule i unless they hold it; their length."""
+        if self._fire_of != i:
+            from soccerdecide.learn.fuzzy._kernels import rule_fire
+
+            self._n_fire = rule_fire(self.mu, self.cond, i, int(self._lead[i]), self._nz_start, self._nz_idx,
+                                     self._buf[5], self._buf[6])
+            self._fire_of = i
+        return self._n_fire
+
     def _active(self, c: int) -> np.ndarray:
         a, b = self.span[c]
         return a + np.flatnonzero(self.weights[a:b] != 0.0)
@@ -302,14 +338,10 @@ class WeightLearner:
         if self._fast:
             from soccerdecide.learn.fuzzy._kernels import sw_update
 
-            hard_buf, urow = self._buf[0], self._buf[4]
-            if getattr(self, "_urow_of", None) != i:
-                from soccerdecide.learn.fuzzy._kernels import _rule_row
-
-                _rule_row(self.mu, self.cond, i, urow)
-                self._urow_of = i
-            nh = sw_update(self.mu, self.cond, i, h, old, new, self.a1, self.r1, self.a2, self.g1, self.gc,
-                           self.gtie, hard_buf, urow)
+            hard_buf = self._buf[0]
+            n_fire = self._fire(i)
+            nh = sw_update(i, h, old, new, self.a1, self.r1, self.a2, self.g1, self.gc, self.gtie, hard_buf,
+                           self._buf[5], self._buf[6], n_fire)
             if nh:
                 self._top2_fast(h, hard_buf[:nh].copy())
             return
