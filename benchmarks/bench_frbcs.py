@@ -22,6 +22,10 @@ import numpy as np
 PARAMS = dict(max_length=2, rules_per_class=100, criterion="e", rule_weight="CF_II",
               reasoning="single_winner", weight_passes=3)
 TARGETS = {"fit_s": 10.0, "peak_gib": 2.0, "rows_per_s": 1e6, "single_us": 20.0}
+#: Issue 22: the same fit in <= 3 s, with the same rules as before its faster weight-learning kernels:
+#: SHA-256 of the model payload (json, sorted keys) that the kernels of commit 1821fcc wrote.
+FIT_TARGET_22 = 3.0
+RULES_SHA_BEFORE_22 = "972cf2558f47918ad4083b43165360037b12f207aa73292d29304130a1897f6b"
 
 
 def data():
@@ -73,6 +77,10 @@ def main() -> str:
                   float(np.median([r["steps_cpu"][s] for r in runs]))) for s in steps]
     peak = max(r["peak_mib"] for r in runs + [first])
 
+    import hashlib
+
+    payload = json.loads(Path(model).read_text())["model"]
+    same_rules = hashlib.sha256(json.dumps(payload, sort_keys=True).encode()).hexdigest() == RULES_SHA_BEFORE_22
     X, y = data()
     clf = load_model(model)
     comp = clf.compiled_
@@ -121,6 +129,10 @@ def main() -> str:
         "|---|---|---|---|",
         f"| fit, wall | {fit_wall:.2f} s (CPU {fit_cpu:.2f} s) | <= {TARGETS['fit_s']:.0f} s | "
         f"{ok(fit_wall <= TARGETS['fit_s'])} (CPU: {ok(fit_cpu <= TARGETS['fit_s'])}) |",
+        f"| fit, wall (issue 22) | {fit_wall:.2f} s (CPU {fit_cpu:.2f} s) | <= {FIT_TARGET_22:.0f} s | "
+        f"{ok(fit_wall <= FIT_TARGET_22)} (CPU: {ok(fit_cpu <= FIT_TARGET_22)}) |",
+        f"| same rules as before issue 22's kernels (model payload SHA-256) | "
+        f"{'yes' if same_rules else 'NO'} | identical | {ok(same_rules)} |",
         f"| fit, peak RSS | {peak / 1024:.2f} GiB | <= {TARGETS['peak_gib']:.0f} GiB | "
         f"{ok(peak / 1024 <= TARGETS['peak_gib'])} |",
         f"| batch predict (`predict`, with validation) | {pred_rate[0] / 1e6:.2f} M rows/s | >= 1 M rows/s | "
