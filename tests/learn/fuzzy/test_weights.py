@@ -175,3 +175,16 @@ def test_sparse_kernels_give_the_dense_kernels_state():
         K.sw_top2_all(mu, cond, active, w, lead, start, idx, fire_idx, fire_u, *every, h)
         for a, b in zip(dense, every, strict=True):
             assert np.array_equal(a, b)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.tuples(st.sampled_from([0.0, 0.25, 0.5, 1.0, 3.0]) | st.floats(0, 1e6), st.booleans()),
+                max_size=30))
+def test_compiled_threshold_sweep_equals_best_threshold(critical):
+    from soccerdecide.learn.fuzzy._kernels import best_threshold_counts
+
+    scores = np.array([s for s, _ in critical], dtype=np.float64)
+    own = np.array([o for _, o in critical], dtype=np.bool_)
+    expected = best_threshold(scores[own], scores[~own])
+    got = best_threshold_counts(scores, own, 1e-6)
+    assert (float(got[0]), int(got[1])) == (float(expected[0]), int(expected[1]))

@@ -263,6 +263,65 @@ def sw_top2_sparse(mu, cond, active, w, lead, nz_start, nz_idx, fire_idx, fire_u
         _refresh(a1, p, g1, gc, gtie)
 
 
+@njit(cache=True, nogil=True)
+def best_threshold_counts(scores, own, eps_rel):  # pragma: no cover
+    """`weights.best_threshold` without pattern weights, as one compiled sweep: (weight, count).
+
+    `own[k]`: critical pattern k is of the rule's class (its score is a "pos" score, else "neg").
+    Candidates are 0, the midpoints of consecutive distinct scores and max + eps, in ascending
+    order (scores are >= 0); a candidate's count is the own-class scores below it plus the others'
+    above it; the first best wins (the smallest weight), exactly as the numpy version."""
+    n = scores.shape[0]
+    n_pos = 0
+    for k in range(n):
+        if own[k]:
+            n_pos += 1
+    pos = np.empty(n_pos)
+    neg = np.empty(n - n_pos)
+    a = 0
+    b = 0
+    for k in range(n):
+        if own[k]:
+            pos[a] = scores[k]
+            a += 1
+        else:
+            neg[b] = scores[k]
+            b += 1
+    pos.sort()
+    neg.sort()
+    allv = np.sort(scores)
+    u = 0
+    for k in range(n):  # distinct values, in place
+        if u == 0 or allv[k] != allv[u - 1]:
+            allv[u] = allv[k]
+            u += 1
+    if u == 0:
+        return 0.0, 0
+    s_max = allv[u - 1]
+    top = s_max * (1.0 + eps_rel) if s_max > 0 else 1.0
+    n_neg = n - n_pos
+    best_gain = -1
+    best_cand = 0.0
+    lo = 0  # own-class scores < candidate
+    hi = 0  # other-class scores <= candidate
+    for c in range(u + 1):
+        if c == 0:
+            cand = 0.0
+        elif c == u:
+            cand = top
+        else:
+            cand = (allv[c - 1] + allv[c]) / 2.0
+        while lo < n_pos and pos[lo] < cand:
+            lo += 1
+        while hi < n_neg and neg[hi] <= cand:
+            hi += 1
+        gain = lo + (n_neg - hi)
+        if gain > best_gain:
+            best_gain = gain
+            best_cand = cand
+    return best_cand, best_gain
+
+
 def empty_buffers(m: int) -> tuple[np.ndarray, ...]:
     """(indices, scores, own-class flags, compatibilities, a compatibility row, firing patterns, their
     compatibilities) for m patterns."""

@@ -298,6 +298,10 @@ class WeightLearner:
         idx, scores, own, _ = self.critical(i)
         if not scores.size:
             new = 0.0
+        elif self.pattern_weights is None and self._fast:
+            from soccerdecide.learn.fuzzy._kernels import best_threshold_counts
+
+            new, _ = best_threshold_counts(scores, own, self.eps_rel)
         elif self.pattern_weights is None:
             new, _ = best_threshold(scores[own], scores[~own], self.eps_rel)
         else:
