@@ -289,11 +289,19 @@ def best_threshold_counts(scores, own, eps_rel):  # pragma: no cover
             b += 1
     pos.sort()
     neg.sort()
-    allv = np.sort(scores)
+    allv = np.empty(n)  # the distinct scores, ascending: the two sorted lists merged
     u = 0
-    for k in range(n):  # distinct values, in place
-        if u == 0 or allv[k] != allv[u - 1]:
-            allv[u] = allv[k]
+    a = 0
+    b = 0
+    while a < n_pos or b < n - n_pos:
+        if b >= n - n_pos or (a < n_pos and pos[a] <= neg[b]):
+            v = pos[a]
+            a += 1
+        else:
+            v = neg[b]
+            b += 1
+        if u == 0 or v != allv[u - 1]:
+            allv[u] = v
             u += 1
     if u == 0:
         return 0.0, 0
