@@ -142,7 +142,7 @@ def test_one_rule_update_never_lowers_training_accuracy(data, reasoning):
 
 
 def test_sparse_kernels_give_the_dense_kernels_state():
-    """`sw_top2_sparse` / `sw_top2_all` (rules walk their firing lists) equal `sw_top2` (every pair)."""
+    """`sw_top2_sparse` (rules walk their firing lists) equals `sw_top2` (every pair)."""
     from soccerdecide.learn.fuzzy import _kernels as K
 
     rng = np.random.default_rng(7)
@@ -156,25 +156,22 @@ def test_sparse_kernels_give_the_dense_kernels_state():
     start, idx = K.nonzero_lists(mu)
     lead = np.argmin(np.diff(start)[cond], axis=1).astype(np.int64)
     fire_idx, fire_u = np.empty(m, np.int64), np.empty(m, np.float32)
-    cols = np.sort(rng.choice(m, 150, replace=False)).astype(np.int64)
+    some = np.sort(rng.choice(m, 150, replace=False)).astype(np.int64)
 
     def state():
         return (np.zeros((M, m)), np.full((M, m), -1, np.int64), np.zeros((M, m)), np.zeros(m),
                 np.zeros(m, np.int64), np.ones(m, np.bool_))
 
-    for h in range(M):
-        active = np.flatnonzero((classes == h) & (w != 0)).astype(np.int64)
-        dense, sparse, every = state(), state(), state()
-        K.sw_top2(mu, cond, active, w, cols, *dense, h)
-        slot = np.full(m, -1, np.int64)
-        K.sw_top2_sparse(mu, cond, active, w, lead, start, idx, fire_idx, fire_u, cols, slot, *sparse, h)
-        assert (slot == -1).all()
-        for a, b in zip(dense, sparse, strict=True):
-            assert np.array_equal(a, b)
-        K.sw_top2(mu, cond, active, w, np.arange(m), *dense, h)
-        K.sw_top2_all(mu, cond, active, w, lead, start, idx, fire_idx, fire_u, *every, h)
-        for a, b in zip(dense, every, strict=True):
-            assert np.array_equal(a, b)
+    for cols in (some, np.arange(m, dtype=np.int64)):
+        for h in range(M):
+            active = np.flatnonzero((classes == h) & (w != 0)).astype(np.int64)
+            dense, sparse = state(), state()
+            K.sw_top2(mu, cond, active, w, cols, *dense, h)
+            slot = np.full(m, -1, np.int64)
+            K.sw_top2_sparse(mu, cond, active, w, lead, start, idx, fire_idx, fire_u, cols, slot, *sparse, h)
+            assert (slot == -1).all()
+            for a, b in zip(dense, sparse, strict=True):
+                assert np.array_equal(a, b)
 
 
 @settings(max_examples=200, deadline=None)

@@ -195,44 +195,15 @@ def sw_top2(mu, cond, active, w, cols, a1, r1, a2, g1, gc, gtie, h):  # pragma: 
 
 
 @njit(cache=True, nogil=True)
-def sw_top2_all(mu, cond, active, w, lead, nz_start, nz_idx, fire_idx, fire_u, a1, r1, a2, g1, gc, gtie,
-                h):  # pragma: no cover
-    """`sw_top2` at every pattern, each rule visiting only the patterns it fires on (`rule_fire`).
-
-    Where a rule does not fire its strength is 0, which `sw_top2` counts and this skips; the results
-    are the same: best and second best start below 0 and end as max(., 0), and the rule of a
-    pattern no rule fires on is the first active rule in both."""
-    m = mu.shape[1]
-    best = np.full(m, -1.0)
-    second = np.full(m, -1.0)
-    r = np.full(m, active[0] if active.shape[0] else -1, dtype=np.int64)
-    for q in range(active.shape[0]):
-        j = active[q]
-        wj = w[j]
-        n = rule_fire(mu, cond, j, lead[j], nz_start, nz_idx, fire_idx, fire_u)
-        for t in range(n):
-            p = fire_idx[t]
-            s = np.float64(fire_u[t]) * wj
-            if s > best[p]:
-                second[p] = best[p]
-                best[p] = s
-                r[p] = j
-            elif s > second[p]:
-                second[p] = s
-    for p in range(m):
-        a1[h, p] = max(best[p], 0.0)
-        r1[h, p] = r[p]
-        a2[h, p] = max(second[p], 0.0)
-        _refresh(a1, p, g1, gc, gtie)
-
-
-@njit(cache=True, nogil=True)
 def sw_top2_sparse(mu, cond, active, w, lead, nz_start, nz_idx, fire_idx, fire_u, cols, slot, a1, r1, a2, g1, gc,
                    gtie, h):  # pragma: no cover
     """`sw_top2` at the patterns `cols` (ascending), each rule visiting the patterns it fires on
     (`rule_fire`) and skipping those not in `cols`: cheaper than `sw_top2` when `cols` is many
     patterns. `slot` (m, all −1) maps a pattern to its place in `cols` and is left all −1 again.
-    Same results as `sw_top2` for the reason given at `sw_top2_all`."""
+
+    Where a rule does not fire its strength is 0, which `sw_top2` counts and this skips; the results
+    are the same: best and second best start below 0 and end as max(., 0), and the rule of a
+    pattern no rule fires on is the first active rule in both."""
     nb = cols.shape[0]
     for t in range(nb):
         slot[cols[t]] = t

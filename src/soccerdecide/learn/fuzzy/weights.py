@@ -218,13 +218,7 @@ class WeightLearner:
             self.gtie = np.ones(m, dtype=np.bool_)
             for c in self.span:
                 if self._fast:
-                    from soccerdecide.learn.fuzzy._kernels import sw_top2_all
-
-                    # rule_fire overwrites the firing buffers
-                    sw_top2_all(self.mu, self.cond, self._active(c), self.weights, self._lead, self._nz_start,
-                                self._nz_idx, self._buf[5], self._buf[6], self.a1, self.r1, self.a2, self.g1,
-                                self.gc, self.gtie, c)
-                    self._fire_of = -1
+                    self._top2_fast(c, np.arange(m))
                     continue
                 for lo in range(0, m, 65536):
                     cols = np.arange(lo, min(m, lo + 65536))
