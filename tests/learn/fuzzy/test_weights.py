@@ -139,3 +139,49 @@ def test_one_rule_update_never_lowers_training_accuracy(data, reasoning):
             # the learner's incremental state equals a from-scratch evaluation with the same weights
             comp.weights = wl.weights.copy()
             assert (comp.decide(X) == decide_from_values(wl.values())).all()
+
+
+def test_sparse_kernels_give_the_dense_kernels_state():
+    """`sw_top2_sparse` (rules walk their firing lists) equals `sw_top2` (every pair)."""
+    from soccerdecide.learn.fuzzy import _kernels as K
+
+    rng = np.random.default_rng(7)
+    m, M = 400, 3
+    mu = rng.random((6, m)).astype(np.float32)
+    mu[mu < 0.55] = 0.0  # sparse sets
+    mu[5] = 1.0  # don't care
+    cond = np.array([[0, 1], [2, 5], [1, 3], [4, 0], [3, 2], [0, 5]], dtype=np.int64)
+    classes = np.array([0, 0, 1, 1, 2, 2])
+    w = np.array([0.7, 1.0, 0.0, 0.3, 1.0, 0.5])
+    start, idx = K.nonzero_lists(mu)
+    lead = np.argmin(np.diff(start)[cond], axis=1).astype(np.int64)
+    fire_idx, fire_u = np.empty(m, np.int64), np.empty(m, np.float32)
+    some = np.sort(rng.choice(m, 150, replace=False)).astype(np.int64)
+
+    def state():
+        return (np.zeros((M, m)), np.full((M, m), -1, np.int64), np.zeros((M, m)), np.zeros(m),
+                np.zeros(m, np.int64), np.ones(m, np.bool_))
+
+    for cols in (some, np.arange(m, dtype=np.int64)):
+        for h in range(M):
+            active = np.flatnonzero((classes == h) & (w != 0)).astype(np.int64)
+            dense, sparse = state(), state()
+            K.sw_top2(mu, cond, active, w, cols, *dense, h)
+            slot = np.full(m, -1, np.int64)
+            K.sw_top2_sparse(mu, cond, active, w, lead, start, idx, fire_idx, fire_u, cols, slot, *sparse, h)
+            assert (slot == -1).all()
+            for a, b in zip(dense, sparse, strict=True):
+                assert np.array_equal(a, b)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.tuples(st.sampled_from([0.0, 0.25, 0.5, 1.0, 3.0]) | st.floats(0, 1e6), st.booleans()),
+                max_size=30))
+def test_compiled_threshold_sweep_equals_best_threshold(critical):
+    from soccerdecide.learn.fuzzy._kernels import best_threshold_counts
+
+    scores = np.array([s for s, _ in critical], dtype=np.float64)
+    own = np.array([o for _, o in critical], dtype=np.bool_)
+    expected = best_threshold(scores[own], scores[~own])
+    got = best_threshold_counts(scores, own, 1e-6)
+    assert (float(got[0]), int(got[1])) == (float(expected[0]), int(expected[1]))
