@@ -4,10 +4,6 @@ Two published systems on one pipeline: fuzzy rules for a humanoid's walking deci
 seed A) and C4.5 trees for the 2D ball holder (seed B). See docs/DESIGN.md for the shape.
 """
 
-from soccerdecide import _gym_hook
-
-_gym_hook.install()  # registers soccerdecide/GoBehindBall-v0 with Gymnasium (now, or once it is imported)
-
 __all__ = ["__version__"]
 
 
@@ -24,3 +20,9 @@ def __getattr__(name: str) -> str:
         value = "0.0.0+unknown"
     globals()["__version__"] = value
     return value
+
+
+# last, when the package is complete: with Gymnasium already imported this imports the env at once
+from soccerdecide import _gym_hook  # noqa: E402
+
+_gym_hook.install()  # registers soccerdecide/GoBehindBall-v0 with Gymnasium (now, or once it is imported)

@@ -15,6 +15,9 @@ import sys
 
 
 def _register() -> None:
+    env = sys.modules.get("soccerdecide.humanoid.env")
+    if env is not None and not hasattr(env, "register_env"):
+        return  # Gymnasium was first imported by env.py itself, which registers when it is done
     from soccerdecide.humanoid.env import register_env
 
     register_env()

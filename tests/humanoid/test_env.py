@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+import subprocess
+import sys
 
 import gymnasium as gym
 import numpy as np
@@ -101,3 +103,14 @@ def test_walking_to_the_target_is_rewarded():
     assert forward > 0 > backward
     with pytest.raises(ValueError):
         env.step(6)
+
+
+@pytest.mark.parametrize("imports", ["import soccerdecide.humanoid.env, gymnasium as gym",
+                                     "import soccerdecide, gymnasium as gym",
+                                     "import gymnasium as gym, soccerdecide",
+                                     "import gymnasium as gym; import soccerdecide.humanoid.env"])
+def test_the_env_is_registered_whatever_is_imported_first(imports):
+    # `import soccerdecide.humanoid.env` alone used to fail: Gymnasium's import hook re-imported env.py
+    code = f"{imports}; print('soccerdecide/GoBehindBall-v0' in gym.registry)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0 and out.stdout.strip() == "True", out.stderr[-500:]

@@ -150,3 +150,6 @@ def register_env() -> None:
     if ENV_ID not in gym.registry:
         gym.register(id=ENV_ID, entry_point="soccerdecide.humanoid.env:GoBehindBallEnv",
                      max_episode_steps=MAX_EPISODE_STEPS)
+
+
+register_env()  # so that `import soccerdecide.humanoid.env` alone (Gymnasium not yet imported) registers too
