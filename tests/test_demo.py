@@ -57,7 +57,7 @@ def test_the_command_the_demo_shows_runs_what_the_demo_runs(tmp_path):
     assert " ".join(default_a.command) == ("humanoid experiment --rows 20000 --alpha 10 --trials 12 "
                                            "--validation-trials 10 --folds 10 --seed 0 --world kinematic --jobs 2 "
                                            "--out demo-out/experiment")
-    assert " ".join(default_b.command) == ("soccer2d experiment --games 1 --cycles 3000 --sizes 500,1000,1500 "
+    assert " ".join(default_b.command) == ("soccer2d experiment --games 1 --cycles 3000 --sizes 250,500,750 "
                                            "--draws 2 --test-games 1 --test-cycles 1500 --match-games 3 "
                                            "--match-cycles 1000 --seed 0 --jobs 2 --no-progress "
                                            "--out demo-out/soccer2d")

@@ -49,7 +49,7 @@ def human_examples(tmp_path_factory):
     (["--draws", "2", "--test-draws", "3"], "--test-draws (3) cannot exceed --draws (2)"),
     (["--match-games", "0"], "--match-games must be at least 1 (got 0)"),
     (["--opponents", "base,helios2003"],
-     "unknown opponent 'helios2003' for Table 4 (choose from base, scheme)"),
+     "unknown opponent 'helios2003' for Table 4 (choose from base, scheme, helios)"),
     (["--opponents", "base,base"], "--opponents must not repeat an opponent"),
     (["--opponents", ","], "--opponents needs at least one opponent"),
 ])

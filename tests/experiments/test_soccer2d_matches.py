@@ -19,10 +19,13 @@ def fake_game(spec: M.GameSpec) -> dict:
 
 @pytest.fixture
 def fake_pairing():
+    real = M.PAIRINGS.get("helios")  # the registered real-server pairing comes back afterwards
     M.register_runner("fake", f"{__name__}:fake_game", parallel=False)
     M.register_pairing(M.Pairing("helios", runner="fake", teams=("tree", "scheme")))
     yield "helios"
     M.PAIRINGS.pop("helios")
+    if real is not None:
+        M.PAIRINGS["helios"] = real
     M.RUNNERS.pop("fake")
 
 
@@ -94,7 +97,7 @@ def test_a_pairing_whose_teams_played_different_seeds_is_refused():
 
 
 def test_unknown_opponents_runners_and_targets_are_one_line():
-    with pytest.raises(SoccerdecideError, match=r"^unknown opponent 'x' for Table 4 \(choose from base, scheme\)$"):
+    with pytest.raises(SoccerdecideError, match=r"^unknown opponent 'x' for Table 4 \(choose from base, scheme, helios\)$"):
         M.pairing("x")
     with pytest.raises(SoccerdecideError, match="must be 'module:function'"):
         M.register_runner("bad", "no_colon_here")
