@@ -39,13 +39,24 @@ def numeric_column(
     parsed = pd.to_numeric(text.where(~missing, "nan"), errors="coerce").to_numpy(dtype=np.float64, copy=True)
     good = ~np.isnan(parsed)
     if good.any():  # pandas < 3 parses some decimals off by an ulp; Python's float() is correctly rounded
-        parsed[good] = np.asarray(text.to_numpy(dtype=object)[good], dtype=np.float64)
+        strings = text.to_numpy(dtype=object)[good]
+        try:
+            parsed[good] = np.asarray(strings, dtype=np.float64)
+        except ValueError:  # older pandas also reads text such as '1.5\x002' as a number: float() decides
+            parsed[good] = [_float_or_nan(v) for v in strings]
     bad = np.isnan(parsed) & ~missing.to_numpy()
     if bad.any():
         i = int(np.argmax(bad))
         raise DataError(f"'{text.iloc[i]}' is not a number", file=file, row=first_row + i, column=name)
     check_finite(parsed, name, file, allow_nan=allow_nan, first_row=first_row)
     return parsed
+
+
+def _float_or_nan(text: str) -> float:
+    try:
+        return float(text)
+    except ValueError:
+        return np.nan
 
 
 def check_finite(col: np.ndarray, name: str, file: str, *, allow_nan: bool, first_row: int = 2) -> None:
