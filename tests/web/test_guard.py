@@ -12,7 +12,12 @@ import pytest
 from fastapi.testclient import TestClient
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from starlette.testclient import WebSocketDenialResponse
+from starlette.websockets import WebSocketDisconnect
+
+try:  # starlette >= 0.37 lets a refused WebSocket upgrade answer 403; older ones close it (code 1008)
+    from starlette.testclient import WebSocketDenialResponse
+except ImportError:  # the minimum versions (fastapi 0.110)
+    WebSocketDenialResponse = None
 
 from soccerdecide.web.guard import MAX_BODY_BYTES, allowed_hosts, split_host
 from soccerdecide.web.supervisor_app import create_app as supervisor_app
@@ -142,10 +147,14 @@ def test_the_websocket_refuses_a_foreign_origin_or_host(trainer, caplog):
     client, session, _ = trainer
     with caplog.at_level(logging.WARNING):
         for headers in ({"origin": EVIL}, {"origin": "null"}, {"host": "evil.example"}):
-            with pytest.raises(WebSocketDenialResponse) as err, client.websocket_connect(
+            refused = WebSocketDenialResponse or WebSocketDisconnect
+            with pytest.raises(refused) as err, client.websocket_connect(
                     f"ws://127.0.0.1:{PORT}/ws", headers=headers):
                 pass  # pragma: no cover - refused before accept
-            assert err.value.status_code == 403
+            if WebSocketDenialResponse is not None:
+                assert err.value.status_code == 403
+            else:
+                assert err.value.code == 1008
     assert session.viewers == 0 and len(refused_lines(caplog)) == 3
     assert all(" WebSocket /ws: " in line for line in refused_lines(caplog))
     with client.websocket_connect(f"ws://127.0.0.1:{PORT}/ws", headers={"origin": BASE}) as ws:
