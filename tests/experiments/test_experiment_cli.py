@@ -88,7 +88,7 @@ def test_train_refuses_a_dataset_of_another_domain_in_one_line(rows, tmp_path, c
 @pytest.mark.parametrize("argv, message", [
     (["--candidates", "3"], "--candidates: '3' is not HOLDxPERIOD (e.g. 3x1 or 2x10)"),
     (["--candidates", "0x5"], "engine hold must be a whole number >= 1 (got 0)"),
-    (["--extensions", "polar"], "unknown extension 'polar' (expected any of: ego, skill, ego+skill)"),
+    (["--extensions", "polar"], "unknown extension 'polar' (expected any of: ego, skill, ego+skill, ego-only, ego-frame)"),
     (["--validation-trials", "0"], "--validation-trials must be at least 1 (got 0)"),
 ])
 def test_experiment_option_errors_are_one_line(argv, message, tmp_path, capsys):

@@ -44,8 +44,10 @@ def _pct(x: float) -> str:
 
 
 def _title(name: str) -> str:
+    from soccerdecide.experiments.humanoid_experiment import feature_set_of_learner
+
     kind, _, ext = name.partition("_")
-    return TITLES[kind] if not ext else f"{TITLES[kind]} + {ext.replace('_', '+')} inputs (extension)"
+    return TITLES[kind] if not ext else f"{TITLES[kind]} + {feature_set_of_learner(name)} inputs (extension)"
 
 
 def _settings(c: dict[str, Any]) -> str:

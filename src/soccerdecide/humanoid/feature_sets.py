@@ -32,8 +32,12 @@ from soccerdecide.humanoid.world import State
 BEHIND_DISTANCE = 0.3  # m: the task's point behind the ball (referee.BehindBallGoal default)
 
 EGO_NAMES: tuple[str, ...] = ("distance_to_target", "theta_to_target", "lateral_offset", "detour_angle")
+FRAME_NAMES: tuple[str, ...] = ("target_ahead", "target_left")
 SKILL_NAME = "executing_skill"
+#: seed A's columns that are already robot-relative (the other four are field coordinates)
+RELATIVE_NAMES: tuple[str, ...] = ("distance_to_ball", "theta_to_ball", "theta_to_opp_goal", "distance_to_opp_goal")
 EGO_UNITS = {"distance_to_target": "m", "theta_to_target": "deg", "lateral_offset": "m", "detour_angle": "deg",
+             "target_ahead": "m", "target_left": "m",
              SKILL_NAME: "code"}
 EGO_DESCRIPTIONS = {
     "distance_to_target": "distance from the robot to the point 0.3 m behind the ball (derived)",
@@ -41,6 +45,8 @@ EGO_DESCRIPTIONS = {
     "lateral_offset": "signed distance of the robot from the goal-ball line, + = left of it seen from the goal "
                       "(derived)",
     "detour_angle": "seen from the ball, angle from the robot round to the target side, (-180, 180] (derived)",
+    "target_ahead": "the point behind the ball in the robot's frame: metres ahead (- = behind) (derived)",
+    "target_left": "the point behind the ball in the robot's frame: metres to the left (- = right) (derived)",
     SKILL_NAME: "skill being executed when the decision is taken (0-5, -1 none)",
 }
 
@@ -49,9 +55,12 @@ FEATURE_SETS: dict[str, tuple[str, ...]] = {
     "ego": (*FEATURE_NAMES, *EGO_NAMES),
     "skill": (*FEATURE_NAMES, SKILL_NAME),
     "ego+skill": (*FEATURE_NAMES, *EGO_NAMES, SKILL_NAME),
+    "ego-only": (*RELATIVE_NAMES, *EGO_NAMES),
+    "ego-frame": (*RELATIVE_NAMES, *EGO_NAMES, *FRAME_NAMES),
 }
 #: Controller-name suffix of each set in tables and results.json (frbcs_engine, frbcs_engine_ego, ...).
-SUFFIX = {"seed": "", "ego": "_ego", "skill": "_skill", "ego+skill": "_ego_skill"}
+SUFFIX = {"seed": "", "ego": "_ego", "skill": "_skill", "ego+skill": "_ego_skill", "ego-only": "_ego_only",
+          "ego-frame": "_ego_frame"}
 
 
 def feature_set_of(names: list[str] | tuple[str, ...], source: str = "model") -> str:
@@ -90,21 +99,50 @@ def _ego(f: tuple[float, ...] | list[float], goal: tuple[float, float]) -> tuple
     return dist_t, theta_t, lateral, detour
 
 
+def _frame(f: tuple[float, ...] | list[float], goal: tuple[float, float]) -> tuple[float, float]:
+    """The target (the point behind the ball) in the robot's frame: metres ahead, metres to the left."""
+    _, _, bx, by, x, y, theta_goal, _ = f
+    gx, gy = goal
+    heading = math.atan2(gy - y, gx - x) - math.radians(theta_goal)
+    ux, uy = bx - gx, by - gy
+    n = math.hypot(ux, uy)
+    ux, uy = (ux / n, uy / n) if n > 1e-9 else (1.0, 0.0)
+    dx, dy = bx + BEHIND_DISTANCE * ux - x, by + BEHIND_DISTANCE * uy - y
+    c, s = math.cos(heading), math.sin(heading)
+    return c * dx + s * dy, -s * dx + c * dy
+
+
+def _layout(names: tuple[str, ...]) -> tuple[tuple[int, ...], bool, bool, bool]:
+    """Where each column of `names` sits in [8 seed columns, 4 ego, 2 frame, skill], and what to compute."""
+    try:
+        return _LAYOUTS[names]
+    except KeyError:
+        pass
+    pool = (*FEATURE_NAMES, *EGO_NAMES, *FRAME_NAMES, SKILL_NAME)
+    unknown = [n for n in names if n not in pool]
+    if unknown:
+        raise SoccerdecideError(f"unknown humanoid feature '{unknown[0]}'")
+    idx = tuple(pool.index(n) for n in names)
+    lay = (idx, any(8 <= i < 12 for i in idx), any(12 <= i < 14 for i in idx), 14 in idx)
+    _LAYOUTS[names] = lay
+    return lay
+
+
+_LAYOUTS: dict[tuple[str, ...], tuple[tuple[int, ...], bool, bool, bool]] = {}
+
+
 def feature_row(state: State, goal: tuple[float, float], names: tuple[str, ...]) -> np.ndarray:
     """One engine input (float64) for the set with columns `names`, from the State's world model."""
     base = features_from_pose(state.believed, state.seen_ball, goal)
-    n = len(names)
-    if n == 8:
+    if names is FEATURE_NAMES or names == FEATURE_NAMES:
         return np.array(base, dtype=np.float64)
-    row = list(base)
-    if names[8] == EGO_NAMES[0]:
-        row.extend(_ego(base, goal))
-    if names[-1] == SKILL_NAME:
-        row.append(-1.0 if state.skill is None else float(int(state.skill)))
-    return np.array(row, dtype=np.float64)
+    idx, ego, frame, skill = _layout(names)
+    row = [*base, *(_ego(base, goal) if ego else (0.0,) * 4), *(_frame(base, goal) if frame else (0.0, 0.0)),
+           (-1.0 if state.skill is None else float(int(state.skill))) if skill else 0.0]
+    return np.array([row[i] for i in idx], dtype=np.float64)
 
 
-def _ego_columns(X8: np.ndarray, goal: tuple[float, float]) -> np.ndarray:
+def _heading_and_target(X8: np.ndarray, goal: tuple[float, float]):
     bx, by, x, y, theta_goal = X8[:, 2], X8[:, 3], X8[:, 4], X8[:, 5], X8[:, 6]
     gx, gy = goal
     heading = np.arctan2(gy - y, gx - x) - np.radians(theta_goal)
@@ -113,12 +151,25 @@ def _ego_columns(X8: np.ndarray, goal: tuple[float, float]) -> np.ndarray:
     small = n <= 1e-9
     safe = np.where(small, 1.0, n)
     ux, uy = np.where(small, 1.0, ux / safe), np.where(small, 0.0, uy / safe)
-    tx, ty = bx + BEHIND_DISTANCE * ux, by + BEHIND_DISTANCE * uy
+    return heading, ux, uy, bx + BEHIND_DISTANCE * ux, by + BEHIND_DISTANCE * uy
+
+
+def _ego_columns(X8: np.ndarray, goal: tuple[float, float]) -> np.ndarray:
+    bx, by, x, y = X8[:, 2], X8[:, 3], X8[:, 4], X8[:, 5]
+    heading, ux, uy, tx, ty = _heading_and_target(X8, goal)
     dist_t = np.hypot(tx - x, ty - y)
     theta_t = _wrap_deg_array(np.degrees(np.arctan2(ty - y, tx - x) - heading))
     lateral = (x - bx) * (-uy) + (y - by) * ux
     detour = _wrap_deg_array(np.degrees(np.arctan2(uy, ux) - np.arctan2(y - by, x - bx)))
     return np.column_stack([dist_t, theta_t, lateral, detour])
+
+
+def _frame_columns(X8: np.ndarray, goal: tuple[float, float]) -> np.ndarray:
+    x, y = X8[:, 4], X8[:, 5]
+    heading, _, _, tx, ty = _heading_and_target(X8, goal)
+    dx, dy = tx - x, ty - y
+    c, s = np.cos(heading), np.sin(heading)
+    return np.column_stack([c * dx + s * dy, -s * dx + c * dy])
 
 
 def executing_skill_column(episodes: np.ndarray, cycles: np.ndarray, labels: np.ndarray) -> np.ndarray:
@@ -136,11 +187,14 @@ def dataset_columns(X8: np.ndarray, names: tuple[str, ...], goal: tuple[float, f
                     labels: np.ndarray | None = None) -> np.ndarray:
     """The columns of set `names` for rows of a logged dataset (X8 = the 8 seed columns, in order)."""
     X8 = np.asarray(X8, dtype=np.float64)
-    parts = [X8]
-    if len(names) > 8 and names[8] == EGO_NAMES[0]:
-        parts.append(_ego_columns(X8, goal))
-    if names[-1] == SKILL_NAME:
+    idx, ego, frame, skill = _layout(tuple(names))
+    n = X8.shape[0]
+    parts = [X8, _ego_columns(X8, goal) if ego else np.zeros((n, 4)),
+             _frame_columns(X8, goal) if frame else np.zeros((n, 2))]
+    if skill:
         if episodes is None or cycles is None or labels is None:
             raise SoccerdecideError("the 'skill' feature set needs the dataset's episode and cycle columns")
         parts.append(executing_skill_column(episodes, cycles, labels)[:, None])
-    return np.ascontiguousarray(np.hstack(parts))
+    else:
+        parts.append(np.zeros((n, 1)))
+    return np.ascontiguousarray(np.hstack(parts)[:, list(idx)])
