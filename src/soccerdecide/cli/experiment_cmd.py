@@ -74,7 +74,7 @@ def _experiment_options(exp: argparse.ArgumentParser) -> None:
                      "(default 1x1,3x1,8x1,1x10,2x10,1x25,2x25)")
     exp.add_argument("--extensions", default="ego,skill", metavar="SET,...",
                      help="FRBCS engines on input sets beyond seed A's 8 columns, each in its own rows: ego, skill, "
-                     "ego+skill (default ego,skill; '' for none)")
+                     "ego+skill, ego-only, ego-frame (default ego,skill; '' for none)")
     exp.add_argument("--no-search", action="store_true",
                      help="use the learners' default settings instead of the nested search on training folds")
     exp.add_argument("--out", default="results", help="output folder (default results/)")
