@@ -10,6 +10,14 @@
   is taken (-1 before the first command and after getting up). The robot knows it; a person's choice
   depends on it (people keep what they are doing until there is a reason to change).
 * `ego+skill`: both.
+* `ego-only`: robot-relative inputs only: the four seed columns that already are (distance and
+  direction to the ball and to the goal) and the four derived values; the field coordinates are
+  left out (a length-2 rule cannot use them without the robot's heading anyway).
+* `ego-frame`: `ego-only` plus the point behind the ball in the robot's frame (`target_ahead`,
+  `target_left`), what a side or back step is decided on.
+
+Any set is a tuple of column names from one pool (8 seed columns, 4 ego, 2 frame, the executing
+skill); `feature_row` and `dataset_columns` compute only the groups a set needs.
 
 `feature_row(state, goal, names)` gives one engine input from a State's world model;
 `dataset_columns(X8, episodes, cycles, labels, names)` gives the same columns for a logged dataset
