@@ -13,13 +13,13 @@ $(VENV)/bin/python:
 	$(PYTHON) -m venv $(VENV)
 	$(PIP) install --quiet --upgrade pip
 
-# `make demo` needs the simulators' env and plots; `make test` every extra but the cluster one.
+# `make demo` needs the simulators' env and plots; `make test` every extra (the cluster one too: tests/cluster).
 $(VENV)/.installed: pyproject.toml | $(VENV)/bin/python
 	$(PIP) install --quiet -e '.[sim,plots]'
 	touch $@
 
 $(VENV)/.installed-dev: pyproject.toml | $(VENV)/bin/python
-	$(PIP) install --quiet -e '.[dev,sim,web,plots,mujoco]'
+	$(PIP) install --quiet -e '.[dev,sim,web,plots,mujoco,cluster]'
 	touch $@ $(VENV)/.installed
 
 venv: $(VENV)/.installed

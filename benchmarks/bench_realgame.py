@@ -8,7 +8,10 @@ CPU per cycle of each side. HELIOS vs HELIOS is the reference, and its games are
 seed B's loop with a real team: their situations labelled `--by observed` (what the HELIOS player
 did next), a C4.5 tree and FRBCS rules learned from the 35 attributes, and the tree played as the
 `model:PATH` team against HELIOS and against our `base`. Games run one at a time (the machine has
-two cores; a game of two teams already uses both).
+two cores; a game of two teams already uses both). `REALGAME_CLUSTER=tcp://HOST:PORT` plays each
+configuration's games side by side on a Dask cluster instead (`soccerdecide.cluster`; every worker
+machine needs the shared real stack and root for `unshare`, docs/cluster.md), the same games in the
+same order.
 """
 
 from __future__ import annotations
@@ -24,6 +27,7 @@ GAMES = int(os.environ.get("REALGAME_GAMES", "5"))  # base vs HELIOS; the other 
 OTHER = min(3, GAMES)
 CYCLES = int(os.environ.get("REALGAME_CYCLES", "6000"))
 OUT = Path(os.environ.get("REALGAME_OUT", "") or tempfile.mkdtemp(prefix="realgame-bench-"))
+CLUSTER = os.environ.get("REALGAME_CLUSTER", "")  # tcp://HOST:PORT or local:N: the games on a Dask cluster
 
 
 def _ci(values: list[float]) -> str:
@@ -36,12 +40,22 @@ def _ci(values: list[float]) -> str:
     return f"{m:.2f} ± {half:.2f}"
 
 
-def _play(label: str, left, right, k: int):
+def _game(label: str, left, right, k: int, out: Path, cycles: int):
+    """Game k of a configuration (a task: locally, or on a cluster worker)."""
     from soccerdecide.soccer2d.team.rcss.realgame import ServerOptions, play_game
 
-    game = play_game(left, right, out_dir=OUT / label, name=f"{label}-{k}", options=ServerOptions(cycles=CYCLES))
-    print(f"  {label} {k}: {game.summary()}", flush=True)
-    return game
+    return play_game(left, right, out_dir=out / label, name=f"{label}-{k}", options=ServerOptions(cycles=cycles))
+
+
+def _games(label: str, left, right, n: int) -> list:
+    """n games, one at a time here, or side by side on the active cluster (REALGAME_CLUSTER)."""
+    from soccerdecide.parallel import ordered_map
+
+    games = []
+    for k, game in enumerate(ordered_map(1, [(_game, (label, left, right, k, OUT, CYCLES)) for k in range(n)])):
+        print(f"  {label} {k}: {game.summary()}", flush=True)
+        games.append(game)
+    return games
 
 
 def _row(label: str, games: list, side: str = "l") -> str:
@@ -98,19 +112,28 @@ def _size(path: Path) -> str:
 
 
 def main() -> str:
+    import contextlib
+
+    from soccerdecide.cluster import use_cluster
+
+    with use_cluster(CLUSTER) if CLUSTER else contextlib.nullcontext():
+        return _main()
+
+
+def _main() -> str:
     from soccerdecide.soccer2d.team.rcss.realgame import helios, ours
 
     print(f"real games into {OUT}", flush=True)
-    hh = [_play("helios-helios", helios("HELIOS_A"), helios("HELIOS_B"), k) for k in range(max(2, OTHER - 1))]
+    hh = _games("helios-helios", helios("HELIOS_A"), helios("HELIOS_B"), max(2, OTHER - 1))
     learn_lines, models = _learn([g.rcg for g in hh])
     rows = {}
-    rows["base"] = [_play("base-helios", ours("base"), helios(), k) for k in range(GAMES)]
-    rows["scheme"] = [_play("scheme-helios", ours("scheme"), helios(), k) for k in range(OTHER)]
+    rows["base"] = _games("base-helios", ours("base"), helios(), GAMES)
+    rows["scheme"] = _games("scheme-helios", ours("scheme"), helios(), OTHER)
     tree = f"model:{models['c45']}"
-    rows["tree"] = [_play("tree-helios", ours(tree, "tree"), helios(), k) for k in range(OTHER)]
+    rows["tree"] = _games("tree-helios", ours(tree, "tree"), helios(), OTHER)
     rules = f"model:{models['frbcs']}"
-    rows["rules"] = [_play("rules-helios", ours(rules, "rules"), helios(), k) for k in range(max(1, OTHER - 2))]
-    vs_base = [_play("tree-base", ours(tree, "tree"), ours("base"), k) for k in range(max(1, OTHER - 2))]
+    rows["rules"] = _games("rules-helios", ours(rules, "rules"), helios(), max(1, OTHER - 2))
+    vs_base = _games("tree-base", ours(tree, "tree"), ours("base"), max(1, OTHER - 2))
     header = ("| left team vs right team | games | scores | goals for | goals against | goal difference | "
               "possession | shots | passes completed | turn share | CPU ms/cycle | wall s |\n"
               "|---|---|---|---|---|---|---|---|---|---|---|---|")
@@ -125,7 +148,8 @@ def main() -> str:
         "## Real rcssserver 19: our teams against HELIOS-base",
         "",
         f"Full games of {CYCLES} cycles in synch mode on the shared stack (`shared/rcss2d/real`), each in its "
-        "own private network namespace (`soccerdecide.soccer2d.team.rcss.realgame`); one game at a time, the "
+        "own private network namespace (`soccerdecide.soccer2d.team.rcss.realgame`); "
+        f"{'side by side on the Dask cluster ' + CLUSTER if CLUSTER else 'one game at a time'}, the "
         "machine shared with other work. Goals per game as mean ± half-width of the 95 % t-interval; pairs "
         "are left - right (possession is the left team's share of the cycles either side had the ball; "
         "CPU is per simulation cycle for all 11 players of a side: our team is one Python process, HELIOS "

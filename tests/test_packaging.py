@@ -54,6 +54,9 @@ def test_core_install_has_the_learners_data_and_cli_and_names_missing_extras(tmp
     assert err.strip().splitlines() == [
         "soccerdecide: error: `soccerdecide humanoid` needs matplotlib, which the 'plots' extra installs (plots, "
         "renders and figures): pip install 'soccerdecide[plots]'"]
+    err = run("humanoid", "collect", "--rows", "10", "-o", "c.csv", "--cluster", "local:2", ok=False).stderr
+    assert err == ("soccerdecide: error: --cluster needs Dask distributed, which the 'cluster' extra installs: "
+                   "pip install 'soccerdecide[cluster]'\n")
     err = run("trainer", "--data-dir", "td", ok=False).stderr
     assert len(err.strip().splitlines()) == 1 and "'web' extra" in err and "pip install 'soccerdecide[web]'" in err
     site = subprocess.run([str(py), "-c", "import soccerdecide, pathlib; print(pathlib.Path(soccerdecide.__file__).parent)"],

@@ -16,6 +16,7 @@ import pkgutil
 import sys
 from collections.abc import Sequence
 
+from soccerdecide.cli.cluster_option import cluster_for
 from soccerdecide.errors import SoccerdecideError
 
 # Order in `soccerdecide --help`; modules not named here follow alphabetically.
@@ -68,7 +69,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        return int(args.func(args) or 0)
+        with cluster_for(args):  # `--cluster`: the command's fan-out on Dask (nothing without the option)
+            return int(args.func(args) or 0)
     except SoccerdecideError as exc:
         print(f"soccerdecide: error: {exc}", file=sys.stderr)
         return 2

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import argparse
 
+from soccerdecide.cli.cluster_option import add_cluster_option
+
 
 def _humanoid_actions(subparsers: argparse._SubParsersAction) -> argparse._SubParsersAction:
     parser = subparsers.choices.get("humanoid")
@@ -29,6 +31,7 @@ def _trial_options(q: argparse.ArgumentParser) -> None:
     q.add_argument("--seed", type=int, default=0, help="master seed (placements, worlds, learners; default 0)")
     q.add_argument("--jobs", type=int, default=1,
                    help="worker processes for folds and trials (joblib); results are identical for any N")
+    add_cluster_option(q)
     q.add_argument("--timeout", type=float, default=120.0, help="trial timeout in seconds (default 120)")
     q.add_argument("--reach-radius", type=float, default=0.5,
                    help="robot-ball distance that counts as reaching the ball, m (default 0.5)")

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from soccerdecide.cli.cluster_option import add_cluster_option
+
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser("humanoid", help="humanoid world (RoboCup 3D): collect data, run, plot episodes",
@@ -27,6 +29,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     col.add_argument("--seed", type=int, default=0, help="master seed; episode i uses a seed derived from it")
     col.add_argument("--timeout", type=float, default=120.0, help="episode timeout in seconds (default 120)")
     col.add_argument("--jobs", type=int, default=1, help="worker processes; output is identical for any N")
+    add_cluster_option(col)
     col.add_argument("-o", "--output", required=True, help="dataset file (.parquet, .csv, .arff, .names)")
     again = col.add_mutually_exclusive_group()
     again.add_argument("--overwrite", action="store_true",

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import argparse
 
+from soccerdecide.cli.cluster_option import add_cluster_option
+
 _DESCRIPTION = (
     "DAgger rounds: round 0 trains the engine on the operator's own episodes; each further round lets the "
     "engine drive E episodes while the operator labels every visited state with the skill it would choose, "
@@ -43,6 +45,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, default=0, help="master seed (default 0)")
     p.add_argument("--timeout", type=float, default=120.0, help="episode and trial timeout, s (default 120)")
     p.add_argument("--jobs", type=int, default=1, help="worker processes; results are identical for any N")
+    add_cluster_option(p)
     p.add_argument("--data", default=None, help="round 0 from this humanoid dataset instead of simulated episodes")
     p.add_argument("--corrections", nargs="+", default=(), metavar="FILE",
                    help="correction files of the Trainer: their rows are the rounds (no simulated rounds)")

@@ -49,8 +49,9 @@ def _with_world_options(func: Callable[[argparse.Namespace], int]) -> Callable[[
         if getattr(args, "field", "") is None:
             args.field = "rcsssmj" if args.world == "mujoco" else "simspark"
         if args.world == "mujoco" and (args.server or os.environ.get("SOCCERDECIDE_RCSSSMJ_SERVER")) \
-                and getattr(args, "jobs", 1) > 1:
-            raise SoccerdecideError("--jobs must be 1 with --server (one robot per connection to the server)")
+                and (getattr(args, "jobs", 1) > 1 or getattr(args, "cluster", None)):
+            raise SoccerdecideError("--jobs must be 1 with --server, and --cluster is not for it (one robot per "
+                                    "connection to the server)")
         apply_world_options(args)
         return func(args)
 

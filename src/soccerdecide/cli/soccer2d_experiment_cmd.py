@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import argparse
 
+from soccerdecide.cli.cluster_option import add_cluster_option
+
 _DESCRIPTION = (
     "Play seeded games of the scheme team against the base team, label their kickable-ball situations with the "
     "supervision scheme (or read an examples file), learn C4.5 trees from training sets of several sizes and "
@@ -48,6 +50,7 @@ def add_experiment_command(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, default=0, help="master seed of games, draws and learners (default 0)")
     p.add_argument("--jobs", type=int, default=1,
                    help="worker processes for games and fits (joblib); results are identical for any N")
+    add_cluster_option(p)
     p.add_argument("--kick-off-wait", type=int, default=None,
                    help="cycles before the automatic kick-off (default: the server's kick_off_wait)")
     p.add_argument("--plain-logs", action="store_true", help="write .rcg/.rcl uncompressed (default: gzip)")

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from soccerdecide.cli.cluster_option import add_cluster_option
+
 
 def add_label_command(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("label", help="label every kickable-ball situation of game logs into an examples file",
@@ -25,6 +27,9 @@ def add_label_command(sub: argparse._SubParsersAction) -> None:
                       "add these; a situation already in it keeps its label")
     keep.add_argument("--overwrite", action="store_true",
                       help="replace a file that holds examples of another labeller (default: refuse)")
+    p.add_argument("--jobs", type=int, default=1,
+                   help="worker processes, one log per task; the examples are identical for any N")
+    add_cluster_option(p)
     p.set_defaults(func=run_label)
 
 
@@ -62,8 +67,11 @@ def run_label(args: argparse.Namespace) -> int:
         from soccerdecide.soccer2d.labels.observed import ObservedStats
 
         stats = ObservedStats()
-    options = {"stats": stats} if stats is not None else {}
-    examples = label_logs(args.logs, args.by, sides=sides, playmodes=modes, **options)
+    if args.jobs < 1:
+        from soccerdecide.errors import SoccerdecideError
+
+        raise SoccerdecideError(f"--jobs must be at least 1 (got {args.jobs})")
+    examples = label_logs(args.logs, args.by, sides=sides, playmodes=modes, jobs=args.jobs, stats=stats)
     known = {e.key for e in kept}
     added = [e for e in examples if e.key not in known]
     write_examples([*kept, *added], args.out)

@@ -498,7 +498,7 @@ def run_experiment(cfg: Soccer2dExperimentConfig, out: str | Path, *, console=No
             else:
                 (learners if "kind" in r else matches).append(r)
             bar.advance(task)
-        for r in ordered_map(1, serial_calls):  # runners that must not run in parallel (a real server)
+        for r in ordered_map(1, serial_calls, local=True):  # runners that must not run in parallel (a real server)
             matches.append(r)
             bar.advance(task)
         timings["table4_and_learners"] = time.perf_counter() - t

@@ -8,7 +8,9 @@ Episode `i` of a run with master seed `s` uses the seed `episode_seed(s, i)` for
 and operator, and depends on nothing else: with `jobs > 1`, episodes are computed by worker processes
 in a window ahead of the writer and written in episode order, so the output is identical for any
 number of jobs. Workers are started by forkserver (or spawn): forking a parent that runs threads
-(a progress bar, pytest-xdist, pyarrow's pools) can deadlock or kill the children.
+(a progress bar, pytest-xdist, pyarrow's pools) can deadlock or kill the children. Inside
+`soccerdecide.cluster.use_cluster` (`--cluster`) the episodes go to the Dask workers the same way (a
+window ahead of the writer, written in episode order); only this process writes, row by row.
 
 Reruns lose nothing: an existing output or journal is refused unless `overwrite`; `resume`
 continues the journal a killed run left. Because every episode depends only on its seed, a resumed
@@ -136,6 +138,17 @@ def _worker_episode(index: int) -> EpisodeRows:
     return _WORKER.episode(index)
 
 
+_CLUSTER_RUNNERS: dict[CollectConfig, _Runner] = {}
+
+
+def cluster_episode(cfg: CollectConfig, index: int) -> EpisodeRows:
+    """Episode `index` on a cluster worker; the world and operator are built once per worker process."""
+    runner = _CLUSTER_RUNNERS.get(cfg)
+    if runner is None:
+        runner = _CLUSTER_RUNNERS[cfg] = _Runner(cfg)
+    return runner.episode(index)
+
+
 def created_at() -> str:
     """Creation time for provenance; honours SOURCE_DATE_EPOCH for byte-reproducible files."""
     epoch = os.environ.get("SOURCE_DATE_EPOCH")
@@ -231,8 +244,25 @@ class Collection:
         first, skip = self.first_episode, self.skip_rows
         interrupted = False
         pool: ProcessPoolExecutor | None = None
+        from soccerdecide import cluster
+
+        remote = cluster.active()
+        queued: deque = deque()
         try:
-            if cfg.jobs > 1:
+            if remote is not None:
+                queued.extend(remote.submit(cluster_episode, cfg, i) for i in range(first, first + 4 * remote.threads))
+                queued_next = first + len(queued)
+
+                def next_episode() -> EpisodeRows:
+                    nonlocal queued_next
+                    try:
+                        result = remote.result(queued.popleft())
+                    except SoccerdecideError as exc:
+                        raise SoccerdecideError(f"{exc}; the rows logged so far are kept") from None
+                    queued.append(remote.submit(cluster_episode, cfg, queued_next))
+                    queued_next += 1
+                    return result
+            elif cfg.jobs > 1:
                 pool = ProcessPoolExecutor(max_workers=cfg.jobs, mp_context=_worker_context(),
                                            initializer=_init_worker, initargs=(cfg,))
                 window = 4 * cfg.jobs
@@ -278,6 +308,8 @@ class Collection:
         finally:
             if pool is not None:
                 pool.shutdown(wait=True, cancel_futures=True)  # running episodes finish, queued ones are dropped
+            if remote is not None and queued:
+                remote.cancel(list(queued))
             if recorder.failed is not None:  # disk full: the journal stays for `data convert` / --resume
                 recorder.abandon()
             else:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
+from typing import Any
 
 from soccerdecide.errors import SoccerdecideError
 from soccerdecide.soccer2d.labels.examples import Example
@@ -39,18 +40,35 @@ def _observed(replay: Replay, situations: Sequence[Situation], *, stats=None) ->
 LABELLER_FUNCTIONS: dict[str, Labeller] = {"scheme": label_with_scheme, "observed": _observed}
 
 
+def label_log(path: str, by: str, sides: tuple[str, ...], playmodes: tuple[str, ...] | None,
+              with_stats: bool) -> tuple[list[Example], Any]:
+    """The examples of one log (and, with `with_stats`, the observed labeller's counts): one task of `label_logs`."""
+    options: dict[str, Any] = {}
+    if with_stats:
+        from soccerdecide.soccer2d.labels.observed import ObservedStats
+
+        options["stats"] = ObservedStats()
+    replay = Replay.open(path)
+    situations = list(replay.situations(sides=sides, playmodes=playmodes))
+    return LABELLER_FUNCTIONS[by](replay, situations, **options), options.get("stats")
+
+
 def label_logs(paths: Iterable[str | Path], by: str, *, sides: tuple[str, ...] = SIDES,
-               playmodes: tuple[str, ...] | None = ("play_on",), **options) -> list[Example]:
+               playmodes: tuple[str, ...] | None = ("play_on",), jobs: int = 1, stats=None) -> list[Example]:
     """Label the situations of every log with the labeller named `by`, in log order.
 
-    `options` go to the labeller (e.g. `stats=ObservedStats()` for `observed`)."""
-    try:
-        labeller = LABELLER_FUNCTIONS[by]
-    except KeyError:
-        raise SoccerdecideError(f"unknown labeller {by!r} (choose from {', '.join(LABELLER_FUNCTIONS)})") from None
+    `stats=ObservedStats()` collects the `observed` labeller's counts. Logs are labelled by `jobs`
+    worker processes (or on the active cluster, `--cluster`), one task per log; the examples are the
+    same, in the same order, for any `jobs`."""
+    from soccerdecide.parallel import ordered_map
+
+    if by not in LABELLER_FUNCTIONS:
+        raise SoccerdecideError(f"unknown labeller {by!r} (choose from {', '.join(LABELLER_FUNCTIONS)})")
+    calls = [(label_log, (str(path), by, tuple(sides), None if playmodes is None else tuple(playmodes),
+                          stats is not None)) for path in paths]
     out: list[Example] = []
-    for path in paths:
-        replay = Replay.open(path)
-        situations = list(replay.situations(sides=sides, playmodes=playmodes))
-        out.extend(labeller(replay, situations, **options))
+    for examples, log_stats in ordered_map(jobs, calls):
+        out.extend(examples)
+        if stats is not None:
+            stats.merge(log_stats)
     return out
