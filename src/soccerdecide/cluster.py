@@ -21,6 +21,7 @@ logs) by path. docs/cluster.md says how to start a scheduler and workers.
 
 from __future__ import annotations
 
+import concurrent.futures
 import contextlib
 import hashlib
 import os
@@ -172,8 +173,9 @@ class Cluster:
         try:
             for fut in futures:
                 yield self.result(fut)
-        finally:
-            self.client.cancel([f for f in futures if not f.done()] + scattered)
+        finally:  # an abandoned run (an error, Ctrl-C) leaves no task queued
+            with contextlib.suppress(Exception):
+                self.client.cancel([f for f in futures if not f.done()] + scattered)
 
     def result(self, future) -> Any:
         """The value of a future; a worker lost for good or a lost scheduler is one line."""
@@ -183,11 +185,13 @@ class Cluster:
         except distributed.scheduler.KilledWorker as exc:
             raise SoccerdecideError(f"--cluster {self.spec.text}: a task killed its workers ({exc.args[0]}: "
                                     "out of memory or a crash?)") from None
-        except (distributed.comm.CommClosedError, OSError) as exc:
-            raise SoccerdecideError(f"--cluster {self.spec.text}: lost the scheduler ({exc})") from None
+        except (distributed.comm.CommClosedError, concurrent.futures.CancelledError) as exc:
+            raise SoccerdecideError(f"--cluster {self.spec.text}: lost the scheduler ({type(exc).__name__}: "
+                                    f"{exc})") from None
 
     def cancel(self, futures: list) -> None:
-        self.client.cancel(futures)
+        with contextlib.suppress(Exception):
+            self.client.cancel(futures)
 
     def close(self) -> None:
         with contextlib.suppress(Exception):
@@ -218,7 +222,11 @@ def connect(spec: ClusterSpec, *, timeout_s: float = CONNECT_TIMEOUT_S) -> Clust
             local.close()
             raise
         cluster = Cluster(spec, client, local)
-        client.wait_for_workers(int(spec.local_workers or 1))
+        try:
+            client.wait_for_workers(int(spec.local_workers or 1))
+        except BaseException:
+            cluster.close()
+            raise
         return cluster
     try:
         client = distributed.Client(spec.address, timeout=timeout_s, set_as_default=False)

@@ -219,3 +219,22 @@ def test_a_worker_that_does_not_share_the_folder_is_refused(tmp_path):
         assert _enter_folder(str(tmp_path), str(probe), "t") == "" and os.getcwd() == str(tmp_path)
     finally:
         os.chdir(here)
+
+
+def test_the_local_cluster_listens_on_loopback_only():
+    import psutil
+
+    from soccerdecide.cluster import ClusterSpec, connect
+
+    cluster = connect(ClusterSpec("local:2", local_workers=2))
+    try:
+        workers = list(cluster.client.scheduler_info()["workers"])
+        assert len(workers) == 2 and cluster.threads == 2
+        assert all(w.startswith("tcp://127.0.0.1:") for w in [cluster._local.scheduler_address, *workers])
+        me = psutil.Process()
+        listening = [c.laddr for proc in (me, *me.children(recursive=True))
+                     for c in getattr(proc, "net_connections", proc.connections)(kind="inet")
+                     if c.status == psutil.CONN_LISTEN]
+        assert listening and {a.ip for a in listening} == {"127.0.0.1"}, listening
+    finally:
+        cluster.close()
