@@ -21,6 +21,7 @@ logs) by path. docs/cluster.md says how to start a scheduler and workers.
 
 from __future__ import annotations
 
+import asyncio
 import concurrent.futures
 import contextlib
 import hashlib
@@ -185,7 +186,7 @@ class Cluster:
         except distributed.scheduler.KilledWorker as exc:
             raise SoccerdecideError(f"--cluster {self.spec.text}: a task killed its workers ({exc.args[0]}: "
                                     "out of memory or a crash?)") from None
-        except (distributed.comm.CommClosedError, concurrent.futures.CancelledError) as exc:
+        except (distributed.comm.CommClosedError, concurrent.futures.CancelledError, asyncio.CancelledError) as exc:
             raise SoccerdecideError(f"--cluster {self.spec.text}: lost the scheduler ({type(exc).__name__}: "
                                     f"{exc})") from None
 
