@@ -21,8 +21,6 @@ logs) by path. docs/cluster.md says how to start a scheduler and workers.
 
 from __future__ import annotations
 
-import asyncio
-import concurrent.futures
 import contextlib
 import hashlib
 import os
@@ -180,6 +178,9 @@ class Cluster:
 
     def result(self, future) -> Any:
         """The value of a future; a worker lost for good or a lost scheduler is one line."""
+        import asyncio
+        import concurrent.futures
+
         distributed = _import_distributed()
         try:
             return future.result()
