@@ -5,7 +5,7 @@
 processes, and `humanoid.collect` its episodes; the results come back in the order of the calls, so
 the output is the same bytes as `--jobs 1` (the tasks are pure functions with their own seeds, run
 with single-threaded BLAS). `local:N` starts a `LocalCluster` of N single-threaded worker processes
-bound to 127.0.0.1, dashboard off. Dask is the `cluster` extra; without it, `use_cluster` fails with
+bound to 127.0.0.1 (its HTTP endpoint too). Dask is the `cluster` extra; without it, `use_cluster` fails with
 one line saying how to install it. Nothing here imports Dask until a cluster is asked for.
 
 Why Dask distributed: the well-kept engine of the Python field for Python functions across
@@ -204,12 +204,14 @@ class Cluster:
 
 
 def start_local_cluster(n_workers: int):
-    """A LocalCluster of `n_workers` single-threaded processes on 127.0.0.1, no dashboard."""
+    """A LocalCluster of `n_workers` single-threaded processes on 127.0.0.1. The scheduler's HTTP endpoint
+    (health, metrics; the dashboard only if bokeh is installed) is on loopback too, on a free port
+    (`dashboard_address=None` would still take 127.0.0.1:8787, which another run may hold)."""
     import logging
 
     distributed = _import_distributed()
     return distributed.LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                    scheduler_port=0, dashboard_address=None, worker_dashboard_address=None,
+                                    scheduler_port=0, dashboard_address="127.0.0.1:0", worker_dashboard_address=None,
                                     silence_logs=logging.ERROR)
 
 

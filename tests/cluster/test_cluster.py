@@ -102,6 +102,7 @@ def test_collect_on_a_scheduler_writes_the_serial_file(tmp_path, monkeypatch, sc
         assert (serial.parent / name).read_bytes() == (spread.parent / name).read_bytes(), name
 
 
+@pytest.mark.slow
 def test_label_many_logs_on_a_scheduler_is_the_serial_file(tmp_path, monkeypatch, scheduler, capsys):
     argv = ["soccer2d", "label", str(LOG), str(LOG_SHORT), str(LOG), "-o", "ex.csv"]
     serial = _run_in(tmp_path / "serial", argv, monkeypatch)
@@ -221,6 +222,7 @@ def test_a_worker_that_does_not_share_the_folder_is_refused(tmp_path):
         os.chdir(here)
 
 
+@pytest.mark.slow
 def test_the_local_cluster_listens_on_loopback_only():
     import psutil
 
