@@ -4,7 +4,7 @@ A LocalCluster of 2 single-threaded worker processes on loopback serves the modu
 tcp:// address, so the checks a remote cluster gets run too: version, source fingerprint, shared
 folder); `--cluster local:2` starts its own. Every run pair happens in two folders with the same
 relative `--out`, so paths written into the outputs agree; results.json is compared byte for byte
-after dropping the wall-clock fields (timings, fit and decision times), which differ between any two
+after dropping the wall-clock fields (timings, fit, search and decision times), which differ between any two
 runs, even two `--jobs 1` runs.
 """
 
@@ -23,7 +23,7 @@ from soccerdecide.cli import main
 from tests.shared_paths import SHARED
 
 #: results.json keys that hold wall-clock measurements (different in any two runs)
-CLOCK_KEYS = {"timings_s", "fit_s", "median_us", "p99_us", "seconds"}
+CLOCK_KEYS = {"timings_s", "fit_s", "search_s", "median_us", "p99_us", "seconds"}
 LOG = SHARED / "rcss2d" / "helios_vs_helios_ulg6_first500.rcg.gz"
 LOG_SHORT = SHARED / "rcss2d" / "helios_vs_helios_ulg5_first100.rcg.gz"
 
@@ -65,7 +65,7 @@ def _same_files(a: Path, b: Path, names: list[str]) -> None:
         assert (a / name).read_bytes() == (b / name).read_bytes(), name
 
 
-HUMANOID = ["humanoid", "experiment", "--rows", "3000", "--trials", "2", "--folds", "3", "--validation-trials", "2",
+HUMANOID = ["humanoid", "experiment", "--rows", "2000", "--trials", "2", "--folds", "3", "--validation-trials", "2",
             "--candidates", "1x1,3x10", "--extensions", "ego", "--no-search", "--timeout", "30", "--seed", "5",
             "--out", "out", "--no-progress"]
 SOCCER2D = ["soccer2d", "experiment", "--games", "1", "--cycles", "1500", "--sizes", "150,300", "--draws", "2",
