@@ -65,7 +65,7 @@ def _same_files(a: Path, b: Path, names: list[str]) -> None:
         assert (a / name).read_bytes() == (b / name).read_bytes(), name
 
 
-HUMANOID = ["humanoid", "experiment", "--rows", "2000", "--trials", "2", "--folds", "3", "--validation-trials", "2",
+HUMANOID = ["humanoid", "experiment", "--rows", "3000", "--trials", "2", "--folds", "3", "--validation-trials", "2",
             "--candidates", "1x1,3x10", "--extensions", "ego", "--no-search", "--timeout", "30", "--seed", "5",
             "--out", "out", "--no-progress"]
 SOCCER2D = ["soccer2d", "experiment", "--games", "1", "--cycles", "1500", "--sizes", "150,300", "--draws", "2",
