@@ -80,6 +80,8 @@ from soccerdecide.angles import wrap_deg as _norm
 from soccerdecide.soccer2d.labels.examples import Example
 from soccerdecide.soccer2d.labels.replay import GOALIE_FLAG, Replay, Situation, parse_kick
 from soccerdecide.soccer2d.server.physics import kick_effective_power
+from soccerdecide.soccer2d.server.playmodes import side_letter
+from soccerdecide.soccer2d.server.sides import side_of, unum_of
 from soccerdecide.soccer2d.team.actions import Action
 from soccerdecide.soccer2d.team.attributes import player_type_of
 from soccerdecide.soccer2d.team.regions import HALF_LENGTH, HALF_WIDTH, LANE_Y, PENALTY_X, PENALTY_Y
@@ -230,7 +232,7 @@ class _Game:
 
     @staticmethod
     def who(k: int) -> tuple[str, int]:
-        return ("l", k + 1) if k < 11 else ("r", k - 10)
+        return side_of(k).char, unum_of(k)
 
     def touched(self, f: int, k: int) -> bool:
         """Did player k send a kick or tackle in frame f that can move the ball?"""
@@ -337,7 +339,7 @@ class ObservedLabeller:
 
     def _follow(self, f: int, k: int) -> Outcome:
         g = self.g
-        side = "l" if k < 11 else "r"
+        side = side_of(k).char
         left_reach = False
         mode0 = g.playmode[f]
         last = min(f + HORIZON, g.n - 1)
@@ -370,7 +372,7 @@ class ObservedLabeller:
 
     def _mode_outcome(self, t: int, mode: str) -> Outcome:
         g = self.g
-        s = mode[-1] if mode[-2:] in ("_l", "_r") else None
+        s = side_letter(mode)
         if mode in ("goal_l", "goal_r"):
             return Outcome("goal", t, s)
         if mode.startswith(OUT_MODES):
@@ -484,7 +486,7 @@ class ObservedLabeller:
         g = self.g
         if f + 1 >= g.n:
             return False
-        side = "l" if k < 11 else "r"
+        side = side_of(k).char
         me = g.own(side, g.pos[f, k])
         flip = 0.0 if side == "l" else 180.0
         b0, b1 = g.body[f, k] + flip, g.body[f + 1, k] + flip
@@ -502,7 +504,7 @@ class ObservedLabeller:
     def release_verdict(self, f: int, k: int, out: Outcome | None) -> Verdict:
         """The action of a kick that let the ball go; `out` None = judge the intent only (contested)."""
         g = self.g
-        side = "l" if k < 11 else "r"
+        side = side_of(k).char
         if out is not None and out.kind == "end":
             return Verdict(None, "log ends before the outcome")
         if out is not None and out.kind == "stopped":
@@ -562,7 +564,7 @@ class _KickGeometry:
 
     @classmethod
     def at(cls, g: _Game, f: int, k: int) -> _KickGeometry:
-        side = "l" if k < 11 else "r"
+        side = side_of(k).char
         kx, ky = g.own(side, g.pos[f, k])
         bx, by = g.own(side, g.ball[f, :2])
         vx, vy = g.own(side, np.array(g.ball_start(f, k)))
@@ -573,7 +575,7 @@ class _KickGeometry:
 
     @property
     def unum(self) -> int:
-        return self.k + 1 if self.k < 11 else self.k - 10
+        return unum_of(self.k)
 
     @property
     def speed(self) -> float:

@@ -33,6 +33,7 @@ from soccerdecide.soccer2d.server.params import PlayerParams, ServerParams, gene
 from soccerdecide.soccer2d.server.physics import Physics
 from soccerdecide.soccer2d.server.playmodes import BEFORE_KICK_OFF, STOPPED_CLOCK, TIME_OVER
 from soccerdecide.soccer2d.server.referee import Referee
+from soccerdecide.soccer2d.server.sides import TEAM_SIZE, team_of
 
 _TEAM_NAME = re.compile(r"^[-+_a-zA-Z0-9]{1,15}$")
 _NUMERIC = {"dash", "turn", "turn_neck", "kick", "catch", "move", "tackle"}
@@ -177,8 +178,8 @@ class Match:
         ref = self.ref
         for i in self.order_rng.permutation(22):
             i = int(i)
-            s = 0 if i < 11 else 1
-            k = i - 11 * s
+            s = team_of(i)
+            k = i - TEAM_SIZE * s
             side = "lr"[s]
             commands = Commands()
             try:

@@ -53,6 +53,7 @@ from soccerdecide.soccer2d.server.logs.rcg import (
 )
 from soccerdecide.soccer2d.server.logs.source import MAX_RECORDS, ChunkReader, StopReading
 from soccerdecide.soccer2d.server.playmodes import PLAYMODE_INDEX, PLAYMODE_STRINGS
+from soccerdecide.soccer2d.server.sides import side_of, unum_of
 
 SCALE = 65536.0
 MAX_BLANK_BYTES = 1 << 16  # of NO_INFO records in a row or not: a real log has next to none
@@ -484,7 +485,7 @@ def encode_v3(log: RcgLog) -> bytes:
         values = [_scaled(b) for b in show.ball]
         by_key = {(p.side, p.unum): p for p in show.players}
         for i in range(22):
-            p = by_key.get(("l" if i < 11 else "r", i % 11 + 1))
+            p = by_key.get((side_of(i).char, unum_of(i)))
             values.extend(_player_values(p) if p is not None else (0,) * _PLAYER_VALUES)
         values.append(show.time)
         out += _MODE.pack(SHOW_MODE) + SHOW_STRUCT.pack(*values)
