@@ -9,8 +9,8 @@ import sys
 import numpy as np
 import pytest
 
+from soccerdecide import sexp
 from soccerdecide.errors import SoccerdecideError
-from soccerdecide.humanoid import sexpr
 from soccerdecide.humanoid.policy import JOINTS, MOTORS
 from soccerdecide.humanoid.rcsssmj_link import (
     LinkError,
@@ -27,12 +27,12 @@ from .conftest import DATA
 
 
 def test_sexpr_parses_nested_expressions() -> None:
-    assert sexpr.parse(b"(time (now 1.5))(B (pol 1 -2 3))") == [
+    assert sexp.parse_all(b"(time (now 1.5))(B (pol 1 -2 3))") == [
         [b"time", [b"now", b"1.5"]],
         [b"B", [b"pol", b"1", b"-2", b"3"]],
     ]
-    assert sexpr.parse(b"") == []
-    assert sexpr.dumps([b"ball", [b"pos", 1.5, 2.0, 0.11]]) == "(ball (pos 1.5 2 0.11))"
+    assert sexp.parse_all(b"") == []
+    assert sexp.dumps([b"ball", [b"pos", 1.5, 2.0, 0.11]]) == "(ball (pos 1.5 2 0.11))"
 
 
 @pytest.mark.parametrize(
@@ -40,8 +40,8 @@ def test_sexpr_parses_nested_expressions() -> None:
     [(b"(a (b 1)", "1 unclosed '(' in a 8-byte message"), (b"(a))", "unbalanced ')' at byte 3 of a 4-byte message")],
 )
 def test_sexpr_rejects_unbalanced(data: bytes, message: str) -> None:
-    with pytest.raises(sexpr.SExprError) as err:
-        sexpr.parse(data)
+    with pytest.raises(sexp.SExprError) as err:
+        sexp.parse_all(data)
     assert str(err.value) == message
 
 
@@ -100,7 +100,7 @@ def test_perception_without_the_t1_joints_is_refused() -> None:
 
 def test_action_message_sends_every_motor_in_degrees() -> None:
     msg = action_message(np.full(23, math.radians(10.0))).decode()
-    parts = sexpr.parse(msg.encode())
+    parts = sexp.parse_all(msg.encode())
     assert [p[0].decode() for p in parts] == list(MOTORS)
     assert parts[0] == [b"he1", b"10.000", b"0", b"25", b"0.6", b"0"]
     assert action_message(None) == b"(syn)"

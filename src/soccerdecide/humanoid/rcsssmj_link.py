@@ -40,8 +40,8 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
+from soccerdecide import sexp
 from soccerdecide.errors import SoccerdecideError
-from soccerdecide.humanoid import sexpr
 from soccerdecide.humanoid.policy import FLIP, JOINTS, KD, KP, MOTORS, N_JOINTS, NOMINAL
 
 #: Height (m) of the torso when the trainer drops a T1 (README: the policy recovers from 0.70 m).
@@ -127,8 +127,8 @@ def ball_from_vision(p: Perception) -> tuple[float, float] | None:
 def parse_perception(data: bytes) -> Perception:
     """Parse one rcsssmj perception message (length prefix stripped); one-line LinkError if malformed."""
     try:
-        exprs = sexpr.parse(data)
-    except sexpr.SExprError as exc:
+        exprs = sexp.parse_all(data)
+    except sexp.SExprError as exc:
         raise LinkError(f"malformed perception: {exc}") from None
     t = math.nan
     pm = ""
@@ -143,29 +143,29 @@ def parse_perception(data: bytes) -> Perception:
                 continue
             head = e[0]
             if head == b"time":
-                t = sexpr.floats(sexpr.child(e, b"now"))[0]
+                t = sexp.floats(sexp.child(e, b"now"))[0]
             elif head == b"GS":
-                sub = sexpr.child(e, b"pm")
+                sub = sexp.child(e, b"pm")
                 pm = sub[1].decode() if sub else ""
             elif head == b"quat":
-                quat = np.array(sexpr.floats(sexpr.child(e, b"q")))
+                quat = np.array(sexp.floats(sexp.child(e, b"q")))
             elif head == b"pos":
-                pos = np.array(sexpr.floats(sexpr.child(e, b"p")))
+                pos = np.array(sexp.floats(sexp.child(e, b"p")))
             elif head == b"GYR":
-                gyro = np.radians(sexpr.floats(sexpr.child(e, b"rt")))
+                gyro = np.radians(sexp.floats(sexp.child(e, b"rt")))
             elif head == b"ACC":
-                acc = np.array(sexpr.floats(sexpr.child(e, b"a")))
+                acc = np.array(sexp.floats(sexp.child(e, b"a")))
             elif head == b"HJ":
-                name = sexpr.child(e, b"n")[1].decode()
+                name = sexp.child(e, b"n")[1].decode()
                 i = _JOINT_INDEX.get(name)
                 if i is not None:
-                    q[i] = math.radians(sexpr.floats(sexpr.child(e, b"ax"))[0])
-                    dq[i] = math.radians(sexpr.floats(sexpr.child(e, b"vx"))[0])
+                    q[i] = math.radians(sexp.floats(sexp.child(e, b"ax"))[0])
+                    dq[i] = math.radians(sexp.floats(sexp.child(e, b"vx"))[0])
             elif head == b"See":
                 vision = True
-                b = sexpr.child(e, b"B")
+                b = sexp.child(e, b"B")
                 if b is not None:
-                    d, az, el = sexpr.floats(sexpr.child(b, b"pol"))
+                    d, az, el = sexp.floats(sexp.child(b, b"pol"))
                     ball = (d, az, el)
     except (TypeError, IndexError, ValueError, AttributeError) as exc:
         raise LinkError(f"malformed perception near {str(e)[:60]}: {type(exc).__name__}") from None

@@ -22,6 +22,7 @@ import re
 from collections import Counter
 from dataclasses import dataclass, field
 
+from soccerdecide.sexp import split_top_level as split_message  # the name its users import
 from soccerdecide.soccer2d.server.physics import (
     C_ATTENTIONTO,
     C_CHANGE_FOCUS,
@@ -68,32 +69,6 @@ def format_command(name: str, args: tuple) -> str:
     for a in args:
         parts.append(format_number(a) if isinstance(a, float | int) and not isinstance(a, bool) else str(a))
     return "(" + " ".join(parts) + ")"
-
-
-def split_message(text: str) -> list[str] | None:
-    """Top-level parenthesised groups of a message; None if the parentheses do not balance."""
-    groups: list[str] = []
-    depth = 0
-    start = -1
-    in_string = False
-    for k, ch in enumerate(text):
-        if ch == '"':
-            in_string = not in_string
-        if in_string:
-            continue
-        if ch == "(":
-            if depth == 0:
-                start = k
-            depth += 1
-        elif ch == ")":
-            depth -= 1
-            if depth < 0:
-                return None
-            if depth == 0:
-                groups.append(text[start:k + 1])
-        elif depth == 0 and not ch.isspace():
-            return None
-    return groups if depth == 0 and not in_string else None
 
 
 def parse_command(group: str) -> tuple[str, tuple] | None:

@@ -12,7 +12,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
-from soccerdecide.soccer2d.team.rcss.sexp import Quoted, SexpError, parse
+from soccerdecide.sexp import Quoted, SexpError, parse
 
 MAX_MAGNITUDE = 1e9  # no number of the protocol comes near (stamina capacity is 130,600 by default)
 MAX_TIME = 10**7  # cycles: more than a thousand games
