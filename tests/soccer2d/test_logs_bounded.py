@@ -14,7 +14,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from soccerdecide.errors import DataError
-from soccerdecide.soccer2d.server.logs import rcg as rcg_module
+from soccerdecide.soccer2d.server.logs import reader as rcg_reader
 from soccerdecide.soccer2d.server.logs import source
 from soccerdecide.soccer2d.server.logs.rcg import read_rcg
 from soccerdecide.soccer2d.server.logs.rcl import read_rcl
@@ -103,7 +103,7 @@ def test_many_unknown_lines_stop_after_the_bound_and_keep_what_came_before(tmp_p
 
 
 def test_more_records_than_a_game_holds_stop(tmp_path, monkeypatch):
-    monkeypatch.setattr(rcg_module, "MAX_RECORDS", 40)
+    monkeypatch.setattr(rcg_reader, "MAX_RECORDS", 40)  # the text reader's bound
     good = gzip.decompress(ULG5.read_bytes())
     path = tmp_path / "long.rcg"
     path.write_bytes(good)

@@ -43,15 +43,10 @@ from pathlib import Path
 import numpy as np
 
 from soccerdecide.errors import DataError, SoccerdecideError
-from soccerdecide.soccer2d.server.logs.rcg import (
-    PlayerShow,
-    RcgLog,
-    Show,
-    UnknownLine,
-    atomic_bytes,
-    finish_stoppage,
-)
+from soccerdecide.soccer2d.server.logs.model import PlayerShow, RcgLog, Show, UnknownLine
+from soccerdecide.soccer2d.server.logs.reader import finish_stoppage
 from soccerdecide.soccer2d.server.logs.source import MAX_RECORDS, ChunkReader, StopReading
+from soccerdecide.soccer2d.server.logs.writer import atomic_bytes
 from soccerdecide.soccer2d.server.playmodes import PLAYMODE_INDEX, PLAYMODE_STRINGS
 from soccerdecide.soccer2d.server.sides import side_of, unum_of
 
@@ -278,8 +273,8 @@ def parse_v3(data: bytes, path: str, log: RcgLog) -> RcgLog:
 
 def parse_v3_stream(reader: ChunkReader, path: str, log: RcgLog) -> RcgLog:
     """Decode a v3 stream (header included) record by record as it streams (see the module docstring);
-    at most `MAX_RECORDS` records (past them: one line, as `rcg._stopped` says)."""
-    from soccerdecide.soccer2d.server.logs.rcg import _stopped
+    at most `MAX_RECORDS` records (past them: one line, as `reader._stopped` says)."""
+    from soccerdecide.soccer2d.server.logs.reader import _stopped
 
     reader.read(4)  # ULG\x03
     mode_name, score = "", (0, 0)

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from soccerdecide.errors import DataError
-from soccerdecide.soccer2d.server.logs.rcg import LogFile, UnknownLine
+from soccerdecide.soccer2d.server.logs.model import UnknownLine
 from soccerdecide.soccer2d.server.logs.source import (
     MAX_LINE_BYTES,
     MAX_RCL_ENTRIES,
@@ -26,6 +26,7 @@ from soccerdecide.soccer2d.server.logs.source import (
     iter_lines,
     stop_line,
 )
+from soccerdecide.soccer2d.server.logs.writer import LogFile
 
 _LINE = re.compile(r"^(\d+)(?:,(\d+))?\t(.*)$", re.DOTALL)
 _RECV = re.compile(r"^Recv (.+)_(\d+|Coach): (.*)$")

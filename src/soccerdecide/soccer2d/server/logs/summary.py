@@ -9,7 +9,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from soccerdecide.soccer2d.server.logs.rcg import RcgLog
+from soccerdecide.soccer2d.server.logs.model import RcgLog
 
 EXAMPLES = 3
 
@@ -182,8 +182,9 @@ _RCL_LINE = re.compile(rb"^\d+(,\d+)?\t")
 
 def describe(path: str) -> str:
     """The summary of a game log, or of a command log when the file has the rcl shape."""
-    from soccerdecide.soccer2d.server.logs.rcg import read_bytes, read_rcg
+    from soccerdecide.soccer2d.server.logs.detect import read_bytes
     from soccerdecide.soccer2d.server.logs.rcl import read_rcl
+    from soccerdecide.soccer2d.server.logs.reader import read_rcg
 
     data, _, _ = read_bytes(path, limit=4096)  # the first bytes only: the readers stream the rest
     first = next((x for x in data.split(b"\n") if x.strip()), b"")

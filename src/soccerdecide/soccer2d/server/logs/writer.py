@@ -1,0 +1,133 @@
+"""Writing game logs as the server's `Logger` does: `RcgWriter` (header, then per cycle playmode,
+team and show lines), `LogFile` (a text log line by line, atomically, gzip if `.gz`),
+`show_from_physics` (a show of the embedded simulator's state), `atomic_bytes` (a whole binary log)."""
+
+from __future__ import annotations
+
+import gzip
+from pathlib import Path
+
+import numpy as np
+
+from soccerdecide.atomicio import AtomicFile, atomic_write
+from soccerdecide.errors import SoccerdecideError
+from soccerdecide.soccer2d.server.logs.lines import (
+    format_param_value,
+    format_params_line,
+    format_show,
+)
+from soccerdecide.soccer2d.server.logs.model import PlayerShow, Show
+from soccerdecide.soccer2d.server.playmodes import BEFORE_KICK_OFF, TIME_OVER
+from soccerdecide.soccer2d.server.sides import side_of, unum_of
+
+
+def show_from_physics(time: int, phys, version: int) -> Show:
+    """A `Show` of the physics state, quantised as the server quantises."""
+    pos = np.rint(phys.pos / 0.0001) * 0.0001
+    vel = np.rint(phys.vel / 0.0001) * 0.0001
+    body = np.rint(np.degrees(phys.body) / 0.001) * 0.001
+    neck = np.rint(np.degrees(phys.neck) / 0.001) * 0.001
+    width = np.rint(phys.view_width / 0.001) * 0.001
+    ball = np.rint(np.r_[phys.ball_pos, phys.ball_vel] / 0.0001) * 0.0001
+    n_counts = 12 if version >= 6 else 11
+    counts = phys.counts[:, :n_counts].tolist()
+    p_l, v_l, b_l, n_l, w_l = pos.tolist(), vel.tolist(), body.tolist(), neck.tolist(), width.tolist()
+    st, ef, rc, cp = phys.stamina.tolist(), phys.effort.tolist(), phys.recovery.tolist(), phys.capacity.tolist()
+    types, states = phys.type_id.tolist(), phys.state.tolist()
+    enabled = phys.enabled.tolist()
+    players = []
+    for i in range(22):
+        players.append(PlayerShow(
+            side=side_of(i).char, unum=unum_of(i), type_id=types[i],
+            state=states[i] if enabled[i] else 0,
+            x=p_l[i][0], y=p_l[i][1], vx=v_l[i][0], vy=v_l[i][1], body=b_l[i], neck=n_l[i], point=None,
+            view_quality="h" if phys.high_quality[i] else "l", view_width=w_l[i], focus_point=(0.0, 0.0),
+            stamina=st[i], effort=ef[i], recovery=rc[i], capacity=cp[i], focus=None, counts=tuple(counts[i])))
+    return Show(time, tuple(ball.tolist()), players)
+
+
+class LogFile:
+    """A text log written to a temporary file and moved into place on `close` (gzip if `.gz`):
+    `atomicio.AtomicFile`, line by line."""
+
+    def __init__(self, path: str | Path) -> None:
+        self.path = Path(path)
+        self._out = AtomicFile(self.path, "w", compress=self.path.suffix == ".gz")
+        self._fh = self._out.file
+
+    @property
+    def closed(self) -> bool:
+        return self._out.closed
+
+    def write_line(self, line: str) -> None:
+        self._fh.write(line)
+        self._fh.write("\n")
+
+    def close(self) -> None:
+        self._out.commit()
+
+    def abort(self) -> None:
+        self._out.discard()
+
+
+class RcgWriter:
+    """Writes a game as the server's `Logger` does: header, then per cycle playmode/team/show lines."""
+
+    def __init__(self, path: str | Path, *, version: int, server_params, player_params, player_types) -> None:
+        if version not in (4, 5, 6):
+            raise SoccerdecideError(f"game log version {version} is not supported (use 4, 5 or 6)")
+        self.version = version
+        self.file = LogFile(path)
+        self._mode = ""
+        self._team: tuple | None = None
+        self._wrote_final = False
+        self.file.write_line(f"ULG{version}")
+        self.file.write_line(format_params_line("server_param", sorted(server_params.items())))
+        self.file.write_line(format_params_line("player_param", sorted(player_params.items())))
+        for t in player_types:
+            self.file.write_line(f"(player_type (id {t.id})" + "".join(
+                f"({k} {format_param_value(float(v))})" for k, v in t.items()) + ")")
+
+    def log_cycle(self, time: int, playmode: str, names: tuple[str, str], score: tuple[int, int], phys) -> None:
+        """`Logger::writeGameLog` after a step."""
+        if playmode == BEFORE_KICK_OFF:
+            return
+        if playmode == TIME_OVER:
+            if self._wrote_final:
+                return
+            self._wrote_final = True
+        if playmode != self._mode:
+            self._mode = playmode
+            self.file.write_line(f"(playmode {time} {playmode})")
+        team = (names[0] or "null", names[1] or "null", score[0], score[1])
+        if team != self._team:
+            self._team = team
+            self.file.write_line(f"(team {time} {team[0]} {team[1]} {team[2]} {team[3]})")
+        self.file.write_line(format_show(show_from_physics(time, phys, self.version), self.version))
+
+    def write_msg(self, time: int, board: int, text: str) -> None:
+        self.file.write_line(f'(msg {time} {board} "{text.replace(chr(10), " ")}")')
+
+    def write_result(self, time: int, stamp: str, names: tuple[str, str], score: tuple[int, int]) -> None:
+        """The end of a game as rcssserver's `Logger::closeGameLog` writes it: the result message
+        `(msg T 1 "(result YYYYmmddHHMM L_n-vs-R_m)")` (rcgresultprinter takes the date from it), then
+        the team line once more."""
+        left, right = names[0] or "null", names[1] or "null"
+        self.write_msg(time, 1, f"(result {stamp} {left}_{score[0]}-vs-{right}_{score[1]})")
+        self.file.write_line(f"(team {time} {left} {right} {score[0]} {score[1]})")
+
+    def close(self) -> None:
+        self.file.close()
+
+    def abort(self) -> None:
+        self.file.abort()
+
+
+def atomic_bytes(path: str | Path, payload: bytes) -> Path:
+    """Write `payload` to `path` atomically (gzip-compressed, mtime 0, when the name ends in .gz)."""
+    target = Path(path)
+    if target.suffix == ".gz":
+        payload = gzip.compress(payload, mtime=0)
+    with atomic_write(target, "wb") as fh:
+        fh.write(payload)
+    return target
