@@ -1,6 +1,8 @@
 """Seed B's evaluation end to end: games -> labelled examples -> trees -> test games -> report.
 
-Steps (`run_experiment`):
+Steps (`run_experiment`, one function per phase, each returning what it made: `collect_training_data`
+-> `TrainingData`, `fit_trees` -> `TreeFits`, `play_test_games`, `score_held_out` -> `HeldOut`,
+`write_outputs` -> `Soccer2dExperimentResult`):
 1. training data: `games` seeded games of the scheme team against the base team (sides alternate),
    logged to out/logs/ (.rcg.gz + .rcl.gz); every kickable-ball situation of the chosen sides is
    replayed (`soccer2d.labels.replay`, the supervisor's path) and labelled by the supervision scheme ->
@@ -394,122 +396,152 @@ def draw_rows(n: int, size: int, draw: int, seed: int) -> np.ndarray:
     return np.sort(rng.choice(n, size=size, replace=False))
 
 
-def run_experiment(cfg: Soccer2dExperimentConfig, out: str | Path, *, console=None,
-                   show_progress: bool = True) -> Soccer2dExperimentResult:
-    """Run seed B's evaluation into folder `out` (see the module docstring)."""
-    from rich.console import Console
+@dataclass
+class TrainingData:
+    """Step 1: the labelled examples, where they came from, and the training games that gave them."""
 
+    dataset: Any  # data.Dataset: 35 attributes + action
+    source: str | None  # "examples.csv", or the given examples file
+    games: list[dict[str, Any]]  # one row per training game ([] for a given file)
+
+
+@dataclass
+class TreeFits:
+    """Steps 2-3: every training set drawn and its trees (each a model file)."""
+
+    draws: dict[tuple[int, int], np.ndarray]  # (size, draw) -> rows of the training data
+    fits: list[dict[str, Any]]  # one row per (size, draw): sizes, errors, files, tree text
+    files: dict[tuple[int, int, str], str]  # (size, draw, variant) -> model file
+
+
+@dataclass
+class HeldOut:
+    """Steps 4-6 and 8: the test games, Table 4's games, every tree and the other learners on the
+    held-out situations (the test games' situations, pooled)."""
+
+    tests: list[dict[str, Any]]  # one row per test game
+    matches: list[dict[str, Any]]  # one row per Table 4 game
+    learners: list[dict[str, Any]]  # FRBCS / MLP per size
+    pool: dict[str, Any]  # "truth": the scheme's labels; "pred": (size, draw, variant) -> predictions
+
+
+def collect_training_data(cfg: Soccer2dExperimentConfig, given, seeds: dict[str, list[int]], out: Path,
+                          logs: Path, bar) -> TrainingData:
+    """Step 1: the given examples file, or `cfg.games` training games labelled by the scheme
+    (written to out/examples.csv)."""
     from soccerdecide.data import make_provenance
     from soccerdecide.parallel import ordered_map
-    from soccerdecide.soccer2d.labels.examples import read_examples_dataset, to_dataset, write_examples
+    from soccerdecide.soccer2d.labels.examples import to_dataset, write_examples
 
-    cfg.check()
-    # a given examples file is read first: a bad one is one line, before any folder or progress bar
-    given = read_examples_dataset(cfg.examples) if cfg.examples is not None else None
-    out = Path(out)
-    logs, models = out / "logs", out / "models"
-    for folder in (out, logs, models):
-        try:
-            folder.mkdir(parents=True, exist_ok=True)
-        except OSError as exc:
-            raise SoccerdecideError(f"{folder}: cannot create the output folder ({exc.strerror})") from None
-    console = console or Console(stderr=True, highlight=False)
-    timings: dict[str, float] = {}
-    t_start = time.perf_counter()
+    if given is not None:
+        return TrainingData(given, cfg.examples, [])
+    task = bar.add_task("training games (scheme vs base)", total=cfg.games)
+    calls = [(play_training_game, (i, seeds["train"][i], cfg.cycles, str(logs), cfg.gzip_logs,
+                                   cfg.kick_off_wait, cfg.label_sides)) for i in range(cfg.games)]
+    games: list[dict[str, Any]] = []
+    examples = []
+    for g in ordered_map(cfg.jobs, calls):
+        examples.extend(g.pop("examples"))
+        g["examples"] = None
+        games.append(g)
+        bar.advance(task)
+    for g, n in zip(games, _examples_per_game(games, examples), strict=True):
+        g["examples"] = n
+    prov = make_provenance("soccerdecide soccer2d experiment", cfg.seed, games=cfg.games, cycles=cfg.cycles,
+                           labeller="scheme", sides=cfg.label_sides)
+    write_examples(examples, out / "examples.csv", prov)
+    return TrainingData(to_dataset(examples, prov), "examples.csv", games)
+
+
+def fit_trees(cfg: Soccer2dExperimentConfig, ds, out: Path, models: Path, bar) -> TreeFits:
+    """Steps 2-3: `cfg.draws` training sets of each size and a C4.5 tree (pruned and unpruned) on each."""
+    from soccerdecide.parallel import ordered_map
+
     sizes = cfg.sorted_sizes
     largest = sizes[-1]
-    seeds = game_seeds(cfg)
-    training_games: list[dict[str, Any]] = []
-    with _progress(console, show_progress) as bar:
-        # 1. training data
-        t = time.perf_counter()
-        if given is not None:
-            ds = given
-            source = cfg.examples
-        else:
-            task = bar.add_task("training games (scheme vs base)", total=cfg.games)
-            calls = [(play_training_game, (i, seeds["train"][i], cfg.cycles, str(logs), cfg.gzip_logs,
-                                           cfg.kick_off_wait, cfg.label_sides)) for i in range(cfg.games)]
-            examples = []
-            for g in ordered_map(cfg.jobs, calls):
-                examples.extend(g.pop("examples"))
-                g["examples"] = None
-                training_games.append(g)
-                bar.advance(task)
-            for g, n in zip(training_games, _examples_per_game(training_games, examples), strict=True):
-                g["examples"] = n
-            prov = make_provenance("soccerdecide soccer2d experiment", cfg.seed, games=cfg.games, cycles=cfg.cycles,
-                                   labeller="scheme", sides=cfg.label_sides)
-            write_examples(examples, out / "examples.csv", prov)
-            ds = to_dataset(examples, prov)
-            source = "examples.csv"
-        timings["data"] = time.perf_counter() - t
-        if ds.n_rows < largest:
-            raise _too_few(ds.n_rows, largest, cfg, str(cfg.examples))
-        X, y = ds.X, ds.y
-        feature_names = list(ds.feature_names)
-        discrete, cats = tree_categories(ds.schema)
+    X, y = ds.X, ds.y
+    feature_names = list(ds.feature_names)
+    discrete, cats = tree_categories(ds.schema)
+    draws = {(s, d): draw_rows(ds.n_rows, s, d, cfg.seed) for s in sizes for d in range(cfg.draws)}
+    task = bar.add_task("C4.5 trees (Tables 1, 2)", total=len(draws))
+    calls = [(fit_tree, (s, d, rows, X, y, discrete, cats, feature_names, str(models), s == largest and d == 0))
+             for (s, d), rows in draws.items()]
+    fits = []
+    for f in ordered_map(cfg.jobs, calls):
+        fits.append(f)
+        bar.advance(task)
+    files = {(f["size"], f["draw"], v): str(out / p) for f in fits for v, p in f["files"].items()}
+    return TreeFits(draws, fits, files)
 
-        # 2-3. draws and trees (every tree a model file: Figure 6 scores every draw)
-        t = time.perf_counter()
-        draws = {(s, d): draw_rows(ds.n_rows, s, d, cfg.seed) for s in sizes for d in range(cfg.draws)}
-        task = bar.add_task("C4.5 trees (Tables 1, 2)", total=len(draws))
-        calls = [(fit_tree, (s, d, rows, X, y, discrete, cats, feature_names, str(models), s == largest and d == 0))
-                 for (s, d), rows in draws.items()]
-        fits = []
-        for f in ordered_map(cfg.jobs, calls):
-            fits.append(f)
-            bar.advance(task)
-        timings["trees"] = time.perf_counter() - t
 
-        # 4. test games (Table 3)
-        t = time.perf_counter()
-        file_of = {(f["size"], f["draw"], v): str(out / p) for f in fits for v, p in f["files"].items()}
-        test_keys = [(s, d, v, k) for s in sizes for d in range(cfg.test_draws) for v in VARIANTS
-                     for k in range(cfg.test_games)]
-        task = bar.add_task("test games (tree vs base)", total=len(test_keys))
-        calls = [(play_test_game, (s, d, v, k, seeds["test"][k], cfg.test_cycles, file_of[(s, d, v)], str(logs),
-                                   cfg.gzip_logs, cfg.kick_off_wait)) for s, d, v, k in test_keys]
-        tests = []
-        for g in ordered_map(cfg.jobs, calls):
-            tests.append(g)
-            bar.advance(task)
-        timings["test_games"] = time.perf_counter() - t
+def play_test_games(cfg: Soccer2dExperimentConfig, trees: TreeFits, seeds: dict[str, list[int]], logs: Path,
+                    bar) -> list[dict[str, Any]]:
+    """Step 4: the first `cfg.test_draws` draws' trees, pruned and unpruned, against the base team."""
+    from soccerdecide.parallel import ordered_map
 
-        # 5-6, 8. Table 4's pairings, every tree on the held-out situations, FRBCS and MLP
-        t = time.perf_counter()
-        best = file_of[(largest, 0, "pruned")]
-        policies = {TREE_TEAM: f"model:{Path(best).resolve()}", SCHEME_TEAM: SCHEME_TEAM}
-        match_calls, serial_calls = game_calls(cfg.opponents, seeds["match"], cfg.match_cycles, policies,
-                                               cfg.kick_off_wait, str(logs) if cfg.match_logs else None, cfg.gzip_logs)
-        X_pool = np.vstack([g["X"] for g in tests]) if tests else np.zeros((0, X.shape[1]))
-        pool_calls = [(predict_file, (file_of[(s, d, v)], X_pool)) for s in sizes for d in range(cfg.draws)
-                      for v in VARIANTS]
-        kinds = ("frbcs", "mlp") if cfg.compare else ()
-        learner_calls = [(fit_and_score_learner, (kind, s, X, y, draws[(s, 0)], X_pool, feature_names,
-                                                  derive_seed(cfg.seed, "learner", s), discrete, cats))
-                         for kind in kinds for s in sizes]
-        task = bar.add_task("Table 4 games, learners", total=len(match_calls) + len(serial_calls)
-                            + len(pool_calls) + len(learner_calls))
-        matches, learners, pool_preds = [], [], []
-        for r in ordered_map(cfg.jobs, match_calls + pool_calls + learner_calls):
-            if isinstance(r, np.ndarray):
-                pool_preds.append(r)
-            else:
-                (learners if "kind" in r else matches).append(r)
-            bar.advance(task)
-        for r in ordered_map(1, serial_calls):  # runners that must not run in parallel (a real server)
-            matches.append(r)
-            bar.advance(task)
-        timings["table4_and_learners"] = time.perf_counter() - t
+    test_keys = [(s, d, v, k) for s in cfg.sorted_sizes for d in range(cfg.test_draws) for v in VARIANTS
+                 for k in range(cfg.test_games)]
+    task = bar.add_task("test games (tree vs base)", total=len(test_keys))
+    calls = [(play_test_game, (s, d, v, k, seeds["test"][k], cfg.test_cycles, trees.files[(s, d, v)], str(logs),
+                               cfg.gzip_logs, cfg.kick_off_wait)) for s, d, v, k in test_keys]
+    tests = []
+    for g in ordered_map(cfg.jobs, calls):
+        tests.append(g)
+        bar.advance(task)
+    return tests
 
-    t = time.perf_counter()
+
+def score_held_out(cfg: Soccer2dExperimentConfig, ds, trees: TreeFits, tests: list[dict[str, Any]],
+                   seeds: dict[str, list[int]], logs: Path, bar) -> HeldOut:
+    """Steps 5-6 and 8: Table 4's pairings, every tree on the pooled held-out situations, FRBCS and MLP.
+
+    One parallel batch (games, predictions, learners), told apart by position in the batch."""
+    from soccerdecide.parallel import ordered_map
+
+    sizes = cfg.sorted_sizes
+    largest = sizes[-1]
+    X, y = ds.X, ds.y
+    feature_names = list(ds.feature_names)
+    discrete, cats = tree_categories(ds.schema)
+    best = trees.files[(largest, 0, "pruned")]
+    policies = {TREE_TEAM: f"model:{Path(best).resolve()}", SCHEME_TEAM: SCHEME_TEAM}
+    match_calls, serial_calls = game_calls(cfg.opponents, seeds["match"], cfg.match_cycles, policies,
+                                           cfg.kick_off_wait, str(logs) if cfg.match_logs else None, cfg.gzip_logs)
+    X_pool = np.vstack([g["X"] for g in tests]) if tests else np.zeros((0, X.shape[1]))
     pool_keys = [(s, d, v) for s in sizes for d in range(cfg.draws) for v in VARIANTS]
+    pool_calls = [(predict_file, (trees.files[key], X_pool)) for key in pool_keys]
+    kinds = ("frbcs", "mlp") if cfg.compare else ()
+    learner_calls = [(fit_and_score_learner, (kind, s, X, y, trees.draws[(s, 0)], X_pool, feature_names,
+                                              derive_seed(cfg.seed, "learner", s), discrete, cats))
+                     for kind in kinds for s in sizes]
+    task = bar.add_task("Table 4 games, learners", total=len(match_calls) + len(serial_calls)
+                        + len(pool_calls) + len(learner_calls))
+    batch = []
+    for r in ordered_map(cfg.jobs, match_calls + pool_calls + learner_calls):
+        batch.append(r)
+        bar.advance(task)
+    n_matches, n_pool = len(match_calls), len(pool_calls)
+    matches = batch[:n_matches]
+    pool_preds = batch[n_matches:n_matches + n_pool]
+    learners = batch[n_matches + n_pool:]
+    for r in ordered_map(1, serial_calls):  # runners that must not run in parallel (a real server)
+        matches.append(r)
+        bar.advance(task)
     pool = {"truth": np.array([r["scheme"] for g in tests for r in g["rows"]], dtype=np.int64),
             "pred": dict(zip(pool_keys, pool_preds, strict=True))}
-    results = _results(cfg, ds, source, training_games, sizes, draws, fits, tests, matches, learners, pool, seeds)
-    _write_csvs(out, results, fits, tests, matches)
-    tree_text = next(f["tree_text"] for f in fits if f["size"] == largest and f["draw"] == 0)
+    return HeldOut(tests, matches, learners, pool)
+
+
+def write_outputs(cfg: Soccer2dExperimentConfig, out: Path, data: TrainingData, trees: TreeFits, held: HeldOut,
+                  seeds: dict[str, list[int]], timings: dict[str, float], t_start: float) -> Soccer2dExperimentResult:
+    """Steps 7 and 9: results, CSVs, tree.txt, the PNGs, report.md and results.json."""
+    t = time.perf_counter()
+    sizes = cfg.sorted_sizes
+    largest = sizes[-1]
+    results = _results(cfg, data.dataset, data.source, data.games, sizes, trees.draws, trees.fits, held.tests,
+                       held.matches, held.learners, held.pool, seeds)
+    _write_csvs(out, results, trees.fits, held.tests, held.matches)
+    tree_text = next(f["tree_text"] for f in trees.fits if f["size"] == largest and f["draw"] == 0)
     with atomic_write(out / "tree.txt") as fh:
         fh.write("Decision Tree:\n\n" + tree_text)
     from soccerdecide.experiments import soccer2d_plots
@@ -525,6 +557,46 @@ def run_experiment(cfg: Soccer2dExperimentConfig, out: str | Path, *, console=No
     with atomic_write(out / "results.json") as fh:
         fh.write(json.dumps(jsonable(results), indent=1, allow_nan=False) + "\n")
     return Soccer2dExperimentResult(out, report, results)
+
+
+def run_experiment(cfg: Soccer2dExperimentConfig, out: str | Path, *, console=None,
+                   show_progress: bool = True) -> Soccer2dExperimentResult:
+    """Run seed B's evaluation into folder `out` (see the module docstring): the phases in order."""
+    from rich.console import Console
+
+    from soccerdecide.soccer2d.labels.examples import read_examples_dataset
+
+    cfg.check()
+    # a given examples file is read first: a bad one is one line, before any folder or progress bar
+    given = read_examples_dataset(cfg.examples) if cfg.examples is not None else None
+    out = Path(out)
+    logs, models = out / "logs", out / "models"
+    for folder in (out, logs, models):
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise SoccerdecideError(f"{folder}: cannot create the output folder ({exc.strerror})") from None
+    console = console or Console(stderr=True, highlight=False)
+    timings: dict[str, float] = {}
+    t_start = time.perf_counter()
+    largest = cfg.sorted_sizes[-1]
+    seeds = game_seeds(cfg)
+    with _progress(console, show_progress) as bar:
+        t = time.perf_counter()
+        data = collect_training_data(cfg, given, seeds, out, logs, bar)
+        timings["data"] = time.perf_counter() - t
+        if data.dataset.n_rows < largest:
+            raise _too_few(data.dataset.n_rows, largest, cfg, str(cfg.examples))
+        t = time.perf_counter()
+        trees = fit_trees(cfg, data.dataset, out, models, bar)
+        timings["trees"] = time.perf_counter() - t
+        t = time.perf_counter()
+        tests = play_test_games(cfg, trees, seeds, logs, bar)
+        timings["test_games"] = time.perf_counter() - t
+        t = time.perf_counter()
+        held = score_held_out(cfg, data.dataset, trees, tests, seeds, logs, bar)
+        timings["table4_and_learners"] = time.perf_counter() - t
+    return write_outputs(cfg, out, data, trees, held, seeds, timings, t_start)
 
 
 def _examples_per_game(games: list[dict[str, Any]], examples) -> list[int]:
