@@ -18,7 +18,6 @@ def c45_options(p: argparse.ArgumentParser) -> None:
 
 
 def c45_run(args: argparse.Namespace, ds) -> list[str]:
-
     from soccerdecide.cli.train_cmd import fit_with_options
     from soccerdecide.learn.c45.classifier import C45Classifier
     from soccerdecide.learn.kinds import save_model
@@ -45,6 +44,7 @@ def mlp_run(args: argparse.Namespace, ds) -> list[str]:
 
     import numpy as np
 
+    from soccerdecide.cli.train_cmd import fit_with_options
     from soccerdecide.errors import SoccerdecideError
     from soccerdecide.learn.baselines import MLPBaseline
     from soccerdecide.learn.kinds import model_size, save_model
@@ -53,14 +53,12 @@ def mlp_run(args: argparse.Namespace, ds) -> list[str]:
         hidden = tuple(int(v) for v in args.hidden.split(","))
     except ValueError:
         raise SoccerdecideError(f"--hidden must be comma-separated integers (got '{args.hidden}')") from None
-    if not hidden or min(hidden) < 1:
-        raise SoccerdecideError(f"--hidden sizes must be positive (got '{args.hidden}')")
-    if args.max_iter < 1:
-        raise SoccerdecideError("--max-iter must be at least 1")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # convergence warnings: the epochs used are printed below
-        model = MLPBaseline(hidden_layer_sizes=hidden, alpha=args.l2, max_iter=args.max_iter,
-                            random_state=args.seed).fit(ds.X, ds.y)
+        model = fit_with_options(MLPBaseline(hidden_layer_sizes=hidden, alpha=args.l2, max_iter=args.max_iter,
+                                             random_state=args.seed), ds.X, ds.y,
+                                 {"hidden_layer_sizes": "--hidden", "alpha": "--l2", "max_iter": "--max-iter",
+                                  "random_state": "--seed"})
     save_model("mlp", model, args.output, feature_names=ds.feature_names, label_names=list(ds.class_names),
                domain=args.domain)
     acc = float(np.mean(model.predict(ds.X) == ds.y))

@@ -135,6 +135,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def _runner(learner: Learner) -> Callable[[argparse.Namespace], int]:
     def run(args: argparse.Namespace) -> int:
         from soccerdecide.data.io import read_dataset
+        from soccerdecide.data.validate import refuse_unknowns
+        from soccerdecide.engine.domains import check_domain_features, fill_unseen_players, unseen_distance
 
         ds = read_dataset(args.data)
         if ds.n_rows == 0:
@@ -142,15 +144,17 @@ def _runner(learner: Learner) -> Callable[[argparse.Namespace], int]:
 
             raise DataError("the dataset has no rows (only its header): nothing to learn from", file=args.data)
         if args.domain is not None:
-            _check_domain_features(list(ds.feature_names), args.domain, args.data)
+            check_domain_features(list(ds.feature_names), args.domain, args.data)
         filled = 0
         if not learner.takes_unknowns and args.domain == "soccer2d":
-            ds, filled = _fill_unseen_players(ds)
+            ds, filled = fill_unseen_players(ds)
         if not learner.takes_unknowns:
-            _refuse_unknowns(ds, learner.name, args.data)
+            refuse_unknowns(ds.X, ds.feature_names, args.data, learner.name,
+                            "C4.5 (train c45) takes unknown values; for seed B examples give --domain soccer2d to "
+                            "fill unseen players as the model:PATH team does")
         print(f"{args.data}: {ds.n_rows} rows, {len(ds.feature_names)} features, {len(ds.classes)} classes")
         if filled:
-            print(f"filled {filled} unknown value(s) (players not seen: distance {_unseen_distance():g} m, angle 0) "
+            print(f"filled {filled} unknown value(s) (players not seen: distance {unseen_distance():g} m, angle 0) "
                   "as the model:PATH team fills them when it consults this model")
         for line in learner.run(args, ds):
             print(line)
@@ -158,60 +162,3 @@ def _runner(learner: Learner) -> Callable[[argparse.Namespace], int]:
         return 0
 
     return run
-
-
-def _check_domain_features(names: list[str], domain: str, data: str) -> None:
-    """A model file saying `--domain D` must take D's features in D's order, or the decision engine
-    refuses it later (at `match --left model:...` or `humanoid run --model`): refuse it here instead."""
-    from soccerdecide.errors import SoccerdecideError
-
-    if domain == "soccer2d":
-        from soccerdecide.soccer2d.team.attributes import ATTRIBUTE_NAMES as expected
-    else:
-        from soccerdecide.humanoid.features import FEATURE_NAMES as expected
-    expected = list(expected)
-    if names != expected:
-        pairs = enumerate(zip(names, expected, strict=False))
-        at = next((i for i, (a, b) in pairs if a != b), min(len(names), len(expected)))
-        got = repr(names[at]) if at < len(names) else "nothing"
-        want = repr(expected[at]) if at < len(expected) else "nothing"
-        raise SoccerdecideError(f"{data}: its {len(names)} features are not the {domain} domain's {len(expected)} "
-                                f"(position {at}: {got}, expected {want}); leave out --domain or give a {domain} "
-                                "dataset")
-
-
-def _unseen_distance() -> float:
-    from soccerdecide.soccer2d.team.attributes import UNSEEN_DISTANCE
-
-    return float(UNSEEN_DISTANCE)
-
-
-def _fill_unseen_players(ds):
-    """Seed B examples for FRBCS/the MLP: unknown values filled as `engine.soccer2d.ModelSelector` does."""
-    import dataclasses
-
-    import numpy as np
-
-    from soccerdecide.soccer2d.team.attributes import impute_unknowns
-
-    n = int(np.isnan(ds.X).sum())
-    if not n:
-        return ds, 0
-    return dataclasses.replace(ds, X=impute_unknowns(ds.X, list(ds.feature_names))), n
-
-
-def _refuse_unknowns(ds, learner: str, data: str) -> None:
-    """FRBCS and the MLP need a value in every cell; seed B examples leave unseen players unknown (NaN)."""
-    import numpy as np
-
-    from soccerdecide.errors import DataError
-
-    missing = np.isnan(ds.X)
-    if missing.any():
-        rows, cols = np.nonzero(missing)  # row-major: the first unknown cell of the file
-        first, col = int(rows[0]), int(cols[0])
-        raise DataError(f"{int(missing[:, col].sum())} unknown value(s) (first in data row {first + 1}; "
-                        f"{int(missing.any(axis=1).sum())} rows have some): {learner} takes none; C4.5 "
-                        "(train c45) takes unknown values; for seed B examples give --domain soccer2d to fill unseen "
-                        "players as the model:PATH team does", file=data,
-                        column=ds.feature_names[col])

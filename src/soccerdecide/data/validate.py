@@ -131,3 +131,16 @@ def bookkeeping_columns(frame: pd.DataFrame, schema: Schema, file: str, first_ro
             else:
                 meta[b.name] = parsed
     return meta
+
+
+def refuse_unknowns(X: np.ndarray, feature_names: Sequence[str], file: str, who: str, hint: str = "") -> None:
+    """One line naming the first unknown (NaN) cell of `X` (row-major: the first of the file) when `who`
+    (a learner) takes no unknown values; `hint` says what to do instead."""
+    missing = np.isnan(X)
+    if not missing.any():
+        return
+    rows, cols = np.nonzero(missing)
+    first, col = int(rows[0]), int(cols[0])
+    raise DataError(f"{int(missing[:, col].sum())} unknown value(s) (first in data row {first + 1}; "
+                    f"{int(missing.any(axis=1).sum())} rows have some): {who} takes none"
+                    + (f"; {hint}" if hint else ""), file=file, column=feature_names[col])

@@ -8,6 +8,7 @@ path: a plain numpy forward pass over one already-validated row.
 
 from __future__ import annotations
 
+import numbers
 from typing import Any
 
 import numpy as np
@@ -18,13 +19,35 @@ from sklearn.utils.multiclass import check_classification_targets
 from sklearn.utils.validation import check_is_fitted, validate_data
 
 from soccerdecide.errors import ModelFileError
+from soccerdecide.learn.constraints import (
+    Boolean,
+    InstanceOf,
+    Interval,
+    NoneValue,
+    SequenceOf,
+    from_sklearn,
+    validate_params,
+)
 
 KIND = "mlp"
 KIND_VERSION = 1
 
 
 class MLPBaseline(ClassifierMixin, BaseEstimator):
-    """Two hidden layers (ReLU), inputs standardised on the training data, Adam, early stopping."""
+    """Two hidden layers (ReLU), inputs standardised on the training data, Adam, early stopping.
+
+    Parameters are checked at `fit` by `_parameter_constraints` (as the other learners'); a value
+    scikit-learn's `MLPClassifier` refuses comes out as the same one-line `InvalidParameterError`.
+    """
+
+    _parameter_constraints: dict = {
+        "hidden_layer_sizes": [SequenceOf(Interval(numbers.Integral, 1, None))],
+        "alpha": [Interval(numbers.Real, 0.0, None)],
+        "max_iter": [Interval(numbers.Integral, 1, None)],
+        "early_stopping": [Boolean()],
+        "random_state": [NoneValue(), Interval(numbers.Integral, 0, 2**32 - 1),
+                         InstanceOf((np.random.RandomState,), "a numpy RandomState")],
+    }
 
     def __init__(self, hidden_layer_sizes: tuple[int, ...] = (64, 32), alpha: float = 1e-4,
                  max_iter: int = 200, early_stopping: bool = True, random_state: int | None = 0) -> None:
@@ -35,6 +58,7 @@ class MLPBaseline(ClassifierMixin, BaseEstimator):
         self.random_state = random_state
 
     def fit(self, X, y):
+        validate_params(self)
         X, y = validate_data(self, X, y, dtype=np.float64)
         check_classification_targets(y)
         self.classes_, y_enc = np.unique(y, return_inverse=True)
@@ -45,9 +69,15 @@ class MLPBaseline(ClassifierMixin, BaseEstimator):
         else:
             # early stopping needs a validation split with every class; fall back on tiny data
             early = self.early_stopping and X.shape[0] >= 1000
-            self.mlp_ = MLPClassifier(hidden_layer_sizes=tuple(self.hidden_layer_sizes), alpha=self.alpha,
-                                      max_iter=self.max_iter, early_stopping=early,
-                                      random_state=self.random_state).fit(Xs, y_enc)
+            mlp = MLPClassifier(hidden_layer_sizes=tuple(self.hidden_layer_sizes), alpha=self.alpha,
+                                max_iter=self.max_iter, early_stopping=early, random_state=self.random_state)
+            try:
+                self.mlp_ = mlp.fit(Xs, y_enc)
+            except ValueError as exc:
+                mapped = from_sklearn(exc, self)
+                if mapped is None:
+                    raise
+                raise mapped from None
         self.n_iter_ = 0 if self.mlp_ is None else int(self.mlp_.n_iter_)
         self._compile()
         return self

@@ -9,12 +9,16 @@ may change without notice; this one is small and uses only public Python.
 A parameter passes when it satisfies any one of its constraints; otherwise `InvalidParameterError`
 (a `ValueError` and a `TypeError`, like scikit-learn's, and a `SoccerdecideError`, so the CLI prints
 it as one line) names the estimator, the parameter, what it accepts and what it got.
+`from_sklearn` turns scikit-learn's own `InvalidParameterError` (raised by an estimator we wrap, e.g.
+the MLP's `MLPClassifier`) into this one, with the parameter named, so every learner's refusal reads
+the same and a command line can name its option.
 """
 
 from __future__ import annotations
 
 import math
 import numbers
+import re
 from dataclasses import dataclass
 from typing import Any
 
@@ -111,6 +115,19 @@ class InstanceOf:
         return self.name
 
 
+@dataclass(frozen=True)
+class SequenceOf:
+    """A non-empty tuple or list whose every item satisfies `item` (e.g. layer sizes)."""
+
+    item: Interval
+
+    def accepts(self, value: Any) -> bool:
+        return isinstance(value, (tuple, list)) and len(value) > 0 and all(self.item.accepts(v) for v in value)
+
+    def __str__(self) -> str:
+        return f"a non-empty tuple, each item {self.item}"
+
+
 NO_VALIDATION = "no_validation"
 
 
@@ -127,3 +144,20 @@ def validate_params(estimator: Any) -> None:
         wants = " or ".join(str(c) for c in allowed)
         raise InvalidParameterError(f"{type(estimator).__name__}: parameter {name} must be {wants}, "
                                     f"got {value!r}", parameter=name)
+
+
+_SKLEARN_MESSAGE = re.compile(r"The '(?P<name>\w+)' parameter of (?P<owner>\w+) must be (?P<wants>.*)\. "
+                              r"Got (?P<got>.*) instead\.$", re.DOTALL)
+
+
+def from_sklearn(exc: BaseException, estimator: Any) -> InvalidParameterError | None:
+    """scikit-learn's `InvalidParameterError` (its message "The 'p' parameter of E must be ... Got v
+    instead.") as ours, on behalf of `estimator` (whose parameter of that name it is); None for any
+    other error. Matched by class name: scikit-learn keeps the class in a private module."""
+    if type(exc).__name__ != "InvalidParameterError" or not isinstance(exc, ValueError):
+        return None
+    m = _SKLEARN_MESSAGE.match(" ".join(str(exc).split()))
+    if m is None:
+        return InvalidParameterError(f"{type(estimator).__name__}: {' '.join(str(exc).split())}")
+    return InvalidParameterError(f"{type(estimator).__name__}: parameter {m['name']} must be {m['wants']}, "
+                                 f"got {m['got']}", parameter=m["name"])
