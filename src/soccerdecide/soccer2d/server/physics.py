@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from typing import Protocol
+from typing import Protocol, runtime_checkable
 
 import numpy as np
 
@@ -56,8 +56,10 @@ C_KICK, C_DASH, C_TURN, C_CATCH, C_MOVE, C_TURN_NECK, C_CHANGE_VIEW, C_SAY, C_TA
 C_POINTTO, C_ATTENTIONTO, C_CHANGE_FOCUS = 9, 10, 11
 
 
+@runtime_checkable
 class PhysicsListener(Protocol):
-    """What the referee hears from the physics (the server's `Referee` callbacks)."""
+    """What the referee hears from the physics (the server's `Referee` callbacks): the `Referee`, and
+    each of its referees (`referee.base.BaseReferee`)."""
 
     def kick_taken(self, player: int) -> None: ...
     def failed_kick(self, player: int) -> None: ...
