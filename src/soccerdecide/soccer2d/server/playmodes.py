@@ -140,8 +140,5 @@ def side_letter(mode: str) -> str | None:
 
 def mode_side(mode: str) -> int:
     """+1 if the mode favours the left team (`..._l`), -1 for the right, 0 otherwise."""
-    if mode.endswith("_l"):
-        return 1
-    if mode.endswith("_r"):
-        return -1
-    return 0
+    letter = side_letter(mode)
+    return 1 if letter == "l" else -1 if letter == "r" else 0

@@ -23,8 +23,6 @@ from soccerdecide.soccer2d.server.referee.geometry import (
     RIGHT,
     in_penalty_area,
     move_out_of_goal_area,
-    move_out_of_penalty,
-    truncate_to_pitch,
 )
 from soccerdecide.soccer2d.server.referee.offside import CLEAR_PLAYER_TIME
 from soccerdecide.soccer2d.server.sides import Side, same_team, side_of
@@ -130,16 +128,10 @@ class CatchRef(BaseReferee):
             self._call_catch_fault(side)
 
     def _call_catch_fault(self, side: Side) -> None:
-        x, y = truncate_to_pitch(float(self.phys.ball_pos[0]), float(self.phys.ball_pos[1]))
-        x, y = move_out_of_penalty(side, x, y)
-        self.phys.ball_catcher = -1
-        self.game.place_ball(PlayMode.of("catch_fault", side), -side, x, y)
+        self.game.call_fault("catch_fault", side)
         self.after_catch_fault_time = 0
 
     def _call_back_pass(self, side: Side) -> None:
-        x, y = truncate_to_pitch(float(self.phys.ball_pos[0]), float(self.phys.ball_pos[1]))
-        x, y = move_out_of_goal_area(side, x, y)
-        self.phys.ball_catcher = -1
-        self.game.place_ball(PlayMode.of("back_pass", side), -side, x, y)
+        self.game.call_fault("back_pass", side, move_out_of_goal_area)
         self.last_back_passer = -1
         self.after_back_pass_time = 0

@@ -28,11 +28,9 @@ from soccerdecide.soccer2d.server.referee.base import BaseReferee
 from soccerdecide.soccer2d.server.referee.geometry import (
     NEUTRAL,
     in_penalty_area,
-    move_out_of_penalty,
-    truncate_to_pitch,
 )
 from soccerdecide.soccer2d.server.referee.offside import AFTER_OFFSIDE_WAIT, CLEAR_PLAYER_TIME
-from soccerdecide.soccer2d.server.sides import side_of
+from soccerdecide.soccer2d.server.sides import Side, side_of
 
 if TYPE_CHECKING:
     from soccerdecide.soccer2d.server.referee.game import Referee
@@ -161,9 +159,6 @@ class FreeKickRef(BaseReferee):
             else:
                 self.fk_taken = False
 
-    def _call_free_kick_fault(self, side: int) -> None:
-        x, y = truncate_to_pitch(float(self.phys.ball_pos[0]), float(self.phys.ball_pos[1]))
-        x, y = move_out_of_penalty(side, x, y)
-        self.phys.ball_catcher = -1
-        self.game.place_ball(PlayMode.of("free_kick_fault", side), -side, x, y)
+    def _call_free_kick_fault(self, side: Side) -> None:
+        self.game.call_fault("free_kick_fault", side)
         self.after_fault_time = 0

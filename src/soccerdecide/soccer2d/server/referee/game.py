@@ -181,6 +181,15 @@ class Referee:
 
     # ------------------------------------------------------------------ awards (`Referee::award*`)
 
+    def call_fault(self, base: str, side: Side,
+                   move_out: Callable[[int, float, float], tuple[float, float]] = move_out_of_penalty) -> None:
+        """A fault of `side` (catch fault, back pass, free kick fault): the ball stopped on the pitch,
+        out of `side`'s area, the mode `base` of `side`; the other side takes the set play after it."""
+        x, y = truncate_to_pitch(float(self.phys.ball_pos[0]), float(self.phys.ball_pos[1]))
+        x, y = move_out(side, x, y)
+        self.phys.ball_catcher = -1
+        self.place_ball(PlayMode.of(base, side), -side, x, y)
+
     def award_free_kick(self, side: int, x: float, y: float) -> None:
         x, y = truncate_to_pitch(x, y)
         x, y = move_out_of_penalty(-side, x, y)
