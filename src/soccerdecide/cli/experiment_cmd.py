@@ -160,8 +160,8 @@ def run_controller_cmd(args: argparse.Namespace) -> int:
 
     from soccerdecide.atomicio import atomic_write
     from soccerdecide.errors import SoccerdecideError
-    from soccerdecide.experiments import markdown as md
     from soccerdecide.experiments.humanoid_experiment import summarise_trials
+    from soccerdecide.experiments.humanoid_report import controller_tables
     from soccerdecide.humanoid.trials import OperatorSpec, WorldSpec, run_trials
 
     if args.placements < 1:
@@ -189,22 +189,11 @@ def run_controller_cmd(args: argparse.Namespace) -> int:
         task = bar.add_task("trials", total=args.placements)
         out = run_trials([spec], args.placements, args.seed, world=WorldSpec(args.world, args.profile, args.field),
                          thresholds=th, jobs=args.jobs, progress=lambda name, n: bar.advance(task, n))[spec.name]
-    s = summarise_trials(out.results)
-
-    def ms(name: str, digits: int) -> str:
-        d = s[name]
-        if d["n"] == 0:
-            return "n/a"
-        tail = f" (n={d['n']})" if d["n"] < s["trials"] else ""
-        return f"{d['mean']:.{digits}f} ± {d['std']:.{digits}f}{tail}"
-
+    table_4, table_5 = controller_tables(spec.label, summarise_trials(out.results))
     count = f"{args.placements} placement{'s' if args.placements != 1 else ''}"
     print(f"{spec.label}: {count} (seed {args.seed}), {args.world} world, field {args.field}")
-    print("\n".join(md.table(["Examiner", "Time total (s)", "Angle (deg)", "Time dis (s)", "Success"],
-                            [[spec.label, ms("time_total", 1), ms("angle", 0), ms("time_dis", 1),
-                              f"{s['successes']}/{s['trials']}"]], "lrrrr")))
-    print("\n".join(md.table(["Examiner", "Action changes", "Falls"],
-                            [[spec.label, ms("action_changes", 1), ms("falls", 2)]], "lrr")))
+    print("\n".join(table_4))
+    print("\n".join(table_5))
     print(th.describe())
     if out.latencies_ns.size:
         import numpy as np

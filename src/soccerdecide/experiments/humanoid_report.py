@@ -118,6 +118,17 @@ def table5(res: dict[str, Any]) -> list[str]:
                      for c in res["controllers"]], "lrrl")
 
 
+def controller_tables(label: str, summary: dict[str, Any]) -> tuple[list[str], list[str]]:
+    """Tables 4 and 5 for one controller's trials (`humanoid run`), from `summarise_trials`' summary."""
+    n = summary["trials"]
+    table_4 = md.table(["Examiner", "Time total (s)", "Angle (deg)", "Time dis (s)", "Success"],
+                       [[label, _ms(summary["time_total"], 1, n), _ms(summary["angle"], 0, n),
+                         _ms(summary["time_dis"], 1, n), f"{summary['successes']}/{n}"]], "lrrrr")
+    table_5 = md.table(["Examiner", "Action changes", "Falls"],
+                       [[label, _ms(summary["action_changes"], 1, n), _ms(summary["falls"], 2, n)]], "lrr")
+    return table_4, table_5
+
+
 def validation_table(res: dict[str, Any]) -> list[str]:
     n = res["config"]["validation_trials"]
     lines = md.table(["Engine", "Hold", "Period", f"Success (of {n})", "Action changes", "Falls",
