@@ -17,7 +17,7 @@ effect at the end of the next simulation step.
   `(ball (pos x y z))`, `(agent (unum N) (team T) (move x y z theta_deg))`). Frames are TCP messages
   prefixed by a 4-byte big-endian length.
 - `ServerProcess` starts `rcssservermj --no-render --no-realtime --sync` on free loopback ports in a
-  temporary working directory (it writes `console.log`) and stops it by its P
+  temporary working directory (it writes `console.log`) and stops it by its PID.
 
 The concepts live in `humanoid/link/` (messages, protocol, inprocess, tcp, framing, server); this
 module re-exports them under the names users import.
