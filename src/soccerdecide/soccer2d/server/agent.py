@@ -39,7 +39,7 @@ import numpy as np
 from soccerdecide.angles import wrap_deg
 from soccerdecide.soccer2d.server.params import PlayerType, ServerParams
 from soccerdecide.soccer2d.server.playmodes import side_letter
-from soccerdecide.soccer2d.server.sides import team_of, unum_of
+from soccerdecide.soccer2d.server.sides import FIRST_TEAM, UNUMS
 
 
 class Agent(Protocol):
@@ -191,10 +191,10 @@ class WorldModel:
         v = self.view
         if self._visible is not None and not self._visible[k]:
             nan = math.nan
-            return PlayerState(unum=unum_of(k), teammate=team_of(k) == 0, goalie=bool(v.goalie[k]),
+            return PlayerState(unum=UNUMS[k], teammate=FIRST_TEAM[k], goalie=bool(v.goalie[k]),
                                type_id=int(v.type_id[k]), x=nan, y=nan, vx=nan, vy=nan, body=nan, neck=nan,
                                stamina=nan, effort=nan, recovery=nan, capacity=nan)
-        return PlayerState(unum=unum_of(k), teammate=team_of(k) == 0, goalie=bool(v.goalie[k]), type_id=int(v.type_id[k]),
+        return PlayerState(unum=UNUMS[k], teammate=FIRST_TEAM[k], goalie=bool(v.goalie[k]), type_id=int(v.type_id[k]),
                            x=float(v.pos[k, 0]), y=float(v.pos[k, 1]), vx=float(v.vel[k, 0]),
                            vy=float(v.vel[k, 1]), body=float(v.body[k]), neck=float(v.neck[k]),
                            stamina=float(v.stamina[k]), effort=float(v.effort[k]),

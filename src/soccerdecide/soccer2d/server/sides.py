@@ -56,3 +56,10 @@ def unum_of(index: int) -> int:
 def same_team(a: int, b: int) -> bool:
     """Both indices name players (>= 0) of one team."""
     return a >= 0 and b >= 0 and team_of(a) == team_of(b)
+
+
+# the same, looked up by index: for the loops over all 22 players every cycle (no call per player)
+N_PLAYERS = 2 * TEAM_SIZE
+SIDE_CHARS: tuple[str, ...] = tuple(side_of(i).char for i in range(N_PLAYERS))
+UNUMS: tuple[int, ...] = tuple(unum_of(i) for i in range(N_PLAYERS))
+FIRST_TEAM: tuple[bool, ...] = tuple(team_of(i) == 0 for i in range(N_PLAYERS))

@@ -48,7 +48,7 @@ from soccerdecide.soccer2d.server.logs.reader import finish_stoppage
 from soccerdecide.soccer2d.server.logs.source import MAX_RECORDS, ChunkReader, StopReading
 from soccerdecide.soccer2d.server.logs.writer import atomic_bytes
 from soccerdecide.soccer2d.server.playmodes import PLAYMODE_INDEX, PLAYMODE_STRINGS
-from soccerdecide.soccer2d.server.sides import side_of, unum_of
+from soccerdecide.soccer2d.server.sides import SIDE_CHARS, UNUMS
 
 SCALE = 65536.0
 MAX_BLANK_BYTES = 1 << 16  # of NO_INFO records in a row or not: a real log has next to none
@@ -480,7 +480,7 @@ def encode_v3(log: RcgLog) -> bytes:
         values = [_scaled(b) for b in show.ball]
         by_key = {(p.side, p.unum): p for p in show.players}
         for i in range(22):
-            p = by_key.get((side_of(i).char, unum_of(i)))
+            p = by_key.get((SIDE_CHARS[i], UNUMS[i]))
             values.extend(_player_values(p) if p is not None else (0,) * _PLAYER_VALUES)
         values.append(show.time)
         out += _MODE.pack(SHOW_MODE) + SHOW_STRUCT.pack(*values)

@@ -18,7 +18,7 @@ from soccerdecide.soccer2d.server.logs.lines import (
 )
 from soccerdecide.soccer2d.server.logs.model import PlayerShow, Show
 from soccerdecide.soccer2d.server.playmodes import BEFORE_KICK_OFF, TIME_OVER
-from soccerdecide.soccer2d.server.sides import side_of, unum_of
+from soccerdecide.soccer2d.server.sides import SIDE_CHARS, UNUMS
 
 
 def show_from_physics(time: int, phys, version: int) -> Show:
@@ -38,7 +38,7 @@ def show_from_physics(time: int, phys, version: int) -> Show:
     players = []
     for i in range(22):
         players.append(PlayerShow(
-            side=side_of(i).char, unum=unum_of(i), type_id=types[i],
+            side=SIDE_CHARS[i], unum=UNUMS[i], type_id=types[i],
             state=states[i] if enabled[i] else 0,
             x=p_l[i][0], y=p_l[i][1], vx=v_l[i][0], vy=v_l[i][1], body=b_l[i], neck=n_l[i], point=None,
             view_quality="h" if phys.high_quality[i] else "l", view_width=w_l[i], focus_point=(0.0, 0.0),
