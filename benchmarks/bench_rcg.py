@@ -39,20 +39,25 @@ def timed(fn, repeats: int = REPEATS) -> tuple[float, object]:
     return statistics.median(walls), out
 
 
-def old_reader(folder: Path):
-    """`read_rcg` as it was on main before the format-3 / unknown-lines work (None if git cannot say)."""
+def old_reader(folder: Path, commit: str = "bfae80d", file: str = "src/soccerdecide/soccer2d/logs/rcg.py",
+               name: str = "old_rcg"):
+    """`read_rcg` as it was at `commit` (default: main before the format-3 / unknown-lines work); None if
+    git cannot say or that module no longer imports against today's package (its imports moved)."""
     try:
-        src = subprocess.run(["git", "show", "bfae80d:src/soccerdecide/soccer2d/logs/rcg.py"], cwd=HERE,
+        src = subprocess.run(["git", "show", f"{commit}:{file}"], cwd=HERE,
                              capture_output=True, text=True, check=True).stdout
     except (OSError, subprocess.CalledProcessError):
         return None
-    path = folder / "old_rcg.py"
+    path = folder / f"{name}.py"
     path.write_text(src)
-    spec = importlib.util.spec_from_file_location("old_rcg", path)
+    spec = importlib.util.spec_from_file_location(name, path)
     module = importlib.util.module_from_spec(spec)
-    sys.modules["old_rcg"] = module
+    sys.modules[name] = module
     assert spec.loader is not None
-    spec.loader.exec_module(module)
+    try:
+        spec.loader.exec_module(module)
+    except ImportError:
+        return None
     return module.read_rcg
 
 
@@ -74,11 +79,18 @@ def main() -> str:
     n_shows = len(log.shows)
     repeats = log.repeated_cycles()
     old = old_reader(folder)
+    # issue 21 split logs/rcg.py by concept: the one-module reader just before, timed beside it
+    unsplit = old_reader(folder, "8f90eee", "src/soccerdecide/soccer2d/server/logs/rcg.py", "unsplit_rcg")
     old_walls: list[float] = []
+    unsplit_walls: list[float] = []
     for label, path in (("text v6, plain", text), ("text v6, gzip", packed), ("binary v3, plain", binary),
                         ("binary v3, gzip", binary_gz)):
         walls = []
-        for _ in range(REPEATS):
+        for k in range(REPEATS):
+            if path is text and unsplit is not None and k % 2:  # every other time first: no order effect
+                wall, got = timed(lambda: unsplit(text), 1)
+                assert len(got.shows) == n_shows
+                unsplit_walls.append(wall)
             wall, got = timed(lambda p=path: read_rcg(p), 1)
             assert len(got.shows) == n_shows and not got.unknown_lines
             walls.append(wall)
@@ -86,11 +98,19 @@ def main() -> str:
                 wall, got = timed(lambda: old(text), 1)
                 assert len(got.shows) == n_shows
                 old_walls.append(wall)
+            if path is text and unsplit is not None and not k % 2:
+                wall, got = timed(lambda: unsplit(text), 1)
+                assert len(got.shows) == n_shows
+                unsplit_walls.append(wall)
         rows.append((label, path.stat().st_size, raw_sizes[path], statistics.median(walls)))
     old_row = None
     if old_walls:
         old_row = ("text v6, plain: reader on main before", text.stat().st_size, text.stat().st_size,
                    statistics.median(old_walls))
+    unsplit_row = None
+    if unsplit_walls:
+        unsplit_row = ("text v6, plain: reader before the split (8f90eee)", text.stat().st_size,
+                       text.stat().st_size, statistics.median(unsplit_walls))
 
     lines = ["## rcg: reading game logs (`read_rcg`)", "",
              f"One full game of our simulator (`simple` vs `simple`, seed 0, 6000 cycles, {result.score[0]}-"
@@ -99,7 +119,7 @@ def main() -> str:
              f"{', '.join(map(str, log.missing_cycles())) or '-'}). Median of {REPEATS} reads each.", "",
              "| file | size on disk | uncompressed | median s | MB/s on disk | MB/s uncompressed | shows/s |",
              "|---|---:|---:|---:|---:|---:|---:|"]
-    for label, disk, raw, wall in rows + ([old_row] if old_row else []):
+    for label, disk, raw, wall in rows + [r for r in (old_row, unsplit_row) if r]:
         lines.append(f"| {label} | {disk / 1e6:.1f} MB | {raw / 1e6:.1f} MB | {wall:.2f} | {disk / 1e6 / wall:.1f} "
                      f"| {raw / 1e6 / wall:.1f} | {n_shows / wall:,.0f} |")
     text_wall = rows[0][3]
@@ -108,6 +128,9 @@ def main() -> str:
     if old_row:
         lines.append(f"Against the reader before (no unknown-line bookkeeping, no validation of show lines): "
                      f"x{old_row[3] / text_wall:.2f} (>1 = the new reader is faster).")
+    if unsplit_row:
+        lines.append(f"Against the same reader in one module, before issue 21 split rcg.py by concept (8f90eee), "
+                     f"interleaved, each first every other time: x{unsplit_row[3] / text_wall:.2f} (1 = as fast).")
     for p in folder.iterdir():
         p.unlink()
     folder.rmdir()
