@@ -43,16 +43,12 @@ from pathlib import Path
 import numpy as np
 
 from soccerdecide.errors import DataError, SoccerdecideError
-from soccerdecide.soccer2d.server.logs.rcg import (
-    PlayerShow,
-    RcgLog,
-    Show,
-    UnknownLine,
-    atomic_bytes,
-    finish_stoppage,
-)
+from soccerdecide.soccer2d.server.logs.model import PlayerShow, RcgLog, Show, UnknownLine
+from soccerdecide.soccer2d.server.logs.reader import finish_stoppage
 from soccerdecide.soccer2d.server.logs.source import MAX_RECORDS, ChunkReader, StopReading
+from soccerdecide.soccer2d.server.logs.writer import atomic_bytes
 from soccerdecide.soccer2d.server.playmodes import PLAYMODE_INDEX, PLAYMODE_STRINGS
+from soccerdecide.soccer2d.server.sides import SIDE_CHARS, UNUMS
 
 SCALE = 65536.0
 MAX_BLANK_BYTES = 1 << 16  # of NO_INFO records in a row or not: a real log has next to none
@@ -277,8 +273,8 @@ def parse_v3(data: bytes, path: str, log: RcgLog) -> RcgLog:
 
 def parse_v3_stream(reader: ChunkReader, path: str, log: RcgLog) -> RcgLog:
     """Decode a v3 stream (header included) record by record as it streams (see the module docstring);
-    at most `MAX_RECORDS` records (past them: one line, as `rcg._stopped` says)."""
-    from soccerdecide.soccer2d.server.logs.rcg import _stopped
+    at most `MAX_RECORDS` records (past them: one line, as `reader._stopped` says)."""
+    from soccerdecide.soccer2d.server.logs.reader import _stopped
 
     reader.read(4)  # ULG\x03
     mode_name, score = "", (0, 0)
@@ -484,7 +480,7 @@ def encode_v3(log: RcgLog) -> bytes:
         values = [_scaled(b) for b in show.ball]
         by_key = {(p.side, p.unum): p for p in show.players}
         for i in range(22):
-            p = by_key.get(("l" if i < 11 else "r", i % 11 + 1))
+            p = by_key.get((SIDE_CHARS[i], UNUMS[i]))
             values.extend(_player_values(p) if p is not None else (0,) * _PLAYER_VALUES)
         values.append(show.time)
         out += _MODE.pack(SHOW_MODE) + SHOW_STRUCT.pack(*values)
