@@ -54,6 +54,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
     add_realgame_command(sub)
 
+    from soccerdecide.cli.soccer2d_server_cmd import add_server_command
+
+    add_server_command(sub)
+
     from soccerdecide.cli.soccer2d_label_cmd import add_label_command
 
     add_label_command(sub)

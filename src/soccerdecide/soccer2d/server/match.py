@@ -246,6 +246,14 @@ class Match:
         self._think()
         self._step()
 
+    def step(self, *, auto_kick_off: bool = True) -> None:
+        """One server step without the agents' think, for a server whose clients act on their own
+        (`server.udp`: commands arrive over the network). `auto_kick_off=False` holds the automatic
+        kick-off (teams still connecting): the kick_off_wait count starts again."""
+        if not auto_kick_off:
+            self._wait = self.kick_off_wait + 1
+        self._step()
+
     @property
     def over(self) -> bool:
         return self.ref.playmode == TIME_OVER

@@ -1,0 +1,93 @@
+"""sense_body and the audio messages a player receives (rcssserver 19, `BodySenderPlayerV18`).
+
+`sense_body_message` prints the player's view mode, stamina / effort / capacity, speed (amount and
+direction relative to the face), neck angle, command counters, arm, focus, tackle, collisions,
+foul and focus point in the v18 order (older protocols get a prefix of it: v13-17 without the
+focus point, v12 without foul, v8-11 without collisions). There is no arm, focus or card model in
+the embedded simulator: those fields are the server's idle values.
+"""
+
+from __future__ import annotations
+
+import math
+
+from soccerdecide.angles import server_normalize_angle as normalize_angle
+from soccerdecide.soccer2d.server.physics import (
+    BALL_COLLIDE,
+    C_ATTENTIONTO,
+    C_CATCH,
+    C_CHANGE_FOCUS,
+    C_CHANGE_VIEW,
+    C_DASH,
+    C_KICK,
+    C_MOVE,
+    C_POINTTO,
+    C_SAY,
+    C_TACKLE,
+    C_TURN,
+    C_TURN_NECK,
+    PLAYER_COLLIDE,
+    POST_COLLIDE,
+    Physics,
+)
+from soccerdecide.soccer2d.server.udp.wire import num, quantize, rad_to_ideg
+
+
+def view_width_name(phys: Physics, i: int) -> str:
+    factor = float(phys.view_width[i]) / float(phys.sp.visible_angle)
+    return "narrow" if factor < 1.0 else ("wide" if factor > 1.5 else "normal")
+
+
+def sense_body_message(phys: Physics, i: int, time: int, version: int, state: int) -> str:
+    """`(sense_body TIME ...)`; `state` is the player's state bits of the step just done (collisions)."""
+    c = phys.counts[i]
+    vx, vy = float(phys.vel[i, 0]), float(phys.vel[i, 1])
+    speed = quantize(math.hypot(vx, vy), 0.01)
+    face = float(phys.body[i]) + float(phys.neck[i])
+    head = rad_to_ideg(normalize_angle(math.atan2(vy, vx) - face))
+    parts = [f"(view_mode {'high' if phys.high_quality[i] else 'low'} {view_width_name(phys, i)})",
+             f"(stamina {num(float(phys.stamina[i]))} {num(float(phys.effort[i]))} {num(float(phys.capacity[i]))})",
+             f"(speed {num(speed)} {head})", f"(head_angle {rad_to_ideg(float(phys.neck[i]))})",
+             f"(kick {c[C_KICK]})", f"(dash {c[C_DASH]})", f"(turn {c[C_TURN]})", f"(say {c[C_SAY]})",
+             f"(turn_neck {c[C_TURN_NECK]})", f"(catch {c[C_CATCH]})", f"(move {c[C_MOVE]})",
+             f"(change_view {c[C_CHANGE_VIEW]})"]
+    if version >= 18:
+        parts.append(f"(change_focus {c[C_CHANGE_FOCUS]})")
+    if version >= 8:
+        parts += [f"(arm (movable 0) (expires 0) (target 0 0) (count {c[C_POINTTO]}))",
+                  f"(focus (target none) (count {c[C_ATTENTIONTO]}))",
+                  f"(tackle (expires {int(phys.tackle_cycles[i])}) (count {c[C_TACKLE]}))"]
+    if version >= 12:
+        hits = [name for bit, name in ((BALL_COLLIDE, "(ball)"), (PLAYER_COLLIDE, "(player)"),
+                                       (POST_COLLIDE, "(post)")) if state & bit]
+        parts.append(f"(collision {' '.join(hits) if hits else 'none'})")
+    if version >= 14:
+        parts.append("(foul (charged 0) (card none))")
+    if version >= 18:
+        parts.append("(focus_point 0 0)")
+    return f"(sense_body {time} " + " ".join(parts) + ")"
+
+
+def hear_referee(time: int, message: str) -> str:
+    return f"(hear {time} referee {message})"
+
+
+def hear_self(time: int, text: str) -> str:
+    return f'(hear {time} self "{text}")'
+
+
+def hear_player(time: int, direction: int, ally: bool, unum: int, text: str) -> str:
+    """A player's say as heard by another (v8+: full message for allies and opponents)."""
+    if ally:
+        return f'(hear {time} {direction} our {unum} "{text}")'
+    return f'(hear {time} {direction} opp "{text}")'
+
+
+def say_text(arg: str) -> str | None:
+    """The text of a `(say ...)` argument (quoted or not); None if it is empty or has a quote inside."""
+    text = arg.strip()
+    if len(text) >= 2 and text[0] == '"' and text[-1] == '"':
+        text = text[1:-1]
+    if not text or '"' in text:
+        return None
+    return text

@@ -1,0 +1,667 @@
+"""The embedded simulator as a UDP soccer server: rcssserver's protocol around `match.Match`.
+
+Players connect to `server::port` (6000) with `(init TEAM (version V) [(goalie)])`, the trainer to
+`server::coach_port` (6001, needs `server::coach=true`) with `(init (version V))`, online coaches
+to `server::olcoach_port` (6002) with `(init TEAM (version V))`. Each client gets its own socket
+(the init reply comes from it), then `server_param`, `player_param` and every `player_type`.
+
+One cycle, in `SyncTimer`'s order: `(think)` to every client, then wait until every connected
+player (and every coach with its eye on) sent `(done)` (at most 1.25 s: "Someone missed a cycle"),
+executing each command when it arrives (`commands.CommandExecutor`, bad ones answered
+`(error illegal_command_form)`); then the server step (`Match.step`), referee messages,
+`sense_body` to every player, the `hear` messages of the says of the cycle (at most one per team
+per listener within `audio_cut_dist`), `see` to each player every 1 / 2 / 3 cycles at narrow /
+normal / wide width (synch-see timing; version 18 clients are synch-see from the start), and
+`see_global` to coaches with their eye on. Without `server::synch_mode` the cycle is
+`simulator_step` ms of wall time and nobody is waited for.
+
+The kick-off is automatic (`auto_mode`): `kick_off_wait` cycles after both teams have all 11
+players, or after `connect_wait` cycles of waiting. The game logs are the match's (.rcg, .rcl),
+named as rcssserver names them (`game_log_fixed_name` or `incomplete.rcg` renamed to
+`DATE-LEFT_n-vs-RIGHT_m.rcg` at the end). The server prints rcssserver's connection lines ("A new
+(v18) player (TEAM 1) connected.") so that scripts written for the real one work.
+"""
+
+from __future__ import annotations
+
+import math
+import selectors
+import socket
+import sys
+import time as _time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from soccerdecide.angles import server_normalize_angle as normalize_angle
+from soccerdecide.errors import SoccerdecideError
+from soccerdecide.soccer2d.server.commands import parse_command, split_message
+from soccerdecide.soccer2d.server.logs.rcl import RclWriter
+from soccerdecide.soccer2d.server.match import Match, result_stamp
+from soccerdecide.soccer2d.server.params import PlayerParams, ServerParams
+from soccerdecide.soccer2d.server.physics import GOALIE, STAND
+from soccerdecide.soccer2d.server.playmodes import BEFORE_KICK_OFF, PLAY_ON
+from soccerdecide.soccer2d.server.udp.body import (
+    hear_player,
+    hear_referee,
+    hear_self,
+    say_text,
+    sense_body_message,
+)
+from soccerdecide.soccer2d.server.udp.clients import (
+    COACH_INIT,
+    MAX_DATAGRAM,
+    PLAYER_INIT,
+    RECONNECT,
+    TEAM_NAME,
+    Client,
+    CoachClient,
+    PlayerClient,
+    version_of,
+)
+from soccerdecide.soccer2d.server.udp.vision import see_message
+from soccerdecide.soccer2d.server.udp.wire import init_messages, num, rad_to_ideg
+
+MAX_WAIT_S = 1.25  # rcssserver's doSendThink: 25 * 50 ms
+MAX_CYCLES_MISSED = 20
+ILLEGAL = "(error illegal_command_form)"
+
+
+class _Idle:
+    """A placeholder agent: the networked server's players act through their sockets."""
+
+    def act(self, world, commands) -> None:  # pragma: no cover - never called
+        pass
+
+
+class _RemoteTeam:
+    def __init__(self, name: str) -> None:
+        self.name = name
+
+    def create_agents(self, side: str) -> list[_Idle]:
+        return [_Idle() for _ in range(11)]
+
+
+class UdpServer:
+    """One game served over UDP (see the module docstring). `run()` plays it and returns the exit code."""
+
+    def __init__(self, sp: ServerParams, pp: PlayerParams, *, host: str = "127.0.0.1", seed: int = 0,
+                 noise: bool = True, out: Callable[[str], None] | None = None) -> None:
+        self.sp_in = sp
+        self.host = host
+        self.synch = bool(sp.synch_mode)
+        self.out = out or (lambda line: (print(line), sys.stdout.flush()))
+        self.rng = np.random.default_rng([seed, 7])
+        self.log_dir_game = Path(str(sp.game_log_dir)).expanduser()
+        self.log_dir_text = Path(str(sp.text_log_dir)).expanduser()
+        self.rcg_tmp = self._log_path(self.log_dir_game, sp.game_log_fixed, sp.game_log_fixed_name, ".rcg",
+                                      sp.game_log_compression) if sp.game_logging else None
+        self.rcl_tmp = self._log_path(self.log_dir_text, sp.text_log_fixed, sp.text_log_fixed_name, ".rcl",
+                                      sp.text_log_compression) if sp.text_logging else None
+        self.match = Match(_RemoteTeam("left_"), _RemoteTeam("right_"), seed=seed, noise=noise,
+                           server_params=sp, player_params=pp, rcg=self.rcg_tmp, rcl=None,
+                           log_version=int(sp.game_log_version), kick_off_wait=int(sp.kick_off_wait))
+        self.match.names = ("", "")
+        self.match.rcl = RclWriter(self.rcl_tmp) if self.rcl_tmp is not None else None
+        self.phys = self.match.phys
+        self.phys.enabled[:] = False
+        self.sp_sent = self.match.sp.copy(synch_mode=self.synch, auto_mode=True)
+        self.executor = self.match.executor
+        self._states = self.phys.state.copy()
+        reset_state = self.phys.reset_state
+
+        def keep_states() -> None:  # the step's state bits (collisions) for the sense_body that follows it
+            self._states = self.phys.state.copy()
+            reset_state()
+
+        self.phys.reset_state = keep_states
+        self.players: list[PlayerClient | None] = [None] * 22
+        self.by_addr: dict[tuple[str, int], PlayerClient] = {}
+        self.coaches: list[CoachClient] = []
+        self.says: list[tuple[int, str]] = []
+        self._ref_seen = 0
+        self.cycles_missed = 0
+        self.missed_total = 0
+        self.errors_sent = 0
+        self.sel = selectors.DefaultSelector()
+        self.player_port = self._listen(int(sp.port), "player")
+        self.trainer_port = self._listen(int(sp.coach_port), "trainer")
+        self.olcoach_port = self._listen(int(sp.olcoach_port), "olcoach")
+
+    # ------------------------------------------------------------------ sockets and logs
+
+    @staticmethod
+    def _log_path(folder: Path, fixed: bool, fixed_name: str, suffix: str, compression: int) -> Path:
+        folder.mkdir(parents=True, exist_ok=True)
+        name = str(fixed_name) if fixed else "incomplete"
+        return folder / (name + suffix + (".gz" if int(compression) > 0 else ""))
+
+    def _listen(self, port: int, kind: str) -> int:
+        s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        try:
+            s.bind((self.host, port))
+        except OSError as exc:
+            s.close()
+            raise SoccerdecideError(f"cannot bind {kind} port {self.host}:{port}: {exc.strerror}") from None
+        s.setblocking(False)
+        self.sel.register(s, selectors.EVENT_READ, (kind, None))
+        return s.getsockname()[1]
+
+    def _client_socket(self, client_kind: str) -> socket.socket:
+        s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        s.bind((self.host, 0))
+        s.setblocking(False)
+        return s
+
+    def close(self) -> None:
+        for key in list(self.sel.get_map().values()):
+            self.sel.unregister(key.fileobj)
+            key.fileobj.close()
+        self.sel.close()
+
+    # ------------------------------------------------------------------ receiving
+
+    def poll(self, timeout: float) -> None:
+        """Read and handle every datagram that arrives within `timeout` seconds (at least one pass)."""
+        for key, _ in self.sel.select(max(timeout, 0.0)):
+            kind, client = key.data
+            sock = key.fileobj
+            while True:
+                try:
+                    data, addr = sock.recvfrom(MAX_DATAGRAM)
+                except (BlockingIOError, InterruptedError):
+                    break
+                except OSError:
+                    break
+                text = data.split(b"\x00", 1)[0].decode("utf-8", "replace").strip()
+                if not text:
+                    continue
+                if client is not None:
+                    client.addr = addr
+                    client.last_heard = _time.monotonic()
+                    if isinstance(client, PlayerClient):
+                        self.player_message(client, text)
+                    else:
+                        self.coach_message(client, text)
+                elif kind == "player":
+                    self.player_connect(sock, addr, text)
+                else:
+                    self.coach_connect(kind, sock, addr, text)
+
+    # ------------------------------------------------------------------ players
+
+    def _team_side(self, team: str) -> str | None:
+        names = self.match.names
+        if names[0] == team:
+            return "l"
+        if names[1] == team:
+            return "r"
+        if not names[0]:
+            self.match.names = (team, names[1])
+            return "l"
+        if not names[1]:
+            self.match.names = (names[0], team)
+            return "r"
+        return None
+
+    def player_connect(self, main: socket.socket, addr: tuple[str, int], text: str) -> None:
+        known = self.by_addr.get(addr)
+        if known is not None and text.startswith("(init"):  # a retransmitted init: answer it again
+            self._send_init(known)
+            return
+        m = PLAYER_INIT.match(text)
+        r = RECONNECT.match(text)
+        if m is None and r is None:
+            main.sendto(ILLEGAL.encode() + b"\x00", addr)
+            self.errors_sent += 1
+            return
+        if r is not None:
+            self._reconnect(main, addr, r.group(1), int(r.group(2)))
+            return
+        team, version, goalie = m.group(1), version_of(m.group(2)), m.group(3) is not None
+        if not TEAM_NAME.match(team):
+            main.sendto(b"(error illegal_teamname)\x00", addr)
+            return
+        side = self._team_side(team) if self.phys.playmode == BEFORE_KICK_OFF or team in self.match.names \
+            else None
+        if side is None:
+            main.sendto(b"(error no_more_team_or_player_or_goalie)\x00", addr)
+            return
+        base = 0 if side == "l" else 11
+        taken = [self.players[base + k] is not None for k in range(11)]
+        has_goalie = any(p is not None and p.goalie for p in self.players[base:base + 11])
+        if all(taken) or (goalie and has_goalie):
+            main.sendto(b"(error no_more_team_or_player_or_goalie)\x00", addr)
+            return
+        k = taken.index(False)
+        i = base + k
+        p = PlayerClient(sock=self._client_socket("player"), addr=addr, version=version, index=i, side=side,
+                         unum=k + 1, team=team, goalie=goalie, synch_see=version >= 18)
+        self.players[i] = p
+        self.by_addr[addr] = p
+        self.sel.register(p.sock, selectors.EVENT_READ, ("player", p))
+        phys = self.phys
+        phys.enabled[i] = True
+        phys.goalie[i] = goalie
+        phys.state[i] = STAND | GOALIE if goalie else STAND
+        self._send_init(p)
+        if self.match.rcl is not None:
+            self.match.rcl.player(self.match.time, self.match.ref.stoppage, team, k + 1, text)
+        self.out(f"A new (v{version}) player ({team} {k + 1}) connected.")
+
+    def _send_init(self, p: PlayerClient) -> None:
+        p.send(f"(init {p.side} {p.unum} {self.phys.playmode})")
+        for msg in init_messages(self.sp_sent, self.match.pp, self.match.player_types, p.version):
+            p.send(msg)
+
+    def _reconnect(self, main: socket.socket, addr: tuple[str, int], team: str, unum: int) -> None:
+        side = "l" if self.match.names[0] == team else ("r" if self.match.names[1] == team else None)
+        if side is None or not 1 <= unum <= 11:
+            main.sendto(b"(error no_such_team_or_already_have_11_players)\x00", addr)
+            return
+        i = (0 if side == "l" else 11) + unum - 1
+        p = self.players[i]
+        if p is None or p.alive:
+            main.sendto(b"(error no_such_team_or_already_have_11_players)\x00", addr)
+            return
+        p.addr, p.alive, p.done = addr, True, False
+        self.by_addr[addr] = p
+        self.phys.enabled[i] = True
+        p.send(f"(reconnect {side} {self.phys.playmode})")
+        for msg in init_messages(self.sp_sent, self.match.pp, self.match.player_types, p.version):
+            p.send(msg)
+        self.out(f"A player reconnected ({team} {unum}).")
+
+    def _disconnect(self, p: PlayerClient) -> None:
+        p.alive = False
+        self.phys.enabled[p.index] = False
+        self.out(f"A player disconnected : ({p.team} {p.unum})")
+
+    def player_message(self, p: PlayerClient, text: str) -> None:
+        """A player's message: its commands in order until the first the server rejects."""
+        if not p.alive:
+            return
+        m = self.match
+        if m.rcl is not None:
+            m.rcl.player(m.time, m.ref.stoppage, p.team, p.unum, text)
+        groups = split_message(text)
+        if not groups:
+            self._error(p, side=p.side)
+            return
+        for group in groups:
+            name = group[1:-1].strip().split(" ", 1)[0]
+            if name == "done":
+                p.done = True
+                continue
+            if name == "bye":
+                self._disconnect(p)
+                return
+            if name == "synch_see":
+                p.synch_see = True
+                p.send("(ok synch_see)")
+                continue
+            if name == "clang":
+                p.send(f"(ok clang {group[1:-1].strip()[5:].strip()})")
+                continue
+            if name == "compression":
+                p.send("(ok compression 0)")
+                continue
+            if name == "score":
+                p.send(f"(score {m.time} {m.score[0 if p.side == 'l' else 1]} {m.score[1 if p.side == 'l' else 0]})")
+                continue
+            if name == "sense_body":
+                p.send(sense_body_message(self.phys, p.index, m.time, p.version, int(self._states[p.index])))
+                continue
+            parsed = parse_command(group)
+            if parsed is None:
+                self.executor.stats.total[p.side] += 1
+                self.executor.stats.count(p.side, "unknown")
+                self._error(p, side=p.side)
+                return
+            cmd, args = parsed
+            if cmd == "say":
+                said = say_text(args[0])
+                if said is None or len(said) > int(self.sp_sent.say_msg_size):
+                    self.executor.stats.total[p.side] += 1
+                    self.executor.stats.count(p.side, "out_of_range")
+                    continue
+                self.says.append((p.index, said))
+            if cmd == "change_view" and len(group[1:-1].split()) == 3 and group[1:-1].split()[2] == "low" \
+                    and p.synch_see:
+                continue  # synch-see players keep high quality (Player::change_view)
+            self.executor.execute(p.index, p.side, cmd, args)
+
+    def _error(self, client: Client, *, side: str | None = None) -> None:
+        client.send(ILLEGAL)
+        self.errors_sent += 1
+
+    # ------------------------------------------------------------------ coaches
+
+    def coach_connect(self, kind: str, main: socket.socket, addr: tuple[str, int], text: str) -> None:
+        m = COACH_INIT.match(text)
+        if m is None:
+            main.sendto(ILLEGAL.encode() + b"\x00", addr)
+            return
+        version = version_of(m.group(2))
+        if kind == "trainer":
+            if not self.sp_sent.coach:
+                main.sendto(b"(error connected_offline_coach_without_coach_mode)\x00", addr)
+                return
+            if any(c.side is None and c.alive for c in self.coaches):
+                main.sendto(b"(error no_more_coach)\x00", addr)
+                return
+            c = CoachClient(sock=self._client_socket("trainer"), addr=addr, version=version, side=None)
+            reply = "(init ok)"
+        else:
+            team = m.group(1) or ""
+            names = self.match.names
+            side = "l" if names[0] == team and team else ("r" if names[1] == team and team else None)
+            if side is None or any(c.side == side and c.alive for c in self.coaches):
+                main.sendto(b"(error no_such_team_or_already_have_coach)\x00", addr)
+                return
+            c = CoachClient(sock=self._client_socket("olcoach"), addr=addr, version=version, side=side, team=team)
+            reply = f"(init {side} ok)"
+        self.coaches.append(c)
+        self.sel.register(c.sock, selectors.EVENT_READ, (kind, c))
+        c.send(reply)
+        for msg in init_messages(self.sp_sent, self.match.pp, self.match.player_types, version):
+            c.send(msg)
+        self.out(f"A new (v{version}) {'offline coach' if c.side is None else 'online coach (' + c.team + ')'} "
+                 "connected.")
+
+    def _global_view(self, head: str) -> str:
+        phys = self.phys
+        names = self.match.names
+        items = ["((g r) 52.5 0)", "((g l) -52.5 0)",
+                 f"((b) {num(float(phys.ball_pos[0]))} {num(float(phys.ball_pos[1]))} "
+                 f"{num(float(phys.ball_vel[0]))} {num(float(phys.ball_vel[1]))})"]
+        for i in np.flatnonzero(phys.enabled):
+            i = int(i)
+            goalie = " goalie" if phys.goalie[i] else ""
+            items.append(f'((p "{names[0 if i < 11 else 1]}" {int(phys.unum[i])}{goalie}) '
+                         f"{num(float(phys.pos[i, 0]))} {num(float(phys.pos[i, 1]))} "
+                         f"{num(float(phys.vel[i, 0]))} {num(float(phys.vel[i, 1]))} "
+                         f"{rad_to_ideg(float(phys.body[i]))} {rad_to_ideg(float(phys.neck[i]))})")
+        return f"({head} {self.match.time} " + " ".join(items) + ")"
+
+    def coach_message(self, c: CoachClient, text: str) -> None:
+        groups = split_message(text)
+        if not groups:
+            self._error(c)
+            return
+        for group in groups:
+            words = group[1:-1].split()
+            name = words[0] if words else ""
+            if name == "done":
+                c.done = True
+            elif name == "bye":
+                c.alive = False
+            elif name == "eye" and len(words) == 2 and words[1] in ("on", "off"):
+                c.eye = words[1] == "on"
+                c.send(f"(ok eye {words[1]})")
+            elif name == "ear" and len(words) == 2 and words[1] in ("on", "off"):
+                c.ear = words[1] == "on"
+                c.send(f"(ok ear {words[1]})")
+            elif name == "look":
+                c.send(self._global_view("ok look"))
+            elif name == "team_names":
+                names = self.match.names
+                teams = "".join(f" (team {s} {n})" for s, n in zip("lr", names, strict=True) if n)
+                c.send(f"(ok team_names{teams})")
+            elif name == "change_player_type" and self._change_type(c, words[1:]):
+                pass
+            elif name == "say":
+                said = group[1:-1].strip()[3:].strip()
+                source = "coach" if c.side is None else f"online_coach_{'left' if c.side == 'l' else 'right'}"
+                for p in self.players:
+                    if p is not None and p.alive and (c.side is None or p.side == c.side):
+                        p.send(f"(hear {self.match.time} {source} {said})")
+                c.send("(ok say)")
+            elif c.side is None and self._trainer_command(c, name, words[1:]):
+                pass
+            else:
+                self._error(c)
+                return
+
+    def _change_type(self, c: CoachClient, args: list[str]) -> bool:
+        """`(change_player_type UNUM TYPE)` (online coach) / `(change_player_type TEAM UNUM TYPE)` (trainer)."""
+        if c.side is None:
+            if len(args) != 3 or args[0] not in self.match.names:
+                return False
+            side = "l" if self.match.names[0] == args[0] else "r"
+            args = args[1:]
+        else:
+            side = c.side
+        try:
+            unum, type_id = int(args[0]), int(args[1])
+        except (ValueError, IndexError):
+            return False
+        if not 1 <= unum <= 11 or not 0 <= type_id < len(self.match.player_types):
+            c.send("(error out_of_range_player_type)" if 1 <= unum <= 11 else "(error no_such_player)")
+            return True
+        if c.side is not None and self.phys.playmode == PLAY_ON:
+            c.send("(error cannot_sub_while_playon)")
+            return True
+        i = (0 if side == "l" else 11) + unum - 1
+        team_types = [int(t) for t in self.phys.type_id[(0 if side == "l" else 11):(11 if side == "l" else 22)]]
+        team_types[unum - 1] = type_id
+        if type_id != 0 and team_types.count(type_id) > int(self.match.pp.pt_max):
+            c.send("(error max_of_that_type_on_field)")
+            return True
+        ids = self.phys.type_id.copy()
+        ids[i] = type_id
+        self.phys.set_types(ids)
+        self.phys.stamina[i] = float(self.sp_sent.stamina_max)
+        self.phys.effort[i] = self.phys.effort_max[i]
+        self.phys.recovery[i] = 1.0
+        self.phys.capacity[i] = float(self.sp_sent.stamina_capacity)
+        c.send(f"(ok change_player_type {unum} {type_id})" if c.side is not None
+               else f"(ok change_player_type {self.match.names[0 if side == 'l' else 1]} {unum} {type_id})")
+        for p in self.players:
+            if p is not None and p.alive:
+                p.send(f"(change_player_type {unum} {type_id})" if p.side == side
+                       else f"(change_player_type {unum})")
+        return True
+
+    def _trainer_command(self, c: CoachClient, name: str, args: list[str]) -> bool:
+        """The trainer's move (ball or a player), change_mode, recover, start, check_ball."""
+        phys, ref = self.phys, self.match.ref
+        if name == "change_mode" and len(args) == 1:
+            if args[0] == "kick_off_l" or args[0] == "kick_off_r":
+                ref.place_ball(None, 1 if args[0].endswith("l") else -1, 0.0, 0.0)
+            ref.change_play_mode(args[0])
+            c.send("(ok change_mode)")
+            return True
+        if name == "start":
+            if phys.playmode == BEFORE_KICK_OFF:
+                ref.kick_off()
+            c.send("(ok start)")
+            return True
+        if name == "recover":
+            phys.recover_all()
+            c.send("(ok recover)")
+            return True
+        if name == "check_ball":
+            x, y = float(phys.ball_pos[0]), float(phys.ball_pos[1])
+            where = "in_field" if abs(x) <= 52.5 and abs(y) <= 34.0 else "out_of_field"
+            c.send(f"(ok check_ball {self.match.time} {where})")
+            return True
+        if name == "move" and args:
+            text = " ".join(args)
+            try:
+                if text.startswith("(ball)"):
+                    nums = [float(v) for v in text[len("(ball)"):].split()]
+                    if len(nums) not in (2, 4):
+                        return False
+                    phys.place_ball(nums[0], nums[1], *(nums[2:4] if len(nums) == 4 else (0.0, 0.0)))
+                elif text.startswith("(player"):
+                    head, _, rest = text.partition(")")
+                    team, unum = head[len("(player"):].split()
+                    nums = [float(v) for v in rest.split()]
+                    side = 0 if self.match.names[0] == team else (1 if self.match.names[1] == team else None)
+                    if side is None or not 1 <= int(unum) <= 11 or len(nums) not in (2, 3, 5):
+                        return False
+                    i = 11 * side + int(unum) - 1
+                    phys.place_player(i, nums[0], nums[1], nums[2] if len(nums) >= 3 else None)
+                    if len(nums) == 5:
+                        phys.vel[i] = (nums[3], nums[4])
+                else:
+                    return False
+            except ValueError:
+                return False
+            c.send("(ok move)")
+            return True
+        return False
+
+    # ------------------------------------------------------------------ one cycle
+
+    def _connected(self) -> list[PlayerClient]:
+        return [p for p in self.players if p is not None and p.alive]
+
+    def _think(self) -> None:
+        """Send (think) and wait for every connected player's (done) (synch mode)."""
+        players = self._connected()
+        coaches = [c for c in self.coaches if c.alive and c.eye]
+        for p in players:
+            p.done = False
+            p.send("(think)")
+        for c in coaches:
+            c.done = False
+            c.send("(think)")
+        started = _time.monotonic()
+        while True:
+            waiting = [p for p in players if p.alive and not p.done] + [c for c in coaches if c.alive and not c.done]
+            if not waiting:
+                self.cycles_missed = 0
+                return
+            left = MAX_WAIT_S - (_time.monotonic() - started)
+            if left <= 0:
+                if self.match.time > 0:
+                    self.cycles_missed += 1
+                    self.missed_total += 1
+                    print(f"Someone missed a cycle at {self.match.time}", file=sys.stderr, flush=True)
+                return
+            self.poll(min(left, 0.05))
+
+    def _after_step(self) -> None:
+        """Referee messages, sense_body, hear, see, see_global: what the clients get after a step."""
+        m, phys = self.match, self.phys
+        t = m.time
+        players = self._connected()
+        for _, _, message in m.referee_log[self._ref_seen:]:
+            for p in players:
+                p.send(hear_referee(t, message))
+            for c in self.coaches:
+                if c.alive and (c.side is not None or c.ear):
+                    c.send(hear_referee(t, message))
+        self._ref_seen = len(m.referee_log)
+        order = list(players)
+        self.rng.shuffle(order)
+        for p in order:
+            p.send(sense_body_message(phys, p.index, t, p.version, int(self._states[p.index])))
+        self._deliver_says(t, players)
+        for p in order:
+            p.see_count += 1
+            width = float(phys.view_width[p.index]) / float(self.sp_sent.visible_angle)
+            interval = 1 if width < 1.0 else (3 if width > 1.5 else 2)
+            if p.see_count >= interval:
+                p.see_count = 0
+                p.send(see_message(phys, p.index, t, m.names, self.rng))
+        for c in self.coaches:
+            if c.alive and c.eye:
+                c.send(self._global_view("see_global"))
+
+    def _deliver_says(self, t: int, players: list[PlayerClient]) -> None:
+        if not self.says:
+            return
+        phys = self.phys
+        cut = float(self.sp_sent.audio_cut_dist)
+        says, self.says = self.says, []
+        for p in players:
+            heard = {True: False, False: False}
+            face = float(phys.body[p.index]) + float(phys.neck[p.index])
+            for speaker, text in says:
+                if speaker == p.index:
+                    p.send(hear_self(t, text))
+                    continue
+                ally = (speaker < 11) == (p.index < 11)
+                dx = float(phys.pos[speaker, 0] - phys.pos[p.index, 0])
+                dy = float(phys.pos[speaker, 1] - phys.pos[p.index, 1])
+                if heard[ally] or math.hypot(dx, dy) > cut or not phys.enabled[speaker]:
+                    continue
+                heard[ally] = True
+                direction = rad_to_ideg(normalize_angle(math.atan2(dy, dx) - face))
+                p.send(hear_player(t, direction, ally, int(phys.unum[speaker]), text))
+
+    def _kick_off_allowed(self) -> bool:
+        full = all(p is not None and p.alive for p in self.players)
+        return full or self.match.ref.stoppage >= int(self.sp_sent.connect_wait)
+
+    def cycle(self) -> None:
+        """One cycle: think (synch) or one simulator step of wall time (real time), step, send."""
+        if self.synch:
+            if not self._connected():
+                self.poll(0.05)  # nobody yet: run slowly, as rcssserver does at time 0
+            else:
+                self._think()
+        else:
+            deadline = self._next_step
+            while True:
+                left = deadline - _time.monotonic()
+                if left <= 0:
+                    break
+                self.poll(left)
+            self._next_step = max(deadline + float(self.sp_sent.simulator_step) / 1000.0, _time.monotonic())
+        self.match.step(auto_kick_off=self._kick_off_allowed())
+        self._after_step()
+
+    # ------------------------------------------------------------------ the game
+
+    def run(self, max_wall_seconds: float | None = None) -> int:
+        """Serve until time over (or `max_wall_seconds`), close the logs, print the result; 0 if all went well."""
+        self.out(f"soccerdecide soccer2d server: players on {self.host}:{self.player_port}, trainer on "
+                 f"{self.trainer_port}, online coaches on {self.olcoach_port}, "
+                 f"{'synch' if self.synch else 'real-time'} mode")
+        self.out("Waiting for players to connect")
+        self._next_step = _time.monotonic()
+        started = _time.monotonic()
+        code = 0
+        try:
+            while not self.match.over:
+                if max_wall_seconds is not None and _time.monotonic() - started > max_wall_seconds:
+                    self.out("Stopped: the wall-time limit was reached before time over")
+                    code = 1
+                    break
+                if self.synch and self.cycles_missed > MAX_CYCLES_MISSED:
+                    print("Waiting too long for clients! Exiting", file=sys.stderr, flush=True)
+                    code = 1
+                    break
+                self.cycle()
+        except BaseException:
+            for w in (self.match.rcg, self.match.rcl):
+                if w is not None:
+                    w.abort()
+            self.close()
+            raise
+        self._finish()
+        self.close()
+        return code
+
+    def _finish(self) -> None:
+        m = self.match
+        names = m.names
+        if m.rcg is not None:
+            m.rcg.write_result(m.time, result_stamp(m.start_time), names, m.score)
+        for w in (m.rcg, m.rcl):
+            if w is not None:
+                w.close()
+        for tmp, fixed in ((self.rcg_tmp, self.sp_in.game_log_fixed), (self.rcl_tmp, self.sp_in.text_log_fixed)):
+            if tmp is not None and not fixed and tmp.exists():
+                dated = _time.strftime(str(self.sp_in.log_date_format), _time.localtime(m.start_time)) \
+                    if self.sp_in["game_log_dated"] else ""
+                final = f"{dated}{names[0] or 'null'}_{m.score[0]}-vs-{names[1] or 'null'}_{m.score[1]}"
+                tmp.replace(tmp.with_name(final + tmp.name[len("incomplete"):]))
+        left, right = names[0] or "null", names[1] or "null"
+        self.out(f"Game over: {left} {m.score[0]} - {m.score[1]} {right} at cycle {m.time} "
+                 f"({self.missed_total} cycles a client missed, {self.errors_sent} error replies)")

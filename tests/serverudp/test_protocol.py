@@ -1,0 +1,155 @@
+"""The embedded server's UDP protocol, checked with raw sockets on loopback (no external program).
+
+The server runs in a thread on ephemeral ports (`server::port=0`), so these tests need no network
+namespace; the games with HELIOS-base are in test_helios_games.py.
+"""
+
+from __future__ import annotations
+
+import math
+import socket
+import threading
+import time
+
+import pytest
+
+from soccerdecide.cli.soccer2d_server_cmd import parse_options
+from soccerdecide.errors import SoccerdecideError
+from soccerdecide.soccer2d.server.udp.server import UdpServer
+from soccerdecide.soccer2d.team.rcss.landmarks import landmark
+from soccerdecide.soccer2d.team.rcss.messages import (
+    InitReply,
+    Params,
+    See,
+    SenseBody,
+    ServerError,
+    Unparsed,
+    parse_message,
+)
+from soccerdecide.soccer2d.team.rcss.world import localise
+
+
+class Raw:
+    """A bare UDP client: sends to the main port, then to the port the init reply came from."""
+
+    def __init__(self, port: int) -> None:
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.sock.bind(("127.0.0.1", 0))
+        self.sock.settimeout(3.0)
+        self.dest = ("127.0.0.1", port)
+
+    def send(self, text: str) -> None:
+        self.sock.sendto(text.encode() + b"\x00", self.dest)
+
+    def recv(self) -> tuple[str, tuple[str, int]]:
+        data, addr = self.sock.recvfrom(8192)
+        return data.rstrip(b"\x00").decode(), addr
+
+    def until(self, prefix: str, limit: int = 400) -> str:
+        for _ in range(limit):
+            text, _ = self.recv()
+            if text.startswith(prefix):
+                return text
+        raise AssertionError(f"no {prefix} message")
+
+    def init(self, text: str) -> tuple[str, list[str]]:
+        self.send(text)
+        reply, addr = self.recv()
+        self.dest = addr
+        rest = []
+        if reply.startswith("(init") or reply.startswith("(reconnect"):
+            for _ in range(20):
+                rest.append(self.recv()[0])
+        return reply, rest
+
+    def close(self) -> None:
+        self.sock.close()
+
+
+def start_server(*options: str, max_seconds: float = 20.0) -> tuple[UdpServer, threading.Thread, list[str]]:
+    sp, pp = parse_options(["server::port=0", "server::coach_port=0", "server::olcoach_port=0",
+                            "server::synch_mode=true", "server::game_logging=false",
+                            "server::text_logging=false", *options])
+    lines: list[str] = []
+    server = UdpServer(sp, pp, seed=3, out=lines.append)
+    thread = threading.Thread(target=server.run, kwargs={"max_wall_seconds": max_seconds}, daemon=True)
+    thread.start()
+    return server, thread, lines
+
+
+def test_init_handshake_gives_side_unum_params_and_types_from_a_private_port():
+    server, thread, lines = start_server()
+    c = Raw(server.player_port)
+    try:
+        reply, rest = c.init("(init TEAMA (version 18) (goalie))")
+        assert reply == "(init l 1 before_kick_off)"
+        assert c.dest[1] != server.player_port  # every client gets its own port
+        parsed = [parse_message(m) for m in rest]
+        assert isinstance(parse_message(reply), InitReply)
+        assert [p.kind for p in parsed[:2]] == ["server_param", "player_param"]
+        assert all(isinstance(p, Params) and p.kind == "player_type" for p in parsed[2:20])
+        assert parsed[0].values["synch_mode"] == 1 and parsed[0].values["ball_decay"] == 0.94
+        assert parsed[2].values["team_far_length"] == pytest.approx(125.096)
+        assert any("A new (v18) player (TEAMA 1) connected." == line for line in lines)
+    finally:
+        c.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)
+
+
+def test_second_team_plays_right_and_a_third_team_is_refused():
+    server, thread, _ = start_server()
+    a, b, x = Raw(server.player_port), Raw(server.player_port), Raw(server.player_port)
+    try:
+        assert a.init("(init AA (version 18))")[0] == "(init l 1 before_kick_off)"
+        assert b.init("(init BB (version 15))")[0] == "(init r 1 before_kick_off)"
+        reply, _ = x.init("(init CC (version 18))")
+        assert isinstance(parse_message(reply), ServerError)
+        assert reply == "(error no_more_team_or_player_or_goalie)"
+    finally:
+        for c in (a, b, x):
+            c.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)
+
+
+def test_synch_cycle_sense_body_see_and_an_illegal_command():
+    server, thread, _ = start_server()
+    c = Raw(server.player_port)
+    try:
+        c.init("(init SOLO (version 18))")
+        c.until("(think)")
+        c.send("(move -10 5)(turn_neck 30)(done)")
+        sb = parse_message(c.until("(sense_body"))
+        assert isinstance(sb, SenseBody) and sb.time == 0
+        see = None
+        for _ in range(6):  # normal width: a see every second cycle
+            text = c.until("(")
+            if text.startswith("(think)"):
+                c.send("(done)")
+            elif text.startswith("(see"):
+                see = parse_message(text)
+                break
+        assert isinstance(see, See), "no see within three cycles"
+        flags = [(landmark(o.name, "l"), o.distance, o.direction) for o in see.objects
+                 if o.kind in ("flag", "goal") and not o.close and landmark(o.name, "l") is not None]
+        x, y, face = localise(flags)
+        assert math.hypot(x + 10.0, y - 5.0) < 0.3  # the see places the player where it moved
+        assert abs(((face - 30.0) + 180.0) % 360.0 - 180.0) < 2.0  # body 0 + neck 30
+        c.send("(dash 50)(fly 3)(done)")
+        text = c.until("(error")
+        assert text == "(error illegal_command_form)"
+        assert not isinstance(parse_message(text), Unparsed)
+    finally:
+        c.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)
+
+
+def test_bad_options_are_one_line_errors():
+    with pytest.raises(SoccerdecideError, match="server::NAME=VALUE"):
+        parse_options(["synch_mode=true"])
+    with pytest.raises(SoccerdecideError, match="unknown server parameter 'no_such'"):
+        parse_options(["server::no_such=1"])
+    with pytest.raises(SoccerdecideError, match="synch_mode"):
+        parse_options(["server::synch_mode=maybe"])
