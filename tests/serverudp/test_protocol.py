@@ -69,7 +69,7 @@ class Raw:
 def start_server(*options: str, max_seconds: float = 20.0) -> tuple[UdpServer, threading.Thread, list[str]]:
     sp, pp = parse_options(["server::port=0", "server::coach_port=0", "server::olcoach_port=0",
                             "server::synch_mode=true", "server::game_logging=false",
-                            "server::text_logging=false", *options])
+                            "server::text_logging=false", "server::game_over_wait=1", *options])
     lines: list[str] = []
     server = UdpServer(sp, pp, seed=3, out=lines.append)
     thread = threading.Thread(target=server.run, kwargs={"max_wall_seconds": max_seconds}, daemon=True)
@@ -153,3 +153,43 @@ def test_bad_options_are_one_line_errors():
         parse_options(["server::no_such=1"])
     with pytest.raises(SoccerdecideError, match="synch_mode"):
         parse_options(["server::synch_mode=maybe"])
+
+
+def test_monitor_gets_params_then_shows_with_playmode_and_teams():
+    server, thread, _ = start_server()
+    mon = Raw(server.player_port)
+    try:
+        mon.send("(dispinit version 5)")
+        first, addr = mon.recv()
+        assert first.startswith("(server_param ") and addr[1] != server.player_port
+        show = mon.until("(show ")
+        assert show.startswith("(show 0 (pm 1) (tm null null 0 0) ((b) 0 0 0 0) ((l 1) 0 0 ")
+        assert show.count("((l ") == 11 and show.count("((r ") == 11
+        mon.dest = addr
+        mon.send("(dispstart)")
+        assert mon.until("(ok ") == "(ok start)"
+        assert mon.until("(show 1 ").startswith("(show 1 (pm 4) ")  # kick_off_l, the clock runs
+    finally:
+        mon.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)
+
+
+def test_real_time_mode_steps_on_the_clock_without_waiting_for_done():
+    server, thread, _ = start_server("server::synch_mode=false", "server::simulator_step=20",
+                                     "server::kick_off_wait=3", "server::connect_wait=3")
+    c = Raw(server.player_port)
+    try:
+        reply, rest = c.init("(init CLOCK (version 18))")
+        assert parse_message(rest[0]).values["synch_mode"] == 0
+        times = []
+        while len(times) < 8:
+            text = c.until("(")
+            assert not text.startswith("(think)")  # nobody is waited for
+            if text.startswith("(sense_body"):
+                times.append(parse_message(text).time)
+        assert times[-1] > times[0]  # the clock ran (kick-off after connect_wait) with no (done) sent
+    finally:
+        c.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)

@@ -65,3 +65,8 @@ class CoachClient(Client):
     team: str = ""
     eye: bool = False
     ear: bool = False
+
+
+@dataclass(eq=False)
+class MonitorClient(Client):
+    """A monitor (rcssmonitor, soccerwindow2) of the text protocol 3-5."""

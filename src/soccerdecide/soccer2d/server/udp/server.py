@@ -57,9 +57,11 @@ from soccerdecide.soccer2d.server.udp.clients import (
     TEAM_NAME,
     Client,
     CoachClient,
+    MonitorClient,
     PlayerClient,
     version_of,
 )
+from soccerdecide.soccer2d.server.udp.monitor import MAX_VERSION, MIN_VERSION, monitor_init_lines, monitor_show
 from soccerdecide.soccer2d.server.udp.vision import see_message
 from soccerdecide.soccer2d.server.udp.wire import init_messages, num, rad_to_ideg
 
@@ -119,6 +121,7 @@ class UdpServer:
         self.players: list[PlayerClient | None] = [None] * 22
         self.by_addr: dict[tuple[str, int], PlayerClient] = {}
         self.coaches: list[CoachClient] = []
+        self.monitors: list[MonitorClient] = []
         self.says: list[tuple[int, str]] = []
         self._ref_seen = 0
         self.cycles_missed = 0
@@ -182,6 +185,8 @@ class UdpServer:
                     client.last_heard = _time.monotonic()
                     if isinstance(client, PlayerClient):
                         self.player_message(client, text)
+                    elif isinstance(client, MonitorClient):
+                        self.monitor_message(client, text)
                     else:
                         self.coach_message(client, text)
                 elif kind == "player":
@@ -205,7 +210,33 @@ class UdpServer:
             return "r"
         return None
 
+    def monitor_connect(self, main: socket.socket, addr: tuple[str, int], text: str) -> None:
+        words = text.strip("()").split()
+        version = version_of(words[2] if len(words) == 3 and words[1] == "version" else None, default=1)
+        if not MIN_VERSION <= version <= MAX_VERSION:
+            main.sendto(f"(error unsupported_monitor_version {version})".encode() + b"\x00", addr)
+            return
+        mon = MonitorClient(sock=self._client_socket("monitor"), addr=addr, version=version)
+        self.monitors.append(mon)
+        self.sel.register(mon.sock, selectors.EVENT_READ, ("monitor", mon))
+        for line in monitor_init_lines(self.sp_sent, self.match.pp, self.match.player_types):
+            mon.send(line)
+        self.out(f"A new (v{version}) monitor connected.")
+
+    def monitor_message(self, mon: MonitorClient, text: str) -> None:
+        if text.startswith("(dispbye"):
+            mon.alive = False
+        elif text.startswith("(dispstart"):
+            if self.phys.playmode == BEFORE_KICK_OFF:
+                self.match.ref.kick_off()
+            mon.send("(ok start)")
+        else:
+            self._error(mon)
+
     def player_connect(self, main: socket.socket, addr: tuple[str, int], text: str) -> None:
+        if text.startswith("(dispinit"):
+            self.monitor_connect(main, addr, text)
+            return
         known = self.by_addr.get(addr)
         if known is not None and text.startswith("(init"):  # a retransmitted init: answer it again
             self._send_init(known)
@@ -519,7 +550,7 @@ class UdpServer:
     def _connected(self) -> list[PlayerClient]:
         return [p for p in self.players if p is not None and p.alive]
 
-    def _think(self) -> None:
+    def _think(self, max_wait: float = MAX_WAIT_S, count_missed: bool = True) -> None:
         """Send (think) and wait for every connected player's (done) (synch mode)."""
         players = self._connected()
         coaches = [c for c in self.coaches if c.alive and c.eye]
@@ -535,9 +566,9 @@ class UdpServer:
             if not waiting:
                 self.cycles_missed = 0
                 return
-            left = MAX_WAIT_S - (_time.monotonic() - started)
+            left = max_wait - (_time.monotonic() - started)
             if left <= 0:
-                if self.match.time > 0:
+                if self.match.time > 0 and count_missed:
                     self.cycles_missed += 1
                     self.missed_total += 1
                     print(f"Someone missed a cycle at {self.match.time}", file=sys.stderr, flush=True)
@@ -571,6 +602,10 @@ class UdpServer:
         for c in self.coaches:
             if c.alive and c.eye:
                 c.send(self._global_view("see_global"))
+        monitors = [mon for mon in self.monitors if mon.alive]
+        if monitors:
+            for mon in monitors:
+                mon.send(monitor_show(t, phys.playmode, m.names, m.score, phys, mon.version))
 
     def _deliver_says(self, t: int, players: list[PlayerClient]) -> None:
         if not self.says:
@@ -596,13 +631,17 @@ class UdpServer:
 
     def _kick_off_allowed(self) -> bool:
         full = all(p is not None and p.alive for p in self.players)
-        return full or self.match.ref.stoppage >= int(self.sp_sent.connect_wait)
+        return full or self.match.time > 0 or self.match.ref.stoppage >= int(self.sp_sent.connect_wait)
 
-    def cycle(self) -> None:
-        """One cycle: think (synch) or one simulator step of wall time (real time), step, send."""
+    def cycle(self, *, after_game: bool = False) -> None:
+        """One cycle: think (synch) or one simulator step of wall time (real time), step, send.
+        `after_game`: one of the `game_over_wait` cycles after time over (clients are leaving: a short
+        wait, no missed cycles counted)."""
         if self.synch:
             if not self._connected():
                 self.poll(0.05)  # nobody yet: run slowly, as rcssserver does at time 0
+            elif after_game:
+                self._think(max_wait=0.1, count_missed=False)
             else:
                 self._think()
         else:
@@ -638,6 +677,10 @@ class UdpServer:
                     code = 1
                     break
                 self.cycle()
+            for _ in range(int(self.sp_sent.game_over_wait) if code == 0 else 0):
+                if not self._connected():
+                    break
+                self.cycle(after_game=True)  # rcssserver waits game_over_wait cycles before it quits
         except BaseException:
             for w in (self.match.rcg, self.match.rcl):
                 if w is not None:

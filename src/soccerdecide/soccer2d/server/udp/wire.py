@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 
+from soccerdecide.soccer2d.server.logs.rcg import format_param_value
 from soccerdecide.soccer2d.server.params import PlayerParams, PlayerType, ServerParams
 
 # server_param names a client of protocol < 18 does not get (absent from the real server's v15 init).
@@ -25,14 +26,8 @@ NEWER_TYPE_FIELDS_FROM = "unum_far_length"
 
 
 def num(value: float | int | bool) -> str:
-    """A number as `ostream <<` prints it (6 significant digits, no trailing zeros)."""
-    if isinstance(value, bool):
-        return "1" if value else "0"
-    if isinstance(value, int):
-        return str(value)
-    if not math.isfinite(value):
-        return "nan" if math.isnan(value) else ("inf" if value > 0 else "-inf")
-    return format(value, ".6g")
+    """A number as `ostream <<` prints it (6 significant digits, no trailing zeros), as in the logs."""
+    return format_param_value(value)
 
 
 def quantize(value: float, step: float) -> float:
@@ -45,20 +40,14 @@ def rad_to_ideg(rad: float) -> int:
     return int(round(math.degrees(rad)))
 
 
-def _value(value) -> str:
-    if isinstance(value, str):
-        return f'"{value}"'
-    return num(value)
-
-
 def server_param_message(sp: ServerParams, version: int) -> str:
     items = sorted((k, v) for k, v in sp.items()
                    if k not in NOT_SENT and (version >= 18 or k not in NEWER_SERVER_PARAMS))
-    return "(server_param " + "".join(f"({k} {_value(v)})" for k, v in items) + ")"
+    return "(server_param " + "".join(f"({k} {format_param_value(v)})" for k, v in items) + ")"
 
 
 def player_param_message(pp: PlayerParams) -> str:
-    return "(player_param " + "".join(f"({k} {_value(v)})" for k, v in sorted(pp.items())) + ")"
+    return "(player_param " + "".join(f"({k} {format_param_value(v)})" for k, v in sorted(pp.items())) + ")"
 
 
 def player_type_message(pt: PlayerType, version: int) -> str:
