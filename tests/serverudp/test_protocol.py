@@ -193,3 +193,26 @@ def test_real_time_mode_steps_on_the_clock_without_waiting_for_done():
         c.close()
         server.match.ref.change_play_mode("time_over")
         thread.join(5)
+
+
+def test_first_see_and_sense_body_are_the_real_servers_bytes():
+    """The real rcssserver 19's messages to a v19 player at (-0.5, 0), body 0 (shared protocol record)."""
+    import numpy as np
+
+    from soccerdecide.soccer2d.server.udp.body import sense_body_message
+    from soccerdecide.soccer2d.server.udp.vision import see_message
+    from tests.shared_paths import SHARED
+
+    real = (SHARED / "rcss2d" / "protocol" / "player_protocol_v19.txt").read_text().splitlines()
+    sp, pp = parse_options(["server::port=0", "server::coach_port=0", "server::olcoach_port=0",
+                            "server::game_logging=false", "server::text_logging=false"])
+    server = UdpServer(sp, pp, out=lambda line: None)
+    try:
+        phys = server.phys
+        phys.enabled[0] = True
+        assert sense_body_message(phys, 0, 0, 19, 0) == next(m for m in real if m.startswith("(sense_body 0 "))
+        phys.pos[0] = (-0.5, 0.0)
+        see = see_message(phys, 0, 0, ("PROBE", ""), np.random.default_rng(0))
+        assert see == next(m for m in real if m.startswith("(see 0 "))
+    finally:
+        server.close()

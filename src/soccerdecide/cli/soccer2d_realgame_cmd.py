@@ -25,6 +25,9 @@ def add_realgame_command(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--server-option", action="append", default=[], metavar="server::NAME=VALUE",
                    help="any further server option (repeatable)")
     p.add_argument("--json", metavar="FILE", default=None, help="also write the statistics as JSON here")
+    p.add_argument("--engine", choices=("rcssserver", "embedded"), default="rcssserver",
+                   help="the server: the real rcssserver 19, or our embedded simulator behind the same UDP "
+                   "protocol (`soccer2d server`) (default rcssserver)")
     p.set_defaults(func=run_realgame)
 
 
@@ -60,7 +63,14 @@ def run_realgame(args: argparse.Namespace) -> int:
     right = client_for(args.right, f"{rk}_B" if same else None, record=args.record, use_fullstate=fs_ok)
     fs = {"none": (False, False), "left": (True, False), "right": (False, True), "both": (True, True)}[args.fullstate]
     options = ServerOptions(cycles=args.cycles, fullstate=fs, player_seed=args.player_seed, extra=extra)
-    game = play_game(left, right, out_dir=args.out, options=options, name=args.name)
+    stack = None
+    if args.engine == "embedded":
+        import tempfile
+
+        from soccerdecide.cli.soccer2d_server_cmd import embedded_stack
+
+        stack = embedded_stack(folder=tempfile.mkdtemp(prefix="soccerdecide-server-"))
+    game = play_game(left, right, out_dir=args.out, options=options, name=args.name, stack=stack)
     print(game.summary())
     for side, rep in (("l", game.left), ("r", game.right)):
         st = game.stats.side(side)

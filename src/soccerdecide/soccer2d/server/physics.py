@@ -193,7 +193,16 @@ class Physics:
     # ------------------------------------------------------------------ commands
 
     def dash(self, i: int, power: float, direction: float = 0.0) -> bool:
-        """`Player::dash`; returns False if a body command was already done this cycle."""
+        """`Player::dash` with server 19's two legs (`Leg::dash`, `Player::applyDashEffect`); returns
+        False if a body command was already done this cycle.
+
+        Both legs dash with the same power and direction; each consumes half the stamina of a
+        forward dash (the full |power| of a backward one). When the player cannot pay (stamina +
+        extra stamina), the server scales the two shares in sequence, the second with the first's
+        new value, so the legs get unequal power and the body turns by the difference of their
+        speeds along it (`omega`), with turn noise. Stamina is paid as the server pays it, after
+        the legs. A backward leg's acceleration is the negated forward vector, as in
+        `Leg::calcDashAccel` (exact zeros, no 180-degree rotation)."""
         if self.command_done[i]:
             return False
         sp = self.sp
@@ -201,23 +210,40 @@ class Physics:
         direction = _bound(sp.min_dash_angle, direction, sp.max_dash_angle)
         if sp.dash_angle_step >= EPS:
             direction = sp.dash_angle_step * round(direction / sp.dash_angle_step)
-        back = power < 0.0
-        need = power * -2.0 if back else power
-        need = min(need, self.stamina[i] + self.extra_stamina[i])
-        self.stamina[i] = max(0.0, self.stamina[i] - need)
-        power = need / -2.0 if back else need
-        rate = dash_dir_rate(direction, sp.side_dash_rate, sp.back_dash_rate)
-        eff = abs(self.effort[i] * power * rate * self.dash_power_rate[i])
-        if self.pos[i, 1] < 0.0:
-            eff /= sp.slowness_on_top_for_left_team if self.side[i] > 0 else sp.slowness_on_top_for_right_team
-        if back:
-            direction += 180.0
-        th = normalize_angle(self.body[i] + math.radians(direction))
-        self.accel[i, 0] += eff * math.cos(th)
-        self.accel[i, 1] += eff * math.sin(th)
         self.counts[i, C_DASH] += 1
         self.command_done[i] = True
+        leg = -power if power < 0.0 else power * 0.5  # each leg's stamina share
+        consumed = leg + leg
+        if consumed < 1.0e-5:
+            return True  # no dash effect
+        consumed = min(consumed, self.stamina[i] + self.extra_stamina[i])
+        left = consumed * leg / (leg + leg)
+        right = consumed * leg / (left + leg)  # the server's order: the left share already scaled
+        lax, lay = self._leg_accel(i, power, direction, left)
+        rax, ray = self._leg_accel(i, power, direction, right)
+        vx, vy = self.vel[i, 0], self.vel[i, 1]
+        bc, bs = math.cos(self.body[i]), math.sin(self.body[i])
+        vlx, vly, vrx, vry = vx + lax, vy + lay, vx + rax, vy + ray
+        self.accel[i, 0] += (vrx + vlx) / 2.0 - vx
+        self.accel[i, 1] += (vry + vly) / 2.0 - vy
+        omega = ((bc * vlx + bs * vly) - (bc * vrx + bs * vry)) / (self.size[i] * 2.0)
+        if omega != 0.0:
+            self.body_next[i] = normalize_angle(
+                self.body[i] + (1.0 + self._drand(-self.player_rand, self.player_rand)) * omega)
+        self.stamina[i] = max(0.0, self.stamina[i] - consumed)
         return True
+
+    def _leg_accel(self, i: int, dash_power: float, direction: float, consumed: float) -> tuple[float, float]:
+        """`Leg::calcDashAccel`: one leg's push from the stamina it consumed."""
+        sp = self.sp
+        power = _bound(sp.min_dash_power, -consumed if dash_power < 0.0 else consumed * 2.0, sp.max_dash_power)
+        rate = dash_dir_rate(direction, sp.side_dash_rate, sp.back_dash_rate)
+        mag = abs(self.effort[i] * power * rate * self.dash_power_rate[i])
+        if self.pos[i, 1] < 0.0:
+            mag /= sp.slowness_on_top_for_left_team if self.side[i] > 0 else sp.slowness_on_top_for_right_team
+        th = normalize_angle(self.body[i] + math.radians(direction))
+        ax, ay = mag * math.cos(th), mag * math.sin(th)
+        return (-ax, -ay) if power < 0.0 else (ax, ay)
 
     def turn(self, i: int, moment: float) -> bool:
         if self.command_done[i]:

@@ -30,7 +30,7 @@ from soccerdecide.soccer2d.server.physics import (
     POST_COLLIDE,
     Physics,
 )
-from soccerdecide.soccer2d.server.udp.wire import num, quantize, rad_to_ideg
+from soccerdecide.soccer2d.server.udp.wire import num, quantize, rad_to_ideg_trunc
 
 
 def view_width_name(phys: Physics, i: int) -> str:
@@ -44,10 +44,10 @@ def sense_body_message(phys: Physics, i: int, time: int, version: int, state: in
     vx, vy = float(phys.vel[i, 0]), float(phys.vel[i, 1])
     speed = quantize(math.hypot(vx, vy), 0.01)
     face = float(phys.body[i]) + float(phys.neck[i])
-    head = rad_to_ideg(normalize_angle(math.atan2(vy, vx) - face))
+    head = rad_to_ideg_trunc(normalize_angle(math.atan2(vy, vx) - face))
     parts = [f"(view_mode {'high' if phys.high_quality[i] else 'low'} {view_width_name(phys, i)})",
              f"(stamina {num(float(phys.stamina[i]))} {num(float(phys.effort[i]))} {num(float(phys.capacity[i]))})",
-             f"(speed {num(speed)} {head})", f"(head_angle {rad_to_ideg(float(phys.neck[i]))})",
+             f"(speed {num(speed)} {head})", f"(head_angle {rad_to_ideg_trunc(float(phys.neck[i]))})",
              f"(kick {c[C_KICK]})", f"(dash {c[C_DASH]})", f"(turn {c[C_TURN]})", f"(say {c[C_SAY]})",
              f"(turn_neck {c[C_TURN_NECK]})", f"(catch {c[C_CATCH]})", f"(move {c[C_MOVE]})",
              f"(change_view {c[C_CHANGE_VIEW]})"]
@@ -77,7 +77,8 @@ def hear_self(time: int, text: str) -> str:
 
 
 def hear_player(time: int, direction: int, ally: bool, unum: int, text: str) -> str:
-    """A player's say as heard by another (v8+: full message for allies and opponents)."""
+    """A player's say as heard by another (v8+: full message for allies and opponents); `direction`
+    is from the listener's body (`angleFromBody`, rounded)."""
     if ally:
         return f'(hear {time} {direction} our {unum} "{text}")'
     return f'(hear {time} {direction} opp "{text}")'

@@ -615,7 +615,7 @@ class UdpServer:
         says, self.says = self.says, []
         for p in players:
             heard = {True: False, False: False}
-            face = float(phys.body[p.index]) + float(phys.neck[p.index])
+            body = float(phys.body[p.index])
             for speaker, text in says:
                 if speaker == p.index:
                     p.send(hear_self(t, text))
@@ -626,7 +626,7 @@ class UdpServer:
                 if heard[ally] or math.hypot(dx, dy) > cut or not phys.enabled[speaker]:
                     continue
                 heard[ally] = True
-                direction = rad_to_ideg(normalize_angle(math.atan2(dy, dx) - face))
+                direction = rad_to_ideg(normalize_angle(math.atan2(dy, dx) - body))
                 p.send(hear_player(t, direction, ally, int(phys.unum[speaker]), text))
 
     def _kick_off_allowed(self) -> bool:

@@ -30,22 +30,33 @@ _PEN_X, _PEN_Y, _GOAL_Y, _OUT_X, _OUT_Y = 36.0, 20.16, 7.01, 57.5, 39.0
 
 
 def _landmarks() -> list[tuple[str, str, float, float]]:
-    """(name, close name, x, y) in the server's order (`Field`'s landmark list)."""
-    out = [("(g l)", "(G)", -HALF_L, 0.0), ("(g r)", "(G)", HALF_L, 0.0)]
-    flags = [("c", 0.0, 0.0), ("c t", 0.0, -HALF_W), ("c b", 0.0, HALF_W),
-             ("l t", -HALF_L, -HALF_W), ("l b", -HALF_L, HALF_W), ("r t", HALF_L, -HALF_W),
-             ("r b", HALF_L, HALF_W), ("p l t", -_PEN_X, -_PEN_Y), ("p l c", -_PEN_X, 0.0),
-             ("p l b", -_PEN_X, _PEN_Y), ("p r t", _PEN_X, -_PEN_Y), ("p r c", _PEN_X, 0.0),
-             ("p r b", _PEN_X, _PEN_Y), ("g l t", -HALF_L, -_GOAL_Y), ("g l b", -HALF_L, _GOAL_Y),
-             ("g r t", HALF_L, -_GOAL_Y), ("g r b", HALF_L, _GOAL_Y),
-             ("t 0", 0.0, -_OUT_Y), ("b 0", 0.0, _OUT_Y), ("l 0", -_OUT_X, 0.0), ("r 0", _OUT_X, 0.0)]
-    for d in (10, 20, 30, 40, 50):
-        flags += [(f"t l {d}", -d, -_OUT_Y), (f"t r {d}", d, -_OUT_Y),
-                  (f"b l {d}", -d, _OUT_Y), (f"b r {d}", d, _OUT_Y)]
-    for d in (10, 20, 30):
-        flags += [(f"l t {d}", -_OUT_X, -d), (f"l b {d}", -_OUT_X, d),
-                  (f"r t {d}", _OUT_X, -d), (f"r b {d}", _OUT_X, d)]
-    out += [(f"(f {n})", "(F)", float(x), float(y)) for n, x, y in flags]
+    """(name, close name, x, y) in the server's order (`LandmarkReader`'s defaults, as it adds them)."""
+    out: list[tuple[str, str, float, float]] = []
+
+    def flag(name: str, x: float, y: float) -> None:
+        out.append((f"(f {name})", "(F)", float(x), float(y)))
+
+    for name, x, y in (("c", 0, 0), ("c t", 0, -HALF_W), ("c b", 0, HALF_W), ("r t", HALF_L, -HALF_W),
+                       ("r b", HALF_L, HALF_W), ("l t", -HALF_L, -HALF_W), ("l b", -HALF_L, HALF_W)):
+        flag(name, x, y)
+    for side, x in (("r", HALF_L), ("l", -HALF_L)):
+        flag(f"g {side} b", x, _GOAL_Y)
+        out.append((f"(g {side})", "(G)", x, 0.0))
+        flag(f"g {side} t", x, -_GOAL_Y)
+    for side, x in (("r", _PEN_X), ("l", -_PEN_X)):
+        flag(f"p {side} b", x, _PEN_Y)
+        flag(f"p {side} c", x, 0.0)
+        flag(f"p {side} t", x, -_PEN_Y)
+    for edge, y in (("t", -_OUT_Y), ("b", _OUT_Y)):
+        flag(f"{edge} 0", 0, y)
+        for side, sign in (("r", 1), ("l", -1)):
+            for d in (10, 20, 30, 40, 50):
+                flag(f"{edge} {side} {d}", sign * d, y)
+    for side, x in (("r", _OUT_X), ("l", -_OUT_X)):
+        flag(f"{side} 0", x, 0)
+        for edge, sign in (("t", -1), ("b", 1)):
+            for d in (10, 20, 30):
+                flag(f"{side} {edge} {d}", x, sign * d)
     return out
 
 

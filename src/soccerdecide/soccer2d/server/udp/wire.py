@@ -36,8 +36,14 @@ def quantize(value: float, step: float) -> float:
 
 
 def rad_to_ideg(rad: float) -> int:
-    """rcssserver's `Rad2IDeg`: degrees rounded to the nearest integer (`rint`)."""
+    """rcssserver's `Rad2IDegRound`: degrees rounded to the nearest integer (`rint`; vision and
+    audio of protocol 7 and later, the coaches' views)."""
     return int(round(math.degrees(rad)))
+
+
+def rad_to_ideg_trunc(rad: float) -> int:
+    """rcssserver's `Rad2IDeg`: degrees truncated toward zero (sense_body's speed direction and neck)."""
+    return int(math.degrees(rad))
 
 
 def server_param_message(sp: ServerParams, version: int) -> str:
