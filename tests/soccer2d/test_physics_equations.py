@@ -203,3 +203,16 @@ def test_goal_post_bounces_ball() -> None:
     phys.place_ball(51.0, 7.07, 1.5, 0.0)
     step(phys)
     assert phys.ball_pos[0] < 52.44 and phys.ball_vel[0] < 0
+
+
+def test_trainer_position_only_move_keeps_velocity_and_body() -> None:
+    """`(move (player T U) x y)` keeps velocity and body (`Stadium::movePlayer`); with a body and a
+    velocity both are set."""
+    phys = make()
+    phys.place_player(0, 0.0, 0.0, body_deg=30.0)
+    phys.vel[0] = (0.5, -0.2)
+    phys.trainer_move(0, 10.0, 5.0)
+    assert tuple(phys.pos[0]) == (10.0, 5.0) and tuple(phys.vel[0]) == (0.5, -0.2)
+    assert math.degrees(phys.body[0]) == pytest.approx(30.0) and phys.body_next[0] == phys.body[0]
+    phys.trainer_move(0, 1.0, 2.0, 90.0, (0.0, 0.1))
+    assert tuple(phys.vel[0]) == (0.0, 0.1) and math.degrees(phys.body_next[0]) == pytest.approx(90.0)

@@ -187,6 +187,18 @@ class Physics:
         if body_deg is not None:
             self.body[i] = self.body_next[i] = math.radians(body_deg)
 
+    def trainer_move(self, i: int, x: float, y: float, body_deg: float | None = None,
+                     vel: tuple[float, float] | None = None) -> None:
+        """The trainer's `(move (player T U) x y [body [vx vy]])` (`Stadium::movePlayer`): the position
+        set; the body (committed and next) set to `body_deg` or kept as committed, the velocity set
+        or kept, the acceleration kept; then the collisions are resolved."""
+        self.pos[i] = (x, y)
+        body = math.radians(body_deg) if body_deg is not None else float(self.body[i])
+        self.body[i] = self.body_next[i] = body
+        if vel is not None:
+            self.vel[i] = vel
+        self.collisions()
+
     def _drand(self, lo: float, hi: float) -> float:
         return float(self.rng.uniform(lo, hi)) if hi > lo else lo
 

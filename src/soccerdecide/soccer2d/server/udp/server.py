@@ -534,9 +534,8 @@ class UdpServer:
                     if side is None or not 1 <= int(unum) <= 11 or len(nums) not in (2, 3, 5):
                         return False
                     i = 11 * side + int(unum) - 1
-                    phys.place_player(i, nums[0], nums[1], nums[2] if len(nums) >= 3 else None)
-                    if len(nums) == 5:
-                        phys.vel[i] = (nums[3], nums[4])
+                    phys.trainer_move(i, nums[0], nums[1], nums[2] if len(nums) >= 3 else None,
+                                      (nums[3], nums[4]) if len(nums) == 5 else None)
                 else:
                     return False
             except ValueError:
