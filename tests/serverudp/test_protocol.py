@@ -216,3 +216,29 @@ def test_first_see_and_sense_body_are_the_real_servers_bytes():
         assert see == next(m for m in real if m.startswith("(see 0 "))
     finally:
         server.close()
+
+
+def test_fullstate_and_see_global_are_the_real_servers_bytes():
+    """Cycle 3 of the shared real dash trace: the player at (-8.56, 0) after two dashes."""
+    import json
+
+    from soccerdecide.soccer2d.server.udp.body import fullstate_message
+    from tests.shared_paths import SHARED
+
+    row = json.loads((SHARED / "rcss2d" / "physics" / "dash_100.jsonl").read_text().splitlines()[3])
+    sp, pp = parse_options(["server::port=0", "server::coach_port=0", "server::olcoach_port=0",
+                            "server::game_logging=false", "server::text_logging=false"])
+    server = UdpServer(sp, pp, out=lambda line: None)
+    try:
+        phys, p = server.phys, row["player"]
+        phys.enabled[0], phys.goalie[0] = True, False
+        phys.pos[0], phys.vel[0] = (p["x"], p["y"]), (p["vx"], p["vy"])
+        phys.stamina[0], phys.capacity[0] = p["stamina"], p["capacity"]
+        phys.counts[0, 1], phys.counts[0, 4] = 2, 1  # dash, move
+        phys.place_ball(30.0, -30.0)
+        phys.playmode = "play_on"
+        server.match.names = ("TRACE", "")
+        assert fullstate_message(phys, 0, 3, (0, 0), 19) == row["raw"]["fullstate"]
+        assert server._global_view("see_global").replace("see_global 0", "see_global 3") == row["raw"]["see_global"]
+    finally:
+        server.close()

@@ -28,6 +28,7 @@ from soccerdecide.soccer2d.server.physics import (
     C_TURN_NECK,
     PLAYER_COLLIDE,
     POST_COLLIDE,
+    TACKLE,
     Physics,
 )
 from soccerdecide.soccer2d.server.udp.wire import num, quantize, rad_to_ideg_trunc
@@ -92,3 +93,37 @@ def say_text(arg: str) -> str | None:
     if not text or '"' in text:
         return None
     return text
+
+
+def fullstate_message(phys: Physics, i: int, time: int, score: tuple[int, int], version: int) -> str:
+    """`(fullstate TIME ...)` (`FullStateSenderPlayerV8`-`V18`): the exact state in global coordinates
+    for a player of a side with `server::fullstate_l/r`; the score is the player's side first."""
+    c = phys.counts[i]
+    mode = phys.playmode
+    if mode in ("free_kick_l", "free_kick_r") and phys.ball_catcher >= 0:
+        mode = "goalie_catch_ball_" + mode[-1]
+    counts = [c[C_KICK], c[C_DASH], c[C_TURN], c[C_CATCH], c[C_MOVE], c[C_TURN_NECK], c[C_CHANGE_VIEW], c[C_SAY]]
+    if version >= 18:
+        counts.append(c[C_CHANGE_FOCUS])
+    own, other = (score[0], score[1]) if i < 11 else (score[1], score[0])
+    parts = [f"(pmode {mode})", f"(vmode {'high' if phys.high_quality[i] else 'low'} {view_width_name(phys, i)})",
+             "(count " + " ".join(str(int(n)) for n in counts) + ")",
+             f"(arm (movable 0) (expires 0) (target 0 0) (count {c[C_POINTTO]}))", f"(score {own} {other})",
+             f"((b) {num(float(phys.ball_pos[0]))} {num(float(phys.ball_pos[1]))} "
+             f"{num(float(phys.ball_vel[0]))} {num(float(phys.ball_vel[1]))})"]
+    for j in range(len(phys.enabled)):
+        if not phys.enabled[j]:
+            continue
+        goalie = " g" if phys.goalie[j] else ""
+        item = (f"((p {'l' if j < 11 else 'r'} {int(phys.unum[j])}{goalie} {int(phys.type_id[j])}) "
+                f"{num(float(phys.pos[j, 0]))} {num(float(phys.pos[j, 1]))} {num(float(phys.vel[j, 0]))} "
+                f"{num(float(phys.vel[j, 1]))} {num(math.degrees(float(phys.body[j])))} "
+                f"{num(math.degrees(float(phys.neck[j])))}")
+        if version >= 18:
+            item += " (focus_point 0 0)"
+        item += (f" (stamina {num(float(phys.stamina[j]))} {num(float(phys.effort[j]))} "
+                 f"{num(float(phys.recovery[j]))} {num(float(phys.capacity[j]))})")
+        if phys.state[j] & TACKLE:
+            item += " t"
+        parts.append(item + ")")
+    return f"(fullstate {time} " + " ".join(parts) + ")"

@@ -43,6 +43,7 @@ from soccerdecide.soccer2d.server.params import PlayerParams, ServerParams
 from soccerdecide.soccer2d.server.physics import GOALIE, STAND
 from soccerdecide.soccer2d.server.playmodes import BEFORE_KICK_OFF, PLAY_ON
 from soccerdecide.soccer2d.server.udp.body import (
+    fullstate_message,
     hear_player,
     hear_referee,
     hear_self,
@@ -588,8 +589,11 @@ class UdpServer:
         self._ref_seen = len(m.referee_log)
         order = list(players)
         self.rng.shuffle(order)
+        fullstate = (bool(self.sp_sent.fullstate_l), bool(self.sp_sent.fullstate_r))
         for p in order:
             p.send(sense_body_message(phys, p.index, t, p.version, int(self._states[p.index])))
+            if fullstate[p.index >= 11] and p.version >= 8:
+                p.send(fullstate_message(phys, p.index, t, m.score, p.version))
         self._deliver_says(t, players)
         for p in order:
             p.see_count += 1
