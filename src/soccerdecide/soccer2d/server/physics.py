@@ -648,23 +648,30 @@ class Physics:
         m2a = [ax - mx, ay - my]
         m2b = [bx - mx, by - my]
         half = (sa + sb) / 2.0 + EPS
-        if (ax == bx and ay == by) or (math.hypot(*m2a) < EPS and math.hypot(*m2b) < EPS):
+
+        def norm(v: list[float]) -> float:  # PVector::r(): sqrt(x*x + y*y), not hypot (last digit)
+            return math.sqrt(v[0] * v[0] + v[1] * v[1])
+
+        def normalize(v: list[float], length: float) -> None:  # PVector::normalize: v *= l / max(r, EPS)
+            f = length / max(norm(v), EPS)
+            v[0] *= f
+            v[1] *= f
+
+        if (ax == bx and ay == by) or (norm(m2a) < EPS and norm(m2b) < EPS):
             a = self._drand(-math.pi, math.pi)
             b = normalize_angle(a + math.pi)
             m2a = [half * math.cos(a), half * math.sin(a)]
             m2b = [half * math.cos(b), half * math.sin(b)]
         else:
-            for v in (m2a, m2b):
-                r = math.hypot(*v)
-                v[0], v[1] = v[0] / r * half, v[1] / r * half
-        reach2 = (sa + sb) ** 2
+            normalize(m2a, half)
+            normalize(m2b, half)
+        reach2 = (sa + sb) * (sa + sb)
         pa = (mx + m2a[0], my + m2a[1])
         pb = (mx + m2b[0], my + m2b[1])
         count = 0
         while (pa[0] - pb[0]) ** 2 + (pa[1] - pb[1]) ** 2 < reach2 and count < 10:
-            for v in (m2a, m2b):
-                v[0] *= 1.0001
-                v[1] *= 1.0001
+            normalize(m2a, norm(m2a) * 1.0001)
+            normalize(m2b, norm(m2b) * 1.0001)
             pa = (mx + m2a[0], my + m2a[1])
             pb = (mx + m2b[0], my + m2b[1])
             count += 1
