@@ -242,3 +242,59 @@ def test_fullstate_and_see_global_are_the_real_servers_bytes():
         assert server._global_view("see_global").replace("see_global 0", "see_global 3") == row["raw"]["see_global"]
     finally:
         server.close()
+
+
+def test_trainer_needs_coach_mode_then_moves_and_looks():
+    server, thread, _ = start_server()
+    t = Raw(server.trainer_port)
+    try:
+        assert t.init("(init (version 19))")[0] == "(error connected_offline_coach_without_coach_mode)"
+    finally:
+        t.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)
+    server, thread, _ = start_server("server::coach=true")
+    t, c = Raw(server.trainer_port), Raw(server.player_port)
+    try:
+        reply, rest = t.init("(init (version 19))")
+        assert reply == "(init ok)" and rest[0].startswith("(server_param ")
+        c.init("(init PROBE (version 19))")
+        t.send("(move (ball) 10 5)")
+        assert t.until("(ok") == "(ok move)"
+        t.send("(move (player PROBE 1) -3 4)")
+        assert t.until("(ok") == "(ok move)"
+        t.send("(look)")
+        look = t.until("(ok look")
+        assert "((b) 10 5 0 0)" in look and '((p "PROBE" 1) -3 4 ' in look
+        t.send("(team_names)")
+        assert t.until("(ok team") == "(ok team_names (team l PROBE))"
+        t.send("(no_such_command)")
+        assert t.until("(error") == "(error illegal_command_form)"
+    finally:
+        t.close()
+        c.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)
+
+
+def test_online_coach_changes_a_player_type_and_the_players_are_told():
+    server, thread, _ = start_server()
+    coach, mate, opp = Raw(server.olcoach_port), Raw(server.player_port), Raw(server.player_port)
+    try:
+        assert coach.init("(init NOTEAM (version 18))")[0] == "(error no_such_team_or_already_have_coach)"
+        mate.init("(init AA (version 18))")
+        opp.init("(init BB (version 18))")
+        reply, rest = coach.init("(init AA (version 18))")
+        assert reply == "(init l ok)" and rest[0].startswith("(server_param ")
+        coach.send("(change_player_type 1 3)")
+        assert coach.until("(ok change") == "(ok change_player_type 1 3)"
+        assert mate.until("(change_player_type") == "(change_player_type 1 3)"
+        assert opp.until("(change_player_type") == "(change_player_type 1)"
+        assert int(server.phys.type_id[0]) == 3
+        coach.send("(change_player_type 2 99)")
+        assert coach.until("(error") == "(error out_of_range_player_type)"
+    finally:
+        for c in (coach, mate, opp):
+            c.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)
