@@ -9,7 +9,6 @@ from __future__ import annotations
 import math
 import socket
 import threading
-import time
 
 import pytest
 
@@ -90,7 +89,7 @@ def test_init_handshake_gives_side_unum_params_and_types_from_a_private_port():
         assert all(isinstance(p, Params) and p.kind == "player_type" for p in parsed[2:20])
         assert parsed[0].values["synch_mode"] == 1 and parsed[0].values["ball_decay"] == 0.94
         assert parsed[2].values["team_far_length"] == pytest.approx(125.096)
-        assert any("A new (v18) player (TEAMA 1) connected." == line for line in lines)
+        assert any(line == "A new (v18) player (TEAMA 1) connected." for line in lines)
     finally:
         c.close()
         server.match.ref.change_play_mode("time_over")

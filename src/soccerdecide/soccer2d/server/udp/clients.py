@@ -6,6 +6,7 @@ gives each `RemoteClient` one: the init reply comes from it, and the client talk
 
 from __future__ import annotations
 
+import contextlib
 import re
 import socket
 import time
@@ -42,10 +43,8 @@ class Client:
         """One message, NUL-terminated as rcssserver sends it; a vanished peer is not an error."""
         if not self.alive:
             return
-        try:
+        with contextlib.suppress(OSError):
             self.sock.sendto(text.encode("utf-8", "replace") + b"\x00", self.addr)
-        except OSError:
-            pass
 
 
 @dataclass(eq=False)

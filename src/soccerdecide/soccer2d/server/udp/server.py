@@ -62,7 +62,12 @@ from soccerdecide.soccer2d.server.udp.clients import (
     PlayerClient,
     version_of,
 )
-from soccerdecide.soccer2d.server.udp.monitor import MAX_VERSION, MIN_VERSION, monitor_init_lines, monitor_show
+from soccerdecide.soccer2d.server.udp.monitor import (
+    MAX_VERSION,
+    MIN_VERSION,
+    monitor_init_lines,
+    monitor_show,
+)
 from soccerdecide.soccer2d.server.udp.vision import see_message
 from soccerdecide.soccer2d.server.udp.wire import init_messages, num, rad_to_ideg
 

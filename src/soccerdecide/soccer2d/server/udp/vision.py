@@ -190,10 +190,7 @@ def _line(c: VisionContext, name: str, where: float) -> str | None:
     """`VisualSenderPlayerV1::sendLine` (`where`: the line's x, or y for a touch line)."""
     px, py = c.px, c.py
     if name in ("l", "r"):
-        if where < 0:
-            normal = 0.0 if px < where else math.pi
-        else:
-            normal = math.pi if px > where else 0.0
+        normal = (0.0 if px < where else math.pi) if where < 0 else math.pi if px > where else 0.0
         to_line, start, stop, vert = where - px, -HALF_W, HALF_W, True
     else:
         if where < 0:
