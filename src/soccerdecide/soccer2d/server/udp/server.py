@@ -129,6 +129,8 @@ class UdpServer:
         self.coaches: list[CoachClient] = []
         self.monitors: list[MonitorClient] = []
         self.says: list[tuple[int, str]] = []
+        self._kicking = np.zeros(22, dtype=bool)  # kicked this cycle: seen with `k` after the step
+        self._kicked = np.zeros(22, dtype=bool)
         self._ref_seen = 0
         self.cycles_missed = 0
         self.missed_total = 0
@@ -282,10 +284,10 @@ class UdpServer:
         phys.enabled[i] = True
         phys.goalie[i] = goalie
         phys.state[i] = STAND | GOALIE if goalie else STAND
-        self._send_init(p)
+        self.out(f"A new (v{version}) player ({team} {k + 1}) connected.")
         if self.match.rcl is not None:
             self.match.rcl.player(self.match.time, self.match.ref.stoppage, team, k + 1, text)
-        self.out(f"A new (v{version}) player ({team} {k + 1}) connected.")
+        self._send_init(p)
 
     def _send_init(self, p: PlayerClient) -> None:
         p.send(f"(init {p.side} {p.unum} {self.phys.playmode})")
@@ -357,6 +359,8 @@ class UdpServer:
                 self._error(p, side=p.side)
                 return
             cmd, args = parsed
+            if cmd == "kick" and not self.phys.command_done[p.index]:
+                self._kicking[p.index] = True  # Player::kick: kick_cycles = 1, even for a fault
             if cmd == "say":
                 said = say_text(args[0])
                 if said is None or len(said) > int(self.sp_sent.say_msg_size):
@@ -606,7 +610,8 @@ class UdpServer:
             interval = 1 if width < 1.0 else (3 if width > 1.5 else 2)
             if p.see_count >= interval:
                 p.see_count = 0
-                p.send(see_message(phys, p.index, t, m.names, self.rng))
+                p.send(see_message(phys, p.index, t, m.names, self.rng,
+                                   self._kicked if p.version >= 13 else None))
         for c in self.coaches:
             if c.alive and c.eye:
                 c.send(self._global_view("see_global"))
@@ -661,6 +666,7 @@ class UdpServer:
                 self.poll(left)
             self._next_step = max(deadline + float(self.sp_sent.simulator_step) / 1000.0, _time.monotonic())
         self.match.step(auto_kick_off=self._kick_off_allowed())
+        self._kicked, self._kicking = self._kicking, np.zeros(22, dtype=bool)
         self._after_step()
 
     # ------------------------------------------------------------------ the game

@@ -22,7 +22,7 @@ import numpy as np
 
 from soccerdecide.angles import server_normalize_angle as normalize_angle
 from soccerdecide.soccer2d.server.params import EPS, PITCH_LENGTH, PITCH_WIDTH, PlayerType
-from soccerdecide.soccer2d.server.physics import TACKLE, Physics
+from soccerdecide.soccer2d.server.physics import Physics
 from soccerdecide.soccer2d.server.udp.wire import num, quantize, rad_to_ideg
 
 HALF_L, HALF_W = PITCH_LENGTH / 2.0, PITCH_WIDTH / 2.0
@@ -153,7 +153,7 @@ def _ball_items(c: VisionContext) -> list[str]:
     return []
 
 
-def _player_items(c: VisionContext, names: tuple[str, str]) -> list[str]:
+def _player_items(c: VisionContext, names: tuple[str, str], kicked) -> list[str]:
     phys, t = c.phys, c.ptype
     out = []
     face = c.body + c.neck
@@ -165,7 +165,7 @@ def _player_items(c: VisionContext, names: tuple[str, str]) -> list[str]:
         ang = c.direction(ox, oy)
         actual = math.hypot(ox - c.px, oy - c.py)
         noisy = _quant_dist(actual, c.qstep)
-        tackle = " t" if phys.state[j] & TACKLE else ""
+        tackle = " t" if phys.tackle_cycles[j] > 0 else (" k" if kicked is not None and kicked[j] else "")
         if abs(ang) < c.half_view and actual < t.player_max_observation_length:
             d = rad_to_ideg(ang)
             team = names[0 if j < 11 else 1]
@@ -223,8 +223,10 @@ def _line_items(c: VisionContext) -> list[str]:
     return out
 
 
-def see_message(phys: Physics, i: int, time: int, names: tuple[str, str], rng: np.random.Generator) -> str:
-    """`(see TIME ...)` for player index `i`: landmarks, ball, players, lines (server order)."""
+def see_message(phys: Physics, i: int, time: int, names: tuple[str, str], rng: np.random.Generator,
+                kicked: np.ndarray | None = None) -> str:
+    """`(see TIME ...)` for player index `i`: landmarks, ball, players, lines (server order). A seen
+    player is marked `t` while tackling, else `k` in the cycle after a kick (`kicked`, protocol 13+)."""
     c = VisionContext(phys, i, rng)
-    items = _landmark_items(c) + _ball_items(c) + _player_items(c, names) + _line_items(c)
+    items = _landmark_items(c) + _ball_items(c) + _player_items(c, names, kicked) + _line_items(c)
     return f"(see {time} " + " ".join(items) + ")"
