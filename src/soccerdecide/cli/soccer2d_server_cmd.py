@@ -7,6 +7,7 @@ Also `embedded_stack(real)`: the shared real stack with our server in place of r
 from __future__ import annotations
 
 import argparse
+import shlex
 import stat
 import sys
 import tempfile
@@ -69,7 +70,11 @@ def server_wrapper(folder: str | Path | None = None) -> Path:
     start 'an rcssserver binary')."""
     folder = Path(folder) if folder is not None else Path(tempfile.mkdtemp(prefix="soccerdecide-server-"))
     path = folder / "soccerdecide-server"
-    path.write_text(f"#!/bin/sh\nexec {sys.executable} -m soccerdecide soccer2d server \"$@\"\n")
+    import soccerdecide
+
+    package_root = Path(soccerdecide.__file__).resolve().parents[1]  # the same code as the caller's
+    path.write_text(f"#!/bin/sh\nPYTHONPATH={shlex.quote(str(package_root))}${{PYTHONPATH:+:$PYTHONPATH}} "
+                    f"exec {shlex.quote(sys.executable)} -m soccerdecide soccer2d server \"$@\"\n")
     path.chmod(path.stat().st_mode | stat.S_IXUSR | stat.S_IXGRP | stat.S_IXOTH)
     return path
 

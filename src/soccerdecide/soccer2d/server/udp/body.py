@@ -79,10 +79,15 @@ def hear_self(time: int, text: str) -> str:
 
 def hear_player(time: int, direction: int, ally: bool, unum: int, text: str) -> str:
     """A player's say as heard by another (v8+: full message for allies and opponents); `direction`
-    is from the listener's body (`angleFromBody`, rounded)."""
+    is from the listener's body (`angleFromBody`, truncated as v8's `Rad2IDeg`)."""
     if ally:
         return f'(hear {time} {direction} our {unum} "{text}")'
     return f'(hear {time} {direction} opp "{text}")'
+
+
+def hear_player_short(time: int, ally: bool, unum: int) -> str:
+    """A say heard only partially (the listener's ear is on partial for that team): who, not what."""
+    return f"(hear {time} our {unum})" if ally else f"(hear {time} opp)"
 
 
 def say_text(arg: str) -> str | None:

@@ -56,6 +56,8 @@ class PlayerClient(Client):
     goalie: bool = False
     synch_see: bool = False
     see_count: int = 0
+    # ear: (complete, partial) hearing of the left and the right team's players (all on by default)
+    ear: dict = field(default_factory=lambda: {"l": [True, True], "r": [True, True]})
 
 
 @dataclass(eq=False)

@@ -45,6 +45,7 @@ from soccerdecide.soccer2d.server.playmodes import BEFORE_KICK_OFF, PLAY_ON
 from soccerdecide.soccer2d.server.udp.body import (
     fullstate_message,
     hear_player,
+    hear_player_short,
     hear_referee,
     hear_self,
     say_text,
@@ -69,7 +70,7 @@ from soccerdecide.soccer2d.server.udp.monitor import (
     monitor_show,
 )
 from soccerdecide.soccer2d.server.udp.vision import see_message
-from soccerdecide.soccer2d.server.udp.wire import init_messages, num, rad_to_ideg
+from soccerdecide.soccer2d.server.udp.wire import init_messages, num, rad_to_ideg, rad_to_ideg_trunc
 
 MAX_WAIT_S = 1.25  # rcssserver's doSendThink: 25 * 50 ms
 MAX_CYCLES_MISSED = 20
@@ -340,6 +341,11 @@ class UdpServer:
                 p.synch_see = True
                 p.send("(ok synch_see)")
                 continue
+            if name == "ear":
+                if not self._ear(p, group[1:-1].strip()[3:].strip()):
+                    self._error(p)
+                    return
+                continue
             if name == "clang":
                 p.send(f"(ok clang {group[1:-1].strip()[5:].strip()})")
                 continue
@@ -372,6 +378,32 @@ class UdpServer:
                     and p.synch_see:
                 continue  # synch-see players keep high quality (Player::change_view)
             self.executor.execute(p.index, p.side, cmd, args)
+
+    def _ear(self, p: PlayerClient, arg: str) -> bool:
+        """`(ear (on|off our|opp|left|right|l|r|TEAM [partial|p|complete|c]))` (`Player::ear`), no reply."""
+        words = arg.strip("() ").split()
+        if len(words) not in (2, 3) or words[0] not in ("on", "off"):
+            return False
+        who = words[1]
+        if who == "our":
+            side = p.side
+        elif who == "opp":
+            side = "r" if p.side == "l" else "l"
+        elif who in ("left", "l", "right", "r"):
+            side = who[0]
+        elif who in self.match.names:
+            side = "l" if self.match.names[0] == who else "r"
+        else:
+            return False
+        mode = words[2] if len(words) == 3 else ""
+        if mode not in ("", "partial", "p", "complete", "c"):
+            return False
+        on = words[0] == "on"
+        if mode in ("", "complete", "c"):
+            p.ear[side][0] = on
+        if mode in ("", "partial", "p"):
+            p.ear[side][1] = on
+        return True
 
     def _error(self, client: Client, *, side: str | None = None) -> None:
         client.send(ILLEGAL)
@@ -634,13 +666,18 @@ class UdpServer:
                     p.send(hear_self(t, text))
                     continue
                 ally = (speaker < 11) == (p.index < 11)
+                complete, partial = p.ear["l" if speaker < 11 else "r"]
                 dx = float(phys.pos[speaker, 0] - phys.pos[p.index, 0])
                 dy = float(phys.pos[speaker, 1] - phys.pos[p.index, 1])
-                if heard[ally] or math.hypot(dx, dy) > cut or not phys.enabled[speaker]:
+                if heard[ally] or not (complete or partial) or dx * dx + dy * dy > cut * cut \
+                        or not phys.enabled[speaker]:
                     continue
                 heard[ally] = True
-                direction = rad_to_ideg(normalize_angle(math.atan2(dy, dx) - body))
-                p.send(hear_player(t, direction, ally, int(phys.unum[speaker]), text))
+                if complete:
+                    direction = rad_to_ideg_trunc(normalize_angle(math.atan2(dy, dx) - body))
+                    p.send(hear_player(t, direction, ally, int(phys.unum[speaker]), text))
+                else:
+                    p.send(hear_player_short(t, ally, int(phys.unum[speaker])))
 
     def _kick_off_allowed(self) -> bool:
         full = all(p is not None and p.alive for p in self.players)
