@@ -118,21 +118,30 @@ class VisionContext:
 
 
 def _landmark_items(c: VisionContext) -> list[str]:
+    """Flags and goals (the hot loop of a see: the same equations as `direction` / `_quant_dist`,
+    inlined, and the distance quantised only for what is seen)."""
     t = c.ptype
     out = []
+    px, py, body, neck = c.px, c.py, c.body, c.neck
+    half, max_len, close_len = c.half_view, t.flag_max_observation_length, c.visible_distance
+    far, too_far, qstep = t.flag_chg_far_length, t.flag_chg_too_far_length, c.qstep_l
+    atan2, hypot, log, exp = math.atan2, math.hypot, math.log, math.exp
     for name, close, x, y in LANDMARKS:
-        ang = c.direction(x, y)
-        actual = math.hypot(x - c.px, y - c.py)
-        noisy = _quant_dist(actual, c.qstep_l)
-        if abs(ang) < c.half_view and actual < t.flag_max_observation_length:
-            d = rad_to_ideg(ang)
-            if c.decide(_prob(noisy, t.flag_chg_far_length, t.flag_chg_too_far_length)):
-                out.append(f"({name} {num(noisy)} {d})")
-            else:
-                dchg, achg = c.changes(0.0, 0.0, x, y, actual, noisy)
-                out.append(f"({name} {num(noisy)} {d} {num(dchg)} {num(achg)})")
-        elif actual <= c.visible_distance:
-            out.append(f"({close} {num(noisy)} {rad_to_ideg(ang)})")
+        ang = normalize_angle(normalize_angle(atan2(y - py, x - px) - body) - neck)
+        actual = hypot(x - px, y - py)
+        seen = abs(ang) < half and actual < max_len
+        if not seen and actual > close_len:
+            continue
+        quant = exp(round(log(actual + EPS) / qstep) * qstep)
+        noisy = round(max(0.0, actual - ((actual - quant) + (actual - quant)) / 2.0) / 0.1) * 0.1
+        d = round(math.degrees(ang))
+        if not seen:
+            out.append(f"({close} {format(noisy, 'g')} {d})")
+        elif c.decide(_prob(noisy, far, too_far)):
+            out.append(f"({name} {format(noisy, 'g')} {d})")
+        else:
+            dchg, achg = c.changes(0.0, 0.0, x, y, actual, noisy)
+            out.append(f"({name} {format(noisy, 'g')} {d} {format(dchg, 'g')} {format(achg, 'g')})")
     return out
 
 
@@ -157,13 +166,16 @@ def _player_items(c: VisionContext, names: tuple[str, str], kicked) -> list[str]
     phys, t = c.phys, c.ptype
     out = []
     face = c.body + c.neck
+    pos = phys.pos.tolist()
     for j in np.flatnonzero(phys.enabled):
         j = int(j)
         if j == c.i:
             continue
-        ox, oy = float(phys.pos[j, 0]), float(phys.pos[j, 1])
+        ox, oy = pos[j]
         ang = c.direction(ox, oy)
         actual = math.hypot(ox - c.px, oy - c.py)
+        if actual > c.visible_distance and not (abs(ang) < c.half_view and actual < t.player_max_observation_length):
+            continue
         noisy = _quant_dist(actual, c.qstep)
         tackle = " t" if phys.tackle_cycles[j] > 0 else (" k" if kicked is not None and kicked[j] else "")
         if abs(ang) < c.half_view and actual < t.player_max_observation_length:
