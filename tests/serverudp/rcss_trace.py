@@ -23,7 +23,7 @@ NOISE_OFF = ["server::synch_mode=true", "server::auto_mode=false", "server::coac
              "server::fullstate_l=true", "server::ball_rand=0", "server::player_rand=0", "server::kick_rand=0",
              "server::wind_none=true", "server::wind_force=0", "server::wind_rand=0", "server::game_logging=false",
              "server::text_logging=false", "server::team_actuator_noise=false"]
-_FS_PLAYER = re.compile(r"\(\(p l 1(?: g)? \d+\) (\S+) (\S+) (\S+) (\S+) (\S+) (\S+) .*?\(stamina (\S+) (\S+) (\S+) (\S+)\)")
+_FS_PLAYER = re.compile(r"\(\(p l 1(?: g)? \d+\) ([^ ()]+) ([^ ()]+) ([^ ()]+) ([^ ()]+) ([^ ()]+) ([^ ()]+) .*?\(stamina ([^ ()]+) ([^ ()]+) ([^ ()]+) ([^ ()]+)\)")
 
 
 def _sock() -> socket.socket:

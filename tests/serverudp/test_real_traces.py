@@ -10,8 +10,10 @@ residues), side dashes at several angles. Under CI a missing stack fails; elsewh
 from __future__ import annotations
 
 import json
+import math
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -19,9 +21,6 @@ from soccerdecide.soccer2d.server.commands import parse_command
 from soccerdecide.soccer2d.server.params import ServerParams, default_player_type
 from soccerdecide.soccer2d.server.physics import Physics
 from soccerdecide.soccer2d.team.rcss.stack import namespace_prefix
-from tests.shared_paths import SHARED  # noqa: F401  (the stack lives beside it)
-
-pytestmark = pytest.mark.slow
 
 SCRIPTS = {
     "exhausted_dash": {"options": ["server::stamina_max=300"], "start": [-10, 5],
@@ -49,7 +48,7 @@ def replay(header: dict, rows: list[dict]) -> int:
     compared = 0
     for row in rows:
         got = {"x": phys.pos[0, 0], "y": phys.pos[0, 1], "vx": phys.vel[0, 0], "vy": phys.vel[0, 1],
-               "body": float(__import__("math").degrees(phys.body[0])), "neck": 0.0,
+               "body": math.degrees(phys.body[0]), "neck": 0.0,
                "stamina": phys.stamina[0], "effort": phys.effort[0], "recovery": phys.recovery[0],
                "capacity": phys.capacity[0]}
         for key, want in row["player"].items():
@@ -64,6 +63,7 @@ def replay(header: dict, rows: list[dict]) -> int:
     return compared
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(SCRIPTS))
 def test_fresh_real_trace_replayed_number_for_number(real_stack, tmp_path, name):
     spec = {"name": name, "rcssserver": str(real_stack.rcssserver), **SCRIPTS[name]}
@@ -76,4 +76,12 @@ def test_fresh_real_trace_replayed_number_for_number(real_stack, tmp_path, name)
     lines = out.read_text().splitlines()
     header, rows = json.loads(lines[0]), [json.loads(x) for x in lines[1:]]
     assert len(rows) >= len(SCRIPTS[name]["script"])
+    assert replay(header, rows) >= 10 * len(SCRIPTS[name]["script"])
+
+
+@pytest.mark.parametrize("name", sorted(SCRIPTS))
+def test_stored_real_trace_replayed_number_for_number(name):
+    """The same traces as recorded once (tests/serverudp/traces/, by the test above): no stack needed."""
+    lines = (Path(__file__).parent / "traces" / f"{name}.jsonl").read_text().splitlines()
+    header, rows = json.loads(lines[0]), [json.loads(x) for x in lines[1:]]
     assert replay(header, rows) >= 10 * len(SCRIPTS[name]["script"])
