@@ -25,6 +25,7 @@ def main() -> str:
     from soccerdecide.soccer2d.team.rcss.stack import find_stack
 
     out = Path(tempfile.mkdtemp(prefix="serverudp-bench-"))
+    load_before = os.getloadavg()[0]
     real = find_stack()
     stacks = {"rcssserver 19": real, "soccerdecide soccer2d server": embedded_stack(real, out)}
     walls: dict[tuple[str, int], list[float]] = {}
@@ -63,5 +64,7 @@ def main() -> str:
         *rows,
         "",
         f"Ours / rcssserver: {ratio:.2f}x the cycle rate. Both servers wait each cycle for the 22 HELIOS "
-        "players' `(done)`, so the rate is bounded by the clients as much as by the server.",
+        "players' `(done)`, so the rate is bounded by the clients as much as by the server. Load average "
+        f"(1 min) {load_before:.1f} before and {os.getloadavg()[0]:.1f} after the run, on "
+        f"{os.cpu_count()} cores.",
     ])
