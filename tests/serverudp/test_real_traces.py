@@ -40,6 +40,7 @@ def replay(header: dict, rows: list[dict]) -> int:
     sp = ServerParams(ball_rand=0.0, player_rand=0.0, kick_rand=0.0)
     sp.apply_options(header["server_options"])
     phys = Physics(sp, [default_player_type(sp)], noise=False)
+    phys.two_legs = True
     phys.enabled[:] = False
     phys.enabled[0] = True
     phys.playmode = "play_on"

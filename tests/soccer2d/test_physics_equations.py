@@ -80,9 +80,7 @@ def test_ball_speed_cap() -> None:
 @pytest.mark.parametrize(("effort", "stamina", "direction", "accel"), [
     (1.0, 8000.0, 0.0, 0.6),                 # 100 * 0.006
     (0.8, 8000.0, 0.0, 0.48),                # effort scales
-    # stamina 30 + extra 50 pays 80: server 19 splits it 40 (left leg) and 80 * 50 / 90 (right leg),
-    # the legs push with power 80 and 88.9 (Player::applyDashEffect), 0.006 * 84.4 on average
-    (1.0, 30.0, 0.0, 0.006 * (80.0 + 2 * 80.0 * 50.0 / 90.0) / 2),
+    (1.0, 30.0, 0.0, 0.48),                  # stamina 30 + extra 50 -> power 80 (one-body dash, Match's default)
     (1.0, 8000.0, 90.0, 0.6 * 0.4),          # side_dash_rate 0.4
     (1.0, 8000.0, 180.0, 0.6 * 0.7),         # back_dash_rate 0.7
 ])
@@ -98,14 +96,19 @@ def test_dash_acceleration(effort: float, stamina: float, direction: float, acce
 
 
 def test_exhausted_dash_turns_the_body_by_the_legs_difference() -> None:
-    """Server 19's unequal legs: an unpaid dash turns the body by omega = (v_left - v_right) / (2 size)."""
+    """Server 19's unequal legs (`two_legs`, the UDP server's physics): an unpaid dash splits the stamina
+    40 (left leg) and 80 * 50 / 90 (right leg), the legs push with power 80 and 88.9, and the body turns by
+    omega = (v_left - v_right) / (2 size)."""
     phys = make()
+    phys.two_legs = True
     phys.stamina[0] = 30.0
     phys.dash(0, 100.0)
+    assert math.hypot(*phys.accel[0]) == pytest.approx(0.006 * (80.0 + 2 * 80.0 * 50.0 / 90.0) / 2, rel=1e-12)
     left, right = 0.006 * 80.0, 0.006 * 2 * 80.0 * 50.0 / 90.0
     assert phys.body_next[0] == pytest.approx((left - right) / 0.6, rel=1e-12)
     assert phys.stamina[0] == 0.0
     paid = make()
+    paid.two_legs = True
     paid.dash(0, 100.0)
     assert paid.body_next[0] == 0.0  # a paid dash: equal legs, no turn
 

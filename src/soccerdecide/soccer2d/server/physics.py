@@ -97,6 +97,10 @@ class Physics:
         self.noise = noise
         self.rng = rng if rng is not None else np.random.default_rng(0)
         self.listener: PhysicsListener | None = None
+        # server 19's two-legs dash (`dash`): on in the UDP server mode and the trace replays; off by
+        # default so that the in-process Match's seeded games (and what was measured on them) stay as
+        # they were until they are re-measured (issue 24)
+        self.two_legs = False
         self.playmode = BEFORE_KICK_OFF
         n = N_PLAYERS
         self.side = np.array([1.0] * 11 + [-1.0] * 11)
@@ -215,6 +219,8 @@ class Physics:
         speeds along it (`omega`), with turn noise. Stamina is paid as the server pays it, after
         the legs. A backward leg's acceleration is the negated forward vector, as in
         `Leg::calcDashAccel` (exact zeros, no 180-degree rotation)."""
+        if not self.two_legs:
+            return self._dash_one_body(i, power, direction)
         if self.command_done[i]:
             return False
         sp = self.sp
@@ -231,6 +237,12 @@ class Physics:
         consumed = min(consumed, self.stamina[i] + self.extra_stamina[i])
         left = consumed * leg / (leg + leg)
         right = consumed * leg / (left + leg)  # the server's order: the left share already scaled
+        if left == right:  # a paid dash: equal legs push as one body with the commanded power, no turn
+            ax, ay = self._leg_accel(i, power, direction, power / 2.0 if power >= 0.0 else -power)
+            self.accel[i, 0] += ax
+            self.accel[i, 1] += ay
+            self.stamina[i] = max(0.0, self.stamina[i] - consumed)
+            return True
         lax, lay = self._leg_accel(i, power, direction, left)
         rax, ray = self._leg_accel(i, power, direction, right)
         vx, vy = self.vel[i, 0], self.vel[i, 1]
@@ -243,6 +255,34 @@ class Physics:
             self.body_next[i] = normalize_angle(
                 self.body[i] + (1.0 + self._drand(-self.player_rand, self.player_rand)) * omega)
         self.stamina[i] = max(0.0, self.stamina[i] - consumed)
+        return True
+
+    def _dash_one_body(self, i: int, power: float, direction: float) -> bool:
+        """The dash before server 19's legs (the whole body pushed with the power paid), kept as the
+        default of the in-process `Match` so that its seeded games stay as they were (see `two_legs`)."""
+        if self.command_done[i]:
+            return False
+        sp = self.sp
+        power = _bound(sp.min_dash_power, power, sp.max_dash_power)
+        direction = _bound(sp.min_dash_angle, direction, sp.max_dash_angle)
+        if sp.dash_angle_step >= EPS:
+            direction = sp.dash_angle_step * round(direction / sp.dash_angle_step)
+        back = power < 0.0
+        need = power * -2.0 if back else power
+        need = min(need, self.stamina[i] + self.extra_stamina[i])
+        self.stamina[i] = max(0.0, self.stamina[i] - need)
+        power = need / -2.0 if back else need
+        rate = dash_dir_rate(direction, sp.side_dash_rate, sp.back_dash_rate)
+        eff = abs(self.effort[i] * power * rate * self.dash_power_rate[i])
+        if self.pos[i, 1] < 0.0:
+            eff /= sp.slowness_on_top_for_left_team if self.side[i] > 0 else sp.slowness_on_top_for_right_team
+        if back:
+            direction += 180.0
+        th = normalize_angle(self.body[i] + math.radians(direction))
+        self.accel[i, 0] += eff * math.cos(th)
+        self.accel[i, 1] += eff * math.sin(th)
+        self.counts[i, C_DASH] += 1
+        self.command_done[i] = True
         return True
 
     def _leg_accel(self, i: int, dash_power: float, direction: float, consumed: float) -> tuple[float, float]:
@@ -648,30 +688,23 @@ class Physics:
         m2a = [ax - mx, ay - my]
         m2b = [bx - mx, by - my]
         half = (sa + sb) / 2.0 + EPS
-
-        def norm(v: list[float]) -> float:  # PVector::r(): sqrt(x*x + y*y), not hypot (last digit)
-            return math.sqrt(v[0] * v[0] + v[1] * v[1])
-
-        def normalize(v: list[float], length: float) -> None:  # PVector::normalize: v *= l / max(r, EPS)
-            f = length / max(norm(v), EPS)
-            v[0] *= f
-            v[1] *= f
-
-        if (ax == bx and ay == by) or (norm(m2a) < EPS and norm(m2b) < EPS):
+        if (ax == bx and ay == by) or (math.hypot(*m2a) < EPS and math.hypot(*m2b) < EPS):
             a = self._drand(-math.pi, math.pi)
             b = normalize_angle(a + math.pi)
             m2a = [half * math.cos(a), half * math.sin(a)]
             m2b = [half * math.cos(b), half * math.sin(b)]
         else:
-            normalize(m2a, half)
-            normalize(m2b, half)
-        reach2 = (sa + sb) * (sa + sb)
+            for v in (m2a, m2b):
+                r = math.hypot(*v)
+                v[0], v[1] = v[0] / r * half, v[1] / r * half
+        reach2 = (sa + sb) ** 2
         pa = (mx + m2a[0], my + m2a[1])
         pb = (mx + m2b[0], my + m2b[1])
         count = 0
         while (pa[0] - pb[0]) ** 2 + (pa[1] - pb[1]) ** 2 < reach2 and count < 10:
-            normalize(m2a, norm(m2a) * 1.0001)
-            normalize(m2b, norm(m2b) * 1.0001)
+            for v in (m2a, m2b):
+                v[0] *= 1.0001
+                v[1] *= 1.0001
             pa = (mx + m2a[0], my + m2a[1])
             pb = (mx + m2b[0], my + m2b[1])
             count += 1

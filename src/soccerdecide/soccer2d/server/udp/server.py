@@ -115,6 +115,7 @@ class UdpServer:
         self.match.rcl = RclWriter(self.rcl_tmp) if self.rcl_tmp is not None else None
         self.phys = self.match.phys
         self.phys.enabled[:] = False
+        self.phys.two_legs = True  # the real server's dash (server 19's legs)
         self.sp_sent = self.match.sp.copy(synch_mode=self.synch, auto_mode=True)
         self.executor = self.match.executor
         self._states = self.phys.state.copy()
