@@ -80,7 +80,7 @@ def test_ball_speed_cap() -> None:
 @pytest.mark.parametrize(("effort", "stamina", "direction", "accel"), [
     (1.0, 8000.0, 0.0, 0.6),                 # 100 * 0.006
     (0.8, 8000.0, 0.0, 0.48),                # effort scales
-    (1.0, 30.0, 0.0, 0.48),                  # stamina 30 + extra 50 -> power 80
+    (1.0, 30.0, 0.0, 0.48),                  # stamina 30 + extra 50 -> power 80 (one-body dash, Match's default)
     (1.0, 8000.0, 90.0, 0.6 * 0.4),          # side_dash_rate 0.4
     (1.0, 8000.0, 180.0, 0.6 * 0.7),         # back_dash_rate 0.7
 ])
@@ -93,6 +93,24 @@ def test_dash_acceleration(effort: float, stamina: float, direction: float, acce
     th = math.atan2(phys.accel[0, 1], phys.accel[0, 0])
     assert math.degrees(th) == pytest.approx(direction if direction <= 180 else direction - 360)
     assert phys.stamina[0] == pytest.approx(max(0.0, stamina - 100.0))
+
+
+def test_exhausted_dash_turns_the_body_by_the_legs_difference() -> None:
+    """Server 19's unequal legs (`two_legs`, the UDP server's physics): an unpaid dash splits the stamina
+    40 (left leg) and 80 * 50 / 90 (right leg), the legs push with power 80 and 88.9, and the body turns by
+    omega = (v_left - v_right) / (2 size)."""
+    phys = make()
+    phys.two_legs = True
+    phys.stamina[0] = 30.0
+    phys.dash(0, 100.0)
+    assert math.hypot(*phys.accel[0]) == pytest.approx(0.006 * (80.0 + 2 * 80.0 * 50.0 / 90.0) / 2, rel=1e-12)
+    left, right = 0.006 * 80.0, 0.006 * 2 * 80.0 * 50.0 / 90.0
+    assert phys.body_next[0] == pytest.approx((left - right) / 0.6, rel=1e-12)
+    assert phys.stamina[0] == 0.0
+    paid = make()
+    paid.two_legs = True
+    paid.dash(0, 100.0)
+    assert paid.body_next[0] == 0.0  # a paid dash: equal legs, no turn
 
 
 def test_dash_dir_rate_interpolates() -> None:
@@ -188,3 +206,16 @@ def test_goal_post_bounces_ball() -> None:
     phys.place_ball(51.0, 7.07, 1.5, 0.0)
     step(phys)
     assert phys.ball_pos[0] < 52.44 and phys.ball_vel[0] < 0
+
+
+def test_trainer_position_only_move_keeps_velocity_and_body() -> None:
+    """`(move (player T U) x y)` keeps velocity and body (`Stadium::movePlayer`); with a body and a
+    velocity both are set."""
+    phys = make()
+    phys.place_player(0, 0.0, 0.0, body_deg=30.0)
+    phys.vel[0] = (0.5, -0.2)
+    phys.trainer_move(0, 10.0, 5.0)
+    assert tuple(phys.pos[0]) == (10.0, 5.0) and tuple(phys.vel[0]) == (0.5, -0.2)
+    assert math.degrees(phys.body[0]) == pytest.approx(30.0) and phys.body_next[0] == phys.body[0]
+    phys.trainer_move(0, 1.0, 2.0, 90.0, (0.0, 0.1))
+    assert tuple(phys.vel[0]) == (0.0, 0.1) and math.degrees(phys.body_next[0]) == pytest.approx(90.0)

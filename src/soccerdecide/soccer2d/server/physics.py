@@ -99,6 +99,10 @@ class Physics:
         self.noise = noise
         self.rng = rng if rng is not None else np.random.default_rng(0)
         self.listener: PhysicsListener | None = None
+        # server 19's two-legs dash (`dash`): on in the UDP server mode and the trace replays; off by
+        # default so that the in-process Match's seeded games (and what was measured on them) stay as
+        # they were until they are re-measured (issue 24)
+        self.two_legs = False
         self.playmode = BEFORE_KICK_OFF
         n = N_PLAYERS
         self.side = np.array([1.0] * 11 + [-1.0] * 11)
@@ -189,13 +193,75 @@ class Physics:
         if body_deg is not None:
             self.body[i] = self.body_next[i] = math.radians(body_deg)
 
+    def trainer_move(self, i: int, x: float, y: float, body_deg: float | None = None,
+                     vel: tuple[float, float] | None = None) -> None:
+        """The trainer's `(move (player T U) x y [body [vx vy]])` (`Stadium::movePlayer`): the position
+        set; the body (committed and next) set to `body_deg` or kept as committed, the velocity set
+        or kept, the acceleration kept; then the collisions are resolved."""
+        self.pos[i] = (x, y)
+        body = math.radians(body_deg) if body_deg is not None else float(self.body[i])
+        self.body[i] = self.body_next[i] = body
+        if vel is not None:
+            self.vel[i] = vel
+        self.collisions()
+
     def _drand(self, lo: float, hi: float) -> float:
         return float(self.rng.uniform(lo, hi)) if hi > lo else lo
 
     # ------------------------------------------------------------------ commands
 
     def dash(self, i: int, power: float, direction: float = 0.0) -> bool:
-        """`Player::dash`; returns False if a body command was already done this cycle."""
+        """`Player::dash` with server 19's two legs (`Leg::dash`, `Player::applyDashEffect`); returns
+        False if a body command was already done this cycle.
+
+        Both legs dash with the same power and direction; each consumes half the stamina of a
+        forward dash (the full |power| of a backward one). When the player cannot pay (stamina +
+        extra stamina), the server scales the two shares in sequence, the second with the first's
+        new value, so the legs get unequal power and the body turns by the difference of their
+        speeds along it (`omega`), with turn noise. Stamina is paid as the server pays it, after
+        the legs. A backward leg's acceleration is the negated forward vector, as in
+        `Leg::calcDashAccel` (exact zeros, no 180-degree rotation)."""
+        if not self.two_legs:
+            return self._dash_one_body(i, power, direction)
+        if self.command_done[i]:
+            return False
+        sp = self.sp
+        power = _bound(sp.min_dash_power, power, sp.max_dash_power)
+        direction = _bound(sp.min_dash_angle, direction, sp.max_dash_angle)
+        if sp.dash_angle_step >= EPS:
+            direction = sp.dash_angle_step * round(direction / sp.dash_angle_step)
+        self.counts[i, C_DASH] += 1
+        self.command_done[i] = True
+        leg = -power if power < 0.0 else power * 0.5  # each leg's stamina share
+        consumed = leg + leg
+        if consumed < 1.0e-5:
+            return True  # no dash effect
+        consumed = min(consumed, self.stamina[i] + self.extra_stamina[i])
+        left = consumed * leg / (leg + leg)
+        right = consumed * leg / (left + leg)  # the server's order: the left share already scaled
+        if left == right:  # a paid dash: equal legs push as one body with the commanded power, no turn
+            ax, ay = self._leg_accel(i, power, direction, power / 2.0 if power >= 0.0 else -power)
+            self.accel[i, 0] += ax
+            self.accel[i, 1] += ay
+            self.stamina[i] = max(0.0, self.stamina[i] - consumed)
+            return True
+        lax, lay = self._leg_accel(i, power, direction, left)
+        rax, ray = self._leg_accel(i, power, direction, right)
+        vx, vy = self.vel[i, 0], self.vel[i, 1]
+        bc, bs = math.cos(self.body[i]), math.sin(self.body[i])
+        vlx, vly, vrx, vry = vx + lax, vy + lay, vx + rax, vy + ray
+        self.accel[i, 0] += (vrx + vlx) / 2.0 - vx
+        self.accel[i, 1] += (vry + vly) / 2.0 - vy
+        omega = ((bc * vlx + bs * vly) - (bc * vrx + bs * vry)) / (self.size[i] * 2.0)
+        if omega != 0.0:
+            self.body_next[i] = normalize_angle(
+                self.body[i] + (1.0 + self._drand(-self.player_rand, self.player_rand)) * omega)
+        self.stamina[i] = max(0.0, self.stamina[i] - consumed)
+        return True
+
+    def _dash_one_body(self, i: int, power: float, direction: float) -> bool:
+        """The dash before server 19's legs (the whole body pushed with the power paid), kept as the
+        default of the in-process `Match` so that its seeded games stay as they were (see `two_legs`)."""
         if self.command_done[i]:
             return False
         sp = self.sp
@@ -220,6 +286,18 @@ class Physics:
         self.counts[i, C_DASH] += 1
         self.command_done[i] = True
         return True
+
+    def _leg_accel(self, i: int, dash_power: float, direction: float, consumed: float) -> tuple[float, float]:
+        """`Leg::calcDashAccel`: one leg's push from the stamina it consumed."""
+        sp = self.sp
+        power = _bound(sp.min_dash_power, -consumed if dash_power < 0.0 else consumed * 2.0, sp.max_dash_power)
+        rate = dash_dir_rate(direction, sp.side_dash_rate, sp.back_dash_rate)
+        mag = abs(self.effort[i] * power * rate * self.dash_power_rate[i])
+        if self.pos[i, 1] < 0.0:
+            mag /= sp.slowness_on_top_for_left_team if self.side[i] > 0 else sp.slowness_on_top_for_right_team
+        th = normalize_angle(self.body[i] + math.radians(direction))
+        ax, ay = mag * math.cos(th), mag * math.sin(th)
+        return (-ax, -ay) if power < 0.0 else (ax, ay)
 
     def turn(self, i: int, moment: float) -> bool:
         if self.command_done[i]:

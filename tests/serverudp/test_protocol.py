@@ -1,0 +1,299 @@
+"""The embedded server's UDP protocol, checked with raw sockets on loopback (no external program).
+
+The server runs in a thread on ephemeral ports (`server::port=0`), so these tests need no network
+namespace; the games with HELIOS-base are in test_helios_games.py.
+"""
+
+from __future__ import annotations
+
+import math
+import socket
+import threading
+
+import pytest
+
+from soccerdecide.cli.soccer2d_server_cmd import parse_options
+from soccerdecide.errors import SoccerdecideError
+from soccerdecide.soccer2d.server.udp.server import UdpServer
+from soccerdecide.soccer2d.team.rcss.landmarks import landmark
+from soccerdecide.soccer2d.team.rcss.messages import (
+    InitReply,
+    Params,
+    See,
+    SenseBody,
+    ServerError,
+    Unparsed,
+    parse_message,
+)
+from soccerdecide.soccer2d.team.rcss.world import localise
+
+
+class Raw:
+    """A bare UDP client: sends to the main port, then to the port the init reply came from."""
+
+    def __init__(self, port: int) -> None:
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.sock.bind(("127.0.0.1", 0))
+        self.sock.settimeout(3.0)
+        self.dest = ("127.0.0.1", port)
+
+    def send(self, text: str) -> None:
+        self.sock.sendto(text.encode() + b"\x00", self.dest)
+
+    def recv(self) -> tuple[str, tuple[str, int]]:
+        data, addr = self.sock.recvfrom(8192)
+        return data.rstrip(b"\x00").decode(), addr
+
+    def until(self, prefix: str, limit: int = 400) -> str:
+        for _ in range(limit):
+            text, _ = self.recv()
+            if text.startswith(prefix):
+                return text
+        raise AssertionError(f"no {prefix} message")
+
+    def init(self, text: str) -> tuple[str, list[str]]:
+        self.send(text)
+        reply, addr = self.recv()
+        self.dest = addr
+        rest = []
+        if reply.startswith("(init") or reply.startswith("(reconnect"):
+            for _ in range(20):
+                rest.append(self.recv()[0])
+        return reply, rest
+
+    def close(self) -> None:
+        self.sock.close()
+
+
+def start_server(*options: str, max_seconds: float = 20.0) -> tuple[UdpServer, threading.Thread, list[str]]:
+    sp, pp = parse_options(["server::port=0", "server::coach_port=0", "server::olcoach_port=0",
+                            "server::synch_mode=true", "server::game_logging=false",
+                            "server::text_logging=false", "server::game_over_wait=1", *options])
+    lines: list[str] = []
+    server = UdpServer(sp, pp, seed=3, out=lines.append)
+    thread = threading.Thread(target=server.run, kwargs={"max_wall_seconds": max_seconds}, daemon=True)
+    thread.start()
+    return server, thread, lines
+
+
+def test_init_handshake_gives_side_unum_params_and_types_from_a_private_port():
+    server, thread, lines = start_server()
+    c = Raw(server.player_port)
+    try:
+        reply, rest = c.init("(init TEAMA (version 18) (goalie))")
+        assert reply == "(init l 1 before_kick_off)"
+        assert c.dest[1] != server.player_port  # every client gets its own port
+        parsed = [parse_message(m) for m in rest]
+        assert isinstance(parse_message(reply), InitReply)
+        assert [p.kind for p in parsed[:2]] == ["server_param", "player_param"]
+        assert all(isinstance(p, Params) and p.kind == "player_type" for p in parsed[2:20])
+        assert parsed[0].values["synch_mode"] == 1 and parsed[0].values["ball_decay"] == 0.94
+        assert parsed[2].values["team_far_length"] == pytest.approx(125.096)
+        assert any(line == "A new (v18) player (TEAMA 1) connected." for line in lines)
+    finally:
+        c.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)
+
+
+def test_second_team_plays_right_and_a_third_team_is_refused():
+    server, thread, _ = start_server()
+    a, b, x = Raw(server.player_port), Raw(server.player_port), Raw(server.player_port)
+    try:
+        assert a.init("(init AA (version 18))")[0] == "(init l 1 before_kick_off)"
+        assert b.init("(init BB (version 15))")[0] == "(init r 1 before_kick_off)"
+        reply, _ = x.init("(init CC (version 18))")
+        assert isinstance(parse_message(reply), ServerError)
+        assert reply == "(error no_more_team_or_player_or_goalie)"
+    finally:
+        for c in (a, b, x):
+            c.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)
+
+
+def test_synch_cycle_sense_body_see_and_an_illegal_command():
+    server, thread, _ = start_server()
+    c = Raw(server.player_port)
+    try:
+        c.init("(init SOLO (version 18))")
+        c.until("(think)")
+        c.send("(move -10 5)(turn_neck 30)(done)")
+        sb = parse_message(c.until("(sense_body"))
+        assert isinstance(sb, SenseBody) and sb.time == 0
+        see = None
+        for _ in range(6):  # normal width: a see every second cycle
+            text = c.until("(")
+            if text.startswith("(think)"):
+                c.send("(done)")
+            elif text.startswith("(see"):
+                see = parse_message(text)
+                break
+        assert isinstance(see, See), "no see within three cycles"
+        flags = [(landmark(o.name, "l"), o.distance, o.direction) for o in see.objects
+                 if o.kind in ("flag", "goal") and not o.close and landmark(o.name, "l") is not None]
+        x, y, face = localise(flags)
+        assert math.hypot(x + 10.0, y - 5.0) < 0.3  # the see places the player where it moved
+        assert abs(((face - 30.0) + 180.0) % 360.0 - 180.0) < 2.0  # body 0 + neck 30
+        c.send("(dash 50)(fly 3)(done)")
+        text = c.until("(error")
+        assert text == "(error illegal_command_form)"
+        assert not isinstance(parse_message(text), Unparsed)
+    finally:
+        c.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)
+
+
+def test_bad_options_are_one_line_errors():
+    with pytest.raises(SoccerdecideError, match="server::NAME=VALUE"):
+        parse_options(["synch_mode=true"])
+    with pytest.raises(SoccerdecideError, match="unknown server parameter 'no_such'"):
+        parse_options(["server::no_such=1"])
+    with pytest.raises(SoccerdecideError, match="synch_mode"):
+        parse_options(["server::synch_mode=maybe"])
+
+
+def test_monitor_gets_params_then_shows_with_playmode_and_teams():
+    server, thread, _ = start_server()
+    mon = Raw(server.player_port)
+    try:
+        mon.send("(dispinit version 5)")
+        first, addr = mon.recv()
+        assert first.startswith("(server_param ") and addr[1] != server.player_port
+        show = mon.until("(show ")
+        assert show.startswith("(show 0 (pm 1) (tm null null 0 0) ((b) 0 0 0 0) ((l 1) 0 0 ")
+        assert show.count("((l ") == 11 and show.count("((r ") == 11
+        mon.dest = addr
+        mon.send("(dispstart)")
+        assert mon.until("(ok ") == "(ok start)"
+        assert mon.until("(show 1 ").startswith("(show 1 (pm 4) ")  # kick_off_l, the clock runs
+    finally:
+        mon.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)
+
+
+def test_real_time_mode_steps_on_the_clock_without_waiting_for_done():
+    server, thread, _ = start_server("server::synch_mode=false", "server::simulator_step=20",
+                                     "server::kick_off_wait=3", "server::connect_wait=3")
+    c = Raw(server.player_port)
+    try:
+        reply, rest = c.init("(init CLOCK (version 18))")
+        assert parse_message(rest[0]).values["synch_mode"] == 0
+        times = []
+        while len(times) < 8:
+            text = c.until("(")
+            assert not text.startswith("(think)")  # nobody is waited for
+            if text.startswith("(sense_body"):
+                times.append(parse_message(text).time)
+        assert times[-1] > times[0]  # the clock ran (kick-off after connect_wait) with no (done) sent
+    finally:
+        c.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)
+
+
+def test_first_see_and_sense_body_are_the_real_servers_bytes():
+    """The real rcssserver 19's messages to a v19 player at (-0.5, 0), body 0 (shared protocol record)."""
+    import numpy as np
+
+    from soccerdecide.soccer2d.server.udp.body import sense_body_message
+    from soccerdecide.soccer2d.server.udp.vision import see_message
+    from tests.shared_paths import SHARED
+
+    real = (SHARED / "rcss2d" / "protocol" / "player_protocol_v19.txt").read_text().splitlines()
+    sp, pp = parse_options(["server::port=0", "server::coach_port=0", "server::olcoach_port=0",
+                            "server::game_logging=false", "server::text_logging=false"])
+    server = UdpServer(sp, pp, out=lambda line: None)
+    try:
+        phys = server.phys
+        phys.enabled[0] = True
+        assert sense_body_message(phys, 0, 0, 19, 0) == next(m for m in real if m.startswith("(sense_body 0 "))
+        phys.pos[0] = (-0.5, 0.0)
+        see = see_message(phys, 0, 0, ("PROBE", ""), np.random.default_rng(0))
+        assert see == next(m for m in real if m.startswith("(see 0 "))
+    finally:
+        server.close()
+
+
+def test_fullstate_and_see_global_are_the_real_servers_bytes():
+    """Cycle 3 of the shared real dash trace: the player at (-8.56, 0) after two dashes."""
+    import json
+
+    from soccerdecide.soccer2d.server.udp.body import fullstate_message
+    from tests.shared_paths import SHARED
+
+    row = json.loads((SHARED / "rcss2d" / "physics" / "dash_100.jsonl").read_text().splitlines()[3])
+    sp, pp = parse_options(["server::port=0", "server::coach_port=0", "server::olcoach_port=0",
+                            "server::game_logging=false", "server::text_logging=false"])
+    server = UdpServer(sp, pp, out=lambda line: None)
+    try:
+        phys, p = server.phys, row["player"]
+        phys.enabled[0], phys.goalie[0] = True, False
+        phys.pos[0], phys.vel[0] = (p["x"], p["y"]), (p["vx"], p["vy"])
+        phys.stamina[0], phys.capacity[0] = p["stamina"], p["capacity"]
+        phys.counts[0, 1], phys.counts[0, 4] = 2, 1  # dash, move
+        phys.place_ball(30.0, -30.0)
+        phys.playmode = "play_on"
+        server.match.names = ("TRACE", "")
+        assert fullstate_message(phys, 0, 3, (0, 0), 19) == row["raw"]["fullstate"]
+        assert server._global_view("see_global").replace("see_global 0", "see_global 3") == row["raw"]["see_global"]
+    finally:
+        server.close()
+
+
+def test_trainer_needs_coach_mode_then_moves_and_looks():
+    server, thread, _ = start_server()
+    t = Raw(server.trainer_port)
+    try:
+        assert t.init("(init (version 19))")[0] == "(error connected_offline_coach_without_coach_mode)"
+    finally:
+        t.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)
+    server, thread, _ = start_server("server::coach=true")
+    t, c = Raw(server.trainer_port), Raw(server.player_port)
+    try:
+        reply, rest = t.init("(init (version 19))")
+        assert reply == "(init ok)" and rest[0].startswith("(server_param ")
+        c.init("(init PROBE (version 19))")
+        t.send("(move (ball) 10 5)")
+        assert t.until("(ok") == "(ok move)"
+        t.send("(move (player PROBE 1) -3 4)")
+        assert t.until("(ok") == "(ok move)"
+        t.send("(look)")
+        look = t.until("(ok look")
+        assert "((b) 10 5 0 0)" in look and '((p "PROBE" 1) -3 4 ' in look
+        t.send("(team_names)")
+        assert t.until("(ok team") == "(ok team_names (team l PROBE))"
+        t.send("(no_such_command)")
+        assert t.until("(error") == "(error illegal_command_form)"
+    finally:
+        t.close()
+        c.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)
+
+
+def test_online_coach_changes_a_player_type_and_the_players_are_told():
+    server, thread, _ = start_server()
+    coach, mate, opp = Raw(server.olcoach_port), Raw(server.player_port), Raw(server.player_port)
+    try:
+        assert coach.init("(init NOTEAM (version 18))")[0] == "(error no_such_team_or_already_have_coach)"
+        mate.init("(init AA (version 18))")
+        opp.init("(init BB (version 18))")
+        reply, rest = coach.init("(init AA (version 18))")
+        assert reply == "(init l ok)" and rest[0].startswith("(server_param ")
+        coach.send("(change_player_type 1 3)")
+        assert coach.until("(ok change") == "(ok change_player_type 1 3)"
+        assert mate.until("(change_player_type") == "(change_player_type 1 3)"
+        assert opp.until("(change_player_type") == "(change_player_type 1)"
+        assert int(server.phys.type_id[0]) == 3
+        coach.send("(change_player_type 2 99)")
+        assert coach.until("(error") == "(error out_of_range_player_type)"
+    finally:
+        for c in (coach, mate, opp):
+            c.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)
