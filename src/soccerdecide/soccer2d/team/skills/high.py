@@ -63,12 +63,13 @@ def intercept_point(me: Me, ball: Ball) -> tuple[float, float, float]:
     return float(cyc[0]), float(x), float(y)
 
 
-def intercept(me: Me, ball: Ball, c: Commands) -> str:
-    """Run to the earliest interception point. 'kickable' if the ball is already in reach."""
+def intercept(me: Me, ball: Ball, c: Commands, omni: bool = False) -> str:
+    """Run to the earliest interception point. 'kickable' if the ball is already in reach.
+    `omni`: a near point is reached by a dash in its direction, not a turn (`low.dash_to_position`)."""
     if math.hypot(ball.x - me.x, ball.y - me.y) <= me.kickable_area:
         return "kickable"
     _, x, y = intercept_point(me, ball)
-    move_to(me, x, y, c, tolerance=0.3 * me.kickable_area)
+    move_to(me, x, y, c, tolerance=0.3 * me.kickable_area, omni=omni)
     if not c.queue:  # standing on the point: wait facing the ball
         rel = me.angle_to(ball.x, ball.y)
         if abs(rel) > 5.0:

@@ -10,9 +10,10 @@ from soccerdecide.soccer2d.team.skills.low import Ball, Me, dash_to_position, tu
 
 
 def move_to(me: Me, tx: float, ty: float, c: Commands, *, power: float = 100.0, tolerance: float = 1.0,
-            face: tuple[float, float] | None = None) -> bool:
-    """Go to (tx, ty); once there, turn to face the point `face` (if given). True when arrived."""
-    if dash_to_position(me, tx, ty, c, power=power, tolerance=tolerance):
+            face: tuple[float, float] | None = None, omni: bool = False) -> bool:
+    """Go to (tx, ty); once there, turn to face the point `face` (if given). True when arrived.
+    `omni`: near targets are reached by dashing in their direction (`low.dash_to_position`)."""
+    if dash_to_position(me, tx, ty, c, power=power, tolerance=tolerance, omni=omni):
         if face is not None:
             rel = me.angle_to(*face)
             if abs(rel) > 10.0:

@@ -97,9 +97,13 @@ def dash_power_for(me: Me, distance: float, power: float) -> float:
 
 
 def dash_to_position(me: Me, tx: float, ty: float, c: Commands, *, power: float = 100.0,
-                     tolerance: float = 0.5) -> bool:
+                     tolerance: float = 0.5, omni: bool = False) -> bool:
     """One cycle toward (tx, ty): turn if the target is off the body line, else dash.
 
+    `omni`: a target nearer than `OMNI_DISTANCE` off the body line is reached by a dash in its
+    direction (v19's dash takes a direction, at the server's side/back dash rate) instead of a turn,
+    so the body keeps facing where it faces (the ball): a presser next to a dribbler or an
+    interceptor near a moving ball stops turning to and fro around a point that shifts each cycle.
     Returns True when already within `tolerance` (no command sent).
     """
     d = math.hypot(tx - me.x, ty - me.y)
@@ -109,6 +113,9 @@ def dash_to_position(me: Me, tx: float, ty: float, c: Commands, *, power: float 
     # a small lateral error is corrected on the way; the allowed angle widens as the target nears
     allowed = max(12.0, math.degrees(math.atan2(tolerance, d)))
     if abs(rel) > allowed:
+        if omni and d < OMNI_DISTANCE:
+            omni_dash(me, tx, ty, c, power)
+            return False
         if d < 2.0 and abs(rel) > 90.0:
             # a short step back (dash direction 180: min_dash_power is 0 in v19) rather than a half turn
             c.dash(min(power, 30.0 + 20.0 * d), 180.0)
@@ -117,6 +124,25 @@ def dash_to_position(me: Me, tx: float, ty: float, c: Commands, *, power: float 
         return False
     c.dash(dash_power_for(me, d, power))
     return False
+
+
+OMNI_DISTANCE = 3.0  # m: `dash_to_position(omni=True)` dashes sideways / back to nearer targets
+
+
+def omni_dash(me: Me, tx: float, ty: float, c: Commands, power: float = 100.0) -> None:
+    """Dash toward (tx, ty) in its direction off the body (rounded to whole degrees, the server's
+    `dash_angle_step`), with the power that does not overshoot it this cycle."""
+    from soccerdecide.soccer2d.server.physics import dash_dir_rate
+
+    d = math.hypot(tx - me.x, ty - me.y)
+    rel = float(round(me.angle_to(tx, ty)))
+    rate = dash_dir_rate(rel, float(me.sp.side_dash_rate), float(me.sp.back_dash_rate))
+    ux, uy = (tx - me.x) / max(d, 1e-6), (ty - me.y) / max(d, 1e-6)
+    along = me.vx * ux + me.vy * uy
+    needed = (d - along) / max(me.ptype.dash_power_rate * max(me.effort, 1e-6) * rate, 1e-9)
+    if me.stamina < LOW_STAMINA:
+        power = min(power, me.ptype.stamina_inc_max * 0.9)
+    c.dash(max(0.0, min(power, needed)), rel if rel != 0.0 else 0.0)
 
 
 # ---------------------------------------------------------------------- the ball

@@ -72,7 +72,14 @@ GOAL_HALF = 7.01
 GOALIE_STEP = 4.0  # m: the goalie closes shorter gaps with directional dashes, facing the ball
 SET_PLAY_DISTANCE = 9.5  # m kept from the ball at the opponents' set plays
 TACKLE_FAIL_MAX = 0.2  # tackle only when the server's failure probability is below this
+# ... or below this when an opponent controls the ball this near our goal (a shot comes next)
+TACKLE_FAIL_MAX_DANGER, TACKLE_DANGER_DISTANCE = 0.5, 25.0
 BLOCK_GAP = 0.9  # m in front of the opponent's ball, toward our goal, where the presser stands
+MARK_BALL_X = 0.0  # defenders and midfielders mark while the ball is in our half
+MARK_ZONE_X = -10.0  # opponents deeper than this are marked
+MARK_MATCH = 16.0  # m: a marker takes opponents within this distance of his formation place
+MARK_GAP = 1.4  # m from the marked opponent, goal-side
+MARK_BALL_SIDE = 0.5  # weight of the ball direction in the marking side (goal direction: 1)
 
 
 def base_selector(attributes: np.ndarray, ego: EgoWorld) -> int:
@@ -102,25 +109,38 @@ class TeamBrain:
     def __init__(self) -> None:
         self.set_play_kicker = -1
         self.last_touch = "none"  # 'our' / 'their': who last had the ball in reach
+        self.our_kick_time = -100  # the last cycle a field player of ours sent a kick or tackle
         self.mode = ""
         self.mode_start = 0
         self.decision_seconds: list[float] = []
         self.prev: tuple | None = None
 
     def _track_touch(self, v) -> None:
-        """Who touched the ball last: a velocity change the decay does not explain (a kick, tackle or
-        collision) is given to the player that was nearest to the ball the cycle before. Used for the
-        back-pass rule: the goalie does not catch after a team-mate's kick."""
+        """Who touched the ball last, for the back-pass rule (the goalie does not catch after a
+        team-mate's kick). Ours: a field player of ours sent a kick or tackle this or last cycle (the
+        team knows its own commands). Theirs: an opponent has the ball within his kickable area, or
+        its velocity changed in a way the decay does not explain with an opponent nearest to it.
+
+        Why not the velocity jump alone for our side: on the real server the ball's velocity is seen
+        with noise, and jumps given to our nearest defender kept the goalie from catching any shot
+        (0 catch commands in a full game against HELIOS-base)."""
         if v.ball_catcher >= 0:
             self.last_touch = "our" if v.ball_catcher < 11 else "their"
-        elif self.prev is not None and v.time == self.prev[0] + 1:
-            _, bpos, bvel, pos = self.prev
-            expected = bvel * float(v.sp.ball_decay)
-            jump = float(np.hypot(*(v.ball_vel - expected)))
-            if jump > 0.2 + 0.05 * float(np.hypot(*bvel)):
-                k = int(np.argmin(np.hypot(pos[:, 0] - bpos[0], pos[:, 1] - bpos[1])))
-                if k != 0:  # our goalie's own contact does not make a back pass
-                    self.last_touch = "our" if k < 11 else "their"
+        elif self.our_kick_time >= v.time - 1:
+            self.last_touch = "our"
+        else:
+            d = np.hypot(v.pos[11:, 0] - v.ball_pos[0], v.pos[11:, 1] - v.ball_pos[1])
+            if bool((d <= v.kickable_area[11:]).any()):
+                self.last_touch = "their"
+            elif self.prev is not None and v.time == self.prev[0] + 1:
+                _, bpos, bvel, pos = self.prev
+                expected = bvel * float(v.sp.ball_decay)
+                jump = float(np.hypot(*(v.ball_vel - expected)))
+                if jump > 0.2 + 0.05 * float(np.hypot(*bvel)):
+                    k = int(np.argmin(np.where(np.isfinite(pos[:, 0]),
+                                               np.hypot(pos[:, 0] - bpos[0], pos[:, 1] - bpos[1]), np.inf)))
+                    if k >= 11:
+                        self.last_touch = "their"
         self.prev = (v.time, v.ball_pos.copy(), v.ball_vel.copy(), v.pos.copy())
 
     def plan(self, w: WorldModel) -> dict:
@@ -280,6 +300,11 @@ class BaseAgent:
     # ------------------------------------------------------------------ the cycle
 
     def act(self, w: WorldModel, c: Commands) -> None:
+        self._act(w, c)
+        if self.index != 0 and any(isinstance(q, tuple) and q[0] in ("kick", "tackle") for q in c.queue):
+            self.brain.our_kick_time = max(self.brain.our_kick_time, w.time)
+
+    def _act(self, w: WorldModel, c: Commands) -> None:
         pm = w.playmode
         if pm == "time_over":
             return
@@ -317,7 +342,7 @@ class BaseAgent:
         if defending and i in pressers and not chasing:
             self.press(w, c, me, plan, block=i == pressers[0])
         elif (plan["chaser"] == i and not mate_has_ball) or chasing:
-            high.intercept(me, Ball.from_world(w), c)
+            high.intercept(me, Ball.from_world(w), c, omni=self.defend)
         elif not (defending and self.mark(w, c, me, plan)):
             self.chase_until = -1
             self.position(w, c, me, defending=defending)
@@ -338,7 +363,8 @@ class BaseAgent:
             return False
         e = float(sp.tackle_exponent)
         fail = (bx / float(sp.tackle_dist)) ** e + (abs(by) / float(sp.tackle_width)) ** e
-        if fail > TACKLE_FAIL_MAX:
+        danger = math.hypot(float(v.ball_pos[0]) + 52.5, float(v.ball_pos[1])) < TACKLE_DANGER_DISTANCE
+        if fail > (TACKLE_FAIL_MAX_DANGER if danger and plan["opp_control"] else TACKLE_FAIL_MAX):
             return False
         # away from our goal (and forward), never more than 90 deg off the body (no back tackle power)
         gx, gy = float(v.ball_pos[0]) + 52.5, float(v.ball_pos[1])
@@ -355,40 +381,49 @@ class BaseAgent:
         return True
 
     def mark(self, w: WorldModel, c: Commands, me: Me, plan: dict) -> bool:
-        """Defending near our goal: the defenders and midfielders not pressing each take the opponent
-        nearest to their formation place (a greedy matching every player computes the same way) and
-        stand between him and our goal."""
+        """Defending in our half: the defenders and midfielders not pressing each take one opponent in
+        our half (a greedy matching on the distance from their formation place that every player
+        computes the same way, the opponents nearest our goal first) and stand `MARK_GAP` from him
+        goal-side and a little ball-side, where a pass to him or his run at our goal passes by.
+
+        Why: read from real games against HELIOS-base, its forwards took passes and shot unchallenged
+        12-20 m out while our back line stood 5 m deeper than them (goals from 10-20 m, 27 shots a game).
+        """
         v, i = w.view, self.index
         bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
-        if bx > -15.0 or not 1 <= i <= 7:
+        if bx > MARK_BALL_X or not 1 <= i <= 7:
             return False
         homes = {k: strategic_position(k, bx, by, True) for k in range(1, 8) if k not in plan["pressers"]}
         if i not in homes:
             return False
-        opps = [k for k in range(11, 22) if np.isfinite(v.pos[k]).all() and v.pos[k, 0] < -20.0
+        opps = [k for k in range(11, 22) if np.isfinite(v.pos[k]).all() and v.pos[k, 0] < MARK_ZONE_X
                 and math.hypot(v.pos[k, 0] - bx, v.pos[k, 1] - by) > 3.0 and not v.goalie[k]]
-        pairs = sorted((math.hypot(v.pos[o, 0] - hx, v.pos[o, 1] - hy), k, o)
-                       for k, (hx, hy) in homes.items() for o in opps)
+        # the most dangerous first: the nearest to our goal
+        opps.sort(key=lambda o: math.hypot(float(v.pos[o, 0]) + 52.5, float(v.pos[o, 1])))
         taken_k: set[int] = set()
-        taken_o: set[int] = set()
         target = None
-        for d, k, o in pairs:
-            if d > 12.0:
-                break
-            if k in taken_k or o in taken_o:
+        for o in opps:
+            free = [(math.hypot(v.pos[o, 0] - hx, v.pos[o, 1] - hy), k) for k, (hx, hy) in homes.items()
+                    if k not in taken_k]
+            free = [(d, k) for d, k in free if d <= MARK_MATCH]
+            if not free:
                 continue
+            _, k = min(free)
             taken_k.add(k)
-            taken_o.add(o)
             if k == i:
                 target = o
                 break
         if target is None:
             return False
         ox, oy = float(v.pos[target, 0]), float(v.pos[target, 1])
-        gdx, gdy = -52.5 - ox, 0.0 - oy
-        gd = max(math.hypot(gdx, gdy), 1e-6)
-        tx, ty = ox + 1.5 * gdx / gd, oy + 1.5 * gdy / gd
-        move_to(me, tx, ty, c, tolerance=0.7, face=(bx, by))
+        gx, gy = -52.5 - ox, 0.0 - oy
+        gd = max(math.hypot(gx, gy), 1e-6)
+        ux, uy = bx - ox, by - oy
+        ud = max(math.hypot(ux, uy), 1e-6)
+        dx, dy = gx / gd + MARK_BALL_SIDE * ux / ud, gy / gd + MARK_BALL_SIDE * uy / ud
+        dd = max(math.hypot(dx, dy), 1e-6)
+        tx, ty = ox + MARK_GAP * dx / dd, oy + MARK_GAP * dy / dd
+        move_to(me, tx, ty, c, tolerance=0.7, face=(bx, by), omni=True)
         return True
 
     def press(self, w: WorldModel, c: Commands, me: Me, plan: dict, block: bool = True) -> None:
@@ -412,7 +447,7 @@ class BaseAgent:
             if abs(rel) > 15.0:
                 turn_to(me, me.body + rel, c)
             return
-        move_to(me, tx, ty, c, tolerance=0.5)
+        move_to(me, tx, ty, c, tolerance=0.5, omni=True)
 
     def kick_off_position(self, w: WorldModel, c: Commands, me: Me) -> None:
         v, i = w.view, self.index
@@ -497,7 +532,7 @@ class BaseAgent:
         if self.save_shot(w, c, me, ball):
             return
         if plan["chaser"] == 0:
-            high.intercept(me, ball, c)
+            high.intercept(me, ball, c, omni=self.defend)
             return
         self.guard_goal(w, c, me)
 
