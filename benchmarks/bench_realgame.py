@@ -9,6 +9,10 @@ seed B's loop with a real team: their situations labelled `--by observed` (what 
 did next), a C4.5 tree and FRBCS rules learned from the 35 attributes, and the tree played as the
 `model:PATH` team against HELIOS and against our `base`. Games run one at a time (the machine has
 two cores; a game of two teams already uses both).
+
+`REALGAME_ONLY=base` re-measures only base vs HELIOS (`REALGAME_GAMES` games) and keeps the other
+rows of the last full run (benchmarks/results/realgame.md), saying when each was measured: the full
+run takes about 15 games, an hour and a half on this machine.
 """
 
 from __future__ import annotations
@@ -97,9 +101,32 @@ def _size(path: Path) -> str:
     return f"{len(load_model(path).rules_.consequents)} rules"
 
 
+def _base_only() -> str:
+    """Play base vs HELIOS again; the previous section with its base row replaced (module docstring)."""
+    import time
+
+    from soccerdecide.soccer2d.team.rcss.realgame import helios, ours
+
+    previous = (Path(__file__).resolve().parent / "results" / "realgame.md").read_text()
+    body = previous.split("\n", 1)[1].rsplit("\n_Measured ", 1)
+    old_date = body[1].split(" on ", 1)[0] if len(body) > 1 else "an earlier run"
+    lines = [ln for ln in body[0].rstrip().split("\n") if not ln.startswith("Re-measured:")]
+    print(f"real games into {OUT}", flush=True)
+    row = _row("base vs HELIOS", [_play("base-helios", ours("base"), helios(), k) for k in range(GAMES)])
+    now = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
+    lines = [row if ln.startswith("| base vs HELIOS |") else ln for ln in lines]
+    at = next(k for k, ln in enumerate(lines) if ln.startswith("| HELIOS vs HELIOS"))
+    lines.insert(at + 1, "")
+    lines.insert(at + 2, f"Re-measured: the base vs HELIOS row at {now} (`REALGAME_ONLY=base make bench "
+                         f"ONLY=realgame`, logs in `{OUT}`); the other rows are from the full run of {old_date}.")
+    return "\n".join(lines)
+
+
 def main() -> str:
     from soccerdecide.soccer2d.team.rcss.realgame import helios, ours
 
+    if os.environ.get("REALGAME_ONLY", "") == "base":
+        return _base_only()
     print(f"real games into {OUT}", flush=True)
     hh = [_play("helios-helios", helios("HELIOS_A"), helios("HELIOS_B"), k) for k in range(max(2, OTHER - 1))]
     learn_lines, models = _learn([g.rcg for g in hh])

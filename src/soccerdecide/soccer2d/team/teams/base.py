@@ -343,7 +343,7 @@ class BaseAgent:
             self.press(w, c, me, plan, block=i == pressers[0])
         elif (plan["chaser"] == i and not mate_has_ball) or chasing:
             high.intercept(me, Ball.from_world(w), c, omni=self.defend)
-        elif not (defending and self.mark(w, c, me, plan)):
+        elif not (self.defend and not mate_has_ball and self.mark(w, c, me, plan)):
             self.chase_until = -1
             self.position(w, c, me, defending=defending)
         self.look(w, c, False)
@@ -381,7 +381,7 @@ class BaseAgent:
         return True
 
     def mark(self, w: WorldModel, c: Commands, me: Me, plan: dict) -> bool:
-        """Defending in our half: the defenders and midfielders not pressing each take one opponent in
+        """The ball in our half and not ours: the defenders and midfielders not pressing or chasing each take one opponent in
         our half (a greedy matching on the distance from their formation place that every player
         computes the same way, the opponents nearest our goal first) and stand `MARK_GAP` from him
         goal-side and a little ball-side, where a pass to him or his run at our goal passes by.
