@@ -106,7 +106,8 @@ def base_selector(attributes: np.ndarray, ego: EgoWorld) -> int:
 class TeamBrain:
     """Per-cycle plan shared by a team's 11 agents, plus a little memory."""
 
-    def __init__(self) -> None:
+    def __init__(self, own_kicks: bool = True) -> None:
+        self.own_kicks = own_kicks  # False: the back-pass memory of the team before #18 (velocity jumps only)
         self.set_play_kicker = -1
         self.last_touch = "none"  # 'our' / 'their': who last had the ball in reach
         self.our_kick_time = -100  # the last cycle a field player of ours sent a kick or tackle
@@ -126,11 +127,11 @@ class TeamBrain:
         (0 catch commands in a full game against HELIOS-base)."""
         if v.ball_catcher >= 0:
             self.last_touch = "our" if v.ball_catcher < 11 else "their"
-        elif self.our_kick_time >= v.time - 1:
+        elif self.own_kicks and self.our_kick_time >= v.time - 1:
             self.last_touch = "our"
         else:
             d = np.hypot(v.pos[11:, 0] - v.ball_pos[0], v.pos[11:, 1] - v.ball_pos[1])
-            if bool((d <= v.kickable_area[11:]).any()):
+            if self.own_kicks and bool((d <= v.kickable_area[11:]).any()):
                 self.last_touch = "their"
             elif self.prev is not None and v.time == self.prev[0] + 1:
                 _, bpos, bvel, pos = self.prev
@@ -139,8 +140,8 @@ class TeamBrain:
                 if jump > 0.2 + 0.05 * float(np.hypot(*bvel)):
                     k = int(np.argmin(np.where(np.isfinite(pos[:, 0]),
                                                np.hypot(pos[:, 0] - bpos[0], pos[:, 1] - bpos[1]), np.inf)))
-                    if k >= 11:
-                        self.last_touch = "their"
+                    if k >= 11 or (k != 0 and not self.own_kicks):  # our goalie's own contact is no back pass
+                        self.last_touch = "their" if k >= 11 else "our"
         self.prev = (v.time, v.ball_pos.copy(), v.ball_vel.copy(), v.pos.copy())
 
     def plan(self, w: WorldModel) -> dict:
@@ -282,7 +283,7 @@ class BaseAgent:
                 ux, uy = ((tx - bx) / d, (ty - by) / d) if d > 0 else (-1.0, 0.0)
                 tx, ty = bx + ux * SET_PLAY_DISTANCE, by + uy * SET_PLAY_DISTANCE
         power = 80.0 if me.stamina > 4000 else 40.0
-        move_to(me, tx, ty, c, power=power, tolerance=1.5, face=(bx, by))
+        move_to(me, tx, ty, c, power=power, tolerance=1.5, face=(bx, by), omni=self.defend)
 
     def hold_ball(self, w: WorldModel, c: Commands) -> None:
         started = _time.perf_counter()
@@ -639,7 +640,7 @@ class BaseTeam:
         self.brains: list[TeamBrain] = []
 
     def create_agents(self, side: str) -> list[BaseAgent]:
-        brain = TeamBrain()
+        brain = TeamBrain(own_kicks=self.defend)
         self.brains.append(brain)
         return [BaseAgent(k, brain, self.action_selector, self.defend) for k in range(11)]
 
