@@ -74,6 +74,7 @@ SET_PLAY_DISTANCE = 9.5  # m kept from the ball at the opponents' set plays
 TACKLE_FAIL_MAX = 0.2  # tackle only when the server's failure probability is below this
 # ... or below this when an opponent controls the ball this near our goal (a shot comes next)
 TACKLE_FAIL_MAX_DANGER, TACKLE_DANGER_DISTANCE = 0.5, 25.0
+CHARGE_WIDTH = 0.8  # m: two player sizes (0.3 each) and a margin for the seen positions
 BLOCK_GAP = 0.9  # m in front of the opponent's ball, toward our goal, where the presser stands
 MARK_BALL_X = 0.0  # defenders and midfielders mark while the ball is in our half
 MARK_ZONE_X = -10.0  # opponents deeper than this are marked
@@ -367,6 +368,8 @@ class BaseAgent:
         danger = math.hypot(float(v.ball_pos[0]) + 52.5, float(v.ball_pos[1])) < TACKLE_DANGER_DISTANCE
         if fail > (TACKLE_FAIL_MAX_DANGER if danger and plan["opp_control"] else TACKLE_FAIL_MAX):
             return False
+        if self.defend and _charges(v, i, me):
+            return False
         # away from our goal (and forward), never more than 90 deg off the body (no back tackle power)
         gx, gy = float(v.ball_pos[0]) + 52.5, float(v.ball_pos[1])
         gd = max(math.hypot(gx, gy), 1e-6)
@@ -605,6 +608,30 @@ class BaseAgent:
             c.dash(100.0 if gap > 1.0 else 60.0, float(round(me.angle_to(tx, ty))))
             return
         move_to(me, tx, ty, c, tolerance=0.5, face=(bx, by))
+
+
+def _charges(v, i: int, me: Me) -> bool:
+    """Would a tackle now be a charge? The server calls a foul (with `foul_detect_probability`, a free
+    kick, in our penalty area an indirect one) when an opponent who has the ball in his kickable
+    area stands between the tackler and the ball, within the two players' widths of the line to it
+    (`Referee::checkFoul`; his dash and body angle also count there, which our world model does not
+    know well: any such opponent counts). Real games against HELIOS-base gave two goals a game so."""
+    bx, by = float(v.ball_pos[0]) - me.x, float(v.ball_pos[1]) - me.y
+    ball_d = math.hypot(bx, by)
+    if ball_d < 1e-6:
+        return False
+    ux, uy = bx / ball_d, by / ball_d
+    for k in range(11, 22):
+        ox, oy = float(v.pos[k, 0]), float(v.pos[k, 1])
+        if not (math.isfinite(ox) and math.isfinite(oy)):
+            continue
+        if math.hypot(ox - float(v.ball_pos[0]), oy - float(v.ball_pos[1])) > float(v.kickable_area[k]):
+            continue
+        rx, ry = ox - me.x, oy - me.y
+        along, across = rx * ux + ry * uy, -rx * uy + ry * ux
+        if 0.0 <= along and rx * rx + ry * ry <= ball_d * ball_d and abs(across) <= CHARGE_WIDTH:
+            return True
+    return False
 
 
 def _run_distance(me: Me, cycles: int, rel: float, turn_first: bool) -> float:
