@@ -629,7 +629,7 @@ def _charges(v, i: int, me: Me) -> bool:
             continue
         rx, ry = ox - me.x, oy - me.y
         along, across = rx * ux + ry * uy, -rx * uy + ry * ux
-        if 0.0 <= along and rx * rx + ry * ry <= ball_d * ball_d and abs(across) <= CHARGE_WIDTH:
+        if along >= 0.0 and rx * rx + ry * ry <= ball_d * ball_d and abs(across) <= CHARGE_WIDTH:
             return True
     return False
 
