@@ -468,8 +468,10 @@ class BaseAgent:
     def set_play(self, w: WorldModel, c: Commands, me: Me, plan: dict, kickable: bool) -> None:
         v, i = w.view, self.index
         base = w.mode_base
-        if w.mode_side != "our":
-            self.position(w, c, me, keep_away=True)
+        if w.mode_side != "our":  # their set play: mark in our half, else the defensive block (#18)
+            if self.defend and float(v.ball_pos[0]) < MARK_BALL_X and self.mark(w, c, me, plan):
+                return
+            self.position(w, c, me, keep_away=True, defending=self.defend)
             return
         if base == "goal_kick" or v.ball_catcher >= 0:
             self.position(w, c, me)  # the goalie takes these
