@@ -282,10 +282,25 @@ def shoot(ctx: Context, c: Commands) -> str:
     return high.shoot(ctx.me, ctx.ball, HALF_LENGTH, T.shot_target(ctx.ego), c)
 
 
+CLEAR_OUTWARD_X = -30.0  # from deeper than this (and off the middle) a clear goes out along its own wing
+CLEAR_AT_ONCE = 4.5  # m: an opponent this near the ball: clear with one kick, no preparing kick first
+
+
 def clear_ball(ctx: Context, c: Commands) -> str:
+    """Kick the ball 40 m away, in the direction (-60..60 deg) whose lane the opponents reach last.
+
+    From our defensive third off the middle (|y| >= 5 m) only directions toward the ball's own wing
+    (0..80 deg outward): read from real games against HELIOS-base, clears across the front of our goal
+    were taken by its forwards and scored. With an opponent within `CLEAR_AT_ONCE` the clear is one
+    kick, as strong as the ball's place allows: the preparing kick that a stronger kick needs let him
+    take the ball (several cycles of small kicks in our penalty area on the real server, whose noise
+    keeps the ball off the prepared place)."""
     ego = ctx.ego
     best, best_score = 0.0, -math.inf
-    for direction in range(-60, 61, 10):
+    directions = range(-60, 61, 10)
+    if ego.ball_x < CLEAR_OUTWARD_X and abs(ego.ball_y) >= 5.0:
+        directions = range(0, 81, 10) if ego.ball_y > 0 else range(-80, 1, 10)
+    for direction in directions:
         rad = math.radians(direction)
         tx, ty = ego.ball_x + 40.0 * math.cos(rad), ego.ball_y + 40.0 * math.sin(rad)
         ty = max(-HALF_WIDTH + 3.0, min(HALF_WIDTH - 3.0, ty))
@@ -296,7 +311,8 @@ def clear_ball(ctx: Context, c: Commands) -> str:
     rad = math.radians(best)
     tx = ego.ball_x + 40.0 * math.cos(rad)
     ty = max(-HALF_WIDTH + 3.0, min(HALF_WIDTH - 3.0, ego.ball_y + 40.0 * math.sin(rad)))
-    return kick_to_point(ctx.me, ctx.ball, tx, ty, c, end_speed=float(ctx.me.sp.ball_speed_max))
+    several = T.nearest_opponent_distance(ego, ego.ball_x, ego.ball_y) > CLEAR_AT_ONCE
+    return kick_to_point(ctx.me, ctx.ball, tx, ty, c, end_speed=float(ctx.me.sp.ball_speed_max), several=several)
 
 
 def turn_to_opponent_goal(ctx: Context, c: Commands) -> str:
