@@ -69,6 +69,15 @@ def test_the_tree_team_plays_and_consults_its_model(tree_file):
     from soccerdecide.soccer2d.labels.replay import Replay
 
     situations = {(s.time, s.unum) for s in Replay.open(rcg).situations(sides=("l",))}
+    # a player in the freeze after his own tackle (tackle_cycles = 10 from the cycle he sent it) cannot
+    # act, so he is not asked even with the ball in reach (the base team tackles more since #18)
+    last: dict[int, int] = {}
+    for show in read_rcg(rcg).shows:
+        for p in show.players:
+            if p.side == "l" and len(p.counts) > 8:
+                if p.unum in last and p.counts[8] > last[p.unum]:
+                    situations -= {(show.time + d, p.unum) for d in range(-1, 9)}
+                last[p.unum] = p.counts[8]
     assert len(set(asked) ^ situations) <= 0.03 * len(asked)
     # and the team played what the tree answers for those attributes
     model = load_model(path)
