@@ -86,6 +86,7 @@ class Context:
     me: Me
     ball: Ball
     ego: EgoWorld
+    safe_clear: bool = True  # False: clear_ball as before #18's second round (BaseTeam(defend=False))
 
     @classmethod
     def from_world(cls, world) -> Context:
@@ -298,7 +299,7 @@ def clear_ball(ctx: Context, c: Commands) -> str:
     ego = ctx.ego
     best, best_score = 0.0, -math.inf
     directions = range(-60, 61, 10)
-    if ego.ball_x < CLEAR_OUTWARD_X and abs(ego.ball_y) >= 5.0:
+    if ctx.safe_clear and ego.ball_x < CLEAR_OUTWARD_X and abs(ego.ball_y) >= 5.0:
         directions = range(0, 81, 10) if ego.ball_y > 0 else range(-80, 1, 10)
     for direction in directions:
         rad = math.radians(direction)
@@ -311,7 +312,7 @@ def clear_ball(ctx: Context, c: Commands) -> str:
     rad = math.radians(best)
     tx = ego.ball_x + 40.0 * math.cos(rad)
     ty = max(-HALF_WIDTH + 3.0, min(HALF_WIDTH - 3.0, ego.ball_y + 40.0 * math.sin(rad)))
-    several = T.nearest_opponent_distance(ego, ego.ball_x, ego.ball_y) > CLEAR_AT_ONCE
+    several = not ctx.safe_clear or T.nearest_opponent_distance(ego, ego.ball_x, ego.ball_y) > CLEAR_AT_ONCE
     return kick_to_point(ctx.me, ctx.ball, tx, ty, c, end_speed=float(ctx.me.sp.ball_speed_max), several=several)
 
 

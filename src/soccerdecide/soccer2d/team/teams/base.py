@@ -239,6 +239,12 @@ class BaseAgent:
 
     # ------------------------------------------------------------------ helpers
 
+    def _ctx(self, w: WorldModel) -> Context:
+        """The action context; the team without the defending behaviour clears as before #18."""
+        ctx = Context.from_world(w)
+        ctx.safe_clear = self.defend
+        return ctx
+
     def look(self, w: WorldModel, c: Commands, holder: bool) -> None:
         """Head: look at the ball, or sweep (-90, 0, 90) when holding it to see team-mates."""
         v, i = w.view, self.index
@@ -288,7 +294,7 @@ class BaseAgent:
 
     def hold_ball(self, w: WorldModel, c: Commands) -> None:
         started = _time.perf_counter()
-        ctx = Context.from_world(w)
+        ctx = self._ctx(w)
         attrs = compute_attributes(ctx.ego)
         action = int(self.selector(attrs, ctx.ego))
         self.brain.decision_seconds.append(_time.perf_counter() - started)
@@ -489,7 +495,7 @@ class BaseAgent:
             if abs(rel) > 10.0:
                 turn_to(me, me.body + rel, c)
             return
-        ctx = Context.from_world(w)
+        ctx = self._ctx(w)
         set_play_kick(ctx, c, corner=base == "corner_kick")
         self.brain.set_play_kicker = i
 
@@ -500,7 +506,7 @@ class BaseAgent:
         ball = Ball.from_world(w)
         if w.ball_caught_by_me:
             if plan["mode_age"] >= GOALIE_HOLD:
-                set_play_kick(Context.from_world(w), c)
+                set_play_kick(self._ctx(w), c)
                 self.brain.set_play_kicker = 0
             return
         own_set_play = pm != "play_on" and w.mode_side == "our"
@@ -511,7 +517,7 @@ class BaseAgent:
             elif not kickable:
                 move_to(me, bx, by, c, tolerance=0.7 * me.kickable_area)
             elif plan["mode_age"] >= SET_PLAY_WAIT:
-                set_play_kick(Context.from_world(w), c)
+                set_play_kick(self._ctx(w), c)
                 self.brain.set_play_kicker = 0
             return
         if pm != "play_on":
@@ -529,7 +535,7 @@ class BaseAgent:
             c.catch(rel)
             return
         if kickable and self.brain.set_play_kicker != 0:
-            ctx = Context.from_world(w)
+            ctx = self._ctx(w)
             if T.least_congested_teammate(ctx.ego, "ahead", min_free=T.VERY_FREE_RADIUS) is not None:
                 A.forward_pass(ctx, c)
             else:
