@@ -72,7 +72,15 @@ GOAL_HALF = 7.01
 GOALIE_STEP = 4.0  # m: the goalie closes shorter gaps with directional dashes, facing the ball
 SET_PLAY_DISTANCE = 9.5  # m kept from the ball at the opponents' set plays
 TACKLE_FAIL_MAX = 0.2  # tackle only when the server's failure probability is below this
+# ... or below this when an opponent controls the ball this near our goal (a shot comes next)
+TACKLE_FAIL_MAX_DANGER, TACKLE_DANGER_DISTANCE = 0.5, 25.0
+CHARGE_WIDTH = 0.8  # m: two player sizes (0.3 each) and a margin for the seen positions
 BLOCK_GAP = 0.9  # m in front of the opponent's ball, toward our goal, where the presser stands
+MARK_BALL_X = 0.0  # defenders and midfielders mark while the ball is in our half
+MARK_ZONE_X = -10.0  # opponents deeper than this are marked
+MARK_MATCH = 16.0  # m: a marker takes opponents within this distance of his formation place
+MARK_GAP = 1.4  # m from the marked opponent, goal-side
+MARK_BALL_SIDE = 0.5  # weight of the ball direction in the marking side (goal direction: 1)
 
 
 def base_selector(attributes: np.ndarray, ego: EgoWorld) -> int:
@@ -99,28 +107,42 @@ def base_selector(attributes: np.ndarray, ego: EgoWorld) -> int:
 class TeamBrain:
     """Per-cycle plan shared by a team's 11 agents, plus a little memory."""
 
-    def __init__(self) -> None:
+    def __init__(self, own_kicks: bool = True) -> None:
+        self.own_kicks = own_kicks  # False: the back-pass memory of the team before #18 (velocity jumps only)
         self.set_play_kicker = -1
         self.last_touch = "none"  # 'our' / 'their': who last had the ball in reach
+        self.our_kick_time = -100  # the last cycle a field player of ours sent a kick or tackle
         self.mode = ""
         self.mode_start = 0
         self.decision_seconds: list[float] = []
         self.prev: tuple | None = None
 
     def _track_touch(self, v) -> None:
-        """Who touched the ball last: a velocity change the decay does not explain (a kick, tackle or
-        collision) is given to the player that was nearest to the ball the cycle before. Used for the
-        back-pass rule: the goalie does not catch after a team-mate's kick."""
+        """Who touched the ball last, for the back-pass rule (the goalie does not catch after a
+        team-mate's kick). Ours: a field player of ours sent a kick or tackle this or last cycle (the
+        team knows its own commands). Theirs: an opponent has the ball within his kickable area, or
+        its velocity changed in a way the decay does not explain with an opponent nearest to it.
+
+        Why not the velocity jump alone for our side: on the real server the ball's velocity is seen
+        with noise, and jumps given to our nearest defender kept the goalie from catching any shot
+        (0 catch commands in a full game against HELIOS-base)."""
         if v.ball_catcher >= 0:
             self.last_touch = "our" if v.ball_catcher < 11 else "their"
-        elif self.prev is not None and v.time == self.prev[0] + 1:
-            _, bpos, bvel, pos = self.prev
-            expected = bvel * float(v.sp.ball_decay)
-            jump = float(np.hypot(*(v.ball_vel - expected)))
-            if jump > 0.2 + 0.05 * float(np.hypot(*bvel)):
-                k = int(np.argmin(np.hypot(pos[:, 0] - bpos[0], pos[:, 1] - bpos[1])))
-                if k != 0:  # our goalie's own contact does not make a back pass
-                    self.last_touch = "our" if k < 11 else "their"
+        elif self.own_kicks and self.our_kick_time >= v.time - 1:
+            self.last_touch = "our"
+        else:
+            d = np.hypot(v.pos[11:, 0] - v.ball_pos[0], v.pos[11:, 1] - v.ball_pos[1])
+            if self.own_kicks and bool((d <= v.kickable_area[11:]).any()):
+                self.last_touch = "their"
+            elif self.prev is not None and v.time == self.prev[0] + 1:
+                _, bpos, bvel, pos = self.prev
+                expected = bvel * float(v.sp.ball_decay)
+                jump = float(np.hypot(*(v.ball_vel - expected)))
+                if jump > 0.2 + 0.05 * float(np.hypot(*bvel)):
+                    k = int(np.argmin(np.where(np.isfinite(pos[:, 0]),
+                                               np.hypot(pos[:, 0] - bpos[0], pos[:, 1] - bpos[1]), np.inf)))
+                    if k >= 11 or (k != 0 and not self.own_kicks):  # our goalie's own contact is no back pass
+                        self.last_touch = "their" if k >= 11 else "our"
         self.prev = (v.time, v.ball_pos.copy(), v.ball_vel.copy(), v.pos.copy())
 
     def plan(self, w: WorldModel) -> dict:
@@ -217,6 +239,12 @@ class BaseAgent:
 
     # ------------------------------------------------------------------ helpers
 
+    def _ctx(self, w: WorldModel) -> Context:
+        """The action context; the team without the defending behaviour clears as before #18."""
+        ctx = Context.from_world(w)
+        ctx.safe_clear = self.defend
+        return ctx
+
     def look(self, w: WorldModel, c: Commands, holder: bool) -> None:
         """Head: look at the ball, or sweep (-90, 0, 90) when holding it to see team-mates."""
         v, i = w.view, self.index
@@ -262,11 +290,11 @@ class BaseAgent:
                 ux, uy = ((tx - bx) / d, (ty - by) / d) if d > 0 else (-1.0, 0.0)
                 tx, ty = bx + ux * SET_PLAY_DISTANCE, by + uy * SET_PLAY_DISTANCE
         power = 80.0 if me.stamina > 4000 else 40.0
-        move_to(me, tx, ty, c, power=power, tolerance=1.5, face=(bx, by))
+        move_to(me, tx, ty, c, power=power, tolerance=1.5, face=(bx, by), omni=self.defend)
 
     def hold_ball(self, w: WorldModel, c: Commands) -> None:
         started = _time.perf_counter()
-        ctx = Context.from_world(w)
+        ctx = self._ctx(w)
         attrs = compute_attributes(ctx.ego)
         action = int(self.selector(attrs, ctx.ego))
         self.brain.decision_seconds.append(_time.perf_counter() - started)
@@ -280,6 +308,11 @@ class BaseAgent:
     # ------------------------------------------------------------------ the cycle
 
     def act(self, w: WorldModel, c: Commands) -> None:
+        self._act(w, c)
+        if self.index != 0 and any(isinstance(q, tuple) and q[0] in ("kick", "tackle") for q in c.queue):
+            self.brain.our_kick_time = max(self.brain.our_kick_time, w.time)
+
+    def _act(self, w: WorldModel, c: Commands) -> None:
         pm = w.playmode
         if pm == "time_over":
             return
@@ -317,8 +350,8 @@ class BaseAgent:
         if defending and i in pressers and not chasing:
             self.press(w, c, me, plan, block=i == pressers[0])
         elif (plan["chaser"] == i and not mate_has_ball) or chasing:
-            high.intercept(me, Ball.from_world(w), c)
-        elif not (defending and self.mark(w, c, me, plan)):
+            high.intercept(me, Ball.from_world(w), c, omni=self.defend)
+        elif not (self.defend and not mate_has_ball and self.mark(w, c, me, plan)):
             self.chase_until = -1
             self.position(w, c, me, defending=defending)
         self.look(w, c, False)
@@ -338,7 +371,10 @@ class BaseAgent:
             return False
         e = float(sp.tackle_exponent)
         fail = (bx / float(sp.tackle_dist)) ** e + (abs(by) / float(sp.tackle_width)) ** e
-        if fail > TACKLE_FAIL_MAX:
+        danger = math.hypot(float(v.ball_pos[0]) + 52.5, float(v.ball_pos[1])) < TACKLE_DANGER_DISTANCE
+        if fail > (TACKLE_FAIL_MAX_DANGER if danger and plan["opp_control"] else TACKLE_FAIL_MAX):
+            return False
+        if self.defend and _charges(v, i, me):
             return False
         # away from our goal (and forward), never more than 90 deg off the body (no back tackle power)
         gx, gy = float(v.ball_pos[0]) + 52.5, float(v.ball_pos[1])
@@ -355,40 +391,49 @@ class BaseAgent:
         return True
 
     def mark(self, w: WorldModel, c: Commands, me: Me, plan: dict) -> bool:
-        """Defending near our goal: the defenders and midfielders not pressing each take the opponent
-        nearest to their formation place (a greedy matching every player computes the same way) and
-        stand between him and our goal."""
+        """The ball in our half and not ours: the defenders and midfielders not pressing or chasing each take one opponent in
+        our half (a greedy matching on the distance from their formation place that every player
+        computes the same way, the opponents nearest our goal first) and stand `MARK_GAP` from him
+        goal-side and a little ball-side, where a pass to him or his run at our goal passes by.
+
+        Why: read from real games against HELIOS-base, its forwards took passes and shot unchallenged
+        12-20 m out while our back line stood 5 m deeper than them (goals from 10-20 m, 27 shots a game).
+        """
         v, i = w.view, self.index
         bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
-        if bx > -15.0 or not 1 <= i <= 7:
+        if bx > MARK_BALL_X or not 1 <= i <= 7:
             return False
         homes = {k: strategic_position(k, bx, by, True) for k in range(1, 8) if k not in plan["pressers"]}
         if i not in homes:
             return False
-        opps = [k for k in range(11, 22) if np.isfinite(v.pos[k]).all() and v.pos[k, 0] < -20.0
+        opps = [k for k in range(11, 22) if np.isfinite(v.pos[k]).all() and v.pos[k, 0] < MARK_ZONE_X
                 and math.hypot(v.pos[k, 0] - bx, v.pos[k, 1] - by) > 3.0 and not v.goalie[k]]
-        pairs = sorted((math.hypot(v.pos[o, 0] - hx, v.pos[o, 1] - hy), k, o)
-                       for k, (hx, hy) in homes.items() for o in opps)
+        # the most dangerous first: the nearest to our goal
+        opps.sort(key=lambda o: math.hypot(float(v.pos[o, 0]) + 52.5, float(v.pos[o, 1])))
         taken_k: set[int] = set()
-        taken_o: set[int] = set()
         target = None
-        for d, k, o in pairs:
-            if d > 12.0:
-                break
-            if k in taken_k or o in taken_o:
+        for o in opps:
+            free = [(math.hypot(v.pos[o, 0] - hx, v.pos[o, 1] - hy), k) for k, (hx, hy) in homes.items()
+                    if k not in taken_k]
+            free = [(d, k) for d, k in free if d <= MARK_MATCH]
+            if not free:
                 continue
+            _, k = min(free)
             taken_k.add(k)
-            taken_o.add(o)
             if k == i:
                 target = o
                 break
         if target is None:
             return False
         ox, oy = float(v.pos[target, 0]), float(v.pos[target, 1])
-        gdx, gdy = -52.5 - ox, 0.0 - oy
-        gd = max(math.hypot(gdx, gdy), 1e-6)
-        tx, ty = ox + 1.5 * gdx / gd, oy + 1.5 * gdy / gd
-        move_to(me, tx, ty, c, tolerance=0.7, face=(bx, by))
+        gx, gy = -52.5 - ox, 0.0 - oy
+        gd = max(math.hypot(gx, gy), 1e-6)
+        ux, uy = bx - ox, by - oy
+        ud = max(math.hypot(ux, uy), 1e-6)
+        dx, dy = gx / gd + MARK_BALL_SIDE * ux / ud, gy / gd + MARK_BALL_SIDE * uy / ud
+        dd = max(math.hypot(dx, dy), 1e-6)
+        tx, ty = ox + MARK_GAP * dx / dd, oy + MARK_GAP * dy / dd
+        move_to(me, tx, ty, c, tolerance=0.7, face=(bx, by), omni=True)
         return True
 
     def press(self, w: WorldModel, c: Commands, me: Me, plan: dict, block: bool = True) -> None:
@@ -412,7 +457,7 @@ class BaseAgent:
             if abs(rel) > 15.0:
                 turn_to(me, me.body + rel, c)
             return
-        move_to(me, tx, ty, c, tolerance=0.5)
+        move_to(me, tx, ty, c, tolerance=0.5, omni=True)
 
     def kick_off_position(self, w: WorldModel, c: Commands, me: Me) -> None:
         v, i = w.view, self.index
@@ -429,8 +474,10 @@ class BaseAgent:
     def set_play(self, w: WorldModel, c: Commands, me: Me, plan: dict, kickable: bool) -> None:
         v, i = w.view, self.index
         base = w.mode_base
-        if w.mode_side != "our":
-            self.position(w, c, me, keep_away=True)
+        if w.mode_side != "our":  # their set play: mark in our half, else the defensive block (#18)
+            if self.defend and float(v.ball_pos[0]) < MARK_BALL_X and self.mark(w, c, me, plan):
+                return
+            self.position(w, c, me, keep_away=True, defending=self.defend)
             return
         if base == "goal_kick" or v.ball_catcher >= 0:
             self.position(w, c, me)  # the goalie takes these
@@ -448,7 +495,7 @@ class BaseAgent:
             if abs(rel) > 10.0:
                 turn_to(me, me.body + rel, c)
             return
-        ctx = Context.from_world(w)
+        ctx = self._ctx(w)
         set_play_kick(ctx, c, corner=base == "corner_kick")
         self.brain.set_play_kicker = i
 
@@ -459,7 +506,7 @@ class BaseAgent:
         ball = Ball.from_world(w)
         if w.ball_caught_by_me:
             if plan["mode_age"] >= GOALIE_HOLD:
-                set_play_kick(Context.from_world(w), c)
+                set_play_kick(self._ctx(w), c)
                 self.brain.set_play_kicker = 0
             return
         own_set_play = pm != "play_on" and w.mode_side == "our"
@@ -470,7 +517,7 @@ class BaseAgent:
             elif not kickable:
                 move_to(me, bx, by, c, tolerance=0.7 * me.kickable_area)
             elif plan["mode_age"] >= SET_PLAY_WAIT:
-                set_play_kick(Context.from_world(w), c)
+                set_play_kick(self._ctx(w), c)
                 self.brain.set_play_kicker = 0
             return
         if pm != "play_on":
@@ -488,7 +535,7 @@ class BaseAgent:
             c.catch(rel)
             return
         if kickable and self.brain.set_play_kicker != 0:
-            ctx = Context.from_world(w)
+            ctx = self._ctx(w)
             if T.least_congested_teammate(ctx.ego, "ahead", min_free=T.VERY_FREE_RADIUS) is not None:
                 A.forward_pass(ctx, c)
             else:
@@ -497,7 +544,7 @@ class BaseAgent:
         if self.save_shot(w, c, me, ball):
             return
         if plan["chaser"] == 0:
-            high.intercept(me, ball, c)
+            high.intercept(me, ball, c, omni=self.defend)
             return
         self.guard_goal(w, c, me)
 
@@ -571,6 +618,30 @@ class BaseAgent:
         move_to(me, tx, ty, c, tolerance=0.5, face=(bx, by))
 
 
+def _charges(v, i: int, me: Me) -> bool:
+    """Would a tackle now be a charge? The server calls a foul (with `foul_detect_probability`, a free
+    kick, in our penalty area an indirect one) when an opponent who has the ball in his kickable
+    area stands between the tackler and the ball, within the two players' widths of the line to it
+    (`Referee::checkFoul`; his dash and body angle also count there, which our world model does not
+    know well: any such opponent counts). Real games against HELIOS-base gave two goals a game so."""
+    bx, by = float(v.ball_pos[0]) - me.x, float(v.ball_pos[1]) - me.y
+    ball_d = math.hypot(bx, by)
+    if ball_d < 1e-6:
+        return False
+    ux, uy = bx / ball_d, by / ball_d
+    for k in range(11, 22):
+        ox, oy = float(v.pos[k, 0]), float(v.pos[k, 1])
+        if not (math.isfinite(ox) and math.isfinite(oy)):
+            continue
+        if math.hypot(ox - float(v.ball_pos[0]), oy - float(v.ball_pos[1])) > float(v.kickable_area[k]):
+            continue
+        rx, ry = ox - me.x, oy - me.y
+        along, across = rx * ux + ry * uy, -rx * uy + ry * ux
+        if along >= 0.0 and rx * rx + ry * ry <= ball_d * ball_d and abs(across) <= CHARGE_WIDTH:
+            return True
+    return False
+
+
 def _run_distance(me: Me, cycles: int, rel: float, turn_first: bool) -> float:
     """How far a player gets in `cycles` dashing at full power toward a direction `rel` degrees off
     his body: at once with the server's direction rate, or after one turn cycle at the full rate."""
@@ -604,7 +675,7 @@ class BaseTeam:
         self.brains: list[TeamBrain] = []
 
     def create_agents(self, side: str) -> list[BaseAgent]:
-        brain = TeamBrain()
+        brain = TeamBrain(own_kicks=self.defend)
         self.brains.append(brain)
         return [BaseAgent(k, brain, self.action_selector, self.defend) for k in range(11)]
 
