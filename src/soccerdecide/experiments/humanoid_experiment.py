@@ -2,7 +2,9 @@
 models -> engine options chosen on validation placements -> Tables 4 and 5 on the test placements ->
 report.md, CSVs and PNGs.
 
-Steps (`run_experiment`):
+Steps (`run_experiment`; each a function returning a dataclass: `prepare_data` -> `ExperimentData`,
+`cross_validate_protocols` -> `CrossValidation`, `choose_engine_options` -> `EngineChoice`,
+`run_test_trials` -> `TrialOutcomes`, `write_outputs`):
 1. collect `rows` rows with a simulated person (`humanoid.collect`, identical for any --jobs) or read a
    dataset file (`data`);
 2. keep the critical rows (alpha before and after each skill change, within an episode);
@@ -263,21 +265,194 @@ def _episode_folds(episodes: np.ndarray, crit_episodes: np.ndarray, crit_folds: 
     return np.array([lookup.get(e, -1) for e in episodes.tolist()], dtype=np.int64)
 
 
-def run_experiment(cfg: ExperimentConfig, out: str | Path, *, console=None, show_progress: bool = True) -> ExperimentResult:
-    """Run the whole evaluation into folder `out` (see the module docstring)."""
-    from rich.console import Console
+@dataclass
+class ExperimentData:
+    """Phase 1-2: the dataset, its input sets, the critical rows and both protocols' folds."""
 
+    ds: Any
+    data_path: Path
+    operator: str
+    crit: Any
+    crit_report: Any
+    X_sets: dict[str, np.ndarray]  # input set -> columns for every row
+    mask: np.ndarray  # which rows are critical
+    source_row: np.ndarray  # the dataset row of each critical row
+    y: np.ndarray  # labels of the critical rows
+    groups: np.ndarray  # episode of each critical row
+    folds_row: np.ndarray  # seed A's row-level folds
+    folds_ep: np.ndarray  # episode-grouped folds (critical rows)
+    all_folds: np.ndarray  # the grouped folds carried to every row of the dataset
+
+
+@dataclass
+class CrossValidation:
+    """Phase 3: Table 2 under both protocols, and the learning curve."""
+
+    by_episode: dict[str, list[FitScore]]
+    row_level: dict[str, list[FitScore]]
+    curve_sizes: list[int]
+    curve: Any
+
+
+@dataclass
+class EngineChoice:
+    """Phase 5: each engine's (hold, period) chosen on the validation placements, and every candidate's row."""
+
+    chosen: dict[str, Consistency]
+    validation: dict[str, Any]
+
+
+@dataclass
+class TrialOutcomes:
+    """Phase 6: every controller on the test placements."""
+
+    specs: list
+    outputs: dict[str, Any]
+
+
+def prepare_data(cfg: ExperimentConfig, out: Path, bar) -> ExperimentData:
+    """Phases 1-2: collect or read the dataset, derive every input set, select the critical rows, cut folds."""
     from soccerdecide.data.critical import critical_mask, select_critical
     from soccerdecide.data.folds import fold_ids, group_fold_ids
-    from soccerdecide.engine.humanoid import DOMAIN, EngineSpec
     from soccerdecide.humanoid.feature_sets import FEATURE_SETS, dataset_columns
     from soccerdecide.humanoid.field import get_field
+
+    ds, data_path, operator = _load_or_collect(cfg, out, bar)
+    _check_dataset(ds, data_path)
+    episodes = np.asarray(ds.meta["episode"]) if "episode" in ds.meta else np.zeros(ds.n_rows, dtype=np.int64)
+    cycles = np.asarray(ds.meta["cycle"]) if "cycle" in ds.meta else np.arange(ds.n_rows)
+    goal_xy = get_field(cfg.field).opp_goal
+    X_sets = {fs: dataset_columns(ds.X, FEATURE_SETS[fs], goal_xy, episodes=episodes, cycles=cycles, labels=ds.y)
+              for fs in ("seed", *cfg.extensions)}
+    mask = critical_mask(ds.y, episodes, cfg.alpha)
+    crit, crit_report = select_critical(ds, cfg.alpha)
+    y = crit.y
+    groups = episodes[mask]
+    if np.unique(y).size < 2:
+        raise SoccerdecideError(f"the critical rows ({crit.n_rows}) hold fewer than 2 skills; collect more "
+                                "rows or raise --alpha")
+    folds_ep = group_fold_ids(y, groups, cfg.folds, cfg.seed)
+    return ExperimentData(ds, data_path, operator, crit, crit_report, X_sets, mask, np.flatnonzero(mask), y, groups,
+                          fold_ids(y, cfg.folds, cfg.seed), folds_ep, _episode_folds(episodes, groups, folds_ep))
+
+
+def cross_validate_protocols(cfg: ExperimentConfig, data: ExperimentData, learners: list[str], bar,
+                             timings: dict[str, float]) -> CrossValidation:
+    """Phase 3: Table 2 with episode-grouped folds (every learner, nested search) and seed A's row-level
+    folds (the learners' defaults, as seed A ran it), then the learning curve."""
+    from soccerdecide.humanoid.skills import N_SKILLS
+
+    t = time.perf_counter()
+    cv_task = bar.add_task(f"{cfg.folds}-fold CV, 2 protocols", total=cfg.folds * (len(KINDS) + len(learners)))
+    tick = lambda r: bar.advance(cv_task)  # noqa: E731
+    cv_ep: dict[str, list[FitScore]] = {}
+    for fs in ("seed", *cfg.extensions):
+        names = [n for n in learners if feature_set_of_learner(n) == fs]
+        cv_ep.update(cross_validate(names, data.X_sets[fs][data.mask], data.y, data.folds_ep, seed=cfg.seed,
+                                    n_classes=N_SKILLS, jobs=cfg.jobs, progress=tick, groups=data.groups,
+                                    search=cfg.search, X_all=data.X_sets[fs], y_all=data.ds.y,
+                                    all_folds=data.all_folds))
+    cv_row = cross_validate(KINDS, data.X_sets["seed"][data.mask], data.y, data.folds_row, seed=cfg.seed,
+                            n_classes=N_SKILLS, jobs=cfg.jobs, progress=tick)
+    timings["cross_validation"] = time.perf_counter() - t
+
+    t = time.perf_counter()
+    sizes = curve_sizes(data.ds.n_rows, cfg.curve_points)
+    lc_task = bar.add_task("learning curve", total=len(sizes) * len(KINDS))
+    curve = learning_curve(KINDS, data.X_sets["seed"][data.mask], data.y, data.source_row, data.folds_ep, sizes,
+                           seed=cfg.seed, n_classes=N_SKILLS, jobs=cfg.jobs, progress=lambda r: bar.advance(lc_task))
+    timings["learning_curve"] = time.perf_counter() - t
+    return CrossValidation(cv_ep, cv_row, sizes, curve)
+
+
+def choose_engine_options(cfg: ExperimentConfig, learners: list[str], models: Path, operator: str,
+                          world: WorldSpec, bar) -> EngineChoice:
+    """Phase 5: every engine x every (hold, period) candidate on the validation placements, beside the
+    operator; `choose_consistency` picks one per engine (never a test placement)."""
+    from soccerdecide.engine.humanoid import EngineSpec
+
+    cands = [Consistency(h, p) for h, p in cfg.consistency_candidates]
+    vspecs: list = [EngineSpec.from_file(models / f"{n}.json", name=f"{n}@{c.hold}x{c.period}", consistency=c)
+                    for n in learners for c in cands]
+    vspecs.append(OperatorSpec(operator))
+    va_task = bar.add_task(f"validation ({len(vspecs)} runs)", total=len(vspecs) * cfg.validation_trials)
+    vout = run_trials(vspecs, cfg.validation_trials, cfg.seed, world=world, thresholds=cfg.thresholds,
+                      jobs=cfg.jobs, progress=lambda name, n: bar.advance(va_task, n), namespace="validation")
+    chosen: dict[str, Consistency] = {}
+    validation: dict[str, Any] = {}
+    for n in learners:
+        pick, rows = choose_consistency({(c.hold, c.period): vout[f"{n}@{c.hold}x{c.period}"].results
+                                         for c in cands}, vout[operator].results)
+        chosen[n] = Consistency(*pick)
+        validation[engine_name(n)] = rows
+    return EngineChoice(chosen, validation)
+
+
+def run_test_trials(cfg: ExperimentConfig, learners: list[str], models: Path, choice: EngineChoice,
+                    world: WorldSpec, bar) -> TrialOutcomes:
+    """Phase 6: the chosen engines (and seed A's inputs per cycle), the simulated people and the naive
+    controller on the same test placements."""
+    from soccerdecide.engine.humanoid import EngineSpec
+
+    specs: list = []
+    for n in learners:
+        path = models / f"{n}.json"
+        label = engine_label(n, EngineSpec.from_file(path).label)
+        c = choice.chosen[n]
+        specs.append(EngineSpec.from_file(path, name=engine_name(n), label=f"{label} (hold {c.hold}, period {c.period})",
+                                          consistency=c))
+        if feature_set_of_learner(n) == "seed":  # extensions: the chosen engine only (time budget)
+            specs.append(EngineSpec.from_file(path, name=engine_name(n, per_cycle=True), label=f"{label}, per cycle"))
+    specs += [OperatorSpec(name) for name in OPERATORS]
+    tr_task = bar.add_task(f"trials ({len(specs)} controllers)", total=len(specs) * cfg.trials)
+    outputs = run_trials(specs, cfg.trials, cfg.seed, world=world, thresholds=cfg.thresholds, jobs=cfg.jobs,
+                         keep_trajectories=cfg.plot_placements, progress=lambda name, n: bar.advance(tr_task, n))
+    return TrialOutcomes(specs, outputs)
+
+
+def write_outputs(cfg: ExperimentConfig, out: Path, data: ExperimentData, cv: CrossValidation, finals,
+                  choice: EngineChoice, tests: TrialOutcomes, timings: dict[str, float], t_start: float) -> ExperimentResult:
+    """Phase 7: results.json, report.md, CSVs and PNGs."""
+    from soccerdecide.engine.humanoid import EngineSpec
+    from soccerdecide.experiments import humanoid_plots
+    from soccerdecide.experiments.humanoid_report import write_report
     from soccerdecide.humanoid.skills import N_SKILLS, SKILL_NAMES
+
+    trials = {name: o.results for name, o in tests.outputs.items()}
+    latency = {name: _latency(o.latencies_ns) for name, o in tests.outputs.items() if o.latencies_ns.size}
+    engine_configs = {s.name: s.engine_config() for s in tests.specs if isinstance(s, EngineSpec)}
+    labels = {s.name: s.label for s in tests.specs}
+
+    t = time.perf_counter()
+    oof = {k: out_of_fold_predictions(v, data.crit.n_rows) for k, v in cv.by_episode.items()}
+    confusions = {k: confusion(data.y, oof[k], N_SKILLS) for k in KINDS}
+    results = _results(cfg, data.ds, data.data_path, data.operator, data.crit_report, cv.row_level, cv.by_episode,
+                       cv.curve, cv.curve_sizes, finals, trials, labels, latency, engine_configs, choice.validation,
+                       data.y, oof)
+    _write_csvs(out, cv.row_level, cv.by_episode, cv.curve, cv.curve_sizes, trials, [s.name for s in tests.specs],
+                choice.validation)
+    pngs = humanoid_plots.write_all(out, results, trials, confusions, SKILL_NAMES, cfg)
+    timings["report"] = time.perf_counter() - t
+    timings["total"] = time.perf_counter() - t_start
+    results["timings_s"] = timings
+    results["pngs"] = [p.name for p in pngs]
+    report = write_report(out / "report.md", results)
+    with atomic_write(out / "results.json") as fh:
+        fh.write(json.dumps(jsonable(results), indent=1, allow_nan=False) + "\n")
+    return ExperimentResult(out, report, results, trials)
+
+
+def run_experiment(cfg: ExperimentConfig, out: str | Path, *, console=None, show_progress: bool = True) -> ExperimentResult:
+    """Run the whole evaluation into folder `out` (see the module docstring): the phases in order."""
+    from rich.console import Console
+
+    from soccerdecide.engine.humanoid import DOMAIN
 
     cfg.check()
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    (out / "models").mkdir(exist_ok=True)
+    models = out / "models"
+    models.mkdir(exist_ok=True)
     console = console or Console(stderr=True, highlight=False)
     timings: dict[str, float] = {}
     t_start = time.perf_counter()
@@ -285,113 +460,25 @@ def run_experiment(cfg: ExperimentConfig, out: str | Path, *, console=None, show
     world = WorldSpec(cfg.world, cfg.profile, cfg.field)
     with _progress(console, show_progress) as bar:
         t = time.perf_counter()
-        ds, data_path, operator = _load_or_collect(cfg, out, bar)
-        _check_dataset(ds, data_path)
+        data = prepare_data(cfg, out, bar)
         timings["data"] = time.perf_counter() - t
 
-        episodes = np.asarray(ds.meta["episode"]) if "episode" in ds.meta else np.zeros(ds.n_rows, dtype=np.int64)
-        cycles = np.asarray(ds.meta["cycle"]) if "cycle" in ds.meta else np.arange(ds.n_rows)
-        goal_xy = get_field(cfg.field).opp_goal
-        X_sets = {fs: dataset_columns(ds.X, FEATURE_SETS[fs], goal_xy, episodes=episodes, cycles=cycles, labels=ds.y)
-                  for fs in ("seed", *cfg.extensions)}
-        mask = critical_mask(ds.y, episodes, cfg.alpha)
-        crit, crit_report = select_critical(ds, cfg.alpha)
-        source_row = np.flatnonzero(mask)
-        y = crit.y
-        groups = episodes[mask]
-        if np.unique(y).size < 2:
-            raise SoccerdecideError(f"the critical rows ({crit.n_rows}) hold fewer than 2 skills; collect more "
-                                    "rows or raise --alpha")
-        folds_row = fold_ids(y, cfg.folds, cfg.seed)
-        folds_ep = group_fold_ids(y, groups, cfg.folds, cfg.seed)
-        all_folds = _episode_folds(episodes, groups, folds_ep)
-
-        t = time.perf_counter()
-        n_cv = cfg.folds * (len(KINDS) + len(learners))
-        cv_task = bar.add_task(f"{cfg.folds}-fold CV, 2 protocols", total=n_cv)
-        tick = lambda r: bar.advance(cv_task)  # noqa: E731
-        cv_ep: dict[str, list[FitScore]] = {}
-        for fs in ("seed", *cfg.extensions):
-            names = [n for n in learners if feature_set_of_learner(n) == fs]
-            Xc = X_sets[fs][mask]
-            cv_ep.update(cross_validate(names, Xc, y, folds_ep, seed=cfg.seed, n_classes=N_SKILLS, jobs=cfg.jobs,
-                                        progress=tick, groups=groups, search=cfg.search, X_all=X_sets[fs],
-                                        y_all=ds.y, all_folds=all_folds))
-        # seed A's protocol as seed A ran it: row-level folds, the learners' default settings
-        cv_row = cross_validate(KINDS, X_sets["seed"][mask], y, folds_row, seed=cfg.seed, n_classes=N_SKILLS,
-                                jobs=cfg.jobs, progress=tick)
-        timings["cross_validation"] = time.perf_counter() - t
-
-        t = time.perf_counter()
-        sizes = curve_sizes(ds.n_rows, cfg.curve_points)
-        lc_task = bar.add_task("learning curve", total=len(sizes) * len(KINDS))
-        curve = learning_curve(KINDS, X_sets["seed"][mask], y, source_row, folds_ep, sizes, seed=cfg.seed,
-                               n_classes=N_SKILLS, jobs=cfg.jobs, progress=lambda r: bar.advance(lc_task))
-        timings["learning_curve"] = time.perf_counter() - t
+        cv = cross_validate_protocols(cfg, data, learners, bar, timings)
 
         t = time.perf_counter()
         fm_task = bar.add_task("final models", total=len(learners))
-        finals = _train_final_models(learners, {n: X_sets[feature_set_of_learner(n)][mask] for n in learners}, y,
-                                     groups, cfg, out / "models", DOMAIN, lambda: bar.advance(fm_task))
+        finals = _train_final_models(learners, {n: data.X_sets[feature_set_of_learner(n)][data.mask] for n in learners},
+                                     data.y, data.groups, cfg, models, DOMAIN, lambda: bar.advance(fm_task))
         timings["final_models"] = time.perf_counter() - t
 
         t = time.perf_counter()
-        cands = [Consistency(h, p) for h, p in cfg.consistency_candidates]
-        vspecs = [EngineSpec.from_file(out / "models" / f"{n}.json", name=f"{n}@{c.hold}x{c.period}", consistency=c)
-                  for n in learners for c in cands]
-        vspecs.append(OperatorSpec(operator))
-        va_task = bar.add_task(f"validation ({len(vspecs)} runs)", total=len(vspecs) * cfg.validation_trials)
-        vout = run_trials(vspecs, cfg.validation_trials, cfg.seed, world=world, thresholds=cfg.thresholds,
-                          jobs=cfg.jobs, progress=lambda name, n: bar.advance(va_task, n), namespace="validation")
-        chosen: dict[str, Consistency] = {}
-        validation: dict[str, Any] = {}
-        for n in learners:
-            pick, rows = choose_consistency({(c.hold, c.period): vout[f"{n}@{c.hold}x{c.period}"].results
-                                             for c in cands}, vout[operator].results)
-            chosen[n] = Consistency(*pick)
-            validation[engine_name(n)] = rows
+        choice = choose_engine_options(cfg, learners, models, data.operator, world, bar)
         timings["validation"] = time.perf_counter() - t
 
         t = time.perf_counter()
-        specs = []
-        for n in learners:
-            path = out / "models" / f"{n}.json"
-            base = EngineSpec.from_file(path)
-            label = engine_label(n, base.label)
-            specs.append(EngineSpec.from_file(path, name=engine_name(n), label=f"{label} (hold {chosen[n].hold}, period {chosen[n].period})",
-                                              consistency=chosen[n]))
-            if feature_set_of_learner(n) == "seed":  # extensions: the chosen engine only (time budget)
-                specs.append(EngineSpec.from_file(path, name=engine_name(n, per_cycle=True),
-                                                  label=f"{label}, per cycle"))
-        specs += [OperatorSpec(name) for name in OPERATORS]
-        tr_task = bar.add_task(f"trials ({len(specs)} controllers)", total=len(specs) * cfg.trials)
-        outputs = run_trials(specs, cfg.trials, cfg.seed, world=world, thresholds=cfg.thresholds, jobs=cfg.jobs,
-                             keep_trajectories=cfg.plot_placements, progress=lambda name, n: bar.advance(tr_task, n))
+        tests = run_test_trials(cfg, learners, models, choice, world, bar)
         timings["trials"] = time.perf_counter() - t
-    trials = {name: o.results for name, o in outputs.items()}
-    latency = {name: _latency(o.latencies_ns) for name, o in outputs.items() if o.latencies_ns.size}
-    engine_configs = {s.name: s.engine_config() for s in specs if isinstance(s, EngineSpec)}
-    labels = {s.name: s.label for s in specs}
-
-    t = time.perf_counter()
-    oof = {k: out_of_fold_predictions(v, crit.n_rows) for k, v in cv_ep.items()}
-    confusions = {k: confusion(y, oof[k], N_SKILLS) for k in KINDS}
-    results = _results(cfg, ds, data_path, operator, crit_report, cv_row, cv_ep, curve, sizes, finals, trials,
-                       labels, latency, engine_configs, validation, y, oof)
-    _write_csvs(out, cv_row, cv_ep, curve, sizes, trials, [s.name for s in specs], validation)
-    from soccerdecide.experiments import humanoid_plots
-
-    pngs = humanoid_plots.write_all(out, results, trials, confusions, SKILL_NAMES, cfg)
-    timings["report"] = time.perf_counter() - t
-    timings["total"] = time.perf_counter() - t_start
-    results["timings_s"] = timings
-    results["pngs"] = [p.name for p in pngs]
-    from soccerdecide.experiments.humanoid_report import write_report
-
-    report = write_report(out / "report.md", results)
-    with atomic_write(out / "results.json") as fh:
-        fh.write(json.dumps(jsonable(results), indent=1, allow_nan=False) + "\n")
-    return ExperimentResult(out, report, results, trials)
+    return write_outputs(cfg, out, data, cv, finals, choice, tests, timings, t_start)
 
 
 def engine_label(learner: str, base: str) -> str:
