@@ -35,6 +35,9 @@ from soccerdecide.soccer2d.server.playmodes import BEFORE_KICK_OFF, STOPPED_CLOC
 from soccerdecide.soccer2d.server.referee import Referee
 from soccerdecide.soccer2d.server.sides import TEAM_SIZE, team_of
 
+#: team (0 left, 1 right) of each player index, for the per-cycle loop
+_TEAM_OF: tuple[int, ...] = tuple(team_of(i) for i in range(2 * TEAM_SIZE))
+
 _TEAM_NAME = re.compile(r"^[-+_a-zA-Z0-9]{1,15}$")
 _NUMERIC = {"dash", "turn", "turn_neck", "kick", "catch", "move", "tackle"}
 
@@ -178,7 +181,7 @@ class Match:
         ref = self.ref
         for i in self.order_rng.permutation(22):
             i = int(i)
-            s = team_of(i)
+            s = _TEAM_OF[i]
             k = i - TEAM_SIZE * s
             side = "lr"[s]
             commands = Commands()

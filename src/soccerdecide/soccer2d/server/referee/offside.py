@@ -116,6 +116,7 @@ class OffsideRef(BaseReferee):
         if game.playmode in _NO_OFFSIDE_FROM:
             return
         phys = self.phys
+        side = int(side)  # plain int for the arithmetic below (an IntEnum operand is looked up per use)
         defenders = side_mask(phys, -side)
         first = second = 0.0
         for x in (phys.pos[defenders, 0] * side).tolist():  # mirrored for the right team

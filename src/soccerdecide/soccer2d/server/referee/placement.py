@@ -49,7 +49,7 @@ def place_players_in_their_field(phys: Physics, playmode: PlayMode, kick_off_sid
     offside = forbid_kick_off_offside and playmode in KICK_OFFS
     rng = phys.rng
     for i in np.flatnonzero(phys.enabled):
-        side = side_of(i)
+        side = int(side_of(i))  # a plain int: IntEnum arithmetic is looked up per use
         x, y = phys.pos[i]
         if side * x > 0:
             if offside:
