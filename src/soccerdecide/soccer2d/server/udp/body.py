@@ -31,6 +31,7 @@ from soccerdecide.soccer2d.server.physics import (
     TACKLE,
     Physics,
 )
+from soccerdecide.soccer2d.server.sides import FIRST_TEAM, SIDE_CHARS
 from soccerdecide.soccer2d.server.udp.wire import num, quantize, rad_to_ideg_trunc
 
 
@@ -110,7 +111,7 @@ def fullstate_message(phys: Physics, i: int, time: int, score: tuple[int, int], 
     counts = [c[C_KICK], c[C_DASH], c[C_TURN], c[C_CATCH], c[C_MOVE], c[C_TURN_NECK], c[C_CHANGE_VIEW], c[C_SAY]]
     if version >= 18:
         counts.append(c[C_CHANGE_FOCUS])
-    own, other = (score[0], score[1]) if i < 11 else (score[1], score[0])
+    own, other = (score[0], score[1]) if FIRST_TEAM[i] else (score[1], score[0])
     parts = [f"(pmode {mode})", f"(vmode {'high' if phys.high_quality[i] else 'low'} {view_width_name(phys, i)})",
              "(count " + " ".join(str(int(n)) for n in counts) + ")",
              f"(arm (movable 0) (expires 0) (target 0 0) (count {c[C_POINTTO]}))", f"(score {own} {other})",
@@ -120,7 +121,7 @@ def fullstate_message(phys: Physics, i: int, time: int, score: tuple[int, int], 
         if not phys.enabled[j]:
             continue
         goalie = " g" if phys.goalie[j] else ""
-        item = (f"((p {'l' if j < 11 else 'r'} {int(phys.unum[j])}{goalie} {int(phys.type_id[j])}) "
+        item = (f"((p {SIDE_CHARS[j]} {int(phys.unum[j])}{goalie} {int(phys.type_id[j])}) "
                 f"{num(float(phys.pos[j, 0]))} {num(float(phys.pos[j, 1]))} {num(float(phys.vel[j, 0]))} "
                 f"{num(float(phys.vel[j, 1]))} {num(math.degrees(float(phys.body[j])))} "
                 f"{num(math.degrees(float(phys.neck[j])))}")

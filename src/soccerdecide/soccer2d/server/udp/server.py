@@ -42,6 +42,7 @@ from soccerdecide.soccer2d.server.match import Match, result_stamp
 from soccerdecide.soccer2d.server.params import PlayerParams, ServerParams
 from soccerdecide.soccer2d.server.physics import GOALIE, STAND
 from soccerdecide.soccer2d.server.playmodes import BEFORE_KICK_OFF, PLAY_ON
+from soccerdecide.soccer2d.server.sides import SIDE_CHARS, same_team, team_of
 from soccerdecide.soccer2d.server.udp.body import (
     fullstate_message,
     hear_player,
@@ -453,7 +454,7 @@ class UdpServer:
         for i in np.flatnonzero(phys.enabled):
             i = int(i)
             goalie = " goalie" if phys.goalie[i] else ""
-            items.append(f'((p "{names[0 if i < 11 else 1]}" {int(phys.unum[i])}{goalie}) '
+            items.append(f'((p "{names[team_of(i)]}" {int(phys.unum[i])}{goalie}) '
                          f"{num(float(phys.pos[i, 0]))} {num(float(phys.pos[i, 1]))} "
                          f"{num(float(phys.vel[i, 0]))} {num(float(phys.vel[i, 1]))} "
                          f"{rad_to_ideg(float(phys.body[i]))} {rad_to_ideg(float(phys.neck[i]))})")
@@ -634,7 +635,7 @@ class UdpServer:
         fullstate = (bool(self.sp_sent.fullstate_l), bool(self.sp_sent.fullstate_r))
         for p in order:
             p.send(sense_body_message(phys, p.index, t, p.version, int(self._states[p.index])))
-            if fullstate[p.index >= 11] and p.version >= 8:
+            if fullstate[team_of(p.index)] and p.version >= 8:
                 p.send(fullstate_message(phys, p.index, t, m.score, p.version))
         self._deliver_says(t, players)
         for p in order:
@@ -666,8 +667,8 @@ class UdpServer:
                 if speaker == p.index:
                     p.send(hear_self(t, text))
                     continue
-                ally = (speaker < 11) == (p.index < 11)
-                complete, partial = p.ear["l" if speaker < 11 else "r"]
+                ally = same_team(speaker, p.index)
+                complete, partial = p.ear[SIDE_CHARS[speaker]]
                 dx = float(phys.pos[speaker, 0] - phys.pos[p.index, 0])
                 dy = float(phys.pos[speaker, 1] - phys.pos[p.index, 1])
                 if heard[ally] or not (complete or partial) or dx * dx + dy * dy > cut * cut \

@@ -23,6 +23,7 @@ import numpy as np
 from soccerdecide.angles import server_normalize_angle as normalize_angle
 from soccerdecide.soccer2d.server.params import EPS, PITCH_LENGTH, PITCH_WIDTH, PlayerType
 from soccerdecide.soccer2d.server.physics import Physics
+from soccerdecide.soccer2d.server.sides import team_of
 from soccerdecide.soccer2d.server.udp.wire import num, quantize, rad_to_ideg
 
 HALF_L, HALF_W = PITCH_LENGTH / 2.0, PITCH_WIDTH / 2.0
@@ -180,7 +181,7 @@ def _player_items(c: VisionContext, names: tuple[str, str], kicked) -> list[str]
         tackle = " t" if phys.tackle_cycles[j] > 0 else (" k" if kicked is not None and kicked[j] else "")
         if abs(ang) < c.half_view and actual < t.player_max_observation_length:
             d = rad_to_ideg(ang)
-            team = names[0 if j < 11 else 1]
+            team = names[team_of(j)]
             if c.decide(_prob(noisy, t.team_far_length, t.team_too_far_length)):
                 out.append(f"((p) {num(noisy)} {d}{tackle})")
                 continue
