@@ -91,15 +91,21 @@ def check_feature_set(name: str) -> tuple[str, ...]:
         raise SoccerdecideError(f"unknown feature set '{name}' (expected one of: {', '.join(FEATURE_SETS)})") from None
 
 
-def _ego(f: tuple[float, ...] | list[float], goal: tuple[float, float]) -> tuple[float, float, float, float]:
-    """The 4 derived values from the 8 columns (scalar version of `_ego_columns`)."""
+def _heading_and_target_one(f: tuple[float, ...] | list[float], goal: tuple[float, float]):
+    """The robot's heading, the goal-to-ball unit vector and the point behind the ball (one row)."""
     _, _, bx, by, x, y, theta_goal, _ = f
     gx, gy = goal
     heading = math.atan2(gy - y, gx - x) - math.radians(theta_goal)
     ux, uy = bx - gx, by - gy
     n = math.hypot(ux, uy)
     ux, uy = (ux / n, uy / n) if n > 1e-9 else (1.0, 0.0)
-    tx, ty = bx + BEHIND_DISTANCE * ux, by + BEHIND_DISTANCE * uy
+    return heading, ux, uy, bx + BEHIND_DISTANCE * ux, by + BEHIND_DISTANCE * uy
+
+
+def _ego(f: tuple[float, ...] | list[float], goal: tuple[float, float]) -> tuple[float, float, float, float]:
+    """The 4 derived values from the 8 columns (scalar version of `_ego_columns`)."""
+    bx, by, x, y = f[2], f[3], f[4], f[5]
+    heading, ux, uy, tx, ty = _heading_and_target_one(f, goal)
     dist_t = math.hypot(tx - x, ty - y)
     theta_t = wrap_deg(math.degrees(math.atan2(ty - y, tx - x) - heading))
     lateral = (x - bx) * (-uy) + (y - by) * ux
@@ -109,13 +115,9 @@ def _ego(f: tuple[float, ...] | list[float], goal: tuple[float, float]) -> tuple
 
 def _frame(f: tuple[float, ...] | list[float], goal: tuple[float, float]) -> tuple[float, float]:
     """The target (the point behind the ball) in the robot's frame: metres ahead, metres to the left."""
-    _, _, bx, by, x, y, theta_goal, _ = f
-    gx, gy = goal
-    heading = math.atan2(gy - y, gx - x) - math.radians(theta_goal)
-    ux, uy = bx - gx, by - gy
-    n = math.hypot(ux, uy)
-    ux, uy = (ux / n, uy / n) if n > 1e-9 else (1.0, 0.0)
-    dx, dy = bx + BEHIND_DISTANCE * ux - x, by + BEHIND_DISTANCE * uy - y
+    x, y = f[4], f[5]
+    heading, _, _, tx, ty = _heading_and_target_one(f, goal)
+    dx, dy = tx - x, ty - y
     c, s = math.cos(heading), math.sin(heading)
     return c * dx + s * dy, -s * dx + c * dy
 
