@@ -225,11 +225,7 @@ class Physics:
             return self._dash_one_body(i, power, direction)
         if self.command_done[i]:
             return False
-        sp = self.sp
-        power = _bound(sp.min_dash_power, power, sp.max_dash_power)
-        direction = _bound(sp.min_dash_angle, direction, sp.max_dash_angle)
-        if sp.dash_angle_step >= EPS:
-            direction = sp.dash_angle_step * round(direction / sp.dash_angle_step)
+        power, direction = self._dash_arguments(power, direction)
         self.counts[i, C_DASH] += 1
         self.command_done[i] = True
         leg = -power if power < 0.0 else power * 0.5  # each leg's stamina share
@@ -259,16 +255,22 @@ class Physics:
         self.stamina[i] = max(0.0, self.stamina[i] - consumed)
         return True
 
+    def _dash_arguments(self, power: float, direction: float) -> tuple[float, float]:
+        """A dash's power and direction as the server takes them: bounded, the direction on its step."""
+        sp = self.sp
+        power = _bound(sp.min_dash_power, power, sp.max_dash_power)
+        direction = _bound(sp.min_dash_angle, direction, sp.max_dash_angle)
+        if sp.dash_angle_step >= EPS:
+            direction = sp.dash_angle_step * round(direction / sp.dash_angle_step)
+        return power, direction
+
     def _dash_one_body(self, i: int, power: float, direction: float) -> bool:
         """The dash before server 19's legs (the whole body pushed with the power paid), kept as the
         default of the in-process `Match` so that its seeded games stay as they were (see `two_legs`)."""
         if self.command_done[i]:
             return False
         sp = self.sp
-        power = _bound(sp.min_dash_power, power, sp.max_dash_power)
-        direction = _bound(sp.min_dash_angle, direction, sp.max_dash_angle)
-        if sp.dash_angle_step >= EPS:
-            direction = sp.dash_angle_step * round(direction / sp.dash_angle_step)
+        power, direction = self._dash_arguments(power, direction)
         back = power < 0.0
         need = power * -2.0 if back else power
         need = min(need, self.stamina[i] + self.extra_stamina[i])
