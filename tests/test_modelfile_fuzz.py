@@ -122,3 +122,14 @@ def test_the_three_refusals_of_the_issue(models, tmp_path):
 def _write(path: Path, doc: dict) -> Path:
     path.write_text(json.dumps(doc))
     return path
+
+
+@pytest.mark.parametrize("kind", ["frbcs", "c45", "mlp"])
+def test_a_file_whose_classes_outnumber_its_label_names_is_refused_on_load(models, tmp_path, kind):
+    """Found by the fuzzer: an MLP file with `label_names: []` loaded and then decided class 1 of no labels."""
+    doc = copy.deepcopy(models[kind])
+    doc["label_names"] = doc["label_names"][:1]
+    path = tmp_path / "m.json"
+    path.write_text(json.dumps(doc))
+    with pytest.raises(ModelFileError, match=r"m\.json: .*label.names"):
+        DecisionEngine.load(path)

@@ -44,6 +44,9 @@ class DecisionEngine:
             except KeyError as exc:
                 raise ModelFileError(f"{source}: class {exc} is not one of the label names") from None
         self._codes = codes.astype(np.int64)
+        bad = self._codes[(self._codes < 0) | (self._codes >= len(label_names))]
+        if bad.size:  # a decision must name a label: refuse the file, not the first decision
+            raise ModelFileError(f"{source}: class code {int(bad[0])} is not one of the {len(label_names)} label names")
         self.kind = kind
         self.feature_names = list(feature_names)
         self.label_names = list(label_names)
