@@ -1,21 +1,30 @@
-"""Record a noise-free trace from the real rcssserver 19: one player, scripted commands, exact states.
+"""Record a noise-free trace from the real rcssserver 19: scripted players, exact states, the game log.
 
-`python -m tests.serverudp.rcss_trace SPEC.json OUT.jsonl` (inside `unshare --net`; the test starts it
-so): brings loopback up, starts the server (synch mode, noise off, `server::fullstate_l=true`, the
-spec's extra options), connects a v19 player and the trainer, moves the player to the spec's start,
-changes to play_on, then each cycle sends the spec's commands and records the player's `fullstate`
-(position, velocity, body, neck, stamina, effort, recovery, capacity). Written for issue 24's fixes
-(exhausted dash, backward and side dashes); the replay is test_real_traces.py.
+`python -m tests.serverudp.rcss_trace SPEC.json OUT.jsonl` (inside `unshare --net`; the tests start it
+so): brings loopback up, starts the server (synch mode, noise off, `server::fullstate_l=true`, game
+log on, the spec's extra options), connects the spec's v19 players (team `PROBE` on the left, `EBORP`
+on the right, goalies as asked) and the trainer, moves the players (`(move x y)`), lets the trainer
+set the scene (`(move (ball) x y 0 vx vy)`, the spec's `setup` commands, e.g. a player's body and
+velocity), changes to play_on, then each cycle sends the spec's commands and records the first
+player's `fullstate` (ball and every player: position, velocity, body, neck, stamina, effort,
+recovery, capacity) and the game log's show line of that cycle (`show`, the server's bytes).
+
+A spec's `script` is one entry a cycle: a list of commands for a one-player spec (`start`), or a
+list of such lists, one per player, for a spec with `players`. Written for issue 24 (exhausted dash,
+backward and side dashes, collisions, tackles, catches, ...); the replay is test_real_traces.py.
 """
 
 from __future__ import annotations
 
+import gzip
 import json
 import os
 import re
+import select
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -23,7 +32,12 @@ NOISE_OFF = ["server::synch_mode=true", "server::auto_mode=false", "server::coac
              "server::fullstate_l=true", "server::ball_rand=0", "server::player_rand=0", "server::kick_rand=0",
              "server::wind_none=true", "server::wind_force=0", "server::wind_rand=0", "server::game_logging=false",
              "server::text_logging=false", "server::team_actuator_noise=false"]
-_FS_PLAYER = re.compile(r"\(\(p l 1(?: g)? \d+\) ([^ ()]+) ([^ ()]+) ([^ ()]+) ([^ ()]+) ([^ ()]+) ([^ ()]+) .*?\(stamina ([^ ()]+) ([^ ()]+) ([^ ()]+) ([^ ()]+)\)")
+TEAMS = {"l": "PROBE", "r": "EBORP"}
+_FS_BALL = re.compile(r"\(\(b\) ([^ ()]+) ([^ ()]+) ([^ ()]+) ([^ ()]+)\)")
+_FS_PLAYER = re.compile(r"\(\(p ([lr]) (\d+)(?: g)? \d+\) ([^ ()]+) ([^ ()]+) ([^ ()]+) ([^ ()]+) ([^ ()]+) ([^ ()]+)"
+                        r" .*?\(stamina ([^ ()]+) ([^ ()]+) ([^ ()]+) ([^ ()]+)\)")
+SHOW_PART = re.compile(r"\(\((?:b|[lr] \d+)\)[^()]*(?:\([^()]*\)[^()]*)*\)")
+PLAYER_KEYS = ("x", "y", "vx", "vy", "body", "neck", "stamina", "effort", "recovery", "capacity")
 
 
 def _sock() -> socket.socket:
@@ -38,59 +52,146 @@ def _send(s: socket.socket, addr, text: str) -> None:
 
 
 def _recv(s: socket.socket) -> tuple[str, tuple]:
-    data, addr = s.recvfrom(8192)
+    data, addr = s.recvfrom(65536)
     return data.split(b"\x00", 1)[0].decode(), addr
+
+
+def players_of(spec: dict) -> list[dict]:
+    """The spec's players: `players` ([{side, start, goalie}]) or the one-player `start`."""
+    if "players" in spec:
+        return [{"side": p.get("side", "l"), "start": p["start"], "goalie": bool(p.get("goalie", False))}
+                for p in spec["players"]]
+    return [{"side": "l", "start": spec["start"], "goalie": False}]
+
+
+def script_of(spec: dict) -> list[list[list[str]]]:
+    """Per cycle, per player, the commands (a one-player script lifted to one list a cycle)."""
+    if "players" in spec:
+        return [list(map(list, cycle)) for cycle in spec["script"]]
+    return [[list(cycle)] for cycle in spec["script"]]
+
+
+def parse_fullstate(text: str) -> tuple[list[float], dict[str, dict]]:
+    ball = [float(v) for v in _FS_BALL.search(text).groups()]
+    players = {}
+    for m in _FS_PLAYER.finditer(text):
+        side, unum, *vals = m.groups()
+        players[f"{side}{unum}"] = dict(zip(PLAYER_KEYS, map(float, vals), strict=True))
+    return ball, players
+
+
+def _show_lines(log_dir: Path) -> dict[int, str]:
+    """The last show line of each cycle of the game log (the shows during play_on)."""
+    shows: dict[int, str] = {}
+    for path in log_dir.glob("*.rcg"):
+        for line in path.read_text().splitlines():
+            if line.startswith("(show "):
+                shows[int(line.split()[1])] = line
+    return shows
+
+
+def _connected_parts(line: str, players: dict) -> list[str]:
+    """The ball's and the connected players' parts of a show line (the rest is the absent players)."""
+    want = {"b"} | {f"{k[0]} {k[1:]}" for k in players}
+    return [m.group(0) for m in SHOW_PART.finditer(line) if m.group(0)[2:m.group(0).index(")")] in want]
 
 
 def record(spec: dict, out: Path) -> None:
     from soccerdecide.soccer2d.team.rcss.netns_game import loopback_up
 
     loopback_up()
+    players = players_of(spec)
+    script = script_of(spec)
+    log_dir = Path(tempfile.mkdtemp(prefix="rcss_trace_"))
+    options = [o for o in NOISE_OFF if not o.startswith("server::game_logging")] + [
+        "server::game_logging=true", f"server::game_log_dir={log_dir}", "server::game_log_fixed=true",
+        "server::game_log_compression=0", *spec.get("options", [])]
     env = dict(os.environ)
-    env["RCSS_CONF_DIR"] = str(out.parent)
-    server = subprocess.Popen([spec["rcssserver"], *NOISE_OFF, *spec.get("options", [])], env=env,
-                              cwd=str(out.parent), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    env["RCSS_CONF_DIR"] = str(log_dir)
+    server = subprocess.Popen([spec["rcssserver"], *options], env=env, cwd=str(log_dir),
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
         time.sleep(1.0)
-        player, trainer = _sock(), _sock()
-        _send(player, ("127.0.0.1", 6000), "(init PROBE (version 19))")
-        _, p_addr = _recv(player)
+        socks, addrs = [], []
+        for p in players:
+            s = _sock()
+            _send(s, ("127.0.0.1", 6000), f"(init {TEAMS[p['side']]} (version 19){' (goalie)' if p['goalie'] else ''})")
+            _, addr = _recv(s)
+            socks.append(s)
+            addrs.append(addr)
+        trainer = _sock()
         _send(trainer, ("127.0.0.1", 6001), "(init (version 19))")
         _, t_addr = _recv(trainer)
-        x, y = spec["start"]
-        _send(player, p_addr, f"(move {x} {y})")
-        _send(trainer, t_addr, "(move (ball) 30 -30)")
+        for s, a, p in zip(socks, addrs, players, strict=True):
+            x, y = p["start"]
+            _send(s, a, f"(move {x} {y})" if p["side"] == "l" else f"(move {-x} {-y})")
+        time.sleep(0.2)
+        bx, by, bvx, bvy = (list(spec.get("ball", [30, -30])) + [0.0, 0.0])[:4]
+        _send(trainer, t_addr, f"(move (ball) {bx} {by} 0 {bvx} {bvy})")
+        for cmd in spec.get("setup", []):
+            _send(trainer, t_addr, cmd)
         _send(trainer, t_addr, "(change_mode play_on)")
-        rows = []
-        script = spec["script"]
+        rows: list[dict] = []
+        by_time: dict[int, int] = {}
         t0 = None
+        fs_time = -1
+        sensed = [-1] * len(players)
+        pending: list[tuple[int, int]] = []
         while len(rows) <= len(script):
-            text, _ = _recv(player)
-            if text.startswith("(fullstate "):
-                t = int(text.split()[1])
-                m = _FS_PLAYER.search(text)
-                if m and "(pmode play_on)" in text:
-                    if t0 is None:
-                        t0 = t
-                    vals = [float(v) for v in m.groups()]
-                    rows.append({"t": t - t0, "player": dict(zip(
-                        ("x", "y", "vx", "vy", "body", "neck", "stamina", "effort", "recovery", "capacity"),
-                        vals, strict=True)), "fullstate": text})
-            elif text == "(think)":
-                k = len(rows) - 1
-                if 0 <= k < len(script) and t0 is not None:
-                    for cmd in script[k]:
-                        _send(player, p_addr, cmd)
-                    rows[-1]["player_cmds"] = list(script[k])
-                _send(player, p_addr, "(done)")
-        header = {"type": "header", "name": spec["name"], "server_options": NOISE_OFF + spec.get("options", []),
-                  "start": spec["start"], "recorded_with": "tests/serverudp/rcss_trace.py (rcssserver 19)"}
-        tmp = out.with_suffix(".tmp")
-        tmp.write_text("\n".join(json.dumps(r) for r in [header, *rows]) + "\n")
-        tmp.replace(out)
+            ready, _, _ = select.select(socks, [], [], 5.0)
+            if not ready:
+                raise TimeoutError("the server sent nothing for 5 s")
+            for k, s in enumerate(socks):
+                if s not in ready:
+                    continue
+                text, _ = _recv(s)
+                if text.startswith("(sense_body "):
+                    sensed[k] = int(text.split()[1])
+                elif k == 0 and text.startswith("(fullstate "):
+                    fs_time = int(text.split()[1])
+                    if "(pmode play_on)" in text and t0 is None:
+                        t0 = fs_time
+                    if t0 is not None:
+                        ball, state = parse_fullstate(text)
+                        by_time[fs_time] = len(rows)
+                        rows.append({"t": fs_time - t0, "time": fs_time, "ball": ball, "players": state,
+                                     "pmode": re.search(r"\(pmode (\w+)\)", text).group(1), "fullstate": text})
+                elif text == "(think)":
+                    pending.append((k, sensed[k]))
+            for k, t in [p for p in pending if p[1] <= fs_time]:
+                pending.remove((k, t))
+                n = by_time.get(t)
+                if n is not None and n < len(script):
+                    for cmd in script[n][k]:
+                        _send(socks[k], addrs[k], cmd)
+                    rows[n].setdefault("cmds", [[] for _ in players])[k] = list(script[n][k])
+                _send(socks[k], addrs[k], "(done)")
     finally:
         server.terminate()
         server.wait(10)
+    shows = _show_lines(log_dir)
+    every = int(spec.get("keep_every", 1))
+    for row in rows:
+        if row["time"] in shows:
+            row["show"] = " ".join(_connected_parts(shows[row["time"]], row["players"]))
+        del row["fullstate"]
+        if row["t"] % every and row["t"] != len(rows) - 1:
+            for key in ("ball", "players", "show"):
+                row.pop(key, None)
+    header = {"type": "header", "name": spec["name"], "server_options": NOISE_OFF + spec.get("options", []),
+              "players": players, "ball": spec.get("ball", [30, -30]), "setup": spec.get("setup", []),
+              "recorded_with": "tests/serverudp/rcss_trace.py (rcssserver 19)"}
+    text = "\n".join(json.dumps(r) for r in [header, *rows]) + "\n"
+    tmp = out.with_name(out.name + ".tmp")
+    tmp.write_bytes(gzip.compress(text.encode(), mtime=0) if out.suffix == ".gz" else text.encode())
+    tmp.replace(out)
+
+
+def read_trace(path: Path) -> tuple[dict, list[dict]]:
+    """A recorded trace: its header and its rows (`.jsonl` or `.jsonl.gz`)."""
+    data = path.read_bytes()
+    lines = (gzip.decompress(data) if path.suffix == ".gz" else data).decode().splitlines()
+    return json.loads(lines[0]), [json.loads(x) for x in lines[1:]]
 
 
 if __name__ == "__main__":

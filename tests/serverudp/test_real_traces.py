@@ -1,26 +1,38 @@
-"""Fresh noise-free traces from the real rcssserver 19, replayed in our physics at the printed precision.
+"""Noise-free traces of the real rcssserver 19, replayed in our server's match at the printed precision.
 
-Each test records its trace now (`rcss_trace.py`, inside `unshare --net`), then replays the same
-commands in `Physics` and compares every value the server prints (%.6g) every cycle. The situations
-are the ones the shared traces do not cover and that issue 24 names: dashes the player cannot pay
-(server 19's two legs then push unequally and the body turns), backward dashes (exact zeros, no
-residues), side dashes at several angles. Under CI a missing stack fails; elsewhere it skips.
+Each slow test records its trace now (`rcss_trace.py`, inside `unshare --net`); the fast tests replay
+the same traces as stored in tests/serverudp/traces/ (recorded once by `python -m
+tests.serverudp.test_real_traces DIR`, no stack needed to replay). The replay (`trace_replay.py`)
+runs the same commands in the UDP server's `Match` (physics and referee, two-legs dash) and compares
+every value the server prints in its `fullstate` (`%.6g`), its play mode, and the ball's and each
+player's part of the game log's show line byte for byte. The situations are the ones the shared
+traces do not cover and that issue 24 names: dashes the player cannot pay (server 19's two legs then
+push unequally and the body turns), backward and side dashes at every angle step, collisions between
+players, with the ball and with a post (a collision's `-0` velocity is `0` a cycle later, as the
+server's wind term makes it), tackles, a goalie's catch, kicks on a moving ball, turns at speed, and
+stamina, effort and recovery over a half. Under CI a missing stack fails; elsewhere it skips.
 """
 
 from __future__ import annotations
 
 import json
-import math
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
 
-from soccerdecide.soccer2d.server.commands import parse_command
-from soccerdecide.soccer2d.server.params import ServerParams, default_player_type
-from soccerdecide.soccer2d.server.physics import Physics
 from soccerdecide.soccer2d.team.rcss.stack import namespace_prefix
+from tests.serverudp.rcss_trace import read_trace, script_of
+from tests.serverudp.trace_replay import replay
+
+TRACES = Path(__file__).parent / "traces"
+NOTHING = [[]]
+
+
+def _idle(n_players: int) -> list[list[str]]:
+    return [[] for _ in range(n_players)]
+
 
 SCRIPTS = {
     "exhausted_dash": {"options": ["server::stamina_max=300"], "start": [-10, 5],
@@ -29,60 +41,97 @@ SCRIPTS = {
                            "script": [["(dash -100)"]] * 4 + [["(dash 100 90)"]] * 3 + [["(dash 80 -45)"]] * 3
                            + [["(dash 100 180)"]] * 3 + [["(dash 50 135)"]] * 2 + [["(dash -60 30)"]] * 2
                            + [["(turn 40)"], ["(dash 100 -90)"], ["(dash 100 -170)"]] + [[]] * 4},
+    # every dash direction step of 15 degrees, forward and negative power, the player tiring
+    "dash_every_angle": {"options": ["server::min_dash_power=-100", "server::stamina_max=2000"], "start": [5, 5],
+                         "script": [[f"(dash {p} {a})"] for a in range(-180, 181, 15) for p in (100, -70)]
+                         + [[]] * 3},
+    # players head-on, a ball rolling into a standing player, a player into the post, idle after
+    "collisions": {"players": [{"side": "l", "start": [-10, 0]}, {"side": "r", "start": [-7, 0.2]},
+                               {"side": "l", "start": [0, 5]}, {"side": "l", "start": [50, 7.4]},
+                               {"side": "l", "start": [-25, 0]}, {"side": "r", "start": [20, -10]}],
+                   "ball": [-22.5, 0.1, -0.6, 0],
+                   "setup": ["(move (player EBORP 1) -7 0.2 180 0 0)", "(move (player EBORP 2) -20 10 -90 0 0)"],
+                   "script": [[["(dash 50)"], ["(dash 50)"], ["(dash 20)"], ["(dash 40)"], [], ["(dash 60)"]]] * 4
+                   + [[[], [], ["(dash 20)"], ["(dash 40)"], [], ["(dash 60)"]]] * 6 + [_idle(6)] * 8},
+    # a ball rolling to the player, kicked as it arrives, chased and kicked again while it still rolls
+    "kick_moving_ball": {"players": [{"side": "l", "start": [5, 3]}], "ball": [7.5, 3.3, -0.5, 0],
+                         "script": [[[]]] * 2 + [[["(kick 30 90)"]], [["(kick 40 -60)"]], [["(kick 100 180)"]],
+                                                 [["(kick 50 0)"]]] + [[[]]] * 8},
+    # a turn and a neck turn at every speed: the turn is divided by 1 + inertia_moment * speed
+    "turn_at_speed": {"players": [{"side": "l", "start": [-20, -10]}],
+                      "script": [[["(dash 100)"]]] * 4 + [[["(turn 60)"]], [["(dash 100)"]], [["(turn -90)"]],
+                                                          [["(turn 180)", "(turn_neck 45)"]], [["(dash 100 45)"]],
+                                                          [["(turn -180)", "(turn_neck -90)"]], [["(turn 30)"]],
+                                                          [["(dash -100)"]], [["(turn 45)", "(turn_neck 200)"]]]
+                      + [[["(turn 20)"]]] * 4 + [[[]]] * 3},
+    # tackles: the ball ahead (success), afterwards frozen for tackle_cycles; a tackle out of reach
+    "tackles": {"players": [{"side": "l", "start": [5, 0]}, {"side": "r", "start": [10, 10]}],
+                "ball": [5.45, 0.02], "setup": ["(move (player EBORP 1) 10 10 -90 0 0)"],
+                "script": [[["(tackle 30)"], ["(tackle 0)"]]] + [[["(dash 100)"], ["(dash 100)"]]] * 12
+                + [[["(tackle -100)"], []]] + [_idle(2)] * 4},
+    # a goalie catches a rolling ball (coach mode: no referee, so play goes on), then kicks it; a field player dashes
+    "catch": {"players": [{"side": "l", "start": [-45, 0], "goalie": True}, {"side": "r", "start": [-30, 20]}],
+              "ball": [-40, 0.2, -1.2, 0],
+              "script": [_idle(2)] * 3 + [[["(catch 0)"], []]] + [_idle(2)] * 3 + [[["(move -42 5)"], []]]
+              + [_idle(2)] * 2 + [[["(kick 80 20)"], []]] + [[[], ["(dash 50)"]]] * 8},
+    # stamina, effort, recovery and capacity over a half (3000 cycles): runs and rests, values every 20 cycles
+    "stamina_half": {"players": [{"side": "l", "start": [-50, -30]}], "keep_every": 20,
+                     "setup": ["(move (player PROBE 1) -50 -30 0 0 0)"],
+                     "script": ([[["(dash 100)"]]] * 150 + [[["(turn 180)"]]] + [[["(dash 100)"]]] * 150
+                                + [[["(turn 180)"]]] + [[[]]] * 198) * 6},
 }
 
 
-def g6(value: float) -> str:
-    return format(value, ".6g")
+def stored_name(name: str) -> str:
+    return f"{name}.jsonl.gz" if name == "stamina_half" else f"{name}.jsonl"
 
 
-def replay(header: dict, rows: list[dict]) -> int:
-    sp = ServerParams(ball_rand=0.0, player_rand=0.0, kick_rand=0.0)
-    sp.apply_options(header["server_options"])
-    phys = Physics(sp, [default_player_type(sp)], noise=False)
-    phys.two_legs = True
-    phys.enabled[:] = False
-    phys.enabled[0] = True
-    phys.playmode = "play_on"
-    phys.place_player(0, float(header["start"][0]), float(header["start"][1]), body_deg=0.0)
-    phys.place_ball(30.0, -30.0)
-    compared = 0
-    for row in rows:
-        got = {"x": phys.pos[0, 0], "y": phys.pos[0, 1], "vx": phys.vel[0, 0], "vy": phys.vel[0, 1],
-               "body": math.degrees(phys.body[0]), "neck": 0.0,
-               "stamina": phys.stamina[0], "effort": phys.effort[0], "recovery": phys.recovery[0],
-               "capacity": phys.capacity[0]}
-        for key, want in row["player"].items():
-            assert g6(got[key]) == g6(want), (header["name"], row["t"], key, got[key], want, row["fullstate"])
-            compared += 1
-        for cmd in row.get("player_cmds", []):
-            name, args = parse_command(cmd)
-            getattr(phys, name)(0, *args)
-        phys.reset_command_flags()
-        phys.inc_objects()
-        phys.update_stamina()
-    return compared
+def record_trace(rcssserver: Path, env: dict, name: str, out: Path) -> None:
+    spec = {"name": name, "rcssserver": str(rcssserver), **SCRIPTS[name]}
+    spec_path = out.with_name(f"{name}.spec.json")
+    spec_path.write_text(json.dumps(spec))
+    proc = subprocess.run(namespace_prefix() + [sys.executable, "-m", "tests.serverudp.rcss_trace", str(spec_path),
+                                                str(out)], env=env, capture_output=True, text=True, timeout=300)
+    spec_path.unlink()
+    assert proc.returncode == 0 and out.is_file(), proc.stderr[-2000:]
+
+
+def _check(name: str, header: dict, rows: list[dict]) -> None:
+    n_cycles = len(script_of(SCRIPTS[name]))
+    assert len(rows) >= n_cycles
+    compared = replay(header, rows)
+    assert compared >= 10 * len([r for r in rows if "players" in r or "player" in r])
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(SCRIPTS))
 def test_fresh_real_trace_replayed_number_for_number(real_stack, tmp_path, name):
-    spec = {"name": name, "rcssserver": str(real_stack.rcssserver), **SCRIPTS[name]}
-    spec_path, out = tmp_path / "spec.json", tmp_path / f"{name}.jsonl"
-    spec_path.write_text(json.dumps(spec))
-    proc = subprocess.run(namespace_prefix() + [sys.executable, "-m", "tests.serverudp.rcss_trace", str(spec_path),
-                                                str(out)], env=real_stack.env(), capture_output=True, text=True,
-                          timeout=120)
-    assert proc.returncode == 0 and out.is_file(), proc.stderr[-2000:]
-    lines = out.read_text().splitlines()
-    header, rows = json.loads(lines[0]), [json.loads(x) for x in lines[1:]]
-    assert len(rows) >= len(SCRIPTS[name]["script"])
-    assert replay(header, rows) >= 10 * len(SCRIPTS[name]["script"])
+    out = tmp_path / stored_name(name)
+    record_trace(real_stack.rcssserver, real_stack.env(), name, out)
+    _check(name, *read_trace(out))
 
 
 @pytest.mark.parametrize("name", sorted(SCRIPTS))
 def test_stored_real_trace_replayed_number_for_number(name):
     """The same traces as recorded once (tests/serverudp/traces/, by the test above): no stack needed."""
-    lines = (Path(__file__).parent / "traces" / f"{name}.jsonl").read_text().splitlines()
-    header, rows = json.loads(lines[0]), [json.loads(x) for x in lines[1:]]
-    assert replay(header, rows) >= 10 * len(SCRIPTS[name]["script"])
+    _check(name, *read_trace(TRACES / stored_name(name)))
+
+
+def test_collision_leaves_minus_zero_for_one_cycle_only():
+    """The `-0` fix: after the ball bounced off a standing player its y velocity is `-0` in the
+    server's log for one cycle, then `0` (the server adds its (0, 0) wind every step); ours too."""
+    header, rows = read_trace(TRACES / stored_name("collisions"))
+    ball_vy = [r["show"][5:r["show"].index(")", 5)].split()[3] for r in rows if "show" in r]
+    assert "-0" in ball_vy
+    first = ball_vy.index("-0")
+    assert ball_vy[first + 1] == "0"
+    replay(header, rows)
+
+
+if __name__ == "__main__":  # record the stored traces again: python -m tests.serverudp.test_real_traces [NAME...]
+    from soccerdecide.soccer2d.team.rcss.stack import find_stack
+
+    stack = find_stack()
+    for trace in sys.argv[1:] or sorted(SCRIPTS):
+        record_trace(stack.rcssserver, stack.env(), trace, TRACES / stored_name(trace))
+        print("recorded", trace)

@@ -560,6 +560,7 @@ class Physics:
             a = self._drand(-math.pi, math.pi)
             vel[0] += r * math.cos(a)
             vel[1] += r * math.sin(a)
+        vel += 0.0  # the server's `M_vel += wind()`, (0, 0) without wind: a -0 left by a collision becomes 0
         if self._near_post(self.ball_pos[0], self.ball_pos[1], vel[0], vel[1]):
             (x, y), (vx, vy), hit = post_collide(self.ball_pos[0], self.ball_pos[1], vel[0], vel[1],
                                                  self.ball_size, float(sp.goal_width))
@@ -591,6 +592,7 @@ class Physics:
             a = self.rng.uniform(-math.pi, math.pi, N_PLAYERS)
             self.vel[:, 0] += np.where(en, r * np.cos(a), 0.0)
             self.vel[:, 1] += np.where(en, r * np.sin(a), 0.0)
+        self.vel += 0.0  # `M_vel += wind()`: (0, 0) without wind, which turns a collision's -0 into 0
         near = en & (np.abs(self.pos[:, 0]) > PITCH_LENGTH * 0.5 - 4.0) \
             & (np.abs(np.abs(self.pos[:, 1]) - self.sp.goal_width * 0.5) < 4.0)
         if near.any():

@@ -115,6 +115,8 @@ class UdpServer:
         self.match.names = ("", "")
         self.match.rcl = RclWriter(self.rcl_tmp) if self.rcl_tmp is not None else None
         self.phys = self.match.phys
+        if sp.coach and not sp.coach_w_referee:  # rcssserver's coach mode deletes its referees (`Stadium::init`)
+            self.match.ref.referees = ()
         self.phys.enabled[:] = False
         self.phys.two_legs = True  # the real server's dash (server 19's legs)
         self.sp_sent = self.match.sp.copy(synch_mode=self.synch, auto_mode=True)
