@@ -56,6 +56,20 @@ def _recv(s: socket.socket) -> tuple[str, tuple]:
     return data.split(b"\x00", 1)[0].decode(), addr
 
 
+def _connect(s: socket.socket, port: int, init: str) -> tuple:
+    """Send `init` until the server answers (it may still be starting): the client's server address."""
+    s.settimeout(2.0)
+    for _ in range(15):
+        _send(s, ("127.0.0.1", port), init)
+        try:
+            _, addr = _recv(s)
+        except TimeoutError:
+            continue
+        s.settimeout(5.0)
+        return addr
+    raise TimeoutError(f"no server answered on port {port}")
+
+
 def players_of(spec: dict) -> list[dict]:
     """The spec's players: `players` ([{side, start, goalie}]) or the one-player `start`."""
     if "players" in spec:
@@ -108,20 +122,19 @@ def record(spec: dict, out: Path) -> None:
         "server::game_log_compression=0", *spec.get("options", [])]
     env = dict(os.environ)
     env["RCSS_CONF_DIR"] = str(log_dir)
-    server = subprocess.Popen([spec["rcssserver"], *options], env=env, cwd=str(log_dir),
+    command = spec["rcssserver"] if isinstance(spec["rcssserver"], list) else [spec["rcssserver"]]
+    server = subprocess.Popen([*command, *options], env=env, cwd=str(log_dir),
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
-        time.sleep(1.0)
+        time.sleep(0.3)
         socks, addrs = [], []
         for p in players:
             s = _sock()
-            _send(s, ("127.0.0.1", 6000), f"(init {TEAMS[p['side']]} (version 19){' (goalie)' if p['goalie'] else ''})")
-            _, addr = _recv(s)
+            addrs.append(_connect(s, 6000, f"(init {TEAMS[p['side']]} (version 19)"
+                                           f"{' (goalie)' if p['goalie'] else ''})"))
             socks.append(s)
-            addrs.append(addr)
         trainer = _sock()
-        _send(trainer, ("127.0.0.1", 6001), "(init (version 19))")
-        _, t_addr = _recv(trainer)
+        t_addr = _connect(trainer, 6001, "(init (version 19))")
         for s, a, p in zip(socks, addrs, players, strict=True):
             x, y = p["start"]
             _send(s, a, f"(move {x} {y})" if p["side"] == "l" else f"(move {-x} {-y})")

@@ -252,12 +252,18 @@ def test_trainer_needs_coach_mode_then_moves_and_looks():
         t.close()
         server.match.ref.change_play_mode("time_over")
         thread.join(5)
+    assert server.match.ref.referees  # the referees judge a normal game
     server, thread, _ = start_server("server::coach=true")
+    assert server.match.ref.referees == ()  # rcssserver's coach mode: no referee (the trainer decides)
     t, c = Raw(server.trainer_port), Raw(server.player_port)
     try:
         reply, rest = t.init("(init (version 19))")
         assert reply == "(init ok)" and rest[0].startswith("(server_param ")
         c.init("(init PROBE (version 19))")
+        t.send("(move (ball) 10 5 0 1.5 -0.5)")  # x y angle vx vy, as rcssserver's trainer
+        assert t.until("(ok") == "(ok move)"
+        t.send("(move (ball) 10 5 1.5 -0.5)")  # four numbers: rcssserver refuses them
+        assert t.until("(error") == "(error illegal_command_form)"
         t.send("(move (ball) 10 5)")
         assert t.until("(ok") == "(ok move)"
         t.send("(move (player PROBE 1) -3 4)")

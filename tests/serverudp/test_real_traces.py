@@ -16,13 +16,15 @@ stamina, effort and recovery over a half. Under CI a missing stack fails; elsewh
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
 
-from soccerdecide.soccer2d.team.rcss.stack import namespace_prefix
+from soccerdecide.cli.soccer2d_server_cmd import server_wrapper
+from soccerdecide.soccer2d.team.rcss.stack import namespace_prefix, namespace_problem
 from tests.serverudp.rcss_trace import read_trace, script_of
 from tests.serverudp.trace_replay import replay
 
@@ -109,6 +111,24 @@ def test_fresh_real_trace_replayed_number_for_number(real_stack, tmp_path, name)
     out = tmp_path / stored_name(name)
     record_trace(real_stack.rcssserver, real_stack.env(), name, out)
     _check(name, *read_trace(out))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(SCRIPTS))
+def test_our_udp_server_plays_the_stored_trace_as_rcssserver(tmp_path, name):
+    """The same recorder, the same UDP messages, our `soccer2d server` in place of rcssserver: every
+    value of every `fullstate` the player got, and the play mode, are the real server's."""
+    problem = namespace_problem()
+    if problem:
+        pytest.skip(problem)
+    out = tmp_path / stored_name(name)
+    record_trace(server_wrapper(tmp_path), dict(os.environ), name, out)
+    _, ours = read_trace(out)
+    _, real = read_trace(TRACES / stored_name(name))
+    assert len(ours) == len(real)
+    for got, want in zip(ours, real, strict=True):
+        for key in ("ball", "players", "pmode", "cmds"):
+            assert got.get(key) == want.get(key), (name, want["t"], key, got.get(key), want.get(key))
 
 
 @pytest.mark.parametrize("name", sorted(SCRIPTS))

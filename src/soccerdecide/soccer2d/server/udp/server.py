@@ -289,6 +289,9 @@ class UdpServer:
         phys.enabled[i] = True
         phys.goalie[i] = goalie
         phys.state[i] = STAND | GOALIE if goalie else STAND
+        # `Player::init`: the committed body faces the side's direction, the next one (M_angle_body) is 0,
+        # and the next step commits it: a right player that does not turn faces +x, as in rcssserver
+        phys.body[i], phys.body_next[i] = (0.0 if side == "l" else math.pi), 0.0
         self.out(f"A new (v{version}) player ({team} {k + 1}) connected.")
         if self.match.rcl is not None:
             self.match.rcl.player(self.match.time, self.match.ref.stoppage, team, k + 1, text)
@@ -569,9 +572,9 @@ class UdpServer:
             try:
                 if text.startswith("(ball)"):
                     nums = [float(v) for v in text[len("(ball)"):].split()]
-                    if len(nums) not in (2, 4):
+                    if len(nums) not in (2, 3, 5):  # x y [angle [vx vy]] (`Coach::parse_move`; the angle unused)
                         return False
-                    phys.place_ball(nums[0], nums[1], *(nums[2:4] if len(nums) == 4 else (0.0, 0.0)))
+                    phys.place_ball(nums[0], nums[1], *(nums[3:5] if len(nums) == 5 else (0.0, 0.0)))
                 elif text.startswith("(player"):
                     head, _, rest = text.partition(")")
                     team, unum = head[len("(player"):].split()
