@@ -32,6 +32,7 @@ NOISE_OFF = ["server::synch_mode=true", "server::auto_mode=false", "server::coac
              "server::fullstate_l=true", "server::ball_rand=0", "server::player_rand=0", "server::kick_rand=0",
              "server::wind_none=true", "server::wind_force=0", "server::wind_rand=0", "server::game_logging=false",
              "server::text_logging=false", "server::team_actuator_noise=false"]
+NOISE_ON = [o for o in NOISE_OFF if not o.split("=")[0].endswith(("_rand", "wind_none", "actuator_noise"))]
 TEAMS = {"l": "PROBE", "r": "EBORP"}
 _FS_BALL = re.compile(r"\(\(b\) ([^ ()]+) ([^ ()]+) ([^ ()]+) ([^ ()]+)\)")
 _FS_PLAYER = re.compile(r"\(\(p ([lr]) (\d+)(?: g)? \d+\) ([^ ()]+) ([^ ()]+) ([^ ()]+) ([^ ()]+) ([^ ()]+) ([^ ()]+)"
@@ -68,6 +69,23 @@ def _connect(s: socket.socket, port: int, init: str) -> tuple:
         s.settimeout(5.0)
         return addr
     raise TimeoutError(f"no server answered on port {port}")
+
+
+def _trainer(s: socket.socket, addr, commands: list[str]) -> None:
+    """The trainer's commands, each answered before the players' commands of the cycle are sent."""
+    s.setblocking(False)
+    try:
+        while True:
+            s.recvfrom(65536)  # earlier answers (setup, change_mode) still waiting
+    except BlockingIOError:
+        pass
+    s.settimeout(5.0)
+    for cmd in commands:
+        _send(s, addr, cmd)
+        while True:
+            text, _ = _recv(s)
+            if text.startswith(("(ok", "(error")):
+                break
 
 
 def players_of(spec: dict) -> list[dict]:
@@ -117,7 +135,8 @@ def record(spec: dict, out: Path) -> None:
     players = players_of(spec)
     script = script_of(spec)
     log_dir = Path(tempfile.mkdtemp(prefix="rcss_trace_"))
-    options = [o for o in NOISE_OFF if not o.startswith("server::game_logging")] + [
+    base = NOISE_ON if spec.get("noise") else NOISE_OFF
+    options = [o for o in base if not o.startswith("server::game_logging")] + [
         "server::game_logging=true", f"server::game_log_dir={log_dir}", "server::game_log_fixed=true",
         "server::game_log_compression=0", *spec.get("options", [])]
     env = dict(os.environ)
@@ -167,6 +186,9 @@ def record(spec: dict, out: Path) -> None:
                     if t0 is not None:
                         ball, state = parse_fullstate(text)
                         by_time[fs_time] = len(rows)
+                        trainer_cmds = spec.get("trainer_script", [])
+                        if len(rows) < len(trainer_cmds) and trainer_cmds[len(rows)]:
+                            _trainer(trainer, t_addr, trainer_cmds[len(rows)])
                         rows.append({"t": fs_time - t0, "time": fs_time, "ball": ball, "players": state,
                                      "pmode": re.search(r"\(pmode (\w+)\)", text).group(1), "fullstate": text})
                 elif text == "(think)":
@@ -185,13 +207,14 @@ def record(spec: dict, out: Path) -> None:
     shows = _show_lines(log_dir)
     every = int(spec.get("keep_every", 1))
     for row in rows:
-        if row["time"] in shows:
+        if row["time"] in shows and spec.get("show", True):
             row["show"] = " ".join(_connected_parts(shows[row["time"]], row["players"]))
         del row["fullstate"]
         if row["t"] % every and row["t"] != len(rows) - 1:
             for key in ("ball", "players", "show"):
                 row.pop(key, None)
-    header = {"type": "header", "name": spec["name"], "server_options": NOISE_OFF + spec.get("options", []),
+    header = {"type": "header", "name": spec["name"], "server_options": base + spec.get("options", []),
+              "trainer_script": spec.get("trainer_script", []),
               "players": players, "ball": spec.get("ball", [30, -30]), "setup": spec.get("setup", []),
               "recorded_with": "tests/serverudp/rcss_trace.py (rcssserver 19)"}
     text = "\n".join(json.dumps(r) for r in [header, *rows]) + "\n"

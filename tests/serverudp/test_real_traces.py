@@ -88,8 +88,8 @@ def stored_name(name: str) -> str:
     return f"{name}.jsonl.gz" if name == "stamina_half" else f"{name}.jsonl"
 
 
-def record_trace(rcssserver: Path, env: dict, name: str, out: Path) -> None:
-    spec = {"name": name, "rcssserver": str(rcssserver), **SCRIPTS[name]}
+def record_trace(rcssserver: Path, env: dict, name: str, out: Path, script: dict | None = None) -> None:
+    spec = {"name": name, "rcssserver": str(rcssserver), **(script if script is not None else SCRIPTS[name])}
     spec_path = out.with_name(f"{name}.spec.json")
     spec_path.write_text(json.dumps(spec))
     proc = subprocess.run(namespace_prefix() + [sys.executable, "-m", "tests.serverudp.rcss_trace", str(spec_path),
@@ -150,8 +150,12 @@ def test_collision_leaves_minus_zero_for_one_cycle_only():
 
 if __name__ == "__main__":  # record the stored traces again: python -m tests.serverudp.test_real_traces [NAME...]
     from soccerdecide.soccer2d.team.rcss.stack import find_stack
+    from tests.serverudp.test_noise import NOISE_SPECS
 
     stack = find_stack()
-    for trace in sys.argv[1:] or sorted(SCRIPTS):
-        record_trace(stack.rcssserver, stack.env(), trace, TRACES / stored_name(trace))
+    for trace in sys.argv[1:] or sorted(SCRIPTS) + sorted(NOISE_SPECS):
+        if trace in NOISE_SPECS:
+            record_trace(stack.rcssserver, stack.env(), trace, TRACES / f"{trace}.jsonl.gz", NOISE_SPECS[trace])
+        else:
+            record_trace(stack.rcssserver, stack.env(), trace, TRACES / stored_name(trace))
         print("recorded", trace)
