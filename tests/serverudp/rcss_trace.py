@@ -10,7 +10,10 @@ player's `fullstate` (ball and every player: position, velocity, body, neck, sta
 recovery, capacity) and the game log's show line of that cycle (`show`, the server's bytes).
 
 A spec's `script` is one entry a cycle: a list of commands for a one-player spec (`start`), or a
-list of such lists, one per player, for a spec with `players`. Written for issue 24 (exhausted dash,
+list of such lists, one per player, for a spec with `players`. `trainer_script` (one list a cycle)
+sends trainer commands first, each answered before the players' commands go; `noise: true` keeps the
+server's noise on; `keep_every: N` keeps the values of every Nth cycle only; `show: false` drops the
+show lines. `rcssserver` may be an argv list (our `soccer2d server` runs through the same recorder). Written for issue 24 (exhausted dash,
 backward and side dashes, collisions, tackles, catches, ...); the replay is test_real_traces.py.
 """
 

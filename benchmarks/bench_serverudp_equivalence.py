@@ -1,0 +1,95 @@
+"""Statistical equivalence of `soccerdecide soccer2d server` with rcssserver 19: HELIOS-base vs HELIOS-base.
+
+The same pairing plays `EQUIV_GAMES` games (default 5) of `EQUIV_CYCLES` cycles (default 2000: two
+halves of 1000) in each server, alternately, through `realgame.play_game` (synch mode, noise on,
+`unshare --net`), game k with `player::random_seed=k`. Per game, from the logs: goals, kicks, tackles,
+passes completed, ball out of bounds (kick-ins, corner kicks, goal kicks), offsides, free kicks,
+the left team's possession share, and the mean stamina of the 22 players at half time. Each measure's
+per-game values in the two servers are compared with a two-sample Mann-Whitney U test (scipy); with
+a handful of games a test only finds large differences, which the section says.
+"""
+
+from __future__ import annotations
+
+import os
+import statistics
+import tempfile
+from pathlib import Path
+
+GAMES = int(os.environ.get("EQUIV_GAMES", "5"))
+CYCLES = int(os.environ.get("EQUIV_CYCLES", "2000"))
+MEASURES = ("goals", "kicks", "tackles", "passes", "outs", "offsides", "free kicks", "possession (left)",
+            "stamina at half time")
+
+
+def measures(game, half: int) -> dict[str, float]:
+    """The per-game measures of one played game (its logs)."""
+    from soccerdecide.soccer2d.server.logs.rcg import read_rcg
+
+    log = read_rcg(game.rcg)
+    modes = [m for _, m in log.playmodes]
+    st = game.stats
+    at_half = [s for s in log.shows if s.time <= half][-1]
+    return {
+        "goals": float(sum(st.score)),
+        "kicks": float(st.left.kicks + st.right.kicks),
+        "tackles": float(st.left.body_commands_all["tackle"] + st.right.body_commands_all["tackle"]),
+        "passes": float(st.left.passes + st.right.passes),
+        "outs": float(sum(m.startswith(("kick_in_", "corner_kick_", "goal_kick_")) for m in modes)),
+        "offsides": float(sum(m.startswith("offside_") for m in modes)),
+        "free kicks": float(sum(m.startswith("free_kick_") for m in modes)),
+        "possession (left)": float(st.possession_share[0]),
+        "stamina at half time": statistics.fmean(p.stamina for p in at_half.players),
+    }
+
+
+def main() -> str:
+    from scipy.stats import mannwhitneyu
+
+    from soccerdecide.cli.soccer2d_server_cmd import embedded_stack
+    from soccerdecide.soccer2d.team.rcss.realgame import ServerOptions, helios, play_game
+    from soccerdecide.soccer2d.team.rcss.stack import find_stack
+
+    out = Path(tempfile.mkdtemp(prefix="serverudp-equivalence-"))
+    load_before = os.getloadavg()[0]
+    real = find_stack()
+    stacks = {"rcssserver 19": real, "soccerdecide soccer2d server": embedded_stack(real, out)}
+    values: dict[str, dict[str, list[float]]] = {name: {m: [] for m in MEASURES} for name in stacks}
+    scores: dict[str, list[str]] = {name: [] for name in stacks}
+    for k in range(GAMES):
+        for name, stack in stacks.items():
+            game = play_game(helios("HELIOS_A"), helios("HELIOS_B"), out_dir=out / f"{k}",
+                             name="real" if stack is real else "ours", stack=stack,
+                             options=ServerOptions(cycles=CYCLES, player_seed=k))
+            print(f"  {name} game {k}: {game.summary()}", flush=True)
+            scores[name].append(f"{game.score[0]}-{game.score[1]}")
+            for m, v in measures(game, CYCLES // 2).items():
+                values[name][m].append(v)
+    names = list(stacks)
+    rows = []
+    for m in MEASURES:
+        a, b = values[names[0]][m], values[names[1]][m]
+        p = mannwhitneyu(a, b, alternative="two-sided").pvalue if a != b else 1.0
+        fmt = (lambda v: f"{v:.2f}") if m == "possession (left)" else (lambda v: f"{v:.1f}")
+        rows.append(f"| {m} | {fmt(statistics.fmean(a))} ({', '.join(fmt(v) for v in a)}) | "
+                    f"{fmt(statistics.fmean(b))} ({', '.join(fmt(v) for v in b)}) | {p:.2f} |")
+    return "\n".join([
+        "## The embedded simulator as a UDP server: statistical equivalence with rcssserver 19 (issue 24)",
+        "",
+        f"HELIOS-base vs HELIOS-base, {GAMES} games of {CYCLES} cycles in each server (game k with "
+        "`player::random_seed=k`, synch mode, noise on, `realgame.play_game` in `unshare --net`), played "
+        "alternately. Per game, from the logs: mean (each game); two-sided Mann-Whitney U p-value of the "
+        "per-game values.",
+        "",
+        f"| per game | {names[0]} | {names[1]} | p |",
+        "|---|---|---|---:|",
+        *rows,
+        "",
+        f"Scores: {names[0]} {' '.join(scores[names[0]])}; {names[1]} {' '.join(scores[names[1]])}. "
+        f"With {GAMES} games per server a two-sample test can only reject large differences (the smallest "
+        f"p-value Mann-Whitney can give with {GAMES} + {GAMES} values is "
+        f"{mannwhitneyu(list(range(GAMES)), list(range(GAMES, 2 * GAMES))).pvalue:.3f}). "
+        "The heterogeneous player types are drawn by each server's own generator from the same seed, so "
+        "they are not the same types in the two servers. Load average (1 min) "
+        f"{load_before:.1f} before and {os.getloadavg()[0]:.1f} after the run, on {os.cpu_count()} cores.",
+    ])
