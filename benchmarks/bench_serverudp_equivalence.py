@@ -1,6 +1,7 @@
 """Statistical equivalence of `soccerdecide soccer2d server` with rcssserver 19: HELIOS-base vs HELIOS-base.
 
-The same pairing plays `EQUIV_GAMES` games (default 5) of `EQUIV_CYCLES` cycles (default 2000: two
+The same pairing (`EQUIV_LEFT`: HELIOS-base, default, or our team with that policy, against
+HELIOS-base) plays `EQUIV_GAMES` games (default 5) of `EQUIV_CYCLES` cycles (default 2000: two
 halves of 1000) in each server, alternately, through `realgame.play_game` (synch mode, noise on,
 `unshare --net`), game k with `player::random_seed=k`. Per game, from the logs: goals, kicks, tackles,
 passes completed, ball out of bounds (kick-ins, corner kicks, goal kicks), offsides, free kicks,
@@ -17,6 +18,7 @@ import tempfile
 from pathlib import Path
 
 GAMES = int(os.environ.get("EQUIV_GAMES", "5"))
+LEFT = os.environ.get("EQUIV_LEFT", "helios")  # helios, or a policy of our team (base, scheme, model:PATH)
 CYCLES = int(os.environ.get("EQUIV_CYCLES", "2000"))
 MEASURES = ("goals", "kicks", "tackles", "passes", "outs", "offsides", "free kicks", "possession (left)",
             "stamina at half time")
@@ -47,7 +49,7 @@ def main() -> str:
     from scipy.stats import mannwhitneyu
 
     from soccerdecide.cli.soccer2d_server_cmd import embedded_stack
-    from soccerdecide.soccer2d.team.rcss.realgame import ServerOptions, helios, play_game
+    from soccerdecide.soccer2d.team.rcss.realgame import ServerOptions, helios, ours, play_game
     from soccerdecide.soccer2d.team.rcss.stack import find_stack
 
     out = Path(tempfile.mkdtemp(prefix="serverudp-equivalence-"))
@@ -58,7 +60,8 @@ def main() -> str:
     scores: dict[str, list[str]] = {name: [] for name in stacks}
     for k in range(GAMES):
         for name, stack in stacks.items():
-            game = play_game(helios("HELIOS_A"), helios("HELIOS_B"), out_dir=out / f"{k}",
+            left = helios("HELIOS_A") if LEFT == "helios" else ours(LEFT)
+            game = play_game(left, helios("HELIOS_B"), out_dir=out / f"{k}",
                              name="real" if stack is real else "ours", stack=stack,
                              options=ServerOptions(cycles=CYCLES, player_seed=k))
             print(f"  {name} game {k}: {game.summary()}", flush=True)
@@ -76,7 +79,7 @@ def main() -> str:
     return "\n".join([
         "## The embedded simulator as a UDP server: statistical equivalence with rcssserver 19 (issue 24)",
         "",
-        f"HELIOS-base vs HELIOS-base, {GAMES} games of {CYCLES} cycles in each server (game k with "
+        f"{'HELIOS-base' if LEFT == 'helios' else f'our `{LEFT}` team'} vs HELIOS-base, {GAMES} games of {CYCLES} cycles in each server (game k with "
         "`player::random_seed=k`, synch mode, noise on, `realgame.play_game` in `unshare --net`), played "
         "alternately. Per game, from the logs: mean (each game); two-sided Mann-Whitney U p-value of the "
         "per-game values.",
