@@ -21,7 +21,9 @@ def play(tmp_path: Path, seed: int, tag: str, cycles: int = 300, noise: bool = T
     return rcg.read_bytes(), rcl.read_bytes()
 
 
-def test_same_seed_same_log_bytes(tmp_path: Path) -> None:
+def test_same_seed_same_log_bytes(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    # the result line carries the start date (minutes): fixed, so two games straddling a minute agree
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "1700000000")
     a = play(tmp_path, 7, "a")
     b = play(tmp_path, 7, "b")
     c = play(tmp_path, 8, "c")
