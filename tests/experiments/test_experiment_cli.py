@@ -88,9 +88,29 @@ def test_train_refuses_a_dataset_of_another_domain_in_one_line(rows, tmp_path, c
 @pytest.mark.parametrize("argv, message", [
     (["--candidates", "3"], "--candidates: '3' is not HOLDxPERIOD (e.g. 3x1 or 2x10)"),
     (["--candidates", "0x5"], "engine hold must be a whole number >= 1 (got 0)"),
-    (["--extensions", "polar"], "unknown extension 'polar' (expected any of: ego, skill, ego+skill, ego-only, ego-frame)"),
+    (["--extensions", "polar"],
+     "unknown extension 'polar' (expected any of: ego, skill, ego+skill, ego-only, ego-frame, rows-every)"),
     (["--validation-trials", "0"], "--validation-trials must be at least 1 (got 0)"),
+    (["--rows-every", "4,x"], "--rows-every: 'x' is not a whole number >= 1 (e.g. 2,4,8)"),
+    (["--rows-every", "0"], "--rows-every: '0' is not a whole number >= 1 (e.g. 2,4,8)"),
+    (["--rows-every", "-2"], "--rows-every: '-2' is not a whole number >= 1 (e.g. 2,4,8)"),
+    (["--rows-every", ","], "--rows-every needs at least one N (e.g. 2,4,8)"),
+    (["--rows-candidates", "2-25"], "--rows-candidates: '2-25' is not HOLDxPERIOD (e.g. 3x1 or 2x10)"),
+    (["--rows-candidates", "2x0"], "engine period must be a whole number >= 1 (got 0)"),
 ])
 def test_experiment_option_errors_are_one_line(argv, message, tmp_path, capsys):
     assert main(["humanoid", "experiment", "--rows", "100", "--out", str(tmp_path / "o"), "--no-progress", *argv]) == 2
     assert capsys.readouterr().err == f"soccerdecide: error: {message}\n"
+
+
+def test_rows_every_options_reach_the_config():
+    from soccerdecide.cli import build_parser
+    from soccerdecide.cli.experiment_cmd import experiment_config
+
+    args = build_parser().parse_args(["humanoid", "experiment", "--rows-every", "8, 4", "--rows-candidates", "2x25,3x25",
+                                      "--extensions", "rows-every"])
+    cfg = experiment_config(args)
+    assert cfg.rows_every == (8, 4) and cfg.rows_candidates == ((2, 25), (3, 25)) and cfg.extensions == ("rows-every",)
+    default = experiment_config(build_parser().parse_args(["humanoid", "experiment"]))
+    assert default.rows_every == (2, 4, 8) and "rows-every" in default.extensions
+    assert default.rows_candidates == ((2, 10), (2, 15), (3, 15), (2, 25), (3, 25), (2, 50))

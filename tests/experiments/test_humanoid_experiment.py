@@ -13,10 +13,10 @@ from soccerdecide.experiments.humanoid_experiment import ExperimentConfig, run_e
 from soccerdecide.humanoid.trials import TrialThresholds
 
 SMALL = {"rows": 4000, "alpha": 10, "trials": 3, "folds": 3, "curve_points": 2, "plot_placements": 1,
-         "validation_trials": 2, "consistency_candidates": ((1, 1), (3, 10)), "extensions": ("ego",),
-         "search": False, "thresholds": TrialThresholds(timeout_s=30.0)}
+         "validation_trials": 2, "consistency_candidates": ((1, 1), (3, 10)), "extensions": ("ego", "rows-every"),
+         "rows_every": (2, 4), "rows_candidates": ((2, 10), (1, 25)), "search": False, "thresholds": TrialThresholds(timeout_s=30.0)}
 ENGINES = ("frbcs_engine", "frbcs_engine_per_cycle", "mlp_engine", "mlp_engine_per_cycle", "c45_engine",
-           "c45_engine_per_cycle", "frbcs_engine_ego")
+           "c45_engine_per_cycle", "frbcs_engine_ego", "frbcs_engine_rows")
 CONTROLLER_ORDER = (*ENGINES, "expert", "footballer", "regular", "naive")
 TIMING = re.compile(r"\d+(\.\d+)? (s|us)\b")
 
@@ -47,7 +47,8 @@ def test_report_has_the_papers_tables_and_every_file(runs):
     assert text.count("Thresholds: reached the ball = robot-ball distance <= 0.5 m") == 2  # under Tables 4 and 5
     for row in ("| FRBCS (proposed) |", "| MLP (2 layers) |", "| C4.5 |", "| FRBCS (proposed) + ego inputs (extension) |",
                 "| FRBCS engine (hold ", "| FRBCS engine, per cycle |", "| C4.5 engine (hold ", "| MLP engine (hold ",
-                "| FRBCS engine + ego inputs (extension) (hold ", "| expert (simulated) |", "| footballer (simulated) |",
+                "| FRBCS engine + ego inputs (extension) (hold ",
+                "| FRBCS (proposed), critical + every ", "| FRBCS engine, critical + every ", "| expert (simulated) |", "| footballer (simulated) |",
                 "| regular person (simulated) |", "| naive turn-then-walk |", "| Expert Sys. | 40.1 |"):
         assert row in text
     assert re.search(r"^(Yes|No|Partly): in this run the FRBCS engine", text, re.M)
@@ -58,7 +59,7 @@ def test_report_has_the_papers_tables_and_every_file(runs):
     for name in ("trials.csv", "cv.csv", "cv_by_episode.csv", "validation.csv", "learning_curve.csv", "results.json",
                  "trajectories.png", "metrics.png", "confusion.png", "learning_curve.png"):
         assert (res.out / name).stat().st_size > 0
-    for kind in ("frbcs", "c45", "mlp", "frbcs_ego"):
+    for kind in ("frbcs", "c45", "mlp", "frbcs_ego", "frbcs_rows"):
         assert load_humanoid_engine(res.out / "models" / f"{kind}.json").kind == kind.split("_")[0]
 
 
@@ -81,7 +82,7 @@ def test_every_controller_ran_every_placement(runs):
     assert len(cv) == 9 and {r["learner"] for r in cv} == {"frbcs", "mlp", "c45"}
     with open(res.out / "cv_by_episode.csv") as fh:
         cv = list(csv.DictReader(fh))
-    assert len(cv) == 12 and {r["learner"] for r in cv} == {"frbcs", "mlp", "c45", "frbcs_ego"}
+    assert len(cv) == 15 and {r["learner"] for r in cv} == {"frbcs", "mlp", "c45", "frbcs_ego", "frbcs_rows"}
 
 
 @pytest.mark.slow
@@ -90,7 +91,7 @@ def test_results_json_keeps_its_contract(runs):
     r = json.loads((res.out / "results.json").read_text())
     fold_keys = {"train_acc", "test_acc", "test_std", "fit_s", "size", "folds"}
     assert set(r["cv"]) == {"frbcs", "mlp", "c45"} and all(fold_keys <= set(v) for v in r["cv"].values())
-    assert set(r["cv_by_episode"]) == {"frbcs", "mlp", "c45", "frbcs_ego"}
+    assert set(r["cv_by_episode"]) == {"frbcs", "mlp", "c45", "frbcs_ego", "frbcs_rows"}
     for v in r["cv_by_episode"].values():  # the same shape, plus held-out all rows and recall per class
         assert fold_keys <= set(v) and {"all_rows_acc", "recall", "recall_all_rows"} <= set(v)
         assert len(v["recall"]) == 6 and len(v["folds"]) == 3
@@ -98,9 +99,18 @@ def test_results_json_keeps_its_contract(runs):
         assert {"name", "successes", "trials", "time_total", "action_changes", "falls"} <= set(c)
         assert ("engine_config" in c) == (c["name"] in ENGINES)
     configs = {c["name"]: c["engine_config"] for c in r["controllers"] if "engine_config" in c}
-    assert all(set(v) == {"hold", "period", "features"} for v in configs.values())
-    assert configs["frbcs_engine_per_cycle"] == {"hold": 1, "period": 1, "features": "seed"}
+    assert all(set(v) == {"hold", "period", "features", "training_rows"} for v in configs.values())
+    assert configs["frbcs_engine_per_cycle"] == {"hold": 1, "period": 1, "features": "seed", "training_rows": "critical"}
     assert configs["frbcs_engine_ego"]["features"] == "ego"
+    # the rows-every extension: N chosen on the training episodes, its own rows and candidates
+    every = r["rows_every"]
+    assert every["chosen"] in (2, 4) and set(every["scores"]) == {"2", "4"} and every["inner_folds"] == 3
+    assert configs["frbcs_engine_rows"] == {**configs["frbcs_engine_rows"], "features": "seed",
+                                           "training_rows": f"critical + every {every['chosen']}"
+                                                            f"{'nd' if every['chosen'] == 2 else 'th'} row"}
+    assert [(row["hold"], row["period"]) for row in r["validation"]["frbcs_engine_rows"]] == [(2, 10), (1, 25)]
+    assert r["final_models"]["frbcs_rows"]["kind"] == "frbcs"
+    assert r["cv_by_episode"]["frbcs_rows"]["folds"][0]["n_train"] > r["cv_by_episode"]["frbcs"]["folds"][0]["n_train"]
     chosen = [row for row in r["validation"]["frbcs_engine"] if row["chosen"]]
     assert len(chosen) == 1 and (chosen[0]["hold"], chosen[0]["period"]) == (configs["frbcs_engine"]["hold"],
                                                                             configs["frbcs_engine"]["period"])
@@ -123,7 +133,7 @@ def test_same_seed_same_numbers_for_any_number_of_jobs(runs):
         assert (a.out / name).read_bytes() == (b.out / name).read_bytes(), name
     for name in ("cv_by_episode.csv", "validation.csv"):
         assert (a.out / name).read_bytes() == (b.out / name).read_bytes(), name
-    for kind in ("frbcs", "c45", "mlp", "frbcs_ego"):
+    for kind in ("frbcs", "c45", "mlp", "frbcs_ego", "frbcs_rows"):
         assert (a.out / "models" / f"{kind}.json").read_bytes() == (b.out / "models" / f"{kind}.json").read_bytes()
     assert _comparable(a.report.read_text(), a.out) == _comparable(b.report.read_text(), b.out)
 

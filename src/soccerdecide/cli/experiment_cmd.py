@@ -75,9 +75,16 @@ def _experiment_options(exp: argparse.ArgumentParser) -> None:
     exp.add_argument("--candidates", default=None, metavar="HxP,...",
                      help="engine options tried on the validation placements, hold x period "
                      "(default 1x1,3x1,8x1,1x10,2x10,1x25,2x25)")
-    exp.add_argument("--extensions", default="ego,skill", metavar="SET,...",
-                     help="FRBCS engines on input sets beyond seed A's 8 columns, each in its own rows: ego, skill, "
-                     "ego+skill, ego-only, ego-frame (default ego,skill; '' for none)")
+    exp.add_argument("--extensions", default="rows-every", metavar="SET,...",
+                     help="FRBCS engines beyond seed A's configuration, each in its own rows: on other training rows "
+                     "(rows-every: critical + every N-th row) or on other input sets (ego, skill, ego+skill, "
+                     "ego-only, ego-frame) (default rows-every; '' for none)")
+    exp.add_argument("--rows-every", default=None, metavar="N,...",
+                     help="rows-every extension: the N tried on the training episodes (default 2,4,8; one value: "
+                     "that N, no choice)")
+    exp.add_argument("--rows-candidates", default=None, metavar="HxP,...",
+                     help="rows-every extension: its engine's options tried on the validation placements "
+                     "(default 2x10,2x15,3x15,2x25,3x25,2x50)")
     exp.add_argument("--no-search", action="store_true",
                      help="use the learners' default settings instead of the nested search on training folds")
     exp.add_argument("--out", default="results", help="output folder (default results/)")
@@ -107,8 +114,8 @@ def _engine_options(q: argparse.ArgumentParser) -> None:
                    help="engine: consult the model every P cycles (default 1: every 20 ms cycle)")
 
 
-def parse_candidates(text: str | None) -> tuple[tuple[int, int], ...] | None:
-    """'1x1,3x1,2x10' -> ((1, 1), (3, 1), (2, 10)); one-line error for anything else."""
+def parse_candidates(text: str | None, option: str = "--candidates") -> tuple[tuple[int, int], ...] | None:
+    """'1x1,3x1,2x10' -> ((1, 1), (3, 1), (2, 10)); one-line error (naming `option`) for anything else."""
     from soccerdecide.errors import SoccerdecideError
 
     if text is None:
@@ -117,10 +124,26 @@ def parse_candidates(text: str | None) -> tuple[tuple[int, int], ...] | None:
     for part in (p.strip() for p in text.split(",") if p.strip()):
         h, sep, p = part.lower().partition("x")
         if not sep or not h.strip().isdigit() or not p.strip().isdigit():
-            raise SoccerdecideError(f"--candidates: '{part}' is not HOLDxPERIOD (e.g. 3x1 or 2x10)")
+            raise SoccerdecideError(f"{option}: '{part}' is not HOLDxPERIOD (e.g. 3x1 or 2x10)")
         out.append((int(h), int(p)))
     if not out:
-        raise SoccerdecideError("--candidates needs at least one hold x period pair")
+        raise SoccerdecideError(f"{option} needs at least one hold x period pair")
+    return tuple(out)
+
+
+def parse_every(text: str | None) -> tuple[int, ...] | None:
+    """'2,4,8' -> (2, 4, 8); one-line error for anything that is not a whole number >= 1."""
+    from soccerdecide.errors import SoccerdecideError
+
+    if text is None:
+        return None
+    out = []
+    for part in (p.strip() for p in text.split(",") if p.strip()):
+        if not part.isdigit() or int(part) < 1:
+            raise SoccerdecideError(f"--rows-every: '{part}' is not a whole number >= 1 (e.g. 2,4,8)")
+        out.append(int(part))
+    if not out:
+        raise SoccerdecideError("--rows-every needs at least one N (e.g. 2,4,8)")
     return tuple(out)
 
 
@@ -133,15 +156,19 @@ def _thresholds(args: argparse.Namespace):
 
 def experiment_config(args: argparse.Namespace):
     """The parsed `humanoid experiment` options as the experiment's config."""
+    from soccerdecide.experiments import rows_every
     from soccerdecide.experiments.humanoid_experiment import DEFAULT_CANDIDATES, ExperimentConfig
 
     cands = parse_candidates(args.candidates) or DEFAULT_CANDIDATES
+    rows_cands = parse_candidates(args.rows_candidates, "--rows-candidates") or rows_every.DEFAULT_CANDIDATES
     extensions = tuple(e.strip() for e in args.extensions.split(",") if e.strip())
     return ExperimentConfig(rows=args.rows, alpha=args.alpha, trials=args.trials, seed=args.seed, world=args.world,
                             profile=args.profile, field=args.field, operator=args.operator, folds=args.folds,
                             jobs=args.jobs, data=args.data, thresholds=_thresholds(args),
                             validation_trials=args.validation_trials, consistency_candidates=cands,
-                            extensions=extensions, search=not args.no_search)
+                            extensions=extensions, search=not args.no_search,
+                            rows_every=parse_every(args.rows_every) or rows_every.DEFAULT_EVERY,
+                            rows_candidates=rows_cands)
 
 
 def run_experiment_cmd(args: argparse.Namespace) -> int:

@@ -66,3 +66,18 @@ def select_critical(ds: Dataset, alpha: int, episode_column: str = "episode") ->
     out = ds.subset(mask, source_note=f"critical rows, alpha={alpha}")
     report = CriticalReport(alpha, ds.n_rows, out.n_rows, n_changes, ds.class_histogram(), out.class_histogram())
     return out, report
+
+
+def critical_plus_every(critical: np.ndarray, every: int) -> np.ndarray:
+    """Seed A's critical rows plus every `every`-th row of the rest (an extension, docs/experiment.md).
+
+    A row is kept when it is critical or when its position in the dataset (0-based) is a multiple of
+    `every`; `every` = 1 keeps every row. The critical rows alone cap the rules' confidence (each state
+    near a change is there with the old label and the new one); the thinned rest makes the rules of
+    the long stretches between changes confident. Deterministic: no randomness, the same mask for the
+    same input.
+    """
+    if isinstance(every, bool) or not isinstance(every, (int, np.integer)) or every < 1:
+        raise DataError(f"every must be a whole number >= 1, got {every!r}")
+    critical = np.asarray(critical, dtype=bool)
+    return critical | (np.arange(critical.shape[0]) % int(every) == 0)

@@ -58,6 +58,7 @@ from soccerdecide.experiments.crossval import (
     out_of_fold_predictions,
     recall_per_class,
 )
+from soccerdecide.experiments import rows_every as rows_ext
 from soccerdecide.experiments.results_json import jsonable
 from soccerdecide.humanoid.trials import OperatorSpec, TrialResult, TrialThresholds, WorldSpec, run_trials
 from soccerdecide.learn.kinds import KINDS, model_size, save_model
@@ -66,7 +67,11 @@ OPERATORS: tuple[str, ...] = ("expert", "footballer", "regular", "naive")
 METRICS: tuple[str, ...] = ("time_total", "angle", "time_dis", "action_changes", "falls")
 #: (hold, period) candidates tried on the validation placements; (1, 1) is the per-cycle engine.
 DEFAULT_CANDIDATES: tuple[tuple[int, int], ...] = ((1, 1), (3, 1), (8, 1), (1, 10), (2, 10), (1, 25), (2, 25))
-EXTENSIONS: tuple[str, ...] = ("ego", "skill")
+#: Extensions run by default, each in its own rows: the FRBCS on other training rows (`rows-every`: critical
+#: + every N-th row, `experiments.rows_every`). The input-set extensions (`ego`, `skill`, ...,
+#: `humanoid.feature_sets`) are opt-in: measured in a full run (docs/experiment.md: 15/100 and 3/100 test
+#: successes), they cost about a third of the run's time (their engines mostly run to the timeout).
+EXTENSIONS: tuple[str, ...] = (rows_ext.EXTENSION,)
 #: The goal of issue 16, as fractions/ratios: successes >= 95 % of trials, changes and falls <= the
 #: operator's means, mean time total <= 1.15 x the operator's on the placements where both have it.
 GOAL_SUCCESS = 0.95
@@ -74,15 +79,23 @@ GOAL_TIME_RATIO = 1.15
 
 
 def learner_names(extensions: tuple[str, ...]) -> list[str]:
-    """frbcs, mlp, c45 (seed A's inputs), then frbcs_<set> per extension input set."""
+    """frbcs, mlp, c45 (seed A's inputs), then frbcs_<set> per extension input set, and frbcs_rows for the
+    `rows-every` extension (seed A's inputs, other training rows)."""
     from soccerdecide.humanoid.feature_sets import SUFFIX
 
-    return [*KINDS, *(f"frbcs{SUFFIX[e]}" for e in extensions)]
+    return [*KINDS, *(rows_ext.LEARNER if e == rows_ext.EXTENSION else f"frbcs{SUFFIX[e]}" for e in extensions)]
+
+
+def input_extensions(extensions: tuple[str, ...]) -> tuple[str, ...]:
+    """The extensions that are input sets (every one but `rows-every`)."""
+    return tuple(e for e in extensions if e != rows_ext.EXTENSION)
 
 
 def feature_set_of_learner(name: str) -> str:
     from soccerdecide.humanoid.feature_sets import SUFFIX
 
+    if name == rows_ext.LEARNER:
+        return "seed"
     tail = name[len(learner_kind(name)):]
     return next(k for k, v in SUFFIX.items() if v == tail)
 
@@ -115,6 +128,10 @@ class ExperimentConfig:
     consistency_candidates: tuple[tuple[int, int], ...] = DEFAULT_CANDIDATES
     extensions: tuple[str, ...] = EXTENSIONS
     search: bool = True
+    #: `rows-every` extension: the N candidates (chosen on the training episodes) and its engine's
+    #: (hold, period) candidates on the validation placements.
+    rows_every: tuple[int, ...] = rows_ext.DEFAULT_EVERY
+    rows_candidates: tuple[tuple[int, int], ...] = rows_ext.DEFAULT_CANDIDATES
 
     def check(self) -> None:
         from soccerdecide.humanoid.feature_sets import FEATURE_SETS
@@ -138,9 +155,22 @@ class ExperimentConfig:
         for h, p in self.consistency_candidates:
             Consistency(hold=h, period=p)  # one-line error for a bad value
         for e in self.extensions:
-            if e not in FEATURE_SETS or e == "seed":
+            if e != rows_ext.EXTENSION and (e not in FEATURE_SETS or e == "seed"):
                 raise SoccerdecideError(f"unknown extension '{e}' (expected any of: "
-                                        f"{', '.join(k for k in FEATURE_SETS if k != 'seed')})")
+                                        f"{', '.join(k for k in FEATURE_SETS if k != 'seed')}, {rows_ext.EXTENSION})")
+        if not self.rows_every:
+            raise SoccerdecideError("--rows-every needs at least one N")
+        for n in self.rows_every:
+            if isinstance(n, bool) or not isinstance(n, int) or n < 1:
+                raise SoccerdecideError(f"--rows-every: N must be a whole number >= 1 (got {n!r})")
+        if not self.rows_candidates:
+            raise SoccerdecideError("--rows-candidates needs at least one hold x period pair")
+        for h, p in self.rows_candidates:
+            Consistency(hold=h, period=p)
+
+    def candidates_of(self, learner: str) -> tuple[tuple[int, int], ...]:
+        """The (hold, period) candidates tried for one learner's engine on the validation placements."""
+        return self.rows_candidates if learner == rows_ext.LEARNER else self.consistency_candidates
 
 
 @dataclass
@@ -282,6 +312,7 @@ class ExperimentData:
     folds_row: np.ndarray  # seed A's row-level folds
     folds_ep: np.ndarray  # episode-grouped folds (critical rows)
     all_folds: np.ndarray  # the grouped folds carried to every row of the dataset
+    episodes: np.ndarray  # episode of every row of the dataset
 
 
 @dataclass
@@ -292,6 +323,7 @@ class CrossValidation:
     row_level: dict[str, list[FitScore]]
     curve_sizes: list[int]
     curve: Any
+    rows_every: dict[str, Any] | None = None  # the `rows-every` extension's choice of N (None: not run)
 
 
 @dataclass
@@ -323,7 +355,7 @@ def prepare_data(cfg: ExperimentConfig, out: Path, bar) -> ExperimentData:
     cycles = np.asarray(ds.meta["cycle"]) if "cycle" in ds.meta else np.arange(ds.n_rows)
     goal_xy = get_field(cfg.field).opp_goal
     X_sets = {fs: dataset_columns(ds.X, FEATURE_SETS[fs], goal_xy, episodes=episodes, cycles=cycles, labels=ds.y)
-              for fs in ("seed", *cfg.extensions)}
+              for fs in ("seed", *input_extensions(cfg.extensions))}
     mask = critical_mask(ds.y, episodes, cfg.alpha)
     crit, crit_report = select_critical(ds, cfg.alpha)
     y = crit.y
@@ -333,7 +365,8 @@ def prepare_data(cfg: ExperimentConfig, out: Path, bar) -> ExperimentData:
                                 "rows or raise --alpha")
     folds_ep = group_fold_ids(y, groups, cfg.folds, cfg.seed)
     return ExperimentData(ds, data_path, operator, crit, crit_report, X_sets, mask, np.flatnonzero(mask), y, groups,
-                          fold_ids(y, cfg.folds, cfg.seed), folds_ep, _episode_folds(episodes, groups, folds_ep))
+                          fold_ids(y, cfg.folds, cfg.seed), folds_ep, _episode_folds(episodes, groups, folds_ep),
+                          episodes)
 
 
 def cross_validate_protocols(cfg: ExperimentConfig, data: ExperimentData, learners: list[str], bar,
@@ -343,15 +376,26 @@ def cross_validate_protocols(cfg: ExperimentConfig, data: ExperimentData, learne
     from soccerdecide.humanoid.skills import N_SKILLS
 
     t = time.perf_counter()
-    cv_task = bar.add_task(f"{cfg.folds}-fold CV, 2 protocols", total=cfg.folds * (len(KINDS) + len(learners)))
+    with_rows = rows_ext.LEARNER in learners
+    n_inner = min(rows_ext.INNER_FOLDS, cfg.folds) * len(set(cfg.rows_every)) if with_rows and len(set(cfg.rows_every)) > 1 else 0
+    cv_task = bar.add_task(f"{cfg.folds}-fold CV, 2 protocols",
+                           total=cfg.folds * (len(KINDS) + len(learners)) + n_inner)
     tick = lambda r: bar.advance(cv_task)  # noqa: E731
     cv_ep: dict[str, list[FitScore]] = {}
-    for fs in ("seed", *cfg.extensions):
-        names = [n for n in learners if feature_set_of_learner(n) == fs]
+    for fs in ("seed", *input_extensions(cfg.extensions)):
+        names = [n for n in learners if feature_set_of_learner(n) == fs and n != rows_ext.LEARNER]
         cv_ep.update(cross_validate(names, data.X_sets[fs][data.mask], data.y, data.folds_ep, seed=cfg.seed,
                                     n_classes=N_SKILLS, jobs=cfg.jobs, progress=tick, groups=data.groups,
                                     search=cfg.search, X_all=data.X_sets[fs], y_all=data.ds.y,
                                     all_folds=data.all_folds))
+    rows_choice = None
+    if with_rows:  # N on the training episodes (inner folds), then Table 2's row for the chosen N
+        X, y_all = data.X_sets["seed"], np.asarray(data.ds.y)
+        rows_choice = rows_ext.choose_every(X, y_all, data.mask, data.all_folds, cfg.rows_every, cfg.seed, N_SKILLS,
+                                              cfg.jobs, tick)
+        cv_ep[rows_ext.LEARNER] = rows_ext.cross_validate_every(X, y_all, data.mask, data.all_folds,
+                                                                    rows_choice["chosen"], cfg.seed, N_SKILLS,
+                                                                    cfg.jobs, tick)
     cv_row = cross_validate(KINDS, data.X_sets["seed"][data.mask], data.y, data.folds_row, seed=cfg.seed,
                             n_classes=N_SKILLS, jobs=cfg.jobs, progress=tick)
     timings["cross_validation"] = time.perf_counter() - t
@@ -362,7 +406,7 @@ def cross_validate_protocols(cfg: ExperimentConfig, data: ExperimentData, learne
     curve = learning_curve(KINDS, data.X_sets["seed"][data.mask], data.y, data.source_row, data.folds_ep, sizes,
                            seed=cfg.seed, n_classes=N_SKILLS, jobs=cfg.jobs, progress=lambda r: bar.advance(lc_task))
     timings["learning_curve"] = time.perf_counter() - t
-    return CrossValidation(cv_ep, cv_row, sizes, curve)
+    return CrossValidation(cv_ep, cv_row, sizes, curve, rows_choice)
 
 
 def choose_engine_options(cfg: ExperimentConfig, learners: list[str], models: Path, operator: str,
@@ -371,9 +415,9 @@ def choose_engine_options(cfg: ExperimentConfig, learners: list[str], models: Pa
     operator; `choose_consistency` picks one per engine (never a test placement)."""
     from soccerdecide.engine.humanoid import EngineSpec
 
-    cands = [Consistency(h, p) for h, p in cfg.consistency_candidates]
+    cands = {n: [Consistency(h, p) for h, p in cfg.candidates_of(n)] for n in learners}
     vspecs: list = [EngineSpec.from_file(models / f"{n}.json", name=f"{n}@{c.hold}x{c.period}", consistency=c)
-                    for n in learners for c in cands]
+                    for n in learners for c in cands[n]]
     vspecs.append(OperatorSpec(operator))
     va_task = bar.add_task(f"validation ({len(vspecs)} runs)", total=len(vspecs) * cfg.validation_trials)
     vout = run_trials(vspecs, cfg.validation_trials, cfg.seed, world=world, thresholds=cfg.thresholds,
@@ -382,14 +426,14 @@ def choose_engine_options(cfg: ExperimentConfig, learners: list[str], models: Pa
     validation: dict[str, Any] = {}
     for n in learners:
         pick, rows = choose_consistency({(c.hold, c.period): vout[f"{n}@{c.hold}x{c.period}"].results
-                                         for c in cands}, vout[operator].results)
+                                         for c in cands[n]}, vout[operator].results)
         chosen[n] = Consistency(*pick)
         validation[engine_name(n)] = rows
     return EngineChoice(chosen, validation)
 
 
 def run_test_trials(cfg: ExperimentConfig, learners: list[str], models: Path, choice: EngineChoice,
-                    world: WorldSpec, bar) -> TrialOutcomes:
+                    world: WorldSpec, bar, every: int | None = None) -> TrialOutcomes:
     """Phase 6: the chosen engines (and seed A's inputs per cycle), the simulated people and the naive
     controller on the same test placements."""
     from soccerdecide.engine.humanoid import EngineSpec
@@ -397,11 +441,11 @@ def run_test_trials(cfg: ExperimentConfig, learners: list[str], models: Path, ch
     specs: list = []
     for n in learners:
         path = models / f"{n}.json"
-        label = engine_label(n, EngineSpec.from_file(path).label)
+        label = engine_label(n, EngineSpec.from_file(path).label, every)
         c = choice.chosen[n]
         specs.append(EngineSpec.from_file(path, name=engine_name(n), label=f"{label} (hold {c.hold}, period {c.period})",
                                           consistency=c))
-        if feature_set_of_learner(n) == "seed":  # extensions: the chosen engine only (time budget)
+        if n in KINDS:  # seed A's configuration; extensions: the chosen engine only (time budget)
             specs.append(EngineSpec.from_file(path, name=engine_name(n, per_cycle=True), label=f"{label}, per cycle"))
     specs += [OperatorSpec(name) for name in OPERATORS]
     tr_task = bar.add_task(f"trials ({len(specs)} controllers)", total=len(specs) * cfg.trials)
@@ -420,7 +464,10 @@ def write_outputs(cfg: ExperimentConfig, out: Path, data: ExperimentData, cv: Cr
 
     trials = {name: o.results for name, o in tests.outputs.items()}
     latency = {name: _latency(o.latencies_ns) for name, o in tests.outputs.items() if o.latencies_ns.size}
-    engine_configs = {s.name: s.engine_config() for s in tests.specs if isinstance(s, EngineSpec)}
+    every = cv.rows_every["chosen"] if cv.rows_every else None
+    learner_of = {engine_name(n, pc): n for n in finals for pc in (False, True)}
+    engine_configs = {s.name: {**s.engine_config(), "training_rows": training_rows_of(learner_of[s.name], every)}
+                      for s in tests.specs if isinstance(s, EngineSpec)}
     labels = {s.name: s.label for s in tests.specs}
 
     t = time.perf_counter()
@@ -431,6 +478,7 @@ def write_outputs(cfg: ExperimentConfig, out: Path, data: ExperimentData, cv: Cr
                        data.y, oof)
     _write_csvs(out, cv.row_level, cv.by_episode, cv.curve, cv.curve_sizes, trials, [s.name for s in tests.specs],
                 choice.validation)
+    results["rows_every"] = cv.rows_every
     pngs = humanoid_plots.write_all(out, results, trials, confusions, SKILL_NAMES, cfg)
     timings["report"] = time.perf_counter() - t
     timings["total"] = time.perf_counter() - t_start
@@ -467,8 +515,9 @@ def run_experiment(cfg: ExperimentConfig, out: str | Path, *, console=None, show
 
         t = time.perf_counter()
         fm_task = bar.add_task("final models", total=len(learners))
-        finals = _train_final_models(learners, {n: data.X_sets[feature_set_of_learner(n)][data.mask] for n in learners},
-                                     data.y, data.groups, cfg, models, DOMAIN, lambda: bar.advance(fm_task))
+        every = cv.rows_every["chosen"] if cv.rows_every else None
+        finals = _train_final_models(learners, final_training_sets(data, learners, every), cfg, models, DOMAIN,
+                                     lambda: bar.advance(fm_task))
         timings["final_models"] = time.perf_counter() - t
 
         t = time.perf_counter()
@@ -476,15 +525,23 @@ def run_experiment(cfg: ExperimentConfig, out: str | Path, *, console=None, show
         timings["validation"] = time.perf_counter() - t
 
         t = time.perf_counter()
-        tests = run_test_trials(cfg, learners, models, choice, world, bar)
+        tests = run_test_trials(cfg, learners, models, choice, world, bar, every)
         timings["trials"] = time.perf_counter() - t
     return write_outputs(cfg, out, data, cv, finals, choice, tests, timings, t_start)
 
 
-def engine_label(learner: str, base: str) -> str:
-    """'FRBCS engine' or, for an extension, 'FRBCS engine + ego inputs (extension)'."""
+def engine_label(learner: str, base: str, every: int | None = None) -> str:
+    """'FRBCS engine' or, for an extension, 'FRBCS engine + ego inputs (extension)' and 'FRBCS engine,
+    critical + every 4th row (extension)' (`every`: the rows-every extension's N)."""
+    if learner == rows_ext.LEARNER:
+        return f"{base}, {rows_ext.describe(every) if every else 'critical + every N-th row'} (extension)"
     fs = feature_set_of_learner(learner)
     return base if fs == "seed" else f"{base} + {fs} inputs (extension)"
+
+
+def training_rows_of(learner: str, every: int | None) -> str:
+    """What a learner's final model was trained on, in words (stored with its engine's config)."""
+    return rows_ext.describe(every) if learner == rows_ext.LEARNER and every else "critical"
 
 
 def curve_sizes(n_rows: int, points: int) -> list[int]:
@@ -510,13 +567,30 @@ def _fit_final(name: str, X: np.ndarray, y: np.ndarray, groups: np.ndarray, seed
             "file": f"models/{path.name}"}
 
 
-def _train_final_models(learners, Xs: dict[str, np.ndarray], y, groups, cfg: ExperimentConfig, folder: Path,
-                        domain, tick) -> dict[str, dict[str, Any]]:
+def final_training_sets(data: ExperimentData, learners: list[str], every: int | None
+                        ) -> dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """learner -> (X, y, episode) of its final model's training rows: all critical rows, and for the
+    `rows-every` extension the critical rows plus every `every`-th row of the rest."""
+    from soccerdecide.data.critical import critical_plus_every
+
+    out = {}
+    for n in learners:
+        X = data.X_sets[feature_set_of_learner(n)]
+        if n == rows_ext.LEARNER:
+            sel = critical_plus_every(data.mask, int(every or 1))
+            out[n] = (X[sel], np.asarray(data.ds.y)[sel], data.episodes[sel])
+        else:
+            out[n] = (X[data.mask], data.y, data.groups)
+    return out
+
+
+def _train_final_models(learners, sets: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]], cfg: ExperimentConfig,
+                        folder: Path, domain, tick) -> dict[str, dict[str, Any]]:
     from soccerdecide.humanoid.feature_sets import FEATURE_SETS
     from soccerdecide.humanoid.skills import N_SKILLS, SKILL_NAMES
     from soccerdecide.parallel import ordered_map
 
-    calls = [(_fit_final, (n, Xs[n], y, groups, cfg.seed, N_SKILLS, cfg.search, folder / f"{n}.json",
+    calls = [(_fit_final, (n, *sets[n], cfg.seed, N_SKILLS, cfg.search, folder / f"{n}.json",
                            list(FEATURE_SETS[feature_set_of_learner(n)]), list(SKILL_NAMES), domain)) for n in learners]
     finals = {}
     for res in ordered_map(cfg.jobs, calls):

@@ -17,10 +17,11 @@ from soccerdecide.humanoid.trials import TrialResult
 COLOURS = {"frbcs_engine": "#d62728", "frbcs_engine_per_cycle": "#f4a6a6", "c45_engine": "#ff7f0e",
            "c45_engine_per_cycle": "#ffcc99", "mlp_engine": "#9467bd", "mlp_engine_per_cycle": "#cdb5e6",
            "frbcs_engine_ego": "#8c564b", "frbcs_engine_ego_per_cycle": "#c9a79f", "frbcs_engine_skill": "#e377c2",
-           "frbcs_engine_skill_per_cycle": "#f3c1e3", "expert": "#1f77b4", "footballer": "#2ca02c",
+           "frbcs_engine_skill_per_cycle": "#f3c1e3", "frbcs_engine_rows": "#bcbd22", "expert": "#1f77b4", "footballer": "#2ca02c",
            "regular": "#17becf", "naive": "#7f7f7f"}
 #: Controllers drawn on the trajectory plot (all of them would hide each other).
-TRAJECTORY_CONTROLLERS = ("frbcs_engine", "frbcs_engine_per_cycle", "mlp_engine", "c45_engine", "expert", "naive")
+TRAJECTORY_CONTROLLERS = ("frbcs_engine", "frbcs_engine_per_cycle", "frbcs_engine_rows", "mlp_engine", "c45_engine",
+                          "expert", "naive")
 
 
 def _plt():

@@ -43,11 +43,39 @@ def _pct(x: float) -> str:
     return "n/a" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{100.0 * x:.2f}"
 
 
-def _title(name: str) -> str:
+def _title(name: str, every: int | None = None) -> str:
+    """A learner's name in the tables; `every`: the rows-every extension's chosen N."""
+    from soccerdecide.experiments import rows_every
     from soccerdecide.experiments.humanoid_experiment import feature_set_of_learner
 
     kind, _, ext = name.partition("_")
+    if name == rows_every.LEARNER:
+        return f"{TITLES[kind]}, {rows_every.describe(every) if every else 'critical + every N-th row'} (extension)"
     return TITLES[kind] if not ext else f"{TITLES[kind]} + {feature_set_of_learner(name)} inputs (extension)"
+
+
+def _every(res: dict[str, Any]) -> int | None:
+    return (res.get("rows_every") or {}).get("chosen")
+
+
+def rows_every_lines(res: dict[str, Any]) -> list[str]:
+    """How the rows-every extension's N was chosen (empty when the extension did not run)."""
+    r = res.get("rows_every")
+    if not r:
+        return []
+    text = (f"**Critical + every N-th row** (extension `rows-every`): the FRBCS on seed A's 8 columns, trained on the "
+            f"critical rows plus every N-th row of the rest. N = {r['chosen']}, ")
+    if not r["scores"]:
+        return [text + "given (no choice).", ""]
+    text += (f"chosen on the training episodes only: the grouped folds taken {r['inner_folds']} at a time (fold f in "
+             f"inner fold f mod {r['inner_folds']}), every candidate trained on the other inner folds' selected rows "
+             "and scored on every row of the held-out episodes; rule: the largest N whose mean accuracy is within "
+             "one standard error of the best (the fewest rows added to seed A's). Its Table 2 row cross-validates "
+             "the chosen N on the experiment's grouped folds (not nested with respect to N).")
+    rows = [[n, v["train_rows"], f"{_pct(v['critical_acc'])}", f"{_pct(v['all_rows_acc'])} (± {_pct(v['all_rows_se'])})",
+             "**yes**" if int(n) == r["chosen"] else ""] for n, v in r["scores"].items()]
+    return [text, "", *md.table(["N", "Training rows (all episodes)", "Inner held-out: critical rows (%)",
+                                 "Inner held-out: all rows (%, ± s.e.)", "Chosen"], rows, "rrrrc"), ""]
 
 
 def _settings(c: dict[str, Any]) -> str:
@@ -70,7 +98,7 @@ def table2(res: dict[str, Any]) -> list[str]:
         sa = SEED_A_TABLE2.get(name, ("-", "-"))
         kind = name.split("_")[0]
         row_level = ([_pct(r["train_acc"]), f"{_pct(r['test_acc'])} (± {_pct(r['test_std'])})"] if r else ["-", "-"])
-        rows.append([_title(name), _pct(c["train_acc"]), f"{_pct(c['test_acc'])} (± {_pct(c['test_std'])})",
+        rows.append([_title(name, _every(res)), _pct(c["train_acc"]), f"{_pct(c['test_acc'])} (± {_pct(c['test_std'])})",
                      f"{_pct(c.get('all_rows_acc'))} (± {_pct(c.get('all_rows_std'))})", *row_level,
                      f"{c['fit_s']:.2f} s", f"{c['size']:.0f} {SIZE_UNITS[kind]}", *sa])
     return md.table(["Method", "Grouped: train (%)", "Grouped: test, critical rows (%)",
@@ -84,7 +112,7 @@ def settings_table(res: dict[str, Any]) -> list[str]:
     for name, c in res["cv_by_episode"].items():
         r = res["cv"].get(name)
         fin = res["final_models"].get(name, {}).get("params", {})
-        rows.append([_title(name), _settings(c), _settings(r) if r else "-",
+        rows.append([_title(name, _every(res)), _settings(c), _settings(r) if r else "-",
                      ", ".join(f"{k}={v}" for k, v in fin.items()) or "defaults"])
     return md.table(["Method", "Grouped folds: settings chosen (per fold)", "Row-level folds", "Final model"], rows,
                     "llll")
@@ -93,7 +121,7 @@ def settings_table(res: dict[str, Any]) -> list[str]:
 def recall_table(res: dict[str, Any], key: str) -> list[str]:
     from soccerdecide.humanoid.skills import SKILL_NAMES
 
-    return md.table(["Method", *SKILL_NAMES], [[_title(name), *(_pct(v) for v in c[key])]
+    return md.table(["Method", *SKILL_NAMES], [[_title(name, _every(res)), *(_pct(v) for v in c[key])]
                                                for name, c in res["cv_by_episode"].items()],
                     "l" + "r" * len(SKILL_NAMES))
 
@@ -102,7 +130,8 @@ def _config_text(c: dict[str, Any]) -> str:
     ec = c.get("engine_config")
     if not ec:
         return "-"
-    return f"hold {ec['hold']}, period {ec['period']}, {ec['features']}"
+    rows = ec.get("training_rows", "critical")
+    return f"hold {ec['hold']}, period {ec['period']}, {ec['features']}" + ("" if rows == "critical" else f", {rows}")
 
 
 def table4(res: dict[str, Any]) -> list[str]:
@@ -254,7 +283,8 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
         "folds of the critical rows, so neighbouring 20 ms cycles of one episode (near-duplicates) sit on both "
         "sides of a split; the gap between the two protocols is that leakage. The same folds for every learner; "
         "accuracy in % (mean ± standard deviation over folds); FRBCS rejects (no rule fires) count as its "
-        "majority class. Extensions (other inputs than seed A's 8 columns) are scored on the grouped folds only. "
+        "majority class. Extensions (other inputs than seed A's 8 columns, or other training rows than its critical "
+        "rows) are scored on the grouped folds only. "
         "Seed A's columns are the paper's numbers (SimSpark NAO, human operators).",
         "",
         "Settings: " + ("grouped folds: chosen inside every fold on that fold's training rows only (nested): an "
@@ -265,6 +295,7 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
         "",
         *settings_table(res),
         "",
+        *rows_every_lines(res),
         "Recall per class, grouped folds, critical rows of the held-out episodes (%):",
         "",
         *recall_table(res, "recall"),
