@@ -229,6 +229,10 @@ def goal_check(engine: list[TrialResult], operator: list[TrialResult]) -> dict[s
         "falls_ok": se["falls"]["mean"] <= so["falls"]["mean"],
         "time_ratio": ratio, "time_n": t["n"], "time_ok": bool(np.isfinite(ratio) and ratio <= GOAL_TIME_RATIO),
     }
+    # not a criterion, shown beside it: the time to the goal state (the timeout where not reached), which
+    # every trial has; the time total is missing where the goal state came before a lined-up moment
+    e = paired_comparison(engine, operator, "end_time")
+    out["end_time_ratio"] = e["a"] / e["b"] if e["n"] and e["b"] > 0 else float("nan")
     out["met"] = all(out[k] for k in ("success_ok", "changes_ok", "falls_ok", "time_ok"))
     out["criteria_met"] = int(sum(out[k] for k in ("success_ok", "changes_ok", "falls_ok", "time_ok")))
     return out

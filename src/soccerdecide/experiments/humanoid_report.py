@@ -177,7 +177,8 @@ def goal_table(res: dict[str, Any]) -> list[str]:
     op = res["learned_from"]
     by = {c["name"]: c for c in res["controllers"]}
     lines = md.table(["Engine", "Success (>= 95%)", f"Action changes (<= {op}'s)", f"Falls (<= {op}'s)",
-                      "Time total / operator's (<= 1.15)", "Goal"], [], "lrrrrc")
+                      "Time total / operator's (<= 1.15)", "Goal",
+                      "Time to the goal state / operator's (every placement; not a criterion)"], [], "lrrrrcr")
 
     def mark(ok: bool) -> str:
         return "ok" if ok else "**no**"
@@ -187,7 +188,9 @@ def goal_table(res: dict[str, Any]) -> list[str]:
         lines.append(md.row([by[name]["label"], f"{g['successes']}/{g['trials']} {mark(g['success_ok'])}",
                              f"{g['changes']:.1f} vs {g['operator_changes']:.1f} {mark(g['changes_ok'])}",
                              f"{g['falls']:.2f} vs {g['operator_falls']:.2f} {mark(g['falls_ok'])}",
-                             f"{ratio} {mark(g['time_ok'])}", "**met**" if g["met"] else "not met"]))
+                             f"{ratio} {mark(g['time_ok'])}", "**met**" if g["met"] else "not met",
+                             "n/a" if not math.isfinite(g.get("end_time_ratio", math.nan))
+                             else f"{g['end_time_ratio']:.2f}"]))
     return lines
 
 
@@ -354,7 +357,11 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
         "",
         f"Goal (issue 16), on the {cfg['trials']} test placements against the operator the engine learned from: "
         "success in >= 95 % of the trials, no more action changes and falls per trial (means), mean time total "
-        "no more than 15 % above the operator's (paired: placements where both have it; faster is fine).",
+        "no more than 15 % above the operator's (paired: placements where both have it; faster is fine). The last "
+        "column is not a criterion: the mean time to the goal state (the timeout where not reached) over every "
+        "placement, against the operator's; the time total is missing in a trial whose goal state came before "
+        "the robot stood lined up at the ball (the trial ends at the goal state), so where (n=...) is small the "
+        "last column is the fuller measure of time.",
         "",
         "## Does the engine beat the operator it learned from?",
         "",
