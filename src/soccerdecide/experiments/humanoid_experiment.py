@@ -227,12 +227,14 @@ def goal_check(engine: list[TrialResult], operator: list[TrialResult]) -> dict[s
         "changes_ok": se["action_changes"]["mean"] <= so["action_changes"]["mean"],
         "falls": se["falls"]["mean"], "operator_falls": so["falls"]["mean"],
         "falls_ok": se["falls"]["mean"] <= so["falls"]["mean"],
-        "time_ratio": ratio, "time_n": t["n"], "time_ok": bool(np.isfinite(ratio) and ratio <= GOAL_TIME_RATIO),
+        "time_ratio": ratio, "time_n": t["n"],
     }
-    # not a criterion, shown beside it: the time to the goal state (the timeout where not reached), which
-    # every trial has; the time total is missing where the goal state came before a lined-up moment
+    # the time criterion is the time to the goal state (the timeout where it was not reached), which every
+    # trial has: seed A's time total (shown beside it) is missing where the goal state came before a
+    # lined-up moment, and a mean over only the trials that have it favours the engines that end that way
     e = paired_comparison(engine, operator, "end_time")
     out["end_time_ratio"] = e["a"] / e["b"] if e["n"] and e["b"] > 0 else float("nan")
+    out["time_ok"] = bool(np.isfinite(out["end_time_ratio"]) and out["end_time_ratio"] <= GOAL_TIME_RATIO)
     out["met"] = all(out[k] for k in ("success_ok", "changes_ok", "falls_ok", "time_ok"))
     out["criteria_met"] = int(sum(out[k] for k in ("success_ok", "changes_ok", "falls_ok", "time_ok")))
     return out

@@ -163,7 +163,7 @@ def controller_tables(label: str, summary: dict[str, Any]) -> tuple[list[str], l
 def validation_table(res: dict[str, Any]) -> list[str]:
     n = res["config"]["validation_trials"]
     lines = md.table(["Engine", "Hold", "Period", f"Success (of {n})", "Action changes", "Falls",
-                      "Time total / operator's", "End time (s)", "Goal criteria met", "Chosen"], [], "l" + "r" * 8 + "c")
+                      "Time total / operator's (seed A's, not a criterion)", "End time (s)", "Goal criteria met", "Chosen"], [], "l" + "r" * 8 + "c")
     for engine, rows in res["validation"].items():
         for r in rows:
             ratio = "n/a" if not math.isfinite(r["time_ratio"]) else f"{r['time_ratio']:.2f}"
@@ -177,8 +177,9 @@ def goal_table(res: dict[str, Any]) -> list[str]:
     op = res["learned_from"]
     by = {c["name"]: c for c in res["controllers"]}
     lines = md.table(["Engine", "Success (>= 95%)", f"Action changes (<= {op}'s)", f"Falls (<= {op}'s)",
-                      "Time total / operator's (<= 1.15)", "Goal",
-                      "Time to the goal state / operator's (every placement; not a criterion)"], [], "lrrrrcr")
+                      "Time to the goal state / operator's (every placement; <= 1.15)", "Goal",
+                      "Time total / operator's (seed A's measure, where both have it; not a criterion)"],
+                     [], "lrrrrcr")
 
     def mark(ok: bool) -> str:
         return "ok" if ok else "**no**"
@@ -188,9 +189,8 @@ def goal_table(res: dict[str, Any]) -> list[str]:
         lines.append(md.row([by[name]["label"], f"{g['successes']}/{g['trials']} {mark(g['success_ok'])}",
                              f"{g['changes']:.1f} vs {g['operator_changes']:.1f} {mark(g['changes_ok'])}",
                              f"{g['falls']:.2f} vs {g['operator_falls']:.2f} {mark(g['falls_ok'])}",
-                             f"{ratio} {mark(g['time_ok'])}", "**met**" if g["met"] else "not met",
-                             "n/a" if not math.isfinite(g.get("end_time_ratio", math.nan))
-                             else f"{g['end_time_ratio']:.2f}"]))
+                             ("n/a" if not math.isfinite(g["end_time_ratio"]) else f"{g['end_time_ratio']:.2f}")
+                             + f" {mark(g['time_ok'])}", "**met**" if g["met"] else "not met", ratio]))
     return lines
 
 
@@ -240,10 +240,11 @@ def goal_paragraph(res: dict[str, Any]) -> str:
     met = [n for n, v in res["goal"].items() if v["met"]]
     head = ("**Met** by the seed-faithful FRBCS engine" if g["met"] else
             "**Not met** by the seed-faithful FRBCS engine")
-    ratio = "n/a" if not math.isfinite(g["time_ratio"]) else f"{g['time_ratio']:.2f}"
+    ratio = "n/a" if not math.isfinite(g["end_time_ratio"]) else f"{g['end_time_ratio']:.2f}"
     text = (f"{head} ({by['frbcs_engine']['label']}): {g['successes']}/{g['trials']} successes, "
             f"{g['changes']:.1f} action changes and {g['falls']:.2f} falls per trial against the operator's "
-            f"{g['operator_changes']:.1f} and {g['operator_falls']:.2f}, time total {ratio} x the operator's.")
+            f"{g['operator_changes']:.1f} and {g['operator_falls']:.2f}, time to the goal state {ratio} x the "
+            "operator's.")
     others = [n for n in met if n != "frbcs_engine"]
     text += (" Configurations that meet it: " + ", ".join(f"{by[n]['label']}" for n in others) + "."
              if others else " No other configuration of this run meets it.")
@@ -317,8 +318,8 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
         f"learned from ({op}, simulated). Hold k: a new decision must win k consecutive consultations; period p: "
         "the model is consulted every p cycles (20 ms). **Rule**: the candidate with the most successes on the "
         "validation placements; ties: the most of the goal's four criteria met against the operator there "
-        "(successes >= 95 %, action changes and falls per trial no more than the operator's, mean time total "
-        "<= 1.15 x the operator's), then the lower mean end time (the timeout where the goal state was not "
+        "(successes >= 95 %, action changes and falls per trial no more than the operator's, mean time to the "
+        "goal state, the timeout where it was not reached, <= 1.15 x the operator's), then the lower mean end time (the timeout where the goal state was not "
         "reached), then fewer action changes. The test placements below were not used for any choice.",
         "",
         *validation_table(res),
