@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Protocol
 
 import numpy as np
@@ -72,6 +73,10 @@ class PlayerState:
     capacity: float
 
 
+#: the 22 server indices in a team's own order (ours first), by side
+_ORDER = {"l": np.arange(22), "r": np.r_[11:22, 0:11]}
+
+
 class TeamView:
     """The state of one cycle in one team's own frame, shared by the team's 11 agents.
 
@@ -89,7 +94,7 @@ class TeamView:
         self.sp = sp
         self.player_types = player_types
         flip = side == "r"
-        order = np.r_[11:22, 0:11] if flip else np.arange(22)
+        order = _ORDER["r" if flip else "l"]
         s = -1.0 if flip else 1.0
         self.pos = phys.pos[order] * s
         self.vel = phys.vel[order] * s
@@ -112,6 +117,39 @@ class TeamView:
         else:
             self.ball_catcher = int(np.flatnonzero(order == ball_catcher)[0])
         self.cache: dict = {}  # free for the team's own per-cycle computations
+
+    # The arrays as Python lists, made on first use (the same floats: `float(v.pos[k, 0]) ==
+    # v.pos_list[k][0]`): reading one number from a list is ~10x cheaper than from an array, and the
+    # agents read a few hundred per cycle. Like the arrays, they are the cycle's state: not to be
+    # changed.
+    @cached_property
+    def pos_list(self) -> list[list[float]]:
+        return self.pos.tolist()
+
+    @cached_property
+    def vel_list(self) -> list[list[float]]:
+        return self.vel.tolist()
+
+    @cached_property
+    def body_list(self) -> list[float]:
+        return self.body.tolist()
+
+    @cached_property
+    def stamina_list(self) -> list[float]:
+        return self.stamina.tolist()
+
+    @cached_property
+    def effort_list(self) -> list[float]:
+        return self.effort.tolist()
+
+    @cached_property
+    def type_list(self) -> list[int]:
+        return self.type_id.tolist()
+
+    @cached_property
+    def ball_tuple(self) -> tuple[float, float, float, float]:
+        """(x, y, vx, vy) of the ball as floats."""
+        return tuple(self.ball_pos.tolist() + self.ball_vel.tolist())
 
 
 class WorldModel:
@@ -183,8 +221,7 @@ class WorldModel:
         """(x, y, vx, vy) of the ball; NaN when filtered out by the view cone."""
         if self._visible is not None and not self._ball_visible():
             return (math.nan,) * 4
-        v = self.view
-        return float(v.ball_pos[0]), float(v.ball_pos[1]), float(v.ball_vel[0]), float(v.ball_vel[1])
+        return self.view.ball_tuple
 
     def player(self, k: int) -> PlayerState:
         """Player k of 22 (0..10 ours, 11..21 theirs); NaN position when out of the view cone."""

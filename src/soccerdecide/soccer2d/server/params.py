@@ -73,6 +73,9 @@ class _Params:
 
     def __init__(self, **overrides: ParamValue) -> None:
         object.__setattr__(self, "_values", dict(self.DEFAULTS))
+        # every value also as a plain instance attribute: `sp.ball_decay` is read in every physics
+        # command and agent skill, and an instance-dict hit is ~5x cheaper than `__getattr__`
+        self.__dict__.update(self._values)
         for name, value in overrides.items():
             self.set(name, value)
 
@@ -87,6 +90,7 @@ class _Params:
         elif isinstance(default, int | float) and (not isinstance(value, int | float) or isinstance(value, bool)):
             raise DataError(f"parameter {name}: expected a number, got {value!r}", file=file, row=row)
         self._values[name] = value
+        self.__dict__[name] = value
 
     def __getattr__(self, name: str) -> ParamValue:
         try:
@@ -106,6 +110,7 @@ class _Params:
     def copy(self, **overrides: ParamValue):
         new = type(self)()
         new._values.update(self._values)
+        new.__dict__.update(self._values)
         for name, value in overrides.items():
             new.set(name, value)
         return new

@@ -14,7 +14,6 @@ from soccerdecide.errors import SoccerdecideError
 from soccerdecide.soccer2d.server.logs.lines import (
     format_param_value,
     format_params_line,
-    format_show,
 )
 from soccerdecide.soccer2d.server.logs.model import PlayerShow, Show
 from soccerdecide.soccer2d.server.playmodes import BEFORE_KICK_OFF, TIME_OVER
@@ -44,6 +43,47 @@ def show_from_physics(time: int, phys, version: int) -> Show:
             view_quality="h" if phys.high_quality[i] else "l", view_width=w_l[i], focus_point=(0.0, 0.0),
             stamina=st[i], effort=ef[i], recovery=rc[i], capacity=cp[i], focus=None, counts=tuple(counts[i])))
     return Show(time, tuple(ball.tolist()), players)
+
+
+def _show_template(version: int) -> str:
+    """The `%`-format of a show line after `(show TIME `: the ball, then 22 players as `format_player`
+    lays them out for a `show_from_physics` show (no point, focus point (0, 0), capacity, no focus)."""
+    n_counts = 12 if version >= 6 else 11
+    fp = " (fp 0 0)" if version >= 6 else ""
+    s = " (s %g %g %g %g)" if version >= 5 else " (s %g %g %g)"
+    player = (" ((%s %d) %d %s %g %g %g %g %g %g (v %s %g)" + fp + s
+              + " (c " + " ".join(["%d"] * n_counts) + "))")
+    return "((b) %g %g %g %g)" + player * 22 + ")"
+
+
+_SHOW_TEMPLATES = {v: _show_template(v) for v in (4, 5, 6)}
+
+
+def show_line_from_physics(time: int, phys, version: int) -> str:
+    """`format_show(show_from_physics(time, phys, version), version)` in one `%` formatting (the
+    same text: `%g` is `format(x, "g")`; the game log's hot path, written every cycle)."""
+    pos = (np.rint(phys.pos / 0.0001) * 0.0001).tolist()
+    vel = (np.rint(phys.vel / 0.0001) * 0.0001).tolist()
+    body = (np.rint(np.degrees(phys.body) / 0.001) * 0.001).tolist()
+    neck = (np.rint(np.degrees(phys.neck) / 0.001) * 0.001).tolist()
+    width = (np.rint(phys.view_width / 0.001) * 0.001).tolist()
+    ball = (np.rint(np.r_[phys.ball_pos, phys.ball_vel] / 0.0001) * 0.0001).tolist()
+    n_counts = 12 if version >= 6 else 11
+    counts = phys.counts[:, :n_counts].tolist()
+    st, ef, rc, cp = phys.stamina.tolist(), phys.effort.tolist(), phys.recovery.tolist(), phys.capacity.tolist()
+    types, states = phys.type_id.tolist(), phys.state.tolist()
+    enabled, quality = phys.enabled.tolist(), phys.high_quality.tolist()
+    values = ball
+    with_capacity = version >= 5
+    for i in range(22):
+        state = states[i] if enabled[i] else 0
+        (x, y), (vx, vy) = pos[i], vel[i]
+        values += (SIDE_CHARS[i], UNUMS[i], types[i], hex(state) if state else "0", x, y, vx, vy,
+                   body[i], neck[i], "h" if quality[i] else "l", width[i], st[i], ef[i], rc[i])
+        if with_capacity:
+            values.append(cp[i])
+        values += counts[i]
+    return f"(show {time} " + _SHOW_TEMPLATES[version] % tuple(values)
 
 
 class LogFile:
@@ -103,7 +143,7 @@ class RcgWriter:
         if team != self._team:
             self._team = team
             self.file.write_line(f"(team {time} {team[0]} {team[1]} {team[2]} {team[3]})")
-        self.file.write_line(format_show(show_from_physics(time, phys, self.version), self.version))
+        self.file.write_line(show_line_from_physics(time, phys, self.version))
 
     def write_msg(self, time: int, board: int, text: str) -> None:
         self.file.write_line(f'(msg {time} {board} "{text.replace(chr(10), " ")}")')

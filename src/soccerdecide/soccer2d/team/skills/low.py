@@ -42,8 +42,9 @@ class Me:
     @classmethod
     def from_world(cls, world: WorldModel) -> Me:
         v, i = world.view, world.index
-        return cls(float(v.pos[i, 0]), float(v.pos[i, 1]), float(v.vel[i, 0]), float(v.vel[i, 1]),
-                   float(v.body[i]), float(v.stamina[i]), float(v.effort[i]), world.my_type, v.sp)
+        (x, y), (vx, vy) = v.pos_list[i], v.vel_list[i]
+        return cls(x, y, vx, vy, v.body_list[i], v.stamina_list[i], v.effort_list[i],
+                   v.player_types[v.type_list[i]], v.sp)
 
     @property
     def speed(self) -> float:
@@ -67,8 +68,7 @@ class Ball:
 
     @classmethod
     def from_world(cls, world: WorldModel) -> Ball:
-        v = world.view
-        return cls(float(v.ball_pos[0]), float(v.ball_pos[1]), float(v.ball_vel[0]), float(v.ball_vel[1]))
+        return cls(*world.view.ball_tuple)
 
     @property
     def speed(self) -> float:

@@ -190,21 +190,31 @@ def strategic_position(index: int, bx: float, by: float, defending: bool = False
     """The formation position of player `index` for the ball at (bx, by); `defending` (the opponents
     have the ball) gives a compact block goal-side of the ball instead of the 4-3-3 that follows it."""
     if defending:
-        hx, hy = DEF_HOME[index]
+        hx, hy = _DEF_HOME[index]
         lo, hi = DEF_X_RANGE[index]
-        x = float(np.clip(hx + DEF_FOLLOW_X * (bx + 10.0), lo, hi))
+        x = _clip(hx + DEF_FOLLOW_X * (bx + 10.0), lo, hi)
         if 1 <= index <= 7:
             x = min(x, bx - 3.0) if bx > -44.0 else x
             x = max(x, lo)
         if 1 <= index <= 4:  # the back line holds at the line DEF_LINE_X unless the ball is deeper
             x = max(x, min(DEF_LINE_X, bx))
-        y = float(np.clip(hy * DEF_NARROW + DEF_FOLLOW_Y * by, -31.0, 31.0))
+        y = _clip(hy * DEF_NARROW + DEF_FOLLOW_Y * by, -31.0, 31.0)
         return x, y
-    hx, hy = HOME[index]
+    hx, hy = _HOME[index]
     lo, hi = X_RANGE[index]
-    x = float(np.clip(hx + BALL_FOLLOW_X * bx, lo, hi))
-    y = float(np.clip(hy + BALL_FOLLOW_Y * by, -31.0, 31.0))
+    x = _clip(hx + BALL_FOLLOW_X * bx, lo, hi)
+    y = _clip(hy + BALL_FOLLOW_Y * by, -31.0, 31.0)
     return x, y
+
+
+def _clip(value: float, lo: float, hi: float) -> float:
+    """`float(np.clip(value, lo, hi))` for one float (NaN stays NaN), without numpy's per-call cost."""
+    return min(max(value, lo), hi)
+
+
+# the formation tables as Python floats: `strategic_position` runs ~40 times per cycle
+_HOME = [tuple(map(float, p)) for p in HOME]
+_DEF_HOME = [tuple(map(float, p)) for p in DEF_HOME]
 
 
 def we_kick_off(w: WorldModel) -> bool:
@@ -251,8 +261,8 @@ class BaseAgent:
         if holder:
             target = (-90.0, 0.0, 90.0)[w.time % 3]
         else:
-            d = v.ball_pos - v.pos[i]
-            target = norm_deg(math.degrees(math.atan2(d[1], d[0])) - v.body[i])
+            (bx, by), (px, py) = v.ball_tuple[:2], v.pos_list[i]
+            target = norm_deg(math.degrees(math.atan2(by - py, bx - px)) - v.body_list[i])
         target = max(-90.0, min(90.0, target))
         delta = target - float(v.neck[i])
         if abs(delta) > 1.0:
@@ -406,23 +416,12 @@ class BaseAgent:
         homes = {k: strategic_position(k, bx, by, True) for k in range(1, 8) if k not in plan["pressers"]}
         if i not in homes:
             return False
-        opps = [k for k in range(11, 22) if np.isfinite(v.pos[k]).all() and v.pos[k, 0] < MARK_ZONE_X
-                and math.hypot(v.pos[k, 0] - bx, v.pos[k, 1] - by) > 3.0 and not v.goalie[k]]
-        # the most dangerous first: the nearest to our goal
-        opps.sort(key=lambda o: math.hypot(float(v.pos[o, 0]) + 52.5, float(v.pos[o, 1])))
-        taken_k: set[int] = set()
-        target = None
-        for o in opps:
-            free = [(math.hypot(v.pos[o, 0] - hx, v.pos[o, 1] - hy), k) for k, (hx, hy) in homes.items()
-                    if k not in taken_k]
-            free = [(d, k) for d, k in free if d <= MARK_MATCH]
-            if not free:
-                continue
-            _, k = min(free)
-            taken_k.add(k)
-            if k == i:
-                target = o
-                break
+        # the matching is the same for every marker of the team this cycle: made once, kept in the view
+        key = ("mark", tuple(plan["pressers"]))
+        targets = v.cache.get(key)
+        if targets is None:
+            targets = v.cache[key] = _mark_targets(v, bx, by, homes)
+        target = targets.get(i)
         if target is None:
             return False
         ox, oy = float(v.pos[target, 0]), float(v.pos[target, 1])
@@ -616,6 +615,27 @@ class BaseAgent:
             c.dash(100.0 if gap > 1.0 else 60.0, float(round(me.angle_to(tx, ty))))
             return
         move_to(me, tx, ty, c, tolerance=0.5, face=(bx, by))
+
+
+def _mark_targets(v, bx: float, by: float, homes: dict[int, tuple[float, float]]) -> dict[int, int]:
+    """`BaseAgent.mark`'s greedy matching, marker -> opponent: the opponents in our zone (not the ball's
+    nearest, not the goalie), the nearest to our goal first, each to the free marker whose formation
+    place is nearest to him (within `MARK_MATCH`)."""
+    pos = v.pos_list
+    opps = [k for k in range(11, 22) if math.isfinite(pos[k][0]) and math.isfinite(pos[k][1])
+            and pos[k][0] < MARK_ZONE_X and math.hypot(pos[k][0] - bx, pos[k][1] - by) > 3.0 and not v.goalie[k]]
+    # the most dangerous first: the nearest to our goal
+    opps.sort(key=lambda o: math.hypot(pos[o][0] + 52.5, pos[o][1]))
+    targets: dict[int, int] = {}
+    for o in opps:
+        ox, oy = pos[o]
+        free = [(math.hypot(ox - hx, oy - hy), k) for k, (hx, hy) in homes.items() if k not in targets]
+        free = [(d, k) for d, k in free if d <= MARK_MATCH]
+        if not free:
+            continue
+        _, k = min(free)
+        targets[k] = o
+    return targets
 
 
 def _charges(v, i: int, me: Me) -> bool:
