@@ -101,14 +101,15 @@ class TeamView:
         body = np.degrees(phys.body[order]) + (180.0 if flip else 0.0)
         self.body = wrap_deg(body)
         self.neck = np.degrees(phys.neck[order])
-        self.stamina = phys.stamina[order].copy()
-        self.effort = phys.effort[order].copy()
-        self.recovery = phys.recovery[order].copy()
-        self.capacity = phys.capacity[order].copy()
-        self.type_id = phys.type_id[order].copy()
-        self.goalie = phys.goalie[order].copy()
-        self.kickable_area = phys.kickable_area[order].copy()
-        self.view_width = phys.view_width[order].copy()
+        # indexing with `order` already copies
+        self.stamina = phys.stamina[order]
+        self.effort = phys.effort[order]
+        self.recovery = phys.recovery[order]
+        self.capacity = phys.capacity[order]
+        self.type_id = phys.type_id[order]
+        self.goalie = phys.goalie[order]
+        self.kickable_area = phys.kickable_area[order]
+        self.view_width = phys.view_width[order]
         self.ball_pos = phys.ball_pos * s
         self.ball_vel = phys.ball_vel * s
         self.score_ours, self.score_theirs = (score[1], score[0]) if flip else score

@@ -67,7 +67,11 @@ def format_command(name: str, args: tuple) -> str:
     """The server-syntax text of a command, e.g. `(dash 100)`, `(kick 85.9 -7.78)`."""
     parts = [name]
     for a in args:
-        parts.append(format_number(a) if isinstance(a, float | int) and not isinstance(a, bool) else str(a))
+        t = type(a)
+        if t is float or t is int:  # the common case first (`format_number`, without the isinstance checks)
+            parts.append(format(a, ".6g"))
+        else:
+            parts.append(format_number(a) if isinstance(a, float | int) and not isinstance(a, bool) else str(a))
     return "(" + " ".join(parts) + ")"
 
 

@@ -42,6 +42,15 @@ _TEAM_NAME = re.compile(r"^[-+_a-zA-Z0-9]{1,15}$")
 _NUMERIC = {"dash", "turn", "turn_neck", "kick", "catch", "move", "tackle"}
 
 
+def _all_numbers(args: tuple) -> bool:
+    """Every argument an int or float (not a bool): the plain types are checked first (the common case)."""
+    for a in args:
+        t = type(a)
+        if t is not float and t is not int and (not isinstance(a, int | float) or isinstance(a, bool)):
+            return False
+    return True
+
+
 @dataclass
 class MatchResult:
     left: str
@@ -199,8 +208,7 @@ class Match:
                     self.executor.execute_text(i, side, item)
                     continue
                 name, args = item
-                if name in _NUMERIC and not all(isinstance(a, int | float) and not isinstance(a, bool)
-                                                for a in args):
+                if name in _NUMERIC and not _all_numbers(args):
                     texts.append(f"({name} {' '.join(map(str, args))})")
                     self.stats.total[side] += 1
                     self.stats.count(side, "unknown")

@@ -258,10 +258,13 @@ class Physics:
     def _dash_arguments(self, power: float, direction: float) -> tuple[float, float]:
         """A dash's power and direction as the server takes them: bounded, the direction on its step."""
         sp = self.sp
-        power = _bound(sp.min_dash_power, power, sp.max_dash_power)
-        direction = _bound(sp.min_dash_angle, direction, sp.max_dash_angle)
-        if sp.dash_angle_step >= EPS:
-            direction = sp.dash_angle_step * round(direction / sp.dash_angle_step)
+        lo, hi = sp.min_dash_power, sp.max_dash_power
+        power = lo if power < lo else hi if power > hi else power  # _bound, inline (a dash per player-cycle)
+        lo, hi = sp.min_dash_angle, sp.max_dash_angle
+        direction = lo if direction < lo else hi if direction > hi else direction
+        step = sp.dash_angle_step
+        if step >= EPS:
+            direction = step * round(direction / step)
         return power, direction
 
     def _dash_one_body(self, i: int, power: float, direction: float) -> bool:
@@ -273,18 +276,21 @@ class Physics:
         power, direction = self._dash_arguments(power, direction)
         back = power < 0.0
         need = power * -2.0 if back else power
-        need = min(need, self.stamina[i] + self.extra_stamina[i])
-        self.stamina[i] = max(0.0, self.stamina[i] - need)
+        # the array items read once as floats (the same doubles, without numpy's per-scalar cost)
+        stamina = float(self.stamina[i])
+        need = min(need, stamina + float(self.extra_stamina[i]))
+        self.stamina[i] = max(0.0, stamina - need)
         power = need / -2.0 if back else need
         rate = dash_dir_rate(direction, sp.side_dash_rate, sp.back_dash_rate)
-        eff = abs(self.effort[i] * power * rate * self.dash_power_rate[i])
+        eff = abs(float(self.effort[i]) * power * rate * float(self.dash_power_rate[i]))
         if self.pos[i, 1] < 0.0:
             eff /= sp.slowness_on_top_for_left_team if self.side[i] > 0 else sp.slowness_on_top_for_right_team
         if back:
             direction += 180.0
-        th = normalize_angle(self.body[i] + math.radians(direction))
-        self.accel[i, 0] += eff * math.cos(th)
-        self.accel[i, 1] += eff * math.sin(th)
+        th = normalize_angle(float(self.body[i]) + math.radians(direction))
+        accel = self.accel
+        accel[i, 0] += eff * math.cos(th)
+        accel[i, 1] += eff * math.sin(th)
         self.counts[i, C_DASH] += 1
         self.command_done[i] = True
         return True
@@ -318,7 +324,7 @@ class Physics:
             return False
         sp = self.sp
         moment = math.radians(_bound(sp.minneckmoment, moment, sp.maxneckmoment))
-        self.neck_next[i] = _bound(math.radians(sp.minneckang), self.neck[i] + moment,
+        self.neck_next[i] = _bound(math.radians(sp.minneckang), float(self.neck[i]) + moment,
                                    math.radians(sp.maxneckang))
         self.counts[i, C_TURN_NECK] += 1
         self.turn_neck_done[i] = True

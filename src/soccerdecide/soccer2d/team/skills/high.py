@@ -7,6 +7,7 @@ and takes the earliest cycle k at which the player can be within its kickable ar
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -29,9 +30,17 @@ PASS_END_SPEED = 0.9  # m/cycle at the receiver: fast enough to beat defenders, 
 
 def ball_path(bx: float, by: float, bvx: float, bvy: float, decay: float, horizon: int = HORIZON) -> np.ndarray:
     """Ball positions after 0..horizon cycles (no noise), shape (horizon + 1, 2)."""
+    f = _path_factors(decay, horizon)
+    return np.column_stack([bx + bvx * f, by + bvy * f])
+
+
+@functools.lru_cache(maxsize=16)
+def _path_factors(decay: float, horizon: int) -> np.ndarray:
+    """(1 - decay^k) / (1 - decay) for k = 0..horizon (made once per decay: every agent's path uses it)."""
     k = np.arange(horizon + 1)
     f = (1.0 - decay ** k) / (1.0 - decay)
-    return np.column_stack([bx + bvx * f, by + bvy * f])
+    f.flags.writeable = False
+    return f
 
 
 def intercept_cycles(pos: np.ndarray, body: np.ndarray, speed_max: np.ndarray, kickable_area: np.ndarray,
@@ -49,8 +58,9 @@ def intercept_cycles(pos: np.ndarray, body: np.ndarray, speed_max: np.ndarray, k
     turn = np.where((ang > 25.0) & (reach > 0.0), 1.0, 0.0)
     need = reach / np.maximum(speed_max[:, None], 1e-6) + turn
     ok = need <= k[None, :]
-    idx = np.where(ok.any(axis=1), ok.argmax(axis=1), path.shape[0] - 1)
-    cycles = np.where(ok.any(axis=1), idx.astype(float), math.inf)
+    hit = ok.any(axis=1)
+    idx = np.where(hit, ok.argmax(axis=1), path.shape[0] - 1)
+    cycles = np.where(hit, idx.astype(float), math.inf)
     return cycles, idx
 
 

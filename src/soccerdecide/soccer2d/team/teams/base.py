@@ -162,7 +162,8 @@ class TeamBrain:
                 self.set_play_kicker = -1
         self._track_touch(v)
         path = high.ball_path(*v.ball_pos, *v.ball_vel, float(v.sp.ball_decay))
-        speed = np.array([v.player_types[int(t)].player_speed_max for t in v.type_id])
+        types = v.player_types
+        speed = np.array([types[t].player_speed_max for t in v.type_list])
         cycles, idx = high.intercept_cycles(v.pos, v.body, speed, v.kickable_area, path)
         ours = cycles[:11].copy()
         if self.set_play_kicker >= 0:
@@ -179,7 +180,8 @@ class TeamBrain:
         field = ours.copy()
         field[0] = math.inf
         order = [int(k) for k in np.argsort(field) if np.isfinite(field[k])]
-        plan = {"kickable": kickable, "cycles": cycles, "idx": idx, "path": path, "chaser": chaser,
+        plan = {"kickable": kickable, "ours_kickable": bool(kickable[:11].any()),  # one of ours has the ball in reach
+                "cycles": cycles, "idx": idx, "path": path, "chaser": chaser,
                 "d_ball": d_ball, "mode_age": v.time - self.mode_start, "opp_first": opp_first,
                 "opp_control": opp_control, "defending": defending, "pressers": order[:2]}
         v.cache["base"] = plan
@@ -351,7 +353,7 @@ class BaseAgent:
             self.hold_ball(w, c)
             self.look(w, c, True)
             return
-        mate_has_ball = bool(plan["kickable"][:11].any()) and not kickable
+        mate_has_ball = plan["ours_kickable"] and not kickable
         if self.defend and not mate_has_ball and self.tackle(w, c, me, plan):
             return
         chasing = self.chase_until >= w.time and not mate_has_ball
@@ -607,7 +609,7 @@ class BaseAgent:
         t = (gx - bx) / math.cos(mid) if abs(math.cos(mid)) > 1e-6 else 0.0
         cy = max(-GOAL_HALF, min(GOAL_HALF, by + t * math.sin(mid)))
         d = math.hypot(bx - gx, by - cy)
-        r = float(np.clip(0.1 * d + 1.0, 1.0, 4.5))
+        r = _clip(0.1 * d + 1.0, 1.0, 4.5)
         tx, ty = gx + r * (bx - gx) / max(d, 1e-6), cy + r * (by - cy) / max(d, 1e-6)
         gap = math.hypot(tx - me.x, ty - me.y)
         if self.defend and 0.5 < gap < GOALIE_STEP and abs(me.angle_to(bx, by)) < 60.0:
