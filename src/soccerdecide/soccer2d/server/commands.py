@@ -126,6 +126,12 @@ class CommandExecutor:
         bounds = self.bounds.get(name)
         if bounds is None:
             return args
+        if len(args) <= len(bounds):  # the common case: floats within their bounds, returned as they are
+            for value, (lo, hi) in zip(args, bounds, strict=False):
+                if type(value) is not float or not lo <= value <= hi:
+                    break
+            else:
+                return args
         out = []
         bad = False
         for value, (lo, hi) in zip(args, bounds, strict=False):

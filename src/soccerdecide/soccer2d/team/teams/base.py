@@ -415,14 +415,16 @@ class BaseAgent:
         bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
         if bx > MARK_BALL_X or not 1 <= i <= 7:
             return False
-        homes = {k: strategic_position(k, bx, by, True) for k in range(1, 8) if k not in plan["pressers"]}
+        # the places and the matching are the same for every marker of the team this cycle: made once,
+        # kept in the view
+        key = ("mark", tuple(plan["pressers"]))
+        cached = v.cache.get(key)
+        if cached is None:
+            homes = {k: strategic_position(k, bx, by, True) for k in range(1, 8) if k not in plan["pressers"]}
+            cached = v.cache[key] = (homes, _mark_targets(v, bx, by, homes))
+        homes, targets = cached
         if i not in homes:
             return False
-        # the matching is the same for every marker of the team this cycle: made once, kept in the view
-        key = ("mark", tuple(plan["pressers"]))
-        targets = v.cache.get(key)
-        if targets is None:
-            targets = v.cache[key] = _mark_targets(v, bx, by, homes)
         target = targets.get(i)
         if target is None:
             return False

@@ -78,18 +78,18 @@ class SimpleAgent:
               tol: float = 1.0) -> None:
         v = w.view
         i = self.index
-        x, y = v.pos[i]
+        x, y = v.pos_list[i]  # the state as floats (the same numbers as the arrays', read cheaply)
         dist = math.hypot(tx - x, ty - y)
         if dist < tol:
             self.face_ball(w, c)
             return
-        ang = norm_deg(math.degrees(math.atan2(ty - y, tx - x)) - v.body[i])
+        ang = norm_deg(math.degrees(math.atan2(ty - y, tx - x)) - v.body_list[i])
         limit = max(12.0, math.degrees(math.atan2(tol, dist)))
         if abs(ang) > limit:
-            speed = math.hypot(*v.vel[i])
+            speed = math.hypot(*v.vel_list[i])
             c.turn(max(-180.0, min(180.0, ang * (1.0 + w.my_type.inertia_moment * speed))))
             return
-        stamina = v.stamina[i]
+        stamina = v.stamina_list[i]
         if stamina < 3000.0:
             power = min(power, 40.0)
         c.dash(power)
@@ -97,8 +97,8 @@ class SimpleAgent:
     def face_ball(self, w: WorldModel, c: Commands) -> None:
         v = w.view
         i = self.index
-        d = v.ball_pos - v.pos[i]
-        ang = norm_deg(math.degrees(math.atan2(d[1], d[0])) - v.body[i])
+        (bx, by), (px, py) = v.ball_tuple[:2], v.pos_list[i]
+        ang = norm_deg(math.degrees(math.atan2(by - py, bx - px)) - v.body_list[i])
         if abs(ang) > 10.0:
             c.turn(ang)
 
