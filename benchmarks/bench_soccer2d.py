@@ -1,12 +1,23 @@
 """Embedded 2D simulator: wall time of a full 6000-cycle 11 v 11 game between two `simple` teams.
 
 Target (issue 9): <= 44 s per game including the teams' decisions (the real rcssserver with two
-HELIOS-base teams needs ~44 s on this machine). Measured with and without writing the .rcg + .rcl.
+HELIOS-base teams needs ~44 s on this machine); issue 22: >= 10x faster than that (<= 4.4 s).
+Measured with and without writing the .rcg + .rcl.
+
+Side by side (issue 22): with `BENCH_SOCCER2D_BASELINE=DIR` (a checkout of an earlier commit, e.g.
+`git worktree add DIR COMMIT`), the logged `simple` games and one `base` vs `scheme` game (the
+experiment's kind of game) are played alternately by that checkout and this one, each in a fresh
+process, and their CPU times compared; the logs' SHA-256 says whether both wrote the same bytes.
 """
 
 from __future__ import annotations
 
+import hashlib
+import json
+import os
 import statistics
+import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -27,6 +38,47 @@ def one_game(seed: int, folder: Path | None) -> tuple[float, float, int, int, tu
     result = match.run()
     wall, cpu = time.perf_counter() - started, time.process_time() - cpu_started
     return wall, cpu, result.steps, result.time, result.score
+
+
+def logged_game(left: str, right: str, seed: int, folder: str) -> dict:
+    """One logged game in this process: CPU and wall seconds, the logs' SHA-256 (date fixed)."""
+    os.environ["SOURCE_DATE_EPOCH"] = "0"  # the result line's date: the same bytes in every run
+    from soccerdecide.soccer2d.server.match import Match
+    from soccerdecide.soccer2d.team.teams import make_teams
+
+    lt, rt = make_teams(left, right)
+    rcg, rcl = Path(folder) / "g.rcg", Path(folder) / "g.rcl"
+    started, cpu_started = time.perf_counter(), time.process_time()
+    result = Match(lt, rt, seed=seed, rcg=rcg, rcl=rcl).run()
+    wall, cpu = time.perf_counter() - started, time.process_time() - cpu_started
+    digest = hashlib.sha256(rcg.read_bytes() + b"|" + rcl.read_bytes()).hexdigest()
+    return {"cpu": cpu, "wall": wall, "sha": digest, "score": list(result.score)}
+
+
+def _child(tree: Path, left: str, right: str, seed: int) -> dict:
+    with tempfile.TemporaryDirectory() as tmp:
+        env = dict(os.environ, PYTHONPATH=f"{tree / 'src'}{os.pathsep}{tree}")
+        out = subprocess.run([sys.executable, str(Path(__file__).resolve()), "--one", left, right, str(seed), tmp],
+                             env=env, check=True, capture_output=True, text=True).stdout
+    return json.loads(out.strip().splitlines()[-1])
+
+
+SIDE_BY_SIDE = (("simple", "simple", 0), ("simple", "simple", 1), ("simple", "simple", 2), ("base", "scheme", 1))
+
+
+def side_by_side(baseline: Path) -> list[str]:
+    here = Path(__file__).resolve().parent.parent
+    rows, same = [], True
+    for left, right, seed in SIDE_BY_SIDE:
+        old = _child(baseline, left, right, seed)
+        new = _child(here, left, right, seed)
+        same = same and old["sha"] == new["sha"]
+        rows.append(f"| {left} vs {right}, seed {seed} | {old['cpu']:.1f} | {new['cpu']:.1f} | "
+                    f"{old['cpu'] / new['cpu']:.2f}x | {'yes' if old['sha'] == new['sha'] else '**NO**'} |")
+    return ["", f"Side by side, logged games, each in a fresh process, alternately (baseline: `{baseline}`):", "",
+            "| game | baseline CPU s | this tree CPU s | speed-up | same .rcg + .rcl bytes |",
+            "|---|---:|---:|---:|---|", *rows, "",
+            f"Every game byte-identical to the baseline's: **{'yes' if same else 'NO'}**."]
 
 
 def main() -> str:
@@ -50,6 +102,8 @@ def main() -> str:
                         f"{cpu_medians[label]:.1f} | {rate:.0f} | {', '.join(scores)} |")
     worst = max(medians.values())
     ratio = cpu_medians["with .rcg + .rcl"] / cpu_medians["no logs"]
+    baseline = os.environ.get("BENCH_SOCCER2D_BASELINE")
+    extra = side_by_side(Path(baseline)) if baseline else []
     return "\n".join([
         "## soccer2d: full game in the embedded simulator",
         "",
@@ -65,9 +119,14 @@ def main() -> str:
         "processes than wall time; a step is one server cycle, including the before-kick-off and "
         f"stopped-clock cycles). Target: <= {TARGET_S:.0f} s per game (the real rcssserver with two "
         f"HELIOS-base teams, ~44 s here): **{'met' if worst <= TARGET_S else 'NOT met'}** "
-        f"({worst:.1f} s, {TARGET_S / worst:.1f}x faster than the real server's game).",
+        f"({worst:.1f} s, {TARGET_S / worst:.1f}x faster than the real server's game); issue 22's "
+        f"10x (<= {TARGET_S / 10:.1f} s): **{'met' if worst <= TARGET_S / 10 else 'NOT met'}**.",
+        *extra,
     ])
 
 
 if __name__ == "__main__":
-    print(main())
+    if sys.argv[1:2] == ["--one"]:
+        print(json.dumps(logged_game(sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5])))
+    else:
+        print(main())

@@ -188,8 +188,8 @@ class Match:
         """Every agent acts once; its commands are executed right away (random player order)."""
         views = (self.team_view("l"), self.team_view("r"))
         ref = self.ref
-        for i in self.order_rng.permutation(22):
-            i = int(i)
+        logging = self.rcl is not None  # the commands' texts are made only for the .rcl
+        for i in self.order_rng.permutation(22).tolist():
             s = _TEAM_OF[i]
             k = i - TEAM_SIZE * s
             side = "lr"[s]
@@ -213,9 +213,10 @@ class Match:
                     self.stats.total[side] += 1
                     self.stats.count(side, "unknown")
                     continue
-                texts.append(format_command(name, args))
+                if logging:
+                    texts.append(format_command(name, args))
                 self.executor.execute(i, side, name, args)
-            if self.rcl is not None:
+            if logging:
                 self.rcl.player(ref.time, ref.stoppage, self.names[s], k + 1, "".join(texts))
 
     def _step(self) -> None:

@@ -1,0 +1,119 @@
+"""The embedded game's fast paths (issue 22) give what the general code gives, number for number."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from soccerdecide.soccer2d.server.agent import TeamView, WorldModel
+from soccerdecide.soccer2d.server.commands import CommandExecutor, CommandStats, format_command
+from soccerdecide.soccer2d.server.logs.rcg import format_show, show_from_physics
+from soccerdecide.soccer2d.server.logs.writer import show_line_from_physics
+from soccerdecide.soccer2d.server.params import PlayerParams, ServerParams, generate_player_types
+from soccerdecide.soccer2d.server.physics import Physics
+from soccerdecide.soccer2d.team.skills.low import Ball, Me
+from soccerdecide.soccer2d.team.teams.base import strategic_position
+
+
+def _physics(seed: int) -> Physics:
+    """A physics state with the awkward values a show line must print: negative zeros, tiny and large
+    numbers, disabled players, low view quality, state flags, counters."""
+    sp = ServerParams()
+    phys = Physics(sp, generate_player_types(sp, PlayerParams(), seed))
+    rng = np.random.default_rng(seed)
+    phys.set_types(rng.integers(0, len(phys.player_types), 22))
+    phys.pos[:] = rng.uniform(-60, 60, (22, 2))
+    phys.vel[:] = rng.normal(0, 1, (22, 2)) * rng.choice([0.0, 1e-6, 1.0, 1e3], (22, 2))
+    phys.pos[3] = (-0.0, 0.0)
+    phys.vel[4] = (-0.0, -1e-5)
+    phys.body[:] = rng.uniform(-math.pi, math.pi, 22)
+    phys.neck[:] = rng.uniform(-1.5, 1.5, 22)
+    phys.stamina[:] = rng.uniform(0, 8000, 22)
+    phys.capacity[5] = 0.0
+    phys.state[:] = rng.integers(0, 0x20000, 22)
+    phys.state[6] = 0
+    phys.enabled[7] = False
+    phys.high_quality[8] = False
+    phys.view_width[9] = 180.0
+    phys.counts[:] = rng.integers(0, 10 ** 6, phys.counts.shape)
+    phys.ball_pos[:] = (-0.0, 1e-5)
+    phys.ball_vel[:] = (2.7, -0.00004)
+    return phys
+
+
+@pytest.mark.parametrize("version", [4, 5, 6])
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_show_line_is_the_general_formatter(version: int, seed: int) -> None:
+    phys = _physics(seed)
+    assert show_line_from_physics(17, phys, version) == format_show(show_from_physics(17, phys, version), version)
+
+
+def test_parameters_read_as_attributes_follow_every_change() -> None:
+    sp = ServerParams()
+    assert sp.ball_decay == sp["ball_decay"] == 0.94
+    sp.ball_decay = 0.9
+    assert sp.ball_decay == sp["ball_decay"] == 0.9
+    other = sp.copy(ball_rand=0.0)
+    assert other.ball_decay == 0.9 and other.ball_rand == 0.0 and sp.ball_rand != 0.0
+    sp.set("kick_rand", 0.5)
+    assert sp.kick_rand == 0.5 and dict(sp.items())["kick_rand"] == 0.5
+    with pytest.raises(AttributeError):
+        sp.no_such_parameter  # noqa: B018
+
+
+@pytest.mark.parametrize("args", [(50.0,), (150.0,), (-150.0, 0.0), (50.0, 200.0), (math.nan,), (math.inf,),
+                                  (50, 10), (np.float64(3.5),), (20.0, 30.0, 40.0), ()])
+def test_in_bounds_floats_pass_the_check_as_the_general_path_passes_them(args: tuple) -> None:
+    phys = Physics(ServerParams(), generate_player_types(ServerParams(), PlayerParams(), 0))
+    fast, slow = CommandExecutor(phys, CommandStats()), CommandExecutor(phys, CommandStats())
+    got = fast._checked("l", "dash", args)
+    # the general path alone: every value through the loop
+    bounds = slow.bounds["dash"]
+    want = []
+    for value, (lo, hi) in zip(args, bounds, strict=False):
+        if not math.isfinite(value):
+            value = hi if value == math.inf else lo
+        elif value < lo or value > hi:
+            value = min(max(value, lo), hi)
+        want.append(float(value))
+    assert tuple(got) == tuple(want)
+    assert [type(v) for v in got] == [float] * len(want)
+
+
+@pytest.mark.parametrize("args", [(100.0,), (85.9, -7.78), (100,), (np.float64(1.25),), ("wide",), (1e-7,)])
+def test_command_text_is_the_general_format(args: tuple) -> None:
+    want = "(" + " ".join(["x"] + [format(a, ".6g") if isinstance(a, float | int) else str(a) for a in args]) + ")"
+    assert format_command("x", args) == want
+
+
+def test_formation_clip_is_numpy_clip() -> None:
+    rng = np.random.default_rng(3)
+    for bx, by in [*rng.uniform(-60, 60, (300, 2)).tolist(), (-0.0, -0.0), (52.5, 34.0), (-52.5, -34.0)]:
+        for index in range(11):
+            for defending in (False, True):
+                x, y = strategic_position(index, bx, by, defending)
+                assert type(x) is float and type(y) is float
+    # the clip itself, on values at, inside and outside the bounds, NaN included
+    from soccerdecide.soccer2d.team.teams.base import _clip
+
+    for value in (-31.0, 31.0, -40.0, 40.0, 0.0, -0.0, 12.5, math.nan):
+        got, want = _clip(value, -31.0, 31.0), float(np.clip(value, -31.0, 31.0))
+        assert (math.isnan(got) and math.isnan(want)) or (got == want and math.copysign(1, got) == math.copysign(1, want))
+
+
+def test_float_lists_of_the_view_are_the_arrays_numbers() -> None:
+    phys = _physics(4)
+    sp = phys.sp
+    for side in "lr":
+        view = TeamView(side=side, time=3, stoppage=0, playmode="play_on", score=(0, 0), sp=sp,
+                        player_types=phys.player_types, phys=phys, ball_catcher=-1)
+        w = WorldModel(view, 5)
+        me, ball = Me.from_world(w), Ball.from_world(w)
+        assert (me.x, me.y, me.vx, me.vy) == (float(view.pos[5, 0]), float(view.pos[5, 1]),
+                                              float(view.vel[5, 0]), float(view.vel[5, 1]))
+        assert (me.body, me.stamina, me.effort) == (float(view.body[5]), float(view.stamina[5]), float(view.effort[5]))
+        assert me.ptype is w.my_type
+        assert (ball.x, ball.y, ball.vx, ball.vy) == w.ball == (float(view.ball_pos[0]), float(view.ball_pos[1]),
+                                                                 float(view.ball_vel[0]), float(view.ball_vel[1]))
