@@ -5,8 +5,8 @@ HELIOS-base teams needs ~44 s on this machine); issue 22: >= 10x faster than tha
 Measured with and without writing the .rcg + .rcl.
 
 Side by side (issue 22): with `BENCH_SOCCER2D_BASELINE=DIR` (a checkout of an earlier commit, e.g.
-`git worktree add DIR COMMIT`), the logged `simple` games and one `base` vs `scheme` game (the
-experiment's kind of game) are played alternately by that checkout and this one, each in a fresh
+`git worktree add DIR COMMIT`), the logged `simple` games and three games of the other teams (`base`
+and `scheme`: the experiment's kind of game) are played alternately by that checkout and this one, each in a fresh
 process, and their CPU times compared; the logs' SHA-256 says whether both wrote the same bytes.
 """
 
@@ -63,7 +63,8 @@ def _child(tree: Path, left: str, right: str, seed: int) -> dict:
     return json.loads(out.strip().splitlines()[-1])
 
 
-SIDE_BY_SIDE = (("simple", "simple", 0), ("simple", "simple", 1), ("simple", "simple", 2), ("base", "scheme", 1))
+SIDE_BY_SIDE = (("simple", "simple", 0), ("simple", "simple", 1), ("simple", "simple", 2), ("base", "scheme", 1),
+                ("scheme", "base", 2), ("simple", "base", 3))
 
 
 def side_by_side(baseline: Path) -> list[str]:
@@ -75,7 +76,8 @@ def side_by_side(baseline: Path) -> list[str]:
         same = same and old["sha"] == new["sha"]
         rows.append(f"| {left} vs {right}, seed {seed} | {old['cpu']:.1f} | {new['cpu']:.1f} | "
                     f"{old['cpu'] / new['cpu']:.2f}x | {'yes' if old['sha'] == new['sha'] else '**NO**'} |")
-    return ["", f"Side by side, logged games, each in a fresh process, alternately (baseline: `{baseline}`):", "",
+    label = os.environ.get("BENCH_SOCCER2D_BASELINE_LABEL", str(baseline))  # e.g. the baseline's commit
+    return ["", f"Side by side, logged games, each in a fresh process, alternately (baseline: {label}):", "",
             "| game | baseline CPU s | this tree CPU s | speed-up | same .rcg + .rcl bytes |",
             "|---|---:|---:|---:|---|", *rows, "",
             f"Every game byte-identical to the baseline's: **{'yes' if same else 'NO'}**."]

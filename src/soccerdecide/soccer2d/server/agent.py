@@ -82,7 +82,9 @@ class TeamView:
 
     Arrays: `pos`, `vel` (22, 2) with our players 0..10 then the opponents 0..10 (unum = k % 11 + 1),
     `body`, `neck` (22,) degrees, `stamina`, `effort`, `recovery`, `capacity`, `type_id`, `goalie`,
-    `kickable_area` (22,); `ball_pos`, `ball_vel` (2,).
+    `kickable_area` (22,); `ball_pos`, `ball_vel` (2,). The same numbers as Python floats, for the
+    agents' one-number reads: `pos_list`, `vel_list`, `body_list`, `stamina_list`, `effort_list`,
+    `type_list`, `ball_tuple` (x, y, vx, vy).
     """
 
     def __init__(self, *, side: str, time: int, stoppage: int, playmode: str, score: tuple[int, int],
