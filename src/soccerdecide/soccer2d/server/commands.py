@@ -67,7 +67,11 @@ def format_command(name: str, args: tuple) -> str:
     """The server-syntax text of a command, e.g. `(dash 100)`, `(kick 85.9 -7.78)`."""
     parts = [name]
     for a in args:
-        parts.append(format_number(a) if isinstance(a, float | int) and not isinstance(a, bool) else str(a))
+        t = type(a)
+        if t is float or t is int:  # the common case first (`format_number`, without the isinstance checks)
+            parts.append(format(a, ".6g"))
+        else:
+            parts.append(format_number(a) if isinstance(a, float | int) and not isinstance(a, bool) else str(a))
     return "(" + " ".join(parts) + ")"
 
 
@@ -122,6 +126,12 @@ class CommandExecutor:
         bounds = self.bounds.get(name)
         if bounds is None:
             return args
+        if len(args) <= len(bounds):  # the common case: floats within their bounds, returned as they are
+            for value, (lo, hi) in zip(args, bounds, strict=False):
+                if type(value) is not float or not lo <= value <= hi:
+                    break
+            else:
+                return args
         out = []
         bad = False
         for value, (lo, hi) in zip(args, bounds, strict=False):

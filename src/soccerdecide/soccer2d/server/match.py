@@ -42,6 +42,15 @@ _TEAM_NAME = re.compile(r"^[-+_a-zA-Z0-9]{1,15}$")
 _NUMERIC = {"dash", "turn", "turn_neck", "kick", "catch", "move", "tackle"}
 
 
+def _all_numbers(args: tuple) -> bool:
+    """Every argument an int or float (not a bool): the plain types are checked first (the common case)."""
+    for a in args:
+        t = type(a)
+        if t is not float and t is not int and (not isinstance(a, int | float) or isinstance(a, bool)):
+            return False
+    return True
+
+
 @dataclass
 class MatchResult:
     left: str
@@ -179,8 +188,8 @@ class Match:
         """Every agent acts once; its commands are executed right away (random player order)."""
         views = (self.team_view("l"), self.team_view("r"))
         ref = self.ref
-        for i in self.order_rng.permutation(22):
-            i = int(i)
+        logging = self.rcl is not None  # the commands' texts are made only for the .rcl
+        for i in self.order_rng.permutation(22).tolist():
             s = _TEAM_OF[i]
             k = i - TEAM_SIZE * s
             side = "lr"[s]
@@ -199,15 +208,15 @@ class Match:
                     self.executor.execute_text(i, side, item)
                     continue
                 name, args = item
-                if name in _NUMERIC and not all(isinstance(a, int | float) and not isinstance(a, bool)
-                                                for a in args):
+                if name in _NUMERIC and not _all_numbers(args):
                     texts.append(f"({name} {' '.join(map(str, args))})")
                     self.stats.total[side] += 1
                     self.stats.count(side, "unknown")
                     continue
-                texts.append(format_command(name, args))
+                if logging:
+                    texts.append(format_command(name, args))
                 self.executor.execute(i, side, name, args)
-            if self.rcl is not None:
+            if logging:
                 self.rcl.player(ref.time, ref.stoppage, self.names[s], k + 1, "".join(texts))
 
     def _step(self) -> None:

@@ -162,7 +162,8 @@ class TeamBrain:
                 self.set_play_kicker = -1
         self._track_touch(v)
         path = high.ball_path(*v.ball_pos, *v.ball_vel, float(v.sp.ball_decay))
-        speed = np.array([v.player_types[int(t)].player_speed_max for t in v.type_id])
+        types = v.player_types
+        speed = np.array([types[t].player_speed_max for t in v.type_list])
         cycles, idx = high.intercept_cycles(v.pos, v.body, speed, v.kickable_area, path)
         ours = cycles[:11].copy()
         if self.set_play_kicker >= 0:
@@ -179,7 +180,8 @@ class TeamBrain:
         field = ours.copy()
         field[0] = math.inf
         order = [int(k) for k in np.argsort(field) if np.isfinite(field[k])]
-        plan = {"kickable": kickable, "cycles": cycles, "idx": idx, "path": path, "chaser": chaser,
+        plan = {"kickable": kickable, "ours_kickable": bool(kickable[:11].any()),  # one of ours has the ball in reach
+                "cycles": cycles, "idx": idx, "path": path, "chaser": chaser,
                 "d_ball": d_ball, "mode_age": v.time - self.mode_start, "opp_first": opp_first,
                 "opp_control": opp_control, "defending": defending, "pressers": order[:2]}
         v.cache["base"] = plan
@@ -190,21 +192,31 @@ def strategic_position(index: int, bx: float, by: float, defending: bool = False
     """The formation position of player `index` for the ball at (bx, by); `defending` (the opponents
     have the ball) gives a compact block goal-side of the ball instead of the 4-3-3 that follows it."""
     if defending:
-        hx, hy = DEF_HOME[index]
+        hx, hy = _DEF_HOME[index]
         lo, hi = DEF_X_RANGE[index]
-        x = float(np.clip(hx + DEF_FOLLOW_X * (bx + 10.0), lo, hi))
+        x = _clip(hx + DEF_FOLLOW_X * (bx + 10.0), lo, hi)
         if 1 <= index <= 7:
             x = min(x, bx - 3.0) if bx > -44.0 else x
             x = max(x, lo)
         if 1 <= index <= 4:  # the back line holds at the line DEF_LINE_X unless the ball is deeper
             x = max(x, min(DEF_LINE_X, bx))
-        y = float(np.clip(hy * DEF_NARROW + DEF_FOLLOW_Y * by, -31.0, 31.0))
+        y = _clip(hy * DEF_NARROW + DEF_FOLLOW_Y * by, -31.0, 31.0)
         return x, y
-    hx, hy = HOME[index]
+    hx, hy = _HOME[index]
     lo, hi = X_RANGE[index]
-    x = float(np.clip(hx + BALL_FOLLOW_X * bx, lo, hi))
-    y = float(np.clip(hy + BALL_FOLLOW_Y * by, -31.0, 31.0))
+    x = _clip(hx + BALL_FOLLOW_X * bx, lo, hi)
+    y = _clip(hy + BALL_FOLLOW_Y * by, -31.0, 31.0)
     return x, y
+
+
+def _clip(value: float, lo: float, hi: float) -> float:
+    """`float(np.clip(value, lo, hi))` for one float (NaN stays NaN), without numpy's per-call cost."""
+    return min(max(value, lo), hi)
+
+
+# the formation tables as Python floats: `strategic_position` runs ~40 times per cycle
+_HOME = [tuple(map(float, p)) for p in HOME]
+_DEF_HOME = [tuple(map(float, p)) for p in DEF_HOME]
 
 
 def we_kick_off(w: WorldModel) -> bool:
@@ -251,8 +263,8 @@ class BaseAgent:
         if holder:
             target = (-90.0, 0.0, 90.0)[w.time % 3]
         else:
-            d = v.ball_pos - v.pos[i]
-            target = norm_deg(math.degrees(math.atan2(d[1], d[0])) - v.body[i])
+            (bx, by), (px, py) = v.ball_tuple[:2], v.pos_list[i]
+            target = norm_deg(math.degrees(math.atan2(by - py, bx - px)) - v.body_list[i])
         target = max(-90.0, min(90.0, target))
         delta = target - float(v.neck[i])
         if abs(delta) > 1.0:
@@ -341,7 +353,7 @@ class BaseAgent:
             self.hold_ball(w, c)
             self.look(w, c, True)
             return
-        mate_has_ball = bool(plan["kickable"][:11].any()) and not kickable
+        mate_has_ball = plan["ours_kickable"] and not kickable
         if self.defend and not mate_has_ball and self.tackle(w, c, me, plan):
             return
         chasing = self.chase_until >= w.time and not mate_has_ball
@@ -403,26 +415,17 @@ class BaseAgent:
         bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
         if bx > MARK_BALL_X or not 1 <= i <= 7:
             return False
-        homes = {k: strategic_position(k, bx, by, True) for k in range(1, 8) if k not in plan["pressers"]}
+        # the places and the matching are the same for every marker of the team this cycle: made once,
+        # kept in the view
+        key = ("mark", tuple(plan["pressers"]))
+        cached = v.cache.get(key)
+        if cached is None:
+            homes = {k: strategic_position(k, bx, by, True) for k in range(1, 8) if k not in plan["pressers"]}
+            cached = v.cache[key] = (homes, _mark_targets(v, bx, by, homes))
+        homes, targets = cached
         if i not in homes:
             return False
-        opps = [k for k in range(11, 22) if np.isfinite(v.pos[k]).all() and v.pos[k, 0] < MARK_ZONE_X
-                and math.hypot(v.pos[k, 0] - bx, v.pos[k, 1] - by) > 3.0 and not v.goalie[k]]
-        # the most dangerous first: the nearest to our goal
-        opps.sort(key=lambda o: math.hypot(float(v.pos[o, 0]) + 52.5, float(v.pos[o, 1])))
-        taken_k: set[int] = set()
-        target = None
-        for o in opps:
-            free = [(math.hypot(v.pos[o, 0] - hx, v.pos[o, 1] - hy), k) for k, (hx, hy) in homes.items()
-                    if k not in taken_k]
-            free = [(d, k) for d, k in free if d <= MARK_MATCH]
-            if not free:
-                continue
-            _, k = min(free)
-            taken_k.add(k)
-            if k == i:
-                target = o
-                break
+        target = targets.get(i)
         if target is None:
             return False
         ox, oy = float(v.pos[target, 0]), float(v.pos[target, 1])
@@ -608,7 +611,7 @@ class BaseAgent:
         t = (gx - bx) / math.cos(mid) if abs(math.cos(mid)) > 1e-6 else 0.0
         cy = max(-GOAL_HALF, min(GOAL_HALF, by + t * math.sin(mid)))
         d = math.hypot(bx - gx, by - cy)
-        r = float(np.clip(0.1 * d + 1.0, 1.0, 4.5))
+        r = _clip(0.1 * d + 1.0, 1.0, 4.5)
         tx, ty = gx + r * (bx - gx) / max(d, 1e-6), cy + r * (by - cy) / max(d, 1e-6)
         gap = math.hypot(tx - me.x, ty - me.y)
         if self.defend and 0.5 < gap < GOALIE_STEP and abs(me.angle_to(bx, by)) < 60.0:
@@ -616,6 +619,27 @@ class BaseAgent:
             c.dash(100.0 if gap > 1.0 else 60.0, float(round(me.angle_to(tx, ty))))
             return
         move_to(me, tx, ty, c, tolerance=0.5, face=(bx, by))
+
+
+def _mark_targets(v, bx: float, by: float, homes: dict[int, tuple[float, float]]) -> dict[int, int]:
+    """`BaseAgent.mark`'s greedy matching, marker -> opponent: the opponents in our zone (not the ball's
+    nearest, not the goalie), the nearest to our goal first, each to the free marker whose formation
+    place is nearest to him (within `MARK_MATCH`)."""
+    pos = v.pos_list
+    opps = [k for k in range(11, 22) if math.isfinite(pos[k][0]) and math.isfinite(pos[k][1])
+            and pos[k][0] < MARK_ZONE_X and math.hypot(pos[k][0] - bx, pos[k][1] - by) > 3.0 and not v.goalie[k]]
+    # the most dangerous first: the nearest to our goal
+    opps.sort(key=lambda o: math.hypot(pos[o][0] + 52.5, pos[o][1]))
+    targets: dict[int, int] = {}
+    for o in opps:
+        ox, oy = pos[o]
+        free = [(math.hypot(ox - hx, oy - hy), k) for k, (hx, hy) in homes.items() if k not in targets]
+        free = [(d, k) for d, k in free if d <= MARK_MATCH]
+        if not free:
+            continue
+        _, k = min(free)
+        targets[k] = o
+    return targets
 
 
 def _charges(v, i: int, me: Me) -> bool:
