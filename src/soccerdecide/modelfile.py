@@ -112,6 +112,7 @@ class _NotPlain(Exception):
 _encode_string = json.encoder.encode_basestring_ascii
 _float_repr = float.__repr__
 _int_repr = int.__repr__
+_NUMBERS = {int, float}
 
 
 def _indented(obj: Any, newline: str, out: list[str]) -> None:
@@ -151,6 +152,13 @@ def _indented(obj: Any, newline: str, out: list[str]) -> None:
             out.append("[]")
             return
         inner = newline + " "
+        kinds = set(map(type, obj))
+        if kinds <= _NUMBERS:  # a list of numbers (class weights, branches) in one join
+            if float in kinds and not all(map(math.isfinite, obj)):
+                raise ValueError("Out of range float values are not JSON compliant: "
+                                 + repr(next(v for v in obj if not math.isfinite(v))))
+            out.append("[" + inner + ("," + inner).join(map(repr, obj)) + newline + "]")
+            return
         sep = "[" + inner
         for value in obj:
             out.append(sep)

@@ -919,6 +919,24 @@ KERNELS = ["_midpoint", "c_log", "nlogn_table", "_nlogn", "_total_info_terms", "
            "_leaf_stats", "_known_cases", "evaluate_sets", "prune_estimate"]
 
 
+# the entry points called from Python, as `_aot` builds them ahead of time (return, arguments)
+AOT_EXPORTS = {
+    "nlogn_table": ("f8[::1]", "i8"),
+    "classify_rows": ("f4[:,::1]", "f8[:,::1] i8[::1] i8[::1] f8[::1] i8[:,::1] i8[::1] i8[:,::1] f8[::1] "
+                                    "f8[:,::1] i8[::1] i8"),
+    "grow": ("i8", "i8[::1] f8[::1] i8[:,::1] f8[:,::1] f8[:,::1] i8[:,::1] i8[::1] i8 i8[::1] i8[::1] i8[::1] "
+                   "i8[::1] b1 b1 f8 f8 f8[::1] i8[::1] i8[:,::1] f8[:,::1] f8[:,::1] i8[:,::1] i8[::1] f8[::1]"),
+    "prune_estimate": ("f8", "i8 i8[::1] f8[::1] f8[:,::1] i8[::1] i8 f8 f8 i8[::1] i8[::1] f8[::1] i8[:,::1] "
+                             "i8[::1] i8[:,::1] i8[::1] f8[::1] f8[:,::1] f8[::1] f8[::1] f8[::1] i8[::1] "
+                             "f8[:,::1] i8[::1] f4[::1] i8[::1]"),
+    "best_cuts_at_node": (["b1[::1]", "f8[::1]", "f8[::1]", "f8[::1]"],
+                          "f8[:,::1] i8[:,::1] i8[::1] f8[::1] i8 f8 f8 f8[::1]"),
+    "child_order": (["i8[:,::1]", "f8[:,::1]"], "i8[:,::1] f8[:,::1] b1[::1]"),
+}
+# called from Python but only by the reference pruner (tests): numba's JIT when compiled
+JIT_ENTRY_POINTS = ["route_errors"]
+
+
 def use_compiled(work: float) -> bool:
     """Compile (or load from the cache) the kernels when `work` (cases x attributes) is worth it."""
     return _jit.wanted(globals(), work, COMPILE_ABOVE)

@@ -438,6 +438,17 @@ class FlatNodes:
         return made[root]
 
 
+def _distinct_known(col: np.ndarray) -> np.ndarray:
+    """np.unique of the known (non-NaN) values, without np.unique's import of numpy.ma (~15 ms a process)."""
+    v = np.sort(col[~np.isnan(col)])
+    if v.size < 2:
+        return v
+    keep = np.empty(v.size, dtype=bool)
+    keep[0] = True
+    np.not_equal(v[1:], v[:-1], out=keep[1:])
+    return v[keep]
+
+
 def grow_flat(X: np.ndarray, y: np.ndarray, attributes: list[Attribute], n_classes: int, options: GrowOptions,
               weights: np.ndarray | None = None, *, snap_X: np.ndarray | None = None,
               n_cases: float | None = None) -> FlatNodes:
@@ -456,7 +467,7 @@ def grow_flat(X: np.ndarray, y: np.ndarray, attributes: list[Attribute], n_class
     Xc = np.ascontiguousarray(X[:, cont].T) if cont else np.zeros((0, n))
     D = np.ascontiguousarray(X[:, disc].T).astype(np.int64) if disc else np.zeros((0, n), dtype=np.int64)
     snap = Xc if snap_X is None else np.ascontiguousarray((snap_X + 0.0)[:, cont].T)
-    known = [np.unique(col[~np.isnan(col)]) for col in snap]
+    known = [_distinct_known(col) for col in snap]
     known_start = np.cumsum([0] + [len(k) for k in known]).astype(np.int64)
     known_vals = np.concatenate(known) if known else np.zeros(0)
     att_kind = np.array([1 if at.is_discrete else 0 for at in attributes], dtype=np.int64)
