@@ -141,8 +141,9 @@ def test_one_rule_update_never_lowers_training_accuracy(data, reasoning):
             assert (comp.decide(X) == decide_from_values(wl.values())).all()
 
 
-def test_sparse_kernels_give_the_dense_kernels_state():
-    """`sw_top2_sparse` (rules walk their firing lists) equals `sw_top2` (every pair)."""
+def test_firing_list_kernels_give_the_dense_kernels_state():
+    """`sw_top2_lists` (the rules that fire at each pattern, from `firing_lists`) equals `sw_top2`
+    (every rule-pattern pair), and the rule-major lists are `rule_fire`'s."""
     from soccerdecide.learn.fuzzy import _kernels as K
 
     rng = np.random.default_rng(7)
@@ -150,12 +151,18 @@ def test_sparse_kernels_give_the_dense_kernels_state():
     mu = rng.random((6, m)).astype(np.float32)
     mu[mu < 0.55] = 0.0  # sparse sets
     mu[5] = 1.0  # don't care
-    cond = np.array([[0, 1], [2, 5], [1, 3], [4, 0], [3, 2], [0, 5]], dtype=np.int64)
-    classes = np.array([0, 0, 1, 1, 2, 2])
-    w = np.array([0.7, 1.0, 0.0, 0.3, 1.0, 0.5])
+    cond = np.array([[0, 1], [2, 5], [1, 3], [4, 0], [3, 2], [0, 5], [1, 4]], dtype=np.int64)
+    classes = np.array([0, 0, 1, 1, 2, 2, 2])
+    w = np.array([0.7, 1.0, 0.0, 0.3, 1.0, 0.5, 0.5])  # a zero weight; a tie between rules 5 and 6
     start, idx = K.nonzero_lists(mu)
     lead = np.argmin(np.diff(start)[cond], axis=1).astype(np.int64)
-    fire_idx, fire_u = np.empty(m, np.int64), np.empty(m, np.float32)
+    fire_start, fire_idx, fire_u, pat_start, pat_rule, pat_u = K.firing_lists(mu, cond, lead, start, idx, classes,
+                                                                              M)
+    one_idx, one_u = np.empty(m, np.int64), np.empty(m, np.float32)
+    for i in range(len(cond)):
+        n = K.rule_fire(mu, cond, i, lead[i], start, idx, one_idx, one_u)
+        lo, hi = fire_start[i], fire_start[i + 1]
+        assert np.array_equal(fire_idx[lo:hi], one_idx[:n]) and np.array_equal(fire_u[lo:hi], one_u[:n])
     some = np.sort(rng.choice(m, 150, replace=False)).astype(np.int64)
 
     def state():
@@ -165,12 +172,10 @@ def test_sparse_kernels_give_the_dense_kernels_state():
     for cols in (some, np.arange(m, dtype=np.int64)):
         for h in range(M):
             active = np.flatnonzero((classes == h) & (w != 0)).astype(np.int64)
-            dense, sparse = state(), state()
+            dense, lists = state(), state()
             K.sw_top2(mu, cond, active, w, cols, *dense, h)
-            slot = np.full(m, -1, np.int64)
-            K.sw_top2_sparse(mu, cond, active, w, lead, start, idx, fire_idx, fire_u, cols, slot, *sparse, h)
-            assert (slot == -1).all()
-            for a, b in zip(dense, sparse, strict=True):
+            K.sw_top2_lists(pat_start, pat_rule, pat_u, w, int(active[0]), cols, *lists, h)
+            for a, b in zip(dense, lists, strict=True):
                 assert np.array_equal(a, b)
 
 

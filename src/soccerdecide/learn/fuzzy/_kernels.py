@@ -195,42 +195,80 @@ def sw_top2(mu, cond, active, w, cols, a1, r1, a2, g1, gc, gtie, h):  # pragma: 
 
 
 @njit(cache=True, nogil=True)
-def sw_top2_sparse(mu, cond, active, w, lead, nz_start, nz_idx, fire_idx, fire_u, cols, slot, a1, r1, a2, g1, gc,
-                   gtie, h):  # pragma: no cover
-    """`sw_top2` at the patterns `cols` (ascending), each rule visiting the patterns it fires on
-    (`rule_fire`) and skipping those not in `cols`: cheaper than `sw_top2` when `cols` is many
-    patterns. `slot` (m, all −1) maps a pattern to its place in `cols` and is left all −1 again.
+def firing_lists(mu, cond, lead, nz_start, nz_idx, classes, n_classes):  # pragma: no cover
+    """Every rule's firing list (`rule_fire`) once, rule-major, and the same entries pattern-major
+    per class: (fire_start (R+1), fire_idx, fire_u, pat_start (M*m+1), pat_rule, pat_u).
 
-    Where a rule does not fire its strength is 0, which `sw_top2` counts and this skips; the results
-    are the same: best and second best start below 0 and end as max(., 0), and the rule of a
-    pattern no rule fires on is the first active rule in both."""
-    nb = cols.shape[0]
-    for t in range(nb):
-        slot[cols[t]] = t
-    best = np.full(nb, -1.0)
-    second = np.full(nb, -1.0)
-    r = np.full(nb, active[0] if active.shape[0] else -1, dtype=np.int64)
-    for q in range(active.shape[0]):
-        j = active[q]
-        wj = w[j]
-        n = rule_fire(mu, cond, j, lead[j], nz_start, nz_idx, fire_idx, fire_u)
-        for f in range(n):
-            t = slot[fire_idx[f]]
-            if t < 0:
-                continue
-            s = np.float64(fire_u[f]) * wj
-            if s > best[t]:
-                second[t] = best[t]
-                best[t] = s
-                r[t] = j
-            elif s > second[t]:
-                second[t] = s
-    for t in range(nb):
+    Rule i fires at `fire_idx[fire_start[i]:fire_start[i + 1]]` (ascending) with compatibilities
+    `fire_u` there. The rules of class c that fire at pattern p are `pat_rule[pat_start[c*m + p]:
+    pat_start[c*m + p + 1]]` (ascending, the order every other kernel visits rules in) with their
+    compatibilities `pat_u`. Weights are not part of it: a weight change keeps both lists valid."""
+    R = cond.shape[0]
+    m = mu.shape[1]
+    fire_start = np.zeros(R + 1, dtype=np.int64)
+    total = 0
+    for i in range(R):
+        fire_start[i] = total
+        r = cond[i, lead[i]]
+        total += nz_start[r + 1] - nz_start[r]
+    fire_idx = np.empty(total, dtype=np.int64)
+    fire_u = np.empty(total, dtype=np.float32)
+    n = 0
+    for i in range(R):
+        start = n
+        n += rule_fire(mu, cond, i, lead[i], nz_start, nz_idx, fire_idx[start:], fire_u[start:])
+        fire_start[i] = start
+    fire_start[R] = n
+    pat_start = np.zeros(n_classes * m + 1, dtype=np.int64)
+    for i in range(R):
+        base = classes[i] * m
+        for q in range(fire_start[i], fire_start[i + 1]):
+            pat_start[base + fire_idx[q] + 1] += 1
+    for k in range(n_classes * m):
+        pat_start[k + 1] += pat_start[k]
+    fill = pat_start[:-1].copy()
+    pat_rule = np.empty(n, dtype=np.int64)
+    pat_u = np.empty(n, dtype=np.float32)
+    for i in range(R):  # rules ascending, so each pattern's rules come out ascending
+        base = classes[i] * m
+        for q in range(fire_start[i], fire_start[i + 1]):
+            k = base + fire_idx[q]
+            pat_rule[fill[k]] = i
+            pat_u[fill[k]] = fire_u[q]
+            fill[k] += 1
+    return fire_start, fire_idx[:n].copy(), fire_u[:n].copy(), pat_start, pat_rule, pat_u
+
+
+@njit(cache=True, nogil=True)
+def sw_top2_lists(pat_start, pat_rule, pat_u, w, first_active, cols, a1, r1, a2, g1, gc, gtie, h):  # pragma: no cover
+    """`sw_top2` (the reference, every rule-pattern pair) at the patterns `cols` from the pattern-major firing lists (`firing_lists`): at each
+    pattern only the rules of class h that fire there, ascending, skipping those at weight 0.
+
+    The results are `sw_top2`'s: a rule that does not fire has strength 0, and best and second best
+    start below 0 and end as max(., 0), so leaving such rules out changes neither; the rule of a
+    pattern no active rule fires on is the first active rule (`first_active`) in both."""
+    m = a1.shape[1]
+    for t in range(cols.shape[0]):
         p = cols[t]
-        slot[p] = -1
-        a1[h, p] = max(best[t], 0.0)
-        r1[h, p] = r[t]
-        a2[h, p] = max(second[t], 0.0)
+        best = -1.0
+        second = -1.0
+        r = first_active
+        k = h * m + p
+        for q in range(pat_start[k], pat_start[k + 1]):
+            j = pat_rule[q]
+            wj = w[j]
+            if wj == 0.0:
+                continue
+            s = np.float64(pat_u[q]) * wj
+            if s > best:
+                second = best
+                best = s
+                r = j
+            elif s > second:
+                second = s
+        a1[h, p] = max(best, 0.0)
+        r1[h, p] = r
+        a2[h, p] = max(second, 0.0)
         _refresh(a1, p, g1, gc, gtie)
 
 

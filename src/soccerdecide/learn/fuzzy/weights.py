@@ -128,9 +128,13 @@ class WeightLearner:
                 np.zeros(len(self.cond), np.int64)
             self._lead_nnz = nnz[self.cond[np.arange(len(self.cond)), self._lead]] if self.cond.size else \
                 np.zeros(len(self.cond), np.int64)
-            self._slot = np.full(self.m, -1, np.int64)
-            self._fire_of = -1
-            self._n_fire = 0
+            # every rule's firing list once (rule-major for visits, pattern-major per class for the
+            # best/second-best recomputations); a weight change leaves them valid
+            (self._fire_start, self._fire_idx, self._fire_u, self._pat_start, self._pat_rule,
+             self._pat_u) = _kernels.firing_lists(self.mu, self.cond, self._lead, self._nz_start, self._nz_idx,
+                                                  np.ascontiguousarray(self.classes, dtype=np.int64),
+                                                  int(self.n_classes))
+            del self._nz_start, self._nz_idx
         self.span: dict[int, tuple[int, int]] = {}
         for c in np.unique(self.classes):
             idx = np.flatnonzero(self.classes == c)
@@ -181,19 +185,15 @@ class WeightLearner:
         return a1, a + am, a2
 
     def _top2_fast(self, c: int, cols: np.ndarray) -> None:
-        from soccerdecide.learn.fuzzy._kernels import sw_top2, sw_top2_sparse
+        """`_top2` for class c at `cols` from the pattern-major firing lists (`sw_top2_lists`)."""
+        from soccerdecide.learn.fuzzy._kernels import sw_top2_lists
 
-        active = self._active(c)
-        if 2 * int(self._lead_nnz[active].sum()) < len(active) * len(cols):
-            # the rules' firing lists are fewer steps than every (rule, pattern) pair (a step of
-            # theirs costs about two pairs)
-            sw_top2_sparse(self.mu, self.cond, active, self.weights, self._lead, self._nz_start, self._nz_idx,
-                           self._buf[5], self._buf[6], cols, self._slot, self.a1, self.r1, self.a2, self.g1,
-                           self.gc, self.gtie, c)
-            self._fire_of = -1  # rule_fire overwrote the firing buffers
-            return
-        sw_top2(self.mu, self.cond, active, self.weights, cols, self.a1, self.r1, self.a2, self.g1, self.gc,
-                self.gtie, c)
+        a, b = self.span[c]
+        on = np.flatnonzero(self.weights[a:b] != 0.0)
+        first = a + int(on[0]) if on.size else -1
+        sw_top2_lists(self._pat_start, self._pat_rule, self._pat_u, self.weights, first,
+                      np.ascontiguousarray(cols, dtype=np.int64), self.a1, self.r1, self.a2, self.g1, self.gc,
+                      self.gtie, c)
 
     def _class_sum(self, c: int, cols: np.ndarray, skip: int = -1) -> np.ndarray:
         a, b = self.span[c]
@@ -248,9 +248,9 @@ class WeightLearner:
             from soccerdecide.learn.fuzzy._kernels import sw_critical
 
             idx, sc, own_b, uu = self._buf[:4]
-            n_fire = self._fire(i)
-            k = sw_critical(self.y, self.a1, self.r1, self.a2, self.g1, self.gc, self.gtie, i, h, self._buf[5],
-                            self._buf[6], n_fire, idx, sc, own_b, uu)
+            fire_idx, fire_u = self._fire(i)
+            k = sw_critical(self.y, self.a1, self.r1, self.a2, self.g1, self.gc, self.gtie, i, h, fire_idx,
+                            fire_u, fire_idx.shape[0], idx, sc, own_b, uu)
             return idx[:k].copy(), sc[:k].copy(), own_b[:k].copy(), uu[:k].copy()
         if self._fast_wv:
             from soccerdecide.learn.fuzzy._kernels import wv_critical
@@ -307,15 +307,10 @@ class WeightLearner:
         self._set_weight(i, old, new)
         return True
 
-    def _fire(self, i: int) -> int:
-        """Fill the firing buffers (`_kernels.rule_fire`) for rule i unless they hold it; their length."""
-        if self._fire_of != i:
-            from soccerdecide.learn.fuzzy._kernels import rule_fire
-
-            self._n_fire = rule_fire(self.mu, self.cond, i, int(self._lead[i]), self._nz_start, self._nz_idx,
-                                     self._buf[5], self._buf[6])
-            self._fire_of = i
-        return self._n_fire
+    def _fire(self, i: int) -> tuple[np.ndarray, np.ndarray]:
+        """Where rule i fires (ascending) and its compatibility there (`_kernels.firing_lists`)."""
+        lo, hi = int(self._fire_start[i]), int(self._fire_start[i + 1])
+        return self._fire_idx[lo:hi], self._fire_u[lo:hi]
 
     def _active(self, c: int) -> np.ndarray:
         a, b = self.span[c]
@@ -337,9 +332,9 @@ class WeightLearner:
             from soccerdecide.learn.fuzzy._kernels import sw_update
 
             hard_buf = self._buf[0]
-            n_fire = self._fire(i)
+            fire_idx, fire_u = self._fire(i)
             nh = sw_update(i, h, old, new, self.a1, self.r1, self.a2, self.g1, self.gc, self.gtie, hard_buf,
-                           self._buf[5], self._buf[6], n_fire)
+                           fire_idx, fire_u, fire_idx.shape[0])
             if nh:
                 self._top2_fast(h, hard_buf[:nh].copy())
             return
