@@ -178,7 +178,7 @@ def phases(stem: Path) -> list[str]:
     lap("read STEM.names, STEM.data (40 MB)")
     attrs, classes, Z = tree_attributes(names), list(names.class_names), internal_matrix(names, cases)
     kernels.use_compiled(float("inf"))
-    lap("load the compiled kernels (numba import, disk cache)")
+    lap("load the compiled kernels (ahead-of-time module, else numba)")
     unpruned = grow_tree(Z, cases.y, attrs, classes, GrowOptions())
     lap("grow (FormTree)")
     pruned, changed = prune_tree(unpruned, Z, cases.y, 0.25)
@@ -268,8 +268,9 @@ def main() -> str:
               "",
               f"Measured under load: 2 cores shared with other engineers' jobs (1-minute load average "
               f"{os.getloadavg()[0]:.1f} at the end), so wall times are noisy; CPU time is the steadier figure. "
-              "FormTree, EstimateErrors and Classify run as numba kernels for big jobs (`learn/c45/kernels.py`, "
-              "compiled once and cached on disk; plain Python for small files, see `learn/_jit.py`)."]
+              "FormTree, EstimateErrors and Classify run compiled for big jobs (`learn/c45/kernels.py`: built "
+              "ahead of time by numba.pycc, see `learn/_aot.py`, else numba-compiled; plain Python for small "
+              "files, `learn/_jit.py`)."]
     return "\n".join(lines) + "\n"
 
 

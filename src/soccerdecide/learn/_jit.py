@@ -1,7 +1,7 @@
 """numba only when it pays: a module's loops run as plain Python until a job is big enough.
 
 Importing numba and loading compiled code from its on-disk cache costs a process about half a
-second of CPU (numba's own import, its typing registries, LLVM, and the scipy it imports), which
+second of CPU (numba's own import, its typing registries, LLVM), which
 is more than C4.5 takes in plain Python on a file of a few hundred rows (`soccerdecide c45 -f iris`
 is done in a tenth of that). So the loops of a kernel module are written once, as plain Python
 over numpy arrays in numba's subset with every float32 rounding spelled out, and `compile_module`
@@ -9,7 +9,10 @@ rebinds the module's kernel names to `numba.njit(cache=True)` dispatchers the fi
 big enough. Compiled code is cached on disk (numba's cache: the package's `__pycache__` when it is
 writable, else numba's per-user cache folder, or `NUMBA_CACHE_DIR`), so only the first process
 after an install or an upgrade compiles; if no cache folder is writable the kernels are compiled
-in memory instead. Plain and compiled runs give identical results (tests run both).
+in memory instead. A module that lists `AOT_EXPORTS` gets them from its ahead-of-time built
+extension module instead (`_aot`: no numba in the process at all), numba's JIT being the fallback
+for other argument types and where no module can be built. Plain and compiled runs give identical
+results (tests run both).
 
 `SOCCERDECIDE_NUMBA=0` keeps everything in plain Python, `=1` compiles for every job (tests).
 Callers must look kernels up on the module at call time (`kernels.grow(...)`), not import the

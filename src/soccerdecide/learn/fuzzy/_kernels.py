@@ -346,13 +346,24 @@ def empty_buffers(m: int) -> tuple[np.ndarray, ...]:
             np.empty(m, np.float32), np.empty(m, np.int64), np.empty(m, np.float32))
 
 
-def nonzero_lists(mu: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+@njit(cache=True, nogil=True)
+def nonzero_lists(mu):  # pragma: no cover
     """Per membership row r, the patterns where it is > 0: `idx[start[r]:start[r + 1]]` (ascending)."""
-    start = np.zeros(mu.shape[0] + 1, dtype=np.int64)
-    np.cumsum(np.count_nonzero(mu > 0, axis=1), out=start[1:])
-    idx = np.empty(int(start[-1]), dtype=np.int32)
-    for r in range(mu.shape[0]):
-        idx[start[r]:start[r + 1]] = np.flatnonzero(mu[r] > 0)
+    U, m = mu.shape
+    start = np.zeros(U + 1, dtype=np.int64)
+    for r in range(U):
+        n = 0
+        for p in range(m):
+            if mu[r, p] > 0:
+                n += 1
+        start[r + 1] = start[r] + n
+    idx = np.empty(start[U], dtype=np.int32)
+    for r in range(U):
+        n = start[r]
+        for p in range(m):
+            if mu[r, p] > 0:
+                idx[n] = p
+                n += 1
     return start, idx
 
 
