@@ -141,10 +141,17 @@ def _indented(obj: Any, newline: str, out: list[str]) -> None:
         for key, value in obj.items():
             if type(key) is not str:
                 raise _NotPlain
-            out.append(sep)
-            out.append(_encode_string(key))
-            out.append(": ")
-            _indented(value, inner, out)
+            head = sep + _encode_string(key) + ": "
+            vt = type(value)  # the common scalars here rather than in a call (a tree has ~10 per node)
+            if vt is float and value - value == 0.0:  # finite (inf - inf and nan - nan are nan)
+                out.append(head + _float_repr(value))
+            elif vt is int:
+                out.append(head + _int_repr(value))
+            elif vt is str:
+                out.append(head + _encode_string(value))
+            else:
+                out.append(head)
+                _indented(value, inner, out)
             sep = "," + inner
         out.append(newline + "}")
     elif t is list or t is tuple:

@@ -22,6 +22,7 @@ non-contiguous array, another dtype) goes to numba's JIT dispatcher, so results 
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import importlib.machinery
 import importlib.util
@@ -38,6 +39,7 @@ DIR_ENV = "SOCCERDECIDE_AOT_DIR"
 BUILD_TIMEOUT_S = 1800
 STALE_LOCK_S = 1800
 _DTYPES = {"i8": "int64", "f8": "float64", "f4": "float32", "b1": "bool"}
+_loaded: dict[str, object] = {}  # extension modules imported by this process, by name
 
 
 def enabled() -> bool:
@@ -99,23 +101,24 @@ def load(module_globals: dict, build: bool) -> object | None:
     None when there is none and it is not to be built now, or the build failed (once: noted).
     """
     name = module_name(module_globals)
+    if name in _loaded:
+        return _loaded[name]
     where = folder(module_globals)
     path = where / f"{name}{_suffix()}"
-    if not path.is_file():
-        if not build or (where / f"{name}.failed").is_file() or not _build(module_globals, where, name):
-            return None
+    missing = not path.is_file()
+    if missing and (not build or (where / f"{name}.failed").is_file() or not _build(module_globals, where, name)):
+        return None
     try:
-        return _import_file(name, path)
+        _loaded[name] = _import_file(name, path)
     except (ImportError, OSError):  # a damaged file: note it, go to the JIT
         _note_failure(where, name, f"cannot import {path}")
         return None
+    return _loaded[name]
 
 
 def _note_failure(where: Path, name: str, text: str) -> None:
-    try:
+    with contextlib.suppress(OSError):
         (where / f"{name}.failed").write_text(text[-4000:])
-    except OSError:
-        pass
 
 
 def _build(module_globals: dict, where: Path, name: str) -> bool:
@@ -149,10 +152,8 @@ def _build(module_globals: dict, where: Path, name: str) -> bool:
         _note_failure(where, name, repr(exc))
         return False
     finally:
-        try:
+        with contextlib.suppress(OSError):
             lock.unlink()
-        except OSError:
-            pass
 
 
 def numba_signature(ret: str | list[str], args: str) -> str:

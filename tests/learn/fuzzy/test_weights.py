@@ -139,6 +139,7 @@ def test_one_rule_update_never_lowers_training_accuracy(data, reasoning):
             # the learner's incremental state equals a from-scratch evaluation with the same weights
             comp.weights = wl.weights.copy()
             assert (comp.decide(X) == decide_from_values(wl.values())).all()
+            assert (wl.correct() == (decide_from_values(wl.values()) == y)).all()
 
 
 def test_firing_list_kernels_give_the_dense_kernels_state():

@@ -236,6 +236,8 @@ class WeightLearner:
 
     def correct(self) -> np.ndarray:
         """Which training patterns the current weights classify correctly (rejects are errors)."""
+        if self._fast:  # the kept overall best (g1, its class gc, ties gtie): decide_from_values' answer
+            return (self.g1 > 0.0) & ~self.gtie & (self.gc == self.y)
         from soccerdecide.learn.fuzzy.reasoning import decide_from_values
 
         return decide_from_values(self.values()) == self.y
