@@ -306,8 +306,27 @@ class WeightLearner:
         old = float(self.weights[i])
         if new == old:
             return False
+        if self.reasoning != "weighted_vote":
+            self._set_weight(i, old, new)
+            return True
+        # weighted vote: a score is a difference of class sums, so near a tie the switch it promises can
+        # be lost to rounding (own sum + w * mu rounds back onto the other class's sum: a tie, a reject).
+        # The rule's patterns are the only ones whose class sums move; where the new weight classifies
+        # fewer of them correctly than the old one, the old weight stays (a visit never lowers accuracy).
+        P, _ = self.fire(i)
+        before = self._correct_weight_at(P)
         self._set_weight(i, old, new)
+        if self._correct_weight_at(P) < before:
+            self._set_weight(i, new, old)  # the class sums are a function of the weights: restored exactly
+            return False
         return True
+
+    def _correct_weight_at(self, P: np.ndarray) -> float:
+        """How much of patterns P the current weighted-vote sums classify correctly (pattern weights)."""
+        from soccerdecide.learn.fuzzy.reasoning import decide_from_values
+
+        ok = decide_from_values(self.S[P]) == self.y[P]
+        return float(ok.sum()) if self.pattern_weights is None else float(self.pattern_weights[P][ok].sum())
 
     def _fire(self, i: int) -> tuple[np.ndarray, np.ndarray]:
         """Where rule i fires (ascending) and its compatibility there (`_kernels.firing_lists`)."""
