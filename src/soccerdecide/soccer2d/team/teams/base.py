@@ -40,6 +40,7 @@ from soccerdecide.soccer2d.team.regions import DEFENCE
 from soccerdecide.soccer2d.team.skills import high
 from soccerdecide.soccer2d.team.skills.intermediate import move_to
 from soccerdecide.soccer2d.team.skills.low import Ball, Me, turn_to
+from soccerdecide.soccer2d.team.teams import offence
 from soccerdecide.soccer2d.team.worldmodel import EgoWorld
 
 ActionSelector = Callable[[np.ndarray, EgoWorld], int]
@@ -181,7 +182,8 @@ class TeamBrain:
         order = [int(k) for k in np.argsort(field) if np.isfinite(field[k])]
         plan = {"kickable": kickable, "cycles": cycles, "idx": idx, "path": path, "chaser": chaser,
                 "d_ball": d_ball, "mode_age": v.time - self.mode_start, "opp_first": opp_first,
-                "opp_control": opp_control, "defending": defending, "pressers": order[:2]}
+                "opp_control": opp_control, "defending": defending, "pressers": order[:2],
+                "attacking": bool(kickable[:11].any()) or (our_first < opp_first and not opp_control)}
         v.cache["base"] = plan
         return plan
 
@@ -227,11 +229,13 @@ def set_play_kick(ctx: Context, c: Commands, corner: bool = False) -> str:
 
 
 class BaseAgent:
-    def __init__(self, index: int, brain: TeamBrain, selector: ActionSelector, defend: bool = True) -> None:
+    def __init__(self, index: int, brain: TeamBrain, selector: ActionSelector, defend: bool = True,
+                 offence: bool = False) -> None:
         self.index = index
         self.brain = brain
         self.selector = selector
         self.defend = defend
+        self.offence = offence
         self.chase_until = -1
         self.last_catch = -100
         self.last_tackle = -100
@@ -280,10 +284,12 @@ class BaseAgent:
             c.turn_neck(delta)
 
     def position(self, w: WorldModel, c: Commands, me: Me, keep_away: bool = False,
-                 defending: bool = False) -> None:
+                 defending: bool = False, attacking: bool = False) -> None:
         v = w.view
         bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
         tx, ty = strategic_position(self.index, bx, by, defending)
+        if attacking and self.offence and self.index > 0:
+            tx, ty = offence.support_position(w, self.index, tx, ty, X_RANGE[self.index][1])
         if keep_away:
             d = math.hypot(tx - bx, ty - by)
             if d < SET_PLAY_DISTANCE:
@@ -295,6 +301,12 @@ class BaseAgent:
     def hold_ball(self, w: WorldModel, c: Commands) -> None:
         started = _time.perf_counter()
         ctx = self._ctx(w)
+        if self.offence:
+            opt, status = offence.play_ball(w, ctx, c)
+            self.brain.decision_seconds.append(_time.perf_counter() - started)
+            self.last_action = None
+            self.chase_until = w.time + CHASE_OWN_BALL if opt.kind == "dribble" and status == "kicked" else -1
+            return
         attrs = compute_attributes(ctx.ego)
         action = int(self.selector(attrs, ctx.ego))
         self.brain.decision_seconds.append(_time.perf_counter() - started)
@@ -353,7 +365,7 @@ class BaseAgent:
             high.intercept(me, Ball.from_world(w), c, omni=self.defend)
         elif not (self.defend and not mate_has_ball and self.mark(w, c, me, plan)):
             self.chase_until = -1
-            self.position(w, c, me, defending=defending)
+            self.position(w, c, me, defending=defending, attacking=plan["attacking"])
         self.look(w, c, False)
 
     def tackle(self, w: WorldModel, c: Commands, me: Me, plan: dict) -> bool:
@@ -668,8 +680,9 @@ class BaseTeam:
     outcome instead of being cut short by a tackle)."""
 
     def __init__(self, name: str = "base", action_selector: ActionSelector | None = None,
-                 defend: bool = True) -> None:
+                 defend: bool = True, offence: bool | None = None) -> None:
         self.name = name
+        self.offence = (action_selector is None and defend) if offence is None else offence
         self.action_selector = action_selector or base_selector
         self.defend = defend
         self.brains: list[TeamBrain] = []
@@ -677,7 +690,7 @@ class BaseTeam:
     def create_agents(self, side: str) -> list[BaseAgent]:
         brain = TeamBrain(own_kicks=self.defend)
         self.brains.append(brain)
-        return [BaseAgent(k, brain, self.action_selector, self.defend) for k in range(11)]
+        return [BaseAgent(k, brain, self.action_selector, self.defend, self.offence) for k in range(11)]
 
     @property
     def decision_seconds(self) -> list[float]:

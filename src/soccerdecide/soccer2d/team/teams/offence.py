@@ -1,0 +1,392 @@
+"""The base team's ball holder and support play (issue #18, third round): keep the ball, pass it
+forward to a team-mate who wins the race for it, shoot when the goal is open.
+
+Read from five full games on the real rcssserver against HELIOS-base (`base` as before this round):
+we had the ball in 125 spells a game against HELIOS's 400, a spell lasted 1.7 cycles on average and
+ended with an opponent's touch 40-50 times a game against 20-25 passes to a team-mate; 91 % of the
+spells began in our half, and we shot 0.2 times a game. Seed B's hand rule behind it
+(`base.base_selector`) looks only at the team-mates inside the holder's view cone (60 deg near the
+ball on the real server), clears whenever an opponent is within 8 m in our third, and passes to the
+least congested team-mate ahead whatever the race for the ball.
+
+`play_ball` instead evaluates, every cycle the ball is kickable, a set of kicks on what the player's
+world model holds (every player known, not only those in the view cone), as HELIOS-base's action
+chain does (`helios-base/src/player/planner`: pass, dribble, shoot generators and a field evaluator;
+written here in our own terms, one step deep):
+
+* **shots** at 9 points of the goal mouth at the fastest speed one kick gives (two kicks with
+  nobody near): taken when no opponent reaches the ball's path before it (the goalie with his catch
+  reach and a reaction cycle), within `SHOT_RANGE`;
+* **passes** to every known team-mate, at his place and at points 3-6 m ahead of him, each with a
+  few end speeds: safe when every opponent reaches each point of the ball's path (cycle by cycle,
+  the server's decay) at least `PASS_MARGIN` cycles after the ball, and the receiver is there in
+  time;
+* **dribbles** in 7 directions around the goal direction: safe when every opponent is
+  `DRIBBLE_MARGIN` cycles behind me on the way;
+* **hold** (shield the ball away from the nearest opponent) and, pressed in our third, **clear**.
+
+Each safe kick is worth the field value of where the ball ends (`field_value`: x plus up to 40 for
+nearness to the goal, HELIOS-base's sample evaluator) less a risk term; the best one is played.
+
+Support (`support_position`): while we have the ball or reach it first, the field players off the
+ball move up (the formation shifted forward) but stay onside, and a player near the ball steps to
+the nearby spot farthest from opponents from which a pass lane is open.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from soccerdecide.soccer2d.server.agent import Commands, WorldModel
+from soccerdecide.soccer2d.team import actions as A
+from soccerdecide.soccer2d.team.skills import high
+from soccerdecide.soccer2d.team.skills.low import Ball, Me, _reachable_speed, accelerate_ball, kick_rate
+
+HALF_LENGTH, HALF_WIDTH = 52.5, 34.0
+GOAL_HALF = 7.01
+PLAYER_SPEED = 1.0  # m/cycle, a player at full dash
+OPP_REACH = 1.0  # m, an opponent's kickable area (a little more than the default 1.085 less noise)
+MATE_REACH = 0.7  # m, where our receiver must be to control the ball
+GOALIE_REACH = 1.8  # m, catchable area (1.2, stretch 1.3) and a step
+GOALIE_REACTION = 1.0  # cycles
+PASS_MARGIN = 1.0  # cycles every opponent must be later than the ball (than the receiver where he takes it)
+DRIBBLE_MARGIN = 2.0  # cycles
+SHOT_RANGE = 26.0  # m
+SHOT_MARGIN = 0.5
+PASS_END_SPEEDS = (0.9, 1.5, 2.0)
+PASS_MIN, PASS_MAX = 3.0, 40.0
+PASS_LEADS = (0.0, 3.0, 6.0)
+DRIBBLE_STEP = 6.0  # m: where the dribble takes the ball in about 6-8 cycles
+DRIBBLE_DIRS = (0, -30, 30, -60, 60, -90, 90)
+PRESSED = 3.0  # m: an opponent this near the holder presses him
+STALE = 8  # cycles: players not seen for longer are not trusted as receivers
+
+
+def field_value(x: float, y: float) -> float:
+    """What a ball at (x, y) is worth to us: HELIOS-base's sample field evaluator (x, plus up to 40
+    for nearness to the opponent goal)."""
+    return x + max(0.0, 40.0 - math.hypot(HALF_LENGTH - x, y))
+
+
+@dataclass
+class Option:
+    kind: str  # shoot, pass, dribble, hold, clear
+    value: float
+    tx: float = 0.0
+    ty: float = 0.0
+    speed: float = 0.0  # first speed of the ball (pass, shoot); dribble: direction in degrees
+    several: bool = False  # two kicks (the first prepares the ball)
+
+
+def _players(w: WorldModel, ours: bool) -> np.ndarray:
+    """Positions (n, 2) of the players the world model knows, not stale (the holder excluded)."""
+    v = w.view
+    ks = range(0, 11) if ours else range(11, 22)
+    counts = v.cache.get("counts")
+    out = []
+    for k in ks:
+        if k == w.index or not np.isfinite(v.pos[k]).all():
+            continue
+        if ours and counts is not None and int(counts[k]) > STALE:
+            continue
+        out.append(k)
+    return np.array(out, dtype=int)
+
+
+def _ball_path(sx: float, sy: float, ux: float, uy: float, speed: float, decay: float, length: float,
+               delay: int) -> tuple[np.ndarray, np.ndarray]:
+    """Ball positions (n, 2) cycle by cycle until it has rolled `length` m, and their cycles."""
+    pts, ts = [], []
+    travelled, s, t = 0.0, speed, delay
+    while travelled < length and s > 0.05 and t < 60:
+        travelled += s
+        s *= decay
+        t += 1
+        d = min(travelled, length)
+        pts.append((sx + ux * d, sy + uy * d))
+        ts.append(float(t))
+    if not pts:
+        pts, ts = [(sx + ux * length, sy + uy * length)], [float(delay + 1)]
+    return np.array(pts), np.array(ts)
+
+
+def _reach_times(players: np.ndarray, pts: np.ndarray, reach: np.ndarray | float,
+                 speed: np.ndarray | float = PLAYER_SPEED) -> np.ndarray:
+    """(n players, m points): cycles for each to get within `reach` of each point (one turn cycle)."""
+    if len(players) == 0:
+        return np.full((0, len(pts)), np.inf)
+    d = np.hypot(players[:, None, 0] - pts[None, :, 0], players[:, None, 1] - pts[None, :, 1])
+    r = np.asarray(reach, dtype=float).reshape(-1, 1) if np.ndim(reach) else reach
+    sp = np.asarray(speed, dtype=float).reshape(-1, 1) if np.ndim(speed) else speed
+    return np.maximum(d - r, 0.0) / sp + 1.0
+
+
+class Planner:
+    """One cycle's choice for the player who can kick (module docstring)."""
+
+    def __init__(self, w: WorldModel, me: Me, ball: Ball) -> None:
+        v = w.view
+        self.w, self.me, self.ball = w, me, ball
+        self.decay = float(v.sp.ball_decay)
+        self.mates = _players(w, True)
+        self.opps = _players(w, False)
+        self.opp_pos = v.pos[self.opps] if len(self.opps) else np.zeros((0, 2))
+        goalie = v.goalie[self.opps] if len(self.opps) else np.zeros(0, dtype=bool)
+        self.opp_reach = np.where(goalie, GOALIE_REACH, OPP_REACH)
+        self.opp_delay = np.where(goalie, GOALIE_REACTION, 0.0)
+        self.opp_goalie = goalie
+        speeds = [v.player_types[int(v.type_id[k])].player_speed_max for k in self.opps]
+        self.opp_speed = np.array(speeds, dtype=float) if speeds else np.zeros(0)
+        self.rate = kick_rate(me, ball)
+        self.max_accel = min(self.rate * float(v.sp.maxpower), float(v.sp.ball_accel_max))
+        # the acceleration one kick gives after a preparing kick (the ball placed ahead, kick rate high)
+        self.prepared_accel = min(me.ptype.kick_power_rate * 0.9 * float(v.sp.maxpower), float(v.sp.ball_accel_max))
+        d_opp = np.hypot(self.opp_pos[:, 0] - ball.x, self.opp_pos[:, 1] - ball.y) if len(self.opps) else np.zeros(0)
+        self.nearest_opp = float(d_opp.min()) if len(d_opp) else math.inf
+
+    # ---------------------------------------------------------------- evaluation helpers
+
+    def _speed_now(self, ux: float, uy: float) -> float:
+        s = _reachable_speed(ux, uy, self.ball.vx, self.ball.vy, self.max_accel)
+        return min(max(s, 0.0), float(self.me.sp.ball_speed_max))
+
+    def _first_speed(self, ux: float, uy: float, wanted: float) -> tuple[float, bool] | None:
+        """(speed, two kicks) for a kick of `wanted` first speed in direction u, or None."""
+        now = self._speed_now(ux, uy)
+        if now >= wanted - 0.05:
+            return wanted, False
+        if self.nearest_opp > 4.0 and self.prepared_accel >= wanted:
+            return wanted, True
+        if now >= 0.75 * wanted:
+            return now, False
+        return None
+
+    def _path_margin(self, pts: np.ndarray, ts: np.ndarray) -> float:
+        """Smallest (opponent cycles - ball cycles) over the path; +inf with nobody to reach it."""
+        if len(self.opps) == 0:
+            return math.inf
+        t = _reach_times(self.opp_pos, pts, self.opp_reach, self.opp_speed) + self.opp_delay[:, None]
+        return float((t - ts[None, :]).min())
+
+    def _race(self, pts: np.ndarray, ts: np.ndarray, mx: float, my: float, speed: float) -> float:
+        """A pass along `pts` (reached at cycles `ts`) to the team-mate at (mx, my): he receives at the
+        first point he reaches no later than the ball (the end point at the latest, where he may be a
+        cycle late); the margin by which every opponent is later than the ball up to there, and
+        later than the receiver at that point. -inf when he cannot receive it."""
+        d = np.hypot(pts[:, 0] - mx, pts[:, 1] - my)
+        mate_t = np.maximum(d - MATE_REACH, 0.0) / speed + np.where(d > MATE_REACH, 1.0, 0.0)
+        wins = np.flatnonzero(mate_t <= ts)
+        if len(wins):
+            j = int(wins[0])
+        elif mate_t[-1] <= ts[-1] + 1.0:
+            j = len(ts) - 1
+        else:
+            return -math.inf
+        if len(self.opps) == 0:
+            return math.inf
+        first = ts[: j + 1].copy()
+        first[-1] = max(first[-1], mate_t[j])
+        t = _reach_times(self.opp_pos, pts[: j + 1], self.opp_reach, self.opp_speed) + self.opp_delay[:, None]
+        return float((t - first[None, :]).min())
+
+    # ---------------------------------------------------------------- options
+
+    def shots(self) -> list[Option]:
+        bx, by = self.ball.x, self.ball.y
+        d_goal = math.hypot(HALF_LENGTH - bx, by)
+        if d_goal > SHOT_RANGE:
+            return []
+        out = []
+        for ty in np.linspace(-GOAL_HALF + 0.9, GOAL_HALF - 0.9, 9):
+            dx, dy = HALF_LENGTH - bx, float(ty) - by
+            L = math.hypot(dx, dy)
+            ux, uy = dx / L, dy / L
+            fs = self._first_speed(ux, uy, float(self.me.sp.ball_speed_max))
+            if fs is None:
+                continue
+            speed, several = fs
+            pts, ts = _ball_path(bx, by, ux, uy, speed, self.decay, L + 0.5, 1 if several else 0)
+            if pts.shape[0] and math.hypot(pts[-1, 0] - bx, pts[-1, 1] - by) < L - 0.1:
+                continue  # it stops short
+            margin = self._path_margin(pts, ts)
+            if margin >= SHOT_MARGIN:
+                value = 1000.0 + min(margin, 5.0) - 0.1 * L
+                out.append(Option("shoot", value, HALF_LENGTH, float(ty), speed, several))
+        return out
+
+    def passes(self) -> list[Option]:
+        v = self.w.view
+        bx, by = self.ball.x, self.ball.y
+        out = []
+        offside = self._offside_x()
+        for k in self.mates:
+            if v.goalie[k]:
+                continue
+            mx, my = float(v.pos[k, 0]), float(v.pos[k, 1])
+            if mx > offside + 0.5:
+                continue  # he is offside: a pass to him is a free kick for them
+            ptype = v.player_types[int(v.type_id[k])]
+            run = math.atan2(-my * 0.3, HALF_LENGTH - mx)  # his way forward, a little inward
+            for lead in PASS_LEADS:
+                tx, ty = mx + lead * math.cos(run), my + lead * math.sin(run)
+                if abs(tx) > HALF_LENGTH - 1.5 or abs(ty) > HALF_WIDTH - 1.5:
+                    continue
+                dx, dy = tx - bx, ty - by
+                L = math.hypot(dx, dy)
+                if not PASS_MIN <= L <= PASS_MAX:
+                    continue
+                ux, uy = dx / L, dy / L
+                best = None
+                for end in PASS_END_SPEEDS:
+                    wanted = min(end + L * (1.0 - self.decay), float(self.me.sp.ball_speed_max))
+                    fs = self._first_speed(ux, uy, wanted)
+                    if fs is None:
+                        continue
+                    speed, several = fs
+                    pts, ts = _ball_path(bx, by, ux, uy, speed, self.decay, L, 1 if several else 0)
+                    if math.hypot(pts[-1, 0] - bx, pts[-1, 1] - by) < L - 1.0:
+                        continue  # stops short
+                    margin = self._race(pts, ts, mx, my, ptype.player_speed_max)
+                    if margin < PASS_MARGIN:
+                        continue
+                    if best is None or margin > best[0]:
+                        best = (margin, speed, several)
+                if best is None:
+                    continue
+                margin, speed, several = best
+                # a receiver under pressure loses it: the nearest opponent to the receiving point
+                free = float(np.hypot(self.opp_pos[:, 0] - tx, self.opp_pos[:, 1] - ty).min()) \
+                    if len(self.opps) else 20.0
+                value = field_value(tx, ty) - 3.0 * max(0.0, 4.0 - free) - 1.0 * max(0.0, 3.0 - margin) \
+                    - (1.0 if several else 0.0)
+                out.append(Option("pass", value, tx, ty, speed, several))
+        return out
+
+    def dribbles(self) -> list[Option]:
+        me = self.me
+        goal = math.degrees(math.atan2(-me.y, HALF_LENGTH - me.x))
+        out = []
+        for off in DRIBBLE_DIRS:
+            direction = goal + off
+            rad = math.radians(direction)
+            ux, uy = math.cos(rad), math.sin(rad)
+            tx, ty = me.x + DRIBBLE_STEP * ux, me.y + DRIBBLE_STEP * uy
+            if abs(tx) > HALF_LENGTH - 2.0 or abs(ty) > HALF_WIDTH - 2.0:
+                continue
+            rel = abs(((direction - me.body) + 180.0) % 360.0 - 180.0)
+            turn = 1.0 if rel > 20.0 else 0.0
+            steps = np.array([1.5, 3.0, 4.5, DRIBBLE_STEP])
+            pts = np.column_stack([me.x + steps * ux, me.y + steps * uy])
+            my_t = steps / 0.8 + turn + 1.0
+            if len(self.opps):
+                t = _reach_times(self.opp_pos, pts, OPP_REACH, self.opp_speed)
+                margin = float((t - my_t[None, :]).min())
+            else:
+                margin = math.inf
+            if margin < DRIBBLE_MARGIN:
+                continue
+            value = field_value(tx, ty) - 2.0 - 0.5 * max(0.0, 4.0 - margin) - turn
+            out.append(Option("dribble", value, tx, ty, float(direction)))
+        return out
+
+    def _offside_x(self) -> float:
+        """The offside line: the second-last opponent's x, at least the ball's and the half line."""
+        xs = sorted((float(x) for x in self.opp_pos[:, 0]), reverse=True) if len(self.opps) else []
+        line = xs[1] if len(xs) >= 2 else HALF_LENGTH
+        return max(line, self.ball.x, 0.0)
+
+    def choose(self) -> Option:
+        me = self.me
+        options = self.shots() + self.passes() + self.dribbles()
+        here = field_value(me.x, me.y)
+        pressed = self.nearest_opp < PRESSED
+        hold = Option("hold", here - (8.0 if pressed else 4.0))
+        options.append(hold)
+        if me.x < -25.0 and self.nearest_opp < 6.0:
+            options.append(Option("clear", here - 6.0))
+        return max(options, key=lambda o: o.value)
+
+
+def play_ball(w: WorldModel, ctx: A.Context, c: Commands) -> tuple[Option, str]:
+    """Choose and play one kick (or dribble step, hold, clear) for the player who has the ball."""
+    me, ball = ctx.me, ctx.ball
+    pl = Planner(w, me, ball)
+    opt = pl.choose()
+    import os
+    if os.environ.get("BO_DEBUG"):
+        with open(os.environ["BO_DEBUG"] + f"/dbg-{os.getpid()}.txt", "a") as f:
+            f.write(f"{w.time} {w.index + 1} {opt.kind} {opt.value:.1f} x={me.x:.1f} y={me.y:.1f} opp={pl.nearest_opp:.1f} "
+                    f"mates={len(pl.mates)} opps={len(pl.opps)} rate={pl.rate:.3f} shots={len(pl.shots())} "
+                    f"passes={len(pl.passes())} dribbles={len(pl.dribbles())} t=({opt.tx:.1f},{opt.ty:.1f}) s={opt.speed:.2f}\n")
+    if opt.kind in ("pass", "shoot"):
+        dx, dy = opt.tx - ball.x, opt.ty - ball.y
+        L = max(math.hypot(dx, dy), 1e-6)
+        status = accelerate_ball(me, ball, dx / L * opt.speed, dy / L * opt.speed, c, several=opt.several)
+    elif opt.kind == "dribble":
+        status = high.dribble(me, ball, opt.speed, high.DRIBBLE_FAST if ctx.me.stamina > 3000 else high.DRIBBLE_SLOW, c)
+    elif opt.kind == "clear":
+        status = A.clear_ball(ctx, c)
+    else:
+        status = A.hold_ball(ctx, c)
+    return opt, status
+
+
+# ---------------------------------------------------------------------- support off the ball
+
+ATTACK_PUSH = (0.0, 3.0, 3.0, 3.0, 3.0, 7.0, 7.0, 7.0, 10.0, 10.0, 10.0)  # m forward, by index
+SUPPORT_NEAR = 25.0  # m: players this near the ball look for an open spot around their place
+SUPPORT_RADII = (2.5, 5.0)
+ONSIDE_GAP = 1.0  # m behind the offside line
+
+
+def offside_line(w: WorldModel) -> float:
+    """The x beyond which a team-mate of ours would be offside: the second-last opponent's x, at
+    least the ball's and the half-way line."""
+    v = w.view
+    xs = sorted((float(v.pos[k, 0]) for k in range(11, 22) if np.isfinite(v.pos[k]).all()), reverse=True)
+    line = xs[1] if len(xs) >= 2 else HALF_LENGTH
+    return max(line, float(v.ball_pos[0]), 0.0)
+
+
+def _lane_clearance(opps: np.ndarray, ax: float, ay: float, bx: float, by: float) -> float:
+    """Distance of the nearest opponent to the segment a-b (its middle part: the kick and the
+    reception ends are the passer's and the receiver's business)."""
+    if len(opps) == 0:
+        return 20.0
+    dx, dy = bx - ax, by - ay
+    L2 = max(dx * dx + dy * dy, 1e-6)
+    t = np.clip(((opps[:, 0] - ax) * dx + (opps[:, 1] - ay) * dy) / L2, 0.1, 0.9)
+    return float(np.hypot(opps[:, 0] - (ax + t * dx), opps[:, 1] - (ay + t * dy)).min())
+
+
+def support_position(w: WorldModel, index: int, tx: float, ty: float, x_max: float) -> tuple[float, float]:
+    """Where a field player off the ball goes while we have it: his formation place (tx, ty) moved
+    up by `ATTACK_PUSH`, onside, and near the ball the spot around it (within 5 m) that is farthest
+    from the opponents and has an open lane from the ball."""
+    v = w.view
+    bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
+    line = offside_line(w) - ONSIDE_GAP
+    tx = min(tx + ATTACK_PUSH[index], x_max, max(line, 0.0) if tx + ATTACK_PUSH[index] > 0.0 else HALF_LENGTH)
+    if math.hypot(tx - bx, ty - by) > SUPPORT_NEAR:
+        return tx, ty
+    ks = [k for k in range(11, 22) if np.isfinite(v.pos[k]).all()]
+    opps = v.pos[ks] if ks else np.zeros((0, 2))
+    best, best_score = (tx, ty), -math.inf
+    cands = [(tx, ty)] + [(tx + r * math.cos(a), ty + r * math.sin(a)) for r in SUPPORT_RADII
+                          for a in np.radians(np.arange(0, 360, 45))]
+    for cx, cy in cands:
+        if abs(cx) > HALF_LENGTH - 3.0 or abs(cy) > HALF_WIDTH - 3.0 or (cx > 0.0 and cx > line):
+            continue
+        d_ball = math.hypot(cx - bx, cy - by)
+        if d_ball < 5.0:
+            continue
+        free = float(np.hypot(opps[:, 0] - cx, opps[:, 1] - cy).min()) if len(opps) else 20.0
+        lane = _lane_clearance(opps, bx, by, cx, cy)
+        score = min(free, 8.0) + 0.7 * min(lane, 5.0) - 0.3 * math.hypot(cx - tx, cy - ty) + 0.05 * cx
+        if score > best_score:
+            best, best_score = (cx, cy), score
+    return best
+
