@@ -236,6 +236,7 @@ class BaseAgent:
         self.selector = selector
         self.defend = defend
         self.offence = offence
+        self.held, self.held_time = 0, -100  # cycles the ball has been held in a row (offence)
         self.chase_until = -1
         self.last_catch = -100
         self.last_tackle = -100
@@ -302,7 +303,11 @@ class BaseAgent:
         started = _time.perf_counter()
         ctx = self._ctx(w)
         if self.offence:
-            opt, status = offence.play_ball(w, ctx, c)
+            self.held = self.held + 1 if self.held_time == w.time - 1 else 0
+            self.held_time = w.time
+            opt, status = offence.play_ball(w, ctx, c, self.held)
+            if opt.kind != "hold":
+                self.held_time = -100
             self.brain.decision_seconds.append(_time.perf_counter() - started)
             self.last_action = None
             self.chase_until = w.time + CHASE_OWN_BALL if opt.kind == "dribble" and status == "kicked" else -1
@@ -362,7 +367,10 @@ class BaseAgent:
         if defending and i in pressers and not chasing:
             self.press(w, c, me, plan, block=i == pressers[0])
         elif (plan["chaser"] == i and not mate_has_ball) or chasing:
-            high.intercept(me, Ball.from_world(w), c, omni=self.defend)
+            if self.offence:
+                offence.intercept(me, Ball.from_world(w), c)
+            else:
+                high.intercept(me, Ball.from_world(w), c, omni=self.defend)
         elif not (self.defend and not mate_has_ball and self.mark(w, c, me, plan)):
             self.chase_until = -1
             self.position(w, c, me, defending=defending, attacking=plan["attacking"])

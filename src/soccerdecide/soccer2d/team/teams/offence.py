@@ -52,8 +52,12 @@ OPP_REACH = 1.0  # m, an opponent's kickable area (a little more than the defaul
 MATE_REACH = 0.7  # m, where our receiver must be to control the ball
 GOALIE_REACH = 1.8  # m, catchable area (1.2, stretch 1.3) and a step
 GOALIE_REACTION = 1.0  # cycles
+OPP_START = 0.3  # cycles an opponent needs to turn and start (HELIOS-base's players face the play)
 PASS_MARGIN = 1.0  # cycles every opponent must be later than the ball (than the receiver where he takes it)
-DRIBBLE_MARGIN = 2.0  # cycles
+DRIBBLE_MARGIN = 1.0  # cycles
+RISKY = 0.0  # cycles: a pass or dribble with a margin below the safe one but above this is risky: worth less
+RISK_COST = 4.0  # value per cycle of margin short of the safe one
+HOLD_PATIENCE = 1.5  # value a held ball loses per cycle held (the holder must do something)
 SHOT_RANGE = 26.0  # m
 SHOT_MARGIN = 0.5
 PASS_END_SPEEDS = (0.9, 1.5, 2.0)
@@ -114,21 +118,23 @@ def _ball_path(sx: float, sy: float, ux: float, uy: float, speed: float, decay: 
 
 
 def _reach_times(players: np.ndarray, pts: np.ndarray, reach: np.ndarray | float,
-                 speed: np.ndarray | float = PLAYER_SPEED) -> np.ndarray:
-    """(n players, m points): cycles for each to get within `reach` of each point (one turn cycle)."""
+                 speed: np.ndarray | float = PLAYER_SPEED, turn: float = 1.0) -> np.ndarray:
+    """(n players, m points): cycles for each to get within `reach` of each point (`turn` cycles to
+    turn and start)."""
     if len(players) == 0:
         return np.full((0, len(pts)), np.inf)
     d = np.hypot(players[:, None, 0] - pts[None, :, 0], players[:, None, 1] - pts[None, :, 1])
     r = np.asarray(reach, dtype=float).reshape(-1, 1) if np.ndim(reach) else reach
     sp = np.asarray(speed, dtype=float).reshape(-1, 1) if np.ndim(speed) else speed
-    return np.maximum(d - r, 0.0) / sp + 1.0
+    return np.maximum(d - r, 0.0) / sp + turn
 
 
 class Planner:
     """One cycle's choice for the player who can kick (module docstring)."""
 
-    def __init__(self, w: WorldModel, me: Me, ball: Ball) -> None:
+    def __init__(self, w: WorldModel, me: Me, ball: Ball, held: int = 0) -> None:
         v = w.view
+        self.held = held  # cycles this player has held the ball already
         self.w, self.me, self.ball = w, me, ball
         self.decay = float(v.sp.ball_decay)
         self.mates = _players(w, True)
@@ -168,7 +174,7 @@ class Planner:
         """Smallest (opponent cycles - ball cycles) over the path; +inf with nobody to reach it."""
         if len(self.opps) == 0:
             return math.inf
-        t = _reach_times(self.opp_pos, pts, self.opp_reach, self.opp_speed) + self.opp_delay[:, None]
+        t = _reach_times(self.opp_pos, pts, self.opp_reach, self.opp_speed, OPP_START) + self.opp_delay[:, None]
         return float((t - ts[None, :]).min())
 
     def _race(self, pts: np.ndarray, ts: np.ndarray, mx: float, my: float, speed: float) -> float:
@@ -189,7 +195,8 @@ class Planner:
             return math.inf
         first = ts[: j + 1].copy()
         first[-1] = max(first[-1], mate_t[j])
-        t = _reach_times(self.opp_pos, pts[: j + 1], self.opp_reach, self.opp_speed) + self.opp_delay[:, None]
+        t = _reach_times(self.opp_pos, pts[: j + 1], self.opp_reach, self.opp_speed, OPP_START) \
+            + self.opp_delay[:, None]
         return float((t - first[None, :]).min())
 
     # ---------------------------------------------------------------- options
@@ -250,7 +257,7 @@ class Planner:
                     if math.hypot(pts[-1, 0] - bx, pts[-1, 1] - by) < L - 1.0:
                         continue  # stops short
                     margin = self._race(pts, ts, mx, my, ptype.player_speed_max)
-                    if margin < PASS_MARGIN:
+                    if margin < RISKY:
                         continue
                     if best is None or margin > best[0]:
                         best = (margin, speed, several)
@@ -261,7 +268,7 @@ class Planner:
                 free = float(np.hypot(self.opp_pos[:, 0] - tx, self.opp_pos[:, 1] - ty).min()) \
                     if len(self.opps) else 20.0
                 value = field_value(tx, ty) - 3.0 * max(0.0, 4.0 - free) - 1.0 * max(0.0, 3.0 - margin) \
-                    - (1.0 if several else 0.0)
+                    - (1.0 if several else 0.0) - RISK_COST * max(0.0, PASS_MARGIN - margin)
                 out.append(Option("pass", value, tx, ty, speed, several))
         return out
 
@@ -277,18 +284,19 @@ class Planner:
             if abs(tx) > HALF_LENGTH - 2.0 or abs(ty) > HALF_WIDTH - 2.0:
                 continue
             rel = abs(((direction - me.body) + 180.0) % 360.0 - 180.0)
-            turn = 1.0 if rel > 20.0 else 0.0
+            turn = 1.0 if rel > 20.0 else 0.0  # a turn cycle (and, in the value, a cost against dithering)
             steps = np.array([1.5, 3.0, 4.5, DRIBBLE_STEP])
             pts = np.column_stack([me.x + steps * ux, me.y + steps * uy])
-            my_t = steps / 0.8 + turn + 1.0
+            my_t = steps / 0.9 + turn
             if len(self.opps):
-                t = _reach_times(self.opp_pos, pts, OPP_REACH, self.opp_speed)
+                t = _reach_times(self.opp_pos, pts, OPP_REACH, self.opp_speed, OPP_START)
                 margin = float((t - my_t[None, :]).min())
             else:
                 margin = math.inf
-            if margin < DRIBBLE_MARGIN:
+            if margin < RISKY:
                 continue
-            value = field_value(tx, ty) - 2.0 - 0.5 * max(0.0, 4.0 - margin) - turn
+            value = field_value(tx, ty) - 1.0 - 0.5 * max(0.0, 4.0 - margin) - 3.0 * turn \
+                - RISK_COST * max(0.0, DRIBBLE_MARGIN - margin)
             out.append(Option("dribble", value, tx, ty, float(direction)))
         return out
 
@@ -303,24 +311,19 @@ class Planner:
         options = self.shots() + self.passes() + self.dribbles()
         here = field_value(me.x, me.y)
         pressed = self.nearest_opp < PRESSED
-        hold = Option("hold", here - (8.0 if pressed else 4.0))
+        hold = Option("hold", here - (8.0 if pressed else 4.0) - HOLD_PATIENCE * self.held)
         options.append(hold)
         if me.x < -25.0 and self.nearest_opp < 6.0:
             options.append(Option("clear", here - 6.0))
         return max(options, key=lambda o: o.value)
 
 
-def play_ball(w: WorldModel, ctx: A.Context, c: Commands) -> tuple[Option, str]:
-    """Choose and play one kick (or dribble step, hold, clear) for the player who has the ball."""
+def play_ball(w: WorldModel, ctx: A.Context, c: Commands, held: int = 0) -> tuple[Option, str]:
+    """Choose and play one kick (or dribble step, hold, clear) for the player who has the ball
+    (`held`: the cycles he has held it so far)."""
     me, ball = ctx.me, ctx.ball
-    pl = Planner(w, me, ball)
+    pl = Planner(w, me, ball, held)
     opt = pl.choose()
-    import os
-    if os.environ.get("BO_DEBUG"):
-        with open(os.environ["BO_DEBUG"] + f"/dbg-{os.getpid()}.txt", "a") as f:
-            f.write(f"{w.time} {w.index + 1} {opt.kind} {opt.value:.1f} x={me.x:.1f} y={me.y:.1f} opp={pl.nearest_opp:.1f} "
-                    f"mates={len(pl.mates)} opps={len(pl.opps)} rate={pl.rate:.3f} shots={len(pl.shots())} "
-                    f"passes={len(pl.passes())} dribbles={len(pl.dribbles())} t=({opt.tx:.1f},{opt.ty:.1f}) s={opt.speed:.2f}\n")
     if opt.kind in ("pass", "shoot"):
         dx, dy = opt.tx - ball.x, opt.ty - ball.y
         L = max(math.hypot(dx, dy), 1e-6)
@@ -330,8 +333,22 @@ def play_ball(w: WorldModel, ctx: A.Context, c: Commands) -> tuple[Option, str]:
     elif opt.kind == "clear":
         status = A.clear_ball(ctx, c)
     else:
-        status = A.hold_ball(ctx, c)
+        status = _hold(pl, c)
     return opt, status
+
+
+def _hold(pl: Planner, c: Commands) -> str:
+    """Shield the ball: keep it next to me on the side away from the nearest opponent the world model
+    knows (seed B's HOLD_BALL looks only at the opponents in the view cone), as still as it can be."""
+    me, ball = pl.me, pl.ball
+    if len(pl.opps) == 0:
+        return accelerate_ball(me, ball, me.vx, me.vy, c, several=False)
+    k = int(np.argmin(np.hypot(pl.opp_pos[:, 0] - me.x, pl.opp_pos[:, 1] - me.y)))
+    ox, oy = (float(q) for q in pl.opp_pos[k])
+    away = math.atan2(me.y - oy, me.x - ox)
+    r = me.ptype.player_size + float(me.sp.ball_size) + 0.3
+    tx, ty = me.x + me.vx + r * math.cos(away), me.y + me.vy + r * math.sin(away)
+    return accelerate_ball(me, ball, tx - ball.x, ty - ball.y, c, several=False)
 
 
 # ---------------------------------------------------------------------- support off the ball
@@ -390,3 +407,76 @@ def support_position(w: WorldModel, index: int, tx: float, ty: float, x_max: flo
             best, best_score = (cx, cy), score
     return best
 
+
+
+# ---------------------------------------------------------------------- interception
+
+INTERCEPT_HORIZON = 50
+INTERCEPT_SLACK = 0.15  # m of the kickable area kept as a margin against the ball's noise
+
+
+def _reach_in(me: Me, px: float, py: float, cycles: int) -> tuple[bool, bool]:
+    """Can I be within the kickable area of (px, py) after `cycles` cycles? (reachable, with a turn
+    first). Dashes accelerate from my current velocity (`dash_power_rate x effort`, capped at my
+    speed max, decaying with `player_decay`), either at once in the point's direction (v19's
+    directional dash at the server's side/back rate) or after one turn cycle at the full rate: the
+    acceleration phase that `high.intercept_cycles` leaves out."""
+    from soccerdecide.soccer2d.server.physics import dash_dir_rate
+
+    reach = me.kickable_area - INTERCEPT_SLACK
+    dx, dy = px - (me.x + me.vx * (1 - me.ptype.player_decay ** cycles) / (1 - me.ptype.player_decay)), \
+        py - (me.y + me.vy * (1 - me.ptype.player_decay ** cycles) / (1 - me.ptype.player_decay))
+    dist = math.hypot(dx, dy) - reach
+    if dist <= 0.0:
+        return True, False
+    rel = abs(((math.degrees(math.atan2(dy, dx)) - me.body) + 180.0) % 360.0 - 180.0)
+    accel = float(me.sp.maxpower) * me.ptype.dash_power_rate * me.effort
+    for turn_first in (False, True):
+        if turn_first and rel <= 10.0:
+            continue
+        rate = 1.0 if turn_first else dash_dir_rate(rel, float(me.sp.side_dash_rate), float(me.sp.back_dash_rate))
+        n = cycles - (1 if turn_first else 0)
+        v = run = 0.0
+        for _ in range(max(n, 0)):
+            v = min(v + accel * rate, me.ptype.player_speed_max)
+            run += v
+            v *= me.ptype.player_decay
+        if run >= dist:
+            return True, turn_first
+    return False, False
+
+
+def intercept(me: Me, ball: Ball, c: Commands) -> str:
+    """Go for the first point of the ball's path I can reach in time (`_reach_in`), dashing toward it
+    in its direction when no turn is needed, else turning first; within reach: wait facing it."""
+    from soccerdecide.soccer2d.team.skills.low import dash_to_position, omni_dash, turn_to
+
+    if math.hypot(ball.x - me.x, ball.y - me.y) <= me.kickable_area:
+        return "kickable"
+    decay = float(me.sp.ball_decay)
+    x, y, vx, vy = ball.x, ball.y, ball.vx, ball.vy
+    target = None
+    for k in range(1, INTERCEPT_HORIZON + 1):
+        x, y, vx, vy = x + vx, y + vy, vx * decay, vy * decay
+        if abs(x) > HALF_LENGTH + 3.0 or abs(y) > HALF_WIDTH + 3.0:
+            break
+        ok, turn_first = _reach_in(me, x, y, k)
+        if ok:
+            target = (x, y, turn_first)
+            break
+    if target is None:
+        return high.intercept(me, ball, c, omni=True)
+    tx, ty, turn_first = target
+    if math.hypot(tx - me.x, ty - me.y) <= me.kickable_area - INTERCEPT_SLACK:
+        rel = me.angle_to(ball.x, ball.y)
+        if abs(rel) > 10.0:
+            turn_to(me, me.body + rel, c)
+        return "waiting"
+    rel = me.angle_to(tx, ty)
+    if turn_first and abs(rel) > 10.0:
+        turn_to(me, me.body + rel, c)
+    elif abs(rel) <= 10.0:
+        dash_to_position(me, tx, ty, c, tolerance=0.2)
+    else:
+        omni_dash(me, tx, ty, c)
+    return "moving"
