@@ -183,7 +183,7 @@ class TeamBrain:
         plan = {"kickable": kickable, "cycles": cycles, "idx": idx, "path": path, "chaser": chaser,
                 "d_ball": d_ball, "mode_age": v.time - self.mode_start, "opp_first": opp_first,
                 "opp_control": opp_control, "defending": defending, "pressers": order[:2],
-                "attacking": bool(kickable[:11].any()) or (our_first < opp_first and not opp_control)}
+                "attacking": bool(kickable[:11].any())}
         v.cache["base"] = plan
         return plan
 

@@ -28,7 +28,7 @@ written here in our own terms, one step deep):
 Each safe kick is worth the field value of where the ball ends (`field_value`: x plus up to 40 for
 nearness to the goal, HELIOS-base's sample evaluator) less a risk term; the best one is played.
 
-Support (`support_position`): while we have the ball or reach it first, the field players off the
+Support (`support_position`): while a team-mate has the ball, the field players off the
 ball move up (the formation shifted forward) but stay onside, and a player near the ball steps to
 the nearby spot farthest from opponents from which a pass lane is open.
 """
@@ -58,6 +58,8 @@ DRIBBLE_MARGIN = 1.0  # cycles
 RISKY = 0.0  # cycles: a pass or dribble with a margin below the safe one but above this is risky: worth less
 RISK_COST = 4.0  # value per cycle of margin short of the safe one
 HOLD_PATIENCE = 1.5  # value a held ball loses per cycle held (the holder must do something)
+OWN_THIRD_X = -25.0  # from deeper than this: no risky pass or dribble, no holding near an opponent
+OWN_THIRD_PRESS = 8.0  # m: ... an opponent this near
 SHOT_RANGE = 26.0  # m
 SHOT_MARGIN = 0.5
 PASS_END_SPEEDS = (0.9, 1.5, 2.0)
@@ -135,6 +137,8 @@ class Planner:
     def __init__(self, w: WorldModel, me: Me, ball: Ball, held: int = 0) -> None:
         v = w.view
         self.held = held  # cycles this player has held the ball already
+        # a ball lost in our third is a shot against us: only safe kicks there
+        self.risky = PASS_MARGIN if ball.x < OWN_THIRD_X else RISKY
         self.w, self.me, self.ball = w, me, ball
         self.decay = float(v.sp.ball_decay)
         self.mates = _players(w, True)
@@ -257,7 +261,7 @@ class Planner:
                     if math.hypot(pts[-1, 0] - bx, pts[-1, 1] - by) < L - 1.0:
                         continue  # stops short
                     margin = self._race(pts, ts, mx, my, ptype.player_speed_max)
-                    if margin < RISKY:
+                    if margin < self.risky:
                         continue
                     if best is None or margin > best[0]:
                         best = (margin, speed, several)
@@ -293,7 +297,7 @@ class Planner:
                 margin = float((t - my_t[None, :]).min())
             else:
                 margin = math.inf
-            if margin < RISKY:
+            if margin < (DRIBBLE_MARGIN if self.ball.x < OWN_THIRD_X else RISKY):
                 continue
             value = field_value(tx, ty) - 1.0 - 0.5 * max(0.0, 4.0 - margin) - 3.0 * turn \
                 - RISK_COST * max(0.0, DRIBBLE_MARGIN - margin)
@@ -311,10 +315,13 @@ class Planner:
         options = self.shots() + self.passes() + self.dribbles()
         here = field_value(me.x, me.y)
         pressed = self.nearest_opp < PRESSED
-        hold = Option("hold", here - (8.0 if pressed else 4.0) - HOLD_PATIENCE * self.held)
-        options.append(hold)
-        if me.x < -25.0 and self.nearest_opp < 6.0:
+        own_third = self.ball.x < OWN_THIRD_X
+        if not (own_third and self.nearest_opp < OWN_THIRD_PRESS):
+            options.append(Option("hold", here - (8.0 if pressed else 4.0) - HOLD_PATIENCE * self.held))
+        if own_third and self.nearest_opp < OWN_THIRD_PRESS:
             options.append(Option("clear", here - 6.0))
+        if not options:
+            options.append(Option("hold", here - 8.0))
         return max(options, key=lambda o: o.value)
 
 
@@ -380,11 +387,14 @@ def _lane_clearance(opps: np.ndarray, ax: float, ay: float, bx: float, by: float
 
 
 def support_position(w: WorldModel, index: int, tx: float, ty: float, x_max: float) -> tuple[float, float]:
-    """Where a field player off the ball goes while we have it: his formation place (tx, ty) moved
-    up by `ATTACK_PUSH`, onside, and near the ball the spot around it (within 5 m) that is farthest
-    from the opponents and has an open lane from the ball."""
+    """Where a field player off the ball goes while a team-mate has it: his formation place (tx, ty)
+    moved up by `ATTACK_PUSH`, onside, and near the ball the spot around it (within 5 m) that is
+    farthest from the opponents and has an open lane from the ball. The defenders keep their places
+    while the ball is in our third."""
     v = w.view
     bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
+    if index <= 4 and bx < OWN_THIRD_X:
+        return tx, ty  # the back line keeps its shape while the ball is in our third
     line = offside_line(w) - ONSIDE_GAP
     tx = min(tx + ATTACK_PUSH[index], x_max, max(line, 0.0) if tx + ATTACK_PUSH[index] > 0.0 else HALF_LENGTH)
     if math.hypot(tx - bx, ty - by) > SUPPORT_NEAR:
