@@ -10,23 +10,26 @@ ball on the real server), clears whenever an opponent is within 8 m in our third
 least congested team-mate ahead whatever the race for the ball.
 
 `play_ball` instead evaluates, every cycle the ball is kickable, a set of kicks on what the player's
-world model holds (every player known, not only those in the view cone), as HELIOS-base's action
-chain does (`helios-base/src/player/planner`: pass, dribble, shoot generators and a field evaluator;
+world model holds (every player known, not only those in the view cone), in the manner of
+HELIOS-base's action chain (pass, dribble and shot generators scored by its sample field evaluator;
 written here in our own terms, one step deep):
 
 * **shots** at 9 points of the goal mouth at the fastest speed one kick gives (two kicks with
-  nobody near): taken when no opponent reaches the ball's path before it (the goalie with his catch
-  reach and a reaction cycle), within `SHOT_RANGE`;
-* **passes** to every known team-mate, at his place and at points 3-6 m ahead of him, each with a
-  few end speeds: safe when every opponent reaches each point of the ball's path (cycle by cycle,
-  the server's decay) at least `PASS_MARGIN` cycles after the ball, and the receiver is there in
-  time;
-* **dribbles** in 7 directions around the goal direction: safe when every opponent is
-  `DRIBBLE_MARGIN` cycles behind me on the way;
-* **hold** (shield the ball away from the nearest opponent) and, pressed in our third, **clear**.
+  nobody within 4 m): taken when no opponent reaches the ball's path, cycle by cycle, before it (the
+  goalie with his catch reach and a reaction cycle), within `SHOT_RANGE`; always preferred;
+* **passes** to every known team-mate (onside, seen within `STALE` cycles), at his place and at
+  points 3-6 m ahead of him, each with three end speeds: he takes the ball at the first point of
+  its path he reaches no later than it; the margin is by how many cycles every opponent is later
+  than the ball up to there (and later than him there); `PASS_MARGIN` is safe, down to `RISKY` a
+  pass costs `RISK_COST` per missing cycle (in our third only safe passes);
+* **dribbles** in 7 directions around the goal direction (a turn costs, against dithering): the
+  margin by which every opponent is behind me on the way, judged as the passes;
+* **hold** (shield the ball away from the nearest known opponent, losing `HOLD_PATIENCE` per cycle
+  held) and, in our third with an opponent within `OWN_THIRD_PRESS`, **clear** instead of holding.
 
-Each safe kick is worth the field value of where the ball ends (`field_value`: x plus up to 40 for
-nearness to the goal, HELIOS-base's sample evaluator) less a risk term; the best one is played.
+Each kick is worth the field value of where the ball ends (`field_value`: x plus up to 40 for
+nearness to the goal, as HELIOS-base's sample evaluator) less the risk terms; the best is played.
+The kicks themselves are `low.accelerate_ball`'s: one kick, or a preparing kick and the kick.
 
 Support (`support_position`): while a team-mate has the ball, the field players off the
 ball move up (the formation shifted forward) but stay onside, and a player near the ball steps to
