@@ -118,3 +118,16 @@ def test_the_interception_counts_the_acceleration_from_standing() -> None:
     assert status == "moving" and len(c.queue) == 1
     kind, args = c.queue[0]
     assert kind == "dash" or (kind == "turn" and abs(args[0]) > 10.0)
+
+
+def test_a_set_play_kick_is_a_safe_one_kick_pass_or_nothing() -> None:
+    # goal kick: a team-mate free on the wing, the opponents 9 m and more away
+    w, me, ball = _world((-47.0, -9.0), (-46.6, -9.0), {5: (-32.0, -25.0), 6: (-36.0, -2.0)},
+                         {11: (50.0, 0.0), 18: (-36.5, -3.5), 19: (-30.0, 0.0)})
+    c = Commands()
+    assert O.set_play_pass(w, me, ball, c)
+    assert len(c.queue) == 1 and c.queue[0][0] == "kick"
+    # every team-mate marked: no pass (the caller clears)
+    w, me, ball = _world((-47.0, -9.0), (-46.6, -9.0), {6: (-36.0, -2.0)},
+                         {11: (50.0, 0.0), 18: (-36.5, -2.5), 19: (-37.0, -1.5)})
+    assert not O.set_play_pass(w, me, ball, Commands())

@@ -218,10 +218,13 @@ def we_kick_off(w: WorldModel) -> bool:
     return (w.our_side == "l") == first
 
 
-def set_play_kick(ctx: Context, c: Commands, corner: bool = False) -> str:
-    """A set-play kick: a cross from a corner, else a pass to the least congested team-mate, else clear."""
+def set_play_kick(ctx: Context, c: Commands, corner: bool = False, w: WorldModel | None = None) -> str:
+    """A set-play kick: a cross from a corner, else (with `w`: the offence planner's best safe pass)
+    a pass to the least congested team-mate, else clear."""
     if corner:
         return A.cross(ctx, c)
+    if w is not None and offence.set_play_pass(w, ctx.me, ctx.ball, c):
+        return "kicked"
     r = T.least_congested_teammate(ctx.ego, "ahead") or T.least_congested_teammate(ctx.ego, "any")
     if r is not None:
         return high.pass_ball(ctx.me, ctx.ball, r.x, r.y, c)
@@ -516,7 +519,7 @@ class BaseAgent:
                 turn_to(me, me.body + rel, c)
             return
         ctx = self._ctx(w)
-        set_play_kick(ctx, c, corner=base == "corner_kick")
+        set_play_kick(ctx, c, corner=base == "corner_kick", w=w if self.offence else None)
         self.brain.set_play_kicker = i
 
     def goalie(self, w: WorldModel, c: Commands, me: Me, plan: dict) -> None:
@@ -526,7 +529,7 @@ class BaseAgent:
         ball = Ball.from_world(w)
         if w.ball_caught_by_me:
             if plan["mode_age"] >= GOALIE_HOLD:
-                set_play_kick(self._ctx(w), c)
+                set_play_kick(self._ctx(w), c, w=w if self.offence else None)
                 self.brain.set_play_kicker = 0
             return
         own_set_play = pm != "play_on" and w.mode_side == "our"
@@ -537,7 +540,7 @@ class BaseAgent:
             elif not kickable:
                 move_to(me, bx, by, c, tolerance=0.7 * me.kickable_area)
             elif plan["mode_age"] >= SET_PLAY_WAIT:
-                set_play_kick(self._ctx(w), c)
+                set_play_kick(self._ctx(w), c, w=w if self.offence else None)
                 self.brain.set_play_kicker = 0
             return
         if pm != "play_on":

@@ -347,6 +347,23 @@ def play_ball(w: WorldModel, ctx: A.Context, c: Commands, held: int = 0) -> tupl
     return opt, status
 
 
+def set_play_pass(w: WorldModel, me: Me, ball: Ball, c: Commands) -> bool:
+    """A set-play kick (free kick, kick-in, goal kick, the goalie's caught ball): the best safe pass
+    of one kick (a second touch would be the free-kick fault), if there is one. Read from a real game:
+    a goal kick to the least congested team-mate stopped where HELIOS's forward took it first."""
+    pl = Planner(w, me, ball)
+    pl.risky = PASS_MARGIN
+    pl.nearest_opp = 0.0  # no preparing kick
+    options = [o for o in pl.passes() if not o.several]
+    if not options:
+        return False
+    o = max(options, key=lambda q: q.value)
+    dx, dy = o.tx - ball.x, o.ty - ball.y
+    L = max(math.hypot(dx, dy), 1e-6)
+    accelerate_ball(me, ball, dx / L * o.speed, dy / L * o.speed, c, several=False)
+    return True
+
+
 def _hold(pl: Planner, c: Commands) -> str:
     """Shield the ball: keep it next to me on the side away from the nearest opponent the world model
     knows (seed B's HOLD_BALL looks only at the opponents in the view cone), as still as it can be."""
