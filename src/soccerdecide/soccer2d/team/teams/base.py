@@ -370,10 +370,7 @@ class BaseAgent:
         if defending and i in pressers and not chasing:
             self.press(w, c, me, plan, block=i == pressers[0])
         elif (plan["chaser"] == i and not mate_has_ball) or chasing:
-            if self.offence:
-                offence.intercept(me, Ball.from_world(w), c)
-            else:
-                high.intercept(me, Ball.from_world(w), c, omni=self.defend)
+            high.intercept(me, Ball.from_world(w), c, omni=self.defend)
         elif not (self.defend and not mate_has_ball and self.mark(w, c, me, plan)):
             self.chase_until = -1
             self.position(w, c, me, defending=defending, attacking=plan["attacking"])
