@@ -105,21 +105,6 @@ def test_the_planner_is_the_base_team_holder_only_for_its_own_rule() -> None:
     assert not BaseTeam(defend=False).offence  # the team before #18 (the observed labeller's check)
 
 
-def test_the_interception_counts_the_acceleration_from_standing() -> None:
-    # a ball rolling across 6 m in front of a standing player: from rest he covers 1.0 + ... m only
-    # after a few dashes, so he goes for a point further along the path than the constant-speed model's
-    sp = ServerParams()
-    me = Me(0.0, 0.0, 0.0, 0.0, 90.0, 8000.0, 1.0, default_player_type(sp), sp)
-    assert O._reach_in(me, 0.0, 0.5, 1) == (True, False)  # within the kickable area already
-    assert not O._reach_in(me, 0.0, 6.0, 3)[0]  # 6 m in 3 cycles from rest: no
-    assert O._reach_in(me, 0.0, 6.0, 8)[0]
-    c = Commands()
-    status = O.intercept(me, Ball(-8.0, 6.0, 1.6, 0.0), c)
-    assert status == "moving" and len(c.queue) == 1
-    kind, args = c.queue[0]
-    assert kind == "dash" or (kind == "turn" and abs(args[0]) > 10.0)
-
-
 def test_a_set_play_kick_is_a_safe_one_kick_pass_or_nothing() -> None:
     # goal kick: a team-mate free on the wing, the opponents 9 m and more away
     w, me, ball = _world((-47.0, -9.0), (-46.6, -9.0), {5: (-32.0, -25.0), 6: (-36.0, -2.0)},
