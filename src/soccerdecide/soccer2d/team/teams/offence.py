@@ -31,9 +31,9 @@ Each kick is worth the field value of where the ball ends (`field_value`: x plus
 nearness to the goal, as HELIOS-base's sample evaluator) less the risk terms; the best is played.
 The kicks themselves are `low.accelerate_ball`'s: one kick, or a preparing kick and the kick.
 
-Support (`support_position`): while a team-mate has the ball, the field players off the
-ball move up (the formation shifted forward) but stay onside, and a player near the ball steps to
-the nearby spot farthest from opponents from which a pass lane is open.
+Support (`support_position`): while a team-mate has the ball, the forwards off the ball move up
+(their formation places shifted forward) but stay onside, and one near the ball steps to the nearby
+spot farthest from opponents from which a pass lane is open.
 """
 
 from __future__ import annotations
@@ -381,6 +381,8 @@ def _hold(pl: Planner, c: Commands) -> str:
 # ---------------------------------------------------------------------- support off the ball
 
 ATTACK_PUSH = (0.0, 3.0, 3.0, 3.0, 3.0, 7.0, 7.0, 7.0, 10.0, 10.0, 10.0)  # m forward, by index
+SUPPORT_FROM = 8  # index: only the forwards make support runs (with the midfield and the back line
+# moving up too, three full games against HELIOS-base lost 0-12 each: the ball lost, the team was out of shape)
 SUPPORT_NEAR = 25.0  # m: players this near the ball look for an open spot around their place
 SUPPORT_RADII = (2.5, 5.0)
 ONSIDE_GAP = 1.0  # m behind the offside line
@@ -409,12 +411,12 @@ def _lane_clearance(opps: np.ndarray, ax: float, ay: float, bx: float, by: float
 def support_position(w: WorldModel, index: int, tx: float, ty: float, x_max: float) -> tuple[float, float]:
     """Where a field player off the ball goes while a team-mate has it: his formation place (tx, ty)
     moved up by `ATTACK_PUSH`, onside, and near the ball the spot around it (within 5 m) that is
-    farthest from the opponents and has an open lane from the ball. The defenders keep their places
-    while the ball is in our third."""
+    farthest from the opponents and has an open lane from the ball. Only the forwards
+    (`SUPPORT_FROM`): the others keep the formation's places."""
     v = w.view
     bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
-    if index <= 4 and bx < OWN_THIRD_X:
-        return tx, ty  # the back line keeps its shape while the ball is in our third
+    if index < SUPPORT_FROM:
+        return tx, ty  # defenders and midfielders keep the formation's shape
     line = offside_line(w) - ONSIDE_GAP
     tx = min(tx + ATTACK_PUSH[index], x_max, max(line, 0.0) if tx + ATTACK_PUSH[index] > 0.0 else HALF_LENGTH)
     if math.hypot(tx - bx, ty - by) > SUPPORT_NEAR:
