@@ -380,7 +380,7 @@ def _hold(pl: Planner, c: Commands) -> str:
 
 # ---------------------------------------------------------------------- support off the ball
 
-ATTACK_PUSH = (0.0, 3.0, 3.0, 3.0, 3.0, 7.0, 7.0, 7.0, 10.0, 10.0, 10.0)  # m forward, by index
+FORWARD_PUSH = 10.0  # m: a forward's place moves up this much
 SUPPORT_FROM = 8  # index: only the forwards make support runs (with the midfield and the back line
 # moving up too, three full games against HELIOS-base lost 0-12 each: the ball lost, the team was out of shape)
 SUPPORT_NEAR = 25.0  # m: players this near the ball look for an open spot around their place
@@ -410,7 +410,7 @@ def _lane_clearance(opps: np.ndarray, ax: float, ay: float, bx: float, by: float
 
 def support_position(w: WorldModel, index: int, tx: float, ty: float, x_max: float) -> tuple[float, float]:
     """Where a field player off the ball goes while a team-mate has it: his formation place (tx, ty)
-    moved up by `ATTACK_PUSH`, onside, and near the ball the spot around it (within 5 m) that is
+    moved up by `FORWARD_PUSH`, onside, and near the ball the spot around it (within 5 m) that is
     farthest from the opponents and has an open lane from the ball. Only the forwards
     (`SUPPORT_FROM`): the others keep the formation's places."""
     v = w.view
@@ -418,7 +418,7 @@ def support_position(w: WorldModel, index: int, tx: float, ty: float, x_max: flo
     if index < SUPPORT_FROM:
         return tx, ty  # defenders and midfielders keep the formation's shape
     line = offside_line(w) - ONSIDE_GAP
-    tx = min(tx + ATTACK_PUSH[index], x_max, max(line, 0.0) if tx + ATTACK_PUSH[index] > 0.0 else HALF_LENGTH)
+    tx = min(tx + FORWARD_PUSH, x_max, max(line, 0.0) if tx + FORWARD_PUSH > 0.0 else HALF_LENGTH)
     if math.hypot(tx - bx, ty - by) > SUPPORT_NEAR:
         return tx, ty
     ks = [k for k in range(11, 22) if np.isfinite(v.pos[k]).all()]
