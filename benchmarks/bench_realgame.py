@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import statistics
 import tempfile
 from collections import Counter
@@ -124,7 +125,16 @@ def _base_only() -> str:
     previous = (Path(__file__).resolve().parent / "results" / "realgame.md").read_text()
     body = previous.split("\n", 1)[1].rsplit("\n_Measured ", 1)
     old_date = body[1].split(" on ", 1)[0] if len(body) > 1 else "an earlier run"
-    lines = [ln for ln in body[0].rstrip().split("\n") if not ln.startswith("Re-measured:")]
+    earlier = re.search(r"the other rows are from the full run of ([^.]+UTC)", body[0])
+    if earlier:  # a re-measure of a re-measure: the other rows are still from that full run
+        old_date = earlier.group(1)
+    lines = []
+    for ln in body[0].rstrip().split("\n"):
+        if ln.startswith("Re-measured:"):
+            continue
+        if not ln and lines and not lines[-1]:
+            continue  # the blank line that followed it
+        lines.append(ln)
     print(f"real games into {OUT}", flush=True)
     row = _row("base vs HELIOS", _games("base-helios", ours("base"), helios(), GAMES))
     now = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
