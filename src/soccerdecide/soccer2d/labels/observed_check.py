@@ -91,7 +91,8 @@ def play_recorded(seed: int, cycles: int, folder: str | Path, *, left: str = "sc
                   name: str | None = None) -> tuple[Path, DecisionRecorder]:
     """Play `left` against `right` for `cycles`, logging .rcg/.rcl into `folder`; both teams' decisions.
 
-    Base-family teams play with `defend=False`: against pressing and tackling teams (the default
+    Base-family teams play with `defend=False` (and the base team with seed B's holder, not the
+    offence planner, whose kicks are not the 15 actions): against pressing and tackling teams (the default
     since issue #18) a decision is often cut short by the opponent, and the observed labeller then
     reads another outcome (agreement 0.70 instead of 0.90 on the same set-up, measured in #18)."""
     from soccerdecide.soccer2d.server.match import Match
@@ -104,6 +105,8 @@ def play_recorded(seed: int, cycles: int, folder: str | Path, *, left: str = "sc
     for team in (lt, rt):  # decisions run to their outcome: no pressing or tackles cutting them short
         if hasattr(team, "defend"):
             team.defend = False
+        if hasattr(team, "offence"):
+            team.offence = False  # the base team's planner chooses kicks, not the 15 actions recorded here
     rec = DecisionRecorder()
     rec.wrap(lt, "l")
     rec.wrap(rt, "r")
