@@ -40,6 +40,7 @@ from soccerdecide.soccer2d.team.regions import DEFENCE
 from soccerdecide.soccer2d.team.skills import high
 from soccerdecide.soccer2d.team.skills.intermediate import move_to
 from soccerdecide.soccer2d.team.skills.low import Ball, Me, turn_to
+from soccerdecide.soccer2d.team.teams import offence
 from soccerdecide.soccer2d.team.worldmodel import EgoWorld
 
 ActionSelector = Callable[[np.ndarray, EgoWorld], int]
@@ -228,10 +229,13 @@ def we_kick_off(w: WorldModel) -> bool:
     return (w.our_side == "l") == first
 
 
-def set_play_kick(ctx: Context, c: Commands, corner: bool = False) -> str:
-    """A set-play kick: a cross from a corner, else a pass to the least congested team-mate, else clear."""
+def set_play_kick(ctx: Context, c: Commands, corner: bool = False, w: WorldModel | None = None) -> str:
+    """A set-play kick: a cross from a corner, else (with `w`: the offence planner's best safe pass)
+    a pass to the least congested team-mate, else clear."""
     if corner:
         return A.cross(ctx, c)
+    if w is not None and offence.set_play_pass(w, ctx.me, ctx.ball, c):
+        return "kicked"
     r = T.least_congested_teammate(ctx.ego, "ahead") or T.least_congested_teammate(ctx.ego, "any")
     if r is not None:
         return high.pass_ball(ctx.me, ctx.ball, r.x, r.y, c)
@@ -239,11 +243,14 @@ def set_play_kick(ctx: Context, c: Commands, corner: bool = False) -> str:
 
 
 class BaseAgent:
-    def __init__(self, index: int, brain: TeamBrain, selector: ActionSelector, defend: bool = True) -> None:
+    def __init__(self, index: int, brain: TeamBrain, selector: ActionSelector, defend: bool = True,
+                 offence: bool = False) -> None:
         self.index = index
         self.brain = brain
         self.selector = selector
         self.defend = defend
+        self.offence = offence
+        self.held, self.held_time = 0, -100  # cycles the ball has been held in a row (offence)
         self.chase_until = -1
         self.last_catch = -100
         self.last_tackle = -100
@@ -292,10 +299,12 @@ class BaseAgent:
             c.turn_neck(delta)
 
     def position(self, w: WorldModel, c: Commands, me: Me, keep_away: bool = False,
-                 defending: bool = False) -> None:
+                 defending: bool = False, attacking: bool = False) -> None:
         v = w.view
         bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
         tx, ty = strategic_position(self.index, bx, by, defending)
+        if attacking and self.offence and self.index > 0:
+            tx, ty = offence.support_position(w, self.index, tx, ty, X_RANGE[self.index][1])
         if keep_away:
             d = math.hypot(tx - bx, ty - by)
             if d < SET_PLAY_DISTANCE:
@@ -307,6 +316,16 @@ class BaseAgent:
     def hold_ball(self, w: WorldModel, c: Commands) -> None:
         started = _time.perf_counter()
         ctx = self._ctx(w)
+        if self.offence:
+            self.held = self.held + 1 if self.held_time == w.time - 1 else 0
+            self.held_time = w.time
+            opt, status = offence.play_ball(w, ctx, c, self.held)
+            if opt.kind != "hold":
+                self.held_time = -100
+            self.brain.decision_seconds.append(_time.perf_counter() - started)
+            self.last_action = None
+            self.chase_until = w.time + CHASE_OWN_BALL if opt.kind == "dribble" and status == "kicked" else -1
+            return
         attrs = compute_attributes(ctx.ego)
         action = int(self.selector(attrs, ctx.ego))
         self.brain.decision_seconds.append(_time.perf_counter() - started)
@@ -365,7 +384,7 @@ class BaseAgent:
             high.intercept(me, Ball.from_world(w), c, omni=self.defend)
         elif not (self.defend and not mate_has_ball and self.mark(w, c, me, plan)):
             self.chase_until = -1
-            self.position(w, c, me, defending=defending)
+            self.position(w, c, me, defending=defending, attacking=plan["ours_kickable"])
         self.look(w, c, False)
 
     def tackle(self, w: WorldModel, c: Commands, me: Me, plan: dict) -> bool:
@@ -499,7 +518,7 @@ class BaseAgent:
                 turn_to(me, me.body + rel, c)
             return
         ctx = self._ctx(w)
-        set_play_kick(ctx, c, corner=base == "corner_kick")
+        set_play_kick(ctx, c, corner=base == "corner_kick", w=w if self.offence else None)
         self.brain.set_play_kicker = i
 
     def goalie(self, w: WorldModel, c: Commands, me: Me, plan: dict) -> None:
@@ -509,7 +528,7 @@ class BaseAgent:
         ball = Ball.from_world(w)
         if w.ball_caught_by_me:
             if plan["mode_age"] >= GOALIE_HOLD:
-                set_play_kick(self._ctx(w), c)
+                set_play_kick(self._ctx(w), c, w=w if self.offence else None)
                 self.brain.set_play_kicker = 0
             return
         own_set_play = pm != "play_on" and w.mode_side == "our"
@@ -520,7 +539,7 @@ class BaseAgent:
             elif not kickable:
                 move_to(me, bx, by, c, tolerance=0.7 * me.kickable_area)
             elif plan["mode_age"] >= SET_PLAY_WAIT:
-                set_play_kick(self._ctx(w), c)
+                set_play_kick(self._ctx(w), c, w=w if self.offence else None)
                 self.brain.set_play_kicker = 0
             return
         if pm != "play_on":
@@ -692,8 +711,9 @@ class BaseTeam:
     outcome instead of being cut short by a tackle)."""
 
     def __init__(self, name: str = "base", action_selector: ActionSelector | None = None,
-                 defend: bool = True) -> None:
+                 defend: bool = True, offence: bool | None = None) -> None:
         self.name = name
+        self.offence = (action_selector is None and defend) if offence is None else offence
         self.action_selector = action_selector or base_selector
         self.defend = defend
         self.brains: list[TeamBrain] = []
@@ -701,7 +721,7 @@ class BaseTeam:
     def create_agents(self, side: str) -> list[BaseAgent]:
         brain = TeamBrain(own_kicks=self.defend)
         self.brains.append(brain)
-        return [BaseAgent(k, brain, self.action_selector, self.defend) for k in range(11)]
+        return [BaseAgent(k, brain, self.action_selector, self.defend, self.offence) for k in range(11)]
 
     @property
     def decision_seconds(self) -> list[float]:
