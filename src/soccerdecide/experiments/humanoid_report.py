@@ -357,12 +357,12 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
         *goal_table(res),
         "",
         f"Goal (issue 16), on the {cfg['trials']} test placements against the operator the engine learned from: "
-        "success in >= 95 % of the trials, no more action changes and falls per trial (means), mean time total "
-        "no more than 15 % above the operator's (paired: placements where both have it; faster is fine). The last "
-        "column is not a criterion: the mean time to the goal state (the timeout where not reached) over every "
-        "placement, against the operator's; the time total is missing in a trial whose goal state came before "
-        "the robot stood lined up at the ball (the trial ends at the goal state), so where (n=...) is small the "
-        "last column is the fuller measure of time.",
+        "success in >= 95 % of the trials, no more action changes and falls per trial (means), and a mean time to "
+        "the goal state (the timeout where it was not reached) no more than 15 % above the operator's, over every "
+        "placement (paired; faster is fine). The last column is seed A's time total (the first time the robot "
+        "stands at the ball lined up within the tolerance), shown and not a criterion: it is missing in a trial "
+        "whose goal state came before such a moment (the trial ends at the goal state), and its mean over the "
+        "placements that have it (n=...) favours the engines that end that way.",
         "",
         "## Does the engine beat the operator it learned from?",
         "",
