@@ -122,8 +122,11 @@ def main() -> str:
         "Data: `make_classification(n_samples=256000, n_features=8, n_informative=6, n_redundant=1, "
         "n_classes=6, n_clusters_per_class=2, random_state=1)`. Fit: L=2, Q=100 per class, e(R), CF_II, "
         "single winner, 3 weight-learning passes; each fit in a fresh child process.",
-        f"Measured under load: 1-minute load average {load:.1f} on 2 cores at the start (other engineers' "
-        "jobs), so wall times are inflated; CPU seconds (process time) are given next to them.",
+        (f"Measured under load: 1-minute load average {load:.1f} on 2 cores at the start (other engineers' "
+         "jobs), so wall times are inflated; CPU seconds (process time) are given next to them."
+         if load >= 1.5 else
+         f"Measured on the idle machine (1-minute load average {load:.1f} on 2 cores at the start); CPU "
+         "seconds (process time) are given next to the wall times."),
         "",
         "| target | measured (median) | target | |",
         "|---|---|---|---|",
