@@ -49,6 +49,7 @@ import numpy as np
 from soccerdecide.atomicio import atomic_write
 from soccerdecide.engine.consistency import Consistency
 from soccerdecide.errors import DataError, SoccerdecideError
+from soccerdecide.experiments import rows_every as rows_ext
 from soccerdecide.experiments.crossval import (
     FitScore,
     confusion,
@@ -58,7 +59,6 @@ from soccerdecide.experiments.crossval import (
     out_of_fold_predictions,
     recall_per_class,
 )
-from soccerdecide.experiments import rows_every as rows_ext
 from soccerdecide.experiments.results_json import jsonable
 from soccerdecide.humanoid.trials import OperatorSpec, TrialResult, TrialThresholds, WorldSpec, run_trials
 from soccerdecide.learn.kinds import KINDS, model_size, save_model
