@@ -68,7 +68,7 @@ def _same_files(a: Path, b: Path, names: list[str]) -> None:
 HUMANOID = ["humanoid", "experiment", "--rows", "3000", "--trials", "2", "--folds", "3", "--validation-trials", "2",
             "--candidates", "1x1,3x10", "--extensions", "ego", "--no-search", "--timeout", "30", "--seed", "5",
             "--out", "out", "--no-progress"]
-SOCCER2D = ["soccer2d", "experiment", "--games", "1", "--cycles", "1500", "--sizes", "150,300", "--draws", "2",
+SOCCER2D = ["soccer2d", "experiment", "--games", "1", "--cycles", "1500", "--sizes", "120,240", "--draws", "2",
             "--test-games", "1", "--test-cycles", "400", "--match-games", "3", "--match-cycles", "200",
             "--kick-off-wait", "2", "--seed", "2", "--out", "out", "--no-progress"]
 

@@ -24,11 +24,16 @@ def test_signature_spelling():
 
 
 def test_every_export_is_a_kernel_with_its_arity():
+    import ast
     import inspect
 
+    # arity from the kernels' source: once the compiled module is loaded the module attribute is the
+    # type guard (`*values`), whatever ran before this test in the process
+    defs = {node.name: len(node.args.args) for node in ast.walk(ast.parse(inspect.getsource(kernels)))
+            if isinstance(node, ast.FunctionDef)}
     for name, (_, args) in kernels.AOT_EXPORTS.items():
         assert name in kernels.KERNELS
-        assert len(args.split()) == len(inspect.signature(getattr(kernels, name)).parameters), name
+        assert len(args.split()) == defs[name], name
 
 
 def test_the_guard_calls_the_compiled_code_only_with_the_exported_types():

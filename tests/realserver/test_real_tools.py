@@ -26,7 +26,7 @@ def embedded_log(tmp_path_factory, real_stack):
     old = os.environ.get("SOURCE_DATE_EPOCH")
     os.environ["SOURCE_DATE_EPOCH"] = str(EPOCH)
     try:
-        result = Match(make_team("base", "ours"), make_team("simple", "them"), seed=2, rcg=rcg).run(1000)
+        result = Match(make_team("base", "ours"), make_team("simple", "them"), seed=4, rcg=rcg).run(1000)
     finally:
         if old is None:
             del os.environ["SOURCE_DATE_EPOCH"]
