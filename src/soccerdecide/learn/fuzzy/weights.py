@@ -311,12 +311,12 @@ class WeightLearner:
             return True
         # weighted vote: a score is a difference of class sums, so near a tie the switch it promises can
         # be lost to rounding (own sum + w * mu rounds back onto the other class's sum: a tie, a reject).
-        # The rule's patterns are the only ones whose class sums move; where the new weight classifies
-        # fewer of them correctly than the old one, the old weight stays (a visit never lowers accuracy).
-        P, _ = self.fire(i)
-        before = self._correct_weight_at(P)
+        # Only the critical patterns can change (a class sum is monotone in w, rounding included); where
+        # the new weight classifies fewer of them correctly than the old one, the old weight stays (a
+        # visit never lowers accuracy).
+        before = self._correct_weight_at(idx)
         self._set_weight(i, old, new)
-        if self._correct_weight_at(P) < before:
+        if self._correct_weight_at(idx) < before:
             self._set_weight(i, new, old)  # the class sums are a function of the weights: restored exactly
             return False
         return True
