@@ -63,12 +63,13 @@ def _check_target(target: Path) -> Path:
 class AtomicFile:
     """A file written under a temporary name beside `path` and moved over `path` by `commit`.
 
-    `file` is the open file (text for mode "w", bytes for "wb"); `compress` gzips what is written.
+    `file` is the open file (text for mode "w", bytes for "wb"); `compress` gzips what is written
+    (at `compresslevel`, gzip's 9 unless told).
     `discard` (or a crash) leaves `path` as it was. Nothing is visible under `path` before `commit`.
     """
 
     def __init__(self, path: str | Path, mode: str = "w", encoding: str | None = "utf-8", *,
-                 compress: bool = False) -> None:
+                 compress: bool = False, compresslevel: int = 9) -> None:
         if mode not in ("w", "wb"):
             raise ValueError(f"atomic files are written whole: mode 'w' or 'wb', not {mode!r}")
         self.path = Path(path)
@@ -85,7 +86,8 @@ class AtomicFile:
             os.close(fd)
             self.tmp.unlink(missing_ok=True)
             raise
-        self._gz = gzip.GzipFile(filename="", mode="wb", fileobj=self._raw, mtime=0) if compress else None
+        self._gz = gzip.GzipFile(filename="", mode="wb", fileobj=self._raw, mtime=0,
+                                 compresslevel=compresslevel) if compress else None
         inner: IO[bytes] = self._gz if self._gz is not None else self._raw
         self._text = None if mode == "wb" else io.TextIOWrapper(inner, encoding=encoding, newline="")
         self.file: IO = inner if self._text is None else self._text

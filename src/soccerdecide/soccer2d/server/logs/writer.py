@@ -86,13 +86,18 @@ def show_line_from_physics(time: int, phys, version: int) -> str:
     return f"(show {time} " + _SHOW_TEMPLATES[version] % tuple(values)
 
 
+# zlib's default level: on a game log (18 MB of text) level 9 took 5.6x as long as level 6 for a file
+# only 5% smaller (3.64 against 3.82 MB; measured side by side, benchmarks/results/experiment2d.md)
+LOG_GZIP_LEVEL = 6
+
+
 class LogFile:
-    """A text log written to a temporary file and moved into place on `close` (gzip if `.gz`):
-    `atomicio.AtomicFile`, line by line."""
+    """A text log written to a temporary file and moved into place on `close` (gzip if `.gz`, at
+    `LOG_GZIP_LEVEL`): `atomicio.AtomicFile`, line by line."""
 
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
-        self._out = AtomicFile(self.path, "w", compress=self.path.suffix == ".gz")
+        self._out = AtomicFile(self.path, "w", compress=self.path.suffix == ".gz", compresslevel=LOG_GZIP_LEVEL)
         self._fh = self._out.file
 
     @property
