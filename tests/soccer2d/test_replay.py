@@ -149,3 +149,44 @@ def test_a_binary_v3_copy_replays_to_the_same_situations(real: Replay, tmp_path)
     a = np.array([s.attributes for s in real.situations()])
     b = np.array([s.attributes for s in binary.situations()])
     np.testing.assert_allclose(a, b, atol=0.01, equal_nan=True)  # 1/65536 m positions, radians
+
+
+def _same_situations(a: Replay, b: Replay) -> int:
+    sa, sb = list(a.situations()), list(b.situations())
+    assert [s.key for s in sa] == [s.key for s in sb]
+    assert [(s.frame, s.playmode) for s in sa] == [(s.frame, s.playmode) for s in sb]
+    for x, y in zip(sa, sb, strict=True):
+        np.testing.assert_array_equal(x.attributes, y.attributes)  # the same floats, not close ones
+    return len(sa)
+
+
+def test_a_lazy_replay_finds_the_same_situations_and_parses_only_kickable_frames(real: Replay, tmp_path) -> None:
+    from soccerdecide.soccer2d.server.logs.model import LazyShow
+
+    lazy = Replay.open(REAL, lazy=True)
+    assert lazy.stoppage == real.stoppage and [f.time for f in lazy.frames] == [f.time for f in real.frames]
+    assert _same_situations(real, lazy) > 50
+    assert all(isinstance(f, LazyShow) for f in lazy.frames)
+    kickable = {i for i in range(len(real)) if real.kickable_players(i)}
+    parsed = {i for i, f in enumerate(lazy.frames) if f._show is not None}
+    assert parsed <= kickable and len(parsed) < 0.7 * len(lazy)
+    # ours: a seeded game written by the simulator (the experiment's case)
+    rcg = tmp_path / "g.rcg.gz"
+    Match(SchemeTeam("a"), BaseTeam("b"), seed=3, rcg=rcg, kick_off_wait=2).run(400)
+    assert _same_situations(Replay.open(rcg), Replay.open(rcg, lazy=True)) > 20
+
+
+def test_a_lazy_replay_names_the_row_of_a_malformed_show_line(tmp_path) -> None:
+    from soccerdecide.errors import DataError
+
+    rcg = tmp_path / "g.rcg"
+    Match(SchemeTeam("a"), BaseTeam("b"), seed=3, rcg=rcg, kick_off_wait=2).run(100)
+    lines = rcg.read_text().splitlines()
+    row = next(i for i, line in enumerate(lines) if line.startswith("(show 50 ")) + 1
+    lines[row - 1] = lines[row - 1].replace("((l 1) ", "((l 1) x ", 1)  # one number too many
+    rcg.write_text("\n".join(lines) + "\n")
+    assert len(Replay.open(rcg).log.unknown_lines) == 1  # the eager reader skips it
+    lazy = Replay.open(rcg, lazy=True)
+    frame = next(i for i, f in enumerate(lazy.frames) if f.time == 50)
+    with pytest.raises(DataError, match=rf"g\.rcg.*row {row}.*malformed show line: player \(l 1\) has 9 numbers"):
+        lazy.kickable_players(frame)

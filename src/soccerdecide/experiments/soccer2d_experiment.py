@@ -197,7 +197,7 @@ def play_training_game(index: int, seed: int, cycles: int, logs: str, gz: bool, 
     t0 = time.perf_counter()
     result = Match(left, right, seed=seed, rcg=rcg, rcl=rcl, kick_off_wait=kick_off_wait).run(cycles)
     game_s = time.perf_counter() - t0
-    replay = Replay.open(rcg, find_rcl=False)  # the scheme needs no kicks: the .rcl stays unread
+    replay = Replay.open(rcg, find_rcl=False, lazy=True)  # no kicks needed (the .rcl stays unread); shows parsed where kickable
     sides = ("l", "r") if label_sides == "both" else (scheme_side,)
     situations = list(replay.situations(sides=sides))
     decisions = scheme_decisions(situations)
@@ -317,7 +317,7 @@ def play_test_game(size: int, draw: int, variant: str, index: int, seed: int, cy
     rcg, rcl = _log_paths(Path(logs), f"test_{size}_d{draw}_{variant}_{index:02d}", gz)
     t0 = time.perf_counter()
     result, selector, tree_side = _tree_game(model_file, "base", index, seed, cycles, rcg, rcl, kick_off_wait)
-    replay = Replay.open(rcg, find_rcl=False)  # the scheme needs no kicks: the .rcl stays unread
+    replay = Replay.open(rcg, find_rcl=False, lazy=True)  # no kicks needed (the .rcl stays unread); shows parsed where kickable
     situations = list(replay.situations(sides=(tree_side,)))
     decisions = scheme_decisions(situations)
     truth = [int(d.action) for d in decisions]

@@ -25,6 +25,7 @@ import numpy as np
 
 from soccerdecide.errors import SoccerdecideError
 from soccerdecide.soccer2d.server._defaults import SERVER_DEFAULTS
+from soccerdecide.soccer2d.server.logs.model import LazyShow
 from soccerdecide.soccer2d.server.logs.rcg import RcgLog, Show, read_rcg
 from soccerdecide.soccer2d.server.logs.rcl import RclEntry, read_rcl
 from soccerdecide.soccer2d.team.attributes import compute_attributes
@@ -123,10 +124,15 @@ class Replay:
         self._default_margin = default_margin
 
     @classmethod
-    def open(cls, rcg: str | Path, rcl: str | Path | None = None, *, find_rcl: bool = True) -> Replay:
-        """Read `rcg` (and `rcl`, or the .rcl next to it when `find_rcl`)."""
+    def open(cls, rcg: str | Path, rcl: str | Path | None = None, *, find_rcl: bool = True,
+             lazy: bool = False) -> Replay:
+        """Read `rcg` (and `rcl`, or the .rcl next to it when `find_rcl`).
+
+        `lazy`: shows are parsed in full only where needed (`LazyShow`: a frame where someone can kick,
+        or one a caller reads); the situations are the same. For a log just written by our simulator
+        (a malformed show line is then an error when used, not a skipped line)."""
         rcg = Path(rcg)
-        log = read_rcg(rcg)
+        log = read_rcg(rcg, lazy_shows=lazy)
         rcl_path = Path(rcl) if rcl is not None else (sibling_rcl(rcg) if find_rcl else None)
         entries = read_rcl(rcl_path) if rcl_path is not None else None
         return cls(log, name=rcg.name, rcl=entries)
@@ -149,22 +155,31 @@ class Replay:
     def kickable_area(self, type_id: int) -> float:
         return self.player_size + self.ball_size + self._margins.get(type_id, self._default_margin)
 
+    def _positions(self, frame: int) -> tuple[float, float, list[tuple[str, int, int, int, float, float]]]:
+        """Ball x, y and every player's (side, unum, type_id, state, x, y) in `frame`."""
+        show = self.frames[frame]
+        if isinstance(show, LazyShow):
+            return show.positions()
+        return show.ball[0], show.ball[1], [(p.side, p.unum, p.type_id, p.state, p.x, p.y) for p in show.players]
+
     def kickable_players(self, frame: int) -> list[tuple[str, int]]:
         """Players who can kick the ball in `frame`, nearest first."""
-        show = self.frames[frame]
-        bx, by = show.ball[0], show.ball[1]
+        bx, by, players = self._positions(frame)
         found = []
-        for p in show.players:
-            if not p.state:
+        for side, unum, type_id, state, x, y in players:
+            if not state:
                 continue
-            d = math.hypot(p.x - bx, p.y - by)
-            if d <= self.kickable_area(p.type_id):
-                found.append((d, p.side, p.unum))
+            d = math.hypot(x - bx, y - by)
+            if d <= self.kickable_area(type_id):
+                found.append((d, side, unum))
         found.sort()
         return [(side, unum) for _, side, unum in found]
 
     def is_goalie(self, frame: int, side: str, unum: int) -> bool:
-        return bool(self.frames[frame].player(side, unum).state & GOALIE_FLAG)
+        for s, u, _, state, _, _ in self._positions(frame)[2]:
+            if s == side and u == unum:
+                return bool(state & GOALIE_FLAG)
+        raise KeyError((side, unum))
 
     # ------------------------------------------------------------------ situations
 

@@ -1,4 +1,4 @@
-"""What a game log (.rcg) holds, in memory: `PlayerShow`, `Show`, `UnknownLine`, `RcgLog`.
+"""What a game log (.rcg) holds, in memory: `PlayerShow`, `Show` (or `LazyShow`), `UnknownLine`, `RcgLog`.
 
 The data model every reader fills (text 4/5/6 in `reader`, binary 3 in `rcg3`) and every writer
 lays out (`lines`, `writer`); fields as the server writes them.
@@ -6,6 +6,7 @@ lays out (`lines`, `writer`); fields as the server writes them.
 
 from __future__ import annotations
 
+import re
 from collections import Counter
 from dataclasses import dataclass, field
 from typing import NamedTuple
@@ -68,6 +69,64 @@ class Show:
         raise KeyError((side, unum))
 
 
+_POSITIONS = re.compile(r"\(\(([lr]) (\d+)\) (\S+) (\S+) (\S+) (\S+)")
+_BALL = re.compile(r"\(\(b\) (\S+) (\S+) ")
+
+
+class LazyShow:
+    """A show line kept as text and parsed on first use of `ball` / `players` (a `Show` otherwise).
+
+    A replay touches every frame's ball and player positions (who can kick?) but the full players
+    (22 `PlayerShow`s) only of the frames where someone can: `positions` reads just those numbers
+    from the text, the same tokens `parse_show` reads, so they are the same floats. `parse` is the
+    `reader.parse_show` that checks and builds the full show (a malformed line raises ValueError
+    then, with the row; an eager reader would have kept it in `unknown_lines`)."""
+
+    __slots__ = ("time", "playmode", "score", "stoppage", "row", "teams", "penalties", "line", "_parse", "_show")
+
+    def __init__(self, time: int, line: str, parse, row: int = 0) -> None:
+        self.time, self.line, self._parse, self.row = time, line, parse, row
+        self.playmode, self.score, self.stoppage = "", (0, 0), 0
+        self.teams: tuple[str, str] | None = None
+        self.penalties: tuple[int, ...] | None = None
+        self._show: Show | None = None
+
+    def show(self) -> Show:
+        """The parsed `Show` (parsed once), with this frame's bookkeeping."""
+        if self._show is None:
+            s = self._parse(self.line)
+            s.playmode, s.score, s.stoppage, s.row = self.playmode, self.score, self.stoppage, self.row
+            s.teams, s.penalties = self.teams, self.penalties
+            self._show = s
+        return self._show
+
+    @property
+    def ball(self) -> tuple[float, float, float, float]:
+        return self.show().ball
+
+    @property
+    def players(self) -> list[PlayerShow]:
+        return self.show().players
+
+    def player(self, side: str, unum: int) -> PlayerShow:
+        return self.show().player(side, unum)
+
+    def positions(self) -> tuple[float, float, list[tuple[str, int, int, int, float, float]]]:
+        """Ball x, y and every player's (side, unum, type_id, state, x, y), without building the show
+        (the full parse when the text has another spacing than the writers' single spaces)."""
+        if self._show is None:
+            b = _BALL.search(self.line)
+            found = _POSITIONS.findall(self.line)
+            if b is not None and len(found) == self.line.count(" ((") - 1:
+                try:
+                    return float(b.group(1)), float(b.group(2)), [
+                        (side, int(unum), int(t), int(st, 16), float(x), float(y)) for side, unum, t, st, x, y in found]
+                except ValueError:
+                    pass  # the full parse says what is wrong, with the row
+        s = self.show()
+        return s.ball[0], s.ball[1], [(p.side, p.unum, p.type_id, p.state, p.x, p.y) for p in s.players]
+
+
 class _UnknownLineFields(NamedTuple):
     row: int
     text: str
@@ -106,7 +165,7 @@ class RcgLog:
     playmodes: list[tuple[int, str]] = field(default_factory=list)
     teams: list[tuple[int, str, str, int, int]] = field(default_factory=list)
     msgs: list[tuple[int, int, str]] = field(default_factory=list)
-    shows: list[Show] = field(default_factory=list)
+    shows: list[Show] = field(default_factory=list)  # or LazyShow (`read_rcg(lazy_shows=True)`)
     unknown_lines: list[UnknownLine] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
     penalties: list[tuple[int, int, int, int, int]] = field(default_factory=list)

@@ -7,6 +7,7 @@ each show's `stoppage` among the shows of its cycle."""
 
 from __future__ import annotations
 
+import functools
 import gc
 import itertools
 import re
@@ -15,7 +16,7 @@ from pathlib import Path
 
 from soccerdecide.errors import DataError
 from soccerdecide.soccer2d.server.logs.detect import RCL_LINE, TEXT_HEADER, detect_version
-from soccerdecide.soccer2d.server.logs.model import PlayerShow, RcgLog, Show, UnknownLine
+from soccerdecide.soccer2d.server.logs.model import LazyShow, PlayerShow, RcgLog, Show, UnknownLine
 from soccerdecide.soccer2d.server.logs.source import (
     MAX_LINE_BYTES,
     MAX_RECORDS,
@@ -154,9 +155,29 @@ def parse_text(text: str, path: str, log: RcgLog) -> RcgLog:
     return parse_lines(lines, path, log)
 
 
-def parse_lines(lines: Iterator[tuple[int, bytes, int]], path: str, log: RcgLog) -> RcgLog:
+def _parse_later(path: str, row: int, line: str) -> Show:
+    """`parse_show` for a `LazyShow`: a malformed line is one DataError naming the file and row."""
+    try:
+        return parse_show(line)
+    except (ValueError, IndexError, KeyError, OverflowError) as exc:
+        raise DataError(f"malformed show line: {exc}", file=path, row=row) from None
+
+
+def _lazy_show(line: str, path: str, row: int) -> LazyShow | None:
+    """A log file's show line (no monitor groups) kept as text, or None (parse it now)."""
+    time_text, _, rest = line[6:].partition(" ")
+    if not rest.startswith("((b) "):
+        return None
+    return LazyShow(int(time_text), line, functools.partial(_parse_later, path, row), row)
+
+
+def parse_lines(lines: Iterator[tuple[int, bytes, int]], path: str, log: RcgLog, *,
+                lazy_shows: bool = False) -> RcgLog:
     """The lines after the header (`source.iter_lines`) into `log`; unknown / malformed lines are kept,
-    within the bounds of `logs.source` (past them: one line, see `_stopped`)."""
+    within the bounds of `logs.source` (past them: one line, see `_stopped`).
+
+    `lazy_shows`: a log's show lines become `LazyShow`s, parsed when first used (a malformed one is a
+    DataError then, not an unknown line): for a replay that needs few frames in full."""
     mode, score = "", (0, 0)
     names = ("null", "null")
     shows, unknown = log.shows, log.unknown_lines
@@ -177,7 +198,7 @@ def parse_lines(lines: Iterator[tuple[int, bytes, int]], path: str, log: RcgLog)
                 raise StopReading(row, f"more than {MAX_RECORDS:,} records, more than a game log holds")
             try:
                 if line.startswith("(show "):
-                    show = parse_show(line)
+                    show = (lazy_shows and _lazy_show(line, path, row)) or parse_show(line)
                     if show.playmode:
                         if show.playmode != mode:
                             mode = show.playmode
@@ -258,34 +279,35 @@ def finish_stoppage(shows: list[Show]) -> None:
         show.stoppage = k
 
 
-def read_rcg(path: str | Path) -> RcgLog:
+def read_rcg(path: str | Path, *, lazy_shows: bool = False) -> RcgLog:
     """Read a game log: text formats 4, 5, 6 or binary format 3, plain or gzip (detected by content).
 
     Unknown or malformed lines are kept in `RcgLog.unknown_lines` (never an error); a file that is
     not a supported game log at all raises a one-line `DataError` naming the file (and row / byte).
+    `lazy_shows`: text shows are parsed when first used (`parse_lines`).
     """
     # a full game is ~150,000 small objects that all stay alive: the cyclic collector would rescan
     # them over and over while they are built (about a quarter of the time), so pause it meanwhile
     enabled = gc.isenabled()
     gc.disable()
     try:
-        return _read_rcg(path)
+        return _read_rcg(path, lazy_shows)
     finally:
         if enabled:
             gc.enable()
 
 
-def _read_rcg(path: str | Path) -> RcgLog:
+def _read_rcg(path: str | Path, lazy_shows: bool = False) -> RcgLog:
     src = LogSource(path)
     p = str(path)
     chunks = src.chunks()
     try:
-        return _read_stream(src, chunks, p)
+        return _read_stream(src, chunks, p, lazy_shows)
     finally:
         chunks.close()
 
 
-def _read_stream(src: LogSource, chunks: Iterator[bytes], p: str) -> RcgLog:
+def _read_stream(src: LogSource, chunks: Iterator[bytes], p: str, lazy_shows: bool = False) -> RcgLog:
     head = b""
     for chunk in chunks:  # the first bytes decide the format
         head += chunk
@@ -309,7 +331,7 @@ def _read_stream(src: LogSource, chunks: Iterator[bytes], p: str) -> RcgLog:
         if first[2] > MAX_LINE_BYTES or TEXT_HEADER.match(header) is None:
             raise DataError(f"not a text game log: first line is {header[:20]!r}, expected ULG4, ULG5 or ULG6",
                             file=p, row=1)
-        parse_lines(lines, p, log)
+        parse_lines(lines, p, log, lazy_shows=lazy_shows)
     elif version == -1:
         raise DataError("JSON game logs (game_log_version -1) are not supported; write text logs (version 6)",
                         file=p, row=1)
