@@ -13,7 +13,10 @@
    action, the most frequent confusions).
 4. With two or more games: a tree learned on one training game scored on the next one's scheme-team
    situations (whole games held out), per action and per scheme rule: what the tree cannot learn even
-   without any shift in situations.
+   without any shift in situations; and the same with 8 raw quantities behind the scheme's tests added
+   to the 35 attributes (`extra_quantities`: the three nearest visible team-mates' distance to *their*
+   nearest opponent and how far ahead of me they are, the opponents within 20 m and 20 deg of the
+   direction to the goal, the opponents within 6 m): whether the missed rules become learnable.
 
 Not a benchmark (not run by `make bench`); docs/experiment2d.md ("Why the tree team is worse than its
 teacher") has its output. Writes OUT/diagnosis.json.
@@ -38,6 +41,27 @@ from soccerdecide.soccer2d.labels.replay import Replay
 from soccerdecide.soccer2d.team.actions import ACTION_NAMES
 
 VALIDATION_PHASE = 7  # not one of soccer2d_experiment.PHASES
+EXTRA_NAMES = ("Mate1Freedom", "Mate2Freedom", "Mate3Freedom", "Mate1Ahead", "Mate2Ahead", "Mate3Ahead",
+               "OpponentsTowardGoal", "OpponentsWithin6m")
+
+
+def extra_quantities(ego) -> list[float]:
+    """8 raw quantities behind the scheme's tests (not seed B's attributes): see the module docstring."""
+    from soccerdecide.soccer2d.team import tactics as T
+
+    mates = ego.mates.pos[:3]
+    free = [min(T.nearest_opponent_distance(ego, float(x), float(y)), 50.0) for x, y in mates]
+    ahead = [float(x) - ego.x for x, _ in mates]
+    pad = [float("nan")] * (3 - len(mates))
+    opp = ego.opponents.pos
+    if len(opp):
+        rel = opp - (ego.x, ego.y)
+        d = np.hypot(rel[:, 0], rel[:, 1])
+        off = np.abs((np.degrees(np.arctan2(rel[:, 1], rel[:, 0])) - T.direction_to_goal(ego) + 180.0) % 360.0 - 180.0)
+        toward, near = float(((d <= 20.0) & (off <= 20.0)).sum()), float((d <= 6.0).sum())
+    else:
+        toward = near = 0.0
+    return free + pad + ahead + pad + [toward, near]
 
 
 def validation_seeds(n: int, master: int = 0) -> list[int]:
@@ -80,16 +104,21 @@ def scored_games(model: str, opponent: str, seeds: list[int], cycles: int, logs:
                            collections.Counter((int(a), int(b)) for a, b in zip(t, c, strict=True) if a != b).most_common(8)]}
 
 
-def held_out_game(games, rules_of) -> dict:
+def held_out_game(games, rules_of, extras_of, with_extras: bool) -> dict:
     out = {}
     for i in range(len(games)):
         train, test = games[i], games[(i + 1) % len(games)]
-        mine = [(e, r) for e, r in zip(test["examples"], rules_of[test["rcg"]], strict=True) if e.side == test["scheme_side"]]
+        keep = [e.side == test["scheme_side"] for e in test["examples"]]
+        mine = [(e, r) for e, r, k in zip(test["examples"], rules_of[test["rcg"]], keep, strict=True) if k]
         ds, dt = to_dataset(train["examples"], None), to_dataset([e for e, _ in mine], None)
         discrete, cats = E.tree_categories(ds.schema)
         cats = {j: sorted(set(v) | set(np.unique(ds.X[:, j][~np.isnan(ds.X[:, j])]).tolist())) for j, v in cats.items()}
-        tree = C45Classifier(discrete_features=discrete, categories=cats, classes=list(range(15))).fit(ds.X, ds.y)
-        pred, truth = tree.predict(dt.X, tree="pruned"), dt.y
+        X_train, X_test = ds.X, dt.X
+        if with_extras:
+            X_train = np.hstack([X_train, extras_of[train["rcg"]]])
+            X_test = np.hstack([X_test, extras_of[test["rcg"]][np.array(keep)]])
+        tree = C45Classifier(discrete_features=discrete, categories=cats, classes=list(range(15))).fit(X_train, ds.y)
+        pred, truth = tree.predict(X_test, tree="pruned"), dt.y
         by_rule = collections.defaultdict(lambda: [0, 0])
         for (_, rule), p, t in zip(mine, pred, truth, strict=True):
             by_rule[rule][0] += int(p == t)
@@ -110,10 +139,11 @@ def main(argv: list[str]) -> int:
     t0 = time.time()
     seeds = [E.derive_seed(0, "train", i) for i in range(n_games)]
     games = [E.play_training_game(i, seeds[i], cycles, str(logs), True, None, "both") for i in range(n_games)]
-    rules_of = {}
-    for g in games:  # the rule behind every label (the training task keeps only the counts)
-        replay = Replay.open(logs / g["rcg"], find_rcl=False, lazy=True)
-        rules_of[g["rcg"]] = [d.rule for d in E.scheme_decisions(list(replay.situations()))]
+    rules_of, extras_of = {}, {}
+    for g in games:  # the rule behind every label (the training task keeps only the counts), the extras
+        situations = list(Replay.open(logs / g["rcg"], find_rcl=False, lazy=True).situations())
+        rules_of[g["rcg"]] = [d.rule for d in E.scheme_decisions(situations)]
+        extras_of[g["rcg"]] = np.array([extra_quantities(s.ego) for s in situations], dtype=np.float64)
     ours = [e for g in games for e in g["examples"] if e.side == g["scheme_side"]]
     theirs = [e for g in games for e in g["examples"] if e.side != g["scheme_side"]]
     res: dict = {"labels": {"scheme_team": {"n": len(ours), "share": share(e.action for e in ours)},
@@ -126,7 +156,8 @@ def main(argv: list[str]) -> int:
     res["validation"] = {f"{name} vs {opp}": scored_games(path, opp, vs, cycles, logs, name)
                          for name, path in trees.items() for opp in ("scheme", "base")}
     if n_games >= 2:
-        res["held_out_game"] = held_out_game(games, rules_of)
+        res["held_out_game"] = held_out_game(games, rules_of, extras_of, False)
+        res["held_out_game_with_extras"] = held_out_game(games, rules_of, extras_of, True)
     res["seconds"] = time.time() - t0
     (out / "diagnosis.json").write_text(json.dumps(res, indent=1) + "\n")
     print(json.dumps(res, indent=1))
