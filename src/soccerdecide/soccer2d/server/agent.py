@@ -154,6 +154,21 @@ class TeamView:
         """(x, y, vx, vy) of the ball as floats."""
         return tuple(self.ball_pos.tolist() + self.ball_vel.tolist())
 
+    # The play mode's parts, worked out once per view (the 11 agents each ask several times a cycle).
+    @cached_property
+    def mode_side(self) -> str | None:
+        """'our' / 'their' for the play mode's beneficiary, None for a mode without a side."""
+        letter = side_letter(self.playmode)
+        if letter is None:
+            return None
+        return "our" if letter == self.side else "their"
+
+    @cached_property
+    def mode_base(self) -> str:
+        """The play mode without its side: 'kick_off', 'kick_in', 'goal', 'play_on', ..."""
+        pm = self.playmode
+        return pm[:-2] if pm.endswith(("_l", "_r")) else pm
+
 
 class WorldModel:
     """What agent `index` (0..10, unum index + 1) of a team sees in one cycle."""
@@ -190,17 +205,13 @@ class WorldModel:
 
     @property
     def mode_side(self) -> str | None:
-        pm = self.view.playmode
-        letter = side_letter(pm)
-        if letter is None:
-            return None
-        return "our" if letter == self.view.side else "their"
+        """'our' / 'their' for the play mode's beneficiary, None for a mode without a side."""
+        return self.view.mode_side
 
     @property
     def mode_base(self) -> str:
         """The play mode without its side: 'kick_off', 'kick_in', 'goal', 'play_on', ..."""
-        pm = self.view.playmode
-        return pm[:-2] if pm.endswith(("_l", "_r")) else pm
+        return self.view.mode_base
 
     @property
     def score(self) -> tuple[int, int]:
@@ -212,7 +223,8 @@ class WorldModel:
 
     @property
     def my_type(self) -> PlayerType:
-        return self.view.player_types[int(self.view.type_id[self.index])]
+        v = self.view
+        return v.player_types[v.type_list[self.index]]
 
     # ---- positions
     @property

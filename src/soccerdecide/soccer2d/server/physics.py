@@ -54,6 +54,8 @@ COUNT_NAMES = ("kick", "dash", "turn", "catch", "move", "turn_neck", "change_vie
                "pointto", "attentionto", "change_focus")
 C_KICK, C_DASH, C_TURN, C_CATCH, C_MOVE, C_TURN_NECK, C_CHANGE_VIEW, C_SAY, C_TACKLE = range(9)
 C_POINTTO, C_ATTENTIONTO, C_CHANGE_FOCUS = 9, 10, 11
+#: the pairs (i, j) with i < j, as `np.triu(m, k=1)` keeps them (a constant mask: `m & _UPPER` is the same)
+_UPPER = np.triu(np.ones((N_PLAYERS, N_PLAYERS), dtype=bool), k=1)
 
 
 @runtime_checkable
@@ -167,6 +169,7 @@ class Physics:
         self.kick_rand = np.array([x.kick_rand for x in t]) * (1.0 if self.noise else 0.0)
         self.catch_stretch = np.array([x.catchable_area_l_stretch for x in t])
         self.kickable_area = self.size + self.ball_size + self.kickable_margin
+        self._reach_for = None  # `collisions` recomputes its contact distances for these sizes
 
     def recover_all(self) -> None:
         """Full stamina, recovery and capacity (`Player::recoverAll`, at each half's kick-off)."""
@@ -579,6 +582,7 @@ class Physics:
 
     def _inc_players(self) -> None:
         en = self.enabled
+        every = bool(en.all())  # the usual case: the masked updates below are then whole-array ones
         acc = self.accel
         amag = np.hypot(acc[:, 0], acc[:, 1])
         pushed = (amag > 0.0) & en
@@ -590,14 +594,22 @@ class Physics:
             over = pushed & (vmag > self.speed_max)
             if over.any():
                 self.vel[over] *= (self.speed_max[over] / vmag[over])[:, None]
-        self.body[en] = self.body_next[en]
-        self.neck[en] = self.neck_next[en]
+        if every:
+            self.body[:] = self.body_next
+            self.neck[:] = self.neck_next
+        else:
+            self.body[en] = self.body_next[en]
+            self.neck[en] = self.neck_next[en]
         if self.player_rand > 0.0:
             speed = np.hypot(self.vel[:, 0], self.vel[:, 1])
             r = self.rng.uniform(0.0, 1.0, N_PLAYERS) * self.player_rand * speed
             a = self.rng.uniform(-math.pi, math.pi, N_PLAYERS)
-            self.vel[:, 0] += np.where(en, r * np.cos(a), 0.0)
-            self.vel[:, 1] += np.where(en, r * np.sin(a), 0.0)
+            if every:
+                self.vel[:, 0] += r * np.cos(a)
+                self.vel[:, 1] += r * np.sin(a)
+            else:
+                self.vel[:, 0] += np.where(en, r * np.cos(a), 0.0)
+                self.vel[:, 1] += np.where(en, r * np.sin(a), 0.0)
         self.vel += 0.0  # `M_vel += wind()`: (0, 0) without wind, which turns a collision's -0 into 0
         near = en & (np.abs(self.pos[:, 0]) > PITCH_LENGTH * 0.5 - 4.0) \
             & (np.abs(np.abs(self.pos[:, 1]) - self.sp.goal_width * 0.5) < 4.0)
@@ -611,9 +623,14 @@ class Physics:
                     self.state[i] |= POST_COLLIDE
             moved = en & ~near
             self.pos[moved] += self.vel[moved]
+        elif every:
+            self.pos += self.vel
         else:
             self.pos[en] += self.vel[en]
-        self.vel[en] *= self.decay[en, None]
+        if every:
+            self.vel *= self.decay[:, None]
+        else:
+            self.vel[en] *= self.decay[en, None]
         acc[:] = 0.0
 
     def _near_post(self, x: float, y: float, vx: float, vy: float) -> bool:
@@ -623,15 +640,22 @@ class Physics:
     def collisions(self) -> None:
         """`Stadium::collisions`: separate overlapping ball/players; colliders' velocity *= -0.1."""
         en = self.enabled
+        size = self.size
+        if self._reach_for is not size:  # the squared contact distances, made once per set of sizes
+            self._reach_for = size
+            self._ball_reach = (self.ball_size + size) ** 2
+            self._pair_reach = (size[:, None] + size[None, :]) ** 2
+        ball_reach, pair_reach = self._ball_reach, self._pair_reach
+        upper = _UPPER if en.all() else _UPPER & en[:, None] & en[None, :]
+        pos = self.pos
         for _ in range(10):
-            d = self.pos - self.ball_pos
-            ball_hit = en & (d[:, 0] ** 2 + d[:, 1] ** 2 < (self.ball_size + self.size) ** 2)
+            d = pos - self.ball_pos
+            ball_hit = en & (d[:, 0] ** 2 + d[:, 1] ** 2 < ball_reach)
             if self.ball_catcher >= 0:
                 ball_hit[self.ball_catcher] = False
-            diff = self.pos[:, None, :] - self.pos[None, :, :]
+            diff = pos[:, None, :] - pos[None, :, :]
             d2 = diff[..., 0] ** 2 + diff[..., 1] ** 2
-            reach = (self.size[:, None] + self.size[None, :]) ** 2
-            pair = np.triu(d2 < reach, k=1) & en[:, None] & en[None, :]
+            pair = (d2 < pair_reach) & upper
             if not ball_hit.any() and not pair.any():
                 break
             self._resolve(np.flatnonzero(ball_hit), np.argwhere(pair))
@@ -728,22 +752,33 @@ class Physics:
         en = self.enabled
         st = self.stamina
         rec = self.recovery
-        low = en & (st <= sp.recover_dec_thr * sp.stamina_max)
-        dec = low & (rec > sp.recover_min)
-        rec[dec] -= sp.recover_dec
-        rec[low & (rec < sp.recover_min)] = sp.recover_min
+        every = bool(en.all())
+        low = st <= sp.recover_dec_thr * sp.stamina_max
+        if not every:
+            low &= en
+        if low.any():  # the masked updates only when a mask can be non-empty (the same arrays)
+            dec = low & (rec > sp.recover_min)
+            rec[dec] -= sp.recover_dec
+            rec[low & (rec < sp.recover_min)] = sp.recover_min
         eff = self.effort
-        tired = en & (st <= sp.effort_dec_thr * sp.stamina_max)
-        dec = tired & (eff > self.effort_min)
-        eff[dec] -= sp.effort_dec
-        fix = tired & (eff < self.effort_min)
-        eff[fix] = self.effort_min[fix]
-        fresh = en & (st >= sp.effort_inc_thr * sp.stamina_max) & (eff < self.effort_max)
-        eff[fresh] = np.minimum(eff[fresh] + sp.effort_inc, self.effort_max[fresh])
+        tired = st <= sp.effort_dec_thr * sp.stamina_max
+        if not every:
+            tired &= en
+        if tired.any():
+            dec = tired & (eff > self.effort_min)
+            eff[dec] -= sp.effort_dec
+            fix = tired & (eff < self.effort_min)
+            eff[fix] = self.effort_min[fix]
+        fresh = (st >= sp.effort_inc_thr * sp.stamina_max) & (eff < self.effort_max)
+        if not every:
+            fresh &= en
+        if fresh.any():
+            eff[fresh] = np.minimum(eff[fresh] + sp.effort_inc, self.effort_max[fresh])
         inc = np.minimum(rec * self.stamina_inc_max, sp.stamina_max - st)
         if sp.stamina_capacity >= 0.0:
             inc = np.minimum(inc, self.capacity)
-        inc = np.where(en, inc, 0.0)
+        if not every:
+            inc = np.where(en, inc, 0.0)
         st += inc
         np.minimum(st, float(sp.stamina_max), out=st)
         if sp.stamina_capacity >= 0.0:

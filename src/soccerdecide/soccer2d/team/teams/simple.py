@@ -27,6 +27,9 @@ HOME = np.array([(-50.0, 0.0), (-36.0, -14.0), (-37.0, -5.0), (-37.0, 5.0), (-36
                  (-20.0, -20.0), (-22.0, -6.0), (-22.0, 6.0), (-20.0, 20.0), (-6.0, -8.0), (-6.0, 8.0)])
 ATTACK_SHIFT = np.array([0.0, 0.55, 0.6, 0.6, 0.55, 0.75, 0.7, 0.7, 0.75, 0.8, 0.8])
 GOAL_X = 52.5
+# the same numbers as Python floats, for the per-agent reads (a list item is ~10x cheaper than an array's)
+_HOME = HOME.tolist()
+_ATTACK_SHIFT = ATTACK_SHIFT.tolist()
 
 
 class TeamBrain:
@@ -47,8 +50,7 @@ class TeamBrain:
         rel = path[None, :, :] - v.pos[:, None, :]  # (22, 40, 2)
         dist = np.hypot(rel[..., 0], rel[..., 1])
         reach = np.maximum(dist - v.kickable_area[:, None], 0.0)
-        cycles = reach / 1.0 + 2.0
-        ok = cycles <= k[None, :]
+        ok = reach + 2.0 <= k[None, :]  # cycles to reach (1 m a cycle, x / 1.0 == x) plus 2
         first = np.where(ok.any(axis=1), ok.argmax(axis=1), 39)
         intercept = path[first]
         ours = first[:11].astype(float).copy()
@@ -63,7 +65,7 @@ class TeamBrain:
         ours[0] += 0.0 if abs(v.ball_pos[1]) < 20 and v.ball_pos[0] < -36 else 99.0
         chaser = int(np.argmin(ours))
         plan = {"chaser": chaser, "intercept": intercept, "first": first, "theirs": int(first[11:].min()),
-                "kickable_now": kickable_now}
+                "kickable_now": kickable_now, "kickable_list": kickable_now.tolist(), "taker": None}
         v.cache["simple"] = plan
         return plan
 
@@ -158,16 +160,17 @@ class SimpleAgent:
     def act(self, w: WorldModel, c: Commands) -> None:
         v = w.view
         i = self.index
-        pm = w.playmode
-        base = w.mode_base
-        ours = w.mode_side == "our"
+        pm = v.playmode
+        base = v.mode_base
+        ours = v.mode_side == "our"
         if pm == "before_kick_off" or base == "goal":
             kickoff_ours = (pm == "before_kick_off" and self._we_kick_off(w)) or (base == "goal" and not ours)
-            tx, ty = HOME[i]
+            tx, ty = _HOME[i]
             tx = min(tx * 0.95, -1.0)
             if kickoff_ours and i == 10:
                 tx, ty = -0.6, 0.0
-            if math.hypot(v.pos[i, 0] - tx, v.pos[i, 1] - ty) > 0.5:
+            px, py = v.pos_list[i]
+            if math.hypot(px - tx, py - ty) > 0.5:
                 c.move(tx, ty)
             else:
                 self.face_ball(w, c)
@@ -178,10 +181,12 @@ class SimpleAgent:
         if i == 0:
             self.goalie(w, c, plan)
             return
-        kickable = bool(plan["kickable_now"][i])
+        kickable = plan["kickable_list"][i]
         set_play = pm != "play_on"
         if set_play and ours and base != "goal_kick":
-            taker = int(np.argmin(np.hypot(*(v.ball_pos - v.pos[1:11]).T))) + 1
+            taker = plan["taker"]
+            if taker is None:  # the same for the team's 10 field players: once per cycle
+                taker = plan["taker"] = int(np.argmin(np.hypot(*(v.ball_pos - v.pos[1:11]).T))) + 1
             if i == taker:
                 if kickable:
                     self.brain.set_play_kicker = i
@@ -196,12 +201,13 @@ class SimpleAgent:
                 tx, ty = plan["intercept"][i]
                 self.go_to(w, c, tx, ty, tol=0.5)
             return
-        bx, by = v.ball_pos
-        tx = HOME[i, 0] + ATTACK_SHIFT[i] * (bx + 10.0)
-        ty = HOME[i, 1] * 0.8 + 0.25 * by
+        bx, by = v.ball_tuple[:2]
+        hx, hy = _HOME[i]
+        tx = hx + _ATTACK_SHIFT[i] * (bx + 10.0)
+        ty = hy * 0.8 + 0.25 * by
         tx = min(tx, 45.0) if i >= 5 else min(tx, 10.0)
-        power = 60.0 if v.stamina[i] > 5000 else 30.0
-        self.go_to(w, c, min(max(float(tx), -48.0), 48.0), min(max(float(ty), -32.0), 32.0), power, tol=2.0)
+        power = 60.0 if v.stamina_list[i] > 5000 else 30.0
+        self.go_to(w, c, min(max(tx, -48.0), 48.0), min(max(ty, -32.0), 32.0), power, tol=2.0)
 
     def _we_kick_off(self, w: WorldModel) -> bool:
         # first half: left kicks off; second half (time >= half time): right
