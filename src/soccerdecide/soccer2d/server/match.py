@@ -188,14 +188,14 @@ class Match:
         """Every agent acts once; its commands are executed right away (random player order)."""
         views = (self.team_view("l"), self.team_view("r"))
         ref = self.ref
-        logging = self.rcl is not None  # the commands' texts are made only for the .rcl
+        rcl = self.rcl  # the commands' texts are made only for the .rcl
+        execute, stats, view_cone = self.executor.execute, self.stats, self.view_cone
+        seats = self._seats
         for i in self.order_rng.permutation(22).tolist():
-            s = _TEAM_OF[i]
-            k = i - TEAM_SIZE * s
-            side = "lr"[s]
+            s, k, side, agent, name = seats[i]
             commands = Commands()
             try:
-                self.agents[s][k].act(WorldModel(views[s], k, self.view_cone), commands)
+                agent.act(WorldModel(views[s], k, view_cone), commands)
             except Exception:  # an agent's bug must not stop the game: count it, like a silent client
                 self.agent_errors += 1
                 continue
@@ -207,17 +207,23 @@ class Match:
                     texts.append(item)
                     self.executor.execute_text(i, side, item)
                     continue
-                name, args = item
-                if name in _NUMERIC and not _all_numbers(args):
-                    texts.append(f"({name} {' '.join(map(str, args))})")
-                    self.stats.total[side] += 1
-                    self.stats.count(side, "unknown")
+                name_, args = item
+                if name_ in _NUMERIC and not _all_numbers(args):
+                    texts.append(f"({name_} {' '.join(map(str, args))})")
+                    stats.total[side] += 1
+                    stats.count(side, "unknown")
                     continue
-                if logging:
-                    texts.append(format_command(name, args))
-                self.executor.execute(i, side, name, args)
-            if logging:
-                self.rcl.player(ref.time, ref.stoppage, self.names[s], k + 1, "".join(texts))
+                if rcl is not None:
+                    texts.append(format_command(name_, args))
+                execute(i, side, name_, args)
+            if rcl is not None:
+                rcl.player(ref.time, ref.stoppage, name, k + 1, "".join(texts))
+
+    @property
+    def _seats(self) -> tuple[tuple[int, int, str, object, str], ...]:
+        """(team 0/1, index in the team, side letter, agent, team name) of each of the 22 players."""
+        return tuple((s, i - TEAM_SIZE * s, "lr"[s], self.agents[s][i - TEAM_SIZE * s], self.names[s])
+                     for i, s in enumerate(_TEAM_OF))
 
     def _step(self) -> None:
         """`Stadium::step` followed by the auto-mode kick-off check."""

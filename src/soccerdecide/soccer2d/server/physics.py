@@ -521,14 +521,20 @@ class Physics:
 
     def reset_command_flags(self) -> None:
         """Start of a step (`Player::resetCommandFlags`): one new body command allowed."""
-        np.subtract(self.tackle_cycles, 1, out=self.tackle_cycles, where=self.tackle_cycles > 0)
-        self.command_done[:] = self.tackle_cycles > 0
+        if self.tackle_cycles.any():  # nobody tackled lately: the usual case, nothing to count down
+            np.subtract(self.tackle_cycles, 1, out=self.tackle_cycles, where=self.tackle_cycles > 0)
+            self.command_done[:] = self.tackle_cycles > 0
+        else:
+            self.command_done[:] = False
         self.turn_neck_done[:] = False
 
     def reset_state(self) -> None:
         """End of a step (`Player::resetState`): per-cycle flags cleared."""
         keep = STAND | GOALIE | 0x100 | 0x40000 | 0x80000
-        self.state &= np.where(self.tackle_cycles > 0, keep | TACKLE | TACKLE_FAULT, keep)
+        if self.tackle_cycles.any():
+            self.state &= np.where(self.tackle_cycles > 0, keep | TACKLE | TACKLE_FAULT, keep)
+        else:
+            self.state &= keep
 
     def turn_objects(self) -> None:
         """Before kick-off (`_turn`): commit angles, stop everything."""

@@ -100,8 +100,7 @@ class LogFile:
         return self._out.closed
 
     def write_line(self, line: str) -> None:
-        self._fh.write(line)
-        self._fh.write("\n")
+        self._fh.write(line + "\n")  # one write call (the text layer's cost is per call)
 
     def close(self) -> None:
         self._out.commit()

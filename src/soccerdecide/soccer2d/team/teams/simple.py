@@ -30,6 +30,8 @@ GOAL_X = 52.5
 # the same numbers as Python floats, for the per-agent reads (a list item is ~10x cheaper than an array's)
 _HOME = HOME.tolist()
 _ATTACK_SHIFT = ATTACK_SHIFT.tolist()
+_K = np.arange(1, 41)  # the cycles ahead of the interception estimate
+_K_FLOAT = _K.astype(float)
 
 
 class TeamBrain:
@@ -37,23 +39,29 @@ class TeamBrain:
 
     def __init__(self) -> None:
         self.set_play_kicker = -1  # our last set-play kicker, barred until another player touched
+        self._factor: tuple[float, np.ndarray] | None = None  # (ball decay, its 40 path factors)
+
+    def _path_factor(self, decay: float) -> np.ndarray:
+        """(1 - decay^k) / (1 - decay) for k = 1..40: where the ball is after k cycles, per unit of speed."""
+        if self._factor is None or self._factor[0] != decay:
+            self._factor = (decay, (1.0 - decay ** _K) / (1.0 - decay))
+        return self._factor[1]
 
     def plan(self, world: WorldModel) -> dict:
         v = world.view
         if "simple" in v.cache:
             return v.cache["simple"]
         # ball path for the next 40 cycles
-        decay = float(v.sp.ball_decay)
-        k = np.arange(1, 41)
-        factor = (1.0 - decay ** k) / (1.0 - decay)
+        factor = self._path_factor(float(v.sp.ball_decay))
         path = v.ball_pos[None, :] + v.ball_vel[None, :] * factor[:, None]
-        rel = path[None, :, :] - v.pos[:, None, :]  # (22, 40, 2)
-        dist = np.hypot(rel[..., 0], rel[..., 1])
+        pos = v.pos
+        # (22, 40): each player's distance to each point of the path (x and y apart: contiguous arrays)
+        dist = np.hypot(path[None, :, 0] - pos[:, 0, None], path[None, :, 1] - pos[:, 1, None])
         reach = np.maximum(dist - v.kickable_area[:, None], 0.0)
-        ok = reach + 2.0 <= k[None, :]  # cycles to reach (1 m a cycle, x / 1.0 == x) plus 2
+        ok = reach + 2.0 <= _K_FLOAT  # cycles to reach (1 m a cycle, x / 1.0 == x) plus 2, within k cycles
         first = np.where(ok.any(axis=1), ok.argmax(axis=1), 39)
         intercept = path[first]
-        ours = first[:11].astype(float).copy()
+        ours = first[:11].astype(float)
         kickable_now = np.hypot(*(v.ball_pos - v.pos[:11]).T) <= v.kickable_area[:11]
         if self.set_play_kicker >= 0:
             others = np.hypot(*(v.ball_pos - v.pos).T) <= v.kickable_area
@@ -62,7 +70,8 @@ class TeamBrain:
                 self.set_play_kicker = -1
             else:
                 ours[self.set_play_kicker] = 99.0
-        ours[0] += 0.0 if abs(v.ball_pos[1]) < 20 and v.ball_pos[0] < -36 else 99.0
+        bx, by = v.ball_tuple[:2]
+        ours[0] += 0.0 if abs(by) < 20 and bx < -36 else 99.0
         chaser = int(np.argmin(ours))
         plan = {"chaser": chaser, "intercept": intercept, "first": first, "theirs": int(first[11:].min()),
                 "kickable_now": kickable_now, "kickable_list": kickable_now.tolist(), "taker": None}
