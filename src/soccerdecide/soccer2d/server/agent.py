@@ -98,20 +98,25 @@ class TeamView:
         flip = side == "r"
         order = _ORDER["r" if flip else "l"]
         s = -1.0 if flip else 1.0
-        self.pos = phys.pos[order] * s
-        self.vel = phys.vel[order] * s
-        body = np.degrees(phys.body[order]) + (180.0 if flip else 0.0)
+        if flip:  # the right team: its players first (indexing with `order` copies)
+            def take(a: np.ndarray) -> np.ndarray:
+                return a[order]
+        else:  # the left team: the server's order (a copy, cheaper than indexing with 0..21)
+            def take(a: np.ndarray) -> np.ndarray:
+                return a.copy()
+        self.pos = (phys.pos[order] if flip else phys.pos) * s
+        self.vel = (phys.vel[order] if flip else phys.vel) * s
+        body = np.degrees(phys.body[order] if flip else phys.body) + (180.0 if flip else 0.0)
         self.body = wrap_deg(body)
-        self.neck = np.degrees(phys.neck[order])
-        # indexing with `order` already copies
-        self.stamina = phys.stamina[order]
-        self.effort = phys.effort[order]
-        self.recovery = phys.recovery[order]
-        self.capacity = phys.capacity[order]
-        self.type_id = phys.type_id[order]
-        self.goalie = phys.goalie[order]
-        self.kickable_area = phys.kickable_area[order]
-        self.view_width = phys.view_width[order]
+        self.neck = np.degrees(phys.neck[order] if flip else phys.neck)
+        self.stamina = take(phys.stamina)
+        self.effort = take(phys.effort)
+        self.recovery = take(phys.recovery)
+        self.capacity = take(phys.capacity)
+        self.type_id = take(phys.type_id)
+        self.goalie = take(phys.goalie)
+        self.kickable_area = take(phys.kickable_area)
+        self.view_width = take(phys.view_width)
         self.ball_pos = phys.ball_pos * s
         self.ball_vel = phys.ball_vel * s
         self.score_ours, self.score_theirs = (score[1], score[0]) if flip else score

@@ -65,6 +65,8 @@ def format_number(value: float) -> str:
 
 def format_command(name: str, args: tuple) -> str:
     """The server-syntax text of a command, e.g. `(dash 100)`, `(kick 85.9 -7.78)`."""
+    if len(args) == 1 and type(args[0]) is float:  # the common case (dash, turn): the same text, directly
+        return f"({name} {args[0]:.6g})"
     parts = [name]
     for a in args:
         t = type(a)
@@ -126,7 +128,13 @@ class CommandExecutor:
         bounds = self.bounds.get(name)
         if bounds is None:
             return args
-        if len(args) <= len(bounds):  # the common case: floats within their bounds, returned as they are
+        n = len(args)
+        if n == 1:  # the common case (turn, dash, catch, ...): one float within its bounds, as it is
+            value = args[0]
+            lo, hi = bounds[0]
+            if type(value) is float and lo <= value <= hi:
+                return args
+        elif n <= len(bounds):  # floats within their bounds, returned as they are
             for value, (lo, hi) in zip(args, bounds, strict=False):
                 if type(value) is not float or not lo <= value <= hi:
                     break
@@ -150,7 +158,7 @@ class CommandExecutor:
         """One command of player index `i` (0..21) of team `side` ('l'/'r')."""
         phys = self.phys
         self.stats.total[side] += 1
-        if name in ("dash", "turn", "turn_neck", "kick", "catch", "move", "tackle"):
+        if name in self.bounds:  # dash, turn, turn_neck, kick, catch, move, tackle: numeric arguments
             args = self._checked(side, name, args)
         if name == "dash":
             ok = phys.dash(i, *args)

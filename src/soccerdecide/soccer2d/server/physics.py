@@ -209,7 +209,9 @@ class Physics:
         self.collisions()
 
     def _drand(self, lo: float, hi: float) -> float:
-        return float(self.rng.uniform(lo, hi)) if hi > lo else lo
+        # `rng.uniform(lo, hi)` is `lo + (hi - lo) * next_double` (numpy's `random_uniform`): the same
+        # draw and the same double from `rng.random()`, without `uniform`'s argument handling
+        return lo + (hi - lo) * self.rng.random() if hi > lo else lo
 
     # ------------------------------------------------------------------ commands
 
@@ -315,9 +317,11 @@ class Physics:
             return False
         sp = self.sp
         moment = math.radians(_bound(sp.minmoment, moment, sp.maxmoment))
-        speed = math.hypot(self.vel[i, 0], self.vel[i, 1])
+        vx, vy = self.vel[i].tolist()  # the array items as floats (the same doubles, cheaper arithmetic)
+        speed = math.hypot(vx, vy)
         noise = 1.0 + self._drand(-self.player_rand, self.player_rand)
-        self.body_next[i] = normalize_angle(self.body[i] + noise * moment / (1.0 + self.inertia[i] * speed))
+        self.body_next[i] = normalize_angle(float(self.body[i])
+                                            + noise * moment / (1.0 + float(self.inertia[i]) * speed))
         self.counts[i, C_TURN] += 1
         self.command_done[i] = True
         return True

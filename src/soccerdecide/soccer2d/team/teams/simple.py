@@ -54,14 +54,14 @@ class TeamBrain:
         # ball path for the next 40 cycles
         factor = self._path_factor(float(v.sp.ball_decay))
         path = v.ball_pos[None, :] + v.ball_vel[None, :] * factor[:, None]
-        pos = v.pos
-        # (22, 40): each player's distance to each point of the path (x and y apart: contiguous arrays)
+        pos = v.pos[:11]  # our players: only they chase (the opponents' estimates were never read)
+        # (11, 40): each player's distance to each point of the path (x and y apart: contiguous arrays)
         dist = np.hypot(path[None, :, 0] - pos[:, 0, None], path[None, :, 1] - pos[:, 1, None])
-        reach = np.maximum(dist - v.kickable_area[:, None], 0.0)
+        reach = np.maximum(dist - v.kickable_area[:11, None], 0.0)
         ok = reach + 2.0 <= _K_FLOAT  # cycles to reach (1 m a cycle, x / 1.0 == x) plus 2, within k cycles
         first = np.where(ok.any(axis=1), ok.argmax(axis=1), 39)
         intercept = path[first]
-        ours = first[:11].astype(float)
+        ours = first.astype(float)
         kickable_now = np.hypot(*(v.ball_pos - v.pos[:11]).T) <= v.kickable_area[:11]
         if self.set_play_kicker >= 0:
             others = np.hypot(*(v.ball_pos - v.pos).T) <= v.kickable_area
@@ -73,8 +73,7 @@ class TeamBrain:
         bx, by = v.ball_tuple[:2]
         ours[0] += 0.0 if abs(by) < 20 and bx < -36 else 99.0
         chaser = int(np.argmin(ours))
-        plan = {"chaser": chaser, "intercept": intercept, "first": first, "theirs": int(first[11:].min()),
-                "kickable_now": kickable_now, "kickable_list": kickable_now.tolist(), "taker": None}
+        plan = {"chaser": chaser, "intercept": intercept, "first": first, "kickable_now": kickable_now, "kickable_list": kickable_now.tolist(), "taker": None}
         v.cache["simple"] = plan
         return plan
 
@@ -94,7 +93,7 @@ class SimpleAgent:
         if dist < tol:
             self.face_ball(w, c)
             return
-        ang = norm_deg(math.degrees(math.atan2(ty - y, tx - x)) - v.body_list[i])
+        ang = (math.degrees(math.atan2(ty - y, tx - x)) - v.body_list[i] + 180.0) % 360.0 - 180.0  # norm_deg
         limit = max(12.0, math.degrees(math.atan2(tol, dist)))
         if abs(ang) > limit:
             speed = math.hypot(*v.vel_list[i])
@@ -109,7 +108,7 @@ class SimpleAgent:
         v = w.view
         i = self.index
         (bx, by), (px, py) = v.ball_tuple[:2], v.pos_list[i]
-        ang = norm_deg(math.degrees(math.atan2(by - py, bx - px)) - v.body_list[i])
+        ang = (math.degrees(math.atan2(by - py, bx - px)) - v.body_list[i] + 180.0) % 360.0 - 180.0  # norm_deg
         if abs(ang) > 10.0:
             c.turn(ang)
 
