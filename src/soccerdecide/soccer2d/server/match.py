@@ -228,6 +228,8 @@ class Match:
     def _step(self) -> None:
         """`Stadium::step` followed by the auto-mode kick-off check."""
         phys, ref = self.phys, self.ref
+        if self.rcl is not None:
+            self.rcl.flush()  # the players' lines of the cycle, before the step's referee lines
         phys.reset_command_flags()
         pm = ref.playmode
         if pm == BEFORE_KICK_OFF:

@@ -70,6 +70,16 @@ class PhysicsListener(Protocol):
     def ball_punched(self, player: int) -> None: ...
 
 
+def _any(a: np.ndarray) -> bool:
+    """`a.any()` for the step's small masks, without a ufunc reduction's overhead (~10x cheaper)."""
+    return np.count_nonzero(a) > 0
+
+
+def _all(a: np.ndarray) -> bool:
+    """`a.all()` for a 1-d mask, likewise."""
+    return np.count_nonzero(a) == a.shape[0]
+
+
 def _bound(lo: float, x: float, hi: float) -> float:
     return lo if x < lo else hi if x > hi else x
 
@@ -525,7 +535,7 @@ class Physics:
 
     def reset_command_flags(self) -> None:
         """Start of a step (`Player::resetCommandFlags`): one new body command allowed."""
-        if self.tackle_cycles.any():  # nobody tackled lately: the usual case, nothing to count down
+        if _any(self.tackle_cycles):  # nobody tackled lately: the usual case, nothing to count down
             np.subtract(self.tackle_cycles, 1, out=self.tackle_cycles, where=self.tackle_cycles > 0)
             self.command_done[:] = self.tackle_cycles > 0
         else:
@@ -535,7 +545,7 @@ class Physics:
     def reset_state(self) -> None:
         """End of a step (`Player::resetState`): per-cycle flags cleared."""
         keep = STAND | GOALIE | 0x100 | 0x40000 | 0x80000
-        if self.tackle_cycles.any():
+        if _any(self.tackle_cycles):
             self.state &= np.where(self.tackle_cycles > 0, keep | TACKLE | TACKLE_FAULT, keep)
         else:
             self.state &= keep
@@ -561,48 +571,52 @@ class Physics:
             self.ball_pos[1] = self.pos[i, 1] + r * math.sin(self.body[i])
 
     def _inc_ball(self) -> None:
+        # on the state as Python floats (the same doubles and operations as on the array items)
         sp = self.sp
-        vel = self.ball_vel
-        ax, ay = self.ball_accel
+        ax, ay = self.ball_accel.tolist()
+        vx, vy = self.ball_vel.tolist()
         if ax or ay:
             amag = math.hypot(ax, ay)
             if amag > sp.ball_accel_max:
                 ax *= sp.ball_accel_max / amag
                 ay *= sp.ball_accel_max / amag
-            vel[0] += ax
-            vel[1] += ay
-            vmag = math.hypot(vel[0], vel[1])
+            vx += ax
+            vy += ay
+            vmag = math.hypot(vx, vy)
             if vmag > sp.ball_speed_max:
-                vel *= sp.ball_speed_max / vmag
+                f = sp.ball_speed_max / vmag
+                vx *= f
+                vy *= f
         if self.ball_rand > 0.0:
-            r = self._drand(0.0, self.ball_rand * math.hypot(vel[0], vel[1]))
+            r = self._drand(0.0, self.ball_rand * math.hypot(vx, vy))
             a = self._drand(-math.pi, math.pi)
-            vel[0] += r * math.cos(a)
-            vel[1] += r * math.sin(a)
-        vel += 0.0  # the server's `M_vel += wind()`, (0, 0) without wind: a -0 left by a collision becomes 0
-        if self._near_post(self.ball_pos[0], self.ball_pos[1], vel[0], vel[1]):
-            (x, y), (vx, vy), hit = post_collide(self.ball_pos[0], self.ball_pos[1], vel[0], vel[1],
-                                                 self.ball_size, float(sp.goal_width))
-            self.ball_pos[:] = (x, y)
-            vel[:] = (vx, vy)
+            vx += r * math.cos(a)
+            vy += r * math.sin(a)
+        vx += 0.0  # the server's `M_vel += wind()`, (0, 0) without wind: a -0 left by a collision becomes 0
+        vy += 0.0
+        x, y = self.ball_pos.tolist()
+        if self._near_post(x, y, vx, vy):
+            (x, y), (vx, vy), hit = post_collide(x, y, vx, vy, self.ball_size, float(sp.goal_width))
         else:
-            self.ball_pos += vel
-        vel *= self.ball_decay
+            x += vx
+            y += vy
+        self.ball_pos[:] = (x, y)
+        self.ball_vel[:] = (vx * self.ball_decay, vy * self.ball_decay)
         self.ball_accel[:] = 0.0
 
     def _inc_players(self) -> None:
         en = self.enabled
-        every = bool(en.all())  # the usual case: the masked updates below are then whole-array ones
+        every = _all(en)  # the usual case: the masked updates below are then whole-array ones
         acc = self.accel
         amag = np.hypot(acc[:, 0], acc[:, 1])
         pushed = (amag > 0.0) & en
-        if pushed.any():
+        if _any(pushed):
             scale = np.where(amag > self.player_accel_max, self.player_accel_max / np.where(amag > 0, amag, 1.0),
                              1.0)
             self.vel += np.where(pushed[:, None], acc * scale[:, None], 0.0)
             vmag = np.hypot(self.vel[:, 0], self.vel[:, 1])
             over = pushed & (vmag > self.speed_max)
-            if over.any():
+            if _any(over):
                 self.vel[over] *= (self.speed_max[over] / vmag[over])[:, None]
         if every:
             self.body[:] = self.body_next
@@ -623,7 +637,7 @@ class Physics:
         self.vel += 0.0  # `M_vel += wind()`: (0, 0) without wind, which turns a collision's -0 into 0
         near = en & (np.abs(self.pos[:, 0]) > PITCH_LENGTH * 0.5 - 4.0) \
             & (np.abs(np.abs(self.pos[:, 1]) - self.sp.goal_width * 0.5) < 4.0)
-        if near.any():
+        if _any(near):
             for i in np.flatnonzero(near):
                 (x, y), (vx, vy), hit = post_collide(self.pos[i, 0], self.pos[i, 1], self.vel[i, 0],
                                                      self.vel[i, 1], self.size[i], float(self.sp.goal_width))
@@ -656,7 +670,7 @@ class Physics:
             self._ball_reach = (self.ball_size + size) ** 2
             self._pair_reach = (size[:, None] + size[None, :]) ** 2
         ball_reach, pair_reach = self._ball_reach, self._pair_reach
-        upper = _UPPER if en.all() else _UPPER & en[:, None] & en[None, :]
+        upper = _UPPER if _all(en) else _UPPER & en[:, None] & en[None, :]
         pos = self.pos
         for _ in range(10):
             d = pos - self.ball_pos
@@ -666,13 +680,13 @@ class Physics:
             diff = pos[:, None, :] - pos[None, :, :]
             d2 = diff[..., 0] ** 2 + diff[..., 1] ** 2
             pair = (d2 < pair_reach) & upper
-            if not ball_hit.any() and not pair.any():
+            if not _any(ball_hit) and not _any(pair):
                 break
             self._resolve(np.flatnonzero(ball_hit), np.argwhere(pair))
         if self.ball_collided:
             self.ball_vel *= -0.1
             self.ball_collided = False
-        if self.collided.any():
+        if _any(self.collided):
             self.vel[self.collided] *= -0.1
             self.collided[:] = False
 
@@ -762,11 +776,11 @@ class Physics:
         en = self.enabled
         st = self.stamina
         rec = self.recovery
-        every = bool(en.all())
+        every = _all(en)
         low = st <= sp.recover_dec_thr * sp.stamina_max
         if not every:
             low &= en
-        if low.any():  # the masked updates only when a mask can be non-empty (the same arrays)
+        if _any(low):  # the masked updates only when a mask can be non-empty (the same arrays)
             dec = low & (rec > sp.recover_min)
             rec[dec] -= sp.recover_dec
             rec[low & (rec < sp.recover_min)] = sp.recover_min
@@ -774,7 +788,7 @@ class Physics:
         tired = st <= sp.effort_dec_thr * sp.stamina_max
         if not every:
             tired &= en
-        if tired.any():
+        if _any(tired):
             dec = tired & (eff > self.effort_min)
             eff[dec] -= sp.effort_dec
             fix = tired & (eff < self.effort_min)
@@ -782,7 +796,7 @@ class Physics:
         fresh = (st >= sp.effort_inc_thr * sp.stamina_max) & (eff < self.effort_max)
         if not every:
             fresh &= en
-        if fresh.any():
+        if _any(fresh):
             eff[fresh] = np.minimum(eff[fresh] + sp.effort_inc, self.effort_max[fresh])
         inc = np.minimum(rec * self.stamina_inc_max, sp.stamina_max - st)
         if sp.stamina_capacity >= 0.0:

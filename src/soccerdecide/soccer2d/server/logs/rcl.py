@@ -50,19 +50,32 @@ class RclEntry:
 
 
 class RclWriter:
+    """Writes a .rcl line by line. The players' lines are gathered and written together (one write a
+    cycle instead of 22): `flush` writes them, as `referee` and `close` do first, so the file's lines
+    keep their order."""
+
     def __init__(self, path: str | Path) -> None:
         self.file = LogFile(path)
+        self._pending: list[str] = []
 
     def player(self, time: int, stoppage: int, team: str, unum: int, text: str) -> None:
-        self.file.write_line(f"{time},{stoppage}\tRecv {team}_{unum}: {text}")
+        self._pending.append(f"{time},{stoppage}\tRecv {team}_{unum}: {text}")
+
+    def flush(self) -> None:
+        if self._pending:
+            self.file.write_line("\n".join(self._pending))
+            self._pending.clear()
 
     def referee(self, time: int, stoppage: int, message: str) -> None:
+        self.flush()
         self.file.write_line(f"{time},{stoppage}\t(referee {message})")
 
     def close(self) -> None:
+        self.flush()
         self.file.close()
 
     def abort(self) -> None:
+        self._pending.clear()
         self.file.abort()
 
 
