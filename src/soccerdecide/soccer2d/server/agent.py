@@ -32,7 +32,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import cached_property
 from typing import Protocol
 
 import numpy as np
@@ -71,6 +70,25 @@ class PlayerState:
     effort: float
     recovery: float
     capacity: float
+
+
+class _once:  # noqa: N801 (used like `functools.cached_property`)
+    """`functools.cached_property` without its lock (Python 3.11 takes an RLock on every first read):
+    computed on the first read, then an instance attribute. A team view is read by one thread."""
+
+    def __init__(self, func) -> None:
+        self.func = func
+        self.name = func.__name__
+        self.__doc__ = func.__doc__
+
+    def __set_name__(self, owner, name: str) -> None:
+        self.name = name
+
+    def __get__(self, obj, objtype=None):
+        if obj is None:
+            return self
+        value = obj.__dict__[self.name] = self.func(obj)
+        return value
 
 
 #: the 22 server indices in a team's own order (ours first), by side
@@ -130,37 +148,37 @@ class TeamView:
     # v.pos_list[k][0]`): reading one number from a list is ~10x cheaper than from an array, and the
     # agents read a few hundred per cycle. Like the arrays, they are the cycle's state: not to be
     # changed.
-    @cached_property
+    @_once
     def pos_list(self) -> list[list[float]]:
         return self.pos.tolist()
 
-    @cached_property
+    @_once
     def vel_list(self) -> list[list[float]]:
         return self.vel.tolist()
 
-    @cached_property
+    @_once
     def body_list(self) -> list[float]:
         return self.body.tolist()
 
-    @cached_property
+    @_once
     def stamina_list(self) -> list[float]:
         return self.stamina.tolist()
 
-    @cached_property
+    @_once
     def effort_list(self) -> list[float]:
         return self.effort.tolist()
 
-    @cached_property
+    @_once
     def type_list(self) -> list[int]:
         return self.type_id.tolist()
 
-    @cached_property
+    @_once
     def ball_tuple(self) -> tuple[float, float, float, float]:
         """(x, y, vx, vy) of the ball as floats."""
         return tuple(self.ball_pos.tolist() + self.ball_vel.tolist())
 
     # The play mode's parts, worked out once per view (the 11 agents each ask several times a cycle).
-    @cached_property
+    @_once
     def mode_side(self) -> str | None:
         """'our' / 'their' for the play mode's beneficiary, None for a mode without a side."""
         letter = side_letter(self.playmode)
@@ -168,7 +186,7 @@ class TeamView:
             return None
         return "our" if letter == self.side else "their"
 
-    @cached_property
+    @_once
     def mode_base(self) -> str:
         """The play mode without its side: 'kick_off', 'kick_in', 'goal', 'play_on', ..."""
         pm = self.playmode

@@ -37,6 +37,8 @@ from soccerdecide.soccer2d.server.sides import TEAM_SIZE, team_of
 
 #: team (0 left, 1 right) of each player index, for the per-cycle loop
 _TEAM_OF: tuple[int, ...] = tuple(team_of(i) for i in range(2 * TEAM_SIZE))
+#: (team 0/1, index in the team, side letter) of each player index
+_SEATS: tuple[tuple[int, int, str], ...] = tuple((s, i - TEAM_SIZE * s, "lr"[s]) for i, s in enumerate(_TEAM_OF))
 
 _TEAM_NAME = re.compile(r"^[-+_a-zA-Z0-9]{1,15}$")
 _NUMERIC = {"dash", "turn", "turn_neck", "kick", "catch", "move", "tackle"}
@@ -190,12 +192,12 @@ class Match:
         ref = self.ref
         rcl = self.rcl  # the commands' texts are made only for the .rcl
         execute, stats, view_cone = self.executor.execute, self.stats, self.view_cone
-        seats = self._seats
+        agents, names = self.agents, self.names
         for i in self.order_rng.permutation(22).tolist():
-            s, k, side, agent, name = seats[i]
+            s, k, side = _SEATS[i]
             commands = Commands()
             try:
-                agent.act(WorldModel(views[s], k, view_cone), commands)
+                agents[s][k].act(WorldModel(views[s], k, view_cone), commands)
             except Exception:  # an agent's bug must not stop the game: count it, like a silent client
                 self.agent_errors += 1
                 continue
@@ -207,23 +209,17 @@ class Match:
                     texts.append(item)
                     self.executor.execute_text(i, side, item)
                     continue
-                name_, args = item
-                if name_ in _NUMERIC and not _all_numbers(args):
-                    texts.append(f"({name_} {' '.join(map(str, args))})")
+                name, args = item
+                if name in _NUMERIC and not _all_numbers(args):
+                    texts.append(f"({name} {' '.join(map(str, args))})")
                     stats.total[side] += 1
                     stats.count(side, "unknown")
                     continue
                 if rcl is not None:
-                    texts.append(format_command(name_, args))
-                execute(i, side, name_, args)
+                    texts.append(format_command(name, args))
+                execute(i, side, name, args)
             if rcl is not None:
-                rcl.player(ref.time, ref.stoppage, name, k + 1, "".join(texts))
-
-    @property
-    def _seats(self) -> tuple[tuple[int, int, str, object, str], ...]:
-        """(team 0/1, index in the team, side letter, agent, team name) of each of the 22 players."""
-        return tuple((s, i - TEAM_SIZE * s, "lr"[s], self.agents[s][i - TEAM_SIZE * s], self.names[s])
-                     for i, s in enumerate(_TEAM_OF))
+                rcl.player(ref.time, ref.stoppage, names[s], k + 1, "".join(texts))
 
     def _step(self) -> None:
         """`Stadium::step` followed by the auto-mode kick-off check."""
