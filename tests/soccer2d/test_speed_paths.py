@@ -117,3 +117,74 @@ def test_float_lists_of_the_view_are_the_arrays_numbers() -> None:
         assert me.ptype is w.my_type
         assert (ball.x, ball.y, ball.vx, ball.vy) == w.ball == (float(view.ball_pos[0]), float(view.ball_pos[1]),
                                                                  float(view.ball_vel[0]), float(view.ball_vel[1]))
+
+
+def test_noise_draws_are_rng_uniforms_draws() -> None:
+    """`Physics._drand` takes `rng.random()` and scales it: the same numbers as `rng.uniform(lo, hi)`."""
+    phys = Physics(ServerParams(), generate_player_types(ServerParams(), PlayerParams(), 0),
+                   rng=np.random.default_rng(11))
+    reference = np.random.default_rng(11)
+    for lo, hi in [(-0.1, 0.1), (-math.pi, math.pi), (0.0, 0.37), (0.0, 1e-300), (-5e-17, 5e-17)] * 2000:
+        assert phys._drand(lo, hi) == float(reference.uniform(lo, hi))
+    assert phys._drand(0.0, 0.0) == 0.0 and phys._drand(0.2, -0.2) == 0.2  # no draw for an empty range
+    assert phys.rng.random() == reference.random()  # both streams at the same place
+
+
+@pytest.mark.parametrize("playmode", ["play_on", "kick_in_l", "free_kick_r", "goal_l", "before_kick_off"])
+def test_team_view_is_the_server_state_in_the_teams_frame(playmode: str) -> None:
+    phys = _physics(5)
+    order = {"l": np.arange(22), "r": np.r_[11:22, 0:11]}
+    for side in "lr":
+        view = TeamView(side=side, time=3, stoppage=0, playmode=playmode, score=(1, 2), sp=phys.sp,
+                        player_types=phys.player_types, phys=phys, ball_catcher=-1)
+        o, s = order[side], (-1.0 if side == "r" else 1.0)
+        for name in ("stamina", "effort", "recovery", "capacity", "type_id", "goalie", "kickable_area",
+                     "view_width"):
+            got, want = getattr(view, name), getattr(phys, name)[o]
+            assert got.dtype == want.dtype and np.array_equal(got, want)
+            assert not np.shares_memory(got, getattr(phys, name))  # a copy: later commands do not show
+        assert np.array_equal(view.pos, phys.pos[o] * s) and np.array_equal(view.vel, phys.vel[o] * s)
+        assert np.array_equal(np.signbit(view.pos), np.signbit(phys.pos[o] * s))
+        assert np.array_equal(view.neck, np.degrees(phys.neck[o]))
+        assert view.pos_list == view.pos.tolist() and view.body_list == view.body.tolist()
+        letter = playmode[-1] if playmode.endswith(("_l", "_r")) else None
+        assert view.mode_side == (None if letter is None else "our" if letter == side else "their")
+        assert view.mode_base == (playmode[:-2] if letter else playmode)
+        w = WorldModel(view, 4)
+        assert (w.mode_side, w.mode_base) == (view.mode_side, view.mode_base)
+
+
+def test_the_rcl_keeps_the_order_of_its_lines(tmp_path) -> None:
+    """The players' lines are written together, but never after a referee line that came later."""
+    from soccerdecide.soccer2d.server.logs.rcl import RclWriter, read_rcl
+
+    path = tmp_path / "g.rcl"
+    rcl = RclWriter(path)
+    rcl.player(0, 0, "A", 1, "(init A (version 19))")
+    rcl.flush()
+    rcl.player(5, 0, "A", 2, "(dash 100)")
+    rcl.player(5, 0, "B", 3, "(turn 30)")
+    rcl.referee(5, 0, "kick_in_l")
+    rcl.player(5, 1, "B", 4, "(kick 100 0)")
+    rcl.flush()
+    rcl.flush()  # nothing pending: nothing written
+    rcl.player(6, 0, "A", 2, "(dash 50)")
+    rcl.close()
+    assert path.read_text().splitlines() == [
+        "0,0\tRecv A_1: (init A (version 19))", "5,0\tRecv A_2: (dash 100)", "5,0\tRecv B_3: (turn 30)",
+        "5,0\t(referee kick_in_l)", "5,1\tRecv B_4: (kick 100 0)", "6,0\tRecv A_2: (dash 50)"]
+    assert [e.kind for e in read_rcl(path)] == ["player", "player", "player", "referee", "player", "player"]
+
+
+def test_mask_tests_are_any_and_all() -> None:
+    from soccerdecide.soccer2d.server.physics import _all, _any
+
+    rng = np.random.default_rng(2)
+    for shape in [(22,), (22, 22), (0,)]:
+        for p in (0.0, 0.02, 0.5, 1.0):
+            mask = rng.random(shape) < p
+            assert _any(mask) == bool(mask.any())
+            if len(shape) == 1:
+                assert _all(mask) == bool(mask.all())
+    counts = np.array([0, 0, 3, 0])
+    assert _any(counts) and not _any(np.zeros(4, dtype=np.int64))

@@ -71,7 +71,7 @@ class PhysicsListener(Protocol):
 
 
 def _any(a: np.ndarray) -> bool:
-    """`a.any()` for the step's small masks, without a ufunc reduction's overhead (~10x cheaper)."""
+    """`a.any()` (a numpy bool) for the step's small masks, without a ufunc reduction's overhead (~3x cheaper)."""
     return np.count_nonzero(a) > 0
 
 
