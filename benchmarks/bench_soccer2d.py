@@ -8,6 +8,11 @@ Side by side (issue 22): with `BENCH_SOCCER2D_BASELINE=DIR` (a checkout of an ea
 `git worktree add DIR COMMIT`), the logged `simple` games and three games of the other teams (`base`
 and `scheme`: the experiment's kind of game) are played alternately by that checkout and this one, each in a fresh
 process, and their CPU times compared; the logs' SHA-256 says whether both wrote the same bytes.
+
+With `BENCH_SOCCER2D_REAL=1`, one full 6000-cycle game of the real stack (rcssserver 19 in synch mode
+with two HELIOS-base teams, `shared/rcss2d/real`, logs written, in a private network namespace) is
+played in the same run, between our logged games, and its wall time set against theirs (issue 22: the
+10x target is against this game, not against a figure from another day).
 """
 
 from __future__ import annotations
@@ -83,13 +88,26 @@ def side_by_side(baseline: Path) -> list[str]:
             f"Every game byte-identical to the baseline's: **{'yes' if same else 'NO'}**."]
 
 
+def real_game(folder: Path) -> tuple[float, str]:
+    """One full HELIOS-base vs HELIOS-base game on rcssserver 19 (synch mode, logs on): wall s, score."""
+    from soccerdecide.soccer2d.team.rcss.realgame import ServerOptions, helios, play_game
+
+    game = play_game(helios("HELIOS_A"), helios("HELIOS_B"), out_dir=folder, name="real",
+                     options=ServerOptions(cycles=6000))
+    return game.wall_seconds, f"{game.score[0]}-{game.score[1]}"
+
+
 def main() -> str:
     rows = []
     medians, cpu_medians = {}, {}
+    real: list[tuple[float, str]] = []
+    with_real = os.environ.get("BENCH_SOCCER2D_REAL", "") not in ("", "0")
     with tempfile.TemporaryDirectory() as tmp:
         for label, folder in (("no logs", None), ("with .rcg + .rcl", Path(tmp))):
             walls, cpus, steps, scores = [], [], [], []
             for seed in range(RUNS):
+                if with_real and folder is not None and seed == 1:  # between our logged games
+                    real.append(real_game(Path(tmp) / "real"))
                 wall, cpu, n_steps, t, score = one_game(seed, folder)
                 assert t == 6000
                 walls.append(wall)
@@ -106,6 +124,14 @@ def main() -> str:
     ratio = cpu_medians["with .rcg + .rcl"] / cpu_medians["no logs"]
     baseline = os.environ.get("BENCH_SOCCER2D_BASELINE")
     extra = side_by_side(Path(baseline)) if baseline else []
+    if real:
+        real_wall, real_score = real[0]
+        ours = medians["with .rcg + .rcl"]
+        extra = ["", f"Same run, the real stack: one full game of rcssserver 19 with two HELIOS-base teams in "
+                 f"synch mode, logs written (`realgame.play_game`, `unshare --net`): **{real_wall:.1f} s** wall "
+                 f"({real_score}), played between our logged games; our logged game's median "
+                 f"{ours:.1f} s: **{real_wall / ours:.1f}x** faster (issue 22's target 10x: "
+                 f"**{'met' if real_wall / ours >= 10 else 'NOT met'}**).", *extra]
     return "\n".join([
         "## soccer2d: full game in the embedded simulator",
         "",
