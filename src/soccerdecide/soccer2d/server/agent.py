@@ -32,7 +32,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import cached_property
 from typing import Protocol
 
 import numpy as np
@@ -73,6 +72,25 @@ class PlayerState:
     capacity: float
 
 
+class _once:  # noqa: N801 (used like `functools.cached_property`)
+    """`functools.cached_property` without its lock (Python 3.11 takes an RLock on every first read):
+    computed on the first read, then an instance attribute. A team view is read by one thread."""
+
+    def __init__(self, func) -> None:
+        self.func = func
+        self.name = func.__name__
+        self.__doc__ = func.__doc__
+
+    def __set_name__(self, owner, name: str) -> None:
+        self.name = name
+
+    def __get__(self, obj, objtype=None):
+        if obj is None:
+            return self
+        value = obj.__dict__[self.name] = self.func(obj)
+        return value
+
+
 #: the 22 server indices in a team's own order (ours first), by side
 _ORDER = {"l": np.arange(22), "r": np.r_[11:22, 0:11]}
 
@@ -98,20 +116,25 @@ class TeamView:
         flip = side == "r"
         order = _ORDER["r" if flip else "l"]
         s = -1.0 if flip else 1.0
-        self.pos = phys.pos[order] * s
-        self.vel = phys.vel[order] * s
-        body = np.degrees(phys.body[order]) + (180.0 if flip else 0.0)
+        if flip:  # the right team: its players first (indexing with `order` copies)
+            def take(a: np.ndarray) -> np.ndarray:
+                return a[order]
+        else:  # the left team: the server's order (a copy, cheaper than indexing with 0..21)
+            def take(a: np.ndarray) -> np.ndarray:
+                return a.copy()
+        self.pos = (phys.pos[order] if flip else phys.pos) * s
+        self.vel = (phys.vel[order] if flip else phys.vel) * s
+        body = np.degrees(phys.body[order] if flip else phys.body) + (180.0 if flip else 0.0)
         self.body = wrap_deg(body)
-        self.neck = np.degrees(phys.neck[order])
-        # indexing with `order` already copies
-        self.stamina = phys.stamina[order]
-        self.effort = phys.effort[order]
-        self.recovery = phys.recovery[order]
-        self.capacity = phys.capacity[order]
-        self.type_id = phys.type_id[order]
-        self.goalie = phys.goalie[order]
-        self.kickable_area = phys.kickable_area[order]
-        self.view_width = phys.view_width[order]
+        self.neck = np.degrees(phys.neck[order] if flip else phys.neck)
+        self.stamina = take(phys.stamina)
+        self.effort = take(phys.effort)
+        self.recovery = take(phys.recovery)
+        self.capacity = take(phys.capacity)
+        self.type_id = take(phys.type_id)
+        self.goalie = take(phys.goalie)
+        self.kickable_area = take(phys.kickable_area)
+        self.view_width = take(phys.view_width)
         self.ball_pos = phys.ball_pos * s
         self.ball_vel = phys.ball_vel * s
         self.score_ours, self.score_theirs = (score[1], score[0]) if flip else score
@@ -125,34 +148,49 @@ class TeamView:
     # v.pos_list[k][0]`): reading one number from a list is ~10x cheaper than from an array, and the
     # agents read a few hundred per cycle. Like the arrays, they are the cycle's state: not to be
     # changed.
-    @cached_property
+    @_once
     def pos_list(self) -> list[list[float]]:
         return self.pos.tolist()
 
-    @cached_property
+    @_once
     def vel_list(self) -> list[list[float]]:
         return self.vel.tolist()
 
-    @cached_property
+    @_once
     def body_list(self) -> list[float]:
         return self.body.tolist()
 
-    @cached_property
+    @_once
     def stamina_list(self) -> list[float]:
         return self.stamina.tolist()
 
-    @cached_property
+    @_once
     def effort_list(self) -> list[float]:
         return self.effort.tolist()
 
-    @cached_property
+    @_once
     def type_list(self) -> list[int]:
         return self.type_id.tolist()
 
-    @cached_property
+    @_once
     def ball_tuple(self) -> tuple[float, float, float, float]:
         """(x, y, vx, vy) of the ball as floats."""
         return tuple(self.ball_pos.tolist() + self.ball_vel.tolist())
+
+    # The play mode's parts, worked out once per view (the 11 agents each ask several times a cycle).
+    @_once
+    def mode_side(self) -> str | None:
+        """'our' / 'their' for the play mode's beneficiary, None for a mode without a side."""
+        letter = side_letter(self.playmode)
+        if letter is None:
+            return None
+        return "our" if letter == self.side else "their"
+
+    @_once
+    def mode_base(self) -> str:
+        """The play mode without its side: 'kick_off', 'kick_in', 'goal', 'play_on', ..."""
+        pm = self.playmode
+        return pm[:-2] if pm.endswith(("_l", "_r")) else pm
 
 
 class WorldModel:
@@ -190,17 +228,13 @@ class WorldModel:
 
     @property
     def mode_side(self) -> str | None:
-        pm = self.view.playmode
-        letter = side_letter(pm)
-        if letter is None:
-            return None
-        return "our" if letter == self.view.side else "their"
+        """'our' / 'their' for the play mode's beneficiary, None for a mode without a side."""
+        return self.view.mode_side
 
     @property
     def mode_base(self) -> str:
         """The play mode without its side: 'kick_off', 'kick_in', 'goal', 'play_on', ..."""
-        pm = self.view.playmode
-        return pm[:-2] if pm.endswith(("_l", "_r")) else pm
+        return self.view.mode_base
 
     @property
     def score(self) -> tuple[int, int]:
@@ -212,7 +246,8 @@ class WorldModel:
 
     @property
     def my_type(self) -> PlayerType:
-        return self.view.player_types[int(self.view.type_id[self.index])]
+        v = self.view
+        return v.player_types[v.type_list[self.index]]
 
     # ---- positions
     @property

@@ -37,6 +37,8 @@ from soccerdecide.soccer2d.server.sides import TEAM_SIZE, team_of
 
 #: team (0 left, 1 right) of each player index, for the per-cycle loop
 _TEAM_OF: tuple[int, ...] = tuple(team_of(i) for i in range(2 * TEAM_SIZE))
+#: (team 0/1, index in the team, side letter) of each player index
+_SEATS: tuple[tuple[int, int, str], ...] = tuple((s, i - TEAM_SIZE * s, "lr"[s]) for i, s in enumerate(_TEAM_OF))
 
 _TEAM_NAME = re.compile(r"^[-+_a-zA-Z0-9]{1,15}$")
 _NUMERIC = {"dash", "turn", "turn_neck", "kick", "catch", "move", "tackle"}
@@ -188,14 +190,14 @@ class Match:
         """Every agent acts once; its commands are executed right away (random player order)."""
         views = (self.team_view("l"), self.team_view("r"))
         ref = self.ref
-        logging = self.rcl is not None  # the commands' texts are made only for the .rcl
+        rcl = self.rcl  # the commands' texts are made only for the .rcl
+        execute, stats, view_cone = self.executor.execute, self.stats, self.view_cone
+        agents, names = self.agents, self.names
         for i in self.order_rng.permutation(22).tolist():
-            s = _TEAM_OF[i]
-            k = i - TEAM_SIZE * s
-            side = "lr"[s]
+            s, k, side = _SEATS[i]
             commands = Commands()
             try:
-                self.agents[s][k].act(WorldModel(views[s], k, self.view_cone), commands)
+                agents[s][k].act(WorldModel(views[s], k, view_cone), commands)
             except Exception:  # an agent's bug must not stop the game: count it, like a silent client
                 self.agent_errors += 1
                 continue
@@ -210,18 +212,20 @@ class Match:
                 name, args = item
                 if name in _NUMERIC and not _all_numbers(args):
                     texts.append(f"({name} {' '.join(map(str, args))})")
-                    self.stats.total[side] += 1
-                    self.stats.count(side, "unknown")
+                    stats.total[side] += 1
+                    stats.count(side, "unknown")
                     continue
-                if logging:
+                if rcl is not None:
                     texts.append(format_command(name, args))
-                self.executor.execute(i, side, name, args)
-            if logging:
-                self.rcl.player(ref.time, ref.stoppage, self.names[s], k + 1, "".join(texts))
+                execute(i, side, name, args)
+            if rcl is not None:
+                rcl.player(ref.time, ref.stoppage, names[s], k + 1, "".join(texts))
 
     def _step(self) -> None:
         """`Stadium::step` followed by the auto-mode kick-off check."""
         phys, ref = self.phys, self.ref
+        if self.rcl is not None:
+            self.rcl.flush()  # the players' lines of the cycle, before the step's referee lines
         phys.reset_command_flags()
         pm = ref.playmode
         if pm == BEFORE_KICK_OFF:

@@ -54,6 +54,8 @@ COUNT_NAMES = ("kick", "dash", "turn", "catch", "move", "turn_neck", "change_vie
                "pointto", "attentionto", "change_focus")
 C_KICK, C_DASH, C_TURN, C_CATCH, C_MOVE, C_TURN_NECK, C_CHANGE_VIEW, C_SAY, C_TACKLE = range(9)
 C_POINTTO, C_ATTENTIONTO, C_CHANGE_FOCUS = 9, 10, 11
+#: the pairs (i, j) with i < j, as `np.triu(m, k=1)` keeps them (a constant mask: `m & _UPPER` is the same)
+_UPPER = np.triu(np.ones((N_PLAYERS, N_PLAYERS), dtype=bool), k=1)
 
 
 @runtime_checkable
@@ -66,6 +68,16 @@ class PhysicsListener(Protocol):
     def ball_touched(self, player: int) -> None: ...
     def ball_caught(self, player: int) -> None: ...
     def ball_punched(self, player: int) -> None: ...
+
+
+def _any(a: np.ndarray) -> bool:
+    """`a.any()` (a numpy bool) for the step's small masks, without a ufunc reduction's overhead (~3x cheaper)."""
+    return np.count_nonzero(a) > 0
+
+
+def _all(a: np.ndarray) -> bool:
+    """`a.all()` for a 1-d mask, likewise."""
+    return np.count_nonzero(a) == a.shape[0]
 
 
 def _bound(lo: float, x: float, hi: float) -> float:
@@ -167,6 +179,7 @@ class Physics:
         self.kick_rand = np.array([x.kick_rand for x in t]) * (1.0 if self.noise else 0.0)
         self.catch_stretch = np.array([x.catchable_area_l_stretch for x in t])
         self.kickable_area = self.size + self.ball_size + self.kickable_margin
+        self._reach_for = None  # `collisions` recomputes its contact distances for these sizes
 
     def recover_all(self) -> None:
         """Full stamina, recovery and capacity (`Player::recoverAll`, at each half's kick-off)."""
@@ -206,7 +219,9 @@ class Physics:
         self.collisions()
 
     def _drand(self, lo: float, hi: float) -> float:
-        return float(self.rng.uniform(lo, hi)) if hi > lo else lo
+        # `rng.uniform(lo, hi)` is `lo + (hi - lo) * next_double` (numpy's `random_uniform`): the same
+        # draw and the same double from `rng.random()`, without `uniform`'s argument handling
+        return lo + (hi - lo) * self.rng.random() if hi > lo else lo
 
     # ------------------------------------------------------------------ commands
 
@@ -312,9 +327,11 @@ class Physics:
             return False
         sp = self.sp
         moment = math.radians(_bound(sp.minmoment, moment, sp.maxmoment))
-        speed = math.hypot(self.vel[i, 0], self.vel[i, 1])
+        vx, vy = self.vel[i].tolist()  # the array items as floats (the same doubles, cheaper arithmetic)
+        speed = math.hypot(vx, vy)
         noise = 1.0 + self._drand(-self.player_rand, self.player_rand)
-        self.body_next[i] = normalize_angle(self.body[i] + noise * moment / (1.0 + self.inertia[i] * speed))
+        self.body_next[i] = normalize_angle(float(self.body[i])
+                                            + noise * moment / (1.0 + float(self.inertia[i]) * speed))
         self.counts[i, C_TURN] += 1
         self.command_done[i] = True
         return True
@@ -518,14 +535,20 @@ class Physics:
 
     def reset_command_flags(self) -> None:
         """Start of a step (`Player::resetCommandFlags`): one new body command allowed."""
-        np.subtract(self.tackle_cycles, 1, out=self.tackle_cycles, where=self.tackle_cycles > 0)
-        self.command_done[:] = self.tackle_cycles > 0
+        if _any(self.tackle_cycles):  # nobody tackled lately: the usual case, nothing to count down
+            np.subtract(self.tackle_cycles, 1, out=self.tackle_cycles, where=self.tackle_cycles > 0)
+            self.command_done[:] = self.tackle_cycles > 0
+        else:
+            self.command_done[:] = False
         self.turn_neck_done[:] = False
 
     def reset_state(self) -> None:
         """End of a step (`Player::resetState`): per-cycle flags cleared."""
         keep = STAND | GOALIE | 0x100 | 0x40000 | 0x80000
-        self.state &= np.where(self.tackle_cycles > 0, keep | TACKLE | TACKLE_FAULT, keep)
+        if _any(self.tackle_cycles):
+            self.state &= np.where(self.tackle_cycles > 0, keep | TACKLE | TACKLE_FAULT, keep)
+        else:
+            self.state &= keep
 
     def turn_objects(self) -> None:
         """Before kick-off (`_turn`): commit angles, stop everything."""
@@ -548,60 +571,73 @@ class Physics:
             self.ball_pos[1] = self.pos[i, 1] + r * math.sin(self.body[i])
 
     def _inc_ball(self) -> None:
+        # on the state as Python floats (the same doubles and operations as on the array items)
         sp = self.sp
-        vel = self.ball_vel
-        ax, ay = self.ball_accel
+        ax, ay = self.ball_accel.tolist()
+        vx, vy = self.ball_vel.tolist()
         if ax or ay:
             amag = math.hypot(ax, ay)
             if amag > sp.ball_accel_max:
                 ax *= sp.ball_accel_max / amag
                 ay *= sp.ball_accel_max / amag
-            vel[0] += ax
-            vel[1] += ay
-            vmag = math.hypot(vel[0], vel[1])
+            vx += ax
+            vy += ay
+            vmag = math.hypot(vx, vy)
             if vmag > sp.ball_speed_max:
-                vel *= sp.ball_speed_max / vmag
+                f = sp.ball_speed_max / vmag
+                vx *= f
+                vy *= f
         if self.ball_rand > 0.0:
-            r = self._drand(0.0, self.ball_rand * math.hypot(vel[0], vel[1]))
+            r = self._drand(0.0, self.ball_rand * math.hypot(vx, vy))
             a = self._drand(-math.pi, math.pi)
-            vel[0] += r * math.cos(a)
-            vel[1] += r * math.sin(a)
-        vel += 0.0  # the server's `M_vel += wind()`, (0, 0) without wind: a -0 left by a collision becomes 0
-        if self._near_post(self.ball_pos[0], self.ball_pos[1], vel[0], vel[1]):
-            (x, y), (vx, vy), hit = post_collide(self.ball_pos[0], self.ball_pos[1], vel[0], vel[1],
-                                                 self.ball_size, float(sp.goal_width))
-            self.ball_pos[:] = (x, y)
-            vel[:] = (vx, vy)
+            vx += r * math.cos(a)
+            vy += r * math.sin(a)
+        vx += 0.0  # the server's `M_vel += wind()`, (0, 0) without wind: a -0 left by a collision becomes 0
+        vy += 0.0
+        x, y = self.ball_pos.tolist()
+        if self._near_post(x, y, vx, vy):
+            (x, y), (vx, vy), hit = post_collide(x, y, vx, vy, self.ball_size, float(sp.goal_width))
         else:
-            self.ball_pos += vel
-        vel *= self.ball_decay
+            x += vx
+            y += vy
+        self.ball_pos[:] = (x, y)
+        self.ball_vel[:] = (vx * self.ball_decay, vy * self.ball_decay)
         self.ball_accel[:] = 0.0
 
     def _inc_players(self) -> None:
         en = self.enabled
+        every = _all(en)  # the usual case: the masked updates below are then whole-array ones
         acc = self.accel
         amag = np.hypot(acc[:, 0], acc[:, 1])
         pushed = (amag > 0.0) & en
-        if pushed.any():
+        if _any(pushed):
             scale = np.where(amag > self.player_accel_max, self.player_accel_max / np.where(amag > 0, amag, 1.0),
                              1.0)
             self.vel += np.where(pushed[:, None], acc * scale[:, None], 0.0)
             vmag = np.hypot(self.vel[:, 0], self.vel[:, 1])
             over = pushed & (vmag > self.speed_max)
-            if over.any():
+            if _any(over):
                 self.vel[over] *= (self.speed_max[over] / vmag[over])[:, None]
-        self.body[en] = self.body_next[en]
-        self.neck[en] = self.neck_next[en]
+        if every:
+            self.body[:] = self.body_next
+            self.neck[:] = self.neck_next
+        else:
+            self.body[en] = self.body_next[en]
+            self.neck[en] = self.neck_next[en]
         if self.player_rand > 0.0:
             speed = np.hypot(self.vel[:, 0], self.vel[:, 1])
             r = self.rng.uniform(0.0, 1.0, N_PLAYERS) * self.player_rand * speed
             a = self.rng.uniform(-math.pi, math.pi, N_PLAYERS)
-            self.vel[:, 0] += np.where(en, r * np.cos(a), 0.0)
-            self.vel[:, 1] += np.where(en, r * np.sin(a), 0.0)
+            if every:
+                self.vel[:, 0] += r * np.cos(a)
+                self.vel[:, 1] += r * np.sin(a)
+            else:
+                self.vel[:, 0] += np.where(en, r * np.cos(a), 0.0)
+                self.vel[:, 1] += np.where(en, r * np.sin(a), 0.0)
         self.vel += 0.0  # `M_vel += wind()`: (0, 0) without wind, which turns a collision's -0 into 0
         near = en & (np.abs(self.pos[:, 0]) > PITCH_LENGTH * 0.5 - 4.0) \
             & (np.abs(np.abs(self.pos[:, 1]) - self.sp.goal_width * 0.5) < 4.0)
-        if near.any():
+        if _any(near):
             for i in np.flatnonzero(near):
                 (x, y), (vx, vy), hit = post_collide(self.pos[i, 0], self.pos[i, 1], self.vel[i, 0],
                                                      self.vel[i, 1], self.size[i], float(self.sp.goal_width))
@@ -611,9 +647,14 @@ class Physics:
                     self.state[i] |= POST_COLLIDE
             moved = en & ~near
             self.pos[moved] += self.vel[moved]
+        elif every:
+            self.pos += self.vel
         else:
             self.pos[en] += self.vel[en]
-        self.vel[en] *= self.decay[en, None]
+        if every:
+            self.vel *= self.decay[:, None]
+        else:
+            self.vel[en] *= self.decay[en, None]
         acc[:] = 0.0
 
     def _near_post(self, x: float, y: float, vx: float, vy: float) -> bool:
@@ -623,22 +664,29 @@ class Physics:
     def collisions(self) -> None:
         """`Stadium::collisions`: separate overlapping ball/players; colliders' velocity *= -0.1."""
         en = self.enabled
+        size = self.size
+        if self._reach_for is not size:  # the squared contact distances, made once per set of sizes
+            self._reach_for = size
+            self._ball_reach = (self.ball_size + size) ** 2
+            self._pair_reach = (size[:, None] + size[None, :]) ** 2
+        ball_reach, pair_reach = self._ball_reach, self._pair_reach
+        upper = _UPPER if _all(en) else _UPPER & en[:, None] & en[None, :]
+        pos = self.pos
         for _ in range(10):
-            d = self.pos - self.ball_pos
-            ball_hit = en & (d[:, 0] ** 2 + d[:, 1] ** 2 < (self.ball_size + self.size) ** 2)
+            d = pos - self.ball_pos
+            ball_hit = en & (d[:, 0] ** 2 + d[:, 1] ** 2 < ball_reach)
             if self.ball_catcher >= 0:
                 ball_hit[self.ball_catcher] = False
-            diff = self.pos[:, None, :] - self.pos[None, :, :]
+            diff = pos[:, None, :] - pos[None, :, :]
             d2 = diff[..., 0] ** 2 + diff[..., 1] ** 2
-            reach = (self.size[:, None] + self.size[None, :]) ** 2
-            pair = np.triu(d2 < reach, k=1) & en[:, None] & en[None, :]
-            if not ball_hit.any() and not pair.any():
+            pair = (d2 < pair_reach) & upper
+            if not _any(ball_hit) and not _any(pair):
                 break
             self._resolve(np.flatnonzero(ball_hit), np.argwhere(pair))
         if self.ball_collided:
             self.ball_vel *= -0.1
             self.ball_collided = False
-        if self.collided.any():
+        if _any(self.collided):
             self.vel[self.collided] *= -0.1
             self.collided[:] = False
 
@@ -728,22 +776,33 @@ class Physics:
         en = self.enabled
         st = self.stamina
         rec = self.recovery
-        low = en & (st <= sp.recover_dec_thr * sp.stamina_max)
-        dec = low & (rec > sp.recover_min)
-        rec[dec] -= sp.recover_dec
-        rec[low & (rec < sp.recover_min)] = sp.recover_min
+        every = _all(en)
+        low = st <= sp.recover_dec_thr * sp.stamina_max
+        if not every:
+            low &= en
+        if _any(low):  # the masked updates only when a mask can be non-empty (the same arrays)
+            dec = low & (rec > sp.recover_min)
+            rec[dec] -= sp.recover_dec
+            rec[low & (rec < sp.recover_min)] = sp.recover_min
         eff = self.effort
-        tired = en & (st <= sp.effort_dec_thr * sp.stamina_max)
-        dec = tired & (eff > self.effort_min)
-        eff[dec] -= sp.effort_dec
-        fix = tired & (eff < self.effort_min)
-        eff[fix] = self.effort_min[fix]
-        fresh = en & (st >= sp.effort_inc_thr * sp.stamina_max) & (eff < self.effort_max)
-        eff[fresh] = np.minimum(eff[fresh] + sp.effort_inc, self.effort_max[fresh])
+        tired = st <= sp.effort_dec_thr * sp.stamina_max
+        if not every:
+            tired &= en
+        if _any(tired):
+            dec = tired & (eff > self.effort_min)
+            eff[dec] -= sp.effort_dec
+            fix = tired & (eff < self.effort_min)
+            eff[fix] = self.effort_min[fix]
+        fresh = (st >= sp.effort_inc_thr * sp.stamina_max) & (eff < self.effort_max)
+        if not every:
+            fresh &= en
+        if _any(fresh):
+            eff[fresh] = np.minimum(eff[fresh] + sp.effort_inc, self.effort_max[fresh])
         inc = np.minimum(rec * self.stamina_inc_max, sp.stamina_max - st)
         if sp.stamina_capacity >= 0.0:
             inc = np.minimum(inc, self.capacity)
-        inc = np.where(en, inc, 0.0)
+        if not every:
+            inc = np.where(en, inc, 0.0)
         st += inc
         np.minimum(st, float(sp.stamina_max), out=st)
         if sp.stamina_capacity >= 0.0:

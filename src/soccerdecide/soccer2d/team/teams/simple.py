@@ -27,6 +27,11 @@ HOME = np.array([(-50.0, 0.0), (-36.0, -14.0), (-37.0, -5.0), (-37.0, 5.0), (-36
                  (-20.0, -20.0), (-22.0, -6.0), (-22.0, 6.0), (-20.0, 20.0), (-6.0, -8.0), (-6.0, 8.0)])
 ATTACK_SHIFT = np.array([0.0, 0.55, 0.6, 0.6, 0.55, 0.75, 0.7, 0.7, 0.75, 0.8, 0.8])
 GOAL_X = 52.5
+# the same numbers as Python floats, for the per-agent reads (a list item is ~10x cheaper than an array's)
+_HOME = HOME.tolist()
+_ATTACK_SHIFT = ATTACK_SHIFT.tolist()
+_K = np.arange(1, 41)  # the cycles ahead of the interception estimate
+_K_FLOAT = _K.astype(float)
 
 
 class TeamBrain:
@@ -34,24 +39,29 @@ class TeamBrain:
 
     def __init__(self) -> None:
         self.set_play_kicker = -1  # our last set-play kicker, barred until another player touched
+        self._factor: tuple[float, np.ndarray] | None = None  # (ball decay, its 40 path factors)
+
+    def _path_factor(self, decay: float) -> np.ndarray:
+        """(1 - decay^k) / (1 - decay) for k = 1..40: where the ball is after k cycles, per unit of speed."""
+        if self._factor is None or self._factor[0] != decay:
+            self._factor = (decay, (1.0 - decay ** _K) / (1.0 - decay))
+        return self._factor[1]
 
     def plan(self, world: WorldModel) -> dict:
         v = world.view
         if "simple" in v.cache:
             return v.cache["simple"]
         # ball path for the next 40 cycles
-        decay = float(v.sp.ball_decay)
-        k = np.arange(1, 41)
-        factor = (1.0 - decay ** k) / (1.0 - decay)
+        factor = self._path_factor(float(v.sp.ball_decay))
         path = v.ball_pos[None, :] + v.ball_vel[None, :] * factor[:, None]
-        rel = path[None, :, :] - v.pos[:, None, :]  # (22, 40, 2)
-        dist = np.hypot(rel[..., 0], rel[..., 1])
-        reach = np.maximum(dist - v.kickable_area[:, None], 0.0)
-        cycles = reach / 1.0 + 2.0
-        ok = cycles <= k[None, :]
+        pos = v.pos[:11]  # our players: only they chase (the opponents' estimates were never read)
+        # (11, 40): each player's distance to each point of the path (x and y apart: contiguous arrays)
+        dist = np.hypot(path[None, :, 0] - pos[:, 0, None], path[None, :, 1] - pos[:, 1, None])
+        reach = np.maximum(dist - v.kickable_area[:11, None], 0.0)
+        ok = reach + 2.0 <= _K_FLOAT  # cycles to reach (1 m a cycle, x / 1.0 == x) plus 2, within k cycles
         first = np.where(ok.any(axis=1), ok.argmax(axis=1), 39)
         intercept = path[first]
-        ours = first[:11].astype(float).copy()
+        ours = first.astype(float)
         kickable_now = np.hypot(*(v.ball_pos - v.pos[:11]).T) <= v.kickable_area[:11]
         if self.set_play_kicker >= 0:
             others = np.hypot(*(v.ball_pos - v.pos).T) <= v.kickable_area
@@ -60,10 +70,10 @@ class TeamBrain:
                 self.set_play_kicker = -1
             else:
                 ours[self.set_play_kicker] = 99.0
-        ours[0] += 0.0 if abs(v.ball_pos[1]) < 20 and v.ball_pos[0] < -36 else 99.0
+        bx, by = v.ball_tuple[:2]
+        ours[0] += 0.0 if abs(by) < 20 and bx < -36 else 99.0
         chaser = int(np.argmin(ours))
-        plan = {"chaser": chaser, "intercept": intercept, "first": first, "theirs": int(first[11:].min()),
-                "kickable_now": kickable_now}
+        plan = {"chaser": chaser, "intercept": intercept, "first": first, "kickable_now": kickable_now, "kickable_list": kickable_now.tolist(), "taker": None}
         v.cache["simple"] = plan
         return plan
 
@@ -83,7 +93,7 @@ class SimpleAgent:
         if dist < tol:
             self.face_ball(w, c)
             return
-        ang = norm_deg(math.degrees(math.atan2(ty - y, tx - x)) - v.body_list[i])
+        ang = (math.degrees(math.atan2(ty - y, tx - x)) - v.body_list[i] + 180.0) % 360.0 - 180.0  # norm_deg
         limit = max(12.0, math.degrees(math.atan2(tol, dist)))
         if abs(ang) > limit:
             speed = math.hypot(*v.vel_list[i])
@@ -98,7 +108,7 @@ class SimpleAgent:
         v = w.view
         i = self.index
         (bx, by), (px, py) = v.ball_tuple[:2], v.pos_list[i]
-        ang = norm_deg(math.degrees(math.atan2(by - py, bx - px)) - v.body_list[i])
+        ang = (math.degrees(math.atan2(by - py, bx - px)) - v.body_list[i] + 180.0) % 360.0 - 180.0  # norm_deg
         if abs(ang) > 10.0:
             c.turn(ang)
 
@@ -158,16 +168,17 @@ class SimpleAgent:
     def act(self, w: WorldModel, c: Commands) -> None:
         v = w.view
         i = self.index
-        pm = w.playmode
-        base = w.mode_base
-        ours = w.mode_side == "our"
+        pm = v.playmode
+        base = v.mode_base
+        ours = v.mode_side == "our"
         if pm == "before_kick_off" or base == "goal":
             kickoff_ours = (pm == "before_kick_off" and self._we_kick_off(w)) or (base == "goal" and not ours)
-            tx, ty = HOME[i]
+            tx, ty = _HOME[i]
             tx = min(tx * 0.95, -1.0)
             if kickoff_ours and i == 10:
                 tx, ty = -0.6, 0.0
-            if math.hypot(v.pos[i, 0] - tx, v.pos[i, 1] - ty) > 0.5:
+            px, py = v.pos_list[i]
+            if math.hypot(px - tx, py - ty) > 0.5:
                 c.move(tx, ty)
             else:
                 self.face_ball(w, c)
@@ -178,10 +189,12 @@ class SimpleAgent:
         if i == 0:
             self.goalie(w, c, plan)
             return
-        kickable = bool(plan["kickable_now"][i])
+        kickable = plan["kickable_list"][i]
         set_play = pm != "play_on"
         if set_play and ours and base != "goal_kick":
-            taker = int(np.argmin(np.hypot(*(v.ball_pos - v.pos[1:11]).T))) + 1
+            taker = plan["taker"]
+            if taker is None:  # the same for the team's 10 field players: once per cycle
+                taker = plan["taker"] = int(np.argmin(np.hypot(*(v.ball_pos - v.pos[1:11]).T))) + 1
             if i == taker:
                 if kickable:
                     self.brain.set_play_kicker = i
@@ -196,12 +209,13 @@ class SimpleAgent:
                 tx, ty = plan["intercept"][i]
                 self.go_to(w, c, tx, ty, tol=0.5)
             return
-        bx, by = v.ball_pos
-        tx = HOME[i, 0] + ATTACK_SHIFT[i] * (bx + 10.0)
-        ty = HOME[i, 1] * 0.8 + 0.25 * by
+        bx, by = v.ball_tuple[:2]
+        hx, hy = _HOME[i]
+        tx = hx + _ATTACK_SHIFT[i] * (bx + 10.0)
+        ty = hy * 0.8 + 0.25 * by
         tx = min(tx, 45.0) if i >= 5 else min(tx, 10.0)
-        power = 60.0 if v.stamina[i] > 5000 else 30.0
-        self.go_to(w, c, min(max(float(tx), -48.0), 48.0), min(max(float(ty), -32.0), 32.0), power, tol=2.0)
+        power = 60.0 if v.stamina_list[i] > 5000 else 30.0
+        self.go_to(w, c, min(max(tx, -48.0), 48.0), min(max(ty, -32.0), 32.0), power, tol=2.0)
 
     def _we_kick_off(self, w: WorldModel) -> bool:
         # first half: left kicks off; second half (time >= half time): right
