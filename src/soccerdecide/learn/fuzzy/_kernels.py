@@ -1,4 +1,4 @@
-"""numba kernels: weight learning (single winner, weighted vote) and batch / single-row decisions.
+"""Compiled kernels: weight learning (single winner, weighted vote) and batch / single-row decisions.
 
 A profile of the 256,000-row benchmark showed the numpy version of one rule visit spending ~7 ms
 in a dozen whole-array passes (gathers of the per-class best values, max/argmax/tie counts,
@@ -6,31 +6,30 @@ masked updates) over the patterns the rule fires on; three passes over 600 rules
 12 s, above the 10 s target for the whole fit. These kernels do the same work in one loop per
 visit; the weighted-vote visit (exact class sums, O(Q m)) went from 52 s to 17 s for the three
 passes. Batch prediction (numpy: ~0.9 M rows/s of CPU time with ~150 rules, below the 1 M
-target) and the single-row decision use one compiled loop as well. They are exact transcriptions of the numpy code in `weights.py` (which stays the
-reference, used when numba is missing or `use_numba=False`); tests check both give identical
-weights and decisions.
+target) and the single-row decision use one compiled loop as well. They are exact transcriptions
+of the numpy code in `weights.py` (which stays the reference, used when no compiled code can be
+had or with `use_numba=False`); tests check both give identical weights and decisions.
+
+The functions are plain Python in numba's subset, compiled as `learn/_jit.py` describes: the entry
+points in `AOT_EXPORTS` come from an ahead-of-time built extension module (`learn/_aot.py`), so a
+fit or a decision engine loads them in milliseconds without importing numba (issue 22: numba's
+import and its disk cache cost a fresh process ~0.8 s of CPU, a fifth of the 256,000-row fit);
+numba's JIT is the fallback. The one parallel kernel (`decide_rows_parallel`, big batches) is
+numba's JIT with `parallel=True` (ahead-of-time code has no threads). Callers look kernels up on
+the module at call time (`_kernels.NAME`) after `available()`.
 """
 
 from __future__ import annotations
 
+import types
+
 import numpy as np
 
-try:  # pragma: no cover - exercised through WeightLearner
-    from numba import njit, prange
+from soccerdecide.learn import _jit
 
-    HAVE_NUMBA = True
-except ImportError:  # pragma: no cover
-    HAVE_NUMBA = False
-
-    def njit(*args, **kwargs):
-        def wrap(f):
-            return f
-        return wrap if not args or not callable(args[0]) else args[0]
-
-    prange = range
+prange = range  # numba.prange in the parallel kernel (`parallel_kernel`)
 
 
-@njit(cache=True, nogil=True)
 def _compat(mu, cond, j, p):  # pragma: no cover
     """Compatibility of rule j with pattern p: float32 product of its conditions, left to right."""
     u = mu[cond[j, 0], p]
@@ -39,7 +38,6 @@ def _compat(mu, cond, j, p):  # pragma: no cover
     return u
 
 
-@njit(cache=True, nogil=True)
 def _refresh(a1, p, g1, gc, gtie):  # pragma: no cover
     """Overall best class value of pattern p, its class (first on ties) and whether classes tie."""
     best = a1[0, p]
@@ -58,7 +56,6 @@ def _refresh(a1, p, g1, gc, gtie):  # pragma: no cover
     gtie[p] = tie
 
 
-@njit(cache=True, nogil=True)
 def _rule_row(mu, cond, i, out):  # pragma: no cover
     """Compatibilities of rule i with every pattern (float32, same product order as `_compat`)."""
     c0 = cond[i, 0]
@@ -68,9 +65,9 @@ def _rule_row(mu, cond, i, out):  # pragma: no cover
         ck = cond[i, k]
         for p in range(mu.shape[1]):
             out[p] = out[p] * mu[ck, p]
+    return mu.shape[1]
 
 
-@njit(cache=True, nogil=True)
 def rule_fire(mu, cond, i, lead, nz_start, nz_idx, fire_idx, fire_u):  # pragma: no cover
     """The patterns rule i fires on (compatibility > 0), ascending, and its compatibility there
     (float32, the product order of `_compat`); returns how many. Only the patterns where the
@@ -91,7 +88,6 @@ def rule_fire(mu, cond, i, lead, nz_start, nz_idx, fire_idx, fire_u):  # pragma:
     return n
 
 
-@njit(cache=True, nogil=True)
 def sw_critical(y, a1, r1, a2, g1, gc, gtie, i, h, fire_idx, fire_u, n_fire, out_idx, out_score, out_own,
                 out_u):  # pragma: no cover
     """Critical patterns of rule i (class h) under single winner; returns how many were written.
@@ -133,7 +129,6 @@ def sw_critical(y, a1, r1, a2, g1, gc, gtie, i, h, fire_idx, fire_u, n_fire, out
     return k
 
 
-@njit(cache=True, nogil=True)
 def sw_update(i, h, old, new, a1, r1, a2, g1, gc, gtie, hard_out, fire_idx, fire_u, n_fire):  # pragma: no cover
     """Update the per-class best/second best of class h after w_i: old -> new; returns the number
     of patterns written to hard_out (whose best or second best must be recomputed). `fire_idx`,
@@ -164,7 +159,6 @@ def sw_update(i, h, old, new, a1, r1, a2, g1, gc, gtie, hard_out, fire_idx, fire
     return nh
 
 
-@njit(cache=True, nogil=True)
 def sw_top2(mu, cond, active, w, cols, a1, r1, a2, g1, gc, gtie, h):  # pragma: no cover
     """Best firing strength, its rule (first on ties) and second best among the rules `active`
     (class h, weight > 0, ascending) at the patterns cols, written to a1/r1/a2[h]; refreshes
@@ -192,9 +186,9 @@ def sw_top2(mu, cond, active, w, cols, a1, r1, a2, g1, gc, gtie, h):  # pragma: 
         r1[h, p] = r[t]
         a2[h, p] = max(second[t], 0.0)
         _refresh(a1, p, g1, gc, gtie)
+    return nb
 
 
-@njit(cache=True, nogil=True)
 def firing_lists(mu, cond, lead, nz_start, nz_idx, classes, n_classes):  # pragma: no cover
     """Every rule's firing list (`rule_fire`) once, rule-major, and the same entries pattern-major
     per class: (fire_start (R+1), fire_idx, fire_u, pat_start (M*m+1), pat_rule, pat_u).
@@ -239,7 +233,6 @@ def firing_lists(mu, cond, lead, nz_start, nz_idx, classes, n_classes):  # pragm
     return fire_start, fire_idx[:n].copy(), fire_u[:n].copy(), pat_start, pat_rule, pat_u
 
 
-@njit(cache=True, nogil=True)
 def sw_top2_lists(pat_start, pat_rule, pat_u, w, first_active, cols, a1, r1, a2, g1, gc, gtie, h):  # pragma: no cover
     """`sw_top2` (the reference, every rule-pattern pair) at the patterns `cols` from the pattern-major firing lists (`firing_lists`): at each
     pattern only the rules of class h that fire there, ascending, skipping those at weight 0.
@@ -270,9 +263,9 @@ def sw_top2_lists(pat_start, pat_rule, pat_u, w, first_active, cols, a1, r1, a2,
         r1[h, p] = r
         a2[h, p] = max(second, 0.0)
         _refresh(a1, p, g1, gc, gtie)
+    return cols.shape[0]
 
 
-@njit(cache=True, nogil=True)
 def best_threshold_counts(scores, own, eps_rel):  # pragma: no cover
     """`weights.best_threshold` without pattern weights, as one compiled sweep: (weight, count).
 
@@ -346,7 +339,6 @@ def empty_buffers(m: int) -> tuple[np.ndarray, ...]:
             np.empty(m, np.float32), np.empty(m, np.int64), np.empty(m, np.float32))
 
 
-@njit(cache=True, nogil=True)
 def nonzero_lists(mu):  # pragma: no cover
     """Per membership row r, the patterns where it is > 0: `idx[start[r]:start[r + 1]]` (ascending)."""
     U, m = mu.shape
@@ -367,7 +359,6 @@ def nonzero_lists(mu):  # pragma: no cover
     return start, idx
 
 
-@njit(cache=True, nogil=True)
 def _decide_row(X, p, attrs, pos, lo, inv, peak, slope, cond, w, starts, ends, present, n_classes,
                 weighted, mu, vals, zs):  # pragma: no cover
     """Decision for row p of X, with the same arithmetic as `CompiledRules.decide` (numpy)."""
@@ -414,7 +405,6 @@ def _decide_row(X, p, attrs, pos, lo, inv, peak, slope, cond, w, starts, ends, p
     return bc
 
 
-@njit(cache=True, nogil=True)
 def decide_rows(X, attrs, pos, lo, inv, peak, slope, cond, w, starts, ends, present, n_classes,
                 weighted, out):  # pragma: no cover
     """Class code (-1 = reject) of every row of X (m, n) float64."""
@@ -424,9 +414,9 @@ def decide_rows(X, attrs, pos, lo, inv, peak, slope, cond, w, starts, ends, pres
     for p in range(X.shape[0]):
         out[p] = _decide_row(X, p, attrs, pos, lo, inv, peak, slope, cond, w, starts, ends, present,
                              n_classes, weighted, mu, vals, zs)
+    return X.shape[0]
 
 
-@njit(cache=True, nogil=True, parallel=True)
 def decide_rows_parallel(X, attrs, pos, lo, inv, peak, slope, cond, w, starts, ends, present, n_classes,
                          weighted, out):  # pragma: no cover
     """`decide_rows` over blocks of 2048 rows on all cores (rows are independent: same result)."""
@@ -440,7 +430,6 @@ def decide_rows_parallel(X, attrs, pos, lo, inv, peak, slope, cond, w, starts, e
                                  n_classes, weighted, mu, vals, zs)
 
 
-@njit(cache=True, nogil=True)
 def _firing(urow, P):  # pragma: no cover
     """Indices of the patterns where urow > 0, written to P; returns how many."""
     n = 0
@@ -451,7 +440,6 @@ def _firing(urow, P):  # pragma: no cover
     return n
 
 
-@njit(cache=True, nogil=True)
 def _class_sum_at(mu, cond, active, skip, w, P, n, out):  # pragma: no cover
     """Sum of w_j * mu_j over the rules `active` (ascending, weight != 0) except `skip`, added one
     rule after another at the patterns P[:n] (rules with weight 0 would add exactly +0.0, so the
@@ -467,7 +455,6 @@ def _class_sum_at(mu, cond, active, skip, w, P, n, out):  # pragma: no cover
             out[t] += np.float64(_compat(mu, cond, j, P[t])) * wj
 
 
-@njit(cache=True, nogil=True)
 def wv_critical(mu, cond, i, y, S, w, active, h, out_idx, out_score, out_own, out_u, urow, P, own):  # pragma: no cover
     """Critical patterns of rule i (class h) under weighted vote (as the numpy code); returns the
     count, and leaves rule i's firing patterns in P[:n] (n = return value of `_firing`)."""
@@ -509,10 +496,73 @@ def wv_critical(mu, cond, i, y, S, w, active, h, out_idx, out_score, out_own, ou
     return k
 
 
-@njit(cache=True, nogil=True)
 def wv_update(mu, cond, i, h, S, w, active, urow, P, buf):  # pragma: no cover
     """Recompute the class-h sums at rule i's firing patterns after its weight changed."""
     n = _firing(urow, P)
     _class_sum_at(mu, cond, active, -1, w, P, n, buf)
     for t in range(n):
         S[P[t], h] = buf[t]
+    return n
+
+
+KERNELS = ["_compat", "_refresh", "_rule_row", "rule_fire", "sw_critical", "sw_update", "sw_top2", "firing_lists",
+           "sw_top2_lists", "best_threshold_counts", "nonzero_lists", "_decide_row", "decide_rows", "_firing",
+           "_class_sum_at", "wv_critical", "wv_update"]
+
+_MU, _I8, _F8, _F4, _B1 = "f4[:,::1]", "i8[::1]", "f8[::1]", "f4[::1]", "b1[::1]"
+_SW_STATE = "f8[:,::1] i8[:,::1] f8[:,::1] f8[::1] i8[::1] b1[::1]"  # a1 r1 a2 g1 gc gtie
+_RULES = "i8[::1] i8[::1] f8[::1] f8[::1] f4[::1] f4[::1] i8[:,::1] f8[::1] i8[::1] i8[::1] i8[::1] i8 b1"
+
+# the entry points called from Python, as `_aot` builds them ahead of time (return, arguments)
+AOT_EXPORTS = {
+    "_rule_row": ("i8", f"{_MU} i8[:,::1] i8 {_F4}"),
+    "rule_fire": ("i8", f"{_MU} i8[:,::1] i8 i8 {_I8} i4[::1] {_I8} {_F4}"),
+    "sw_critical": ("i8", f"{_I8} {_SW_STATE} i8 i8 {_I8} {_F4} i8 {_I8} {_F8} {_B1} {_F8}"),
+    "sw_update": ("i8", f"i8 i8 f8 f8 {_SW_STATE} {_I8} {_I8} {_F4} i8"),
+    "sw_top2": ("i8", f"{_MU} i8[:,::1] {_I8} {_F8} {_I8} {_SW_STATE} i8"),
+    "firing_lists": ([_I8, _I8, _F4, _I8, _I8, _F4], f"{_MU} i8[:,::1] {_I8} {_I8} i4[::1] {_I8} i8"),
+    "sw_top2_lists": ("i8", f"{_I8} {_I8} {_F4} {_F8} i8 {_I8} {_SW_STATE} i8"),
+    "best_threshold_counts": (["f8", "i8"], f"{_F8} {_B1} f8"),
+    "nonzero_lists": ([_I8, "i4[::1]"], _MU),
+    "decide_rows": ("i8", f"f8[:,::1] {_RULES} {_I8}"),
+    "wv_critical": ("i8", f"{_MU} i8[:,::1] i8 {_I8} f8[:,::1] {_F8} {_I8} i8 {_I8} {_F8} {_B1} {_F8} {_F4} "
+                          f"{_I8} {_F8}"),
+    "wv_update": ("i8", f"{_MU} i8[:,::1] i8 i8 f8[:,::1] {_F8} {_I8} {_F4} {_I8} {_F8}"),
+}
+
+_PLAIN = {name: globals()[name] for name in KERNELS}
+_PLAIN["decide_rows_parallel"] = decide_rows_parallel
+_parallel: list = []
+
+
+def available() -> bool:
+    """Compile the kernels (load the ahead-of-time module, else numba's JIT) once per process;
+    False when `SOCCERDECIDE_NUMBA=0` or neither can be had (callers then use the numpy reference)."""
+    if _jit.forced() is False:
+        return False
+    return _jit.compile_module(globals())
+
+
+def raw(name: str):
+    """The compiled entry point `name` without `_aot`'s argument-type guard (callers whose arguments
+    always have the exported types: `CompiledRules.decide_one`); the guarded one if there is none."""
+    from soccerdecide.learn import _aot
+
+    built = _aot.load(globals(), build=False) if _aot.enabled() and name in AOT_EXPORTS else None
+    return getattr(built, name) if built is not None else globals()[name]
+
+
+def parallel_kernel():
+    """`decide_rows_parallel` as a numba `parallel=True` kernel (JIT, cached on disk); None without numba."""
+    if not _parallel:
+        try:
+            import numba
+        except ImportError:  # pragma: no cover - numba is a dependency
+            _parallel.append(None)
+            return None
+        row = numba.njit(cache=True, nogil=True)(_PLAIN["_decide_row"])
+        plain = _PLAIN["decide_rows_parallel"]
+        scope = {**plain.__globals__, "prange": numba.prange, "_decide_row": row}
+        func = types.FunctionType(plain.__code__, scope, plain.__name__)
+        _parallel.append(numba.njit(cache=True, nogil=True, parallel=True)(func))
+    return _parallel[0]

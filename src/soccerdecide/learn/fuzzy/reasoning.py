@@ -29,6 +29,7 @@ from soccerdecide.learn.fuzzy.rules import RuleBase
 
 REJECT = -1
 _CHUNK = 4096
+_F8 = np.dtype(np.float64)
 
 
 @dataclass
@@ -89,7 +90,24 @@ class CompiledRules:
         self._ends = np.append(self.starts[1:], self.n_rules).astype(np.int64)
         self._weighted = self.reasoning == "weighted_vote"
         self._out1 = np.empty(1, np.int64)
-        self.use_numba = _kernels.HAVE_NUMBA
+        self.use_numba = _kernels.available()
+        # decide_one's kernel and arguments, fixed here: the arrays above have the exported types, so
+        # the per-call type guard of `_aot` is skipped (only the row is checked, in decide_one)
+        self._decide1 = _kernels.raw("decide_rows") if self.use_numba else None
+        self._args1 = self._kernel_args() + (self._out1,)
+
+    def __getstate__(self) -> dict:
+        state = self.__dict__.copy()
+        del state["_decide1"], state["_args1"]  # compiled code does not pickle: looked up again on load
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        from soccerdecide.learn.fuzzy import _kernels
+
+        self.__dict__.update(state)
+        self.use_numba = bool(self.use_numba) and _kernels.available()
+        self._decide1 = _kernels.raw("decide_rows") if self.use_numba else None
+        self._args1 = self._kernel_args() + (self._out1,)
 
     def _kernel_args(self) -> tuple:
         return (self._attrs, self._pos, self._lo, self._inv, self.peak, self.slope, self.cond, self.weights,
@@ -164,11 +182,11 @@ class CompiledRules:
         the same arithmetic); otherwise the numpy path of `decide_values`.
         """
         if self.use_numba and self.n_rules:
-            from soccerdecide.learn.fuzzy._kernels import decide_rows, decide_rows_parallel
+            from soccerdecide.learn.fuzzy import _kernels
 
             out = np.empty(X.shape[0], np.int64)
-            kernel = decide_rows_parallel if X.shape[0] >= 16384 else decide_rows
-            kernel(np.ascontiguousarray(X, dtype=np.float64), *self._kernel_args(), out)
+            kernel = _kernels.parallel_kernel() if X.shape[0] >= 16384 else None
+            (kernel or _kernels.decide_rows)(np.ascontiguousarray(X, dtype=np.float64), *self._kernel_args(), out)
             return out
         return self.decide_values(X, want_values=False)[0]
 
@@ -181,9 +199,12 @@ class CompiledRules:
         if self.n_rules == 0:
             return REJECT
         if self.use_numba:
-            from soccerdecide.learn.fuzzy._kernels import decide_rows
+            if x.dtype is _F8 and x.flags.c_contiguous:
+                self._decide1(x.reshape(1, -1), *self._args1)
+            else:
+                from soccerdecide.learn.fuzzy import _kernels
 
-            decide_rows(x.reshape(1, -1), *self._kernel_args(), self._out1)
+                _kernels.decide_rows(x.reshape(1, -1), *self._args1)
             return int(self._out1[0])
         z = (x[self.feat] - self.lo) * self.inv_span
         np.clip(z, 0.0, 1.0, out=z)

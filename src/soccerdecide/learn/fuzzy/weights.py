@@ -97,7 +97,7 @@ class WeightLearner:
     reasoning: str = "single_winner"
     pattern_weights: np.ndarray | None = None  # (m,) weight of each training pattern; None = 1 each
     eps_rel: float = EPS_REL
-    use_numba: bool | None = None  # None: use numba when it is installed
+    use_numba: bool | None = None  # None: the compiled kernels when they can be had (`_kernels.available`)
     history: list[PassReport] = field(default_factory=list)
 
     def __post_init__(self) -> None:
@@ -112,7 +112,12 @@ class WeightLearner:
         self.m = int(self.y.shape[0])
         from soccerdecide.learn.fuzzy import _kernels
 
-        numba_on = _kernels.HAVE_NUMBA if self.use_numba is None else bool(self.use_numba)
+        if self.use_numba is None:
+            numba_on = _kernels.available()
+        else:  # asked for: compiled when it can be had, else the same kernels run as plain Python
+            numba_on = bool(self.use_numba)
+            if numba_on:
+                _kernels.available()
         self._fast = self.reasoning == "single_winner" and numba_on
         self._fast_wv = self.reasoning == "weighted_vote" and numba_on
         if self._fast or self._fast_wv:
