@@ -505,9 +505,73 @@ def wv_update(mu, cond, i, h, S, w, active, urow, P, buf):  # pragma: no cover
     return n
 
 
+def sw_pass(y, a1, r1, a2, g1, gc, gtie, w, classes, span_start, span_end, fire_start, fire_idx, fire_u,
+            pat_start, pat_rule, pat_u, eps_rel, out_idx, out_score, out_own, out_u, hard):  # pragma: no cover
+    """One pass of single-winner weight learning without pattern weights: every rule visited in
+    order, as `WeightLearner.visit` does it (`sw_critical`, `best_threshold_counts`, `sw_update`,
+    then `sw_top2_lists` at the patterns whose best or second best must be recomputed, from the
+    class's first rule at a non-zero weight); returns how many weights changed.
+
+    Rule i's class is classes[i], its class's rules are span_start[h]..span_end[h]-1; the firing
+    lists are `firing_lists`'. One compiled call per pass instead of four Python calls per rule."""
+    changed = 0
+    for i in range(w.shape[0]):
+        h = classes[i]
+        lo = fire_start[i]
+        hi = fire_start[i + 1]
+        k = sw_critical(y, a1, r1, a2, g1, gc, gtie, i, h, fire_idx[lo:hi], fire_u[lo:hi], hi - lo, out_idx,
+                        out_score, out_own, out_u)
+        new = 0.0
+        if k > 0:
+            new, _ = best_threshold_counts(out_score[:k], out_own[:k], eps_rel)
+        old = w[i]
+        if new == old:
+            continue
+        w[i] = new
+        changed += 1
+        nh = sw_update(i, h, old, new, a1, r1, a2, g1, gc, gtie, hard, fire_idx[lo:hi], fire_u[lo:hi], hi - lo)
+        if nh > 0:
+            first = -1
+            for j in range(span_start[h], span_end[h]):
+                if w[j] != 0.0:
+                    first = j
+                    break
+            sw_top2_lists(pat_start, pat_rule, pat_u, w, first, hard[:nh], a1, r1, a2, g1, gc, gtie, h)
+    return changed
+
+
+def memberships_rows(X, attrs, pos, lo, inv, peak, slope, mu):  # pragma: no cover
+    """Memberships (U+1, m) float32 of the raw rows X (m, n) in the used conditions, written to mu
+    (the last row is 1): `CompiledRules.memberships`' arithmetic (float64 normalisation clipped to
+    [0, 1], then float32 triangles), without its temporary arrays. Returns m."""
+    m = X.shape[0]
+    n_attrs = attrs.shape[0]
+    Z = np.empty((n_attrs, m), np.float32)
+    for p in range(m):
+        for a in range(n_attrs):
+            z = (X[p, attrs[a]] - lo[a]) * inv[a]
+            if z < 0.0:
+                z = 0.0
+            elif z > 1.0:
+                z = 1.0
+            Z[a, p] = np.float32(z)
+    U = pos.shape[0]
+    for k in range(U):
+        r = pos[k]
+        b = peak[k]
+        sl = slope[k]
+        for p in range(m):
+            t = abs(Z[r, p] - b) * sl
+            t = np.float32(1.0) - t
+            mu[k, p] = t if t > np.float32(0.0) else np.float32(0.0)
+    for p in range(m):
+        mu[U, p] = np.float32(1.0)
+    return m
+
+
 KERNELS = ["_compat", "_refresh", "_rule_row", "rule_fire", "sw_critical", "sw_update", "sw_top2", "firing_lists",
            "sw_top2_lists", "best_threshold_counts", "nonzero_lists", "_decide_row", "decide_rows", "_firing",
-           "_class_sum_at", "wv_critical", "wv_update"]
+           "_class_sum_at", "wv_critical", "wv_update", "sw_pass", "memberships_rows"]
 
 _MU, _I8, _F8, _F4, _B1 = "f4[:,::1]", "i8[::1]", "f8[::1]", "f4[::1]", "b1[::1]"
 _SW_STATE = "f8[:,::1] i8[:,::1] f8[:,::1] f8[::1] i8[::1] b1[::1]"  # a1 r1 a2 g1 gc gtie
@@ -527,6 +591,9 @@ AOT_EXPORTS = {
     "decide_rows": ("i8", f"f8[:,::1] {_RULES} {_I8}"),
     "wv_critical": ("i8", f"{_MU} i8[:,::1] i8 {_I8} f8[:,::1] {_F8} {_I8} i8 {_I8} {_F8} {_B1} {_F8} {_F4} "
                           f"{_I8} {_F8}"),
+    "sw_pass": ("i8", f"{_I8} {_SW_STATE} {_F8} {_I8} {_I8} {_I8} {_I8} {_I8} {_F4} {_I8} {_I8} {_F4} f8 {_I8} {_F8} "
+                      f"{_B1} {_F8} {_I8}"),
+    "memberships_rows": ("i8", f"f8[:,::1] {_I8} {_I8} {_F8} {_F8} {_F4} {_F4} {_MU}"),
     "wv_update": ("i8", f"{_MU} i8[:,::1] i8 i8 f8[:,::1] {_F8} {_I8} {_F4} {_I8} {_F8}"),
 }
 

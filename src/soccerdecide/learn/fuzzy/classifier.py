@@ -33,7 +33,6 @@ from soccerdecide.learn.fuzzy.reasoning import REASONING, REJECT, CompiledRules
 from soccerdecide.learn.fuzzy.rules import CRITERIA, RULE_WEIGHTS, RuleBase, generate_candidates, select_rules
 from soccerdecide.learn.fuzzy.weights import WeightLearner
 
-_ACT_CHUNK = 32768
 
 
 class FuzzyRuleClassifier(ClassifierMixin, BaseEstimator):
@@ -167,10 +166,7 @@ class FuzzyRuleClassifier(ClassifierMixin, BaseEstimator):
         if self.weight_passes > 0 and len(base):
             compiled = CompiledRules.build(base, self.scaling_, n_classes, self.reasoning)
             base = base.subset(compiled.order)  # compiled order: sorted by class, stable
-            mu = np.empty((compiled.feat.shape[0] + 1, X.shape[0]), dtype=np.float32)
-            for a in range(0, X.shape[0], _ACT_CHUNK):
-                b = min(X.shape[0], a + _ACT_CHUNK)
-                mu[:, a:b] = compiled.memberships(X[a:b])
+            mu = compiled.memberships_into(X, np.empty((compiled.feat.shape[0] + 1, X.shape[0]), dtype=np.float32))
             clock.lap("memberships")
             learner = WeightLearner(mu, compiled.cond, compiled.classes, codes, n_classes, base.weights,
                                     self.reasoning, pattern_weights=weights)

@@ -29,6 +29,7 @@ from soccerdecide.learn.fuzzy.rules import RuleBase
 
 REJECT = -1
 _CHUNK = 4096
+_MU_CHUNK = 32768
 _F8 = np.dtype(np.float64)
 
 
@@ -137,6 +138,20 @@ class CompiledRules:
         np.maximum(body, np.float32(0.0), out=body)
         mu[-1] = 1.0
         return mu
+
+    def memberships_into(self, X: np.ndarray, out: np.ndarray) -> np.ndarray:
+        """`memberships` of validated raw rows X (m, n) written to `out` (U+1, m) float32 (one compiled
+        pass when the kernels are compiled, else by numpy in chunks); returns `out`."""
+        if self.use_numba:
+            from soccerdecide.learn.fuzzy import _kernels
+
+            _kernels.memberships_rows(np.ascontiguousarray(X, dtype=np.float64), self._attrs, self._pos, self._lo,
+                                      self._inv, self.peak, self.slope, out)
+            return out
+        for a in range(0, X.shape[0], _MU_CHUNK):
+            b = min(X.shape[0], a + _MU_CHUNK)
+            out[:, a:b] = self.memberships(X[a:b])
+        return out
 
     def activations(self, X: np.ndarray) -> np.ndarray:
         """Compatibility mu_q(x) (R, m) float32 of raw rows with every rule (weights not applied)."""

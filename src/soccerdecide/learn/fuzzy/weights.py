@@ -389,11 +389,30 @@ class WeightLearner:
 
     # ---- passes -------------------------------------------------------------------------------
     def run_pass(self) -> PassReport:
-        changed = sum(self.visit(i) for i in range(len(self.weights)))
+        if self._fast and self.pattern_weights is None:
+            changed = self._run_pass_fast()
+        else:
+            changed = sum(self.visit(i) for i in range(len(self.weights)))
         report = PassReport(changed=int(changed), removed=int((self.weights == 0).sum()),
                             train_correct=int(self.correct().sum()))
         self.history.append(report)
         return report
+
+    def _run_pass_fast(self) -> int:
+        """`visit` for every rule in order, in one compiled call (`_kernels.sw_pass`): the same steps."""
+        from soccerdecide.learn.fuzzy import _kernels
+
+        if not hasattr(self, "_spans"):
+            start = np.zeros(self.n_classes, np.int64)
+            end = np.zeros(self.n_classes, np.int64)
+            for c, (a, b) in self.span.items():
+                start[c], end[c] = a, b
+            self._spans = (np.ascontiguousarray(self.classes, dtype=np.int64), start, end)
+        idx, sc, own_b, uu = self._buf[:4]
+        return int(_kernels.sw_pass(self.y, self.a1, self.r1, self.a2, self.g1, self.gc, self.gtie, self.weights,
+                                    *self._spans, self._fire_start, self._fire_idx, self._fire_u, self._pat_start,
+                                    self._pat_rule, self._pat_u, float(self.eps_rel), idx, sc, own_b, uu,
+                                    self._buf[5]))
 
     def run(self, passes: int) -> np.ndarray:
         """Up to `passes` passes, stopping early when a pass changes no weight; returns the weights."""
