@@ -12,6 +12,7 @@ import numbers
 from typing import Any
 
 import numpy as np
+from scipy.special import expit, softmax
 from sklearn.base import BaseEstimator, ClassifierMixin
 from sklearn.neural_network import MLPClassifier
 from sklearn.preprocessing import StandardScaler
@@ -104,12 +105,10 @@ class MLPBaseline(ClassifierMixin, BaseEstimator):
         if not self._layers:
             return np.ones((X.shape[0], 1))
         z = self._scores((X - self._mean) / self._scale)
-        if z.shape[1] == 1:  # binary: one logistic output
-            p1 = 1.0 / (1.0 + np.exp(-z[:, 0]))
+        if z.shape[1] == 1:  # binary: one logistic output, as MLPClassifier (scipy's expit: no overflow in exp)
+            p1 = expit(z[:, 0])
             return np.c_[1.0 - p1, p1]
-        z = z - z.max(axis=1, keepdims=True)
-        e = np.exp(z)
-        return e / e.sum(axis=1, keepdims=True)
+        return softmax(z, axis=1)  # shifts by the row maximum: exp never overflows
 
     def predict(self, X) -> np.ndarray:
         check_is_fitted(self)
