@@ -38,7 +38,7 @@ ENV = "SOCCERDECIDE_AOT"
 DIR_ENV = "SOCCERDECIDE_AOT_DIR"
 BUILD_TIMEOUT_S = 1800
 STALE_LOCK_S = 1800
-_DTYPES = {"i8": "int64", "i4": "int32", "f8": "float64", "f4": "float32", "b1": "bool"}
+_DTYPES = {"i8": "int64", "i4": "int32", "i1": "int8", "f8": "float64", "f4": "float32", "b1": "bool"}
 _loaded: dict[str, object] = {}  # extension modules imported by this process, by name
 
 

@@ -569,9 +569,25 @@ def memberships_rows(X, attrs, pos, lo, inv, peak, slope, mu):  # pragma: no cov
     return m
 
 
+def triangles(Z, peaks, inv_w, out):  # pragma: no cover
+    """`partitions.membership_tensor` of normalised rows Z (m, n) float64 as (m, n*14), written to
+    out: the same float64 operations (|z - peak| * (1/halfwidth), 1 - that, at least 0) in one pass
+    instead of five whole-array numpy passes. Returns m."""
+    S = peaks.shape[0]
+    for p in range(Z.shape[0]):
+        for i in range(Z.shape[1]):
+            z = Z[p, i]
+            for s in range(S):
+                t = abs(z - peaks[s]) * inv_w[s]
+                t = 1.0 - t
+                out[p, i * S + s] = t if t > 0.0 else 0.0
+    return Z.shape[0]
+
+
 KERNELS = ["_compat", "_refresh", "_rule_row", "rule_fire", "sw_critical", "sw_update", "sw_top2", "firing_lists",
            "sw_top2_lists", "best_threshold_counts", "nonzero_lists", "_decide_row", "decide_rows", "_firing",
-           "_class_sum_at", "wv_critical", "wv_update", "sw_pass", "memberships_rows"]
+           "_class_sum_at", "wv_critical", "wv_update", "sw_pass", "memberships_rows",
+           "triangles"]
 
 _MU, _I8, _F8, _F4, _B1 = "f4[:,::1]", "i8[::1]", "f8[::1]", "f4[::1]", "b1[::1]"
 _SW_STATE = "f8[:,::1] i8[:,::1] f8[:,::1] f8[::1] i8[::1] b1[::1]"  # a1 r1 a2 g1 gc gtie
@@ -591,9 +607,10 @@ AOT_EXPORTS = {
     "decide_rows": ("i8", f"f8[:,::1] {_RULES} {_I8}"),
     "wv_critical": ("i8", f"{_MU} i8[:,::1] i8 {_I8} f8[:,::1] {_F8} {_I8} i8 {_I8} {_F8} {_B1} {_F8} {_F4} "
                           f"{_I8} {_F8}"),
-    "sw_pass": ("i8", f"{_I8} {_SW_STATE} {_F8} {_I8} {_I8} {_I8} {_I8} {_I8} {_F4} {_I8} {_I8} {_F4} f8 {_I8} {_F8} "
+    "sw_pass": ("i8", f"i1[::1] {_SW_STATE} {_F8} {_I8} {_I8} {_I8} {_I8} {_I8} {_F4} {_I8} {_I8} {_F4} f8 {_I8} {_F8} "
                       f"{_B1} {_F8} {_I8}"),
     "memberships_rows": ("i8", f"f8[:,::1] {_I8} {_I8} {_F8} {_F8} {_F4} {_F4} {_MU}"),
+    "triangles": ("i8", "f8[:,::1] f8[::1] f8[::1] f8[:,::1]"),
     "wv_update": ("i8", f"{_MU} i8[:,::1] i8 i8 f8[:,::1] {_F8} {_I8} {_F4} {_I8} {_F8}"),
 }
 

@@ -25,7 +25,7 @@ from itertools import combinations
 import numpy as np
 
 from soccerdecide.learn.fuzzy.options import CRITERIA, RULE_WEIGHTS
-from soccerdecide.learn.fuzzy.partitions import N_SETS, membership_tensor
+from soccerdecide.learn.fuzzy.partitions import N_SETS, SET_HALFWIDTH, SET_PEAK, membership_tensor
 
 # Two classes whose beta differ by less than this fraction of beta are a tie (summation-order noise).
 TIE_RTOL = 1e-12
@@ -121,7 +121,7 @@ def _accumulate(Z, y, n_classes, max_length, feats, per_group, group_index, weig
         rows = np.ascontiguousarray(Z[y == h][:, feats])
         if rows.shape[0] == 0:
             continue
-        V = membership_tensor(rows).reshape(rows.shape[0], nu * N_SETS)
+        V = _membership_matrix(rows)
         WV = V if weights is None else V * np.asarray(weights, dtype=np.float64)[y == h][:, None]
         ones = WV.sum(axis=0)
         for i in range(nu):
@@ -139,6 +139,19 @@ def _accumulate(Z, y, n_classes, max_length, feats, per_group, group_index, weig
                 prod = W.reshape(rows.shape[0], N_SETS * N_SETS).T @ WV[:, (j + 1) * N_SETS:]
                 for kk, k in enumerate(range(j + 1, nu)):
                     per_group[group_index[(i, j, k)]][:, h] = prod[:, kk * N_SETS:(kk + 1) * N_SETS].ravel()
+
+
+def _membership_matrix(rows: np.ndarray) -> np.ndarray:
+    """`membership_tensor(rows)` as (m, n*14) float64: one compiled pass when the kernels are compiled
+    (`_kernels.triangles`, the same operations), else numpy's."""
+    from soccerdecide.learn.fuzzy import _kernels
+
+    if _kernels.available():
+        out = np.empty((rows.shape[0], rows.shape[1] * N_SETS))
+        _kernels.triangles(np.ascontiguousarray(rows, dtype=np.float64), SET_PEAK[1:].copy(),
+                           1.0 / SET_HALFWIDTH[1:], out)
+        return out
+    return membership_tensor(rows).reshape(rows.shape[0], rows.shape[1] * N_SETS)
 
 
 def consequents_and_confidence(beta: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

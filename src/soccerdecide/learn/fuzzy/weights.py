@@ -408,8 +408,10 @@ class WeightLearner:
             for c, (a, b) in self.span.items():
                 start[c], end[c] = a, b
             self._spans = (np.ascontiguousarray(self.classes, dtype=np.int64), start, end)
+            # the labels as bytes: the pass reads y at every firing pattern, 1/8 of the cache lines
+            self._y_small = self.y.astype(np.int8) if self.n_classes <= 127 else self.y
         idx, sc, own_b, uu = self._buf[:4]
-        return int(_kernels.sw_pass(self.y, self.a1, self.r1, self.a2, self.g1, self.gc, self.gtie, self.weights,
+        return int(_kernels.sw_pass(self._y_small, self.a1, self.r1, self.a2, self.g1, self.gc, self.gtie, self.weights,
                                     *self._spans, self._fire_start, self._fire_idx, self._fire_u, self._pat_start,
                                     self._pat_rule, self._pat_u, float(self.eps_rel), idx, sc, own_b, uu,
                                     self._buf[5]))
