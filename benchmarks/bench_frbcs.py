@@ -56,8 +56,15 @@ def child(model_path: str) -> None:
     }))
 
 
-def run_child(model_path: str) -> dict:
+#: Side by side (issue 22): `FRBCS_BASELINE=/path/to/other/checkout/src make bench ONLY=frbcs` also fits
+#: with that tree's package (e.g. main's), alternating with this one's, and reports the ratios.
+BASELINE_ENV = "FRBCS_BASELINE"
+
+
+def run_child(model_path: str, src: str | None = None) -> dict:
     env = dict(os.environ, PYTHONHASHSEED="0")
+    if src:
+        env["PYTHONPATH"] = src
     out = subprocess.run([sys.executable, __file__, "--child", model_path], capture_output=True, text=True,
                          env=env, check=True)
     return json.loads(out.stdout.strip().splitlines()[-1])
@@ -69,8 +76,17 @@ def main() -> str:
     load = os.getloadavg()[0]
     tmp = Path(tempfile.mkdtemp(prefix="bench_frbcs_"))
     model = str(tmp / "model.json")
+    baseline = os.environ.get(BASELINE_ENV, "").strip() or None
+    base_model = str(tmp / "baseline.json")
     first = run_child(model)
-    runs = [run_child(model) for _ in range(2)]
+    base_runs: list[dict] = []
+    if baseline:
+        run_child(base_model, baseline)  # its first fit (compilation) is not counted either
+    runs = []
+    for _ in range(3 if baseline else 2):
+        runs.append(run_child(model))
+        if baseline:
+            base_runs.append(run_child(base_model, baseline))
     med = lambda key: float(np.median([r[key] for r in runs]))  # noqa: E731
     steps = list(runs[0]["steps_wall"])
     step_rows = [(s, float(np.median([r["steps_wall"][s] for r in runs])),
@@ -113,6 +129,7 @@ def main() -> str:
     comp.use_numba = True
     fast_lat = latency(clf.decide_one, rows)
     agree = bool((clf.predict(X[:20000]) == np.array([clf.decide_one(x) for x in rows])).all())
+    side = side_by_side(runs, base_runs, baseline, model, base_model) if baseline else []
 
     ok = lambda b: "met" if b else "NOT met"  # noqa: E731
     fit_wall, fit_cpu = med("wall"), med("cpu")
@@ -166,8 +183,31 @@ def main() -> str:
         f"| `decide_one` (numpy path) | {numpy_lat[0]:.2f} | {numpy_lat[1]:.2f} |",
         "",
         f"`decide_one` agrees with `predict` on all 20,000 rows: {agree}.",
+        *side,
     ]
     return "\n".join(lines)
+
+
+def side_by_side(runs: list[dict], base_runs: list[dict], baseline: str, model: str, base_model: str) -> list[str]:
+    """Medians of this tree's fits and the baseline tree's, alternated in one run, and their ratios."""
+    med = lambda rs, key: float(np.median([r[key] for r in rs]))  # noqa: E731
+    step = lambda rs, kind, s: float(np.median([r[kind].get(s, 0.0) for r in rs]))  # noqa: E731
+    same = json.loads(Path(model).read_text())["model"] == json.loads(Path(base_model).read_text())["model"]
+    rows = [("fit", med(runs, "wall"), med(base_runs, "wall"), med(runs, "cpu"), med(base_runs, "cpu"))]
+    rows += [(s, step(runs, "steps_wall", s), step(base_runs, "steps_wall", s), step(runs, "steps_cpu", s),
+              step(base_runs, "steps_cpu", s)) for s in runs[0]["steps_wall"]]
+    ratio = lambda a, b: f"{b / a:.2f}" if a > 0 else "-"  # noqa: E731
+    return [
+        "",
+        f"Side by side in this run ({len(runs)} fits each, alternating, each in a fresh process): this tree "
+        f"against `{BASELINE_ENV}={baseline}`; same model payload: {same}.",
+        "",
+        "| fit step | this tree wall s | baseline wall s | speed-up (wall) | this tree CPU s | baseline CPU s | "
+        "speed-up (CPU) |",
+        "|---|---|---|---|---|---|---|",
+        *[f"| {s} | {w:.3f} | {bw:.3f} | {ratio(w, bw)} | {c:.3f} | {bc:.3f} | {ratio(c, bc)} |"
+          for s, w, bw, c, bc in rows],
+    ]
 
 
 if __name__ == "__main__":

@@ -34,7 +34,6 @@ from soccerdecide.learn.fuzzy.rules import CRITERIA, RULE_WEIGHTS, RuleBase, gen
 from soccerdecide.learn.fuzzy.weights import WeightLearner
 
 
-
 class FuzzyRuleClassifier(ClassifierMixin, BaseEstimator):
     """Fuzzy rule-based classifier with the 14 triangular sets + don't care (Ishibuchi style).
 
