@@ -101,3 +101,29 @@ def test_decide_one_takes_any_float_row_layout():
     assert [clf.decide_one(x) for x in np.asfortranarray(X[:50])] == want.tolist()
     X32 = X[:50].astype(np.float32)
     assert [clf.decide_one(x) for x in X32] == clf.predict(X32).tolist()
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.lists(st.sampled_from([0.0, 0.5, 1.0, 1 / 3, 0.25]) | st.floats(0, 1), min_size=1, max_size=5)
+                .map(tuple), min_size=1, max_size=40).filter(lambda rows: len({len(r) for r in rows}) == 1))
+def test_compiled_generation_memberships_equal_membership_tensor(rows):
+    """Candidate generation's class matrices (`rules._membership_matrix`, compiled) are
+    `membership_tensor`'s values bit for bit (they fix beta, so the rules' confidences)."""
+    from soccerdecide.learn.fuzzy.partitions import membership_tensor
+    from soccerdecide.learn.fuzzy.rules import _membership_matrix
+
+    Z = np.array(rows, dtype=np.float64)
+    assert np.array_equal(_membership_matrix(Z), membership_tensor(Z).reshape(Z.shape[0], -1))
+
+
+def test_every_export_is_a_kernel_with_its_arity():
+    import ast
+    import inspect
+
+    from soccerdecide.learn.fuzzy import _kernels
+
+    defs = {node.name: len(node.args.args) for node in ast.walk(ast.parse(inspect.getsource(_kernels)))
+            if isinstance(node, ast.FunctionDef)}
+    for name, (_, args) in _kernels.AOT_EXPORTS.items():
+        assert name in _kernels.KERNELS
+        assert len(args.split()) == defs[name], name
