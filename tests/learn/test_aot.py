@@ -1,4 +1,4 @@
-"""Ahead-of-time compiled kernels (`learn/_aot.py`): the signature spelling, the type guard that hands
+"""Ahead-of-time compiled kernels (`learn/_aot.py`): the signature spelling, each kernel module's exports, the type guard that hands
 other argument types to numba's JIT, and a C4.5 process that runs its kernels compiled without numba."""
 
 from __future__ import annotations
@@ -13,6 +13,7 @@ import pytest
 
 from soccerdecide.learn import _aot
 from soccerdecide.learn.c45 import kernels
+from soccerdecide.learn.fuzzy import _kernels as fuzzy_kernels
 
 DATA = Path(__file__).parent / "c45" / "data"
 
@@ -23,16 +24,17 @@ def test_signature_spelling():
         "Tuple((int64[:,::1], float64[:,::1]))(bool[::1])"
 
 
-def test_every_export_is_a_kernel_with_its_arity():
+@pytest.mark.parametrize("module", [kernels, fuzzy_kernels], ids=["c45", "fuzzy"])
+def test_every_export_is_a_kernel_with_its_arity(module):
     import ast
     import inspect
 
     # arity from the kernels' source: once the compiled module is loaded the module attribute is the
     # type guard (`*values`), whatever ran before this test in the process
-    defs = {node.name: len(node.args.args) for node in ast.walk(ast.parse(inspect.getsource(kernels)))
+    defs = {node.name: len(node.args.args) for node in ast.walk(ast.parse(inspect.getsource(module)))
             if isinstance(node, ast.FunctionDef)}
-    for name, (_, args) in kernels.AOT_EXPORTS.items():
-        assert name in kernels.KERNELS
+    for name, (_, args) in module.AOT_EXPORTS.items():
+        assert name in module.KERNELS
         assert len(args.split()) == defs[name], name
 
 

@@ -115,15 +115,3 @@ def test_compiled_generation_memberships_equal_membership_tensor(rows):
     Z = np.array(rows, dtype=np.float64)
     assert np.array_equal(_membership_matrix(Z), membership_tensor(Z).reshape(Z.shape[0], -1))
 
-
-def test_every_export_is_a_kernel_with_its_arity():
-    import ast
-    import inspect
-
-    from soccerdecide.learn.fuzzy import _kernels
-
-    defs = {node.name: len(node.args.args) for node in ast.walk(ast.parse(inspect.getsource(_kernels)))
-            if isinstance(node, ast.FunctionDef)}
-    for name, (_, args) in _kernels.AOT_EXPORTS.items():
-        assert name in _kernels.KERNELS
-        assert len(args.split()) == defs[name], name
