@@ -1,5 +1,6 @@
-"""Ahead-of-time compiled kernels (`learn/_aot.py`): the signature spelling, each kernel module's exports, the type guard that hands
-other argument types to numba's JIT, and a C4.5 process that runs its kernels compiled without numba."""
+"""Ahead-of-time compiled kernels (`learn/_aot.py`): the signature spelling, each kernel module's
+exports, the type guard that hands other argument types to numba's JIT, and a C4.5 process that
+runs its kernels compiled without numba."""
 
 from __future__ import annotations
 
