@@ -97,7 +97,7 @@ class WeightLearner:
     reasoning: str = "single_winner"
     pattern_weights: np.ndarray | None = None  # (m,) weight of each training pattern; None = 1 each
     eps_rel: float = EPS_REL
-    use_numba: bool | None = None  # None: use numba when it is installed
+    use_numba: bool | None = None  # None: the compiled kernels when they can be had (`_kernels.available`)
     history: list[PassReport] = field(default_factory=list)
 
     def __post_init__(self) -> None:
@@ -112,7 +112,12 @@ class WeightLearner:
         self.m = int(self.y.shape[0])
         from soccerdecide.learn.fuzzy import _kernels
 
-        numba_on = _kernels.HAVE_NUMBA if self.use_numba is None else bool(self.use_numba)
+        if self.use_numba is None:
+            numba_on = _kernels.available()
+        else:  # asked for: compiled when it can be had, else the same kernels run as plain Python
+            numba_on = bool(self.use_numba)
+            if numba_on:
+                _kernels.available()
         self._fast = self.reasoning == "single_winner" and numba_on
         self._fast_wv = self.reasoning == "weighted_vote" and numba_on
         if self._fast or self._fast_wv:
@@ -384,11 +389,32 @@ class WeightLearner:
 
     # ---- passes -------------------------------------------------------------------------------
     def run_pass(self) -> PassReport:
-        changed = sum(self.visit(i) for i in range(len(self.weights)))
+        if self._fast and self.pattern_weights is None:
+            changed = self._run_pass_fast()
+        else:
+            changed = sum(self.visit(i) for i in range(len(self.weights)))
         report = PassReport(changed=int(changed), removed=int((self.weights == 0).sum()),
                             train_correct=int(self.correct().sum()))
         self.history.append(report)
         return report
+
+    def _run_pass_fast(self) -> int:
+        """`visit` for every rule in order, in one compiled call (`_kernels.sw_pass`): the same steps."""
+        from soccerdecide.learn.fuzzy import _kernels
+
+        if not hasattr(self, "_spans"):
+            start = np.zeros(self.n_classes, np.int64)
+            end = np.zeros(self.n_classes, np.int64)
+            for c, (a, b) in self.span.items():
+                start[c], end[c] = a, b
+            self._spans = (np.ascontiguousarray(self.classes, dtype=np.int64), start, end)
+            # the labels as bytes: the pass reads y at every firing pattern, 1/8 of the cache lines
+            self._y_small = self.y.astype(np.int8) if self.n_classes <= 127 else self.y
+        idx, sc, own_b, uu = self._buf[:4]
+        return int(_kernels.sw_pass(self._y_small, self.a1, self.r1, self.a2, self.g1, self.gc, self.gtie, self.weights,
+                                    *self._spans, self._fire_start, self._fire_idx, self._fire_u, self._pat_start,
+                                    self._pat_rule, self._pat_u, float(self.eps_rel), idx, sc, own_b, uu,
+                                    self._buf[5]))
 
     def run(self, passes: int) -> np.ndarray:
         """Up to `passes` passes, stopping early when a pass changes no weight; returns the weights."""
