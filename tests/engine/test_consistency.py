@@ -68,3 +68,75 @@ def test_config_round_trip_and_text():
     c = Consistency(hold=5, period=10)
     assert Consistency.from_dict(c.as_dict()) == c and c.as_dict() == {"hold": 5, "period": 10}
     assert c.describe() == "hold 5, period 10" and Consistency().describe() == "per cycle (hold 1, period 1)"
+
+
+# ---- confirm c: a pending answer is re-examined after c steps instead of p -------------------------------
+holds = st.integers(min_value=1, max_value=5)
+periods = st.integers(min_value=1, max_value=30)
+
+
+@given(answers, holds, periods)
+def test_confirm_equal_to_the_period_is_the_hold_and_period_filter(stream, k, p):
+    assert filtered(stream, Consistency(hold=k, period=p, confirm=p)) == filtered(stream, Consistency(k, p))
+    assert Consistency(k, p, p) == Consistency(k, p) and Consistency(k, p).confirm == p
+
+
+@given(answers, periods, st.data())
+def test_with_hold_1_confirm_changes_nothing(stream, p, data):
+    c = data.draw(st.integers(min_value=1, max_value=p))
+    assert filtered(stream, Consistency(hold=1, period=p, confirm=c)) == filtered(stream, Consistency(period=p))
+
+
+@given(answers)
+def test_period_1_with_confirm_1_is_still_the_per_cycle_engine(stream):
+    assert filtered(stream, Consistency(hold=1, period=1, confirm=1)) == stream
+
+
+@given(answers, holds, periods, st.data())
+def test_confirm_keeps_the_period_between_switches_and_k_wins_per_switch(stream, k, p, data):
+    """After a switch the new decision stands for at least p steps (the period's stability), and every
+    switch is backed by k consultations in a row that all gave the new answer."""
+    c = data.draw(st.integers(min_value=1, max_value=p))
+    f = Consistency(hold=k, period=p, confirm=c).new_filter()
+    asked: list[int] = []
+    out = [f.step(lambda i=i: i, lambda i: (asked.append(i), stream[i])[1]) for i in range(len(stream))]
+    switches = [i for i in range(1, len(out)) if out[i] != out[i - 1]]
+    for a, b in zip(switches, switches[1:], strict=False):
+        assert b - a >= p
+    for s in switches:
+        last_k = [i for i in asked if i <= s][-k:]
+        assert len(last_k) == k and all(stream[i] == out[s] for i in last_k)
+
+
+@given(holds, periods, st.data())
+def test_confirm_shortens_the_reaction_to_a_lasting_change(k, p, data):
+    """A lasting change of the model's answer at step t is taken by t + p - 1 + (k - 1) * c: the first
+    consultation that sees it comes within p steps, the k - 1 confirmations c steps apart."""
+    c = data.draw(st.integers(min_value=1, max_value=p))
+    t = data.draw(st.integers(min_value=1, max_value=3 * p))
+    stream = [0] * t + [1] * (t + p * (k + 2))
+    out = filtered(stream, Consistency(hold=k, period=p, confirm=c))
+    first = out.index(1)
+    assert first <= t + p - 1 + (k - 1) * c
+    assert first >= t + (k - 1) * c  # and never before k consultations c apart could have seen it
+
+
+def test_confirm_schedule_and_config():
+    # hold 2, period 10, confirm 3: consulted at 0, 10, 20 (pending) -> 23 (confirmed), then 33, ...
+    stream = [0] * 15 + [1] * 30
+    f = Consistency(hold=2, period=10, confirm=3).new_filter()
+    asked: list[int] = []
+    out = [f.step(lambda i=i: i, lambda i: (asked.append(i), stream[i])[1]) for i in range(len(stream))]
+    assert asked == [0, 10, 20, 23, 33, 43]
+    assert out.index(1) == 23
+    c = Consistency(hold=2, period=25, confirm=5)
+    assert c.as_dict() == {"hold": 2, "period": 25, "confirm": 5} and Consistency.from_dict(c.as_dict()) == c
+    assert Consistency(2, 25).as_dict() == {"hold": 2, "period": 25}  # older configs keep their shape
+    assert c.describe() == "hold 2, period 25, confirm 5" and c.confirms_sooner
+    assert not Consistency(1, 25, 5).confirms_sooner
+
+
+@pytest.mark.parametrize("bad", [0, -1, 11, 1.5, True, "3"])
+def test_bad_confirm_is_one_line(bad):
+    with pytest.raises(SoccerdecideError, match=r"^engine confirm must be a whole number from 1 to the period \(10\) \(got "):
+        Consistency(hold=2, period=10, confirm=bad)

@@ -69,3 +69,21 @@ def test_a_model_of_another_domain_is_refused_in_one_line(tmp_path):
     with pytest.raises(ModelFileError) as exc:
         EngineSpec.from_file(path)
     assert str(exc.value) == f"{path}: model is for the 'flowers' domain, not 'humanoid'"
+
+
+def test_a_confirm_option_reaches_the_controller_and_its_config(c45_file):
+    """`Consistency(hold, period, confirm)` drives the controller: the model is consulted on the filter's
+    schedule only, and the engine config stores confirm where it differs from the period."""
+    from soccerdecide.engine.consistency import Consistency
+
+    path, _ = c45_file
+    spec = EngineSpec.from_file(path, consistency=Consistency(hold=2, period=25, confirm=5))
+    assert spec.engine_config() == {"hold": 2, "period": 25, "confirm": 5, "features": "seed"}
+    assert EngineSpec.from_file(path, consistency=Consistency(2, 25)).engine_config() == {
+        "hold": 2, "period": 25, "features": "seed"}
+    ctl = spec.build()
+    (seed, placement), = trial_placements(1, seed=9)
+    metrics, _ = run_trial(make_world("kinematic"), ctl, seed, placement, TrialThresholds(timeout_s=20.0))
+    consulted = ctl.latencies_ns().size
+    assert ctl._filter.consultations == consulted
+    assert (metrics.cycles - 1) / 25 <= consulted <= (metrics.cycles - 1) / 5 + 1

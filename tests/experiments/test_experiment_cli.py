@@ -56,10 +56,16 @@ def test_run_an_engine_with_a_hold_and_a_period(rows, tmp_path, capsys):
     assert decisions <= 10 * 50 // 5 + 1  # one consultation every 5 cycles, at most
     assert main(["humanoid", "run", "--model", str(model), "--placements", "1", "--hold", "0"]) == 2
     assert capsys.readouterr().err == "soccerdecide: error: engine hold must be a whole number >= 1 (got 0)\n"
+    assert main(["humanoid", "run", "--model", str(model), "--placements", "1", "--timeout", "10", "--hold", "2",
+                 "--period", "25", "--confirm", "5"]) == 0
+    assert capsys.readouterr().out.startswith("C4.5 engine (hold 2, period 25, confirm 5): 1 placement (seed 0)")
+    assert main(["humanoid", "run", "--model", str(model), "--placements", "1", "--period", "5", "--confirm", "6"]) == 2
+    assert capsys.readouterr().err == ("soccerdecide: error: engine confirm must be a whole number from 1 to the "
+                                       "period (5) (got 6)\n")
 
 
 @pytest.mark.parametrize("argv, message", [
-    (["--operator", "expert", "--hold", "3"], "--hold and --period apply to an engine (--model), not to --operator"),
+    (["--operator", "expert", "--hold", "3"], "--hold, --period and --confirm apply to an engine (--model), not to --operator"),
     (["--model", "missing.json"], "missing.json: no such model file"),
     (["--operator", "nobody"], "unknown operator 'nobody' (expected one of: expert, footballer, regular, naive)"),
     (["--operator", "expert", "--placements", "0"], "--placements must be at least 1 (got 0)"),
@@ -86,7 +92,7 @@ def test_train_refuses_a_dataset_of_another_domain_in_one_line(rows, tmp_path, c
 
 
 @pytest.mark.parametrize("argv, message", [
-    (["--candidates", "3"], "--candidates: '3' is not HOLDxPERIOD (e.g. 3x1 or 2x10)"),
+    (["--candidates", "3"], "--candidates: '3' is not HOLDxPERIOD or HOLDxPERIODcCONFIRM (e.g. 3x1, 2x10 or 2x25c5)"),
     (["--candidates", "0x5"], "engine hold must be a whole number >= 1 (got 0)"),
     (["--extensions", "polar"],
      "unknown extension 'polar' (expected any of: ego, skill, ego+skill, ego-only, ego-frame, rows-every)"),
@@ -95,7 +101,9 @@ def test_train_refuses_a_dataset_of_another_domain_in_one_line(rows, tmp_path, c
     (["--rows-every", "0"], "--rows-every: '0' is not a whole number >= 1 (e.g. 2,4,8)"),
     (["--rows-every", "-2"], "--rows-every: '-2' is not a whole number >= 1 (e.g. 2,4,8)"),
     (["--rows-every", ","], "--rows-every needs at least one N (e.g. 2,4,8)"),
-    (["--rows-candidates", "2-25"], "--rows-candidates: '2-25' is not HOLDxPERIOD (e.g. 3x1 or 2x10)"),
+    (["--rows-candidates", "2-25"], "--rows-candidates: '2-25' is not HOLDxPERIOD or HOLDxPERIODcCONFIRM (e.g. 3x1, 2x10 or 2x25c5)"),
+    (["--rows-candidates", "2x25cx"], "--rows-candidates: '2x25cx' is not HOLDxPERIOD or HOLDxPERIODcCONFIRM (e.g. 3x1, 2x10 or 2x25c5)"),
+    (["--rows-candidates", "2x25c30"], "engine confirm must be a whole number from 1 to the period (25) (got 30)"),
     (["--rows-candidates", "2x0"], "engine period must be a whole number >= 1 (got 0)"),
 ])
 def test_experiment_option_errors_are_one_line(argv, message, tmp_path, capsys):
@@ -111,6 +119,8 @@ def test_rows_every_options_reach_the_config():
                                       "--extensions", "rows-every"])
     cfg = experiment_config(args)
     assert cfg.rows_every == (8, 4) and cfg.rows_candidates == ((2, 25), (3, 25)) and cfg.extensions == ("rows-every",)
+    confirm = experiment_config(build_parser().parse_args(["humanoid", "experiment", "--rows-candidates", "2x25c5,3x25"]))
+    assert confirm.rows_candidates == ((2, 25, 5), (3, 25))
     default = experiment_config(build_parser().parse_args(["humanoid", "experiment"]))
     assert default.rows_every == (2, 4, 8) and "rows-every" in default.extensions
     assert default.rows_candidates == ((2, 10), (2, 15), (3, 15), (2, 25), (3, 25), (2, 50))

@@ -37,6 +37,6 @@ def test_the_validation_rule_counts_the_time_to_the_goal_state() -> None:
     operator = [_trial(i, 20.0, 18.0, changes=10, falls=1) for i in range(10)]
     slow = [_trial(i, 30.0, 18.0) for i in range(10)]       # lined up as fast, goal state late
     fast = [_trial(i, 21.0, math.nan) for i in range(10)]
-    (hold, period), rows = choose_consistency({(2, 25): slow, (3, 25): fast}, operator)
-    assert (hold, period) == (3, 25)
+    (hold, period, confirm), rows = choose_consistency({(2, 25): slow, (3, 25): fast}, operator)
+    assert (hold, period, confirm) == (3, 25, 25)
     assert [r["criteria_met"] for r in rows] == [3, 4]

@@ -72,9 +72,9 @@ def _experiment_options(exp: argparse.ArgumentParser) -> None:
     exp.add_argument("--validation-trials", type=int, default=30, metavar="N",
                      help="validation placements the engine options are chosen on (default 30; a seed namespace "
                      "of their own, never a test placement)")
-    exp.add_argument("--candidates", default=None, metavar="HxP,...",
-                     help="engine options tried on the validation placements, hold x period "
-                     "(default 1x1,3x1,8x1,1x10,2x10,1x25,2x25)")
+    exp.add_argument("--candidates", default=None, metavar="HxP[cC],...",
+                     help="engine options tried on the validation placements, hold x period, optionally c confirm "
+                     "(e.g. 2x25c5) (default 1x1,3x1,8x1,1x10,2x10,1x25,2x25)")
     exp.add_argument("--extensions", default="rows-every", metavar="SET,...",
                      help="FRBCS engines beyond seed A's configuration, each in its own rows: on other training rows "
                      "(rows-every: critical + every N-th row) or on other input sets (ego, skill, ego+skill, "
@@ -82,9 +82,9 @@ def _experiment_options(exp: argparse.ArgumentParser) -> None:
     exp.add_argument("--rows-every", default=None, metavar="N,...",
                      help="rows-every extension: the N tried on the training episodes (default 2,4,8; one value: "
                      "that N, no choice)")
-    exp.add_argument("--rows-candidates", default=None, metavar="HxP,...",
-                     help="rows-every extension: its engine's options tried on the validation placements "
-                     "(default 2x10,2x15,3x15,2x25,3x25,2x50)")
+    exp.add_argument("--rows-candidates", default=None, metavar="HxP[cC],...",
+                     help="rows-every extension: its engine's options tried on the validation placements, hold x "
+                     "period, optionally c confirm (default: rows_every.DEFAULT_CANDIDATES, in docs/experiment.md)")
     exp.add_argument("--no-search", action="store_true",
                      help="use the learners' default settings instead of the nested search on training folds")
     exp.add_argument("--out", default="results", help="output folder (default results/)")
@@ -112,20 +112,27 @@ def _engine_options(q: argparse.ArgumentParser) -> None:
                    "current one (default 1: every answer is taken)")
     q.add_argument("--period", type=int, default=1, metavar="P",
                    help="engine: consult the model every P cycles (default 1: every 20 ms cycle)")
+    q.add_argument("--confirm", type=int, default=None, metavar="C",
+                   help="engine: while a new decision is pending (it has not yet won K consultations), consult "
+                   "again after C cycles instead of P (1..P; default P)")
 
 
-def parse_candidates(text: str | None, option: str = "--candidates") -> tuple[tuple[int, int], ...] | None:
-    """'1x1,3x1,2x10' -> ((1, 1), (3, 1), (2, 10)); one-line error (naming `option`) for anything else."""
+def parse_candidates(text: str | None, option: str = "--candidates") -> tuple[tuple[int, ...], ...] | None:
+    """'1x1,3x1,2x10,2x25c5' -> ((1, 1), (3, 1), (2, 10), (2, 25, 5)): hold x period, optionally c confirm;
+    one-line error (naming `option`) for anything else."""
     from soccerdecide.errors import SoccerdecideError
 
     if text is None:
         return None
-    out = []
+    out: list[tuple[int, ...]] = []
     for part in (p.strip() for p in text.split(",") if p.strip()):
-        h, sep, p = part.lower().partition("x")
-        if not sep or not h.strip().isdigit() or not p.strip().isdigit():
-            raise SoccerdecideError(f"{option}: '{part}' is not HOLDxPERIOD (e.g. 3x1 or 2x10)")
-        out.append((int(h), int(p)))
+        h, sep, rest = part.lower().partition("x")
+        p, csep, c = rest.partition("c")
+        if (not sep or not h.strip().isdigit() or not p.strip().isdigit()
+                or (csep and not c.strip().isdigit())):
+            raise SoccerdecideError(f"{option}: '{part}' is not HOLDxPERIOD or HOLDxPERIODcCONFIRM "
+                                    "(e.g. 3x1, 2x10 or 2x25c5)")
+        out.append((int(h), int(p), int(c)) if csep else (int(h), int(p)))
     if not out:
         raise SoccerdecideError(f"{option} needs at least one hold x period pair")
     return tuple(out)
@@ -201,14 +208,14 @@ def run_controller_cmd(args: argparse.Namespace) -> int:
         from soccerdecide.engine.consistency import Consistency
         from soccerdecide.engine.humanoid import EngineSpec
 
-        consistency = Consistency(hold=args.hold, period=args.period)
+        consistency = Consistency(hold=args.hold, period=args.period, confirm=args.confirm)
         spec = EngineSpec.from_file(args.model, consistency=consistency)
         if not consistency.per_cycle:
             spec = EngineSpec(spec.name, f"{spec.label} ({consistency.describe()})", spec.model_path, consistency,
                               spec.features)
     else:
-        if args.hold != 1 or args.period != 1:
-            raise SoccerdecideError("--hold and --period apply to an engine (--model), not to --operator")
+        if args.hold != 1 or args.period != 1 or args.confirm is not None:
+            raise SoccerdecideError("--hold, --period and --confirm apply to an engine (--model), not to --operator")
         from soccerdecide.humanoid.operators import get_operator_profile
 
         if args.operator != "naive":

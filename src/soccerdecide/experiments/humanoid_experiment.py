@@ -125,13 +125,13 @@ class ExperimentConfig:
     curve_points: int = 5
     plot_placements: int = 4
     validation_trials: int = 30
-    consistency_candidates: tuple[tuple[int, int], ...] = DEFAULT_CANDIDATES
+    consistency_candidates: tuple[tuple[int, ...], ...] = DEFAULT_CANDIDATES
     extensions: tuple[str, ...] = EXTENSIONS
     search: bool = True
     #: `rows-every` extension: the N candidates (chosen on the training episodes) and its engine's
     #: (hold, period) candidates on the validation placements.
     rows_every: tuple[int, ...] = rows_ext.DEFAULT_EVERY
-    rows_candidates: tuple[tuple[int, int], ...] = rows_ext.DEFAULT_CANDIDATES
+    rows_candidates: tuple[tuple[int, ...], ...] = rows_ext.DEFAULT_CANDIDATES
 
     def check(self) -> None:
         from soccerdecide.humanoid.feature_sets import FEATURE_SETS
@@ -152,8 +152,8 @@ class ExperimentConfig:
             raise SoccerdecideError(f"--operator must be one of {', '.join(OPERATORS[:3])} (got '{self.operator}')")
         if not self.consistency_candidates:
             raise SoccerdecideError("--candidates needs at least one hold x period pair")
-        for h, p in self.consistency_candidates:
-            Consistency(hold=h, period=p)  # one-line error for a bad value
+        for c in self.consistency_candidates:
+            Consistency(*c)  # one-line error for a bad value
         for e in self.extensions:
             if e != rows_ext.EXTENSION and (e not in FEATURE_SETS or e == "seed"):
                 raise SoccerdecideError(f"unknown extension '{e}' (expected any of: "
@@ -165,11 +165,11 @@ class ExperimentConfig:
                 raise SoccerdecideError(f"--rows-every: N must be a whole number >= 1 (got {n!r})")
         if not self.rows_candidates:
             raise SoccerdecideError("--rows-candidates needs at least one hold x period pair")
-        for h, p in self.rows_candidates:
-            Consistency(hold=h, period=p)
+        for c in self.rows_candidates:
+            Consistency(*c)
 
-    def candidates_of(self, learner: str) -> tuple[tuple[int, int], ...]:
-        """The (hold, period) candidates tried for one learner's engine on the validation placements."""
+    def candidates_of(self, learner: str) -> tuple[tuple[int, ...], ...]:
+        """The (hold, period[, confirm]) candidates tried for one learner's engine on the validation placements."""
         return self.rows_candidates if learner == rows_ext.LEARNER else self.consistency_candidates
 
 
@@ -240,21 +240,27 @@ def goal_check(engine: list[TrialResult], operator: list[TrialResult]) -> dict[s
     return out
 
 
-def choose_consistency(candidates: dict[tuple[int, int], list[TrialResult]],
-                       operator: list[TrialResult]) -> tuple[tuple[int, int], list[dict[str, Any]]]:
+def candidate_key(c: Consistency) -> str:
+    """'2x25' (hold x period), '2x25c5' when a pending answer is confirmed sooner than the period."""
+    return f"{c.hold}x{c.period}" + (f"c{c.confirm}" if c.confirm != c.period else "")
+
+
+def choose_consistency(candidates: dict[tuple[int, ...], list[TrialResult]],
+                       operator: list[TrialResult]) -> tuple[tuple[int, int, int], list[dict[str, Any]]]:
     """The rule (validation placements only): the most successes; ties: the most of the goal's four
     criteria met against the operator, then the lower mean end time (time to the goal state, the
     timeout where not reached), then fewer action changes, then the earlier candidate."""
     rows = []
-    for (h, p), res in candidates.items():
+    for key, res in candidates.items():
+        c = Consistency(*key)
         g = goal_check(res, operator)
         s = summarise_trials(res)
-        rows.append({"hold": h, "period": p, **g, "end_time": s["end_time"]["mean"]})
+        rows.append({"hold": c.hold, "period": c.period, "confirm": c.confirm, **g, "end_time": s["end_time"]["mean"]})
     best = min(range(len(rows)), key=lambda i: (-rows[i]["successes"], -rows[i]["criteria_met"],
                                                round(rows[i]["end_time"], 9), round(rows[i]["changes"], 9), i))
     for i, r in enumerate(rows):
         r["chosen"] = i == best
-    return (rows[best]["hold"], rows[best]["period"]), rows
+    return (rows[best]["hold"], rows[best]["period"], rows[best]["confirm"]), rows
 
 
 # ---- pipeline -----------------------------------------------------------------------------------------
@@ -421,8 +427,8 @@ def choose_engine_options(cfg: ExperimentConfig, learners: list[str], models: Pa
     operator; `choose_consistency` picks one per engine (never a test placement)."""
     from soccerdecide.engine.humanoid import EngineSpec
 
-    cands = {n: [Consistency(h, p) for h, p in cfg.candidates_of(n)] for n in learners}
-    vspecs: list = [EngineSpec.from_file(models / f"{n}.json", name=f"{n}@{c.hold}x{c.period}", consistency=c)
+    cands = {n: [Consistency(*c) for c in cfg.candidates_of(n)] for n in learners}
+    vspecs: list = [EngineSpec.from_file(models / f"{n}.json", name=f"{n}@{candidate_key(c)}", consistency=c)
                     for n in learners for c in cands[n]]
     vspecs.append(OperatorSpec(operator))
     va_task = bar.add_task(f"validation ({len(vspecs)} runs)", total=len(vspecs) * cfg.validation_trials)
@@ -431,7 +437,7 @@ def choose_engine_options(cfg: ExperimentConfig, learners: list[str], models: Pa
     chosen: dict[str, Consistency] = {}
     validation: dict[str, Any] = {}
     for n in learners:
-        pick, rows = choose_consistency({(c.hold, c.period): vout[f"{n}@{c.hold}x{c.period}"].results
+        pick, rows = choose_consistency({(c.hold, c.period, c.confirm): vout[f"{n}@{candidate_key(c)}"].results
                                          for c in cands[n]}, vout[operator].results)
         chosen[n] = Consistency(*pick)
         validation[engine_name(n)] = rows
@@ -449,7 +455,7 @@ def run_test_trials(cfg: ExperimentConfig, learners: list[str], models: Path, ch
         path = models / f"{n}.json"
         label = engine_label(n, EngineSpec.from_file(path).label, every)
         c = choice.chosen[n]
-        specs.append(EngineSpec.from_file(path, name=engine_name(n), label=f"{label} (hold {c.hold}, period {c.period})",
+        specs.append(EngineSpec.from_file(path, name=engine_name(n), label=f"{label} ({_options_text(c)})",
                                           consistency=c))
         if n in KINDS:  # seed A's configuration; extensions: the chosen engine only (time budget)
             specs.append(EngineSpec.from_file(path, name=engine_name(n, per_cycle=True), label=f"{label}, per cycle"))
@@ -534,6 +540,11 @@ def run_experiment(cfg: ExperimentConfig, out: str | Path, *, console=None, show
         tests = run_test_trials(cfg, learners, models, choice, world, bar, every)
         timings["trials"] = time.perf_counter() - t
     return write_outputs(cfg, out, data, cv, finals, choice, tests, timings, t_start)
+
+
+def _options_text(c: Consistency) -> str:
+    """'hold 2, period 25' (+ ', confirm 5' when a pending answer is confirmed sooner than the period)."""
+    return f"hold {c.hold}, period {c.period}" + (f", confirm {c.confirm}" if c.confirm != c.period else "")
 
 
 def engine_label(learner: str, base: str, every: int | None = None) -> str:

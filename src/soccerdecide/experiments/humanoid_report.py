@@ -131,7 +131,9 @@ def _config_text(c: dict[str, Any]) -> str:
     if not ec:
         return "-"
     rows = ec.get("training_rows", "critical")
-    return f"hold {ec['hold']}, period {ec['period']}, {ec['features']}" + ("" if rows == "critical" else f", {rows}")
+    confirm = f", confirm {ec['confirm']}" if "confirm" in ec else ""
+    return (f"hold {ec['hold']}, period {ec['period']}{confirm}, {ec['features']}"
+            + ("" if rows == "critical" else f", {rows}"))
 
 
 def table4(res: dict[str, Any]) -> list[str]:
@@ -167,7 +169,8 @@ def validation_table(res: dict[str, Any]) -> list[str]:
     for engine, rows in res["validation"].items():
         for r in rows:
             ratio = "n/a" if not math.isfinite(r["time_ratio"]) else f"{r['time_ratio']:.2f}"
-            lines.append(md.row([engine, r["hold"], r["period"], r["successes"], f"{r['changes']:.1f}",
+            period = r["period"] if r.get("confirm", r["period"]) == r["period"] else f"{r['period']} (confirm {r['confirm']})"
+            lines.append(md.row([engine, r["hold"], period, r["successes"], f"{r['changes']:.1f}",
                                  f"{r['falls']:.2f}", ratio, f"{r['end_time']:.1f}", f"{r['criteria_met']}/4",
                                  "**yes**" if r["chosen"] else ""]))
     return lines
@@ -257,7 +260,8 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
     thresholds = TrialThresholds(**th).describe()
     t = res["timings_s"]
     op = res["learned_from"]
-    cands = ", ".join(f"{h}x{p}" for h, p in cfg["consistency_candidates"])
+    cands = ", ".join("x".join(map(str, c[:2])) + (f"c{c[2]}" if len(c) > 2 and c[2] != c[1] else "")
+                      for c in cfg["consistency_candidates"])
     lines = [
         "# Seed A's evaluation, reproduced (humanoid, go behind the ball)",
         "",
@@ -316,7 +320,8 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
         f"Every engine ran every (hold, period) candidate ({cands}) on {cfg['validation_trials']} validation "
         "placements (a seed namespace of their own: no test placement among them), beside the operator it "
         f"learned from ({op}, simulated). Hold k: a new decision must win k consecutive consultations; period p: "
-        "the model is consulted every p cycles (20 ms). **Rule**: the candidate with the most successes on the "
+        "the model is consulted every p cycles (20 ms); `HxPcC` (confirm c, where tried): while a new decision is "
+        "pending, the model is asked again after c cycles instead of p. **Rule**: the candidate with the most successes on the "
         "validation placements; ties: the most of the goal's four criteria met against the operator there "
         "(successes >= 95 %, action changes and falls per trial no more than the operator's, mean time to the "
         "goal state, the timeout where it was not reached, <= 1.15 x the operator's), then the lower mean end time (the timeout where the goal state was not "
