@@ -14,7 +14,7 @@ from soccerdecide.humanoid.trials import TrialThresholds
 
 SMALL = {"rows": 4000, "alpha": 10, "trials": 3, "folds": 3, "curve_points": 2, "plot_placements": 1,
          "validation_trials": 2, "consistency_candidates": ((1, 1), (3, 10)), "extensions": ("ego", "rows-every"),
-         "rows_every": (2, 4), "rows_candidates": ((2, 10), (1, 25)), "search": False, "thresholds": TrialThresholds(timeout_s=30.0)}
+         "rows_every": (2, 4), "rows_candidates": ((2, 10), (1, 25), (2, 10, 5)), "search": False, "thresholds": TrialThresholds(timeout_s=30.0)}
 ENGINES = ("frbcs_engine", "frbcs_engine_per_cycle", "mlp_engine", "mlp_engine_per_cycle", "c45_engine",
            "c45_engine_per_cycle", "frbcs_engine_ego", "frbcs_engine_rows")
 CONTROLLER_ORDER = (*ENGINES, "expert", "footballer", "regular", "naive")
@@ -99,7 +99,9 @@ def test_results_json_keeps_its_contract(runs):
         assert {"name", "successes", "trials", "time_total", "action_changes", "falls"} <= set(c)
         assert ("engine_config" in c) == (c["name"] in ENGINES)
     configs = {c["name"]: c["engine_config"] for c in r["controllers"] if "engine_config" in c}
-    assert all(set(v) == {"hold", "period", "features", "training_rows"} for v in configs.values())
+    assert all({"hold", "period", "features", "training_rows"} <= set(v) <= {"hold", "period", "confirm", "features",
+                                                                            "training_rows"} for v in configs.values())
+    assert all(v.get("confirm", v["period"]) < v["period"] for v in configs.values() if "confirm" in v)
     assert configs["frbcs_engine_per_cycle"] == {"hold": 1, "period": 1, "features": "seed", "training_rows": "critical"}
     assert configs["frbcs_engine_ego"]["features"] == "ego"
     # the rows-every extension: N chosen on the training episodes, its own rows and candidates
@@ -108,7 +110,8 @@ def test_results_json_keeps_its_contract(runs):
     assert configs["frbcs_engine_rows"] == {**configs["frbcs_engine_rows"], "features": "seed",
                                            "training_rows": f"critical + every {every['chosen']}"
                                                             f"{'nd' if every['chosen'] == 2 else 'th'} row"}
-    assert [(row["hold"], row["period"]) for row in r["validation"]["frbcs_engine_rows"]] == [(2, 10), (1, 25)]
+    assert [(row["hold"], row["period"], row["confirm"]) for row in r["validation"]["frbcs_engine_rows"]] == [
+        (2, 10, 10), (1, 25, 25), (2, 10, 5)]
     assert r["final_models"]["frbcs_rows"]["kind"] == "frbcs"
     assert r["cv_by_episode"]["frbcs_rows"]["folds"][0]["n_train"] > r["cv_by_episode"]["frbcs"]["folds"][0]["n_train"]
     chosen = [row for row in r["validation"]["frbcs_engine"] if row["chosen"]]
