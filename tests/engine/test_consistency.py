@@ -140,3 +140,26 @@ def test_confirm_schedule_and_config():
 def test_bad_confirm_is_one_line(bad):
     with pytest.raises(SoccerdecideError, match=r"^engine confirm must be a whole number from 1 to the period \(10\) \(got "):
         Consistency(hold=2, period=10, confirm=bad)
+
+
+def _hold_and_period_reference(answers: list[int], k: int, p: int) -> list[int]:
+    """The hold-and-period filter as specified before confirm existed: consult on steps 0, p, 2p, ...;
+    a new answer replaces the decision after k consecutive consultations that all gave it."""
+    current, candidate, wins, out = -1, -1, 0, []
+    for i, a in enumerate(answers):
+        if current < 0 or i % p == 0:
+            if current < 0 or a == current:
+                current = a if current < 0 else current
+                candidate, wins = -1, 0
+            else:
+                candidate, wins = (a, wins + 1) if a == candidate else (a, 1)
+                if wins >= k:
+                    current, candidate, wins = a, -1, 0
+        out.append(current)
+    return out
+
+
+@given(answers, holds, periods)
+def test_the_default_confirm_gives_the_hold_and_period_filter_as_specified(stream, k, p):
+    """Without a confirm (or with confirm = period) every earlier engine decides exactly as before."""
+    assert filtered(stream, Consistency(hold=k, period=p)) == _hold_and_period_reference(stream, k, p)
