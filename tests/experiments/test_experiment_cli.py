@@ -95,7 +95,8 @@ def test_train_refuses_a_dataset_of_another_domain_in_one_line(rows, tmp_path, c
     (["--candidates", "3"], "--candidates: '3' is not HOLDxPERIOD or HOLDxPERIODcCONFIRM (e.g. 3x1, 2x10 or 2x25c5)"),
     (["--candidates", "0x5"], "engine hold must be a whole number >= 1 (got 0)"),
     (["--extensions", "polar"],
-     "unknown extension 'polar' (expected any of: ego, skill, ego+skill, ego-only, ego-frame, rows-every)"),
+     "unknown extension 'polar' (expected any of: ego, skill, ego+skill, ego-only, ego-frame, rows-every, "
+     "rows-every-ego)"),
     (["--validation-trials", "0"], "--validation-trials must be at least 1 (got 0)"),
     (["--rows-every", "4,x"], "--rows-every: 'x' is not a whole number >= 1 (e.g. 2,4,8)"),
     (["--rows-every", "0"], "--rows-every: '0' is not a whole number >= 1 (e.g. 2,4,8)"),
@@ -122,5 +123,5 @@ def test_rows_every_options_reach_the_config():
     confirm = experiment_config(build_parser().parse_args(["humanoid", "experiment", "--rows-candidates", "2x25c5,3x25"]))
     assert confirm.rows_candidates == ((2, 25, 5), (3, 25))
     default = experiment_config(build_parser().parse_args(["humanoid", "experiment"]))
-    assert default.rows_every == (2, 4, 8) and "rows-every" in default.extensions
+    assert default.rows_every == (2, 4, 8) and default.extensions == ("rows-every", "rows-every-ego")
     assert default.rows_candidates == ((2, 10), (2, 15), (3, 15), (2, 25), (3, 25), (2, 50))

@@ -113,6 +113,9 @@ def test_results_json_keeps_its_contract(runs):
     assert [(row["hold"], row["period"], row["confirm"]) for row in r["validation"]["frbcs_engine_rows"]] == [
         (2, 10, 10), (1, 25, 25), (2, 10, 5)]
     assert r["final_models"]["frbcs_rows"]["kind"] == "frbcs"
+    # rows-every-ego was not requested: absent (no choice of N, no model, no engine)
+    assert r["rows_every_ego"] is None and "frbcs_rows_ego" not in r["final_models"]
+    assert not any("rows_ego" in c["name"] for c in r["controllers"]) and "rows-every-ego" not in res.report.read_text()
     assert r["cv_by_episode"]["frbcs_rows"]["folds"][0]["n_train"] > r["cv_by_episode"]["frbcs"]["folds"][0]["n_train"]
     chosen = [row for row in r["validation"]["frbcs_engine"] if row["chosen"]]
     assert len(chosen) == 1 and (chosen[0]["hold"], chosen[0]["period"]) == (configs["frbcs_engine"]["hold"],

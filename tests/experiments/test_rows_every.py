@@ -91,3 +91,19 @@ def test_names_and_describe():
         ExperimentConfig(rows_every=(4, 0)).check()
     assert ExperimentConfig().candidates_of("frbcs_rows") == rows_every.DEFAULT_CANDIDATES
     assert ExperimentConfig().candidates_of("frbcs") == ExperimentConfig().consistency_candidates
+
+
+def test_rows_every_ego_names():
+    """The same rows on the ego inputs: its own learner, engine and titles; the default runs both rows extensions."""
+    assert learner_names(("rows-every", "rows-every-ego")) == ["frbcs", "mlp", "c45", "frbcs_rows", "frbcs_rows_ego"]
+    assert feature_set_of_learner("frbcs_rows_ego") == "ego"
+    assert engine_name("frbcs_rows_ego") == "frbcs_engine_rows_ego"
+    assert engine_label("frbcs_rows_ego", "FRBCS engine", {"frbcs_rows_ego": 8, "frbcs_rows": 4}) == (
+        "FRBCS engine + ego inputs, critical + every 8th row (extension)")
+    assert engine_label("frbcs_rows", "FRBCS engine", {"frbcs_rows_ego": 8, "frbcs_rows": 4}) == (
+        "FRBCS engine, critical + every 4th row (extension)")
+    assert _title("frbcs_rows_ego", {"frbcs_rows_ego": 2}) == (
+        "FRBCS (proposed) + ego inputs, critical + every 2nd row (extension)")
+    assert ExperimentConfig().extensions == ("rows-every", "rows-every-ego")
+    assert ExperimentConfig().candidates_of("frbcs_rows_ego") == rows_every.DEFAULT_CANDIDATES
+    assert rows_every.every_of("frbcs", {"frbcs_rows": 4}) is None and rows_every.every_of("frbcs_rows_ego", 8) == 8

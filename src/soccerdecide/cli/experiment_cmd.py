@@ -75,15 +75,16 @@ def _experiment_options(exp: argparse.ArgumentParser) -> None:
     exp.add_argument("--candidates", default=None, metavar="HxP[cC],...",
                      help="engine options tried on the validation placements, hold x period, optionally c confirm "
                      "(e.g. 2x25c5) (default 1x1,3x1,8x1,1x10,2x10,1x25,2x25)")
-    exp.add_argument("--extensions", default="rows-every", metavar="SET,...",
+    exp.add_argument("--extensions", default="rows-every,rows-every-ego", metavar="SET,...",
                      help="FRBCS engines beyond seed A's configuration, each in its own rows: on other training rows "
-                     "(rows-every: critical + every N-th row) or on other input sets (ego, skill, ego+skill, "
-                     "ego-only, ego-frame) (default rows-every; '' for none)")
+                     "(rows-every: critical + every N-th row; rows-every-ego: the same on the ego inputs) or on other "
+                     "input sets (ego, skill, ego+skill, ego-only, ego-frame) (default rows-every,rows-every-ego; "
+                     "'' for none)")
     exp.add_argument("--rows-every", default=None, metavar="N,...",
-                     help="rows-every extension: the N tried on the training episodes (default 2,4,8; one value: "
-                     "that N, no choice)")
+                     help="rows-every(-ego) extensions: the N tried on the training episodes (default 2,4,8; one "
+                     "value: that N, no choice)")
     exp.add_argument("--rows-candidates", default=None, metavar="HxP[cC],...",
-                     help="rows-every extension: its engine's options tried on the validation placements, hold x "
+                     help="rows-every(-ego) extensions: their engines' options tried on the validation placements, hold x "
                      "period, optionally c confirm (default: rows_every.DEFAULT_CANDIDATES, in docs/experiment.md)")
     exp.add_argument("--no-search", action="store_true",
                      help="use the learners' default settings instead of the nested search on training folds")

@@ -68,10 +68,10 @@ METRICS: tuple[str, ...] = ("time_total", "angle", "time_dis", "action_changes",
 #: (hold, period) candidates tried on the validation placements; (1, 1) is the per-cycle engine.
 DEFAULT_CANDIDATES: tuple[tuple[int, int], ...] = ((1, 1), (3, 1), (8, 1), (1, 10), (2, 10), (1, 25), (2, 25))
 #: Extensions run by default, each in its own rows: the FRBCS on other training rows (`rows-every`: critical
-#: + every N-th row, `experiments.rows_every`). The input-set extensions (`ego`, `skill`, ...,
+#: + every N-th row, `experiments.rows_every`; `rows-every-ego`: the same rows on the `ego` inputs). The input-set extensions (`ego`, `skill`, ...,
 #: `humanoid.feature_sets`) are opt-in: measured in a full run (docs/experiment.md: 15/100 and 3/100 test
 #: successes), they cost about a third of the run's time (their engines mostly run to the timeout).
-EXTENSIONS: tuple[str, ...] = (rows_ext.EXTENSION,)
+EXTENSIONS: tuple[str, ...] = (rows_ext.EXTENSION, rows_ext.EXTENSION_EGO)
 #: The goal of issue 16, as fractions/ratios: successes >= 95 % of trials, changes and falls <= the
 #: operator's means, mean time total <= 1.15 x the operator's on the placements where both have it.
 GOAL_SUCCESS = 0.95
@@ -79,23 +79,29 @@ GOAL_TIME_RATIO = 1.15
 
 
 def learner_names(extensions: tuple[str, ...]) -> list[str]:
-    """frbcs, mlp, c45 (seed A's inputs), then frbcs_<set> per extension input set, and frbcs_rows for the
-    `rows-every` extension (seed A's inputs, other training rows)."""
+    """frbcs, mlp, c45 (seed A's inputs), then frbcs_<set> per extension input set, frbcs_rows for the
+    `rows-every` extension (seed A's inputs, other training rows) and frbcs_rows_ego for `rows-every-ego`."""
     from soccerdecide.humanoid.feature_sets import SUFFIX
 
-    return [*KINDS, *(rows_ext.LEARNER if e == rows_ext.EXTENSION else f"frbcs{SUFFIX[e]}" for e in extensions)]
+    return [*KINDS, *(rows_ext.VARIANTS[e][0] if e in rows_ext.VARIANTS else f"frbcs{SUFFIX[e]}" for e in extensions)]
 
 
 def input_extensions(extensions: tuple[str, ...]) -> tuple[str, ...]:
-    """The extensions that are input sets (every one but `rows-every`)."""
-    return tuple(e for e in extensions if e != rows_ext.EXTENSION)
+    """The extensions that are input sets (every one but `rows-every` and `rows-every-ego`)."""
+    return tuple(e for e in extensions if e not in rows_ext.VARIANTS)
+
+
+def feature_sets_needed(extensions: tuple[str, ...]) -> tuple[str, ...]:
+    """The input sets whose columns the run derives: seed A's, the input-set extensions', the rows variants'."""
+    rows_sets = (rows_ext.VARIANTS[e][1] for e in extensions if e in rows_ext.VARIANTS)
+    return tuple(dict.fromkeys(("seed", *input_extensions(extensions), *rows_sets)))
 
 
 def feature_set_of_learner(name: str) -> str:
     from soccerdecide.humanoid.feature_sets import SUFFIX
 
-    if name == rows_ext.LEARNER:
-        return "seed"
+    if name in rows_ext.LEARNERS:
+        return rows_ext.LEARNERS[name]
     tail = name[len(learner_kind(name)):]
     return next(k for k, v in SUFFIX.items() if v == tail)
 
@@ -155,9 +161,9 @@ class ExperimentConfig:
         for c in self.consistency_candidates:
             Consistency(*c)  # one-line error for a bad value
         for e in self.extensions:
-            if e != rows_ext.EXTENSION and (e not in FEATURE_SETS or e == "seed"):
+            if e not in rows_ext.VARIANTS and (e not in FEATURE_SETS or e == "seed"):
                 raise SoccerdecideError(f"unknown extension '{e}' (expected any of: "
-                                        f"{', '.join(k for k in FEATURE_SETS if k != 'seed')}, {rows_ext.EXTENSION})")
+                                        f"{', '.join([*(k for k in FEATURE_SETS if k != 'seed'), *rows_ext.VARIANTS])})")
         if not self.rows_every:
             raise SoccerdecideError("--rows-every needs at least one N")
         for n in self.rows_every:
@@ -170,7 +176,7 @@ class ExperimentConfig:
 
     def candidates_of(self, learner: str) -> tuple[tuple[int, ...], ...]:
         """The (hold, period[, confirm]) candidates tried for one learner's engine on the validation placements."""
-        return self.rows_candidates if learner == rows_ext.LEARNER else self.consistency_candidates
+        return self.rows_candidates if learner in rows_ext.LEARNERS else self.consistency_candidates
 
 
 @dataclass
@@ -336,6 +342,16 @@ class CrossValidation:
     curve_sizes: list[int]
     curve: Any
     rows_every: dict[str, Any] | None = None  # the `rows-every` extension's choice of N (None: not run)
+    rows_every_ego: dict[str, Any] | None = None  # the `rows-every-ego` extension's (None: not run)
+
+    def every(self) -> dict[str, int]:
+        """rows learner -> its chosen N (the rows extensions that ran)."""
+        out = {}
+        for learner, _, key in rows_ext.VARIANTS.values():
+            choice = getattr(self, key)
+            if choice:
+                out[learner] = choice["chosen"]
+        return out
 
 
 @dataclass
@@ -367,7 +383,7 @@ def prepare_data(cfg: ExperimentConfig, out: Path, bar) -> ExperimentData:
     cycles = np.asarray(ds.meta["cycle"]) if "cycle" in ds.meta else np.arange(ds.n_rows)
     goal_xy = get_field(cfg.field).opp_goal
     X_sets = {fs: dataset_columns(ds.X, FEATURE_SETS[fs], goal_xy, episodes=episodes, cycles=cycles, labels=ds.y)
-              for fs in ("seed", *input_extensions(cfg.extensions))}
+              for fs in feature_sets_needed(cfg.extensions)}
     mask = critical_mask(ds.y, episodes, cfg.alpha)
     crit, crit_report = select_critical(ds, cfg.alpha)
     y = crit.y
@@ -388,26 +404,27 @@ def cross_validate_protocols(cfg: ExperimentConfig, data: ExperimentData, learne
     from soccerdecide.humanoid.skills import N_SKILLS
 
     t = time.perf_counter()
-    with_rows = rows_ext.LEARNER in learners
-    n_inner = min(rows_ext.INNER_FOLDS, cfg.folds) * len(set(cfg.rows_every)) if with_rows and len(set(cfg.rows_every)) > 1 else 0
+    rows_learners = [n for n in learners if n in rows_ext.LEARNERS]
+    n_inner = (min(rows_ext.INNER_FOLDS, cfg.folds) * len(set(cfg.rows_every)) * len(rows_learners)
+               if len(set(cfg.rows_every)) > 1 else 0)
     cv_task = bar.add_task(f"{cfg.folds}-fold CV, 2 protocols",
                            total=cfg.folds * (len(KINDS) + len(learners)) + n_inner)
     tick = lambda r: bar.advance(cv_task)  # noqa: E731
     cv_ep: dict[str, list[FitScore]] = {}
     for fs in ("seed", *input_extensions(cfg.extensions)):
-        names = [n for n in learners if feature_set_of_learner(n) == fs and n != rows_ext.LEARNER]
+        names = [n for n in learners if feature_set_of_learner(n) == fs and n not in rows_ext.LEARNERS]
         cv_ep.update(cross_validate(names, data.X_sets[fs][data.mask], data.y, data.folds_ep, seed=cfg.seed,
                                     n_classes=N_SKILLS, jobs=cfg.jobs, progress=tick, groups=data.groups,
                                     search=cfg.search, X_all=data.X_sets[fs], y_all=data.ds.y,
                                     all_folds=data.all_folds))
-    rows_choice = None
-    if with_rows:  # N on the training episodes (inner folds), then Table 2's row for the chosen N
-        X, y_all = data.X_sets["seed"], np.asarray(data.ds.y)
-        rows_choice = rows_ext.choose_every(X, y_all, data.mask, data.all_folds, cfg.rows_every, cfg.seed, N_SKILLS,
-                                              cfg.jobs, tick)
-        cv_ep[rows_ext.LEARNER] = rows_ext.cross_validate_every(X, y_all, data.mask, data.all_folds,
-                                                                    rows_choice["chosen"], cfg.seed, N_SKILLS,
-                                                                    cfg.jobs, tick)
+    rows_choices: dict[str, Any] = {}
+    for n in rows_learners:  # N on the training episodes (inner folds), then Table 2's row for the chosen N
+        X, y_all = data.X_sets[rows_ext.LEARNERS[n]], np.asarray(data.ds.y)
+        choice = rows_ext.choose_every(X, y_all, data.mask, data.all_folds, cfg.rows_every, cfg.seed, N_SKILLS,
+                                       cfg.jobs, tick, learner=n)
+        cv_ep[n] = rows_ext.cross_validate_every(X, y_all, data.mask, data.all_folds, choice["chosen"], cfg.seed,
+                                                 N_SKILLS, cfg.jobs, tick, learner=n)
+        rows_choices[n] = choice
     cv_row = cross_validate(KINDS, data.X_sets["seed"][data.mask], data.y, data.folds_row, seed=cfg.seed,
                             n_classes=N_SKILLS, jobs=cfg.jobs, progress=tick)
     timings["cross_validation"] = time.perf_counter() - t
@@ -418,7 +435,8 @@ def cross_validate_protocols(cfg: ExperimentConfig, data: ExperimentData, learne
     curve = learning_curve(KINDS, data.X_sets["seed"][data.mask], data.y, data.source_row, data.folds_ep, sizes,
                            seed=cfg.seed, n_classes=N_SKILLS, jobs=cfg.jobs, progress=lambda r: bar.advance(lc_task))
     timings["learning_curve"] = time.perf_counter() - t
-    return CrossValidation(cv_ep, cv_row, sizes, curve, rows_choice)
+    return CrossValidation(cv_ep, cv_row, sizes, curve, rows_choices.get(rows_ext.LEARNER),
+                           rows_choices.get(rows_ext.LEARNER_EGO))
 
 
 def choose_engine_options(cfg: ExperimentConfig, learners: list[str], models: Path, operator: str,
@@ -445,7 +463,7 @@ def choose_engine_options(cfg: ExperimentConfig, learners: list[str], models: Pa
 
 
 def run_test_trials(cfg: ExperimentConfig, learners: list[str], models: Path, choice: EngineChoice,
-                    world: WorldSpec, bar, every: int | None = None) -> TrialOutcomes:
+                    world: WorldSpec, bar, every: int | dict[str, int] | None = None) -> TrialOutcomes:
     """Phase 6: the chosen engines (and seed A's inputs per cycle), the simulated people and the naive
     controller on the same test placements."""
     from soccerdecide.engine.humanoid import EngineSpec
@@ -476,7 +494,7 @@ def write_outputs(cfg: ExperimentConfig, out: Path, data: ExperimentData, cv: Cr
 
     trials = {name: o.results for name, o in tests.outputs.items()}
     latency = {name: _latency(o.latencies_ns) for name, o in tests.outputs.items() if o.latencies_ns.size}
-    every = cv.rows_every["chosen"] if cv.rows_every else None
+    every = cv.every()
     learner_of = {engine_name(n, pc): n for n in finals for pc in (False, True)}
     engine_configs = {s.name: {**s.engine_config(), "training_rows": training_rows_of(learner_of[s.name], every)}
                       for s in tests.specs if isinstance(s, EngineSpec)}
@@ -491,6 +509,7 @@ def write_outputs(cfg: ExperimentConfig, out: Path, data: ExperimentData, cv: Cr
     _write_csvs(out, cv.row_level, cv.by_episode, cv.curve, cv.curve_sizes, trials, [s.name for s in tests.specs],
                 choice.validation)
     results["rows_every"] = cv.rows_every
+    results["rows_every_ego"] = cv.rows_every_ego
     pngs = humanoid_plots.write_all(out, results, trials, confusions, SKILL_NAMES, cfg)
     timings["report"] = time.perf_counter() - t
     timings["total"] = time.perf_counter() - t_start
@@ -527,7 +546,7 @@ def run_experiment(cfg: ExperimentConfig, out: str | Path, *, console=None, show
 
         t = time.perf_counter()
         fm_task = bar.add_task("final models", total=len(learners))
-        every = cv.rows_every["chosen"] if cv.rows_every else None
+        every = cv.every()
         finals = _train_final_models(learners, final_training_sets(data, learners, every), cfg, models, DOMAIN,
                                      lambda: bar.advance(fm_task))
         timings["final_models"] = time.perf_counter() - t
@@ -547,18 +566,22 @@ def _options_text(c: Consistency) -> str:
     return f"hold {c.hold}, period {c.period}" + (f", confirm {c.confirm}" if c.confirm != c.period else "")
 
 
-def engine_label(learner: str, base: str, every: int | None = None) -> str:
-    """'FRBCS engine' or, for an extension, 'FRBCS engine + ego inputs (extension)' and 'FRBCS engine,
-    critical + every 4th row (extension)' (`every`: the rows-every extension's N)."""
-    if learner == rows_ext.LEARNER:
-        return f"{base}, {rows_ext.describe(every) if every else 'critical + every N-th row'} (extension)"
+def engine_label(learner: str, base: str, every: int | dict[str, int] | None = None) -> str:
+    """'FRBCS engine' or, for an extension, 'FRBCS engine + ego inputs (extension)', 'FRBCS engine,
+    critical + every 4th row (extension)' and 'FRBCS engine + ego inputs, critical + every 8th row
+    (extension)' (`every`: the rows extensions' N, one or learner -> N)."""
+    if learner in rows_ext.LEARNERS:
+        n = rows_ext.every_of(learner, every)
+        inputs = "" if rows_ext.LEARNERS[learner] == "seed" else f" + {rows_ext.LEARNERS[learner]} inputs"
+        return f"{base}{inputs}, {rows_ext.describe(n) if n else 'critical + every N-th row'} (extension)"
     fs = feature_set_of_learner(learner)
     return base if fs == "seed" else f"{base} + {fs} inputs (extension)"
 
 
-def training_rows_of(learner: str, every: int | None) -> str:
+def training_rows_of(learner: str, every: int | dict[str, int] | None) -> str:
     """What a learner's final model was trained on, in words (stored with its engine's config)."""
-    return rows_ext.describe(every) if learner == rows_ext.LEARNER and every else "critical"
+    n = rows_ext.every_of(learner, every)
+    return rows_ext.describe(n) if n else "critical"
 
 
 def curve_sizes(n_rows: int, points: int) -> list[int]:
@@ -584,17 +607,17 @@ def _fit_final(name: str, X: np.ndarray, y: np.ndarray, groups: np.ndarray, seed
             "file": f"models/{path.name}"}
 
 
-def final_training_sets(data: ExperimentData, learners: list[str], every: int | None
+def final_training_sets(data: ExperimentData, learners: list[str], every: int | dict[str, int] | None
                         ) -> dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """learner -> (X, y, episode) of its final model's training rows: all critical rows, and for the
-    `rows-every` extension the critical rows plus every `every`-th row of the rest."""
+    rows extensions the critical rows plus every N-th row of the rest (N: `rows_ext.every_of`)."""
     from soccerdecide.data.critical import critical_plus_every
 
     out = {}
     for n in learners:
         X = data.X_sets[feature_set_of_learner(n)]
-        if n == rows_ext.LEARNER:
-            sel = critical_plus_every(data.mask, int(every or 1))
+        if n in rows_ext.LEARNERS:
+            sel = critical_plus_every(data.mask, int(rows_ext.every_of(n, every) or 1))
             out[n] = (X[sel], np.asarray(data.ds.y)[sel], data.episodes[sel])
         else:
             out[n] = (X[data.mask], data.y, data.groups)

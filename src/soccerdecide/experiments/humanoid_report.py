@@ -43,27 +43,41 @@ def _pct(x: float) -> str:
     return "n/a" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{100.0 * x:.2f}"
 
 
-def _title(name: str, every: int | None = None) -> str:
-    """A learner's name in the tables; `every`: the rows-every extension's chosen N."""
+def _title(name: str, every: int | dict[str, int] | None = None) -> str:
+    """A learner's name in the tables; `every`: the rows extensions' chosen N (one, or learner -> N)."""
     from soccerdecide.experiments import rows_every
     from soccerdecide.experiments.humanoid_experiment import feature_set_of_learner
 
     kind, _, ext = name.partition("_")
-    if name == rows_every.LEARNER:
-        return f"{TITLES[kind]}, {rows_every.describe(every) if every else 'critical + every N-th row'} (extension)"
+    if name in rows_every.LEARNERS:
+        n = rows_every.every_of(name, every)
+        fs = rows_every.LEARNERS[name]
+        inputs = "" if fs == "seed" else f" + {fs} inputs"
+        return f"{TITLES[kind]}{inputs}, {rows_every.describe(n) if n else 'critical + every N-th row'} (extension)"
     return TITLES[kind] if not ext else f"{TITLES[kind]} + {feature_set_of_learner(name)} inputs (extension)"
 
 
-def _every(res: dict[str, Any]) -> int | None:
-    return (res.get("rows_every") or {}).get("chosen")
+def _every(res: dict[str, Any]) -> dict[str, int]:
+    """rows learner -> its chosen N (the rows extensions that ran)."""
+    from soccerdecide.experiments import rows_every
+
+    return {learner: res[key]["chosen"] for learner, _, key in rows_every.VARIANTS.values() if res.get(key)}
 
 
 def rows_every_lines(res: dict[str, Any]) -> list[str]:
-    """How the rows-every extension's N was chosen (empty when the extension did not run)."""
-    r = res.get("rows_every")
-    if not r:
-        return []
-    text = (f"**Critical + every N-th row** (extension `rows-every`): the FRBCS on seed A's 8 columns, trained on the "
+    """How the rows extensions' N was chosen (empty when neither ran)."""
+    from soccerdecide.experiments import rows_every
+
+    out = []
+    for ext, (_, fs, key) in rows_every.VARIANTS.items():
+        if res.get(key):
+            inputs = "seed A's 8 columns" if fs == "seed" else f"the `{fs}` inputs"
+            out += _rows_every_lines(res[key], ext, inputs)
+    return out
+
+
+def _rows_every_lines(r: dict[str, Any], ext: str, inputs: str) -> list[str]:
+    text = (f"**Critical + every N-th row** (extension `{ext}`): the FRBCS on {inputs}, trained on the "
             f"critical rows plus every N-th row of the rest. N = {r['chosen']}, ")
     if not r["scores"]:
         return [text + "given (no choice).", ""]

@@ -18,6 +18,12 @@ like every learner: the critical rows and every row of the held-out episodes). N
 all the training episodes (the final model's training data), so that row is not nested with respect
 to N (one choice among a few values); the test of the extension is the trial placements, which share
 no episode with the training data.
+
+**`rows-every-ego`** (`VARIANTS`): the same training rows, the same rule for N and the same hold x
+period candidates, with the FRBCS on the `ego` input set (seed A's 8 columns + 4 derived ones,
+`humanoid.feature_sets`) instead of seed A's 8 columns: learner `frbcs_rows_ego`, engine
+`frbcs_engine_rows_ego` (docs/experiment.md, "Reacting sooner"). Its own rows, never in the
+seed-faithful configuration.
 """
 
 from __future__ import annotations
@@ -33,6 +39,13 @@ from soccerdecide.parallel import ordered_map
 
 EXTENSION = "rows-every"
 LEARNER = "frbcs_rows"
+EXTENSION_EGO = "rows-every-ego"
+LEARNER_EGO = "frbcs_rows_ego"
+#: extension -> (learner, input set, results.json key of its choice of N): one code path per input set.
+VARIANTS: dict[str, tuple[str, str, str]] = {EXTENSION: (LEARNER, "seed", "rows_every"),
+                                             EXTENSION_EGO: (LEARNER_EGO, "ego", "rows_every_ego")}
+#: learner -> its input set
+LEARNERS: dict[str, str] = {learner: fs for learner, fs, _ in VARIANTS.values()}
 DEFAULT_EVERY: tuple[int, ...] = (2, 4, 8)
 INNER_FOLDS = 3
 #: Hold x period candidates for this engine on the validation placements: its steadiness comes from a
@@ -48,23 +61,31 @@ def describe(every: int) -> str:
     return f"critical + every {every}{suffix} row"
 
 
+def every_of(learner: str, every: int | dict[str, int] | None) -> int | None:
+    """A rows learner's N: `every` is one N (any rows learner) or learner -> N; None for other learners."""
+    if learner not in LEARNERS or every is None:
+        return None
+    return every.get(learner) if isinstance(every, dict) else every
+
+
 def _fold_calls(X: np.ndarray, y: np.ndarray, critical: np.ndarray, folds: np.ndarray, every: int, seed: int,
-                n_classes: int, split_base: int = 0) -> list:
+                n_classes: int, split_base: int = 0, learner: str = LEARNER) -> list:
     selected = critical_plus_every(critical, every)
     calls = []
     for f in range(int(folds.max()) + 1):
         train = np.flatnonzero(selected & (folds != f))
         test = np.flatnonzero(critical & (folds == f))
         all_test = np.flatnonzero(folds == f)
-        calls.append((fit_and_score, (LEARNER, X, y, train, test, seed, n_classes, split_base + f, None, False,
+        calls.append((fit_and_score, (learner, X, y, train, test, seed, n_classes, split_base + f, None, False,
                                       X, y, all_test)))
     return calls
 
 
 def choose_every(X: np.ndarray, y: np.ndarray, critical: np.ndarray, all_folds: np.ndarray,
                  candidates: tuple[int, ...], seed: int, n_classes: int, jobs: int = 1,
-                 progress: Callable[[FitScore], None] | None = None) -> dict[str, Any]:
-    """N by the rule of the module docstring. `X`, `y`: every row of the dataset; `critical`: seed A's
+                 progress: Callable[[FitScore], None] | None = None, learner: str = LEARNER) -> dict[str, Any]:
+    """N by the rule of the module docstring. `X`, `y`: every row of the dataset (`X`: the columns of
+    `learner`'s input set); `critical`: seed A's
     mask; `all_folds`: the grouped fold of every row (-1: an episode in no fold, always trained on).
     Returns the chosen N, the rule and every candidate's inner scores."""
     candidates = tuple(dict.fromkeys(int(c) for c in candidates))
@@ -75,7 +96,7 @@ def choose_every(X: np.ndarray, y: np.ndarray, critical: np.ndarray, all_folds: 
     k = int(inner.max()) + 1
     calls = []
     for every in candidates:
-        calls += _fold_calls(X, y, critical, inner, every, seed, n_classes)
+        calls += _fold_calls(X, y, critical, inner, every, seed, n_classes, learner=learner)
     results = []
     for res in ordered_map(jobs, calls):
         results.append(res)
@@ -100,13 +121,13 @@ def choose_every(X: np.ndarray, y: np.ndarray, critical: np.ndarray, all_folds: 
 
 def cross_validate_every(X: np.ndarray, y: np.ndarray, critical: np.ndarray, all_folds: np.ndarray, every: int,
                          seed: int, n_classes: int, jobs: int = 1,
-                         progress: Callable[[FitScore], None] | None = None) -> list[FitScore]:
+                         progress: Callable[[FitScore], None] | None = None, learner: str = LEARNER) -> list[FitScore]:
     """Table 2's row: one FitScore per grouped fold, trained on the fold's training episodes' selected
     rows, scored on the critical rows and every row of its held-out episodes. `test_index` is given as
     positions among the critical rows (like every other learner's), `all_index` as dataset rows."""
     crit_pos = np.cumsum(critical) - 1  # dataset row -> position among the critical rows
     out = []
-    for res in ordered_map(jobs, _fold_calls(X, y, critical, all_folds, every, seed, n_classes)):
+    for res in ordered_map(jobs, _fold_calls(X, y, critical, all_folds, every, seed, n_classes, learner=learner)):
         res.test_index = crit_pos[res.test_index]
         out.append(res)
         if progress is not None:
