@@ -43,27 +43,41 @@ def _pct(x: float) -> str:
     return "n/a" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{100.0 * x:.2f}"
 
 
-def _title(name: str, every: int | None = None) -> str:
-    """A learner's name in the tables; `every`: the rows-every extension's chosen N."""
+def _title(name: str, every: int | dict[str, int] | None = None) -> str:
+    """A learner's name in the tables; `every`: the rows extensions' chosen N (one, or learner -> N)."""
     from soccerdecide.experiments import rows_every
     from soccerdecide.experiments.humanoid_experiment import feature_set_of_learner
 
     kind, _, ext = name.partition("_")
-    if name == rows_every.LEARNER:
-        return f"{TITLES[kind]}, {rows_every.describe(every) if every else 'critical + every N-th row'} (extension)"
+    if name in rows_every.LEARNERS:
+        n = rows_every.every_of(name, every)
+        fs = rows_every.LEARNERS[name]
+        inputs = "" if fs == "seed" else f" + {fs} inputs"
+        return f"{TITLES[kind]}{inputs}, {rows_every.describe(n) if n else 'critical + every N-th row'} (extension)"
     return TITLES[kind] if not ext else f"{TITLES[kind]} + {feature_set_of_learner(name)} inputs (extension)"
 
 
-def _every(res: dict[str, Any]) -> int | None:
-    return (res.get("rows_every") or {}).get("chosen")
+def _every(res: dict[str, Any]) -> dict[str, int]:
+    """rows learner -> its chosen N (the rows extensions that ran)."""
+    from soccerdecide.experiments import rows_every
+
+    return {learner: res[key]["chosen"] for learner, _, key in rows_every.VARIANTS.values() if res.get(key)}
 
 
 def rows_every_lines(res: dict[str, Any]) -> list[str]:
-    """How the rows-every extension's N was chosen (empty when the extension did not run)."""
-    r = res.get("rows_every")
-    if not r:
-        return []
-    text = (f"**Critical + every N-th row** (extension `rows-every`): the FRBCS on seed A's 8 columns, trained on the "
+    """How the rows extensions' N was chosen (empty when neither ran)."""
+    from soccerdecide.experiments import rows_every
+
+    out = []
+    for ext, (_, fs, key) in rows_every.VARIANTS.items():
+        if res.get(key):
+            inputs = "seed A's 8 columns" if fs == "seed" else f"the `{fs}` inputs"
+            out += _rows_every_lines(res[key], ext, inputs)
+    return out
+
+
+def _rows_every_lines(r: dict[str, Any], ext: str, inputs: str) -> list[str]:
+    text = (f"**Critical + every N-th row** (extension `{ext}`): the FRBCS on {inputs}, trained on the "
             f"critical rows plus every N-th row of the rest. N = {r['chosen']}, ")
     if not r["scores"]:
         return [text + "given (no choice).", ""]
@@ -131,7 +145,9 @@ def _config_text(c: dict[str, Any]) -> str:
     if not ec:
         return "-"
     rows = ec.get("training_rows", "critical")
-    return f"hold {ec['hold']}, period {ec['period']}, {ec['features']}" + ("" if rows == "critical" else f", {rows}")
+    confirm = f", confirm {ec['confirm']}" if "confirm" in ec else ""
+    return (f"hold {ec['hold']}, period {ec['period']}{confirm}, {ec['features']}"
+            + ("" if rows == "critical" else f", {rows}"))
 
 
 def table4(res: dict[str, Any]) -> list[str]:
@@ -167,7 +183,8 @@ def validation_table(res: dict[str, Any]) -> list[str]:
     for engine, rows in res["validation"].items():
         for r in rows:
             ratio = "n/a" if not math.isfinite(r["time_ratio"]) else f"{r['time_ratio']:.2f}"
-            lines.append(md.row([engine, r["hold"], r["period"], r["successes"], f"{r['changes']:.1f}",
+            period = r["period"] if r.get("confirm", r["period"]) == r["period"] else f"{r['period']} (confirm {r['confirm']})"
+            lines.append(md.row([engine, r["hold"], period, r["successes"], f"{r['changes']:.1f}",
                                  f"{r['falls']:.2f}", ratio, f"{r['end_time']:.1f}", f"{r['criteria_met']}/4",
                                  "**yes**" if r["chosen"] else ""]))
     return lines
@@ -257,7 +274,8 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
     thresholds = TrialThresholds(**th).describe()
     t = res["timings_s"]
     op = res["learned_from"]
-    cands = ", ".join(f"{h}x{p}" for h, p in cfg["consistency_candidates"])
+    cands = ", ".join("x".join(map(str, c[:2])) + (f"c{c[2]}" if len(c) > 2 and c[2] != c[1] else "")
+                      for c in cfg["consistency_candidates"])
     lines = [
         "# Seed A's evaluation, reproduced (humanoid, go behind the ball)",
         "",
@@ -316,7 +334,8 @@ def write_report(path: Path, res: dict[str, Any]) -> Path:
         f"Every engine ran every (hold, period) candidate ({cands}) on {cfg['validation_trials']} validation "
         "placements (a seed namespace of their own: no test placement among them), beside the operator it "
         f"learned from ({op}, simulated). Hold k: a new decision must win k consecutive consultations; period p: "
-        "the model is consulted every p cycles (20 ms). **Rule**: the candidate with the most successes on the "
+        "the model is consulted every p cycles (20 ms); `HxPcC` (confirm c, where tried): while a new decision is "
+        "pending, the model is asked again after c cycles instead of p. **Rule**: the candidate with the most successes on the "
         "validation placements; ties: the most of the goal's four criteria met against the operator there "
         "(successes >= 95 %, action changes and falls per trial no more than the operator's, mean time to the "
         "goal state, the timeout where it was not reached, <= 1.15 x the operator's), then the lower mean end time (the timeout where the goal state was not "
