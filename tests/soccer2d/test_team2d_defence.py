@@ -11,7 +11,7 @@ import numpy as np
 from soccerdecide.soccer2d.server.agent import Commands
 from soccerdecide.soccer2d.server.params import ServerParams, default_player_type
 from soccerdecide.soccer2d.team.skills.low import Me, dash_to_position
-from soccerdecide.soccer2d.team.teams.base import TeamBrain, _charges
+from soccerdecide.soccer2d.team.teams.base import GOALIE_BALL_OFF, TeamBrain, _charges, goalie_body
 
 from .setups import run_until, setup
 
@@ -99,3 +99,22 @@ def test_a_forward_waiting_near_our_goal_is_marked_goal_side() -> None:
             held += marked(m)
         return held >= 6
     assert sum(trial(seed) for seed in range(5)) >= 4
+
+
+def test_the_guarding_goalie_stands_across_the_shot_line_so_a_dash_moves_him_sideways() -> None:
+    # real games against HELIOS-base: a goalie facing the ball reached a shot's path only with side dashes
+    # (side_dash_rate 0.4) or after a turn; across the line a forward or back dash moves him along the goal
+    sp = ServerParams()
+    for body in (0.0, 40.0, -40.0, 170.0):
+        me = Me(-50.0, 0.0, 0.0, 0.0, body, 8000.0, 1.0, default_player_type(sp), sp)
+        for ball in ((-35.0, 0.0), (-40.0, 12.0), (-38.0, -9.0)):
+            target = goalie_body(me, *ball)
+            ball_off = math.degrees(math.atan2(ball[1] - me.y, ball[0] - me.x)) - target
+            ball_off = (ball_off + 180.0) % 360.0 - 180.0
+            assert abs(abs(ball_off) - GOALIE_BALL_OFF) < 1e-6  # the ball stays within max_catch_angle (90)
+            assert abs(ball_off) < float(sp.max_catch_angle)
+            # the shot line's normal is within 90 - GOALIE_BALL_OFF of the body: a forward dash goes along it
+            assert abs(abs(ball_off) - 90.0) <= 90.0 - GOALIE_BALL_OFF + 1e-6
+    # of the two sides, the one nearer the body now (no half turn)
+    me = Me(-50.0, 0.0, 0.0, 0.0, 50.0, 8000.0, 1.0, default_player_type(sp), sp)
+    assert abs(goalie_body(me, -35.0, 0.0) - 60.0) < 1e-6

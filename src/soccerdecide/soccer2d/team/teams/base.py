@@ -71,6 +71,7 @@ GOALIE_HOLD = 12  # cycles the goalie holds a caught ball before distributing it
 CATCH_REACH = 1.15  # m: catch when the ball is this close (catchable_area_l 1.2)
 GOAL_HALF = 7.01
 GOALIE_STEP = 4.0  # m: the goalie closes shorter gaps with directional dashes, facing the ball
+GOALIE_BALL_OFF = 60.0  # deg: the guarding goalie's body this far off the ball's direction (across the shot line)
 SET_PLAY_DISTANCE = 9.5  # m kept from the ball at the opponents' set plays
 TACKLE_FAIL_MAX = 0.2  # tackle only when the server's failure probability is below this
 # ... or below this when an opponent controls the ball this near our goal (a shot comes next)
@@ -82,6 +83,7 @@ MARK_ZONE_X = -10.0  # opponents deeper than this are marked
 MARK_MATCH = 16.0  # m: a marker takes opponents within this distance of his formation place
 MARK_GAP = 1.4  # m from the marked opponent, goal-side
 MARK_BALL_SIDE = 0.5  # weight of the ball direction in the marking side (goal direction: 1)
+MARK_ALL_X = -25.0  # the ball deeper than this: the forwards mark too (scorers took passes 6-13 m from any of ours)
 
 
 def base_selector(attributes: np.ndarray, ego: EgoWorld) -> int:
@@ -432,14 +434,15 @@ class BaseAgent:
         """
         v, i = w.view, self.index
         bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
-        if bx > MARK_BALL_X or not 1 <= i <= 7:
+        last = 10 if bx < MARK_ALL_X else 7
+        if bx > MARK_BALL_X or not 1 <= i <= last:
             return False
         # the places and the matching are the same for every marker of the team this cycle: made once,
         # kept in the view
         key = ("mark", tuple(plan["pressers"]))
         cached = v.cache.get(key)
         if cached is None:
-            homes = {k: strategic_position(k, bx, by, True) for k in range(1, 8) if k not in plan["pressers"]}
+            homes = {k: strategic_position(k, bx, by, True) for k in range(1, last + 1) if k not in plan["pressers"]}
             cached = v.cache[key] = (homes, _mark_targets(v, bx, by, homes))
         homes, targets = cached
         if i not in homes:
@@ -633,11 +636,30 @@ class BaseAgent:
         r = _clip(0.1 * d + 1.0, 1.0, 4.5)
         tx, ty = gx + r * (bx - gx) / max(d, 1e-6), cy + r * (by - cy) / max(d, 1e-6)
         gap = math.hypot(tx - me.x, ty - me.y)
-        if self.defend and 0.5 < gap < GOALIE_STEP and abs(me.angle_to(bx, by)) < 60.0:
-            # a short step: dash toward it in its direction (v19), keeping the body toward the ball
+        if not self.defend:
+            move_to(me, tx, ty, c, tolerance=0.5, face=(bx, by))
+            return
+        body = goalie_body(me, bx, by)
+        if 0.5 < gap < GOALIE_STEP and abs(me.angle_to(bx, by)) < GOALIE_BALL_OFF + 20.0:
+            # a short step: dash toward it in its direction (v19), keeping the body across the shot line
             c.dash(100.0 if gap > 1.0 else 60.0, float(round(me.angle_to(tx, ty))))
             return
-        move_to(me, tx, ty, c, tolerance=0.5, face=(bx, by))
+        fx, fy = me.x + 10.0 * math.cos(math.radians(body)), me.y + 10.0 * math.sin(math.radians(body))
+        move_to(me, tx, ty, c, tolerance=0.5, face=(fx, fy))
+
+
+def goalie_body(me: Me, bx: float, by: float) -> float:
+    """The goalie's body direction while he guards the goal: `GOALIE_BALL_OFF` degrees off the
+    direction of the ball (the side nearer his body now), not at the ball.
+
+    Why: read from real games against HELIOS-base, 9 of 17 shots a game went in, most from 13-18 m
+    in the middle while the goalie faced the ball and could reach the shot's path only with side
+    dashes (v19 `side_dash_rate` 0.4: about 0.4 m/cycle) or after a turn. Across the shot line (as
+    librcsc's goalies stand, body along the goal line) a forward or backward dash moves him sideways
+    at the full or back-dash rate at once, and the ball stays within `max_catch_angle`."""
+    ball_dir = me.body + me.angle_to(bx, by)
+    a, b = norm_deg(ball_dir + GOALIE_BALL_OFF), norm_deg(ball_dir - GOALIE_BALL_OFF)
+    return a if abs(norm_deg(a - me.body)) <= abs(norm_deg(b - me.body)) else b
 
 
 def _mark_targets(v, bx: float, by: float, homes: dict[int, tuple[float, float]]) -> dict[int, int]:
