@@ -593,6 +593,7 @@ class BaseAgent:
             return False
         reach = CATCH_REACH * 0.95
         best = None
+        nearest, short_min = None, math.inf  # the point he gets nearest to, when none is in reach
         for k, (px, py) in enumerate(path, start=1):
             if px < -52.5 - 0.3:
                 break
@@ -601,12 +602,21 @@ class BaseAgent:
                 best = (k, px, py, False)
                 break
             rel = me.angle_to(px, py)
-            if _run_distance(me, k, rel, turn_first=False) >= dist:
+            run_now = _run_distance(me, k, rel, turn_first=False)
+            if run_now >= dist:
                 best = (k, px, py, False)
                 break
-            if _run_distance(me, k, rel, turn_first=True) >= dist:
+            run_turn = _run_distance(me, k, rel, turn_first=True)
+            if run_turn >= dist:
                 best = (k, px, py, True)
                 break
+            short = dist - max(run_now, run_turn)
+            if self.defend and short < short_min:
+                nearest, short_min = (k, px, py, run_turn > run_now), short
+        if best is None and nearest is not None:
+            # out of reach: the point of the path he gets nearest to (a ball in the catch area's corner
+            # or off his body still goes out), not back to the line, which widened the angle (#18)
+            best = nearest
         if best is None:  # out of reach: at least go for the point where it crosses the line
             px, py = path[-1]
             best = (len(path), -52.0, max(-GOAL_HALF, min(GOAL_HALF, py)), False)
