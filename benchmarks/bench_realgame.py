@@ -33,6 +33,9 @@ OTHER = min(3, GAMES)
 CYCLES = int(os.environ.get("REALGAME_CYCLES", "6000"))
 OUT = Path(os.environ.get("REALGAME_OUT", "") or tempfile.mkdtemp(prefix="realgame-bench-"))
 CLUSTER = os.environ.get("REALGAME_CLUSTER", "")  # tcp://HOST:PORT or local:N: the games on a Dask cluster
+# game k's heterogeneous player types from seed REALGAME_SEED + k (the server's own noise is clock-seeded),
+# so that two versions of a team meet the same players; unset: the server's choice
+SEED = os.environ.get("REALGAME_SEED", "")
 
 
 def _ci(values: list[float]) -> str:
@@ -45,11 +48,12 @@ def _ci(values: list[float]) -> str:
     return f"{m:.2f} ± {half:.2f}"
 
 
-def _game(label: str, left, right, k: int, out: Path, cycles: int):
+def _game(label: str, left, right, k: int, out: Path, cycles: int, seed: int | None = None):
     """Game k of a configuration (a task: locally, or on a cluster worker)."""
     from soccerdecide.soccer2d.team.rcss.realgame import ServerOptions, play_game
 
-    return play_game(left, right, out_dir=out / label, name=f"{label}-{k}", options=ServerOptions(cycles=cycles))
+    return play_game(left, right, out_dir=out / label, name=f"{label}-{k}",
+                     options=ServerOptions(cycles=cycles, player_seed=seed))
 
 
 def _games(label: str, left, right, n: int) -> list:
@@ -57,7 +61,8 @@ def _games(label: str, left, right, n: int) -> list:
     from soccerdecide.parallel import ordered_map
 
     games = []
-    for k, game in enumerate(ordered_map(1, [(_game, (label, left, right, k, OUT, CYCLES)) for k in range(n)])):
+    tasks = [(_game, (label, left, right, k, OUT, CYCLES, int(SEED) + k if SEED else None)) for k in range(n)]
+    for k, game in enumerate(ordered_map(1, tasks)):
         print(f"  {label} {k}: {game.summary()}", flush=True)
         games.append(game)
     return games
