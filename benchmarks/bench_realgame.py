@@ -15,7 +15,9 @@ same order.
 
 `REALGAME_ONLY=base` re-measures only base vs HELIOS (`REALGAME_GAMES` games) and keeps the other
 rows of the last full run (benchmarks/results/realgame.md), saying when each was measured: the full
-run takes about 15 games, an hour and a half on this machine.
+run takes about 15 games, an hour and a half on this machine. `REALGAME_SEED=N` gives game k the
+heterogeneous player types of seed N + k (the server's own noise is clock-seeded), so that two versions of
+a team meet the same players.
 """
 
 from __future__ import annotations
@@ -146,7 +148,8 @@ def _base_only() -> str:
     lines = [row if ln.startswith("| base vs HELIOS |") else ln for ln in lines]
     at = next(k for k, ln in enumerate(lines) if ln.startswith("| HELIOS vs HELIOS"))
     lines.insert(at + 1, "")
-    lines.insert(at + 2, f"Re-measured: the base vs HELIOS row at {now} (`REALGAME_ONLY=base make bench "
+    seeds = f" REALGAME_SEED={SEED}" if SEED else ""
+    lines.insert(at + 2, f"Re-measured: the base vs HELIOS row at {now} (`REALGAME_ONLY=base{seeds} make bench "
                          f"ONLY=realgame`, logs in `{OUT}`); the other rows are from the full run of {old_date}.")
     return "\n".join(lines)
 
