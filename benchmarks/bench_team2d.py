@@ -3,22 +3,25 @@
 Reports the scores, goals per team, kick-offs and how fast the ball left the centre circle after
 each (stuck = more than 100 cycles), wall time per game and the ball holder's decision time
 (egocentric world model + 35 attributes + action choice) per decision. Games run two at a time
-(two worker processes), so wall times are measured under that load.
+(two worker processes; `TEAM2D_JOBS=1`: one at a time, on a machine shared with others), so wall times
+are measured under that load.
 """
 
 from __future__ import annotations
 
+import os
 import statistics
 from concurrent.futures import ProcessPoolExecutor
 
 GAMES = 10
+JOBS = int(os.environ.get("TEAM2D_JOBS", "2"))
 TARGET_STUCK = 100
 
 
 def main() -> str:
     from soccerdecide.soccer2d.labels.games import scheme_vs_base
 
-    with ProcessPoolExecutor(max_workers=2) as pool:
+    with ProcessPoolExecutor(max_workers=JOBS) as pool:
         reports = list(pool.map(scheme_vs_base, range(1, GAMES + 1)))
     rows = ["| seed | left | right | score | kick-offs | slowest kick-off escape (cycles) | wall s | "
             "scheme median decision ms |", "|---|---|---|---|---|---|---|---|"]
@@ -48,8 +51,9 @@ def main() -> str:
     both = goals["scheme"] > 0 and goals["base"] > 0
     out = [
         "## 2D team: scheme team vs base team (seed B)", "",
-        f"{GAMES} full games (6000 cycles, noise on), seeds 1..{GAMES}, sides alternating; two games at a "
-        "time on 2 cores, shared with other work (timings under load).", "",
+        f"{GAMES} full games (6000 cycles, noise on), seeds 1..{GAMES}, sides alternating; "
+        f"{'one game' if JOBS == 1 else f'{JOBS} games'} at a time on 2 cores, shared with other work "
+        "(timings under load).", "",
         *rows, "",
         f"- goals: scheme {goals['scheme']}, base {goals['base']}; wins: scheme {wins['scheme']}, "
         f"base {wins['base']}, draws {wins['draw']}",
