@@ -308,8 +308,12 @@ class Commands:
     def move(self, x: float, y: float) -> None:
         self.queue.append(("move", (x, y)))
 
-    def tackle(self, angle: float) -> None:
-        self.queue.append(("tackle", (angle,)))
+    def tackle(self, angle: float, foul: bool = False) -> None:
+        """`(tackle angle)`; `foul=True` sends the intentional foul `(tackle angle on)`."""
+        if foul:
+            self.queue.append(f"(tackle {float(angle):.6g} on)")
+        else:
+            self.queue.append(("tackle", (angle,)))
 
     def change_view(self, width: str) -> None:
         self.queue.append(("change_view", (width,)))

@@ -86,8 +86,9 @@ def parse_command(group: str) -> tuple[str, tuple] | None:
         lo, hi = _SIGNATURES[name]
         tokens = rest.split()
         if not lo <= len(tokens) <= hi or not all(_NUMBER.match(t) for t in tokens):
-            if name == "tackle" and len(tokens) == 2 and _NUMBER.match(tokens[0]) and tokens[1] in ("on", "off"):
-                return name, (float(tokens[0]),)
+            if name == "tackle" and len(tokens) == 2 and _NUMBER.match(tokens[0]) \
+                    and tokens[1] in ("on", "off", "true", "false"):
+                return name, (float(tokens[0]), tokens[1] in ("on", "true"))  # the intentional foul
             return None
         return name, tuple(float(t) for t in tokens)
     if name in _WORD_COMMANDS:
@@ -150,6 +151,9 @@ class CommandExecutor:
         """One command of player index `i` (0..21) of team `side` ('l'/'r')."""
         phys = self.phys
         self.stats.total[side] += 1
+        foul = False
+        if name == "tackle" and len(args) > 1:
+            foul, args = bool(args[1]), args[:1]
         if name in ("dash", "turn", "turn_neck", "kick", "catch", "move", "tackle"):
             args = self._checked(side, name, args)
         if name == "dash":
@@ -179,7 +183,7 @@ class CommandExecutor:
             if result != "moved":
                 self.stats.count(side, "repeated" if result == "repeated" else "not_allowed")
         elif name == "tackle":
-            if phys.tackle(i, args[0]) == "repeated":
+            if phys.tackle(i, args[0], foul) == "repeated":
                 self.stats.count(side, "repeated")
         elif name == "change_view":
             phys.change_view(i, args[0])

@@ -38,10 +38,11 @@ from soccerdecide.soccer2d.server.params import (
     EPS,
     GOAL_POST_RADIUS,
     PITCH_LENGTH,
+    PITCH_WIDTH,
     PlayerType,
     ServerParams,
 )
-from soccerdecide.soccer2d.server.playmodes import BEFORE_KICK_OFF, NO_KICK, PLAY_ON
+from soccerdecide.soccer2d.server.playmodes import BEFORE_KICK_OFF, NO_KICK, NO_TACKLE, PLAY_ON
 
 N_PLAYERS = 22
 # Player state bits (rcssserver `enum PlayerState`).
@@ -49,6 +50,7 @@ STAND, KICK, KICK_FAULT, GOALIE = 0x1, 0x2, 0x4, 0x8
 CATCH, CATCH_FAULT, BALL_TO_PLAYER, PLAYER_TO_BALL = 0x10, 0x20, 0x40, 0x80
 BALL_COLLIDE, PLAYER_COLLIDE, TACKLE, TACKLE_FAULT = 0x400, 0x800, 0x1000, 0x2000
 BACK_PASS, FREE_KICK_FAULT, POST_COLLIDE = 0x4000, 0x8000, 0x10000
+DISCARD, FOUL_CHARGED, YELLOW_CARD, RED_CARD = 0x100, 0x20000, 0x40000, 0x80000
 # Command counter columns, in the order of the log's `(c ...)` group.
 COUNT_NAMES = ("kick", "dash", "turn", "catch", "move", "turn_neck", "change_view", "say", "tackle",
                "pointto", "attentionto", "change_focus")
@@ -66,6 +68,8 @@ class PhysicsListener(Protocol):
     def ball_touched(self, player: int) -> None: ...
     def ball_caught(self, player: int) -> None: ...
     def ball_punched(self, player: int) -> None: ...
+    def tackle_taken(self, player: int, foul: bool) -> None: ...
+    def failed_tackle(self, player: int, foul: bool) -> None: ...
 
 
 def _bound(lo: float, x: float, hi: float) -> float:
@@ -125,6 +129,13 @@ class Physics:
         self.command_done = np.zeros(n, dtype=bool)
         self.turn_neck_done = np.zeros(n, dtype=bool)
         self.tackle_cycles = np.zeros(n, dtype=np.int64)
+        # `Player::M_dash_cycles` (1 after a dash, counted down at each step: `dashed()` is >= 0, so a
+        # dash of the last cycle still counts in the foul referee's check) and `M_foul_cycles` (a
+        # player charged by an intentional foul is frozen for `foul_cycles`)
+        self.dash_cycles = np.zeros(n, dtype=np.int64)
+        self.foul_cycles = np.zeros(n, dtype=np.int64)
+        self.foul_count = np.zeros(n, dtype=np.int64)
+        self.card_count = np.zeros(n, dtype=np.int64)  # 1 yellow, 2 red (`M_card_count`)
         self.catch_ban = np.zeros(n, dtype=np.int64)
         self.goalie_moves = np.zeros(n, dtype=np.int64)
         self.collided = np.zeros(n, dtype=bool)
@@ -228,6 +239,7 @@ class Physics:
         power, direction = self._dash_arguments(power, direction)
         self.counts[i, C_DASH] += 1
         self.command_done[i] = True
+        self.dash_cycles[i] = 1
         leg = -power if power < 0.0 else power * 0.5  # each leg's stamina share
         consumed = leg + leg
         if consumed < 1.0e-5:
@@ -293,6 +305,7 @@ class Physics:
         accel[i, 1] += eff * math.sin(th)
         self.counts[i, C_DASH] += 1
         self.command_done[i] = True
+        self.dash_cycles[i] = 1
         return True
 
     def _leg_accel(self, i: int, dash_power: float, direction: float, consumed: float) -> tuple[float, float]:
@@ -467,8 +480,12 @@ class Physics:
         self.counts[i, C_CHANGE_VIEW] += 1
         return True
 
-    def tackle(self, i: int, angle: float) -> str:
-        """`Player::tackle` (v12+ model, without the intentional-foul option)."""
+    def tackle(self, i: int, angle: float, foul: bool = False) -> str:
+        """`Player::tackle` (v12+ model) with the intentional-foul option (`(tackle P on)`): the foul
+        counts only if an opponent has the ball in his kickable area; it uses `foul_exponent` for the
+        failure probability and, when it succeeds, leaves the tackler free at once (no tackle
+        cycles). The referees hear a success as `tackle_taken(i, foul)` (the foul referee judges it)
+        and a failure as `failed_tackle(i, foul)`, as the server's `Stadium` tells its referees."""
         if self.command_done[i]:
             return "repeated"
         sp = self.sp
@@ -483,16 +500,27 @@ class Physics:
         if abs(dist) <= 1.0e-5:
             self.state[i] |= TACKLE_FAULT
             return "fault"
-        prob = (abs(bx) / dist) ** sp.tackle_exponent + (abs(by) / sp.tackle_width) ** sp.tackle_exponent
+        exponent = sp.tackle_exponent
+        if foul:
+            foul = bool(self._opponent_kickable(i).any())
+            if foul:
+                exponent = sp.foul_exponent
+        prob = (abs(bx) / dist) ** exponent + (abs(by) / sp.tackle_width) ** exponent
         if prob >= 1.0:
             self.state[i] |= TACKLE_FAULT
+            if self.listener is not None:
+                self.listener.failed_tackle(i, foul)
             return "fault"
         if not self.rng.random() < 1.0 - prob:
+            if self.listener is not None:
+                self.listener.failed_tackle(i, foul)
             self.state[i] |= TACKLE | TACKLE_FAULT
             return "fault"
         self.state[i] |= TACKLE
-        if self.playmode in NO_KICK:
+        if self.playmode in NO_TACKLE:
             return "fault"
+        if foul:
+            self.tackle_cycles[i] = 0
         a = math.radians(_bound(sp.minmoment, angle, sp.maxmoment))
         eff = (sp.max_back_tackle_power + (sp.max_tackle_power - sp.max_back_tackle_power)
                * (1.0 - abs(a) / math.pi)) * sp.tackle_power_rate
@@ -511,21 +539,63 @@ class Physics:
         self.ball_accel += (ax, ay)
         self.last_kick_accel = math.hypot(ax, ay)
         if self.listener is not None:
-            self.listener.kick_taken(i)
+            self.listener.tackle_taken(i, foul)
         return "tackle"
+
+    def _opponent_kickable(self, i: int) -> np.ndarray:
+        """The enabled opponents of player `i` with the ball in their kickable area (`ballKickable`)."""
+        d = self.pos - self.ball_pos
+        return self.enabled & (self.side != self.side[i]) & \
+            (d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1] <= self.kickable_area * self.kickable_area)
+
+    def set_foul_charged(self, i: int) -> None:
+        """`Player::setFoulCharged`: the victim of an intentional foul is frozen for `foul_cycles`."""
+        self.foul_cycles[i] = int(self.sp.foul_cycles)
+        self.command_done[i] = True
+        self.state[i] |= FOUL_CHARGED
+
+    def yellow_card(self, i: int) -> None:
+        """`Player::yellowCard`: a second yellow is a red card."""
+        if self.card_count[i] == 1:
+            self.red_card(i)
+        else:
+            self.state[i] |= YELLOW_CARD
+            self.card_count[i] += 1
+
+    def red_card(self, i: int) -> None:
+        """`Player::redCard`: the player leaves the game (`discard`)."""
+        self.discard(i)
+        self.state[i] = (self.state[i] & ~YELLOW_CARD) | RED_CARD
+        self.card_count[i] = 2
+
+    def discard(self, i: int) -> None:
+        """`Player::discard`: a standing player is disabled (`Player::disable`: cards kept, parked
+        off the pitch at (-3 unum side, -37), at rest) and marked DISCARD."""
+        if not self.state[i] & STAND:
+            return
+        if self.goalie[i] and self.ball_catcher == i:
+            self.ball_catcher = -1
+        self.enabled[i] = False
+        self.state[i] = (self.state[i] & (YELLOW_CARD | RED_CARD)) | DISCARD
+        self.pos[i] = (-(self.unum[i] * 3.0 * self.side[i]), -PITCH_WIDTH / 2.0 - 3.0)
+        self.vel[i] = 0.0
+        self.accel[i] = 0.0
 
     # ------------------------------------------------------------------ step
 
     def reset_command_flags(self) -> None:
         """Start of a step (`Player::resetCommandFlags`): one new body command allowed."""
         np.subtract(self.tackle_cycles, 1, out=self.tackle_cycles, where=self.tackle_cycles > 0)
-        self.command_done[:] = self.tackle_cycles > 0
+        np.subtract(self.dash_cycles, 1, out=self.dash_cycles, where=self.dash_cycles >= 0)
+        np.subtract(self.foul_cycles, 1, out=self.foul_cycles, where=self.foul_cycles > 0)
+        self.command_done[:] = (self.tackle_cycles > 0) | (self.foul_cycles > 0)
         self.turn_neck_done[:] = False
 
     def reset_state(self) -> None:
         """End of a step (`Player::resetState`): per-cycle flags cleared."""
-        keep = STAND | GOALIE | 0x100 | 0x40000 | 0x80000
-        self.state &= np.where(self.tackle_cycles > 0, keep | TACKLE | TACKLE_FAULT, keep)
+        keep = STAND | GOALIE | DISCARD | YELLOW_CARD | RED_CARD
+        keep = np.where(self.tackle_cycles > 0, keep | TACKLE | TACKLE_FAULT, keep)
+        self.state &= np.where(self.foul_cycles > 0, keep | FOUL_CHARGED, keep)
 
     def turn_objects(self) -> None:
         """Before kick-off (`_turn`): commit angles, stop everything."""

@@ -118,6 +118,9 @@ STOPPED_CLOCK = GOALS | OFFSIDES | ILLEGAL_DEFENSES | both("foul_charge") | both
     | BACK_PASSES | FREE_KICK_FAULTS | CATCH_FAULTS
 # Modes in which a kick is a kick fault (server `Player::kick`).
 NO_KICK = STOPPED_CLOCK | {BEFORE_KICK_OFF, TIME_OVER}
+# Modes in which a successful tackle does not move the ball (server `Player::tackle`: the kick's
+# list without the catch faults).
+NO_TACKLE = NO_KICK - CATCH_FAULTS
 # Set plays whose taker must kick within drop_ball_time cycles (server `FreeKickRef::freeKick`).
 FREE_KICK_LIKE = KICK_OFFS | KICK_INS | FREE_KICKS | CORNER_KICKS | INDIRECT_FREE_KICKS
 # Set plays, and whose they are: the side that kicks (`Stadium::changePlayMode`; an illegal

@@ -30,6 +30,15 @@ class BaseReferee:
     def failed_kick(self, player: int) -> None:
         """A kick command with the ball out of reach."""
 
+    def tackle_taken(self, player: int, foul: bool) -> None:
+        """A tackle that moved the ball; every referee but the foul referee rules on it as on a kick
+        (their `tackleTaken` calls their `kickTaken`)."""
+        self.kick_taken(player)
+
+    def failed_tackle(self, player: int, foul: bool) -> None:
+        """A tackle that missed the ball; ruled on as a failed kick (`failedTackleTaken`)."""
+        self.failed_kick(player)
+
     def ball_touched(self, player: int) -> None:
         """The ball bumped into a player."""
 

@@ -32,6 +32,7 @@ from soccerdecide.soccer2d.server.referee import placement
 from soccerdecide.soccer2d.server.referee.base import BaseReferee
 from soccerdecide.soccer2d.server.referee.catch import CatchRef
 from soccerdecide.soccer2d.server.referee.clock import BallStuckRef, TimeRef
+from soccerdecide.soccer2d.server.referee.foul import FoulRef
 from soccerdecide.soccer2d.server.referee.freekick import FreeKickRef
 from soccerdecide.soccer2d.server.referee.geometry import (
     LEFT,
@@ -65,9 +66,11 @@ class Referee:
         self.free_kick_ref = FreeKickRef(self)
         self.touch_ref = TouchRef(self)
         self.catch_ref = CatchRef(self)
+        self.foul_ref = FoulRef(self)
         # the server's order: analysis, events and play-mode changes reach them in this order
         self.referees: tuple[BaseReferee, ...] = (self.time_ref, self.ball_stuck_ref, self.offside_ref,
-                                                  self.free_kick_ref, self.touch_ref, self.catch_ref)
+                                                  self.free_kick_ref, self.touch_ref, self.catch_ref,
+                                                  self.foul_ref)
 
     # ------------------------------------------------------------------ what the referees tell
 
@@ -148,6 +151,14 @@ class Referee:
         for referee in self.referees:
             referee.failed_kick(player)
 
+    def tackle_taken(self, player: int, foul: bool) -> None:
+        for referee in self.referees:
+            referee.tackle_taken(player, foul)
+
+    def failed_tackle(self, player: int, foul: bool) -> None:
+        for referee in self.referees:
+            referee.failed_tackle(player, foul)
+
     def ball_touched(self, player: int) -> None:
         for referee in self.referees:
             referee.ball_touched(player)
@@ -173,7 +184,7 @@ class Referee:
 
     def clear_players_from_ball(self, side: int) -> None:
         """Players of `side` (NEUTRAL: all) out of the clear distance (`Referee::clearPlayersFromBall`)."""
-        placement.clear_players_from_ball(self.phys, self.playmode, side)
+        placement.clear_players_from_ball(self.phys, self.playmode, side, float(self.sp.ball_size))
 
     def place_players_for_goal_kick(self) -> None:
         """Opponents out of the kicking team's penalty area (`FreeKickRef::placePlayersForGoalkick`)."""

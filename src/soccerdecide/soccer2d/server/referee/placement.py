@@ -30,12 +30,13 @@ from soccerdecide.soccer2d.server.playmodes import (
     PlayMode,
     both,
 )
-from soccerdecide.soccer2d.server.referee.geometry import EPS, LEFT, NEUTRAL, RIGHT
+from soccerdecide.soccer2d.server.referee.geometry import EPS, LEFT, NEUTRAL, RIGHT, in_penalty_area
 from soccerdecide.soccer2d.server.sides import Side, side_of
 
 # set plays whose clear distance is the goal area's length; set plays refereed as indirect
 _SHORT_CLEAR = ILLEGAL_DEFENSES | BACK_PASSES
-_INDIRECT = BACK_PASSES | both("foul_charge") | both("foul_push") | INDIRECT_FREE_KICKS
+_FOULS = both("foul_charge") | both("foul_push")
+_INDIRECT = BACK_PASSES | _FOULS | INDIRECT_FREE_KICKS
 
 
 def side_mask(phys: Physics, side: int) -> np.ndarray:
@@ -82,9 +83,14 @@ def place_players_in_field(phys: Physics) -> None:
         phys.pos[i] = (nx, ny)
 
 
-def clear_players_from_ball(phys: Physics, playmode: PlayMode, side: int) -> None:
-    """`Referee::clearPlayersFromBall`: players of `side` (NEUTRAL: all) out of the clear distance."""
-    clear = GOAL_AREA_LENGTH if playmode in _SHORT_CLEAR else KICK_OFF_CLEAR_DISTANCE
+def clear_players_from_ball(phys: Physics, playmode: PlayMode, side: int, ball_size: float) -> None:
+    """`Referee::clearPlayersFromBall`: players of `side` (NEUTRAL: all) out of the clear distance
+    (the goal area's length after an illegal defence, a back pass, or a foul in the fouling side's
+    own penalty area; 9.15 m otherwise)."""
+    short = playmode in _SHORT_CLEAR or (
+        playmode in _FOULS
+        and in_penalty_area(playmode.side, float(phys.ball_pos[0]), float(phys.ball_pos[1]), ball_size))
+    clear = GOAL_AREA_LENGTH if short else KICK_OFF_CLEAR_DISTANCE
     indirect = playmode in _INDIRECT
     max_x = PITCH_LENGTH * 0.5 + PITCH_MARGIN
     max_y = PITCH_WIDTH * 0.5 + PITCH_MARGIN

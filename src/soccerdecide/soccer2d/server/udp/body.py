@@ -3,8 +3,9 @@
 `sense_body_message` prints the player's view mode, stamina / effort / capacity, speed (amount and
 direction relative to the face), neck angle, command counters, arm, focus, tackle, collisions,
 foul and focus point in the v18 order (older protocols get a prefix of it: v13-17 without the
-focus point, v12 without foul, v8-11 without collisions). There is no arm, focus or card model in
-the embedded simulator: those fields are the server's idle values.
+focus point, v12 without foul, v8-11 without collisions). The foul field is the foul referee's
+(cycles left frozen after an intentional foul, the card); there is no arm or focus model in the
+embedded simulator: those fields are the server's idle values.
 """
 
 from __future__ import annotations
@@ -64,7 +65,9 @@ def sense_body_message(phys: Physics, i: int, time: int, version: int, state: in
                                        (POST_COLLIDE, "(post)")) if state & bit]
         parts.append(f"(collision {' '.join(hits) if hits else 'none'})")
     if version >= 14:
-        parts.append("(foul (charged 0) (card none))")
+        cards = int(phys.card_count[i])
+        card = "red" if cards >= 2 else "yellow" if cards == 1 else "none"
+        parts.append(f"(foul (charged {int(phys.foul_cycles[i])}) (card {card}))")
     if version >= 18:
         parts.append("(focus_point 0 0)")
     return f"(sense_body {time} " + " ".join(parts) + ")"

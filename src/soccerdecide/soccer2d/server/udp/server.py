@@ -385,6 +385,18 @@ class UdpServer:
                     and p.synch_see:
                 continue  # synch-see players keep high quality (Player::change_view)
             self.executor.execute(p.index, p.side, cmd, args)
+            if cmd == "tackle":
+                self._close_discarded()
+                if not p.alive:
+                    return
+
+    def _close_discarded(self) -> None:
+        """Clients of players the foul referee sent off (a red card disables the player and the
+        server closes his connection, `Player::disable`)."""
+        for q in self.players:
+            if q is not None and q.alive and not self.phys.enabled[q.index]:
+                q.alive = False
+                self.out(f"A player disconnected : ({q.team} {q.unum})")
 
     def _ear(self, p: PlayerClient, arg: str) -> bool:
         """`(ear (on|off our|opp|left|right|l|r|TEAM [partial|p|complete|c]))` (`Player::ear`), no reply."""
