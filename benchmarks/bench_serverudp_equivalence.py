@@ -5,13 +5,16 @@ HELIOS-base) plays `EQUIV_GAMES` games (default 5) of `EQUIV_CYCLES` cycles (def
 halves of 1000) in each server, alternately, through `realgame.play_game` (synch mode, noise on,
 `unshare --net`), game k with `player::random_seed=k`. Per game, from the logs: goals, kicks, tackles,
 passes completed, ball out of bounds (kick-ins, corner kicks, goal kicks), offsides, free kicks,
-the left team's possession share, and the mean stamina of the 22 players at half time. Each measure's
+fouls called (`foul_charge_l/r`), the left team's possession share, and the mean stamina of the 22 players at half time. Each measure's
 per-game values in the two servers are compared with a two-sample Mann-Whitney U test (scipy); with
-a handful of games a test only finds large differences, which the section says.
+a handful of games a test only finds large differences, which the section says. Each game's
+measures are appended (and flushed) to `games.jsonl` in the run's directory as it ends, so a run
+cut short keeps the games it played.
 """
 
 from __future__ import annotations
 
+import json
 import os
 import statistics
 import tempfile
@@ -20,8 +23,8 @@ from pathlib import Path
 GAMES = int(os.environ.get("EQUIV_GAMES", "5"))
 LEFT = os.environ.get("EQUIV_LEFT", "helios")  # helios, or a policy of our team (base, scheme, model:PATH)
 CYCLES = int(os.environ.get("EQUIV_CYCLES", "2000"))
-MEASURES = ("goals", "kicks", "tackles", "passes", "outs", "offsides", "free kicks", "possession (left)",
-            "stamina at half time")
+MEASURES = ("goals", "kicks", "tackles", "passes", "outs", "offsides", "fouls", "free kicks",
+            "possession (left)", "stamina at half time")
 
 
 def measures(game, half: int) -> dict[str, float]:
@@ -39,6 +42,7 @@ def measures(game, half: int) -> dict[str, float]:
         "passes": float(st.left.passes + st.right.passes),
         "outs": float(sum(m.startswith(("kick_in_", "corner_kick_", "goal_kick_")) for m in modes)),
         "offsides": float(sum(m.startswith("offside_") for m in modes)),
+        "fouls": float(sum(m.startswith("foul_charge_") for m in modes)),
         "free kicks": float(sum(m.startswith("free_kick_") for m in modes)),
         "possession (left)": float(st.possession_share[0]),
         "stamina at half time": statistics.fmean(p.stamina for p in at_half.players),
@@ -53,6 +57,7 @@ def main() -> str:
     from soccerdecide.soccer2d.team.rcss.stack import find_stack
 
     out = Path(tempfile.mkdtemp(prefix="serverudp-equivalence-"))
+    print(f"  per-game measures: {out / 'games.jsonl'}", flush=True)
     load_before = os.getloadavg()[0]
     real = find_stack()
     stacks = {"rcssserver 19": real, "soccerdecide soccer2d server": embedded_stack(real, out)}
@@ -66,8 +71,12 @@ def main() -> str:
                              options=ServerOptions(cycles=CYCLES, player_seed=k))
             print(f"  {name} game {k}: {game.summary()}", flush=True)
             scores[name].append(f"{game.score[0]}-{game.score[1]}")
-            for m, v in measures(game, CYCLES // 2).items():
+            row = measures(game, CYCLES // 2)
+            for m, v in row.items():
                 values[name][m].append(v)
+            with (out / "games.jsonl").open("a") as f:
+                f.write(json.dumps({"server": name, "game": k, "score": scores[name][-1], **row}) + "\n")
+                f.flush()
     names = list(stacks)
     rows = []
     for m in MEASURES:

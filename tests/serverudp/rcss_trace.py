@@ -131,6 +131,47 @@ def _connected_parts(line: str, players: dict) -> list[str]:
     return [m.group(0) for m in SHOW_PART.finditer(line) if m.group(0)[2:m.group(0).index(")")] in want]
 
 
+def _expected_places(players: list[dict]) -> dict[str, tuple[float, float]]:
+    """Where each player's `(move)` puts him (global frame): `l1`, `l2`, ... and `r1`, ... in the
+    order they connected (the right team's `(move -x -y)` is (x, y) on the pitch)."""
+    places: dict[str, tuple[float, float]] = {}
+    count = {"l": 0, "r": 0}
+    for p in players:
+        count[p["side"]] += 1
+        places[f"{p['side']}{count[p['side']]}"] = (float(p["start"][0]), float(p["start"][1]))
+    return places
+
+
+def _place_players(socks: list[socket.socket], addrs: list, players: list[dict]) -> None:
+    """Each player moves to his start at his first `(think)` and answers it `(done)`; return once a
+    `fullstate` shows everyone there (within 0.5 m: a move onto the ball is pushed off it).
+
+    No sleeps and no reliance on the server's synch-mode timeout (1.25 s for a missing `(done)`):
+    the moves are confirmed by what the server reports, so a loaded machine only makes it slower;
+    the trainer's scene then cannot overtake a move (the server reads its clients in random order)."""
+    want = _expected_places(players)
+    moved = [False] * len(players)
+    deadline = time.monotonic() + 60.0
+    while time.monotonic() < deadline:
+        ready, _, _ = select.select(socks, [], [], 5.0)
+        for k, s in enumerate(socks):
+            if s not in ready:
+                continue
+            text, _ = _recv(s)
+            if text == "(think)":
+                if not moved[k]:
+                    x, y = players[k]["start"]
+                    _send(s, addrs[k], f"(move {x} {y})" if players[k]["side"] == "l" else f"(move {-x} {-y})")
+                    moved[k] = True
+                _send(s, addrs[k], "(done)")
+            elif k == 0 and all(moved) and text.startswith("(fullstate "):
+                _, state = parse_fullstate(text)
+                if all(key in state and abs(state[key]["x"] - x) < 0.5 and abs(state[key]["y"] - y) < 0.5
+                       for key, (x, y) in want.items()):
+                    return
+    raise TimeoutError("the players' moves did not show in a fullstate within 60 s")
+
+
 def record(spec: dict, out: Path) -> None:
     from soccerdecide.soccer2d.team.rcss.netns_game import loopback_up
 
@@ -148,7 +189,6 @@ def record(spec: dict, out: Path) -> None:
     server = subprocess.Popen([*command, *options], env=env, cwd=str(log_dir),
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
-        time.sleep(0.3)
         socks, addrs = [], []
         for p in players:
             s = _sock()
@@ -157,15 +197,11 @@ def record(spec: dict, out: Path) -> None:
             socks.append(s)
         trainer = _sock()
         t_addr = _connect(trainer, 6001, "(init (version 19))")
-        for s, a, p in zip(socks, addrs, players, strict=True):
-            x, y = p["start"]
-            _send(s, a, f"(move {x} {y})" if p["side"] == "l" else f"(move {-x} {-y})")
-        time.sleep(0.2)
+        _place_players(socks, addrs, players)
         bx, by, bvx, bvy = (list(spec.get("ball", [30, -30])) + [0.0, 0.0])[:4]
-        _send(trainer, t_addr, f"(move (ball) {bx} {by} 0 {bvx} {bvy})")
-        for cmd in spec.get("setup", []):
-            _send(trainer, t_addr, cmd)
-        _send(trainer, t_addr, "(change_mode play_on)")
+        # each trainer command answered before the next: play_on only after the whole scene is set
+        _trainer(trainer, t_addr, [f"(move (ball) {bx} {by} 0 {bvx} {bvy})", *spec.get("setup", []),
+                                   "(change_mode play_on)"])
         rows: list[dict] = []
         by_time: dict[int, int] = {}
         t0 = None

@@ -17,6 +17,7 @@ from soccerdecide.soccer2d.server.playmodes import (
 from soccerdecide.soccer2d.server.referee import (
     BallStuckRef,
     CatchRef,
+    FoulRef,
     FreeKickRef,
     OffsideRef,
     TimeRef,
@@ -69,7 +70,7 @@ def test_the_referees_are_physics_listeners_in_the_servers_order() -> None:
 
     m = Match(IdleTeam("L"), IdleTeam("R"), seed=0, noise=False)
     assert [type(r) for r in m.ref.referees] == [TimeRef, BallStuckRef, OffsideRef, FreeKickRef, TouchRef,
-                                                 CatchRef]
+                                                 CatchRef, FoulRef]
     assert all(isinstance(r, PhysicsListener) for r in (m.ref, *m.ref.referees))
     assert m.phys.listener is m.ref
     m.ref.change_play_mode("kick_in_r")

@@ -738,18 +738,17 @@ class Physics:
                 self.ball_collided = True
                 add(i, cx, cy)
             else:
+                r = self.ball_size + self.size[i] + EPS
                 if bx == px and by == py:
                     a = self._drand(-math.pi, math.pi)
-                    ux, uy = math.cos(a), math.sin(a)
+                    ux, uy = r * math.cos(a), r * math.sin(a)
                 else:
-                    m = math.hypot(px - bx, py - by)
-                    ux, uy = (px - bx) / m, (py - by) / m
-                r = self.ball_size + self.size[i] + EPS
+                    ux, uy = _normalized(px - bx, py - by, r)
                 acc_b[0] += bx
                 acc_b[1] += by
                 acc_b[2] += 1
                 self.ball_collided = True
-                add(i, bx + ux * r, by + uy * r)
+                add(i, bx + ux, by + uy)
         for i, j in pairs:
             i, j = int(i), int(j)
             self.state[i] |= PLAYER_COLLIDE
@@ -767,28 +766,26 @@ class Physics:
                   sb: float) -> tuple[tuple[float, float], tuple[float, float]]:
         """`Stadium::calcCollisionPos`: both circles pushed apart from their midpoint."""
         mx, my = (ax + bx) / 2.0, (ay + by) / 2.0
-        m2a = [ax - mx, ay - my]
-        m2b = [bx - mx, by - my]
+        m2ax, m2ay = ax - mx, ay - my
+        m2bx, m2by = bx - mx, by - my
         half = (sa + sb) / 2.0 + EPS
-        if (ax == bx and ay == by) or (math.hypot(*m2a) < EPS and math.hypot(*m2b) < EPS):
+        if (ax == bx and ay == by) or (_length(m2ax, m2ay) < EPS and _length(m2bx, m2by) < EPS):
             a = self._drand(-math.pi, math.pi)
             b = normalize_angle(a + math.pi)
-            m2a = [half * math.cos(a), half * math.sin(a)]
-            m2b = [half * math.cos(b), half * math.sin(b)]
+            m2ax, m2ay = half * math.cos(a), half * math.sin(a)
+            m2bx, m2by = half * math.cos(b), half * math.sin(b)
         else:
-            for v in (m2a, m2b):
-                r = math.hypot(*v)
-                v[0], v[1] = v[0] / r * half, v[1] / r * half
+            m2ax, m2ay = _normalized(m2ax, m2ay, half)
+            m2bx, m2by = _normalized(m2bx, m2by, half)
         reach2 = (sa + sb) ** 2
-        pa = (mx + m2a[0], my + m2a[1])
-        pb = (mx + m2b[0], my + m2b[1])
+        pa = (mx + m2ax, my + m2ay)
+        pb = (mx + m2bx, my + m2by)
         count = 0
         while (pa[0] - pb[0]) ** 2 + (pa[1] - pb[1]) ** 2 < reach2 and count < 10:
-            for v in (m2a, m2b):
-                v[0] *= 1.0001
-                v[1] *= 1.0001
-            pa = (mx + m2a[0], my + m2a[1])
-            pb = (mx + m2b[0], my + m2b[1])
+            m2ax, m2ay = _normalized(m2ax, m2ay, _length(m2ax, m2ay) * 1.0001)
+            m2bx, m2by = _normalized(m2bx, m2by, _length(m2bx, m2by) * 1.0001)
+            pa = (mx + m2ax, my + m2ay)
+            pb = (mx + m2bx, my + m2by)
             count += 1
         return pa, pb
 
@@ -844,14 +841,15 @@ def _intersect(b: tuple[float, float], e: tuple[float, float],
     cx, cy, rad = circle
     if b == e:
         return None
-    if math.hypot(b[0] - e[0], b[1] - e[1]) < math.hypot(b[0] - cx, b[1] - cy) - rad:
+    if _length(b[0] - e[0], b[1] - e[1]) < _length(b[0] - cx, b[1] - cy) - rad:
         return None
     b0 = (b[0] - cx, b[1] - cy)
     e0 = (e[0] - cx, e[1] - cy)
     dx, dy = e0[0] - b0[0], e0[1] - b0[1]
-    dr2 = dx * dx + dy * dy
+    dr = math.sqrt(dx * dx + dy * dy)
+    dr2 = dr * dr  # the server squares the rounded root
     big_d = b0[0] * e0[1] - e0[0] * b0[1]
-    disc = rad * rad * dr2 - big_d * big_d
+    disc = rad * rad * dr * dr - big_d * big_d
     if disc <= 0.0:
         return None
     disc = math.sqrt(disc)
@@ -865,7 +863,7 @@ def _intersect(b: tuple[float, float], e: tuple[float, float],
         return None
     if not fb:
         inter, second = second, first
-    elif not sb or math.hypot(b0[0] - first[0], b0[1] - first[1]) < math.hypot(b0[0] - second[0], b0[1] - second[1]):
+    elif not sb or _length(b0[0] - first[0], b0[1] - first[1]) < _length(b0[0] - second[0], b0[1] - second[1]):
         inter = first
     else:
         inter, second = second, first
@@ -874,33 +872,55 @@ def _intersect(b: tuple[float, float], e: tuple[float, float],
     return inter[0] + cx, inter[1] + cy
 
 
+def _length(x: float, y: float) -> float:
+    """`PVector::r`: sqrt(x*x + y*y), rounded as the server rounds it (not `hypot`)."""
+    return math.sqrt(x * x + y * y)
+
+
+def _normalized(x: float, y: float, length: float) -> tuple[float, float]:
+    """`PVector::normalize(length)`: both components times length / max(r, EPS)."""
+    k = length / max(_length(x, y), EPS)
+    return x * k, y * k
+
+
+def _head(x: float, y: float) -> float:
+    """`PVector::th`: 0 for the zero vector, else atan2."""
+    return 0.0 if x == 0.0 and y == 0.0 else math.atan2(y, x)
+
+
+def _rotate(x: float, y: float, ang: float) -> tuple[float, float]:
+    """`PVector::rotate`."""
+    c, s = math.cos(ang), math.sin(ang)
+    return x * c - y * s, x * s + y * c
+
+
 def _reflect(vx: float, vy: float, nx: float, ny: float) -> tuple[float, float]:
-    """Mirror (vx, vy) about the line perpendicular to (nx, ny) (the server's rotate / -x / rotate)."""
-    th = math.atan2(ny, nx)
-    r = math.hypot(vx, vy)
-    a = math.atan2(vy, vx) - th
-    lx, ly = -r * math.cos(a), r * math.sin(a)
-    c, s = math.cos(th), math.sin(th)
-    return lx * c - ly * s, lx * s + ly * c
+    """Mirror (vx, vy) about the line perpendicular to (nx, ny): the server's `rotate(-th)`, `x = -x`,
+    `rotate(th)` with th the head of (nx, ny)."""
+    th = _head(nx, ny)
+    lx, ly = _rotate(vx, vy, -th)
+    return _rotate(-lx, ly, th)
 
 
 def post_collide(x: float, y: float, vx: float, vy: float, size: float,
                  goal_width: float) -> tuple[tuple[float, float], tuple[float, float], bool]:
-    """Move an object by its velocity with elastic goal-post collisions (`MPObject::_inc`)."""
+    """Move an object by its velocity with elastic goal-post collisions (`MPObject::_inc`): first out
+    of an overlapped post (velocity mirrored), then along the path, reflected at each post it enters
+    (the server's EPS nudge off the post after each hit, so that the next search does not find the
+    same point again; its angle is `th + 180.0` in radians, as the server writes it)."""
     hit = False
     post = _nearest_post(x, y, size, goal_width)
     guard = 0
-    while math.hypot(x - post[0], y - post[1]) < post[2] and guard < 20:
+    while _length(x - post[0], y - post[1]) < post[2] and guard < 20:
         guard += 1
         dx, dy = x - post[0], y - post[1]
-        r = math.hypot(dx, dy)
-        if r == 0.0:
-            dx, dy = post[2], 0.0
+        if dx == 0.0 and dy == 0.0:
+            dx, dy = post[2], 0.0  # the server draws a random direction here (never seen in play)
         else:
-            dx, dy = dx / r * post[2], dy / r * post[2]
+            dx, dy = _normalized(dx, dy, post[2])
         x, y = post[0] + dx, post[1] + dy
-        while math.hypot(x - post[0], y - post[1]) < post[2]:
-            dx, dy = dx * 1.01, dy * 1.01
+        while _length(x - post[0], y - post[1]) < post[2]:
+            dx, dy = _normalized(dx, dy, _length(dx, dy) * 1.01)
             x, y = post[0] + dx, post[1] + dy
         if vx != 0.0 or vy != 0.0:
             vx, vy = _reflect(vx, vy, post[0] - x, post[1] - y)
@@ -919,12 +939,17 @@ def post_collide(x: float, y: float, vx: float, vy: float, size: float,
         if inter is None:
             break
         x, y = inter
-        rx, ry = _reflect(nx - x, ny - y, use[0] - x, use[1] - y)
-        nx, ny = x + rx, y + ry
+        remx, remy = nx - x, ny - y
+        th = _head(use[0] - x, use[1] - y)
+        x += EPS * math.cos(th + 180.0)  # `PVector::fromPolar(EPS, coll_2_circle.th() + 180.0)`
+        y += EPS * math.sin(th + 180.0)
+        remx, remy = _rotate(remx, remy, -th)
+        remx, remy = _rotate(-remx, remy, th)
+        nx, ny = x + remx, y + remy
         post = _nearest_post(x, y, size, goal_width)
         second_post = _nearest_post(nx, ny, size, goal_width)
-        speed = math.hypot(vx, vy)
-        th = math.atan2(ry, rx)
-        vx, vy = speed * math.cos(th), speed * math.sin(th)
+        speed = _length(vx, vy)
+        head = _head(remx, remy)
+        vx, vy = speed * math.cos(head), speed * math.sin(head)
         hit = True
     return (nx, ny), (vx, vy), hit

@@ -18,12 +18,15 @@ play mode, clock, score, kick-off side, and the actions every referee calls):
 * `touch.TouchRef`: goals (goal_l / goal_r for 50 + 1 stopped-clock cycles, then kick-off for the
   other side), corner kicks, goal kicks, kick-ins.
 * `catch.CatchRef`: the goalie's catch in and out of his penalty area, back passes.
+* `foul.FoulRef`: charges after a tackle through a dribbling opponent (`foul_detect_probability`),
+  the intentional foul (`(tackle P on)`), yellow and red cards; foul_charge_l/r for 30 stopped-clock
+  cycles, then a free kick (indirect in the fouler's penalty area) for the other side.
 
 before_kick_off -> kick_off_l at time 0 (kick_off_r in the second half); the kick-off side, and every
 set play's side, is `Referee.kick_off_side` (a `Side`). Play modes are `PlayMode` members (the
 server's spellings), sides `Side` members, a player's team `side_of(index)`.
 
-Not refereed (as allowed by the spec): fouls and cards (there is no foul tackle), extra time and
+Not refereed (as allowed by the spec): pushing fouls (`foul_push`: the server never calls one), extra time and
 penalty shoot-outs (a drawn game ends at full time, as with `nr_extra_halfs 0`,
 `penalty_shoot_outs 0`).
 """
@@ -33,6 +36,7 @@ from __future__ import annotations
 from soccerdecide.soccer2d.server.referee.base import BaseReferee
 from soccerdecide.soccer2d.server.referee.catch import CatchRef
 from soccerdecide.soccer2d.server.referee.clock import BallStuckRef, TimeRef
+from soccerdecide.soccer2d.server.referee.foul import AFTER_FOUL_WAIT, FoulRef
 from soccerdecide.soccer2d.server.referee.freekick import AFTER_FAULT_WAIT, FreeKickRef
 from soccerdecide.soccer2d.server.referee.game import Referee
 from soccerdecide.soccer2d.server.referee.geometry import (
@@ -56,8 +60,8 @@ def side_str(side: int) -> str:
 
 
 __all__ = [
-    "AFTER_FAULT_WAIT", "AFTER_GOAL_WAIT", "CLEAR_PLAYER_TIME", "EPS", "LEFT", "NEUTRAL", "RIGHT",
-    "BallStuckRef", "BaseReferee", "CatchRef", "FreeKickRef", "OffsideRef", "Referee", "Side", "TimeRef",
+    "AFTER_FAULT_WAIT", "AFTER_FOUL_WAIT", "AFTER_GOAL_WAIT", "CLEAR_PLAYER_TIME", "EPS", "LEFT", "NEUTRAL", "RIGHT",
+    "BallStuckRef", "BaseReferee", "CatchRef", "FoulRef", "FreeKickRef", "OffsideRef", "Referee", "Side", "TimeRef",
     "TouchRef", "in_penalty_area", "move_out_of_goal_area", "move_out_of_penalty", "side_of", "side_str",
     "truncate_to_pitch",
 ]
