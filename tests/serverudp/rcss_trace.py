@@ -245,8 +245,10 @@ def record(spec: dict, out: Path) -> None:
         server.wait(10)
     shows = _show_lines(log_dir)
     every = int(spec.get("keep_every", 1))
-    for row in rows:
-        if row["time"] in shows and spec.get("show", True):
+    last_of_time = {row["time"]: n for n, row in enumerate(rows)}
+    for n, row in enumerate(rows):
+        # a stopped clock logs several shows with one time: only the last is known to be this row's
+        if row["time"] in shows and spec.get("show", True) and last_of_time[row["time"]] == n:
             row["show"] = " ".join(_connected_parts(shows[row["time"]], row["players"]))
         del row["fullstate"]
         if row["t"] % every and row["t"] != len(rows) - 1:

@@ -36,6 +36,11 @@ def _idle(n_players: int) -> list[list[str]]:
     return [[] for _ in range(n_players)]
 
 
+_FOUL_OPTIONS = ["server::coach_w_referee=true", "server::foul_detect_probability=1",
+                 "server::tackle_exponent=100", "server::foul_exponent=100"]
+_FOUL_SCENE = ["(move (player PROBE 1) -50 0 0 0 0)", "(move (player EBORP 1) -49.4 0.3 0 0 0)",
+               "(move (ball) -48.7 0.3 0 0 0)"]
+
 SCRIPTS = {
     "exhausted_dash": {"options": ["server::stamina_max=300"], "start": [-10, 5],
                        "script": [["(dash 100)"]] * 30 + [[]] * 5},
@@ -76,6 +81,22 @@ SCRIPTS = {
               "ball": [-40, 0.2, -1.2, 0],
               "script": [_idle(2)] * 3 + [[["(catch 0)"], []]] + [_idle(2)] * 3 + [[["(move -42 5)"], []]]
               + [_idle(2)] * 2 + [[["(kick 80 20)"], []]] + [[[], ["(dash 50)"]]] * 8},
+    # the foul referee (coach mode with its referee): the right 1 dribbles out of the left goal area, the
+    # left 1 tackles through him from behind (a charge, always called: foul_detect_probability 1; the
+    # tackle cannot fail: tackle_exponent 100); foul_charge_l, the ball out of the goal area, the left
+    # side cleared from it in the last 5 of the 30 cycles, then the right side's indirect free kick.
+    # The trainer sets the scene in play_on (before kick-off the referee would clear it).
+    "foul_charge": {"options": _FOUL_OPTIONS,
+                    "players": [{"side": "l", "start": [-20, 0]}, {"side": "r", "start": [20, 0]}],
+                    "trainer_script": [_FOUL_SCENE],
+                    "script": [[[], ["(dash 20)"]], [["(tackle 0)"], ["(dash 20)"]]] + [_idle(2)] * 40},
+    # the intentional foul (`(tackle 0 on)`: foul_exponent 100): the victim is frozen for foul_cycles (his
+    # dashes do nothing), the tackler has no tackle cycles and gets a yellow card (the show's state bits)
+    "intentional_foul": {"options": _FOUL_OPTIONS,
+                         "players": [{"side": "l", "start": [-20, 0]}, {"side": "r", "start": [20, 0]}],
+                         "trainer_script": [_FOUL_SCENE],
+                         "script": [[[], ["(dash 20)"]], [["(tackle 0 on)"], ["(dash 20)"]]]
+                         + [[[], ["(dash 50)"]]] * 8 + [_idle(2)] * 30},
     # stamina, effort, recovery and capacity over a half (3000 cycles): runs and rests, values every 20 cycles
     "stamina_half": {"players": [{"side": "l", "start": [-50, -30]}], "keep_every": 20,
                      "setup": ["(move (player PROBE 1) -50 -30 0 0 0)"],

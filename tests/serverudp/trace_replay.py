@@ -115,6 +115,28 @@ def _goalie_keys(header: dict) -> set[str]:
     return {key for key, p in zip(connected_keys(header), players, strict=False) if p["goalie"]}
 
 
+def trainer_command(match: Match, cmd: str) -> None:
+    """A trainer's `(move (ball) x y [dir [vx vy]])` or `(move (player TEAM U) x y [body [vx vy]])`
+    (`Coach::move`: the ball's velocity 0 unless given; a player's body and velocity kept unless
+    given), as the UDP server's trainer does them; `(recover)`."""
+    phys = match.phys
+    if cmd == "(recover)":
+        phys.recover_all()
+        return
+    body = cmd[len("(move "):-1]
+    if body.startswith("(ball)"):
+        values = [float(v) for v in body[len("(ball)"):].split()]
+        vx, vy = values[3:5] if len(values) >= 5 else (0.0, 0.0)
+        phys.place_ball(values[0], values[1], vx, vy)
+        return
+    who, rest = body[len("(player "):].split(")", 1)
+    team, unum = who.split()
+    values = [float(v) for v in rest.split()]
+    i = (0 if team == "PROBE" else 11) + int(unum) - 1
+    phys.trainer_move(i, values[0], values[1], values[2] if len(values) >= 3 else None,
+                      (values[3], values[4]) if len(values) >= 5 else None)
+
+
 def replay(header: dict, rows: list[dict]) -> int:
     """Replay `rows`; assert each printed value; return how many values (and show parts) were compared."""
     rows = normalised(rows)
@@ -147,6 +169,9 @@ def replay(header: dict, rows: list[dict]) -> int:
         if "pmode" in row:
             assert phys.playmode == row["pmode"], (name, row["t"], "playmode", phys.playmode, row["pmode"])
         reset_state()
+        trainer = header.get("trainer_script", [])
+        for cmd in trainer[n] if n < len(trainer) else []:
+            trainer_command(match, cmd)
         for k, cmds in enumerate(row.get("cmds", [])):
             for cmd in cmds:
                 cmd_name, args = parse_command(cmd)

@@ -94,43 +94,61 @@ def clear_players_from_ball(phys: Physics, playmode: PlayMode, side: int, ball_s
     indirect = playmode in _INDIRECT
     max_x = PITCH_LENGTH * 0.5 + PITCH_MARGIN
     max_y = PITCH_WIDTH * 0.5 + PITCH_MARGIN
+    bx, by = float(phys.ball_pos[0]), float(phys.ball_pos[1])
+    corner = abs(bx) > max_x - clear and abs(by) > max_y - clear
+    mask = phys.enabled.copy()
+    if side != NEUTRAL:
+        mask &= (phys.side > 0) if side == LEFT else (phys.side < 0)
     for _ in range(10):
-        bx, by = float(phys.ball_pos[0]), float(phys.ball_pos[1])
-        mask = phys.enabled.copy()
-        if side != NEUTRAL:
-            mask &= (phys.side > 0) if side == LEFT else (phys.side < 0)
-        d = np.hypot(phys.pos[:, 0] - bx, phys.pos[:, 1] - by)
-        inside = mask & (d < clear + phys.size)
-        if indirect:
-            inside &= np.abs(phys.pos[:, 0]) < PITCH_LENGTH * 0.5
-        if not inside.any():
-            return
-        corner = abs(bx) > max_x - clear and abs(by) > max_y - clear
-        for i in np.flatnonzero(inside):
-            r = clear + phys.size[i]
-            px, py = phys.pos[i]
+        exist = False
+        for i in np.flatnonzero(mask):
+            px, py = float(phys.pos[i, 0]), float(phys.pos[i, 1])
+            if indirect and abs(px) >= PITCH_LENGTH * 0.5:
+                continue  # a defender may stand on the goal line
+            r = clear + float(phys.size[i])
+            if _length(bx - px, by - py) > r:  # `CArea::inArea`: distance <= radius
+                continue
+            # `CArea::nearestEdge` of the circle 1e-5 wider
             dx, dy = px - bx, py - by
-            m = math.hypot(dx, dy)
-            if m == 0.0:
-                dx, dy, m = EPS, EPS, math.hypot(EPS, EPS)
-            rr = r + 1.0e-5
-            nx, ny = bx + dx / m * rr, by + dy / m * rr
+            if dx == 0.0 and dy == 0.0:
+                dx, dy = EPS, EPS
+            k = (r + 1.0e-5) / max(_length(dx, dy), EPS)
+            nx, ny = bx + dx * k, by + dy * k
             if corner and abs(nx) > PITCH_LENGTH * 0.5 and abs(ny) > PITCH_WIDTH * 0.5:
-                nx, ny = 2 * bx - nx, 2 * by - ny
+                nx, ny = _rotated_about(nx, ny, bx, by)
+            if indirect and abs(nx) > PITCH_LENGTH * 0.5:
+                tangent = (ny - by) / (nx - bx)
+                nx = PITCH_LENGTH * 0.5 * (1.0 if nx > 0.0 else -1.0)
+                ny = by + tangent * (nx - bx)
             if abs(nx) > max_x:
-                theta = math.acos(max(-1.0, min(1.0, (max_x - abs(bx)) / r)))
+                theta = math.acos((max_x - abs(bx)) / r)
                 tmp_y = abs(r * math.sin(theta))
                 nx = -max_x if nx < 0.0 else max_x
                 ny = by + (-tmp_y - 1.0e-5 if ny < by else tmp_y + 1.0e-5)
             if abs(ny) > max_y:
-                theta = math.acos(max(-1.0, min(1.0, (max_y - abs(by)) / r)))
+                theta = math.acos((max_y - abs(by)) / r)
                 tmp_x = abs(r * math.sin(theta))
                 nx = bx + (-tmp_x - 1.0e-5 if nx < bx else tmp_x + 1.0e-5)
                 ny = -max_y if ny < 0.0 else max_y
             if abs(nx) > max_x or abs(ny) > max_y:
-                nx, ny = 2 * bx - nx, 2 * by - ny
+                nx, ny = _rotated_about(nx, ny, bx, by)
             phys.place_player(i, nx, ny)
+            exist = True
+        if not exist:
+            return
         phys.collisions()
+
+
+def _length(x: float, y: float) -> float:
+    """`PVector::r` (sqrt(x*x + y*y), the server's rounding)."""
+    return math.sqrt(x * x + y * y)
+
+
+def _rotated_about(x: float, y: float, cx: float, cy: float) -> tuple[float, float]:
+    """(x, y) turned by 180 degrees about (cx, cy) as the server does it (`rotate(M_PI)`)."""
+    dx, dy = x - cx, y - cy
+    c, s = math.cos(math.pi), math.sin(math.pi)
+    return dx * c - dy * s + cx, dx * s + dy * c + cy
 
 
 def place_players_for_goal_kick(phys: Physics, playmode: PlayMode) -> None:
