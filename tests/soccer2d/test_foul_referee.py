@@ -212,3 +212,19 @@ def test_sense_body_reports_the_charge_and_the_card() -> None:
     charge(m, foul=True)
     assert "(foul (charged 5) (card none))" in sense_body_message(m.phys, VICTIM, m.time, 19, 0)
     assert "(foul (charged 0) (card yellow))" in sense_body_message(m.phys, TACKLER, m.time, 19, 0)
+
+
+def test_fullstate_flags_the_frozen_victim_and_the_carded_tackler() -> None:
+    from soccerdecide.soccer2d.server.udp.body import fullstate_message
+
+    m = playing()
+    m.phys.rng = Always(0.0)
+    charge(m, foul=True)
+    text = fullstate_message(m.phys, 0, m.time, (0, 0), 19)
+    def item(name: str) -> str:
+        rest = text[text.index(name):]
+        return rest[:rest.find(" ((p", 1)] if " ((p" in rest[1:] else rest
+
+    assert item("((p r 7 ").endswith(" f)")
+    assert item("((p l 5 ").endswith(" y)")
+    assert " f)" not in fullstate_message(m.phys, 0, m.time, (0, 0), 13)

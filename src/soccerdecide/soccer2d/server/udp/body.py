@@ -134,5 +134,9 @@ def fullstate_message(phys: Physics, i: int, time: int, score: tuple[int, int], 
                  f"{num(float(phys.recovery[j]))} {num(float(phys.capacity[j]))})")
         if phys.state[j] & TACKLE:
             item += " t"
+        elif version >= 14 and phys.foul_cycles[j] > 0:
+            item += " f"  # frozen after an intentional foul (`serializeFSPlayerState`)
+        if version >= 14 and phys.card_count[j]:
+            item += " r" if phys.card_count[j] >= 2 else " y"
         parts.append(item + ")")
     return f"(fullstate {time} " + " ".join(parts) + ")"
