@@ -228,3 +228,21 @@ def test_fullstate_flags_the_frozen_victim_and_the_carded_tackler() -> None:
     assert item("((p r 7 ").endswith(" f)")
     assert item("((p l 5 ").endswith(" y)")
     assert " f)" not in fullstate_message(m.phys, 0, m.time, (0, 0), 13)
+
+
+def test_a_sent_off_player_no_longer_acts_in_the_match() -> None:
+    acted: list[int] = []
+
+    class Recorder:
+        def act(self, world, commands) -> None:
+            acted.append(1)
+            commands.dash(100.0)
+
+    m = playing(red_card_probability=1.0)
+    m.phys.rng = Always(0.0)
+    charge(m, foul=True)
+    assert not m.phys.enabled[TACKLER]
+    m.agents[0][TACKLER] = Recorder()
+    for _ in range(3):
+        m.cycle()
+    assert acted == [] and tuple(m.phys.pos[TACKLER]) == (-15.0, -37.0)

@@ -189,7 +189,10 @@ class Match:
         views = (self.team_view("l"), self.team_view("r"))
         ref = self.ref
         logging = self.rcl is not None  # the commands' texts are made only for the .rcl
+        enabled = self.phys.enabled
         for i in self.order_rng.permutation(22).tolist():
+            if not enabled[i]:
+                continue  # sent off by the foul referee (a red card): his client is gone
             s = _TEAM_OF[i]
             k = i - TEAM_SIZE * s
             side = "lr"[s]
