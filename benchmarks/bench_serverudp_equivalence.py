@@ -9,7 +9,8 @@ fouls called (`foul_charge_l/r`), the left team's possession share, and the mean
 per-game values in the two servers are compared with a two-sample Mann-Whitney U test (scipy); with
 a handful of games a test only finds large differences, which the section says. Each game's
 measures are appended (and flushed) to `games.jsonl` in the run's directory as it ends, so a run
-cut short keeps the games it played.
+cut short keeps the games it played; `EQUIV_FROM=.../games.jsonl` (with the run's `EQUIV_CYCLES`)
+rebuilds the section from such a file, its complete pairs of games, without playing.
 """
 
 from __future__ import annotations
@@ -49,9 +50,53 @@ def measures(game, half: int) -> dict[str, float]:
     }
 
 
-def main() -> str:
+def from_saved(path: Path) -> str:
+    """The section from a saved `games.jsonl` (`EQUIV_FROM`): the complete pairs of games it holds."""
+    rows = [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+    names = list(dict.fromkeys(r["server"] for r in rows))
+    games = sorted({r["game"] for r in rows if all(any(x["game"] == r["game"] and x["server"] == n for x in rows)
+                                                   for n in names)})
+    values = {n: {m: [r[m] for g in games for r in rows if r["server"] == n and r["game"] == g] for m in MEASURES}
+              for n in names}
+    scores = {n: [r["score"] for g in games for r in rows if r["server"] == n and r["game"] == g] for n in names}
+    return section(names, values, scores, len(games), f"Rebuilt from `{path.name}` (`EQUIV_FROM`).")
+
+
+def section(names: list[str], values: dict, scores: dict, games: int, note: str) -> str:
+    """The Markdown section: per measure the means, each game's value and the Mann-Whitney p-value."""
     from scipy.stats import mannwhitneyu
 
+    rows = []
+    for m in MEASURES:
+        a, b = values[names[0]][m], values[names[1]][m]
+        p = mannwhitneyu(a, b, alternative="two-sided").pvalue if a != b else 1.0
+        fmt = (lambda v: f"{v:.2f}") if m == "possession (left)" else (lambda v: f"{v:.1f}")
+        rows.append(f"| {m} | {fmt(statistics.fmean(a))} ({', '.join(fmt(v) for v in a)}) | "
+                    f"{fmt(statistics.fmean(b))} ({', '.join(fmt(v) for v in b)}) | {p:.2f} |")
+    return "\n".join([
+        "## The embedded simulator as a UDP server: statistical equivalence with rcssserver 19 (issue 24)",
+        "",
+        f"{'HELIOS-base' if LEFT == 'helios' else f'our `{LEFT}` team'} vs HELIOS-base, {games} games of {CYCLES} cycles in each server (game k with "
+        "`player::random_seed=k`, synch mode, noise on, `realgame.play_game` in `unshare --net`), played "
+        "alternately. Per game, from the logs: mean (each game); two-sided Mann-Whitney U p-value of the "
+        "per-game values.",
+        "",
+        f"| per game | {names[0]} | {names[1]} | p |",
+        "|---|---|---|---:|",
+        *rows,
+        "",
+        f"Scores: {names[0]} {' '.join(scores[names[0]])}; {names[1]} {' '.join(scores[names[1]])}. "
+        f"With {games} games per server a two-sample test can only reject large differences (the smallest "
+        f"p-value Mann-Whitney can give with {games} + {games} values is "
+        f"{mannwhitneyu(list(range(games)), list(range(games, 2 * games))).pvalue:.3f}). "
+        "The heterogeneous player types are drawn by each server's own generator from the same seed, so "
+        f"they are not the same types in the two servers. {note}",
+    ])
+
+
+def main() -> str:
+    if os.environ.get("EQUIV_FROM"):
+        return from_saved(Path(os.environ["EQUIV_FROM"]))
     from soccerdecide.cli.soccer2d_server_cmd import embedded_stack
     from soccerdecide.soccer2d.team.rcss.realgame import ServerOptions, helios, ours, play_game
     from soccerdecide.soccer2d.team.rcss.stack import find_stack
@@ -77,31 +122,6 @@ def main() -> str:
             with (out / "games.jsonl").open("a") as f:
                 f.write(json.dumps({"server": name, "game": k, "score": scores[name][-1], **row}) + "\n")
                 f.flush()
-    names = list(stacks)
-    rows = []
-    for m in MEASURES:
-        a, b = values[names[0]][m], values[names[1]][m]
-        p = mannwhitneyu(a, b, alternative="two-sided").pvalue if a != b else 1.0
-        fmt = (lambda v: f"{v:.2f}") if m == "possession (left)" else (lambda v: f"{v:.1f}")
-        rows.append(f"| {m} | {fmt(statistics.fmean(a))} ({', '.join(fmt(v) for v in a)}) | "
-                    f"{fmt(statistics.fmean(b))} ({', '.join(fmt(v) for v in b)}) | {p:.2f} |")
-    return "\n".join([
-        "## The embedded simulator as a UDP server: statistical equivalence with rcssserver 19 (issue 24)",
-        "",
-        f"{'HELIOS-base' if LEFT == 'helios' else f'our `{LEFT}` team'} vs HELIOS-base, {GAMES} games of {CYCLES} cycles in each server (game k with "
-        "`player::random_seed=k`, synch mode, noise on, `realgame.play_game` in `unshare --net`), played "
-        "alternately. Per game, from the logs: mean (each game); two-sided Mann-Whitney U p-value of the "
-        "per-game values.",
-        "",
-        f"| per game | {names[0]} | {names[1]} | p |",
-        "|---|---|---|---:|",
-        *rows,
-        "",
-        f"Scores: {names[0]} {' '.join(scores[names[0]])}; {names[1]} {' '.join(scores[names[1]])}. "
-        f"With {GAMES} games per server a two-sample test can only reject large differences (the smallest "
-        f"p-value Mann-Whitney can give with {GAMES} + {GAMES} values is "
-        f"{mannwhitneyu(list(range(GAMES)), list(range(GAMES, 2 * GAMES))).pvalue:.3f}). "
-        "The heterogeneous player types are drawn by each server's own generator from the same seed, so "
-        "they are not the same types in the two servers. Load average (1 min) "
-        f"{load_before:.1f} before and {os.getloadavg()[0]:.1f} after the run, on {os.cpu_count()} cores.",
-    ])
+    note = (f"Load average (1 min) {load_before:.1f} before and {os.getloadavg()[0]:.1f} after the run, "
+            f"on {os.cpu_count()} cores.")
+    return section(list(stacks), values, scores, GAMES, note)
