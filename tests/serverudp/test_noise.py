@@ -27,7 +27,7 @@ from soccerdecide.soccer2d.server.params import ServerParams
 from soccerdecide.soccer2d.team.rcss.stack import namespace_problem
 from tests.serverudp.rcss_trace import read_trace
 from tests.serverudp.test_real_traces import TRACES, record_trace
-from tests.serverudp.trace_replay import _Remote
+from tests.serverudp.trace_replay import _Remote, trainer_command
 
 N = 300
 _HOME = "(move (player PROBE 1) -10 0 0 0 0)"
@@ -56,21 +56,6 @@ def samples_of(name: str, rows: list[dict]) -> dict[str, np.ndarray]:
     return out
 
 
-def _trainer(match: Match, cmd: str) -> None:
-    """The three trainer commands the noise scripts use, as the UDP server's trainer does them."""
-    phys = match.phys
-    if cmd == "(recover)":
-        phys.recover_all()
-        return
-    body = cmd[len("(move "):-1]
-    if body.startswith("(ball)"):
-        x, y, _, vx, vy = map(float, body[len("(ball)"):].split())
-        phys.place_ball(x, y, vx, vy)
-    else:
-        x, y, a, vx, vy = map(float, body.split(")", 1)[1].split())
-        phys.trainer_move(0, x, y, a, (vx, vy))
-
-
 def draw_ours(name: str, seed: int) -> dict[str, np.ndarray]:
     """Our draws, in-process: the UDP server's match with noise on, the trace's script."""
     spec = NOISE_SPECS[name]
@@ -94,7 +79,7 @@ def draw_ours(name: str, seed: int) -> dict[str, np.ndarray]:
         if n == N:
             break
         for cmd in spec["trainer_script"][n]:
-            _trainer(match, cmd)
+            trainer_command(match, cmd)
         for cmd in spec["script"][n][0]:
             cmd_name, args = parse_command(cmd)
             getattr(phys, cmd_name)(0, *args)
