@@ -62,6 +62,11 @@ def from_saved(path: Path) -> str:
     return section(names, values, scores, len(games), f"Rebuilt from `{path.name}` (`EQUIV_FROM`).")
 
 
+def p_value(p: float) -> str:
+    """Two decimals, or one significant digit below 0.01 (so that a small p is not printed as 0.00)."""
+    return f"{p:.2f}" if p >= 0.01 else f"{p:.1g}"
+
+
 def section(names: list[str], values: dict, scores: dict, games: int, note: str) -> str:
     """The Markdown section: per measure the means, each game's value and the Mann-Whitney p-value."""
     from scipy.stats import mannwhitneyu
@@ -72,7 +77,7 @@ def section(names: list[str], values: dict, scores: dict, games: int, note: str)
         p = mannwhitneyu(a, b, alternative="two-sided").pvalue if a != b else 1.0
         fmt = (lambda v: f"{v:.2f}") if m == "possession (left)" else (lambda v: f"{v:.1f}")
         rows.append(f"| {m} | {fmt(statistics.fmean(a))} ({', '.join(fmt(v) for v in a)}) | "
-                    f"{fmt(statistics.fmean(b))} ({', '.join(fmt(v) for v in b)}) | {p:.2f} |")
+                    f"{fmt(statistics.fmean(b))} ({', '.join(fmt(v) for v in b)}) | {p_value(p)} |")
     return "\n".join([
         "## The embedded simulator as a UDP server: statistical equivalence with rcssserver 19 (issue 24)",
         "",
@@ -88,7 +93,7 @@ def section(names: list[str], values: dict, scores: dict, games: int, note: str)
         f"Scores: {names[0]} {' '.join(scores[names[0]])}; {names[1]} {' '.join(scores[names[1]])}. "
         f"With {games} games per server a two-sample test can only reject large differences (the smallest "
         f"p-value Mann-Whitney can give with {games} + {games} values is "
-        f"{mannwhitneyu(list(range(games)), list(range(games, 2 * games))).pvalue:.3f}). "
+        f"{p_value(mannwhitneyu(list(range(games)), list(range(games, 2 * games))).pvalue)}). "
         "The heterogeneous player types are drawn by each server's own generator from the same seed, so "
         f"they are not the same types in the two servers. {note}",
     ])
