@@ -410,8 +410,9 @@ def test_agreement_with_the_decisions_the_teams_really_took(recorded):
     # shots: the base team shoots within 20 m of goal
     assert a.labelled("SHOOT") >= 5
     # 5 of 8 since the teams of #18/#19 (0.8 was 4 of 5 before): a shot a defender blocks at once looks like a
-    # dribble or a hold to an observer of the log; what is labelled a shot was one
-    assert a.recall("SHOOT") >= 0.6 and a.precision("SHOOT") >= 0.9
+    # dribble or a hold to an observer of the log. Precision: 11 of the 13 kicks labelled a shot were one
+    # after issue 24's foul referee and server-rounded collisions changed this seeded game (all were before)
+    assert a.recall("SHOOT") >= 0.6 and a.precision("SHOOT") >= 0.8
 
 
 @pytest.mark.slow
