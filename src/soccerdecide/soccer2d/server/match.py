@@ -193,7 +193,10 @@ class Match:
         rcl = self.rcl  # the commands' texts are made only for the .rcl
         execute, stats, view_cone = self.executor.execute, self.stats, self.view_cone
         agents, names = self.agents, self.names
+        enabled = self.phys.enabled
         for i in self.order_rng.permutation(22).tolist():
+            if not enabled[i]:
+                continue  # sent off by the foul referee (a red card): his client is gone
             s, k, side = _SEATS[i]
             commands = Commands()
             try:

@@ -38,10 +38,11 @@ from soccerdecide.soccer2d.server.params import (
     EPS,
     GOAL_POST_RADIUS,
     PITCH_LENGTH,
+    PITCH_WIDTH,
     PlayerType,
     ServerParams,
 )
-from soccerdecide.soccer2d.server.playmodes import BEFORE_KICK_OFF, NO_KICK, PLAY_ON
+from soccerdecide.soccer2d.server.playmodes import BEFORE_KICK_OFF, NO_KICK, NO_TACKLE, PLAY_ON
 
 N_PLAYERS = 22
 # Player state bits (rcssserver `enum PlayerState`).
@@ -49,6 +50,7 @@ STAND, KICK, KICK_FAULT, GOALIE = 0x1, 0x2, 0x4, 0x8
 CATCH, CATCH_FAULT, BALL_TO_PLAYER, PLAYER_TO_BALL = 0x10, 0x20, 0x40, 0x80
 BALL_COLLIDE, PLAYER_COLLIDE, TACKLE, TACKLE_FAULT = 0x400, 0x800, 0x1000, 0x2000
 BACK_PASS, FREE_KICK_FAULT, POST_COLLIDE = 0x4000, 0x8000, 0x10000
+DISCARD, FOUL_CHARGED, YELLOW_CARD, RED_CARD = 0x100, 0x20000, 0x40000, 0x80000
 # Command counter columns, in the order of the log's `(c ...)` group.
 COUNT_NAMES = ("kick", "dash", "turn", "catch", "move", "turn_neck", "change_view", "say", "tackle",
                "pointto", "attentionto", "change_focus")
@@ -68,6 +70,8 @@ class PhysicsListener(Protocol):
     def ball_touched(self, player: int) -> None: ...
     def ball_caught(self, player: int) -> None: ...
     def ball_punched(self, player: int) -> None: ...
+    def tackle_taken(self, player: int, foul: bool) -> None: ...
+    def failed_tackle(self, player: int, foul: bool) -> None: ...
 
 
 def _any(a: np.ndarray) -> bool:
@@ -137,6 +141,13 @@ class Physics:
         self.command_done = np.zeros(n, dtype=bool)
         self.turn_neck_done = np.zeros(n, dtype=bool)
         self.tackle_cycles = np.zeros(n, dtype=np.int64)
+        # `Player::M_dash_cycles` (1 after a dash, counted down at each step: `dashed()` is >= 0, so a
+        # dash of the last cycle still counts in the foul referee's check) and `M_foul_cycles` (a
+        # player charged by an intentional foul is frozen for `foul_cycles`)
+        self.dash_cycles = np.zeros(n, dtype=np.int64)
+        self.foul_cycles = np.zeros(n, dtype=np.int64)
+        self.foul_count = np.zeros(n, dtype=np.int64)
+        self.card_count = np.zeros(n, dtype=np.int64)  # 1 yellow, 2 red (`M_card_count`)
         self.catch_ban = np.zeros(n, dtype=np.int64)
         self.goalie_moves = np.zeros(n, dtype=np.int64)
         self.collided = np.zeros(n, dtype=bool)
@@ -243,6 +254,7 @@ class Physics:
         power, direction = self._dash_arguments(power, direction)
         self.counts[i, C_DASH] += 1
         self.command_done[i] = True
+        self.dash_cycles[i] = 1
         leg = -power if power < 0.0 else power * 0.5  # each leg's stamina share
         consumed = leg + leg
         if consumed < 1.0e-5:
@@ -308,6 +320,7 @@ class Physics:
         accel[i, 1] += eff * math.sin(th)
         self.counts[i, C_DASH] += 1
         self.command_done[i] = True
+        self.dash_cycles[i] = 1
         return True
 
     def _leg_accel(self, i: int, dash_power: float, direction: float, consumed: float) -> tuple[float, float]:
@@ -484,8 +497,12 @@ class Physics:
         self.counts[i, C_CHANGE_VIEW] += 1
         return True
 
-    def tackle(self, i: int, angle: float) -> str:
-        """`Player::tackle` (v12+ model, without the intentional-foul option)."""
+    def tackle(self, i: int, angle: float, foul: bool = False) -> str:
+        """`Player::tackle` (v12+ model) with the intentional-foul option (`(tackle P on)`): the foul
+        counts only if an opponent has the ball in his kickable area; it uses `foul_exponent` for the
+        failure probability and, when it succeeds, leaves the tackler free at once (no tackle
+        cycles). The referees hear a success as `tackle_taken(i, foul)` (the foul referee judges it)
+        and a failure as `failed_tackle(i, foul)`, as the server's `Stadium` tells its referees."""
         if self.command_done[i]:
             return "repeated"
         sp = self.sp
@@ -500,16 +517,27 @@ class Physics:
         if abs(dist) <= 1.0e-5:
             self.state[i] |= TACKLE_FAULT
             return "fault"
-        prob = (abs(bx) / dist) ** sp.tackle_exponent + (abs(by) / sp.tackle_width) ** sp.tackle_exponent
+        exponent = sp.tackle_exponent
+        if foul:
+            foul = bool(self._opponent_kickable(i).any())
+            if foul:
+                exponent = sp.foul_exponent
+        prob = (abs(bx) / dist) ** exponent + (abs(by) / sp.tackle_width) ** exponent
         if prob >= 1.0:
             self.state[i] |= TACKLE_FAULT
+            if self.listener is not None:
+                self.listener.failed_tackle(i, foul)
             return "fault"
         if not self.rng.random() < 1.0 - prob:
+            if self.listener is not None:
+                self.listener.failed_tackle(i, foul)
             self.state[i] |= TACKLE | TACKLE_FAULT
             return "fault"
         self.state[i] |= TACKLE
-        if self.playmode in NO_KICK:
+        if self.playmode in NO_TACKLE:
             return "fault"
+        if foul:
+            self.tackle_cycles[i] = 0
         a = math.radians(_bound(sp.minmoment, angle, sp.maxmoment))
         eff = (sp.max_back_tackle_power + (sp.max_tackle_power - sp.max_back_tackle_power)
                * (1.0 - abs(a) / math.pi)) * sp.tackle_power_rate
@@ -528,25 +556,67 @@ class Physics:
         self.ball_accel += (ax, ay)
         self.last_kick_accel = math.hypot(ax, ay)
         if self.listener is not None:
-            self.listener.kick_taken(i)
+            self.listener.tackle_taken(i, foul)
         return "tackle"
+
+    def _opponent_kickable(self, i: int) -> np.ndarray:
+        """The enabled opponents of player `i` with the ball in their kickable area (`ballKickable`)."""
+        d = self.pos - self.ball_pos
+        return self.enabled & (self.side != self.side[i]) & \
+            (d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1] <= self.kickable_area * self.kickable_area)
+
+    def set_foul_charged(self, i: int) -> None:
+        """`Player::setFoulCharged`: the victim of an intentional foul is frozen for `foul_cycles`."""
+        self.foul_cycles[i] = int(self.sp.foul_cycles)
+        self.command_done[i] = True
+        self.state[i] |= FOUL_CHARGED
+
+    def yellow_card(self, i: int) -> None:
+        """`Player::yellowCard`: a second yellow is a red card."""
+        if self.card_count[i] == 1:
+            self.red_card(i)
+        else:
+            self.state[i] |= YELLOW_CARD
+            self.card_count[i] += 1
+
+    def red_card(self, i: int) -> None:
+        """`Player::redCard`: the player leaves the game (`discard`)."""
+        self.discard(i)
+        self.state[i] = (self.state[i] & ~YELLOW_CARD) | RED_CARD
+        self.card_count[i] = 2
+
+    def discard(self, i: int) -> None:
+        """`Player::discard`: a standing player is disabled (`Player::disable`: cards kept, parked
+        off the pitch at (-3 unum side, -37), at rest) and marked DISCARD."""
+        if not self.state[i] & STAND:
+            return
+        if self.goalie[i] and self.ball_catcher == i:
+            self.ball_catcher = -1
+        self.enabled[i] = False
+        self.state[i] = (self.state[i] & (YELLOW_CARD | RED_CARD)) | DISCARD
+        self.pos[i] = (-(self.unum[i] * 3.0 * self.side[i]), -PITCH_WIDTH / 2.0 - 3.0)
+        self.vel[i] = 0.0
+        self.accel[i] = 0.0
 
     # ------------------------------------------------------------------ step
 
     def reset_command_flags(self) -> None:
         """Start of a step (`Player::resetCommandFlags`): one new body command allowed."""
-        if _any(self.tackle_cycles):  # nobody tackled lately: the usual case, nothing to count down
+        np.subtract(self.dash_cycles, 1, out=self.dash_cycles, where=self.dash_cycles >= 0)
+        if _any(self.tackle_cycles) or _any(self.foul_cycles):  # else (the usual case) nothing to count down
             np.subtract(self.tackle_cycles, 1, out=self.tackle_cycles, where=self.tackle_cycles > 0)
-            self.command_done[:] = self.tackle_cycles > 0
+            np.subtract(self.foul_cycles, 1, out=self.foul_cycles, where=self.foul_cycles > 0)
+            self.command_done[:] = (self.tackle_cycles > 0) | (self.foul_cycles > 0)
         else:
             self.command_done[:] = False
         self.turn_neck_done[:] = False
 
     def reset_state(self) -> None:
         """End of a step (`Player::resetState`): per-cycle flags cleared."""
-        keep = STAND | GOALIE | 0x100 | 0x40000 | 0x80000
-        if _any(self.tackle_cycles):
-            self.state &= np.where(self.tackle_cycles > 0, keep | TACKLE | TACKLE_FAULT, keep)
+        keep = STAND | GOALIE | DISCARD | YELLOW_CARD | RED_CARD
+        if _any(self.tackle_cycles) or _any(self.foul_cycles):
+            kept = np.where(self.tackle_cycles > 0, keep | TACKLE | TACKLE_FAULT, keep)
+            self.state &= np.where(self.foul_cycles > 0, kept | FOUL_CHARGED, kept)
         else:
             self.state &= keep
 
@@ -716,18 +786,17 @@ class Physics:
                 self.ball_collided = True
                 add(i, cx, cy)
             else:
+                r = self.ball_size + self.size[i] + EPS
                 if bx == px and by == py:
                     a = self._drand(-math.pi, math.pi)
-                    ux, uy = math.cos(a), math.sin(a)
+                    ux, uy = r * math.cos(a), r * math.sin(a)
                 else:
-                    m = math.hypot(px - bx, py - by)
-                    ux, uy = (px - bx) / m, (py - by) / m
-                r = self.ball_size + self.size[i] + EPS
+                    ux, uy = _normalized(px - bx, py - by, r)
                 acc_b[0] += bx
                 acc_b[1] += by
                 acc_b[2] += 1
                 self.ball_collided = True
-                add(i, bx + ux * r, by + uy * r)
+                add(i, bx + ux, by + uy)
         for i, j in pairs:
             i, j = int(i), int(j)
             self.state[i] |= PLAYER_COLLIDE
@@ -745,28 +814,26 @@ class Physics:
                   sb: float) -> tuple[tuple[float, float], tuple[float, float]]:
         """`Stadium::calcCollisionPos`: both circles pushed apart from their midpoint."""
         mx, my = (ax + bx) / 2.0, (ay + by) / 2.0
-        m2a = [ax - mx, ay - my]
-        m2b = [bx - mx, by - my]
+        m2ax, m2ay = ax - mx, ay - my
+        m2bx, m2by = bx - mx, by - my
         half = (sa + sb) / 2.0 + EPS
-        if (ax == bx and ay == by) or (math.hypot(*m2a) < EPS and math.hypot(*m2b) < EPS):
+        if (ax == bx and ay == by) or (_length(m2ax, m2ay) < EPS and _length(m2bx, m2by) < EPS):
             a = self._drand(-math.pi, math.pi)
             b = normalize_angle(a + math.pi)
-            m2a = [half * math.cos(a), half * math.sin(a)]
-            m2b = [half * math.cos(b), half * math.sin(b)]
+            m2ax, m2ay = half * math.cos(a), half * math.sin(a)
+            m2bx, m2by = half * math.cos(b), half * math.sin(b)
         else:
-            for v in (m2a, m2b):
-                r = math.hypot(*v)
-                v[0], v[1] = v[0] / r * half, v[1] / r * half
+            m2ax, m2ay = _normalized(m2ax, m2ay, half)
+            m2bx, m2by = _normalized(m2bx, m2by, half)
         reach2 = (sa + sb) ** 2
-        pa = (mx + m2a[0], my + m2a[1])
-        pb = (mx + m2b[0], my + m2b[1])
+        pa = (mx + m2ax, my + m2ay)
+        pb = (mx + m2bx, my + m2by)
         count = 0
         while (pa[0] - pb[0]) ** 2 + (pa[1] - pb[1]) ** 2 < reach2 and count < 10:
-            for v in (m2a, m2b):
-                v[0] *= 1.0001
-                v[1] *= 1.0001
-            pa = (mx + m2a[0], my + m2a[1])
-            pb = (mx + m2b[0], my + m2b[1])
+            m2ax, m2ay = _normalized(m2ax, m2ay, _length(m2ax, m2ay) * 1.0001)
+            m2bx, m2by = _normalized(m2bx, m2by, _length(m2bx, m2by) * 1.0001)
+            pa = (mx + m2ax, my + m2ay)
+            pb = (mx + m2bx, my + m2by)
             count += 1
         return pa, pb
 
@@ -833,14 +900,15 @@ def _intersect(b: tuple[float, float], e: tuple[float, float],
     cx, cy, rad = circle
     if b == e:
         return None
-    if math.hypot(b[0] - e[0], b[1] - e[1]) < math.hypot(b[0] - cx, b[1] - cy) - rad:
+    if _length(b[0] - e[0], b[1] - e[1]) < _length(b[0] - cx, b[1] - cy) - rad:
         return None
     b0 = (b[0] - cx, b[1] - cy)
     e0 = (e[0] - cx, e[1] - cy)
     dx, dy = e0[0] - b0[0], e0[1] - b0[1]
-    dr2 = dx * dx + dy * dy
+    dr = math.sqrt(dx * dx + dy * dy)
+    dr2 = dr * dr  # the server squares the rounded root
     big_d = b0[0] * e0[1] - e0[0] * b0[1]
-    disc = rad * rad * dr2 - big_d * big_d
+    disc = rad * rad * dr * dr - big_d * big_d
     if disc <= 0.0:
         return None
     disc = math.sqrt(disc)
@@ -854,7 +922,7 @@ def _intersect(b: tuple[float, float], e: tuple[float, float],
         return None
     if not fb:
         inter, second = second, first
-    elif not sb or math.hypot(b0[0] - first[0], b0[1] - first[1]) < math.hypot(b0[0] - second[0], b0[1] - second[1]):
+    elif not sb or _length(b0[0] - first[0], b0[1] - first[1]) < _length(b0[0] - second[0], b0[1] - second[1]):
         inter = first
     else:
         inter, second = second, first
@@ -863,33 +931,55 @@ def _intersect(b: tuple[float, float], e: tuple[float, float],
     return inter[0] + cx, inter[1] + cy
 
 
+def _length(x: float, y: float) -> float:
+    """`PVector::r`: sqrt(x*x + y*y), rounded as the server rounds it (not `hypot`)."""
+    return math.sqrt(x * x + y * y)
+
+
+def _normalized(x: float, y: float, length: float) -> tuple[float, float]:
+    """`PVector::normalize(length)`: both components times length / max(r, EPS)."""
+    k = length / max(_length(x, y), EPS)
+    return x * k, y * k
+
+
+def _head(x: float, y: float) -> float:
+    """`PVector::th`: 0 for the zero vector, else atan2."""
+    return 0.0 if x == 0.0 and y == 0.0 else math.atan2(y, x)
+
+
+def _rotate(x: float, y: float, ang: float) -> tuple[float, float]:
+    """`PVector::rotate`."""
+    c, s = math.cos(ang), math.sin(ang)
+    return x * c - y * s, x * s + y * c
+
+
 def _reflect(vx: float, vy: float, nx: float, ny: float) -> tuple[float, float]:
-    """Mirror (vx, vy) about the line perpendicular to (nx, ny) (the server's rotate / -x / rotate)."""
-    th = math.atan2(ny, nx)
-    r = math.hypot(vx, vy)
-    a = math.atan2(vy, vx) - th
-    lx, ly = -r * math.cos(a), r * math.sin(a)
-    c, s = math.cos(th), math.sin(th)
-    return lx * c - ly * s, lx * s + ly * c
+    """Mirror (vx, vy) about the line perpendicular to (nx, ny): the server's `rotate(-th)`, `x = -x`,
+    `rotate(th)` with th the head of (nx, ny)."""
+    th = _head(nx, ny)
+    lx, ly = _rotate(vx, vy, -th)
+    return _rotate(-lx, ly, th)
 
 
 def post_collide(x: float, y: float, vx: float, vy: float, size: float,
                  goal_width: float) -> tuple[tuple[float, float], tuple[float, float], bool]:
-    """Move an object by its velocity with elastic goal-post collisions (`MPObject::_inc`)."""
+    """Move an object by its velocity with elastic goal-post collisions (`MPObject::_inc`): first out
+    of an overlapped post (velocity mirrored), then along the path, reflected at each post it enters
+    (the server's EPS nudge off the post after each hit, so that the next search does not find the
+    same point again; its angle is `th + 180.0` in radians, as the server writes it)."""
     hit = False
     post = _nearest_post(x, y, size, goal_width)
     guard = 0
-    while math.hypot(x - post[0], y - post[1]) < post[2] and guard < 20:
+    while _length(x - post[0], y - post[1]) < post[2] and guard < 20:
         guard += 1
         dx, dy = x - post[0], y - post[1]
-        r = math.hypot(dx, dy)
-        if r == 0.0:
-            dx, dy = post[2], 0.0
+        if dx == 0.0 and dy == 0.0:
+            dx, dy = post[2], 0.0  # the server draws a random direction here (never seen in play)
         else:
-            dx, dy = dx / r * post[2], dy / r * post[2]
+            dx, dy = _normalized(dx, dy, post[2])
         x, y = post[0] + dx, post[1] + dy
-        while math.hypot(x - post[0], y - post[1]) < post[2]:
-            dx, dy = dx * 1.01, dy * 1.01
+        while _length(x - post[0], y - post[1]) < post[2]:
+            dx, dy = _normalized(dx, dy, _length(dx, dy) * 1.01)
             x, y = post[0] + dx, post[1] + dy
         if vx != 0.0 or vy != 0.0:
             vx, vy = _reflect(vx, vy, post[0] - x, post[1] - y)
@@ -908,12 +998,17 @@ def post_collide(x: float, y: float, vx: float, vy: float, size: float,
         if inter is None:
             break
         x, y = inter
-        rx, ry = _reflect(nx - x, ny - y, use[0] - x, use[1] - y)
-        nx, ny = x + rx, y + ry
+        remx, remy = nx - x, ny - y
+        th = _head(use[0] - x, use[1] - y)
+        x += EPS * math.cos(th + 180.0)  # `PVector::fromPolar(EPS, coll_2_circle.th() + 180.0)`
+        y += EPS * math.sin(th + 180.0)
+        remx, remy = _rotate(remx, remy, -th)
+        remx, remy = _rotate(-remx, remy, th)
+        nx, ny = x + remx, y + remy
         post = _nearest_post(x, y, size, goal_width)
         second_post = _nearest_post(nx, ny, size, goal_width)
-        speed = math.hypot(vx, vy)
-        th = math.atan2(ry, rx)
-        vx, vy = speed * math.cos(th), speed * math.sin(th)
+        speed = _length(vx, vy)
+        head = _head(remx, remy)
+        vx, vy = speed * math.cos(head), speed * math.sin(head)
         hit = True
     return (nx, ny), (vx, vy), hit
