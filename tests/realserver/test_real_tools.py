@@ -26,8 +26,8 @@ def embedded_log(tmp_path_factory, real_stack):
     old = os.environ.get("SOURCE_DATE_EPOCH")
     os.environ["SOURCE_DATE_EPOCH"] = str(EPOCH)
     try:
-        # seed 10: a goal within 1000 cycles (seed 4 had one before issue 24's foul referee and rounded collisions)
-        result = Match(make_team("base", "ours"), make_team("simple", "them"), seed=10, rcg=rcg).run(1000)
+        # seed 1: a goal within 1000 cycles (the seeds with one move whenever the base team or the referee changes)
+        result = Match(make_team("base", "ours"), make_team("simple", "them"), seed=1, rcg=rcg).run(1000)
     finally:
         if old is None:
             del os.environ["SOURCE_DATE_EPOCH"]
