@@ -89,3 +89,24 @@ def test_a_c45_process_runs_the_kernels_compiled_without_importing_numba(tmp_pat
                                         text=True, check=True).stdout
     assert reports["1"].rstrip().endswith("loaded False False")
     assert reports["1"] == reports["0"]
+
+
+def test_a_build_keeps_only_the_newest_versions_of_its_kernel_module(tmp_path):
+    suffix = _aot._suffix()
+    names = [f"_aot_kernels_{i:016x}" for i in range(5)]
+    for age, name in enumerate(names):  # names[0] oldest ... names[4] newest
+        for ending in (suffix, ".failed") if age == 1 else (suffix,):
+            f = tmp_path / f"{name}{ending}"
+            f.write_bytes(b"x")
+            os.utime(f, (1000 + age, 1000 + age))
+    other_module = tmp_path / f"_aot__kernels_{0:016x}{suffix}"  # the fuzzy module's: not this one's
+    other_module.write_bytes(b"x")
+    unrelated = tmp_path / "notes.txt"
+    unrelated.write_text("keep")
+
+    removed = _aot.remove_old_builds(tmp_path, names[0], keep=3)  # just built: names[0] (oldest mtime)
+
+    left = sorted(p.name for p in tmp_path.iterdir())
+    assert left == sorted([f"{names[0]}{suffix}", f"{names[4]}{suffix}", f"{names[3]}{suffix}",
+                           other_module.name, unrelated.name])
+    assert len(removed) == 3  # names[1] (.so and .failed) and names[2]

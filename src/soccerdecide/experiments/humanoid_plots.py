@@ -17,7 +17,7 @@ from soccerdecide.humanoid.trials import TrialResult
 COLOURS = {"frbcs_engine": "#d62728", "frbcs_engine_per_cycle": "#f4a6a6", "c45_engine": "#ff7f0e",
            "c45_engine_per_cycle": "#ffcc99", "mlp_engine": "#9467bd", "mlp_engine_per_cycle": "#cdb5e6",
            "frbcs_engine_ego": "#8c564b", "frbcs_engine_ego_per_cycle": "#c9a79f", "frbcs_engine_skill": "#e377c2",
-           "frbcs_engine_skill_per_cycle": "#f3c1e3", "frbcs_engine_rows": "#bcbd22", "expert": "#1f77b4", "footballer": "#2ca02c",
+           "frbcs_engine_skill_per_cycle": "#f3c1e3", "frbcs_engine_rows": "#bcbd22", "frbcs_engine_rows_ego": "#6b8e23", "expert": "#1f77b4", "footballer": "#2ca02c",
            "regular": "#17becf", "naive": "#7f7f7f"}
 #: Controllers drawn on the trajectory plot (all of them would hide each other).
 TRAJECTORY_CONTROLLERS = ("frbcs_engine", "frbcs_engine_per_cycle", "frbcs_engine_rows", "mlp_engine", "c45_engine",
@@ -94,30 +94,38 @@ def plot_trajectories(path: Path, trials: dict[str, list[TrialResult]], labels: 
 
 
 def plot_metrics(path: Path, trials: dict[str, list[TrialResult]], labels: dict[str, str]) -> Path:
-    """Tables 4 and 5 as distributions: one box plot per metric, one box per controller (mean = dot)."""
+    """Tables 4 and 5 as distributions: one box plot per metric, one box per controller (mean = dot).
+
+    Boxes lie horizontally with the controllers' labels once, on the left, wrapped: the labels of the
+    extensions are long, and rotated tick labels under five panels squeeze the boxes flat.
+    """
+    import textwrap
+
     plt = _plt()
     metrics = [("time_total", "time total (s)"), ("angle", "angle at the ball (deg)"), ("time_dis", "time dis (s)"),
                ("action_changes", "action changes"), ("falls", "falls")]
     names = list(trials)
-    fig, axes = plt.subplots(1, len(metrics), figsize=(3.4 * len(metrics), 4.4))
+    height = 1.4 + 0.42 * len(names)
+    fig, axes = plt.subplots(1, len(metrics), figsize=(3.0 * len(metrics) + 3.0, height), sharey=True,
+                             layout="constrained")
+    pos = np.arange(len(names), 0, -1)  # first controller on top
     for ax, (m, title) in zip(axes, metrics, strict=True):
         data = []
         for n in names:
             v = np.array([getattr(r.metrics, m) for r in trials[n]], dtype=np.float64)
             data.append(v[np.isfinite(v)])
-        pos = np.arange(1, len(names) + 1)
         bp = ax.boxplot([d if d.size else [np.nan] for d in data], positions=pos, widths=0.6, patch_artist=True,
-                        showfliers=True, flierprops={"markersize": 2})
+                        orientation="horizontal", showfliers=True, flierprops={"markersize": 2})
         for patch, n in zip(bp["boxes"], names, strict=True):
             patch.set_facecolor(COLOURS.get(n, "white"))
             patch.set_alpha(0.55)
-        ax.plot(pos, [d.mean() if d.size else np.nan for d in data], "o", color="black", ms=4)
-        ax.set_xticks(pos, [labels.get(n, n).replace(" (simulated)", "*") for n in names], rotation=60,
-                      ha="right", fontsize=7)
+        ax.plot([d.mean() if d.size else np.nan for d in data], pos, "o", color="black", ms=4)
         ax.set_title(title, fontsize=9)
-        ax.tick_params(axis="y", labelsize=7)
+        ax.tick_params(axis="x", labelsize=7)
+        ax.grid(axis="x", alpha=0.3)
+    axes[0].set_yticks(pos, [textwrap.fill(labels.get(n, n).replace(" (simulated)", "*"), 34) for n in names],
+                       fontsize=7)
     fig.suptitle("Per-trial metrics (boxes: quartiles, dots: means; * = simulated operator)", fontsize=10)
-    fig.tight_layout()
     return _save(fig, path)
 
 

@@ -14,7 +14,9 @@ process (`python -m soccerdecide.learn._aot MODULE FOLDER NAME`; about as long a
 compilation, which it replaces; compiler output stays in the child) and loads it. The file name
 holds a hash of the kernel module's source, Python's and numba's versions, so an edit or an upgrade
 builds afresh. Folder: `SOCCERDECIDE_AOT_DIR`, else the module's `__pycache__` if writable, else
-`~/.cache/soccerdecide`. A failed build (no C compiler, no setuptools) leaves a `.failed` note so
+`~/.cache/soccerdecide`. After a build, only the newest `KEEP_BUILDS` versions of that kernel module
+stay in the folder (older source versions' files and notes are removed, so edits do not pile files
+up; a few are kept so that trees of different versions sharing a folder do not rebuild each other's). A failed build (no C compiler, no setuptools) leaves a `.failed` note so
 later processes go straight to numba's JIT (`_jit`) instead of trying again; `SOCCERDECIDE_AOT=0`
 skips ahead-of-time code altogether. A call whose arguments do not match the exported types (a
 non-contiguous array, another dtype) goes to numba's JIT dispatcher, so results never depend on it.
@@ -38,6 +40,7 @@ ENV = "SOCCERDECIDE_AOT"
 DIR_ENV = "SOCCERDECIDE_AOT_DIR"
 BUILD_TIMEOUT_S = 1800
 STALE_LOCK_S = 1800
+KEEP_BUILDS = 3  # built versions kept per kernel module; older ones are removed after a build
 _DTYPES = {"i8": "int64", "i4": "int32", "i1": "int8", "f8": "float64", "f4": "float32", "b1": "bool"}
 _loaded: dict[str, object] = {}  # extension modules imported by this process, by name
 
@@ -147,6 +150,8 @@ def _build(module_globals: dict, where: Path, name: str) -> bool:
         ok = done.returncode == 0 and (where / f"{name}{_suffix()}").is_file()
         if not ok:
             _note_failure(where, name, done.stdout + done.stderr)
+        else:
+            remove_old_builds(where, name)
         return ok
     except (OSError, subprocess.SubprocessError) as exc:
         _note_failure(where, name, repr(exc))
@@ -154,6 +159,41 @@ def _build(module_globals: dict, where: Path, name: str) -> bool:
     finally:
         with contextlib.suppress(OSError):
             lock.unlink()
+
+
+def remove_old_builds(where: Path, name: str, keep: int = KEEP_BUILDS) -> list[Path]:
+    """Remove all but the newest `keep` built versions of `name`'s kernel module from `where`; the removed files.
+
+    Versions are the files `<stem>_<hash><suffix>` (and their `.failed` notes) with the same stem as
+    `name`; `name` itself is always kept. A process that has one loaded keeps using it (Linux unlinks
+    lazily).
+    """
+    stem = name.rsplit("_", 1)[0] + "_"
+    suffix = _suffix()
+    versions: dict[str, list[Path]] = {}
+    with contextlib.suppress(OSError):
+        for entry in where.iterdir():
+            for ending in (suffix, ".failed"):
+                if entry.name.startswith(stem) and entry.name.endswith(ending):
+                    version = entry.name[: -len(ending)]
+                    if version[len(stem):].isalnum():
+                        versions.setdefault(version, []).append(entry)
+
+    def newest(version: str) -> float:
+        times = []
+        for f in versions[version]:
+            with contextlib.suppress(OSError):
+                times.append(f.stat().st_mtime)
+        return max(times, default=0.0)
+
+    others = sorted((v for v in versions if v != name), key=newest, reverse=True)
+    removed = []
+    for version in others[max(keep - 1, 0):]:
+        for f in versions[version]:
+            with contextlib.suppress(OSError):
+                f.unlink()
+                removed.append(f)
+    return removed
 
 
 def numba_signature(ret: str | list[str], args: str) -> str:
