@@ -5,6 +5,7 @@ team and show lines), `LogFile` (a text log line by line, atomically, gzip if `.
 from __future__ import annotations
 
 import gzip
+from itertools import chain
 from pathlib import Path
 
 import numpy as np
@@ -62,27 +63,25 @@ _SHOW_TEMPLATES = {v: _show_template(v) for v in (4, 5, 6)}
 def show_line_from_physics(time: int, phys, version: int) -> str:
     """`format_show(show_from_physics(time, phys, version), version)` in one `%` formatting (the
     same text: `%g` is `format(x, "g")`; the game log's hot path, written every cycle)."""
-    pos = (np.rint(phys.pos / 0.0001) * 0.0001).tolist()
-    vel = (np.rint(phys.vel / 0.0001) * 0.0001).tolist()
+    pos = np.rint(phys.pos / 0.0001) * 0.0001
+    vel = np.rint(phys.vel / 0.0001) * 0.0001
     body = (np.rint(np.degrees(phys.body) / 0.001) * 0.001).tolist()
     neck = (np.rint(np.degrees(phys.neck) / 0.001) * 0.001).tolist()
     width = (np.rint(phys.view_width / 0.001) * 0.001).tolist()
-    ball = (np.rint(np.r_[phys.ball_pos, phys.ball_vel] / 0.0001) * 0.0001).tolist()
+    ball = (np.rint(np.concatenate((phys.ball_pos, phys.ball_vel)) / 0.0001) * 0.0001).tolist()
     n_counts = 12 if version >= 6 else 11
-    counts = phys.counts[:, :n_counts].tolist()
-    st, ef, rc, cp = phys.stamina.tolist(), phys.effort.tolist(), phys.recovery.tolist(), phys.capacity.tolist()
-    types, states = phys.type_id.tolist(), phys.state.tolist()
-    enabled, quality = phys.enabled.tolist(), phys.high_quality.tolist()
+    enabled = phys.enabled.tolist()
+    states = [hex(st) if st and on else "0" for st, on in zip(phys.state.tolist(), enabled, strict=True)]
+    quality = ["h" if q else "l" for q in phys.high_quality.tolist()]
+    # the template's fields of the 22 players, column by column, interleaved player by player
+    columns = [SIDE_CHARS, UNUMS, phys.type_id.tolist(), states, pos[:, 0].tolist(), pos[:, 1].tolist(),
+               vel[:, 0].tolist(), vel[:, 1].tolist(), body, neck, quality, width, phys.stamina.tolist(),
+               phys.effort.tolist(), phys.recovery.tolist()]
+    if version >= 5:
+        columns.append(phys.capacity.tolist())
+    columns += phys.counts[:, :n_counts].T.tolist()
     values = ball
-    with_capacity = version >= 5
-    for i in range(22):
-        state = states[i] if enabled[i] else 0
-        (x, y), (vx, vy) = pos[i], vel[i]
-        values += (SIDE_CHARS[i], UNUMS[i], types[i], hex(state) if state else "0", x, y, vx, vy,
-                   body[i], neck[i], "h" if quality[i] else "l", width[i], st[i], ef[i], rc[i])
-        if with_capacity:
-            values.append(cp[i])
-        values += counts[i]
+    values += chain.from_iterable(zip(*columns, strict=True))
     return f"(show {time} " + _SHOW_TEMPLATES[version] % tuple(values)
 
 

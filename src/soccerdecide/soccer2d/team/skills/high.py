@@ -50,18 +50,35 @@ def intercept_cycles(pos: np.ndarray, body: np.ndarray, speed_max: np.ndarray, k
     `pos` (n, 2), `body` (n,) degrees, `speed_max`, `kickable_area` (n,); `path` from `ball_path`.
     Players that cannot reach it within the horizon get the last index and cycles = inf.
     """
-    k = np.arange(path.shape[0])
-    rel = path[None, :, :] - pos[:, None, :]
-    d = np.hypot(rel[..., 0], rel[..., 1])
-    ang = np.abs(norm_deg_arr(np.degrees(np.arctan2(rel[..., 1], rel[..., 0])) - body[:, None]))
+    n_points = path.shape[0]
+    k = _point_index(n_points)
+    rel_x = path[None, :, 0] - pos[:, 0, None]
+    rel_y = path[None, :, 1] - pos[:, 1, None]
+    d = np.hypot(rel_x, rel_y)
     reach = np.maximum(d - kickable_area[:, None] * 0.8, 0.0)
-    turn = np.where((ang > 25.0) & (reach > 0.0), 1.0, 0.0)
-    need = reach / np.maximum(speed_max[:, None], 1e-6) + turn
-    ok = need <= k[None, :]
+    run = reach / np.maximum(speed_max[:, None], 1e-6)  # cycles without a turn (`run + 0.0 == run`)
+    ok = run <= k
+    # A turn (one more cycle) matters only where the point is out of reach now, reachable without
+    # a turn but not with one: the body angle is worked out for those points alone (the same
+    # element-wise arithmetic as for the whole array, so the same decisions, fewer arctan2s).
+    doubt = ok & (reach > 0.0) & (run + 1.0 > k)
+    if doubt.any():
+        rows, cols = np.nonzero(doubt)
+        ang = np.abs(norm_deg_arr(np.degrees(np.arctan2(rel_y[rows, cols], rel_x[rows, cols])) - body[rows]))
+        turned = ang > 25.0
+        ok[rows[turned], cols[turned]] = False
     hit = ok.any(axis=1)
-    idx = np.where(hit, ok.argmax(axis=1), path.shape[0] - 1)
+    idx = np.where(hit, ok.argmax(axis=1), n_points - 1)
     cycles = np.where(hit, idx.astype(float), math.inf)
     return cycles, idx
+
+
+@functools.lru_cache(maxsize=8)
+def _point_index(n: int) -> np.ndarray:
+    """0..n-1 as floats, the cycle of each point of a ball path (made once: every plan uses it)."""
+    k = np.arange(n, dtype=float)
+    k.flags.writeable = False
+    return k
 
 
 def intercept_point(me: Me, ball: Ball) -> tuple[float, float, float]:

@@ -108,18 +108,21 @@ def _players(w: WorldModel, ours: bool) -> np.ndarray:
 def _ball_path(sx: float, sy: float, ux: float, uy: float, speed: float, decay: float, length: float,
                delay: int) -> tuple[np.ndarray, np.ndarray]:
     """Ball positions (n, 2) cycle by cycle until it has rolled `length` m, and their cycles."""
-    pts, ts = [], []
+    ds = []  # the distance rolled after each cycle (at most `length`)
     travelled, s, t = 0.0, speed, delay
-    while travelled < length and s > 0.05 and t < 60:
+    limit = 60 - delay  # cycles t = delay + 1 .. 60
+    while travelled < length and s > 0.05 and len(ds) < limit:
         travelled += s
         s *= decay
-        t += 1
-        d = min(travelled, length)
-        pts.append((sx + ux * d, sy + uy * d))
-        ts.append(float(t))
-    if not pts:
-        pts, ts = [(sx + ux * length, sy + uy * length)], [float(delay + 1)]
-    return np.array(pts), np.array(ts)
+        ds.append(min(travelled, length))
+    if not ds:
+        return np.array([(sx + ux * length, sy + uy * length)]), np.array([float(delay + 1)])
+    # the points, made from the distances at once (the same products and sums as point by point)
+    d = np.array(ds)
+    pts = np.empty((len(ds), 2))
+    pts[:, 0] = sx + ux * d
+    pts[:, 1] = sy + uy * d
+    return pts, np.arange(delay + 1, delay + 1 + len(ds), dtype=float)
 
 
 def _reach_times(players: np.ndarray, pts: np.ndarray, reach: np.ndarray | float,
@@ -153,6 +156,11 @@ class Planner:
         self.opp_goalie = goalie
         speeds = [v.player_types[int(v.type_id[k])].player_speed_max for k in self.opps]
         self.opp_speed = np.array(speeds, dtype=float) if speeds else np.zeros(0)
+        # the same numbers as columns, made once per kick for the races (`_reach_times` per call)
+        self._opp_x, self._opp_y = self.opp_pos[:, 0:1], self.opp_pos[:, 1:2]
+        self._opp_reach_col = self.opp_reach.reshape(-1, 1)
+        self._opp_speed_col = self.opp_speed.reshape(-1, 1)
+        self._opp_delay_col = self.opp_delay[:, None]
         self.rate = kick_rate(me, ball)
         self.max_accel = min(self.rate * float(v.sp.maxpower), float(v.sp.ball_accel_max))
         # the acceleration one kick gives after a preparing kick (the ball placed ahead, kick rate high)
@@ -177,12 +185,17 @@ class Planner:
             return now, False
         return None
 
+    def _opp_times(self, px: np.ndarray, py: np.ndarray) -> np.ndarray:
+        """(opponents, points): `_reach_times(opp_pos, pts, opp_reach, opp_speed, OPP_START) +
+        opp_delay`, on the columns made once per kick (the same arithmetic, element by element)."""
+        d = np.hypot(self._opp_x - px, self._opp_y - py)
+        return np.maximum(d - self._opp_reach_col, 0.0) / self._opp_speed_col + OPP_START + self._opp_delay_col
+
     def _path_margin(self, pts: np.ndarray, ts: np.ndarray) -> float:
         """Smallest (opponent cycles - ball cycles) over the path; +inf with nobody to reach it."""
         if len(self.opps) == 0:
             return math.inf
-        t = _reach_times(self.opp_pos, pts, self.opp_reach, self.opp_speed, OPP_START) + self.opp_delay[:, None]
-        return float((t - ts[None, :]).min())
+        return float((self._opp_times(pts[:, 0], pts[:, 1]) - ts).min())
 
     def _race(self, pts: np.ndarray, ts: np.ndarray, mx: float, my: float, speed: float) -> float:
         """A pass along `pts` (reached at cycles `ts`) to the team-mate at (mx, my): he receives at the
@@ -190,10 +203,10 @@ class Planner:
         cycle late); the margin by which every opponent is later than the ball up to there, and
         later than the receiver at that point. -inf when he cannot receive it."""
         d = np.hypot(pts[:, 0] - mx, pts[:, 1] - my)
-        mate_t = np.maximum(d - MATE_REACH, 0.0) / speed + np.where(d > MATE_REACH, 1.0, 0.0)
-        wins = np.flatnonzero(mate_t <= ts)
-        if len(wins):
-            j = int(wins[0])
+        mate_t = np.maximum(d - MATE_REACH, 0.0) / speed + (d > MATE_REACH)  # + 1 cycle to start (True: 1.0)
+        wins = mate_t <= ts
+        if wins.any():
+            j = int(wins.argmax())
         elif mate_t[-1] <= ts[-1] + 1.0:
             j = len(ts) - 1
         else:
@@ -202,9 +215,7 @@ class Planner:
             return math.inf
         first = ts[: j + 1].copy()
         first[-1] = max(first[-1], mate_t[j])
-        t = _reach_times(self.opp_pos, pts[: j + 1], self.opp_reach, self.opp_speed, OPP_START) \
-            + self.opp_delay[:, None]
-        return float((t - first[None, :]).min())
+        return float((self._opp_times(pts[: j + 1, 0], pts[: j + 1, 1]) - first).min())
 
     # ---------------------------------------------------------------- options
 
@@ -296,8 +307,9 @@ class Planner:
             pts = np.column_stack([me.x + steps * ux, me.y + steps * uy])
             my_t = steps / 0.9 + turn
             if len(self.opps):
-                t = _reach_times(self.opp_pos, pts, OPP_REACH, self.opp_speed, OPP_START)
-                margin = float((t - my_t[None, :]).min())
+                d = np.hypot(self._opp_x - pts[:, 0], self._opp_y - pts[:, 1])
+                t = np.maximum(d - OPP_REACH, 0.0) / self._opp_speed_col + OPP_START  # `_reach_times`
+                margin = float((t - my_t).min())
             else:
                 margin = math.inf
             if margin < (DRIBBLE_MARGIN if self.ball.x < OWN_THIRD_X else RISKY):
@@ -417,26 +429,44 @@ def support_position(w: WorldModel, index: int, tx: float, ty: float, x_max: flo
     bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
     if index < SUPPORT_FROM:
         return tx, ty  # defenders and midfielders keep the formation's shape
-    line = offside_line(w) - ONSIDE_GAP
+    # the offside line and the known opponents are the same for every supporter of the team this
+    # cycle: made once, kept in the view
+    cached = v.cache.get("offence_support")
+    if cached is None:
+        ks = [k for k in range(11, 22) if np.isfinite(v.pos[k]).all()]
+        cached = v.cache["offence_support"] = (offside_line(w), v.pos[ks] if ks else np.zeros((0, 2)))
+    line, opps = cached
+    line -= ONSIDE_GAP
     tx = min(tx + FORWARD_PUSH, x_max, max(line, 0.0) if tx + FORWARD_PUSH > 0.0 else HALF_LENGTH)
     if math.hypot(tx - bx, ty - by) > SUPPORT_NEAR:
         return tx, ty
-    ks = [k for k in range(11, 22) if np.isfinite(v.pos[k]).all()]
-    opps = v.pos[ks] if ks else np.zeros((0, 2))
+    cands = [(tx, ty)] + [(tx + r * cos_a, ty + r * sin_a) for r in SUPPORT_RADII for cos_a, sin_a in _SUPPORT_DIRS]
+    cands = [(cx, cy) for cx, cy in cands
+             if not (abs(cx) > HALF_LENGTH - 3.0 or abs(cy) > HALF_WIDTH - 3.0 or (cx > 0.0 and cx > line))
+             and not math.hypot(cx - bx, cy - by) < 5.0]
+    if not cands:
+        return tx, ty
+    # every candidate's nearest opponent and lane clearance at once (`_lane_clearance`'s arithmetic,
+    # element by element)
+    if len(opps):
+        c = np.array(cands)
+        cx_col, cy_col = c[:, 0:1], c[:, 1:2]
+        frees = np.hypot(opps[:, 0] - cx_col, opps[:, 1] - cy_col).min(axis=1).tolist()
+        dx, dy = cx_col - bx, cy_col - by
+        l2 = np.maximum(dx * dx + dy * dy, 1e-6)
+        t = np.clip(((opps[:, 0] - bx) * dx + (opps[:, 1] - by) * dy) / l2, 0.1, 0.9)
+        lanes = np.hypot(opps[:, 0] - (bx + t * dx), opps[:, 1] - (by + t * dy)).min(axis=1).tolist()
+    else:
+        frees = lanes = [20.0] * len(cands)
     best, best_score = (tx, ty), -math.inf
-    cands = [(tx, ty)] + [(tx + r * math.cos(a), ty + r * math.sin(a)) for r in SUPPORT_RADII
-                          for a in np.radians(np.arange(0, 360, 45))]
-    for cx, cy in cands:
-        if abs(cx) > HALF_LENGTH - 3.0 or abs(cy) > HALF_WIDTH - 3.0 or (cx > 0.0 and cx > line):
-            continue
-        d_ball = math.hypot(cx - bx, cy - by)
-        if d_ball < 5.0:
-            continue
-        free = float(np.hypot(opps[:, 0] - cx, opps[:, 1] - cy).min()) if len(opps) else 20.0
-        lane = _lane_clearance(opps, bx, by, cx, cy)
+    for (cx, cy), free, lane in zip(cands, frees, lanes, strict=True):
         score = min(free, 8.0) + 0.7 * min(lane, 5.0) - 0.3 * math.hypot(cx - tx, cy - ty) + 0.05 * cx
         if score > best_score:
             best, best_score = (cx, cy), score
     return best
+
+
+#: (cos, sin) of the 8 directions `support_position` tries around a place
+_SUPPORT_DIRS = [(math.cos(a), math.sin(a)) for a in np.radians(np.arange(0, 360, 45))]
 
 

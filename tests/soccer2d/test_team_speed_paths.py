@@ -1,0 +1,167 @@
+"""The base team's fast paths (issue 22: interception, the holder's races, support runs) give what the
+plain code gives, number for number: each reference below is the code as it was before it was made
+fast, and the seeded games stay byte-identical only if these agree on every input."""
+
+from __future__ import annotations
+
+import math
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from soccerdecide.angles import wrap_deg
+from soccerdecide.soccer2d.server.params import ServerParams, default_player_type
+from soccerdecide.soccer2d.team.skills import high
+from soccerdecide.soccer2d.team.skills.low import Ball, Me
+from soccerdecide.soccer2d.team.teams import offence as O
+
+
+def _intercept_cycles_reference(pos, body, speed_max, kickable_area, path):
+    k = np.arange(path.shape[0])
+    rel = path[None, :, :] - pos[:, None, :]
+    d = np.hypot(rel[..., 0], rel[..., 1])
+    ang = np.abs(wrap_deg(np.degrees(np.arctan2(rel[..., 1], rel[..., 0])) - body[:, None]))
+    reach = np.maximum(d - kickable_area[:, None] * 0.8, 0.0)
+    turn = np.where((ang > 25.0) & (reach > 0.0), 1.0, 0.0)
+    need = reach / np.maximum(speed_max[:, None], 1e-6) + turn
+    ok = need <= k[None, :]
+    hit = ok.any(axis=1)
+    idx = np.where(hit, ok.argmax(axis=1), path.shape[0] - 1)
+    return np.where(hit, idx.astype(float), math.inf), idx
+
+
+def _ball_path_reference(sx, sy, ux, uy, speed, decay, length, delay):
+    pts, ts = [], []
+    travelled, s, t = 0.0, speed, delay
+    while travelled < length and s > 0.05 and t < 60:
+        travelled += s
+        s *= decay
+        t += 1
+        d = min(travelled, length)
+        pts.append((sx + ux * d, sy + uy * d))
+        ts.append(float(t))
+    if not pts:
+        pts, ts = [(sx + ux * length, sy + uy * length)], [float(delay + 1)]
+    return np.array(pts), np.array(ts)
+
+
+def _race_reference(pl, pts, ts, mx, my, speed):
+    d = np.hypot(pts[:, 0] - mx, pts[:, 1] - my)
+    mate_t = np.maximum(d - O.MATE_REACH, 0.0) / speed + np.where(d > O.MATE_REACH, 1.0, 0.0)
+    wins = np.flatnonzero(mate_t <= ts)
+    if len(wins):
+        j = int(wins[0])
+    elif mate_t[-1] <= ts[-1] + 1.0:
+        j = len(ts) - 1
+    else:
+        return -math.inf
+    if len(pl.opps) == 0:
+        return math.inf
+    first = ts[: j + 1].copy()
+    first[-1] = max(first[-1], mate_t[j])
+    t = O._reach_times(pl.opp_pos, pts[: j + 1], pl.opp_reach, pl.opp_speed, O.OPP_START) + pl.opp_delay[:, None]
+    return float((t - first[None, :]).min())
+
+
+def _support_reference(w, index, tx, ty, x_max):
+    v = w.view
+    bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
+    if index < O.SUPPORT_FROM:
+        return tx, ty
+    line = O.offside_line(w) - O.ONSIDE_GAP
+    tx = min(tx + O.FORWARD_PUSH, x_max, max(line, 0.0) if tx + O.FORWARD_PUSH > 0.0 else O.HALF_LENGTH)
+    if math.hypot(tx - bx, ty - by) > O.SUPPORT_NEAR:
+        return tx, ty
+    ks = [k for k in range(11, 22) if np.isfinite(v.pos[k]).all()]
+    opps = v.pos[ks] if ks else np.zeros((0, 2))
+    best, best_score = (tx, ty), -math.inf
+    cands = [(tx, ty)] + [(tx + r * math.cos(a), ty + r * math.sin(a)) for r in O.SUPPORT_RADII
+                          for a in np.radians(np.arange(0, 360, 45))]
+    for cx, cy in cands:
+        if abs(cx) > O.HALF_LENGTH - 3.0 or abs(cy) > O.HALF_WIDTH - 3.0 or (cx > 0.0 and cx > line):
+            continue
+        if math.hypot(cx - bx, cy - by) < 5.0:
+            continue
+        free = float(np.hypot(opps[:, 0] - cx, opps[:, 1] - cy).min()) if len(opps) else 20.0
+        lane = O._lane_clearance(opps, bx, by, cx, cy)
+        score = min(free, 8.0) + 0.7 * min(lane, 5.0) - 0.3 * math.hypot(cx - tx, cy - ty) + 0.05 * cx
+        if score > best_score:
+            best, best_score = (cx, cy), score
+    return best
+
+
+def _world(rng: np.random.Generator, n_opps: int, index: int = 9):
+    """A world with the holder (`index`) next to the ball, 10 team-mates and `n_opps` opponents known."""
+    sp = ServerParams()
+    pos = np.full((22, 2), np.nan)
+    pos[:11] = rng.uniform((-50, -32), (50, 32), (11, 2))
+    pos[11:11 + n_opps] = rng.uniform((-50, -32), (50, 32), (n_opps, 2))
+    bx, by = pos[index] + rng.uniform(-0.6, 0.6, 2)
+    goalie = np.zeros(22, dtype=bool)
+    goalie[[0, 11]] = True
+    view = SimpleNamespace(pos=pos, goalie=goalie, type_id=np.zeros(22, dtype=int),
+                           player_types=[default_player_type(sp)], sp=sp, cache={},
+                           ball_pos=np.array((bx, by)), ball_vel=rng.normal(0, 0.3, 2))
+    w = SimpleNamespace(view=view, index=index, time=100, playmode="play_on")
+    me = Me(float(pos[index, 0]), float(pos[index, 1]), 0.1, -0.1, float(rng.uniform(-180, 180)), 8000.0, 1.0,
+            default_player_type(sp), sp)
+    return w, me, Ball(float(bx), float(by), float(view.ball_vel[0]), float(view.ball_vel[1]))
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(0, 2 ** 32 - 1), st.integers(1, 22))
+def test_interception_is_the_full_angle_computation(seed: int, n: int) -> None:
+    rng = np.random.default_rng(seed)
+    pos = rng.uniform(-55, 55, (n, 2))
+    pos[rng.random(n) < 0.1] = np.nan  # players the world model does not know
+    body = rng.uniform(-180, 180, n)
+    speed = rng.uniform(0.6, 1.3, n)
+    area = rng.uniform(0.9, 1.3, n)
+    path = high.ball_path(*rng.uniform(-50, 50, 2), *rng.normal(0, 1.5, 2), 0.94)
+    got, want = high.intercept_cycles(pos, body, speed, area, path), _intercept_cycles_reference(pos, body, speed, area, path)
+    assert np.array_equal(got[0], want[0]) and np.array_equal(got[1], want[1])
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.floats(-50, 50), st.floats(-30, 30), st.floats(-math.pi, math.pi), st.floats(0.0, 3.2),
+       st.sampled_from([0.94, 0.9, 0.5]), st.floats(-1.0, 45.0), st.integers(0, 61))
+def test_ball_path_is_the_cycle_by_cycle_roll(sx, sy, a, speed, decay, length, delay) -> None:
+    ux, uy = math.cos(a), math.sin(a)
+    got = O._ball_path(sx, sy, ux, uy, speed, decay, length, delay)
+    want = _ball_path_reference(sx, sy, ux, uy, speed, decay, length, delay)
+    assert np.array_equal(got[0], want[0]) and np.array_equal(got[1], want[1])
+
+
+@pytest.mark.parametrize("n_opps", [0, 1, 5, 11])
+@pytest.mark.parametrize("seed", range(12))
+def test_the_holders_races_and_choice_are_the_plain_computation(seed: int, n_opps: int) -> None:
+    rng = np.random.default_rng(seed)
+    w, me, ball = _world(rng, n_opps)
+    pl = O.Planner(w, me, ball)
+    for _ in range(40):
+        a = rng.uniform(-math.pi, math.pi)
+        pts, ts = O._ball_path(ball.x, ball.y, math.cos(a), math.sin(a), rng.uniform(0.5, 3.0), pl.decay,
+                               rng.uniform(3, 40), int(rng.integers(0, 2)))
+        mx, my = ball.x + rng.uniform(-30, 30), ball.y + rng.uniform(-20, 20)
+        assert pl._race(pts, ts, mx, my, 1.05) == _race_reference(pl, pts, ts, mx, my, 1.05)
+        if n_opps:
+            t = O._reach_times(pl.opp_pos, pts, pl.opp_reach, pl.opp_speed, O.OPP_START) + pl.opp_delay[:, None]
+            assert pl._path_margin(pts, ts) == float((t - ts[None, :]).min())
+    # the whole choice, through every generator (shots, passes, dribbles)
+    options = pl.shots() + pl.passes() + pl.dribbles()
+    assert all(math.isfinite(o.value) for o in options)
+
+
+@pytest.mark.parametrize("n_opps", [0, 3, 11])
+@pytest.mark.parametrize("seed", range(15))
+def test_support_runs_are_the_candidate_by_candidate_choice(seed: int, n_opps: int) -> None:
+    rng = np.random.default_rng(seed)
+    w, _, _ = _world(rng, n_opps)
+    bx, by = w.view.ball_pos
+    for index in (7, 8, 9, 10):
+        tx, ty = float(bx + rng.uniform(-15, 15)), float(by + rng.uniform(-15, 15))  # near the ball: the search
+        w.view.cache.clear()
+        assert O.support_position(w, index, tx, ty, 46.0) == _support_reference(w, index, tx, ty, 46.0)
