@@ -66,6 +66,53 @@ def _race_reference(pl, pts, ts, mx, my, speed):
     return float((t - first[None, :]).min())
 
 
+def _passes_reference(pl):
+    v = pl.w.view
+    bx, by = pl.ball.x, pl.ball.y
+    out = []
+    offside = pl._offside_x()
+    for k in pl.mates:
+        if v.goalie[k]:
+            continue
+        mx, my = float(v.pos[k, 0]), float(v.pos[k, 1])
+        if mx > offside + 0.5:
+            continue
+        ptype = v.player_types[int(v.type_id[k])]
+        run = math.atan2(-my * 0.3, O.HALF_LENGTH - mx)
+        for lead in O.PASS_LEADS:
+            tx, ty = mx + lead * math.cos(run), my + lead * math.sin(run)
+            if abs(tx) > O.HALF_LENGTH - 1.5 or abs(ty) > O.HALF_WIDTH - 1.5:
+                continue
+            dx, dy = tx - bx, ty - by
+            L = math.hypot(dx, dy)
+            if not O.PASS_MIN <= L <= O.PASS_MAX:
+                continue
+            ux, uy = dx / L, dy / L
+            best = None
+            for end in O.PASS_END_SPEEDS:
+                wanted = min(end + L * (1.0 - pl.decay), float(pl.me.sp.ball_speed_max))
+                fs = pl._first_speed(ux, uy, wanted)
+                if fs is None:
+                    continue
+                speed, several = fs
+                pts, ts = _ball_path_reference(bx, by, ux, uy, speed, pl.decay, L, 1 if several else 0)
+                if math.hypot(pts[-1, 0] - bx, pts[-1, 1] - by) < L - 1.0:
+                    continue
+                margin = _race_reference(pl, pts, ts, mx, my, ptype.player_speed_max)
+                if margin < pl.risky:
+                    continue
+                if best is None or margin > best[0]:
+                    best = (margin, speed, several)
+            if best is None:
+                continue
+            margin, speed, several = best
+            free = float(np.hypot(pl.opp_pos[:, 0] - tx, pl.opp_pos[:, 1] - ty).min()) if len(pl.opps) else 20.0
+            value = O.field_value(tx, ty) - 3.0 * max(0.0, 4.0 - free) - 1.0 * max(0.0, 3.0 - margin) \
+                - (1.0 if several else 0.0) - O.RISK_COST * max(0.0, O.PASS_MARGIN - margin)
+            out.append(O.Option("pass", value, tx, ty, speed, several))
+    return out
+
+
 def _support_reference(w, index, tx, ty, x_max):
     v = w.view
     bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
@@ -106,6 +153,7 @@ def _world(rng: np.random.Generator, n_opps: int, index: int = 9):
                            player_types=[default_player_type(sp)], sp=sp, cache={},
                            ball_pos=np.array((bx, by)), ball_vel=rng.normal(0, 0.3, 2))
     w = SimpleNamespace(view=view, index=index, time=100, playmode="play_on")
+    view.cache["counts"] = rng.integers(0, 12, 22)  # cycles since each player was seen (stale ones are no receivers)
     me = Me(float(pos[index, 0]), float(pos[index, 1]), 0.1, -0.1, float(rng.uniform(-180, 180)), 8000.0, 1.0,
             default_player_type(sp), sp)
     return w, me, Ball(float(bx), float(by), float(view.ball_vel[0]), float(view.ball_vel[1]))
@@ -150,9 +198,10 @@ def test_the_holders_races_and_choice_are_the_plain_computation(seed: int, n_opp
         if n_opps:
             t = O._reach_times(pl.opp_pos, pts, pl.opp_reach, pl.opp_speed, O.OPP_START) + pl.opp_delay[:, None]
             assert pl._path_margin(pts, ts) == float((t - ts[None, :]).min())
-    # the whole choice, through every generator (shots, passes, dribbles)
-    options = pl.shots() + pl.passes() + pl.dribbles()
-    assert all(math.isfinite(o.value) for o in options)
+    # all the passes of the kick, raced at once, are the pass-by-pass races' (risky ones too)
+    for risky in (O.RISKY, O.PASS_MARGIN, -3.0):
+        pl.risky = risky
+        assert pl.passes() == _passes_reference(pl)
 
 
 @pytest.mark.parametrize("n_opps", [0, 3, 11])

@@ -217,6 +217,50 @@ class Planner:
         first[-1] = max(first[-1], mate_t[j])
         return float((self._opp_times(pts[: j + 1, 0], pts[: j + 1, 1]) - first).min())
 
+    def _races(self, races: list[tuple[np.ndarray, np.ndarray, float, float, float]]) -> list[float]:
+        """`[self._race(*r) for r in races]`, computed for all the races at once: the paths laid end
+        to end, the same arithmetic element by element, each race's minimum taken over its own
+        points (a minimum does not depend on the order it is taken in)."""
+        if not races:
+            return []
+        sizes = [len(r[1]) for r in races]
+        starts = np.cumsum([0] + sizes[:-1])
+        pts = np.concatenate([r[0] for r in races])
+        ts = np.concatenate([r[1] for r in races])
+        d = np.hypot(pts[:, 0] - np.repeat([r[2] for r in races], sizes),
+                     pts[:, 1] - np.repeat([r[3] for r in races], sizes))
+        mate_t = np.maximum(d - MATE_REACH, 0.0) / np.repeat([r[4] for r in races], sizes) + (d > MATE_REACH)
+        wins = np.flatnonzero(mate_t <= ts)
+        first_win = np.searchsorted(wins, starts).tolist()
+        wins_l, mate_l, ts_l = wins.tolist(), mate_t.tolist(), ts.tolist()
+        out: list[float] = []
+        ends: list[int] = []  # the receiving point's index (in `pts`) of each race he can receive
+        for start, size, w in zip(starts.tolist(), sizes, first_win, strict=True):
+            last = start + size - 1
+            if w < len(wins_l) and wins_l[w] <= last:
+                ends.append(wins_l[w])
+            elif mate_l[last] <= ts_l[last] + 1.0:
+                ends.append(last)
+            else:
+                out.append(-math.inf)
+                continue
+            out.append(math.inf)  # with nobody to reach it; else set below
+        if not ends or len(self.opps) == 0:
+            return out
+        received = [k for k, m in enumerate(out) if m == math.inf]
+        keep = np.zeros(len(ts), dtype=bool)
+        for k, end in zip(received, ends, strict=True):
+            keep[int(starts[k]):end + 1] = True
+        first = ts[keep]  # a copy
+        seg = np.cumsum([0] + [end + 1 - int(starts[k]) for k, end in zip(received, ends, strict=True)])
+        at = seg[1:] - 1  # each race's receiving point in `first`
+        first[at] = np.maximum(first[at], mate_t[ends])
+        t = self._opp_times(pts[keep, 0], pts[keep, 1]) - first
+        margins = np.minimum.reduceat(t.min(axis=0), seg[:-1]).tolist()
+        for k, m in zip(received, margins, strict=True):
+            out[k] = m
+        return out
+
     # ---------------------------------------------------------------- options
 
     def shots(self) -> list[Option]:
@@ -246,6 +290,8 @@ class Planner:
         v = self.w.view
         bx, by = self.ball.x, self.ball.y
         out = []
+        targets: list[tuple[float, float, list[tuple[float, bool, int]]]] = []  # (tx, ty, its kicks)
+        races: list[tuple[np.ndarray, np.ndarray, float, float, float]] = []  # `_race`'s arguments
         offside = self._offside_x()
         for k in self.mates:
             if v.goalie[k]:
@@ -264,7 +310,7 @@ class Planner:
                 if not PASS_MIN <= L <= PASS_MAX:
                     continue
                 ux, uy = dx / L, dy / L
-                best = None
+                kicks = []
                 for end in PASS_END_SPEEDS:
                     wanted = min(end + L * (1.0 - self.decay), float(self.me.sp.ball_speed_max))
                     fs = self._first_speed(ux, uy, wanted)
@@ -274,20 +320,28 @@ class Planner:
                     pts, ts = _ball_path(bx, by, ux, uy, speed, self.decay, L, 1 if several else 0)
                     if math.hypot(pts[-1, 0] - bx, pts[-1, 1] - by) < L - 1.0:
                         continue  # stops short
-                    margin = self._race(pts, ts, mx, my, ptype.player_speed_max)
-                    if margin < self.risky:
-                        continue
-                    if best is None or margin > best[0]:
-                        best = (margin, speed, several)
-                if best is None:
+                    kicks.append((speed, several, len(races)))
+                    races.append((pts, ts, mx, my, ptype.player_speed_max))
+                targets.append((tx, ty, kicks))
+        # every race of this kick at once (`_races`), then each target's best kick, in order
+        margins = self._races(races)
+        for tx, ty, kicks in targets:
+            best = None
+            for speed, several, r in kicks:
+                margin = margins[r]
+                if margin < self.risky:
                     continue
-                margin, speed, several = best
-                # a receiver under pressure loses it: the nearest opponent to the receiving point
-                free = float(np.hypot(self.opp_pos[:, 0] - tx, self.opp_pos[:, 1] - ty).min()) \
-                    if len(self.opps) else 20.0
-                value = field_value(tx, ty) - 3.0 * max(0.0, 4.0 - free) - 1.0 * max(0.0, 3.0 - margin) \
-                    - (1.0 if several else 0.0) - RISK_COST * max(0.0, PASS_MARGIN - margin)
-                out.append(Option("pass", value, tx, ty, speed, several))
+                if best is None or margin > best[0]:
+                    best = (margin, speed, several)
+            if best is None:
+                continue
+            margin, speed, several = best
+            # a receiver under pressure loses it: the nearest opponent to the receiving point
+            free = float(np.hypot(self.opp_pos[:, 0] - tx, self.opp_pos[:, 1] - ty).min()) \
+                if len(self.opps) else 20.0
+            value = field_value(tx, ty) - 3.0 * max(0.0, 4.0 - free) - 1.0 * max(0.0, 3.0 - margin) \
+                - (1.0 if several else 0.0) - RISK_COST * max(0.0, PASS_MARGIN - margin)
+            out.append(Option("pass", value, tx, ty, speed, several))
         return out
 
     def dribbles(self) -> list[Option]:
