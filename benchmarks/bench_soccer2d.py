@@ -2,7 +2,8 @@
 
 Target (issue 9): <= 44 s per game including the teams' decisions (the real rcssserver with two
 HELIOS-base teams needs ~44 s on this machine); issue 22: >= 10x faster than that (<= 4.4 s).
-Measured with and without writing the .rcg + .rcl.
+Measured with and without writing the .rcg + .rcl. Also one logged `base` vs `scheme` game (seed B's
+experiment's kind of game, about 3x a simple game's CPU), in a fresh process.
 
 Side by side (issue 22): with `BENCH_SOCCER2D_BASELINE=DIR` (a checkout of an earlier commit, e.g.
 `git worktree add DIR COMMIT`), the logged `simple` games and three games of the other teams (`base`
@@ -72,12 +73,18 @@ SIDE_BY_SIDE = (("simple", "simple", 0), ("simple", "simple", 1), ("simple", "si
                 ("scheme", "base", 2), ("simple", "base", 3))
 
 
-def side_by_side(baseline: Path) -> list[str]:
+#: the seed-B experiment's kind of game (Table 4 is mostly these): its cost is set against a simple game's
+BASE_GAME = ("base", "scheme", 1)
+
+
+def side_by_side(baseline: Path, played: dict) -> list[str]:
+    """The side-by-side table; every game's two results are also put in `played[(left, right, seed)]`."""
     here = Path(__file__).resolve().parent.parent
     rows, same = [], True
     for left, right, seed in SIDE_BY_SIDE:
         old = _child(baseline, left, right, seed)
         new = _child(here, left, right, seed)
+        played[(left, right, seed)] = (old, new)
         same = same and old["sha"] == new["sha"]
         rows.append(f"| {left} vs {right}, seed {seed} | {old['cpu']:.1f} | {new['cpu']:.1f} | "
                     f"{old['cpu'] / new['cpu']:.2f}x | {'yes' if old['sha'] == new['sha'] else '**NO**'} |")
@@ -123,7 +130,19 @@ def main() -> str:
     worst = max(medians.values())
     ratio = cpu_medians["with .rcg + .rcl"] / cpu_medians["no logs"]
     baseline = os.environ.get("BENCH_SOCCER2D_BASELINE")
-    extra = side_by_side(Path(baseline)) if baseline else []
+    played: dict = {}
+    extra = side_by_side(Path(baseline), played) if baseline else []
+    if BASE_GAME in played:
+        old, new = played[BASE_GAME]
+        base_line = (f"baseline {old['cpu']:.1f} s CPU, this tree **{new['cpu']:.1f} s** "
+                     f"(**{old['cpu'] / new['cpu']:.2f}x** faster, same bytes: {'yes' if old['sha'] == new['sha'] else 'NO'})")
+    else:
+        new = _child(Path(__file__).resolve().parent.parent, *BASE_GAME)
+        base_line = f"**{new['cpu']:.1f} s** CPU"
+    simple_cpu = cpu_medians["with .rcg + .rcl"]
+    extra = ["", f"A logged `{BASE_GAME[0]}` vs `{BASE_GAME[1]}` game (seed {BASE_GAME[2]}, 6000 cycles, the kind of game "
+             f"of seed B's experiment, in a fresh process): {base_line}; {new['cpu'] / simple_cpu:.1f}x the CPU of a "
+             f"logged simple game here.", *extra]
     if real:
         real_wall, real_score = real[0]
         ours = medians["with .rcg + .rcl"]

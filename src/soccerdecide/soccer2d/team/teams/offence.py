@@ -109,7 +109,7 @@ def _ball_path(sx: float, sy: float, ux: float, uy: float, speed: float, decay: 
                delay: int) -> tuple[np.ndarray, np.ndarray]:
     """Ball positions (n, 2) cycle by cycle until it has rolled `length` m, and their cycles."""
     ds = []  # the distance rolled after each cycle (at most `length`)
-    travelled, s, t = 0.0, speed, delay
+    travelled, s = 0.0, speed
     limit = 60 - delay  # cycles t = delay + 1 .. 60
     while travelled < length and s > 0.05 and len(ds) < limit:
         travelled += s
