@@ -113,6 +113,32 @@ def _passes_reference(pl):
     return out
 
 
+def _shots_reference(pl):
+    bx, by = pl.ball.x, pl.ball.y
+    if math.hypot(O.HALF_LENGTH - bx, by) > O.SHOT_RANGE:
+        return []
+    out = []
+    for ty in np.linspace(-O.GOAL_HALF + 0.9, O.GOAL_HALF - 0.9, 9):
+        dx, dy = O.HALF_LENGTH - bx, float(ty) - by
+        L = math.hypot(dx, dy)
+        ux, uy = dx / L, dy / L
+        fs = pl._first_speed(ux, uy, float(pl.me.sp.ball_speed_max))
+        if fs is None:
+            continue
+        speed, several = fs
+        pts, ts = _ball_path_reference(bx, by, ux, uy, speed, pl.decay, L + 0.5, 1 if several else 0)
+        if pts.shape[0] and math.hypot(pts[-1, 0] - bx, pts[-1, 1] - by) < L - 0.1:
+            continue
+        if len(pl.opps) == 0:
+            margin = math.inf
+        else:
+            t = O._reach_times(pl.opp_pos, pts, pl.opp_reach, pl.opp_speed, O.OPP_START) + pl.opp_delay[:, None]
+            margin = float((t - ts[None, :]).min())
+        if margin >= O.SHOT_MARGIN:
+            out.append(O.Option("shoot", 1000.0 + min(margin, 5.0) - 0.1 * L, O.HALF_LENGTH, float(ty), speed, several))
+    return out
+
+
 def _support_reference(w, index, tx, ty, x_max):
     v = w.view
     bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
@@ -198,6 +224,13 @@ def test_the_holders_races_and_choice_are_the_plain_computation(seed: int, n_opp
         if n_opps:
             t = O._reach_times(pl.opp_pos, pts, pl.opp_reach, pl.opp_speed, O.OPP_START) + pl.opp_delay[:, None]
             assert pl._path_margin(pts, ts) == float((t - ts[None, :]).min())
+    # the shots from near the goal, their margins taken at once, are the shot-by-shot ones
+    for x in (30.0, 36.0, 42.0, 48.0):
+        w.view.pos[9] = (x, float(rng.uniform(-12, 12)))
+        me2 = Me(x, float(w.view.pos[9, 1]), 0.0, 0.0, 0.0, 8000.0, 1.0, me.ptype, me.sp)
+        ball2 = Ball(x + 0.5, me2.y, 0.0, 0.0)
+        shooter = O.Planner(w, me2, ball2)
+        assert shooter.shots() == _shots_reference(shooter)
     # all the passes of the kick, raced at once, are the pass-by-pass races' (risky ones too)
     for risky in (O.RISKY, O.PASS_MARGIN, -3.0):
         pl.risky = risky

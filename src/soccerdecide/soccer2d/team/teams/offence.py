@@ -197,6 +197,16 @@ class Planner:
             return math.inf
         return float((self._opp_times(pts[:, 0], pts[:, 1]) - ts).min())
 
+    def _path_margins(self, paths: list[tuple[np.ndarray, np.ndarray]]) -> list[float]:
+        """`[self._path_margin(pts, ts) for pts, ts in paths]`, for all the paths at once (laid end
+        to end, the same arithmetic element by element, each path's own minimum)."""
+        if not paths or len(self.opps) == 0:
+            return [math.inf] * len(paths)
+        pts = np.concatenate([p for p, _ in paths])
+        ts = np.concatenate([t for _, t in paths])
+        starts = np.cumsum([0] + [len(t) for _, t in paths[:-1]])
+        return np.minimum.reduceat((self._opp_times(pts[:, 0], pts[:, 1]) - ts).min(axis=0), starts).tolist()
+
     def _race(self, pts: np.ndarray, ts: np.ndarray, mx: float, my: float, speed: float) -> float:
         """A pass along `pts` (reached at cycles `ts`) to the team-mate at (mx, my): he receives at the
         first point he reaches no later than the ball (the end point at the latest, where he may be a
@@ -269,6 +279,7 @@ class Planner:
         if d_goal > SHOT_RANGE:
             return []
         out = []
+        shots: list[tuple[float, float, bool, float, np.ndarray, np.ndarray]] = []  # (ty, speed, several, L, path)
         for ty in np.linspace(-GOAL_HALF + 0.9, GOAL_HALF - 0.9, 9):
             dx, dy = HALF_LENGTH - bx, float(ty) - by
             L = math.hypot(dx, dy)
@@ -280,10 +291,13 @@ class Planner:
             pts, ts = _ball_path(bx, by, ux, uy, speed, self.decay, L + 0.5, 1 if several else 0)
             if pts.shape[0] and math.hypot(pts[-1, 0] - bx, pts[-1, 1] - by) < L - 0.1:
                 continue  # it stops short
-            margin = self._path_margin(pts, ts)
+            shots.append((float(ty), speed, several, L, pts, ts))
+        # every shot's margin at once (`_path_margins`), then the shots in order
+        margins = self._path_margins([(pts, ts) for *_, pts, ts in shots])
+        for (ty, speed, several, L, _, _), margin in zip(shots, margins, strict=True):
             if margin >= SHOT_MARGIN:
                 value = 1000.0 + min(margin, 5.0) - 0.1 * L
-                out.append(Option("shoot", value, HALF_LENGTH, float(ty), speed, several))
+                out.append(Option("shoot", value, HALF_LENGTH, ty, speed, several))
         return out
 
     def passes(self) -> list[Option]:
