@@ -139,6 +139,35 @@ def _shots_reference(pl):
     return out
 
 
+def _dribbles_reference(pl):
+    me = pl.me
+    goal = math.degrees(math.atan2(-me.y, O.HALF_LENGTH - me.x))
+    out = []
+    for off in O.DRIBBLE_DIRS:
+        direction = goal + off
+        rad = math.radians(direction)
+        ux, uy = math.cos(rad), math.sin(rad)
+        tx, ty = me.x + O.DRIBBLE_STEP * ux, me.y + O.DRIBBLE_STEP * uy
+        if abs(tx) > O.HALF_LENGTH - 2.0 or abs(ty) > O.HALF_WIDTH - 2.0:
+            continue
+        rel = abs(((direction - me.body) + 180.0) % 360.0 - 180.0)
+        turn = 1.0 if rel > 20.0 else 0.0
+        steps = np.array([1.5, 3.0, 4.5, O.DRIBBLE_STEP])
+        pts = np.column_stack([me.x + steps * ux, me.y + steps * uy])
+        my_t = steps / 0.9 + turn
+        if len(pl.opps):
+            t = O._reach_times(pl.opp_pos, pts, O.OPP_REACH, pl.opp_speed, O.OPP_START)
+            margin = float((t - my_t[None, :]).min())
+        else:
+            margin = math.inf
+        if margin < (O.DRIBBLE_MARGIN if pl.ball.x < O.OWN_THIRD_X else O.RISKY):
+            continue
+        value = O.field_value(tx, ty) - 1.0 - 0.5 * max(0.0, 4.0 - margin) - 3.0 * turn \
+            - O.RISK_COST * max(0.0, O.DRIBBLE_MARGIN - margin)
+        out.append(O.Option("dribble", value, tx, ty, float(direction)))
+    return out
+
+
 def _support_reference(w, index, tx, ty, x_max):
     v = w.view
     bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
@@ -224,6 +253,7 @@ def test_the_holders_races_and_choice_are_the_plain_computation(seed: int, n_opp
         if n_opps:
             t = O._reach_times(pl.opp_pos, pts, pl.opp_reach, pl.opp_speed, O.OPP_START) + pl.opp_delay[:, None]
             assert pl._path_margin(pts, ts) == float((t - ts[None, :]).min())
+    assert pl.dribbles() == _dribbles_reference(pl)
     # the shots from near the goal, their margins taken at once, are the shot-by-shot ones
     for x in (30.0, 36.0, 42.0, 48.0):
         w.view.pos[9] = (x, float(rng.uniform(-12, 12)))

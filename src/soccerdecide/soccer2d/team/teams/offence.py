@@ -70,6 +70,7 @@ PASS_MIN, PASS_MAX = 3.0, 40.0
 PASS_LEADS = (0.0, 3.0, 6.0)
 DRIBBLE_STEP = 6.0  # m: where the dribble takes the ball in about 6-8 cycles
 DRIBBLE_DIRS = (0, -30, 30, -60, 60, -90, 90)
+_DRIBBLE_STEPS = np.array([1.5, 3.0, 4.5, DRIBBLE_STEP])  # m along a dribble: the points raced for
 PRESSED = 3.0  # m: an opponent this near the holder presses him
 STALE = 8  # cycles: players not seen for longer are not trusted as receivers
 
@@ -362,6 +363,8 @@ class Planner:
         me = self.me
         goal = math.degrees(math.atan2(-me.y, HALF_LENGTH - me.x))
         out = []
+        steps = _DRIBBLE_STEPS
+        ways = []  # (direction, tx, ty, turn, ux, uy) of the directions that stay on the field
         for off in DRIBBLE_DIRS:
             direction = goal + off
             rad = math.radians(direction)
@@ -371,15 +374,20 @@ class Planner:
                 continue
             rel = abs(((direction - me.body) + 180.0) % 360.0 - 180.0)
             turn = 1.0 if rel > 20.0 else 0.0  # a turn cycle (and, in the value, a cost against dithering)
-            steps = np.array([1.5, 3.0, 4.5, DRIBBLE_STEP])
-            pts = np.column_stack([me.x + steps * ux, me.y + steps * uy])
-            my_t = steps / 0.9 + turn
-            if len(self.opps):
-                d = np.hypot(self._opp_x - pts[:, 0], self._opp_y - pts[:, 1])
-                t = np.maximum(d - OPP_REACH, 0.0) / self._opp_speed_col + OPP_START  # `_reach_times`
-                margin = float((t - my_t).min())
-            else:
-                margin = math.inf
+            ways.append((direction, tx, ty, turn, ux, uy))
+        if ways and len(self.opps):
+            # every direction's 4 points at once (`_reach_times`'s arithmetic, element by element), each
+            # direction's own minimum
+            ux_a = np.repeat([w[4] for w in ways], len(steps))
+            uy_a = np.repeat([w[5] for w in ways], len(steps))
+            step_a = np.tile(steps, len(ways))
+            my_t = step_a / 0.9 + np.repeat([w[3] for w in ways], len(steps))
+            d = np.hypot(self._opp_x - (me.x + step_a * ux_a), self._opp_y - (me.y + step_a * uy_a))
+            t = np.maximum(d - OPP_REACH, 0.0) / self._opp_speed_col + OPP_START
+            margins = np.minimum.reduceat((t - my_t).min(axis=0), np.arange(0, len(step_a), len(steps))).tolist()
+        else:
+            margins = [math.inf] * len(ways)
+        for (direction, tx, ty, turn, _, _), margin in zip(ways, margins, strict=True):
             if margin < (DRIBBLE_MARGIN if self.ball.x < OWN_THIRD_X else RISKY):
                 continue
             value = field_value(tx, ty) - 1.0 - 0.5 * max(0.0, 4.0 - margin) - 3.0 * turn \
