@@ -109,13 +109,15 @@ def _players(w: WorldModel, ours: bool) -> np.ndarray:
 def _ball_path(sx: float, sy: float, ux: float, uy: float, speed: float, decay: float, length: float,
                delay: int) -> tuple[np.ndarray, np.ndarray]:
     """Ball positions (n, 2) cycle by cycle until it has rolled `length` m, and their cycles."""
-    ds = []  # the distance rolled after each cycle (at most `length`)
-    travelled, s = 0.0, speed
+    ds = []  # the distance rolled after each cycle (at most `length`: `min(travelled, length)`)
+    append = ds.append
+    travelled, s, n = 0.0, speed, 0
     limit = 60 - delay  # cycles t = delay + 1 .. 60
-    while travelled < length and s > 0.05 and len(ds) < limit:
+    while travelled < length and s > 0.05 and n < limit:
         travelled += s
         s *= decay
-        ds.append(min(travelled, length))
+        n += 1
+        append(length if length < travelled else travelled)
     if not ds:
         return np.array([(sx + ux * length, sy + uy * length)]), np.array([float(delay + 1)])
     # the points, made from the distances at once (the same products and sums as point by point)
