@@ -70,6 +70,7 @@ PASS_MIN, PASS_MAX = 3.0, 40.0
 PASS_LEADS = (0.0, 3.0, 6.0)
 DRIBBLE_STEP = 6.0  # m: where the dribble takes the ball in about 6-8 cycles
 DRIBBLE_DIRS = (0, -30, 30, -60, 60, -90, 90)
+_DRIBBLE_STEPS = np.array([1.5, 3.0, 4.5, DRIBBLE_STEP])  # m along a dribble: the points raced for
 PRESSED = 3.0  # m: an opponent this near the holder presses him
 STALE = 8  # cycles: players not seen for longer are not trusted as receivers
 
@@ -108,18 +109,23 @@ def _players(w: WorldModel, ours: bool) -> np.ndarray:
 def _ball_path(sx: float, sy: float, ux: float, uy: float, speed: float, decay: float, length: float,
                delay: int) -> tuple[np.ndarray, np.ndarray]:
     """Ball positions (n, 2) cycle by cycle until it has rolled `length` m, and their cycles."""
-    pts, ts = [], []
-    travelled, s, t = 0.0, speed, delay
-    while travelled < length and s > 0.05 and t < 60:
+    ds = []  # the distance rolled after each cycle (at most `length`: `min(travelled, length)`)
+    append = ds.append
+    travelled, s, n = 0.0, speed, 0
+    limit = 60 - delay  # cycles t = delay + 1 .. 60
+    while travelled < length and s > 0.05 and n < limit:
         travelled += s
         s *= decay
-        t += 1
-        d = min(travelled, length)
-        pts.append((sx + ux * d, sy + uy * d))
-        ts.append(float(t))
-    if not pts:
-        pts, ts = [(sx + ux * length, sy + uy * length)], [float(delay + 1)]
-    return np.array(pts), np.array(ts)
+        n += 1
+        append(length if length < travelled else travelled)
+    if not ds:
+        return np.array([(sx + ux * length, sy + uy * length)]), np.array([float(delay + 1)])
+    # the points, made from the distances at once (the same products and sums as point by point)
+    d = np.array(ds)
+    pts = np.empty((len(ds), 2))
+    pts[:, 0] = sx + ux * d
+    pts[:, 1] = sy + uy * d
+    return pts, np.arange(delay + 1, delay + 1 + len(ds), dtype=float)
 
 
 def _reach_times(players: np.ndarray, pts: np.ndarray, reach: np.ndarray | float,
@@ -153,6 +159,11 @@ class Planner:
         self.opp_goalie = goalie
         speeds = [v.player_types[int(v.type_id[k])].player_speed_max for k in self.opps]
         self.opp_speed = np.array(speeds, dtype=float) if speeds else np.zeros(0)
+        # the same numbers as columns, made once per kick for the races (`_reach_times` per call)
+        self._opp_x, self._opp_y = self.opp_pos[:, 0:1], self.opp_pos[:, 1:2]
+        self._opp_reach_col = self.opp_reach.reshape(-1, 1)
+        self._opp_speed_col = self.opp_speed.reshape(-1, 1)
+        self._opp_delay_col = self.opp_delay[:, None]
         self.rate = kick_rate(me, ball)
         self.max_accel = min(self.rate * float(v.sp.maxpower), float(v.sp.ball_accel_max))
         # the acceleration one kick gives after a preparing kick (the ball placed ahead, kick rate high)
@@ -177,12 +188,27 @@ class Planner:
             return now, False
         return None
 
+    def _opp_times(self, px: np.ndarray, py: np.ndarray) -> np.ndarray:
+        """(opponents, points): `_reach_times(opp_pos, pts, opp_reach, opp_speed, OPP_START) +
+        opp_delay`, on the columns made once per kick (the same arithmetic, element by element)."""
+        d = np.hypot(self._opp_x - px, self._opp_y - py)
+        return np.maximum(d - self._opp_reach_col, 0.0) / self._opp_speed_col + OPP_START + self._opp_delay_col
+
     def _path_margin(self, pts: np.ndarray, ts: np.ndarray) -> float:
         """Smallest (opponent cycles - ball cycles) over the path; +inf with nobody to reach it."""
         if len(self.opps) == 0:
             return math.inf
-        t = _reach_times(self.opp_pos, pts, self.opp_reach, self.opp_speed, OPP_START) + self.opp_delay[:, None]
-        return float((t - ts[None, :]).min())
+        return float((self._opp_times(pts[:, 0], pts[:, 1]) - ts).min())
+
+    def _path_margins(self, paths: list[tuple[np.ndarray, np.ndarray]]) -> list[float]:
+        """`[self._path_margin(pts, ts) for pts, ts in paths]`, for all the paths at once (laid end
+        to end, the same arithmetic element by element, each path's own minimum)."""
+        if not paths or len(self.opps) == 0:
+            return [math.inf] * len(paths)
+        pts = np.concatenate([p for p, _ in paths])
+        ts = np.concatenate([t for _, t in paths])
+        starts = np.cumsum([0] + [len(t) for _, t in paths[:-1]])
+        return np.minimum.reduceat((self._opp_times(pts[:, 0], pts[:, 1]) - ts).min(axis=0), starts).tolist()
 
     def _race(self, pts: np.ndarray, ts: np.ndarray, mx: float, my: float, speed: float) -> float:
         """A pass along `pts` (reached at cycles `ts`) to the team-mate at (mx, my): he receives at the
@@ -190,10 +216,10 @@ class Planner:
         cycle late); the margin by which every opponent is later than the ball up to there, and
         later than the receiver at that point. -inf when he cannot receive it."""
         d = np.hypot(pts[:, 0] - mx, pts[:, 1] - my)
-        mate_t = np.maximum(d - MATE_REACH, 0.0) / speed + np.where(d > MATE_REACH, 1.0, 0.0)
-        wins = np.flatnonzero(mate_t <= ts)
-        if len(wins):
-            j = int(wins[0])
+        mate_t = np.maximum(d - MATE_REACH, 0.0) / speed + (d > MATE_REACH)  # + 1 cycle to start (True: 1.0)
+        wins = mate_t <= ts
+        if wins.any():
+            j = int(wins.argmax())
         elif mate_t[-1] <= ts[-1] + 1.0:
             j = len(ts) - 1
         else:
@@ -202,9 +228,51 @@ class Planner:
             return math.inf
         first = ts[: j + 1].copy()
         first[-1] = max(first[-1], mate_t[j])
-        t = _reach_times(self.opp_pos, pts[: j + 1], self.opp_reach, self.opp_speed, OPP_START) \
-            + self.opp_delay[:, None]
-        return float((t - first[None, :]).min())
+        return float((self._opp_times(pts[: j + 1, 0], pts[: j + 1, 1]) - first).min())
+
+    def _races(self, races: list[tuple[np.ndarray, np.ndarray, float, float, float]]) -> list[float]:
+        """`[self._race(*r) for r in races]`, computed for all the races at once: the paths laid end
+        to end, the same arithmetic element by element, each race's minimum taken over its own
+        points (a minimum does not depend on the order it is taken in)."""
+        if not races:
+            return []
+        sizes = [len(r[1]) for r in races]
+        starts = np.cumsum([0] + sizes[:-1])
+        pts = np.concatenate([r[0] for r in races])
+        ts = np.concatenate([r[1] for r in races])
+        d = np.hypot(pts[:, 0] - np.repeat([r[2] for r in races], sizes),
+                     pts[:, 1] - np.repeat([r[3] for r in races], sizes))
+        mate_t = np.maximum(d - MATE_REACH, 0.0) / np.repeat([r[4] for r in races], sizes) + (d > MATE_REACH)
+        wins = np.flatnonzero(mate_t <= ts)
+        first_win = np.searchsorted(wins, starts).tolist()
+        wins_l, mate_l, ts_l = wins.tolist(), mate_t.tolist(), ts.tolist()
+        out: list[float] = []
+        ends: list[int] = []  # the receiving point's index (in `pts`) of each race he can receive
+        for start, size, w in zip(starts.tolist(), sizes, first_win, strict=True):
+            last = start + size - 1
+            if w < len(wins_l) and wins_l[w] <= last:
+                ends.append(wins_l[w])
+            elif mate_l[last] <= ts_l[last] + 1.0:
+                ends.append(last)
+            else:
+                out.append(-math.inf)
+                continue
+            out.append(math.inf)  # with nobody to reach it; else set below
+        if not ends or len(self.opps) == 0:
+            return out
+        received = [k for k, m in enumerate(out) if m == math.inf]
+        keep = np.zeros(len(ts), dtype=bool)
+        for k, end in zip(received, ends, strict=True):
+            keep[int(starts[k]):end + 1] = True
+        first = ts[keep]  # a copy
+        seg = np.cumsum([0] + [end + 1 - int(starts[k]) for k, end in zip(received, ends, strict=True)])
+        at = seg[1:] - 1  # each race's receiving point in `first`
+        first[at] = np.maximum(first[at], mate_t[ends])
+        t = self._opp_times(pts[keep, 0], pts[keep, 1]) - first
+        margins = np.minimum.reduceat(t.min(axis=0), seg[:-1]).tolist()
+        for k, m in zip(received, margins, strict=True):
+            out[k] = m
+        return out
 
     # ---------------------------------------------------------------- options
 
@@ -214,6 +282,7 @@ class Planner:
         if d_goal > SHOT_RANGE:
             return []
         out = []
+        shots: list[tuple[float, float, bool, float, np.ndarray, np.ndarray]] = []  # (ty, speed, several, L, path)
         for ty in np.linspace(-GOAL_HALF + 0.9, GOAL_HALF - 0.9, 9):
             dx, dy = HALF_LENGTH - bx, float(ty) - by
             L = math.hypot(dx, dy)
@@ -225,16 +294,21 @@ class Planner:
             pts, ts = _ball_path(bx, by, ux, uy, speed, self.decay, L + 0.5, 1 if several else 0)
             if pts.shape[0] and math.hypot(pts[-1, 0] - bx, pts[-1, 1] - by) < L - 0.1:
                 continue  # it stops short
-            margin = self._path_margin(pts, ts)
+            shots.append((float(ty), speed, several, L, pts, ts))
+        # every shot's margin at once (`_path_margins`), then the shots in order
+        margins = self._path_margins([(pts, ts) for *_, pts, ts in shots])
+        for (ty, speed, several, L, _, _), margin in zip(shots, margins, strict=True):
             if margin >= SHOT_MARGIN:
                 value = 1000.0 + min(margin, 5.0) - 0.1 * L
-                out.append(Option("shoot", value, HALF_LENGTH, float(ty), speed, several))
+                out.append(Option("shoot", value, HALF_LENGTH, ty, speed, several))
         return out
 
     def passes(self) -> list[Option]:
         v = self.w.view
         bx, by = self.ball.x, self.ball.y
         out = []
+        targets: list[tuple[float, float, list[tuple[float, bool, int]]]] = []  # (tx, ty, its kicks)
+        races: list[tuple[np.ndarray, np.ndarray, float, float, float]] = []  # `_race`'s arguments
         offside = self._offside_x()
         for k in self.mates:
             if v.goalie[k]:
@@ -253,7 +327,7 @@ class Planner:
                 if not PASS_MIN <= L <= PASS_MAX:
                     continue
                 ux, uy = dx / L, dy / L
-                best = None
+                kicks = []
                 for end in PASS_END_SPEEDS:
                     wanted = min(end + L * (1.0 - self.decay), float(self.me.sp.ball_speed_max))
                     fs = self._first_speed(ux, uy, wanted)
@@ -263,26 +337,36 @@ class Planner:
                     pts, ts = _ball_path(bx, by, ux, uy, speed, self.decay, L, 1 if several else 0)
                     if math.hypot(pts[-1, 0] - bx, pts[-1, 1] - by) < L - 1.0:
                         continue  # stops short
-                    margin = self._race(pts, ts, mx, my, ptype.player_speed_max)
-                    if margin < self.risky:
-                        continue
-                    if best is None or margin > best[0]:
-                        best = (margin, speed, several)
-                if best is None:
+                    kicks.append((speed, several, len(races)))
+                    races.append((pts, ts, mx, my, ptype.player_speed_max))
+                targets.append((tx, ty, kicks))
+        # every race of this kick at once (`_races`), then each target's best kick, in order
+        margins = self._races(races)
+        for tx, ty, kicks in targets:
+            best = None
+            for speed, several, r in kicks:
+                margin = margins[r]
+                if margin < self.risky:
                     continue
-                margin, speed, several = best
-                # a receiver under pressure loses it: the nearest opponent to the receiving point
-                free = float(np.hypot(self.opp_pos[:, 0] - tx, self.opp_pos[:, 1] - ty).min()) \
-                    if len(self.opps) else 20.0
-                value = field_value(tx, ty) - 3.0 * max(0.0, 4.0 - free) - 1.0 * max(0.0, 3.0 - margin) \
-                    - (1.0 if several else 0.0) - RISK_COST * max(0.0, PASS_MARGIN - margin)
-                out.append(Option("pass", value, tx, ty, speed, several))
+                if best is None or margin > best[0]:
+                    best = (margin, speed, several)
+            if best is None:
+                continue
+            margin, speed, several = best
+            # a receiver under pressure loses it: the nearest opponent to the receiving point
+            free = float(np.hypot(self.opp_pos[:, 0] - tx, self.opp_pos[:, 1] - ty).min()) \
+                if len(self.opps) else 20.0
+            value = field_value(tx, ty) - 3.0 * max(0.0, 4.0 - free) - 1.0 * max(0.0, 3.0 - margin) \
+                - (1.0 if several else 0.0) - RISK_COST * max(0.0, PASS_MARGIN - margin)
+            out.append(Option("pass", value, tx, ty, speed, several))
         return out
 
     def dribbles(self) -> list[Option]:
         me = self.me
         goal = math.degrees(math.atan2(-me.y, HALF_LENGTH - me.x))
         out = []
+        steps = _DRIBBLE_STEPS
+        ways = []  # (direction, tx, ty, turn, ux, uy) of the directions that stay on the field
         for off in DRIBBLE_DIRS:
             direction = goal + off
             rad = math.radians(direction)
@@ -292,14 +376,20 @@ class Planner:
                 continue
             rel = abs(((direction - me.body) + 180.0) % 360.0 - 180.0)
             turn = 1.0 if rel > 20.0 else 0.0  # a turn cycle (and, in the value, a cost against dithering)
-            steps = np.array([1.5, 3.0, 4.5, DRIBBLE_STEP])
-            pts = np.column_stack([me.x + steps * ux, me.y + steps * uy])
-            my_t = steps / 0.9 + turn
-            if len(self.opps):
-                t = _reach_times(self.opp_pos, pts, OPP_REACH, self.opp_speed, OPP_START)
-                margin = float((t - my_t[None, :]).min())
-            else:
-                margin = math.inf
+            ways.append((direction, tx, ty, turn, ux, uy))
+        if ways and len(self.opps):
+            # every direction's 4 points at once (`_reach_times`'s arithmetic, element by element), each
+            # direction's own minimum
+            ux_a = np.repeat([w[4] for w in ways], len(steps))
+            uy_a = np.repeat([w[5] for w in ways], len(steps))
+            step_a = np.tile(steps, len(ways))
+            my_t = step_a / 0.9 + np.repeat([w[3] for w in ways], len(steps))
+            d = np.hypot(self._opp_x - (me.x + step_a * ux_a), self._opp_y - (me.y + step_a * uy_a))
+            t = np.maximum(d - OPP_REACH, 0.0) / self._opp_speed_col + OPP_START
+            margins = np.minimum.reduceat((t - my_t).min(axis=0), np.arange(0, len(step_a), len(steps))).tolist()
+        else:
+            margins = [math.inf] * len(ways)
+        for (direction, tx, ty, turn, _, _), margin in zip(ways, margins, strict=True):
             if margin < (DRIBBLE_MARGIN if self.ball.x < OWN_THIRD_X else RISKY):
                 continue
             value = field_value(tx, ty) - 1.0 - 0.5 * max(0.0, 4.0 - margin) - 3.0 * turn \
@@ -417,26 +507,44 @@ def support_position(w: WorldModel, index: int, tx: float, ty: float, x_max: flo
     bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
     if index < SUPPORT_FROM:
         return tx, ty  # defenders and midfielders keep the formation's shape
-    line = offside_line(w) - ONSIDE_GAP
+    # the offside line and the known opponents are the same for every supporter of the team this
+    # cycle: made once, kept in the view
+    cached = v.cache.get("offence_support")
+    if cached is None:
+        ks = [k for k in range(11, 22) if np.isfinite(v.pos[k]).all()]
+        cached = v.cache["offence_support"] = (offside_line(w), v.pos[ks] if ks else np.zeros((0, 2)))
+    line, opps = cached
+    line -= ONSIDE_GAP
     tx = min(tx + FORWARD_PUSH, x_max, max(line, 0.0) if tx + FORWARD_PUSH > 0.0 else HALF_LENGTH)
     if math.hypot(tx - bx, ty - by) > SUPPORT_NEAR:
         return tx, ty
-    ks = [k for k in range(11, 22) if np.isfinite(v.pos[k]).all()]
-    opps = v.pos[ks] if ks else np.zeros((0, 2))
+    cands = [(tx, ty)] + [(tx + r * cos_a, ty + r * sin_a) for r in SUPPORT_RADII for cos_a, sin_a in _SUPPORT_DIRS]
+    cands = [(cx, cy) for cx, cy in cands
+             if not (abs(cx) > HALF_LENGTH - 3.0 or abs(cy) > HALF_WIDTH - 3.0 or (cx > 0.0 and cx > line))
+             and not math.hypot(cx - bx, cy - by) < 5.0]
+    if not cands:
+        return tx, ty
+    # every candidate's nearest opponent and lane clearance at once (`_lane_clearance`'s arithmetic,
+    # element by element)
+    if len(opps):
+        c = np.array(cands)
+        cx_col, cy_col = c[:, 0:1], c[:, 1:2]
+        frees = np.hypot(opps[:, 0] - cx_col, opps[:, 1] - cy_col).min(axis=1).tolist()
+        dx, dy = cx_col - bx, cy_col - by
+        l2 = np.maximum(dx * dx + dy * dy, 1e-6)
+        t = np.clip(((opps[:, 0] - bx) * dx + (opps[:, 1] - by) * dy) / l2, 0.1, 0.9)
+        lanes = np.hypot(opps[:, 0] - (bx + t * dx), opps[:, 1] - (by + t * dy)).min(axis=1).tolist()
+    else:
+        frees = lanes = [20.0] * len(cands)
     best, best_score = (tx, ty), -math.inf
-    cands = [(tx, ty)] + [(tx + r * math.cos(a), ty + r * math.sin(a)) for r in SUPPORT_RADII
-                          for a in np.radians(np.arange(0, 360, 45))]
-    for cx, cy in cands:
-        if abs(cx) > HALF_LENGTH - 3.0 or abs(cy) > HALF_WIDTH - 3.0 or (cx > 0.0 and cx > line):
-            continue
-        d_ball = math.hypot(cx - bx, cy - by)
-        if d_ball < 5.0:
-            continue
-        free = float(np.hypot(opps[:, 0] - cx, opps[:, 1] - cy).min()) if len(opps) else 20.0
-        lane = _lane_clearance(opps, bx, by, cx, cy)
+    for (cx, cy), free, lane in zip(cands, frees, lanes, strict=True):
         score = min(free, 8.0) + 0.7 * min(lane, 5.0) - 0.3 * math.hypot(cx - tx, cy - ty) + 0.05 * cx
         if score > best_score:
             best, best_score = (cx, cy), score
     return best
+
+
+#: (cos, sin) of the 8 directions `support_position` tries around a place
+_SUPPORT_DIRS = [(math.cos(a), math.sin(a)) for a in np.radians(np.arange(0, 360, 45))]
 
 
