@@ -28,12 +28,13 @@ from soccerdecide.soccer2d.team.skills.low import Ball, Me
 MOVING = 0.6  # m/cycle: a slower ball is no pass in flight (pressing as before)
 CONTEST_SLACK = 1.0  # cycles a presser may be later than the first opponent and still go for the ball
 RECEIVER_GAP = 1.0  # m goal-side of the receiving point
+ENABLED = False
 
 
 def contest_pass(w: WorldModel, c: Commands, me: Me, plan: dict, index: int) -> bool:
     """A pass of theirs in flight (the ball free and moving, an opponent first on its path): go for
     the ball or meet the receiver (module docstring). False when this is no such ball."""
-    if plan["opp_control"] or plan["ours_kickable"]:
+    if not ENABLED or plan["opp_control"] or plan["ours_kickable"]:
         return False
     v = w.view
     if math.hypot(float(v.ball_vel[0]), float(v.ball_vel[1])) < MOVING:

@@ -31,6 +31,10 @@ OPEN_SHOT_RANGE = 28.0  # m from the goal centre
 OPEN_SHOT_SURE = 20.0  # m: nearer than this an open shot beats every pass
 OPEN_SHOT_BONUS = 15.0  # value over the ball's field value farther out
 OPEN_SHOT_MARGIN = 0.0  # cycles every field player of theirs must be later than the ball
+LONG_CLEAR = True
+LONG_CLEAR_X = 0.0  # clear long only from our half
+LONG_CLEAR_PRESS = 7.0  # m: ... with an opponent this near the ball
+LONG_CLEAR_GAIN, LONG_CLEAR_COST = 25.0, 5.0
 
 
 class HolderPlanner(offence.Planner):
@@ -70,10 +74,24 @@ class HolderPlanner(offence.Planner):
             out.append(Option("shoot", value, HALF_LENGTH, float(ty), speed, several))
         return out
 
+    def long_clear(self) -> Option | None:
+        """In our half with an opponent near: the ball cleared 40 m forward (`actions.clear_ball`),
+        worth the field value `LONG_CLEAR_GAIN` m ahead of the ball less `LONG_CLEAR_COST` (it is
+        contested where it lands): a pass forward that gains more still wins, sideways play and holding
+        near HELIOS's pressers do not."""
+        bx, by = self.ball.x, self.ball.y
+        if bx >= LONG_CLEAR_X or self.nearest_opp >= LONG_CLEAR_PRESS:
+            return None
+        return Option("clear", offence.field_value(bx + LONG_CLEAR_GAIN, by) - LONG_CLEAR_COST)
+
     def choose(self) -> Option:
         best = super().choose()
         if best.kind == "shoot":
             return best
+        if LONG_CLEAR:
+            clear = self.long_clear()
+            if clear is not None and clear.value > best.value:
+                best = clear
         shots = self.open_shots()
         if shots:
             shot = max(shots, key=lambda o: o.value)
