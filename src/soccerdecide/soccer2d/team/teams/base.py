@@ -305,6 +305,8 @@ class BaseAgent:
         v = w.view
         bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
         tx, ty = strategic_position(self.index, bx, by, defending)
+        if defending and self.offence:
+            tx += defence.step_up(self.index, bx)
         if attacking and self.offence and self.index > 0:
             tx, ty = offence.support_position(w, self.index, tx, ty, X_RANGE[self.index][1])
         if keep_away:
@@ -378,7 +380,7 @@ class BaseAgent:
         if self.defend and not mate_has_ball and self.tackle(w, c, me, plan):
             return
         chasing = self.chase_until >= w.time and not mate_has_ball
-        pressers = plan["pressers"]
+        pressers = defence.pressers(plan, float(w.view.ball_pos[0])) if self.offence else plan["pressers"]
         defending = self.defend and plan["defending"]
         if defending and i in pressers and not chasing:
             if not (self.offence and defence.contest_pass(w, c, me, plan, i)):

@@ -55,3 +55,31 @@ def contest_pass(w: WorldModel, c: Commands, me: Me, plan: dict, index: int) -> 
     tx, ty = rx + RECEIVER_GAP * gx / d, ry + RECEIVER_GAP * gy / d
     move_to(me, tx, ty, c, tolerance=0.5, face=(rx, ry), omni=True)
     return True
+
+
+# ---------------------------------------------------------------------- pressing high
+
+PRESS_HIGH = True
+PRESS_HIGH_X = 0.0  # the ball beyond this (HELIOS's half) and theirs: a third presser, the block steps up
+STEP_UP = 8.0  # m the defending block's places move up with the ball at HELIOS's goal (less nearer the middle)
+
+
+def pressers(plan: dict, bx: float) -> list[int]:
+    """The team's pressers this cycle: the plan's two (the fastest to the ball by the intercept
+    table), and in HELIOS's half a third, the next fastest field player (librcsc's idea: whoever
+    reaches the ball first goes; here the next ones close the holder's short passes too)."""
+    base = list(plan["pressers"])
+    if not PRESS_HIGH or bx <= PRESS_HIGH_X or len(base) < 2:
+        return base
+    field = np.array(plan["cycles"][:11], dtype=float)
+    field[0] = np.inf
+    order = [int(k) for k in np.argsort(field, kind="stable") if np.isfinite(field[k]) and int(k) not in base]
+    return base + order[:1]
+
+
+def step_up(index: int, bx: float) -> float:
+    """How far (m, toward HELIOS's goal) the defending block's place of player `index` moves up with
+    the ball at x = `bx`: up to `STEP_UP` with the ball at HELIOS's goal line, nothing in our half."""
+    if not PRESS_HIGH or index == 0 or bx <= PRESS_HIGH_X:
+        return 0.0
+    return STEP_UP * min(bx - PRESS_HIGH_X, 52.5) / 52.5

@@ -35,6 +35,7 @@ LONG_CLEAR = True
 LONG_CLEAR_X = 0.0  # clear long only from our half
 LONG_CLEAR_PRESS = 7.0  # m: ... with an opponent this near the ball
 LONG_CLEAR_GAIN, LONG_CLEAR_COST = 25.0, 5.0
+HOLD_LIMIT = 6  # cycles of holding (no pass or dribble safe) before the ball is cleared forward anyway
 
 
 class HolderPlanner(offence.Planner):
@@ -78,8 +79,11 @@ class HolderPlanner(offence.Planner):
         """In our half with an opponent near: the ball cleared 40 m forward (`actions.clear_ball`),
         worth the field value `LONG_CLEAR_GAIN` m ahead of the ball less `LONG_CLEAR_COST` (it is
         contested where it lands): a pass forward that gains more still wins, sideways play and holding
-        near HELIOS's pressers do not."""
+        near HELIOS's pressers do not. Anywhere, after `HOLD_LIMIT` cycles of holding (read from a
+        real game: a forward held the ball in place for 35 cycles, no pass or dribble safe)."""
         bx, by = self.ball.x, self.ball.y
+        if self.held >= HOLD_LIMIT:  # nothing safe for a while: the ball goes forward, whatever the risk
+            return Option("clear", math.inf)
         if bx >= LONG_CLEAR_X or self.nearest_opp >= LONG_CLEAR_PRESS:
             return None
         return Option("clear", offence.field_value(bx + LONG_CLEAR_GAIN, by) - LONG_CLEAR_COST)
