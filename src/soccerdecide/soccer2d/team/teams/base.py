@@ -40,7 +40,7 @@ from soccerdecide.soccer2d.team.regions import DEFENCE
 from soccerdecide.soccer2d.team.skills import high
 from soccerdecide.soccer2d.team.skills.intermediate import move_to
 from soccerdecide.soccer2d.team.skills.low import Ball, Me, turn_to
-from soccerdecide.soccer2d.team.teams import defence, holder, offence
+from soccerdecide.soccer2d.team.teams import holder, offence
 from soccerdecide.soccer2d.team.worldmodel import EgoWorld
 
 ActionSelector = Callable[[np.ndarray, EgoWorld], int]
@@ -305,8 +305,6 @@ class BaseAgent:
         v = w.view
         bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
         tx, ty = strategic_position(self.index, bx, by, defending)
-        if defending and self.offence:
-            tx += defence.step_up(self.index, bx)
         if attacking and self.offence and self.index > 0:
             tx, ty = offence.support_position(w, self.index, tx, ty, X_RANGE[self.index][1])
         if keep_away:
@@ -380,11 +378,10 @@ class BaseAgent:
         if self.defend and not mate_has_ball and self.tackle(w, c, me, plan):
             return
         chasing = self.chase_until >= w.time and not mate_has_ball
-        pressers = defence.pressers(plan, float(w.view.ball_pos[0])) if self.offence else plan["pressers"]
+        pressers = plan["pressers"]
         defending = self.defend and plan["defending"]
         if defending and i in pressers and not chasing:
-            if not (self.offence and defence.contest_pass(w, c, me, plan, i)):
-                self.press(w, c, me, plan, block=i == pressers[0])
+            self.press(w, c, me, plan, block=i == pressers[0])
         elif (plan["chaser"] == i and not mate_has_ball) or chasing:
             high.intercept(me, Ball.from_world(w), c, omni=self.defend)
         elif not (self.defend and not mate_has_ball and self.mark(w, c, me, plan)):
