@@ -40,7 +40,7 @@ from soccerdecide.soccer2d.team.regions import DEFENCE
 from soccerdecide.soccer2d.team.skills import high
 from soccerdecide.soccer2d.team.skills.intermediate import move_to
 from soccerdecide.soccer2d.team.skills.low import Ball, Me, turn_to
-from soccerdecide.soccer2d.team.teams import holder, offence
+from soccerdecide.soccer2d.team.teams import offence
 from soccerdecide.soccer2d.team.worldmodel import EgoWorld
 
 ActionSelector = Callable[[np.ndarray, EgoWorld], int]
@@ -321,7 +321,7 @@ class BaseAgent:
         if self.offence:
             self.held = self.held + 1 if self.held_time == w.time - 1 else 0
             self.held_time = w.time
-            opt, status = holder.play_ball(w, ctx, c, self.held)
+            opt, status = offence.play_ball(w, ctx, c, self.held)
             if opt.kind != "hold":
                 self.held_time = -100
             self.brain.decision_seconds.append(_time.perf_counter() - started)
