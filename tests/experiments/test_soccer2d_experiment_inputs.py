@@ -52,6 +52,9 @@ def human_examples(tmp_path_factory):
      "unknown opponent 'helios2003' for Table 4 (choose from base, scheme, helios)"),
     (["--opponents", "base,base"], "--opponents must not repeat an opponent"),
     (["--opponents", ","], "--opponents needs at least one opponent"),
+    (["--attributes", "seedb,lanes"], "--attributes: unknown attribute set 'lanes' (choose from seedb, seedb+lanes)"),
+    (["--attributes", "seedb+lanes"], "--attributes must include seedb (seed B's 35 attributes: Tables 1-4)"),
+    (["--attributes", "seedb,seedb"], "--attributes must not repeat an attribute set"),
 ])
 def test_bad_options_are_one_line(capsys, tmp_path, argv, message):
     err = _error(capsys, [*argv, "--out", str(tmp_path / "out"), "--no-progress"])
@@ -116,9 +119,13 @@ def test_a_hand_labelled_examples_file_runs_the_whole_evaluation(tmp_path, human
         assert part in printed
     # a human's labels: no team of ours is the teacher, so there is no teacher check
     assert "there is no teacher team to compare the tree team with here" in printed
+    # the seedb+lanes extension needs the training games' replays: said, not run
+    assert "Extension beyond seed B: `seedb+lanes`" in (out / "report.md").read_text()
     res = json.loads((out / "results.json").read_text())
     assert res["data"] == {**res["data"], "source": str(path), "examples": n, "labellers": ["human"]}
     assert res["training_games"] == [] and res["comparison"] == {}
+    assert res["extensions"]["seedb+lanes"]["ran"] is False
+    assert all(m["team"] != "tree_lanes" for m in res["table4"]["games"])
     assert not (out / "examples.csv").exists()  # the given file is the data
     text = (out / "report.md").read_text()
     assert f"{n} examples read from `{path}`" in text and "labelled by human" in text

@@ -45,6 +45,10 @@ def add_experiment_command(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--opponents", default="base,scheme",
                    help="Table 4's opponents, comma-separated (default base,scheme: the tree and the scheme team "
                         "against base, the tree against scheme)")
+    p.add_argument("--attributes", default="seedb,seedb+lanes",
+                   help="attribute sets whose trees are evaluated, comma-separated (default seedb,seedb+lanes): "
+                        "seedb is seed B's 35 attributes (Tables 1-4, always); seedb+lanes the extension with "
+                        "team-mates' freedom and pass/shot lanes, in its own rows (docs/experiment2d.md)")
     p.add_argument("--match-logs", action="store_true", help="write the Table 4 games' logs too (default: not)")
     p.add_argument("--no-compare", action="store_true", help="skip FRBCS and the MLP")
     p.add_argument("--seed", type=int, default=0, help="master seed of games, draws and learners (default 0)")
@@ -77,7 +81,8 @@ def experiment_config(args: argparse.Namespace):
         test_cycles=args.test_cycles, match_games=args.match_games, match_cycles=args.match_cycles,
         opponents=tuple(v.strip() for v in args.opponents.split(",") if v.strip()), match_logs=args.match_logs,
         compare=not args.no_compare, seed=args.seed, jobs=args.jobs, kick_off_wait=args.kick_off_wait,
-        gzip_logs=not args.plain_logs)
+        gzip_logs=not args.plain_logs,
+        attributes=tuple(v.strip() for v in args.attributes.split(",") if v.strip()))
 
 
 def run_experiment_cmd(args: argparse.Namespace) -> int:

@@ -1,6 +1,7 @@
 """A 2D team whose ball holder consults a trained model (seed B, section 3.4): `model:PATH`.
 
-Whenever one of its players can kick the ball, the 35 attributes of its egocentric world model go to
+Whenever one of its players can kick the ball, the 35 attributes of its egocentric world model (and,
+for a model of the `seedb+lanes` extension, the lane columns its feature names list, `team.lanes`) go to
 a `DecisionEngine` (any model file: C4.5, FRBCS, MLP) and the answer is one of the 15 meta-level
 actions; otherwise the player plays the base team's behaviour ("move to strategic position",
 "search ball", interception, set plays). The model's labels may be the action numbers (as in seed
@@ -22,10 +23,12 @@ from pathlib import Path
 import numpy as np
 
 from soccerdecide.engine.consistency import Consistency, DecisionFilter
-from soccerdecide.engine.engine import DecisionEngine
+from soccerdecide.engine.engine import DecisionEngine, first_difference
 from soccerdecide.errors import ModelFileError, SoccerdecideError
+from soccerdecide.modelfile import read_model_file
 from soccerdecide.soccer2d.team.actions import Action
 from soccerdecide.soccer2d.team.attributes import ATTRIBUTE_NAMES, impute_unknowns
+from soccerdecide.soccer2d.team.lanes import attribute_names_of, full_row
 from soccerdecide.soccer2d.team.teams import register_team
 from soccerdecide.soccer2d.team.teams.base import BaseTeam
 from soccerdecide.soccer2d.team.worldmodel import EgoWorld
@@ -47,7 +50,13 @@ class ModelSelector:
     """attributes -> action number, through the decision engine's fast path."""
 
     def __init__(self, path: str | Path, consistency: Consistency | None = None) -> None:
-        self.engine = DecisionEngine.load(path, feature_names=list(ATTRIBUTE_NAMES), domain="soccer2d")
+        names = list(read_model_file(path)["feature_names"])  # checked before the model is rebuilt
+        if names[:len(ATTRIBUTE_NAMES)] != list(ATTRIBUTE_NAMES):
+            raise ModelFileError(f"{path}: model features do not match the domain's "
+                                 f"({first_difference(names, list(ATTRIBUTE_NAMES))})")
+        self.engine = DecisionEngine.load(path, feature_names=names, domain="soccer2d")
+        # seed B's 35 attributes, or the `seedb+lanes` extension's: the extra columns the model names
+        self.extra = attribute_names_of(self.engine.feature_names, str(path))
         self.consistency = consistency or Consistency()
         self._filters: dict[int, DecisionFilter] = {}
         self.actions = _action_numbers(self.engine.label_names, str(path))
@@ -58,16 +67,21 @@ class ModelSelector:
     def _decide(self, attributes: np.ndarray) -> int:
         x = np.asarray(attributes, dtype=np.float64)
         if self.impute and np.isnan(x).any():
-            x = impute_unknowns(x, ATTRIBUTE_NAMES)
+            x = impute_unknowns(x, self.engine.feature_names)
         return self.engine.decide(x)
 
+    def row(self, attributes: np.ndarray, ego: EgoWorld) -> np.ndarray:
+        """The model's input row: the 35 attributes, and the extension's columns from the same ego view."""
+        return full_row(ego, self.extra, attributes) if self.extra else attributes
+
     def __call__(self, attributes: np.ndarray, ego: EgoWorld) -> int:
+        x = self.row(attributes, ego)
         if self.consistency.per_cycle:
-            return int(self.actions[self._decide(attributes)])
+            return int(self.actions[self._decide(x)])
         filt = self._filters.get(ego.unum)
         if filt is None:
             filt = self._filters[ego.unum] = self.consistency.new_filter()
-        return int(self.actions[filt.step(lambda: attributes, self._decide)])
+        return int(self.actions[filt.step(lambda: x, self._decide)])
 
 
 def model_team(name: str, path: str | Path) -> BaseTeam:

@@ -93,6 +93,9 @@ class Soccer2dExperimentConfig:
     jobs: int = 1
     kick_off_wait: int | None = None
     gzip_logs: bool = True
+    #: attribute sets whose trees are evaluated: 'seedb' (seed B's 35: Tables 1-4, always) and the
+    #: 'seedb+lanes' extension (its own rows, `soccer2d_lanes`)
+    attributes: tuple[str, ...] = ("seedb", "seedb+lanes")
 
     @classmethod
     def reduced(cls, **overrides: Any) -> Soccer2dExperimentConfig:
@@ -131,6 +134,21 @@ class Soccer2dExperimentConfig:
             raise SoccerdecideError("--opponents must not repeat an opponent")
         for name in self.opponents:
             pairing(name)
+        from soccerdecide.soccer2d.team.lanes import ATTRIBUTE_SETS, SEEDB
+
+        for name in self.attributes:
+            if name not in ATTRIBUTE_SETS:
+                raise SoccerdecideError(f"--attributes: unknown attribute set '{name}' (choose from "
+                                        f"{', '.join(ATTRIBUTE_SETS)})")
+        if len(set(self.attributes)) != len(self.attributes):
+            raise SoccerdecideError("--attributes must not repeat an attribute set")
+        if SEEDB not in self.attributes:
+            raise SoccerdecideError("--attributes must include seedb (seed B's 35 attributes: Tables 1-4)")
+
+    @property
+    def lanes(self) -> bool:
+        """The `seedb+lanes` extension runs (it needs training games: its columns come from the replays)."""
+        return "seedb+lanes" in self.attributes and self.examples is None
 
     @property
     def full_size_games(self) -> bool:
@@ -183,8 +201,9 @@ def _log_paths(folder: Path, stem: str, gz: bool) -> tuple[Path, Path]:
 
 # ---- tasks (pure functions of their arguments; run through parallel.ordered_map) ---------------------
 def play_training_game(index: int, seed: int, cycles: int, logs: str, gz: bool, kick_off_wait: int | None,
-                       label_sides: str) -> dict[str, Any]:
-    """Scheme team vs base team (the scheme team left in even games), logged and labelled by the scheme."""
+                       label_sides: str, lanes: bool = False) -> dict[str, Any]:
+    """Scheme team vs base team (the scheme team left in even games), logged and labelled by the scheme;
+    with `lanes`, also every situation's `seedb+lanes` candidate columns (from the same ego view)."""
     from soccerdecide.soccer2d.labels.labelling import example_of
     from soccerdecide.soccer2d.labels.replay import Replay
     from soccerdecide.soccer2d.server.match import Match
@@ -205,7 +224,15 @@ def play_training_game(index: int, seed: int, cycles: int, logs: str, gz: bool, 
     return {"index": index, "seed": seed, "left": result.left, "right": result.right, "score": list(result.score),
             "cycles": result.time, "scheme_side": scheme_side, "agent_errors": result.agent_errors,
             "rcg": rcg.name, "examples": examples, "rules": rule_counts(decisions), "game_s": game_s,
-            "total_s": time.perf_counter() - t0}
+            "total_s": time.perf_counter() - t0, **({"lanes": lane_rows(situations)} if lanes else {})}
+
+
+def lane_rows(situations) -> np.ndarray:
+    """The `seedb+lanes` candidate columns of every situation (rows in order)."""
+    from soccerdecide.soccer2d.team.lanes import LANE_ATTRIBUTE_NAMES, compute_lane_attributes
+
+    return np.array([compute_lane_attributes(s.ego) for s in situations],
+                    dtype=np.float64).reshape(len(situations), len(LANE_ATTRIBUTE_NAMES))
 
 
 def scheme_decisions(situations) -> list:
@@ -238,9 +265,10 @@ def tree_categories(schema) -> tuple[list[int], dict[int, list[float]]]:
 
 
 def fit_tree(size: int, draw: int, rows: np.ndarray, X: np.ndarray, y: np.ndarray, discrete: list[int],
-             cats: dict[int, list[float]], feature_names: list[str], models: str, want_text: bool) -> dict[str, Any]:
-    """C4.5 on the drawn rows: Table 2's sizes and training errors, both trees as model files in `models`,
-    and the pruned tree printed when `want_text`."""
+             cats: dict[int, list[float]], feature_names: list[str], models: str, want_text: bool,
+             cf: float = 0.25, stem: str = "c45") -> dict[str, Any]:
+    """C4.5 on the drawn rows: Table 2's sizes and training errors, both trees as model files in `models`
+    (`<stem>_<size>_d<draw>_<variant>.json`), and the pruned tree printed when `want_text`."""
     from soccerdecide.learn.c45.classifier import C45Classifier
     from soccerdecide.learn.kinds import save_model
 
@@ -249,7 +277,7 @@ def fit_tree(size: int, draw: int, rows: np.ndarray, X: np.ndarray, y: np.ndarra
     # miss one they hold
     cats = {j: sorted(set(v) | set(np.unique(Xs[:, j][~np.isnan(Xs[:, j])]).tolist())) for j, v in cats.items()}
     t0 = time.perf_counter()
-    model = C45Classifier(discrete_features=discrete, categories=cats, classes=list(range(N_ACTIONS))).fit(Xs, ys)
+    model = C45Classifier(cf=cf, discrete_features=discrete, categories=cats, classes=list(range(N_ACTIONS))).fit(Xs, ys)
     fit_s = time.perf_counter() - t0
     out: dict[str, Any] = {
         "size": size, "draw": draw, "fit_s": fit_s,
@@ -261,7 +289,7 @@ def fit_tree(size: int, draw: int, rows: np.ndarray, X: np.ndarray, y: np.ndarra
     out["unpruned_error"] = out["unpruned_errors"] / size
     out["pruned_error"] = out["pruned_errors"] / size
     for variant in VARIANTS:
-        path = Path(models) / f"c45_{size}_d{draw}_{variant}.json"
+        path = Path(models) / f"{stem}_{size}_d{draw}_{variant}.json"
         save_model("c45", model, path, feature_names=feature_names, label_names=list(LABELS), domain="soccer2d",
                    tree=variant)
         out["files"][variant] = f"models/{path.name}"
@@ -309,12 +337,14 @@ def _tree_game(model_file: str, opponent: str, index: int, seed: int, cycles: in
 
 
 def play_test_game(size: int, draw: int, variant: str, index: int, seed: int, cycles: int, model_file: str,
-                   logs: str, gz: bool, kick_off_wait: int | None) -> dict[str, Any]:
-    """One test game of a tree vs the base team; its tree-side situations: scheme vs tree vs online."""
+                   logs: str, gz: bool, kick_off_wait: int | None, lanes: bool = False,
+                   stem: str = "test") -> dict[str, Any]:
+    """One test game of a tree vs the base team; its tree-side situations: scheme vs tree vs online (and
+    with `lanes` their `seedb+lanes` candidate columns, for the held-out set)."""
     from soccerdecide.engine.soccer2d import ModelSelector
     from soccerdecide.soccer2d.labels.replay import Replay
 
-    rcg, rcl = _log_paths(Path(logs), f"test_{size}_d{draw}_{variant}_{index:02d}", gz)
+    rcg, rcl = _log_paths(Path(logs), f"{stem}_{size}_d{draw}_{variant}_{index:02d}", gz)
     t0 = time.perf_counter()
     result, selector, tree_side = _tree_game(model_file, "base", index, seed, cycles, rcg, rcl, kick_off_wait)
     replay = Replay.open(rcg, find_rcl=False, lazy=True)  # no kicks needed (the .rcl stays unread); shows parsed where kickable
@@ -333,7 +363,8 @@ def play_test_game(size: int, draw: int, variant: str, index: int, seed: int, cy
     return {"size": size, "draw": draw, "variant": variant, "game": index, "seed": seed, "tree_side": tree_side,
             "score": [int(tree_goals), int(other_goals)], "cycles": result.time,
             "agent_errors": result.agent_errors, "online_decisions": len(selector.chosen), "rows": rows,
-            "rules": rule_counts(decisions), "X": X, "rcg": rcg.name, "total_s": time.perf_counter() - t0}
+            "rules": rule_counts(decisions), "X": X, "rcg": rcg.name, "total_s": time.perf_counter() - t0,
+            **({"X_lanes": lane_rows(situations)} if lanes else {})}
 
 
 def fit_and_score_learner(kind: str, size: int, X: np.ndarray, y: np.ndarray, rows: np.ndarray,
@@ -403,6 +434,18 @@ class TrainingData:
     dataset: Any  # data.Dataset: 35 attributes + action
     source: str | None  # "examples.csv", or the given examples file
     games: list[dict[str, Any]]  # one row per training game ([] for a given file)
+    lanes: np.ndarray | None = None  # the `seedb+lanes` candidate columns per example (None: not computed)
+    groups: np.ndarray | None = None  # training game index per example
+
+
+@dataclass
+class LanesTree:
+    """The `seedb+lanes` extension: the choice made on training games and its tree (same rows as Table 4's)."""
+
+    choice: dict[str, Any]
+    extra: tuple[str, ...]  # the chosen columns after seed B's 35
+    fit: dict[str, Any]  # fit_tree's row (sizes, errors, files)
+    files: dict[str, str]  # variant -> model file
 
 
 @dataclass
@@ -423,6 +466,8 @@ class HeldOut:
     matches: list[dict[str, Any]]  # one row per Table 4 game
     learners: list[dict[str, Any]]  # FRBCS / MLP per size
     pool: dict[str, Any]  # "truth": the scheme's labels; "pred": (size, draw, variant) -> predictions
+    lanes_tests: list[dict[str, Any]] | None = None  # the extension tree's test games (None: not run)
+    lanes_pred: dict[str, np.ndarray] | None = None  # variant -> its predictions on the held-out set
 
 
 def collect_training_data(cfg: Soccer2dExperimentConfig, given, seeds: dict[str, list[int]], out: Path,
@@ -437,11 +482,16 @@ def collect_training_data(cfg: Soccer2dExperimentConfig, given, seeds: dict[str,
         return TrainingData(given, cfg.examples, [])
     task = bar.add_task("training games (scheme vs base)", total=cfg.games)
     calls = [(play_training_game, (i, seeds["train"][i], cfg.cycles, str(logs), cfg.gzip_logs,
-                                   cfg.kick_off_wait, cfg.label_sides)) for i in range(cfg.games)]
+                                   cfg.kick_off_wait, cfg.label_sides, cfg.lanes)) for i in range(cfg.games)]
     games: list[dict[str, Any]] = []
     examples = []
+    lanes, groups = [], []
     for g in ordered_map(cfg.jobs, calls):
-        examples.extend(g.pop("examples"))
+        mine = g.pop("examples")
+        examples.extend(mine)
+        groups.append(np.full(len(mine), g["index"], dtype=np.int64))
+        if "lanes" in g:
+            lanes.append(g.pop("lanes"))
         g["examples"] = None
         games.append(g)
         bar.advance(task)
@@ -450,7 +500,30 @@ def collect_training_data(cfg: Soccer2dExperimentConfig, given, seeds: dict[str,
     prov = make_provenance("soccerdecide soccer2d experiment", cfg.seed, games=cfg.games, cycles=cfg.cycles,
                            labeller="scheme", sides=cfg.label_sides)
     write_examples(examples, out / "examples.csv", prov)
-    return TrainingData(to_dataset(examples, prov), "examples.csv", games)
+    return TrainingData(to_dataset(examples, prov), "examples.csv", games,
+                        np.vstack(lanes) if lanes else None, np.concatenate(groups) if groups else None)
+
+
+def fit_lanes_tree(cfg: Soccer2dExperimentConfig, data: TrainingData, trees: TreeFits, out: Path, models: Path,
+                   bar) -> LanesTree | None:
+    """The `seedb+lanes` extension: columns and CF chosen on held-out training games, then its tree on the
+    rows of Table 4's faithful tree (the largest size, draw 1)."""
+    from soccerdecide.experiments import soccer2d_lanes as ext
+
+    if data.lanes is None or data.groups is None:
+        return None
+    ds = data.dataset
+    task = bar.add_task("seedb+lanes: choice, tree", total=1)
+    discrete, cats = tree_categories(ds.schema)
+    choice = ext.choose(ds.X, data.lanes, ds.y, data.groups, discrete, cats, cfg.jobs)
+    extra = tuple(choice["chosen"]["attributes"])
+    largest = cfg.sorted_sizes[-1]
+    X = ext.extension_matrix(ds.X, data.lanes, extra)
+    f = fit_tree(largest, 0, trees.draws[(largest, 0)], X, ds.y, discrete, cats,
+                 ext.feature_names(list(ds.feature_names), extra), str(models), True, cf=choice["chosen"]["cf"],
+                 stem="c45lanes")
+    bar.advance(task)
+    return LanesTree(choice, extra, f, {v: str(out / p) for v, p in f["files"].items()})
 
 
 def fit_trees(cfg: Soccer2dExperimentConfig, ds, out: Path, models: Path, bar) -> TreeFits:
@@ -475,24 +548,32 @@ def fit_trees(cfg: Soccer2dExperimentConfig, ds, out: Path, models: Path, bar) -
 
 
 def play_test_games(cfg: Soccer2dExperimentConfig, trees: TreeFits, seeds: dict[str, list[int]], logs: Path,
-                    bar) -> list[dict[str, Any]]:
-    """Step 4: the first `cfg.test_draws` draws' trees, pruned and unpruned, against the base team."""
+                    bar, lanes_tree: LanesTree | None = None) -> tuple[list[dict[str, Any]], list[dict[str, Any]] | None]:
+    """Step 4: the first `cfg.test_draws` draws' trees, pruned and unpruned, against the base team; and the
+    `seedb+lanes` tree (both variants) on the same test seeds (logs `testlanes_*`)."""
     from soccerdecide.parallel import ordered_map
 
     test_keys = [(s, d, v, k) for s in cfg.sorted_sizes for d in range(cfg.test_draws) for v in VARIANTS
                  for k in range(cfg.test_games)]
-    task = bar.add_task("test games (tree vs base)", total=len(test_keys))
+    want_lanes = lanes_tree is not None
     calls = [(play_test_game, (s, d, v, k, seeds["test"][k], cfg.test_cycles, trees.files[(s, d, v)], str(logs),
-                               cfg.gzip_logs, cfg.kick_off_wait)) for s, d, v, k in test_keys]
+                               cfg.gzip_logs, cfg.kick_off_wait, want_lanes)) for s, d, v, k in test_keys]
+    if lanes_tree is not None:
+        largest = cfg.sorted_sizes[-1]
+        calls += [(play_test_game, (largest, 0, v, k, seeds["test"][k], cfg.test_cycles, lanes_tree.files[v],
+                                    str(logs), cfg.gzip_logs, cfg.kick_off_wait, False, "testlanes"))
+                  for v in VARIANTS for k in range(cfg.test_games)]
+    task = bar.add_task("test games (tree vs base)", total=len(calls))
     tests = []
     for g in ordered_map(cfg.jobs, calls):
         tests.append(g)
         bar.advance(task)
-    return tests
+    return tests[:len(test_keys)], (tests[len(test_keys):] if want_lanes else None)
 
 
 def score_held_out(cfg: Soccer2dExperimentConfig, ds, trees: TreeFits, tests: list[dict[str, Any]],
-                   seeds: dict[str, list[int]], logs: Path, bar) -> HeldOut:
+                   seeds: dict[str, list[int]], logs: Path, bar, lanes_tree: LanesTree | None = None,
+                   lanes_tests: list[dict[str, Any]] | None = None) -> HeldOut:
     """Steps 5-6 and 8: Table 4's pairings, every tree on the pooled held-out situations, FRBCS and MLP.
 
     One parallel batch (games, predictions, learners), told apart by position in the batch."""
@@ -505,6 +586,10 @@ def score_held_out(cfg: Soccer2dExperimentConfig, ds, trees: TreeFits, tests: li
     discrete, cats = tree_categories(ds.schema)
     best = trees.files[(largest, 0, "pruned")]
     policies = {TREE_TEAM: f"model:{Path(best).resolve()}", SCHEME_TEAM: SCHEME_TEAM}
+    if lanes_tree is not None:
+        from soccerdecide.experiments.soccer2d_matches import TREE_LANES
+
+        policies[TREE_LANES] = f"model:{Path(lanes_tree.files['pruned']).resolve()}"
     match_calls, serial_calls = game_calls(cfg.opponents, seeds["match"], cfg.match_cycles, policies,
                                            cfg.kick_off_wait, str(logs) if cfg.match_logs else None, cfg.gzip_logs)
     X_pool = np.vstack([g["X"] for g in tests]) if tests else np.zeros((0, X.shape[1]))
@@ -514,32 +599,46 @@ def score_held_out(cfg: Soccer2dExperimentConfig, ds, trees: TreeFits, tests: li
     learner_calls = [(fit_and_score_learner, (kind, s, X, y, trees.draws[(s, 0)], X_pool, feature_names,
                                               derive_seed(cfg.seed, "learner", s), discrete, cats))
                      for kind in kinds for s in sizes]
+    lanes_calls = []
+    if lanes_tree is not None:
+        from soccerdecide.experiments.soccer2d_lanes import extension_matrix
+
+        X_lanes = extension_matrix(X_pool, np.vstack([g["X_lanes"] for g in tests]), lanes_tree.extra) if tests \
+            else np.zeros((0, X.shape[1] + len(lanes_tree.extra)))
+        lanes_calls = [(predict_file, (lanes_tree.files[v], X_lanes)) for v in VARIANTS]
     task = bar.add_task("Table 4 games, learners", total=len(match_calls) + len(serial_calls)
-                        + len(pool_calls) + len(learner_calls))
+                        + len(pool_calls) + len(learner_calls) + len(lanes_calls))
     batch = []
-    for r in ordered_map(cfg.jobs, match_calls + pool_calls + learner_calls):
+    for r in ordered_map(cfg.jobs, match_calls + pool_calls + learner_calls + lanes_calls):
         batch.append(r)
         bar.advance(task)
-    n_matches, n_pool = len(match_calls), len(pool_calls)
+    n_matches, n_pool, n_learners = len(match_calls), len(pool_calls), len(learner_calls)
     matches = batch[:n_matches]
     pool_preds = batch[n_matches:n_matches + n_pool]
-    learners = batch[n_matches + n_pool:]
+    learners = batch[n_matches + n_pool:n_matches + n_pool + n_learners]
+    lanes_pred = dict(zip(VARIANTS, batch[n_matches + n_pool + n_learners:], strict=True)) if lanes_calls else None
     for r in ordered_map(1, serial_calls, local=True):  # runners that must not run in parallel (a real server)
         matches.append(r)
         bar.advance(task)
     pool = {"truth": np.array([r["scheme"] for g in tests for r in g["rows"]], dtype=np.int64),
             "pred": dict(zip(pool_keys, pool_preds, strict=True))}
-    return HeldOut(tests, matches, learners, pool)
+    return HeldOut(tests, matches, learners, pool, lanes_tests, lanes_pred)
 
 
 def write_outputs(cfg: Soccer2dExperimentConfig, out: Path, data: TrainingData, trees: TreeFits, held: HeldOut,
-                  seeds: dict[str, list[int]], timings: dict[str, float], t_start: float) -> Soccer2dExperimentResult:
+                  seeds: dict[str, list[int]], timings: dict[str, float], t_start: float,
+                  lanes_tree: LanesTree | None = None) -> Soccer2dExperimentResult:
     """Steps 7 and 9: results, CSVs, tree.txt, the PNGs, report.md and results.json."""
     t = time.perf_counter()
     sizes = cfg.sorted_sizes
     largest = sizes[-1]
     results = _results(cfg, data.dataset, data.source, data.games, sizes, trees.draws, trees.fits, held.tests,
                        held.matches, held.learners, held.pool, seeds)
+    if "seedb+lanes" in cfg.attributes:
+        results["extensions"] = {"seedb+lanes": _lanes_results(cfg, data.dataset, trees, held, lanes_tree)}
+        if lanes_tree is not None:
+            with atomic_write(out / "tree_lanes.txt") as fh:
+                fh.write("Decision Tree:\n\n" + lanes_tree.fit["tree_text"])
     _write_csvs(out, results, trees.fits, held.tests, held.matches)
     tree_text = next(f["tree_text"] for f in trees.fits if f["size"] == largest and f["draw"] == 0)
     with atomic_write(out / "tree.txt") as fh:
@@ -590,13 +689,18 @@ def run_experiment(cfg: Soccer2dExperimentConfig, out: str | Path, *, console=No
         t = time.perf_counter()
         trees = fit_trees(cfg, data.dataset, out, models, bar)
         timings["trees"] = time.perf_counter() - t
+        lanes_tree = None
+        if cfg.lanes:
+            t = time.perf_counter()
+            lanes_tree = fit_lanes_tree(cfg, data, trees, out, models, bar)
+            timings["lanes_tree"] = time.perf_counter() - t
         t = time.perf_counter()
-        tests = play_test_games(cfg, trees, seeds, logs, bar)
+        tests, lanes_tests = play_test_games(cfg, trees, seeds, logs, bar, lanes_tree)
         timings["test_games"] = time.perf_counter() - t
         t = time.perf_counter()
-        held = score_held_out(cfg, data.dataset, trees, tests, seeds, logs, bar)
+        held = score_held_out(cfg, data.dataset, trees, tests, seeds, logs, bar, lanes_tree, lanes_tests)
         timings["table4_and_learners"] = time.perf_counter() - t
-    return write_outputs(cfg, out, data, trees, held, seeds, timings, t_start)
+    return write_outputs(cfg, out, data, trees, held, seeds, timings, t_start, lanes_tree)
 
 
 def _examples_per_game(games: list[dict[str, Any]], examples) -> list[int]:
@@ -709,6 +813,33 @@ def _comparison(cfg, sizes, draws, y, fits, learners, pool) -> dict[str, Any]:
             comparison[kind] = [{"size": r["size"], "model_size": r["model_size"], "train_acc": r["train_acc"],
                                  **headline(scores(truth, r["pred"], ACTION_NUMBERS))} for r in ls]
     return comparison
+
+
+def _lanes_results(cfg, ds, trees: TreeFits, held: HeldOut, lanes_tree: LanesTree | None) -> dict[str, Any]:
+    """The `seedb+lanes` extension's own rows: its choice, its tree, Table 3 and the held-out set beside the
+    faithful tree of the same rows (Table 4's rows are in `table4`, team `tree_lanes`)."""
+    from dataclasses import replace
+
+    from soccerdecide.experiments.soccer2d_matches import TREE_LANES
+
+    if lanes_tree is None:
+        return {"ran": False, "why": "its columns are computed from the training games' replays, and a given "
+                                     "examples file (--examples) has none"}
+    sizes = cfg.sorted_sizes
+    largest = sizes[-1]
+    row = _table3(replace(cfg, test_draws=1), [largest], trees.draws, ds.y, held.lanes_tests or [])[0]
+    row["category"] = len(sizes)
+    truth = held.pool["truth"]
+    heldout = {v: {"lanes": scores(truth, held.lanes_pred[v], ACTION_NUMBERS),
+                   "seedb": headline(scores(truth, held.pool["pred"][(largest, 0, v)], ACTION_NUMBERS))}
+               for v in VARIANTS} if held.lanes_pred is not None else {}
+    f = lanes_tree.fit
+    return {"ran": True, "team": TREE_LANES, "choice": lanes_tree.choice, "attributes": list(lanes_tree.extra),
+            "tree": {"size": largest, "draw": 0, "cf": lanes_tree.choice["chosen"]["cf"],
+                     **{k: f[k] for k in ("unpruned_size", "unpruned_errors", "unpruned_error", "pruned_size",
+                                          "pruned_errors", "pruned_error")},
+                     "files": f["files"], "text": "tree_lanes.txt"},
+            "table3": row, "heldout": heldout}
 
 
 def _results(cfg, ds, source, training_games, sizes, draws, fits, tests, matches, learners, pool, seeds):

@@ -29,6 +29,9 @@ from soccerdecide.errors import SoccerdecideError
 from soccerdecide.experiments import gamestats
 
 TREE, SCHEME = "tree", "scheme"
+TREE_LANES = "tree_lanes"  # the `seedb+lanes` extension's tree team (experiments.soccer2d_lanes)
+#: extension team -> the learned team whose pairings it joins (it plays wherever that team plays)
+EXTENSION_TEAMS: dict[str, str] = {TREE_LANES: TREE}
 FULL_SIZE_GAMES = 20  # games per pairing at full size (fewer: a reduced run, and the report says so)
 # which of our teams is the teacher that labelled the examples, by the examples' labeller
 TEACHER_TEAMS: dict[str, str] = {"scheme": SCHEME}
@@ -130,9 +133,17 @@ def play_pairing_game(runner: str, target: str, pairing_name: str, game: int, sp
             "rcg": Path(spec.rcg).name if spec.rcg else None, "total_s": time.perf_counter() - t0}
 
 
+def teams_of(p: Pairing, policies: dict[str, str] | None = None) -> tuple[str, ...]:
+    """The pairing's teams, then the extension teams that join it (those with a policy, when given)."""
+    extra = tuple(e for e, base in EXTENSION_TEAMS.items() if base in p.teams and (policies is None or e in policies))
+    return (*p.teams, *extra)
+
+
 def game_calls(names: Sequence[str], seeds: Sequence[int], cycles: int, policies: dict[str, str],
                kick_off_wait: int | None, logs: str | None, gz: bool) -> tuple[list, list]:
-    """(parallel calls, serial calls) of every pairing's games; game k of every team: seeds[k], side by k."""
+    """(parallel calls, serial calls) of every pairing's games; game k of every team: seeds[k], side by k.
+
+    The extension teams (`EXTENSION_TEAMS`) with a policy in `policies` play after the pairing's own teams."""
     parallel, serial = [], []
     for name in names:
         p = pairing(name)
@@ -140,7 +151,7 @@ def game_calls(names: Sequence[str], seeds: Sequence[int], cycles: int, policies
             runner = RUNNERS[p.runner]
         except KeyError:
             raise SoccerdecideError(f"opponent '{name}' needs runner '{p.runner}', which is not registered") from None
-        for team in p.teams:
+        for team in teams_of(p, policies):
             for k, seed in enumerate(seeds):
                 rcg = rcl = None
                 if logs is not None:
@@ -154,52 +165,71 @@ def game_calls(names: Sequence[str], seeds: Sequence[int], cycles: int, policies
     return parallel, serial
 
 
+def _paired(name: str, a: list[dict[str, Any]], b: list[dict[str, Any]], who: str, other: str) -> dict[str, Any]:
+    if [g["seed"] for g in a] != [g["seed"] for g in b] or [g["side"] for g in a] != [g["side"] for g in b]:
+        raise SoccerdecideError(f"pairing '{name}': {who} and {other} did not play the same seeds and sides")
+    d = gamestats.paired_comparison([g["score"] for g in a], [g["score"] for g in b])
+    d["verdict"] = gamestats.verdict(d)
+    return d
+
+
 def summarise(names: Sequence[str], games: list[dict[str, Any]], teacher: str | None) -> dict[str, Any]:
-    """Per pairing: each team's summary, the tree against every other team paired by seed; the teacher check."""
+    """Per pairing: each team's summary, the tree against every other team paired by seed; the teacher check.
+
+    An extension team that played (`EXTENSION_TEAMS`) gets its own summary, its paired comparisons with
+    every other team of the pairing (`paired_extension`) and its own teacher check (`teacher_extension`)."""
     pairings = []
+    extensions_played: list[str] = []
     for name in names:
         p = pairing(name)
         mine = [g for g in games if g["pairing"] == name]
-        by_team = {t: sorted((g for g in mine if g["team"] == t), key=lambda g: g["game"]) for t in p.teams}
+        present = [t for t in teams_of(p) if t in p.teams or any(g["team"] == t for g in mine)]
+        by_team = {t: sorted((g for g in mine if g["team"] == t), key=lambda g: g["game"]) for t in present}
         teams = {t: gamestats.team_summary([g["score"] for g in gs]) for t, gs in by_team.items()}
         paired = {}
         if TREE in by_team:
             for other in p.teams:
                 if other == TREE:
                     continue
-                a, b = by_team[TREE], by_team[other]
-                if [g["seed"] for g in a] != [g["seed"] for g in b] or [g["side"] for g in a] != [g["side"] for g in b]:
-                    raise SoccerdecideError(f"pairing '{name}': {TREE} and {other} did not play the same seeds and sides")
-                d = gamestats.paired_comparison([g["score"] for g in a], [g["score"] for g in b])
-                d["verdict"] = gamestats.verdict(d)
-                paired[other] = d
+                paired[other] = _paired(name, by_team[TREE], by_team[other], TREE, other)
         for t in teams.values():
             t["goal_difference"]["verdict"] = gamestats.verdict(t["goal_difference"])
-        pairings.append({"name": name, **asdict(p), "teams": teams, "paired": paired,
-                         "seeds": [g["seed"] for g in by_team[p.teams[0]]]})
-    return {"pairings": pairings, "teacher": teacher_check(pairings, teacher)}
+        entry = {"name": name, **asdict(p), "teams": teams, "paired": paired,
+                 "seeds": [g["seed"] for g in by_team[p.teams[0]]]}
+        extension = {e: {other: _paired(name, by_team[e], by_team[other], e, other) for other in p.teams}
+                     for e in present if e not in p.teams}
+        if extension:
+            entry["paired_extension"] = extension
+            extensions_played += [e for e in extension if e not in extensions_played]
+        pairings.append(entry)
+    out = {"pairings": pairings, "teacher": teacher_check(pairings, teacher)}
+    if extensions_played:
+        out["teacher_extension"] = {e: teacher_check(pairings, teacher, learned=e) for e in extensions_played}
+    return out
 
 
-def teacher_check(pairings: list[dict[str, Any]], teacher: str | None) -> dict[str, Any]:
+def teacher_check(pairings: list[dict[str, Any]], teacher: str | None, learned: str = TREE) -> dict[str, Any]:
     """The learned team's goal: not worse than the teacher that labelled it.
 
     Evidence: every pairing where the teacher played the same opponent on the same seeds (the paired
-    difference of goal differences, tree - teacher), and every pairing where the teacher was the
-    opponent (the tree's goal difference). Met when no check finds the tree worse (its interval below
-    0); `worst_low` is the lowest interval bound: a deficit larger than that is excluded.
+    difference of goal differences, learned - teacher), and every pairing where the teacher was the
+    opponent (the learned team's goal difference). Met when no check finds the learned team worse (its
+    interval below 0); `worst_low` is the lowest interval bound: a deficit larger than that is excluded.
+    `learned` is the tree team (seed B's attributes) or an extension team.
     """
     if teacher is None:
         return {"teacher": None, "checks": [], "met": None}
     checks = []
     for p in pairings:
-        if teacher in p["paired"]:
-            d = p["paired"][teacher]
-            checks.append({"pairing": p["name"], "kind": "paired", "what": f"{TREE} - {teacher} vs {p['opponent']}",
+        paired = p["paired"] if learned == TREE else p.get("paired_extension", {}).get(learned, {})
+        if teacher in paired:
+            d = paired[teacher]
+            checks.append({"pairing": p["name"], "kind": "paired", "what": f"{learned} - {teacher} vs {p['opponent']}",
                            "mean": d["mean"], "ci": d["ci"], "t_p": d["t_p"], "wilcoxon_p": d["wilcoxon_p"],
                            "n": d["n"], "verdict": d["verdict"]})
-        elif p["opponent"] == teacher and TREE in p["teams"]:
-            d = p["teams"][TREE]["goal_difference"]
-            checks.append({"pairing": p["name"], "kind": "head-to-head", "what": f"{TREE} vs {teacher}",
+        elif p["opponent"] == teacher and learned in p["teams"]:
+            d = p["teams"][learned]["goal_difference"]
+            checks.append({"pairing": p["name"], "kind": "head-to-head", "what": f"{learned} vs {teacher}",
                            "mean": d["mean"], "ci": d["ci"], "t_p": d["t_p"], "wilcoxon_p": d["wilcoxon_p"],
                            "n": d["n"], "verdict": d["verdict"]})
     if not checks:

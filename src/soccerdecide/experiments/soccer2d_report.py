@@ -87,13 +87,15 @@ def _three_ms(d: dict[str, Any]) -> str:
 def table3(res: dict[str, Any]) -> list[str]:
     """Each tree on its own test games: the three scores, the two baselines on the same situations, the paper."""
     rows = []
-    for r in res["table3"]:
-        paper = f"{PAPER_TABLE3[r['size']]:.1f}" if r["size"] in PAPER_TABLE3 else "-"
+    lanes = lanes_extension(res)
+    extension = [(lanes["table3"], f" ({EXTENSION_TITLE})")] if lanes else []
+    for r, tag in [*((r, "") for r in res["table3"]), *extension]:
+        paper = f"{PAPER_TABLE3[r['size']]:.1f}" if r["size"] in PAPER_TABLE3 and not tag else "-"
         for v in ("pruned", "unpruned"):
             c = r[v]
             b = c["baselines"]
             base = [(_three(b[k]) if k in b else "-") for k in ("majority", "prior")]
-            rows.append([r["category"], r["size"], v, c["situations"], _pct(c["accuracy"]),
+            rows.append([r["category"], r["size"], v + tag, c["situations"], _pct(c["accuracy"]),
                          _pct(c["balanced_accuracy"]), _pct(c["macro_f1"]), *base, paper if v == "pruned" else ""])
     return md.table(["Cat.", "Set size", "Tree", "Test situations", "Accuracy (%)", "Balanced accuracy (%)",
                      "Macro-F1 (%)", "Majority baseline: acc. / bal. / F1 (%)",
@@ -205,7 +207,15 @@ def _p(x: float) -> str:
     return "-" if x is None or math.isnan(x) else (f"{x:.3f}" if x >= 0.001 else "< 0.001")
 
 
-TEAM_TITLES = {"tree": "tree (C4.5)", "scheme": "scheme (the teacher)"}
+TEAM_TITLES = {"tree": "tree (C4.5)", "scheme": "scheme (the teacher)",
+               "tree_lanes": "tree_lanes (C4.5, seedb+lanes: extension)"}
+EXTENSION_TITLE = "seedb+lanes: extension"
+
+
+def lanes_extension(res: dict[str, Any]) -> dict[str, Any] | None:
+    """The `seedb+lanes` extension's results when it ran, else None."""
+    e = res.get("extensions", {}).get("seedb+lanes")
+    return e if e and e.get("ran") else None
 
 
 def table4_summary(res: dict[str, Any]) -> list[str]:
@@ -224,18 +234,23 @@ def table4_summary(res: dict[str, Any]) -> list[str]:
 
 def table4_paired(res: dict[str, Any]) -> list[str]:
     """The tree against each other team of a pairing, seed by seed."""
-    rows = [(p, other, d) for p in res["table4"]["pairings"] for other, d in p["paired"].items()]
+    rows = [(p, "tree", other, d) for p in res["table4"]["pairings"] for other, d in p["paired"].items()]
+    rows += [(p, team, other, d) for p in res["table4"]["pairings"]
+             for team, ds in p.get("paired_extension", {}).items() for other, d in ds.items()]
     if not rows:
         return []
     return md.table(["Opponent", "Tree - team, goal difference per game [95% CI]", "Seeds: tree better / same / worse",
                      "Paired t p", "Wilcoxon p", "Reading"],
-                    [[p["opponent"], f"tree - {other}: {_gd(d)}", f"{d['positive']} / {d['zero']} / {d['negative']}",
-                      _p(d["t_p"]), _p(d["wilcoxon_p"]), d["verdict"]] for p, other, d in rows], "lrrrrl")
+                    [[p["opponent"], f"{team} - {other}: {_gd(d)}", f"{d['positive']} / {d['zero']} / {d['negative']}",
+                      _p(d["t_p"]), _p(d["wilcoxon_p"]), d["verdict"]] for p, team, other, d in rows], "lrrrrl")
 
 
-def teacher_text(res: dict[str, Any]) -> str:
-    """The learned team's goal, read from the teacher check."""
-    t = res["table4"]["teacher"]
+def teacher_text(res: dict[str, Any], team: str = "tree") -> str:
+    """The learned team's goal, read from the teacher check (of the tree team, or of an extension team)."""
+    t = res["table4"]["teacher"] if team == "tree" else res["table4"]["teacher_extension"][team]
+    if team != "tree":
+        return teacher_text({**res, "table4": {**res["table4"], "teacher": t}}).replace(
+            "The learned team's goal", f"The extension team's ({team}) goal").replace("the tree team", f"the {team} team")
     if t["teacher"] is None:
         return ("The examples were not labelled by one of our teams, so there is no teacher team to compare the tree "
                 "team with here.")
@@ -437,6 +452,7 @@ def write_report(path: Path, res: dict[str, Any], tree_text: str) -> Path:
            *table4_paired(res), ""] if table4_paired(res) else []),
         teacher_text(res),
         "",
+        *[line for team in res["table4"].get("teacher_extension", {}) for line in (teacher_text(res, team), "")],
         "Every game:",
         "",
         *table4_games(res),
@@ -457,6 +473,7 @@ def write_report(path: Path, res: dict[str, Any], tree_text: str) -> Path:
         tree_text.rstrip("\n"),
         "```",
         "",
+        *lanes_section(res),
         "## FRBCS and MLP on the same examples",
         "",
         f"Accuracy / balanced accuracy / macro-F1 (%) on the held-out set of Figure 6 ({f6['situations']} situations), "
@@ -477,12 +494,56 @@ def write_report(path: Path, res: dict[str, Any], tree_text: str) -> Path:
         "",
         f"Wall time {t['total']:.1f} s with {cfg['jobs']} job(s): training data {t['data']:.1f} s, trees "
         f"{t['trees']:.1f} s, test games {t['test_games']:.1f} s, Table 4 games, held-out scoring and the other "
-        f"learners {t['table4_and_learners']:.1f} s, report and plots {t['report']:.1f} s.",
+        f"learners {t['table4_and_learners']:.1f} s, report and plots {t['report']:.1f} s"
+        + (f" (the seedb+lanes choice and tree: {t['lanes_tree']:.1f} s; its test and Table 4 games are in those "
+           "stages)." if "lanes_tree" in t else "."),
         "",
     ]
     with atomic_write(path) as fh:
         fh.write("\n".join(lines))
     return path
+
+
+def lanes_section(res: dict[str, Any]) -> list[str]:
+    """The `seedb+lanes` extension: what it adds, the choice on training games, its tree, its rows."""
+    e = res.get("extensions", {}).get("seedb+lanes")
+    if not e:
+        return []
+    head = ["## Extension beyond seed B: `seedb+lanes`", ""]
+    if not e["ran"]:
+        return [*head, f"Not run: {e['why']}.", ""]
+    ch = e["choice"]
+    cands = md.table(["Columns added", "CF (%)", "Balanced accuracy (%), mean ± SE", "Accuracy (%)", "Chosen"],
+                     [[" + ".join(c["groups"]) + f" ({c['columns']})", f"{100 * c['cf']:.0f}",
+                       f"{100 * c['mean_balanced_accuracy']:.1f} ± {100 * c['se']:.1f}", _pct(c["mean_accuracy"]),
+                       "yes" if (c["groups"] == ch["chosen"]["groups"] and c["cf"] == ch["chosen"]["cf"]) else ""]
+                      for c in ch["candidates"]], "lrrrl")
+    tree = e["tree"]
+    held = e["heldout"]
+    held_rows = [[f"{v}, {who}", _three(held[v]["lanes"] if who == "seedb+lanes" else held[v]["seedb"])]
+                 for v in ("pruned", "unpruned") for who in ("seedb", "seedb+lanes")] if held else []
+    return [
+        *head,
+        "Not seed B's method: a C4.5 tree on seed B's 35 attributes **plus** what the scheme's pass, clearance and "
+        "outplay rules test and the 35 lack: how free the three nearest visible team-mates are (their distance to "
+        "their nearest visible opponent, m), how far ahead of me they stand (m), the lane margins of a direct pass to "
+        "each and of a shot (cycles), the visible opponents toward the goal (within 20 m and 20 deg) and within 6 m "
+        "(`soccer2d.team.lanes`; all from the player's own egocentric view). The tree team `tree_lanes` plays as "
+        "`model:PATH` like the faithful tree. Seed B's rows above are unchanged.",
+        "",
+        f"**Chosen on the training games only** ({ch['held_out']} held-out folds: {ch['folds']}; {ch['rule']}):",
+        "",
+        *cands,
+        "",
+        f"Chosen: {', '.join(ch['chosen']['attributes'])} at CF {100 * ch['chosen']['cf']:.0f} %. Its tree is "
+        f"fitted on the rows of Table 4's faithful tree ({tree['size']} examples, draw 1): {tree['unpruned_size']} "
+        f"nodes unpruned ({_pct(tree['unpruned_error'])} % training error), {tree['pruned_size']} pruned "
+        f"({_pct(tree['pruned_error'])} %); `{tree['files']['pruned']}`, printed in `{tree['text']}`. Its Table 3 "
+        "rows are marked (seedb+lanes: extension); in Table 4 it is the team `tree_lanes`.",
+        "",
+        *(["On Figure 6's held-out set (the same situations, the same training rows; accuracy / balanced accuracy / "
+           "macro-F1, %):", "", *md.table(["Tree", "Scores"], held_rows, "lr"), ""] if held_rows else []),
+    ]
 
 
 def printed_summary(res: dict[str, Any]) -> list[str]:
@@ -498,4 +559,5 @@ def printed_summary(res: dict[str, Any]) -> list[str]:
            "", "Table 4 (games that decide: goal difference per game with 95% CI and tests):"]
     if reduced_note(res):
         out.append(reduced_note(res))
-    return [*out, "\n".join(table4_totals(res)), "", teacher_text(res)]
+    extension = [teacher_text(res, team) for team in res["table4"].get("teacher_extension", {})]
+    return [*out, "\n".join(table4_totals(res)), "", teacher_text(res), *(["", *extension] if extension else [])]
