@@ -222,12 +222,12 @@ def test_table_4_pairs_the_tree_and_its_teacher_on_the_same_seeds(runs):
     res, _ = runs
     r = res.results
     t4 = r["table4"]
-    assert [(p["opponent"], list(p["teams"])) for p in t4["pairings"]] == [("base", ["tree", "scheme"]),
-                                                                          ("scheme", ["tree"])]
+    assert [(p["opponent"], list(p["teams"])) for p in t4["pairings"]] == [
+        ("base", ["tree", "scheme", "tree_lanes"]), ("scheme", ["tree", "tree_lanes"])]  # + the seedb+lanes extension
     assert t4["full_size"] is False
     with open(res.out / "table4_games.csv") as fh:
         rows = list(csv.DictReader(fh))
-    assert len(rows) == 9
+    assert len(rows) == 15
     seeds = r["seeds"]["match"]
     for p in t4["pairings"]:
         for team, summary in p["teams"].items():
@@ -249,6 +249,52 @@ def test_table_4_pairs_the_tree_and_its_teacher_on_the_same_seeds(runs):
     assert all(g["agent_errors"] == 0 for g in t4["games"])
     # the seeds that score the trees are not the seeds the examples came from
     assert r["seeds"]["disjoint"] and not set(r["seeds"]["train"]) & set(seeds + r["seeds"]["test"])
+
+
+@pytest.mark.slow
+def test_the_seedb_lanes_extension_has_its_own_rows(runs):
+    from soccerdecide.experiments.soccer2d_lanes import CANDIDATE_CF, CANDIDATE_GROUPS, pick
+    from soccerdecide.soccer2d.team.lanes import extension_names
+
+    res, _ = runs
+    r = res.results
+    e = r["extensions"]["seedb+lanes"]
+    assert e["ran"] and e["team"] == "tree_lanes"
+    ch = e["choice"]
+    # chosen on the training game only (one game: its two halves), by the stated rule
+    assert ch["folds"] == "the two halves of the training game" and ch["held_out"] == 2
+    assert [(c["groups"], c["cf"]) for c in ch["candidates"]] == [(list(g), cf) for g in CANDIDATE_GROUPS
+                                                                  for cf in CANDIDATE_CF]
+    best = pick(ch["candidates"])
+    assert ch["chosen"] == {"groups": best["groups"], "cf": best["cf"],
+                            "attributes": list(extension_names(tuple(best["groups"])))}
+    assert e["attributes"] == ch["chosen"]["attributes"]
+    # its tree: on the rows of Table 4's faithful tree, the 35 attributes first, as a model file that plays
+    model = C45Classifier.load(res.out / e["tree"]["files"]["pruned"])
+    assert list(model.feature_names_in_) == [*ATTRIBUTE_NAMES, *e["attributes"]]
+    assert e["tree"]["size"] == 300 and e["tree"]["cf"] == ch["chosen"]["cf"]
+    assert (res.out / "tree_lanes.txt").read_text().startswith("Decision Tree:")
+    # Table 3: its own test games (logs testlanes_*), scored like the faithful rows
+    for v in ("pruned", "unpruned"):
+        cell = e["table3"][v]
+        assert cell["situations"] > 0 and 0.0 <= cell["balanced_accuracy"] <= 1.0
+        assert cell["online_agree"] >= 0.95 * cell["online_matched"]  # online = offline from the same ego view
+        assert set(cell["baselines"]) == {"majority", "prior"}
+    assert list((res.out / "logs").glob("testlanes_300_d0_pruned_00.rcg*"))
+    assert set(e["heldout"]) == {"pruned", "unpruned"}
+    assert e["heldout"]["pruned"]["seedb"] == r["figure6"]["curve"][-1]["pruned"]["per_draw"][0]
+    # Table 4: the extension team on the tree's seeds and sides, and its own teacher check
+    t4 = r["table4"]
+    for p in t4["pairings"]:
+        assert p["teams"]["tree_lanes"]["games"] == 3
+        assert set(p["paired_extension"]["tree_lanes"]) == set(p["teams"]) - {"tree_lanes"} - (
+            set() if p["opponent"] == "base" else {"scheme"})
+    assert len(t4["teacher_extension"]["tree_lanes"]["checks"]) == 2
+    text = res.report.read_text()
+    for part in ("## Extension beyond seed B: `seedb+lanes`", "| pruned (seedb+lanes: extension) |",
+                 "tree_lanes (C4.5, seedb+lanes: extension)", "The extension team's (tree_lanes) goal",
+                 "tree_lanes - scheme:"):
+        assert part in text, part
 
 
 @pytest.mark.slow

@@ -25,6 +25,7 @@ wherever the faithful tree plays (`soccer2d_matches.EXTENSION_TEAMS`), with its 
 from __future__ import annotations
 
 import time
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -66,7 +67,9 @@ def score_candidate(groups_names: tuple[str, ...], cf: float, X: np.ndarray, lan
         tree = C45Classifier(cf=cf, discrete_features=discrete, categories=c, classes=list(range(15)))
         tree.fit(Xe[train], y[train])
         pred = np.asarray(tree.predict(Xe[mask], tree="pruned"))
-        bal.append(float(balanced_accuracy_score(y[mask], pred)))
+        with warnings.catch_warnings():  # an answer the fold's truth lacks is fine: recall is over the truth
+            warnings.simplefilter("ignore", UserWarning)
+            bal.append(float(balanced_accuracy_score(y[mask], pred)))
         acc.append(float(np.mean(pred == y[mask])))
     return {"groups": list(groups_names), "columns": len(extra), "cf": cf, "balanced_accuracy": bal, "accuracy": acc,
             "mean_balanced_accuracy": float(np.mean(bal)), "mean_accuracy": float(np.mean(acc)),
