@@ -4,6 +4,7 @@ the situations file, the held-out set re-predicted from the model files, Table 4
 and the same numbers for --jobs 1 and --jobs 2."""
 
 import csv
+import json
 import re
 
 import numpy as np
@@ -270,8 +271,8 @@ def test_the_seedb_lanes_extension_has_its_own_rows(runs):
                             "attributes": list(extension_names(tuple(best["groups"])))}
     assert e["attributes"] == ch["chosen"]["attributes"]
     # its tree: on the rows of Table 4's faithful tree, the 35 attributes first, as a model file that plays
-    model = C45Classifier.load(res.out / e["tree"]["files"]["pruned"])
-    assert list(model.feature_names_in_) == [*ATTRIBUTE_NAMES, *e["attributes"]]
+    doc = json.loads((res.out / e["tree"]["files"]["pruned"]).read_text())
+    assert doc["feature_names"] == [*ATTRIBUTE_NAMES, *e["attributes"]]
     assert e["tree"]["size"] == 300 and e["tree"]["cf"] == ch["chosen"]["cf"]
     assert (res.out / "tree_lanes.txt").read_text().startswith("Decision Tree:")
     # Table 3: its own test games (logs testlanes_*), scored like the faithful rows

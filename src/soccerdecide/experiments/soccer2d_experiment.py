@@ -700,7 +700,25 @@ def run_experiment(cfg: Soccer2dExperimentConfig, out: str | Path, *, console=No
         t = time.perf_counter()
         held = score_held_out(cfg, data.dataset, trees, tests, seeds, logs, bar, lanes_tree, lanes_tests)
         timings["table4_and_learners"] = time.perf_counter() - t
+    timings["task_s"] = task_seconds(data, trees, held)
     return write_outputs(cfg, out, data, trees, held, seeds, timings, t_start, lanes_tree)
+
+
+def task_seconds(data: TrainingData, trees: TreeFits, held: HeldOut) -> dict[str, Any]:
+    """The profile of a run: summed wall seconds of each kind of task (in its worker), beside the stages'
+    wall times (with --jobs N, up to N tasks run at once, so a stage's wall time is about its tasks' sum / N)."""
+    def total(rows, key="total_s") -> float:
+        return float(sum(r.get(key, 0.0) for r in rows))
+
+    table4: dict[str, float] = {}
+    for m in held.matches:
+        key = f"{m['team']} vs {m['opponent']}"
+        table4[key] = table4.get(key, 0.0) + m["total_s"]
+    return {"training_games": total(data.games), "training_games_play": total(data.games, "game_s"),
+            "trees": total(trees.fits, "fit_s"), "test_games": total(held.tests),
+            "lanes_test_games": total(held.lanes_tests or []), "table4_games": table4,
+            "learners": {k: total([r for r in held.learners if r["kind"] == k], "fit_s")
+                         for k in sorted({r["kind"] for r in held.learners})}}
 
 
 def _examples_per_game(games: list[dict[str, Any]], examples) -> list[int]:
