@@ -30,6 +30,8 @@ def main() -> str:
     t = r["timings_s"]
     n_train = cfg.games
     n_test = len(cfg.sizes) * cfg.test_draws * 2 * cfg.test_games
+    lanes = "lanes_tree" in t
+    n_test += 2 * cfg.test_games if lanes else 0  # the seedb+lanes tree's own test games (pruned, unpruned)
     n_match = len(r["table4"]["games"])
     n_games = n_train + n_test + n_match
     met = "met" if wall <= TARGET_S else "NOT met"
@@ -45,11 +47,22 @@ def main() -> str:
         "|---|---:|",
         f"| training games + replay + labelling ({n_train} games, {r['data']['examples']} examples) | {t['data']:.1f} |",
         f"| C4.5 trees ({len(cfg.sizes) * cfg.draws}, each written as two model files) | {t['trees']:.1f} |",
+        *([f"| seedb+lanes extension: its choice on held-out training games (6 candidates) and its tree | "
+           f"{t['lanes_tree']:.1f} |"] if lanes else []),
         f"| Table 3 test games ({n_test}) + replay + labelling + classification | {t['test_games']:.1f} |",
         f"| Table 4 games ({n_match}, no logs) + every tree on the held-out set + FRBCS, MLP | "
         f"{t['table4_and_learners']:.1f} |",
         f"| report and plots | {t['report']:.1f} |",
         f"| **total** | **{wall:.1f}** |",
+        "",
+        "Profile: the summed wall seconds of each kind of task in its worker (with 2 jobs a stage takes about "
+        "half its tasks' sum):",
+        "",
+        "| Tasks | Seconds |",
+        "|---|---:|",
+        *[f"| {k.replace('_', ' ')} | {v:.1f} |" for k, v in t["task_s"].items() if not isinstance(v, dict)],
+        *[f"| Table 4: {k} | {v:.1f} |" for k, v in t["task_s"]["table4_games"].items()],
+        *[f"| {k} fits | {v:.1f} |" for k, v in t["task_s"]["learners"].items()],
         "",
         f"Target: default run <= {TARGET_S:.0f} s on this machine: **{met}** ({wall:.0f} s, {jobs} jobs)"
         + (" - measured under load, not the idle machine's figure." if max(load_before[0], load_after[0]) > 2.5

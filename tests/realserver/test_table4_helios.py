@@ -7,6 +7,7 @@ comparison and the teacher check computed from them.
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from soccerdecide.errors import SoccerdecideError
@@ -37,3 +38,26 @@ def test_the_real_server_runner_refuses_other_opponents_and_rounds_cycles():
     assert [real_server_cycles(c) for c in (1, 20, 201, 6000)] == [20, 20, 220, 6000]
     with pytest.raises(SoccerdecideError, match="plays HELIOS-base only, not 'base'"):
         real_server_game(GameSpec("tree", "scheme", "base", 0, 100, "l"))
+
+
+def test_the_seedb_lanes_tree_team_plays_the_helios_pairing(real_stack, tmp_path):
+    """The extension's team joins the pairing (its lane columns computed from the real server's ego view)."""
+    from soccerdecide.learn.c45.classifier import C45Classifier
+    from soccerdecide.learn.kinds import save_model
+    from soccerdecide.soccer2d.team.attributes import ATTRIBUTE_NAMES
+    from soccerdecide.soccer2d.team.lanes import GROUPS
+
+    extra = list(GROUPS["free"])
+    rng = np.random.default_rng(0)
+    X = rng.normal(size=(80, 35 + len(extra)))
+    y = np.where(X[:, 35] > 0, 0, 2)  # DRIBBLE or DIRECT_PASS_ATTACK by the first mate's freedom
+    model = tmp_path / "lanes.json"
+    save_model("c45", C45Classifier(classes=list(range(15))).fit(X, y), model,
+               feature_names=[*ATTRIBUTE_NAMES, *extra], label_names=[str(a) for a in range(1, 16)],
+               domain="soccer2d", tree="pruned")
+    policies = {"tree": "model:t.json", "scheme": "scheme", "tree_lanes": f"model:{model}"}
+    _, serial = game_calls(["helios"], [11], 200, policies, None, str(tmp_path), False)
+    assert [args[-1].team for _, args in serial] == ["tree", "scheme", "tree_lanes"]
+    fn, args = serial[-1]
+    g = fn(*args)
+    assert (g["team"], g["runner"], g["cycles"], g["agent_errors"]) == ("tree_lanes", "rcssserver", 200, 0)
