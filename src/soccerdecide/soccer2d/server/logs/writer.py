@@ -38,11 +38,16 @@ def show_from_physics(time: int, phys, version: int) -> Show:
     for i in range(22):
         players.append(PlayerShow(
             side=SIDE_CHARS[i], unum=UNUMS[i], type_id=types[i],
-            state=states[i] if enabled[i] else 0,
+            state=states[i] if enabled[i] else states[i] & _OFF_PITCH_BITS,
             x=p_l[i][0], y=p_l[i][1], vx=v_l[i][0], vy=v_l[i][1], body=b_l[i], neck=n_l[i], point=None,
             view_quality="h" if phys.high_quality[i] else "l", view_width=w_l[i], focus_point=(0.0, 0.0),
             stamina=st[i], effort=ef[i], recovery=rc[i], capacity=cp[i], focus=None, counts=tuple(counts[i])))
     return Show(time, tuple(ball.tolist()), players)
+
+
+# what rcssserver's log keeps of a disabled player's state (`Player::disable`, `Player::discard`):
+# its cards and the DISCARD bit of a sent-off player (0x100 | 0x40000 | 0x80000; never connected: 0)
+_OFF_PITCH_BITS = 0x100 | 0x40000 | 0x80000
 
 
 def _show_template(version: int) -> str:
@@ -76,7 +81,7 @@ def show_line_from_physics(time: int, phys, version: int) -> str:
     values = ball
     with_capacity = version >= 5
     for i in range(22):
-        state = states[i] if enabled[i] else 0
+        state = states[i] if enabled[i] else states[i] & _OFF_PITCH_BITS
         (x, y), (vx, vy) = pos[i], vel[i]
         values += (SIDE_CHARS[i], UNUMS[i], types[i], hex(state) if state else "0", x, y, vx, vy,
                    body[i], neck[i], "h" if quality[i] else "l", width[i], st[i], ef[i], rc[i])

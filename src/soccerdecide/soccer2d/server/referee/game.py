@@ -60,6 +60,9 @@ class Referee:
         self.stoppage = 0
         self.score = [0, 0]  # left, right
         self.kick_off_side: Side = LEFT
+        # called at the first kick-off, before its play mode (`Stadium::assignPlayerTypes`); the UDP
+        # server sets it (the in-process game's agents keep the types their scene gives them)
+        self.before_first_kick_off: Callable[[], None] | None = None
         self.time_ref = TimeRef(self)
         self.ball_stuck_ref = BallStuckRef(self)
         self.offside_ref = OffsideRef(self)
@@ -132,6 +135,8 @@ class Referee:
             self.phys.recover_all()
         side = LEFT if first_side else RIGHT
         self.place_ball(None, side, 0.0, 0.0)
+        if self.time == 0 and self.before_first_kick_off is not None:
+            self.before_first_kick_off()
         self.change_play_mode(PlayMode.of("kick_off", side))
 
     # ------------------------------------------------------------------ analyse (once per step)

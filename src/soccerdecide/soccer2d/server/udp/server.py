@@ -11,12 +11,16 @@ executing each command when it arrives (`commands.CommandExecutor`, bad ones ans
 `(error illegal_command_form)`); then the server step (`Match.step`), referee messages,
 `sense_body` to every player, the `hear` messages of the says of the cycle (at most one per team
 per listener within `audio_cut_dist`), `see` to each player every 1 / 2 / 3 cycles at narrow /
-normal / wide width (synch-see timing; version 18 clients are synch-see from the start), and
+normal / wide width (synch-see timing; version 18 clients are synch-see from the start and are told
+so with `(ok synch_see)` after their init, as `Player::initObservationMode` does), and
 `see_global` to coaches with their eye on. Without `server::synch_mode` the cycle is
 `simulator_step` ms of wall time and nobody is waited for.
 
 The kick-off is automatic (`auto_mode`): `kick_off_wait` cycles after both teams have all 11
-players, or after `connect_wait` cycles of waiting. The game logs are the match's (.rcg, .rcl),
+players, or after `connect_wait` cycles of waiting. At the first kick-off every player the coach has
+not substituted gets a heterogeneous type (`Team::assignPlayerTypes`: the goalie first, each the
+lowest type still under `pt_max`, so types 0-10 with the defaults), announced with
+`(change_player_type ...)` to players and coaches. The game logs are the match's (.rcg, .rcl),
 named as rcssserver names them (`game_log_fixed_name` or `incomplete.rcg` renamed to
 `DATE-LEFT_n-vs-RIGHT_m.rcg` at the end). The server prints rcssserver's connection lines ("A new
 (v18) player (TEAM 1) connected.") so that scripts written for the real one work.
@@ -129,6 +133,8 @@ class UdpServer:
             reset_state()
 
         self.phys.reset_state = keep_states
+        self.match.ref.before_first_kick_off = self._assign_player_types
+        self.substituted: set[int] = set()  # players whose type the coach or trainer changed
         self.players: list[PlayerClient | None] = [None] * 22
         self.by_addr: dict[tuple[str, int], PlayerClient] = {}
         self.coaches: list[CoachClient] = []
@@ -301,16 +307,21 @@ class UdpServer:
         p.send(f"(init {p.side} {p.unum} {self.phys.playmode})")
         for msg in init_messages(self.sp_sent, self.match.pp, self.match.player_types, p.version):
             p.send(msg)
+        if p.version >= 18:  # `Player::initObservationMode`: synch see from the start, and librcsc waits for this
+            p.send("(ok synch_see)")
 
     def _reconnect(self, main: socket.socket, addr: tuple[str, int], team: str, unum: int) -> None:
         side = "l" if self.match.names[0] == team else ("r" if self.match.names[1] == team else None)
         if side is None or not 1 <= unum <= 11:
-            main.sendto(b"(error no_such_team_or_already_have_11_players)\x00", addr)
+            main.sendto(b"(error no_such_team_or_player)\x00", addr)
             return
         i = (0 if side == "l" else 11) + unum - 1
         p = self.players[i]
         if p is None or p.alive:
-            main.sendto(b"(error no_such_team_or_already_have_11_players)\x00", addr)
+            main.sendto(b"(error no_such_team_or_player)\x00", addr)
+            return
+        if self.phys.card_count[i] >= 2:  # `Stadium::reconnectPlayer`: a sent-off player stays off
+            main.sendto(b"(error red_carded_player)\x00", addr)
             return
         p.addr, p.alive, p.done = addr, True, False
         self.by_addr[addr] = p
@@ -541,6 +552,14 @@ class UdpServer:
         if type_id != 0 and team_types.count(type_id) > int(self.match.pp.pt_max):
             c.send("(error max_of_that_type_on_field)")
             return True
+        self._substitute(i, type_id)
+        c.send(f"(ok change_player_type {unum} {type_id})" if c.side is not None
+               else f"(ok change_player_type {self.match.names[0 if side == 'l' else 1]} {unum} {type_id})")
+        self._broadcast_substitution(side, unum, type_id, to_coaches=False)
+        return True
+
+    def _substitute(self, i: int, type_id: int) -> None:
+        """`Player::substitute`: the new type, full stamina, no cards."""
         ids = self.phys.type_id.copy()
         ids[i] = type_id
         self.phys.set_types(ids)
@@ -548,13 +567,53 @@ class UdpServer:
         self.phys.effort[i] = self.phys.effort_max[i]
         self.phys.recovery[i] = 1.0
         self.phys.capacity[i] = float(self.sp_sent.stamina_capacity)
-        c.send(f"(ok change_player_type {unum} {type_id})" if c.side is not None
-               else f"(ok change_player_type {self.match.names[0 if side == 'l' else 1]} {unum} {type_id})")
+        self.phys.card_count[i] = 0
+        self.substituted.add(i)
+
+    def _broadcast_substitution(self, side: str, unum: int, type_id: int, *, to_coaches: bool = True) -> None:
+        """`Stadium::broadcastSubstitution`: the type to the team's players (and coach), only the
+        number to the others."""
+        ally, enemy = f"(change_player_type {unum} {type_id})", f"(change_player_type {unum})"
         for p in self.players:
-            if p is not None and p.alive:
-                p.send(f"(change_player_type {unum} {type_id})" if p.side == side
-                       else f"(change_player_type {unum})")
-        return True
+            if p is not None and p.alive and p.version >= 7:
+                p.send(ally if p.side == side else enemy)
+        if to_coaches:
+            for c in self.coaches:
+                if c.side is not None and c.version >= 7:
+                    c.send(ally if c.side == side else enemy)
+
+    def _assign_player_types(self) -> None:
+        """`Team::assignPlayerTypes` for both teams at the first kick-off: the goalie first, then
+        the others by number, each player the coach has not substituted gets the lowest type of
+        which fewer than `pt_max` are used (so the defaults give types 0, 1, ..., 10)."""
+        pp, sp = self.match.pp, self.sp_sent
+        if pp.allow_mult_default_type or (int(sp.nr_normal_halfs) == 0 and int(sp.nr_extra_halfs) == 0):
+            return
+        n_types, pt_max = len(self.match.player_types), int(pp.pt_max)
+        for side, base in (("l", 0), ("r", 11)):
+            team = [i for i in range(base, base + 11) if self.players[i] is not None]
+            if not team:
+                continue
+            used: dict[int, int] = {}
+            for i in team:
+                key = int(self.phys.type_id[i]) if i in self.substituted else -1
+                used[key] = used.get(key, 0) + 1
+            order = [i for i in team if self.phys.goalie[i]] + [i for i in team if not self.phys.goalie[i]]
+            for i in order:
+                old = int(self.phys.type_id[i]) if i in self.substituted else -1
+                if old >= 0 and used.get(old, 0) <= pt_max:
+                    continue
+                for t in range(n_types):
+                    if used.get(t, 0) >= pt_max:
+                        continue
+                    used[t] = used.get(t, 0) + 1
+                    used[old] -= 1
+                    if int(self.phys.type_id[i]) != t:
+                        p = self.players[i]
+                        self.out(f"rcssserver changes (player {p.team} {p.unum}) to type {t}")
+                        self._substitute(i, t)
+                        self._broadcast_substitution(side, p.unum, t)
+                    break
 
     def _trainer_command(self, c: CoachClient, name: str, args: list[str]) -> bool:
         """The trainer's move (ball or a player), change_mode, recover, start, check_ball."""
