@@ -175,11 +175,15 @@ def run(spec: dict) -> dict:
         for client in spec["clients"]:
             procs = []
             stdout = (out_dir / f"{client['label']}.out").open("w")
-            for argv in client["argvs"]:
+            for k, argv in enumerate(client["argvs"]):
                 procs.append(started.start(client["label"], argv, env=env, cwd=client.get("cwd") or str(out_dir),
                                            stdout=stdout, stderr=subprocess.STDOUT))
                 if client.get("stagger"):
                     time.sleep(client["stagger"])
+                    if k == 0 and len(client["argvs"]) > 1:
+                        # one process per player, the first the goalie: let it connect first, else on a busy
+                        # machine a field player can take number 1 (and play the goalie's role without catching)
+                        watch.wait_players(client["team"], 1, spec["connect_timeout"])
             n = watch.wait_players(client["team"], client["players"], spec["connect_timeout"])
             outcome["clients"].append({"label": client["label"], "team": client["team"], "connected_at_start": n,
                                        "pids": [p.pid for p in procs]})
