@@ -126,9 +126,24 @@ def _landmark_items(c: VisionContext) -> list[str]:
     px, py, body, neck = c.px, c.py, c.body, c.neck
     half, max_len, close_len = c.half_view, t.flag_max_observation_length, c.visible_distance
     far, too_far, qstep = t.flag_chg_far_length, t.flag_chg_too_far_length, c.qstep_l
-    atan2, hypot, log, exp = math.atan2, math.hypot, math.log, math.exp
+    atan2, hypot, log, exp, fmod = math.atan2, math.hypot, math.log, math.exp, math.fmod
+    pi, two_pi = math.pi, 2.0 * math.pi
     for name, close, x, y in LANDMARKS:
-        ang = normalize_angle(normalize_angle(atan2(y - py, x - px) - body) - neck)
+        # normalize_angle(normalize_angle(atan2(...) - body) - neck), inlined (3 million calls a game)
+        ang = atan2(y - py, x - px) - body
+        if ang > two_pi or ang < -two_pi:
+            ang = fmod(ang, two_pi)
+        if ang < -pi:
+            ang += two_pi
+        if ang > pi:
+            ang -= two_pi
+        ang -= neck
+        if ang > two_pi or ang < -two_pi:
+            ang = fmod(ang, two_pi)
+        if ang < -pi:
+            ang += two_pi
+        if ang > pi:
+            ang -= two_pi
         actual = hypot(x - px, y - py)
         seen = abs(ang) < half and actual < max_len
         if not seen and actual > close_len:
