@@ -35,6 +35,7 @@ NOISE_OFF = ["server::synch_mode=true", "server::auto_mode=false", "server::coac
              "server::fullstate_l=true", "server::ball_rand=0", "server::player_rand=0", "server::kick_rand=0",
              "server::wind_none=true", "server::wind_force=0", "server::wind_rand=0", "server::game_logging=false",
              "server::text_logging=false", "server::team_actuator_noise=false"]
+NOISE_OFF.append("server::fullstate_r=true")  # every player's cycles are counted on its own fullstates
 NOISE_ON = [o for o in NOISE_OFF if not o.split("=")[0].endswith(("_rand", "wind_none", "actuator_noise"))]
 TEAMS = {"l": "PROBE", "r": "EBORP"}
 _FS_BALL = re.compile(r"\(\(b\) ([^ ()]+) ([^ ()]+) ([^ ()]+) ([^ ()]+)\)")
@@ -72,6 +73,16 @@ def _connect(s: socket.socket, port: int, init: str) -> tuple:
         s.settimeout(5.0)
         return addr
     raise TimeoutError(f"no server answered on port {port}")
+
+
+def _fence(s: socket.socket, addr) -> None:
+    """Wait until the server has executed what this player sent: `(score)` is answered on the same
+    socket after the commands before it. So the next player's commands of the cycle come after this
+    player's (a tackle's foul before the fouled player's dash, as in the stored trace): the server
+    reads different clients in no fixed order. What else arrives meanwhile (see, hear) is not used."""
+    _send(s, addr, "(score)")
+    while not _recv(s)[0].startswith("(score"):
+        pass
 
 
 def _trainer(s: socket.socket, addr, commands: list[str]) -> None:
@@ -203,11 +214,14 @@ def record(spec: dict, out: Path) -> None:
         _trainer(trainer, t_addr, [f"(move (ball) {bx} {by} 0 {bvx} {bvy})", *spec.get("setup", []),
                                    "(change_mode play_on)"])
         rows: list[dict] = []
-        by_time: dict[int, int] = {}
         t0 = None
-        fs_time = -1
-        sensed = [-1] * len(players)
-        pending: list[tuple[int, int]] = []
+        # Which row a player's (think) belongs to, counted on the player's own socket: every player gets a
+        # fullstate each cycle (`NOISE_OFF` has fullstate_l and fullstate_r) before that cycle's (think);
+        # row j is the j-th fullstate since the player's first play_on one. Times cannot say it: during a
+        # stopped clock (foul_charge) several cycles have one time, and a think that overtook player 0's
+        # fullstate of its cycle was given the previous cycle's commands again (one dash too many).
+        row_of = [None] * len(players)  # the row of the player's latest fullstate (None: before play_on)
+        pending: list[tuple[int, int | None]] = []
         while len(rows) <= len(script):
             ready, _, _ = select.select(socks, [], [], 5.0)
             if not ready:
@@ -216,30 +230,41 @@ def record(spec: dict, out: Path) -> None:
                 if s not in ready:
                     continue
                 text, _ = _recv(s)
-                if text.startswith("(sense_body "):
-                    sensed[k] = int(text.split()[1])
-                elif k == 0 and text.startswith("(fullstate "):
-                    fs_time = int(text.split()[1])
-                    if "(pmode play_on)" in text and t0 is None:
-                        t0 = fs_time
-                    if t0 is not None:
+                if text.startswith("(fullstate "):
+                    if row_of[k] is not None:
+                        row_of[k] += 1
+                    elif "(pmode play_on)" in text:
+                        row_of[k] = 0
+                    if k == 0 and row_of[0] is not None:
+                        fs_time = int(text.split()[1])
+                        t0 = fs_time if t0 is None else t0
                         ball, state = parse_fullstate(text)
-                        by_time[fs_time] = len(rows)
                         trainer_cmds = spec.get("trainer_script", [])
                         if len(rows) < len(trainer_cmds) and trainer_cmds[len(rows)]:
                             _trainer(trainer, t_addr, trainer_cmds[len(rows)])
                         rows.append({"t": fs_time - t0, "time": fs_time, "ball": ball, "players": state,
                                      "pmode": re.search(r"\(pmode (\w+)\)", text).group(1), "fullstate": text})
                 elif text == "(think)":
-                    pending.append((k, sensed[k]))
-            for k, t in [p for p in pending if p[1] <= fs_time]:
-                pending.remove((k, t))
-                n = by_time.get(t)
-                if n is not None and n < len(script):
-                    for cmd in script[n][k]:
-                        _send(socks[k], addrs[k], cmd)
-                    rows[n].setdefault("cmds", [[] for _ in players])[k] = list(script[n][k])
+                    pending.append((k, row_of[k]))
+            for k, n in [p for p in pending if p[1] is None]:  # before play_on: nothing to send
+                pending.remove((k, n))
                 _send(socks[k], addrs[k], "(done)")
+            # a row's commands go once every player's think of that cycle is in and player 0's row is
+            # recorded (its trainer commands sent first), player by player in order
+            n = min((p[1] for p in pending), default=None)
+            everyone = sorted(k for k, m in pending if m == n) == list(range(len(socks)))
+            if n is not None and n < len(rows) and everyone:
+                pending = [p for p in pending if p[1] != n]
+                todo = [k for k in range(len(socks)) if n < len(script) and script[n][k]]
+                for k in range(len(socks)):
+                    if n < len(script):
+                        for cmd in script[n][k]:
+                            _send(socks[k], addrs[k], cmd)
+                        rows[n].setdefault("cmds", [[] for _ in players])[k] = list(script[n][k])
+                    if k in todo[:-1]:
+                        _fence(socks[k], addrs[k])
+                for k in range(len(socks)):
+                    _send(socks[k], addrs[k], "(done)")
     finally:
         server.terminate()
         server.wait(10)

@@ -111,15 +111,42 @@ def test_the_comparison_can_fail():
     assert ks_2samp(real, wider).pvalue < MIN_P
 
 
+#: the seed of our UDP server's noise in the slow test (`server::random_seed`, which ours takes and
+#: rcssserver's command line does not), so that the test draws the same samples every run
+UDP_SEED = 11
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(NOISE_SPECS))
-def test_our_udp_server_draws_as_the_real_server(real_stack, tmp_path, name):
+def test_our_udp_server_draws_as_the_real_server(tmp_path, name):
+    """Our `soccer2d server`, seeded, through the same recorder: its draws against the stored real
+    samples (the real server seeds its noise from the clock, so a fresh real recording would make the
+    test's outcome change from run to run)."""
     problem = namespace_problem()
     if problem:
         pytest.skip(problem)
-    real_out, ours_out = tmp_path / f"real_{name}.jsonl", tmp_path / f"ours_{name}.jsonl"
-    record_trace(real_stack.rcssserver, real_stack.env(), name, real_out, NOISE_SPECS[name])
-    record_trace(server_wrapper(tmp_path), dict(os.environ), name, ours_out, NOISE_SPECS[name])
-    real, ours = (samples_of(name, read_trace(p)[1]) for p in (real_out, ours_out))
+    ours_out = tmp_path / f"ours_{name}.jsonl"
+    spec = {**NOISE_SPECS[name], "options": [f"server::random_seed={UDP_SEED}"]}
+    record_trace(server_wrapper(tmp_path), dict(os.environ), name, ours_out, spec)
+    real = samples_of(name, read_trace(TRACES / f"{name}.jsonl.gz")[1])
+    ours = samples_of(name, read_trace(ours_out)[1])
     pvalues = compare(real, ours)
     assert min(pvalues.values()) > MIN_P, (name, pvalues)
+
+
+@pytest.mark.slow
+def test_our_udp_server_noise_repeats_with_its_seed(tmp_path):
+    """`server::random_seed=N` gives the same draws twice, another N other draws."""
+    problem = namespace_problem()
+    if problem:
+        pytest.skip(problem)
+    short = {**NOISE_SPECS["dash_noise"], "trainer_script": NOISE_SPECS["dash_noise"]["trainer_script"][-21:],
+             "script": NOISE_SPECS["dash_noise"]["script"][-21:]}
+    runs = []
+    for k, seed in enumerate((UDP_SEED, UDP_SEED, UDP_SEED + 1)):
+        out = tmp_path / f"run{k}.jsonl"
+        record_trace(server_wrapper(tmp_path), dict(os.environ), "dash_noise", out,
+                     {**short, "options": [f"server::random_seed={seed}"]})
+        runs.append([r["players"]["l1"]["x"] for r in read_trace(out)[1][1:21]])
+    assert runs[0] == runs[1]
+    assert runs[0] != runs[2]

@@ -126,17 +126,10 @@ def _check(name: str, header: dict, rows: list[dict]) -> None:
     assert compared >= 10 * len([r for r in rows if "players" in r or "player" in r])
 
 
-#: recordings that are not yet reproducible: during intentional_foul's stopped clock (foul_charge) a
-#: recording through the recorder (of rcssserver under pytest, or of our server under load) sometimes
-#: has one more of the fouled player's dashes executed than the stored one (capacity 130560 against
-#: 130580 at the second row of time 2), so the recorder's matching of commands to stopped-clock cycles
-#: is timing-dependent there. The stored recording is still replayed number for number in-process
-#: (test_stored_real_trace_replayed_number_for_number); issue 24's notes.
-FRESH_NOT_REPRODUCIBLE = {"intentional_foul"}
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", sorted(set(SCRIPTS) - FRESH_NOT_REPRODUCIBLE))
+@pytest.mark.parametrize("name", sorted(SCRIPTS))
 def test_fresh_real_trace_replayed_number_for_number(real_stack, tmp_path, name):
     out = tmp_path / stored_name(name)
     record_trace(real_stack.rcssserver, real_stack.env(), name, out)
@@ -144,7 +137,7 @@ def test_fresh_real_trace_replayed_number_for_number(real_stack, tmp_path, name)
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", sorted(set(SCRIPTS) - FRESH_NOT_REPRODUCIBLE))
+@pytest.mark.parametrize("name", sorted(SCRIPTS))
 def test_our_udp_server_plays_the_stored_trace_as_rcssserver(tmp_path, name):
     """The same recorder, the same UDP messages, our `soccer2d server` in place of rcssserver: every
     value of every `fullstate` the player got, and the play mode, are the real server's."""

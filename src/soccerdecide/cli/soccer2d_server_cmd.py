@@ -28,7 +28,7 @@ def add_server_command(sub: argparse._SubParsersAction) -> None:
                    help="server and player parameters as on rcssserver's command line")
     p.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1, loopback only)")
     p.add_argument("--seed", type=int, default=0, help="seed of the noise, the player order and the types "
-                   "(default 0; player::random_seed also sets the types)")
+                   "(default 0; player::random_seed or server::random_seed set it too, the first winning)")
     p.add_argument("--no-noise", action="store_true", help="switch ball, player and kick noise off")
     p.add_argument("--server-conf", default=None, help="read server parameters from a server.conf first")
     p.add_argument("--player-conf", default=None, help="read player parameters from a player.conf first")
@@ -55,12 +55,34 @@ def parse_options(options: list[str], server_conf: str | None = None, player_con
     return sp, pp
 
 
+def without_server_seed(options: list[str]) -> tuple[list[str], int | None]:
+    """The options without `server::random_seed=N`, and N (None if absent or negative). rcssserver's `Stadium`
+    seeds its noise with it (its command line does not take it: the parameter is not registered);
+    ours does, so that a game through the UDP server can be repeated (it is not a server_param)."""
+    from soccerdecide.errors import SoccerdecideError
+
+    rest, seed = [], None
+    for option in options:
+        name, _, value = option.lstrip("-").partition("=")
+        if name != "server::random_seed":
+            rest.append(option)
+            continue
+        try:
+            seed = int(value)
+        except ValueError:
+            raise SoccerdecideError(f"option {option!r}: server::random_seed takes an integer") from None
+        if seed < 0:  # rcssserver's -1: no seed (ours then keeps --seed)
+            seed = None
+    return rest, seed
+
+
 def run_server(args: argparse.Namespace) -> int:
     from soccerdecide.soccer2d.server.udp.server import UdpServer
 
-    sp, pp = parse_options(args.options, args.server_conf, args.player_conf)
-    seed = int(pp.random_seed) if any(o.lstrip("-").startswith("player::random_seed=") for o in args.options) \
-        else args.seed
+    options, server_seed = without_server_seed(args.options)
+    sp, pp = parse_options(options, args.server_conf, args.player_conf)
+    seed = int(pp.random_seed) if any(o.lstrip("-").startswith("player::random_seed=") for o in options) \
+        else server_seed if server_seed is not None else args.seed
     server = UdpServer(sp, pp, host=args.host, seed=seed, noise=not args.no_noise)
     return server.run(max_wall_seconds=args.max_seconds)
 
