@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 import socket
 import threading
+import time
 
 import pytest
 
@@ -300,6 +301,98 @@ def test_online_coach_changes_a_player_type_and_the_players_are_told():
         assert coach.until("(error") == "(error out_of_range_player_type)"
     finally:
         for c in (coach, mate, opp):
+            c.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)
+
+
+def test_init_by_protocol_version_synch_see_and_parameters_as_rcssserver():
+    """A v18 client (HELIOS-base) is told `(ok synch_see)` after its init (librcsc runs its synch-see
+    timing only then) and gets no v19 parameters (the see-noise rates); a v19 client gets them; a
+    v15 client gets neither those nor the v16-v17 ones, and no synch see."""
+    server, thread, _ = start_server()
+    v18, v19, v15 = Raw(server.player_port), Raw(server.player_port), Raw(server.player_port)
+    try:
+        got = {}
+        for c, version in ((v18, 18), (v19, 19), (v15, 15)):
+            _, rest = c.init(f"(init T{version} (version {version}))" if version != 15 else "(init T15 (version 15))")
+            got[version] = ([parse_message(m) for m in rest], c.recv()[0])
+            if version == 19:
+                break  # a third team is refused; the v15 client joins the v19 client's team below
+        _, rest = v15.init("(init T19 (version 15))")
+        got[15] = ([parse_message(m) for m in rest], v15.recv()[0])
+        for version, (parsed, after) in got.items():
+            sp, ptype = parsed[0].values, parsed[3].values
+            assert ("dist_noise_rate" in sp) == (version >= 19) == ("dist_noise_rate" in ptype), version
+            assert ("max_catch_angle" in sp) == (version >= 17), version
+            assert ("illegal_defense_width" in sp) == (version >= 16), version
+            assert ("unum_far_length" in ptype) == (version >= 18), version
+            assert (after == "(ok synch_see)") == (version >= 18), (version, after)
+    finally:
+        for c in (v18, v19, v15):
+            c.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)
+
+
+def test_first_kick_off_assigns_heterogeneous_types_as_rcssserver():
+    """`Team::assignPlayerTypes` at the first kick-off: the goalie first, each player the lowest type
+    not yet used (`pt_max` 1), so goalie 0, then 1, 2, ...; a type the coach chose is kept; team
+    mates hear the new type, opponents only the number."""
+    server, thread, lines = start_server("server::coach=true")
+    t = Raw(server.trainer_port)
+    a1, a2, a3, b1 = (Raw(server.player_port) for _ in range(4))
+    try:
+        a1.init("(init AA (version 18))")
+        a2.init("(init AA (version 18) (goalie))")
+        a3.init("(init AA (version 18))")
+        b1.init("(init BB (version 18))")
+        t.init("(init (version 19))")
+        t.send("(change_player_type AA 3 1)")  # before the kick-off: kept (and counted)
+        assert t.until("(ok change") == "(ok change_player_type AA 3 1)"
+        t.send("(start)")
+        assert t.until("(ok start") == "(ok start)"
+        assert [int(v) for v in server.phys.type_id[:3]] == [2, 0, 1] and int(server.phys.type_id[11]) == 0
+        assert a3.until("(change_player_type 1") == "(change_player_type 1 2)"
+        assert b1.until("(change_player_type 1") == "(change_player_type 1)"
+        assert "rcssserver changes (player AA 1) to type 2" in lines
+        assert not any("(player AA 2)" in line or "(player BB 1)" in line for line in lines if "changes" in line)
+    finally:
+        for c in (t, a1, a2, a3, b1):
+            c.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)
+
+
+def test_a_sent_off_player_cannot_reconnect_and_the_log_keeps_his_card():
+    """`Stadium::reconnectPlayer` refuses a red-carded player; the game log shows a disabled player's
+    state as rcssserver keeps it (`Player::disable` / `discard`: the cards and DISCARD, not 0)."""
+    from soccerdecide.soccer2d.server.logs.writer import show_line_from_physics
+
+    server, thread, _ = start_server()
+    a, b, again, other = (Raw(server.player_port) for _ in range(4))
+    try:
+        a.init("(init AA (version 18))")
+        b.init("(init AA (version 18))")
+        a.until("(think)")
+        server.phys.red_card(1)
+        b.send("(bye)")
+        server.phys.state[0] |= 0x40000  # a yellow card for AA 1, who then leaves
+        a.send("(bye)")
+        for _ in range(300):  # the server reads the byes in its own thread
+            if not (server.players[0].alive or server.players[1].alive):
+                break
+            time.sleep(0.01)
+        again.send("(reconnect AA 2)")
+        assert again.recv()[0] == "(error red_carded_player)"
+        other.send("(reconnect ZZ 1)")
+        assert other.recv()[0] == "(error no_such_team_or_player)"
+        line = show_line_from_physics(0, server.phys, 6)
+        assert " ((l 2) 0 0x80100 " in line  # RED_CARD | DISCARD
+        assert " ((l 1) 0 0x40000 " in line  # disconnected: the yellow card kept
+        assert " ((l 3) 0 0 " in line  # never connected
+    finally:
+        for c in (a, b, again, other):
             c.close()
         server.match.ref.change_play_mode("time_over")
         thread.join(5)
