@@ -553,9 +553,9 @@ class UdpServer:
             c.send("(error max_of_that_type_on_field)")
             return True
         self._substitute(i, type_id)
+        self._broadcast_substitution(side, unum, type_id)  # `Stadium::substitute`, before the coach's ok
         c.send(f"(ok change_player_type {unum} {type_id})" if c.side is not None
                else f"(ok change_player_type {self.match.names[0 if side == 'l' else 1]} {unum} {type_id})")
-        self._broadcast_substitution(side, unum, type_id, to_coaches=False)
         return True
 
     def _substitute(self, i: int, type_id: int) -> None:
@@ -570,17 +570,16 @@ class UdpServer:
         self.phys.card_count[i] = 0
         self.substituted.add(i)
 
-    def _broadcast_substitution(self, side: str, unum: int, type_id: int, *, to_coaches: bool = True) -> None:
-        """`Stadium::broadcastSubstitution`: the type to the team's players (and coach), only the
+    def _broadcast_substitution(self, side: str, unum: int, type_id: int) -> None:
+        """`Stadium::broadcastSubstitution`: the type to the team's players and online coach, only the
         number to the others."""
         ally, enemy = f"(change_player_type {unum} {type_id})", f"(change_player_type {unum})"
         for p in self.players:
             if p is not None and p.alive and p.version >= 7:
                 p.send(ally if p.side == side else enemy)
-        if to_coaches:
-            for c in self.coaches:
-                if c.side is not None and c.version >= 7:
-                    c.send(ally if c.side == side else enemy)
+        for c in self.coaches:
+            if c.side is not None and c.version >= 7:
+                c.send(ally if c.side == side else enemy)
 
     def _assign_player_types(self) -> None:
         """`Team::assignPlayerTypes` for both teams at the first kick-off: the goalie first, then
