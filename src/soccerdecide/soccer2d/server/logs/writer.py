@@ -39,11 +39,16 @@ def show_from_physics(time: int, phys, version: int) -> Show:
     for i in range(22):
         players.append(PlayerShow(
             side=SIDE_CHARS[i], unum=UNUMS[i], type_id=types[i],
-            state=states[i] if enabled[i] else 0,
+            state=states[i] if enabled[i] else states[i] & _OFF_PITCH_BITS,
             x=p_l[i][0], y=p_l[i][1], vx=v_l[i][0], vy=v_l[i][1], body=b_l[i], neck=n_l[i], point=None,
             view_quality="h" if phys.high_quality[i] else "l", view_width=w_l[i], focus_point=(0.0, 0.0),
             stamina=st[i], effort=ef[i], recovery=rc[i], capacity=cp[i], focus=None, counts=tuple(counts[i])))
     return Show(time, tuple(ball.tolist()), players)
+
+
+# what rcssserver's log keeps of a disabled player's state (`Player::disable`, `Player::discard`):
+# its cards and the DISCARD bit of a sent-off player (0x100 | 0x40000 | 0x80000; never connected: 0)
+_OFF_PITCH_BITS = 0x100 | 0x40000 | 0x80000
 
 
 def _show_template(version: int) -> str:
@@ -71,7 +76,9 @@ def show_line_from_physics(time: int, phys, version: int) -> str:
     ball = (np.rint(np.concatenate((phys.ball_pos, phys.ball_vel)) / 0.0001) * 0.0001).tolist()
     n_counts = 12 if version >= 6 else 11
     enabled = phys.enabled.tolist()
-    states = [hex(st) if st and on else "0" for st, on in zip(phys.state.tolist(), enabled, strict=True)]
+    # a disabled player keeps only what rcssserver's log keeps of it (its cards, DISCARD)
+    states = [hex(st) if st else "0" for st in
+              (st if on else st & _OFF_PITCH_BITS for st, on in zip(phys.state.tolist(), enabled, strict=True))]
     quality = ["h" if q else "l" for q in phys.high_quality.tolist()]
     # the template's fields of the 22 players, column by column, interleaved player by player
     columns = [SIDE_CHARS, UNUMS, phys.type_id.tolist(), states, pos[:, 0].tolist(), pos[:, 1].tolist(),
