@@ -64,6 +64,7 @@ class InProcessLink:
         self._prefix = agent.agent_id.prefix
         self._pending: list = []
         self._ball_radius = float(getattr(self.sim.ball, "_radius", BALL_RADIUS))
+        self._fast: _FastIO | None = None
 
     def place_robot(self, x: float, y: float, theta: float, z: float = DROP_Z) -> None:
         """Trainer move: torso at (x, y, z) with heading theta (rad), joints reset to 0.
@@ -85,6 +86,18 @@ class InProcessLink:
     def exchange(self, targets: np.ndarray | None) -> Perception:
         """Apply the previous reply, queue `targets` as this cycle's reply, step 20 ms, perceive."""
         self.agent.set_actions(self._pending)
+        fast = self._fast_io()
+        if targets is None:
+            self._pending = []
+        else:
+            self._pending = [_MotorTargets(fast, np.asarray(targets, dtype=np.float64))]
+        self.sim.step([])
+        return fast.perceive()
+
+    def exchange_reference(self, targets: np.ndarray | None) -> Perception:
+        """`exchange` through rcsssmj's own actions and perceptions (23 `MotorAction`s, then
+        `generate_perceptions`): what the fast path reproduces to the bit (tests compare the two)."""
+        self.agent.set_actions(self._pending)
         if targets is None:
             self._pending = []
         else:
@@ -98,8 +111,13 @@ class InProcessLink:
         return self._perception()
 
     def first_perception(self) -> Perception:
-        self.sim.generate_perceptions()
-        return self._perception()
+        return self._fast_io().perceive()
+
+    def _fast_io(self) -> _FastIO:
+        """The id tables of the fast path, rebuilt when rcsssmj recompiles its model."""
+        if self._fast is None or self._fast.model is not self.sim.mj_model:
+            self._fast = _FastIO(self.sim, self.agent, self._ball_radius)
+        return self._fast
 
     def _perception(self) -> Perception:
         rp = self._rp
@@ -141,3 +159,112 @@ class InProcessLink:
     def close(self) -> None:
         with contextlib.suppress(Exception):
             self.sim.shutdown()
+
+
+class _MotorTargets:
+    """The 23 motor commands of one cycle as one rcsssmj action: what 23 `MotorAction`s write
+    (`ctrl_motor`: tau 0, position target q, velocity target 0, kp and kd gains), written with index
+    arrays instead of 6 named MuJoCo look-ups per motor (about a sixth of a cycle's CPU)."""
+
+    def __init__(self, io: _FastIO, q: np.ndarray) -> None:
+        self.io = io
+        self.q = q
+
+    def perform(self, ai: object) -> None:
+        io = self.io
+        ctrl = io.data.ctrl
+        ctrl[io.tau_ids] = 0.0
+        ctrl[io.pos_ids] = self.q
+        ctrl[io.vel_ids] = 0.0
+        io.model.actuator_gainprm[io.pos_ids, 0] = KP
+        io.model.actuator_biasprm[io.pos_ids, 1] = -KP
+        io.model.actuator_gainprm[io.vel_ids, 0] = KD
+        io.model.actuator_biasprm[io.vel_ids, 2] = -KD
+
+
+def _trunc2(vec: np.ndarray) -> np.ndarray:
+    return np.trunc(vec * 100) / 100.0
+
+
+def _trunc3(vec: np.ndarray) -> np.ndarray:
+    return np.trunc(vec * 1000) / 1000.0
+
+
+class _FastIO:
+    """Our one agent's perception read straight from MuJoCo's arrays, as rcsssmj 0.2.1's
+    `generate_perceptions` computes it (the same numpy operations on the same values, so the same
+    bits: joint angles and rates, gyro, accelerometer to 2 digits in degrees; torso quaternion and
+    position to 3 digits; the ball seen every 2nd frame within +-60 deg), without its per-sensor
+    named look-ups and perception objects (about a third of a cycle's CPU). Only what `Perception`
+    holds is computed; no other agent exists in this world."""
+
+    def __init__(self, sim, agent, ball_radius: float) -> None:
+        import mujoco
+
+        self.sim = sim
+        self.model = sim.mj_model
+        self.data = sim.mj_data
+        m = self.model
+        self.tau_ids = np.array([m.actuator(agent.agent_id.prefix + n + "_tau").id for n in MOTORS])
+        self.pos_ids = np.array([m.actuator(agent.agent_id.prefix + n + "_pos").id for n in MOTORS])
+        self.vel_ids = np.array([m.actuator(agent.agent_id.prefix + n + "_vel").id for n in MOTORS])
+        prefix_length = len(agent.agent_id.prefix)
+        kinds = mujoco.mjtSensor
+        jpos, jvel, names = [], [], []
+        self.gyro = self.acc = self.quat = self.pos = None
+        for spec in agent.spec.sensors:
+            sensor = m.sensor(spec.name)
+            adr = int(sensor.adr[0])
+            if spec.type == kinds.mjSENS_JOINTPOS:
+                names.append(spec.name[prefix_length:])
+                jpos.append(adr)
+            elif spec.type == kinds.mjSENS_JOINTVEL:
+                jvel.append(adr)
+            elif spec.type == kinds.mjSENS_GYRO:
+                self.gyro = slice(adr, adr + 3)
+            elif spec.type == kinds.mjSENS_ACCELEROMETER:
+                self.acc = slice(adr, adr + 3)
+            elif spec.type == kinds.mjSENS_FRAMEQUAT:
+                self.quat = slice(adr, adr + 4)
+            elif spec.type == kinds.mjSENS_FRAMEPOS:
+                self.pos = slice(adr, adr + 3)
+        index = {n: i for i, n in enumerate(names)}
+        order = [index[j] for j in JOINTS]
+        self.jpos = np.array(jpos)
+        self.jvel = np.array(jvel)
+        self.order = np.array(order)
+        markers = [*sim._world_markers, *agent.markers]
+        self.marker_sites = np.array([m.site(site).id for site, _ in markers])
+        self.ball_columns = [i for i, (_, label) in enumerate(sim._world_markers) if label == "B"]
+        self.camera = m.site(agent.agent_id.prefix + "camera").id
+
+    def perceive(self) -> Perception:
+        sim, d = self.sim, self.data
+        sd = d.sensordata
+        q = np.radians(_trunc2(np.degrees(sd[self.jpos]))[self.order])
+        dq = np.radians(_trunc2(np.degrees(sd[self.jvel]))[self.order])
+        gyro = np.radians(_trunc2(np.degrees(sd[self.gyro]))) if self.gyro is not None else None
+        acc = _trunc2(sd[self.acc]).astype(np.float64) if self.acc is not None else None
+        quat = _trunc3(sd[self.quat]).astype(np.float64) if self.quat is not None else None
+        pos = _trunc3(sd[self.pos]).astype(np.float64) if self.pos is not None else None
+        t = int(d.time * 100) / 100.0
+        pm = str(getattr(sim._generate_game_state_perception(), "play_mode", ""))
+        vision = sim._frame_id % sim.vision_interval == 0
+        ball = None
+        if vision:
+            obj_pos = d.site_xpos[self.marker_sites].T.astype(np.float64)
+            camera_pos = d.site_xpos[self.camera].astype(np.float64)
+            camera_rot = d.site_xmat[self.camera].astype(np.float64).reshape((3, 3))
+            local = np.matmul(camera_rot.T, obj_pos - camera_pos[:, np.newaxis])
+            azimuths = _trunc2(np.degrees(np.atan2(local[1], local[0])))
+            distances = np.linalg.norm(local, axis=0)
+            elevations = _trunc2(np.degrees(np.asin(local[2] / distances)))
+            distances = _trunc2(distances)
+            for i in self.ball_columns:
+                if -60 <= azimuths[i] <= 60 and -60 <= elevations[i] <= 60:
+                    ball = (float(distances[i]), float(azimuths[i]), float(elevations[i]))
+        bx, by, bz = (float(v) for v in sim.ball._xpos)
+        return Perception(
+            time=t, play_mode=pm, quat=quat, pos=pos, gyro=gyro, acc=acc, q=q, dq=dq,
+            vision=vision, ball_polar=ball, true_ball=(bx, by, bz),
+        )  # fmt: skip
