@@ -21,7 +21,9 @@ from soccerdecide.learn.c45.tree import DISCRETE, LEAF, SUBSET, THRESHOLD, Node
 class FlatTree:
     """A tree as arrays: node kind, attribute, cut, children table, per-value branch table, leaf output."""
 
-    def __init__(self, root: Node, n_classes: int, max_code: int) -> None:
+    def __init__(self, root: Node, n_classes: int, max_code: int, *, single_case: bool = True) -> None:
+        """`single_case=False`: only what `class_sums` needs (no `decide_one` tables), for a one-off
+        evaluation of a big tree."""
         nodes: list[Node] = list(root.iter_nodes())
         index = {id(n): i for i, n in enumerate(nodes)}
         m = len(nodes)
@@ -32,22 +34,22 @@ class FlatTree:
         self.cut = np.array([n.cut for n in nodes], dtype=np.float64)
         self.items = np.array([n.items for n in nodes], dtype=np.float64)
         self.n_forks = np.array([0 if n.is_leaf else len(n.branches) for n in nodes], dtype=np.int64)
-        self.children = np.full((m, forks), -1, dtype=np.int64)
+        # children[i, v] = node index of branch v (-1 past the node's branches)
+        pad = [-1] * forks
+        self.children = np.array([([index[id(b)] for b in n.branches] + pad)[:forks] for n in nodes],
+                                 dtype=np.int64).reshape(m, forks)
         # value_branch[i, code] = branch taken by discrete code at a discrete/subset node, −1 = all
         self.max_code = max_code
         self.value_branch = np.full((m, max_code + 2), -1, dtype=np.int64)
-        self.leaf_out = np.zeros((m, n_classes))
         self.class_dist = np.array([n.class_dist for n in nodes], dtype=np.float64).reshape(m, n_classes)
         self.leaf_class = np.array([n.leaf for n in nodes], dtype=np.int64)
+        # a leaf's output: ClassDist / Items, or all to its class when it saw no cases
+        self.leaf_out = np.zeros((m, n_classes))
+        leaves = np.flatnonzero(self.kind == LEAF)
+        seen = self.items[leaves] > 0
+        self.leaf_out[leaves[seen]] = self.class_dist[leaves[seen]] / self.items[leaves[seen]][:, None]
+        self.leaf_out[leaves[~seen], self.leaf_class[leaves[~seen]]] = 1.0
         for i, n in enumerate(nodes):
-            if n.is_leaf:
-                if n.items > 0:
-                    self.leaf_out[i] = n.class_dist / n.items
-                else:
-                    self.leaf_out[i, n.leaf] = 1.0
-                continue
-            for v, b in enumerate(n.branches):
-                self.children[i, v] = index[id(b)]
             if n.kind == DISCRETE:
                 for v in range(len(n.branches)):
                     if v + 1 <= max_code:
@@ -58,6 +60,10 @@ class FlatTree:
                     for code in values:
                         if code <= max_code and self.value_branch[i, code] < 0:
                             self.value_branch[i, code] = v
+        if single_case:
+            self._single_case_tables(m)
+
+    def _single_case_tables(self, m: int) -> None:
         # the single-case path: Python lists, and the class each leaf decides
         # one tuple per node: (attribute, cut, left, right) for cuts; a leaf is ~class (negative).
         # Discrete and subset nodes carry cut = NaN so both comparisons fail and the slow step runs.

@@ -8,6 +8,7 @@ labels, and subtrees broken out as `[S1]`.. when a line would pass 80 columns.
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -331,11 +332,9 @@ def model_payload(model, tree: str = "default") -> dict[str, Any]:
                         model.pruning_changed_, model.tree_pruned_.root, model.tree_unpruned_.root)
 
 
-def tree_payload(attributes, category_values, classes: list, input_kind: str, params: dict[str, Any],
-                 pruning_changed: bool, pruned: Node, unpruned: Node,
-                 unpruned_json: list[dict[str, Any]] | None = None) -> dict[str, Any]:
-    """`model_payload` from its parts (the c45 command writes its STEM.tree without an estimator);
-    `unpruned_json`: `tree_to_json(unpruned)` if made already."""
+def payload_head(attributes, category_values, classes: list, input_kind: str, params: dict[str, Any],
+                 pruning_changed: bool) -> dict[str, Any]:
+    """`tree_payload` without the two node lists."""
     features = []
     for j, a in enumerate(attributes):
         d: dict[str, Any] = {"name": a.name, "type": a.kind}
@@ -350,6 +349,16 @@ def tree_payload(attributes, category_values, classes: list, input_kind: str, pa
         "classes": [_json_scalar(c) for c in classes],
         "features": features,
         "pruning_changed": bool(pruning_changed),
+    }
+
+
+def tree_payload(attributes, category_values, classes: list, input_kind: str, params: dict[str, Any],
+                 pruning_changed: bool, pruned: Node, unpruned: Node,
+                 unpruned_json: list[dict[str, Any]] | None = None) -> dict[str, Any]:
+    """`model_payload` from its parts (the c45 command writes its STEM.tree without an estimator);
+    `unpruned_json`: `tree_to_json(unpruned)` if made already."""
+    return {
+        **payload_head(attributes, category_values, classes, input_kind, params, pruning_changed),
         "pruned_tree": tree_to_json(pruned),
         "unpruned_tree": tree_to_json(unpruned) if unpruned_json is None else unpruned_json,
     }
@@ -361,6 +370,33 @@ def write_tree_model(path, payload: dict[str, Any], attributes, label_names: lis
 
     return write_model_file(path, KIND, payload, kind_version=KIND_VERSION, feature_names=[a.name for a in attributes],
                             label_names=list(label_names), domain=domain)
+
+
+_PRUNED, _UNPRUNED = "\x00soccerdecide pruned tree\x00", "\x00soccerdecide unpruned tree\x00"
+
+
+def write_tree_model_nodes(path, head: dict[str, Any], pruned: Node, unpruned: Node, attributes,
+                           label_names: list[str], domain: str | None = None):
+    """`write_tree_model(path, {**head, "pruned_tree": tree_to_json(pruned), "unpruned_tree":
+    tree_to_json(unpruned)}, ...)`, the same bytes, with the node lists written straight from the
+    nodes (`treejson`: the generic indented writer spends most of a big tree's save on them)."""
+    from soccerdecide.atomicio import atomic_write
+    from soccerdecide.learn.c45 import treejson
+    from soccerdecide.modelfile import dumps_model, model_document
+
+    doc = model_document(KIND, {**head, "pruned_tree": _PRUNED, "unpruned_tree": _UNPRUNED}, check=False,
+                         kind_version=KIND_VERSION, feature_names=[a.name for a in attributes],
+                         label_names=list(label_names), domain=domain)
+    text: str | None = dumps_model(doc)
+    for placeholder, root in ((_PRUNED, pruned), (_UNPRUNED, unpruned)):
+        text = treejson.splice(text, placeholder, lambda depth, r=root: treejson.indented(r, depth)) \
+            if text is not None else None
+    if text is None:  # a value JSON cannot hold: the generic writer names it
+        return write_tree_model(path, {**head, "pruned_tree": tree_to_json(pruned),
+                                       "unpruned_tree": tree_to_json(unpruned)}, attributes, label_names, domain)
+    with atomic_write(path) as fh:
+        fh.write(text)
+    return Path(path)
 
 
 def save_model(model, path, domain: str | None = None, tree: str = "default"):

@@ -135,18 +135,27 @@ def internal_matrix(names: NamesFile, cases: Cases, n_values: list[int] | None =
 
 @dataclass
 class RunResult:
-    """The report's text and the saved tree's model-file payload (STEM.tree)."""
+    """The report's text and what the saved tree's model file (STEM.tree) is made of."""
 
     text: str
-    payload: dict
+    head: dict  # the model file payload without its node lists (`export.payload_head`)
+    pruned: Node  # the saved tree, pruned
+    unpruned: Node  # ... and unpruned
     attributes: list[Attribute]
     class_names: list[str]
 
+    @property
+    def payload(self) -> dict:
+        """The saved tree's model-file payload (what STEM.tree holds under "model")."""
+        from soccerdecide.learn.c45.export import tree_to_json
+
+        return {**self.head, "pruned_tree": tree_to_json(self.pruned), "unpruned_tree": tree_to_json(self.unpruned)}
+
     def save_model(self, path: str | Path) -> Path:
         """Write the model file the run saved as STEM.tree to `path` too."""
-        from soccerdecide.learn.c45.export import write_tree_model
+        from soccerdecide.learn.c45.export import write_tree_model_nodes
 
-        return write_tree_model(path, self.payload, self.attributes, self.class_names)
+        return write_tree_model_nodes(path, self.head, self.pruned, self.unpruned, self.attributes, self.class_names)
 
 
 def run_report(stem: str, options: list[Option], *, unseens: bool = False, min_objs: int = 2, cf: float = 25.0,
@@ -157,8 +166,28 @@ def run_report(stem: str, options: list[Option], *, unseens: bool = False, min_o
     `trials`/`window`/`increment` turn windowing on (R8's -t/-w/-i; 10 trials unless given),
     `probthresh` soft thresholds (-p). Writes STEM.unpruned (every trial's tree, for c45rules) and
     STEM.tree (the saved pruned tree, a model file) as the C program writes its tree files.
+
+    Python's cyclic garbage collector is paused meanwhile: the run makes no reference cycles, and on
+    a big file its collections, each walking every node and case made so far, cost a sixth or more
+    of the run.
     """
-    from soccerdecide.learn.c45.export import print_tree, tree_payload, tree_to_json, write_tree_model
+    import gc
+
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        return _run_report(stem, options, unseens=unseens, min_objs=min_objs, cf=cf, subset=subset,
+                           gain_ratio=gain_ratio, trials=trials, window=window, increment=increment,
+                           probthresh=probthresh, date=date)
+    finally:
+        if was_enabled:
+            gc.enable()
+
+
+def _run_report(stem: str, options: list[Option], *, unseens: bool, min_objs: int, cf: float, subset: bool,
+                gain_ratio: bool, trials: int | None, window: int, increment: int, probthresh: bool,
+                date: str | None) -> RunResult:
+    from soccerdecide.learn.c45.export import payload_head, print_tree, write_tree_model_nodes
     from soccerdecide.learn.c45.prune import prune_tree
     from soccerdecide.learn.c45.tree import C45Tree, GrowOptions, grow_tree
     from soccerdecide.learn.c45.treefile import save_trees
@@ -203,13 +232,11 @@ def run_report(stem: str, options: list[Option], *, unseens: bool = False, min_o
         out.append("\n")
         out.append(print_tree(C45Tree(pairs[best][1], list(attributes), class_names)))
     # R8 saves the unpruned tree(s) for c4.5rules and the pruned one ("Tree saved"); ours are JSON
-    node_lists = [tree_to_json(raw) for raw, _ in pairs]
-    save_trees(f"{stem}.unpruned", [raw for raw, _ in pairs], attributes, class_names, node_lists)
-    payload = tree_payload(attributes, [list(a.values) if a.kind != "continuous" else None for a in names.used],
-                           class_names, "dataframe", {"min_objs": min_objs, "cf": cf_fraction, "subset": subset,
-                                                      "gain_ratio": gain_ratio, "prune": True},
-                           changed, pairs[best][1], pairs[best][0], node_lists[best])
-    write_tree_model(f"{stem}.tree", payload, attributes, class_names)
+    save_trees(f"{stem}.unpruned", [raw for raw, _ in pairs], attributes, class_names)
+    head = payload_head(attributes, [list(a.values) if a.kind != "continuous" else None for a in names.used],
+                        class_names, "dataframe", {"min_objs": min_objs, "cf": cf_fraction, "subset": subset,
+                                                   "gain_ratio": gain_ratio, "prune": True}, changed)
+    write_tree_model_nodes(f"{stem}.tree", head, pairs[best][1], pairs[best][0], attributes, class_names)
     out.append("\nTree saved\n" if len(pairs) == 1 else f"\nBest tree from trial {best} saved\n")
     max_code = max([len(a.values) for a in attributes if a.is_discrete] or [0])
     out.append(f"\n\nEvaluation on training data ({len(cases.y)} items):\n")
@@ -220,7 +247,7 @@ def run_report(stem: str, options: list[Option], *, unseens: bool = False, min_o
         out.append(f"\nEvaluation on test data ({len(test.y)} items):\n")
         out.append(evaluation_table(pairs, internal_matrix(names, test, known), test.y, best, True, class_names,
                                     max_code))
-    return RunResult("".join(out), payload, attributes, class_names)
+    return RunResult("".join(out), head, pairs[best][1], pairs[best][0], attributes, class_names)
 
 
 def stem_path(stem: str | Path) -> str:

@@ -20,19 +20,32 @@ VERSION = 1
 
 def save_trees(path: str | Path, trees: list[Node], attributes: list[Attribute], class_names: list[str],
                node_lists: list[list] | None = None) -> Path:
-    """Write the trees (in trial order) atomically; `node_lists`: their `tree_to_json` if made already."""
+    """Write the trees (in trial order) atomically; `node_lists`: their `tree_to_json` if made already
+    (else the node lists are written straight from the nodes, `treejson.compact`: the same bytes)."""
     from soccerdecide.atomicio import atomic_write
+    from soccerdecide.learn.c45 import treejson
     from soccerdecide.learn.c45.export import tree_to_json
 
     doc = {"format": FORMAT, "version": VERSION,
            "attributes": [{"name": a.name, "type": a.kind, **({"values": list(a.values)} if a.is_discrete else {})}
                           for a in attributes],
            "classes": list(class_names),
-           "trees": node_lists if node_lists is not None else [tree_to_json(t) for t in trees]}
+           "trees": node_lists if node_lists is not None else _TREES}
+    text = json.dumps(doc, separators=(",", ":"))  # dumps: json's C encoder (dump's is Python)
+    if node_lists is None:
+        texts = [treejson.compact(t) for t in trees]
+        spliced = None if None in texts else treejson.splice(text, _TREES, lambda _depth: "[" + ",".join(texts) + "]")
+        if spliced is None:  # a value JSON cannot hold: json names it
+            doc["trees"] = [tree_to_json(t) for t in trees]
+            spliced = json.dumps(doc, separators=(",", ":"))
+        text = spliced
     p = Path(path)
     with atomic_write(p) as fh:
-        fh.write(json.dumps(doc, separators=(",", ":")) + "\n")  # dumps: json's C encoder (dump's is Python)
+        fh.write(text + "\n")
     return p
+
+
+_TREES = "\x00soccerdecide trees\x00"
 
 
 def load_trees(path: str | Path, attributes: list[Attribute], class_names: list[str]) -> list[Node]:

@@ -57,7 +57,7 @@ def category(root: Node, Z: np.ndarray, n_classes: int, max_code: int) -> np.nda
     """Category(): the class index of every row of Z under the tree at `root`."""
     if Z.shape[0] == 0:
         return np.zeros(0, dtype=np.int64)
-    return np.argmax(FlatTree(root, n_classes, max_code).class_sums(Z), axis=1)
+    return np.argmax(FlatTree(root, n_classes, max_code, single_case=False).class_sums(Z), axis=1)
 
 
 def form_target(y: np.ndarray, n_classes: int, size: int) -> list[int]:
