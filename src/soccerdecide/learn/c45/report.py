@@ -197,8 +197,10 @@ def _run_report(stem: str, options: list[Option], *, unseens: bool, min_objs: in
     if options:
         out.append("\n    Options:\n")
         out.extend(o.text() for o in options)
+    from soccerdecide.learn.c45.fastread import read_cases as read_cases_fast
+
     names = read_names(f"{stem}.names")
-    cases = read_cases(f"{stem}.data", names)
+    cases = read_cases_fast(f"{stem}.data", names)
     if not len(cases.y):
         raise DataError("no cases (the file holds no data line): nothing to learn from", file=f"{stem}.data")
     out.append(f"\nRead {len(cases.y)} cases ({len(names.attributes)} attributes) from {stem}.data\n")
@@ -243,7 +245,7 @@ def _run_report(stem: str, options: list[Option], *, unseens: bool, min_objs: in
     out.append(evaluation_table(pairs, Z, cases.y, best, False, class_names, max_code))
     if unseens:
         known = [len(a.values) for a in attributes]
-        test = read_cases(f"{stem}.test", names)
+        test = read_cases_fast(f"{stem}.test", names)
         out.append(f"\nEvaluation on test data ({len(test.y)} items):\n")
         out.append(evaluation_table(pairs, internal_matrix(names, test, known), test.y, best, True, class_names,
                                     max_code))
