@@ -156,10 +156,14 @@ def whole_process(binary: Path | None, folder: Path) -> list[str]:
 
 
 def phases(stem: Path) -> list[str]:
-    """Where the 256,000-row run spends its CPU: `run_report`'s steps, timed one by one in this process."""
-    from soccerdecide.data.c45names import read_cases, read_names
+    """Where the 256,000-row run spends its CPU: `run_report`'s steps, timed one by one in this process
+    (as `run_report` runs them: the garbage collector paused, the same readers and writers)."""
+    import gc
+
+    from soccerdecide.data.c45names import read_names
     from soccerdecide.learn.c45 import kernels
-    from soccerdecide.learn.c45.export import print_tree, tree_payload, tree_to_json, write_tree_model
+    from soccerdecide.learn.c45.export import payload_head, print_tree, write_tree_model_nodes
+    from soccerdecide.learn.c45.fastread import read_cases
     from soccerdecide.learn.c45.prune import prune_tree
     from soccerdecide.learn.c45.report import evaluation_table, internal_matrix, tree_attributes
     from soccerdecide.learn.c45.tree import GrowOptions, grow_tree
@@ -173,27 +177,29 @@ def phases(stem: Path) -> list[str]:
         laps.append((name, now - clock[0]))
         clock[0] = now
 
-    names = read_names(f"{stem}.names")
-    cases = read_cases(f"{stem}.data", names)
-    lap("read STEM.names, STEM.data (40 MB)")
-    attrs, classes, Z = tree_attributes(names), list(names.class_names), internal_matrix(names, cases)
-    kernels.use_compiled(float("inf"))
-    lap("load the compiled kernels (ahead-of-time module, else numba)")
-    unpruned = grow_tree(Z, cases.y, attrs, classes, GrowOptions())
-    lap("grow (FormTree)")
-    pruned, changed = prune_tree(unpruned, Z, cases.y, 0.25)
-    lap("prune (EstimateErrors)")
-    print_tree(unpruned), print_tree(pruned)
-    lap("print both trees")
-    node_list = tree_to_json(unpruned.root)
-    save_trees(f"{stem}.unpruned", [unpruned.root], attrs, classes, [node_list])
-    write_tree_model(f"{stem}.tree", tree_payload(attrs, [None] * len(attrs), classes, "dataframe",
-                                                  {"min_objs": 2, "cf": 0.25, "subset": False, "gain_ratio": True,
-                                                   "prune": True}, changed, pruned.root, unpruned.root, node_list),
-                     attrs, classes)
-    lap("write STEM.unpruned and STEM.tree (JSON)")
-    evaluation_table([(unpruned.root, pruned.root)], Z, cases.y, 0, False, classes, 0)
-    lap("evaluate both trees on the training cases")
+    gc.disable()
+    try:
+        names = read_names(f"{stem}.names")
+        cases = read_cases(f"{stem}.data", names)
+        lap("read STEM.names, STEM.data (40 MB; pyarrow's CSV reader, its import included)")
+        attrs, classes, Z = tree_attributes(names), list(names.class_names), internal_matrix(names, cases)
+        kernels.use_compiled(float("inf"))
+        lap("load the compiled kernels (ahead-of-time module, else numba)")
+        unpruned = grow_tree(Z, cases.y, attrs, classes, GrowOptions())
+        lap("grow (FormTree)")
+        pruned, changed = prune_tree(unpruned, Z, cases.y, 0.25)
+        lap("prune (EstimateErrors)")
+        print_tree(unpruned), print_tree(pruned)
+        lap("print both trees")
+        save_trees(f"{stem}.unpruned", [unpruned.root], attrs, classes)
+        head = payload_head(attrs, [None] * len(attrs), classes, "dataframe",
+                            {"min_objs": 2, "cf": 0.25, "subset": False, "gain_ratio": True, "prune": True}, changed)
+        write_tree_model_nodes(f"{stem}.tree", head, pruned.root, unpruned.root, attrs, classes)
+        lap("write STEM.unpruned and STEM.tree (JSON)")
+        evaluation_table([(unpruned.root, pruned.root)], Z, cases.y, 0, False, classes, 0)
+        lap("evaluate both trees on the training cases")
+    finally:
+        gc.enable()
     total = sum(t for _, t in laps)
     out = ["Where our 256,000-row process spends its CPU (the steps of `run_report`, timed one by one in "
            "the benchmark's process; Python start-up and imports come on top):", "",

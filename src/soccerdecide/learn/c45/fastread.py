@@ -48,8 +48,11 @@ def _arrow_cases(p: Path, names: NamesFile) -> Cases | None:
 
     attrs = names.attributes
     n_fields = len(attrs) + 1
-    types = {f"f{j}": (pa.float64() if a.kind == "continuous" else pa.string()) for j, a in enumerate(attrs)}
-    types[f"f{n_fields - 1}"] = pa.string()
+    # strings as dictionaries (codes and values in order of first appearance, per chunk): no
+    # pyarrow.compute, whose import would cost more than the reading
+    text = pa.dictionary(pa.int32(), pa.string())
+    types = {f"f{j}": (pa.float64() if a.kind == "continuous" else text) for j, a in enumerate(attrs)}
+    types[f"f{n_fields - 1}"] = text
     try:
         table = pacsv.read_csv(
             pa.py_buffer(raw),
@@ -70,11 +73,10 @@ def _arrow_cases(p: Path, names: NamesFile) -> Cases | None:
     for j, a in enumerate(attrs):
         if a.kind == "ignore":
             continue
-        col = table.column(j).combine_chunks()
+        col = table.column(j)
         if a.kind == "continuous":
-            values = col.to_numpy(zero_copy_only=False).astype(np.float64)
-            # NaN only where '?' stood (nulls): a NaN or inf written out is refused by the exact reader
-            if np.isinf(values).any() or int(np.isnan(values).sum()) != col.null_count:
+            values = _floats(col)
+            if values is None:
                 return None
             columns.append(values.astype(np.float32).astype(np.float64))
             continue
@@ -87,7 +89,7 @@ def _arrow_cases(p: Path, names: NamesFile) -> Cases | None:
                 return None
             collected.append((a, new))
         columns.append(mapped)
-    labels = _codes(table.column(n_fields - 1).combine_chunks(), {c: i for i, c in enumerate(names.class_names)})
+    labels = _codes(table.column(n_fields - 1), {c: i for i, c in enumerate(names.class_names)}, last=True)
     if labels is None or labels[1]:
         return None  # an undeclared class, '?', or a class ending in a period: the exact reader says which
     for a, new in collected:
@@ -95,19 +97,47 @@ def _arrow_cases(p: Path, names: NamesFile) -> Cases | None:
     return Cases(p, columns, labels[0], np.arange(1, n + 1, dtype=np.int64))
 
 
-def _codes(col, index: dict[str, int]) -> tuple[np.ndarray, list[str]] | None:
-    """Codes of a string column under `index`, values not in it getting the next codes in order of
-    first appearance (returned as `new`, for `discrete N`); None if a value ends with a period
-    (R8 reads 'v.' at the end of a line as 'v') or the column has nulls."""
+def _floats(col) -> np.ndarray | None:
+    """A float64 column (chunked) as one array, NaN where '?' stood (a null); None if a value
+    written out is not finite (the exact reader refuses it in one line). Read from the buffers:
+    pyarrow's own conversion of a column with nulls goes through pandas."""
+    parts = []
+    for chunk in col.chunks:
+        n, at = len(chunk), chunk.offset
+        validity, data = chunk.buffers()[:2]
+        values = np.frombuffer(data, dtype=np.float64)[at:at + n] if n else np.zeros(0)
+        if not np.isfinite(values).all():
+            if chunk.null_count == 0:
+                return None
+            known = np.unpackbits(np.frombuffer(validity, dtype=np.uint8), bitorder="little")[at:at + n] == 1
+            if not np.isfinite(values[known]).all():
+                return None
+        if chunk.null_count:
+            known = np.unpackbits(np.frombuffer(validity, dtype=np.uint8), bitorder="little")[at:at + n] == 1
+            values = np.where(known, values, np.nan)
+        parts.append(values)
+    return np.concatenate(parts) if parts else np.zeros(0)
+
+
+def _codes(col, index: dict[str, int], last: bool = False) -> tuple[np.ndarray, list[str]] | None:
+    """Codes of a dictionary column (chunked) under `index`, values not in it getting the next
+    codes in order of first appearance (returned as `new`, for `discrete N`); None if the column
+    has nulls or, for the `last` column, a value ends with a period (R8 reads 'v.' at the end of a
+    line as 'v')."""
     if col.null_count:
         return None
-    encoded = col.dictionary_encode()
-    values = encoded.dictionary.to_pylist()
-    if any(v.endswith(".") for v in values):
-        return None
-    new = [v for v in values if v not in index]
     table = dict(index)
-    for v in new:
-        table[v] = len(table)  # codes after the declared ones (and '?'), as the exact reader numbers them
-    lookup = np.array([table[v] for v in values], dtype=np.int64)
-    return lookup[encoded.indices.to_numpy(zero_copy_only=False)], new
+    new: list[str] = []
+    parts = []
+    for chunk in col.chunks:
+        values = chunk.dictionary.to_pylist()  # in order of first appearance within the chunk
+        if last and any(v.endswith(".") for v in values):
+            return None
+        for v in values:
+            if v not in table:
+                new.append(v)
+                table[v] = len(table)  # codes after the declared ones (and '?'), as the exact reader numbers them
+        lookup = np.array([table[v] for v in values], dtype=np.int64)
+        indices = chunk.indices  # int32, no nulls; read from its buffer (`to_numpy` imports pandas)
+        parts.append(lookup[np.frombuffer(indices.buffers()[1], dtype=np.int32)[indices.offset:indices.offset + len(indices)]])
+    return (np.concatenate(parts) if parts else np.zeros(0, dtype=np.int64)), new
