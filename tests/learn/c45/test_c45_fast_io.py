@@ -143,3 +143,17 @@ def test_a_value_json_cannot_hold_goes_the_generic_way(tmp_path) -> None:
     root.gain = float("inf")
     assert treejson.compact(root) is None
     assert treejson.indented(root, 2) is None
+
+
+def test_fast_reader_imports_neither_pandas_nor_pyarrow_compute(tmp_path) -> None:
+    """pyarrow's own array conversions go through pandas: the c45 command must not pay its import."""
+    import subprocess
+    import sys
+
+    stem = _write(tmp_path, _plain_rows(30000, seed=2))
+    probe = ("import sys; from pathlib import Path; from soccerdecide.data.c45names import read_names; "
+             "from soccerdecide.learn.c45 import fastread; "
+             f"assert fastread._arrow_cases(Path({str(stem) + '.data'!r}), read_names({str(stem) + '.names'!r})) "
+             "is not None; print(sorted(m for m in ('pandas', 'pyarrow.compute', 'sklearn') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
