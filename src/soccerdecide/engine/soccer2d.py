@@ -28,7 +28,7 @@ from soccerdecide.errors import ModelFileError, SoccerdecideError
 from soccerdecide.modelfile import read_model_file
 from soccerdecide.soccer2d.team.actions import Action
 from soccerdecide.soccer2d.team.attributes import ATTRIBUTE_NAMES, impute_unknowns
-from soccerdecide.soccer2d.team.lanes import attribute_names_of, full_row
+from soccerdecide.soccer2d.team.lanes import attribute_names_of, columns, full_row
 from soccerdecide.soccer2d.team.teams import register_team
 from soccerdecide.soccer2d.team.teams.base import BaseTeam
 from soccerdecide.soccer2d.team.worldmodel import EgoWorld
@@ -57,6 +57,7 @@ class ModelSelector:
         self.engine = DecisionEngine.load(path, feature_names=names, domain="soccer2d")
         # seed B's 35 attributes, or the `seedb+lanes` extension's: the extra columns the model names
         self.extra = attribute_names_of(self.engine.feature_names, str(path))
+        self._lane_columns = columns(self.extra)
         self.consistency = consistency or Consistency()
         self._filters: dict[int, DecisionFilter] = {}
         self.actions = _action_numbers(self.engine.label_names, str(path))
@@ -72,16 +73,16 @@ class ModelSelector:
 
     def row(self, attributes: np.ndarray, ego: EgoWorld) -> np.ndarray:
         """The model's input row: the 35 attributes, and the extension's columns from the same ego view."""
-        return full_row(ego, self.extra, attributes) if self.extra else attributes
+        return full_row(ego, self._lane_columns, attributes) if self.extra else attributes
 
     def __call__(self, attributes: np.ndarray, ego: EgoWorld) -> int:
-        x = self.row(attributes, ego)
         if self.consistency.per_cycle:
-            return int(self.actions[self._decide(x)])
+            return int(self.actions[self._decide(self.row(attributes, ego))])
         filt = self._filters.get(ego.unum)
         if filt is None:
             filt = self._filters[ego.unum] = self.consistency.new_filter()
-        return int(self.actions[filt.step(lambda: x, self._decide)])
+        # the lane columns only when the filter consults the model
+        return int(self.actions[filt.step(lambda: self.row(attributes, ego), self._decide)])
 
 
 def model_team(name: str, path: str | Path) -> BaseTeam:

@@ -122,9 +122,10 @@ def columns(extra: Sequence[str]) -> np.ndarray:
     return np.array([LANE_INDEX[n] for n in extra], dtype=np.int64)
 
 
-def full_row(ego: EgoWorld, extra: Sequence[str], attributes: np.ndarray | None = None) -> np.ndarray:
-    """Seed B's 35 attributes (given or computed) followed by the columns `extra`."""
+def full_row(ego: EgoWorld, lane_columns: np.ndarray, attributes: np.ndarray | None = None) -> np.ndarray:
+    """Seed B's 35 attributes (given or computed) followed by the lane columns `lane_columns`
+    (`columns(extra)`, made once by the caller: this runs at every decision)."""
     base = compute_attributes(ego) if attributes is None else np.asarray(attributes, dtype=np.float64)
-    if not extra:
+    if not len(lane_columns):
         return base
-    return np.concatenate([base, compute_lane_attributes(ego)[columns(extra)]])
+    return np.concatenate([base, compute_lane_attributes(ego)[lane_columns]])
