@@ -7,7 +7,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from soccerdecide.experiments.humanoid_plots import plot_metrics
+from soccerdecide.experiments.humanoid_plots import TRAJECTORY_CONTROLLERS, drawn_controllers, plot_metrics
 
 # the controllers and labels of the full seed A run (results.json), extensions included
 FULL_RUN_LABELS = {
@@ -38,3 +38,15 @@ def test_metric_boxes_for_many_long_named_controllers_render_without_a_layout_wa
         out = plot_metrics(tmp_path / "metrics.png", trials, labels)
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert [str(w.message) for w in caught if "layout" in str(w.message).lower()] == []
+
+
+def test_trajectory_plot_draws_every_engine_that_meets_the_goal_and_the_teacher():
+    # the real T1 run: only the ego extension met the goal, and it was missing from the picture
+    results = {"controllers": [{"name": n, "label": lab} for n, lab in FULL_RUN_LABELS.items()],
+               "learned_from": "expert",
+               "goal": {n: {"met": n == "frbcs_engine_rows_ego"} for n in FULL_RUN_LABELS if "engine" in n}}
+    drawn = drawn_controllers(results)
+    assert "frbcs_engine_rows_ego" in drawn and "expert" in drawn
+    assert "footballer" not in drawn and "c45_engine_per_cycle" not in drawn
+    assert drawn == [n for n in FULL_RUN_LABELS if n in drawn]  # the report's order
+    assert set(drawn) == set(TRAJECTORY_CONTROLLERS) | {"frbcs_engine_rows_ego"}

@@ -19,9 +19,21 @@ COLOURS = {"frbcs_engine": "#d62728", "frbcs_engine_per_cycle": "#f4a6a6", "c45_
            "frbcs_engine_ego": "#8c564b", "frbcs_engine_ego_per_cycle": "#c9a79f", "frbcs_engine_skill": "#e377c2",
            "frbcs_engine_skill_per_cycle": "#f3c1e3", "frbcs_engine_rows": "#bcbd22", "frbcs_engine_rows_ego": "#6b8e23", "expert": "#1f77b4", "footballer": "#2ca02c",
            "regular": "#17becf", "naive": "#7f7f7f"}
-#: Controllers drawn on the trajectory plot (all of them would hide each other).
+#: Controllers always drawn on the trajectory plot (all of them would hide each other); `drawn_controllers`
+#: adds the operator the engines learned from and every engine that meets the goal.
 TRAJECTORY_CONTROLLERS = ("frbcs_engine", "frbcs_engine_per_cycle", "frbcs_engine_rows", "mlp_engine", "c45_engine",
                           "expert", "naive")
+
+
+def drawn_controllers(results: dict[str, Any]) -> list[str]:
+    """The controllers of `results` drawn on the trajectory plot, in the report's order.
+
+    The fixed set, the operator the engines learned from, and every engine whose goal is met (the
+    configuration a reader looks for first must not be missing from the picture).
+    """
+    met = {name for name, g in (results.get("goal") or {}).items() if g.get("met")}
+    keep = set(TRAJECTORY_CONTROLLERS) | met | {results.get("learned_from")}
+    return [c["name"] for c in results["controllers"] if c["name"] in keep]
 
 
 def _plt():
@@ -184,7 +196,7 @@ def write_all(out: Path, results: dict[str, Any], trials: dict[str, list[TrialRe
 
     labels = {c["name"]: c["label"] for c in results["controllers"]}
     ordered = {c["name"]: trials[c["name"]] for c in results["controllers"]}
-    drawn = {n: v for n, v in ordered.items() if n in TRAJECTORY_CONTROLLERS or n == results["learned_from"]}
+    drawn = {n: ordered[n] for n in drawn_controllers(results)}
     goal = get_field(cfg.field).opp_goal
     return [
         plot_trajectories(out / "trajectories.png", drawn, labels, goal, cfg.thresholds.behind_distance),
