@@ -173,3 +173,41 @@ def test_a_hold_is_kept_per_player(tmp_path):
     assert sel(near, p9) == 11
     assert sel(far, p7) == 11  # the second win in a row
     assert sel(near, p7) == 11 and sel(far, p7) == 11  # a single flip back does not switch
+
+
+def test_one_loaded_model_per_process_plays_the_same_games_as_a_fresh_load_each(tree_file, tmp_path):
+    """`soccer2d_matches.selector_for`: the model file is read once per worker, each game gets a selector with
+    no history (per-player filters, latencies), so game after game gives what a fresh load gives; and a
+    logged game and its no-log twin (Table 4 plays without logs) end the same."""
+    import shutil
+
+    from soccerdecide.engine.soccer2d import ModelSelector
+    from soccerdecide.experiments import soccer2d_matches as M
+
+    path = tmp_path / "tree.json"
+    shutil.copy(tree_file[0], path)
+    a, b = M.selector_for(path), M.selector_for(path)
+    assert a is not b and a.engine is not b.engine and a._filters == {} == b._filters
+    assert a.engine._decider is b.engine._decider  # the rebuilt tree itself is shared
+    spec = M.GameSpec("tree", f"model:{path}", "base", seed=5, cycles=400, side="r", kick_off_wait=2)
+    cached = [M.embedded_game(spec) for _ in range(2)]
+    assert M.selector_for(path).engine.latencies_ns().size == 0  # no decisions carried over between games
+
+    def fresh_load(p):
+        return ModelSelector(p)
+
+    real = M.selector_for
+    M.selector_for = fresh_load
+    try:
+        fresh = M.embedded_game(spec)
+    finally:
+        M.selector_for = real
+    assert cached == [fresh, fresh]
+    logged = M.embedded_game(M.GameSpec(**{**spec.__dict__, "rcg": str(tmp_path / "g.rcg"),
+                                           "rcl": str(tmp_path / "g.rcl")}))
+    assert logged == fresh and (tmp_path / "g.rcg").stat().st_size > 0
+    # a rewritten model file is read again
+    before = M.selector_for(path).engine._decider
+    shutil.copy(tree_file[0], tmp_path / "other.json")
+    path.write_bytes((tmp_path / "other.json").read_bytes() + b"\n")
+    assert M.selector_for(path).engine._decider is not before

@@ -89,30 +89,38 @@ def test_no_teacher_means_no_check():
     assert M.summarise(["scheme"], games, teacher=None)["teacher"] == {"teacher": None, "checks": [], "met": None}
 
 
-def test_an_extension_team_joins_the_trees_pairings_with_its_own_teacher_check():
+def test_an_extension_team_plays_its_teacher_head_to_head_with_its_own_teacher_check():
     policies = {"tree": "model:t.json", "scheme": "scheme", "tree_lanes": "model:l.json"}
     parallel, _ = M.game_calls(["base", "scheme"], [1, 2, 3, 4], 100, policies, None, None, True)
     specs = [args[-1] for _, args in parallel]
-    assert [(s.opponent, s.team) for s in specs[::4]] == [("base", "tree"), ("base", "scheme"), ("base", "tree_lanes"),
+    # the extension joins the tree's pairings against its teacher only (EXTENSION_OPPONENTS), not base
+    assert [(s.opponent, s.team) for s in specs[::4]] == [("base", "tree"), ("base", "scheme"),
                                                           ("scheme", "tree"), ("scheme", "tree_lanes")]
-    # the faithful games come first and are the same calls as without the extension
-    without, _ = M.game_calls(["base"], [1, 2, 3, 4], 100, {"tree": "model:t.json", "scheme": "scheme"}, None, None, True)
-    assert parallel[:8] == without
-    score = {"tree": [0, 1], "scheme": [1, 1], "tree_lanes": [1, 0]}
+    # the faithful games are the same calls as without the extension
+    without, _ = M.game_calls(["base", "scheme"], [1, 2, 3, 4], 100, {"tree": "model:t.json", "scheme": "scheme"},
+                              None, None, True)
+    assert parallel[:12] == without
+    score = {"tree": [0, 1], "scheme": [1, 1]}
     games = [{"pairing": s.opponent, "team": s.team, "game": k % 4, "seed": s.seed, "side": s.side,
-              "score": [2, 1] if (s.team, s.opponent) == ("tree_lanes", "scheme") else
+              "score": [2, 1 + k % 2] if s.team == "tree_lanes" else
               ([0, 1 + k % 2] if s.team == "tree" else score[s.team])} for k, s in enumerate(specs)]
     out = M.summarise(["base", "scheme"], games, teacher="scheme")
-    base = out["pairings"][0]
-    assert list(base["teams"]) == ["tree", "scheme", "tree_lanes"] and list(base["paired"]) == ["scheme"]
-    assert base["paired_extension"]["tree_lanes"]["scheme"]["mean"] == pytest.approx(1.0)
-    assert base["paired_extension"]["tree_lanes"]["tree"]["mean"] == pytest.approx(2.5)
+    base, h2h = out["pairings"]
+    assert list(base["teams"]) == ["tree", "scheme"] and "paired_extension" not in base
+    assert list(h2h["teams"]) == ["tree", "tree_lanes"]
+    assert h2h["paired_extension"]["tree_lanes"]["tree"]["mean"] == pytest.approx(2.0)
     assert out["teacher"]["met"] is False  # the faithful tree loses 0:1 or 0:2 where its teacher draws
     ext = out["teacher_extension"]["tree_lanes"]
-    assert [c["what"] for c in ext["checks"]] == ["tree_lanes - scheme vs base", "tree_lanes vs scheme"]
-    assert [c["kind"] for c in ext["checks"]] == ["paired", "head-to-head"]
-    # every game the same difference: no interval, so the checks are undecided (not met, not failed)
-    assert ext["met"] is None
+    assert [c["what"] for c in ext["checks"]] == ["tree_lanes vs scheme"]
+    assert [c["kind"] for c in ext["checks"]] == ["head-to-head"]
+    assert ext["checks"][0]["mean"] == pytest.approx(0.5) and ext["met"] is not False
+    # the extension's pairings are configurable: registered to join base too, it plays there as well
+    M.EXTENSION_OPPONENTS["tree_lanes"] = ("base", "scheme")
+    try:
+        wide, _ = M.game_calls(["base"], [1, 2], 100, policies, None, None, True)
+    finally:
+        M.EXTENSION_OPPONENTS["tree_lanes"] = ("scheme",)
+    assert [args[-1].team for _, args in wide] == ["tree", "tree", "scheme", "scheme", "tree_lanes", "tree_lanes"]
     # without the extension's games, the summary has no extension keys (the seed-faithful layout)
     plain = M.summarise(["base"], [g for g in games if g["team"] != "tree_lanes" and g["pairing"] == "base"], "scheme")
     assert "teacher_extension" not in plain and "paired_extension" not in plain["pairings"][0]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -83,6 +84,12 @@ class DecisionEngine:
         code = int(self._codes[self._decider.decide_one(x)])
         self._latencies_ns.append(time.perf_counter_ns() - t0)
         return code
+
+    def fresh(self) -> DecisionEngine:
+        """The same loaded model with no decision history (its latencies start empty): load once, play many games."""
+        other = copy.copy(self)
+        other._latencies_ns = []
+        return other
 
     def decide_name(self, x: np.ndarray) -> str:
         return self.label_names[self.decide(x)]

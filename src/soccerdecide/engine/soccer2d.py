@@ -18,6 +18,7 @@ the engine): the command-line tools that take a team spec import it first.
 
 from __future__ import annotations
 
+import copy
 from pathlib import Path
 
 import numpy as np
@@ -64,6 +65,14 @@ class ModelSelector:
         # only C4.5 knows unknown values; FRBCS and the MLP learned with unseen players imputed (the
         # experiment's `impute_unknowns`), and a NaN input would silently give their first class
         self.impute = self.engine.kind != "c45"
+
+    def fresh(self) -> ModelSelector:
+        """The same loaded model with no history (new per-player filters, no latencies): one model file read
+        and rebuilt once per process, then one fresh selector per game (`soccer2d_matches.selector_for`)."""
+        other = copy.copy(self)
+        other.engine = self.engine.fresh()
+        other._filters = {}
+        return other
 
     def _decide(self, attributes: np.ndarray) -> int:
         x = np.asarray(attributes, dtype=np.float64)

@@ -571,12 +571,46 @@ def play_test_games(cfg: Soccer2dExperimentConfig, trees: TreeFits, seeds: dict[
     return tests[:len(test_keys)], (tests[len(test_keys):] if want_lanes else None)
 
 
+def table4_policies(cfg: Soccer2dExperimentConfig, out: Path, lanes: bool) -> dict[str, str]:
+    """Table 4's teams and their policies: the largest size's pruned tree (draw 1), the scheme team, and
+    with `lanes` the extension's pruned tree (model files by the names `fit_tree` gives them)."""
+    largest = cfg.sorted_sizes[-1]
+    models = (out / "models").resolve()
+    policies = {TREE_TEAM: f"model:{models / f'c45_{largest}_d0_pruned.json'}", SCHEME_TEAM: SCHEME_TEAM}
+    if lanes:
+        from soccerdecide.experiments.soccer2d_matches import TREE_LANES
+
+        policies[TREE_LANES] = f"model:{models / f'c45lanes_{largest}_d0_pruned.json'}"
+    return policies
+
+
+def table4_calls(cfg: Soccer2dExperimentConfig, seeds: dict[str, list[int]], out: Path, lanes: bool) -> tuple[list, list]:
+    """(parallel, serial) calls of every Table 4 game (`soccer2d_matches.game_calls`)."""
+    logs = out / "logs"
+    return game_calls(cfg.opponents, seeds["match"], cfg.match_cycles, table4_policies(cfg, out, lanes),
+                      cfg.kick_off_wait, str(logs) if cfg.match_logs else None, cfg.gzip_logs)
+
+
+def start_independent_games(cfg: Soccer2dExperimentConfig, seeds: dict[str, list[int]], out: Path, pool) -> dict:
+    """Table 4's games that need no tree (the scheme team's), queued at the start of the run as filler work:
+    they run whenever the pipeline's stages leave a worker idle. Position in Table 4's calls -> (the call's
+    arguments, its Future)."""
+    from soccerdecide.parallel import FILLER
+
+    if pool is None:
+        return {}
+    calls, _ = table4_calls(cfg, seeds, out, cfg.lanes)
+    return {i: (args, pool.submit(fn, args, FILLER)) for i, (fn, args) in enumerate(calls)
+            if not args[-1].policy.startswith("model:")}
+
+
 def score_held_out(cfg: Soccer2dExperimentConfig, ds, trees: TreeFits, tests: list[dict[str, Any]],
                    seeds: dict[str, list[int]], logs: Path, bar, lanes_tree: LanesTree | None = None,
-                   lanes_tests: list[dict[str, Any]] | None = None) -> HeldOut:
+                   lanes_tests: list[dict[str, Any]] | None = None, started: dict | None = None) -> HeldOut:
     """Steps 5-6 and 8: Table 4's pairings, every tree on the pooled held-out situations, FRBCS and MLP.
 
-    One parallel batch (games, predictions, learners), told apart by position in the batch."""
+    One parallel batch (games, predictions, learners), told apart by position in the batch; the games in
+    `started` (`start_independent_games`) were queued earlier and are only collected."""
     from soccerdecide.parallel import ordered_map
 
     sizes = cfg.sorted_sizes
@@ -584,14 +618,16 @@ def score_held_out(cfg: Soccer2dExperimentConfig, ds, trees: TreeFits, tests: li
     X, y = ds.X, ds.y
     feature_names = list(ds.feature_names)
     discrete, cats = tree_categories(ds.schema)
+    policies = table4_policies(cfg, logs.parent, lanes_tree is not None)
     best = trees.files[(largest, 0, "pruned")]
-    policies = {TREE_TEAM: f"model:{Path(best).resolve()}", SCHEME_TEAM: SCHEME_TEAM}
-    if lanes_tree is not None:
-        from soccerdecide.experiments.soccer2d_matches import TREE_LANES
-
-        policies[TREE_LANES] = f"model:{Path(lanes_tree.files['pruned']).resolve()}"
-    match_calls, serial_calls = game_calls(cfg.opponents, seeds["match"], cfg.match_cycles, policies,
-                                           cfg.kick_off_wait, str(logs) if cfg.match_logs else None, cfg.gzip_logs)
+    if policies[TREE_TEAM] != f"model:{Path(best).resolve()}" or (
+            lanes_tree is not None and policies["tree_lanes"] != f"model:{Path(lanes_tree.files['pruned']).resolve()}"):
+        raise AssertionError("Table 4's model files are not the trees fitted")  # pragma: no cover - naming drift
+    match_calls, serial_calls = table4_calls(cfg, seeds, logs.parent, lanes_tree is not None)
+    started = started or {}
+    if any(match_calls[i][1] != args for i, (args, _) in started.items()):
+        raise AssertionError("a game started early is not the game of that position")  # pragma: no cover
+    to_play = [c for i, c in enumerate(match_calls) if i not in started]
     X_pool = np.vstack([g["X"] for g in tests]) if tests else np.zeros((0, X.shape[1]))
     pool_keys = [(s, d, v) for s in sizes for d in range(cfg.draws) for v in VARIANTS]
     pool_calls = [(predict_file, (trees.files[key], X_pool)) for key in pool_keys]
@@ -609,17 +645,32 @@ def score_held_out(cfg: Soccer2dExperimentConfig, ds, trees: TreeFits, tests: li
     task = bar.add_task("Table 4 games, learners", total=len(match_calls) + len(serial_calls)
                         + len(pool_calls) + len(learner_calls) + len(lanes_calls))
     batch = []
-    for r in ordered_map(cfg.jobs, match_calls + pool_calls + learner_calls + lanes_calls):
+    for r in ordered_map(cfg.jobs, to_play + pool_calls + learner_calls + lanes_calls):
         batch.append(r)
         bar.advance(task)
+    played = iter(batch[:len(to_play)])
+    matches = []
+    for i in range(len(match_calls)):
+        matches.append(started[i][1].result() if i in started else next(played))
+        if i in started:
+            bar.advance(task)
+    batch = matches + batch[len(to_play):]
     n_matches, n_pool, n_learners = len(match_calls), len(pool_calls), len(learner_calls)
-    matches = batch[:n_matches]
     pool_preds = batch[n_matches:n_matches + n_pool]
     learners = batch[n_matches + n_pool:n_matches + n_pool + n_learners]
     lanes_pred = dict(zip(VARIANTS, batch[n_matches + n_pool + n_learners:], strict=True)) if lanes_calls else None
-    for r in ordered_map(1, serial_calls, local=True):  # runners that must not run in parallel (a real server)
+    # runners that must not run in parallel (a real server): one game at a time, each kept on disk as it
+    # ends, and a re-run into the same folder skips the games already there (`soccer2d_played`)
+    from soccerdecide.experiments.soccer2d_played import PLAYED_FILE, PlayedGames, play_resumable
+
+    store = PlayedGames(logs.parent / PLAYED_FILE) if serial_calls else None
+    skipped: list[dict[str, Any]] = []
+    for r in play_resumable(serial_calls, store, skipped.append) if store is not None else ():
         matches.append(r)
         bar.advance(task)
+    if skipped:
+        bar.console.print(f"Table 4: {len(skipped)} of {len(serial_calls)} serial games already played "
+                          f"({store.path}), not played again")
     pool = {"truth": np.array([r["scheme"] for g in tests for r in g["rows"]], dtype=np.int64),
             "pred": dict(zip(pool_keys, pool_preds, strict=True))}
     return HeldOut(tests, matches, learners, pool, lanes_tests, lanes_pred)
@@ -680,7 +731,11 @@ def run_experiment(cfg: Soccer2dExperimentConfig, out: str | Path, *, console=No
     t_start = time.perf_counter()
     largest = cfg.sorted_sizes[-1]
     seeds = game_seeds(cfg)
-    with _progress(console, show_progress) as bar:
+    from soccerdecide.parallel import use_pool
+
+    # one pool of workers for every stage; Table 4's games that need no tree are queued first, as filler
+    with _progress(console, show_progress) as bar, use_pool(cfg.jobs) as pool:
+        started = start_independent_games(cfg, seeds, out, pool)
         t = time.perf_counter()
         data = collect_training_data(cfg, given, seeds, out, logs, bar)
         timings["data"] = time.perf_counter() - t
@@ -698,7 +753,7 @@ def run_experiment(cfg: Soccer2dExperimentConfig, out: str | Path, *, console=No
         tests, lanes_tests = play_test_games(cfg, trees, seeds, logs, bar, lanes_tree)
         timings["test_games"] = time.perf_counter() - t
         t = time.perf_counter()
-        held = score_held_out(cfg, data.dataset, trees, tests, seeds, logs, bar, lanes_tree, lanes_tests)
+        held = score_held_out(cfg, data.dataset, trees, tests, seeds, logs, bar, lanes_tree, lanes_tests, started)
         timings["table4_and_learners"] = time.perf_counter() - t
     timings["task_s"] = task_seconds(data, trees, held)
     return write_outputs(cfg, out, data, trees, held, seeds, timings, t_start, lanes_tree)

@@ -30,8 +30,12 @@ from soccerdecide.experiments import gamestats
 
 TREE, SCHEME = "tree", "scheme"
 TREE_LANES = "tree_lanes"  # the `seedb+lanes` extension's tree team (experiments.soccer2d_lanes)
-#: extension team -> the learned team whose pairings it joins (it plays wherever that team plays)
+#: extension team -> the learned team whose pairings it joins
 EXTENSION_TEAMS: dict[str, str] = {TREE_LANES: TREE}
+#: extension team -> the opponents of the pairings it joins: only its teacher, the scheme team (head to
+#: head). Its games against base cost 20 of the default run's 100 Table 4 games and decided little (nearly
+#: every game 0 : 0); docs/experiment2d.md, "Ten minutes".
+EXTENSION_OPPONENTS: dict[str, tuple[str, ...]] = {TREE_LANES: (SCHEME,)}
 FULL_SIZE_GAMES = 20  # games per pairing at full size (fewer: a reduced run, and the report says so)
 # which of our teams is the teacher that labelled the examples, by the examples' labeller
 TEACHER_TEAMS: dict[str, str] = {"scheme": SCHEME}
@@ -104,15 +108,30 @@ def _resolve(target: str):
     return getattr(importlib.import_module(module), fn)
 
 
+_SELECTORS: dict[tuple[str, int, int], Any] = {}  # per process: (path, mtime, size) -> the loaded ModelSelector
+
+
+def selector_for(path: str | Path):
+    """A `ModelSelector` for the model file at `path` with no history, the file read and its tree rebuilt
+    once per worker process (a rewritten file, new mtime or size, is read again)."""
+    from soccerdecide.engine.soccer2d import ModelSelector
+
+    st = Path(path).stat()
+    key = (str(Path(path).resolve()), st.st_mtime_ns, st.st_size)
+    loaded = _SELECTORS.get(key)
+    if loaded is None:
+        loaded = _SELECTORS[key] = ModelSelector(path)
+    return loaded.fresh()
+
+
 def embedded_game(spec: GameSpec) -> dict[str, Any]:
     """A game in our simulator: the tree team (`model:PATH`) or the scheme team against `spec.opponent`."""
-    from soccerdecide.engine.soccer2d import ModelSelector
     from soccerdecide.soccer2d.server.match import Match
     from soccerdecide.soccer2d.team.teams import make_team
     from soccerdecide.soccer2d.team.teams.base import BaseTeam
 
     if spec.policy.startswith("model:"):
-        ours = BaseTeam(spec.team, action_selector=ModelSelector(spec.policy[len("model:"):]))
+        ours = BaseTeam(spec.team, action_selector=selector_for(spec.policy[len("model:"):]))
     else:
         ours = make_team(spec.policy, spec.team)
     other = make_team(spec.opponent, spec.opponent if spec.opponent != spec.team else f"{spec.opponent}2")
@@ -135,7 +154,9 @@ def play_pairing_game(runner: str, target: str, pairing_name: str, game: int, sp
 
 def teams_of(p: Pairing, policies: dict[str, str] | None = None) -> tuple[str, ...]:
     """The pairing's teams, then the extension teams that join it (those with a policy, when given)."""
-    extra = tuple(e for e, base in EXTENSION_TEAMS.items() if base in p.teams and (policies is None or e in policies))
+    extra = tuple(e for e, base in EXTENSION_TEAMS.items()
+                  if base in p.teams and p.opponent in EXTENSION_OPPONENTS.get(e, ())
+                  and (policies is None or e in policies))
     return (*p.teams, *extra)
 
 
@@ -143,7 +164,8 @@ def game_calls(names: Sequence[str], seeds: Sequence[int], cycles: int, policies
                kick_off_wait: int | None, logs: str | None, gz: bool) -> tuple[list, list]:
     """(parallel calls, serial calls) of every pairing's games; game k of every team: seeds[k], side by k.
 
-    The extension teams (`EXTENSION_TEAMS`) with a policy in `policies` play after the pairing's own teams."""
+    The extension teams (`EXTENSION_TEAMS`) with a policy in `policies` play after the pairing's own teams,
+    in the pairings of `EXTENSION_OPPONENTS`."""
     parallel, serial = [], []
     for name in names:
         p = pairing(name)
