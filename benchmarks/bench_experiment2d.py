@@ -56,12 +56,14 @@ def main() -> str:
         f"| **total** | **{wall:.1f}** |",
         "",
         "Profile: the summed wall seconds of each kind of task in its worker (with 2 jobs a stage takes about "
-        "half its tasks' sum):",
+        "half its tasks' sum; one pool runs every stage, and Table 4's scheme-team games are filler work "
+        "queued at the start, so they run inside the earlier stages' wall times):",
         "",
         "| Tasks | Seconds |",
         "|---|---:|",
         *[f"| {k.replace('_', ' ')} | {v:.1f} |" for k, v in t["task_s"].items() if not isinstance(v, dict)],
-        *[f"| Table 4: {k} | {v:.1f} |" for k, v in t["task_s"]["table4_games"].items()],
+        *[f"| Table 4: {k} (wall; CPU of its worker) | {v:.1f}; {t['task_s'].get('table4_games_cpu', {}).get(k, 0.0):.1f} |"
+          for k, v in t["task_s"]["table4_games"].items()],
         *[f"| {k} fits | {v:.1f} |" for k, v in t["task_s"]["learners"].items()],
         "",
         f"Target: default run <= {TARGET_S:.0f} s on this machine: **{met}** ({wall:.0f} s, {jobs} jobs)"

@@ -224,11 +224,11 @@ def test_table_4_pairs_the_tree_and_its_teacher_on_the_same_seeds(runs):
     r = res.results
     t4 = r["table4"]
     assert [(p["opponent"], list(p["teams"])) for p in t4["pairings"]] == [
-        ("base", ["tree", "scheme", "tree_lanes"]), ("scheme", ["tree", "tree_lanes"])]  # + the seedb+lanes extension
+        ("base", ["tree", "scheme"]), ("scheme", ["tree", "tree_lanes"])]  # + the seedb+lanes extension, vs its teacher
     assert t4["full_size"] is False
     with open(res.out / "table4_games.csv") as fh:
         rows = list(csv.DictReader(fh))
-    assert len(rows) == 15
+    assert len(rows) == 12
     seeds = r["seeds"]["match"]
     for p in t4["pairings"]:
         for team, summary in p["teams"].items():
@@ -286,15 +286,14 @@ def test_the_seedb_lanes_extension_has_its_own_rows(runs):
     assert e["heldout"]["pruned"]["seedb"] == r["figure6"]["curve"][-1]["pruned"]["per_draw"][0]
     # Table 4: the extension team on the tree's seeds and sides, and its own teacher check
     t4 = r["table4"]
-    for p in t4["pairings"]:
-        assert p["teams"]["tree_lanes"]["games"] == 3
-        assert set(p["paired_extension"]["tree_lanes"]) == set(p["teams"]) - {"tree_lanes"} - (
-            set() if p["opponent"] == "base" else {"scheme"})
-    assert len(t4["teacher_extension"]["tree_lanes"]["checks"]) == 2
+    base, h2h = t4["pairings"]
+    assert "tree_lanes" not in base["teams"] and "paired_extension" not in base  # only against its teacher
+    assert h2h["teams"]["tree_lanes"]["games"] == 3 and set(h2h["paired_extension"]["tree_lanes"]) == {"tree"}
+    assert [c["kind"] for c in t4["teacher_extension"]["tree_lanes"]["checks"]] == ["head-to-head"]
     text = res.report.read_text()
     for part in ("## Extension beyond seed B: `seedb+lanes`", "| pruned (seedb+lanes: extension) |",
                  "tree_lanes (C4.5, seedb+lanes: extension)", "The extension team's (tree_lanes) goal",
-                 "tree_lanes - scheme:"):
+                 "tree_lanes - tree:"):
         assert part in text, part
 
 

@@ -40,8 +40,30 @@ def test_the_real_server_runner_refuses_other_opponents_and_rounds_cycles():
         real_server_game(GameSpec("tree", "scheme", "base", 0, 100, "l"))
 
 
-def test_the_seedb_lanes_tree_team_plays_the_helios_pairing(real_stack, tmp_path):
-    """The extension's team joins the pairing (its lane columns computed from the real server's ego view)."""
+def test_a_rerun_skips_the_real_games_already_played(real_stack, tmp_path):
+    """The full-size helios pairing is hours of real games: each one is kept on disk as it ends
+    (`soccer2d_played`), and a re-run into the same folder plays none of them again."""
+    from soccerdecide.experiments.soccer2d_played import PLAYED_FILE, PlayedGames, play_resumable
+
+    _, serial = game_calls(["helios"], [11], 200, {"tree": "model:t.json", "scheme": "scheme"}, None,
+                           str(tmp_path), False)
+    scheme = [c for c in serial if c[1][-1].team == "scheme"]
+    first = list(play_resumable(scheme, PlayedGames(tmp_path / PLAYED_FILE)))
+    assert first[0]["runner"] == "rcssserver" and first[0]["agent_errors"] == 0
+
+    def no_server(*args):
+        raise AssertionError("a finished game was played again")
+
+    skipped = []
+    again = list(play_resumable([(no_server, args) for _, args in scheme], PlayedGames(tmp_path / PLAYED_FILE),
+                                skipped.append))
+    assert again == first and len(skipped) == 1
+
+
+def test_the_seedb_lanes_tree_team_plays_the_helios_pairing(real_stack, tmp_path, monkeypatch):
+    """The extension's team plays only its teacher by default (`EXTENSION_OPPONENTS`); registered for the
+    helios pairing it plays there too (its lane columns computed from the real server's ego view)."""
+    from soccerdecide.experiments import soccer2d_matches as M
     from soccerdecide.learn.c45.classifier import C45Classifier
     from soccerdecide.learn.kinds import save_model
     from soccerdecide.soccer2d.team.attributes import ATTRIBUTE_NAMES
@@ -56,6 +78,9 @@ def test_the_seedb_lanes_tree_team_plays_the_helios_pairing(real_stack, tmp_path
                feature_names=[*ATTRIBUTE_NAMES, *extra], label_names=[str(a) for a in range(1, 16)],
                domain="soccer2d", tree="pruned")
     policies = {"tree": "model:t.json", "scheme": "scheme", "tree_lanes": f"model:{model}"}
+    _, serial = game_calls(["helios"], [11], 200, policies, None, str(tmp_path), False)
+    assert [args[-1].team for _, args in serial] == ["tree", "scheme"]
+    monkeypatch.setitem(M.EXTENSION_OPPONENTS, "tree_lanes", ("scheme", "helios"))
     _, serial = game_calls(["helios"], [11], 200, policies, None, str(tmp_path), False)
     assert [args[-1].team for _, args in serial] == ["tree", "scheme", "tree_lanes"]
     fn, args = serial[-1]

@@ -766,12 +766,15 @@ def task_seconds(data: TrainingData, trees: TreeFits, held: HeldOut) -> dict[str
         return float(sum(r.get(key, 0.0) for r in rows))
 
     table4: dict[str, float] = {}
+    table4_cpu: dict[str, float] = {}
     for m in held.matches:
         key = f"{m['team']} vs {m['opponent']}"
         table4[key] = table4.get(key, 0.0) + m["total_s"]
+        table4_cpu[key] = table4_cpu.get(key, 0.0) + m.get("cpu_s", 0.0)
     return {"training_games": total(data.games), "training_games_play": total(data.games, "game_s"),
             "trees": total(trees.fits, "fit_s"), "test_games": total(held.tests),
             "lanes_test_games": total(held.lanes_tests or []), "table4_games": table4,
+            "table4_games_cpu": table4_cpu,
             "learners": {k: total([r for r in held.learners if r["kind"] == k], "fit_s")
                          for k in sorted({r["kind"] for r in held.learners})}}
 

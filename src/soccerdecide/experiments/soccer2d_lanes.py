@@ -19,7 +19,8 @@ rule, as CART prunes). No test or Table 4 game is looked at.
 The chosen extension tree is fitted on **the same rows** as the faithful tree of Table 4 (the largest
 size, draw 1), so the two differ only in their inputs; it plays Table 3's test games (pruned and
 unpruned), classifies Figure 6's held-out situations, and plays Table 4 as the team `tree_lanes`
-wherever the faithful tree plays (`soccer2d_matches.EXTENSION_TEAMS`), with its own teacher check.
+head to head against its teacher, the scheme team, on the faithful tree's seeds
+(`soccer2d_matches.EXTENSION_TEAMS`, `EXTENSION_OPPONENTS`), with its own teacher check.
 """
 
 from __future__ import annotations

@@ -144,12 +144,13 @@ def embedded_game(spec: GameSpec) -> dict[str, Any]:
 
 def play_pairing_game(runner: str, target: str, pairing_name: str, game: int, spec: GameSpec) -> dict[str, Any]:
     """One Table 4 game through its runner (a pure function of its arguments for the embedded one)."""
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     out = _resolve(target)(spec)
     return {"pairing": pairing_name, "opponent": spec.opponent, "team": spec.team, "game": game, "seed": spec.seed,
             "side": spec.side, "runner": runner, "score": [int(v) for v in out["score"]],
             "cycles": int(out.get("cycles", spec.cycles)), "agent_errors": int(out.get("agent_errors", 0)),
-            "rcg": Path(spec.rcg).name if spec.rcg else None, "total_s": time.perf_counter() - t0}
+            "rcg": Path(spec.rcg).name if spec.rcg else None, "total_s": time.perf_counter() - t0,
+            "cpu_s": time.process_time() - c0}  # this process's CPU (a real server's processes are not in it)
 
 
 def teams_of(p: Pairing, policies: dict[str, str] | None = None) -> tuple[str, ...]:

@@ -539,7 +539,8 @@ def lanes_section(res: dict[str, Any]) -> list[str]:
         f"fitted on the rows of Table 4's faithful tree ({tree['size']} examples, draw 1): {tree['unpruned_size']} "
         f"nodes unpruned ({_pct(tree['unpruned_error'])} % training error), {tree['pruned_size']} pruned "
         f"({_pct(tree['pruned_error'])} %); `{tree['files']['pruned']}`, printed in `{tree['text']}`. Its Table 3 "
-        "rows are marked (seedb+lanes: extension); in Table 4 it is the team `tree_lanes`.",
+        "rows are marked (seedb+lanes: extension); in Table 4 it is the team `tree_lanes`, head to head against "
+        "its teacher on the tree's seeds.",
         "",
         *(["On Figure 6's held-out set (the same situations, the same training rows; accuracy / balanced accuracy / "
            "macro-F1, %):", "", *md.table(["Tree", "Scores"], held_rows, "lr"), ""] if held_rows else []),
