@@ -84,12 +84,13 @@ class TaskPool:
         return (f.result() for f in futures)
 
     def close(self) -> None:
-        """Cancel what is still queued (the tasks in the workers finish)."""
+        """Cancel what is still queued and stop the workers (after a run every task has ended; after an
+        error, filler work still running is not worth waiting for)."""
         with self._lock:
             queued, self._queue = self._queue, []
         for *_, done in queued:
             done.cancel()
-        self._executor.shutdown(wait=False)
+        self._executor.shutdown(wait=False, kill_workers=True)
 
     def _fill(self) -> None:
         while True:
@@ -104,9 +105,10 @@ class TaskPool:
     def _finished(self, inner: Future, done: Future) -> None:
         with self._lock:
             self._running -= 1
-        exc = inner.exception()
-        if exc is not None:
-            done.set_exception(exc)
+        if inner.cancelled():
+            done.cancel()
+        elif inner.exception() is not None:
+            done.set_exception(inner.exception())
         else:
             done.set_result(inner.result())
         self._fill()

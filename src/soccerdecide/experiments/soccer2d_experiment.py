@@ -593,15 +593,13 @@ def table4_calls(cfg: Soccer2dExperimentConfig, seeds: dict[str, list[int]], out
 
 def start_independent_games(cfg: Soccer2dExperimentConfig, seeds: dict[str, list[int]], out: Path, pool) -> dict:
     """Table 4's games that need no tree (the scheme team's), queued at the start of the run as filler work:
-    they run whenever the pipeline's stages leave a worker idle. Position in Table 4's calls -> (the call's
-    arguments, its Future)."""
+    they run whenever the pipeline's stages leave a worker idle. The call's arguments -> its Future."""
     from soccerdecide.parallel import FILLER
 
     if pool is None:
         return {}
     calls, _ = table4_calls(cfg, seeds, out, cfg.lanes)
-    return {i: (args, pool.submit(fn, args, FILLER)) for i, (fn, args) in enumerate(calls)
-            if not args[-1].policy.startswith("model:")}
+    return {args: pool.submit(fn, args, FILLER) for fn, args in calls if not args[-1].policy.startswith("model:")}
 
 
 def score_held_out(cfg: Soccer2dExperimentConfig, ds, trees: TreeFits, tests: list[dict[str, Any]],
@@ -624,10 +622,8 @@ def score_held_out(cfg: Soccer2dExperimentConfig, ds, trees: TreeFits, tests: li
             lanes_tree is not None and policies["tree_lanes"] != f"model:{Path(lanes_tree.files['pruned']).resolve()}"):
         raise AssertionError("Table 4's model files are not the trees fitted")  # pragma: no cover - naming drift
     match_calls, serial_calls = table4_calls(cfg, seeds, logs.parent, lanes_tree is not None)
-    started = started or {}
-    if any(match_calls[i][1] != args for i, (args, _) in started.items()):
-        raise AssertionError("a game started early is not the game of that position")  # pragma: no cover
-    to_play = [c for i, c in enumerate(match_calls) if i not in started]
+    started = started or {}  # the same game (the same arguments) is collected, not played again
+    to_play = [c for c in match_calls if c[1] not in started]
     X_pool = np.vstack([g["X"] for g in tests]) if tests else np.zeros((0, X.shape[1]))
     pool_keys = [(s, d, v) for s in sizes for d in range(cfg.draws) for v in VARIANTS]
     pool_calls = [(predict_file, (trees.files[key], X_pool)) for key in pool_keys]
@@ -650,9 +646,9 @@ def score_held_out(cfg: Soccer2dExperimentConfig, ds, trees: TreeFits, tests: li
         bar.advance(task)
     played = iter(batch[:len(to_play)])
     matches = []
-    for i in range(len(match_calls)):
-        matches.append(started[i][1].result() if i in started else next(played))
-        if i in started:
+    for _, args in match_calls:
+        matches.append(started[args].result() if args in started else next(played))
+        if args in started:
             bar.advance(task)
     batch = matches + batch[len(to_play):]
     n_matches, n_pool, n_learners = len(match_calls), len(pool_calls), len(learner_calls)
