@@ -38,11 +38,11 @@ def timed_game(policy: str, team: str, seed: int, side: str, cycles: int) -> dic
     from soccerdecide.soccer2d.team.teams.base import BaseTeam
 
     import_s = time.perf_counter() - w0
-    load_s = 0.0
+    load_s = load_cpu_s = 0.0
     if policy.startswith("model:"):
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         ModelSelector(policy[len("model:"):])
-        load_s = time.perf_counter() - t
+        load_s, load_cpu_s = time.perf_counter() - t, time.process_time() - c
     w1, c1 = time.perf_counter(), time.process_time()
     if policy.startswith("model:"):
         ours = BaseTeam(team, action_selector=selector_for(policy[len("model:"):]))
@@ -58,7 +58,7 @@ def timed_game(policy: str, team: str, seed: int, side: str, cycles: int) -> dic
     return {"pid": os.getpid(), "team": team, "seed": seed, "fresh_worker": fresh, "score": list(result.score),
             "import_s": import_s, "model_load_s": load_s, "setup_s": w2 - w1,
             "setup_cpu_s": c2 - c1, "run_s": w3 - w2, "run_cpu_s": c3 - c2,
-            "wall_s": w3 - w0 - load_s, "cpu_s": c3 - c0 - load_s}
+            "model_load_cpu_s": load_cpu_s, "wall_s": w3 - w0 - load_s, "cpu_s": c3 - c0 - load_cpu_s}
 
 
 def main(argv: list[str]) -> dict:
