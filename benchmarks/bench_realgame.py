@@ -13,6 +13,10 @@ configuration's games side by side on a Dask cluster instead (`soccerdecide.clus
 machine needs the shared real stack and root for `unshare`, docs/cluster.md), the same games in the
 same order.
 
+A game in which our clients lost the server (our players stop after 2 s without a message, as the
+issue asks; under heavy load that once happened mid-game and ended 0-22) is dropped from the
+statistics and named in its row's scores column (`RealGame.lost_server`).
+
 `REALGAME_ONLY=base` re-measures only base vs HELIOS (`REALGAME_GAMES` games) and keeps the other
 rows of the last full run (benchmarks/results/realgame.md), saying when each was measured: the full
 run takes about 15 games, an hour and a half on this machine. `REALGAME_SEED=N` gives game k the
@@ -65,12 +69,32 @@ def _games(label: str, left, right, n: int) -> list:
     games = []
     tasks = [(_game, (label, left, right, k, OUT, CYCLES, int(SEED) + k if SEED else None)) for k in range(n)]
     for k, game in enumerate(ordered_map(1, tasks)):
-        print(f"  {label} {k}: {game.summary()}", flush=True)
+        lost = game.lost_server()
+        print(f"  {label} {k}: {game.summary()}" + (f"  DROPPED: {lost}" if lost else ""), flush=True)
         games.append(game)
     return games
 
 
+def _valid(games: list) -> tuple[list, list[str]]:
+    """The games our clients played to the end, and one note per dropped game (`RealGame.lost_server`:
+    our players stopped when the server went silent, so the score says nothing about strength)."""
+    valid, notes = [], []
+    for k, g in enumerate(games):
+        lost = g.lost_server()
+        if lost:
+            notes.append(f"game {k} ({g.score[0]}-{g.score[1]}) dropped: {lost}")
+        else:
+            valid.append(g)
+    return valid, notes
+
+
 def _row(label: str, games: list, side: str = "l") -> str:
+    """The table row of a configuration: the statistics over its valid games; dropped games are named
+    in the scores column (and a configuration without a valid game says so)."""
+    games, notes = _valid(games)
+    dropped = f" ({'; '.join(notes)})" if notes else ""
+    if not games:
+        return f"| {label} | 0 | no valid game{dropped} |" + " |" * 9
     other = "r" if side == "l" else "l"
     gf = [g.score[0 if side == "l" else 1] for g in games]
     ga = [g.score[1 if side == "l" else 0] for g in games]
@@ -78,7 +102,7 @@ def _row(label: str, games: list, side: str = "l") -> str:
     poss = statistics.fmean(g.stats.possession_share[0 if side == "l" else 1] for g in games)
     st = [g.stats.side(side) for g in games]
     so = [g.stats.side(other) for g in games]
-    return (f"| {label} | {len(games)} | {' '.join(f'{a}-{b}' for a, b in zip(gf, ga, strict=True))} | {_ci(gf)} | "
+    return (f"| {label} | {len(games)} | {' '.join(f'{a}-{b}' for a, b in zip(gf, ga, strict=True))}{dropped} | {_ci(gf)} | "
             f"{_ci(ga)} | {_ci(diff)} | {poss:.0%} | {statistics.fmean(s.shots for s in st):.1f} - "
             f"{statistics.fmean(s.shots for s in so):.1f} | {statistics.fmean(s.passes for s in st):.1f} - "
             f"{statistics.fmean(s.passes for s in so):.1f} | {statistics.fmean(s.turn_share for s in st):.0%} - "

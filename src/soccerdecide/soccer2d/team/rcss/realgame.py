@@ -176,6 +176,29 @@ class RealGame:
             return "r"
         raise KeyError(team)
 
+    def lost_server(self) -> str | None:
+        """One line when a client of ours did not play the game to its end, else None.
+
+        Our players stop as designed when the server sends nothing for 2 s (`ServerLost`: "... it has
+        gone away"); under heavy load that happened in the middle of a full game and the other team
+        scored into an empty field (0-22), a result that says nothing about strength. Read from each
+        player's report (its result is not "the game is over") and our process's exit code."""
+        for rep in (self.left, self.right):
+            if rep.kind != "ours":
+                continue
+            early = {u: p for u, p in rep.players.items() if "time_over" not in str(p.get("result") or "")}
+            if early:
+                first = min(early.items(), key=lambda kv: kv[1].get("cycles", 0))
+                reason = first[1].get("result") or first[1].get("error") or "no result"
+                return (f"{len(early)} of {len(rep.players)} players of {rep.team} stopped before the end "
+                        f"(player {first[0]} after {first[1].get('cycles', '?')} cycles: {reason})")
+            if not rep.players:
+                return f"{rep.team} wrote no player report"
+            bad = [c for c in rep.exit_codes if c not in (0, None)]
+            if bad:
+                return f"{rep.team}'s process exited with {bad[0]}"
+        return None
+
     def cpu_per_cycle_ms(self, side: str) -> float:
         rep = self.left if side == "l" else self.right
         return 1000.0 * rep.cpu_seconds / max(self.cycles, 1)
