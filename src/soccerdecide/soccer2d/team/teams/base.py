@@ -29,6 +29,9 @@ import time as _time
 from collections.abc import Callable
 
 import numpy as np
+# imported with the team, before the players connect: imported at the first marking, mid-game, on a
+# loaded machine it stalled every player of the process past the server's cycle (#18)
+from scipy.optimize import linear_sum_assignment
 
 from soccerdecide.soccer2d.server.agent import Commands, WorldModel
 from soccerdecide.soccer2d.team import actions as A
@@ -720,8 +723,6 @@ def _mark_assignment(v, bx: float, by: float, homes: dict[int, tuple[float, floa
     there are more of them than markers, each marker to at most one, minimising the total of (distance
     from the marker to the opponent + `MARK_HOME_WEIGHT` x distance from his formation place - `MARK_KEEP`
     for last cycle's pair), no pair farther apart than `MARK_REACH` (scipy's optimal assignment)."""
-    from scipy.optimize import linear_sum_assignment
-
     pos = v.pos_list
     opps = [k for k in range(11, 22) if math.isfinite(pos[k][0]) and math.isfinite(pos[k][1])
             and pos[k][0] < MARK_ZONE_X and math.hypot(pos[k][0] - bx, pos[k][1] - by) > 3.0 and not v.goalie[k]]
