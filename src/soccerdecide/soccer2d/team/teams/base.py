@@ -29,9 +29,6 @@ import time as _time
 from collections.abc import Callable
 
 import numpy as np
-# imported with the team, before the players connect: imported at the first marking, mid-game, on a
-# loaded machine it stalled every player of the process past the server's cycle (#18)
-from scipy.optimize import linear_sum_assignment
 
 from soccerdecide.soccer2d.server.agent import Commands, WorldModel
 from soccerdecide.soccer2d.team import actions as A
@@ -75,11 +72,6 @@ CATCH_REACH = 1.15  # m: catch when the ball is this close (catchable_area_l 1.2
 GOAL_HALF = 7.01
 GOALIE_STEP = 4.0  # m: the goalie closes shorter gaps with directional dashes, facing the ball
 GOALIE_BALL_OFF = 60.0  # deg: the guarding goalie's body this far off the ball's direction (across the shot line)
-# the goalie leaves his goal for a ball only when he gets there GOALIE_RACE_MARGIN cycles before the
-# first opponent: read from real games against HELIOS-base (#18, sixth round), about one goal in four
-# was shot past a goalie 7-13 m out of his goal, running for a ball a HELIOS forward reached first
-GOALIE_WINS_RACE = True
-GOALIE_RACE_MARGIN = 1.0
 SET_PLAY_DISTANCE = 9.5  # m kept from the ball at the opponents' set plays
 TACKLE_FAIL_MAX = 0.2  # tackle only when the server's failure probability is below this
 # ... or below this when an opponent controls the ball this near our goal (a shot comes next)
@@ -92,14 +84,6 @@ MARK_MATCH = 16.0  # m: a marker takes opponents within this distance of his for
 MARK_GAP = 1.4  # m from the marked opponent, goal-side
 MARK_BALL_SIDE = 0.5  # weight of the ball direction in the marking side (goal direction: 1)
 MARK_ALL_X = -25.0  # the ball deeper than this: the forwards mark too (scorers took passes 6-13 m from any of ours)
-# the markers matched to the opponents by where they stand now (an optimal assignment that keeps last
-# cycle's pairs), not by their formation places: read from real games against HELIOS-base (#18, sixth
-# round), the greedy matching on formation places left the receiver of the pass before a shot unmarked
-# or "marked" by a player 7-16 m away in most cases, the pairs changing as the ball moved
-MARK_BY_POSITION = True
-MARK_REACH = 25.0  # m: a marker takes no opponent farther than this from where he stands
-MARK_KEEP = 4.0  # m: last cycle's pair costs this much less (no swapping on a small change)
-MARK_HOME_WEIGHT = 0.3  # weight of the distance from his formation place (keeps the block's shape)
 
 
 def base_selector(attributes: np.ndarray, ego: EgoWorld) -> int:
@@ -135,7 +119,6 @@ class TeamBrain:
         self.mode_start = 0
         self.decision_seconds: list[float] = []
         self.prev: tuple | None = None
-        self.marks: tuple[int, dict[int, int]] = (-100, {})  # (cycle, marker -> opponent) last decided
 
     def _track_touch(self, v) -> None:
         """Who touched the ball last, for the back-pass rule (the goalie does not catch after a
@@ -191,9 +174,6 @@ class TeamBrain:
         point0 = path[min(int(idx[0]), len(path) - 1)]
         if not (point0[0] < -36.0 and abs(point0[1]) < 20.0):
             ours[0] = math.inf  # the goalie intercepts only in his penalty area
-        elif GOALIE_WINS_RACE and np.isfinite(cycles[11:]).any() \
-                and cycles[0] + GOALIE_RACE_MARGIN > float(np.min(cycles[11:])):
-            ours[0] = math.inf  # ... and only a ball he reaches before any opponent: else he guards the goal
         chaser = int(np.argmin(ours)) if np.isfinite(ours).any() else int(np.argmin(d_ball[:11]))
         theirs = cycles[11:]
         opp_first = float(np.min(theirs)) if np.isfinite(theirs).any() else math.inf
@@ -463,10 +443,7 @@ class BaseAgent:
         cached = v.cache.get(key)
         if cached is None:
             homes = {k: strategic_position(k, bx, by, True) for k in range(1, last + 1) if k not in plan["pressers"]}
-            targets = _mark_assignment(v, bx, by, homes, self.brain.marks) if MARK_BY_POSITION \
-                else _mark_targets(v, bx, by, homes)
-            self.brain.marks = (v.time, dict(targets))
-            cached = v.cache[key] = (homes, targets)
+            cached = v.cache[key] = (homes, _mark_targets(v, bx, by, homes))
         homes, targets = cached
         if i not in homes:
             return False
@@ -714,37 +691,6 @@ def _mark_targets(v, bx: float, by: float, homes: dict[int, tuple[float, float]]
         _, k = min(free)
         targets[k] = o
     return targets
-
-
-def _mark_assignment(v, bx: float, by: float, homes: dict[int, tuple[float, float]],
-                     previous: tuple[int, dict[int, int]]) -> dict[int, int]:
-    """`BaseAgent.mark`'s matching, marker -> opponent, by where the markers stand now: the opponents in
-    our zone (not the ball's nearest, not the goalie), the most dangerous first (nearest our goal) when
-    there are more of them than markers, each marker to at most one, minimising the total of (distance
-    from the marker to the opponent + `MARK_HOME_WEIGHT` x distance from his formation place - `MARK_KEEP`
-    for last cycle's pair), no pair farther apart than `MARK_REACH` (scipy's optimal assignment)."""
-    pos = v.pos_list
-    opps = [k for k in range(11, 22) if math.isfinite(pos[k][0]) and math.isfinite(pos[k][1])
-            and pos[k][0] < MARK_ZONE_X and math.hypot(pos[k][0] - bx, pos[k][1] - by) > 3.0 and not v.goalie[k]]
-    markers = [k for k in homes if math.isfinite(pos[k][0]) and math.isfinite(pos[k][1])]
-    if not opps or not markers:
-        return {}
-    opps.sort(key=lambda o: math.hypot(pos[o][0] + 52.5, pos[o][1]))
-    opps = opps[:len(markers)]
-    kept = previous[1] if previous[0] >= v.time - 1 else {}
-    big = 1e6
-    cost = np.full((len(markers), len(opps)), big)
-    for a, k in enumerate(markers):
-        mx, my = pos[k]
-        hx, hy = homes[k]
-        for b, o in enumerate(opps):
-            ox, oy = pos[o]
-            d = math.hypot(ox - mx, oy - my)
-            if d > MARK_REACH:
-                continue
-            cost[a, b] = d + MARK_HOME_WEIGHT * math.hypot(ox - hx, oy - hy) - (MARK_KEEP if kept.get(k) == o else 0.0)
-    rows, cols = linear_sum_assignment(cost)
-    return {markers[a]: opps[b] for a, b in zip(rows, cols, strict=True) if cost[a, b] < big}
 
 
 def _charges(v, i: int, me: Me) -> bool:
