@@ -396,3 +396,57 @@ def test_a_sent_off_player_cannot_reconnect_and_the_log_keeps_his_card():
             c.close()
         server.match.ref.change_play_mode("time_over")
         thread.join(5)
+
+
+def _cycle(clients: dict, commands: dict) -> dict:
+    """One synch cycle: each client waits for its (think), sends its commands and (done); returns
+    every message each client got meanwhile (up to its think)."""
+    got = {}
+    for name, c in clients.items():
+        seen = []
+        while True:
+            text, _ = c.recv()
+            if text.startswith("(think)"):
+                break
+            seen.append(text)
+        got[name] = seen
+        c.send(commands.get(name, "") + "(done)")
+    return got
+
+
+def test_hearing_one_mate_in_full_per_cycle_the_attended_one_first_the_others_partially():
+    """rcssserver's `AudioSenderPlayerv8`: with hear_max 1 a listener hears one teammate's say in full
+    per cycle and the others' only as `(hear T our N)`; `(attentionto our N)` makes N's say the one
+    heard in full (HELIOS-base attends to the ball holder every cycle) and sense_body names the
+    target; an opponent's say is heard in full too (its own capacity); `(attentionto off)`; a
+    malformed target is an illegal command."""
+    server, thread, _ = start_server()
+    names = ("a1", "a2", "a3", "b1")
+    clients = {n: Raw(server.player_port) for n in names}
+    try:
+        for n in names:
+            clients[n].init(f"(init {'AA' if n[0] == 'a' else 'BB'} (version 18))")
+        _cycle(clients, {"a1": "(move -10 0)", "a2": "(move -12 3)", "a3": "(move -14 -3)", "b1": "(move -10 0)"})
+        _cycle(clients, {"a1": "(attentionto our 3)"})
+        got: list[str] = []
+        for k in range(4):
+            got += _cycle(clients, {"a2": f'(say "two{k}")', "a3": f'(say "three{k}")', "b1": f'(say "opp{k}")'})["a1"]
+            got += _cycle(clients, {})["a1"]
+        got += _cycle(clients, {"a1": "(attentionto off)"})["a1"] + _cycle(clients, {})["a1"]
+        got += _cycle(clients, {})["a1"]
+        hears = [m for m in got if m.startswith("(hear")]
+        for k in range(4):
+            assert sum(m.endswith(f'our 3 "three{k}")') for m in hears) == 1, hears
+            assert sum(m.endswith(f'opp "opp{k}")') for m in hears) == 1, hears
+            assert not any(f"two{k}" in m for m in hears), hears
+        assert sum(m.startswith("(hear ") and m.endswith(" our 2)") for m in hears) == 4, hears
+        assert any("(focus (target l 3) (count 1))" in m for m in got if m.startswith("(sense_body"))
+        assert server.hearing.focus[0] == -1  # attention off
+        got = _cycle(clients, {"a1": "(attentionto our x)"})["a1"]
+        got += _cycle(clients, {})["a1"] + _cycle(clients, {})["a1"]
+        assert "(error illegal_command_form)" in got
+    finally:
+        for c in clients.values():
+            c.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)

@@ -41,8 +41,16 @@ def view_width_name(phys: Physics, i: int) -> str:
     return "narrow" if factor < 1.0 else ("wide" if factor > 1.5 else "normal")
 
 
-def sense_body_message(phys: Physics, i: int, time: int, version: int, state: int) -> str:
-    """`(sense_body TIME ...)`; `state` is the player's state bits of the step just done (collisions)."""
+def _focus_name(phys: Physics, focus: int) -> str:
+    """`none`, or the attended player as `l 3` / `r 7` (`PlayerBodySender`)."""
+    if focus < 0:
+        return "none"
+    return f"{SIDE_CHARS[focus]} {int(phys.unum[focus])}"
+
+
+def sense_body_message(phys: Physics, i: int, time: int, version: int, state: int, focus: int = -1) -> str:
+    """`(sense_body TIME ...)`; `state` is the player's state bits of the step just done (collisions);
+    `focus` the index of the player he attends to (`(attentionto ...)`), -1 for none."""
     c = phys.counts[i]
     vx, vy = float(phys.vel[i, 0]), float(phys.vel[i, 1])
     speed = quantize(math.hypot(vx, vy), 0.01)
@@ -58,7 +66,7 @@ def sense_body_message(phys: Physics, i: int, time: int, version: int, state: in
         parts.append(f"(change_focus {c[C_CHANGE_FOCUS]})")
     if version >= 8:
         parts += [f"(arm (movable 0) (expires 0) (target 0 0) (count {c[C_POINTTO]}))",
-                  f"(focus (target none) (count {c[C_ATTENTIONTO]}))",
+                  f"(focus (target {_focus_name(phys, focus)}) (count {c[C_ATTENTIONTO]}))",
                   f"(tackle (expires {int(phys.tackle_cycles[i])}) (count {c[C_TACKLE]}))"]
     if version >= 12:
         hits = [name for bit, name in ((BALL_COLLIDE, "(ball)"), (PLAYER_COLLIDE, "(player)"),

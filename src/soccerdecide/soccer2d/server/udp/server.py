@@ -9,8 +9,9 @@ One cycle, in `SyncTimer`'s order: `(think)` to every client, then wait until ev
 player (and every coach with its eye on) sent `(done)` (at most 1.25 s: "Someone missed a cycle"),
 executing each command when it arrives (`commands.CommandExecutor`, bad ones answered
 `(error illegal_command_form)`); then the server step (`Match.step`), referee messages,
-`sense_body` to every player, the `hear` messages of the says of the cycle (at most one per team
-per listener within `audio_cut_dist`), `see` to each player every 1 / 2 / 3 cycles at narrow /
+`sense_body` to every player, the `hear` messages of the says of the cycle (`audio.Hearing`: in
+full one teammate and one opponent per listener within `audio_cut_dist`, the one he attends to
+first, the others partially), `see` to each player every 1 / 2 / 3 cycles at narrow /
 normal / wide width (synch-see timing; version 18 clients are synch-see from the start and are told
 so with `(ok synch_see)` after their init, as `Player::initObservationMode` does), and
 `see_global` to coaches with their eye on. Without `server::synch_mode` the cycle is
@@ -38,7 +39,6 @@ from pathlib import Path
 
 import numpy as np
 
-from soccerdecide.angles import server_normalize_angle as normalize_angle
 from soccerdecide.errors import SoccerdecideError
 from soccerdecide.soccer2d.server.commands import parse_command, split_message
 from soccerdecide.soccer2d.server.logs.rcl import RclWriter
@@ -46,13 +46,11 @@ from soccerdecide.soccer2d.server.match import Match, result_stamp
 from soccerdecide.soccer2d.server.params import PlayerParams, ServerParams
 from soccerdecide.soccer2d.server.physics import GOALIE, STAND
 from soccerdecide.soccer2d.server.playmodes import BEFORE_KICK_OFF, PLAY_ON
-from soccerdecide.soccer2d.server.sides import SIDE_CHARS, same_team, team_of
+from soccerdecide.soccer2d.server.sides import team_of
+from soccerdecide.soccer2d.server.udp.audio import Hearing
 from soccerdecide.soccer2d.server.udp.body import (
     fullstate_message,
-    hear_player,
-    hear_player_short,
     hear_referee,
-    hear_self,
     say_text,
     sense_body_message,
 )
@@ -75,7 +73,7 @@ from soccerdecide.soccer2d.server.udp.monitor import (
     monitor_show,
 )
 from soccerdecide.soccer2d.server.udp.vision import see_message
-from soccerdecide.soccer2d.server.udp.wire import init_messages, num, rad_to_ideg, rad_to_ideg_trunc
+from soccerdecide.soccer2d.server.udp.wire import init_messages, num, rad_to_ideg
 
 MAX_WAIT_S = 1.25  # rcssserver's doSendThink: 25 * 50 ms
 MAX_CYCLES_MISSED = 20
@@ -139,7 +137,7 @@ class UdpServer:
         self.by_addr: dict[tuple[str, int], PlayerClient] = {}
         self.coaches: list[CoachClient] = []
         self.monitors: list[MonitorClient] = []
-        self.says: list[tuple[int, str]] = []
+        self.hearing = Hearing(self.phys, self.rng)
         self._kicking = np.zeros(22, dtype=bool)  # kicked this cycle: seen with `k` after the step
         self._kicked = np.zeros(22, dtype=bool)
         self._ref_seen = 0
@@ -374,7 +372,8 @@ class UdpServer:
                 p.send(f"(score {m.time} {m.score[0 if p.side == 'l' else 1]} {m.score[1 if p.side == 'l' else 0]})")
                 continue
             if name == "sense_body":
-                p.send(sense_body_message(self.phys, p.index, m.time, p.version, int(self._states[p.index])))
+                p.send(sense_body_message(self.phys, p.index, m.time, p.version, int(self._states[p.index]),
+                                          self.hearing.focus[p.index]))
                 continue
             parsed = parse_command(group)
             if parsed is None:
@@ -391,7 +390,16 @@ class UdpServer:
                     self.executor.stats.total[p.side] += 1
                     self.executor.stats.count(p.side, "out_of_range")
                     continue
-                self.says.append((p.index, said))
+                self.hearing.said(p.index, said, [q.index for q in self._connected()],
+                                  lambda i: self.players[i].ear)
+            if cmd == "attentionto":
+                target = self._attention_target(p, args[0] if args else "")
+                if target is None:
+                    self._error(p)
+                    return
+                if target == -2:
+                    continue  # a target the server ignores (himself, a number not in the team)
+                self.hearing.attend(p.index, target)
             if cmd == "change_view" and len(group[1:-1].split()) == 3 and group[1:-1].split()[2] == "low" \
                     and p.synch_see:
                 continue  # synch-see players keep high quality (Player::change_view)
@@ -434,6 +442,31 @@ class UdpServer:
         if mode in ("", "partial", "p"):
             p.ear[side][1] = on
         return True
+
+    def _attention_target(self, p: PlayerClient, arg: str) -> int | None:
+        """`Player::attentionto`: `(attentionto off)` -> -1; `(attentionto our|opp|l|left|r|right|TEAM
+        UNUM)` -> the player's index; -2 for a target the server silently ignores (himself, a number
+        not in the team, a team not connected); None for a malformed command."""
+        words = arg.split()
+        if words == ["off"]:
+            return -1
+        if len(words) != 2 or not words[1].lstrip("+-").isdigit():
+            return None
+        who, unum = words[0], int(words[1])
+        if who == "our":
+            side = p.side
+        elif who == "opp":
+            side = "r" if p.side == "l" else "l"
+        elif who in ("l", "left", "r", "right"):
+            side = who[0]
+        elif who in self.match.names and who:
+            side = "l" if self.match.names[0] == who else "r"
+        else:
+            return -2
+        if not 1 <= unum <= 11 or (side == p.side and unum == p.unum):
+            return -2
+        target = self.players[(0 if side == "l" else 11) + unum - 1]
+        return target.index if target is not None else -2
 
     def _error(self, client: Client, *, side: str | None = None) -> None:
         client.send(ILLEGAL)
@@ -709,10 +742,14 @@ class UdpServer:
         self.rng.shuffle(order)
         fullstate = (bool(self.sp_sent.fullstate_l), bool(self.sp_sent.fullstate_r))
         for p in order:
-            p.send(sense_body_message(phys, p.index, t, p.version, int(self._states[p.index])))
+            p.send(sense_body_message(phys, p.index, t, p.version, int(self._states[p.index]),
+                                      self.hearing.focus[p.index]))
             if fullstate[team_of(p.index)] and p.version >= 8:
                 p.send(fullstate_message(phys, p.index, t, m.score, p.version))
-        self._deliver_says(t, players)
+        self.hearing.refill()
+        for p in players:
+            for message in self.hearing.deliver(p.index, t, p.ear):
+                p.send(message)
         for p in order:
             p.see_count += 1
             width = float(phys.view_width[p.index]) / float(self.sp_sent.visible_angle)
@@ -728,33 +765,6 @@ class UdpServer:
         if monitors:
             for mon in monitors:
                 mon.send(monitor_show(t, phys.playmode, m.names, m.score, phys, mon.version))
-
-    def _deliver_says(self, t: int, players: list[PlayerClient]) -> None:
-        if not self.says:
-            return
-        phys = self.phys
-        cut = float(self.sp_sent.audio_cut_dist)
-        says, self.says = self.says, []
-        for p in players:
-            heard = {True: False, False: False}
-            body = float(phys.body[p.index])
-            for speaker, text in says:
-                if speaker == p.index:
-                    p.send(hear_self(t, text))
-                    continue
-                ally = same_team(speaker, p.index)
-                complete, partial = p.ear[SIDE_CHARS[speaker]]
-                dx = float(phys.pos[speaker, 0] - phys.pos[p.index, 0])
-                dy = float(phys.pos[speaker, 1] - phys.pos[p.index, 1])
-                if heard[ally] or not (complete or partial) or dx * dx + dy * dy > cut * cut \
-                        or not phys.enabled[speaker]:
-                    continue
-                heard[ally] = True
-                if complete:
-                    direction = rad_to_ideg_trunc(normalize_angle(math.atan2(dy, dx) - body))
-                    p.send(hear_player(t, direction, ally, int(phys.unum[speaker]), text))
-                else:
-                    p.send(hear_player_short(t, ally, int(phys.unum[speaker])))
 
     def _kick_off_allowed(self) -> bool:
         full = all(p is not None and p.alive for p in self.players)
