@@ -11,6 +11,9 @@ a handful of games a test only finds large differences, which the section says. 
 measures are appended (and flushed) to `games.jsonl` in the run's directory as it ends, so a run
 cut short keeps the games it played; `EQUIV_FROM=.../games.jsonl` (with the run's `EQUIV_CYCLES`)
 rebuilds the section from such a file, its complete pairs of games, without playing.
+`EQUIV_REAL_FROM=.../games.jsonl` takes the real server's games from such a file (the same
+`EQUIV_CYCLES` and seeds; the real server does not change with our fixes) and plays only ours,
+which halves the run; the section says so.
 """
 
 from __future__ import annotations
@@ -113,8 +116,23 @@ def main() -> str:
     stacks = {"rcssserver 19": real, "soccerdecide soccer2d server": embedded_stack(real, out)}
     values: dict[str, dict[str, list[float]]] = {name: {m: [] for m in MEASURES} for name in stacks}
     scores: dict[str, list[str]] = {name: [] for name in stacks}
+    saved: dict[int, dict] = {}
+    if os.environ.get("EQUIV_REAL_FROM"):
+        rows = [json.loads(line) for line in Path(os.environ["EQUIV_REAL_FROM"]).read_text().splitlines() if line]
+        saved = {r["game"]: r for r in rows if r["server"] == "rcssserver 19"}
+        missing = [k for k in range(GAMES) if k not in saved]
+        if missing:
+            raise SystemExit(f"EQUIV_REAL_FROM: no rcssserver 19 game {missing[0]} in {os.environ['EQUIV_REAL_FROM']}")
     for k in range(GAMES):
         for name, stack in stacks.items():
+            if stack is real and saved:
+                row = {m: saved[k][m] for m in MEASURES}
+                scores[name].append(saved[k]["score"])
+                for m, v in row.items():
+                    values[name][m].append(v)
+                with (out / "games.jsonl").open("a") as f:
+                    f.write(json.dumps({"server": name, "game": k, "score": saved[k]["score"], **row}) + "\n")
+                continue
             left = helios("HELIOS_A") if LEFT == "helios" else ours(LEFT)
             game = play_game(left, helios("HELIOS_B"), out_dir=out / f"{k}",
                              name="real" if stack is real else "ours", stack=stack,
@@ -129,4 +147,7 @@ def main() -> str:
                 f.flush()
     note = (f"Load average (1 min) {load_before:.1f} before and {os.getloadavg()[0]:.1f} after the run, "
             f"on {os.cpu_count()} cores.")
+    if saved:
+        note += (f" The rcssserver 19 games are those of an earlier run of this benchmark (`EQUIV_REAL_FROM="
+                 f"{Path(os.environ['EQUIV_REAL_FROM']).name}`: same seeds, cycles and binaries); only ours were played now.")
     return section(list(stacks), values, scores, GAMES, note)

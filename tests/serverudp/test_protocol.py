@@ -398,55 +398,117 @@ def test_a_sent_off_player_cannot_reconnect_and_the_log_keeps_his_card():
         thread.join(5)
 
 
-def _cycle(clients: dict, commands: dict) -> dict:
-    """One synch cycle: each client waits for its (think), sends its commands and (done); returns
-    every message each client got meanwhile (up to its think)."""
-    got = {}
-    for name, c in clients.items():
-        seen = []
-        while True:
-            text, _ = c.recv()
-            if text.startswith("(think)"):
-                break
-            seen.append(text)
-        got[name] = seen
-        c.send(commands.get(name, "") + "(done)")
-    return got
-
-
 def test_hearing_one_mate_in_full_per_cycle_the_attended_one_first_the_others_partially():
-    """rcssserver's `AudioSenderPlayerv8`: with hear_max 1 a listener hears one teammate's say in full
-    per cycle and the others' only as `(hear T our N)`; `(attentionto our N)` makes N's say the one
-    heard in full (HELIOS-base attends to the ball holder every cycle) and sense_body names the
-    target; an opponent's say is heard in full too (its own capacity); `(attentionto off)`; a
-    malformed target is an illegal command."""
+    """rcssserver's `AudioSenderPlayerv8` (`udp.audio.Hearing`): with hear_max 1 a listener hears one
+    teammate's say in full per cycle and the others' only as `(hear T our N)`; the one he attends to
+    (`(attentionto our N)`: HELIOS-base attends to the ball holder) is that one; an opponent's say is
+    heard in full too (its own capacity); out of `audio_cut_dist` nothing; his own say first."""
+    sp, pp = parse_options(["server::port=0", "server::coach_port=0", "server::olcoach_port=0",
+                            "server::game_logging=false", "server::text_logging=false"])
+    server = UdpServer(sp, pp, seed=3, out=lambda line: None)
+    phys, hearing = server.phys, server.hearing
+    ears = {"l": [True, True], "r": [True, True]}
+    for i, (x, y) in {0: (-10, 0), 1: (-12, 3), 2: (-14, -3), 3: (45, 0), 11: (10, 0)}.items():
+        phys.enabled[i] = True
+        phys.pos[i] = (x, y)
+    everyone = [0, 1, 2, 3, 11]
+    hearing.attend(0, 2)
+    full_from: list[int] = []
+    for k in range(20):
+        for speaker, text in ((1, f"two{k}"), (2, f"three{k}"), (11, f"opp{k}"), (3, f"far{k}"), (0, f"me{k}")):
+            hearing.said(speaker, text, everyone, lambda i: ears)
+        hearing.refill()
+        heard = hearing.deliver(0, k, ears)
+        assert heard[0] == f'(hear {k} self "me{k}")'
+        assert f'(hear {k} -143 our 3 "three{k}")' in heard and f"(hear {k} our 2)" in heard
+        assert f'(hear {k} 0 opp "opp{k}")' in heard
+        assert not any(f"far{k}" in m or "our 4" in m for m in heard)  # 55 m away: not heard
+        assert len(heard) == 4
+        heard = hearing.deliver(1, k, ears)  # no attention: one of the two mates in full, at random
+        full = [m for m in heard if " our " in m and '"' in m]
+        assert len(full) == 1 and len([m for m in heard if m.startswith(f"(hear {k} our ")]) == 1
+        full_from.append(0 if '"me' in full[0] else 2)
+        for i in everyone[2:]:
+            hearing.deliver(i, k, ears)
+    assert set(full_from) == {0, 2}  # both heard in full some cycles
+    hearing.attend(0, -1)
+    ears_partial_only = {"l": [False, True], "r": [True, True]}
+    hearing.said(1, "x", everyone, lambda i: ears)
+    hearing.refill()
+    assert hearing.deliver(0, 30, ears_partial_only) == []  # capacity left, complete ear off: nothing
+
+
+def test_attentionto_is_kept_shown_in_sense_body_and_checked():
+    """`(attentionto our N)` is the target sense_body names (`(focus (target l 2) (count 1))`);
+    `(attentionto off)` clears it; a malformed one is an illegal command."""
     server, thread, _ = start_server()
-    names = ("a1", "a2", "a3", "b1")
-    clients = {n: Raw(server.player_port) for n in names}
+    a1, a2 = Raw(server.player_port), Raw(server.player_port)
     try:
-        for n in names:
-            clients[n].init(f"(init {'AA' if n[0] == 'a' else 'BB'} (version 18))")
-        _cycle(clients, {"a1": "(move -10 0)", "a2": "(move -12 3)", "a3": "(move -14 -3)", "b1": "(move -10 0)"})
-        _cycle(clients, {"a1": "(attentionto our 3)"})
-        got: list[str] = []
-        for k in range(4):
-            got += _cycle(clients, {"a2": f'(say "two{k}")', "a3": f'(say "three{k}")', "b1": f'(say "opp{k}")'})["a1"]
-            got += _cycle(clients, {})["a1"]
-        got += _cycle(clients, {"a1": "(attentionto off)"})["a1"] + _cycle(clients, {})["a1"]
-        got += _cycle(clients, {})["a1"]
-        hears = [m for m in got if m.startswith("(hear")]
-        for k in range(4):
-            assert sum(m.endswith(f'our 3 "three{k}")') for m in hears) == 1, hears
-            assert sum(m.endswith(f'opp "opp{k}")') for m in hears) == 1, hears
-            assert not any(f"two{k}" in m for m in hears), hears
-        assert sum(m.startswith("(hear ") and m.endswith(" our 2)") for m in hears) == 4, hears
-        assert any("(focus (target l 3) (count 1))" in m for m in got if m.startswith("(sense_body"))
-        assert server.hearing.focus[0] == -1  # attention off
-        got = _cycle(clients, {"a1": "(attentionto our x)"})["a1"]
-        got += _cycle(clients, {})["a1"] + _cycle(clients, {})["a1"]
-        assert "(error illegal_command_form)" in got
+        a1.init("(init AA (version 18))")
+        a2.init("(init AA (version 18))")
+        a1.send("(attentionto our 2)")
+        body = a1.until("(sense_body")
+        for _ in range(5):
+            if "(focus (target l 2) (count 1))" in body:
+                break
+            body = a1.until("(sense_body")
+        assert "(focus (target l 2) (count 1))" in body and server.hearing.focus[0] == 1
+        a1.send("(attentionto off)")
+        for _ in range(5):
+            body = a1.until("(sense_body")
+            if "(focus (target none) (count 2))" in body:
+                break
+        assert "(focus (target none) (count 2))" in body and server.hearing.focus[0] == -1
+        a1.send("(attentionto our x)")
+        assert a1.until("(error") == "(error illegal_command_form)"
     finally:
-        for c in clients.values():
+        for c in (a1, a2):
+            c.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)
+
+
+def test_online_coach_substitutions_follow_rcssserver_rules():
+    """`OnlineCoach::change_player_type`: at most `pt_max` (1) of a type on the field, the default
+    type too (`allow_mult_default_type` is false), re-asking the same type for the same player is
+    fine, a number nobody plays is `no_such_player`; all refusals are warnings, as the real server's;
+    after the first kick-off, at most `subs_max` (3) substitutions and each type once more in all."""
+    server, thread, _ = start_server()
+    coach, a1, a2, b1 = (Raw(server.olcoach_port), Raw(server.player_port), Raw(server.player_port),
+                         Raw(server.player_port))
+    try:
+        a1.init("(init AA (version 18))")
+        a2.init("(init AA (version 18))")
+        b1.init("(init BB (version 18))")
+        coach.init("(init AA (version 18))")
+
+        def ask(unum: int, type_id: int) -> str:
+            coach.send(f"(change_player_type {unum} {type_id})")
+            for _ in range(400):
+                text = coach.recv()[0]
+                if text.startswith(("(ok change_player_type", "(warning", "(error")):
+                    return text
+            raise AssertionError("no answer")
+
+        assert ask(1, 3) == "(ok change_player_type 1 3)"
+        assert ask(2, 3) == "(warning max_of_that_type_on_field)"
+        assert ask(1, 3) == "(ok change_player_type 1 3)"
+        assert ask(5, 4) == "(warning no_such_player)"
+        assert ask(2, 0) == "(ok change_player_type 2 0)"
+        assert ask(1, 0) == "(warning max_of_that_type_on_field)"
+        assert ask(1, 99) == "(error out_of_range_player_type)"
+        # after the first kick-off (the clock past 0, not in play_on): three substitutions, types used up
+        server.match.ref.time = 10
+        server._type_used["l"] = {3: 1, 0: 1}
+        assert ask(1, 3) == "(warning no_left_of_that_type)"
+        assert ask(1, 5) == "(ok change_player_type 1 5)"
+        assert ask(2, 6) == "(ok change_player_type 2 6)"
+        assert ask(1, 7) == "(ok change_player_type 1 7)"
+        assert ask(2, 8) == "(warning no_subs_left)"
+        server.match.ref.change_play_mode("play_on")
+        assert ask(2, 8) == "(warning cannot_sub_while_playon)"
+    finally:
+        for c in (coach, a1, a2, b1):
             c.close()
         server.match.ref.change_play_mode("time_over")
         thread.join(5)

@@ -133,6 +133,8 @@ class UdpServer:
         self.phys.reset_state = keep_states
         self.match.ref.before_first_kick_off = self._assign_player_types
         self.substituted: set[int] = set()  # players whose type the coach or trainer changed
+        self._subs_count = {"l": 0, "r": 0}  # online coach substitutions after the first kick-off
+        self._type_used: dict[str, dict[int, int]] = {"l": {}, "r": {}}  # per type: assigned + substituted in
         self.players: list[PlayerClient | None] = [None] * 22
         self.by_addr: dict[tuple[str, int], PlayerClient] = {}
         self.coaches: list[CoachClient] = []
@@ -573,23 +575,62 @@ class UdpServer:
             unum, type_id = int(args[0]), int(args[1])
         except (ValueError, IndexError):
             return False
-        if not 1 <= unum <= 11 or not 0 <= type_id < len(self.match.player_types):
-            c.send("(error out_of_range_player_type)" if 1 <= unum <= 11 else "(error no_such_player)")
-            return True
-        if c.side is not None and self.phys.playmode == PLAY_ON:
-            c.send("(error cannot_sub_while_playon)")
-            return True
+        if c.side is not None:
+            refusal = self._online_sub_refusal(side, unum, type_id)
+            if refusal is not None:
+                c.send(refusal)
+                return True
+        else:
+            if not 1 <= unum <= 11 or not 0 <= type_id < len(self.match.player_types):
+                c.send("(error out_of_range_player_type)" if 1 <= unum <= 11 else "(error no_such_player)")
+                return True
+            team_types = [int(t) for t in self.phys.type_id[(0 if side == "l" else 11):(11 if side == "l" else 22)]]
+            team_types[unum - 1] = type_id
+            if type_id != 0 and team_types.count(type_id) > int(self.match.pp.pt_max):
+                c.send("(error max_of_that_type_on_field)")
+                return True
         i = (0 if side == "l" else 11) + unum - 1
-        team_types = [int(t) for t in self.phys.type_id[(0 if side == "l" else 11):(11 if side == "l" else 22)]]
-        team_types[unum - 1] = type_id
-        if type_id != 0 and team_types.count(type_id) > int(self.match.pp.pt_max):
-            c.send("(error max_of_that_type_on_field)")
-            return True
+        if self.match.time > 0:  # `Team::substitute`: after the first kick-off a substitution counts
+            self._subs_count[side] += 1
+            self._type_used[side][type_id] = self._type_used[side].get(type_id, 0) + 1
         self._substitute(i, type_id)
         self._broadcast_substitution(side, unum, type_id)  # `Stadium::substitute`, before the coach's ok
         c.send(f"(ok change_player_type {unum} {type_id})" if c.side is not None
                else f"(ok change_player_type {self.match.names[0 if side == 'l' else 1]} {unum} {type_id})")
         return True
+
+    def _type_key(self, i: int) -> int:
+        """A player's type as the server's team counts it: -1 until assigned or substituted."""
+        return int(self.phys.type_id[i]) if i in self.substituted else -1
+
+    def _online_sub_refusal(self, side: str, unum: int, type_id: int) -> str | None:
+        """`OnlineCoach::change_player_type`'s checks, in its order: the warning or error that refuses
+        the substitution, or None. Not in play_on, not once normal and extra time are over, at most
+        `subs_max` substitutions after the first kick-off, a type used (assigned at kick-off or
+        substituted in since) `pt_max` times is used up, at most `pt_max` of a type on the field
+        (the default type too unless `allow_mult_default_type`)."""
+        sp, pp = self.sp_sent, self.match.pp
+        half = int(sp.half_time_cycles)
+        if self.phys.playmode == PLAY_ON:
+            return "(warning cannot_sub_while_playon)"
+        if half >= 0 and self.match.time >= (half * int(sp.nr_normal_halfs)
+                                             + int(sp.extra_half_time_cycles) * int(sp.nr_extra_halfs)):
+            return "(warning cannot_sub_while_penalty_shootouts)"
+        if self._subs_count[side] >= int(pp.subs_max):
+            return "(warning no_subs_left)"
+        if not 0 <= type_id < len(self.match.player_types):
+            return "(error out_of_range_player_type)"
+        free_default = type_id == 0 and bool(pp.allow_mult_default_type)
+        if not free_default and self._type_used[side].get(type_id, 0) >= int(pp.pt_max):
+            return "(warning no_left_of_that_type)"
+        base = 0 if side == "l" else 11
+        if not 1 <= unum <= 11 or self.players[base + unum - 1] is None:
+            return "(warning no_such_player)"
+        i = base + unum - 1
+        on_field = sum(self._type_key(j) == type_id for j in range(base, base + 11) if self.players[j] is not None)
+        if not free_default and on_field >= int(pp.pt_max) and self._type_key(i) != type_id:
+            return "(warning max_of_that_type_on_field)"
+        return None
 
     def _substitute(self, i: int, type_id: int) -> None:
         """`Player::substitute`: the new type, full stamina, no cards."""
@@ -618,6 +659,17 @@ class UdpServer:
         """`Team::assignPlayerTypes` for both teams at the first kick-off: the goalie first, then
         the others by number, each player the coach has not substituted gets the lowest type of
         which fewer than `pt_max` are used (so the defaults give types 0, 1, ..., 10)."""
+        try:
+            self._assign_types()
+        finally:
+            for side, base in (("l", 0), ("r", 11)):  # the used counts restart from the assignment
+                self._type_used[side] = {}
+                for i in range(base, base + 11):
+                    if self.players[i] is not None:
+                        key = self._type_key(i)
+                        self._type_used[side][key] = self._type_used[side].get(key, 0) + 1
+
+    def _assign_types(self) -> None:
         pp, sp = self.match.pp, self.sp_sent
         if pp.allow_mult_default_type or (int(sp.nr_normal_halfs) == 0 and int(sp.nr_extra_halfs) == 0):
             return
