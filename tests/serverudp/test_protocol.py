@@ -512,3 +512,22 @@ def test_online_coach_substitutions_follow_rcssserver_rules():
             c.close()
         server.match.ref.change_play_mode("time_over")
         thread.join(5)
+
+
+def test_extra_time_and_penalties_asked_for_are_said_not_played():
+    """rcssserver 19's defaults ask for two extra halves and penalty shoot-outs on a draw; this server
+    plays neither and says so in one line at start (the clients are told 0 / false); with them off, no
+    such line."""
+    for options, noted in (((), True), (("server::nr_extra_halfs=0", "server::penalty_shoot_outs=false"), False)):
+        server, thread, lines = start_server(*options)
+        try:
+            for _ in range(100):
+                if any(line.startswith("Waiting for players") for line in lines):
+                    break
+                time.sleep(0.05)
+            assert any(line.startswith("Note: extra halves and penalty shoot-outs are not played") for line in lines) \
+                is noted
+            assert server.sp_sent.nr_extra_halfs == 0 and not server.sp_sent.penalty_shoot_outs
+        finally:
+            server.match.ref.change_play_mode("time_over")
+            thread.join(5)

@@ -852,6 +852,10 @@ class UdpServer:
         self.out(f"soccerdecide soccer2d server: players on {self.host}:{self.player_port}, trainer on "
                  f"{self.trainer_port}, online coaches on {self.olcoach_port}, "
                  f"{'synch' if self.synch else 'real-time'} mode")
+        if int(self.sp_in.nr_extra_halfs) > 0 or bool(self.sp_in.penalty_shoot_outs):
+            # rcssserver 19's defaults (nr_extra_halfs 2, penalty_shoot_outs true) ask for both
+            self.out("Note: extra halves and penalty shoot-outs are not played by this server: a drawn game "
+                     "ends at full time (clients are told nr_extra_halfs 0, penalty_shoot_outs 0)")
         self.out("Waiting for players to connect")
         self._next_step = _time.monotonic()
         started = _time.monotonic()
