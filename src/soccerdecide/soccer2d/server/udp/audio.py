@@ -48,6 +48,10 @@ class Hearing:
         """`(attentionto ...)`: `target` a player index, or -1 for off."""
         self.focus[listener] = target
 
+    def forget(self, listener: int) -> None:
+        """A listener who left: nothing cached, no attention (a reconnected player starts afresh)."""
+        self.cached[listener], self.own[listener], self.focus[listener] = [], [], -1
+
     def said(self, speaker: int, text: str, listeners: list[int], ears: Callable[[int], dict]) -> None:
         """`Stadium::sendPlayerAudio`: a say, cached now by each listener in range (positions of now)."""
         phys = self.phys

@@ -334,6 +334,7 @@ class UdpServer:
     def _disconnect(self, p: PlayerClient) -> None:
         p.alive = False
         self.phys.enabled[p.index] = False
+        self.hearing.forget(p.index)
         self.out(f"A player disconnected : ({p.team} {p.unum})")
 
     def player_message(self, p: PlayerClient, text: str) -> None:
