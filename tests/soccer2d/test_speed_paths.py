@@ -188,3 +188,122 @@ def test_mask_tests_are_any_and_all() -> None:
                 assert _all(mask) == bool(mask.all())
     counts = np.array([0, 0, 3, 0])
     assert _any(counts) and not _any(np.zeros(4, dtype=np.int64))
+
+
+def _state(phys: Physics) -> list:
+    """Everything a command or a step can change, for comparing two physics number for number."""
+    names = ("pos", "vel", "accel", "body", "body_next", "neck", "neck_next", "stamina", "effort", "counts",
+             "state", "command_done", "turn_neck_done", "dash_cycles")
+    return [getattr(phys, n).copy() for n in names] + [phys.rng.random()]
+
+
+def _same(a: list, b: list) -> bool:
+    return all(np.array_equal(x, y) and np.array_equal(np.signbit(x), np.signbit(y))
+               if isinstance(x, np.ndarray) and x.dtype.kind == "f" else np.array_equal(x, y) if isinstance(x, np.ndarray)
+               else x == y for x, y in zip(a, b, strict=True))
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_one_float_commands_are_the_general_path(seed: int) -> None:
+    """`CommandExecutor.execute_one_float` (the match's dash and turn) has the effect and counts of
+    `execute` with the one-float tuple, in range or not (bounded, NaN, infinities, repeated)."""
+    rng = np.random.default_rng(seed)
+    values = [100.0, -100.0, 0.0, -0.0, 37.5, 180.0, -180.0, 180.5, -250.0, 1e9, math.nan, math.inf, -math.inf]
+    both = []
+    for _ in range(2):
+        phys = _physics(seed)
+        phys.rng = np.random.default_rng(seed)
+        both.append((phys, CommandExecutor(phys, CommandStats())))
+    for cycle in range(30):
+        for (phys, _) in both:
+            phys.reset_command_flags()
+        for _ in range(30):
+            i = int(rng.integers(0, 22))
+            name = ("dash", "turn")[int(rng.integers(0, 2))]
+            value = float(values[int(rng.integers(0, len(values)))] if rng.random() < 0.4 else rng.uniform(-200, 200))
+            both[0][1].execute(i, "lr"[i >= 11], name, (value,))
+            both[1][1].execute_one_float(i, "lr"[i >= 11], name, value)
+        assert _same(_state(both[0][0]), _state(both[1][0]))
+    assert both[0][1].stats == both[1][1].stats and both[0][1].stats.bad  # bad ones were met, and counted alike
+
+
+def _inc_players_reference(self: Physics) -> None:
+    """`Physics._inc_players` as it was before the unbounded-acceleration sum (issue 22)."""
+    en = self.enabled
+    every = bool(en.all())
+    acc = self.accel
+    amag = np.hypot(acc[:, 0], acc[:, 1])
+    pushed = (amag > 0.0) & en
+    if pushed.any():
+        scale = np.where(amag > self.player_accel_max, self.player_accel_max / np.where(amag > 0, amag, 1.0), 1.0)
+        self.vel += np.where(pushed[:, None], acc * scale[:, None], 0.0)
+        vmag = np.hypot(self.vel[:, 0], self.vel[:, 1])
+        over = pushed & (vmag > self.speed_max)
+        if over.any():
+            self.vel[over] *= (self.speed_max[over] / vmag[over])[:, None]
+    if every:
+        self.body[:] = self.body_next
+        self.neck[:] = self.neck_next
+    else:
+        self.body[en] = self.body_next[en]
+        self.neck[en] = self.neck_next[en]
+    if self.player_rand > 0.0:
+        speed = np.hypot(self.vel[:, 0], self.vel[:, 1])
+        r = self.rng.uniform(0.0, 1.0, 22) * self.player_rand * speed
+        a = self.rng.uniform(-math.pi, math.pi, 22)
+        if every:
+            self.vel[:, 0] += r * np.cos(a)
+            self.vel[:, 1] += r * np.sin(a)
+        else:
+            self.vel[:, 0] += np.where(en, r * np.cos(a), 0.0)
+            self.vel[:, 1] += np.where(en, r * np.sin(a), 0.0)
+    self.vel += 0.0
+    from soccerdecide.soccer2d.server.physics import PITCH_LENGTH, POST_COLLIDE, post_collide
+
+    near = en & (np.abs(self.pos[:, 0]) > PITCH_LENGTH * 0.5 - 4.0) \
+        & (np.abs(np.abs(self.pos[:, 1]) - self.sp.goal_width * 0.5) < 4.0)
+    if near.any():
+        for i in np.flatnonzero(near):
+            (x, y), (vx, vy), hit = post_collide(self.pos[i, 0], self.pos[i, 1], self.vel[i, 0],
+                                                 self.vel[i, 1], self.size[i], float(self.sp.goal_width))
+            self.pos[i] = (x, y)
+            self.vel[i] = (vx, vy)
+            if hit:
+                self.state[i] |= POST_COLLIDE
+        moved = en & ~near
+        self.pos[moved] += self.vel[moved]
+    elif every:
+        self.pos += self.vel
+    else:
+        self.pos[en] += self.vel[en]
+    if every:
+        self.vel *= self.decay[:, None]
+    else:
+        self.vel[en] *= self.decay[en, None]
+    acc[:] = 0.0
+
+
+@pytest.mark.parametrize("seed", range(6))
+@pytest.mark.parametrize("noise", [True, False])
+def test_player_step_is_the_masked_sum(seed: int, noise: bool) -> None:
+    """The players' step with the accelerations added as they are (none over the bound, all on the
+    pitch) moves every player as the masked, bounded sum did, to the bit (negative zeros included)."""
+    runs = []
+    for step in (_inc_players_reference, Physics._inc_players):
+        phys = _physics(seed)
+        phys.player_rand = phys.player_rand if noise else 0.0
+        phys.rng = np.random.default_rng(seed)
+        phys.enabled[:] = seed % 3 != 0  # seeds 0 and 3: one player off the pitch (as `_physics` leaves him)
+        phys.enabled[7] = seed % 3 == 1
+        local = np.random.default_rng(seed)
+        for _ in range(20):
+            kind = local.integers(0, 4, 22)
+            phys.accel[:] = np.where((kind == 0)[:, None], 0.0, local.normal(0, 0.4, (22, 2)))
+            phys.accel[kind == 1] = (-0.0, -0.0)
+            phys.vel[local.random(22) < 0.2] = (-0.0, 0.0)
+            if local.random() < 0.3:  # sometimes an acceleration over player_accel_max
+                phys.accel[int(local.integers(0, 22))] = (3.0, -2.0)
+            phys.pos[:] = np.clip(phys.pos, -60, 60)
+            step(phys)
+        runs.append(_state(phys))
+    assert _same(runs[0], runs[1])

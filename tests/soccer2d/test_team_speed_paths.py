@@ -277,3 +277,65 @@ def test_support_runs_are_the_candidate_by_candidate_choice(seed: int, n_opps: i
         tx, ty = float(bx + rng.uniform(-15, 15)), float(by + rng.uniform(-15, 15))  # near the ball: the search
         w.view.cache.clear()
         assert O.support_position(w, index, tx, ty, 46.0) == _support_reference(w, index, tx, ty, 46.0)
+
+
+def _simple_plan_reference(brain, world) -> dict:
+    """`simple.TeamBrain.plan` as it was before fewer numpy calls (issue 22)."""
+    v = world.view
+    factor = brain._path_factor(float(v.sp.ball_decay))
+    path = v.ball_pos[None, :] + v.ball_vel[None, :] * factor[:, None]
+    pos = v.pos[:11]
+    dist = np.hypot(path[None, :, 0] - pos[:, 0, None], path[None, :, 1] - pos[:, 1, None])
+    reach = np.maximum(dist - v.kickable_area[:11, None], 0.0)
+    ok = reach + 2.0 <= np.arange(1, 41).astype(float)
+    first = np.where(ok.any(axis=1), ok.argmax(axis=1), 39)
+    intercept = path[first]
+    ours = first.astype(float)
+    kickable_now = np.hypot(*(v.ball_pos - v.pos[:11]).T) <= v.kickable_area[:11]
+    if brain.set_play_kicker >= 0:
+        others = np.hypot(*(v.ball_pos - v.pos).T) <= v.kickable_area
+        others[brain.set_play_kicker] = False
+        if others.any() or world.playmode != "play_on" and world.mode_side != "our":
+            brain.set_play_kicker = -1
+        else:
+            ours[brain.set_play_kicker] = 99.0
+    bx, by = v.ball_tuple[:2]
+    ours[0] += 0.0 if abs(by) < 20 and bx < -36 else 99.0
+    return {"chaser": int(np.argmin(ours)), "intercept": intercept, "first": first, "kickable_now": kickable_now,
+            "kickable_list": kickable_now.tolist(), "taker": None}
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_simple_teams_plan_is_the_plain_computation(seed: int) -> None:
+    """The simple team's chaser, interception points and kickable flags, on states where the ball is
+    near players, far away, fast, still, and with a set-play kicker barred."""
+    from soccerdecide.soccer2d.server.agent import TeamView, WorldModel
+    from soccerdecide.soccer2d.server.params import PlayerParams, generate_player_types
+    from soccerdecide.soccer2d.server.physics import Physics
+    from soccerdecide.soccer2d.team.teams.simple import TeamBrain
+
+    rng = np.random.default_rng(seed)
+    sp = ServerParams()
+    phys = Physics(sp, generate_player_types(sp, PlayerParams(), seed))
+    phys.set_types(rng.integers(0, len(phys.player_types), 22))
+    for trial in range(40):
+        phys.pos[:] = rng.uniform(-55, 55, (22, 2)) * rng.choice([1.0, 0.05])
+        phys.ball_pos[:] = rng.uniform(-52, 52, 2)
+        phys.ball_vel[:] = rng.normal(0, 1.5, 2) * rng.choice([0.0, 1.0])
+        if trial % 3 == 0:  # the ball at a player's feet, or two players'
+            phys.ball_pos[:] = phys.pos[int(rng.integers(0, 22))] + rng.normal(0, 0.3, 2)
+        if trial % 5 == 0:  # near our goal: the goalie may chase
+            phys.ball_pos[:] = (-45.0, rng.uniform(-25, 25))
+        for side in "lr":
+            playmode = ("play_on", "kick_in_l", "free_kick_r")[trial % 3]
+            view = TeamView(side=side, time=3, stoppage=0, playmode=playmode, score=(0, 0), sp=sp,
+                            player_types=phys.player_types, phys=phys, ball_catcher=-1)
+            kicker = int(rng.integers(-1, 11))
+            old, new = TeamBrain(), TeamBrain()
+            old.set_play_kicker = new.set_play_kicker = kicker
+            want = _simple_plan_reference(old, WorldModel(view, 3))
+            got = new.plan(WorldModel(view, 3))
+            assert got.keys() == want.keys() and old.set_play_kicker == new.set_play_kicker
+            for key in want:
+                assert np.array_equal(got[key], want[key]) and type(got[key]) is type(want[key]), key
+            assert new.plan(WorldModel(view, 7)) is got  # once per team view

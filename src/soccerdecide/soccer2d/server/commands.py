@@ -123,6 +123,8 @@ class CommandExecutor:
             # absurd value cannot put a player at infinity (counted as out_of_range)
             "move": ((-57.5, 57.5), (-39.0, 39.0)),
         }
+        self._dash_power = self.bounds["dash"][0]  # `execute_one_float`'s bounds
+        self._turn_moment = self.bounds["turn"][0]
 
     def _checked(self, side: str, name: str, args: tuple) -> tuple:
         """Arguments bounded like the server; out-of-range or non-finite ones are counted."""
@@ -154,6 +156,26 @@ class CommandExecutor:
         if bad:
             self.stats.count(side, "out_of_range")
         return tuple(out)
+
+    def execute_one_float(self, i: int, side: str, name: str, value: float) -> None:
+        """`execute(i, side, name, (value,))` for the players' usual command, a dash or a turn with one
+        float argument within its bounds, without the general path's checks (the same effect and
+        counts); anything else goes the general way."""
+        if name == "dash":
+            lo, hi = self._dash_power
+            if lo <= value <= hi:
+                self.stats.total[side] += 1
+                if not self.phys.dash(i, value):
+                    self.stats.count(side, "repeated")
+                return
+        elif name == "turn":
+            lo, hi = self._turn_moment
+            if lo <= value <= hi:
+                self.stats.total[side] += 1
+                if not self.phys.turn(i, value):
+                    self.stats.count(side, "repeated")
+                return
+        self.execute(i, side, name, (value,))
 
     def execute(self, i: int, side: str, name: str, args: tuple) -> None:
         """One command of player index `i` (0..21) of team `side` ('l'/'r')."""

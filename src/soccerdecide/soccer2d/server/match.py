@@ -192,6 +192,7 @@ class Match:
         ref = self.ref
         rcl = self.rcl  # the commands' texts are made only for the .rcl
         execute, stats, view_cone = self.executor.execute, self.stats, self.view_cone
+        execute_one_float = self.executor.execute_one_float
         agents, names = self.agents, self.names
         enabled = self.phys.enabled
         for i in self.order_rng.permutation(22).tolist():
@@ -204,10 +205,20 @@ class Match:
             except Exception:  # an agent's bug must not stop the game: count it, like a silent client
                 self.agent_errors += 1
                 continue
-            if not commands.queue:
+            queue = commands.queue
+            if not queue:
                 continue
             texts = []
-            for item in commands.queue:
+            for item in queue:
+                if type(item) is tuple and len(item) == 2:
+                    name, args = item
+                    if (name == "dash" or name == "turn") and len(args) == 1 and type(args[0]) is float:
+                        # the usual command: one float (the same text and effect as the general path below)
+                        value = args[0]
+                        if rcl is not None:
+                            texts.append(f"({name} {value:.6g})")
+                        execute_one_float(i, side, name, value)
+                        continue
                 if isinstance(item, str):
                     texts.append(item)
                     self.executor.execute_text(i, side, item)

@@ -74,14 +74,20 @@ class PhysicsListener(Protocol):
     def failed_tackle(self, player: int, foul: bool) -> None: ...
 
 
+try:  # numpy's C function itself (`np.count_nonzero` is a Python wrapper around it, ~2x its cost here)
+    from numpy._core.multiarray import count_nonzero as _count_nonzero
+except ImportError:  # another numpy layout: the public function, the same counts
+    _count_nonzero = np.count_nonzero
+
+
 def _any(a: np.ndarray) -> bool:
     """`a.any()` (a numpy bool) for the step's small masks, without a ufunc reduction's overhead (~3x cheaper)."""
-    return np.count_nonzero(a) > 0
+    return _count_nonzero(a) > 0
 
 
 def _all(a: np.ndarray) -> bool:
     """`a.all()` for a 1-d mask, likewise."""
-    return np.count_nonzero(a) == a.shape[0]
+    return _count_nonzero(a) == a.shape[0]
 
 
 def _bound(lo: float, x: float, hi: float) -> float:
@@ -297,29 +303,31 @@ class Physics:
     def _dash_one_body(self, i: int, power: float, direction: float) -> bool:
         """The dash before server 19's legs (the whole body pushed with the power paid), kept as the
         default of the in-process `Match` so that its seeded games stay as they were (see `two_legs`)."""
-        if self.command_done[i]:
+        command_done = self.command_done
+        if command_done[i]:
             return False
         sp = self.sp
         power, direction = self._dash_arguments(power, direction)
         back = power < 0.0
         need = power * -2.0 if back else power
         # the array items read once as floats (the same doubles, without numpy's per-scalar cost)
-        stamina = float(self.stamina[i])
-        need = min(need, stamina + float(self.extra_stamina[i]))
-        self.stamina[i] = max(0.0, stamina - need)
+        stamina = self.stamina
+        left = stamina.item(i)
+        need = min(need, left + self.extra_stamina.item(i))
+        stamina[i] = max(0.0, left - need)
         power = need / -2.0 if back else need
         rate = dash_dir_rate(direction, sp.side_dash_rate, sp.back_dash_rate)
-        eff = abs(float(self.effort[i]) * power * rate * float(self.dash_power_rate[i]))
-        if self.pos[i, 1] < 0.0:
-            eff /= sp.slowness_on_top_for_left_team if self.side[i] > 0 else sp.slowness_on_top_for_right_team
+        eff = abs(self.effort.item(i) * power * rate * self.dash_power_rate.item(i))
+        if self.pos.item(i, 1) < 0.0:
+            eff /= sp.slowness_on_top_for_left_team if self.side.item(i) > 0 else sp.slowness_on_top_for_right_team
         if back:
             direction += 180.0
-        th = normalize_angle(float(self.body[i]) + math.radians(direction))
+        th = normalize_angle(self.body.item(i) + math.radians(direction))
         accel = self.accel
         accel[i, 0] += eff * math.cos(th)
         accel[i, 1] += eff * math.sin(th)
         self.counts[i, C_DASH] += 1
-        self.command_done[i] = True
+        command_done[i] = True
         self.dash_cycles[i] = 1
         return True
 
@@ -336,17 +344,17 @@ class Physics:
         return (-ax, -ay) if power < 0.0 else (ax, ay)
 
     def turn(self, i: int, moment: float) -> bool:
-        if self.command_done[i]:
+        command_done = self.command_done
+        if command_done[i]:
             return False
         sp = self.sp
         moment = math.radians(_bound(sp.minmoment, moment, sp.maxmoment))
-        vx, vy = self.vel[i].tolist()  # the array items as floats (the same doubles, cheaper arithmetic)
-        speed = math.hypot(vx, vy)
+        vel = self.vel  # the array items as floats (the same doubles, cheaper arithmetic)
+        speed = math.hypot(vel.item(i, 0), vel.item(i, 1))
         noise = 1.0 + self._drand(-self.player_rand, self.player_rand)
-        self.body_next[i] = normalize_angle(float(self.body[i])
-                                            + noise * moment / (1.0 + float(self.inertia[i]) * speed))
+        self.body_next[i] = normalize_angle(self.body.item(i) + noise * moment / (1.0 + self.inertia.item(i) * speed))
         self.counts[i, C_TURN] += 1
-        self.command_done[i] = True
+        command_done[i] = True
         return True
 
     def turn_neck(self, i: int, moment: float) -> bool:
@@ -679,11 +687,18 @@ class Physics:
         every = _all(en)  # the usual case: the masked updates below are then whole-array ones
         acc = self.accel
         amag = np.hypot(acc[:, 0], acc[:, 1])
-        pushed = (amag > 0.0) & en
+        pushed = amag > 0.0
+        if not every:
+            pushed &= en
         if _any(pushed):
-            scale = np.where(amag > self.player_accel_max, self.player_accel_max / np.where(amag > 0, amag, 1.0),
-                             1.0)
-            self.vel += np.where(pushed[:, None], acc * scale[:, None], 0.0)
+            if every and not _any(amag > self.player_accel_max):
+                # the usual case: no acceleration bounded, every player on the pitch: the same sums (a
+                # row not pushed adds its zeros, at most turning a -0 into 0, as `vel += 0.0` below does)
+                self.vel += acc
+            else:
+                scale = np.where(amag > self.player_accel_max,
+                                 self.player_accel_max / np.where(amag > 0, amag, 1.0), 1.0)
+                self.vel += np.where(pushed[:, None], acc * scale[:, None], 0.0)
             vmag = np.hypot(self.vel[:, 0], self.vel[:, 1])
             over = pushed & (vmag > self.speed_max)
             if _any(over):
@@ -740,16 +755,21 @@ class Physics:
             self._ball_reach = (self.ball_size + size) ** 2
             self._pair_reach = (size[:, None] + size[None, :]) ** 2
         ball_reach, pair_reach = self._ball_reach, self._pair_reach
-        upper = _UPPER if _all(en) else _UPPER & en[:, None] & en[None, :]
+        every = _all(en)
+        upper = _UPPER if every else _UPPER & en[:, None] & en[None, :]
         pos = self.pos
+        x, y = pos[:, 0], pos[:, 1]  # views: `_resolve` moves the players in place
         for _ in range(10):
-            d = pos - self.ball_pos
-            ball_hit = en & (d[:, 0] ** 2 + d[:, 1] ** 2 < ball_reach)
+            # the squared distances as `d = pos - ball; d[:, 0] ** 2 + d[:, 1] ** 2` makes them (x ** 2 is x * x)
+            bx, by = self.ball_pos.tolist()
+            dx, dy = x - bx, y - by
+            ball_hit = dx * dx + dy * dy < ball_reach
+            if not every:
+                ball_hit &= en
             if self.ball_catcher >= 0:
                 ball_hit[self.ball_catcher] = False
-            diff = pos[:, None, :] - pos[None, :, :]
-            d2 = diff[..., 0] ** 2 + diff[..., 1] ** 2
-            pair = (d2 < pair_reach) & upper
+            dx, dy = x[:, None] - x, y[:, None] - y  # (22, 22): pos[i] - pos[j]
+            pair = (dx * dx + dy * dy < pair_reach) & upper
             if not _any(ball_hit) and not _any(pair):
                 break
             self._resolve(np.flatnonzero(ball_hit), np.argwhere(pair))
@@ -875,7 +895,8 @@ class Physics:
         if sp.stamina_capacity >= 0.0:
             self.capacity -= inc
             np.maximum(self.capacity, 0.0, out=self.capacity)
-        np.subtract(self.catch_ban, 1, out=self.catch_ban, where=self.catch_ban > 0)
+        if _any(self.catch_ban):  # else (the usual case) nothing to count down
+            np.subtract(self.catch_ban, 1, out=self.catch_ban, where=self.catch_ban > 0)
 
 
 # ---------------------------------------------------------------------- goal posts

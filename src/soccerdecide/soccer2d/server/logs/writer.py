@@ -63,6 +63,9 @@ def _show_template(version: int) -> str:
 
 
 _SHOW_TEMPLATES = {v: _show_template(v) for v in (4, 5, 6)}
+#: the show line's texts of the usual player states (standing, the goalie), of a view quality flag
+_STATE_TEXT = {0: "0", 0x1: hex(0x1), 0x9: hex(0x9)}
+_QUALITY = ("l", "h")
 
 
 def show_line_from_physics(time: int, phys, version: int) -> str:
@@ -75,11 +78,12 @@ def show_line_from_physics(time: int, phys, version: int) -> str:
     width = (np.rint(phys.view_width / 0.001) * 0.001).tolist()
     ball = (np.rint(np.concatenate((phys.ball_pos, phys.ball_vel)) / 0.0001) * 0.0001).tolist()
     n_counts = 12 if version >= 6 else 11
-    enabled = phys.enabled.tolist()
-    # a disabled player keeps only what rcssserver's log keeps of it (its cards, DISCARD)
-    states = [hex(st) if st else "0" for st in
-              (st if on else st & _OFF_PITCH_BITS for st, on in zip(phys.state.tolist(), enabled, strict=True))]
-    quality = ["h" if q else "l" for q in phys.high_quality.tolist()]
+    state = phys.state.tolist()
+    if not phys.enabled.all():
+        # a disabled player keeps only what rcssserver's log keeps of it (its cards, DISCARD)
+        state = [st if on else st & _OFF_PITCH_BITS for st, on in zip(state, phys.enabled.tolist(), strict=True)]
+    states = [_STATE_TEXT.get(st) or hex(st) for st in state]
+    quality = [_QUALITY[q] for q in phys.high_quality.tolist()]
     # the template's fields of the 22 players, column by column, interleaved player by player
     columns = [SIDE_CHARS, UNUMS, phys.type_id.tolist(), states, pos[:, 0].tolist(), pos[:, 1].tolist(),
                vel[:, 0].tolist(), vel[:, 1].tolist(), body, neck, quality, width, phys.stamina.tolist(),

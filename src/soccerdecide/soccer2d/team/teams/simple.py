@@ -49,20 +49,22 @@ class TeamBrain:
 
     def plan(self, world: WorldModel) -> dict:
         v = world.view
-        if "simple" in v.cache:
-            return v.cache["simple"]
+        plan = v.cache.get("simple")
+        if plan is not None:
+            return plan
         # ball path for the next 40 cycles
         factor = self._path_factor(float(v.sp.ball_decay))
         path = v.ball_pos[None, :] + v.ball_vel[None, :] * factor[:, None]
         pos = v.pos[:11]  # our players: only they chase (the opponents' estimates were never read)
-        # (11, 40): each player's distance to each point of the path (x and y apart: contiguous arrays)
-        dist = np.hypot(path[None, :, 0] - pos[:, 0, None], path[None, :, 1] - pos[:, 1, None])
-        reach = np.maximum(dist - v.kickable_area[:11, None], 0.0)
-        ok = reach + 2.0 <= _K_FLOAT  # cycles to reach (1 m a cycle, x / 1.0 == x) plus 2, within k cycles
-        first = np.where(ok.any(axis=1), ok.argmax(axis=1), 39)
+        # (11, 40): each player's distance to each point of the path (x and y apart: (40,) against (11, 1))
+        dist = np.hypot(path[:, 0] - pos[:, 0:1], path[:, 1] - pos[:, 1:2])
+        # cycles to reach (1 m a cycle, x / 1.0 == x) plus 2, within k cycles
+        ok = np.maximum(dist - v.kickable_area[:11, None], 0.0) + 2.0 <= _K_FLOAT
+        ok[:, 39] = True  # none in time: the last point (the first True of each row, as argmax finds it)
+        first = ok.argmax(axis=1)
         intercept = path[first]
-        ours = first.astype(float)
-        kickable_now = np.hypot(*(v.ball_pos - v.pos[:11]).T) <= v.kickable_area[:11]
+        ours = first.tolist()  # the cycles as Python numbers (argmin below: the first smallest, as np.argmin)
+        kickable_now = np.hypot(*(v.ball_pos - pos).T) <= v.kickable_area[:11]
         if self.set_play_kicker >= 0:
             others = np.hypot(*(v.ball_pos - v.pos).T) <= v.kickable_area
             others[self.set_play_kicker] = False
@@ -72,8 +74,9 @@ class TeamBrain:
                 ours[self.set_play_kicker] = 99.0
         bx, by = v.ball_tuple[:2]
         ours[0] += 0.0 if abs(by) < 20 and bx < -36 else 99.0
-        chaser = int(np.argmin(ours))
-        plan = {"chaser": chaser, "intercept": intercept, "first": first, "kickable_now": kickable_now, "kickable_list": kickable_now.tolist(), "taker": None}
+        chaser = ours.index(min(ours))
+        plan = {"chaser": chaser, "intercept": intercept, "first": first, "kickable_now": kickable_now,
+                "kickable_list": kickable_now.tolist(), "taker": None}
         v.cache["simple"] = plan
         return plan
 
