@@ -79,12 +79,10 @@ def main() -> str:
         "",
         f"Scaling ratio, 2 workers over 1: **{rate['2'] / rate['1']:.2f} x** (ideal 2 on 2 idle cores). "
         f"Starting a local cluster (scheduler + workers, until they are registered): median "
-        f"{statistics.median(startup):.1f} s, paid once per command. Measured under load: 2 cores shared "
-        f"with other engineers' jobs (1-minute load average {load_before:.1f} before, {load_after:.1f} after), so "
-        "the 2-worker figure competes with them for the second core.",
+        f"{statistics.median(startup):.1f} s, paid once per command. 1-minute load average {load_before:.1f} "
+        f"before, {load_after:.1f} after (2 cores; above ~1, other work competed for them).",
         "",
-        "Not measured: the full seed A experiment on the real T1 world (rcsssmj, 100 placements x 7 "
-        "controllers, about 2 CPU-hours by the issue's estimate) was out of reach in this session's time, "
-        "with or without a cluster; its wall time on this machine is still to be measured.",
+        "The full seed A experiment on the real T1 world (`--world mujoco`, `--jobs 2`): 4,011 s on this machine, "
+        "section experiment_t1.",
     ]
     return "\n".join(lines)

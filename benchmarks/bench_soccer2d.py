@@ -10,10 +10,11 @@ Side by side (issue 22): with `BENCH_SOCCER2D_BASELINE=DIR` (a checkout of an ea
 and `scheme`: the experiment's kind of game) are played alternately by that checkout and this one, each in a fresh
 process, and their CPU times compared; the logs' SHA-256 says whether both wrote the same bytes.
 
-With `BENCH_SOCCER2D_REAL=1`, one full 6000-cycle game of the real stack (rcssserver 19 in synch mode
-with two HELIOS-base teams, `shared/rcss2d/real`, logs written, in a private network namespace) is
-played in the same run, between our logged games, and its wall time set against theirs (issue 22: the
-10x target is against this game, not against a figure from another day).
+With `BENCH_SOCCER2D_REAL=1`, full 6000-cycle games of the real stack (rcssserver 19 in synch mode
+with two HELIOS-base teams, `shared/rcss2d/real`, logs written, in a private network namespace) are
+played in the same run, one before each of our logged games (`REAL_RUNS`), and their median wall time
+set against our logged games' median (issue 22: the 10x target is against these games, not against a
+figure from another day); the ~44 s figure is then replaced by the measured one.
 """
 
 from __future__ import annotations
@@ -29,7 +30,8 @@ import time
 from pathlib import Path
 
 RUNS = 3
-TARGET_S = 44.0
+REAL_RUNS = 3  # real-stack games, one before each logged game of ours
+TARGET_S = 44.0  # issue 9's figure for the real stack, when it is not measured in the same run
 
 
 def one_game(seed: int, folder: Path | None) -> tuple[float, float, int, int, tuple[int, int]]:
@@ -113,8 +115,8 @@ def main() -> str:
         for label, folder in (("no logs", None), ("with .rcg + .rcl", Path(tmp))):
             walls, cpus, steps, scores = [], [], [], []
             for seed in range(RUNS):
-                if with_real and folder is not None and seed == 1:  # between our logged games
-                    real.append(real_game(Path(tmp) / "real"))
+                if with_real and folder is not None and seed < REAL_RUNS:  # interleaved with ours
+                    real.append(real_game(Path(tmp) / f"real{seed}"))
                 wall, cpu, n_steps, t, score = one_game(seed, folder)
                 assert t == 6000
                 walls.append(wall)
@@ -128,6 +130,7 @@ def main() -> str:
             rows.append(f"| {label} | {med:.1f} | {min(walls):.1f} | {max(walls):.1f} | "
                         f"{cpu_medians[label]:.1f} | {rate:.0f} | {', '.join(scores)} |")
     worst = max(medians.values())
+    load = os.getloadavg()[0]
     ratio = cpu_medians["with .rcg + .rcl"] / cpu_medians["no logs"]
     baseline = os.environ.get("BENCH_SOCCER2D_BASELINE")
     played: dict = {}
@@ -143,20 +146,22 @@ def main() -> str:
     extra = ["", f"A logged `{BASE_GAME[0]}` vs `{BASE_GAME[1]}` game (seed {BASE_GAME[2]}, 6000 cycles, the kind of game "
              f"of seed B's experiment, in a fresh process): {base_line}; {new['cpu'] / simple_cpu:.1f}x the CPU of a "
              f"logged simple game here.", *extra]
+    reference, reference_text = TARGET_S, "~44 s here (issue 9's figure, not measured in this run)"
     if real:
-        real_wall, real_score = real[0]
+        real_wall = statistics.median(w for w, _ in real)
         ours = medians["with .rcg + .rcl"]
-        extra = ["", f"Same run, the real stack: one full game of rcssserver 19 with two HELIOS-base teams in "
-                 f"synch mode, logs written (`realgame.play_game`, `unshare --net`): **{real_wall:.1f} s** wall "
-                 f"({real_score}), played between our logged games; our logged game's median "
-                 f"{ours:.1f} s: **{real_wall / ours:.1f}x** faster (issue 22's target 10x: "
-                 f"**{'met' if real_wall / ours >= 10 else 'NOT met'}**).", *extra]
+        reference, reference_text = real_wall, f"{real_wall:.1f} s, measured in this run"
+        extra = ["", f"Same run, the real stack: {len(real)} full games of rcssserver 19 with two HELIOS-base teams "
+                 f"in synch mode, logs written (`realgame.play_game`, `unshare --net`), one before each of our "
+                 f"logged games: {', '.join(f'{w:.1f} s ({sc})' for w, sc in real)}, median **{real_wall:.1f} s** "
+                 f"wall; our logged game's median {ours:.1f} s: **{real_wall / ours:.1f}x** faster (issue 22's "
+                 f"target 10x: **{'met' if real_wall / ours >= 10 else 'NOT met'}**).", *extra]
     return "\n".join([
         "## soccer2d: full game in the embedded simulator",
         "",
         f"Full 6000-cycle games, `simple` vs `simple`, seeds 0..{RUNS - 1}, noise on, {RUNS} runs each; "
-        "wall time includes the 22 agents' decisions. Measured while other engineers were using the "
-        "machine (2 cores), so the times are noisy: medians.",
+        f"wall time includes the 22 agents' decisions. Medians; load average (1 min) {load:.1f} at the end "
+        "(2 cores; above ~1 other work was running).",
         "",
         "| logging | median wall s / game | min s | max s | median CPU s | steps/s (median) | scores |",
         "|---|---:|---:|---:|---:|---:|---|",
@@ -164,10 +169,10 @@ def main() -> str:
         "",
         f"Writing the logs costs x{ratio:.2f} in CPU time (CPU time is less disturbed by the other "
         "processes than wall time; a step is one server cycle, including the before-kick-off and "
-        f"stopped-clock cycles). Target: <= {TARGET_S:.0f} s per game (the real rcssserver with two "
-        f"HELIOS-base teams, ~44 s here): **{'met' if worst <= TARGET_S else 'NOT met'}** "
-        f"({worst:.1f} s, {TARGET_S / worst:.1f}x faster than the real server's game); issue 22's "
-        f"10x (<= {TARGET_S / 10:.1f} s): **{'met' if worst <= TARGET_S / 10 else 'NOT met'}**.",
+        f"stopped-clock cycles). Target: no slower than the real rcssserver with two HELIOS-base teams "
+        f"({reference_text}): **{'met' if worst <= reference else 'NOT met'}** ({worst:.1f} s, "
+        f"{reference / worst:.1f}x faster); issue 22's 10x (<= {reference / 10:.1f} s): "
+        f"**{'met' if worst <= reference / 10 else 'NOT met'}**.",
         *extra,
     ])
 
