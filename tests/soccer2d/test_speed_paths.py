@@ -214,7 +214,7 @@ def test_one_float_commands_are_the_general_path(seed: int) -> None:
         phys = _physics(seed)
         phys.rng = np.random.default_rng(seed)
         both.append((phys, CommandExecutor(phys, CommandStats())))
-    for cycle in range(30):
+    for _cycle in range(30):
         for (phys, _) in both:
             phys.reset_command_flags()
         for _ in range(30):
