@@ -425,16 +425,8 @@ class UdpServer:
         words = arg.strip("() ").split()
         if len(words) not in (2, 3) or words[0] not in ("on", "off"):
             return False
-        who = words[1]
-        if who == "our":
-            side = p.side
-        elif who == "opp":
-            side = "r" if p.side == "l" else "l"
-        elif who in ("left", "l", "right", "r"):
-            side = who[0]
-        elif who in self.match.names:
-            side = "l" if self.match.names[0] == who else "r"
-        else:
+        side = self._side_named(p, words[1])
+        if side is None:
             return False
         mode = words[2] if len(words) == 3 else ""
         if mode not in ("", "partial", "p", "complete", "c"):
@@ -446,6 +438,19 @@ class UdpServer:
             p.ear[side][1] = on
         return True
 
+    def _side_named(self, p: PlayerClient, who: str) -> str | None:
+        """The side ('l'/'r') a player's command names: `our`, `opp`, `l`/`left`, `r`/`right` or a
+        connected team's name; None for anything else (`Player::ear`, `Player::attentionto`)."""
+        if who == "our":
+            return p.side
+        if who == "opp":
+            return "r" if p.side == "l" else "l"
+        if who in ("l", "left", "r", "right"):
+            return who[0]
+        if who and who in self.match.names:
+            return "l" if self.match.names[0] == who else "r"
+        return None
+
     def _attention_target(self, p: PlayerClient, arg: str) -> int | None:
         """`Player::attentionto`: `(attentionto off)` -> -1; `(attentionto our|opp|l|left|r|right|TEAM
         UNUM)` -> the player's index; -2 for a target the server silently ignores (himself, a number
@@ -455,16 +460,8 @@ class UdpServer:
             return -1
         if len(words) != 2 or not words[1].lstrip("+-").isdigit():
             return None
-        who, unum = words[0], int(words[1])
-        if who == "our":
-            side = p.side
-        elif who == "opp":
-            side = "r" if p.side == "l" else "l"
-        elif who in ("l", "left", "r", "right"):
-            side = who[0]
-        elif who in self.match.names and who:
-            side = "l" if self.match.names[0] == who else "r"
-        else:
+        side, unum = self._side_named(p, words[0]), int(words[1])
+        if side is None:
             return -2
         if not 1 <= unum <= 11 or (side == p.side and unum == p.unum):
             return -2
