@@ -10,6 +10,7 @@ import math
 import socket
 import threading
 import time
+from collections import Counter
 
 import pytest
 
@@ -499,7 +500,7 @@ def test_online_coach_substitutions_follow_rcssserver_rules():
         assert ask(1, 99) == "(error out_of_range_player_type)"
         # after the first kick-off (the clock past 0, not in play_on): three substitutions, types used up
         server.match.ref.time = 10
-        server._type_used["l"] = {3: 1, 0: 1}
+        server._type_used["l"] = Counter({3: 1, 0: 1})
         assert ask(1, 3) == "(warning no_left_of_that_type)"
         assert ask(1, 5) == "(ok change_player_type 1 5)"
         assert ask(2, 6) == "(ok change_player_type 2 6)"

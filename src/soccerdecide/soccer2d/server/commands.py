@@ -123,8 +123,8 @@ class CommandExecutor:
             # absurd value cannot put a player at infinity (counted as out_of_range)
             "move": ((-57.5, 57.5), (-39.0, 39.0)),
         }
-        self._dash_power = self.bounds["dash"][0]  # `execute_one_float`'s bounds
-        self._turn_moment = self.bounds["turn"][0]
+        # `execute_one_float`'s commands (named as their `Physics` methods) and their argument's bounds
+        self._one_float = {name: self.bounds[name][0] for name in ("dash", "turn")}
 
     def _checked(self, side: str, name: str, args: tuple) -> tuple:
         """Arguments bounded like the server; out-of-range or non-finite ones are counted."""
@@ -161,20 +161,12 @@ class CommandExecutor:
         """`execute(i, side, name, (value,))` for the players' usual command, a dash or a turn with one
         float argument within its bounds, without the general path's checks (the same effect and
         counts); anything else goes the general way."""
-        if name == "dash":
-            lo, hi = self._dash_power
-            if lo <= value <= hi:
-                self.stats.total[side] += 1
-                if not self.phys.dash(i, value):
-                    self.stats.count(side, "repeated")
-                return
-        elif name == "turn":
-            lo, hi = self._turn_moment
-            if lo <= value <= hi:
-                self.stats.total[side] += 1
-                if not self.phys.turn(i, value):
-                    self.stats.count(side, "repeated")
-                return
+        bounds = self._one_float.get(name)
+        if bounds is not None and bounds[0] <= value <= bounds[1]:
+            self.stats.total[side] += 1
+            if not getattr(self.phys, name)(i, value):
+                self.stats.count(side, "repeated")
+            return
         self.execute(i, side, name, (value,))
 
     def execute(self, i: int, side: str, name: str, args: tuple) -> None:

@@ -216,7 +216,7 @@ class Match:
                         # the usual command: one float (the same text and effect as the general path below)
                         value = args[0]
                         if rcl is not None:
-                            texts.append(f"({name} {value:.6g})")
+                            texts.append(format_command(name, args))
                         execute_one_float(i, side, name, value)
                         continue
                 if isinstance(item, str):

@@ -34,6 +34,7 @@ import selectors
 import socket
 import sys
 import time as _time
+from collections import Counter
 from collections.abc import Callable
 from pathlib import Path
 
@@ -134,7 +135,7 @@ class UdpServer:
         self.match.ref.before_first_kick_off = self._assign_player_types
         self.substituted: set[int] = set()  # players whose type the coach or trainer changed
         self._subs_count = {"l": 0, "r": 0}  # online coach substitutions after the first kick-off
-        self._type_used: dict[str, dict[int, int]] = {"l": {}, "r": {}}  # per type: assigned + substituted in
+        self._type_used: dict[str, Counter[int]] = {"l": Counter(), "r": Counter()}  # per type: assigned + substituted in
         self.players: list[PlayerClient | None] = [None] * 22
         self.by_addr: dict[tuple[str, int], PlayerClient] = {}
         self.coaches: list[CoachClient] = []
@@ -590,7 +591,7 @@ class UdpServer:
         i = (0 if side == "l" else 11) + unum - 1
         if self.match.time > 0:  # `Team::substitute`: after the first kick-off a substitution counts
             self._subs_count[side] += 1
-            self._type_used[side][type_id] = self._type_used[side].get(type_id, 0) + 1
+            self._type_used[side][type_id] += 1
         self._substitute(i, type_id)
         self._broadcast_substitution(side, unum, type_id)  # `Stadium::substitute`, before the coach's ok
         c.send(f"(ok change_player_type {unum} {type_id})" if c.side is not None
@@ -619,7 +620,7 @@ class UdpServer:
         if not 0 <= type_id < len(self.match.player_types):
             return "(error out_of_range_player_type)"
         free_default = type_id == 0 and bool(pp.allow_mult_default_type)
-        if not free_default and self._type_used[side].get(type_id, 0) >= int(pp.pt_max):
+        if not free_default and self._type_used[side][type_id] >= int(pp.pt_max):
             return "(warning no_left_of_that_type)"
         base = 0 if side == "l" else 11
         if not 1 <= unum <= 11 or self.players[base + unum - 1] is None:
@@ -661,11 +662,8 @@ class UdpServer:
             self._assign_types()
         finally:
             for side, base in (("l", 0), ("r", 11)):  # the used counts restart from the assignment
-                self._type_used[side] = {}
-                for i in range(base, base + 11):
-                    if self.players[i] is not None:
-                        key = self._type_key(i)
-                        self._type_used[side][key] = self._type_used[side].get(key, 0) + 1
+                self._type_used[side] = Counter(self._type_key(i) for i in range(base, base + 11)
+                                                if self.players[i] is not None)
 
     def _assign_types(self) -> None:
         pp, sp = self.match.pp, self.sp_sent
