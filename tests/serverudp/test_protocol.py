@@ -439,6 +439,36 @@ def test_hearing_one_mate_in_full_per_cycle_the_attended_one_first_the_others_pa
     assert hearing.deliver(0, 30, ears_partial_only) == []  # capacity left, complete ear off: nothing
 
 
+def test_a_new_player_hears_no_partial_messages_until_he_asks():
+    """rcssserver's ears start complete-on, partial-off (`AudioSenderPlayerv8`): beyond the hearing
+    capacity a mate's say is not heard at all (HELIOS-base received no `(hear T our N)` in a recorded
+    real game; ours used to send ~1 a cycle); `(ear (on our partial))` turns the short form on, and
+    `(ear (off))` (no team) turns both sides off."""
+    from soccerdecide.soccer2d.server.udp.clients import PlayerClient
+
+    sp, pp = parse_options(["server::port=0", "server::coach_port=0", "server::olcoach_port=0",
+                            "server::game_logging=false", "server::text_logging=false"])
+    server = UdpServer(sp, pp, seed=3, out=lambda line: None)
+    phys, hearing = server.phys, server.hearing
+    for i, (x, y) in {0: (-10, 0), 1: (-12, 3), 2: (-14, -3)}.items():
+        phys.enabled[i] = True
+        phys.pos[i] = (x, y)
+    listener = PlayerClient(sock=None, addr=("127.0.0.1", 0), version=19, index=0, side="l")
+    assert listener.ear == {"l": [True, False], "r": [True, False]}
+    hearing.said(1, "two", [0, 1, 2], lambda i: listener.ear)
+    hearing.said(2, "three", [0, 1, 2], lambda i: listener.ear)
+    heard = hearing.deliver(0, 5, listener.ear)
+    assert len(heard) == 1 and '"t' in heard[0] and not any(m.startswith("(hear 5 our ") for m in heard)
+    assert server._ear(listener, "(on our partial)")
+    hearing.refill()
+    hearing.said(1, "two", [0, 1, 2], lambda i: listener.ear)
+    hearing.said(2, "three", [0, 1, 2], lambda i: listener.ear)
+    heard = hearing.deliver(0, 6, listener.ear)
+    assert len(heard) == 2 and sum(m.startswith("(hear 6 our ") for m in heard) == 1
+    assert server._ear(listener, "(off)") and listener.ear == {"l": [False, False], "r": [False, False]}
+    assert not server._ear(listener, "(on nobody)")
+
+
 def test_attentionto_is_kept_shown_in_sense_body_and_checked():
     """`(attentionto our N)` is the target sense_body names (`(focus (target l 2) (count 1))`);
     `(attentionto off)` clears it; a malformed one is an illegal command."""

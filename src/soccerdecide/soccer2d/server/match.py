@@ -91,7 +91,10 @@ class Match:
     def __init__(self, left: Team, right: Team, *, seed: int = 0, noise: bool = True,
                  server_params: ServerParams | None = None, player_params: PlayerParams | None = None,
                  rcg: str | Path | None = None, rcl: str | Path | None = None, log_version: int = 6,
-                 kick_off_wait: int | None = None, view_cone: bool = False) -> None:
+                 kick_off_wait: int | None = None, view_cone: bool = False, rcss_types: bool = False) -> None:
+        """`rcss_types`: the heterogeneous types drawn as rcssserver draws them from `seed` (its
+        `player::random_seed`: the UDP server's, so that it plays with the real server's types);
+        else from numpy's generator (the in-process seeded games)."""
         for team in (left, right):
             if not _TEAM_NAME.match(str(getattr(team, "name", ""))):
                 raise SoccerdecideError(f"team name {getattr(team, 'name', '')!r} is not valid for the server "
@@ -108,7 +111,7 @@ class Match:
         self.sp, self.pp = sp, pp
         self.seed = seed
         self.view_cone = view_cone
-        self.player_types = generate_player_types(sp, pp, seed)
+        self.player_types = generate_player_types(sp, pp, seed, as_rcssserver=rcss_types)
         self.phys = Physics(sp, self.player_types, noise=noise, rng=np.random.default_rng(seed))
         self.order_rng = np.random.default_rng([seed, 1])
         self.referee_log: list[tuple[int, int, str]] = []

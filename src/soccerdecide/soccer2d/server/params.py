@@ -7,7 +7,8 @@ can be configured exactly like a real server run (`server::ball_rand=0 ...`).
 
 `PlayerType` is one heterogeneous player type (id 0 is the default type, built from the server
 parameters as `HeteroPlayer::setDefault` does); `generate_player_types` draws the others with the
-server's trade-off formulas (`HeteroPlayer::HeteroPlayer`), from our own seeded generator.
+server's trade-off formulas (`HeteroPlayer::HeteroPlayer`), from our own seeded generator or, for the
+UDP server, from rcssserver's (`Mt19937`: the real server's types for the same `player::random_seed`).
 
 Field geometry constants (not parameters in the server either) are module constants.
 """
@@ -254,41 +255,90 @@ def default_player_type(sp: ServerParams) -> PlayerType:
     )
 
 
-def _random_type(type_id: int, sp: ServerParams, pp: PlayerParams, rng: np.random.Generator) -> PlayerType:
-    """One random type with the server's trade-offs and its acceptance test (max 1000 trials)."""
+class Mt19937:
+    """C++'s `std::mt19937` seeded as `engine.seed(n)`, with libstdc++'s
+    `std::uniform_real_distribution<double>` on top (`generate_canonical`: two 32-bit outputs per
+    number, `(g1 + g2 * 2**32) / 2**64`): the generator rcssserver's `HeteroPlayer::delta` draws the
+    heterogeneous types from, so that `player::random_seed=N` gives the real server's types.
+    Written by hand: Python's `random` seeds MT19937 differently (`init_by_array`) and numpy's
+    `MT19937` through a SeedSequence; the 624-word algorithm is short."""
+
+    def __init__(self, seed: int) -> None:
+        mt = [seed & 0xFFFFFFFF]
+        for i in range(1, 624):
+            mt.append((1812433253 * (mt[-1] ^ (mt[-1] >> 30)) + i) & 0xFFFFFFFF)
+        self.mt, self.index = mt, 624
+
+    def _twist(self) -> None:
+        mt = self.mt
+        for i in range(624):
+            y = (mt[i] & 0x80000000) | (mt[(i + 1) % 624] & 0x7FFFFFFF)
+            mt[i] = mt[(i + 397) % 624] ^ (y >> 1) ^ (0x9908B0DF if y & 1 else 0)
+        self.index = 0
+
+    def next32(self) -> int:
+        if self.index >= 624:
+            self._twist()
+        y = self.mt[self.index]
+        self.index += 1
+        y ^= y >> 11
+        y ^= (y << 7) & 0x9D2C5680
+        y ^= (y << 15) & 0xEFC60000
+        return (y ^ (y >> 18)) & 0xFFFFFFFF
+
+    def uniform(self, lo: float, hi: float) -> float:
+        total = float(self.next32())
+        total += float(self.next32()) * 4294967296.0
+        r = total / 18446744073709551616.0
+        if r >= 1.0:
+            r = math.nextafter(1.0, 0.0)
+        return r * (hi - lo) + lo
+
+
+def _random_type(type_id: int, sp: ServerParams, pp: PlayerParams, uniform) -> PlayerType:
+    """One random type with the server's trade-offs and its acceptance test (max 1000 trials), drawn
+    and checked in `HeteroPlayer::HeteroPlayer`'s order (a failed check starts the next trial at once)."""
 
     def delta(lo: float, hi: float) -> float:
         if lo == hi:
             return float(lo)
         lo, hi = min(lo, hi), max(lo, hi)
-        return float(rng.uniform(lo, hi))
+        return float(uniform(lo, hi))
 
     for _ in range(1000):
         d = delta(pp.player_speed_max_delta_min, pp.player_speed_max_delta_max)
         speed_max = sp.player_speed_max + d
+        if speed_max <= 0.0 or sp.stamina_inc_max + d * pp.stamina_inc_max_delta_factor <= 0.0:
+            continue
         d = delta(pp.player_decay_delta_min, pp.player_decay_delta_max)
         decay = sp.player_decay + d
         inertia = sp.inertia_moment + d * pp.inertia_moment_delta_factor
+        if decay <= 0.0 or inertia < 0.0:
+            continue
         d = delta(pp.dash_power_rate_delta_min, pp.dash_power_rate_delta_max)
         size = sp.player_size + d * pp.player_size_delta_factor
+        if sp.dash_power_rate + d <= 0.0 or size <= 0.0:
+            continue
         d = delta(pp.new_dash_power_rate_delta_min, pp.new_dash_power_rate_delta_max)
         dash_rate = sp.dash_power_rate + d
         stamina_inc = sp.stamina_inc_max + d * pp.new_stamina_inc_max_delta_factor
+        if dash_rate <= 0.0 or stamina_inc <= 0.0:
+            continue
         d = delta(pp.kickable_margin_delta_min, pp.kickable_margin_delta_max)
         margin = sp.kickable_margin + d
         kick_rand = sp.kick_rand + d * pp.kick_rand_delta_factor
+        if margin <= 0.0 or kick_rand < 0.0:
+            continue
         d = delta(pp.extra_stamina_delta_min, pp.extra_stamina_delta_max)
         extra = sp.extra_stamina + d
         effort_max = sp.effort_init + d * pp.effort_max_delta_factor
         effort_min = sp.effort_min + d * pp.effort_min_delta_factor
+        if extra < 0.0 or effort_max <= 0.0 or effort_min <= 0.0:
+            continue
         d = delta(pp.kick_power_rate_delta_min, pp.kick_power_rate_delta_max)
         kick_power_rate = sp.kick_power_rate + d
         foul_p = sp.foul_detect_probability + d * pp.foul_detect_probability_delta_factor
         stretch = delta(pp.catchable_area_l_stretch_min, pp.catchable_area_l_stretch_max)
-        if min(speed_max, decay, dash_rate, size, stamina_inc, margin, effort_max, effort_min) <= 0.0:
-            continue
-        if inertia < 0.0 or kick_rand < 0.0 or extra < 0.0:
-            continue
         real_speed_max = sp.maxpower * dash_rate * effort_max / (1.0 - decay)
         if sp.player_speed_max_min - EPS < real_speed_max < speed_max + EPS:
             return PlayerType(type_id, speed_max, stamina_inc, decay, inertia, dash_rate, size, margin,
@@ -300,10 +350,13 @@ def _random_type(type_id: int, sp: ServerParams, pp: PlayerParams, rng: np.rando
     return PlayerType(**{**default_player_type(sp).__dict__, "id": type_id})
 
 
-def generate_player_types(sp: ServerParams, pp: PlayerParams, seed: int) -> list[PlayerType]:
-    """`player_types` types: the default first, then random ones drawn from `seed`."""
-    rng = np.random.default_rng(seed)
+def generate_player_types(sp: ServerParams, pp: PlayerParams, seed: int, *,
+                          as_rcssserver: bool = False) -> list[PlayerType]:
+    """`player_types` types: the default first, then random ones drawn from `seed`: from numpy's
+    generator (the in-process simulator's seeded games), or, `as_rcssserver`, from rcssserver's
+    own (`Mt19937`): the real server's types for `player::random_seed=seed` (the UDP server)."""
+    uniform = Mt19937(seed).uniform if as_rcssserver else np.random.default_rng(seed).uniform
     types = [default_player_type(sp)]
     for type_id in range(1, int(pp.player_types)):
-        types.append(_random_type(type_id, sp, pp, rng))
+        types.append(_random_type(type_id, sp, pp, uniform))
     return types

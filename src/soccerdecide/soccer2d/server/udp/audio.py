@@ -7,8 +7,9 @@ listener empties his cache one message at a time: first a message of the player 
 is heard in full (`(hear T DIR our 7 "msg")`) while his hearing capacity for the speaker's team
 (`hear_max`, refilled by `hear_inc` each step, each full message costs `hear_decay`) lasts and his
 ear is on complete for that side; once the capacity is spent, only who spoke (`(hear T our 7)`), if
-his ear is on partial. With the default parameters: one teammate and one opponent heard in full per
-cycle, the attended teammate first; everyone else in range partially. His own says come back
+his ear is on partial (off by default: rcssserver sends no partial message until the player asks
+with `(ear (on our partial))`). With the default parameters: one teammate and one opponent heard in
+full per cycle, the attended teammate first; the others in range not at all. His own says come back
 first (`(hear T self "msg")`).
 
 Written by hand: the server's hearing model is ours to reproduce; no library has it.

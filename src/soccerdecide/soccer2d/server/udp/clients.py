@@ -56,8 +56,10 @@ class PlayerClient(Client):
     goalie: bool = False
     synch_see: bool = False
     see_count: int = 0
-    # ear: (complete, partial) hearing of the left and the right team's players (all on by default)
-    ear: dict = field(default_factory=lambda: {"l": [True, True], "r": [True, True]})
+    # ear: (complete, partial) hearing of the left and the right team's players: complete on, partial
+    # off by default (`AudioSenderPlayerv8`'s M_*_complete true, M_*_partial false): a say beyond the
+    # hearing capacity is not heard at all until the player asks for `(ear (on our partial))`
+    ear: dict = field(default_factory=lambda: {"l": [True, False], "r": [True, False]})
 
 
 @dataclass(eq=False)

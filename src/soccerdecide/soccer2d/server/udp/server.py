@@ -114,7 +114,8 @@ class UdpServer:
                                       sp.text_log_compression) if sp.text_logging else None
         self.match = Match(_RemoteTeam("left_"), _RemoteTeam("right_"), seed=seed, noise=noise,
                            server_params=sp, player_params=pp, rcg=self.rcg_tmp, rcl=None,
-                           log_version=int(sp.game_log_version), kick_off_wait=int(sp.kick_off_wait))
+                           log_version=int(sp.game_log_version), kick_off_wait=int(sp.kick_off_wait),
+                           rcss_types=True)
         self.match.names = ("", "")
         self.match.rcl = RclWriter(self.rcl_tmp) if self.rcl_tmp is not None else None
         self.phys = self.match.phys
@@ -424,19 +425,26 @@ class UdpServer:
     def _ear(self, p: PlayerClient, arg: str) -> bool:
         """`(ear (on|off our|opp|left|right|l|r|TEAM [partial|p|complete|c]))` (`Player::ear`), no reply."""
         words = arg.strip("() ").split()
-        if len(words) not in (2, 3) or words[0] not in ("on", "off"):
+        modes = ("partial", "p", "complete", "c")
+        if not 1 <= len(words) <= 3 or words[0] not in ("on", "off"):
             return False
-        side = self._side_named(p, words[1])
-        if side is None:
-            return False
-        mode = words[2] if len(words) == 3 else ""
-        if mode not in ("", "partial", "p", "complete", "c"):
+        if len(words) == 1 or (len(words) == 2 and words[1] in modes):
+            sides = ["l", "r"]  # no team named: both sides (`Player::ear` with NEUTRAL)
+            mode = words[1] if len(words) == 2 else ""
+        else:
+            side = self._side_named(p, words[1])
+            if side is None:
+                return False
+            sides = [side]
+            mode = words[2] if len(words) == 3 else ""
+        if mode not in ("", *modes):
             return False
         on = words[0] == "on"
-        if mode in ("", "complete", "c"):
-            p.ear[side][0] = on
-        if mode in ("", "partial", "p"):
-            p.ear[side][1] = on
+        for side in sides:
+            if mode in ("", "complete", "c"):
+                p.ear[side][0] = on
+            if mode in ("", "partial", "p"):
+                p.ear[side][1] = on
         return True
 
     def _side_named(self, p: PlayerClient, who: str) -> str | None:
