@@ -562,3 +562,27 @@ def test_extra_time_and_penalties_asked_for_are_said_not_played():
         finally:
             server.match.ref.change_play_mode("time_over")
             thread.join(5)
+
+
+def test_the_game_log_names_each_players_attention_target():
+    """rcssserver's .rcg writes `(f SIDE UNUM)` for a player attending to another (`(attentionto our
+    3)`): ours too, read back by our reader; with no attention the show line is the fast path's."""
+    from soccerdecide.soccer2d.server.logs.lines import format_show
+    from soccerdecide.soccer2d.server.logs.reader import parse_show
+    from soccerdecide.soccer2d.server.logs.writer import show_from_physics, show_line_from_physics
+
+    sp, pp = parse_options(["server::port=0", "server::coach_port=0", "server::olcoach_port=0",
+                            "server::game_logging=false", "server::text_logging=false"])
+    server = UdpServer(sp, pp, seed=3, out=lambda line: None)
+    phys = server.phys
+    plain = show_line_from_physics(7, phys, 6)
+    assert plain == format_show(show_from_physics(7, phys, 6), 6) and " (f " not in plain
+    server.hearing.attend(1, 2)  # l 2 attends to l 3
+    server.hearing.attend(12, 0)  # r 2 attends to l 1
+    line = show_line_from_physics(7, phys, 6)
+    assert "(s 8000 1 1 130600) (f l 3) (c" in line.split("((l 2)")[1].split("((l 3)")[0]
+    show = parse_show(line)
+    assert [p.focus for p in show.players][:3] == [None, ("l", 3), None] and show.players[12].focus == ("l", 1)
+    server.hearing.attend(1, -1)
+    server.hearing.attend(12, -1)
+    assert show_line_from_physics(7, phys, 6) == plain

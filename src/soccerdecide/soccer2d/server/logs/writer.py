@@ -15,6 +15,7 @@ from soccerdecide.errors import SoccerdecideError
 from soccerdecide.soccer2d.server.logs.lines import (
     format_param_value,
     format_params_line,
+    format_show,
 )
 from soccerdecide.soccer2d.server.logs.model import PlayerShow, Show
 from soccerdecide.soccer2d.server.playmodes import BEFORE_KICK_OFF, TIME_OVER
@@ -35,6 +36,7 @@ def show_from_physics(time: int, phys, version: int) -> Show:
     st, ef, rc, cp = phys.stamina.tolist(), phys.effort.tolist(), phys.recovery.tolist(), phys.capacity.tolist()
     types, states = phys.type_id.tolist(), phys.state.tolist()
     enabled = phys.enabled.tolist()
+    attention = getattr(phys, "attention", None)  # the UDP server's attentionto targets (indices, -1 none)
     players = []
     for i in range(22):
         players.append(PlayerShow(
@@ -42,7 +44,9 @@ def show_from_physics(time: int, phys, version: int) -> Show:
             state=states[i] if enabled[i] else states[i] & _OFF_PITCH_BITS,
             x=p_l[i][0], y=p_l[i][1], vx=v_l[i][0], vy=v_l[i][1], body=b_l[i], neck=n_l[i], point=None,
             view_quality="h" if phys.high_quality[i] else "l", view_width=w_l[i], focus_point=(0.0, 0.0),
-            stamina=st[i], effort=ef[i], recovery=rc[i], capacity=cp[i], focus=None, counts=tuple(counts[i])))
+            stamina=st[i], effort=ef[i], recovery=rc[i], capacity=cp[i],
+            focus=(SIDE_CHARS[attention[i]], UNUMS[attention[i]]) if attention and attention[i] >= 0 else None,
+            counts=tuple(counts[i])))
     return Show(time, tuple(ball.tolist()), players)
 
 
@@ -70,7 +74,12 @@ _QUALITY = ("l", "h")
 
 def show_line_from_physics(time: int, phys, version: int) -> str:
     """`format_show(show_from_physics(time, phys, version), version)` in one `%` formatting (the
-    same text: `%g` is `format(x, "g")`; the game log's hot path, written every cycle)."""
+    same text: `%g` is `format(x, "g")`; the game log's hot path, written every cycle). A player
+    attending to another (`phys.attention`, the UDP server's `attentionto`) is written with its
+    `(f SIDE UNUM)`, as rcssserver logs it, through `format_show` (the in-process simulator has none)."""
+    attention = getattr(phys, "attention", None)
+    if attention is not None and max(attention) >= 0:
+        return format_show(show_from_physics(time, phys, version), version)
     pos = np.rint(phys.pos / 0.0001) * 0.0001
     vel = np.rint(phys.vel / 0.0001) * 0.0001
     body = (np.rint(np.degrees(phys.body) / 0.001) * 0.001).tolist()

@@ -142,6 +142,7 @@ class UdpServer:
         self.coaches: list[CoachClient] = []
         self.monitors: list[MonitorClient] = []
         self.hearing = Hearing(self.phys, self.rng)
+        self.phys.attention = self.hearing.focus  # the game log's `(f SIDE UNUM)` of each attending player
         self._kicking = np.zeros(22, dtype=bool)  # kicked this cycle: seen with `k` after the step
         self._kicked = np.zeros(22, dtype=bool)
         self._ref_seen = 0
