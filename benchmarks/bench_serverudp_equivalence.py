@@ -97,8 +97,8 @@ def section(names: list[str], values: dict, scores: dict, games: int, note: str)
         f"With {games} games per server a two-sample test can only reject large differences (the smallest "
         f"p-value Mann-Whitney can give with {games} + {games} values is "
         f"{p_value(mannwhitneyu(list(range(games)), list(range(games, 2 * games))).pvalue)}). "
-        "The heterogeneous player types are drawn by each server's own generator from the same seed, so "
-        f"they are not the same types in the two servers. {note}",
+        "The heterogeneous player types are the same in both servers (ours draws them with rcssserver's "
+        f"generator from the same `player::random_seed`). {note}",
     ])
 
 
