@@ -113,6 +113,24 @@ class AtomicFile:
         self.closed = True
         return self.path
 
+    def keep_partial(self) -> Path:
+        """Flush and fsync what was written and leave it in the temporary file (`tmp`), `path` as it
+        was: what a killed writer leaves, made explicit for a writer that outlives its producer
+        (`soccer2d.server.logs.child`). A gzip stream is sync-flushed (readable up to there)."""
+        if self.closed:
+            return self.tmp
+        self.closed = True
+        with contextlib.suppress(OSError, ValueError):
+            if self._text is not None:
+                self._text.flush()
+            if self._gz is not None:
+                self._gz.flush()
+            self._raw.flush()
+            os.fsync(self._raw.fileno())
+        with contextlib.suppress(OSError, ValueError):
+            self._raw.close()
+        return self.tmp
+
     def discard(self) -> None:
         """Drop what was written; `path` stays as it was."""
         if self.closed:

@@ -11,6 +11,10 @@ The match overrides two server parameters to the rules it referees, and writes t
 log: `nr_extra_halfs 0`, `penalty_shoot_outs 0` (a drawn game ends at 6000, like the real recorded
 HELIOS game). Offside follows `use_offside` (on by default, as in the server). With `noise=False`,
 `ball_rand`, `player_rand` and `kick_rand` are 0.
+
+The .rcg's show lines are formatted and written by a child process (`logs.child`; the same bytes;
+a killed game's child keeps every cycle it was sent) unless `log_process=False`; the .rcl is
+written by the game's process (its lines are the commands' texts, made as they are executed).
 """
 
 from __future__ import annotations
@@ -91,7 +95,7 @@ class Match:
     def __init__(self, left: Team, right: Team, *, seed: int = 0, noise: bool = True,
                  server_params: ServerParams | None = None, player_params: PlayerParams | None = None,
                  rcg: str | Path | None = None, rcl: str | Path | None = None, log_version: int = 6,
-                 kick_off_wait: int | None = None, view_cone: bool = False) -> None:
+                 kick_off_wait: int | None = None, view_cone: bool = False, log_process: bool = True) -> None:
         for team in (left, right):
             if not _TEAM_NAME.match(str(getattr(team, "name", ""))):
                 raise SoccerdecideError(f"team name {getattr(team, 'name', '')!r} is not valid for the server "
@@ -126,7 +130,7 @@ class Match:
         self._wait = self.kick_off_wait
         self.steps = 0
         self.rcg = RcgWriter(rcg, version=log_version, server_params=sp, player_params=pp,
-                             player_types=self.player_types) if rcg is not None else None
+                             player_types=self.player_types, background=log_process) if rcg is not None else None
         self.rcl = RclWriter(rcl) if rcl is not None else None
         self.rcg_path = Path(rcg) if rcg is not None else None
         self.rcl_path = Path(rcl) if rcl is not None else None

@@ -117,21 +117,37 @@ class LogFile:
     def write_line(self, line: str) -> None:
         self._fh.write(line + "\n")  # one write call (the text layer's cost is per call)
 
+    def write_show(self, time: int, phys, version: int) -> None:
+        """The show line of `phys` at `time` (`show_line_from_physics`)."""
+        self._fh.write(show_line_from_physics(time, phys, version) + "\n")
+
     def close(self) -> None:
         self._out.commit()
 
     def abort(self) -> None:
         self._out.discard()
 
+    def keep_partial(self) -> Path:
+        """What was written, flushed, left in the temporary file (the producer died: `logs.child`)."""
+        return self._out.keep_partial()
+
 
 class RcgWriter:
-    """Writes a game as the server's `Logger` does: header, then per cycle playmode/team/show lines."""
+    """Writes a game as the server's `Logger` does: header, then per cycle playmode/team/show lines.
+    `background=True`: a child process formats and writes them (`logs.child.ChildLogFile`, the same
+    bytes), the game's process goes on."""
 
-    def __init__(self, path: str | Path, *, version: int, server_params, player_params, player_types) -> None:
+    def __init__(self, path: str | Path, *, version: int, server_params, player_params, player_types,
+                 background: bool = False) -> None:
         if version not in (4, 5, 6):
             raise SoccerdecideError(f"game log version {version} is not supported (use 4, 5 or 6)")
         self.version = version
-        self.file = LogFile(path)
+        if background:  # the show lines formatted and written by a child process (`logs.child`)
+            from soccerdecide.soccer2d.server.logs.child import ChildLogFile
+
+            self.file: LogFile | ChildLogFile = ChildLogFile(path)
+        else:
+            self.file = LogFile(path)
         self._mode = ""
         self._team: tuple | None = None
         self._wrote_final = False
@@ -157,7 +173,7 @@ class RcgWriter:
         if team != self._team:
             self._team = team
             self.file.write_line(f"(team {time} {team[0]} {team[1]} {team[2]} {team[3]})")
-        self.file.write_line(show_line_from_physics(time, phys, self.version))
+        self.file.write_show(time, phys, self.version)
 
     def write_msg(self, time: int, board: int, text: str) -> None:
         self.file.write_line(f'(msg {time} {board} "{text.replace(chr(10), " ")}")')

@@ -31,7 +31,10 @@ PASS_END_SPEED = 0.9  # m/cycle at the receiver: fast enough to beat defenders, 
 def ball_path(bx: float, by: float, bvx: float, bvy: float, decay: float, horizon: int = HORIZON) -> np.ndarray:
     """Ball positions after 0..horizon cycles (no noise), shape (horizon + 1, 2)."""
     f = _path_factors(decay, horizon)
-    return np.column_stack([bx + bvx * f, by + bvy * f])
+    path = np.empty((f.shape[0], 2))  # `np.column_stack([bx + bvx * f, by + bvy * f])` without its overhead
+    path[:, 0] = bx + bvx * f
+    path[:, 1] = by + bvy * f
+    return path
 
 
 @functools.lru_cache(maxsize=16)
@@ -67,8 +70,9 @@ def intercept_cycles(pos: np.ndarray, body: np.ndarray, speed_max: np.ndarray, k
         ang = np.abs(norm_deg_arr(np.degrees(np.arctan2(rel_y[rows, cols], rel_x[rows, cols])) - body[rows]))
         turned = ang > 25.0
         ok[rows[turned], cols[turned]] = False
-    hit = ok.any(axis=1)
-    idx = np.where(hit, ok.argmax(axis=1), n_points - 1)
+    first = ok.argmax(axis=1)  # the first reachable point (0 where there is none)
+    hit = ok[np.arange(ok.shape[0]), first]
+    idx = np.where(hit, first, n_points - 1)
     cycles = np.where(hit, idx.astype(float), math.inf)
     return cycles, idx
 

@@ -119,6 +119,7 @@ class TeamBrain:
         self.mode_start = 0
         self.decision_seconds: list[float] = []
         self.prev: tuple | None = None
+        self._speed_cache: dict[tuple, np.ndarray] = {}
 
     def _track_touch(self, v) -> None:
         """Who touched the ball last, for the back-pass rule (the goalie does not catch after a
@@ -148,6 +149,16 @@ class TeamBrain:
                         self.last_touch = "their" if k >= 11 else "our"
         self.prev = (v.time, v.ball_pos.copy(), v.ball_vel.copy(), v.pos.copy())
 
+    def _speeds(self, v) -> np.ndarray:
+        """The 22 players' `player_speed_max` (by their types), made once per set of types (fixed after
+        kick-off, so once a game) instead of once per cycle."""
+        key = tuple(v.type_list)
+        speed = self._speed_cache.get(key)
+        if speed is None:
+            types = v.player_types
+            speed = self._speed_cache[key] = np.array([types[t].player_speed_max for t in key])
+        return speed
+
     def plan(self, w: WorldModel) -> dict:
         v = w.view
         cached = v.cache.get("base")
@@ -165,8 +176,7 @@ class TeamBrain:
                 self.set_play_kicker = -1
         self._track_touch(v)
         path = high.ball_path(*v.ball_pos, *v.ball_vel, float(v.sp.ball_decay))
-        types = v.player_types
-        speed = np.array([types[t].player_speed_max for t in v.type_list])
+        speed = self._speeds(v)
         cycles, idx = high.intercept_cycles(v.pos, v.body, speed, v.kickable_area, path)
         ours = cycles[:11].copy()
         if self.set_play_kicker >= 0:
@@ -182,7 +192,8 @@ class TeamBrain:
         defending = opp_control or (opp_first < our_first and not bool(kickable[:11].any()))
         field = ours.copy()
         field[0] = math.inf
-        order = [int(k) for k in np.argsort(field) if np.isfinite(field[k])]
+        ranked = np.argsort(field)
+        order = ranked[np.isfinite(field[ranked])].tolist()  # the finite ones, nearest first
         plan = {"kickable": kickable, "ours_kickable": bool(kickable[:11].any()),  # one of ours has the ball in reach
                 "cycles": cycles, "idx": idx, "path": path, "chaser": chaser,
                 "d_ball": d_ball, "mode_age": v.time - self.mode_start, "opp_first": opp_first,
@@ -342,8 +353,11 @@ class BaseAgent:
 
     def act(self, w: WorldModel, c: Commands) -> None:
         self._act(w, c)
-        if self.index != 0 and any(isinstance(q, tuple) and q[0] in ("kick", "tackle") for q in c.queue):
-            self.brain.our_kick_time = max(self.brain.our_kick_time, w.time)
+        if self.index != 0:
+            for q in c.queue:  # a kick or tackle sent (a loop: cheaper than `any` over a generator)
+                if isinstance(q, tuple) and q[0] in ("kick", "tackle"):
+                    self.brain.our_kick_time = max(self.brain.our_kick_time, w.time)
+                    break
 
     def _act(self, w: WorldModel, c: Commands) -> None:
         pm = w.playmode

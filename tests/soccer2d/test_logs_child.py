@@ -1,0 +1,122 @@
+"""The .rcg written by a child process (`logs.child`): the same bytes as written in the game's
+process, and nothing logged lost when the game's process is killed or raises."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from soccerdecide.errors import SoccerdecideError
+from soccerdecide.soccer2d.server.logs.child import _show_payload, _show_state
+from soccerdecide.soccer2d.server.logs.writer import show_line_from_physics
+from soccerdecide.soccer2d.server.match import Match
+from soccerdecide.soccer2d.team.teams import make_teams
+
+SRC = Path(__file__).resolve().parents[2] / "src"
+
+
+def _game(folder: Path, name: str, *, log_process: bool, cycles: int = 300, seed: int = 3) -> tuple[bytes, bytes]:
+    left, right = make_teams("simple", "simple")
+    rcg, rcl = folder / name, folder / "g.rcl"
+    Match(left, right, seed=seed, rcg=rcg, rcl=rcl, log_process=log_process).run(cycles)
+    return rcg.read_bytes(), rcl.read_bytes()
+
+
+@pytest.mark.parametrize("name", ["g.rcg", "g.rcg.gz"])
+def test_child_writes_the_same_bytes_as_the_game_process(tmp_path, monkeypatch, name) -> None:
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "0")
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    inline = _game(tmp_path / "a", name, log_process=False)
+    child = _game(tmp_path / "b", name, log_process=True)
+    assert child == inline
+    assert sorted(os.listdir(tmp_path / "b")) == sorted([name, "g.rcl"])  # no temporary file left
+
+
+def test_a_show_frame_round_trips_the_numbers_of_a_show_line() -> None:
+    left, right = make_teams("simple", "simple")
+    match = Match(left, right, seed=5)
+    for _ in range(120):
+        match.cycle()
+    phys = match.phys
+    phys.enabled[4] = False  # a sent-off player's bits, as a show keeps them
+    phys.state[4] |= 0x40000
+    for version in (4, 5, 6):
+        time, v, state = _show_state(_show_payload(77, phys, version))
+        assert (time, v) == (77, version)
+        assert show_line_from_physics(time, state, v) == show_line_from_physics(77, phys, version)
+
+
+def test_a_killed_game_keeps_every_cycle_it_logged(tmp_path, monkeypatch) -> None:
+    """SIGKILL at cycle 200: the child writes all it was sent into the temporary file beside the
+    log (nothing under the log's name), and that is the uninterrupted game's log up to cycle 200."""
+    script = textwrap.dedent("""
+        import os, signal, sys
+        from pathlib import Path
+        os.environ["SOURCE_DATE_EPOCH"] = "0"
+        from soccerdecide.soccer2d.server.match import Match
+        from soccerdecide.soccer2d.team.teams import make_teams
+        left, right = make_teams("simple", "simple")
+        folder = Path(sys.argv[1])
+        match = Match(left, right, seed=3, rcg=folder / "g.rcg", rcl=folder / "g.rcl")
+        def progress(t):
+            if t == 200:
+                os.kill(os.getpid(), signal.SIGKILL)
+        match.run(progress=progress)
+    """)
+    killed = tmp_path / "killed"
+    killed.mkdir()
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(SRC), os.environ.get("PYTHONPATH", "")]))
+    proc = subprocess.run([sys.executable, "-c", script, str(killed)], env=env, capture_output=True, timeout=600)
+    assert proc.returncode == -signal.SIGKILL
+    kept: list[Path] = []
+    for _ in range(600):  # the child finishes writing after the game's process is gone
+        kept = list(killed.glob(".tmp-g.rcg.*"))
+        if kept and b"(show 200 " in kept[0].read_bytes() and kept[0].read_bytes().endswith(b"\n"):
+            break
+        time.sleep(0.1)
+    assert not (killed / "g.rcg").exists() and len(kept) == 1
+    text = kept[0].read_bytes()
+    whole = tmp_path / "whole"
+    whole.mkdir()
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "0")
+    full, _ = _game(whole, "g.rcg", log_process=True, cycles=250)
+    end = full.index(b"\n", full.index(b"(show 200 ")) + 1
+    assert text == full[:end]  # every cycle up to the kill, byte for byte
+
+
+def test_a_game_that_raises_leaves_no_log_and_no_child(tmp_path) -> None:
+    left, right = make_teams("simple", "simple")
+    match = Match(left, right, seed=3, rcg=tmp_path / "g.rcg", rcl=tmp_path / "g.rcl")
+
+    def stop(t: int) -> None:
+        if t == 50:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        match.run(progress=stop)
+    assert os.listdir(tmp_path) == []
+    assert match.rcg.file._proc.returncode == 0  # the child dropped the file and ended
+
+
+def test_a_missing_folder_is_one_line_before_any_child_starts(tmp_path) -> None:
+    left, right = make_teams("simple", "simple")
+    with pytest.raises(SoccerdecideError, match=r"cannot write, folder '.*nowhere' does not exist"):
+        Match(left, right, rcg=tmp_path / "nowhere" / "g.rcg")
+
+
+def test_payload_keeps_dtypes_and_shapes() -> None:
+    left, right = make_teams("simple", "simple")
+    phys = Match(left, right, seed=1).phys
+    _, _, state = _show_state(_show_payload(0, phys, 6))
+    for name in ("pos", "vel", "body", "state", "counts", "enabled", "ball_pos"):
+        assert np.array_equal(getattr(state, name), getattr(phys, name))
+        assert getattr(state, name).dtype == getattr(phys, name).dtype
