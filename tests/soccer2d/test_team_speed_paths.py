@@ -229,6 +229,37 @@ def test_interception_is_the_full_angle_computation(seed: int, n: int) -> None:
 
 
 @settings(max_examples=300, deadline=None)
+@given(st.integers(0, 2 ** 32 - 1), st.integers(1, 22))
+def test_compiled_interception_is_the_numpy_one_near_the_path(seed: int, n: int) -> None:
+    """The compiled loop (`skills._kernels`) against the numpy version and the full-angle reference,
+    with players close to the path (where the turn decides), unknown ones and ones that cannot run."""
+    from soccerdecide.soccer2d.team.skills import _kernels
+
+    assert _kernels.compiled()  # numba is a dependency: the loop is compiled (ahead of time or JIT)
+    rng = np.random.default_rng(seed)
+    path = high.ball_path(*rng.uniform(-50, 50, 2), *rng.normal(0, 1.5, 2), 0.94)
+    pos = path[rng.integers(0, path.shape[0], n)] + rng.normal(0, 2.0, (n, 2))
+    pos[rng.random(n) < 0.1] = np.nan
+    body = rng.uniform(-180, 180, n)
+    speed = rng.choice([0.0, 0.6, 1.05, 1.2], n)
+    area = rng.uniform(0.9, 1.3, n)
+    got = high.intercept_cycles(pos, body, speed, area, path)
+    plain = high.intercept_cycles_numpy(pos, body, speed, area, path)
+    want = _intercept_cycles_reference(pos, body, speed, area, path)
+    for a, b in ((got, plain), (plain, want)):
+        assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+        assert a[0].dtype == b[0].dtype and a[1].dtype == b[1].dtype
+
+
+def test_ball_path_is_the_column_stack_of_the_two_coordinates() -> None:
+    rng = np.random.default_rng(4)
+    for _ in range(50):
+        bx, by, vx, vy = rng.normal(0, 20, 2).tolist() + rng.normal(0, 1.5, 2).tolist()
+        f = high._path_factors(0.94, high.HORIZON)
+        assert np.array_equal(high.ball_path(bx, by, vx, vy, 0.94), np.column_stack([bx + vx * f, by + vy * f]))
+
+
+@settings(max_examples=300, deadline=None)
 @given(st.floats(-50, 50), st.floats(-30, 30), st.floats(-math.pi, math.pi), st.floats(0.0, 3.2),
        st.sampled_from([0.94, 0.9, 0.5]), st.floats(-1.0, 45.0), st.integers(0, 61))
 def test_ball_path_is_the_cycle_by_cycle_roll(sx, sy, a, speed, decay, length, delay) -> None:

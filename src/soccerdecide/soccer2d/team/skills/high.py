@@ -15,6 +15,7 @@ import numpy as np
 from soccerdecide.angles import wrap_deg as norm_deg_arr
 from soccerdecide.soccer2d.server.agent import Commands
 from soccerdecide.soccer2d.team.geometry import norm_deg
+from soccerdecide.soccer2d.team.skills import _kernels
 from soccerdecide.soccer2d.team.skills.intermediate import kick_to_point, move_to
 from soccerdecide.soccer2d.team.skills.low import Ball, Me, accelerate_ball, freeze_ball, turn_to
 
@@ -52,7 +53,23 @@ def intercept_cycles(pos: np.ndarray, body: np.ndarray, speed_max: np.ndarray, k
 
     `pos` (n, 2), `body` (n,) degrees, `speed_max`, `kickable_area` (n,); `path` from `ball_path`.
     Players that cannot reach it within the horizon get the last index and cycles = inf.
+    The compiled loop (`_kernels.intercept_into`) when there is one, else the numpy reference
+    (`intercept_cycles_numpy`): the same answers.
     """
+    if _kernels.compiled():
+        f8 = np.float64
+        n = pos.shape[0]
+        cycles, idx = np.empty(n), np.empty(n, dtype=np.int64)
+        _kernels.intercept_into(np.ascontiguousarray(pos, f8), np.ascontiguousarray(body, f8),
+                                np.ascontiguousarray(speed_max, f8), np.ascontiguousarray(kickable_area, f8),
+                                np.ascontiguousarray(path, f8), cycles, idx)
+        return cycles, idx
+    return intercept_cycles_numpy(pos, body, speed_max, kickable_area, path)
+
+
+def intercept_cycles_numpy(pos: np.ndarray, body: np.ndarray, speed_max: np.ndarray, kickable_area: np.ndarray,
+                           path: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """`intercept_cycles` on whole arrays (the reference; runs when no compiled loop can be had)."""
     n_points = path.shape[0]
     k = _point_index(n_points)
     rel_x = path[None, :, 0] - pos[:, 0, None]

@@ -178,23 +178,27 @@ class TeamBrain:
         path = high.ball_path(*v.ball_pos, *v.ball_vel, float(v.sp.ball_decay))
         speed = self._speeds(v)
         cycles, idx = high.intercept_cycles(v.pos, v.body, speed, v.kickable_area, path)
-        ours = cycles[:11].copy()
+        # the 22 cycles as floats (whole numbers or inf, never NaN): the minima and their first places
+        # as with numpy (`min` of all-inf lists is inf, `list.index` the first minimum like argmin)
+        cycle_list = cycles.tolist()
+        ours = cycle_list[:11]
         if self.set_play_kicker >= 0:
             ours[self.set_play_kicker] = math.inf
         point0 = path[min(int(idx[0]), len(path) - 1)]
         if not (point0[0] < -36.0 and abs(point0[1]) < 20.0):
             ours[0] = math.inf  # the goalie intercepts only in his penalty area
-        chaser = int(np.argmin(ours)) if np.isfinite(ours).any() else int(np.argmin(d_ball[:11]))
-        theirs = cycles[11:]
-        opp_first = float(np.min(theirs)) if np.isfinite(theirs).any() else math.inf
-        opp_control = bool(kickable[11:].any()) and not bool(kickable[:11].any())
-        our_first = float(np.min(ours)) if np.isfinite(ours).any() else math.inf
-        defending = opp_control or (opp_first < our_first and not bool(kickable[:11].any()))
-        field = ours.copy()
+        our_first = min(ours)
+        chaser = ours.index(our_first) if our_first < math.inf else int(np.argmin(d_ball[:11]))
+        opp_first = min(cycle_list[11:])
+        kick_list = kickable.tolist()
+        ours_kickable = any(kick_list[:11])
+        opp_control = any(kick_list[11:]) and not ours_kickable
+        defending = opp_control or (opp_first < our_first and not ours_kickable)
+        field = np.array(ours)
         field[0] = math.inf
         ranked = np.argsort(field)
         order = ranked[np.isfinite(field[ranked])].tolist()  # the finite ones, nearest first
-        plan = {"kickable": kickable, "ours_kickable": bool(kickable[:11].any()),  # one of ours has the ball in reach
+        plan = {"kickable": kickable, "ours_kickable": ours_kickable,  # one of ours has the ball in reach
                 "cycles": cycles, "idx": idx, "path": path, "chaser": chaser,
                 "d_ball": d_ball, "mode_age": v.time - self.mode_start, "opp_first": opp_first,
                 "opp_control": opp_control, "defending": defending, "pressers": order[:2]}
