@@ -10,6 +10,12 @@ Side by side (issue 22): with `BENCH_SOCCER2D_BASELINE=DIR` (a checkout of an ea
 and `scheme`: the experiment's kind of game) are played alternately by that checkout and this one, each in a fresh
 process, and their CPU times compared; the logs' SHA-256 says whether both wrote the same bytes.
 
+CPU times include the .rcg's writer process (`logs.child`: the show lines are formatted there, on the
+second core), so the CPU column does not hide the work moved off the game's process; wall times show
+what moving it buys. Side by side, seed B's Table 4 kind of games are also played without logs (as
+the experiment plays them), and with `BENCH_SOCCER2D_MODEL=PATH` (a trained seed B C4.5 tree) the
+tree's team against `base` and `scheme`: issue 19's full run is mostly these.
+
 With `BENCH_SOCCER2D_REAL=1`, full 6000-cycle games of the real stack (rcssserver 19 in synch mode
 with two HELIOS-base teams, `shared/rcss2d/real`, logs written, in a private network namespace) are
 played in the same run, one before each of our logged games (`REAL_RUNS`), and their median wall time
@@ -22,6 +28,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -34,6 +41,12 @@ REAL_RUNS = 3  # real-stack games, one before each logged game of ours
 TARGET_S = 44.0  # issue 9's figure for the real stack, when it is not measured in the same run
 
 
+def cpu_seconds() -> float:
+    """CPU of this process and of its waited-for children (the .rcg's writer process, `logs.child`)."""
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return time.process_time() + children.ru_utime + children.ru_stime
+
+
 def one_game(seed: int, folder: Path | None) -> tuple[float, float, int, int, tuple[int, int]]:
     from soccerdecide.soccer2d.server.match import Match
     from soccerdecide.soccer2d.team.teams import make_teams
@@ -41,38 +54,50 @@ def one_game(seed: int, folder: Path | None) -> tuple[float, float, int, int, tu
     left, right = make_teams("simple", "simple")
     rcg = folder / f"g{seed}.rcg" if folder else None
     rcl = folder / f"g{seed}.rcl" if folder else None
-    started, cpu_started = time.perf_counter(), time.process_time()
+    started, cpu_started = time.perf_counter(), cpu_seconds()
     match = Match(left, right, seed=seed, rcg=rcg, rcl=rcl)
     result = match.run()
-    wall, cpu = time.perf_counter() - started, time.process_time() - cpu_started
+    wall, cpu = time.perf_counter() - started, cpu_seconds() - cpu_started
     return wall, cpu, result.steps, result.time, result.score
 
 
-def logged_game(left: str, right: str, seed: int, folder: str) -> dict:
-    """One logged game in this process: CPU and wall seconds, the logs' SHA-256 (date fixed)."""
+def logged_game(left: str, right: str, seed: int, folder: str, logged: bool = True) -> dict:
+    """One game in this process: CPU (with the log writer's) and wall seconds, and what says it is the
+    same game: the logs' SHA-256 (date fixed), or without logs the SHA-256 of the referee's decisions,
+    the command counts, the score and the steps."""
     os.environ["SOURCE_DATE_EPOCH"] = "0"  # the result line's date: the same bytes in every run
+    if left.startswith("model:") or right.startswith("model:"):
+        import soccerdecide.engine.soccer2d  # noqa: F401  (registers the model:PATH team)
     from soccerdecide.soccer2d.server.match import Match
     from soccerdecide.soccer2d.team.teams import make_teams
 
     lt, rt = make_teams(left, right)
-    rcg, rcl = Path(folder) / "g.rcg", Path(folder) / "g.rcl"
-    started, cpu_started = time.perf_counter(), time.process_time()
+    rcg, rcl = (Path(folder) / "g.rcg", Path(folder) / "g.rcl") if logged else (None, None)
+    started, cpu_started = time.perf_counter(), cpu_seconds()
     result = Match(lt, rt, seed=seed, rcg=rcg, rcl=rcl).run()
-    wall, cpu = time.perf_counter() - started, time.process_time() - cpu_started
-    digest = hashlib.sha256(rcg.read_bytes() + b"|" + rcl.read_bytes()).hexdigest()
+    wall, cpu = time.perf_counter() - started, cpu_seconds() - cpu_started
+    if logged:
+        digest = hashlib.sha256(rcg.read_bytes() + b"|" + rcl.read_bytes()).hexdigest()
+    else:
+        digest = hashlib.sha256(repr((result.referee_log, sorted(result.commands.total.items()),
+                                      result.score, result.steps)).encode()).hexdigest()
     return {"cpu": cpu, "wall": wall, "sha": digest, "score": list(result.score)}
 
 
-def _child(tree: Path, left: str, right: str, seed: int) -> dict:
+def _child(tree: Path, left: str, right: str, seed: int, logged: bool = True) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         env = dict(os.environ, PYTHONPATH=f"{tree / 'src'}{os.pathsep}{tree}")
-        out = subprocess.run([sys.executable, str(Path(__file__).resolve()), "--one", left, right, str(seed), tmp],
+        out = subprocess.run([sys.executable, str(Path(__file__).resolve()), "--one", left, right, str(seed), tmp,
+                              "logs" if logged else "nolog"],
                              env=env, check=True, capture_output=True, text=True).stdout
     return json.loads(out.strip().splitlines()[-1])
 
 
 SIDE_BY_SIDE = (("simple", "simple", 0), ("simple", "simple", 1), ("simple", "simple", 2), ("base", "scheme", 1),
                 ("scheme", "base", 2), ("simple", "base", 3))
+#: seed B's Table 4 kind of games, without logs (as the experiment plays them): the trained tree's team
+#: (`BENCH_SOCCER2D_MODEL=PATH`, a `soccerdecide train c45 ... --domain soccer2d` model) when given
+TABLE4_GAMES = (("base", "scheme", 1), ("scheme", "base", 2))
 
 
 #: the seed-B experiment's kind of game (Table 4 is mostly these): its cost is set against a simple game's
@@ -91,9 +116,33 @@ def side_by_side(baseline: Path, played: dict) -> list[str]:
         rows.append(f"| {left} vs {right}, seed {seed} | {old['cpu']:.1f} | {new['cpu']:.1f} | "
                     f"{old['cpu'] / new['cpu']:.2f}x | {'yes' if old['sha'] == new['sha'] else '**NO**'} |")
     label = os.environ.get("BENCH_SOCCER2D_BASELINE_LABEL", str(baseline))  # e.g. the baseline's commit
-    return ["", f"Side by side, logged games, each in a fresh process, alternately (baseline: {label}):", "",
+    games = list(TABLE4_GAMES)
+    model = os.environ.get("BENCH_SOCCER2D_MODEL")
+    if model:
+        games += [(f"model:{model}", "base", 3), (f"model:{model}", "scheme", 4)]
+    rows4, old_cpu, new_cpu = [], [], []
+    for left, right, seed in games:
+        old = _child(baseline, left, right, seed, logged=False)
+        new = _child(here, left, right, seed, logged=False)
+        same = same and old["sha"] == new["sha"]
+        old_cpu.append(old["cpu"])
+        new_cpu.append(new["cpu"])
+        name = "tree" if left.startswith("model:") else left
+        rows4.append(f"| {name} vs {right}, seed {seed} | {old['cpu']:.1f} | {new['cpu']:.1f} | "
+                     f"{old['cpu'] / new['cpu']:.2f}x | {'yes' if old['sha'] == new['sha'] else '**NO**'} |")
+    cut = 1.0 - sum(new_cpu) / sum(old_cpu)
+    tree_note = (f" The tree is `{Path(model).name}` (`BENCH_SOCCER2D_MODEL`)." if model else
+                 " (No tree game: set `BENCH_SOCCER2D_MODEL` to a trained seed B tree.)")
+    return ["", f"Side by side, logged games, each in a fresh process, alternately (baseline: {label}; CPU "
+            "includes the .rcg writer process's):", "",
             "| game | baseline CPU s | this tree CPU s | speed-up | same .rcg + .rcl bytes |",
             "|---|---:|---:|---:|---|", *rows, "",
+            "Seed B's Table 4 kind of game, no logs (as the experiment plays them), side by side likewise "
+            "(same game: the SHA-256 of the referee's decisions, command counts, score and steps):" + tree_note, "",
+            "| game, no logs | baseline CPU s | this tree CPU s | speed-up | same game |",
+            "|---|---:|---:|---:|---|", *rows4, "",
+            f"CPU per no-log game, all {len(games)} together: **{100 * cut:.0f} %** less than the baseline's "
+            "(issue 19's wish: -20 %).", "",
             f"Every game byte-identical to the baseline's: **{'yes' if same else 'NO'}**."]
 
 
@@ -179,6 +228,7 @@ def main() -> str:
 
 if __name__ == "__main__":
     if sys.argv[1:2] == ["--one"]:
-        print(json.dumps(logged_game(sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5])))
+        print(json.dumps(logged_game(sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5],
+                                     sys.argv[6:7] != ["nolog"])))
     else:
         print(main())

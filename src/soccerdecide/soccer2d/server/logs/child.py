@@ -133,10 +133,8 @@ class ChildLogFile:
         self._finish(b"C")
 
     def abort(self) -> None:
-        try:
+        with contextlib.suppress(SoccerdecideError):  # aborting: the file is dropped either way
             self._finish(b"A")
-        except SoccerdecideError:
-            pass  # aborting: the file is dropped either way
 
 
 def _read_exact(fh, n: int) -> bytes | None:
