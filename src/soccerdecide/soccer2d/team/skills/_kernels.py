@@ -63,6 +63,11 @@ KERNELS = ["intercept_into"]
 AOT_EXPORTS = {"intercept_into": ("i8", "f8[:,::1] f8[::1] f8[::1] f8[::1] f8[:,::1] f8[::1] i8[::1]")}
 
 
+_ready: list[bool] = []  # the answer of `compiled`, once asked (asked twice per team and cycle)
+
+
 def compiled() -> bool:
     """Compile (or load) the kernel once per process; False when only the numpy reference can run."""
-    return _jit.wanted(globals(), 1.0, 0.0)
+    if not _ready:
+        _ready.append(_jit.wanted(globals(), 1.0, 0.0))
+    return _ready[0]
