@@ -120,3 +120,21 @@ def test_payload_keeps_dtypes_and_shapes() -> None:
     for name in ("pos", "vel", "body", "state", "counts", "enabled", "ball_pos"):
         assert np.array_equal(getattr(state, name), getattr(phys, name))
         assert getattr(state, name).dtype == getattr(phys, name).dtype
+
+
+def _writer_kind_in_this_process(folder: str) -> str:
+    left, right = make_teams("simple", "simple")
+    match = Match(left, right, seed=1, rcg=Path(folder) / "w.rcg")
+    kind = type(match.rcg.file).__name__
+    match.rcg.abort()
+    return kind
+
+
+def test_by_default_a_pool_worker_writes_in_process_and_a_main_process_in_a_child(tmp_path) -> None:
+    """`--jobs N` workers keep the cores busy already: there the writer process would only add CPU."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(1) as pool:
+        assert pool.submit(_writer_kind_in_this_process, str(tmp_path)).result() == "LogFile"
+    assert _writer_kind_in_this_process(str(tmp_path)) == "ChildLogFile"
+    assert os.listdir(tmp_path) == []

@@ -13,8 +13,10 @@ HELIOS game). Offside follows `use_offside` (on by default, as in the server). W
 `ball_rand`, `player_rand` and `kick_rand` are 0.
 
 The .rcg's show lines are formatted and written by a child process (`logs.child`; the same bytes;
-a killed game's child keeps every cycle it was sent) unless `log_process=False`; the .rcl is
-written by the game's process (its lines are the commands' texts, made as they are executed).
+a killed game's child keeps every cycle it was sent) with `log_process=True`, and by default
+(None) unless the match runs in a process-pool worker (`--jobs N`: the cores are busy already);
+`log_process=False` writes in-process. The .rcl is written by the game's process (its lines are the
+commands' texts, made as they are executed).
 """
 
 from __future__ import annotations
@@ -89,13 +91,24 @@ def result_stamp(start_time: float) -> str:
     return _time.strftime("%Y%m%d%H%M", _time.localtime(start_time))
 
 
+def _log_in_child(log_process: bool | None) -> bool:
+    """Whether the .rcg is written by a child process: as asked, else (None) unless this process is a
+    worker of a process pool (`--jobs N` already keeps the cores busy with games: a writer process
+    there only adds its own CPU, ~15 % of a logged game's, measured in BENCHMARKS.md)."""
+    if log_process is not None:
+        return log_process
+    import multiprocessing
+
+    return multiprocessing.parent_process() is None
+
+
 class Match:
     """A game between two teams (`agent.Team`), seeded, optionally logged to .rcg / .rcl."""
 
     def __init__(self, left: Team, right: Team, *, seed: int = 0, noise: bool = True,
                  server_params: ServerParams | None = None, player_params: PlayerParams | None = None,
                  rcg: str | Path | None = None, rcl: str | Path | None = None, log_version: int = 6,
-                 kick_off_wait: int | None = None, view_cone: bool = False, log_process: bool = True) -> None:
+                 kick_off_wait: int | None = None, view_cone: bool = False, log_process: bool | None = None) -> None:
         for team in (left, right):
             if not _TEAM_NAME.match(str(getattr(team, "name", ""))):
                 raise SoccerdecideError(f"team name {getattr(team, 'name', '')!r} is not valid for the server "
@@ -130,7 +143,8 @@ class Match:
         self._wait = self.kick_off_wait
         self.steps = 0
         self.rcg = RcgWriter(rcg, version=log_version, server_params=sp, player_params=pp,
-                             player_types=self.player_types, background=log_process) if rcg is not None else None
+                             player_types=self.player_types, background=_log_in_child(log_process)) \
+            if rcg is not None else None
         self.rcl = RclWriter(rcl) if rcl is not None else None
         self.rcg_path = Path(rcg) if rcg is not None else None
         self.rcl_path = Path(rcl) if rcl is not None else None

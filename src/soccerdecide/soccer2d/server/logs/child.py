@@ -23,7 +23,6 @@ commit; `A` abort.
 from __future__ import annotations
 
 import contextlib
-import fcntl
 import os
 import struct
 import subprocess
@@ -43,7 +42,7 @@ _FIELDS: tuple[tuple[str, str, tuple[int, ...]], ...] = (
     ("high_quality", "|b1", ()),
 )
 _HEAD = struct.Struct("<cI")
-_F_SETPIPE_SZ = getattr(fcntl, "F_SETPIPE_SZ", 1031)  # Linux; elsewhere the call fails and is skipped
+_F_SETPIPE_SZ = 1031  # fcntl's F_SETPIPE_SZ (Linux); elsewhere the call fails and is skipped
 _SHOW_HEAD = struct.Struct("<qqqq")  # time, version, players n, counters per player
 
 
@@ -91,7 +90,9 @@ class ChildLogFile:
         self._proc = subprocess.Popen([sys.executable, "-m", "soccerdecide.soccer2d.server.logs.child",
                                        str(self.path)], stdin=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
         self._fd = self._proc.stdin.fileno()
-        with contextlib.suppress(OSError):  # room for ~200 cycles: the game does not wait for the child's start
+        with contextlib.suppress(OSError, ImportError):  # room for ~200 cycles: no wait for the child's start
+            import fcntl
+
             fcntl.fcntl(self._fd, _F_SETPIPE_SZ, 1 << 20)
         self.closed = False
 
