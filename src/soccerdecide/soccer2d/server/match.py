@@ -11,6 +11,12 @@ The match overrides two server parameters to the rules it referees, and writes t
 log: `nr_extra_halfs 0`, `penalty_shoot_outs 0` (a drawn game ends at 6000, like the real recorded
 HELIOS game). Offside follows `use_offside` (on by default, as in the server). With `noise=False`,
 `ball_rand`, `player_rand` and `kick_rand` are 0.
+
+The .rcg's show lines are formatted and written by a child process (`logs.child`; the same bytes;
+a killed game's child keeps every cycle it was sent) with `log_process=True`, and by default
+(None) unless the match runs in a process-pool worker (`--jobs N`: the cores are busy already);
+`log_process=False` writes in-process. The .rcl is written by the game's process (its lines are the
+commands' texts, made as they are executed).
 """
 
 from __future__ import annotations
@@ -85,16 +91,29 @@ def result_stamp(start_time: float) -> str:
     return _time.strftime("%Y%m%d%H%M", _time.localtime(start_time))
 
 
+def _log_in_child(log_process: bool | None) -> bool:
+    """Whether the .rcg is written by a child process: as asked, else (None) unless this process is a
+    worker of a process pool (`--jobs N` already keeps the cores busy with games: a writer process
+    there only adds its own CPU, ~15 % of a logged game's, measured in BENCHMARKS.md)."""
+    if log_process is not None:
+        return log_process
+    import multiprocessing
+
+    return multiprocessing.parent_process() is None
+
+
 class Match:
     """A game between two teams (`agent.Team`), seeded, optionally logged to .rcg / .rcl."""
 
     def __init__(self, left: Team, right: Team, *, seed: int = 0, noise: bool = True,
                  server_params: ServerParams | None = None, player_params: PlayerParams | None = None,
                  rcg: str | Path | None = None, rcl: str | Path | None = None, log_version: int = 6,
-                 kick_off_wait: int | None = None, view_cone: bool = False, rcss_types: bool = False) -> None:
+                 kick_off_wait: int | None = None, view_cone: bool = False, rcss_types: bool = False,
+                 log_process: bool | None = None) -> None:
         """`rcss_types`: the heterogeneous types drawn as rcssserver draws them from `seed` (its
         `player::random_seed`: the UDP server's, so that it plays with the real server's types);
-        else from numpy's generator (the in-process seeded games)."""
+        else from numpy's generator (the in-process seeded games). `log_process`: whether a child
+        process writes the .rcg (module docstring; None: unless in a process-pool worker)."""
         for team in (left, right):
             if not _TEAM_NAME.match(str(getattr(team, "name", ""))):
                 raise SoccerdecideError(f"team name {getattr(team, 'name', '')!r} is not valid for the server "
@@ -129,7 +148,8 @@ class Match:
         self._wait = self.kick_off_wait
         self.steps = 0
         self.rcg = RcgWriter(rcg, version=log_version, server_params=sp, player_params=pp,
-                             player_types=self.player_types) if rcg is not None else None
+                             player_types=self.player_types, background=_log_in_child(log_process)) \
+            if rcg is not None else None
         self.rcl = RclWriter(rcl) if rcl is not None else None
         self.rcg_path = Path(rcg) if rcg is not None else None
         self.rcl_path = Path(rcl) if rcl is not None else None
