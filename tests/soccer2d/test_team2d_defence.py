@@ -120,57 +120,51 @@ def test_the_guarding_goalie_stands_across_the_shot_line_so_a_dash_moves_him_sid
     assert abs(goalie_body(me, -35.0, 0.0) - 60.0) < 1e-6
 
 
-def test_the_zone_covers_the_cut_back_lane_and_the_near_post_when_the_ball_is_at_our_byline() -> None:
-    # real games against HELIOS-base: the typical goal was a cut-back from our byline at the corner of the
-    # box to the penalty spot while our block stood on the goal line
+
+def test_the_screen_stands_between_the_opponents_ball_and_our_goal_in_shooting_range() -> None:
+    # real games against HELIOS-base: the goals came from 10-18 m in the middle with nobody of ours on the
+    # line from the ball to the goal
     from soccerdecide.soccer2d.team.teams import zone
 
-    assert zone.in_cutback_zone(-50.0, 16.0) and zone.in_cutback_zone(-40.0, -10.0)
-    assert not zone.in_cutback_zone(-30.0, 16.0) and not zone.in_cutback_zone(-48.0, 3.0)
-    pos = [(-51.0, 0.0), (-47.0, 14.0), (-48.0, 5.0), (-48.0, -5.0), (-47.0, -14.0), (-40.0, 10.0),
-           (-38.0, 0.0), (-40.0, -10.0), (-20.0, 15.0), (-15.0, 0.0), (-20.0, -15.0)]
+    assert zone.in_screen_zone(-40.0, 3.0) and zone.in_screen_zone(-30.0, 0.0)
+    assert not zone.in_screen_zone(-25.0, 0.0)  # out of range
+    assert not zone.in_screen_zone(-48.0, 15.0)  # deep and wide: the block's and the goalie's
+    (sx, sy), = zone.zone_points(-40.0, 6.0)
+    gx = zone.GOAL_X
+    cross = (sx + 40.0) * (0.0 - 6.0) - (sy - 6.0) * (gx + 40.0)  # on the line from the ball to the goal centre
+    assert abs(cross) < 1e-6 and gx < sx < -40.0
+    assert abs(math.hypot(sx + 40.0, sy - 6.0) - zone.SCREEN_GAP) < 1e-9
+    assert zone.zone_points(-25.0, 0.0) == []
+    pos = [(-51.0, 0.0), (-44.0, -8.0), (-44.0, 2.0), (-46.0, 6.0), (-43.0, 12.0), (-38.0, 10.0),
+           (-30.0, 0.0), (-35.0, -10.0), (-20.0, 15.0), (-15.0, 0.0), (-20.0, -15.0)]
     pos = pos + [(math.nan, math.nan)] * 11
-    roles = zone.zone_roles(pos, -50.0, 16.0, exclude={1})  # player 1 presses the ball
-    cut, post = zone.zone_points(-50.0, 16.0)
-    assert sorted(roles.values()) == sorted([cut, post]) and 1 not in roles
-    # the cut-back place lies on the segment from the ball to the penalty spot, the post on the ball's side
-    (bx, by), (sx, sy) = (-50.0, 16.0), zone.PENALTY_SPOT
-    cross = (cut[0] - bx) * (sy - by) - (cut[1] - by) * (sx - bx)
-    assert abs(cross) < 1e-6 and min(bx, sx) <= cut[0] <= max(bx, sx)
-    assert math.hypot(cut[0] - bx, cut[1] - by) >= zone.CUTBACK_MIN_GAP
-    assert post[1] > 0 and zone.zone_points(-50.0, -16.0)[1][1] < 0
-    assert roles[2] == cut  # the nearest to the lane takes it; the post goes to the nearest of the others
-    assert [k for k, p in roles.items() if p == post] == [3]
-    assert zone.zone_roles(pos, -30.0, 0.0, exclude=set()) == {}  # elsewhere: no zone places
-    # the first presser blocks the cut-back angle there, the shot at the goal elsewhere
-    ux, uy = zone.block_direction(-50.0, 16.0)
-    assert ux > 0 and uy < 0
-    ux, uy = zone.block_direction(-30.0, 0.0)
-    assert ux < 0 and abs(uy) < 1e-9
+    roles = zone.zone_roles(pos, -40.0, 6.0, exclude={5})  # player 5 presses the ball
+    assert roles == {2: (sx, sy)}  # the nearest of the others to the place; never the goalie
+    assert zone.zone_roles(pos, -40.0, 6.0, exclude={2, 5}) == {3: (sx, sy)}
+    assert zone.zone_roles(pos, -20.0, 0.0, exclude=set()) == {}
 
 
-def test_with_the_ball_at_our_byline_the_block_guards_the_cut_back_lane_and_the_near_post() -> None:
-    # an opponent holds the ball at the corner of our penalty area, team-mates of his wait at the penalty
-    # spot and in front of the near post; two of ours come to press (8-10 m away), the others take the zone
-    from soccerdecide.soccer2d.team.teams import zone
+def test_an_opponent_in_shooting_range_finds_one_of_ours_on_his_line_to_the_goal() -> None:
+    # an opponent holds the ball 14 m out; the two nearest of ours (midfielders, 5-6 m away) press, a
+    # centre back 7 m away, the nearest of the others to the screen's place, steps onto the line from the
+    # ball to the goal (without the screen he holds his place in the block, 4 m off that line)
+    from soccerdecide.soccer2d.team.teams import base, zone
 
-    ball = (-50.0, 15.5)
-    ours = {0: (-51.0, 0.0, 0.0), 1: (-45.0, -9.0, 0.0), 2: (-44.0, 6.0, 0.0), 3: (-48.0, 1.0, 0.0),
-            4: (-44.0, 22.0, 0.0), 5: (-36.0, -12.0, 0.0), 6: (-36.0, 0.0, 0.0), 7: (-40.0, 16.0, 0.0)}
-    theirs = {9: (-50.4, 16.0, 180.0), 10: (-41.0, 1.0, 180.0), 8: (-50.0, 8.0, 180.0)}
-    cut, post = (np.array(p) for p in zone.zone_points(*ball))
+    ball = (-39.0, 4.0)
+    ours = {0: (-51.0, 0.0, 0.0), 1: (-44.0, -10.0, 0.0), 2: (-46.0, 1.0, 0.0), 3: (-45.0, 12.0, 0.0),
+            5: (-36.0, 8.0, 0.0), 6: (-35.0, 0.0, 0.0)}
+    theirs = {9: (-38.6, 4.2, 180.0), 10: (-41.0, 14.0, 180.0)}
+    (sx, sy), = zone.zone_points(*ball)
 
-    def trial(seed: int) -> tuple[bool, bool, bool]:
-        m = setup(1, seed, ours, theirs, ball=ball)
-        run_until(m, lambda m: False, 6)
+    def screened(seed: int, on: bool) -> bool:
+        old = base.ZONE_DEFENCE
+        base.ZONE_DEFENCE = on
+        try:
+            m = setup(1, seed, ours, theirs, ball=ball)
+            run_until(m, lambda m: False, 6)
+        finally:
+            base.ZONE_DEFENCE = old
         pos = m.phys.pos[1:11]
-        lane = bool((np.hypot(*(pos - cut).T) < 1.5).any())
-        near_post = bool((np.hypot(*(pos - post).T) < 1.5).any())
-        # off the ball and the post, nobody of ours behind the 6 m box's edge (the marker of the forward
-        # in front of the post holds there)
-        off_ball = [p for p in pos if math.hypot(p[0] - ball[0], p[1] - ball[1]) > 4.0
-                    and math.hypot(*(p - post)) > 1.5]
-        held = all(p[0] >= zone.LINE_FLOOR_X - 0.6 for p in off_ball)
-        return lane, near_post, held
-    results = [trial(seed) for seed in range(4)]
-    assert all(sum(r[k] for r in results) >= 3 for k in range(3))
+        return bool((np.hypot(pos[:, 0] - sx, pos[:, 1] - sy) < 1.0).any())
+    assert sum(screened(seed, True) for seed in range(4)) >= 3
+    assert sum(screened(seed, False) for seed in range(4)) <= 1  # without the screen nobody stands there

@@ -84,7 +84,7 @@ MARK_MATCH = 16.0  # m: a marker takes opponents within this distance of his for
 MARK_GAP = 1.4  # m from the marked opponent, goal-side
 MARK_BALL_SIDE = 0.5  # weight of the ball direction in the marking side (goal direction: 1)
 MARK_ALL_X = -25.0  # the ball deeper than this: the forwards mark too (scorers took passes 6-13 m from any of ours)
-ZONE_DEFENCE = True  # the seventh round's zone near our goal (`teams/zone.py`); the defending team only
+ZONE_DEFENCE = True  # the seventh round's screen in front of our goal (`teams/zone.py`); the defending team only
 
 
 def base_selector(attributes: np.ndarray, ego: EgoWorld) -> int:
@@ -461,14 +461,12 @@ class BaseAgent:
         dx, dy = gx / gd + MARK_BALL_SIDE * ux / ud, gy / gd + MARK_BALL_SIDE * uy / ud
         dd = max(math.hypot(dx, dy), 1e-6)
         tx, ty = ox + MARK_GAP * dx / dd, oy + MARK_GAP * dy / dd
-        if ZONE_DEFENCE and w.playmode == "play_on":
-            tx = max(tx, zone.LINE_FLOOR_X)  # the zone: hold at the 6 m box, not on the goal line
         move_to(me, tx, ty, c, tolerance=0.7, face=(bx, by), omni=True)
         return True
 
     def zone_place(self, w: WorldModel, c: Commands, me: Me, plan: dict) -> bool:
-        """The ball in the cut-back zone and the opponents on it: take my zone place (the cut-back lane
-        or the near post, `zone.zone_roles`) when I am given one, facing the ball."""
+        """The opponents on the ball within shooting range of our goal: take my zone place (the screen
+        between the ball and the goal centre, `zone.zone_roles`) when I am given one, facing the ball."""
         v = w.view
         bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
         roles = v.cache.get("zone")
@@ -490,12 +488,9 @@ class BaseAgent:
         ox, oy = (float(v.vel[owner, 0]), float(v.vel[owner, 1])) if np.isfinite(d_opp).any() else (0.0, 0.0)
         if not plan["opp_control"]:
             ox, oy = float(v.ball_vel[0]), float(v.ball_vel[1])
-        if ZONE_DEFENCE:
-            ux, uy = zone.block_direction(bx, by)
-        else:
-            gx, gy = -52.5, 0.0
-            d = math.hypot(gx - bx, gy - by)
-            ux, uy = ((gx - bx) / d, (gy - by) / d) if d > 1e-6 else (-1.0, 0.0)
+        gx, gy = -52.5, 0.0
+        d = math.hypot(gx - bx, gy - by)
+        ux, uy = ((gx - bx) / d, (gy - by) / d) if d > 1e-6 else (-1.0, 0.0)
         lead = min(4.0, math.hypot(bx - me.x, by - me.y) / max(me.ptype.player_speed_max, 0.1))
         gap = BLOCK_GAP if block else 0.0
         tx, ty = bx + ux * gap + ox * lead, by + uy * gap + oy * lead
