@@ -40,7 +40,7 @@ from soccerdecide.soccer2d.team.regions import DEFENCE
 from soccerdecide.soccer2d.team.skills import high
 from soccerdecide.soccer2d.team.skills.intermediate import move_to
 from soccerdecide.soccer2d.team.skills.low import Ball, Me, turn_to
-from soccerdecide.soccer2d.team.teams import offence, zone
+from soccerdecide.soccer2d.team.teams import offence
 from soccerdecide.soccer2d.team.worldmodel import EgoWorld
 
 ActionSelector = Callable[[np.ndarray, EgoWorld], int]
@@ -84,7 +84,6 @@ MARK_MATCH = 16.0  # m: a marker takes opponents within this distance of his for
 MARK_GAP = 1.4  # m from the marked opponent, goal-side
 MARK_BALL_SIDE = 0.5  # weight of the ball direction in the marking side (goal direction: 1)
 MARK_ALL_X = -25.0  # the ball deeper than this: the forwards mark too (scorers took passes 6-13 m from any of ours)
-ZONE_DEFENCE = True  # the seventh round's screen in front of our goal (`teams/zone.py`); the defending team only
 
 
 def base_selector(attributes: np.ndarray, ego: EgoWorld) -> int:
@@ -385,8 +384,6 @@ class BaseAgent:
             self.press(w, c, me, plan, block=i == pressers[0])
         elif (plan["chaser"] == i and not mate_has_ball) or chasing:
             high.intercept(me, Ball.from_world(w), c, omni=self.defend)
-        elif defending and ZONE_DEFENCE and self.zone_place(w, c, me, plan):
-            pass
         elif not (self.defend and not mate_has_ball and self.mark(w, c, me, plan)):
             self.chase_until = -1
             self.position(w, c, me, defending=defending, attacking=plan["ours_kickable"])
@@ -462,20 +459,6 @@ class BaseAgent:
         dd = max(math.hypot(dx, dy), 1e-6)
         tx, ty = ox + MARK_GAP * dx / dd, oy + MARK_GAP * dy / dd
         move_to(me, tx, ty, c, tolerance=0.7, face=(bx, by), omni=True)
-        return True
-
-    def zone_place(self, w: WorldModel, c: Commands, me: Me, plan: dict) -> bool:
-        """The opponents on the ball within shooting range of our goal: take my zone place (the screen
-        between the ball and the goal centre, `zone.zone_roles`) when I am given one, facing the ball."""
-        v = w.view
-        bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
-        roles = v.cache.get("zone")
-        if roles is None:
-            roles = v.cache["zone"] = zone.zone_roles(v.pos_list, bx, by, set(plan["pressers"]) | {plan["chaser"]})
-        place = roles.get(self.index)
-        if place is None:
-            return False
-        move_to(me, place[0], place[1], c, tolerance=0.7, face=(bx, by), omni=True)
         return True
 
     def press(self, w: WorldModel, c: Commands, me: Me, plan: dict, block: bool = True) -> None:
