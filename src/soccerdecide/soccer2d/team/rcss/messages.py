@@ -8,7 +8,9 @@ are read when present.
 
 from __future__ import annotations
 
+import json
 import math
+import re
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -317,12 +319,136 @@ def _global_view(kind: str, body: list) -> GlobalView:
     return GlobalView(kind, time, tuple(objects), playmode, score, view_mode)
 
 
+# ---- fast paths: the same records for well-formed messages, found with C-level regex/json work.
+# Anything they do not accept exactly goes through the careful path above, which says what is wrong.
+_END = "\x00 \n\r\t"
+_SEE = re.compile(r"\(see (\d+)((?: \(\([^()]*\)[^()\"]*\))*)\)")
+_SEE_OBJECT = re.compile(r" \(\(([^()]*)\)([^()\"]*)\)")
+_PLAIN_QUOTED = re.compile(r'"[^"\\\s()]*"')
+_NOT_JSON_SAFE = re.compile(r'["\\\x00-\x08\x0b\x0c\x0e-\x1f]')  # quotes, escapes, control characters
+_PLAIN_NUMBERS = re.compile(r"(?: -?[0-9]{1,9}(?:\.[0-9]*)?)+")
+_SEEN_CACHE: dict[str, SeenObject] = {}
+_NAME_CACHE: dict[str, tuple | None] = {}
+_MISSING: Any = object()
+_SEEN_CACHE_MAX = 20000
+
+
+def _fast_sexp(text: str) -> list | None:
+    """`parse(text)` for a message without quoted strings, built by `json` (None: not that simple).
+
+    The tokens (parse's own: parentheses and runs of other non-space characters) joined as JSON
+    strings, each parenthesis token turned into a bracket:
+    `(a (b))` -> `["(","a","(","b",")",")"]` -> `[[,"a",[,"b",],],]` -> `["a",["b"]]`."""
+    if _NOT_JSON_SAFE.search(text) is not None or not text.startswith("("):
+        return None
+    joined = '["' + '","'.join(text.replace("(", " ( ").replace(")", " ) ").split()) + '"]'
+    try:
+        sx = json.loads(joined.replace('"("', "[").replace('")"', "]").replace("[,", "[").replace(",]", "]"))
+    except ValueError:
+        return None
+    return sx[0] if len(sx) == 1 and isinstance(sx[0], list) else None
+
+
+def _fast_see(text: str) -> See | None:
+    """A well-formed `see` straight from its text: one regex for its objects, each object's record
+    cached by its text (a player standing still sees the same flags the same way, cycle after cycle)."""
+    m = _SEE.fullmatch(text)
+    if m is None:
+        return None
+    time = _time(m.group(1))
+    cache = _SEEN_CACHE
+    objects = []
+    for found in _SEE_OBJECT.finditer(m.group(2)):
+        key = found.group()
+        obj = cache.get(key)
+        if obj is None:
+            obj = _fast_seen(found.group(1), found.group(2))
+            if obj is None:
+                return None
+            if len(cache) >= _SEEN_CACHE_MAX:
+                cache.clear()
+            cache[key] = obj
+        objects.append(obj)
+    return See(time, tuple(objects))
+
+
+def _seen_name(name: str) -> tuple | None:
+    """(kind, name, team, unum, goalie, close) of a seen object's name text, as `_seen` reads it;
+    None when the careful path must decide. Cached: a game has some 80 names."""
+    got = _NAME_CACHE.get(name, _MISSING)
+    if got is not _MISSING:
+        return got
+    got = None
+    words = name.split()
+    if words and all('"' not in w for w in words[:1] + words[2:]) and (len(words) < 2 or '"' not in words[1]
+                                                                        or _PLAIN_QUOTED.fullmatch(words[1])):
+        if len(words) > 1 and '"' in words[1]:
+            words[1] = words[1][1:-1]
+        kind = _OBJECT_KIND.get(words[0])
+        if kind is not None:
+            close = words[0].isupper()
+            team = unum = None
+            goalie = False
+            n = len(words)
+            if kind == "player" and not close:
+                team = words[1] if n > 1 else None
+                try:
+                    unum = _unum(words[2]) if n > 2 else None
+                except ValueError:
+                    unum = _MISSING
+                goalie = n > 3 and words[3] == "goalie"
+            if unum is not _MISSING:
+                got = (kind, tuple(words), team, unum, goalie, close)
+    if len(_NAME_CACHE) >= _SEEN_CACHE_MAX:
+        _NAME_CACHE.clear()
+    _NAME_CACHE[name] = got
+    return got
+
+
+def _fast_seen(name: str, nums_text: str) -> SeenObject | None:
+    """`_seen` of one object's name and number texts, or None when the careful path must decide."""
+    named = _seen_name(name)
+    if named is None:
+        return None
+    if _PLAIN_NUMBERS.fullmatch(nums_text) is not None:  # finite and well below MAX_MAGNITUDE
+        nums = list(map(float, nums_text.split()))
+    else:
+        nums = []
+        for v in nums_text.split():
+            if v in _STATE_FLAGS:
+                continue
+            x = float(v)
+            if not -MAX_MAGNITUDE <= x <= MAX_MAGNITUDE:  # also False for nan
+                return None
+            nums.append(x)
+    if not nums:
+        return None
+    kind, words, team, unum, goalie, close = named
+    if len(nums) == 1:  # only a direction (far objects)
+        return SeenObject(kind, words, None, nums[0], team=team, unum=unum, goalie=goalie, close=close)
+    nums += [None] * (6 - len(nums))
+    return SeenObject(kind, words, nums[0], nums[1], nums[2], nums[3], nums[4], nums[5], team=team,
+                      unum=unum, goalie=goalie, close=close)
+
+
 def parse_message(text: str) -> Message:
     """The typed record of one server message (Unparsed, with the reason, if it makes no sense)."""
-    try:
-        sx = parse(text)
-    except SexpError as exc:
-        return Unparsed(text, str(exc))
+    stripped = text.rstrip(_END)
+    if stripped == "(think)":
+        return Other("think", ())
+    if stripped.startswith("(see "):
+        try:
+            see = _fast_see(stripped)
+        except (IndexError, KeyError, ValueError, TypeError, OverflowError):
+            see = None
+        if see is not None:
+            return see
+    sx = _fast_sexp(stripped)
+    if sx is None:
+        try:
+            sx = parse(text)
+        except SexpError as exc:
+            return Unparsed(text, str(exc))
     if not sx or not isinstance(sx[0], str):
         return Unparsed(text, "message has no head")
     head, body = sx[0], sx[1:]

@@ -89,10 +89,14 @@ def localise_with_error(flags: list[tuple[tuple[float, float], float, float]]
     """`localise` plus the variance (m^2) of the position, from the fit's residuals."""
     if len(flags) < 2:
         return None
-    F = np.array([f[0] for f in flags], dtype=np.float64)
-    d = np.array([f[1] for f in flags], dtype=np.float64)
-    a = np.array([f[2] for f in flags], dtype=np.float64) * _D2R
-    G = np.c_[d * np.cos(a), d * np.sin(a)]
+    n = len(flags)
+    rows = np.array([(f[0][0], f[0][1], f[1], f[2]) for f in flags], dtype=np.float64)
+    F = rows[:, :2]
+    d = rows[:, 2]
+    a = rows[:, 3] * _D2R
+    G = np.empty((n, 2))
+    G[:, 0] = d * np.cos(a)
+    G[:, 1] = d * np.sin(a)
     w = 1.0 / np.maximum(d, 1.0)  # near flags are measured more precisely
     fc = (w[:, None] * F).sum(0) / w.sum()
     gc = (w[:, None] * G).sum(0) / w.sum()
@@ -106,7 +110,10 @@ def localise_with_error(flags: list[tuple[tuple[float, float], float, float]]
     sigma2 = (0.006 * d) ** 2 + 0.03 ** 2 + (d * 0.5 * _D2R) ** 2
     var = float(1.0 / np.sum(1.0 / sigma2)) * 2.0
     if len(flags) >= 3:
-        pred = p + np.c_[c * G[:, 0] - s * G[:, 1], s * G[:, 0] + c * G[:, 1]]
+        turned = np.empty((n, 2))
+        turned[:, 0] = c * G[:, 0] - s * G[:, 1]
+        turned[:, 1] = s * G[:, 0] + c * G[:, 1]
+        pred = p + turned
         resid = float(np.mean(np.sum((pred - F) ** 2, axis=1)))
         var = max(var, resid / len(flags))
     return float(p[0]), float(p[1]), math.degrees(face), max(var, SEE_POS_VAR_MIN)
@@ -156,6 +163,8 @@ class RemoteWorld:
         self._last_ball_seen: tuple[int, float, float] | None = None  # (step, x, y)
         self._last_player_seen: dict[int, tuple[int, float, float]] = {}
         self.heard_ball = 0  # ball messages from team-mates taken
+        self._per_type: tuple | None = None  # see _type_arrays
+        self._types_version = 0  # goes up whenever _params changes player_types in place
 
     @property
     def me(self) -> int:
@@ -195,6 +204,7 @@ class RemoteWorld:
         self.sent = SentCommands.from_text(text)
 
     def _params(self, msg: Params) -> None:
+        self._types_version += 1
         target = {"server_param": self.sp, "player_param": self.pp}.get(msg.kind)
         if target is not None:
             known = {name for name, _ in target.items()}
@@ -308,17 +318,29 @@ class RemoteWorld:
         known[self.me] = False
         if not known.any():
             return
-        decay = self._decays()
-        self.pos[known] += self.vel[known]
-        self.vel[known] *= decay[known, None]
-        self.count[known] = np.minimum(NEVER, self.count[known] + 1)
+        rows = known[:, None]  # the same element-wise steps as masked assignment, without the copies
+        np.add(self.pos, self.vel, out=self.pos, where=rows)
+        np.multiply(self.vel, self._decays()[:, None], out=self.vel, where=rows)
+        np.minimum(NEVER, self.count + 1, out=self.count, where=known)
         stale = known & (self.count > PLAYER_STALE)
-        self.pos[stale] = np.nan
-        self.vel[stale] = 0.0
+        if stale.any():
+            self.pos[stale] = np.nan
+            self.vel[stale] = 0.0
+
+    def _type_arrays(self) -> tuple[np.ndarray, np.ndarray]:
+        """Each player's (player_decay, kickable_area) from his type, kept until a type changes."""
+        key = (self.type_id.tobytes(), self._types_version)
+        types = self.player_types
+        cached = self._per_type
+        if cached is None or cached[0] != key or cached[1] is not types:
+            own = [types[min(int(t), len(types) - 1)] for t in self.type_id]
+            cached = (key, types, np.array([t.player_decay for t in own]),
+                      np.array([t.kickable_area for t in own]))
+            self._per_type = cached
+        return cached[2], cached[3]
 
     def _decays(self) -> np.ndarray:
-        types = self.player_types
-        return np.array([types[min(int(t), len(types) - 1)].player_decay for t in self.type_id])
+        return self._type_arrays()[0]
 
     def _view_width(self, name: str) -> float:
         """Degrees of a view width name, as the server computes it from visible_angle: x 2/3, 4/3, 2 in
@@ -377,8 +399,10 @@ class RemoteWorld:
                     seen_players.add(k)
             else:
                 unknown.append((obj, px, py))
+        # the estimates as floats, once: placing a player changes only his slot, which is then taken
+        estimates = (self.pos.tolist(), self.count.tolist()) if unknown else None
         for obj, px, py in unknown:
-            k = self._match_player(obj, px, py, seen_players)
+            k = self._match_player(obj, px, py, seen_players, estimates)
             if k is not None:
                 self._see_player(k, obj, px, py, None, face)
                 seen_players.add(k)
@@ -444,29 +468,37 @@ class RemoteWorld:
         self.count[k] = 0
         self._last_player_seen[k] = (self.steps, px, py)
 
-    def _match_player(self, obj: SeenObject, px: float, py: float, taken: set[int]) -> int | None:
+    def _match_player(self, obj: SeenObject, px: float, py: float, taken: set[int],
+                      estimates: tuple[list, list] | None = None) -> int | None:
         """The slot of a player seen without his number: the nearest estimate of his team (or of
-        either team when the team is not told) that this see has not placed yet, within reach."""
+        either team when the team is not told) that this see has not placed yet, within reach.
+        `estimates`: (positions, counts) as lists, when the caller has them."""
+        pos, count = estimates if estimates is not None else (self.pos.tolist(), self.count.tolist())
+        me = self.me
         slots = range(22) if obj.team is None else range(0, 11) if obj.team == self.team else range(11, 22)
         best, best_d = None, math.inf
         for k in slots:
-            if k == self.me or k in taken or math.isnan(self.pos[k, 0]):
+            if k == me or k in taken:
                 continue
-            d = math.hypot(self.pos[k, 0] - px, self.pos[k, 1] - py)
-            gate = 2.0 + 1.2 * min(int(self.count[k]), 30)
+            x, y = pos[k]
+            if math.isnan(x):
+                continue
+            d = math.hypot(x - px, y - py)
+            gate = 2.0 + 1.2 * min(count[k], 30)
             if d < gate and d < best_d:
                 best, best_d = k, d
         if best is None and obj.team is not None:
             # a player not tracked yet: only a slot never seen (or long lost) may take him
-            free = [k for k in slots if k != self.me and k not in taken and math.isnan(self.pos[k, 0])]
+            free = [k for k in slots if k != me and k not in taken and math.isnan(pos[k][0])]
             if free:
-                best = max(free, key=lambda k: (int(self.count[k]), -k))
+                best = max(free, key=lambda k: (count[k], -k))
         return best
 
     def _forget_unseen(self, face: float, ball_seen: bool, seen_players: set[int]) -> None:
         """Objects whose estimate lies well inside the view cone but were not seen are not there."""
         me = self.me
-        mx, my = self.pos[me]
+        pos, count = self.pos.tolist(), self.count.tolist()
+        mx, my = pos[me]
         half = self.view_width_deg * 0.5 - 5.0
         vd = float(self.sp.visible_distance)
 
@@ -483,9 +515,12 @@ class RemoteWorld:
             self.ball_vel[:] = 0.0
             self.ball_count = NEVER
         for k in range(22):
-            if k == me or k in seen_players or math.isnan(self.pos[k, 0]) or self.count[k] == 0:
+            if k == me or k in seen_players:
                 continue
-            if in_view(*self.pos[k]) and math.hypot(self.pos[k, 0] - mx, self.pos[k, 1] - my) < 20.0:
+            x, y = pos[k]
+            if math.isnan(x) or count[k] == 0:
+                continue
+            if in_view(x, y) and math.hypot(x - mx, y - my) < 20.0:
                 self.pos[k] = np.nan
                 self.vel[k] = 0.0
                 self.count[k] = NEVER
@@ -576,8 +611,7 @@ class RemoteWorld:
         view.recovery, view.capacity = self.recovery.copy(), self.capacity.copy()
         view.type_id = self.type_id.copy()
         view.goalie = self.goalie.copy()
-        view.kickable_area = np.array([self.player_types[min(int(t), len(self.player_types) - 1)].kickable_area
-                                       for t in self.type_id])
+        view.kickable_area = self._type_arrays()[1].copy()
         view.view_width = np.full(22, self._view_width("normal"))
         view.view_width[self.me] = self.view_width_deg
         view.ball_pos = self.ball_pos.copy()
