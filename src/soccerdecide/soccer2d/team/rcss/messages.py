@@ -8,6 +8,7 @@ are read when present.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import re
@@ -268,7 +269,7 @@ def _hear(body: list) -> Hear:
     if not isinstance(body[1], str):
         raise ValueError(f"bad sender ({_flat(body[1])})")
     sender = str(body[1])
-    if len(body) >= 4 and sender not in ("referee", "self", "coach", "online_coach_left", "online_coach_right"):
+    if len(body) >= 4 and sender not in _NAMED_SENDERS:
         # (hear T dir our|opp unum "msg") or (hear T dir our|opp "msg")
         if len(body) == 5:
             return Hear(time, f"{body[2]} {sender}", _flat(body[4]), unum=_unum(body[3]))
@@ -327,7 +328,10 @@ _SEE_OBJECT = re.compile(r" \(\(([^()]*)\)([^()\"]*)\)")
 _PLAIN_QUOTED = re.compile(r'"[^"\\\s()]*"')
 _NOT_JSON_SAFE = re.compile(r'["\\\x00-\x08\x0b\x0c\x0e-\x1f]')  # quotes, escapes, control characters
 _PLAIN_NUMBERS = re.compile(r"(?: -?[0-9]{1,9}(?:\.[0-9]*)?)+")
+_HEAR_MATE = re.compile(r'\(hear ([0-9]+) ([^\s()"]+) ([^\s()"]+) ([^\s()"]+) "([^"\\]*)"\)')  # dir our|opp unum
+_NAMED_SENDERS = frozenset(("referee", "self", "coach", "online_coach_left", "online_coach_right"))
 _SEEN_CACHE: dict[str, SeenObject] = {}
+_SEE_CACHE: dict[str, tuple[SeenObject, ...]] = {}
 _NAME_CACHE: dict[str, tuple | None] = {}
 _MISSING: Any = object()
 _SEEN_CACHE_MAX = 20000
@@ -356,9 +360,13 @@ def _fast_see(text: str) -> See | None:
     if m is None:
         return None
     time = _time(m.group(1))
+    text_objects = m.group(2)
+    known = _SEE_CACHE.get(text_objects)  # the same sight as before (a player standing still)
+    if known is not None:
+        return See(time, known)
     cache = _SEEN_CACHE
     objects = []
-    for found in _SEE_OBJECT.finditer(m.group(2)):
+    for found in _SEE_OBJECT.finditer(text_objects):
         key = found.group()
         obj = cache.get(key)
         if obj is None:
@@ -369,7 +377,11 @@ def _fast_see(text: str) -> See | None:
                 cache.clear()
             cache[key] = obj
         objects.append(obj)
-    return See(time, tuple(objects))
+    seen = tuple(objects)
+    if len(_SEE_CACHE) >= _SEEN_CACHE_MAX:
+        _SEE_CACHE.clear()
+    _SEE_CACHE[text_objects] = seen
+    return See(time, seen)
 
 
 def _seen_name(name: str) -> tuple | None:
@@ -432,7 +444,11 @@ def _fast_seen(name: str, nums_text: str) -> SeenObject | None:
 
 
 def parse_message(text: str) -> Message:
-    """The typed record of one server message (Unparsed, with the reason, if it makes no sense)."""
+    """The typed record of one server message (Unparsed, with the reason, if it makes no sense).
+
+    The same record as `parse_message_careful(text)`, sooner: a `see`, a team-mate's `hear` and
+    `(think)` are read straight from their text, other messages without quoted strings go through
+    `json`; whatever those fast paths do not accept exactly takes the careful path."""
     stripped = text.rstrip(_END)
     if stripped == "(think)":
         return Other("think", ())
@@ -443,7 +459,21 @@ def parse_message(text: str) -> Message:
             see = None
         if see is not None:
             return see
-    sx = _fast_sexp(stripped)
+    if stripped.startswith("(hear "):
+        m = _HEAR_MATE.fullmatch(stripped)
+        if m is not None and m.group(2) not in _NAMED_SENDERS:
+            with contextlib.suppress(ValueError):
+                return Hear(_time(m.group(1)), f"{m.group(3)} {m.group(2)}", m.group(5), unum=_unum(m.group(4)))
+    return _typed(text, _fast_sexp(stripped))
+
+
+def parse_message_careful(text: str) -> Message:
+    """`parse_message` by the careful S-expression parser only (the reference for the fast paths)."""
+    return _typed(text, None)
+
+
+def _typed(text: str, sx: list | None) -> Message:
+    """The record of a message from its S-expression (parsed here carefully when `sx` is None)."""
     if sx is None:
         try:
             sx = parse(text)

@@ -86,9 +86,28 @@ def localise(flags: list[tuple[tuple[float, float], float, float]]) -> tuple[flo
 
 def localise_with_error(flags: list[tuple[tuple[float, float], float, float]]
                         ) -> tuple[float, float, float, float] | None:
-    """`localise` plus the variance (m^2) of the position, from the fit's residuals."""
+    """`localise` plus the variance (m^2) of the position, from the fit's residuals.
+
+    Remembered by its input (a player standing still sees the same flags the same way for many
+    cycles; the fit is a pure function of them)."""
     if len(flags) < 2:
         return None
+    key = tuple(flags)
+    fit = _FITS.get(key)
+    if fit is None:
+        fit = _fit(flags)
+        if len(_FITS) >= _FITS_MAX:
+            _FITS.clear()
+        _FITS[key] = fit
+    return fit
+
+
+_FITS: dict[tuple, tuple[float, float, float, float]] = {}
+_FITS_MAX = 4096
+_sum = np.add.reduce  # what ndarray.sum / np.sum / np.mean call, without their Python wrappers
+
+
+def _fit(flags: list[tuple[tuple[float, float], float, float]]) -> tuple[float, float, float, float]:
     n = len(flags)
     rows = np.array([(f[0][0], f[0][1], f[1], f[2]) for f in flags], dtype=np.float64)
     F = rows[:, :2]
@@ -98,23 +117,24 @@ def localise_with_error(flags: list[tuple[tuple[float, float], float, float]]
     G[:, 0] = d * np.cos(a)
     G[:, 1] = d * np.sin(a)
     w = 1.0 / np.maximum(d, 1.0)  # near flags are measured more precisely
-    fc = (w[:, None] * F).sum(0) / w.sum()
-    gc = (w[:, None] * G).sum(0) / w.sum()
+    w_sum = _sum(w)
+    fc = _sum(w[:, None] * F, 0) / w_sum
+    gc = _sum(w[:, None] * G, 0) / w_sum
     Fc, Gc = F - fc, G - gc
-    s_cos = float((w * (Gc[:, 0] * Fc[:, 0] + Gc[:, 1] * Fc[:, 1])).sum())
-    s_sin = float((w * (Gc[:, 0] * Fc[:, 1] - Gc[:, 1] * Fc[:, 0])).sum())
+    s_cos = float(_sum(w * (Gc[:, 0] * Fc[:, 0] + Gc[:, 1] * Fc[:, 1])))
+    s_sin = float(_sum(w * (Gc[:, 0] * Fc[:, 1] - Gc[:, 1] * Fc[:, 0])))
     face = math.atan2(s_sin, s_cos)
     c, s = math.cos(face), math.sin(face)
     p = fc - np.array([c * gc[0] - s * gc[1], s * gc[0] + c * gc[1]])
     # the measurement error of each flag: distance noise (quantised logarithm, 0.1 m) and 1 deg of direction
     sigma2 = (0.006 * d) ** 2 + 0.03 ** 2 + (d * 0.5 * _D2R) ** 2
-    var = float(1.0 / np.sum(1.0 / sigma2)) * 2.0
+    var = float(1.0 / _sum(1.0 / sigma2)) * 2.0
     if len(flags) >= 3:
         turned = np.empty((n, 2))
         turned[:, 0] = c * G[:, 0] - s * G[:, 1]
         turned[:, 1] = s * G[:, 0] + c * G[:, 1]
         pred = p + turned
-        resid = float(np.mean(np.sum((pred - F) ** 2, axis=1)))
+        resid = float(_sum(_sum((pred - F) ** 2, 1)) / n)  # np.mean's sum, then its division
         var = max(var, resid / len(flags))
     return float(p[0]), float(p[1]), math.degrees(face), max(var, SEE_POS_VAR_MIN)
 
