@@ -8,10 +8,17 @@ sensations must give the same commands: `replay_commands(path) == recorded_sends
 byte-identity check of the client-side speed work, and timing `replay_team` is its benchmark
 (`benchmarks/bench_udp_team.py`). Only the team's own decisions are replayed; the server's
 answers do not depend on them here (they are read from the recording).
+
+`python -m soccerdecide.soccer2d.team.rcss.replay DIR` replays every `*.session.gz` of DIR in this
+process and prints one JSON line: sessions, how many gave exactly the recorded sends, CPU seconds of
+the replays (reading the files and the first imports excluded), decision cycles and game cycles.
 """
 
 from __future__ import annotations
 
+import argparse
+import json
+import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -19,7 +26,7 @@ from pathlib import Path
 from soccerdecide.errors import SoccerdecideError
 from soccerdecide.soccer2d.team.rcss.client import ClientStats, ServerLost, UdpClient
 from soccerdecide.soccer2d.team.rcss.player import RemotePlayer
-from soccerdecide.soccer2d.team.rcss.session import read_session
+from soccerdecide.soccer2d.team.rcss.session import SessionRecorder, read_session
 
 _PEER = ("127.0.0.1", 6000)
 
@@ -36,16 +43,19 @@ class ReplayClient(UdpClient):
         self._last_heard = time.monotonic()
         self.on_receive = None
         self.sent: list[str] = []
+        self.events: list[tuple[str, str]] = []  # ('r' | 's', text) in the order they happened
         self._incoming = iter(received)
 
     def _receive_raw(self, timeout: float) -> tuple[str, tuple[str, int]] | None:
         text = next(self._incoming, None)
         if text is None:
             raise ServerLost("the end of the recording")
+        self.events.append(("r", text))
         return text, _PEER
 
     def send(self, text: str) -> None:
         self.sent.append(text)
+        self.events.append(("s", text))
         self.stats.sent += 1
 
     def close(self) -> None:
@@ -84,6 +94,10 @@ def load_recording(path: str | Path) -> Recording:
 
 def replay_commands(recording: Recording | str | Path, policy: str = "base") -> list[str]:
     """Every text the player sends when it receives the recorded messages (init, commands, done, bye)."""
+    return _replay(recording, policy).sent
+
+
+def _replay(recording: Recording | str | Path, policy: str) -> ReplayClient:
     from soccerdecide.soccer2d.team.rcss.play import _agent_factory  # play imports the team registry
 
     rec = recording if isinstance(recording, Recording) else load_recording(recording)
@@ -94,11 +108,68 @@ def replay_commands(recording: Recording | str | Path, policy: str = "base") -> 
     while player.step(None) is None:
         pass
     player.bye()
-    return client.sent
+    return client
 
 
-def replay_team(recordings: list[Recording], policy: str = "base") -> tuple[list[list[str]], float]:
-    """Replay every player's session; (the sends of each, CPU seconds of the replays)."""
+def bless(path: str | Path, out: str | Path, policy: str = "base") -> int:
+    """Write `out`: the session `path` with the sends this tree makes to its received messages.
+
+    For a deliberate change of the team's behaviour (new decisions in `team/teams/`): the recorded
+    sensations stay, the expected commands become the new ones. Returns how many sends changed."""
+    rec = load_recording(path)
+    client = _replay(rec, policy)
+    recorder = SessionRecorder(out)
+    for kind, text in client.events:
+        (recorder.received if kind == "r" else recorder.sent)(text)
+    recorder.close()
+    return sum(a != b for a, b in zip(client.sent, rec.sent, strict=False)) + abs(len(client.sent) - len(rec.sent))
+
+
+def game_cycles(rec: Recording) -> int:
+    """The last simulation cycle the player sensed (the time of its last `sense_body`)."""
+    for text in reversed(rec.received):
+        if text.startswith("(sense_body "):
+            return int(text.split()[1])
+    return 0
+
+
+def replay_team(recordings: list[Recording], policy: str = "base") -> dict:
+    """Replay every player's session: how many gave the recorded sends, and the CPU it took."""
+    if recordings:
+        replay_commands(recordings[0], policy)  # imports and first-use set-up, not timed
     started = time.process_time()
-    sends = [replay_commands(rec, policy) for rec in recordings]
-    return sends, time.process_time() - started
+    identical = sum(replay_commands(rec, policy) == rec.sent for rec in recordings)
+    cpu = time.process_time() - started
+    return {"sessions": len(recordings), "identical": identical, "cpu_seconds": cpu,
+            "decisions": max((r.cycles for r in recordings), default=0),
+            "cycles": max((game_cycles(r) for r in recordings), default=0)}
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m soccerdecide.soccer2d.team.rcss.replay",
+                                 description="Replay recorded sessions offline; one JSON line out.")
+    ap.add_argument("sessions", type=Path, help="a directory of *.session.gz (soccer2d play --record DIR)")
+    ap.add_argument("--policy", default="base")
+    ap.add_argument("--bless", type=Path, metavar="OUT_DIR",
+                    help="write each session to OUT_DIR with this tree's sends as the expected ones")
+    args = ap.parse_args(argv)
+    paths = sorted(args.sessions.glob("*.session.gz"))
+    if not paths:
+        print(f"{args.sessions}: no *.session.gz files", file=sys.stderr)
+        return 2
+    try:
+        recordings = [load_recording(p) for p in paths]
+    except (OSError, EOFError, UnicodeError, SoccerdecideError) as exc:
+        print(f"{exc}", file=sys.stderr)
+        return 2
+    if args.bless is not None:
+        for rec in recordings:
+            changed = bless(rec.path, args.bless / rec.path.name, args.policy)
+            print(f"{args.bless / rec.path.name}: {changed} sends changed")
+        return 0
+    print(json.dumps(replay_team(recordings, args.policy)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

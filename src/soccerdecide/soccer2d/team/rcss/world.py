@@ -139,6 +139,10 @@ def _fit(flags: list[tuple[tuple[float, float], float, float]]) -> tuple[float, 
     return float(p[0]), float(p[1]), math.degrees(face), max(var, SEE_POS_VAR_MIN)
 
 
+_SENT: dict[str, SentCommands] = {}  # command text -> what the server will execute (a pure function)
+_SENT_MAX = 4096
+
+
 class RemoteWorld:
     """Everything one player knows, updated message by message (see the module docstring)."""
 
@@ -221,7 +225,13 @@ class RemoteWorld:
 
     def sent_commands(self, text: str) -> None:
         """The commands the player sent this cycle (they act in the step to the next cycle)."""
-        self.sent = SentCommands.from_text(text)
+        sent = _SENT.get(text)  # a cycle's commands repeat often (turn_neck 0, the same say...)
+        if sent is None:
+            sent = SentCommands.from_text(text)
+            if len(_SENT) >= _SENT_MAX:
+                _SENT.clear()
+            _SENT[text] = sent
+        self.sent = sent
 
     def _params(self, msg: Params) -> None:
         self._types_version += 1
