@@ -341,16 +341,20 @@ def _fast_sexp(text: str) -> list | None:
     """`parse(text)` for a message without quoted strings, built by `json` (None: not that simple).
 
     The tokens (parse's own: parentheses and runs of other non-space characters) joined as JSON
-    strings, each parenthesis token turned into a bracket:
-    `(a (b))` -> `["(","a","(","b",")",")"]` -> `[[,"a",[,"b",],],]` -> `["a",["b"]]`."""
+    strings, then each parenthesis token with its comma turned into a bracket (only they contain a
+    quote next to a parenthesis, so atoms stay as they are):
+    `(a (b) ())` -> `"(","a","(","b",")","(",")",")"` -> `["a",["b"],[]]`."""
     if _NOT_JSON_SAFE.search(text) is not None or not text.startswith("("):
         return None
-    joined = '["' + '","'.join(text.replace("(", " ( ").replace(")", " ) ").split()) + '"]'
+    joined = '"' + '","'.join(text.replace("(", " ( ").replace(")", " ) ").split()) + '"'
+    joined = joined.replace('"(",")"', "[]").replace('"(",', "[").replace(',")"', "]")
+    if '"("' in joined or '")"' in joined:  # a lone parenthesis at an end: unbalanced
+        return None
     try:
-        sx = json.loads(joined.replace('"("', "[").replace('")"', "]").replace("[,", "[").replace(",]", "]"))
+        sx = json.loads(joined)
     except ValueError:
         return None
-    return sx[0] if len(sx) == 1 and isinstance(sx[0], list) else None
+    return sx if isinstance(sx, list) else None
 
 
 def _fast_see(text: str) -> See | None:
