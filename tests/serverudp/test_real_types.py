@@ -41,8 +41,8 @@ def test_types_are_the_real_servers_for_the_same_seed(seed):
 
 
 def test_the_udp_server_sends_the_real_servers_types():
-    from soccerdecide.soccer2d.server.udp.server import UdpServer
     from soccerdecide.cli.soccer2d_server_cmd import parse_options
+    from soccerdecide.soccer2d.server.udp.server import UdpServer
 
     sp, pp = parse_options(["server::port=0", "server::coach_port=0", "server::olcoach_port=0",
                             "server::game_logging=false", "server::text_logging=false", "player::random_seed=7"])
