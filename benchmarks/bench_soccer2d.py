@@ -179,6 +179,7 @@ def main() -> str:
             rows.append(f"| {label} | {med:.1f} | {min(walls):.1f} | {max(walls):.1f} | "
                         f"{cpu_medians[label]:.1f} | {rate:.0f} | {', '.join(scores)} |")
     worst = max(medians.values())
+    logged = medians["with .rcg + .rcl"]  # issue 22's 10x is for a game with its logs written
     load = os.getloadavg()[0]
     ratio = cpu_medians["with .rcg + .rcl"] / cpu_medians["no logs"]
     baseline = os.environ.get("BENCH_SOCCER2D_BASELINE")
@@ -220,8 +221,8 @@ def main() -> str:
         "processes than wall time; a step is one server cycle, including the before-kick-off and "
         f"stopped-clock cycles). Target: no slower than the real rcssserver with two HELIOS-base teams "
         f"({reference_text}): **{'met' if worst <= reference else 'NOT met'}** ({worst:.1f} s, "
-        f"{reference / worst:.1f}x faster); issue 22's 10x (<= {reference / 10:.1f} s): "
-        f"**{'met' if worst <= reference / 10 else 'NOT met'}**.",
+        f"{reference / worst:.1f}x faster); issue 22's 10x for a game with logs written (<= {reference / 10:.1f} s): "
+        f"**{'met' if logged <= reference / 10 else 'NOT met'}** ({logged:.1f} s).",
         *extra,
     ])
 
