@@ -9,6 +9,7 @@ are read when present.
 from __future__ import annotations
 
 import contextlib
+import functools
 import json
 import math
 import re
@@ -330,11 +331,8 @@ _NOT_JSON_SAFE = re.compile(r'["\\\x00-\x08\x0b\x0c\x0e-\x1f]')  # quotes, escap
 _PLAIN_NUMBERS = re.compile(r"(?: -?[0-9]{1,9}(?:\.[0-9]*)?)+")
 _HEAR_MATE = re.compile(r'\(hear ([0-9]+) ([^\s()"]+) ([^\s()"]+) ([^\s()"]+) "([^"\\]*)"\)')  # dir our|opp unum
 _NAMED_SENDERS = frozenset(("referee", "self", "coach", "online_coach_left", "online_coach_right"))
-_SEEN_CACHE: dict[str, SeenObject] = {}
-_SEE_CACHE: dict[str, tuple[SeenObject, ...]] = {}
-_NAME_CACHE: dict[str, tuple | None] = {}
 _MISSING: Any = object()
-_SEEN_CACHE_MAX = 20000
+_CACHE_MAX = 20000  # the fast paths' remembered texts (pure functions of them; a game has far fewer)
 
 
 def _fast_sexp(text: str) -> list | None:
@@ -364,36 +362,26 @@ def _fast_see(text: str) -> See | None:
     if m is None:
         return None
     time = _time(m.group(1))
-    text_objects = m.group(2)
-    known = _SEE_CACHE.get(text_objects)  # the same sight as before (a player standing still)
-    if known is not None:
-        return See(time, known)
-    cache = _SEEN_CACHE
+    seen = _sight(m.group(2))
+    return None if seen is None else See(time, seen)
+
+
+@functools.lru_cache(maxsize=_CACHE_MAX)
+def _sight(text_objects: str) -> tuple[SeenObject, ...] | None:
+    """The objects of a `see`'s text (remembered: a player standing still sees the same sight)."""
     objects = []
     for found in _SEE_OBJECT.finditer(text_objects):
-        key = found.group()
-        obj = cache.get(key)
+        obj = _fast_seen(found.group(1), found.group(2))
         if obj is None:
-            obj = _fast_seen(found.group(1), found.group(2))
-            if obj is None:
-                return None
-            if len(cache) >= _SEEN_CACHE_MAX:
-                cache.clear()
-            cache[key] = obj
+            return None
         objects.append(obj)
-    seen = tuple(objects)
-    if len(_SEE_CACHE) >= _SEEN_CACHE_MAX:
-        _SEE_CACHE.clear()
-    _SEE_CACHE[text_objects] = seen
-    return See(time, seen)
+    return tuple(objects)
 
 
+@functools.lru_cache(maxsize=_CACHE_MAX)
 def _seen_name(name: str) -> tuple | None:
     """(kind, name, team, unum, goalie, close) of a seen object's name text, as `_seen` reads it;
     None when the careful path must decide. Cached: a game has some 80 names."""
-    got = _NAME_CACHE.get(name, _MISSING)
-    if got is not _MISSING:
-        return got
     got = None
     words = name.split()
     if words and all('"' not in w for w in words[:1] + words[2:]) and (len(words) < 2 or '"' not in words[1]
@@ -415,14 +403,13 @@ def _seen_name(name: str) -> tuple | None:
                 goalie = n > 3 and words[3] == "goalie"
             if unum is not _MISSING:
                 got = (kind, tuple(words), team, unum, goalie, close)
-    if len(_NAME_CACHE) >= _SEEN_CACHE_MAX:
-        _NAME_CACHE.clear()
-    _NAME_CACHE[name] = got
     return got
 
 
+@functools.lru_cache(maxsize=_CACHE_MAX)
 def _fast_seen(name: str, nums_text: str) -> SeenObject | None:
-    """`_seen` of one object's name and number texts, or None when the careful path must decide."""
+    """`_seen` of one object's name and number texts, or None when the careful path must decide
+    (remembered: the flags a still player sees come the same way cycle after cycle)."""
     named = _seen_name(name)
     if named is None:
         return None

@@ -34,6 +34,7 @@ seen, or unseen for longer than their stale limit, are unknown (NaN).
 from __future__ import annotations
 
 import contextlib
+import functools
 import math
 
 import numpy as np
@@ -92,22 +93,14 @@ def localise_with_error(flags: list[tuple[tuple[float, float], float, float]]
     cycles; the fit is a pure function of them)."""
     if len(flags) < 2:
         return None
-    key = tuple(flags)
-    fit = _FITS.get(key)
-    if fit is None:
-        fit = _fit(flags)
-        if len(_FITS) >= _FITS_MAX:
-            _FITS.clear()
-        _FITS[key] = fit
-    return fit
+    return _fit(tuple(flags))
 
 
-_FITS: dict[tuple, tuple[float, float, float, float]] = {}
-_FITS_MAX = 4096
 _sum = np.add.reduce  # what ndarray.sum / np.sum / np.mean call, without their Python wrappers
 
 
-def _fit(flags: list[tuple[tuple[float, float], float, float]]) -> tuple[float, float, float, float]:
+@functools.lru_cache(maxsize=4096)
+def _fit(flags: tuple[tuple[tuple[float, float], float, float], ...]) -> tuple[float, float, float, float]:
     n = len(flags)
     rows = np.array([(f[0][0], f[0][1], f[1], f[2]) for f in flags], dtype=np.float64)
     F = rows[:, :2]
@@ -139,8 +132,9 @@ def _fit(flags: list[tuple[tuple[float, float], float, float]]) -> tuple[float, 
     return float(p[0]), float(p[1]), math.degrees(face), max(var, SEE_POS_VAR_MIN)
 
 
-_SENT: dict[str, SentCommands] = {}  # command text -> what the server will execute (a pure function)
-_SENT_MAX = 4096
+#: command text -> what the server will execute (a pure function; a cycle's commands repeat often:
+#: turn_neck 0, the same say...)
+_sent_from_text = functools.lru_cache(maxsize=4096)(SentCommands.from_text)
 
 
 class RemoteWorld:
@@ -225,13 +219,7 @@ class RemoteWorld:
 
     def sent_commands(self, text: str) -> None:
         """The commands the player sent this cycle (they act in the step to the next cycle)."""
-        sent = _SENT.get(text)  # a cycle's commands repeat often (turn_neck 0, the same say...)
-        if sent is None:
-            sent = SentCommands.from_text(text)
-            if len(_SENT) >= _SENT_MAX:
-                _SENT.clear()
-            _SENT[text] = sent
-        self.sent = sent
+        self.sent = _sent_from_text(text)
 
     def _params(self, msg: Params) -> None:
         self._types_version += 1

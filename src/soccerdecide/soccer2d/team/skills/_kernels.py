@@ -14,6 +14,7 @@ compiler and no JIT, or `SOCCERDECIDE_JIT=0`) the numpy reference runs.
 
 from __future__ import annotations
 
+import functools
 import math
 
 from soccerdecide.learn import _jit
@@ -63,11 +64,7 @@ KERNELS = ["intercept_into"]
 AOT_EXPORTS = {"intercept_into": ("i8", "f8[:,::1] f8[::1] f8[::1] f8[::1] f8[:,::1] f8[::1] i8[::1]")}
 
 
-_ready: list[bool] = []  # the answer of `compiled`, once asked (asked twice per team and cycle)
-
-
+@functools.cache  # asked twice per team and cycle, answered once per process
 def compiled() -> bool:
     """Compile (or load) the kernel once per process; False when only the numpy reference can run."""
-    if not _ready:
-        _ready.append(_jit.wanted(globals(), 1.0, 0.0))
-    return _ready[0]
+    return _jit.wanted(globals(), 1.0, 0.0)
