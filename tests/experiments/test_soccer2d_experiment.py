@@ -61,9 +61,10 @@ def test_report_has_the_four_tables_the_figures_the_tree_and_the_other_learners(
     for row in ("| Set size | 150 | 300 |", "| Cat. | Set size | Before pruning: tree size |",
                 "| FRBCS (seed A's learner) |", "| MLP (2 layers) |", "| C4.5 (pruned) |", "| Majority baseline |",
                 "| Prior-random baseline |", "| AllemaniACs : UvaTrilearn | 0 : 9 |", "| 1 | scheme | base |",
-                "| base | tree (C4.5) | 3 |", "| base | scheme (the teacher) | 3 |", "| scheme | tree (C4.5) | 3 |",
+                "| base | tree (C4.5) | 3 |", "| scheme | tree (C4.5) | 3 |",
                 "| Action | Training examples | (%) | Test situations (scheme's labels) | (%) |"):
         assert row in text
+    assert "| base | scheme (the teacher) |" not in text  # the teacher plays its tree head to head, not base
     # a reduced run says that its Table 4 decides nothing
     assert "**Reduced run:** 3 game(s) per pairing, fewer than the 20 of a full-size run" in text
     assert "The learned team's goal, not worse than the teacher that labelled it (scheme):" in text
@@ -217,18 +218,18 @@ def test_figure_6_scores_every_draws_trees_on_the_pooled_test_situations(runs):
 
 
 @pytest.mark.slow
-def test_table_4_pairs_the_tree_and_its_teacher_on_the_same_seeds(runs):
+def test_table_4_plays_the_tree_against_base_and_its_teacher_on_the_same_seeds(runs):
     from scipy.stats import ttest_rel
 
     res, _ = runs
     r = res.results
     t4 = r["table4"]
     assert [(p["opponent"], list(p["teams"])) for p in t4["pairings"]] == [
-        ("base", ["tree", "scheme"]), ("scheme", ["tree", "tree_lanes"])]  # + the seedb+lanes extension, vs its teacher
+        ("base", ["tree"]), ("scheme", ["tree", "tree_lanes"])]  # + the seedb+lanes extension, vs its teacher
     assert t4["full_size"] is False
     with open(res.out / "table4_games.csv") as fh:
         rows = list(csv.DictReader(fh))
-    assert len(rows) == 12
+    assert len(rows) == 9  # the teacher plays no game against base (issue 19's ten-minute cut)
     seeds = r["seeds"]["match"]
     for p in t4["pairings"]:
         for team, summary in p["teams"].items():
@@ -240,13 +241,17 @@ def test_table_4_pairs_the_tree_and_its_teacher_on_the_same_seeds(runs):
             assert summary["goal_difference"]["mean"] == pytest.approx(
                 np.mean([int(x["goal_difference"]) for x in games]))
             assert summary["wins"] + summary["draws"] + summary["losses"] == 3
-    tree = [int(x["goal_difference"]) for x in rows if x["opponent"] == "base" and x["team"] == "tree"]
-    scheme = [int(x["goal_difference"]) for x in rows if x["opponent"] == "base" and x["team"] == "scheme"]
-    paired = t4["pairings"][0]["paired"]["scheme"]
-    assert paired["mean"] == pytest.approx(np.mean(tree) - np.mean(scheme))
-    if np.std(np.subtract(tree, scheme)) > 0:
-        assert paired["t_p"] == pytest.approx(ttest_rel(tree, scheme).pvalue)
-    assert t4["teacher"]["teacher"] == "scheme" and len(t4["teacher"]["checks"]) == 2
+    # the extension team and the tree meet the teacher on the same seeds: compared seed by seed
+    tree = [int(x["goal_difference"]) for x in rows if x["opponent"] == "scheme" and x["team"] == "tree"]
+    lanes = [int(x["goal_difference"]) for x in rows if x["opponent"] == "scheme" and x["team"] == "tree_lanes"]
+    paired = t4["pairings"][1]["paired_extension"]["tree_lanes"]["tree"]
+    assert paired["mean"] == pytest.approx(np.mean(lanes) - np.mean(tree))
+    if np.std(np.subtract(lanes, tree)) > 0:
+        assert paired["t_p"] == pytest.approx(ttest_rel(lanes, tree).pvalue)
+    assert t4["pairings"][0]["paired"] == {}  # the tree alone against base
+    # the teacher check: the head to head against the teacher
+    assert t4["teacher"]["teacher"] == "scheme"
+    assert [(c["kind"], c["what"]) for c in t4["teacher"]["checks"]] == [("head-to-head", "tree vs scheme")]
     assert all(g["agent_errors"] == 0 for g in t4["games"])
     # the seeds that score the trees are not the seeds the examples came from
     assert r["seeds"]["disjoint"] and not set(r["seeds"]["train"]) & set(seeds + r["seeds"]["test"])

@@ -40,11 +40,13 @@ def test_every_team_of_a_pairing_plays_the_same_seeds_and_sides():
     parallel, serial = M.game_calls(["base", "scheme"], [11, 12, 13, 14], 6000, policies, None, None, True)
     assert serial == []
     specs = [args[-1] for _, args in parallel]
-    assert [(s.opponent, s.team) for s in specs[::4]] == [("base", "tree"), ("base", "scheme"), ("scheme", "tree")]
-    for team_specs in (specs[0:4], specs[4:8], specs[8:12]):
+    # by default the teacher does not play base: the tree against base, the tree against its teacher
+    assert [(s.opponent, s.team) for s in specs[::4]] == [("base", "tree"), ("scheme", "tree")]
+    assert len(specs) == 8
+    for team_specs in (specs[0:4], specs[4:8]):
         assert [s.seed for s in team_specs] == [11, 12, 13, 14]
         assert [s.side for s in team_specs] == ["l", "r", "l", "r"]
-    assert specs[0].policy == "model:/x/tree.json" and specs[4].policy == "scheme"
+    assert specs[0].policy == "model:/x/tree.json" and specs[4].opponent == "scheme"
     assert all(s.rcg is None for s in specs)  # no logs unless asked
 
 
@@ -94,19 +96,19 @@ def test_an_extension_team_plays_its_teacher_head_to_head_with_its_own_teacher_c
     parallel, _ = M.game_calls(["base", "scheme"], [1, 2, 3, 4], 100, policies, None, None, True)
     specs = [args[-1] for _, args in parallel]
     # the extension joins the tree's pairings against its teacher only (EXTENSION_OPPONENTS), not base
-    assert [(s.opponent, s.team) for s in specs[::4]] == [("base", "tree"), ("base", "scheme"),
-                                                          ("scheme", "tree"), ("scheme", "tree_lanes")]
+    assert [(s.opponent, s.team) for s in specs[::4]] == [("base", "tree"), ("scheme", "tree"),
+                                                          ("scheme", "tree_lanes")]
     # the faithful games are the same calls as without the extension
     without, _ = M.game_calls(["base", "scheme"], [1, 2, 3, 4], 100, {"tree": "model:t.json", "scheme": "scheme"},
                               None, None, True)
-    assert parallel[:12] == without
+    assert parallel[:8] == without
     score = {"tree": [0, 1], "scheme": [1, 1]}
     games = [{"pairing": s.opponent, "team": s.team, "game": k % 4, "seed": s.seed, "side": s.side,
               "score": [2, 1 + k % 2] if s.team == "tree_lanes" else
               ([0, 1 + k % 2] if s.team == "tree" else score[s.team])} for k, s in enumerate(specs)]
     out = M.summarise(["base", "scheme"], games, teacher="scheme")
     base, h2h = out["pairings"]
-    assert list(base["teams"]) == ["tree", "scheme"] and "paired_extension" not in base
+    assert list(base["teams"]) == ["tree"] and "paired_extension" not in base and base["paired"] == {}
     assert list(h2h["teams"]) == ["tree", "tree_lanes"]
     assert h2h["paired_extension"]["tree_lanes"]["tree"]["mean"] == pytest.approx(2.0)
     assert out["teacher"]["met"] is False  # the faithful tree loses 0:1 or 0:2 where its teacher draws
@@ -120,17 +122,17 @@ def test_an_extension_team_plays_its_teacher_head_to_head_with_its_own_teacher_c
         wide, _ = M.game_calls(["base"], [1, 2], 100, policies, None, None, True)
     finally:
         M.EXTENSION_OPPONENTS["tree_lanes"] = ("scheme",)
-    assert [args[-1].team for _, args in wide] == ["tree", "tree", "scheme", "scheme", "tree_lanes", "tree_lanes"]
+    assert [args[-1].team for _, args in wide] == ["tree", "tree", "tree_lanes", "tree_lanes"]
     # without the extension's games, the summary has no extension keys (the seed-faithful layout)
     plain = M.summarise(["base"], [g for g in games if g["team"] != "tree_lanes" and g["pairing"] == "base"], "scheme")
     assert "teacher_extension" not in plain and "paired_extension" not in plain["pairings"][0]
 
 
 def test_a_pairing_whose_teams_played_different_seeds_is_refused():
-    games = [{"pairing": "base", "team": "tree", "game": 0, "seed": 1, "side": "l", "score": [1, 0]},
-             {"pairing": "base", "team": "scheme", "game": 0, "seed": 2, "side": "l", "score": [1, 0]}]
+    games = [{"pairing": "helios", "team": "tree", "game": 0, "seed": 1, "side": "l", "score": [1, 0]},
+             {"pairing": "helios", "team": "scheme", "game": 0, "seed": 2, "side": "l", "score": [1, 0]}]
     with pytest.raises(SoccerdecideError, match="did not play the same seeds and sides"):
-        M.summarise(["base"], games, teacher="scheme")
+        M.summarise(["helios"], games, teacher="scheme")
 
 
 def test_unknown_opponents_runners_and_targets_are_one_line():

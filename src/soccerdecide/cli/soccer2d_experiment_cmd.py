@@ -15,7 +15,7 @@ _DESCRIPTION = (
     "supervision scheme (or read an examples file), learn C4.5 trees from training sets of several sizes and "
     "random draws (Tables 1 and 2), play test games with each tree and classify their situations by the scheme "
     "(Table 3: accuracy, balanced accuracy, macro-F1 beside two chance baselines; Figure 6 over the draws), play "
-    "the largest tree and its teacher on the same seeds against base, and the tree against the scheme team (Table "
+    "the largest tree against base and head to head against its teacher, the scheme team (Table "
     "4: goal differences with confidence intervals and paired tests), print the tree (Figure 4), compare FRBCS and "
     "an MLP on the same examples, and write report.md, CSVs, results.json, PNGs.")
 
@@ -43,8 +43,9 @@ def add_experiment_command(sub: argparse._SubParsersAction) -> None:
                    help="Table 4 games (seeds) per team and opponent (default 20; fewer is a reduced run)")
     p.add_argument("--match-cycles", type=int, default=6000, help="length of a Table 4 game (default 6000)")
     p.add_argument("--opponents", default="base,scheme",
-                   help="Table 4's opponents, comma-separated (default base,scheme: the tree and the scheme team "
-                        "against base, the tree against scheme)")
+                   help="Table 4's opponents, comma-separated (default base,scheme: the tree against base and "
+                        "against its teacher, the scheme team; helios adds the tree and the teacher against HELIOS-base "
+                        "on the real rcssserver)")
     p.add_argument("--attributes", default="seedb,seedb+lanes",
                    help="attribute sets whose trees are evaluated, comma-separated (default seedb,seedb+lanes): "
                         "seedb is seed B's 35 attributes (Tables 1-4, always); seedb+lanes the extension with "

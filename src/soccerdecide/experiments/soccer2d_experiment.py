@@ -21,8 +21,8 @@ Steps (`run_experiment`, one function per phase, each returning what it made: `c
 5. Figure 6: every draw's trees classify one fixed held-out set, all test games' situations pooled:
    mean and spread over the draws, the baselines as lines;
 6. Table 4: the largest size's pruned tree (draw 0) in every pairing (`soccer2d_matches`): by default
-   the tree team and its teacher (the scheme team) against base on the same `match_games` seeds, and
-   the tree team against the scheme team; goal differences with intervals and paired tests, and the
+   the tree team against base and against its teacher (the scheme team) head to head on the same
+   `match_games` seeds; goal differences with intervals and paired tests, and the
    learned team's goal (not worse than the teacher);
 7. the printed tree (tree.txt, the c4.5 program's layout);
 8. FRBCS and MLP learned on the same training sets (draw 0 of each size), scored on the held-out set

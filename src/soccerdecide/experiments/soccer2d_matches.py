@@ -1,9 +1,8 @@
 """Table 4 of seed B's evaluation: games that decide something.
 
 A *pairing* is an opponent and the teams of ours that play it on the same list of seeds (the same
-seed and side for every team in game k, sides alternating with k): by default the tree team and the
-scheme team (the teacher that labelled the tree's examples) against `base`, and the tree team against
-`scheme` head to head. Each team's games give a mean goal difference with a confidence interval and
+seed and side for every team in game k, sides alternating with k): by default the tree team against
+`base`, and the tree team against `scheme` (the teacher that labelled the tree's examples) head to head. Each team's games give a mean goal difference with a confidence interval and
 tests; two teams of one pairing are compared seed by seed (`gamestats.paired_comparison`).
 
 Games are played by a *runner*, named in the pairing: `embedded` (our simulator, `Match`) is built
@@ -89,7 +88,10 @@ def register_pairing(pairing: Pairing, name: str | None = None) -> None:
 
 
 register_runner("embedded", "soccerdecide.experiments.soccer2d_matches:embedded_game")
-register_pairing(Pairing("base", teams=(TREE, SCHEME)))
+# The teacher no longer plays base by default (issue 19, the 10-minute run): its 20 games there were nearly all
+# 0 : 0 and cost a fifth of the run; the teacher check reads the head to head against it instead
+# (docs/experiment2d.md, "Ten minutes"). `register_pairing(Pairing("base", teams=(TREE, SCHEME)))` brings them back.
+register_pairing(Pairing("base", teams=(TREE,)))
 register_pairing(Pairing("scheme", teams=(TREE,)))
 # HELIOS-base on the real rcssserver 19 (the shared stack, in a private network namespace): one game at a time
 register_runner("rcssserver", "soccerdecide.experiments.soccer2d_realserver:real_server_game", parallel=False)
