@@ -586,3 +586,32 @@ def test_the_game_log_names_each_players_attention_target():
     server.hearing.attend(1, -1)
     server.hearing.attend(12, -1)
     assert show_line_from_physics(7, phys, 6) == plain
+
+
+def test_a_server_stopped_by_an_exception_keeps_its_logs(tmp_path):
+    """Ctrl-C or a bug mid-game: rcssserver writes its logs on SIGINT; ours closes them under their names
+    with the cycles played, and the exception says where they are."""
+    sp, pp = parse_options(["server::port=0", "server::coach_port=0", "server::olcoach_port=0",
+                            "server::synch_mode=false", f"server::game_log_dir={tmp_path}",
+                            f"server::text_log_dir={tmp_path}", "server::game_log_fixed=true",
+                            "server::text_log_fixed=true", "server::game_log_compression=0",
+                            "server::text_log_compression=0"])
+    server = UdpServer(sp, pp, seed=3, out=lambda line: None)
+    cycle, calls = server.cycle, []
+
+    def interrupted(*args, **kwargs):
+        calls.append(1)
+        if len(calls) == 5:
+            raise KeyboardInterrupt
+        return cycle(*args, **kwargs)
+
+    server.cycle = interrupted
+    with pytest.raises(KeyboardInterrupt) as err:
+        server.run(max_wall_seconds=20)
+    logs = sorted(p.name for p in tmp_path.iterdir())
+    assert len(logs) == 2 and not any(name.startswith(".tmp") for name in logs), logs
+    rcg = next(p for p in tmp_path.iterdir() if p.suffix == ".rcg")
+    lines = rcg.read_text().splitlines()  # what was logged: no player came, so the header only
+    assert lines[0] == "ULG6" and lines[1].startswith("(server_param ") and lines[2].startswith("(player_param ")
+    assert len([line for line in lines if line.startswith("(player_type ")]) == 18
+    assert str(rcg) in err.value.__notes__[0]

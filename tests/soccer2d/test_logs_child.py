@@ -93,18 +93,37 @@ def test_a_killed_game_keeps_every_cycle_it_logged(tmp_path, monkeypatch) -> Non
     assert text == full[:end]  # every cycle up to the kill, byte for byte
 
 
-def test_a_game_that_raises_leaves_no_log_and_no_child(tmp_path) -> None:
+@pytest.mark.parametrize("log_process", [True, False])
+def test_a_game_that_raises_keeps_its_logs_up_to_that_cycle(tmp_path, monkeypatch, log_process) -> None:
+    """Ctrl-C (or a bug) mid-game: the .rcg and .rcl hold every cycle played, under their own names, as
+    rcssserver keeps its logs on SIGINT; the exception says where they are; no writer process is left."""
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "0")
     left, right = make_teams("simple", "simple")
-    match = Match(left, right, seed=3, rcg=tmp_path / "g.rcg", rcl=tmp_path / "g.rcl")
+    stopped = tmp_path / "stopped"
+    stopped.mkdir()
+    match = Match(left, right, seed=3, rcg=stopped / "g.rcg", rcl=stopped / "g.rcl", log_process=log_process)
 
     def stop(t: int) -> None:
         if t == 50:
             raise KeyboardInterrupt
 
-    with pytest.raises(KeyboardInterrupt):
+    with pytest.raises(KeyboardInterrupt) as err:
         match.run(progress=stop)
-    assert os.listdir(tmp_path) == []
-    assert match.rcg.file._proc.returncode == 0  # the child dropped the file and ended
+    assert sorted(os.listdir(stopped)) == ["g.rcg", "g.rcl"]
+    assert err.value.__notes__ == [f"the game stopped at cycle 50; its logs up to there: {stopped / 'g.rcg'}, "
+                                   f"{stopped / 'g.rcl'}"]
+    if log_process:
+        assert match.rcg.file._proc.returncode == 0  # the child wrote the file and ended
+    text = (stopped / "g.rcg").read_bytes()
+    assert text.rstrip().endswith(b")") and b"(show 50 " in text and b"(show 51 " not in text
+    assert b"(result " not in text  # the game did not end: no result line
+    whole = tmp_path / "whole"
+    whole.mkdir()
+    full, _ = _game(whole, "g.rcg", log_process=log_process, cycles=100)
+    end = full.index(b"\n", full.index(b"(show 50 ")) + 1
+    assert text == full[:end]  # the uninterrupted game's log up to that cycle, byte for byte
+    rcl = (stopped / "g.rcl").read_text()
+    assert rcl and all(int(line.split(",")[0]) <= 50 for line in rcl.splitlines())
 
 
 def test_a_missing_folder_is_one_line_before_any_child_starts(tmp_path) -> None:
@@ -151,3 +170,29 @@ def test_a_show_frame_keeps_the_udp_servers_attention_targets() -> None:
     assert "(f l 3)" in line and "(f l 1)" in line
     _, _, state = _show_state(_show_payload(9, phys, 6))
     assert show_line_from_physics(9, state, 6) == line
+
+
+def test_ctrl_c_on_the_match_command_keeps_the_game_and_says_where(tmp_path) -> None:
+    """`soccerdecide soccer2d match --log g.rcg` interrupted: exit 130, one line naming the kept logs,
+    and the .rcg readable up to the cycle it stopped at."""
+    from soccerdecide.soccer2d.server.logs.reader import read_rcg
+
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(SRC), os.environ.get("PYTHONPATH", "")]))
+    proc = subprocess.Popen([sys.executable, "-m", "soccerdecide", "soccer2d", "match", "--left", "simple",
+                             "--right", "simple", "--seed", "3", "--quiet", "--log", str(tmp_path / "g.rcg")],
+                            env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=tmp_path)
+    for _ in range(1200):  # the game's logs exist (as temporary files) once the game has started
+        if list(tmp_path.glob(".tmp-g.rcg.*")):
+            break
+        time.sleep(0.05)
+    time.sleep(1.0)  # a few hundred cycles
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=120)
+    lines = err.decode().strip().splitlines()
+    assert proc.returncode == 130, err
+    assert len(lines) == 1 and lines[0].startswith("soccerdecide: interrupted (the game stopped at cycle ")
+    assert str(tmp_path / "g.rcg") in lines[0] and str(tmp_path / "g.rcl") in lines[0]
+    stopped_at = int(lines[0].split("cycle ")[1].split(";")[0])
+    shows = read_rcg(tmp_path / "g.rcg").shows
+    assert shows and shows[-1].time == stopped_at and 0 < stopped_at < 6000
+    assert not list(tmp_path.glob(".tmp-*"))

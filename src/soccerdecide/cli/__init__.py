@@ -82,8 +82,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             raise
         print(f"soccerdecide: error: {message}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print("soccerdecide: interrupted", file=sys.stderr)
+    except KeyboardInterrupt as exc:
+        notes = getattr(exc, "__notes__", [])  # e.g. where an interrupted game's logs were kept
+        print("soccerdecide: interrupted" + "".join(f" ({note})" for note in notes), file=sys.stderr)
         return 130
     except BrokenPipeError:
         # the reader went away (`soccerdecide ... | head`): stop quietly, as Unix tools do; point stdout

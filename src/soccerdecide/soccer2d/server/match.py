@@ -21,6 +21,7 @@ commands' texts, made as they are executed).
 
 from __future__ import annotations
 
+import contextlib
 import os
 import re
 import time as _time
@@ -100,6 +101,25 @@ def _log_in_child(log_process: bool | None) -> bool:
     import multiprocessing
 
     return multiprocessing.parent_process() is None
+
+
+def keep_interrupted_logs(exc: BaseException, cycle: int, writers: tuple[tuple[object, object], ...]) -> None:
+    """A game stopped by an exception (Ctrl-C, a bug) keeps what it logged, as rcssserver does on SIGINT:
+    each log is closed under its own name with the cycles played (no result line), and `exc` gets a note
+    naming them. A log that cannot be closed (the disk is full, its writer died) is dropped quietly: the
+    exception that stopped the game is the one to see. `writers`: (writer or None, its path) pairs."""
+    kept = []
+    for w, path in writers:
+        if w is None:
+            continue
+        try:
+            w.close()
+            kept.append(str(path))
+        except Exception:  # noqa: BLE001 - the game's own exception is the one raised
+            with contextlib.suppress(Exception):
+                w.abort()
+    if kept:
+        exc.add_note(f"the game stopped at cycle {cycle}; its logs up to there: {', '.join(kept)}")
 
 
 class Match:
@@ -323,10 +343,8 @@ class Match:
                 if progress is not None and self.ref.time != last:
                     last = self.ref.time
                     progress(last)
-        except BaseException:
-            for w in (self.rcg, self.rcl):
-                if w is not None:
-                    w.abort()
+        except BaseException as exc:
+            keep_interrupted_logs(exc, self.ref.time, ((self.rcg, self.rcg_path), (self.rcl, self.rcl_path)))
             raise
         if self.rcg is not None:
             self.rcg.write_result(self.ref.time, result_stamp(self.start_time), self.names, self.score)

@@ -12,8 +12,9 @@ Nothing logged is lost: every frame goes into the pipe when it is written (one `
 line or show, as `LogFile` writes one line per call); when the game's process dies (SIGKILL, a
 crash) the child reads to the end of the pipe, writes all it got, flushes and fsyncs, and leaves it
 in the temporary file beside PATH, as a killed game leaves its `LogFile`'s temporary file (never a
-half-written file under PATH). `close` commits (the file appears under PATH when `close` returns);
-`abort` (the game raised) drops it, as `LogFile.abort` does.
+half-written file under PATH). `close` commits (the file appears under PATH when `close` returns;
+a game that raised closes its logs too, with the cycles it played: `match.keep_interrupted_logs`);
+`abort` drops it, as `LogFile.abort` does.
 
 Frames: one kind byte, the payload's length (4 bytes, little-endian), the payload. `T` a text line
 (UTF-8); `S` a show (time, version, then the state's arrays' raw bytes, `_FIELDS` order, the counters, the

@@ -43,7 +43,7 @@ import numpy as np
 from soccerdecide.errors import SoccerdecideError
 from soccerdecide.soccer2d.server.commands import parse_command, split_message
 from soccerdecide.soccer2d.server.logs.rcl import RclWriter
-from soccerdecide.soccer2d.server.match import Match, result_stamp
+from soccerdecide.soccer2d.server.match import Match, keep_interrupted_logs, result_stamp
 from soccerdecide.soccer2d.server.params import PlayerParams, ServerParams
 from soccerdecide.soccer2d.server.physics import GOALIE, STAND
 from soccerdecide.soccer2d.server.playmodes import BEFORE_KICK_OFF, PLAY_ON
@@ -880,10 +880,9 @@ class UdpServer:
                 if not self._connected():
                     break
                 self.cycle(after_game=True)  # rcssserver waits game_over_wait cycles before it quits
-        except BaseException:
-            for w in (self.match.rcg, self.match.rcl):
-                if w is not None:
-                    w.abort()
+        except BaseException as exc:
+            m = self.match
+            keep_interrupted_logs(exc, m.time, ((m.rcg, m.rcg_path), (m.rcl, m.rcl_path)))
             self.close()
             raise
         self._finish()
