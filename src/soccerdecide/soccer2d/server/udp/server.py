@@ -211,6 +211,7 @@ class UdpServer:
                         self.monitor_message(client, text)
                     else:
                         self.coach_message(client, text)
+                    self._flush_referee()  # a play mode changed by this message is said now, as rcssserver does
                 elif kind == "player":
                     self.player_connect(sock, addr, text)
                 else:
@@ -783,18 +784,32 @@ class UdpServer:
                 return
             self.poll(min(left, 0.05))
 
-    def _after_step(self) -> None:
-        """Referee messages, sense_body, hear, see, see_global: what the clients get after a step."""
-        m, phys = self.match, self.phys
-        t = m.time
+    def _flush_referee(self) -> None:
+        """The referee's new messages, sent at once and stamped with the cycle they were called in
+        (`Stadium::changePlayMode` -> `sendRefereeAudio`). A change made by a command (the kick that
+        takes a free kick or kick-in: play_on) goes out while the cycle's commands are still arriving,
+        with that cycle's time; one made in the step with the time the step started the clock at
+        (the new cycle), and one that ends a stopped-clock mode (foul_charge -> free_kick) with the
+        stopped cycle's time, before the clock moves on. Stamping them all with the time after the
+        step told HELIOS that a free kick began, or play went on, one cycle later than it did."""
+        log = self.match.referee_log
+        if self._ref_seen >= len(log):
+            return
         players = self._connected()
-        for _, _, message in m.referee_log[self._ref_seen:]:
+        for t, _, message in log[self._ref_seen:]:
             for p in players:
                 p.send(hear_referee(t, message))
             for c in self.coaches:
                 if c.alive and (c.side is not None or c.ear):
                     c.send(hear_referee(t, message))
-        self._ref_seen = len(m.referee_log)
+        self._ref_seen = len(log)
+
+    def _after_step(self) -> None:
+        """Referee messages, sense_body, hear, see, see_global: what the clients get after a step."""
+        m, phys = self.match, self.phys
+        t = m.time
+        players = self._connected()
+        self._flush_referee()
         order = list(players)
         self.rng.shuffle(order)
         fullstate = (bool(self.sp_sent.fullstate_l), bool(self.sp_sent.fullstate_r))
