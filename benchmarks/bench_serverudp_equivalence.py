@@ -10,7 +10,8 @@ per-game values in the two servers are compared with a two-sample Mann-Whitney U
 a handful of games a test only finds large differences, which the section says. Each game's
 measures are appended (and flushed) to `games.jsonl` in the run's directory as it ends, so a run
 cut short keeps the games it played; `EQUIV_FROM=.../games.jsonl` (with the run's `EQUIV_CYCLES`)
-rebuilds the section from such a file, its complete pairs of games, without playing.
+rebuilds the section from such a file, its complete pairs of games, without playing (with
+`EQUIV_UNPAIRED=1`, every game of each server: a run cut short whose real games are an earlier run's).
 `EQUIV_REAL_FROM=.../games.jsonl` takes the real server's games from such a file (the same
 `EQUIV_CYCLES` and seeds; the real server does not change with our fixes) and plays only ours,
 which halves the run; the section says so.
@@ -53,16 +54,21 @@ def measures(game, half: int) -> dict[str, float]:
     }
 
 
-def from_saved(path: Path) -> str:
-    """The section from a saved `games.jsonl` (`EQUIV_FROM`): the complete pairs of games it holds."""
+def from_saved(path: Path, *, unpaired: bool = False) -> str:
+    """The section from a saved `games.jsonl` (`EQUIV_FROM`): the complete pairs of games it holds,
+    or (`unpaired`, `EQUIV_UNPAIRED=1`: a run cut short, its real games taken from an earlier one)
+    every game of each server, the two samples of different sizes."""
     rows = [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
     names = list(dict.fromkeys(r["server"] for r in rows))
-    games = sorted({r["game"] for r in rows if all(any(x["game"] == r["game"] and x["server"] == n for x in rows)
-                                                   for n in names)})
-    values = {n: {m: [r[m] for g in games for r in rows if r["server"] == n and r["game"] == g] for m in MEASURES}
+    paired = sorted({r["game"] for r in rows if all(any(x["game"] == r["game"] and x["server"] == n for x in rows)
+                                                    for n in names)})
+    games = {n: sorted({r["game"] for r in rows if r["server"] == n}) if unpaired else paired for n in names}
+    values = {n: {m: [r[m] for g in games[n] for r in rows if r["server"] == n and r["game"] == g] for m in MEASURES}
               for n in names}
-    scores = {n: [r["score"] for g in games for r in rows if r["server"] == n and r["game"] == g] for n in names}
-    return section(names, values, scores, len(games), f"Rebuilt from `{path.name}` (`EQUIV_FROM`).")
+    scores = {n: [r["score"] for g in games[n] for r in rows if r["server"] == n and r["game"] == g] for n in names}
+    counts = [len(games[n]) for n in names]
+    return section(names, values, scores, counts[0] if counts[0] == counts[1] else tuple(counts),
+                   f"Rebuilt from `{path.name}` (`EQUIV_FROM`{', `EQUIV_UNPAIRED=1`' if unpaired else ''}).")
 
 
 def p_value(p: float) -> str:
@@ -70,9 +76,14 @@ def p_value(p: float) -> str:
     return f"{p:.2f}" if p >= 0.01 else f"{p:.1g}"
 
 
-def section(names: list[str], values: dict, scores: dict, games: int, note: str) -> str:
-    """The Markdown section: per measure the means, each game's value and the Mann-Whitney p-value."""
+def section(names: list[str], values: dict, scores: dict, games: int | tuple[int, int], note: str) -> str:
+    """The Markdown section: per measure the means, each game's value and the Mann-Whitney p-value
+    (`games`: per server, or the two servers' counts when they differ)."""
     from scipy.stats import mannwhitneyu
+
+    n_a, n_b = games if isinstance(games, tuple) else (games, games)
+    played = (f"{n_a} games of {CYCLES} cycles in each server" if n_a == n_b else
+              f"{n_a} games of {CYCLES} cycles in {names[0]} and {n_b} in {names[1]}")
 
     rows = []
     for m in MEASURES:
@@ -84,7 +95,7 @@ def section(names: list[str], values: dict, scores: dict, games: int, note: str)
     return "\n".join([
         "## The embedded simulator as a UDP server: statistical equivalence with rcssserver 19 (issue 24)",
         "",
-        f"{'HELIOS-base' if LEFT == 'helios' else f'our `{LEFT}` team'} vs HELIOS-base, {games} games of {CYCLES} cycles in each server (game k with "
+        f"{'HELIOS-base' if LEFT == 'helios' else f'our `{LEFT}` team'} vs HELIOS-base, {played} (game k with "
         "`player::random_seed=k`, synch mode, noise on, `realgame.play_game` in `unshare --net`), played "
         "alternately. Per game, from the logs: mean (each game); two-sided Mann-Whitney U p-value of the "
         "per-game values.",
@@ -94,9 +105,9 @@ def section(names: list[str], values: dict, scores: dict, games: int, note: str)
         *rows,
         "",
         f"Scores: {names[0]} {' '.join(scores[names[0]])}; {names[1]} {' '.join(scores[names[1]])}. "
-        f"With {games} games per server a two-sample test can only reject large differences (the smallest "
-        f"p-value Mann-Whitney can give with {games} + {games} values is "
-        f"{p_value(mannwhitneyu(list(range(games)), list(range(games, 2 * games))).pvalue)}). "
+        f"With {n_a} + {n_b} games a two-sample test can only reject large differences (the smallest "
+        f"p-value Mann-Whitney can give with {n_a} + {n_b} values is "
+        f"{p_value(mannwhitneyu(list(range(n_a)), list(range(n_a, n_a + n_b))).pvalue)}). "
         "The heterogeneous player types are the same in both servers (ours draws them with rcssserver's "
         f"generator from the same `player::random_seed`). {note}",
     ])
@@ -104,7 +115,7 @@ def section(names: list[str], values: dict, scores: dict, games: int, note: str)
 
 def main() -> str:
     if os.environ.get("EQUIV_FROM"):
-        return from_saved(Path(os.environ["EQUIV_FROM"]))
+        return from_saved(Path(os.environ["EQUIV_FROM"]), unpaired=os.environ.get("EQUIV_UNPAIRED") == "1")
     from soccerdecide.cli.soccer2d_server_cmd import embedded_stack
     from soccerdecide.soccer2d.team.rcss.realgame import ServerOptions, helios, ours, play_game
     from soccerdecide.soccer2d.team.rcss.stack import find_stack

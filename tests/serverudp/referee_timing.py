@@ -17,7 +17,6 @@ HELIOS heard that play went on (and that each set play began) one cycle later th
 from __future__ import annotations
 
 import json
-import os
 import re
 import select
 import socket
@@ -74,9 +73,8 @@ def record(port: int = 6000, trainer_port: int = 6001, timeout: float = 30.0) ->
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
         ready, _, _ = select.select([player, trainer], [], [], 1.0)
-        if trainer in ready:
-            if trainer.recvfrom(65536)[0].startswith(b"(think)"):
-                trainer.sendto(b"(done)\x00", taddr)
+        if trainer in ready and trainer.recvfrom(65536)[0].startswith(b"(think)"):
+            trainer.sendto(b"(done)\x00", taddr)
         if player not in ready:
             continue
         text = player.recvfrom(65536)[0].split(b"\x00", 1)[0].decode()
