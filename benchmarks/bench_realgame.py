@@ -19,7 +19,9 @@ statistics and named in its row's scores column (`RealGame.lost_server`).
 
 `REALGAME_ONLY=base` re-measures only base vs HELIOS (`REALGAME_GAMES` games) and keeps the other
 rows of the last full run (benchmarks/results/realgame.md), saying when each was measured: the full
-run takes about 15 games, an hour and a half on this machine. `REALGAME_SEED=N` gives game k the
+run takes about 15 games, an hour and a half on this machine. `REALGAME_ONLY=KIND` does the same for
+another of our team kinds (`formation`, the base team with HELIOS-base's formations; `scheme`, ...):
+its row replaced, or added under the base row. `REALGAME_SEED=N` gives game k the
 heterogeneous player types of seed N + k (the server's own noise is clock-seeded), so that two versions of
 a team meet the same players.
 """
@@ -147,8 +149,9 @@ def _size(path: Path) -> str:
     return f"{len(load_model(path).rules_.consequents)} rules"
 
 
-def _base_only() -> str:
-    """Play base vs HELIOS again; the previous section with its base row replaced (module docstring)."""
+def _base_only(kind: str = "base") -> str:
+    """Play base (or another of our team kinds) vs HELIOS again; the previous section with that row
+    replaced, or a new row under the base row for a kind the full run does not play (module docstring)."""
     import time
 
     from soccerdecide.soccer2d.team.rcss.realgame import helios, ours
@@ -167,13 +170,17 @@ def _base_only() -> str:
             continue  # the blank line that followed it
         lines.append(ln)
     print(f"real games into {OUT}", flush=True)
-    row = _row("base vs HELIOS", _games("base-helios", ours("base"), helios(), GAMES))
+    label = f"{kind} vs HELIOS"
+    row = _row(label, _games(f"{kind.replace(':', '_')}-helios", ours(kind), helios(), GAMES))
     now = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
-    lines = [row if ln.startswith("| base vs HELIOS |") else ln for ln in lines]
+    if any(ln.startswith(f"| {label} |") for ln in lines):
+        lines = [row if ln.startswith(f"| {label} |") else ln for ln in lines]
+    else:  # a kind the full run does not play: its row under the base row
+        lines.insert(next(k for k, ln in enumerate(lines) if ln.startswith("| base vs HELIOS |")) + 1, row)
     at = next(k for k, ln in enumerate(lines) if ln.startswith("| HELIOS vs HELIOS"))
     lines.insert(at + 1, "")
     seeds = f" REALGAME_SEED={SEED}" if SEED else ""
-    lines.insert(at + 2, f"Re-measured: the base vs HELIOS row at {now} (`REALGAME_ONLY=base{seeds} make bench "
+    lines.insert(at + 2, f"Re-measured: the {label} row at {now} (`REALGAME_ONLY={kind}{seeds} make bench "
                          f"ONLY=realgame`, logs in `{OUT}`); the other rows are from the full run of {old_date}.")
     return "\n".join(lines)
 
@@ -190,8 +197,9 @@ def main() -> str:
 def _main() -> str:
     from soccerdecide.soccer2d.team.rcss.realgame import helios, ours
 
-    if os.environ.get("REALGAME_ONLY", "") == "base":
-        return _base_only()
+    only = os.environ.get("REALGAME_ONLY", "")
+    if only:
+        return _base_only(only)
     print(f"real games into {OUT}", flush=True)
     hh = _games("helios-helios", helios("HELIOS_A"), helios("HELIOS_B"), max(2, OTHER - 1))
     learn_lines, models = _learn([g.rcg for g in hh])

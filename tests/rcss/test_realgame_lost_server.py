@@ -52,6 +52,12 @@ def test_a_crashed_client_or_a_missing_report_is_flagged() -> None:
     assert _game(None, (0, 8)).lost_server() == "base wrote no player report"
 
 
+def test_the_runners_sigterm_after_a_game_played_to_its_end_is_not_a_lost_server() -> None:
+    # under load our process sometimes takes longer than the runner's 5 s to leave after time_over
+    assert _game("full-game.base-report.json", (0, 3), exit_code=-15).lost_server() is None
+    assert _game("lost-server.base-report.json", (0, 22), exit_code=-15).lost_server() is not None
+
+
 def test_the_bench_drops_the_game_from_the_statistics_and_names_it_in_the_table() -> None:
     bench = _bench()
     games = [_game("full-game.base-report.json", (0, 8)), _game("lost-server.base-report.json", (0, 22)),

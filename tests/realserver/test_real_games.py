@@ -61,7 +61,7 @@ def check_against_helios(game: RealGame) -> None:
     assert game.result_line and f"ours_{game.score[0]}-vs-HELIOS_{game.score[1]}" in game.result_line
 
 
-@pytest.mark.parametrize("policy", ["scheme", "model"])  # base: test_world_vs_fullstate.py plays it
+@pytest.mark.parametrize("policy", ["scheme", "model", "formation"])  # base: test_world_vs_fullstate.py plays it
 def test_our_team_plays_helios_on_the_real_server(real_stack, tmp_path, policy, request):
     spec = request.getfixturevalue("helios_tree") if policy == "model" else None
     team = ours(f"model:{spec}" if spec else policy, "ours")

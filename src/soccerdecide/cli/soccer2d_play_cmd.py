@@ -11,7 +11,7 @@ def add_play_command(sub: argparse._SubParsersAction) -> None:
                        "from the team registry (base, scheme, model:PATH, ...).")
     p.add_argument("--server", default="127.0.0.1:6000", help="HOST:PORT of the server (default 127.0.0.1:6000)")
     p.add_argument("--team", required=True, help="team name sent in (init TEAM ...)")
-    p.add_argument("--policy", default="base", help="team policy: a registered team kind (default: base)")
+    p.add_argument("--policy", default="base", help="team policy: a registered team kind (base, scheme, formation, model:PATH; default: base)")
     p.add_argument("--players", type=int, default=11, help="how many players to connect (1..11, default 11)")
     p.add_argument("--goalie", action="store_true", help="the first player connects as the goalie")
     p.add_argument("--version", type=int, default=19, help="client protocol version (15..19, default 19)")

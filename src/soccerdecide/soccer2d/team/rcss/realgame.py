@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import json
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -182,7 +183,9 @@ class RealGame:
         Our players stop as designed when the server sends nothing for 2 s (`ServerLost`: "... it has
         gone away"); under heavy load that happened in the middle of a full game and the other team
         scored into an empty field (0-22), a result that says nothing about strength. Read from each
-        player's report (its result is not "the game is over") and our process's exit code."""
+        player's report (its result is not "the game is over") and our process's exit code (not the
+        runner's SIGTERM after every player saw the game end: under load the process sometimes takes
+        longer than the runner's 5 s to leave)."""
         for rep in (self.left, self.right):
             if rep.kind != "ours":
                 continue
@@ -194,7 +197,9 @@ class RealGame:
                         f"(player {first[0]} after {first[1].get('cycles', '?')} cycles: {reason})")
             if not rep.players:
                 return f"{rep.team} wrote no player report"
-            bad = [c for c in rep.exit_codes if c not in (0, None)]
+            # every player reported the game over: the runner's own SIGTERM (its 5 s for leaving ran
+            # out on a loaded machine) ended a game that was played to its end
+            bad = [c for c in rep.exit_codes if c not in (0, None, -signal.SIGTERM)]
             if bad:
                 return f"{rep.team}'s process exited with {bad[0]}"
         return None

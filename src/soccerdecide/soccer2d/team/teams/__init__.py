@@ -2,8 +2,8 @@
 
 A spec is a registered kind (`simple`), optionally with an argument after a colon (`model:PATH`, for
 kinds that take one). Kinds are added with `register_team("base", factory)`; a factory takes (team name,
-argument or None) and returns an object with `name` and `create_agents(side)`. `simple`, `base` and
-`scheme` are registered here; `model` (a trained model as the ball holder) by `engine/soccer2d.py` when
+argument or None) and returns an object with `name` and `create_agents(side)`. `simple`, `base`,
+`scheme` and `formation` (the base team with HELIOS-base's formations) are registered here; `model` (a trained model as the ball holder) by `engine/soccer2d.py` when
 it is imported, so that this package never imports the engine.
 """
 
@@ -69,5 +69,12 @@ def _scheme(name: str, arg: str | None) -> Team:
     return SchemeTeam(name)
 
 
+def _formation(name: str, arg: str | None) -> Team:
+    from soccerdecide.soccer2d.team.teams.formation import make
+
+    return make(name, arg)
+
+
 register_team("base", _base)
 register_team("scheme", _scheme)
+register_team("formation", _formation)

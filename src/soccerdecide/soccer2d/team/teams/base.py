@@ -275,6 +275,11 @@ class BaseAgent:
 
     # ------------------------------------------------------------------ helpers
 
+    def home(self, index: int, bx: float, by: float, defending: bool) -> tuple[float, float]:
+        """Player `index`'s formation place for the ball at (bx, by) (the hook the `formation` team's
+        agent overrides): here `strategic_position`."""
+        return strategic_position(index, bx, by, defending)
+
     def _ctx(self, w: WorldModel) -> Context:
         """The action context; the team without the defending behaviour clears as before #18."""
         ctx = Context.from_world(w)
@@ -319,7 +324,7 @@ class BaseAgent:
                  defending: bool = False, attacking: bool = False) -> None:
         v = w.view
         bx, by = float(v.ball_pos[0]), float(v.ball_pos[1])
-        tx, ty = strategic_position(self.index, bx, by, defending)
+        tx, ty = self.home(self.index, bx, by, defending)
         if attacking and self.offence and self.index > 0:
             tx, ty = offence.support_position(w, self.index, tx, ty, X_RANGE[self.index][1])
         if keep_away:
@@ -460,7 +465,7 @@ class BaseAgent:
         key = ("mark", tuple(plan["pressers"]))
         cached = v.cache.get(key)
         if cached is None:
-            homes = {k: strategic_position(k, bx, by, True) for k in range(1, last + 1) if k not in plan["pressers"]}
+            homes = {k: self.home(k, bx, by, True) for k in range(1, last + 1) if k not in plan["pressers"]}
             cached = v.cache[key] = (homes, _mark_targets(v, bx, by, homes))
         homes, targets = cached
         if i not in homes:
