@@ -162,15 +162,15 @@ def _base_only(kind: str = "base") -> str:
     earlier = re.search(r"the other rows are from the full run of ([^.]+UTC)", body[0])
     if earlier:  # a re-measure of a re-measure: the other rows are still from that full run
         old_date = earlier.group(1)
+    label = f"{kind} vs HELIOS"
     lines = []
     for ln in body[0].rstrip().split("\n"):
-        if ln.startswith("Re-measured:"):
+        if ln.startswith(f"Re-measured: the {label} row"):  # the other rows' notes stay
             continue
         if not ln and lines and not lines[-1]:
             continue  # the blank line that followed it
         lines.append(ln)
     print(f"real games into {OUT}", flush=True)
-    label = f"{kind} vs HELIOS"
     row = _row(label, _games(f"{kind.replace(':', '_')}-helios", ours(kind), helios(), GAMES))
     now = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     if any(ln.startswith(f"| {label} |") for ln in lines):
@@ -181,7 +181,8 @@ def _base_only(kind: str = "base") -> str:
     lines.insert(at + 1, "")
     seeds = f" REALGAME_SEED={SEED}" if SEED else ""
     lines.insert(at + 2, f"Re-measured: the {label} row at {now} (`REALGAME_ONLY={kind}{seeds} make bench "
-                         f"ONLY=realgame`, logs in `{OUT}`); the other rows are from the full run of {old_date}.")
+                         f"ONLY=realgame`, logs in `{OUT}`); the other rows are from the full run of {old_date}"
+                         + (" unless a note here says otherwise." if kind != "base" else "."))
     return "\n".join(lines)
 
 
