@@ -103,25 +103,6 @@ def _log_in_child(log_process: bool | None) -> bool:
     return multiprocessing.parent_process() is None
 
 
-def keep_interrupted_logs(exc: BaseException, cycle: int, writers: tuple[tuple[object, object], ...]) -> None:
-    """A game stopped by an exception (Ctrl-C, a bug) keeps what it logged, as rcssserver does on SIGINT:
-    each log is closed under its own name with the cycles played (no result line), and `exc` gets a note
-    naming them. A log that cannot be closed (the disk is full, its writer died) is dropped quietly: the
-    exception that stopped the game is the one to see. `writers`: (writer or None, its path) pairs."""
-    kept = []
-    for w, path in writers:
-        if w is None:
-            continue
-        try:
-            w.close()
-            kept.append(str(path))
-        except Exception:  # noqa: BLE001 - the game's own exception is the one raised
-            with contextlib.suppress(Exception):
-                w.abort()
-    if kept:
-        exc.add_note(f"the game stopped at cycle {cycle}; its logs up to there: {', '.join(kept)}")
-
-
 class Match:
     """A game between two teams (`agent.Team`), seeded, optionally logged to .rcg / .rcl."""
 
@@ -332,6 +313,24 @@ class Match:
     def over(self) -> bool:
         return self.ref.playmode == TIME_OVER
 
+    def keep_interrupted_logs(self, exc: BaseException) -> None:
+        """A game stopped by an exception (Ctrl-C, a bug) keeps what it logged, as rcssserver does on SIGINT:
+        each log is closed under its own name with the cycles played (no result line), and `exc` gets a
+        note naming them. A log that cannot be closed (the disk is full, its writer died) is dropped
+        quietly: the exception that stopped the game is the one to see."""
+        kept = []
+        for writer, path in ((self.rcg, self.rcg_path), (self.rcl, self.rcl_path)):
+            if writer is None:
+                continue
+            try:
+                writer.close()
+                kept.append(str(path))
+            except Exception:  # noqa: BLE001 - the game's own exception is the one raised
+                with contextlib.suppress(Exception):
+                    writer.abort()
+        if kept:
+            exc.add_note(f"the game stopped at cycle {self.time}; its logs up to there: {', '.join(kept)}")
+
     def run(self, cycles: int | None = None, progress: Callable[[int], None] | None = None) -> MatchResult:
         """Play until time over (or until game time `cycles`); close the logs; return the result."""
         limit = cycles if cycles is not None else 10 ** 9
@@ -344,7 +343,7 @@ class Match:
                     last = self.ref.time
                     progress(last)
         except BaseException as exc:
-            keep_interrupted_logs(exc, self.ref.time, ((self.rcg, self.rcg_path), (self.rcl, self.rcl_path)))
+            self.keep_interrupted_logs(exc)
             raise
         if self.rcg is not None:
             self.rcg.write_result(self.ref.time, result_stamp(self.start_time), self.names, self.score)

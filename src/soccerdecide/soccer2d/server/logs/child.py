@@ -13,7 +13,7 @@ line or show, as `LogFile` writes one line per call); when the game's process di
 crash) the child reads to the end of the pipe, writes all it got, flushes and fsyncs, and leaves it
 in the temporary file beside PATH, as a killed game leaves its `LogFile`'s temporary file (never a
 half-written file under PATH). `close` commits (the file appears under PATH when `close` returns;
-a game that raised closes its logs too, with the cycles it played: `match.keep_interrupted_logs`);
+a game that raised closes its logs too, with the cycles it played: `Match.keep_interrupted_logs`);
 `abort` drops it, as `LogFile.abort` does.
 
 Frames: one kind byte, the payload's length (4 bytes, little-endian), the payload. `T` a text line

@@ -43,7 +43,7 @@ import numpy as np
 from soccerdecide.errors import SoccerdecideError
 from soccerdecide.soccer2d.server.commands import parse_command, split_message
 from soccerdecide.soccer2d.server.logs.rcl import RclWriter
-from soccerdecide.soccer2d.server.match import Match, keep_interrupted_logs, result_stamp
+from soccerdecide.soccer2d.server.match import Match, result_stamp
 from soccerdecide.soccer2d.server.params import PlayerParams, ServerParams
 from soccerdecide.soccer2d.server.physics import GOALIE, STAND
 from soccerdecide.soccer2d.server.playmodes import BEFORE_KICK_OFF, PLAY_ON
@@ -896,8 +896,7 @@ class UdpServer:
                     break
                 self.cycle(after_game=True)  # rcssserver waits game_over_wait cycles before it quits
         except BaseException as exc:
-            m = self.match
-            keep_interrupted_logs(exc, m.time, ((m.rcg, m.rcg_path), (m.rcl, m.rcl_path)))
+            self.match.keep_interrupted_logs(exc)
             self.close()
             raise
         self._finish()
