@@ -32,11 +32,18 @@ from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
 
-KICK, KICK_FAULT, CATCH, CATCH_FAULT = 0x2, 0x4, 0x10, 0x20
-BALL_COLLIDE, TACKLE, TACKLE_FAULT = 0x400, 0x1000, 0x2000
+from soccerdecide.soccer2d.server.physics import (
+    BALL_COLLIDE,
+    CATCH,
+    CATCH_FAULT,
+    KICK,
+    KICK_FAULT,
+    TACKLE,
+    TACKLE_FAULT,
+)
+
 # set plays at whose kick nobody is marked (`setOffsideMark`)
 EXEMPT = ("goal_kick_", "kick_in_", "corner_kick_")
-BALL_DECAY = 0.94
 
 
 @dataclass
