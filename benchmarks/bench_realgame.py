@@ -149,7 +149,7 @@ def _size(path: Path) -> str:
     return f"{len(load_model(path).rules_.consequents)} rules"
 
 
-def _base_only(kind: str = "base") -> str:
+def _one_row(kind: str = "base") -> str:
     """Play base (or another of our team kinds) vs HELIOS again; the previous section with that row
     replaced, or a new row under the base row for a kind the full run does not play (module docstring)."""
     import time
@@ -200,7 +200,7 @@ def _main() -> str:
 
     only = os.environ.get("REALGAME_ONLY", "")
     if only:
-        return _base_only(only)
+        return _one_row(only)
     print(f"real games into {OUT}", flush=True)
     hh = _games("helios-helios", helios("HELIOS_A"), helios("HELIOS_B"), max(2, OTHER - 1))
     learn_lines, models = _learn([g.rcg for g in hh])
