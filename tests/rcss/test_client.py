@@ -105,3 +105,52 @@ def test_synch_mode_acts_on_think_and_answers_done(replay_server):
     for got in server.cycles:
         assert got[-1] == "(done)"  # commands first, then done, once per think
         assert sum(c == "(done)" for c in got) == 1
+
+
+class _SlowOnCycleTwo:
+    """Turns by the cycle's number (so each command says which cycle it was decided for); slow on cycle 2."""
+
+    def __init__(self, slow_s: float) -> None:
+        self.slow_s = slow_s
+
+    def act(self, world, commands) -> None:
+        if world.time == 2:
+            time.sleep(self.slow_s)
+        commands.turn(float(world.time))
+
+
+def test_a_think_answered_after_the_server_moved_on_is_dropped_not_sent_late(replay_server):
+    # rcssserver waits about a second for (done), then moves on ("Someone missed a cycle"). Sent late,
+    # the answer would be executed in the next cycle beside that cycle's own commands, and its (done)
+    # would end the next cycle's wait, leaving every later answer a cycle late.
+    import re
+
+    real = recorded("player_protocol_v19.txt")
+    params = real[1].replace("(synch_mode 0)", "(synch_mode 1)")
+    sense = next(m for m in real if m.startswith("(sense_body"))
+    see = next(m for m in real if m.startswith("(see"))
+    messages = [real[0], params]
+    for t in range(1, 8):
+        messages += [re.sub(r"^\(sense_body \d+", f"(sense_body {t}", sense),
+                     re.sub(r"^\(see \d+", f"(see {t}", see), "(think)"]
+    server = replay_server(messages, wait_after="(think)", think_s=0.5)
+    client = UdpClient("127.0.0.1", server.port, loss_timeout=1.5)
+    player = RemotePlayer(client, "PROBE", lambda world: _SlowOnCycleTwo(slow_s=1.2),
+                          auto_view=False, auto_say=False)
+    player.connect()
+    result = None
+    while result is None:
+        result = player.step()
+    player.bye()
+    server.done.wait(5)
+    assert len(server.cycles) == 7
+    assert server.cycles[1] == []  # cycle 2: the server gave up waiting
+    for cycle, got in enumerate(server.cycles, start=1):
+        commands = [parse_command(c) for text in got for c in (split_message(text) or [])]
+        body = [c for c in commands if c[0] in BODY]
+        assert len(body) <= 1, (cycle, got)
+        # whatever the server received while waiting for cycle k was decided for cycle k
+        assert all(c == ("turn", (float(cycle),)) for c in body), (cycle, got)
+        assert sum(text == "(done)" for text in got) == (1 if body else 0), (cycle, got)
+    assert player.late_cycles >= 1
+    assert sum(1 for got in server.cycles if got) >= 3  # it caught up and answered the later cycles

@@ -11,9 +11,10 @@ used from Python, hence this small hand-written one.
 
 from __future__ import annotations
 
+import select
 import socket
 import time
-from collections import Counter
+from collections import Counter, deque
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 
@@ -28,6 +29,8 @@ from soccerdecide.soccer2d.team.rcss.messages import (
 )
 
 MAX_DATAGRAM = 8192
+# what the server sends only when a new cycle has begun (synch mode: sense_body, see, fullstate, think)
+NEW_CYCLE_HEADS = ("(sense_body ", "(see ", "(fullstate ", "(think)")
 
 
 class ServerLost(SoccerdecideError):
@@ -62,6 +65,8 @@ class UdpClient:
             raise SoccerdecideError(f"server host {host!r}: cannot resolve it ({exc})") from None
         self._last_heard = time.monotonic()
         self.on_receive: Callable[[str], None] | None = None  # sees every message text (recording)
+        self._backlog: deque[tuple[str, tuple[str, int]]] = deque()  # read ahead, not yet received
+        self._refused = False
 
     def _from_server(self, addr: tuple[str, int]) -> bool:
         """After init only the server's port for this client may talk to it; before, only its host."""
@@ -74,7 +79,28 @@ class UdpClient:
         self.sock.sendto(text.encode() + b"\x00", target)
         self.stats.sent += 1
 
+    def new_cycle_waiting(self) -> bool:
+        """The server has sent the next cycle's messages (read ahead, kept for `receive` in order).
+
+        In synch mode nothing of a new cycle comes while the server waits for our `(done)`: seeing
+        one means it gave up waiting and moved on. Other datagrams (a coach's player type change)
+        may come at any time and do not count.
+        """
+        try:
+            while select.select([self.sock], [], [], 0)[0]:
+                data, addr = self.sock.recvfrom(MAX_DATAGRAM)
+                self._backlog.append((data.rstrip(b"\x00").decode("utf-8", "replace"), addr))
+        except ConnectionRefusedError:
+            self._refused = True
+        except (OSError, ValueError):  # a closed socket: nothing more will come
+            pass
+        return any(self._from_server(addr) and text.startswith(NEW_CYCLE_HEADS) for text, addr in self._backlog)
+
     def _receive_raw(self, timeout: float) -> tuple[str, tuple[str, int]] | None:
+        if self._backlog:
+            return self._backlog.popleft()
+        if self._refused:
+            raise ServerLost(f"server {self.server[0]}:{self.server[1]} refused the connection")
         self.sock.settimeout(max(timeout, 1e-3))
         try:
             data, addr = self.sock.recvfrom(MAX_DATAGRAM)

@@ -1,7 +1,12 @@
 """Run one of our agents as a player on rcssserver: messages in, one set of commands per cycle out.
 
 Synch mode: the server sends `(think)` when a cycle's sensing is complete and waits for `(done)`;
-we act then. Real-time mode: we act on each new `sense_body` (it opens the cycle). Either way at
+we act then. The server waits at most about a second (rcssserver's "Someone missed a cycle"); if it
+has moved on before our answer is sent (the next cycle's messages are already waiting), the stale
+command set and its `(done)` are dropped, not sent: sent late they would be executed in the next
+cycle beside that cycle's own commands (two body commands in one step), and the late `(done)` would
+count as the next cycle's, so every later answer would arrive one cycle late too. A dropped cycle is
+counted (`late_cycles`). Real-time mode: we act on each new `sense_body` (it opens the cycle). Either way at
 most one command set is sent per simulation cycle, and the world model is told what was sent (its
 prediction of the next step uses it).
 
@@ -52,6 +57,7 @@ class RemotePlayer:
         self._agent_factory = agent_factory
         self.agent: Agent | None = None
         self.cycles = 0
+        self.late_cycles = 0  # synch mode: thinks answered too late (the server had moved on), dropped
         self.recorder = recorder
         self.auto_view = auto_view
         self.auto_say = auto_say
@@ -78,8 +84,15 @@ class RemotePlayer:
         """The server runs in synch mode (server_param synch_mode): act on (think), answer (done)."""
         return bool(self.world.sp.synch_mode)
 
-    def _act(self) -> None:
+    def _act(self, *, synch: bool = False) -> None:
+        """Decide and send this cycle's commands (synch: then `(done)`), unless the server moved on."""
         if self.agent is None:
+            if synch:
+                self._send("(done)")
+            return
+        if synch and self.client.new_cycle_waiting():  # the next cycle is already here: this think is stale
+            self.world.sent_commands("")
+            self.late_cycles += 1
             return
         commands = Commands()
         wm = self.world.world_model()
@@ -93,9 +106,15 @@ class RemotePlayer:
             said = ball_message(self.world)
             if said is not None:
                 text += f'(say "{said}")'
+        if synch and self.client.new_cycle_waiting():  # the server moved on while we decided: drop it all
+            self.world.sent_commands("")
+            self.late_cycles += 1
+            return
         self.world.sent_commands(text)
         if text:
             self._send(text)
+        if synch:
+            self._send("(done)")
         self.cycles += 1
 
     def step(self, max_cycles: int | None = None) -> PlayerResult | None:
@@ -109,8 +128,7 @@ class RemotePlayer:
         self.world.update(msg)
         if self.synch:
             if isinstance(msg, Other) and msg.head == "think":
-                self._act()
-                self._send("(done)")
+                self._act(synch=True)
         elif isinstance(msg, SenseBody):  # real time: sense_body opens each cycle
             self._act()
         if self.world.playmode == "time_over":
@@ -123,7 +141,7 @@ class RemotePlayer:
         """What this player saw of the server: messages by kind, errors, warnings, unparsed ones."""
         st = self.client.stats
         return {"unum": self.world.unum, "side": self.world.side, "cycles": self.cycles,
-                "received": dict(st.received), "sent": st.sent, "errors": dict(st.errors),
+                "late_cycles": self.late_cycles, "received": dict(st.received), "sent": st.sent, "errors": dict(st.errors),
                 "warnings": dict(st.warnings), "unparsed": st.unparsed, "foreign": st.foreign,
                 "unparsed_examples": st.unparsed_examples[:5]}
 

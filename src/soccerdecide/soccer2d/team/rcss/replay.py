@@ -53,6 +53,10 @@ class ReplayClient(UdpClient):
         self.events.append(("r", text))
         return text, _PEER
 
+    def new_cycle_waiting(self) -> bool:
+        """Never: a recording is replayed as if every answer reached the server in time."""
+        return False
+
     def send(self, text: str) -> None:
         self.sent.append(text)
         self.events.append(("s", text))
