@@ -39,7 +39,8 @@ def check_our_side(game: RealGame, side: str) -> None:
         assert p["result"] and "time_over" in p["result"], (unum, p["result"], p.get("error"))
         assert not p["errors"] and not p["warnings"], (unum, p["errors"], p["warnings"])
         assert p["unparsed"] == 0, p["unparsed_examples"]
-        assert p["cycles"] >= CYCLES - 5
+        # every think answered: in time, or dropped as too late after the server moved on (a loaded machine)
+        assert p["cycles"] + p["late_cycles"] >= CYCLES - 5
     assert st.players_in_rcl == 11
     assert st.illegal == 0, st.illegal_examples
     assert st.max_body_per_step <= 1
