@@ -20,7 +20,8 @@ statistics and named in its row's scores column (`RealGame.lost_server`).
 `REALGAME_ONLY=base` re-measures only base vs HELIOS (`REALGAME_GAMES` games) and keeps the other
 rows of the last full run (benchmarks/results/realgame.md), saying when each was measured: the full
 run takes about 15 games, an hour and a half on this machine. `REALGAME_ONLY=KIND` does the same for
-another of our team kinds (`formation`, the base team with HELIOS-base's formations; `scheme`, ...):
+another of our team kinds (`formation`, the base team with HELIOS-base's formations; `cutback`, the base
+team with a cut-back guard and a goalie who keeps his line; `scheme`, ...):
 its row replaced, or added under the base row. `REALGAME_SEED=N` gives game k the
 heterogeneous player types of seed N + k (the server's own noise is clock-seeded), so that two versions of
 a team meet the same players.

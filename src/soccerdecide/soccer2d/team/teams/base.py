@@ -653,6 +653,11 @@ class BaseAgent:
             c.dash(100.0, float(round(rel)))
         return True
 
+    def guard_depth(self, w: WorldModel, bx: float, by: float, d: float) -> float:
+        """How far out (m) the guarding goalie stands on the bisector, the ball `d` from where it meets
+        the goal line: farther as the ball comes closer (the hook the `cutback` team's agent overrides)."""
+        return _clip(0.1 * d + 1.0, 1.0, 4.5)
+
     def guard_goal(self, w: WorldModel, c: Commands, me: Me) -> None:
         """Stand on the bisector of the angle the ball sees our goal under, farther out as the ball
         comes closer (the angle to cover narrows)."""
@@ -666,7 +671,7 @@ class BaseAgent:
         t = (gx - bx) / math.cos(mid) if abs(math.cos(mid)) > 1e-6 else 0.0
         cy = max(-GOAL_HALF, min(GOAL_HALF, by + t * math.sin(mid)))
         d = math.hypot(bx - gx, by - cy)
-        r = _clip(0.1 * d + 1.0, 1.0, 4.5)
+        r = self.guard_depth(w, bx, by, d)
         tx, ty = gx + r * (bx - gx) / max(d, 1e-6), cy + r * (by - cy) / max(d, 1e-6)
         gap = math.hypot(tx - me.x, ty - me.y)
         if not self.defend:
