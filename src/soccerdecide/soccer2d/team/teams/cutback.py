@@ -24,6 +24,11 @@ chosen alone (`cutback:guard`, `cutback:goalie`; `cutback` is both):
 
 Every player computes the roles from his own world model (separate programs on the real server): the
 nearest-player choices are the ones two world models agree on most often.
+
+Measured (docs/rcss2d.md, the ninth round): the parts do what they are built for (the lane held about
+twice as often as by `base`, the goalie on his line), but over four full games against HELIOS-base the
+goal difference was 2 goals a game worse than the base team's on the same seeds, with more shots
+against; so this stays an opt-in kind.
 """
 
 from __future__ import annotations
