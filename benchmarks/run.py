@@ -3,12 +3,18 @@
 Each `benchmarks/bench_<name>.py` defines `main() -> str`, returning a Markdown section (numbers it
 measured in this run, medians and side-by-side ratios). Its section is saved to
 `benchmarks/results/<name>.md`; BENCHMARKS.md is rebuilt from all saved sections, so running one
-benchmark (`make bench ONLY=frbcs`) keeps the others' last figures.
+benchmark (`make bench ONLY=frbcs`) keeps the others' last figures. A saved section is a file there
+that opens with its `<!-- section NAME -->` line; other files in results/ (whole experiment reports,
+game lines) are linked from the sections and docs, not copied into BENCHMARKS.md. A note added to a
+section by hand goes into its results file, or the next rebuild drops it (a test checks that
+BENCHMARKS.md is exactly what `render()` builds; `python benchmarks/run.py --assemble` rebuilds it
+after such an edit without running a benchmark).
 """
 
 from __future__ import annotations
 
 import importlib.util
+import os
 import platform
 import sys
 import time
@@ -19,9 +25,13 @@ RESULTS = HERE / "results"
 OUTPUT = HERE.parent / "BENCHMARKS.md"
 
 
-def machine_line() -> str:
-    import os
+SECTION_MARK = "<!-- section "
+HEADER = ("# Benchmarks\n\nProduced by `make bench` (all) or `make bench ONLY=<name>` (one section); "
+          "each section says when and on what it was measured. Timings are medians of repeated runs "
+          "on a shared, noisy 2-core machine; compare ratios measured side by side in one run.\n\n")
 
+
+def machine_line() -> str:
     return f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, {platform.system()}"
 
 
@@ -37,16 +47,35 @@ def run_one(path: Path) -> str:
             f"command: `make bench ONLY={name}`._\n")
 
 
+def write_atomically(path: Path, text: str) -> None:
+    """Write `text` to `path` through a temporary file and a rename: a crash leaves the old file."""
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+def saved_sections() -> list[str]:
+    """The saved sections, by name: the results/*.md files that open with their section line."""
+    texts = (p.read_text() for p in sorted(RESULTS.glob("*.md")))
+    return [t for t in texts if t.startswith(SECTION_MARK)]
+
+
+def render() -> str:
+    """BENCHMARKS.md's text: the header, then every saved section."""
+    return HEADER + "\n".join(saved_sections())
+
+
 def assemble() -> None:
-    sections = [p.read_text() for p in sorted(RESULTS.glob("*.md"))]
-    header = ("# Benchmarks\n\nProduced by `make bench` (all) or `make bench ONLY=<name>` (one section); "
-              "each section says when and on what it was measured. Timings are medians of repeated runs "
-              "on a shared, noisy 2-core machine; compare ratios measured side by side in one run.\n\n")
-    OUTPUT.write_text(header + "\n".join(sections))
+    write_atomically(OUTPUT, render())
 
 
 def main(argv: list[str]) -> int:
+    """Run the named benchmarks (all without names) and rebuild BENCHMARKS.md; `--assemble`: only rebuild."""
     RESULTS.mkdir(exist_ok=True)
+    if argv == ["--assemble"]:
+        assemble()
+        print(f"wrote {OUTPUT}")
+        return 0
     only = set(argv)
     scripts = sorted(HERE.glob("bench_*.py"))
     if only:
@@ -58,7 +87,7 @@ def main(argv: list[str]) -> int:
         name = script.stem.removeprefix("bench_")
         print(f"== benchmark {name}", flush=True)
         section = run_one(script)
-        (RESULTS / f"{name}.md").write_text(section)
+        write_atomically(RESULTS / f"{name}.md", section)
         print(section)
     assemble()
     print(f"wrote {OUTPUT}")
