@@ -70,3 +70,17 @@ def test_the_bench_drops_the_game_from_the_statistics_and_names_it_in_the_table(
     only_lost = bench._row("base vs HELIOS", games[1:2])
     assert "| 0 | no valid game (game 0 (0-22) dropped:" in only_lost
     assert only_lost.count("|") == row.count("|")  # the table keeps its columns
+
+
+def test_a_relative_pythonpath_is_made_absolute_for_the_players(tmp_path, monkeypatch):
+    import os
+
+    from soccerdecide.soccer2d.team.rcss.realgame import absolute_pythonpath
+
+    monkeypatch.chdir(tmp_path)
+    env = {"PYTHONPATH": os.pathsep.join(["src", "", "/abs/lib"])}
+    absolute_pythonpath(env)
+    assert env["PYTHONPATH"].split(os.pathsep) == [str(tmp_path / "src"), "/abs/lib"]
+    untouched = {"HOME": "/root"}
+    absolute_pythonpath(untouched)
+    assert untouched == {"HOME": "/root"}

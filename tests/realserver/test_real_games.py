@@ -11,6 +11,7 @@ ball a fair share of the time.
 from __future__ import annotations
 
 import sys
+import time
 
 import pytest
 
@@ -88,6 +89,19 @@ def test_a_client_that_never_connects_is_one_line(real_stack, tmp_path):
                   connect_timeout=3.0)
     msg = str(err.value)
     assert "\n" not in msg and "only 0 of 11 players of nobody connected" in msg
+
+
+def test_a_client_that_dies_at_start_is_its_own_error_at_once(real_stack, tmp_path):
+    # it used to be "only 0 of 11 ... connected within 90 s", after 90 s, without the client's own words
+    argv = ["bash", "-c", "echo 'soccerdecide: error: unknown team zzz' >&2; exit 2"]
+    started = time.monotonic()
+    with pytest.raises(RealGameError) as err:
+        play_game(program("broken", argv), helios(), out_dir=tmp_path, options=ServerOptions(cycles=100),
+                  connect_timeout=120.0)
+    msg = str(err.value)
+    assert "\n" not in msg and "only 0 of 11 players of broken connected" in msg
+    assert "its processes ended (exit [2])" in msg and "unknown team zzz" in msg
+    assert time.monotonic() - started < 60.0  # it did not wait out the connect timeout
 
 
 def test_a_team_that_is_slow_to_start_still_plays_the_game(real_stack, tmp_path):

@@ -22,6 +22,7 @@ import subprocess
 import sys
 import threading
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 _CONNECTED = re.compile(r"A new \(v\d+\) player \((.+) (\d+)\) connected\.")
@@ -84,10 +85,13 @@ class ServerWatch(threading.Thread):
             self.ready.set()
             self.changed.notify_all()
 
-    def wait_players(self, team: str, n: int, timeout: float) -> int:
+    def wait_players(self, team: str, n: int, timeout: float,
+                     clients_alive: Callable[[], bool] | None = None) -> int:
+        """How many of `team` connected, waiting up to `timeout` s for `n` (less if its processes all ended)."""
         deadline = time.monotonic() + timeout
         with self.changed:
-            while len(self.connected.get(team, ())) < n and self.alive(self.proc):
+            while len(self.connected.get(team, ())) < n and self.alive(self.proc) \
+                    and (clients_alive is None or clients_alive()):
                 left = deadline - time.monotonic()
                 if left <= 0:
                     break
@@ -147,6 +151,15 @@ class Started:
                 self.reap(p, 5.0)
 
 
+def _last_line(path: Path) -> str:
+    """A client's last line of output (its one-line error), or a note that it wrote nothing."""
+    try:
+        lines = [ln for ln in path.read_text(errors="replace").splitlines() if ln.strip()]
+    except OSError:
+        lines = []
+    return lines[-1].strip()[:300] if lines else "it wrote nothing"
+
+
 class _quiet:
     def __enter__(self):
         return self
@@ -173,7 +186,11 @@ def run(spec: dict) -> dict:
             raise RuntimeError("rcssserver did not start: " + " | ".join(watch.lines[-3:]))
         time.sleep(0.2)
         for client in spec["clients"]:
-            procs = []
+            procs: list[subprocess.Popen] = []
+
+            def any_alive(procs=procs) -> bool:
+                return any(started.alive(p) for p in procs)
+
             stdout = (out_dir / f"{client['label']}.out").open("w")
             for k, argv in enumerate(client["argvs"]):
                 procs.append(started.start(client["label"], argv, env=env, cwd=client.get("cwd") or str(out_dir),
@@ -183,10 +200,15 @@ def run(spec: dict) -> dict:
                     if k == 0 and len(client["argvs"]) > 1:
                         # one process per player, the first the goalie: let it connect first, else on a busy
                         # machine a field player can take number 1 (and play the goalie's role without catching)
-                        watch.wait_players(client["team"], 1, spec["connect_timeout"])
-            n = watch.wait_players(client["team"], client["players"], spec["connect_timeout"])
+                        watch.wait_players(client["team"], 1, spec["connect_timeout"], any_alive)
+            n = watch.wait_players(client["team"], client["players"], spec["connect_timeout"], any_alive)
             outcome["clients"].append({"label": client["label"], "team": client["team"], "connected_at_start": n,
                                        "pids": [p.pid for p in procs]})
+            if n < client["players"] and not any_alive():
+                stdout.flush()
+                raise RuntimeError(f"only {n} of {client['players']} players of {client['team']} connected: "
+                                   f"its processes ended (exit {[p.returncode for p in procs]}): "
+                                   f"{_last_line(out_dir / (client['label'] + '.out'))}")
             if n < client["players"]:
                 raise RuntimeError(f"only {n} of {client['players']} players of {client['team']} connected "
                                    f"within {spec['connect_timeout']:g} s")

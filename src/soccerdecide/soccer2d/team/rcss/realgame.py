@@ -30,6 +30,7 @@ heterogeneous player types.
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import signal
 import subprocess
@@ -232,6 +233,16 @@ def _argvs(client: Client, stack: RealStack, out_dir: Path) -> tuple[list[list[s
     return [[a.format(**fill) for a in argv] for argv in client.argvs], client.cwd
 
 
+def absolute_pythonpath(env: dict[str, str]) -> None:
+    """Make `env`'s PYTHONPATH entries absolute (from the current folder), in place.
+
+    Our players run in the game's own folder: a relative entry (`PYTHONPATH=src`) would point nowhere
+    there, and they would import another installed copy of the package instead of the caller's.
+    """
+    if env.get("PYTHONPATH"):
+        env["PYTHONPATH"] = os.pathsep.join(str(Path(e).resolve()) for e in env["PYTHONPATH"].split(os.pathsep) if e)
+
+
 def play_game(left: Client, right: Client, *, out_dir: str | Path, options: ServerOptions | None = None,
               name: str | None = None, stack: RealStack | None = None, connect_timeout: float = 90.0,
               game_timeout: float | None = None) -> RealGame:
@@ -245,6 +256,7 @@ def play_game(left: Client, right: Client, *, out_dir: str | Path, options: Serv
     name = name or f"{left.team}-vs-{right.team}"
     work = Path(tempfile.mkdtemp(prefix="game-", dir=out))
     env = stack.env()
+    absolute_pythonpath(env)
     env["RCSS_CONF_DIR"] = str(work / "conf")  # else the server writes its conf files into ~/.rcssserver/
     env.setdefault("PYTHONUNBUFFERED", "1")
     (work / "conf").mkdir()
