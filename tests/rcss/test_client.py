@@ -29,6 +29,17 @@ def _play(server, **kw):
     return player, result
 
 
+def _run_to_end(player, server):
+    """Connect, play until the player stops, say bye, and let the server finish its record."""
+    player.connect()
+    result = None
+    while result is None:
+        result = player.step()
+    player.bye()
+    server.done.wait(5)
+    return result
+
+
 def test_init_and_one_well_formed_command_set_per_cycle(replay_server):
     # a generous think time: on a loaded machine a reply later than the window would be counted in
     # the next cycle and look like two command sets in one
@@ -95,12 +106,7 @@ def test_synch_mode_acts_on_think_and_answers_done(replay_server):
     server = replay_server(messages, wait_after="(think)", think_s=1.0)  # the window ends at (done)
     client = UdpClient("127.0.0.1", server.port, loss_timeout=0.5)
     player = RemotePlayer(client, "PROBE", _factory)
-    player.connect()
-    result = None
-    while result is None:
-        result = player.step()
-    player.bye()
-    server.done.wait(5)
+    _run_to_end(player, server)
     assert len(server.cycles) == 5 and player.cycles == 5
     for got in server.cycles:
         assert got[-1] == "(done)"  # commands first, then done, once per think
@@ -137,12 +143,7 @@ def test_a_think_answered_after_the_server_moved_on_is_dropped_not_sent_late(rep
     client = UdpClient("127.0.0.1", server.port, loss_timeout=1.5)
     player = RemotePlayer(client, "PROBE", lambda world: _SlowOnCycleTwo(slow_s=1.2),
                           auto_view=False, auto_say=False)
-    player.connect()
-    result = None
-    while result is None:
-        result = player.step()
-    player.bye()
-    server.done.wait(5)
+    _run_to_end(player, server)
     assert len(server.cycles) == 7
     assert server.cycles[1] == []  # cycle 2: the server gave up waiting
     for cycle, got in enumerate(server.cycles, start=1):
