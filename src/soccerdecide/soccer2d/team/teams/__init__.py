@@ -3,8 +3,9 @@
 A spec is a registered kind (`simple`), optionally with an argument after a colon (`model:PATH`, for
 kinds that take one). Kinds are added with `register_team("base", factory)`; a factory takes (team name,
 argument or None) and returns an object with `name` and `create_agents(side)`. `simple`, `base`,
-`scheme`, `formation` (the base team with HELIOS-base's formations) and `cutback` (the base team with a
-cut-back guard and a goalie who keeps his line) are registered here; `model` (a trained model as the ball holder) by `engine/soccer2d.py` when
+`scheme`, `formation` (the base team with HELIOS-base's formations), `cutback` (the base team with a
+cut-back guard and a goalie who keeps his line) and `keeper` (the base team with a ball holder who keeps
+possession: the safest pass under pressure, else shield) are registered here; `model` (a trained model as the ball holder) by `engine/soccer2d.py` when
 it is imported, so that this package never imports the engine.
 """
 
@@ -88,3 +89,12 @@ def _cutback(name: str, arg: str | None) -> Team:
 
 
 register_team("cutback", _cutback)
+
+
+def _keeper(name: str, arg: str | None) -> Team:
+    from soccerdecide.soccer2d.team.teams.keeper import make
+
+    return make(name, arg)
+
+
+register_team("keeper", _keeper)

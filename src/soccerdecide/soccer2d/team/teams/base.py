@@ -335,13 +335,18 @@ class BaseAgent:
         power = 80.0 if me.stamina > 4000 else 40.0
         move_to(me, tx, ty, c, power=power, tolerance=1.5, face=(bx, by), omni=self.defend)
 
+    def play_ball(self, w: WorldModel, ctx: Context, c: Commands, held: int) -> tuple[offence.Option, str]:
+        """The holder's kick for the team with the planner (`offence.play_ball`; the hook the `keeper`
+        team's agent overrides)."""
+        return offence.play_ball(w, ctx, c, held)
+
     def hold_ball(self, w: WorldModel, c: Commands) -> None:
         started = _time.perf_counter()
         ctx = self._ctx(w)
         if self.offence:
             self.held = self.held + 1 if self.held_time == w.time - 1 else 0
             self.held_time = w.time
-            opt, status = offence.play_ball(w, ctx, c, self.held)
+            opt, status = self.play_ball(w, ctx, c, self.held)
             if opt.kind != "hold":
                 self.held_time = -100
             self.brain.decision_seconds.append(_time.perf_counter() - started)

@@ -303,10 +303,12 @@ class Planner:
                 out.append(Option("shoot", value, HALF_LENGTH, ty, speed, several))
         return out
 
-    def passes(self) -> list[Option]:
+    def pass_kicks(self) -> list[tuple[float, float, float, float, bool]]:
+        """(tx, ty, margin, first speed, two kicks) of every pass target (a team-mate's place and the
+        points ahead of him) with its best kick: the one whose margin (`_races`) is largest, at least
+        `self.risky`."""
         v = self.w.view
         bx, by = self.ball.x, self.ball.y
-        out = []
         targets: list[tuple[float, float, list[tuple[float, bool, int]]]] = []  # (tx, ty, its kicks)
         races: list[tuple[np.ndarray, np.ndarray, float, float, float]] = []  # `_race`'s arguments
         offside = self._offside_x()
@@ -342,6 +344,7 @@ class Planner:
                 targets.append((tx, ty, kicks))
         # every race of this kick at once (`_races`), then each target's best kick, in order
         margins = self._races(races)
+        out = []
         for tx, ty, kicks in targets:
             best = None
             for speed, several, r in kicks:
@@ -350,9 +353,14 @@ class Planner:
                     continue
                 if best is None or margin > best[0]:
                     best = (margin, speed, several)
-            if best is None:
-                continue
-            margin, speed, several = best
+            if best is not None:
+                out.append((tx, ty, *best))
+        return out
+
+    def passes(self) -> list[Option]:
+        """The pass options (`pass_kicks`), each worth the field value where it ends less its risks."""
+        out = []
+        for tx, ty, margin, speed, several in self.pass_kicks():
             # a receiver under pressure loses it: the nearest opponent to the receiving point
             free = float(np.hypot(self.opp_pos[:, 0] - tx, self.opp_pos[:, 1] - ty).min()) \
                 if len(self.opps) else 20.0
@@ -418,11 +426,13 @@ class Planner:
         return max(options, key=lambda o: o.value)
 
 
-def play_ball(w: WorldModel, ctx: A.Context, c: Commands, held: int = 0) -> tuple[Option, str]:
+def play_ball(w: WorldModel, ctx: A.Context, c: Commands, held: int = 0,
+              planner: type[Planner] = Planner) -> tuple[Option, str]:
     """Choose and play one kick (or dribble step, hold, clear) for the player who has the ball
-    (`held`: the cycles he has held it so far)."""
+    (`held`: the cycles he has held it so far; `planner`: the class that chooses, `Planner` or a
+    subclass such as the `keeper` team's)."""
     me, ball = ctx.me, ctx.ball
-    pl = Planner(w, me, ball, held)
+    pl = planner(w, me, ball, held)
     opt = pl.choose()
     if opt.kind in ("pass", "shoot"):
         dx, dy = opt.tx - ball.x, opt.ty - ball.y
