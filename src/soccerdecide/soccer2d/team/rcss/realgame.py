@@ -19,6 +19,9 @@ client the CPU seconds of its processes (`wait4`) and, for our team, each player
 Clients: `ours(policy)` (our `soccer2d play` in its own process, 11 players, the first the goalie),
 `helios()` (11 HELIOS-base `sample_player` processes, as `start-helios.sh` starts them),
 `program(team, argv)` (any command; `{host}`, `{port}`, `{team}` in argv are filled in).
+`play_game(..., trainer=program("trainer", argv, players=0))` starts one more program after both teams
+have connected, e.g. a trainer on port 6001 that stages situations (needs `server::coach=true` and,
+for the referee to keep judging, `server::coach_w_referee=true` in `options.extra`).
 
 A failure (no stack, no namespace, a client that does not connect, a game that does not end in
 time) raises `RealGameError` with one line; the logs written so far stay in `out_dir`.
@@ -234,8 +237,11 @@ def _argvs(client: Client, stack: RealStack, out_dir: Path) -> tuple[list[list[s
 
 def play_game(left: Client, right: Client, *, out_dir: str | Path, options: ServerOptions | None = None,
               name: str | None = None, stack: RealStack | None = None, connect_timeout: float = 90.0,
-              game_timeout: float | None = None) -> RealGame:
-    """Play one game on the real server (see the module docstring); the logs go to `out_dir`."""
+              game_timeout: float | None = None, trainer: Client | None = None) -> RealGame:
+    """Play one game on the real server (see the module docstring); the logs go to `out_dir`.
+
+    `trainer`: a program started after both teams have connected (no players; its output goes to
+    `out_dir/NAME.TEAM.out`)."""
     if left.team == right.team:
         raise SoccerdecideError(f"both teams are called {left.team!r}: give one another name (team=...)")
     options = options or ServerOptions()
@@ -249,7 +255,7 @@ def play_game(left: Client, right: Client, *, out_dir: str | Path, options: Serv
     env.setdefault("PYTHONUNBUFFERED", "1")
     (work / "conf").mkdir()
     clients = []
-    for c in (left, right):
+    for c in (left, right) + ((trainer,) if trainer is not None else ()):
         argvs, cwd = _argvs(c, stack, out)
         clients.append({"label": c.team, "team": c.team, "players": c.players, "argvs": argvs, "cwd": cwd,
                         "stagger": c.stagger})
@@ -284,7 +290,7 @@ def play_game(left: Client, right: Client, *, out_dir: str | Path, options: Serv
         raise RealGameError(f"the server wrote no game log (outputs in {work})")
     stats = game_stats(rcg, rcl if rcl.is_file() else None)
     reports = []
-    for side, c, o in zip("lr", (left, right), outcome["clients"], strict=True):
+    for side, c, o in zip("lr", (left, right), outcome["clients"][:2], strict=True):
         rep = ClientReport(team=c.team, kind=c.kind, side=side, connected=int(o.get("connected_total", 0)),
                            cpu_seconds=float(o.get("cpu_seconds", 0.0)), exit_codes=o.get("exit_codes", []))
         report = out / f"{c.team}-report.json"
