@@ -166,3 +166,42 @@ def test_no_offside_in_own_half_or_behind_the_ball() -> None:
     phys.place_ball(0.5, 0.0)
     phys.kick(3, 100.0, 0.0)
     assert m.ref.offside_candidates == []
+
+
+def _two_kick(m: Match, first: tuple[int, float], second: tuple[int, float]) -> None:
+    """Two players kick the ball in the same cycle (the first, then the second, each `(player, power)`,
+    straight at the top touch line), then the ball rolls out."""
+    m.phys.place_ball(10.0, -33.0)
+    m.phys.place_player(1, 10.0, -32.3, body_deg=-90.0)   # left 2, below the ball
+    m.phys.place_player(13, 10.6, -32.5, body_deg=-90.0)  # right 3, beside him
+    m.ref.prev_ball = (10.0, -33.0)
+    for i, power in (first, second):
+        assert m.phys.kick(i, power, 0.0) == "kick"
+    while m.playmode == "play_on" and m.time < 200:
+        m.cycle()
+
+
+@pytest.mark.parametrize("order", ["strong first", "strong last"])
+def test_of_two_kicks_in_one_cycle_the_stronger_is_the_last_touch(order) -> None:
+    # rcssserver's TouchRef::kickTaken: within one cycle the touch with the larger acceleration is the
+    # last touch, whichever came first (the server reads its clients in arrival order). The strong
+    # kick is right 3's: the ball goes out off him, a kick-in for the left. Ours took the last
+    # processed touch, so that the order the commands came in decided who got the kick-in.
+    m = playing()
+    strong, weak = (13, 100.0), (1, 5.0)
+    _two_kick(m, *((strong, weak) if order == "strong first" else (weak, strong)))
+    assert m.playmode == "kick_in_l"
+
+
+def test_a_collision_in_the_cycle_of_a_kick_does_not_take_the_last_touch() -> None:
+    # TouchRef::ballTouched: a collision counts with acceleration 0, after any kick of the same cycle
+    m = playing()
+    m.phys.place_ball(10.0, -33.0)
+    m.ref.prev_ball = (10.0, -33.0)
+    m.phys.last_kick_accel = 1.0
+    m.ref.touch_ref.kick_taken(13)  # right 3 kicked (the referee is told so, with his acceleration) ...
+    m.ref.touch_ref.ball_touched(1)  # ... then left 2 is bumped by the ball in the same cycle
+    assert m.ref.last_touched == 13
+    m.cycle()
+    m.ref.touch_ref.ball_touched(1)  # the next cycle, a touch of any strength is the last touch
+    assert m.ref.last_touched == 1

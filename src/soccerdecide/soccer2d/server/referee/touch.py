@@ -2,7 +2,13 @@
 (goal_l / goal_r for 50 + 1 stopped-clock cycles, then kick-off for the other side with the players put
 back into their own half); beyond the goal line otherwise a corner kick or a goal kick (by who
 touched it last); beyond a touch line a kick-in for the team that did not touch it last. No goal
-straight from an indirect free kick. As rcssserver's `TouchRef`."""
+straight from an indirect free kick. As rcssserver's `TouchRef`.
+
+The last touch of a cycle in which several players touched the ball is the one that accelerated it
+most (a collision counts as 0, so it takes the last touch only from another collision), whatever
+order the touches came in (`TouchRef::kickTaken` / `ballTouched` keep the time and the acceleration
+of the last touch): an attacker's dribble and a defender's tackle in one cycle near the goal line
+are the defender's touch, a corner kick or a kick-in for the attackers when the ball goes out."""
 
 from __future__ import annotations
 
@@ -33,6 +39,8 @@ class TouchRef(BaseReferee):
     def __init__(self, game: Referee) -> None:
         super().__init__(game)
         self.last_touched = -1
+        self.last_touched_time = 0  # when, and with what acceleration (`M_last_touched_time`, `_accel_r`)
+        self.last_touched_accel_r = 0.0
         self.after_goal_time = 0
         self.prev_ball = (0.0, 0.0)
         self.indirect_mode = False
@@ -49,19 +57,23 @@ class TouchRef(BaseReferee):
             self.indirect_mode = False
 
     def kick_taken(self, player: int) -> None:
-        self._touch(player)
+        self._touch(player, float(self.phys.last_kick_accel))
 
     def ball_touched(self, player: int) -> None:
-        self._touch(player)
+        self._touch(player, 0.0)
 
-    def _touch(self, i: int) -> None:
+    def _touch(self, i: int, accel_r: float) -> None:
         if abs(self.phys.ball_pos[0]) <= PITCH_LENGTH * 0.5 + self.phys.ball_size:
             if self.game.playmode == PLAY_ON and self.last_indirect_kicker >= 0 and self.last_indirect_kicker != i:
                 self.last_indirect_kicker = -1
                 self.indirect_mode = False
             if self.indirect_mode:
                 self.last_indirect_kicker = i
-            self.last_touched = i
+            now = self.game.time
+            if self.last_touched_time == now and self.last_touched_accel_r <= accel_r:
+                self.last_touched, self.last_touched_accel_r = i, accel_r
+            elif self.last_touched_time < now:
+                self.last_touched, self.last_touched_time, self.last_touched_accel_r = i, now, accel_r
 
     def analyse(self) -> None:
         self._analyse()
