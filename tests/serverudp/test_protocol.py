@@ -284,6 +284,28 @@ def test_trainer_needs_coach_mode_then_moves_and_looks():
         thread.join(5)
 
 
+def test_the_trainer_moving_the_ball_takes_it_from_a_goalie_who_holds_it():
+    # rcssserver's Coach::parse_move clears the ball catcher before it moves the ball: otherwise the
+    # next step puts the ball back in front of the goalie (a kick-in staged after a catch became a
+    # ball at the goalie's feet, and once a goal when the referee then cleared him past his line)
+    server, thread, _ = start_server("server::coach=true")
+    t, c = Raw(server.trainer_port), Raw(server.player_port)
+    try:
+        t.init("(init (version 19))")
+        c.init("(init PROBE (version 19))")
+        t.send("(move (player PROBE 1) -40 0)")
+        assert t.until("(ok") == "(ok move)"
+        server.phys.ball_catcher = 0  # PROBE 1 holds the ball (the server waits for his (done))
+        t.send("(move (ball) 30 34)")
+        assert t.until("(ok") == "(ok move)"
+        assert server.phys.ball_catcher == -1
+    finally:
+        t.close()
+        c.close()
+        server.match.ref.change_play_mode("time_over")
+        thread.join(5)
+
+
 def test_online_coach_changes_a_player_type_and_the_players_are_told():
     server, thread, _ = start_server()
     coach, mate, opp = Raw(server.olcoach_port), Raw(server.player_port), Raw(server.player_port)

@@ -735,6 +735,7 @@ class UdpServer:
                     nums = [float(v) for v in text[len("(ball)"):].split()]
                     if len(nums) not in (2, 3, 5):  # x y [angle [vx vy]] (`Coach::parse_move`; the angle unused)
                         return False
+                    phys.ball_catcher = -1  # `Coach::parse_move` takes the ball from a goalie who holds it
                     phys.place_ball(nums[0], nums[1], *(nums[3:5] if len(nums) == 5 else (0.0, 0.0)))
                 elif text.startswith("(player"):
                     head, _, rest = text.partition(")")
