@@ -4,10 +4,9 @@
     python benchmarks/diagnose_kickin_return.py run OUT 300   # the experiment: 300 trials, blocks of 25, real then ours
     python benchmarks/diagnose_kickin_return.py analyse OUT/real OUT/ours benchmarks/results/kickin_return_trials.jsonl
     python benchmarks/diagnose_kickin_return.py scenes RCG... > benchmarks/results/kickin_scenes.json
-    python benchmarks/diagnose_kickin_return.py play real|ours OUT FIRST COUNT [--record]  # trials FIRST..+COUNT-1
+    python benchmarks/diagnose_kickin_return.py play real|ours OUT FIRST COUNT   # trials FIRST..FIRST+COUNT-1
     python benchmarks/diagnose_kickin_return.py analyse OUT_REAL OUT_OURS [JSONL]
     python benchmarks/diagnose_kickin_return.py cycles OUT_REAL OUT_OURS TRIAL    # one trial, cycle by cycle
-    python benchmarks/diagnose_kickin_return.py heard OUT_REAL OUT_OURS   # what the takers received (--record)
     python benchmarks/diagnose_kickin_return.py outs RCG...   # natural games: kick-ins near the corner and why
 
 Why: 4 of the 6 offsides rcssserver called in 25 natural HELIOS-vs-HELIOS games were one move (a kick-in
@@ -37,8 +36,8 @@ row per trial and compares the servers: per binary outcome the rate with a 95 % 
 interval, McNemar's exact test on the paired trials (same trial in both servers) and Fisher's exact
 test on the totals; for the taker's cycles beyond the line the Wilcoxon signed-rank test on the pairs.
 `cycles` prints one trial cycle by cycle in both servers (the taker's commands and the referee's
-messages from the .rcl); `play --record` and `heard` compare what the takers received (librcsc's
-offline client logs).
+messages from the .rcl); `outs` counts, over natural games' logs, where the kick-ins near the corners
+come from.
 Not a benchmark (not run by `make bench`); docs/soccer2d.md ("Session 11, offsides") has its output.
 """
 
@@ -48,7 +47,6 @@ import importlib.util
 import json
 import math
 import random
-import re
 import socket
 import sys
 import time
@@ -194,20 +192,8 @@ def run_trainer(trials_path: Path, log_path: Path, period: int, host: str = "127
 
 # ------------------------------------------------------------------ one block of trials in one server
 
-def helios_recorded(team: str, stack, log_dir: Path):
-    """HELIOS-base as `realgame.helios` starts it, each player also writing every message it receives
-    (librcsc's `--offline_logging`: LOG_DIR/TEAM-UNUM.ocl), to read what the taker saw and heard."""
-    from soccerdecide.soccer2d.team.rcss.realgame import HOST, PORT, Client
-
-    log_dir.mkdir(parents=True, exist_ok=True)
-    argvs = tuple(tuple(stack.helios_player_argv(team, HOST, PORT, goalie=k == 0)
-                        + ["--offline_logging", "--log_dir", str(log_dir)]) for k in range(11))
-    return Client(team=team, kind="program", argvs=argvs, cwd=str(stack.helios_dir), stagger=0.05)
-
-
-def play(server: str, out: Path, first: int, count: int, period: int = PERIOD, record: bool = False) -> None:
-    """Trials first..first+count-1 of the seeded list in one game of `server` (real | ours); `record`:
-    the kicking team's players keep what they receive (OUT/FIRST/ocl/)."""
+def play(server: str, out: Path, first: int, count: int, period: int = PERIOD) -> None:
+    """Trials first..first+count-1 of the seeded list in one game of `server` (real | ours)."""
     from soccerdecide.cli.soccer2d_server_cmd import embedded_stack
     from soccerdecide.soccer2d.team.rcss.realgame import ServerOptions, helios, play_game, program
     from soccerdecide.soccer2d.team.rcss.stack import find_stack
@@ -224,8 +210,7 @@ def play(server: str, out: Path, first: int, count: int, period: int = PERIOD, r
         "server::half_time": cycles // 10})
     trainer = program("trainer", [sys.executable, str(Path(__file__).resolve()), "trainer",
                                   str(out / "trials.json"), str(out / "trainer.jsonl"), str(period)], players=0)
-    left = helios_recorded(TEAMS[0], stack, out / "ocl") if record else helios(TEAMS[0])
-    game = play_game(left, helios(TEAMS[1]), out_dir=out, name=server, stack=stack, options=options,
+    game = play_game(helios(TEAMS[0]), helios(TEAMS[1]), out_dir=out, name=server, stack=stack, options=options,
                      trainer=trainer)
     print(f"  {server} trials {first}-{first + count - 1}: {game.summary()}", flush=True)
 
@@ -459,56 +444,6 @@ def outs(paths: list[str]) -> dict:
     return c
 
 
-_SEEN_PLAYER = re.compile(r'\(\(p(?: "([^"]+)")?(?: (\d+))?(?: goalie)?\)([^()]*)\)')
-_TIME = re.compile(r"^\((see|sense_body|hear) (\d+)")
-
-
-def heard(out: Path, server: str) -> list[dict]:
-    """Per trial of the recorded blocks under OUT (`play ... --record`): what the taker received from
-    the staging to his kick (his .ocl): see messages, the team mates and opponents in them (named with
-    a number, named by team only, unnamed), the team mates' says he heard, the referee's messages."""
-    from soccerdecide.soccer2d.server.logs.reader import read_rcg
-
-    off = _offsides_module()
-    rows = []
-    for block in sorted(p for p in out.iterdir() if (p / "ocl").is_dir()):
-        shows = read_rcg(block / f"{server}.rcg").shows
-        starts = [json.loads(line) for line in (block / "trainer.jsonl").read_text().splitlines() if line.strip()]
-        msgs: dict[int, list[tuple[str, int, str]]] = {}
-        for unum in range(1, 12):
-            f = block / "ocl" / f"{TEAMS[0]}-{unum}.ocl"
-            if f.is_file():
-                msgs[unum] = [(m.group(1), int(m.group(2)), line) for line in f.read_text(errors="replace").splitlines()
-                              if (m := _TIME.match(line))]
-        for st in starts:
-            row = measure(shows, st["start"], st["period"], [], off)
-            if not row["taken"] or row["taker"] not in msgs:
-                continue
-            a, b = st["start"] + 1, row["kick_time"]
-            c = {"trial": st["trial"], "server": server, "cycles": b - a + 1, "sees": 0, "mates numbered": 0,
-                 "mates unnumbered": 0, "opponents numbered": 0, "opponents unnumbered": 0, "unnamed": 0,
-                 "mate says heard": 0, "referee": 0, "next": row["next"]}
-            for kind, t, line in msgs[row["taker"]]:
-                if not a <= t <= b:
-                    continue
-                if kind == "see":
-                    c["sees"] += 1
-                    for team, unum, _ in _SEEN_PLAYER.findall(line):
-                        who = "mates" if team == TEAMS[0] else "opponents" if team else None
-                        if who is None:
-                            c["unnamed"] += 1
-                        else:
-                            c[f"{who} {'numbered' if unum else 'unnumbered'}"] += 1
-                elif kind == "hear":
-                    parts = line.split()
-                    if len(parts) > 2 and parts[2] == "referee":
-                        c["referee"] += 1
-                    elif len(parts) > 3 and parts[3] == "our":
-                        c["mate says heard"] += 1
-            rows.append(c)
-    return rows
-
-
 def main(argv: list[str]) -> None:
     if argv[:1] == ["run"] and len(argv) == 3:
         for first in range(0, int(argv[2]), BLOCK):
@@ -524,8 +459,8 @@ def main(argv: list[str]) -> None:
     if argv[:1] == ["trainer"] and len(argv) == 4:
         run_trainer(Path(argv[1]), Path(argv[2]), int(argv[3]))
         return
-    if argv[:1] == ["play"] and len(argv) in (5, 6) and argv[1] in ("real", "ours") and argv[5:] in ([], ["--record"]):
-        play(argv[1], Path(argv[2]), int(argv[3]), int(argv[4]), record=argv[5:] == ["--record"])
+    if argv[:1] == ["play"] and len(argv) == 5 and argv[1] in ("real", "ours"):
+        play(argv[1], Path(argv[2]), int(argv[3]), int(argv[4]))
         return
     if argv[:1] == ["analyse"] and len(argv) in (3, 4):
         real, ours = analyse_dir(Path(argv[1]), "real"), analyse_dir(Path(argv[2]), "ours")
@@ -536,27 +471,10 @@ def main(argv: list[str]) -> None:
         for row in compare(real, ours):
             print(json.dumps(row))
         return
-    if argv[:1] == ["heard"] and len(argv) == 3:
-        from scipy.stats import wilcoxon
-
-        real, ours = heard(Path(argv[1]), "real"), heard(Path(argv[2]), "ours")
-        by = {(r["trial"], r["server"]): r for r in real + ours}
-        both = sorted({r["trial"] for r in real} & {r["trial"] for r in ours})
-        for key in ("cycles", "sees", "mates numbered", "mates unnumbered", "opponents numbered",
-                    "opponents unnumbered", "unnamed", "mate says heard", "referee"):
-            xa = [by[(t, "real")][key] / by[(t, "real")]["cycles"] for t in both]
-            xb = [by[(t, "ours")][key] / by[(t, "ours")]["cycles"] for t in both]
-            if key == "cycles":
-                xa, xb = [by[(t, "real")][key] for t in both], [by[(t, "ours")][key] for t in both]
-            p = wilcoxon(xa, xb).pvalue if any(x != y for x, y in zip(xa, xb, strict=True)) else 1.0
-            print(json.dumps({"per cycle" if key != "cycles" else "cycles staged-kick": key, "trials": len(both),
-                              "real": round(sum(xa) / max(len(xa), 1), 3), "ours": round(sum(xb) / max(len(xb), 1), 3),
-                              "Wilcoxon p": round(float(p), 4)}))
-        return
     if argv[:1] == ["cycles"] and len(argv) == 4:
         cycles(Path(argv[1]), Path(argv[2]), int(argv[3]))
         return
-    raise SystemExit("usage: diagnose_kickin_return.py scenes RCG... | play real|ours OUT FIRST COUNT [--record] | "
+    raise SystemExit("usage: diagnose_kickin_return.py run OUT N | scenes RCG... | play real|ours OUT FIRST COUNT | outs RCG... | "
                      "analyse OUT_REAL OUT_OURS [JSONL] | cycles OUT_REAL OUT_OURS TRIAL")
 
 
