@@ -172,21 +172,27 @@ def test_a_show_frame_keeps_the_udp_servers_attention_targets() -> None:
     assert show_line_from_physics(9, state, 6) == line
 
 
-def test_ctrl_c_on_the_match_command_keeps_the_game_and_says_where(tmp_path) -> None:
+@pytest.mark.parametrize("to_group", [False, True], ids=["to-the-process", "to-its-group"])
+def test_ctrl_c_on_the_match_command_keeps_the_game_and_says_where(tmp_path, to_group) -> None:
     """`soccerdecide soccer2d match --log g.rcg` interrupted: exit 130, one line naming the kept logs,
-    and the .rcg readable up to the cycle it stopped at."""
+    and the .rcg readable up to the cycle it stopped at. A terminal's Ctrl-C signals the whole process
+    group: the .rcg's writer process must not die of it (it did, and the .rcg was lost)."""
     from soccerdecide.soccer2d.server.logs.reader import read_rcg
 
     env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(SRC), os.environ.get("PYTHONPATH", "")]))
     proc = subprocess.Popen([sys.executable, "-m", "soccerdecide", "soccer2d", "match", "--left", "simple",
                              "--right", "simple", "--seed", "3", "--quiet", "--log", str(tmp_path / "g.rcg")],
-                            env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=tmp_path)
+                            env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=tmp_path,
+                            start_new_session=True)  # its own process group, as a terminal's foreground job
     for _ in range(1200):  # the game's logs exist (as temporary files) once the game has started
         if list(tmp_path.glob(".tmp-g.rcg.*")):
             break
         time.sleep(0.05)
     time.sleep(1.0)  # a few hundred cycles
-    proc.send_signal(signal.SIGINT)
+    if to_group:
+        os.killpg(proc.pid, signal.SIGINT)
+    else:
+        proc.send_signal(signal.SIGINT)
     out, err = proc.communicate(timeout=120)
     lines = err.decode().strip().splitlines()
     assert proc.returncode == 130, err

@@ -14,7 +14,9 @@ crash) the child reads to the end of the pipe, writes all it got, flushes and fs
 in the temporary file beside PATH, as a killed game leaves its `LogFile`'s temporary file (never a
 half-written file under PATH). `close` commits (the file appears under PATH when `close` returns;
 a game that raised closes its logs too, with the cycles it played: `Match.keep_interrupted_logs`);
-`abort` drops it, as `LogFile.abort` does.
+`abort` drops it, as `LogFile.abort` does. The child runs in its own session: a terminal's Ctrl-C
+signals the whole foreground process group, and a child that died of it lost the .rcg that the
+game's process was about to commit; so only its pipe (a commit, an abort, or the end) ends it.
 
 Frames: one kind byte, the payload's length (4 bytes, little-endian), the payload. `T` a text line
 (UTF-8); `S` a show (time, version, then the state's arrays' raw bytes, `_FIELDS` order, the counters, the
@@ -95,7 +97,8 @@ class ChildLogFile:
         env = dict(os.environ)
         env["PYTHONPATH"] = os.pathsep.join(p for p in (package_root, env.get("PYTHONPATH", "")) if p)
         self._proc = subprocess.Popen([sys.executable, "-m", "soccerdecide.soccer2d.server.logs.child",
-                                       str(self.path)], stdin=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+                                       str(self.path)], stdin=subprocess.PIPE, stderr=subprocess.PIPE, env=env,
+                                      start_new_session=True)  # a terminal's Ctrl-C must not kill it (below)
         self._fd = self._proc.stdin.fileno()
         with contextlib.suppress(OSError, ImportError):  # room for ~200 cycles: no wait for the child's start
             import fcntl
