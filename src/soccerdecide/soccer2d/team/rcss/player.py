@@ -84,15 +84,22 @@ class RemotePlayer:
         """The server runs in synch mode (server_param synch_mode): act on (think), answer (done)."""
         return bool(self.world.sp.synch_mode)
 
+    def _server_moved_on(self) -> bool:
+        """Synch mode: the next cycle's messages are waiting, so this think's answer would come too late;
+        then nothing is sent for it (the world model is told so) and it is counted in `late_cycles`."""
+        if not self.client.new_cycle_waiting():
+            return False
+        self.world.sent_commands("")
+        self.late_cycles += 1
+        return True
+
     def _act(self, *, synch: bool = False) -> None:
         """Decide and send this cycle's commands (synch: then `(done)`), unless the server moved on."""
         if self.agent is None:
             if synch:
                 self._send("(done)")
             return
-        if synch and self.client.new_cycle_waiting():  # the next cycle is already here: this think is stale
-            self.world.sent_commands("")
-            self.late_cycles += 1
+        if synch and self._server_moved_on():  # the next cycle is already here: this think is stale
             return
         commands = Commands()
         wm = self.world.world_model()
@@ -106,9 +113,7 @@ class RemotePlayer:
             said = ball_message(self.world)
             if said is not None:
                 text += f'(say "{said}")'
-        if synch and self.client.new_cycle_waiting():  # the server moved on while we decided: drop it all
-            self.world.sent_commands("")
-            self.late_cycles += 1
+        if synch and self._server_moved_on():  # it moved on while we decided: drop it all
             return
         self.world.sent_commands(text)
         if text:
