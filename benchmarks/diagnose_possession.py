@@ -13,7 +13,7 @@ those, where the ball was when the opponent took it:
   an opponent reached first);
 * the third of our last touch: our third (x < -17.5), midfield, their third.
 
-The holder rule is `game_stats`'s, repeated here to keep the turnovers' places (it counts only).
+The holder in each show is `game_stats`'s (`gamestats.ball_holder`).
 Not a benchmark (not run by `make bench`); docs/rcss2d.md ("The tenth round") has its output.
 """
 
@@ -25,7 +25,7 @@ from collections import Counter
 from pathlib import Path
 
 from soccerdecide.soccer2d.server.logs.rcg import read_rcg
-from soccerdecide.soccer2d.team.rcss.gamestats import _kickable_areas, game_stats
+from soccerdecide.soccer2d.team.rcss.gamestats import _kickable_areas, ball_holder, game_stats
 
 THIRD = 52.5 / 3.0
 
@@ -39,12 +39,10 @@ def losses(log) -> dict[str, Counter]:
         if show.playmode != "play_on":
             last = None
             continue
-        bx, by = show.ball[0], show.ball[1]
-        near = sorted((math.hypot(q.x - bx, q.y - by), q.side, q.unum) for q in show.players
-                      if math.hypot(q.x - bx, q.y - by) <= areas.get(q.type_id, 1.085))
-        if not near:
+        holder = ball_holder(show, areas)
+        if holder is None:
             continue
-        holder = near[0][1:]
+        bx, by = show.ball[0], show.ball[1]
         if last is not None and last[0] == "l" and holder[0] != "l":
             d = math.hypot(bx - last_xy[0], by - last_xy[1])
             out["distance"]["under 2 m" if d < 2.0 else "2-8 m" if d < 8.0 else "over 8 m"] += 1

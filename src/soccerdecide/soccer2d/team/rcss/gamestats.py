@@ -109,6 +109,15 @@ def _kickable_areas(log: RcgLog) -> dict[int, float]:
     return out
 
 
+def ball_holder(show, areas: dict[int, float]) -> tuple[str, int] | None:
+    """(side, unum) of the player who has the ball in this show: the nearest one within his type's
+    kickable area (`areas`: `_kickable_areas`), or None."""
+    bx, by = show.ball[0], show.ball[1]
+    near = [(d, p.side, p.unum) for p in show.players
+            if (d := math.hypot(p.x - bx, p.y - by)) <= areas.get(p.type_id, 1.085)]
+    return min(near)[1:] if near else None
+
+
 def _crosses_goal(x: float, y: float, vx: float, vy: float, decay: float, goal_x: float) -> bool:
     """Does a ball at (x, y) with velocity (vx, vy) reach the line x = goal_x between the posts + margin?"""
     if (goal_x - x) * vx <= 0.0 or abs(vx) < 1e-9:
@@ -137,7 +146,6 @@ def game_stats(rcg: str | Path | RcgLog, rcl: str | Path | RclLog | None = None)
     for show in log.shows:
         on = show.playmode == "play_on"
         bx, by = show.ball[0], show.ball[1]
-        near: list[tuple[float, str, int]] = []
         kicked: list[tuple[str, int]] = []
         close = {"l": False, "r": False}
         for p in show.players:
@@ -147,11 +155,8 @@ def game_stats(rcg: str | Path | RcgLog, rcl: str | Path | RclLog | None = None)
                 if key in prev_counts and c > prev_counts[key]:
                     kicked.append(key)
                 prev_counts[key] = c
-            d = math.hypot(p.x - bx, p.y - by)
-            if d <= NEAR_BALL:
+            if math.hypot(p.x - bx, p.y - by) <= NEAR_BALL:
                 close[p.side] = True
-            if d <= areas.get(p.type_id, 1.085):
-                near.append((d, p.side, p.unum))
         if not on:
             last_holder = None
             continue
@@ -163,11 +168,10 @@ def game_stats(rcg: str | Path | RcgLog, rcl: str | Path | RclLog | None = None)
             goal_x = 52.5 if side == "l" else -52.5
             if _crosses_goal(bx, by, show.ball[2], show.ball[3], decay, goal_x):
                 sides[side].shots += 1
-        if near:
-            near.sort()
-            _, side, unum = near[0]
+        holder = ball_holder(show, areas)
+        if holder is not None:
+            side = holder[0]
             sides[side].possession += 1
-            holder = (side, unum)
             if last_holder is not None and holder != last_holder:
                 if holder[0] == last_holder[0]:
                     sides[side].passes += 1

@@ -11,6 +11,7 @@ it is imported, so that this package never imports the engine.
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Callable
 
 from soccerdecide.errors import SoccerdecideError
@@ -71,30 +72,17 @@ def _scheme(name: str, arg: str | None) -> Team:
     return SchemeTeam(name)
 
 
-def _formation(name: str, arg: str | None) -> Team:
-    from soccerdecide.soccer2d.team.teams.formation import make
+def _made_by(module: str) -> TeamFactory:
+    """The factory of a team kind whose module (`teams/<module>.py`, imported when the kind is first
+    made) has its own `make(name, arg)`, which checks the argument."""
 
-    return make(name, arg)
+    def factory(name: str, arg: str | None) -> Team:
+        return importlib.import_module(f"soccerdecide.soccer2d.team.teams.{module}").make(name, arg)
+
+    return factory
 
 
 register_team("base", _base)
 register_team("scheme", _scheme)
-register_team("formation", _formation)
-
-
-def _cutback(name: str, arg: str | None) -> Team:
-    from soccerdecide.soccer2d.team.teams.cutback import make
-
-    return make(name, arg)
-
-
-register_team("cutback", _cutback)
-
-
-def _keeper(name: str, arg: str | None) -> Team:
-    from soccerdecide.soccer2d.team.teams.keeper import make
-
-    return make(name, arg)
-
-
-register_team("keeper", _keeper)
+for _kind in ("formation", "cutback", "keeper"):
+    register_team(_kind, _made_by(_kind))

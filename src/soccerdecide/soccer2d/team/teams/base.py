@@ -478,14 +478,7 @@ class BaseAgent:
         target = targets.get(i)
         if target is None:
             return False
-        ox, oy = float(v.pos[target, 0]), float(v.pos[target, 1])
-        gx, gy = -52.5 - ox, 0.0 - oy
-        gd = max(math.hypot(gx, gy), 1e-6)
-        ux, uy = bx - ox, by - oy
-        ud = max(math.hypot(ux, uy), 1e-6)
-        dx, dy = gx / gd + MARK_BALL_SIDE * ux / ud, gy / gd + MARK_BALL_SIDE * uy / ud
-        dd = max(math.hypot(dx, dy), 1e-6)
-        tx, ty = ox + MARK_GAP * dx / dd, oy + MARK_GAP * dy / dd
+        tx, ty = mark_point(float(v.pos[target, 0]), float(v.pos[target, 1]), bx, by)
         move_to(me, tx, ty, c, tolerance=0.7, face=(bx, by), omni=True)
         return True
 
@@ -705,17 +698,30 @@ def goalie_body(me: Me, bx: float, by: float) -> float:
     return a if abs(norm_deg(a - me.body)) <= abs(norm_deg(b - me.body)) else b
 
 
-def _mark_targets(v, bx: float, by: float, homes: dict[int, tuple[float, float]]) -> dict[int, int]:
-    """`BaseAgent.mark`'s greedy matching, marker -> opponent: the opponents in our zone (not the ball's
-    nearest, not the goalie), the nearest to our goal first, each to the free marker whose formation
-    place is nearest to him (within `MARK_MATCH`)."""
-    pos = v.pos_list
-    opps = [k for k in range(11, 22) if math.isfinite(pos[k][0]) and math.isfinite(pos[k][1])
-            and pos[k][0] < MARK_ZONE_X and math.hypot(pos[k][0] - bx, pos[k][1] - by) > 3.0 and not v.goalie[k]]
-    # the most dangerous first: the nearest to our goal
-    opps.sort(key=lambda o: math.hypot(pos[o][0] + 52.5, pos[o][1]))
-    targets: dict[int, int] = {}
-    for o in opps:
+def mark_point(ox: float, oy: float, bx: float, by: float, ball_side: float = MARK_BALL_SIDE) -> tuple[float, float]:
+    """Where the marker of the opponent at (ox, oy) stands: `MARK_GAP` from him toward our goal centre
+    and, weighted `ball_side` (the goal's weight is 1), toward the ball."""
+    gx, gy = -52.5 - ox, 0.0 - oy
+    gd = max(math.hypot(gx, gy), 1e-6)
+    ux, uy = bx - ox, by - oy
+    ud = max(math.hypot(ux, uy), 1e-6)
+    dx, dy = gx / gd + ball_side * ux / ud, gy / gd + ball_side * uy / ud
+    dd = max(math.hypot(dx, dy), 1e-6)
+    return ox + MARK_GAP * dx / dd, oy + MARK_GAP * dy / dd
+
+
+def zone_opponents(pos: list, goalie, bx: float, by: float) -> list[int]:
+    """The opponents to mark: seen, in our zone (x < `MARK_ZONE_X`), not on the ball (3 m), not the goalie."""
+    return [k for k in range(11, 22) if math.isfinite(pos[k][0]) and math.isfinite(pos[k][1])
+            and pos[k][0] < MARK_ZONE_X and math.hypot(pos[k][0] - bx, pos[k][1] - by) > 3.0 and not goalie[k]]
+
+
+def match_to_homes(pos: list, opps: list[int], homes: dict[int, tuple[float, float]],
+                   targets: dict[int, int]) -> dict[int, int]:
+    """Greedy matching into `targets` (marker -> opponent): the opponents `opps`, the nearest to our goal
+    first (the most dangerous), each to the free marker whose formation place in `homes` is nearest to
+    him (within `MARK_MATCH`)."""
+    for o in sorted(opps, key=lambda o: math.hypot(pos[o][0] + 52.5, pos[o][1])):
         ox, oy = pos[o]
         free = [(math.hypot(ox - hx, oy - hy), k) for k, (hx, hy) in homes.items() if k not in targets]
         free = [(d, k) for d, k in free if d <= MARK_MATCH]
@@ -724,6 +730,12 @@ def _mark_targets(v, bx: float, by: float, homes: dict[int, tuple[float, float]]
         _, k = min(free)
         targets[k] = o
     return targets
+
+
+def _mark_targets(v, bx: float, by: float, homes: dict[int, tuple[float, float]]) -> dict[int, int]:
+    """`BaseAgent.mark`'s greedy matching, marker -> opponent (`zone_opponents`, `match_to_homes`)."""
+    pos = v.pos_list
+    return match_to_homes(pos, zone_opponents(pos, v.goalie, bx, by), homes, {})
 
 
 def _charges(v, i: int, me: Me) -> bool:
@@ -783,10 +795,12 @@ class BaseTeam:
         self.defend = defend
         self.brains: list[TeamBrain] = []
 
+    agent_class: type[BaseAgent] = BaseAgent  # a variant team's agents (`keeper`), made with the same arguments
+
     def create_agents(self, side: str) -> list[BaseAgent]:
         brain = TeamBrain(own_kicks=self.defend)
         self.brains.append(brain)
-        return [BaseAgent(k, brain, self.action_selector, self.defend, self.offence) for k in range(11)]
+        return [self.agent_class(k, brain, self.action_selector, self.defend, self.offence) for k in range(11)]
 
     @property
     def decision_seconds(self) -> list[float]:

@@ -41,7 +41,6 @@ from soccerdecide.soccer2d.team.skills.intermediate import move_to
 from soccerdecide.soccer2d.team.skills.low import Me
 from soccerdecide.soccer2d.team.teams import base as B
 
-GOAL_X = -52.5
 PENALTY_SPOT = (-41.5, 0.0)
 GOAL_AREA_CORNER = (-47.0, 9.16)  # y mirrored to the ball's side
 CUTBACK_X = -36.0  # the ball deeper than this ...
@@ -102,8 +101,7 @@ def receiver_targets(pos: list, goalie: list, bx: float, by: float, markers: lis
     """Marker -> opponent: the opponents in the receiving zone first (nearest the ball's lane first),
     each to the nearest free marker by where he stands (within `RECEIVER_MATCH`); then the other
     opponents of the base team's zone as `base._mark_targets` matches them (formation places)."""
-    opps = [k for k in range(11, 22) if math.isfinite(pos[k][0]) and math.isfinite(pos[k][1])
-            and pos[k][0] < B.MARK_ZONE_X and math.hypot(pos[k][0] - bx, pos[k][1] - by) > 3.0 and not goalie[k]]
+    opps = B.zone_opponents(pos, goalie, bx, by)
     lx, ly = lane_point(bx, by)
     receivers = sorted((o for o in opps if in_receiving_zone(*pos[o])),
                        key=lambda o: math.hypot(pos[o][0] - lx, pos[o][1] - ly))
@@ -115,25 +113,7 @@ def receiver_targets(pos: list, goalie: list, bx: float, by: float, markers: lis
         free = [(d, k) for d, k in free if d <= RECEIVER_MATCH]
         if free:
             targets[min(free)[1]] = o
-    rest = sorted((o for o in opps if o not in receivers), key=lambda o: math.hypot(pos[o][0] + 52.5, pos[o][1]))
-    for o in rest:
-        ox, oy = pos[o]
-        free = [(math.hypot(ox - hx, oy - hy), k) for k, (hx, hy) in homes.items() if k not in targets]
-        free = [(d, k) for d, k in free if d <= B.MARK_MATCH]
-        if free:
-            targets[min(free)[1]] = o
-    return targets
-
-
-def mark_point(ox: float, oy: float, bx: float, by: float, ball_side: float) -> tuple[float, float]:
-    """`MARK_GAP` from the opponent at (ox, oy) toward our goal centre and, weighted `ball_side`, the ball."""
-    gx, gy = GOAL_X - ox, 0.0 - oy
-    gd = max(math.hypot(gx, gy), 1e-6)
-    ux, uy = bx - ox, by - oy
-    ud = max(math.hypot(ux, uy), 1e-6)
-    dx, dy = gx / gd + ball_side * ux / ud, gy / gd + ball_side * uy / ud
-    dd = max(math.hypot(dx, dy), 1e-6)
-    return ox + B.MARK_GAP * dx / dd, oy + B.MARK_GAP * dy / dd
+    return B.match_to_homes(pos, [o for o in opps if o not in receivers], homes, targets)
 
 
 def in_situation(w: WorldModel, plan: dict) -> bool:
@@ -212,7 +192,7 @@ class CutbackAgent(B.BaseAgent):
             return False
         ox, oy = v.pos_list[target]
         side = RECEIVER_BALL_SIDE if in_receiving_zone(ox, oy) else B.MARK_BALL_SIDE
-        tx, ty = mark_point(ox, oy, bx, by, side)
+        tx, ty = B.mark_point(ox, oy, bx, by, side)
         move_to(me, tx, ty, c, tolerance=0.7, face=(bx, by), omni=True)
         return True
 

@@ -44,9 +44,7 @@ class KeepPlanner(O.Planner):
 
     def keep_pass(self) -> O.Option | None:
         """The safe pass with the largest margin (ties: the farther up the field), or None."""
-        risky, self.risky = self.risky, O.PASS_MARGIN
-        kicks = self.pass_kicks()
-        self.risky = risky
+        kicks = self.pass_kicks(min_margin=O.PASS_MARGIN)
         if not kicks:
             return None
         tx, ty, margin, speed, several = max(kicks, key=lambda k: (k[2], O.field_value(k[0], k[1])))
@@ -75,13 +73,10 @@ class KeeperAgent(B.BaseAgent):
 class KeeperTeam(B.BaseTeam):
     """The base team (its defence, set plays and support runs) with `KeeperAgent`s."""
 
+    agent_class = KeeperAgent
+
     def __init__(self, name: str = "keeper") -> None:
         super().__init__(name)
-
-    def create_agents(self, side: str) -> list[B.BaseAgent]:
-        brain = B.TeamBrain(own_kicks=self.defend)
-        self.brains.append(brain)
-        return [KeeperAgent(k, brain, self.action_selector, self.defend, self.offence) for k in range(11)]
 
 
 def make(name: str, arg: str | None) -> KeeperTeam:

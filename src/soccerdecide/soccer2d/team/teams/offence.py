@@ -303,10 +303,11 @@ class Planner:
                 out.append(Option("shoot", value, HALF_LENGTH, ty, speed, several))
         return out
 
-    def pass_kicks(self) -> list[tuple[float, float, float, float, bool]]:
+    def pass_kicks(self, min_margin: float | None = None) -> list[tuple[float, float, float, float, bool]]:
         """(tx, ty, margin, first speed, two kicks) of every pass target (a team-mate's place and the
         points ahead of him) with its best kick: the one whose margin (`_races`) is largest, at least
-        `self.risky`."""
+        `min_margin` (default `self.risky`)."""
+        least = self.risky if min_margin is None else min_margin
         v = self.w.view
         bx, by = self.ball.x, self.ball.y
         targets: list[tuple[float, float, list[tuple[float, bool, int]]]] = []  # (tx, ty, its kicks)
@@ -349,7 +350,7 @@ class Planner:
             best = None
             for speed, several, r in kicks:
                 margin = margins[r]
-                if margin < self.risky:
+                if margin < least:
                     continue
                 if best is None or margin > best[0]:
                     best = (margin, speed, several)
