@@ -5,13 +5,18 @@ import time
 import pytest
 
 from soccerdecide.errors import SoccerdecideError
-from soccerdecide.soccer2d.server.commands import parse_command, split_message
+from soccerdecide.soccer2d.server.commands import (
+    BODY_COMMANDS,
+    keep_one_body_command,
+    parse_command,
+    split_message,
+)
 from soccerdecide.soccer2d.team.rcss.client import ServerLost, UdpClient, player_init
 from soccerdecide.soccer2d.team.rcss.player import RemotePlayer
 from soccerdecide.soccer2d.team.teams import make_team
 from tests.rcss.conftest import recorded
 
-BODY = {"dash", "turn", "kick", "catch", "move", "tackle"}
+BODY = set(BODY_COMMANDS)
 
 
 def _factory(world):
@@ -109,8 +114,41 @@ def test_synch_mode_acts_on_think_and_answers_done(replay_server):
     _run_to_end(player, server)
     assert len(server.cycles) == 5 and player.cycles == 5
     for got in server.cycles:
-        assert got[-1] == "(done)"  # commands first, then done, once per think
-        assert sum(c == "(done)" for c in got) == 1
+        got = [text for text in got if text != "(synch_see)"]  # sent once, after the init
+        # one datagram per think: the commands, then (done), as librcsc sends them; never the commands
+        # in one datagram and the (done) in a later one that the server could read a cycle late
+        assert len(got) == 1 and got[0].endswith("(done)") and got[0].count("(done)") == 1, got
+        assert got[0] != "(done)"  # the simple team acts every cycle
+
+
+class _TwoBodyCommands:
+    """A careless agent: a turn, then a dash, in the same cycle."""
+
+    def act(self, world, commands) -> None:
+        commands.turn(10.0)
+        commands.turn_neck(5.0)
+        commands.dash(80.0)
+
+
+def test_an_agent_that_queues_two_body_commands_sends_only_the_first_and_it_is_counted(replay_server):
+    real = recorded("player_protocol_v19.txt")
+    params = real[1].replace("(synch_mode 0)", "(synch_mode 1)")
+    cycle = [m for m in real if m.startswith("(sense_body")][:1] + [m for m in real if m.startswith("(see")][:1]
+    server = replay_server([real[0], params] + (cycle + ["(think)"]) * 3, wait_after="(think)", think_s=1.0)
+    client = UdpClient("127.0.0.1", server.port, loss_timeout=0.5)
+    player = RemotePlayer(client, "PROBE", lambda world: _TwoBodyCommands(), auto_view=False, auto_say=False)
+    _run_to_end(player, server)
+    answers = [[text for text in got if text != "(synch_see)"] for got in server.cycles]
+    assert answers == [["(turn 10)(turn_neck 5)(done)"]] * 3
+    assert player.extra_body_commands == 3 and player.report()["extra_body_commands"] == 3
+
+
+def test_keep_one_body_command_keeps_the_first_and_everything_else():
+    assert keep_one_body_command("(dash 100)(turn_neck 3)(kick 50 0)(say \"x\")(tackle 10 on)") == (
+        "(dash 100)(turn_neck 3)(say \"x\")", 2)
+    assert keep_one_body_command("(turn_neck 3)(change_view wide)") == ("(turn_neck 3)(change_view wide)", 0)
+    assert keep_one_body_command("") == ("", 0)
+    assert keep_one_body_command("(dash 100") == ("(dash 100", 0)  # unsplittable: the server answers it
 
 
 class _SlowOnCycleTwo:
@@ -152,6 +190,6 @@ def test_a_think_answered_after_the_server_moved_on_is_dropped_not_sent_late(rep
         assert len(body) <= 1, (cycle, got)
         # whatever the server received while waiting for cycle k was decided for cycle k
         assert all(c == ("turn", (float(cycle),)) for c in body), (cycle, got)
-        assert sum(text == "(done)" for text in got) == (1 if body else 0), (cycle, got)
+        assert sum(text.endswith("(done)") for text in got) == (1 if body else 0), (cycle, got)
     assert player.late_cycles >= 1
     assert sum(1 for got in server.cycles if got) >= 3  # it caught up and answered the later cycles

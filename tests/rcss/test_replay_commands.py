@@ -116,3 +116,14 @@ def _corpus() -> list[str]:
 
 
 _CORPUS = _corpus()
+
+
+def test_sessions_from_before_one_datagram_answers_are_joined_as_sent_now():
+    from soccerdecide.soccer2d.team.rcss.replay import joined_done
+
+    old = ["(init base (version 19))", "(synch_see)", "(done)", "(move -10 0)", "(done)", "(done)",
+           "(dash 100)(turn_neck 5)", "(done)", "(bye)"]
+    assert joined_done(old) == ["(init base (version 19))", "(synch_see)", "(done)", "(move -10 0)(done)",
+                                "(done)", "(dash 100)(turn_neck 5)(done)", "(bye)"]
+    new = ["(init base (version 19))", "(synch_see)", "(move -10 0)(done)", "(done)", "(bye)"]
+    assert joined_done(new) == new

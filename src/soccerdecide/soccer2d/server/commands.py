@@ -32,6 +32,8 @@ from soccerdecide.soccer2d.server.physics import (
 )
 
 BAD_KINDS = ("unknown", "out_of_range", "repeated", "not_allowed")
+# the commands of which the server executes one per cycle (the player's body acts once)
+BODY_COMMANDS = ("dash", "turn", "kick", "catch", "move", "tackle")
 _NUMBER = re.compile(r"^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$|^[+-]?(nan|inf)$", re.I)
 # name -> (number of numeric arguments: min, max), bounds per argument (server parameter names)
 _SIGNATURES: dict[str, tuple[int, int]] = {
@@ -103,6 +105,33 @@ def parse_command(group: str) -> tuple[str, tuple] | None:
             return name, (rest,)
         return name, (rest,) if rest else ()
     return None
+
+
+def command_name(group: str) -> str:
+    """`"(dash 100 30)"` -> `"dash"`: the first word of one command group."""
+    return group[1:].split(" ", 1)[0].rstrip(")").strip()
+
+
+def keep_one_body_command(text: str) -> tuple[str, int]:
+    """The message with only its first body command (`BODY_COMMANDS`), and how many were dropped.
+
+    The server executes one body command per cycle; librcsc's `ActionEffector` likewise holds a single
+    body command per cycle. A message the parser cannot split is returned as it is (the server will
+    answer it with an error, which callers report)."""
+    groups = split_message(text)
+    if not groups:
+        return text, 0
+    kept: list[str] = []
+    dropped = 0
+    have_body = False
+    for group in groups:
+        if command_name(group) in BODY_COMMANDS:
+            if have_body:
+                dropped += 1
+                continue
+            have_body = True
+        kept.append(group)
+    return ("".join(kept) if dropped else text), dropped
 
 
 class CommandExecutor:

@@ -28,11 +28,10 @@ from collections import Counter
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-from soccerdecide.soccer2d.server.commands import parse_command, split_message
+from soccerdecide.soccer2d.server.commands import BODY_COMMANDS, command_name, parse_command, split_message
 from soccerdecide.soccer2d.server.logs.rcg import RcgLog, read_rcg
 from soccerdecide.soccer2d.server.logs.rcl import RclLog, read_rcl
 
-BODY_COMMANDS = ("dash", "turn", "kick", "catch", "move", "tackle")
 GOAL_HALF_WIDTH = 7.01
 SHOT_MARGIN = 1.0
 NEAR_BALL = 3.0
@@ -235,7 +234,7 @@ def _command_stats(rcl: RclLog, log: RcgLog, sides: dict[str, SideStats]) -> Non
         groups = split_message(e.text) or []
         key = (e.time, e.stoppage, e.team, e.unum)
         for g in groups:
-            name = g[1:].split(" ", 1)[0].rstrip(")")
+            name = command_name(g)
             if name in BODY_COMMANDS:
                 step_body[key] += 1
                 first_body.setdefault(key, name)

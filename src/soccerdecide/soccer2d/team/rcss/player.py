@@ -1,14 +1,18 @@
 """Run one of our agents as a player on rcssserver: messages in, one set of commands per cycle out.
 
 Synch mode: the server sends `(think)` when a cycle's sensing is complete and waits for `(done)`;
-we act then. The server waits at most about a second (rcssserver's "Someone missed a cycle"); if it
-has moved on before our answer is sent (the next cycle's messages are already waiting), the stale
-command set and its `(done)` are dropped, not sent: sent late they would be executed in the next
-cycle beside that cycle's own commands (two body commands in one step), and the late `(done)` would
-count as the next cycle's, so every later answer would arrive one cycle late too. A dropped cycle is
-counted (`late_cycles`). Real-time mode: we act on each new `sense_body` (it opens the cycle). Either way at
-most one command set is sent per simulation cycle, and the world model is told what was sent (its
-prediction of the next step uses it).
+we act then, and send the cycle's commands and `(done)` in ONE datagram, as librcsc does
+(`ActionEffector::makeCommand`): the server reads both in the same cycle or both in the next, never
+the commands in time and the `(done)` late (a late `(done)` would count as the next cycle's, so the
+server would not wait for that cycle's answer, which could then land a cycle later beside the next
+one). The server waits at most about a second (rcssserver's "Someone missed a cycle"; it says so only
+after kick-off); if it has moved on before our answer is sent (the next cycle's messages are already
+waiting), the stale answer is dropped, not sent: sent late it would be executed in the next cycle
+beside that cycle's own commands (two body commands in one step). A dropped cycle is counted
+(`late_cycles`). Real-time mode: we act on each new `sense_body` (it opens the cycle). Either way at
+most one command set is sent per simulation cycle, with at most one body command in it (an agent that
+queued more has the extra ones dropped and counted, `extra_body_commands`: the server would execute
+only the first), and the world model is told what was sent (its prediction of the next step uses it).
 
 The view width is this layer's choice (`view.choose_view_width`) unless the agent sent its own
 `change_view`; so is the ball message to team-mates (`comm.ball_message`) unless the agent says
@@ -23,7 +27,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from soccerdecide.soccer2d.server.agent import Agent, Commands
-from soccerdecide.soccer2d.server.commands import format_command
+from soccerdecide.soccer2d.server.commands import format_command, keep_one_body_command
 from soccerdecide.soccer2d.team.rcss.client import ServerLost, UdpClient, player_init
 from soccerdecide.soccer2d.team.rcss.comm import ball_message
 from soccerdecide.soccer2d.team.rcss.messages import Other, SenseBody
@@ -58,6 +62,7 @@ class RemotePlayer:
         self.agent: Agent | None = None
         self.cycles = 0
         self.late_cycles = 0  # synch mode: thinks answered too late (the server had moved on), dropped
+        self.extra_body_commands = 0  # body commands the agent queued beyond a cycle's first, not sent
         self.recorder = recorder
         self.auto_view = auto_view
         self.auto_say = auto_say
@@ -94,7 +99,7 @@ class RemotePlayer:
         return True
 
     def _act(self, *, synch: bool = False) -> None:
-        """Decide and send this cycle's commands (synch: then `(done)`), unless the server moved on."""
+        """Decide and send this cycle's commands (synch: `(done)` in the same datagram), unless the server moved on."""
         if self.agent is None:
             if synch:
                 self._send("(done)")
@@ -113,13 +118,14 @@ class RemotePlayer:
             said = ball_message(self.world)
             if said is not None:
                 text += f'(say "{said}")'
+        text, extra = keep_one_body_command(text)
+        self.extra_body_commands += extra
         if synch and self._server_moved_on():  # it moved on while we decided: drop it all
             return
         self.world.sent_commands(text)
-        if text:
-            self._send(text)
-        if synch:
-            self._send("(done)")
+        message = text + "(done)" if synch else text
+        if message:
+            self._send(message)
         self.cycles += 1
 
     def step(self, max_cycles: int | None = None) -> PlayerResult | None:
@@ -146,7 +152,8 @@ class RemotePlayer:
         """What this player saw of the server: messages by kind, errors, warnings, unparsed ones."""
         st = self.client.stats
         return {"unum": self.world.unum, "side": self.world.side, "cycles": self.cycles,
-                "late_cycles": self.late_cycles, "received": dict(st.received), "sent": st.sent, "errors": dict(st.errors),
+                "late_cycles": self.late_cycles,
+                "extra_body_commands": self.extra_body_commands, "received": dict(st.received), "sent": st.sent, "errors": dict(st.errors),
                 "warnings": dict(st.warnings), "unparsed": st.unparsed, "foreign": st.foreign,
                 "unparsed_examples": st.unparsed_examples[:5]}
 

@@ -23,11 +23,10 @@ import math
 from dataclasses import dataclass
 
 from soccerdecide.angles import wrap_deg as norm_deg
-from soccerdecide.soccer2d.server.commands import parse_command, split_message
+from soccerdecide.soccer2d.server.commands import BODY_COMMANDS, parse_command, split_message
 from soccerdecide.soccer2d.server.params import PlayerType, ServerParams
 from soccerdecide.soccer2d.server.physics import dash_dir_rate, kick_effective_power
 
-BODY = ("dash", "turn", "kick", "catch", "move", "tackle")
 _D2R = math.pi / 180.0
 
 
@@ -48,7 +47,7 @@ class SentCommands:
             if parsed is None:
                 break  # the server drops the rest of the message
             name, args = parsed
-            if name in BODY and body is None:
+            if name in BODY_COMMANDS and body is None:
                 body = (name, args)
             elif name == "turn_neck" and neck is None:
                 neck = float(args[0])

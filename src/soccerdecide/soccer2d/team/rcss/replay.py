@@ -26,7 +26,7 @@ from pathlib import Path
 from soccerdecide.errors import SoccerdecideError
 from soccerdecide.soccer2d.team.rcss.client import ClientStats, ServerLost, UdpClient
 from soccerdecide.soccer2d.team.rcss.player import RemotePlayer
-from soccerdecide.soccer2d.team.rcss.session import SessionRecorder, read_session
+from soccerdecide.soccer2d.team.rcss.session import DONE, SessionRecorder, read_session
 
 _PEER = ("127.0.0.1", 6000)
 
@@ -79,15 +79,30 @@ class Recording:
 
     @property
     def cycles(self) -> int:
-        """Decisions taken (the `(done)` answers to `(think)`)."""
-        return sum(1 for s in self.sent if s == "(done)")
+        """Decisions taken (the answers to `(think)`, which end with `(done)`)."""
+        return sum(1 for s in self.sent if s.endswith(DONE))
+
+
+def joined_done(sent: list[str]) -> list[str]:
+    """The sends of a session as the client frames them now: a cycle's commands and its `(done)` in one
+    datagram. Sessions recorded before sent them as two (the commands, then a lone `(done)`); those
+    are joined, so that they still replay byte for byte (the commands themselves are unchanged)."""
+    if any(s.endswith(DONE) and s != DONE for s in sent):
+        return sent  # already one datagram per answer
+    out: list[str] = []
+    for s in sent:
+        if s == DONE and out and not out[-1].endswith(DONE) and not out[-1].startswith(("(init ", "(synch_see)")):
+            out[-1] += DONE
+        else:
+            out.append(s)
+    return out
 
 
 def load_recording(path: str | Path) -> Recording:
     """Read a session file; a clear one-line error when it does not start with a player's init."""
     path = Path(path)
     items = read_session(path)
-    sent = [t for k, t in items if k == "s"]
+    sent = joined_done([t for k, t in items if k == "s"])
     if not sent or not sent[0].startswith("(init "):
         raise SoccerdecideError(f"{path}: not a player session (its first sent message is not an init)")
     init = sent[0]

@@ -21,6 +21,8 @@ from soccerdecide.angles import wrap_deg
 from soccerdecide.soccer2d.team.rcss.messages import GlobalView, InitReply, Other, See, parse_message
 from soccerdecide.soccer2d.team.rcss.world import RemoteWorld
 
+DONE = "(done)"  # a synch-mode answer ends with it (the same datagram as the cycle's commands)
+
 
 class SessionRecorder:
     """Every message of one player's connection, in order: `r TEXT` received, `s TEXT` sent."""
@@ -85,14 +87,18 @@ def replay_world(path: str | Path) -> list[CycleError]:
     out: list[CycleError] = []
     saw = False
     have_truth = False
-    for kind, text in read_session(path):
+    items = read_session(path)
+    # sessions before commands and (done) shared one datagram sent a lone "(done)" after the commands
+    merged = any(k == "s" and t.endswith(DONE) and t != DONE for k, t in items)
+    for kind, text in items:
         if kind == "s":
             if text.startswith("(init "):
                 team = text.split()[1]
                 model.team = truth.team = team
-            elif text != "(done)":
-                model.sent_commands(text)
-                truth.sent_commands(text)
+            elif merged or text != DONE:
+                commands = text.removesuffix(DONE)
+                model.sent_commands(commands)
+                truth.sent_commands(commands)
             continue
         msg = parse_message(text)
         if isinstance(msg, InitReply):
