@@ -102,3 +102,16 @@ def test_world_view_cache_tells_the_confidence():
     view = w.team_view()
     assert view.cache["ball_count"] >= 1000 and (view.cache["counts"] >= 1000).all()
     assert np.isnan(view.cache["last_ball"]).all()
+
+
+def test_a_step_with_two_body_commands_is_found_and_shown(tmp_path):
+    import gzip
+
+    rcl = HELIOS.with_name("helios_vs_helios_ulg6_first500.rcl.gz")
+    lines = gzip.open(rcl, "rt").read().splitlines(keepends=True)
+    late = "200,0\tRecv HELIOS_A_5: (dash 55)(done)\n"  # a second answer in step 200, as a late one lands
+    at = next(i for i, line in enumerate(lines) if line.startswith("200,0\tRecv HELIOS_A_5: "))
+    (tmp_path / "x.rcl").write_text("".join(lines[: at + 1] + [late] + lines[at + 1:]))
+    s = game_stats(HELIOS, tmp_path / "x.rcl")
+    assert s.left.max_body_per_step == 2 and s.left.extra_body_examples == ["200,0 HELIOS_A_5: (dash 55)(done)"]
+    assert s.right.max_body_per_step == 1 and s.right.extra_body_examples == []

@@ -44,7 +44,9 @@ def check_our_side(game: RealGame, side: str) -> None:
         assert p["cycles"] + p["late_cycles"] >= CYCLES - 5
     assert st.players_in_rcl == 11
     assert st.illegal == 0, st.illegal_examples
-    assert st.max_body_per_step <= 1
+    # on failure: the rcl lines, and per player (late answers dropped, extra body commands dropped)
+    assert st.max_body_per_step <= 1, (st.extra_body_examples, game.missed_cycles,
+                                       {u: (p["late_cycles"], p.get("extra_body_commands")) for u, p in rep.players.items()})
     assert st.dash_share > 0.4, dict(st.body_commands)
 
 

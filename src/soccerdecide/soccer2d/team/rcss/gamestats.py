@@ -13,7 +13,8 @@ Definitions (all on `play_on` cycles unless said otherwise):
   with nobody else touching it in between; `turnovers`: it went from ours to theirs.
 * body commands (from the .rcl): the first of `dash turn kick catch move tackle` a player sends in a
   (time, stoppage) step; `turn_share` = turns / body commands in play_on steps; `max_body_per_step`
-  the most body commands one player sent in one step (the server executes only the first);
+  the most body commands one player sent in one step (the server executes only the first), with
+  the .rcl lines that made a step exceed one (`extra_body_examples`);
   `illegal` the command groups the server would reject (`commands.parse_command`) or whose
   arguments it would bound (out of range), with examples.
 
@@ -55,6 +56,7 @@ class SideStats:
     body_commands: Counter = field(default_factory=Counter)  # play_on steps
     body_commands_all: Counter = field(default_factory=Counter)
     max_body_per_step: int = 0
+    extra_body_examples: list[str] = field(default_factory=list)  # steps with more than one (rcl lines)
     illegal: int = 0
     illegal_examples: list[str] = field(default_factory=list)
     players_in_rcl: int = 0
@@ -238,6 +240,8 @@ def _command_stats(rcl: RclLog, log: RcgLog, sides: dict[str, SideStats]) -> Non
             if name in BODY_COMMANDS:
                 step_body[key] += 1
                 first_body.setdefault(key, name)
+                if step_body[key] > 1 and len(st.extra_body_examples) < 10:
+                    st.extra_body_examples.append(f"{e.time},{e.stoppage} {e.team}_{e.unum}: {e.text[:120]}")
     for (t, s, team, _unum), name in first_body.items():
         st = by_team[team]
         st.body_commands_all[name] += 1
