@@ -108,7 +108,8 @@ def test_a_step_with_two_body_commands_is_found_and_shown(tmp_path):
     import gzip
 
     rcl = HELIOS.with_name("helios_vs_helios_ulg6_first500.rcl.gz")
-    lines = gzip.open(rcl, "rt").read().splitlines(keepends=True)
+    with gzip.open(rcl, "rt") as f:
+        lines = f.read().splitlines(keepends=True)
     late = "200,0\tRecv HELIOS_A_5: (dash 55)(done)\n"  # a second answer in step 200, as a late one lands
     at = next(i for i, line in enumerate(lines) if line.startswith("200,0\tRecv HELIOS_A_5: "))
     (tmp_path / "x.rcl").write_text("".join(lines[: at + 1] + [late] + lines[at + 1:]))
