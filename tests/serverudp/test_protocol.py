@@ -637,3 +637,30 @@ def test_a_server_stopped_by_an_exception_keeps_its_logs(tmp_path):
     assert lines[0] == "ULG6" and lines[1].startswith("(server_param ") and lines[2].startswith("(player_param ")
     assert len([line for line in lines if line.startswith("(player_type ")]) == 18
     assert str(rcg) in err.value.__notes__[0]
+
+
+def test_the_trainer_and_the_online_coaches_are_in_the_rcl_as_rcssserver_logs_them(tmp_path):
+    # rcssserver's Logger::writeCoachLog / writeOnlineCoachLog: every message received, init included
+    from soccerdecide.soccer2d.server.logs.rcl import read_rcl
+
+    server, thread, _ = start_server("server::coach=true", "server::text_logging=true",
+                                     f"server::text_log_dir={tmp_path}", "server::text_log_compression=0",
+                                     "server::text_log_fixed=true", "server::text_log_fixed_name=probe")
+    t, coach, mate = Raw(server.trainer_port), Raw(server.olcoach_port), Raw(server.player_port)
+    try:
+        t.init("(init (version 19))")
+        mate.init("(init AA (version 18))")
+        coach.init("(init AA (version 18))")
+        t.send("(move (ball) 10 5)")
+        assert t.until("(ok") == "(ok move)"
+        coach.send("(change_player_type 1 3)")
+        assert coach.until("(ok change") == "(ok change_player_type 1 3)"
+        t.send("(change_mode time_over)")
+        thread.join(10)
+    finally:
+        for c in (t, coach, mate):
+            c.close()
+    rcl = read_rcl(next(tmp_path.glob("*.rcl")))
+    coaches = [(e.team, e.text) for e in rcl if e.kind == "coach"]  # team None: the trainer
+    assert coaches == [(None, "(init (version 19))"), ("AA", "(init AA (version 18))"), (None, "(move (ball) 10 5)"),
+                       ("AA", "(change_player_type 1 3)"), (None, "(change_mode time_over)")]

@@ -61,6 +61,14 @@ class RclWriter:
     def player(self, time: int, stoppage: int, team: str, unum: int, text: str) -> None:
         self._pending.append(f"{time},{stoppage}\tRecv {team}_{unum}: {text}")
 
+    def coach(self, time: int, stoppage: int, text: str) -> None:
+        """A message of the trainer (offline coach), as rcssserver's `Logger::writeCoachLog`."""
+        self._pending.append(f"{time},{stoppage}\tRecv Coach: {text}")
+
+    def online_coach(self, time: int, stoppage: int, team: str, text: str) -> None:
+        """A message of a team's online coach, as rcssserver's `Logger::writeOnlineCoachLog`."""
+        self._pending.append(f"{time},{stoppage}\tRecv {team}_Coach: {text}")
+
     def flush(self) -> None:
         if self._pending:
             self.file.write_line("\n".join(self._pending))

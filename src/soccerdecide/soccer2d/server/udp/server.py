@@ -511,6 +511,7 @@ class UdpServer:
             reply = f"(init {side} ok)"
         self.coaches.append(c)
         self.sel.register(c.sock, selectors.EVENT_READ, (kind, c))
+        self._log_coach(c, text)
         c.send(reply)
         for msg in init_messages(self.sp_sent, self.match.pp, self.match.player_types, version):
             c.send(msg)
@@ -532,7 +533,18 @@ class UdpServer:
                          f"{rad_to_ideg(float(phys.body[i]))} {rad_to_ideg(float(phys.neck[i]))})")
         return f"({head} {self.match.time} " + " ".join(items) + ")"
 
+    def _log_coach(self, c: CoachClient, text: str) -> None:
+        """The coach's message in the .rcl (`Recv Coach:` for the trainer, `Recv TEAM_Coach:`), as received."""
+        m = self.match
+        if m.rcl is None:
+            return
+        if c.side is None:
+            m.rcl.coach(m.time, m.ref.stoppage, text)
+        else:
+            m.rcl.online_coach(m.time, m.ref.stoppage, c.team, text)
+
     def coach_message(self, c: CoachClient, text: str) -> None:
+        self._log_coach(c, text)
         groups = split_message(text)
         if not groups:
             self._error(c)
