@@ -12,7 +12,7 @@ from soccerdecide.soccer2d.server.commands import (
     split_message,
 )
 from soccerdecide.soccer2d.team.rcss.client import ServerLost, UdpClient, player_init
-from soccerdecide.soccer2d.team.rcss.player import RemotePlayer
+from soccerdecide.soccer2d.team.rcss.player import ANSWER_DEADLINE_S, RemotePlayer
 from soccerdecide.soccer2d.team.teams import make_team
 from tests.rcss.conftest import recorded
 
@@ -179,7 +179,8 @@ def test_a_think_answered_after_the_server_moved_on_is_dropped_not_sent_late(rep
                      re.sub(r"^\(see \d+", f"(see {t}", see), "(think)"]
     server = replay_server(messages, wait_after="(think)", think_s=0.5)
     client = UdpClient("127.0.0.1", server.port, loss_timeout=1.5)
-    player = RemotePlayer(client, "PROBE", lambda world: _SlowOnCycleTwo(slow_s=1.2),
+    # 0.8 s: within our answer deadline (1 s), past this server's wait: the look-ahead catches it
+    player = RemotePlayer(client, "PROBE", lambda world: _SlowOnCycleTwo(slow_s=0.8),
                           auto_view=False, auto_say=False)
     _run_to_end(player, server)
     assert len(server.cycles) == 7
@@ -193,3 +194,37 @@ def test_a_think_answered_after_the_server_moved_on_is_dropped_not_sent_late(rep
         assert sum(text.endswith("(done)") for text in got) == (1 if body else 0), (cycle, got)
     assert player.late_cycles >= 1
     assert sum(1 for got in server.cycles if got) >= 3  # it caught up and answered the later cycles
+
+
+def _numbered_cycles(n: int) -> list[str]:
+    import re
+
+    real = recorded("player_protocol_v19.txt")
+    params = real[1].replace("(synch_mode 0)", "(synch_mode 1)")
+    sense = next(m for m in real if m.startswith("(sense_body"))
+    see = next(m for m in real if m.startswith("(see"))
+    messages = [real[0], params]
+    for t in range(1, n + 1):
+        messages += [re.sub(r"^\(sense_body \d+", f"(sense_body {t}", sense),
+                     re.sub(r"^\(see \d+", f"(see {t}", see), "(think)"]
+    return messages
+
+
+@pytest.mark.parametrize("deadline", [ANSWER_DEADLINE_S, None])
+def test_an_answer_ready_near_the_servers_deadline_is_dropped(replay_server, deadline):
+    # rcssserver gives up 1.25 s after (think); an answer ready then may reach it just after it moved
+    # on, unseen by the look-ahead (the next cycle's messages are not out yet), and land a cycle late.
+    # So an answer not ready within ANSWER_DEADLINE_S (1 s) is dropped even though this server would
+    # still wait (1.5 s); without a deadline (offline replays) it is sent.
+    server = replay_server(_numbered_cycles(4), wait_after="(think)", think_s=1.5)
+    client = UdpClient("127.0.0.1", server.port, loss_timeout=2.0)
+    player = RemotePlayer(client, "PROBE", lambda world: _SlowOnCycleTwo(slow_s=1.1), auto_view=False,
+                          auto_say=False, answer_deadline_s=deadline)
+    _run_to_end(player, server)
+    assert len(server.cycles) == 4
+    if deadline is None:
+        assert server.cycles[1] == ["(turn 2)(done)"] and player.late_cycles == 0
+    else:
+        assert server.cycles[1] == [] and player.late_cycles == 1
+    assert [server.cycles[k] for k in (0, 2, 3)] == [["(synch_see)", "(turn 1)(done)"], ["(turn 3)(done)"],
+                                                     ["(turn 4)(done)"]]

@@ -8,8 +8,10 @@ server would not wait for that cycle's answer, which could then land a cycle lat
 one). The server waits at most about a second (rcssserver's "Someone missed a cycle"; it says so only
 after kick-off); if it has moved on before our answer is sent (the next cycle's messages are already
 waiting), the stale answer is dropped, not sent: sent late it would be executed in the next cycle
-beside that cycle's own commands (two body commands in one step). A dropped cycle is counted
-(`late_cycles`). Real-time mode: we act on each new `sense_body` (it opens the cycle). Either way at
+beside that cycle's own commands (two body commands in one step). Looking is not enough near the
+deadline (the server may give up between our look and our send), so an answer not ready within
+`ANSWER_DEADLINE_S` of the `(think)` is dropped too: the server then misses this player for one cycle,
+which is what a late answer costs anyway. A dropped cycle is counted (`late_cycles`). Real-time mode: we act on each new `sense_body` (it opens the cycle). Either way at
 most one command set is sent per simulation cycle, with at most one body command in it (an agent that
 queued more has the extra ones dropped and counted, `extra_body_commands`: the server would execute
 only the first), and the world model is told what was sent (its prediction of the next step uses it).
@@ -23,6 +25,7 @@ lines, gzip) for replaying the world model offline.
 from __future__ import annotations
 
 import contextlib
+import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -47,13 +50,21 @@ class PlayerResult:
     reason: str
 
 
+# rcssserver waits 25 * 50 ms for the (done)s after sending (think) (`Stadium::doSendThink`); an answer
+# ready later than this is dropped rather than risk it landing in the next cycle
+ANSWER_DEADLINE_S = 1.0
+
+
 class RemotePlayer:
-    """One agent connected to the server."""
+    """One agent connected to the server. `answer_deadline_s`: see the module docstring (None: no
+    deadline, for offline replays, where no server waits)."""
 
     def __init__(self, client: UdpClient, team: str, agent_factory: Callable[[RemoteWorld], Agent], *,
                  version: int = 19, goalie: bool = False, recorder: SessionRecorder | None = None,
-                 auto_view: bool = True, use_fullstate: bool = True, auto_say: bool = True) -> None:
+                 auto_view: bool = True, use_fullstate: bool = True, auto_say: bool = True,
+                 answer_deadline_s: float | None = ANSWER_DEADLINE_S) -> None:
         self.client = client
+        self.answer_deadline_s = answer_deadline_s
         self.team = team
         self.version = version
         self.goalie = goalie
@@ -98,8 +109,19 @@ class RemotePlayer:
         self.late_cycles += 1
         return True
 
-    def _act(self, *, synch: bool = False) -> None:
-        """Decide and send this cycle's commands (synch: `(done)` in the same datagram), unless the server moved on."""
+    def _too_late(self, think_at: float | None) -> bool:
+        """Synch mode: the answer is ready past the deadline after its (think) arrived (dropped, counted)."""
+        if think_at is None or self.answer_deadline_s is None:
+            return False
+        if time.monotonic() - think_at <= self.answer_deadline_s:
+            return False
+        self.world.sent_commands("")
+        self.late_cycles += 1
+        return True
+
+    def _act(self, *, synch: bool = False, think_at: float | None = None) -> None:
+        """Decide and send this cycle's commands (synch: `(done)` in the same datagram), unless the
+        server moved on or the answer came too late (`think_at`: when the (think) arrived)."""
         if self.agent is None:
             if synch:
                 self._send("(done)")
@@ -120,7 +142,7 @@ class RemotePlayer:
                 text += f'(say "{said}")'
         text, extra = keep_one_body_command(text)
         self.extra_body_commands += extra
-        if synch and self._server_moved_on():  # it moved on while we decided: drop it all
+        if synch and (self._server_moved_on() or self._too_late(think_at)):  # moved on while we decided
             return
         self.world.sent_commands(text)
         message = text + "(done)" if synch else text
@@ -136,10 +158,11 @@ class RemotePlayer:
             return PlayerResult(self.cycles, str(exc))
         if msg is None:
             return None
+        arrived = time.monotonic()
         self.world.update(msg)
         if self.synch:
             if isinstance(msg, Other) and msg.head == "think":
-                self._act(synch=True)
+                self._act(synch=True, think_at=arrived)
         elif isinstance(msg, SenseBody):  # real time: sense_body opens each cycle
             self._act()
         if self.world.playmode == "time_over":
