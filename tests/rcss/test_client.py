@@ -167,17 +167,7 @@ def test_a_think_answered_after_the_server_moved_on_is_dropped_not_sent_late(rep
     # rcssserver waits about a second for (done), then moves on ("Someone missed a cycle"). Sent late,
     # the answer would be executed in the next cycle beside that cycle's own commands, and its (done)
     # would end the next cycle's wait, leaving every later answer a cycle late.
-    import re
-
-    real = recorded("player_protocol_v19.txt")
-    params = real[1].replace("(synch_mode 0)", "(synch_mode 1)")
-    sense = next(m for m in real if m.startswith("(sense_body"))
-    see = next(m for m in real if m.startswith("(see"))
-    messages = [real[0], params]
-    for t in range(1, 8):
-        messages += [re.sub(r"^\(sense_body \d+", f"(sense_body {t}", sense),
-                     re.sub(r"^\(see \d+", f"(see {t}", see), "(think)"]
-    server = replay_server(messages, wait_after="(think)", think_s=0.5)
+    server = replay_server(_numbered_cycles(7), wait_after="(think)", think_s=0.5)
     client = UdpClient("127.0.0.1", server.port, loss_timeout=1.5)
     # 0.8 s: within our answer deadline (1 s), past this server's wait: the look-ahead catches it
     player = RemotePlayer(client, "PROBE", lambda world: _SlowOnCycleTwo(slow_s=0.8),
