@@ -24,7 +24,9 @@ another of our team kinds (`formation`, the base team with HELIOS-base's formati
 team with a cut-back guard and a goalie who keeps his line; `scheme`, ...):
 its row replaced, or added under the base row. `REALGAME_SEED=N` gives game k the
 heterogeneous player types of seed N + k (the server's own noise is clock-seeded), so that two versions of
-a team meet the same players.
+a team meet the same players. `REALGAME_COACH=1` gives our team its online coach (`rcss/coach.py`: the
+types by role before the kick-off) and `REALGAME_HELIOS_COACH=1` HELIOS-base its `sample_coach` (which
+`start-helios.sh` does not start); the row says so (`base + coach vs HELIOS + coach`).
 """
 
 from __future__ import annotations
@@ -45,6 +47,8 @@ CLUSTER = os.environ.get("REALGAME_CLUSTER", "")  # tcp://HOST:PORT or local:N: 
 # game k's heterogeneous player types from seed REALGAME_SEED + k (the server's own noise is clock-seeded),
 # so that two versions of a team meet the same players; unset: the server's choice
 SEED = os.environ.get("REALGAME_SEED", "")
+OUR_COACH = os.environ.get("REALGAME_COACH", "") == "1"  # our online coach (types by role)
+HELIOS_COACH = os.environ.get("REALGAME_HELIOS_COACH", "") == "1"  # HELIOS-base's sample_coach
 
 
 def _ci(values: list[float]) -> str:
@@ -163,7 +167,7 @@ def _one_row(kind: str = "base") -> str:
     earlier = re.search(r"the other rows are from the full run of ([^.]+UTC)", body[0])
     if earlier:  # a re-measure of a re-measure: the other rows are still from that full run
         old_date = earlier.group(1)
-    label = f"{kind} vs HELIOS"
+    label = f"{kind}{' + coach' if OUR_COACH else ''} vs HELIOS{' + coach' if HELIOS_COACH else ''}"
     lines = []
     for ln in body[0].rstrip().split("\n"):
         if ln.startswith(f"Re-measured: the {label} row"):  # the other rows' notes stay
@@ -172,7 +176,8 @@ def _one_row(kind: str = "base") -> str:
             continue  # the blank line that followed it
         lines.append(ln)
     print(f"real games into {OUT}", flush=True)
-    row = _row(label, _games(f"{kind.replace(':', '_')}-helios", ours(kind), helios(), GAMES))
+    name = f"{kind.replace(':', '_')}{'-coach' if OUR_COACH else ''}-helios{'-coach' if HELIOS_COACH else ''}"
+    row = _row(label, _games(name, ours(kind, coach=OUR_COACH), helios(coach=HELIOS_COACH), GAMES))
     now = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     if any(ln.startswith(f"| {label} |") for ln in lines):
         lines = [row if ln.startswith(f"| {label} |") else ln for ln in lines]
@@ -180,10 +185,11 @@ def _one_row(kind: str = "base") -> str:
         lines.insert(next(k for k, ln in enumerate(lines) if ln.startswith("| base vs HELIOS |")) + 1, row)
     at = next(k for k, ln in enumerate(lines) if ln.startswith("| HELIOS vs HELIOS"))
     lines.insert(at + 1, "")
-    seeds = f" REALGAME_SEED={SEED}" if SEED else ""
+    seeds = (f" REALGAME_SEED={SEED}" if SEED else "") + (" REALGAME_COACH=1" if OUR_COACH else "") \
+        + (" REALGAME_HELIOS_COACH=1" if HELIOS_COACH else "")
     lines.insert(at + 2, f"Re-measured: the {label} row at {now} (`REALGAME_ONLY={kind}{seeds} make bench "
                          f"ONLY=realgame`, logs in `{OUT}`); the other rows are from the full run of {old_date}"
-                         + (" unless a note here says otherwise." if kind != "base" else "."))
+                         + (" unless a note here says otherwise." if label != "base vs HELIOS" else "."))
     return "\n".join(lines)
 
 

@@ -23,6 +23,10 @@ def add_play_command(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--ignore-fullstate", action="store_true",
                    help="build the world model from see and sense_body even when the server sends fullstate "
                         "(to compare the two)")
+    p.add_argument("--coach", action="store_true",
+                   help="connect our online coach too: it gives the players heterogeneous types by role before "
+                        "the kick-off (the fastest to the centre forward and centre backs first, as HELIOS-base's)")
+    p.add_argument("--coach-port", type=int, default=None, help="the server's online coach port (default: PORT + 2)")
     p.set_defaults(func=run_play)
 
 
@@ -43,12 +47,16 @@ def run_play(args: argparse.Namespace) -> int:
     try:
         run = play_team(host, int(port), args.team, args.policy, players=args.players, goalie=args.goalie,
                         version=args.version, max_cycles=args.cycles, record_dir=args.record,
-                        use_fullstate=not args.ignore_fullstate)
+                        use_fullstate=not args.ignore_fullstate, coach=args.coach, coach_port=args.coach_port)
     except KeyboardInterrupt:
         print("interrupted: every player said (bye)")
         return 130
     if args.report:
         _write_report(args.report, args.team, run)
+    if run.coach is not None:
+        c = run.coach
+        said = c.error or f"{c.accepted} of {len(c.assigned)} types taken"
+        print("coach: " + " ".join(f"{u}:{t}" for u, t in sorted(c.assigned.items())) + f" ({said})")
     for unum, result in sorted(run.results.items()):
         print(f"player {unum}: {result.cycles} cycles, {result.reason}")
     if run.errors:
@@ -70,5 +78,8 @@ def _write_report(path: str, team: str, run) -> None:
         result = run.results.get(unum)
         players[str(unum)] = dict(rep, result=result.reason if result else None, error=run.errors.get(unum))
     with atomic_write(path) as f:
-        f.write(json.dumps({"team": team, "players": players, "errors": {str(k): v for k, v in run.errors.items()}},
-                           indent=1))
+        coach = None if run.coach is None else {
+            "side": run.coach.side, "assigned": {str(u): t for u, t in run.coach.assigned.items()},
+            "answers": {str(u): a for u, a in run.coach.answers.items()}, "error": run.coach.error}
+        f.write(json.dumps({"team": team, "players": players, "errors": {str(k): v for k, v in run.errors.items()},
+                            "coach": coach}, indent=1))

@@ -70,7 +70,7 @@ def _value(tok: Any) -> Any:
 
 @dataclass(frozen=True)
 class InitReply:
-    side: str | None  # 'l' / 'r' for players; None for a trainer's "(init ok)"
+    side: str | None  # 'l' / 'r' for players and online coaches ("(init l ok)"); None for a trainer's "(init ok)"
     unum: int | None
     playmode: str | None
     reconnect: bool = False
@@ -477,6 +477,8 @@ def _typed(text: str, sx: list | None) -> Message:
         if head in ("init", "reconnect"):
             if body and body[0] == "ok":
                 return InitReply(None, None, None)
+            if len(body) == 2 and body[0] in ("l", "r") and body[1] == "ok":  # an online coach's "(init l ok)"
+                return InitReply(str(body[0]), None, None)
             if body[0] not in ("l", "r"):
                 raise ValueError(f"side must be l or r, not ({_flat(body[0])})")
             return InitReply(str(body[0]), _unum(body[1]), str(body[2]) if len(body) > 2 else None,

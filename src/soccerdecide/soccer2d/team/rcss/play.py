@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from soccerdecide.soccer2d.team.rcss.client import ServerLost, UdpClient
+from soccerdecide.soccer2d.team.rcss.coach import CoachReport, run_coach
 from soccerdecide.soccer2d.team.rcss.player import PlayerResult, RemotePlayer
 from soccerdecide.soccer2d.team.rcss.session import SessionRecorder
 from soccerdecide.soccer2d.team.rcss.world import RemoteWorld
@@ -26,6 +27,7 @@ class TeamRun:
     results: dict[int, PlayerResult] = field(default_factory=dict)
     errors: dict[int, str] = field(default_factory=dict)
     reports: dict[int, dict] = field(default_factory=dict)
+    coach: CoachReport | None = None
 
 
 def _agent_factory(policy: str, team_name: str) -> Callable[[RemoteWorld], object]:
@@ -42,8 +44,9 @@ def _agent_factory(policy: str, team_name: str) -> Callable[[RemoteWorld], objec
 def play_team(host: str, port: int, team: str, policy: str, *, players: int = 11, goalie: bool = True,
               version: int = 19, loss_timeout: float = 2.0, max_cycles: int | None = None,
               stop: threading.Event | None = None, record_dir: str | Path | None = None,
-              use_fullstate: bool = True) -> TeamRun:
-    """Connect `players` agents (the first as goalie when `goalie`) and play until the game ends."""
+              use_fullstate: bool = True, coach: bool = False, coach_port: int | None = None) -> TeamRun:
+    """Connect `players` agents (the first as goalie when `goalie`) and play until the game ends;
+    `coach`: our online coach on `coach_port` (default `port + 2`, as rcssserver's 6000 / 6002)."""
     stop = stop or threading.Event()
     factory = _agent_factory(policy, team)
     run = TeamRun()
@@ -80,6 +83,9 @@ def play_team(host: str, port: int, team: str, policy: str, *, players: int = 11
     threads = [threading.Thread(target=loop, args=(p,), daemon=True) for p in remote]
     for t in threads:
         t.start()
+    if coach:  # the players answer their thinks meanwhile: the server does not wait for a coach without eye
+        run.coach = run_coach(host, coach_port if coach_port is not None else port + 2, team,
+                              players=tuple(int(p.world.unum) for p in remote), version=version)
     try:
         for t in threads:
             while t.is_alive():

@@ -16,8 +16,9 @@ the logs (`out_dir/NAME.rcg`, `.rcl`, text, uncompressed), `GameStats` read from
 client the CPU seconds of its processes (`wait4`) and, for our team, each player's report
 (messages received, `(error ...)` / `(warning ...)` replies, unparsed messages, cycles played).
 
-Clients: `ours(policy)` (our `soccer2d play` in its own process, 11 players, the first the goalie),
-`helios()` (11 HELIOS-base `sample_player` processes, as `start-helios.sh` starts them),
+Clients: `ours(policy)` (our `soccer2d play` in its own process, 11 players, the first the goalie;
+`coach=True` adds our online coach), `helios()` (11 HELIOS-base `sample_player` processes, as
+`start-helios.sh` starts them; `coach=True` adds HELIOS-base's `sample_coach`, as its own start.sh does),
 `program(team, argv)` (any command; `{host}`, `{port}`, `{team}` in argv are filled in).
 `play_game(..., trainer=program("trainer", argv, players=0))` starts one more program after both teams
 have connected, e.g. a trainer on port 6001 that stages situations (needs `server::coach=true` and,
@@ -48,6 +49,7 @@ from soccerdecide.soccer2d.team.rcss.gamestats import GameStats, game_stats
 from soccerdecide.soccer2d.team.rcss.stack import RealStack, find_stack, namespace_prefix
 
 HOST, PORT = "127.0.0.1", 6000
+OLCOACH_PORT = PORT + 2  # rcssserver's online coach port (server::olcoach_port 6002)
 LOG_NAME = "rcssserver"
 
 
@@ -70,25 +72,29 @@ class Client:
     cwd: str | None = None
     stagger: float = 0.0  # seconds between starting two processes of the client
     extra_args: tuple[str, ...] = ()
+    coach: bool = False  # helios: start HELIOS-base's online coach after its players (ours: `--coach`)
 
 
 def ours(policy: str = "base", team: str | None = None, *, record: bool = False, use_fullstate: bool = True,
-         extra_args: tuple[str, ...] = ()) -> Client:
+         coach: bool = False, extra_args: tuple[str, ...] = ()) -> Client:
     """Our team (`soccerdecide soccer2d play --policy POLICY --goalie`), one process, 11 players.
 
     `record=True` keeps every message each player received and sent (`out_dir/TEAM-sessions/`), for
     replaying the world model offline; `use_fullstate=False` makes the players build their world
-    from see/sense_body even when the server sends fullstate (to compare the two).
+    from see/sense_body even when the server sends fullstate (to compare the two); `coach=True` adds our
+    online coach (heterogeneous types by role before the kick-off, `rcss/coach.py`).
     """
     name = team or policy.partition(":")[0]
     args = tuple(extra_args) + (("--record", "{out}/" + name + "-sessions") if record else ()) \
-        + (() if use_fullstate else ("--ignore-fullstate",))
-    return Client(team=name, kind="ours", policy=policy, extra_args=args)
+        + (() if use_fullstate else ("--ignore-fullstate",)) + (("--coach",) if coach else ())
+    return Client(team=name, kind="ours", policy=policy, extra_args=args, coach=coach)
 
 
-def helios(team: str = "HELIOS") -> Client:
-    """HELIOS-base from the shared stack: 11 `sample_player` processes, the first the goalie."""
-    return Client(team=team, kind="helios", stagger=0.05)
+def helios(team: str = "HELIOS", *, coach: bool = False) -> Client:
+    """HELIOS-base from the shared stack: 11 `sample_player` processes, the first the goalie, as
+    `start-helios.sh` starts them; `coach=True` adds its `sample_coach` (as helios-base's own start.sh
+    does), which gives the players the fastest types by role before the kick-off."""
+    return Client(team=team, kind="helios", stagger=0.05, coach=coach)
 
 
 def program(team: str, argv: list[str] | tuple[str, ...], players: int = 11) -> Client:
@@ -226,8 +232,10 @@ class RealGame:
 def _argvs(client: Client, stack: RealStack, out_dir: Path) -> tuple[list[list[str]], str | None]:
     fill = {"host": HOST, "port": str(PORT), "team": client.team, "out": str(out_dir)}
     if client.kind == "helios":
-        return ([stack.helios_player_argv(client.team, HOST, PORT, goalie=k == 0) for k in range(client.players)],
-                str(stack.helios_dir))
+        argvs = [stack.helios_player_argv(client.team, HOST, PORT, goalie=k == 0) for k in range(client.players)]
+        if client.coach:  # after its players, as start.sh; it is not a player, so not counted as one
+            argvs.append(stack.helios_coach_argv(client.team, HOST, OLCOACH_PORT))
+        return argvs, str(stack.helios_dir)
     if client.kind == "ours":
         argv = [sys.executable, "-m", "soccerdecide", "soccer2d", "play", "--server", f"{HOST}:{PORT}",
                 "--team", client.team, "--policy", client.policy or "base", "--goalie",

@@ -76,6 +76,12 @@ class RealStack:
                 "--config_dir", "formations-dt", "-h", host, "-p", str(port), "-t", team]
         return argv + (["-g"] if goalie else [])
 
+    def helios_coach_argv(self, team: str, host: str, port: int) -> list[str]:
+        """HELIOS-base's online coach, as its own `start.sh` starts it (cwd = helios_dir; `port`: the
+        server's online coach port, 6002). It gives the players their types (`doFirstSubstitute`)."""
+        return [str(self.helios_dir / "sample_coach"), "--coach-config", "coach.conf", "-h", host, "-p", str(port),
+                "-t", team]
+
     @cached_property
     def _lib_fix(self) -> Path | None:
         """A folder of real links for a lib/ whose links were flattened into text files, or None."""
