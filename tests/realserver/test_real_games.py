@@ -31,7 +31,7 @@ CYCLES = 300
 
 
 
-def check_our_side(game: RealGame, side: str) -> None:
+def check_our_side(game: RealGame, side: str, cycles: int = CYCLES) -> None:
     rep = game.left if side == "l" else game.right
     st = game.stats.side(side)
     assert rep.connected == 11
@@ -41,7 +41,7 @@ def check_our_side(game: RealGame, side: str) -> None:
         assert not p["errors"] and not p["warnings"], (unum, p["errors"], p["warnings"])
         assert p["unparsed"] == 0, p["unparsed_examples"]
         # every think answered: in time, or dropped as too late after the server moved on (a loaded machine)
-        assert p["cycles"] + p["late_cycles"] >= CYCLES - 5
+        assert p["cycles"] + p["late_cycles"] >= cycles - 5
     assert st.players_in_rcl == 11
     assert st.illegal == 0, st.illegal_examples
     # on failure: the rcl lines, and per player (late answers dropped, extra body commands dropped)
@@ -120,3 +120,24 @@ def test_bad_options_are_refused_before_starting(tmp_path):
         ServerOptions(cycles=301).argv(tmp_path, tmp_path)
     with pytest.raises(Exception, match="both teams are called"):
         play_game(ours("base"), ours("base"), out_dir=tmp_path)
+
+
+def test_our_coach_gives_the_types_helios_coach_gives_by_role(real_stack, tmp_path):
+    """Our coach is HELIOS-base's first substitution for our roles: on the same seeded types both
+    coaches hand out the same types in the same order of roles, and the players keep them."""
+    import json
+
+    from soccerdecide.soccer2d.server.logs.rcg import read_rcg
+    from soccerdecide.soccer2d.team.rcss.coach import ROLE_PRIORITY
+
+    helios_priority = (11, 2, 3, 10, 9, 6, 4, 5, 7, 8)  # SampleCoach::doFirstSubstitute, wing players first
+    game = play_game(ours("base", "ours", coach=True), helios(coach=True), out_dir=tmp_path,
+                     options=ServerOptions(cycles=100, player_seed=7))
+    coach = json.loads(next(tmp_path.rglob("*ours-report.json")).read_text())["coach"]
+    assert coach["error"] is None and all(a.startswith("(ok ") for a in coach["answers"].values()), coach
+    show = next(s for s in read_rcg(game.rcg).shows if s.time >= 20)  # after the kick-off
+    types = {(p.side, p.unum): p.type_id for p in show.players}
+    assert types[("l", 1)] == types[("r", 1)] == 0
+    assert [types[("l", u)] for u in ROLE_PRIORITY] == [types[("r", u)] for u in helios_priority]
+    assert {str(u): types[("l", u)] for u in range(1, 12)} == coach["assigned"]
+    check_our_side(game, "l", cycles=100)
