@@ -105,7 +105,9 @@ def state(page) -> dict:
     return page.evaluate("window.trainer.state")
 
 
-def wait_for(page, js: str, timeout_ms: int = 10_000) -> None:
+def wait_for(page, js: str, timeout_ms: int = 30_000) -> None:
+    """Wait for the page's state; generous, because a loaded CI machine (load average 28 measured)
+    once took more than 10 s to load a model. A bound on the user's wait, not a speed measurement."""
     page.wait_for_function(js, timeout=timeout_ms)
 
 
