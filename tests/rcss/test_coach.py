@@ -118,3 +118,13 @@ def test_generated_types_differ_in_speed_by_a_fifth():
     """Why a coach matters: rcssserver's random types span a wide range of top speeds."""
     speeds = [type_speed(t).real_speed_max for t in generate_player_types(ServerParams(), PlayerParams(), 5)]
     assert max(speeds) / min(speeds) > 1.2
+
+
+def test_the_realgame_command_says_what_the_coach_got():
+    from soccerdecide.cli.soccer2d_realgame_cmd import coach_line
+
+    ok = {"assigned": {"1": 0, "10": 8}, "answers": {"1": "(ok change_player_type 1 0)",
+                                                     "10": "(warning no_subs_left)"}, "error": None}
+    assert coach_line(ok) == "coach: types 1:0 10:8 (1 of 2 taken)"
+    refused = {"assigned": {}, "answers": {}, "error": "SoccerdecideError: server refused it"}
+    assert coach_line(refused) == "coach: types  (SoccerdecideError: server refused it)"

@@ -22,6 +22,9 @@ def add_realgame_command(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--ignore-fullstate", action="store_true",
                    help="our players build their world from see/sense_body even with --fullstate (to compare)")
     p.add_argument("--player-seed", type=int, default=None, help="player::random_seed: the heterogeneous types")
+    p.add_argument("--coach", choices=("none", "left", "right", "both"), default="none",
+                   help="which teams bring their online coach (ours: types by role; helios: its sample_coach, "
+                        "which start-helios.sh does not start; default none)")
     p.add_argument("--server-option", action="append", default=[], metavar="server::NAME=VALUE",
                    help="any further server option (repeatable)")
     p.add_argument("--json", metavar="FILE", default=None, help="also write the statistics as JSON here")
@@ -31,16 +34,24 @@ def add_realgame_command(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run_realgame)
 
 
-def client_for(spec: str, team: str | None = None, *, record: bool = False, use_fullstate: bool = True):
-    """A `realgame` client from a CLI team spec: `helios` or one of our team kinds."""
+def client_for(spec: str, team: str | None = None, *, record: bool = False, use_fullstate: bool = True,
+               coach: bool = False):
+    """A `realgame` client from a CLI team spec: `helios` or one of our team kinds (with its coach)."""
     import soccerdecide.engine.soccer2d  # noqa: F401  (registers the model:PATH team)
     from soccerdecide.soccer2d.team.rcss.realgame import helios, ours
     from soccerdecide.soccer2d.team.teams import make_team
 
     if spec == "helios":
-        return helios(team or "HELIOS")
+        return helios(team or "HELIOS", coach=coach)
     make_team(spec, team)  # an unknown kind or a bad model file: one line before anything starts
-    return ours(spec, team, record=record, use_fullstate=use_fullstate)
+    return ours(spec, team, record=record, use_fullstate=use_fullstate, coach=coach)
+
+
+def coach_line(coach: dict) -> str:
+    """`coach: types 1:0 10:8 ... (11 of 11 taken)` from our team's report, or the coach's error."""
+    taken = sum(1 for a in coach["answers"].values() if a.startswith("(ok "))
+    said = coach["error"] or f"{taken} of {len(coach['assigned'])} taken"
+    return "coach: types " + " ".join(f"{u}:{t}" for u, t in coach["assigned"].items()) + f" ({said})"
 
 
 def run_realgame(args: argparse.Namespace) -> int:
@@ -59,8 +70,10 @@ def run_realgame(args: argparse.Namespace) -> int:
     lk, rk = args.left.partition(":")[0], args.right.partition(":")[0]
     same = lk == rk
     fs_ok = not args.ignore_fullstate
-    left = client_for(args.left, f"{lk}_A" if same else None, record=args.record, use_fullstate=fs_ok)
-    right = client_for(args.right, f"{rk}_B" if same else None, record=args.record, use_fullstate=fs_ok)
+    left = client_for(args.left, f"{lk}_A" if same else None, record=args.record, use_fullstate=fs_ok,
+                      coach=args.coach in ("left", "both"))
+    right = client_for(args.right, f"{rk}_B" if same else None, record=args.record, use_fullstate=fs_ok,
+                       coach=args.coach in ("right", "both"))
     fs = {"none": (False, False), "left": (True, False), "right": (False, True), "both": (True, True)}[args.fullstate]
     options = ServerOptions(cycles=args.cycles, fullstate=fs, player_seed=args.player_seed, extra=extra)
     stack = None
@@ -78,6 +91,8 @@ def run_realgame(args: argparse.Namespace) -> int:
               f"possession {st.possession} cycles, body commands {dict(st.body_commands)}, illegal {st.illegal}, "
               f"most body commands in one step {st.max_body_per_step}"
               + (f", server errors {rep.server_errors}, warnings {rep.server_warnings}" if rep.kind == "ours" else ""))
+        if rep.coach is not None:
+            print(f"  {'':10s} {coach_line(rep.coach)}")
     print(f"logs: {game.rcg} {game.rcl}")
     if game.result_line:
         print(f"result line: {game.result_line}")

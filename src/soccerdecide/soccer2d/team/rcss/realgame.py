@@ -150,6 +150,7 @@ class ClientReport:
     cpu_seconds: float
     exit_codes: list[int | None]
     players: dict[int, dict] = field(default_factory=dict)  # our team: per-player report
+    coach: dict | None = None  # our team's coach: {"side", "assigned", "answers", "error"} (play --coach)
 
     @property
     def server_errors(self) -> int:
@@ -315,7 +316,9 @@ def play_game(left: Client, right: Client, *, out_dir: str | Path, options: Serv
                            cpu_seconds=float(o.get("cpu_seconds", 0.0)), exit_codes=o.get("exit_codes", []))
         report = out / f"{c.team}-report.json"
         if c.kind == "ours" and report.is_file():
-            rep.players = {int(k): v for k, v in json.loads(report.read_text()).get("players", {}).items()}
+            doc = json.loads(report.read_text())
+            rep.players = {int(k): v for k, v in doc.get("players", {}).items()}
+            rep.coach = doc.get("coach")
             report.replace(out / f"{name}.{c.team}-report.json")
         reports.append(rep)
     lines = outcome.get("server", {}).get("lines", [])
