@@ -24,7 +24,9 @@ another of our team kinds (`formation`, the base team with HELIOS-base's formati
 team with a cut-back guard and a goalie who keeps his line; `scheme`, ...):
 its row replaced, or added under the base row. `REALGAME_SEED=N` gives game k the
 heterogeneous player types of seed N + k (the server's own noise is clock-seeded), so that two versions of
-a team meet the same players.
+a team meet the same players. `REALGAME_PAIRED=OTHER` (with `REALGAME_ONLY=KIND`) plays KIND's game k and
+then OTHER's game k on the same seed, alternating, and notes OTHER's games beside KIND's row with the
+paired goal differences (a paired t-test and a sign test over the pairs both played to the end).
 """
 
 from __future__ import annotations
@@ -45,6 +47,10 @@ CLUSTER = os.environ.get("REALGAME_CLUSTER", "")  # tcp://HOST:PORT or local:N: 
 # game k's heterogeneous player types from seed REALGAME_SEED + k (the server's own noise is clock-seeded),
 # so that two versions of a team meet the same players; unset: the server's choice
 SEED = os.environ.get("REALGAME_SEED", "")
+# with REALGAME_ONLY=KIND: KIND's game k and then this team kind's game k on the same seed, alternating (a
+# paired control played in the same hour); KIND's row is written, the control's games in a note with the
+# paired goal differences
+PAIRED = os.environ.get("REALGAME_PAIRED", "")
 
 
 def _ci(values: list[float]) -> str:
@@ -76,6 +82,43 @@ def _games(label: str, left, right, n: int) -> list:
         print(f"  {label} {k}: {game.summary()}" + (f"  DROPPED: {lost}" if lost else ""), flush=True)
         games.append(game)
     return games
+
+
+def _paired_games(kind: str, other: str, n: int) -> tuple[list, list]:
+    """Game k of `kind`, then game k of `other` on the same player seed, for k < n (one at a time)."""
+    from soccerdecide.soccer2d.team.rcss.realgame import helios, ours
+
+    first, second = [], []
+    for k in range(n):
+        seed = int(SEED) + k if SEED else None
+        for team, out in ((kind, first), (other, second)):
+            label = f"{team.replace(':', '_')}-helios"
+            game = _game(label, ours(team), helios(), k, OUT, CYCLES, seed)
+            lost = game.lost_server()
+            print(f"  {label} {k}: {game.summary()}" + (f"  DROPPED: {lost}" if lost else ""), flush=True)
+            out.append(game)
+    return first, second
+
+
+def _paired_note(kind: str, other: str, games: list, control: list) -> str:
+    """The control's scores and the paired goal differences (kind - other) over the pairs both valid."""
+    from scipy import stats
+
+    diffs = [(a.score[0] - a.score[1]) - (b.score[0] - b.score[1]) for a, b in zip(games, control, strict=True)
+             if not a.lost_server() and not b.lost_server()]
+    scores = " ".join(f"{g.score[0]}-{g.score[1]}" + (" (dropped)" if g.lost_server() else "") for g in control)
+    note = f"Paired control: {other} vs HELIOS on the same seeds, played alternately with {kind}: {scores}; "
+    if not diffs:
+        return note + "no pair with both games valid."
+    up, down = sum(d > 0 for d in diffs), sum(d < 0 for d in diffs)
+    sign_p = stats.binomtest(up, up + down, 0.5).pvalue if up + down else 1.0
+    if len(diffs) > 1 and statistics.stdev(diffs) > 0:
+        t = stats.ttest_1samp([float(d) for d in diffs], 0.0)
+        ttxt = f"paired t = {t.statistic:.2f}, p = {t.pvalue:.2f}"
+    else:
+        ttxt = "paired t undefined (fewer than two pairs or no spread)"
+    return (note + f"goal differences {kind} - {other} " + ", ".join(f"{d:+d}" for d in diffs)
+            + f" (mean {statistics.fmean(diffs):+.2f}; {ttxt}; sign test {up} up, {down} down, p = {sign_p:.3f}).")
 
 
 def _valid(games: list) -> tuple[list, list[str]]:
@@ -166,13 +209,18 @@ def _one_row(kind: str = "base") -> str:
     label = f"{kind} vs HELIOS"
     lines = []
     for ln in body[0].rstrip().split("\n"):
-        if ln.startswith(f"Re-measured: the {label} row"):  # the other rows' notes stay
-            continue
+        if ln.startswith((f"Re-measured: the {label} row", f"Paired control: {PAIRED or '-'} vs HELIOS on the same "
+                                                           f"seeds, played alternately with {kind}:")):
+            continue  # the other rows' notes stay
         if not ln and lines and not lines[-1]:
             continue  # the blank line that followed it
         lines.append(ln)
     print(f"real games into {OUT}", flush=True)
-    row = _row(label, _games(f"{kind.replace(':', '_')}-helios", ours(kind), helios(), GAMES))
+    if PAIRED:
+        games, control = _paired_games(kind, PAIRED, GAMES)
+    else:
+        games = _games(f"{kind.replace(':', '_')}-helios", ours(kind), helios(), GAMES)
+    row = _row(label, games)
     now = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     if any(ln.startswith(f"| {label} |") for ln in lines):
         lines = [row if ln.startswith(f"| {label} |") else ln for ln in lines]
@@ -184,6 +232,9 @@ def _one_row(kind: str = "base") -> str:
     lines.insert(at + 2, f"Re-measured: the {label} row at {now} (`REALGAME_ONLY={kind}{seeds} make bench "
                          f"ONLY=realgame`, logs in `{OUT}`); the other rows are from the full run of {old_date}"
                          + (" unless a note here says otherwise." if kind != "base" else "."))
+    if PAIRED:
+        lines.insert(at + 3, "")
+        lines.insert(at + 4, _paired_note(kind, PAIRED, games, control))
     return "\n".join(lines)
 
 

@@ -72,6 +72,20 @@ def test_the_bench_drops_the_game_from_the_statistics_and_names_it_in_the_table(
     assert only_lost.count("|") == row.count("|")  # the table keeps its columns
 
 
+def test_the_paired_note_gives_the_differences_over_the_pairs_both_played_to_the_end() -> None:
+    bench = _bench()
+    full, lost = "full-game.base-report.json", "lost-server.base-report.json"
+    games = [_game(full, (0, 5)), _game(full, (1, 7)), _game(full, (0, 9)), _game(lost, (0, 22))]
+    control = [_game(full, (0, 8)), _game(full, (0, 6)), _game(full, (0, 9)), _game(full, (0, 4))]
+    note = bench._paired_note("calib", "base", games, control)
+    assert note.startswith("Paired control: base vs HELIOS on the same seeds, played alternately with calib: "
+                           "0-8 0-6 0-9 0-4; ")
+    # the fourth pair is dropped (calib's game lost the server); the tie counts in the t-test, not the sign test
+    assert "goal differences calib - base +3, +0, +0 (mean +1.00;" in note
+    assert "sign test 1 up, 0 down, p = 1.000" in note
+    assert "paired t = 1.00, p = 0.42" in note
+
+
 def test_a_relative_pythonpath_is_made_absolute_for_the_players(tmp_path, monkeypatch):
     import os
 

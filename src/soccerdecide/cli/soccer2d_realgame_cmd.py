@@ -8,9 +8,9 @@ import argparse
 def add_realgame_command(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("realgame", help="play a game on the real rcssserver (shared stack, private network)",
                        description="Start rcssserver 19 inside `unshare --net` (loopback only), connect two "
-                       "teams (ours: base, scheme, formation, cutback, keeper, model:PATH; or helios: HELIOS-base), play, and print the "
+                       "teams (ours: base, scheme, formation, cutback, keeper, calib, model:PATH; or helios: HELIOS-base), play, and print the "
                        "score and the game's statistics. The logs go to --out.")
-    p.add_argument("--left", default="base", help="left team: base, scheme, formation, cutback, keeper, model:PATH, simple or helios "
+    p.add_argument("--left", default="base", help="left team: base, scheme, formation, cutback, keeper, calib, model:PATH, simple or helios "
                    "(default: base)")
     p.add_argument("--right", default="helios", help="right team (default: helios)")
     p.add_argument("--cycles", type=int, default=6000, help="game length in cycles, a multiple of 20 (default 6000)")

@@ -5,7 +5,8 @@ kinds that take one). Kinds are added with `register_team("base", factory)`; a f
 argument or None) and returns an object with `name` and `create_agents(side)`. `simple`, `base`,
 `scheme`, `formation` (the base team with HELIOS-base's formations), `cutback` (the base team with a
 cut-back guard and a goalie who keeps his line) and `keeper` (the base team with a ball holder who keeps
-possession: the safest pass under pressure, else shield) are registered here; `model` (a trained model as the ball holder) by `engine/soccer2d.py` when
+possession: the safest pass under pressure, else shield) and `calib` (the base team whose passes from our
+third are judged by the team's own interception) are registered here; `model` (a trained model as the ball holder) by `engine/soccer2d.py` when
 it is imported, so that this package never imports the engine.
 """
 
@@ -84,5 +85,5 @@ def _made_by(module: str) -> TeamFactory:
 
 register_team("base", _base)
 register_team("scheme", _scheme)
-for _kind in ("formation", "cutback", "keeper"):
+for _kind in ("formation", "cutback", "keeper", "calib"):
     register_team(_kind, _made_by(_kind))
