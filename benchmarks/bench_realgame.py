@@ -228,7 +228,8 @@ def _one_row(kind: str = "base") -> str:
         lines.insert(next(k for k, ln in enumerate(lines) if ln.startswith("| base vs HELIOS |")) + 1, row)
     at = next(k for k, ln in enumerate(lines) if ln.startswith("| HELIOS vs HELIOS"))
     lines.insert(at + 1, "")
-    seeds = f" REALGAME_SEED={SEED}" if SEED else ""
+    seeds = (f" REALGAME_SEED={SEED}" if SEED else "") + (f" REALGAME_GAMES={GAMES}" if GAMES != 5 else "") \
+        + (f" REALGAME_PAIRED={PAIRED}" if PAIRED else "")
     lines.insert(at + 2, f"Re-measured: the {label} row at {now} (`REALGAME_ONLY={kind}{seeds} make bench "
                          f"ONLY=realgame`, logs in `{OUT}`); the other rows are from the full run of {old_date}"
                          + (" unless a note here says otherwise." if kind != "base" else "."))
