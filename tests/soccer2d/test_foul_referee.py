@@ -121,6 +121,57 @@ def test_detection_rate_over_many_tackles_matches_the_probability() -> None:
     assert abs(called / n - p) < 4.0 * math.sqrt(p * (1 - p) / n)
 
 
+def test_the_victims_dash_counts_in_this_cycle_only_when_it_came_before_the_tackle() -> None:
+    """`dashed()` is `M_dash_cycles >= 0`, set by the dash as it arrives: the victim's dash of this
+    cycle makes the charge only if the server ran it before the tackle (issue 24, session 12)."""
+    m = playing()
+    m.phys.rng = Always(0.0)
+    p = m.phys
+    p.place_player(VICTIM, 10.0, 0.0, 0.0)
+    p.place_player(TACKLER, 9.0, 0.0, 0.0)
+    p.place_ball(10.7, 0.0)
+    p.dash_cycles[VICTIM] = -1  # no dash in the last cycle
+    assert p.tackle(TACKLER, 0.0) == "tackle"
+    assert m.playmode == "play_on"  # his dash comes too late
+    assert p.dash(VICTIM, 50.0)
+    m = playing()
+    m.phys.rng = Always(0.0)
+    p = m.phys
+    p.place_player(VICTIM, 10.0, 0.0, 0.0)
+    p.place_player(TACKLER, 9.0, 0.0, 0.0)
+    p.place_ball(10.7, 0.0)
+    p.dash_cycles[VICTIM] = -1
+    assert p.dash(VICTIM, 50.0)  # the dash first: the tackle is a charge
+    assert p.tackle(TACKLER, 0.0) == "tackle"
+    assert m.playmode == "foul_charge_l"
+
+
+def test_a_failed_tackle_is_never_a_foul_even_an_intentional_one() -> None:
+    """`FoulRef::failedTackleTaken` is empty: a tackle that misses calls nothing and freezes nobody."""
+    for foul in (False, True):
+        m = playing()
+        m.phys.rng = Always(0.999999)  # above the success probability: the tackle fails
+        assert charge(m, foul=foul) == "fault"
+        assert m.playmode == "play_on" and not m.phys.state[VICTIM] & FOUL_CHARGED
+        assert m.phys.foul_cycles[VICTIM] == 0 and m.phys.foul_count[TACKLER] == 0
+
+
+def test_a_second_tackle_in_the_cycle_of_a_call_neither_moves_the_ball_nor_calls_again() -> None:
+    """The first call makes the mode foul_charge at once; a later tackle of the same cycle is in a
+    mode in which a tackle does not move the ball (`Player::tackle` returns before `tackleTaken`)."""
+    m = playing()
+    m.phys.rng = Always(0.0)
+    p = m.phys
+    assert charge(m) == "tackle" and m.playmode == "foul_charge_l"
+    ball = tuple(p.ball_pos)
+    p.place_player(TACKLER + 1, 8.5, 0.0, 0.0)  # the left 6 right behind the ball at the tackler
+    p.place_player(VICTIM, ball[0] + 0.6, 0.0, 180.0)
+    p.dash_cycles[VICTIM] = 0
+    assert p.tackle(TACKLER + 1, 0.0) == "fault"  # NO_TACKLE: the success does not act
+    assert tuple(p.ball_accel) == (0.0, 0.0) and tuple(p.ball_pos) == ball
+    assert messages(m).count("foul_charge_l") == 1 and p.foul_count[TACKLER + 1] == 0
+
+
 def test_foul_in_own_penalty_area_gives_an_indirect_free_kick() -> None:
     m = playing()
     m.phys.rng = Always(0.0)
