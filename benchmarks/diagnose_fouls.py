@@ -3,8 +3,12 @@ games, then list every tackle, every foul call and every free kick from the game
 session 12).
 
     python benchmarks/diagnose_fouls.py play OUT SEED...           # per seed: a real game, then ours
-    python benchmarks/diagnose_fouls.py trace OUT JSONL            # every OUT/SEED/{real,ours}.rcg/.rcl
+    python benchmarks/diagnose_fouls.py play real|ours OUT SEED... # one server only (a pair cut short)
+    python benchmarks/diagnose_fouls.py trace OUT JSONL            # every seed of OUT played in both servers
     python benchmarks/diagnose_fouls.py types OUT                  # player types per unum, both servers
+    python benchmarks/diagnose_fouls.py context OUT                # shots, catches, long holds, drop balls
+    python benchmarks/diagnose_fouls.py record OUT SEED            # a 400-cycle game per server, messages kept
+    python benchmarks/diagnose_fouls.py messages OUT               # what each server sent our players
 
 `play` runs the equivalence benchmark's pairing (`EQUIV_LEFT=base`: our `base` team left, HELIOS-base
 right, 2000 cycles, synch mode, `player::random_seed=SEED`, `realgame.play_game` in `unshare --net`),
@@ -21,11 +25,15 @@ the play mode or referee message before it), written to JSONL; a summary per ser
 Per tackle: the tackler (side, unum, type, `foul_detect_probability`), the command as sent
 (`(tackle P)` or `(tackle P on)`), its x, y, whether in a penalty area, the play mode, the ball's
 distance to the tackler in his body frame and the tackle's failure probability (`Player::tackle`),
-the outcome (success / failed / fault from the flags), every opponent who had the ball kickable
+the outcome (success or failed from the flags; ignored: the tackler's body was still busy; no flag:
+no show after it, at half time), every opponent who had the ball kickable
 (`ballKickable`: distance to the ball <= player size + ball size + kickable margin of his type),
 whether he dashed this or the last cycle (`dashed()`: a dash in the previous cycle's commands or one
 that came in before the tackle), whether he stood between the tackler and the ball facing it (the
-geometry of `Referee::checkFoul`), and whether he is a goalie holding the ball.
+geometry of `Referee::checkFoul`), and whether he is a goalie. `types`: the heterogeneous type of every
+player at cycle 1 in both servers. `context`: `game_context` (shots on target, catches, long holds,
+drop balls, intentional fouls on a player just out of reach). `record` / `messages`: what our players
+received from each server, compared message for message before the first sense_body.
 Not a benchmark (not run by `make bench`); docs/soccer2d.md ("Session 12: fouls with our base team")
 has its output.
 """
@@ -255,11 +263,9 @@ def tackle_row(log, show, after, who: tuple[str, int], cmd: str, mode: str, dash
 def trace(out: Path, jsonl: Path) -> None:
     """Every game in OUT/SEED/ of both servers: the rows to `jsonl` (replaced), a summary on stdout."""
     rows = []
-    for d in sorted((p for p in out.iterdir() if p.is_dir() and p.name.isdigit()), key=lambda p: int(p.name)):
+    for d in _pairs(out):  # only the seeds played in both servers
         for server in ("real", "ours"):
-            rcg, rcl = d / f"{server}.rcg", d / f"{server}.rcl"
-            if rcg.is_file() and rcl.is_file():
-                rows += trace_game(rcg, rcl, server, int(d.name))
+            rows += trace_game(d / f"{server}.rcg", d / f"{server}.rcl", server, int(d.name))
     tmp = jsonl.with_suffix(".tmp")
     tmp.write_text("".join(json.dumps(r) + "\n" for r in rows))
     tmp.replace(jsonl)
@@ -360,6 +366,7 @@ def record(out: Path, seed: int, cycles: int = 400) -> None:
     from soccerdecide.soccer2d.team.rcss.stack import find_stack
 
     out = out.resolve()
+    out.mkdir(parents=True, exist_ok=True)
     real = find_stack()
     for server, stack in (("real", real), ("ours", embedded_stack(real, out))):
         game = play_game(ours("base", record=True), helios("HELIOS_B"), out_dir=out / server, name=server,
@@ -391,14 +398,21 @@ def messages(out: Path) -> None:
         a, b = got["real"][name], got["ours"][name]
         ia = next(i for i, t in enumerate(a) if t.startswith("(sense_body"))
         ib = next(i for i, t in enumerate(b) if t.startswith("(sense_body"))
-        pre_a, pre_b = a[:ia], b[:ib]
-        same = [x == y for x, y in zip(pre_a, pre_b)]
-        print(f"{name}: before the first sense_body real {len(pre_a)}, ours {len(pre_b)} messages, "
-              f"{sum(same)} identical")
-        for x, y in zip(pre_a, pre_b):
-            if x != y:
-                diff = [(u, v) for u, v in zip(x.replace(")", " )").split(" "), y.replace(")", " )").split(" ")) if u != v]
-                print(f"   differs: {x[:40]}... : {diff[:8]}")
+        pre_a, pre_b = Counter(a[:ia]), Counter(b[:ib])
+        print(f"{name}: before the first sense_body real {ia}, ours {ib} messages, "
+              f"{sum((pre_a & pre_b).values())} identical (in any order)")
+        only_a, only_b = list((pre_a - pre_b).elements()), list((pre_b - pre_a).elements())
+        for x in list(only_a):
+            y = next((m for m in only_b if _kind(m) == _kind(x)), None)
+            if y is None:
+                continue
+            only_a.remove(x)
+            only_b.remove(y)
+            words = zip(x.replace(")", " )").split(" "), y.replace(")", " )").split(" "), strict=False)
+            print(f"   {_kind(x)} differs: {[(u, v) for u, v in words if u != v][:8]}")
+        for label, extra in (("real", only_a), ("ours", only_b)):
+            if extra:
+                print(f"   only in {label}: {[m[:40] for m in extra]}")
         for label, sel in (("change_player_type", lambda t: t.startswith("(change_player_type")),
                            ("referee", lambda t: t.startswith("(hear") and " referee " in t)):
             ra = [t for t in a if sel(t)]
@@ -408,7 +422,95 @@ def messages(out: Path) -> None:
         print(f"   kinds: real {dict(sorted(ka.items()))}\n          ours {dict(sorted(kb.items()))}")
 
 
+def _pairs(out: Path) -> list[Path]:
+    """The seed folders of OUT with both servers' logs."""
+    return [d for d in sorted((p for p in out.iterdir() if p.is_dir() and p.name.isdigit()), key=lambda p: int(p.name))
+            if all((d / f"{s}.{e}").is_file() for s in ("real", "ours") for e in ("rcg", "rcl"))]
+
+
+def game_context(rcg: Path, rcl: Path) -> Counter:
+    """The play around the free kicks and fouls in one game (`context`): HELIOS's shots on target
+    (a kick in play on whose path, at the ball's decay, crosses our goal line within the posts + 0.5 m)
+    and how they ended (a goal, our goalie's catch, anything else first), our ball holder's long holds
+    (20+ consecutive play-on cycles in which one of ours kicked), drop balls, and HELIOS's
+    `(tackle P on)` commands with our nearest player 0-0.12 m beyond his kickable area."""
+    from soccerdecide.soccer2d.server.logs.rcg import read_rcg
+    from soccerdecide.soccer2d.server.logs.rcl import read_rcl
+
+    log = read_rcg(rcg, lazy_shows=True)
+    c: Counter = Counter()
+    shows = log.shows
+    decay = float(log.server_param.get("ball_decay", 0.94))
+    run = 0
+    for i, s in enumerate(shows):
+        bx, by, ps = s.positions()
+        ours_kick = s.playmode == "play_on" and any(side == "l" and st & 0x2 and not st & 0x4
+                                                     for side, _, _, st, _, _ in ps)
+        if ours_kick:
+            run += 1
+        else:
+            if run >= 20:
+                c["holds of 20+ cycles"] += 1
+                c["cycles in them"] += run
+            run = 0
+        if s.playmode != "play_on" or not any(side == "r" and st & 0x2 and not st & 0x4 for side, _, _, st, _, _ in ps):
+            continue
+        x, y, ux, uy = bx, by, s.ball[2], s.ball[3]
+        if ux >= 0.0:
+            continue
+        for _ in range(60):
+            x, y, ux, uy = x + ux, y + uy, ux * decay, uy * decay
+            if x <= -52.5:
+                break
+        if x > -52.5 or abs(y) > 7.01 + 0.5:
+            continue
+        c["shots on target"] += 1
+        end = "other"
+        for t in shows[i + 1:i + 60]:
+            if t.playmode.startswith("goal_r"):
+                end = "goal"
+                break
+            if t.playmode.startswith("free_kick_l"):
+                end = "caught"
+                break
+            if t.playmode != "play_on" or any((st & 0x2 and not st & 0x4) or (st & TACKLE and not st & TACKLE_FAULT)
+                                             for _, _, _, st, _, _ in t.positions()[2]):
+                break  # someone played the ball first
+        c[f"shots on target: {end}"] += 1
+    left = log.team_names[0]
+    for e in read_rcl(rcl):
+        if e.kind == "referee" and e.text == "drop_ball":
+            c["drop balls"] += 1
+        if e.kind == "referee" and e.text == "goalie_catch_ball_l":
+            c["our goalie's catches"] += 1
+        if e.kind == "player" and e.team != left and any(cmd.strip().startswith("(tackle") and cmd.strip().endswith(" on)")
+                                                         for cmd in e.commands):
+            try:
+                s = log.frame(e.time, e.stoppage).show()
+            except Exception:  # noqa: BLE001 - a command of a cycle without a show (half time): not counted
+                continue
+            bx, by = s.ball[0], s.ball[1]
+            margin = min(math.hypot(p.x - bx, p.y - by) - _type_param(log, p.type_id, "player_size")
+                         - float(log.server_param.get("ball_size", 0.085)) - _type_param(log, p.type_id, "kickable_margin")
+                         for p in s.players if p.side == "l")
+            c["HELIOS (tackle P on)"] += 1
+            c["... ours 0-0.12 m beyond kickable"] += 0.0 < margin <= 0.12
+    return c
+
+
+def context(out: Path) -> None:
+    """`game_context` summed over the pairs of OUT, per server."""
+    for server in ("real", "ours"):
+        total: Counter = Counter()
+        for d in _pairs(out):
+            total.update(game_context(d / f"{server}.rcg", d / f"{server}.rcl"))
+        print(f"{SERVERS[server]} ({len(_pairs(out))} games): {json.dumps(dict(sorted(total.items())))}")
+
+
 def main(argv: list[str]) -> None:
+    if len(argv) == 2 and argv[0] == "context":
+        context(Path(argv[1]))
+        return
     if len(argv) == 3 and argv[0] == "record":
         record(Path(argv[1]), int(argv[2]))
         return
@@ -421,10 +523,14 @@ def main(argv: list[str]) -> None:
     if len(argv) == 3 and argv[0] == "trace":
         trace(Path(argv[1]), Path(argv[2]))
         return
+    if len(argv) >= 4 and argv[0] == "play" and argv[1] in ("real", "ours"):  # one server only
+        play(Path(argv[2]), [int(s) for s in argv[3:]], (argv[1],))
+        return
     if len(argv) >= 3 and argv[0] == "play":
         play(Path(argv[1]), [int(s) for s in argv[2:]])
         return
-    raise SystemExit("usage: diagnose_fouls.py play OUT SEED... | trace OUT JSONL | types OUT")
+    raise SystemExit("usage: diagnose_fouls.py play [real|ours] OUT SEED... | trace OUT JSONL | types OUT | "
+                     "record OUT SEED | messages OUT")
 
 
 if __name__ == "__main__":
