@@ -529,7 +529,7 @@ def main(argv: list[str]) -> None:
     if len(argv) >= 3 and argv[0] == "play":
         play(Path(argv[1]), [int(s) for s in argv[2:]])
         return
-    raise SystemExit("usage: diagnose_fouls.py play [real|ours] OUT SEED... | trace OUT JSONL | types OUT | "
+    raise SystemExit("usage: diagnose_fouls.py play [real|ours] OUT SEED... | trace OUT JSONL | types OUT | context OUT | "
                      "record OUT SEED | messages OUT")
 
 
