@@ -116,3 +116,19 @@ def test_a_step_with_two_body_commands_is_found_and_shown(tmp_path):
     s = game_stats(HELIOS, tmp_path / "x.rcl")
     assert s.left.max_body_per_step == 2 and s.left.extra_body_examples == ["200,0 HELIOS_A_5: (dash 55)(done)"]
     assert s.right.max_body_per_step == 1 and s.right.extra_body_examples == []
+
+
+def test_the_half_time_clock_set_back_is_two_steps_not_one(tmp_path):
+    # seen on rcssserver 19: a goal at 149, its kick-off at 150,0; the next step is 151,0 and
+    # callHalfTime sets it back to 150,0, so two steps carry the label 150,0, with referee lines between
+    import gzip
+
+    rcl = HELIOS.with_name("helios_vs_helios_ulg6_first500.rcl.gz")
+    with gzip.open(rcl, "rt") as f:
+        lines = f.read().splitlines(keepends=True)
+    at = max(i for i, line in enumerate(lines) if line.startswith("200,0\tRecv "))
+    again = ["201,0\t(referee half_time)\n", "201,0\t(referee before_kick_off)\n",
+             "200,0\tRecv HELIOS_A_5: (move -10 5)(done)\n"]
+    (tmp_path / "x.rcl").write_text("".join(lines[: at + 1] + again + lines[at + 1:]))
+    s = game_stats(HELIOS, tmp_path / "x.rcl")
+    assert s.left.max_body_per_step == 1 and s.left.extra_body_examples == []

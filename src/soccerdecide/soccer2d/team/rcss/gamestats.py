@@ -12,7 +12,8 @@ Definitions (all on `play_on` cycles unless said otherwise):
 * passes completed: the ball went from one player's reach to a team-mate's (a different player),
   with nobody else touching it in between; `turnovers`: it went from ours to theirs.
 * body commands (from the .rcl): the first of `dash turn kick catch move tackle` a player sends in a
-  (time, stoppage) step; `turn_share` = turns / body commands in play_on steps; `max_body_per_step`
+  step (a run of .rcl lines with one (time, stoppage) label: rcssserver's half time can repeat a
+  label); `turn_share` = turns / body commands in play_on steps; `max_body_per_step`
   the most body commands one player sent in one step (the server executes only the first), with
   the .rcl lines that made a step exceed one (`extra_body_examples`);
   `illegal` the command groups the server would reject (`commands.parse_command`) or whose
@@ -224,7 +225,13 @@ def _command_stats(rcl: RclLog, log: RcgLog, sides: dict[str, SideStats]) -> Non
     step_body: Counter = Counter()
     first_body: dict[tuple, str] = {}
     players: dict[str, set[int]] = {name: set() for name in by_team}
+    # a step is a run of lines with one (time, stoppage) label: the label alone is not unique, since at
+    # half time rcssserver sets the clock back (`callHalfTime`: a kick-off that ends a goal's stoppage at
+    # 149 gives step 150,0, the next step 151,0 is set back to 150,0), with its referee lines between
+    step, label = 0, None
     for e in rcl:
+        if (e.time, e.stoppage) != label:
+            step, label = step + 1, (e.time, e.stoppage)
         if e.kind != "player" or e.team not in by_team:
             continue
         st = by_team[e.team]
@@ -234,7 +241,7 @@ def _command_stats(rcl: RclLog, log: RcgLog, sides: dict[str, SideStats]) -> Non
             if len(st.illegal_examples) < 10:
                 st.illegal_examples.append(f"{e.time},{e.stoppage} {e.team}_{e.unum}: {g}")
         groups = split_message(e.text) or []
-        key = (e.time, e.stoppage, e.team, e.unum)
+        key = (step, e.time, e.stoppage, e.team, e.unum)
         for g in groups:
             name = command_name(g)
             if name in BODY_COMMANDS:
@@ -242,7 +249,7 @@ def _command_stats(rcl: RclLog, log: RcgLog, sides: dict[str, SideStats]) -> Non
                 first_body.setdefault(key, name)
                 if step_body[key] > 1 and len(st.extra_body_examples) < 10:
                     st.extra_body_examples.append(f"{e.time},{e.stoppage} {e.team}_{e.unum}: {e.text[:120]}")
-    for (t, s, team, _unum), name in first_body.items():
+    for (_step, t, s, team, _unum), name in first_body.items():
         st = by_team[team]
         st.body_commands_all[name] += 1
         k = bisect.bisect_right(mode_times, t) - 1
@@ -250,7 +257,7 @@ def _command_stats(rcl: RclLog, log: RcgLog, sides: dict[str, SideStats]) -> Non
         # a command received during cycle t acts in the step to t + 1, under the mode in force at t
         if mode == "play_on" and s == 0 and t > 0:
             st.body_commands[name] += 1
-    for (_, _, team, _), n in step_body.items():
+    for (_, _, _, team, _), n in step_body.items():
         st = by_team[team]
         st.max_body_per_step = max(st.max_body_per_step, n)
     for name, units in players.items():
