@@ -86,18 +86,10 @@ def _race_true(show, kx: float, ky: float, ux: float, uy: float, s0: float, deca
                mate: tuple[float, float, float], opps: list[tuple[int, float, float, float, float]]):
     """The planner's `_race` on true positions: (margin, unum of the opponent with the least margin)."""
     pts, ts = O._ball_path(kx, ky, ux, uy, s0, decay, L, 0)
-    mx, my, mspeed = mate
-    d = np.hypot(pts[:, 0] - mx, pts[:, 1] - my)
-    mate_t = np.maximum(d - O.MATE_REACH, 0.0) / mspeed + (d > O.MATE_REACH)
-    wins = mate_t <= ts
-    if wins.any():
-        j = int(wins.argmax())
-    elif mate_t[-1] <= ts[-1] + 1.0:
-        j = len(ts) - 1
-    else:
+    received = O.receive_point(pts, ts, *mate)
+    if received is None:
         return -math.inf, 0
-    first = ts[: j + 1].copy()
-    first[-1] = max(first[-1], mate_t[j])
+    j, first = received
     best, who = math.inf, 0
     for unum, ox, oy, reach, speed in opps:
         dd = np.hypot(pts[: j + 1, 0] - ox, pts[: j + 1, 1] - oy)

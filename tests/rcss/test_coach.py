@@ -120,11 +120,13 @@ def test_generated_types_differ_in_speed_by_a_fifth():
     assert max(speeds) / min(speeds) > 1.2
 
 
-def test_the_realgame_command_says_what_the_coach_got():
-    from soccerdecide.cli.soccer2d_realgame_cmd import coach_line
+def test_the_play_and_realgame_commands_say_what_the_coach_got_in_one_format():
+    from soccerdecide.soccer2d.team.rcss.coach import CoachReport, coach_line
 
     ok = {"assigned": {"1": 0, "10": 8}, "answers": {"1": "(ok change_player_type 1 0)",
                                                      "10": "(warning no_subs_left)"}, "error": None}
     assert coach_line(ok) == "coach: types 1:0 10:8 (1 of 2 taken)"
     refused = {"assigned": {}, "answers": {}, "error": "SoccerdecideError: server refused it"}
     assert coach_line(refused) == "coach: types  (SoccerdecideError: server refused it)"
+    report = CoachReport("l", {1: 0, 10: 8}, {1: "(ok change_player_type 1 0)", 10: "(warning no_subs_left)"})
+    assert coach_line(report.as_dict()) == coach_line(ok)  # `play --coach` prints what `realgame` prints

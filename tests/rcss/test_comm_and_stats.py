@@ -132,3 +132,82 @@ def test_the_half_time_clock_set_back_is_two_steps_not_one(tmp_path):
     (tmp_path / "x.rcl").write_text("".join(lines[: at + 1] + again + lines[at + 1:]))
     s = game_stats(HELIOS, tmp_path / "x.rcl")
     assert s.left.max_body_per_step == 1 and s.left.extra_body_examples == []
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(0, 21), st.floats(-53, 52.9), st.floats(-34.6, 34.6))
+def test_player_records_round_trip_within_their_cell(slot, x, y):
+    from soccerdecide.soccer2d.team.rcss.comm import decode_player, encode_player
+
+    text = encode_player(slot, x, y)
+    assert len(text) == 3 and set(text) <= SAY_ALPHABET
+    s, dx, dy = decode_player(text)
+    assert s == slot and abs(dx - x) <= 0.51 and abs(dy - y) <= 0.35
+
+
+@pytest.mark.parametrize("text", ["", "p", "p12", "p1234", "B123456", "Bzzzzzz123", "q123456789", "p??????"])
+def test_damaged_team_messages_decode_to_nothing(text):
+    from soccerdecide.soccer2d.team.rcss.comm import decode_message
+
+    ball, players = decode_message(text)
+    assert ball is None and players == []
+
+
+def _world(unum, time=20):
+    w = RemoteWorld("T")
+    w.update(InitReply("l", unum, "play_on"))
+    w.time = time
+    return w
+
+
+def test_the_holder_learns_where_an_opponent_behind_him_is():
+    """TeamTalk: the sender of the cycle tells the players near the ball he sees; the holder, who
+    listens to him, takes the place of an opponent he has not seen for a while."""
+    from soccerdecide.soccer2d.team.rcss.comm import TeamTalk, decode_message, round_robin_sender
+
+    sender = _world(round_robin_sender(20))
+    me = sender.me
+    sender.pos[me] = (0.0, 10.0)
+    sender.ball_pos[:] = (-10.0, 0.0)
+    sender.ball_count = 3  # he did not see the ball this cycle: he is the round-robin sender only
+    sender.pos[14] = (-14.0, 2.0)  # opponent 4, seen this cycle
+    sender.count[14] = 0
+    sender.pos[4] = (-30.0, 0.0)  # team-mate 5, seen this cycle, farther from the ball
+    sender.count[4] = 0
+    said = TeamTalk().message(sender)
+    assert said is not None and len(said) <= 10 and said.startswith("p")
+    _, players = decode_message(said)
+    assert [p[0] for p in players] == [14, 4]  # the opponent near the ball first
+    holder = _world(7, 21)
+    holder.pos[6] = (-10.5, 0.0)
+    holder.ball_pos[:] = (-10.0, 0.0)
+    assert TeamTalk().attention(holder) == round_robin_sender(21)  # the holder listens to the sender
+    holder.update(parse_message(f'(hear 21 40 our {sender.unum} "{said}")'))
+    assert holder.count[14] == 1 and math.hypot(holder.pos[14, 0] + 14.0, holder.pos[14, 1] - 2.0) < 0.6
+    fresh = _world(7, 21)
+    fresh.pos[14] = (-20.0, 5.0)
+    fresh.count[14] = 0  # seen this cycle: his own sight wins
+    fresh.update(parse_message(f'(hear 21 40 our {sender.unum} "{said}")'))
+    assert tuple(fresh.pos[14]) == (-20.0, 5.0)
+
+
+def test_the_ball_speaker_adds_one_player_and_others_listen_to_him():
+    from soccerdecide.soccer2d.team.rcss.comm import TeamTalk, decode_message
+
+    w = _world(3, 23)  # not the sender of cycle 23 (unum 5)
+    w.pos[2] = (-9.0, 0.0)
+    w.ball_pos[:] = (-10.0, 0.0)
+    w.ball_vel[:] = (1.0, 0.0)
+    w.ball_count = 0
+    w.pos[16] = (-12.0, 3.0)
+    w.count[16] = 0
+    said = TeamTalk().message(w)
+    assert said.startswith("B") and len(said) == 10
+    ball, players = decode_message(said)
+    assert abs(ball[0] + 10.0) < 0.06 and players[0][0] == 16
+    other = _world(9, 23)
+    other.pos[8] = (10.0, 0.0)
+    other.pos[2] = (-9.0, 0.0)
+    other.count[2] = 2
+    other.ball_pos[:] = (-10.0, 0.0)
+    assert TeamTalk().attention(other) == 3  # the team-mate nearest the ball

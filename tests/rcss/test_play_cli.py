@@ -22,3 +22,11 @@ def test_play_bad_arguments_are_one_line(capsys):
     assert "unknown team 'nosuch'" in capsys.readouterr().err
     assert main(["soccer2d", "play", "--team", "T", "--players", "12"]) == 2
     assert "--players must be 1..11, got 12" in capsys.readouterr().err
+    assert main(["soccer2d", "play", "--team", "T", "--oracle", "ball,goalie"]) == 2
+    assert "--oracle: unknown part 'goalie' (known: ball, mates, opponents, self, types)" in capsys.readouterr().err
+
+
+def test_realgame_oracle_without_fullstate_is_one_line(capsys):
+    assert main(["soccer2d", "realgame", "--left", "base", "--oracle", "ball"]) == 2
+    err = capsys.readouterr().err
+    assert "--oracle needs the server's fullstate for our side" in err and err.count("\n") == 1

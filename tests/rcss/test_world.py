@@ -69,3 +69,35 @@ def test_unseen_players_are_unknown():
     world = RemoteWorld("PROBE")
     view = world.team_view()
     assert np.isnan(view.pos[5]).all()
+
+
+def _oracle_world(parts):
+    world = RemoteWorld("R", oracle=frozenset(parts))
+    world.update(InitReply("r", 2, "before_kick_off"))
+    world.update(parse_message("(sense_body 5 (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) "
+                               "(head_angle 0) (kick 0) (dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) "
+                               "(move 0) (change_view 0))"))
+    world.update(parse_message("(fullstate 5 (pmode play_on) (vmode high normal) (score 1 0) ((b) 10 -5 1 0) "
+                               "((p r 2 0) 20 4 0 0 180 0 (stamina 8000 1 1 130600)) ((p l 1 g 0) -50 0 0 0 0 0) "
+                               "((p r 3 0) 15 0 0 0 180 0))"))
+    return world
+
+
+def test_the_oracle_takes_only_its_parts_from_fullstate():
+    ball_only = _oracle_world({"ball"})
+    assert tuple(ball_only.ball_pos) == (-10.0, 5.0)  # the truth, in our frame
+    assert np.isnan(ball_only.pos[11]).all() and np.isnan(ball_only.pos[2]).all()  # players: not seen yet
+    opponents = _oracle_world({"opponents"})
+    assert np.isnan(opponents.ball_pos).all()
+    assert tuple(opponents.pos[11]) == (50.0, 0.0) and bool(opponents.goalie[11])
+    assert np.isnan(opponents.pos[2]).all()  # a team-mate is not an opponent
+    mates = _oracle_world({"mates", "self"})
+    assert tuple(mates.pos[2]) == (-15.0, 0.0) and tuple(mates.pos[1]) == (-20.0, -4.0)
+    assert not mates.has_fullstate  # see and hear still build the rest
+
+
+def test_an_unknown_oracle_part_is_refused():
+    import pytest
+
+    with pytest.raises(ValueError, match="unknown oracle part 'goalie'"):
+        RemoteWorld("R", oracle=frozenset({"goalie"}))

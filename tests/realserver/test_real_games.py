@@ -141,3 +141,12 @@ def test_our_coach_gives_the_types_helios_coach_gives_by_role(real_stack, tmp_pa
     assert [types[("l", u)] for u in ROLE_PRIORITY] == [types[("r", u)] for u in helios_priority]
     assert {str(u): types[("l", u)] for u in range(1, 12)} == coach["assigned"]
     check_our_side(game, "l", cycles=100)
+
+
+def test_the_talk_team_tells_the_holder_where_the_players_are(real_stack, tmp_path):
+    """`talk` on the real server: every command legal, and the players hear the places their team-mates
+    say (rcssserver accepts our `attentionto` and delivers the focused speaker's message)."""
+    game = play_game(ours("talk", "ours"), helios(), out_dir=tmp_path, options=ServerOptions(cycles=CYCLES))
+    check_against_helios(game)
+    heard = {u: p["heard_players"] for u, p in game.left.players.items()}
+    assert sum(1 for n in heard.values() if n > 0.2 * CYCLES) >= 9, heard  # 117-205 each in a 300-cycle game

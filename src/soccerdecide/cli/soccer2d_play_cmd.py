@@ -23,6 +23,14 @@ def add_play_command(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--ignore-fullstate", action="store_true",
                    help="build the world model from see and sense_body even when the server sends fullstate "
                         "(to compare the two)")
+    p.add_argument("--oracle", metavar="PARTS", default="",
+                   help="a diagnostic: take these parts of the world (comma-separated: ball, mates, opponents, "
+                        "self) from the server's fullstate and build the rest from see and hear; needs the "
+                        "server's fullstate on for our side")
+    p.add_argument("--talk", choices=("ball", "players"), default=None,
+                   help="what the players tell each other: the ball, or the ball and the players they see, each "
+                        "field player in turn, the holder listening (comm.TeamTalk) (default: the team's own: "
+                        "players for the talk team, ball for the others)")
     p.add_argument("--coach", action="store_true",
                    help="connect our online coach too: it gives the players heterogeneous types by role before "
                         "the kick-off (the fastest to the centre forward and centre backs first, as HELIOS-base's)")
@@ -44,19 +52,21 @@ def run_play(args: argparse.Namespace) -> int:
     if not 15 <= args.version <= 19:
         raise SoccerdecideError(f"--version must be 15..19, got {args.version}")
     make_team(args.policy, args.team)  # unknown policy: one clear line before connecting
+    oracle = parse_oracle(args.oracle)
     try:
         run = play_team(host, int(port), args.team, args.policy, players=args.players, goalie=args.goalie,
                         version=args.version, max_cycles=args.cycles, record_dir=args.record,
-                        use_fullstate=not args.ignore_fullstate, coach=args.coach, coach_port=args.coach_port)
+                        use_fullstate=not args.ignore_fullstate, coach=args.coach, coach_port=args.coach_port,
+                        oracle=oracle, talk=args.talk)
     except KeyboardInterrupt:
         print("interrupted: every player said (bye)")
         return 130
     if args.report:
         _write_report(args.report, args.team, run)
     if run.coach is not None:
-        c = run.coach
-        said = c.error or f"{c.accepted} of {len(c.assigned)} types taken"
-        print("coach: " + " ".join(f"{u}:{t}" for u, t in sorted(c.assigned.items())) + f" ({said})")
+        from soccerdecide.soccer2d.team.rcss.coach import coach_line
+
+        print(coach_line(run.coach.as_dict()))
     for unum, result in sorted(run.results.items()):
         print(f"player {unum}: {result.cycles} cycles, {result.reason}")
     if run.errors:
@@ -78,8 +88,18 @@ def _write_report(path: str, team: str, run) -> None:
         result = run.results.get(unum)
         players[str(unum)] = dict(rep, result=result.reason if result else None, error=run.errors.get(unum))
     with atomic_write(path) as f:
-        coach = None if run.coach is None else {
-            "side": run.coach.side, "assigned": {str(u): t for u, t in run.coach.assigned.items()},
-            "answers": {str(u): a for u, a in run.coach.answers.items()}, "error": run.coach.error}
+        coach = None if run.coach is None else run.coach.as_dict()
         f.write(json.dumps({"team": team, "players": players, "errors": {str(k): v for k, v in run.errors.items()},
                             "coach": coach}, indent=1))
+
+
+def parse_oracle(text: str) -> frozenset[str]:
+    """`--oracle ball,opponents` -> its parts; an unknown part is one clear line."""
+    from soccerdecide.errors import SoccerdecideError
+    from soccerdecide.soccer2d.team.rcss.world import ORACLE_PARTS
+
+    parts = frozenset(p.strip() for p in text.split(",") if p.strip())
+    unknown = sorted(parts - set(ORACLE_PARTS))
+    if unknown:
+        raise SoccerdecideError(f"--oracle: unknown part {unknown[0]!r} (known: {', '.join(ORACLE_PARTS)})")
+    return parts

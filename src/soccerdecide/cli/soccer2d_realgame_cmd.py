@@ -8,9 +8,9 @@ import argparse
 def add_realgame_command(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("realgame", help="play a game on the real rcssserver (shared stack, private network)",
                        description="Start rcssserver 19 inside `unshare --net` (loopback only), connect two "
-                       "teams (ours: base, scheme, formation, cutback, keeper, calib, model:PATH; or helios: HELIOS-base), play, and print the "
+                       "teams (ours: base, scheme, formation, cutback, keeper, calib, talk, eager, model:PATH; or helios: HELIOS-base), play, and print the "
                        "score and the game's statistics. The logs go to --out.")
-    p.add_argument("--left", default="base", help="left team: base, scheme, formation, cutback, keeper, calib, model:PATH, simple or helios "
+    p.add_argument("--left", default="base", help="left team: base, scheme, formation, cutback, keeper, calib, talk, eager, model:PATH, simple or helios "
                    "(default: base)")
     p.add_argument("--right", default="helios", help="right team (default: helios)")
     p.add_argument("--cycles", type=int, default=6000, help="game length in cycles, a multiple of 20 (default 6000)")
@@ -21,6 +21,12 @@ def add_realgame_command(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--record", action="store_true", help="record every message of our players (TEAM-sessions/)")
     p.add_argument("--ignore-fullstate", action="store_true",
                    help="our players build their world from see/sense_body even with --fullstate (to compare)")
+    p.add_argument("--oracle", metavar="PARTS", default="",
+                   help="a diagnostic: our players take these parts of the world (comma-separated: ball, mates, "
+                        "opponents, self, types) from the server's fullstate and build the rest; needs --fullstate "
+                        "for our side")
+    p.add_argument("--talk", choices=("ball", "players"), default=None,
+                   help="what our players tell each other (default: the team kind's own; see soccer2d play --talk)")
     p.add_argument("--player-seed", type=int, default=None, help="player::random_seed: the heterogeneous types")
     p.add_argument("--coach", choices=("none", "left", "right", "both"), default="none",
                    help="which teams bring their online coach (ours: types by role; helios: its sample_coach, "
@@ -35,7 +41,7 @@ def add_realgame_command(sub: argparse._SubParsersAction) -> None:
 
 
 def client_for(spec: str, team: str | None = None, *, record: bool = False, use_fullstate: bool = True,
-               coach: bool = False):
+               coach: bool = False, oracle: tuple[str, ...] = (), talk: str | None = None):
     """A `realgame` client from a CLI team spec: `helios` or one of our team kinds (with its coach)."""
     import soccerdecide.engine.soccer2d  # noqa: F401  (registers the model:PATH team)
     from soccerdecide.soccer2d.team.rcss.realgame import helios, ours
@@ -44,20 +50,14 @@ def client_for(spec: str, team: str | None = None, *, record: bool = False, use_
     if spec == "helios":
         return helios(team or "HELIOS", coach=coach)
     make_team(spec, team)  # an unknown kind or a bad model file: one line before anything starts
-    return ours(spec, team, record=record, use_fullstate=use_fullstate, coach=coach)
-
-
-def coach_line(coach: dict) -> str:
-    """`coach: types 1:0 10:8 ... (11 of 11 taken)` from our team's report, or the coach's error."""
-    taken = sum(1 for a in coach["answers"].values() if a.startswith("(ok "))
-    said = coach["error"] or f"{taken} of {len(coach['assigned'])} taken"
-    return "coach: types " + " ".join(f"{u}:{t}" for u, t in coach["assigned"].items()) + f" ({said})"
+    return ours(spec, team, record=record, use_fullstate=use_fullstate, coach=coach, oracle=oracle, talk=talk)
 
 
 def run_realgame(args: argparse.Namespace) -> int:
     import json
 
     from soccerdecide.atomicio import atomic_write
+    from soccerdecide.cli.soccer2d_play_cmd import parse_oracle
     from soccerdecide.errors import SoccerdecideError
     from soccerdecide.soccer2d.team.rcss.realgame import ServerOptions, play_game
 
@@ -70,10 +70,13 @@ def run_realgame(args: argparse.Namespace) -> int:
     lk, rk = args.left.partition(":")[0], args.right.partition(":")[0]
     same = lk == rk
     fs_ok = not args.ignore_fullstate
+    oracle = tuple(sorted(parse_oracle(args.oracle)))
+    if oracle and args.fullstate == "none":
+        raise SoccerdecideError("--oracle needs the server's fullstate for our side (--fullstate left|right|both)")
     left = client_for(args.left, f"{lk}_A" if same else None, record=args.record, use_fullstate=fs_ok,
-                      coach=args.coach in ("left", "both"))
+                      coach=args.coach in ("left", "both"), oracle=oracle, talk=args.talk)
     right = client_for(args.right, f"{rk}_B" if same else None, record=args.record, use_fullstate=fs_ok,
-                       coach=args.coach in ("right", "both"))
+                       coach=args.coach in ("right", "both"), oracle=oracle, talk=args.talk)
     fs = {"none": (False, False), "left": (True, False), "right": (False, True), "both": (True, True)}[args.fullstate]
     options = ServerOptions(cycles=args.cycles, fullstate=fs, player_seed=args.player_seed, extra=extra)
     stack = None
@@ -92,6 +95,8 @@ def run_realgame(args: argparse.Namespace) -> int:
               f"most body commands in one step {st.max_body_per_step}"
               + (f", server errors {rep.server_errors}, warnings {rep.server_warnings}" if rep.kind == "ours" else ""))
         if rep.coach is not None:
+            from soccerdecide.soccer2d.team.rcss.coach import coach_line
+
             print(f"  {'':10s} {coach_line(rep.coach)}")
     print(f"logs: {game.rcg} {game.rcl}")
     if game.result_line:

@@ -105,6 +105,19 @@ class CoachReport:
     def accepted(self) -> int:
         return sum(1 for a in self.answers.values() if a.startswith("(ok "))
 
+    def as_dict(self) -> dict:
+        """The report as JSON-ready data (unums as strings), as `soccer2d play --report` writes it."""
+        return {"side": self.side, "assigned": {str(u): t for u, t in self.assigned.items()},
+                "answers": {str(u): a for u, a in self.answers.items()}, "error": self.error}
+
+
+def coach_line(coach: dict) -> str:
+    """`coach: types 1:0 10:8 ... (11 of 11 taken)` from a report's data (`CoachReport.as_dict`), or the
+    coach's error; what `soccer2d play --coach` and `soccer2d realgame --coach` print."""
+    taken = sum(1 for a in coach["answers"].values() if a.startswith("(ok "))
+    said = coach["error"] or f"{taken} of {len(coach['assigned'])} taken"
+    return "coach: types " + " ".join(f"{u}:{t}" for u, t in coach["assigned"].items()) + f" ({said})"
+
 
 def _read_types(client: UdpClient, seconds: float) -> tuple[list[PlayerType], int, float]:
     """The player types, pt_max and max_dash_power from the messages after the init reply."""

@@ -30,7 +30,9 @@ class TeamRun:
     coach: CoachReport | None = None
 
 
-def _agent_factory(policy: str, team_name: str) -> Callable[[RemoteWorld], object]:
+def _agent_factory(policy: str, team_name: str) -> tuple[Callable[[RemoteWorld], object], str]:
+    """The agent maker of a policy, and what its players say (`talk`, a team's attribute; "ball"
+    unless the team says otherwise)."""
     team = make_team(policy, team_name)
     lock = threading.Lock()
 
@@ -38,24 +40,29 @@ def _agent_factory(policy: str, team_name: str) -> Callable[[RemoteWorld], objec
         with lock:  # one team instance (brain) per player: no shared memory between players
             return team.create_agents(world.side)[world.unum - 1]
 
-    return make
+    return make, getattr(team, "talk", "ball")
 
 
 def play_team(host: str, port: int, team: str, policy: str, *, players: int = 11, goalie: bool = True,
               version: int = 19, loss_timeout: float = 2.0, max_cycles: int | None = None,
               stop: threading.Event | None = None, record_dir: str | Path | None = None,
-              use_fullstate: bool = True, coach: bool = False, coach_port: int | None = None) -> TeamRun:
+              use_fullstate: bool = True, coach: bool = False, coach_port: int | None = None,
+              oracle: frozenset[str] = frozenset(), talk: str | None = None) -> TeamRun:
     """Connect `players` agents (the first as goalie when `goalie`) and play until the game ends;
-    `coach`: our online coach on `coach_port` (default `port + 2`, as rcssserver's 6000 / 6002)."""
+    `coach`: our online coach on `coach_port` (default `port + 2`, as rcssserver's 6000 / 6002);
+    `oracle`: parts of the world taken from the server's fullstate (a diagnostic, `RemoteWorld`);
+    `talk`: what the players say (`player.TALKS`: the ball, or the ball and players, `comm.TeamTalk`;
+    None: the team's own, "players" for the `talk` team, else "ball")."""
     stop = stop or threading.Event()
-    factory = _agent_factory(policy, team)
+    factory, team_talk = _agent_factory(policy, team)
+    talk = talk or team_talk
     run = TeamRun()
     remote: list[RemotePlayer] = []
     for i in range(players):
         client = UdpClient(host, port, loss_timeout=loss_timeout)
         recorder = SessionRecorder(Path(record_dir) / f"{team}_{i + 1}.session.gz") if record_dir else None
         p = RemotePlayer(client, team, factory, version=version, goalie=goalie and i == 0, recorder=recorder,
-                         use_fullstate=use_fullstate)
+                         use_fullstate=use_fullstate, oracle=oracle, talk=talk)
         try:
             p.connect()
         except ServerLost as exc:

@@ -32,7 +32,7 @@ from dataclasses import dataclass
 from soccerdecide.soccer2d.server.agent import Agent, Commands
 from soccerdecide.soccer2d.server.commands import format_command, keep_one_body_command
 from soccerdecide.soccer2d.team.rcss.client import ServerLost, UdpClient, player_init
-from soccerdecide.soccer2d.team.rcss.comm import ball_message
+from soccerdecide.soccer2d.team.rcss.comm import TeamTalk, ball_message
 from soccerdecide.soccer2d.team.rcss.messages import Other, SenseBody
 from soccerdecide.soccer2d.team.rcss.session import SessionRecorder
 from soccerdecide.soccer2d.team.rcss.view import choose_view_width
@@ -53,6 +53,7 @@ class PlayerResult:
 # rcssserver waits 25 * 50 ms for the (done)s after sending (think) (`Stadium::doSendThink`); an answer
 # ready later than this is dropped rather than risk it landing in the next cycle
 ANSWER_DEADLINE_S = 1.0
+TALKS = ("ball", "players")  # what players say: the ball (the default), or the ball and players (`comm.TeamTalk`)
 
 
 class RemotePlayer:
@@ -62,13 +63,18 @@ class RemotePlayer:
     def __init__(self, client: UdpClient, team: str, agent_factory: Callable[[RemoteWorld], Agent], *,
                  version: int = 19, goalie: bool = False, recorder: SessionRecorder | None = None,
                  auto_view: bool = True, use_fullstate: bool = True, auto_say: bool = True,
-                 answer_deadline_s: float | None = ANSWER_DEADLINE_S) -> None:
+                 answer_deadline_s: float | None = ANSWER_DEADLINE_S, oracle: frozenset[str] = frozenset(),
+                 talk: str = "ball") -> None:
         self.client = client
         self.answer_deadline_s = answer_deadline_s
         self.team = team
         self.version = version
         self.goalie = goalie
-        self.world = RemoteWorld(team, use_fullstate=use_fullstate)
+        self.world = RemoteWorld(team, use_fullstate=use_fullstate, oracle=oracle)
+        if talk not in TALKS:
+            raise ValueError(f"unknown talk {talk!r} (known: {', '.join(TALKS)})")
+        self.talk = TeamTalk() if talk == "players" else None  # "ball": `comm.ball_message` alone
+        self._attending: int | None = None
         self._agent_factory = agent_factory
         self.agent: Agent | None = None
         self.cycles = 0
@@ -102,19 +108,17 @@ class RemotePlayer:
 
     def _server_moved_on(self) -> bool:
         """Synch mode: the next cycle's messages are waiting, so this think's answer would come too late;
-        then nothing is sent for it (the world model is told so) and it is counted in `late_cycles`."""
-        if not self.client.new_cycle_waiting():
-            return False
-        self.world.sent_commands("")
-        self.late_cycles += 1
-        return True
+        then nothing is sent for it (`_drop`)."""
+        return self.client.new_cycle_waiting() and self._drop()
 
     def _too_late(self, think_at: float | None) -> bool:
-        """Synch mode: the answer is ready past the deadline after its (think) arrived (dropped, counted)."""
+        """Synch mode: the answer is ready past the deadline after its (think) arrived (`_drop`)."""
         if think_at is None or self.answer_deadline_s is None:
             return False
-        if time.monotonic() - think_at <= self.answer_deadline_s:
-            return False
+        return time.monotonic() - think_at > self.answer_deadline_s and self._drop()
+
+    def _drop(self) -> bool:
+        """This cycle's answer is not sent: the world model is told nothing was sent, `late_cycles` counts it."""
         self.world.sent_commands("")
         self.late_cycles += 1
         return True
@@ -137,9 +141,14 @@ class RemotePlayer:
             if width is not None:
                 text += f"(change_view {width} high)"
         if self.auto_say and "(say" not in text:
-            said = ball_message(self.world)
+            said = ball_message(self.world) if self.talk is None else self.talk.message(self.world)
             if said is not None:
                 text += f'(say "{said}")'
+        attend = self.talk.attention(self.world) if self.talk is not None and "(attentionto" not in text else None
+        if attend is not None and attend != self._attending:
+            text += f"(attentionto our {attend})"
+        else:
+            attend = None
         text, extra = keep_one_body_command(text)
         self.extra_body_commands += extra
         if synch and (self._server_moved_on() or self._too_late(think_at)):  # moved on while we decided
@@ -148,6 +157,8 @@ class RemotePlayer:
         message = text + "(done)" if synch else text
         if message:
             self._send(message)
+        if attend is not None:
+            self._attending = attend  # the server keeps the focus until it is changed
         self.cycles += 1
 
     def step(self, max_cycles: int | None = None) -> PlayerResult | None:
@@ -175,7 +186,8 @@ class RemotePlayer:
         """What this player saw of the server: messages by kind, errors, warnings, unparsed ones."""
         st = self.client.stats
         return {"unum": self.world.unum, "side": self.world.side, "cycles": self.cycles,
-                "late_cycles": self.late_cycles,
+                "late_cycles": self.late_cycles, "heard_ball": self.world.heard_ball,
+                "heard_players": self.world.heard_players,
                 "extra_body_commands": self.extra_body_commands, "received": dict(st.received), "sent": st.sent, "errors": dict(st.errors),
                 "warnings": dict(st.warnings), "unparsed": st.unparsed, "foreign": st.foreign,
                 "unparsed_examples": st.unparsed_examples[:5]}

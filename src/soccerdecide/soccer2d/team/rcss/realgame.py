@@ -76,17 +76,21 @@ class Client:
 
 
 def ours(policy: str = "base", team: str | None = None, *, record: bool = False, use_fullstate: bool = True,
-         coach: bool = False, extra_args: tuple[str, ...] = ()) -> Client:
+         coach: bool = False, extra_args: tuple[str, ...] = (), oracle: tuple[str, ...] = (),
+         talk: str | None = None) -> Client:
     """Our team (`soccerdecide soccer2d play --policy POLICY --goalie`), one process, 11 players.
 
     `record=True` keeps every message each player received and sent (`out_dir/TEAM-sessions/`), for
     replaying the world model offline; `use_fullstate=False` makes the players build their world
     from see/sense_body even when the server sends fullstate (to compare the two); `coach=True` adds our
-    online coach (heterogeneous types by role before the kick-off, `rcss/coach.py`).
+    online coach (heterogeneous types by role before the kick-off, `rcss/coach.py`); `oracle`: parts of
+    the world the players take from fullstate (a diagnostic; `--oracle`, needs `ServerOptions.fullstate`);
+    `talk`: what the players say, `--talk ball|players` (None: the team kind's own).
     """
     name = team or policy.partition(":")[0]
     args = tuple(extra_args) + (("--record", "{out}/" + name + "-sessions") if record else ()) \
-        + (() if use_fullstate else ("--ignore-fullstate",)) + (("--coach",) if coach else ())
+        + (() if use_fullstate else ("--ignore-fullstate",)) + (("--coach",) if coach else ()) \
+        + (("--oracle", ",".join(oracle)) if oracle else ()) + (("--talk", talk) if talk else ())
     return Client(team=name, kind="ours", policy=policy, extra_args=args, coach=coach)
 
 

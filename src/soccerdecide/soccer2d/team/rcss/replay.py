@@ -121,8 +121,9 @@ def _replay(recording: Recording | str | Path, policy: str) -> ReplayClient:
 
     rec = recording if isinstance(recording, Recording) else load_recording(recording)
     client = ReplayClient(rec.received)
-    player = RemotePlayer(client, rec.team, _agent_factory(policy, rec.team), version=rec.version,
-                          goalie=rec.goalie, answer_deadline_s=None)  # no server waits offline
+    factory, talk = _agent_factory(policy, rec.team)
+    player = RemotePlayer(client, rec.team, factory, version=rec.version, goalie=rec.goalie,
+                          answer_deadline_s=None, talk=talk)  # no server waits offline
     player.connect()
     while player.step(None) is None:
         pass

@@ -41,7 +41,7 @@ import numpy as np
 
 from soccerdecide.soccer2d.server.agent import TeamView, WorldModel
 from soccerdecide.soccer2d.server.params import PlayerParams, PlayerType, ServerParams, default_player_type
-from soccerdecide.soccer2d.team.rcss.comm import decode_ball
+from soccerdecide.soccer2d.team.rcss.comm import decode_ball, decode_message
 from soccerdecide.soccer2d.team.rcss.landmarks import landmark
 from soccerdecide.soccer2d.team.rcss.messages import (
     GlobalView,
@@ -137,12 +137,20 @@ def _fit(flags: tuple[tuple[tuple[float, float], float, float], ...]) -> tuple[f
 _sent_from_text = functools.lru_cache(maxsize=4096)(SentCommands.from_text)
 
 
+ORACLE_PARTS = ("ball", "mates", "opponents", "self", "types")  # what `RemoteWorld(oracle=...)` may take from fullstate
+
+
 class RemoteWorld:
     """Everything one player knows, updated message by message (see the module docstring)."""
 
-    def __init__(self, team: str, *, use_fullstate: bool = True) -> None:
+    def __init__(self, team: str, *, use_fullstate: bool = True, oracle: frozenset[str] = frozenset()) -> None:
         self.team = team
         self.use_fullstate = use_fullstate  # False: build the model from see/sense_body even with fullstate
+        unknown = set(oracle) - set(ORACLE_PARTS)
+        if unknown:
+            raise ValueError(f"unknown oracle part {sorted(unknown)[0]!r} (known: {', '.join(ORACLE_PARTS)})")
+        self.oracle = frozenset(oracle)  # parts taken from fullstate, the rest built (see `_overlay`)
+        self._truth: GlobalView | None = None
         self.side = "l"
         self.unum = 1
         self.time = 0
@@ -181,6 +189,7 @@ class RemoteWorld:
         self._last_ball_seen: tuple[int, float, float] | None = None  # (step, x, y)
         self._last_player_seen: dict[int, tuple[int, float, float]] = {}
         self.heard_ball = 0  # ball messages from team-mates taken
+        self.heard_players = 0  # player places from team-mates' messages taken
         self._per_type: tuple | None = None  # see _type_arrays
         self._types_version = 0  # goes up whenever _params changes player_types in place
 
@@ -202,15 +211,21 @@ class RemoteWorld:
             self._params(msg)
         elif isinstance(msg, SenseBody):
             self._sense_body(msg)
+            self._overlay()
         elif isinstance(msg, See):
             if not self.has_fullstate:
                 self._see(msg)
+                self._overlay()
+        elif isinstance(msg, GlobalView) and msg.kind == "fullstate" and self.oracle:
+            self._truth = msg
+            self._overlay()
         elif isinstance(msg, GlobalView) and msg.kind == "fullstate" and self.use_fullstate:
             self._fullstate(msg)
         elif isinstance(msg, Hear) and msg.sender == "referee":
             self._referee(msg.message)
         elif isinstance(msg, Hear) and msg.sender.startswith("our ") and not self.has_fullstate:
             self._hear_mate(msg)
+            self._overlay()
         elif isinstance(msg, Ok) and msg.command == "synch_see":
             self.synch_see = True
             self.view_width_deg = self._view_width(self.view_width_name)
@@ -574,10 +589,52 @@ class RemoteWorld:
                 self.seen_time[k] = fs.time
                 self.count[k] = 0
 
+    def _overlay(self) -> None:
+        """The oracle's parts (`ORACLE_PARTS`) of this cycle's fullstate laid over the built world.
+
+        A diagnostic, not a way to play: with `oracle={"ball"}` a player knows the ball exactly and
+        builds everything else from see, sense_body and hear, so a game says what the ball's
+        estimate costs (#18: a full fullstate saved about four goals a game against HELIOS-base).
+        Applied again after each see, hear and sense_body of the same cycle, whatever their order."""
+        fs = self._truth
+        if fs is None or fs.time != self.time:
+            return
+        s = 1.0 if self.side == "l" else -1.0
+        me = self.me
+        for obj in fs.objects:
+            if obj.kind == "ball":
+                if "ball" in self.oracle:
+                    self.ball_pos[:] = (s * obj.x, s * obj.y)
+                    self.ball_vel[:] = (s * obj.vx, s * obj.vy)
+                    self.ball_seen_time = fs.time
+                    self.ball_count = 0
+                    self.ball_vel_count = 0
+                continue
+            if obj.kind != "player" or obj.unum is None or not 1 <= obj.unum <= 11:
+                continue
+            k = (obj.unum - 1) + (0 if obj.team == self.side else 11)
+            if "types" in self.oracle and len(obj.name) > 3 and obj.name[-1].isdigit():
+                self.type_id[k] = min(int(obj.name[-1]), len(self.player_types) - 1)
+            part = "self" if k == me else "mates" if k < 11 else "opponents"
+            if part not in self.oracle:
+                continue
+            self.pos[k] = (s * obj.x, s * obj.y)
+            self.vel[k] = (s * obj.vx, s * obj.vy)
+            self.body[k] = norm_deg((obj.body or 0.0) + (0.0 if s > 0 else 180.0))
+            self.neck[k] = obj.neck or 0.0
+            self.goalie[k] = obj.goalie
+            self.seen_time[k] = fs.time
+            self.count[k] = 0
+            if k == me:
+                self.pos_var = 0.0
+
     # ---- team-mates
     def _hear_mate(self, msg: Hear) -> None:
-        """A team-mate's ball message (`comm.py`), said last cycle: taken when my own sight is older."""
-        ball = decode_ball(msg.message)
+        """A team-mate's message (`comm.py`), said last cycle: the ball taken when my own sight is older,
+        each player he tells where he is taken when I have not seen him this cycle or last."""
+        ball, players = decode_message(msg.message)
+        if players and msg.unum is not None and 1 <= msg.unum <= 11:
+            self._heard_players(players)
         if ball is None or (self.ball_count < 2 and not math.isnan(self.ball_pos[0])):
             return
         x, y, vx, vy = ball
@@ -587,6 +644,18 @@ class RemoteWorld:
         self.ball_count = 1
         self.ball_vel_count = 1
         self.heard_ball += 1
+
+    def _heard_players(self, players: list[tuple[int, float, float]]) -> None:
+        """Players a team-mate saw last cycle: a slot is his frame's and mine alike
+        (both teams' slots are by unum); velocity is not told, so it is taken as zero."""
+        me = self.me
+        for slot, x, y in players:
+            if slot == me or self.count[slot] < 2:
+                continue
+            self.pos[slot] = (x, y)
+            self.vel[slot] = 0.0
+            self.count[slot] = 1
+            self.heard_players += 1
 
     # ---- referee
     def _referee(self, text: str) -> None:

@@ -6,7 +6,9 @@ argument or None) and returns an object with `name` and `create_agents(side)`. `
 `scheme`, `formation` (the base team with HELIOS-base's formations), `cutback` (the base team with a
 cut-back guard and a goalie who keeps his line) and `keeper` (the base team with a ball holder who keeps
 possession: the safest pass under pressure, else shield) and `calib` (the base team whose passes from our
-third are judged by the team's own interception) are registered here; `model` (a trained model as the ball holder) by `engine/soccer2d.py` when
+third are judged by the team's own interception) and `talk` (the base team whose players, on a real server,
+tell each other where the players are) and `eager` (the base team whose field players go for a ball they reach within
+three cycles, as HELIOS-base's do) are registered here; `model` (a trained model as the ball holder) by `engine/soccer2d.py` when
 it is imported, so that this package never imports the engine.
 """
 
@@ -85,5 +87,5 @@ def _made_by(module: str) -> TeamFactory:
 
 register_team("base", _base)
 register_team("scheme", _scheme)
-for _kind in ("formation", "cutback", "keeper", "calib"):
+for _kind in ("formation", "cutback", "keeper", "calib", "talk", "eager"):
     register_team(_kind, _made_by(_kind))

@@ -280,6 +280,11 @@ class BaseAgent:
         agent overrides): here `strategic_position`."""
         return strategic_position(index, bx, by, defending)
 
+    def goes_for_ball(self, plan: dict) -> bool:
+        """Does this field player intercept the ball (no team-mate has it, he does not press)? Here: he
+        is the team's chaser in his own plan (the hook the `eager` team's agent overrides)."""
+        return plan["chaser"] == self.index
+
     def _ctx(self, w: WorldModel) -> Context:
         """The action context; the team without the defending behaviour clears as before #18."""
         ctx = Context.from_world(w)
@@ -410,7 +415,7 @@ class BaseAgent:
         defending = self.defend and plan["defending"]
         if defending and i in pressers and not chasing:
             self.press(w, c, me, plan, block=i == pressers[0])
-        elif (plan["chaser"] == i and not mate_has_ball) or chasing:
+        elif (self.goes_for_ball(plan) and not mate_has_ball) or chasing:
             high.intercept(me, Ball.from_world(w), c, omni=self.defend)
         elif not (self.defend and not mate_has_ball and self.mark(w, c, me, plan)):
             self.chase_until = -1

@@ -140,6 +140,27 @@ def _reach_times(players: np.ndarray, pts: np.ndarray, reach: np.ndarray | float
     return np.maximum(d - r, 0.0) / sp + turn
 
 
+def receive_point(pts: np.ndarray, ts: np.ndarray, mx: float, my: float,
+                  speed: float) -> tuple[int, np.ndarray] | None:
+    """Where the team-mate at (mx, my) receives a pass along `pts` (reached at cycles `ts`): the first
+    point he reaches no later than the ball, or the end point when he is at most a cycle late there.
+    (its index j, the cycles by which an opponent must be there: the ball's up to j, at j the later of
+    the ball and the receiver); None when he cannot receive it. The planner's `_race` and the turnover
+    diagnostic (`benchmarks/diagnose_turnovers.py`) both judge passes by it."""
+    d = np.hypot(pts[:, 0] - mx, pts[:, 1] - my)
+    mate_t = np.maximum(d - MATE_REACH, 0.0) / speed + (d > MATE_REACH)  # + 1 cycle to start (True: 1.0)
+    wins = mate_t <= ts
+    if wins.any():
+        j = int(wins.argmax())
+    elif mate_t[-1] <= ts[-1] + 1.0:
+        j = len(ts) - 1
+    else:
+        return None
+    first = ts[: j + 1].copy()
+    first[-1] = max(first[-1], mate_t[j])
+    return j, first
+
+
 class Planner:
     """One cycle's choice for the player who can kick (module docstring)."""
 
@@ -215,19 +236,12 @@ class Planner:
         first point he reaches no later than the ball (the end point at the latest, where he may be a
         cycle late); the margin by which every opponent is later than the ball up to there, and
         later than the receiver at that point. -inf when he cannot receive it."""
-        d = np.hypot(pts[:, 0] - mx, pts[:, 1] - my)
-        mate_t = np.maximum(d - MATE_REACH, 0.0) / speed + (d > MATE_REACH)  # + 1 cycle to start (True: 1.0)
-        wins = mate_t <= ts
-        if wins.any():
-            j = int(wins.argmax())
-        elif mate_t[-1] <= ts[-1] + 1.0:
-            j = len(ts) - 1
-        else:
+        received = receive_point(pts, ts, mx, my, speed)
+        if received is None:
             return -math.inf
         if len(self.opps) == 0:
             return math.inf
-        first = ts[: j + 1].copy()
-        first[-1] = max(first[-1], mate_t[j])
+        j, first = received
         return float((self._opp_times(pts[: j + 1, 0], pts[: j + 1, 1]) - first).min())
 
     def _races(self, races: list[tuple[np.ndarray, np.ndarray, float, float, float]]) -> list[float]:
