@@ -41,7 +41,7 @@ import numpy as np
 
 from soccerdecide.soccer2d.server.agent import TeamView, WorldModel
 from soccerdecide.soccer2d.server.params import PlayerParams, PlayerType, ServerParams, default_player_type
-from soccerdecide.soccer2d.team.rcss.comm import decode_ball, decode_message
+from soccerdecide.soccer2d.team.rcss.comm import decode_message
 from soccerdecide.soccer2d.team.rcss.landmarks import landmark
 from soccerdecide.soccer2d.team.rcss.messages import (
     GlobalView,
