@@ -8,6 +8,9 @@ as `base` and only its talk differs: on a real server its players say the ball a
 see, each field player in turn, and the player nearest the ball listens to that turn's speaker
 (`rcss.comm.TeamTalk`, chosen by `RemotePlayer(talk=...)` from the team's `talk`). The embedded
 simulator has no say channel for agents, so there it plays exactly as `base`.
+
+Measured: over twelve full games paired with `base` on fresh seeds (500-511) it was not measurably
+better (+0.83 a game, p = 0.34), so it stays opt-in.
 """
 
 from __future__ import annotations
