@@ -130,7 +130,7 @@ def decode_message(text: str) -> tuple[tuple[float, float, float, float] | None,
     if text.startswith(BALL_AND_PLAYER_TAG) and len(text) == 1 + _DIGITS + _PLAYER_DIGITS:
         ball = decode_ball(BALL_TAG + text[1:1 + _DIGITS])
         player = decode_player(text[1 + _DIGITS:])
-        return (ball, [player] if ball is not None and player is not None else []) if ball else (None, [])
+        return ball, [player] if ball is not None and player is not None else []
     if text.startswith(PLAYERS_TAG) and len(text) > 1 and (len(text) - 1) % _PLAYER_DIGITS == 0:
         players = [decode_player(text[k:k + _PLAYER_DIGITS]) for k in range(1, len(text), _PLAYER_DIGITS)]
         return None, [p for p in players if p is not None]

@@ -571,23 +571,15 @@ class RemoteWorld:
         s = 1.0 if self.side == "l" else -1.0
         for obj in fs.objects:
             if obj.kind == "ball":
-                self.ball_pos[:] = (s * obj.x, s * obj.y)
-                self.ball_vel[:] = (s * obj.vx, s * obj.vy)
-                self.ball_seen_time = fs.time
-                self.ball_count = 0
-            elif obj.kind == "player" and obj.unum is not None and 1 <= obj.unum <= 11:
-                k = (obj.unum - 1) + (0 if obj.team == self.side else 11)
-                self.pos[k] = (s * obj.x, s * obj.y)
-                self.vel[k] = (s * obj.vx, s * obj.vy)
-                self.body[k] = norm_deg((obj.body or 0.0) + (0.0 if s > 0 else 180.0))
-                self.neck[k] = obj.neck or 0.0
-                self.goalie[k] = obj.goalie
-                if len(obj.name) > 3 and obj.name[-1].isdigit():
-                    self.type_id[k] = min(int(obj.name[-1]), len(self.player_types) - 1)
-                if len(obj.stamina) >= 4:
-                    self.stamina[k], self.effort[k], self.recovery[k], self.capacity[k] = obj.stamina[:4]
-                self.seen_time[k] = fs.time
-                self.count[k] = 0
+                self._take_true_ball(obj, s, fs.time)
+                continue
+            k = self._slot(obj)
+            if k is None:
+                continue
+            self._take_true_player(k, obj, s, fs.time)
+            self._take_true_type(k, obj)
+            if len(obj.stamina) >= 4:
+                self.stamina[k], self.effort[k], self.recovery[k], self.capacity[k] = obj.stamina[:4]
 
     def _overlay(self) -> None:
         """The oracle's parts (`ORACLE_PARTS`) of this cycle's fullstate laid over the built world.
@@ -604,29 +596,46 @@ class RemoteWorld:
         for obj in fs.objects:
             if obj.kind == "ball":
                 if "ball" in self.oracle:
-                    self.ball_pos[:] = (s * obj.x, s * obj.y)
-                    self.ball_vel[:] = (s * obj.vx, s * obj.vy)
-                    self.ball_seen_time = fs.time
-                    self.ball_count = 0
+                    self._take_true_ball(obj, s, fs.time)
                     self.ball_vel_count = 0
                 continue
-            if obj.kind != "player" or obj.unum is None or not 1 <= obj.unum <= 11:
+            k = self._slot(obj)
+            if k is None:
                 continue
-            k = (obj.unum - 1) + (0 if obj.team == self.side else 11)
-            if "types" in self.oracle and len(obj.name) > 3 and obj.name[-1].isdigit():
-                self.type_id[k] = min(int(obj.name[-1]), len(self.player_types) - 1)
-            part = "self" if k == me else "mates" if k < 11 else "opponents"
-            if part not in self.oracle:
-                continue
-            self.pos[k] = (s * obj.x, s * obj.y)
-            self.vel[k] = (s * obj.vx, s * obj.vy)
-            self.body[k] = norm_deg((obj.body or 0.0) + (0.0 if s > 0 else 180.0))
-            self.neck[k] = obj.neck or 0.0
-            self.goalie[k] = obj.goalie
-            self.seen_time[k] = fs.time
-            self.count[k] = 0
-            if k == me:
-                self.pos_var = 0.0
+            if "types" in self.oracle:
+                self._take_true_type(k, obj)
+            if ("self" if k == me else "mates" if k < 11 else "opponents") in self.oracle:
+                self._take_true_player(k, obj, s, fs.time)
+                if k == me:
+                    self.pos_var = 0.0
+
+    def _slot(self, obj) -> int | None:
+        """The index (0-10 ours, 11-21 theirs) of a fullstate player, None for anything else."""
+        if obj.kind != "player" or obj.unum is None or not 1 <= obj.unum <= 11:
+            return None
+        return (obj.unum - 1) + (0 if obj.team == self.side else 11)
+
+    def _take_true_ball(self, obj, s: float, time: int) -> None:
+        """The ball of a fullstate (`s`: -1 mirrors a right-side player's frame)."""
+        self.ball_pos[:] = (s * obj.x, s * obj.y)
+        self.ball_vel[:] = (s * obj.vx, s * obj.vy)
+        self.ball_seen_time = time
+        self.ball_count = 0
+
+    def _take_true_player(self, k: int, obj, s: float, time: int) -> None:
+        """Player `k`'s place, velocity, body, neck and goalie flag from a fullstate."""
+        self.pos[k] = (s * obj.x, s * obj.y)
+        self.vel[k] = (s * obj.vx, s * obj.vy)
+        self.body[k] = norm_deg((obj.body or 0.0) + (0.0 if s > 0 else 180.0))
+        self.neck[k] = obj.neck or 0.0
+        self.goalie[k] = obj.goalie
+        self.seen_time[k] = time
+        self.count[k] = 0
+
+    def _take_true_type(self, k: int, obj) -> None:
+        """Player `k`'s type from a fullstate's player name (`(p l 2 TYPE)`)."""
+        if len(obj.name) > 3 and obj.name[-1].isdigit():
+            self.type_id[k] = min(int(obj.name[-1]), len(self.player_types) - 1)
 
     # ---- team-mates
     def _hear_mate(self, msg: Hear) -> None:
