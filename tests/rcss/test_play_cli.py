@@ -23,7 +23,7 @@ def test_play_bad_arguments_are_one_line(capsys):
     assert main(["soccer2d", "play", "--team", "T", "--players", "12"]) == 2
     assert "--players must be 1..11, got 12" in capsys.readouterr().err
     assert main(["soccer2d", "play", "--team", "T", "--oracle", "ball,goalie"]) == 2
-    assert "--oracle: unknown part 'goalie' (known: ball, mates, opponents, self, types)" in capsys.readouterr().err
+    assert "--oracle: unknown part 'goalie' (known: ball, mates, opponents, self, types, plan, hold, defend)" in capsys.readouterr().err
 
 
 def test_realgame_oracle_without_fullstate_is_one_line(capsys):

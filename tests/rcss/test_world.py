@@ -96,6 +96,27 @@ def test_the_oracle_takes_only_its_parts_from_fullstate():
     assert not mates.has_fullstate  # see and hear still build the rest
 
 
+def test_the_decision_oracles_give_their_decisions_a_true_world_and_keep_the_built_one():
+    plan = _oracle_world({"plan"}).world_model().view
+    assert np.isnan(plan.ball_pos).all() and np.isnan(plan.pos[11]).all()  # the built world: nothing seen yet
+    truth = plan.cache["plan_view"]  # the plan's world: all of the fullstate
+    assert tuple(truth.ball_pos) == (-10.0, 5.0) and tuple(truth.pos[2]) == (-15.0, 0.0)
+    assert "oracle_view" not in plan.cache
+    hold = _oracle_world({"hold", "defend"}).world_model().view
+    assert np.isnan(hold.ball_pos).all() and "plan_view" not in hold.cache
+    oracle = hold.cache["oracle_view"]  # the holder's and defenders' world: the true ball and opponents only
+    assert tuple(oracle.ball_pos) == (-10.0, 5.0) and tuple(oracle.pos[11]) == (50.0, 0.0)
+    assert np.isnan(oracle.pos[2]).all()  # team-mates as built
+    assert hold.cache["oracle_decisions"] == {"hold", "defend"}
+
+
+def test_without_a_fullstate_the_decision_oracles_add_nothing():
+    world = RemoteWorld("R", oracle=frozenset({"plan", "hold"}))
+    world.update(InitReply("r", 2, "before_kick_off"))
+    view = world.world_model().view
+    assert "plan_view" not in view.cache and "oracle_view" not in view.cache
+
+
 def test_an_unknown_oracle_part_is_refused():
     import pytest
 

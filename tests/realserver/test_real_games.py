@@ -58,10 +58,13 @@ def check_against_helios(game: RealGame) -> None:
     ours_st, theirs = game.stats.left, game.stats.right
     assert game.right.connected == 11
     assert ours_st.turn_share <= theirs.turn_share, (ours_st.body_commands, theirs.body_commands)
-    # it goes for the ball: a player within 3 m of it in at least 5 % of the play_on cycles (measured
-    # 7-30 % in 300-cycle games, HELIOS about 60 %). How much of the ball it gets against HELIOS in 300
-    # cycles varies from none to a quarter; against an equal team see test_ours_against_ours.
-    assert ours_st.near_ball >= 0.05 * game.stats.play_on_cycles, (ours_st.near_ball, game.stats.play_on_cycles)
+    # it goes for the ball: a player within 3 m of it in at least 2 % of the play_on cycles. Measured
+    # 12-42 % in 18 local 300-cycle games of scheme, base and formation (2026-12-18), HELIOS about 60 %;
+    # one CI game had 3.5 % (scheme, 0-1, HELIOS 97 % of the ball), so 5 % was a bound a fair game can
+    # miss. How much of the ball it gets against HELIOS in 300 cycles varies from none to a quarter;
+    # against an equal team see test_ours_against_ours.
+    assert ours_st.near_ball >= 0.02 * game.stats.play_on_cycles, (
+        f"near the ball in {ours_st.near_ball} of {game.stats.play_on_cycles} play_on cycles; {game.summary()}")
     assert game.result_line and f"ours_{game.score[0]}-vs-HELIOS_{game.score[1]}" in game.result_line
 
 

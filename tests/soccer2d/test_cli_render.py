@@ -26,7 +26,7 @@ def test_match_command_writes_logs_and_prints_the_score(tmp_path: Path, capsys) 
 
 def test_match_command_errors(tmp_path: Path, capsys) -> None:
     assert main(["soccer2d", "match", "--left", "nobody", "--cycles", "5", "--quiet"]) == 2
-    assert capsys.readouterr().err.strip() == "soccerdecide: error: unknown team 'nobody' (known: base, calib, cutback, eager, formation, keeper, model, scheme, simple, talk)"
+    assert capsys.readouterr().err.strip() == "soccerdecide: error: unknown team 'nobody' (known: base, calib, cutback, eager, formation, keeper, model, scheme, simple, talk, wary)"
     assert main(["soccer2d", "match", "--cycles", "0", "--quiet"]) == 2
     assert capsys.readouterr().err.strip() == "soccerdecide: error: --cycles must be positive, got 0"
     assert main(["soccer2d", "match", "--cycles", "5", "--quiet", "--log", str(tmp_path / "no" / "g.rcg")]) == 2

@@ -118,7 +118,7 @@ def test_right_team_sees_a_mirrored_world() -> None:
 def test_team_errors_are_one_line() -> None:
     import soccerdecide.engine.soccer2d  # noqa: F401  (registers `model`, as the command-line tools do)
 
-    with pytest.raises(SoccerdecideError, match=r"^unknown team 'hero' \(known: base, calib, cutback, eager, formation, keeper, model, scheme, simple, talk\)$"):
+    with pytest.raises(SoccerdecideError, match=r"^unknown team 'hero' \(known: base, calib, cutback, eager, formation, keeper, model, scheme, simple, talk, wary\)$"):
         make_team("hero")
     with pytest.raises(SoccerdecideError, match="both teams are named 'X'"):
         Match(IdleTeam("X"), IdleTeam("X"))

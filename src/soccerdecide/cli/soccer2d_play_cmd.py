@@ -25,8 +25,10 @@ def add_play_command(sub: argparse._SubParsersAction) -> None:
                         "(to compare the two)")
     p.add_argument("--oracle", metavar="PARTS", default="",
                    help="a diagnostic: take these parts of the world (comma-separated: ball, mates, opponents, "
-                        "self) from the server's fullstate and build the rest from see and hear; needs the "
-                        "server's fullstate on for our side")
+                        "self, types) from the server's fullstate and build the rest from see and hear; or make "
+                        "these decisions on the true world: plan (who has the ball, the races, chaser, pressers), "
+                        "hold (the holder's kick) and defend (tackle, press, mark) with the true ball and "
+                        "opponents; needs the server's fullstate on for our side")
     p.add_argument("--talk", choices=("ball", "players"), default=None,
                    help="what the players tell each other: the ball, or the ball and the players they see, each "
                         "field player in turn, the holder listening (comm.TeamTalk) (default: the team's own: "

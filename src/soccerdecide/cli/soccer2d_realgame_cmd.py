@@ -8,9 +8,9 @@ import argparse
 def add_realgame_command(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("realgame", help="play a game on the real rcssserver (shared stack, private network)",
                        description="Start rcssserver 19 inside `unshare --net` (loopback only), connect two "
-                       "teams (ours: base, scheme, formation, cutback, keeper, calib, talk, eager, model:PATH; or helios: HELIOS-base), play, and print the "
+                       "teams (ours: base, scheme, formation, cutback, keeper, calib, talk, eager, wary, model:PATH; or helios: HELIOS-base), play, and print the "
                        "score and the game's statistics. The logs go to --out.")
-    p.add_argument("--left", default="base", help="left team: base, scheme, formation, cutback, keeper, calib, talk, eager, model:PATH, simple or helios "
+    p.add_argument("--left", default="base", help="left team: base, scheme, formation, cutback, keeper, calib, talk, eager, wary, model:PATH, simple or helios "
                    "(default: base)")
     p.add_argument("--right", default="helios", help="right team (default: helios)")
     p.add_argument("--cycles", type=int, default=6000, help="game length in cycles, a multiple of 20 (default 6000)")
@@ -23,8 +23,9 @@ def add_realgame_command(sub: argparse._SubParsersAction) -> None:
                    help="our players build their world from see/sense_body even with --fullstate (to compare)")
     p.add_argument("--oracle", metavar="PARTS", default="",
                    help="a diagnostic: our players take these parts of the world (comma-separated: ball, mates, "
-                        "opponents, self, types) from the server's fullstate and build the rest; needs --fullstate "
-                        "for our side")
+                        "opponents, self, types) from the server's fullstate and build the rest, or make these "
+                        "decisions on the true world: plan, hold, defend (see soccer2d play --oracle); needs "
+                        "--fullstate for our side")
     p.add_argument("--talk", choices=("ball", "players"), default=None,
                    help="what our players tell each other (default: the team kind's own; see soccer2d play --talk)")
     p.add_argument("--player-seed", type=int, default=None, help="player::random_seed: the heterogeneous types")

@@ -14,11 +14,12 @@ from __future__ import annotations
 import contextlib
 import gzip
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
 from soccerdecide.angles import wrap_deg
-from soccerdecide.soccer2d.team.rcss.messages import GlobalView, InitReply, Other, See, parse_message
+from soccerdecide.soccer2d.team.rcss.messages import GlobalView, Other, See, parse_message
 from soccerdecide.soccer2d.team.rcss.world import RemoteWorld
 
 DONE = "(done)"  # a synch-mode answer ends with it (the same datagram as the cycle's commands)
@@ -83,8 +84,14 @@ def _ang(a: float) -> float:
 
 def replay_world(path: str | Path) -> list[CycleError]:
     """The world model's error against the server's fullstate, per decision cycle of a session."""
+    return [_compare(model, truth, saw) for model, truth, saw in replay_pairs(path)]
+
+
+def replay_pairs(path: str | Path) -> Iterator[tuple[RemoteWorld, RemoteWorld, bool]]:
+    """(built world, true world, a see came this cycle) at each `(think)` of a session once the server's
+    fullstate has come: the built world uses only see, sense_body and hear, the true one the fullstate.
+    The same two objects each time, updated in place."""
     model, truth = RemoteWorld("?", use_fullstate=False), RemoteWorld("?")
-    out: list[CycleError] = []
     saw = False
     have_truth = False
     items = read_session(path)
@@ -101,8 +108,6 @@ def replay_world(path: str | Path) -> list[CycleError]:
                 truth.sent_commands(commands)
             continue
         msg = parse_message(text)
-        if isinstance(msg, InitReply):
-            pass
         if isinstance(msg, See):
             saw = True
         if isinstance(msg, GlobalView) and msg.kind == "fullstate":
@@ -111,9 +116,8 @@ def replay_world(path: str | Path) -> list[CycleError]:
         truth.update(msg)
         if isinstance(msg, Other) and msg.head == "think":
             if have_truth:
-                out.append(_compare(model, truth, saw))
+                yield model, truth, saw
             saw = False
-    return out
 
 
 def _compare(model: RemoteWorld, truth: RemoteWorld, saw: bool) -> CycleError:

@@ -137,7 +137,12 @@ def _fit(flags: tuple[tuple[tuple[float, float], float, float], ...]) -> tuple[f
 _sent_from_text = functools.lru_cache(maxsize=4096)(SentCommands.from_text)
 
 
-ORACLE_PARTS = ("ball", "mates", "opponents", "self", "types")  # what `RemoteWorld(oracle=...)` may take from fullstate
+# what `RemoteWorld(oracle=...)` may take from fullstate; "plan": the team's plan (who has the ball, the
+# races, the chaser and pressers: `TeamBrain.plan`) is made on the true world, everything else on the built one
+# "hold" and "defend": the holder's kick, and the tackle, press and mark, decided on a world whose ball and
+# opponents are true (the rest built), everything else on the built one
+ORACLE_PARTS = ("ball", "mates", "opponents", "self", "types", "plan", "hold", "defend")
+DECISION_PARTS = frozenset({"hold", "defend"})
 
 
 class RemoteWorld:
@@ -192,6 +197,12 @@ class RemoteWorld:
         self.heard_players = 0  # player places from team-mates' messages taken
         self._per_type: tuple | None = None  # see _type_arrays
         self._types_version = 0  # goes up whenever _params changes player_types in place
+        # the oracle's "plan": a world that reads fullstate, fed every message, whose view the plan uses
+        self._plan_truth = RemoteWorld(team) if "plan" in self.oracle else None
+        # the oracle's "hold" / "defend": a world with the true ball and opponents for those decisions
+        self._decisions = self.oracle & DECISION_PARTS
+        self._shadow = RemoteWorld(team, use_fullstate=False, oracle=frozenset({"ball", "opponents"})) \
+            if self._decisions else None
 
     @property
     def me(self) -> int:
@@ -203,6 +214,10 @@ class RemoteWorld:
 
     # ---- updates
     def update(self, msg: Message) -> None:
+        for shadow in (self._plan_truth, self._shadow):
+            if shadow is not None:
+                shadow.team = self.team
+                shadow.update(msg)
         if isinstance(msg, InitReply) and msg.side is not None:
             self.side, self.unum = msg.side, int(msg.unum or 1)
             if msg.playmode:
@@ -235,6 +250,9 @@ class RemoteWorld:
     def sent_commands(self, text: str) -> None:
         """The commands the player sent this cycle (they act in the step to the next cycle)."""
         self.sent = _sent_from_text(text)
+        for shadow in (self._plan_truth, self._shadow):
+            if shadow is not None:
+                shadow.sent_commands(text)
 
     def _params(self, msg: Params) -> None:
         self._types_version += 1
@@ -719,4 +737,10 @@ class RemoteWorld:
         return view
 
     def world_model(self) -> WorldModel:
-        return WorldModel(self.team_view(), self.me)
+        view = self.team_view()
+        if self._plan_truth is not None and self._plan_truth.has_fullstate:
+            view.cache["plan_view"] = self._plan_truth.team_view()
+        if self._shadow is not None and self._shadow._truth is not None:
+            view.cache["oracle_view"] = self._shadow.team_view()
+            view.cache["oracle_decisions"] = self._decisions
+        return WorldModel(view, self.me)

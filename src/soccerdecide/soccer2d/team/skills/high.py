@@ -47,6 +47,9 @@ def _path_factors(decay: float, horizon: int) -> np.ndarray:
     return f
 
 
+REACH_SHARE = 0.8  # the share of the kickable area a player must bring the ball into (also `_kernels.intercept_into`'s literal)
+
+
 def intercept_cycles(pos: np.ndarray, body: np.ndarray, speed_max: np.ndarray, kickable_area: np.ndarray,
                      path: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """For n players: the earliest cycle each can reach the ball path, and the path index.
@@ -75,7 +78,7 @@ def intercept_cycles_numpy(pos: np.ndarray, body: np.ndarray, speed_max: np.ndar
     rel_x = path[None, :, 0] - pos[:, 0, None]
     rel_y = path[None, :, 1] - pos[:, 1, None]
     d = np.hypot(rel_x, rel_y)
-    reach = np.maximum(d - kickable_area[:, None] * 0.8, 0.0)
+    reach = np.maximum(d - kickable_area[:, None] * REACH_SHARE, 0.0)
     run = reach / np.maximum(speed_max[:, None], 1e-6)  # cycles without a turn (`run + 0.0 == run`)
     ok = run <= k
     # A turn (one more cycle) matters only where the point is out of reach now, reachable without

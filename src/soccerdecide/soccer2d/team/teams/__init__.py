@@ -8,7 +8,8 @@ cut-back guard and a goalie who keeps his line) and `keeper` (the base team with
 possession: the safest pass under pressure, else shield) and `calib` (the base team whose passes from our
 third are judged by the team's own interception) and `talk` (the base team whose players, on a real server,
 tell each other where the players are) and `eager` (the base team whose field players go for a ball they reach within
-three cycles, as HELIOS-base's do) are registered here; `model` (a trained model as the ball holder) by `engine/soccer2d.py` when
+three cycles, as HELIOS-base's do) and `wary` (the base team whose plan counts on opponents not seen lately being
+nearer the ball, as librcsc's intercept predictor does) are registered here; `model` (a trained model as the ball holder) by `engine/soccer2d.py` when
 it is imported, so that this package never imports the engine.
 """
 
@@ -87,5 +88,5 @@ def _made_by(module: str) -> TeamFactory:
 
 register_team("base", _base)
 register_team("scheme", _scheme)
-for _kind in ("formation", "cutback", "keeper", "calib", "talk", "eager"):
+for _kind in ("formation", "cutback", "keeper", "calib", "talk", "eager", "wary"):
     register_team(_kind, _made_by(_kind))

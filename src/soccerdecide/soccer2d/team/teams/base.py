@@ -159,11 +159,18 @@ class TeamBrain:
             speed = self._speed_cache[key] = np.array([types[t].player_speed_max for t in key])
         return speed
 
+    def reach_area(self, v, me: int, speed: np.ndarray) -> np.ndarray:
+        """How near the ball each player must come to have it, in the intercept race: his kickable area
+        (the hook the `wary` team's brain overrides)."""
+        return v.kickable_area
+
     def plan(self, w: WorldModel) -> dict:
-        v = w.view
-        cached = v.cache.get("base")
+        own = w.view
+        cached = own.cache.get("base")
         if cached is not None:
             return cached
+        truth = own.cache.get("plan_view")  # the oracle's "plan" (a diagnostic, rcss/world.py): the true world
+        v = own if truth is None else truth
         if v.playmode != self.mode:
             self.mode, self.mode_start = v.playmode, v.time
             if v.playmode != "play_on":
@@ -177,7 +184,7 @@ class TeamBrain:
         self._track_touch(v)
         path = high.ball_path(*v.ball_pos, *v.ball_vel, float(v.sp.ball_decay))
         speed = self._speeds(v)
-        cycles, idx = high.intercept_cycles(v.pos, v.body, speed, v.kickable_area, path)
+        cycles, idx = high.intercept_cycles(v.pos, v.body, speed, self.reach_area(v, w.index, speed), path)
         # the 22 cycles as floats (whole numbers or inf, never NaN): the minima and their first places
         # as with numpy (`min` of all-inf lists is inf, `list.index` the first minimum like argmin)
         cycle_list = cycles.tolist()
@@ -202,7 +209,7 @@ class TeamBrain:
                 "cycles": cycles, "idx": idx, "path": path, "chaser": chaser,
                 "d_ball": d_ball, "mode_age": v.time - self.mode_start, "opp_first": opp_first,
                 "opp_control": opp_control, "defending": defending, "pressers": order[:2]}
-        v.cache["base"] = plan
+        own.cache["base"] = plan
         return plan
 
 
@@ -284,6 +291,15 @@ class BaseAgent:
         """Does this field player intercept the ball (no team-mate has it, he does not press)? Here: he
         is the team's chaser in his own plan (the hook the `eager` team's agent overrides)."""
         return plan["chaser"] == self.index
+
+    def _decide_on(self, w: WorldModel, part: str) -> WorldModel:
+        """The world decision `part` ("hold", "defend") is made on: the oracle's world with the true ball
+        and opponents when the player has one for it (a diagnostic, rcss/world.py), else `w`."""
+        oracle = w.view.cache.get("oracle_view")
+        if oracle is None or part not in w.view.cache["oracle_decisions"]:
+            return w
+        oracle.cache = w.view.cache  # the cycle's plan and per-cycle results stay shared
+        return WorldModel(oracle, w.index)
 
     def _ctx(self, w: WorldModel) -> Context:
         """The action context; the team without the defending behaviour clears as before #18."""
@@ -404,20 +420,21 @@ class BaseAgent:
             self.look(w, c, False)
             return
         if kickable and self.brain.set_play_kicker != i:
-            self.hold_ball(w, c)
+            self.hold_ball(self._decide_on(w, "hold"), c)
             self.look(w, c, True)
             return
         mate_has_ball = plan["ours_kickable"] and not kickable
-        if self.defend and not mate_has_ball and self.tackle(w, c, me, plan):
+        wd = self._decide_on(w, "defend")
+        if self.defend and not mate_has_ball and self.tackle(wd, c, me, plan):
             return
         chasing = self.chase_until >= w.time and not mate_has_ball
         pressers = plan["pressers"]
         defending = self.defend and plan["defending"]
         if defending and i in pressers and not chasing:
-            self.press(w, c, me, plan, block=i == pressers[0])
+            self.press(wd, c, me, plan, block=i == pressers[0])
         elif (self.goes_for_ball(plan) and not mate_has_ball) or chasing:
             high.intercept(me, Ball.from_world(w), c, omni=self.defend)
-        elif not (self.defend and not mate_has_ball and self.mark(w, c, me, plan)):
+        elif not (self.defend and not mate_has_ball and self.mark(wd, c, me, plan)):
             self.chase_until = -1
             self.position(w, c, me, defending=defending, attacking=plan["ours_kickable"])
         self.look(w, c, False)
@@ -801,9 +818,10 @@ class BaseTeam:
         self.brains: list[TeamBrain] = []
 
     agent_class: type[BaseAgent] = BaseAgent  # a variant team's agents (`keeper`), made with the same arguments
+    brain_class: type[TeamBrain] = TeamBrain  # a variant team's plan (`wary`)
 
     def create_agents(self, side: str) -> list[BaseAgent]:
-        brain = TeamBrain(own_kicks=self.defend)
+        brain = self.brain_class(own_kicks=self.defend)
         self.brains.append(brain)
         return [self.agent_class(k, brain, self.action_selector, self.defend, self.offence) for k in range(11)]
 
