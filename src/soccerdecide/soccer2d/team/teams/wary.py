@@ -17,6 +17,10 @@ three cycles of "bonus" steps; this team does the same in its plan's race (`BONU
 number, not tuned here): the opponent's reach grows by `min(count, 3)` cycles of his top speed. The
 team-mates get none (on the replays a bonus for them made the plan worse). Everything else is base's.
 In an embedded game the world has no counts, so this team plays exactly as `base` there.
+
+Measured (docs/rcss2d.md): on the replays its plan agrees with the truth's about `defending` in 85.7 %
+of the cycles against base's 82.9 %; in 12 paired full games against HELIOS-base it conceded 6.92 a game
+against base's 7.75 (+0.83, paired t p = 0.43): not measurably better, so it stays opt-in.
 """
 
 from __future__ import annotations
