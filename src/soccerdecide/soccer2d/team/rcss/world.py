@@ -137,10 +137,10 @@ def _fit(flags: tuple[tuple[tuple[float, float], float, float], ...]) -> tuple[f
 _sent_from_text = functools.lru_cache(maxsize=4096)(SentCommands.from_text)
 
 
-# what `RemoteWorld(oracle=...)` may take from fullstate; "plan": the team's plan (who has the ball, the
-# races, the chaser and pressers: `TeamBrain.plan`) is made on the true world, everything else on the built one
-# "hold" and "defend": the holder's kick, and the tackle, press and mark, decided on a world whose ball and
-# opponents are true (the rest built), everything else on the built one
+# What `RemoteWorld(oracle=...)` may take from fullstate: parts of the world (ball ... types), or decisions
+# made on a true world while everything else uses the built one. "plan": the team's plan (`TeamBrain.plan`:
+# who has the ball, the races, the chaser and pressers) on the whole true world; "hold" (the holder's kick)
+# and "defend" (the tackle, press and mark) on a world whose ball and opponents are true, the rest built.
 ORACLE_PARTS = ("ball", "mates", "opponents", "self", "types", "plan", "hold", "defend")
 DECISION_PARTS = frozenset({"hold", "defend"})
 
