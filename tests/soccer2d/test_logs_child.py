@@ -202,3 +202,27 @@ def test_ctrl_c_on_the_match_command_keeps_the_game_and_says_where(tmp_path, to_
     shows = read_rcg(tmp_path / "g.rcg").shows
     assert shows and shows[-1].time == stopped_at and 0 < stopped_at < 6000
     assert not list(tmp_path.glob(".tmp-*"))
+
+
+def test_an_interrupt_after_the_clock_and_before_the_show_names_the_logs_last_cycle(tmp_path, monkeypatch) -> None:
+    """Ctrl-C between a step's clock tick and its show line (CI caught "cycle 1566" over a log ending at
+    1565): the note names the last cycle the .rcg holds."""
+    from soccerdecide.soccer2d.server.logs.reader import read_rcg
+
+    left, right = make_teams("simple", "simple")
+    match = Match(left, right, seed=3, rcg=tmp_path / "g.rcg", kick_off_wait=1)
+    while match.time < 40:
+        match.cycle()
+    calls = {"n": 0}
+
+    def interrupted_after_the_clock() -> None:  # `_step` calls it after `ref.time += 1`, before the show
+        calls["n"] += 1
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(match.phys, "update_stamina", interrupted_after_the_clock)
+    with pytest.raises(KeyboardInterrupt) as err:
+        match.run()
+    assert calls["n"] == 1 and match.time == 41
+    note = " ".join(getattr(err.value, "__notes__", []))
+    assert "the game stopped at cycle 40;" in note
+    assert read_rcg(tmp_path / "g.rcg").shows[-1].time == 40

@@ -329,7 +329,11 @@ class Match:
                 with contextlib.suppress(Exception):
                     writer.abort()
         if kept:
-            exc.add_note(f"the game stopped at cycle {self.time}; its logs up to there: {', '.join(kept)}")
+            # the last cycle the .rcg holds: an interrupt between the step's clock and its show line would
+            # otherwise name a cycle one past the log's end
+            shown = self.rcg.last_show_time if self.rcg is not None else None
+            stopped = shown if shown is not None else self.time
+            exc.add_note(f"the game stopped at cycle {stopped}; its logs up to there: {', '.join(kept)}")
 
     def run(self, cycles: int | None = None, progress: Callable[[int], None] | None = None) -> MatchResult:
         """Play until time over (or until game time `cycles`); close the logs; return the result."""

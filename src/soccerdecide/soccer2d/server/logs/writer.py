@@ -160,6 +160,7 @@ class RcgWriter:
         self._mode = ""
         self._team: tuple | None = None
         self._wrote_final = False
+        self.last_show_time: int | None = None  # the game time of the last show written (None: none yet)
         self.file.write_line(f"ULG{version}")
         self.file.write_line(format_params_line("server_param", sorted(server_params.items())))
         self.file.write_line(format_params_line("player_param", sorted(player_params.items())))
@@ -183,6 +184,7 @@ class RcgWriter:
             self._team = team
             self.file.write_line(f"(team {time} {team[0]} {team[1]} {team[2]} {team[3]})")
         self.file.write_show(time, phys, self.version)
+        self.last_show_time = time
 
     def write_msg(self, time: int, board: int, text: str) -> None:
         self.file.write_line(f'(msg {time} {board} "{text.replace(chr(10), " ")}")')
