@@ -203,6 +203,7 @@ class RemoteWorld:
         self._decisions = self.oracle & DECISION_PARTS
         self._shadow = RemoteWorld(team, use_fullstate=False, oracle=frozenset({"ball", "opponents"})) \
             if self._decisions else None
+        self._shadows = tuple(w for w in (self._plan_truth, self._shadow) if w is not None)  # fed every message
 
     @property
     def me(self) -> int:
@@ -214,10 +215,9 @@ class RemoteWorld:
 
     # ---- updates
     def update(self, msg: Message) -> None:
-        for shadow in (self._plan_truth, self._shadow):
-            if shadow is not None:
-                shadow.team = self.team
-                shadow.update(msg)
+        for shadow in self._shadows:
+            shadow.team = self.team
+            shadow.update(msg)
         if isinstance(msg, InitReply) and msg.side is not None:
             self.side, self.unum = msg.side, int(msg.unum or 1)
             if msg.playmode:
@@ -250,9 +250,8 @@ class RemoteWorld:
     def sent_commands(self, text: str) -> None:
         """The commands the player sent this cycle (they act in the step to the next cycle)."""
         self.sent = _sent_from_text(text)
-        for shadow in (self._plan_truth, self._shadow):
-            if shadow is not None:
-                shadow.sent_commands(text)
+        for shadow in self._shadows:
+            shadow.sent_commands(text)
 
     def _params(self, msg: Params) -> None:
         self._types_version += 1

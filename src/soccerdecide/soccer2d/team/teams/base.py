@@ -159,7 +159,7 @@ class TeamBrain:
             speed = self._speed_cache[key] = np.array([types[t].player_speed_max for t in key])
         return speed
 
-    def reach_area(self, v, me: int, speed: np.ndarray) -> np.ndarray:
+    def reach_area(self, v, speed: np.ndarray) -> np.ndarray:
         """How near the ball each player must come to have it, in the intercept race: his kickable area
         (the hook the `wary` team's brain overrides)."""
         return v.kickable_area
@@ -184,7 +184,7 @@ class TeamBrain:
         self._track_touch(v)
         path = high.ball_path(*v.ball_pos, *v.ball_vel, float(v.sp.ball_decay))
         speed = self._speeds(v)
-        cycles, idx = high.intercept_cycles(v.pos, v.body, speed, self.reach_area(v, w.index, speed), path)
+        cycles, idx = high.intercept_cycles(v.pos, v.body, speed, self.reach_area(v, speed), path)
         # the 22 cycles as floats (whole numbers or inf, never NaN): the minima and their first places
         # as with numpy (`min` of all-inf lists is inf, `list.index` the first minimum like argmin)
         cycle_list = cycles.tolist()

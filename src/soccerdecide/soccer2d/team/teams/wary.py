@@ -37,7 +37,7 @@ BONUS_CAP = 3  # librcsc `get_bonus_step`: min(3, cycles since the player was se
 class WaryBrain(TeamBrain):
     """The base plan with the unseen opponents' bonus steps in the intercept race."""
 
-    def reach_area(self, v, me: int, speed: np.ndarray) -> np.ndarray:
+    def reach_area(self, v, speed: np.ndarray) -> np.ndarray:
         counts = v.cache.get("counts")
         if counts is None:
             return v.kickable_area
